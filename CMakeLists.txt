@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.20)
+project(trigrasp VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(TRIGRASP_TOP_LEVEL OFF)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(TRIGRASP_TOP_LEVEL ON)
+endif()
+
+option(TRIGRASP_WITH_BOX2D "Build the Box2D engine adapter" ON)
+option(TRIGRASP_WITH_BULLET "Build the Bullet engine adapter" ON)
+option(TRIGRASP_BUILD_TESTS "Build the tests" ${TRIGRASP_TOP_LEVEL})
+option(TRIGRASP_BUILD_BENCH "Build the benchmarks" ${TRIGRASP_TOP_LEVEL})
+option(TRIGRASP_WARNINGS_AS_ERRORS "Treat warnings as errors" OFF)
+option(TRIGRASP_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+
+# Shared compile settings for every trigrasp target.
+add_library(trigrasp_options INTERFACE)
+target_compile_options(trigrasp_options INTERFACE -Wall -Wextra -Wpedantic -ffp-contract=off)
+if(TRIGRASP_WARNINGS_AS_ERRORS)
+  target_compile_options(trigrasp_options INTERFACE -Werror)
+endif()
+if(TRIGRASP_SANITIZE)
+  target_compile_options(trigrasp_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
+  target_link_options(trigrasp_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+
+add_subdirectory(planner)
+add_subdirectory(sim)
+add_subdirectory(cli)
+
+if(TRIGRASP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TRIGRASP_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,58 @@
+#pragma once
+/// @file independent_regions.hpp
+/// Independent contact regions from T_pn cells (paper, Algorithm 2), each
+/// certified exhaustively.
+
+#include "trigrasp/planner/interval.hpp"
+#include "trigrasp/planner/object.hpp"
+#include "trigrasp/planner/partition.hpp"
+
+#include <vector>
+
+namespace trigrasp {
+
+/// Three independent regions: any sample i in I, j in J, k in K gives a
+/// force-closure grasp. Invariant: I, J, K pairwise disjoint; when verified
+/// is true every |I| x |J| x |K| triple passed IsForceClosure.
+struct Grasp {
+  CyclicInterval I;        ///< Region of the first finger.
+  CyclicInterval J;        ///< Region of the second finger.
+  CyclicInterval K;        ///< Region of the third finger.
+  int min_region = 0;      ///< Samples in the shortest of I, J, K.
+  int cell_index = -1;     ///< Index into Partition::cells it grew from.
+  int cell_c = 0;          ///< C of that cell.
+  bool verified = false;   ///< Exhaustive certification passed.
+  long long checked_triples = 0;  ///< Triples the certification tested.
+};
+
+/// Options of FindIndependentRegions.
+struct RegionOptions {
+  int max_grasps = 3;      ///< Grasps to return, best first.
+  int max_cells = 8;       ///< Cells of maximum C that Algorithm 2 is applied to.
+};
+
+/// The largest cyclic run of samples k, outside I and J, such that (i, j, k)
+/// is force closure for every i in I and j in J. The earliest such run wins
+/// ties. Count 0 when none.
+CyclicInterval FindThirdRegion(const Object& object, double mu, const CyclicInterval& I,
+                               const CyclicInterval& J);
+
+/// Algorithm 2 on one cell, greedy: I and J start at the cell's middle pair;
+/// each step takes the one-sample extension of I or J (inside the cell) that
+/// maximises the shortest region, ties broken by the larger total length then
+/// by the order I-, I+, J-, J+; it stops when every extension would shrink
+/// the shortest region. The result is not yet certified.
+Grasp GrowRegions(const Object& object, double mu, const Partition& partition, int cell_index);
+
+/// Exhaustive check of all |I| x |J| x |K| triples; sets verified and
+/// checked_triples and returns verified.
+bool CertifyGrasp(const Object& object, double mu, Grasp& grasp);
+
+/// Applies Algorithm 2 to up to max_cells cells of maximum C, longest
+/// shortest edge first, certifies every result and returns the verified ones
+/// ranked by min_region, then total length. May return fewer than max_grasps (none when no cell has C > 0).
+std::vector<Grasp> FindIndependentRegions(const Object& object, double mu,
+                                          const Partition& partition,
+                                          const RegionOptions& options = {});
+
+}  // namespace trigrasp

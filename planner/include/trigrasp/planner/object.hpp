@@ -1,0 +1,64 @@
+#pragma once
+/// @file object.hpp
+/// A sampled 2D object boundary B_d = {q_i} with inward normal angles theta_i
+/// (paper, Section II-A), and its validation.
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace trigrasp {
+
+/// Misuse or bad input: the message names the offending value (and file and
+/// line where there is one). Expected outcomes ("not force closure", "no
+/// region") are values, never this exception.
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A closed sampled boundary. Invariants (established by MakeObject): at least
+/// 6 points, all finite, no two consecutive points equal, the polygon through
+/// the points does not cross itself, theta[i] is the inward normal angle at
+/// points[i] in radians, in (-pi, pi]. Points keep the caller's order and may
+/// run either way round; indices are 0-based in the API and 1-based in every
+/// output.
+struct Object {
+  std::vector<Eigen::Vector2d> points;  ///< q_i, boundary order as given.
+  std::vector<double> theta;            ///< Inward normal angle at q_i (rad).
+  std::string name;                     ///< For messages and reports.
+  bool counter_clockwise = true;        ///< Orientation of the point order.
+
+  /// Number of samples N.
+  int size() const { return static_cast<int>(points.size()); }
+  /// Unit inward normal n_i = (cos theta_i, sin theta_i).
+  Eigen::Vector2d normal(int i) const;
+};
+
+/// Builds and validates an object. Without @p theta the inward normals are
+/// estimated: the normal at q_i is perpendicular to the chord q_{i+1} - q_{i-1}
+/// (central difference), turned towards the interior as given by the signed
+/// area. Throws InputError naming the problem: fewer than 6 points, a
+/// non-finite coordinate or angle, a repeated consecutive point (index given
+/// 1-based), a self-intersecting boundary (the two edges given), zero area,
+/// or a theta count that does not match the points.
+Object MakeObject(std::vector<Eigen::Vector2d> points,
+                  std::optional<std::vector<double>> theta = std::nullopt,
+                  std::string name = "object");
+
+/// Signed area of the closed polygon (positive when counter-clockwise).
+double SignedArea(const std::vector<Eigen::Vector2d>& points);
+
+/// Total perimeter of the closed polygon.
+double Perimeter(const std::vector<Eigen::Vector2d>& points);
+
+/// Wraps an angle to (-pi, pi].
+double WrapAngle(double a);
+
+/// Index i modulo n into [0, n).
+inline int Wrap(int i, int n) { return ((i % n) + n) % n; }
+
+}  // namespace trigrasp

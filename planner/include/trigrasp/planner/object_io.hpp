@@ -1,0 +1,25 @@
+#pragma once
+/// @file object_io.hpp
+/// Reading objects from CSV and writing them back.
+
+#include "trigrasp/planner/object.hpp"
+
+#include <string>
+
+namespace trigrasp {
+
+/// Reads an object from CSV: an optional run of `#` comment or blank lines, a
+/// header `x,y` or `x,y,theta`, then one point per line in boundary order
+/// (`theta` is the inward normal angle in radians). Throws InputError with
+/// "FILE:LINE: problem" for an unreadable file, a bad header, an unparsable
+/// or non-finite value, a wrong field count, and everything MakeObject
+/// rejects.
+Object ReadObjectCsv(const std::string& path);
+
+/// Parses CSV text; @p source names it in messages.
+Object ParseObjectCsv(const std::string& text, const std::string& source);
+
+/// CSV text with header `x,y,theta`, full double precision, round-trippable.
+std::string FormatObjectCsv(const Object& object, const std::string& comment = "");
+
+}  // namespace trigrasp

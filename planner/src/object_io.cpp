@@ -1,0 +1,128 @@
+#include "trigrasp/planner/object_io.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <optional>
+#include <sstream>
+
+namespace trigrasp {
+namespace {
+
+std::string Trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t\r");
+  if (b == std::string::npos) return "";
+  const auto e = s.find_last_not_of(" \t\r");
+  return s.substr(b, e - b + 1);
+}
+
+std::vector<std::string> SplitCommas(const std::string& line) {
+  std::vector<std::string> out;
+  std::string field;
+  std::istringstream in(line);
+  while (std::getline(in, field, ',')) out.push_back(Trim(field));
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+[[noreturn]] void Fail(const std::string& source, int line, const std::string& what) {
+  std::ostringstream m;
+  m << source << ":" << line << ": " << what;
+  throw InputError(m.str());
+}
+
+double ParseNumber(const std::string& field, const std::string& source, int line, const char* column) {
+  double v = 0.0;
+  const char* begin = field.data();
+  const char* end = begin + field.size();
+  auto [ptr, ec] = std::from_chars(begin, end, v);
+  if (field.empty() || ec != std::errc() || ptr != end) {
+    Fail(source, line, std::string("cannot parse ") + column + " value '" + field + "'");
+  }
+  if (!std::isfinite(v)) Fail(source, line, std::string(column) + " value '" + field + "' is not finite");
+  return v;
+}
+
+}  // namespace
+
+Object ParseObjectCsv(const std::string& text, const std::string& source) {
+  std::istringstream in(text);
+  std::string raw;
+  int line_no = 0;
+  int columns = 0;
+  std::vector<Eigen::Vector2d> points;
+  std::vector<double> theta;
+  std::vector<int> point_lines;
+  while (std::getline(in, raw)) {
+    ++line_no;
+    const std::string line = Trim(raw);
+    if (line.empty() || line[0] == '#') continue;
+    const auto fields = SplitCommas(line);
+    if (columns == 0) {
+      if (fields.size() == 2 && fields[0] == "x" && fields[1] == "y") {
+        columns = 2;
+      } else if (fields.size() == 3 && fields[0] == "x" && fields[1] == "y" && fields[2] == "theta") {
+        columns = 3;
+      } else {
+        Fail(source, line_no, "expected a header 'x,y' or 'x,y,theta', found '" + line + "'");
+      }
+      continue;
+    }
+    if (static_cast<int>(fields.size()) != columns) {
+      std::ostringstream m;
+      m << "expected " << columns << " fields, found " << fields.size() << " in '" << line << "'";
+      Fail(source, line_no, m.str());
+    }
+    const double x = ParseNumber(fields[0], source, line_no, "x");
+    const double y = ParseNumber(fields[1], source, line_no, "y");
+    points.emplace_back(x, y);
+    point_lines.push_back(line_no);
+    if (columns == 3) theta.push_back(ParseNumber(fields[2], source, line_no, "theta"));
+  }
+  if (columns == 0) throw InputError(source + ": no header 'x,y' or 'x,y,theta' found");
+  const int n = static_cast<int>(points.size());
+  // Name the line of a repeated point here, where lines are known.
+  for (int i = 0; i < n && n >= 2; ++i) {
+    const int k = (i + 1) % n;
+    if (points[static_cast<size_t>(i)] == points[static_cast<size_t>(k)]) {
+      std::ostringstream m;
+      m << "point " << k + 1 << " repeats point " << i + 1 << " (" << points[static_cast<size_t>(k)].x()
+        << ", " << points[static_cast<size_t>(k)].y() << ")";
+      Fail(source, point_lines[static_cast<size_t>(k)], m.str());
+    }
+  }
+  std::optional<std::vector<double>> maybe_theta;
+  if (columns == 3) maybe_theta = std::move(theta);
+  return MakeObject(std::move(points), std::move(maybe_theta), source);
+}
+
+Object ReadObjectCsv(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw InputError(path + ": cannot open object file (" + std::string(std::strerror(errno)) + ")");
+  }
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) throw InputError(path + ": read error");
+  return ParseObjectCsv(buffer.str(), path);
+}
+
+std::string FormatObjectCsv(const Object& object, const std::string& comment) {
+  std::ostringstream out;
+  if (!comment.empty()) {
+    std::istringstream lines(comment);
+    std::string l;
+    while (std::getline(lines, l)) out << "# " << l << "\n";
+  }
+  out << "x,y,theta\n" << std::setprecision(17);
+  for (int i = 0; i < object.size(); ++i) {
+    out << object.points[static_cast<size_t>(i)].x() << "," << object.points[static_cast<size_t>(i)].y()
+        << "," << object.theta[static_cast<size_t>(i)] << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace trigrasp

@@ -1,0 +1,1 @@
+# sim: added by the physics-validation work

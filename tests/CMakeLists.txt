@@ -1,0 +1,13 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test file per header; each links the libraries it exercises.
+function(trigrasp_add_test name)
+  add_executable(${name} ${name}.cpp ${ARGN})
+  target_link_libraries(${name} PRIVATE trigrasp::planner GTest::gtest_main trigrasp_options)
+  target_compile_definitions(${name} PRIVATE TRIGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+trigrasp_add_test(test_force_closure)
+trigrasp_add_test(test_partition)
