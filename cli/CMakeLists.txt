@@ -1,1 +1,10 @@
-# cli
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_executable(trigrasp
+  main.cpp
+  cmd_plan.cpp
+  cmd_fcspace.cpp
+)
+target_include_directories(trigrasp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(trigrasp PRIVATE trigrasp::planner CLI11::CLI11 nlohmann_json::nlohmann_json trigrasp_options)

@@ -1,0 +1,14 @@
+#pragma once
+/// @file commands.hpp
+/// Each subcommand of `trigrasp` registers itself on the application. A
+/// command reports bad input by throwing trigrasp::InputError; main turns it
+/// into one line on stderr and exit status 2.
+
+#include <CLI/CLI.hpp>
+
+namespace trigrasp::cli {
+
+void RegisterPlan(CLI::App& app);
+void RegisterFcSpace(CLI::App& app);
+
+}  // namespace trigrasp::cli

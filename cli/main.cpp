@@ -1,0 +1,35 @@
+#include "commands.hpp"
+
+#include "trigrasp/planner/object.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+
+int main(int argc, char** argv) {
+  CLI::App app{"trigrasp: robust three-finger grasps of 2D objects, planned and proven in physics engines"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "trigrasp 0.1.0");
+  trigrasp::cli::RegisterPlan(app);
+  trigrasp::cli::RegisterFcSpace(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "trigrasp: " << e.what() << "\n";
+    return 2;
+  } catch (const trigrasp::InputError& e) {
+    std::cerr << "trigrasp: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "trigrasp: internal error: " << e.what() << "\n";
+    return 3;
+  }
+  return 0;
+}

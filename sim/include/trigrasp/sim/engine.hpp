@@ -1,0 +1,94 @@
+#pragma once
+/// @file engine.hpp
+/// The small interface every physics engine adapter implements. The trial
+/// protocol (sim/protocol) is written once above it: it prepares and
+/// validates the geometry, computes the preload, drives the fingers and the
+/// disturbance step by step, and judges the outcome. An adapter only builds a
+/// world from a validated PlanarScene and steps it.
+///
+/// Units: engine units throughout (the protocol scales the object to an
+/// engine-friendly size and converts back). Frames: "world" is the fixed
+/// plane; the object body frame has its origin at the centre of mass.
+
+#include <Eigen/Core>
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace trigrasp::sim {
+
+/// What an engine is and can do (in the spirit of OMPL's PlannerSpecs).
+struct EngineInfo {
+  std::string name;     ///< "box2d", "bullet", ...
+  std::string version;  ///< Library version, e.g. "2.4.1".
+  bool planar_native = true;  ///< false when the plane is a constraint of a 3D engine.
+};
+
+/// One disc finger. Invariant: axis is a unit vector; the finger moves
+/// freely along axis and is held rigidly across it and in rotation.
+struct FingerSpec {
+  Eigen::Vector2d start_world = Eigen::Vector2d::Zero();  ///< Centre at creation.
+  Eigen::Vector2d axis_world = Eigen::Vector2d::UnitX();  ///< Approach direction (towards the object).
+};
+
+/// A validated scene. Invariants, guaranteed by the protocol before an
+/// adapter sees it: every piece is convex, counter-clockwise, has 3..8
+/// vertices, no two vertices closer than 20 * linear slop, area > 0; the
+/// pieces tile the object polygon; mass, inertia > 0 are the exact values of
+/// the polygon about its centre of mass (at the body origin); fingers do not
+/// overlap the object.
+struct PlanarScene {
+  std::vector<std::vector<Eigen::Vector2d>> pieces_body;  ///< Convex pieces, body frame.
+  Eigen::Vector2d object_position_world = Eigen::Vector2d::Zero();  ///< Initial centre of mass.
+  double object_angle = 0.0;        ///< Initial orientation (rad).
+  double object_mass = 1.0;         ///< Exact mass.
+  double object_inertia = 1.0;      ///< Exact inertia about the centre of mass.
+  double mu = 0.5;                  ///< Effective finger-object friction (the adapter handles mixing).
+  double finger_radius = 0.02;      ///< Disc (or sphere/cylinder) radius.
+  double finger_mass = 0.05;        ///< Mass of each finger.
+  std::array<FingerSpec, 3> fingers;  ///< The three fingers.
+  double time_step = 1.0 / 240.0;   ///< Fixed step (s).
+  int velocity_iterations = 8;      ///< Solver iterations (where the engine has them).
+  int position_iterations = 3;      ///< Position iterations (where the engine has them).
+};
+
+/// Pose and velocity of a body, world frame.
+struct BodyState {
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  ///< Centre of mass (object) or centre (finger).
+  double angle = 0.0;                                  ///< Orientation (rad).
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  ///< Linear velocity.
+  double angular_velocity = 0.0;                       ///< Angular velocity.
+};
+
+/// A world built from one scene. Forces set before Step() act during that
+/// step only and must be set again for the next (the protocol re-applies them
+/// every step).
+class World {
+ public:
+  virtual ~World() = default;
+  /// Force along the finger's axis (positive pushes towards the object).
+  virtual void SetFingerAxialForce(int finger, double force) = 0;
+  /// External wrench on the object at its centre of mass, world frame.
+  virtual void SetObjectWrench(const Eigen::Vector2d& force_world, double torque) = 0;
+  /// Advances one time step.
+  virtual void Step() = 0;
+  virtual BodyState Object() const = 0;
+  virtual BodyState Finger(int finger) const = 0;
+  /// Whether the finger touches the object now (a contact point with
+  /// non-negative normal impulse in the last step).
+  virtual bool FingerTouches(int finger) const = 0;
+};
+
+/// An engine: a factory of worlds.
+class Engine {
+ public:
+  virtual ~Engine() = default;
+  virtual EngineInfo Info() const = 0;
+  /// Builds a fresh world. Must never abort on a scene that satisfies the
+  /// PlanarScene invariants.
+  virtual std::unique_ptr<World> CreateWorld(const PlanarScene& scene) const = 0;
+};
+
+}  // namespace trigrasp::sim
