@@ -1,30 +1,156 @@
 #include "trigrasp/planner/force_closure.hpp"
+
 #include "trigrasp/planner/shapes.hpp"
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
 #include <random>
 
 namespace trigrasp {
 namespace {
 
-TEST(ForceClosure, ExactAndProp1AgreeOnRandomTriples) {
-  std::mt19937_64 rng(7);
-  const Object e = MakeEllipse(97, 1, 3);
-  int disagree = 0, fc = 0;
-  for (double mu : {0.1, 0.3, 0.6}) {
-    std::uniform_int_distribution<int> pick(0, e.size() - 1);
-    for (int t = 0; t < 20000; ++t) {
-      const int i = pick(rng), j = pick(rng), k = pick(rng);
-      if (i == j || j == k || i == k) continue;
-      const Triple tr{SampleContact(e, i), SampleContact(e, j), SampleContact(e, k)};
-      const bool a = IsForceClosure(tr, mu), b = IsForceClosureProp1(tr, mu);
+constexpr double kPi = std::numbers::pi;
+
+// A star-shaped, strongly concave polygon with normals estimated from the points.
+Object MakeWobblyStar(int n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> phase(0, 2 * kPi);
+  const double p1 = phase(rng), p2 = phase(rng);
+  std::vector<Eigen::Vector2d> pts;
+  for (int k = 0; k < n; ++k) {
+    const double t = 2 * kPi * k / n;
+    const double r = 1.0 + 0.35 * std::cos(5 * t + p1) + 0.1 * std::cos(3 * t + p2);
+    pts.emplace_back(r * std::cos(t), r * std::sin(t));
+  }
+  return MakeObject(pts, std::nullopt, "star");
+}
+
+Triple RandomTriple(const Object& o, std::mt19937_64& rng) {
+  std::uniform_int_distribution<int> pick(0, o.size() - 1);
+  int i = pick(rng), j = pick(rng), k = pick(rng);
+  while (j == i) j = pick(rng);
+  while (k == i || k == j) k = pick(rng);
+  return {SampleContact(o, i), SampleContact(o, j), SampleContact(o, k)};
+}
+
+// Contacts anywhere in the plane with any normals: harder for both tests than
+// samples of a boundary.
+Triple RandomFreeTriple(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> coord(-1, 1), angle(-kPi, kPi);
+  Triple t;
+  for (auto& c : t) c = Contact{{coord(rng), coord(rng)}, angle(rng)};
+  return t;
+}
+
+TEST(ForceClosure, ExactAndProposition1AgreeOnManyRandomTriples) {
+  std::mt19937_64 rng(20261213);
+  const std::vector<Object> objects{MakeEllipse(40, 1, 3), MakeEllipse(223, 2, 1), MakeWobblyStar(180, 3),
+                                    MakeWobblyStar(301, 4)};
+  long long agree = 0, total = 0, fc = 0;
+  for (double mu : {0.1, 0.3, 0.5, 1.0}) {
+    for (const auto& o : objects) {
+      for (int t = 0; t < 5000; ++t) {
+        const Triple tr = RandomTriple(o, rng);
+        const bool a = IsForceClosure(tr, mu);
+        const bool b = IsForceClosureProp1(tr, mu);
+        agree += a == b;
+        fc += a;
+        ++total;
+      }
+    }
+    for (int t = 0; t < 10000; ++t) {
+      const Triple tr = RandomFreeTriple(rng);
+      const bool a = IsForceClosure(tr, mu);
+      agree += a == IsForceClosureProp1(tr, mu);
       fc += a;
-      if (a != b) ++disagree;
+      ++total;
     }
   }
-  EXPECT_EQ(disagree, 0);
-  EXPECT_GT(fc, 1000);
+  EXPECT_GE(total, 100000);
+  EXPECT_EQ(agree, total);
+  // Both verdicts occur often enough for the agreement to mean something.
+  EXPECT_GT(fc, total / 10);
+  EXPECT_LT(fc, total * 9 / 10);
+}
+
+TEST(ForceClosure, InvariantUnderRigidMotionScalingAndOrder) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> angle(-kPi, kPi), scale(0.01, 100.0), shift(-50, 50);
+  const Object star = MakeWobblyStar(200, 9);
+  for (int t = 0; t < 20000; ++t) {
+    const Triple tr = RandomTriple(star, rng);
+    const double mu = 0.2 + 0.6 * (t % 5) / 4.0;
+    const bool base = IsForceClosure(tr, mu);
+    const double a = angle(rng), s = scale(rng);
+    const Eigen::Vector2d d(shift(rng), shift(rng));
+    const Eigen::Rotation2Dd rot(a);
+    Triple moved = tr;
+    for (auto& c : moved) c = Contact{s * (rot * c.p) + d, c.theta + a};
+    EXPECT_EQ(IsForceClosure(moved, mu), base);
+    EXPECT_EQ(IsForceClosureProp1(moved, mu), base);
+    const Triple permuted{tr[2], tr[0], tr[1]};
+    EXPECT_EQ(IsForceClosure(permuted, mu), base);
+    const Triple swapped{tr[1], tr[0], tr[2]};
+    EXPECT_EQ(IsForceClosureProp1(swapped, mu), base);
+  }
+}
+
+TEST(ForceClosure, KnownGrasps) {
+  const Object disc = MakeDisc(120, 1.0);
+  // Three fingers at 120 degrees hold a disc with any friction...
+  EXPECT_TRUE(IsForceClosure(disc, 0.05, 0, 40, 80));
+  // ...but three normals through one point cannot resist a torque without it:
+  // the torque row of all six wrenches vanishes as mu -> 0.
+  EXPECT_FALSE(IsForceClosure(disc, 1e-14, 0, 40, 80));
+  // Three fingers on one half of the disc cannot balance a push towards it.
+  EXPECT_FALSE(IsForceClosure(disc, 0.5, 0, 10, 20));
+  // Two antipodal fingers plus a third: force closure.
+  EXPECT_TRUE(IsForceClosure(disc, 0.3, 0, 60, 30));
+  // A degenerate grasp: all three contacts at one point.
+  const Contact c{{0, 0}, 0.0};
+  EXPECT_FALSE(IsForceClosure(Triple{c, c, c}, 0.5));
+  EXPECT_FALSE(IsForceClosureProp1(Triple{c, c, c}, 0.5));
+}
+
+TEST(ForceClosure, RejectsBadFriction) {
+  const Triple t{};
+  for (double mu : {0.0, -0.3, std::nan(""), static_cast<double>(INFINITY)}) {
+    try {
+      (void)IsForceClosure(t, mu);
+      ADD_FAILURE() << "mu = " << mu << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("mu"), std::string::npos);
+    }
+  }
+}
+
+TEST(ForceClosure, EvaluatorMatchesTheContactTest) {
+  std::mt19937_64 rng(5);
+  const Object star = MakeWobblyStar(150, 2);
+  const FcEvaluator fc(star, 0.4);
+  std::uniform_int_distribution<int> pick(0, star.size() - 1);
+  for (int t = 0; t < 20000; ++t) {
+    const int i = pick(rng), j = pick(rng), k = pick(rng);
+    EXPECT_EQ(fc(i, j, k), IsForceClosure(star, 0.4, i, j, k)) << i << " " << j << " " << k;
+  }
+}
+
+TEST(ForceClosure, CriticalFrictionSeparatesVerdicts) {
+  std::mt19937_64 rng(8);
+  const Object star = MakeWobblyStar(160, 6);
+  int finite = 0;
+  for (int t = 0; t < 300; ++t) {
+    const Triple tr = RandomTriple(star, rng);
+    const double mu_star = CriticalFriction(tr);
+    if (!std::isfinite(mu_star) || mu_star < 1e-6) continue;
+    ++finite;
+    EXPECT_TRUE(IsForceClosure(tr, mu_star * (1 + 1e-9)));
+    EXPECT_FALSE(IsForceClosure(tr, mu_star * (1 - 1e-9)));
+  }
+  EXPECT_GT(finite, 50);
 }
 
 }  // namespace

@@ -109,7 +109,13 @@ bool IsForceClosureProp1(const Triple& contacts, double mu) {
         const Eigen::Vector2d v = ci.p + alpha * di - ck.p;
         if (v.norm() <= kEps * std::max(scale, 1.0)) continue;  // s at the apex
         // Angle between v and the line of n_k below phi: |v x n| < mu |v . n|.
-        if (std::abs(Cross2(nk, v)) < mu * std::abs(nk.dot(v)) * (1.0 - kEps)) return true;
+        if (!(std::abs(Cross2(nk, v)) < mu * std::abs(nk.dot(v)) * (1.0 - kEps))) continue;
+        // The pushing force at k along the line through s is +-v, whichever
+        // lies in its cone; with c_i and c_j it must positively span R^2 for
+        // the three concurrent forces to balance.
+        const Eigen::Vector2d dk = (nk.dot(v) > 0 ? v : Eigen::Vector2d(-v)).normalized();
+        const double s1 = Cross2(di, dj), s2 = Cross2(dj, dk), s3 = Cross2(dk, di);
+        if ((s1 > kEps && s2 > kEps && s3 > kEps) || (s1 < -kEps && s2 < -kEps && s3 < -kEps)) return true;
       }
     }
   }
