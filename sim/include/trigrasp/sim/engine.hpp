@@ -24,6 +24,10 @@ struct EngineInfo {
   std::string name;     ///< "box2d", "bullet", ...
   std::string version;  ///< Library version, e.g. "2.4.1".
   bool planar_native = true;  ///< false when the plane is a constraint of a 3D engine.
+  /// Collision skin the engine keeps outside polygon faces (engine units):
+  /// a finger rests this far off the true face (Box2D's b2_polygonRadius).
+  /// The protocol places fingers finger_radius + polygon_skin off the face.
+  double polygon_skin = 0.0;
 };
 
 /// One disc finger. Invariant: axis is a unit vector; the finger moves
@@ -35,8 +39,10 @@ struct FingerSpec {
 
 /// A validated scene. Invariants, guaranteed by the protocol before an
 /// adapter sees it: every piece is convex, counter-clockwise, has 3..8
-/// vertices, no two vertices closer than 20 * linear slop, area > 0; the
-/// pieces tile the object polygon; mass, inertia > 0 are the exact values of
+/// vertices, no two vertices closer than 0.01 engine units (4x the distance
+/// at which Box2D welds points), no three consecutive vertices collinear,
+/// area > 1e-6; the pieces tile the object polygon (slivers thinner than
+/// that may be dropped); mass, inertia > 0 are the exact values of
 /// the polygon about its centre of mass (at the body origin); fingers do not
 /// overlap the object.
 struct PlanarScene {
