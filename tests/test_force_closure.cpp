@@ -1,6 +1,7 @@
 #include "trigrasp/planner/force_closure.hpp"
 
 #include "trigrasp/planner/shapes.hpp"
+#include "support/test_objects.hpp"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
@@ -12,21 +13,9 @@
 namespace trigrasp {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using testing::MakeWobblyStar;
 
-// A star-shaped, strongly concave polygon with normals estimated from the points.
-Object MakeWobblyStar(int n, std::uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> phase(0, 2 * kPi);
-  const double p1 = phase(rng), p2 = phase(rng);
-  std::vector<Eigen::Vector2d> pts;
-  for (int k = 0; k < n; ++k) {
-    const double t = 2 * kPi * k / n;
-    const double r = 1.0 + 0.35 * std::cos(5 * t + p1) + 0.1 * std::cos(3 * t + p2);
-    pts.emplace_back(r * std::cos(t), r * std::sin(t));
-  }
-  return MakeObject(pts, std::nullopt, "star");
-}
+constexpr double kPi = std::numbers::pi;
 
 Triple RandomTriple(const Object& o, std::mt19937_64& rng) {
   std::uniform_int_distribution<int> pick(0, o.size() - 1);

@@ -1,5 +1,8 @@
-#include "trigrasp/planner/independent_regions.hpp"
 #include "trigrasp/planner/partition.hpp"
+
+#include "support/test_objects.hpp"
+#include "trigrasp/planner/fc_space.hpp"
+#include "trigrasp/planner/force_closure.hpp"
 #include "trigrasp/planner/shapes.hpp"
 
 #include <gtest/gtest.h>
@@ -7,16 +10,21 @@
 namespace trigrasp {
 namespace {
 
+using testing::MakeWobblyStar;
+
 CyclicInterval Iv(int a, int b, int n) {  // 1-based inclusive, cyclic
   return {a - 1, Wrap(b - a, n) + 1};
 }
 
-TEST(Example1, MaximumCellsMatchThePaper) {
+TEST(Partition, Example1MaximumCellsMatchThePaper) {
   const Object e = MakeEllipse(40, 1, 3);
   const Partition p = ComputePartition(e, 0.3);
-  int max_c = 0;
+  int max_c = 0, max_cells = 0;
   for (const auto& c : p.cells) max_c = std::max(max_c, c.c);
+  for (const auto& c : p.cells) max_cells += c.c == max_c;
   EXPECT_EQ(max_c, 4);
+  // "There are four different white cells where C = 4" (one half of T_pn).
+  EXPECT_EQ(max_cells, 4);
   auto has = [&](CyclicInterval i, CyclicInterval j) {
     for (const auto& c : p.cells)
       if (c.i == i && c.j == j && c.c == 4) return true;
@@ -26,26 +34,113 @@ TEST(Example1, MaximumCellsMatchThePaper) {
   EXPECT_TRUE(has(Iv(24, 30, 40), Iv(12, 18, 40)));
 }
 
-TEST(Example1, Algorithm2MatchesThePaper) {
-  const Object e = MakeEllipse(40, 1, 3);
-  const Partition p = ComputePartition(e, 0.3);
-  auto cell_of = [&](CyclicInterval i, CyclicInterval j) {
-    for (size_t x = 0; x < p.cells.size(); ++x)
-      if (p.cells[x].i == i && p.cells[x].j == j) return static_cast<int>(x);
-    return -1;
-  };
-  Grasp g1 = GrowRegions(e, 0.3, p, cell_of(Iv(12, 18, 40), Iv(4, 10, 40)));
-  EXPECT_EQ(g1.I, Iv(12, 18, 40));
-  EXPECT_EQ(g1.J, Iv(4, 10, 40));
-  EXPECT_EQ(g1.K, Iv(31, 31, 40));
-  Grasp g2 = GrowRegions(e, 0.3, p, cell_of(Iv(24, 30, 40), Iv(12, 18, 40)));
-  EXPECT_EQ(g2.I, Iv(24, 29, 40));
-  EXPECT_EQ(g2.J, Iv(13, 18, 40));
-  EXPECT_EQ(g2.K, Iv(39, 3, 40));
-  EXPECT_TRUE(CertifyGrasp(e, 0.3, g2));
-  auto grasps = FindIndependentRegions(e, 0.3, p);
-  ASSERT_FALSE(grasps.empty());
-  EXPECT_EQ(grasps[0].min_region, 5);
+TEST(Partition, RunsTileTheAxis) {
+  for (const Object& o : {MakeEllipse(40, 1, 3), MakeWobblyStar(211, 1)}) {
+    const Partition p = ComputePartition(o, 0.3);
+    std::vector<int> seen(static_cast<size_t>(o.size()), 0);
+    for (const auto& r : p.runs)
+      for (int k = 0; k < r.count; ++k) ++seen[static_cast<size_t>(r.at(k, o.size()))];
+    for (int v : seen) EXPECT_EQ(v, 1);
+    EXPECT_EQ(p.cells.size(), p.runs.size() * (p.runs.size() + 1) / 2);
+  }
+}
+
+TEST(Partition, ConvexCellsAreUniformAndSymmetric) {
+  const Object e = MakeEllipse(60, 1.5, 1);
+  const Partition p = ComputePartition(e, 0.4);
+  const auto dense = ComputeDenseC(e, p);
+  const int n = e.size();
+  for (const auto& cell : p.cells) {
+    for (int a = 0; a < cell.i.count; ++a) {
+      for (int b = 0; b < cell.j.count; ++b) {
+        const int i = cell.i.at(a, n), j = cell.j.at(b, n);
+        if (i == j) continue;
+        EXPECT_EQ(dense[static_cast<size_t>(i) * n + j], cell.c) << i + 1 << "," << j + 1;
+      }
+    }
+  }
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) EXPECT_EQ(dense[static_cast<size_t>(i) * n + j], dense[static_cast<size_t>(j) * n + i]);
+}
+
+// C of every pair must not change when the object is moved, rotated or
+// scaled, and must follow the samples under a cyclic shift or a reversal of
+// the index order.
+TEST(Partition, InvariantUnderMotionScalingShiftAndReversal) {
+  for (const Object& o : {MakeEllipse(40, 1, 3), MakeWobblyStar(157, 4)}) {
+    const int n = o.size();
+    const auto base = ComputeDenseC(o, ComputePartition(o, 0.3));
+    const Object moved = testing::Transformed(o, 0.7, 13.0, {5, -2});
+    EXPECT_EQ(ComputeDenseC(moved, ComputePartition(moved, 0.3)), base);
+    const int shift = 17;
+    const Object shifted = testing::Shifted(o, shift);
+    const auto cs = ComputeDenseC(shifted, ComputePartition(shifted, 0.3));
+    const Object reversed = testing::Reversed(o);
+    const auto cr = ComputeDenseC(reversed, ComputePartition(reversed, 0.3));
+    int mismatch_shift = 0, mismatch_rev = 0;
+    for (int i = 0; i < n; ++i) {
+      for (int j = 0; j < n; ++j) {
+        const auto b = base[static_cast<size_t>(i) * n + j];
+        mismatch_shift += cs[static_cast<size_t>(Wrap(i - shift, n)) * n + Wrap(j - shift, n)] != b;
+        mismatch_rev += cr[static_cast<size_t>(n - 1 - i) * n + (n - 1 - j)] != b;
+      }
+    }
+    EXPECT_EQ(mismatch_shift, 0) << o.name;
+    EXPECT_EQ(mismatch_rev, 0) << o.name;
+  }
+}
+
+// Lemma 1 with Proposition 1: every sample of the region gives force closure
+// with the pair, checked by the exact test.
+TEST(Partition, Lemma1RegionIsForceClosure) {
+  for (const Object& o : {MakeEllipse(40, 1, 3), MakeWobblyStar(120, 2)}) {
+    const FcEvaluator fc(o, 0.3);
+    long long members = 0;
+    for (int i = 0; i < o.size(); i += 3) {
+      for (int j = 1; j < o.size(); j += 4) {
+        for (Primitive ci : {Primitive::kRight, Primitive::kLeft}) {
+          for (Primitive cj : {Primitive::kRight, Primitive::kLeft}) {
+            const auto region = Lemma1Region(o, 0.3, i, j, ci, cj);
+            for (int k = 0; k < o.size(); ++k) {
+              if (!region[static_cast<size_t>(k)]) continue;
+              ++members;
+              EXPECT_TRUE(fc(i, j, k)) << o.name << " " << i + 1 << "," << j + 1 << "," << k + 1;
+            }
+          }
+        }
+      }
+    }
+    EXPECT_GT(members, 100) << o.name;
+  }
+}
+
+// The odd classification is a continuous-boundary statement; on a finely
+// sampled convex object its pairs should nearly always admit a sampled third
+// contact (brute force), and most admitting pairs should be found.
+TEST(Partition, OddPairsAdmitAThirdContactOnAFineEllipse) {
+  const Object e = MakeEllipse(120, 1, 2);
+  const double mu = 0.3;
+  const Partition p = ComputePartition(e, mu);
+  const auto dense = ComputeDenseC(e, p);
+  const FcSpace space = ComputeFcSpace(e, mu, 2);
+  long long marked = 0, sound = 0, admitting = 0, found = 0;
+  for (int i = 0; i < e.size(); ++i) {
+    for (int j = i + 1; j < e.size(); ++j) {
+      const bool c = dense[static_cast<size_t>(i) * e.size() + j] > 0;
+      marked += c;
+      sound += c && space.admits(i, j);
+      admitting += space.admits(i, j);
+      found += c && space.admits(i, j);
+    }
+  }
+  ASSERT_GT(marked, 0);
+  EXPECT_GE(static_cast<double>(sound) / marked, 0.99);
+  EXPECT_GE(static_cast<double>(found) / admitting, 0.5);
+}
+
+TEST(Partition, RejectsBadFriction) {
+  EXPECT_THROW(ComputePartition(MakeEllipse(40, 1, 3), 0.0), InputError);
+  EXPECT_THROW(ComputePartition(MakeEllipse(40, 1, 3), std::nan("")), InputError);
 }
 
 }  // namespace

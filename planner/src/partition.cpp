@@ -216,18 +216,18 @@ std::vector<bool> Lemma1Region(const Object& object, double mu, int i, int j, Pr
   const Eigen::Vector2d s = pi + (Cross2(pj - pi, dj) / den) * di;
   for (int k = 0; k < n; ++k) {
     if (k == i || k == j) continue;
-    // (a) c_i, c_j, r_k, l_k positively span R^2: largest angular gap < pi.
-    std::array<double, 4> ang{WrapAngle(PrimitiveAngle(object, i, ci, phi)), WrapAngle(PrimitiveAngle(object, j, cj, phi)),
-                              WrapAngle(object.theta[static_cast<size_t>(k)] - phi),
-                              WrapAngle(object.theta[static_cast<size_t>(k)] + phi)};
-    std::sort(ang.begin(), ang.end());
-    double gap = ang[0] + 2 * kPi - ang[3];
-    for (int x = 0; x < 3; ++x) gap = std::max(gap, ang[static_cast<size_t>(x + 1)] - ang[static_cast<size_t>(x)]);
-    if (!(gap < kPi - kEps)) continue;
     // (b) s inside the double-sided friction cone at k.
     const Eigen::Vector2d v = s - object.points[static_cast<size_t>(k)];
     const Eigen::Vector2d nk = object.normal(k);
-    if (std::abs(Cross2(nk, v)) < mu * std::abs(nk.dot(v)) * (1.0 - kEps)) region[static_cast<size_t>(k)] = true;
+    if (!(std::abs(Cross2(nk, v)) < mu * std::abs(nk.dot(v)) * (1.0 - kEps))) continue;
+    // (a) The pushing force at k along the line through s, with c_i and c_j,
+    // positively spans R^2, so the three concurrent forces balance. The
+    // paper's wording (the cone at k with c_i and c_j) is weaker and admits
+    // grasps that are not force closure; see docs/method.md.
+    const Eigen::Vector2d dk = nk.dot(v) > 0 ? v : Eigen::Vector2d(-v);
+    const double s1 = Cross2(di, dj), s2 = Cross2(dj, dk), s3 = Cross2(dk, di);
+    const double tol = kEps * dk.norm();
+    if ((s1 > kEps && s2 > tol && s3 > tol) || (s1 < -kEps && s2 < -tol && s3 < -tol)) region[static_cast<size_t>(k)] = true;
   }
   return region;
 }

@@ -82,10 +82,13 @@ std::vector<PairClass> ComputeDenseClasses(const Object& object, const Partition
                                            Primitive ci, Primitive cj);
 
 /// Lemma 1 for one pair and one choice of primitives: the samples k whose
-/// friction cones, with c_i and c_j, positively span R^2 (region (a)) and
-/// contain s_ij in their double-sided cone (region (b)). Every such k gives a
-/// force-closure triple with i and j (Proposition 1). Returns an n-long mask;
-/// all false when the two lines are parallel.
+/// double-sided friction cone contains s_ij (region (b)) and whose pushing
+/// force along the line through s_ij balances c_i and c_j, i.e. lies strictly
+/// between -c_i and -c_j (region (a), in the form that makes the lemma
+/// sufficient; the paper's "the cone at k positively spans with c_i and c_j"
+/// is weaker, see docs/method.md). Every such k gives a force-closure triple
+/// with i and j. Returns an n-long mask; all false when the two lines are
+/// parallel or i = j.
 std::vector<bool> Lemma1Region(const Object& object, double mu, int i, int j, Primitive ci,
                                Primitive cj);
 

@@ -1,0 +1,67 @@
+#pragma once
+// Objects shared by the planner tests.
+
+#include "trigrasp/planner/object.hpp"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <cstdint>
+#include <numbers>
+#include <random>
+
+namespace trigrasp::testing {
+
+/// A star-shaped, strongly concave polygon with normals estimated from the points.
+inline Object MakeWobblyStar(int n, std::uint64_t seed) {
+  constexpr double kPi = std::numbers::pi;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> phase(0, 2 * kPi);
+  const double p1 = phase(rng), p2 = phase(rng);
+  std::vector<Eigen::Vector2d> pts;
+  for (int k = 0; k < n; ++k) {
+    const double t = 2 * kPi * k / n;
+    const double r = 1.0 + 0.35 * std::cos(5 * t + p1) + 0.1 * std::cos(3 * t + p2);
+    pts.emplace_back(r * std::cos(t), r * std::sin(t));
+  }
+  return MakeObject(pts, std::nullopt, "star");
+}
+
+/// The object moved rigidly and scaled: every point p -> s R(a) p + d, normals turned by a.
+inline Object Transformed(const Object& o, double a, double s, const Eigen::Vector2d& d) {
+  const Eigen::Rotation2Dd rot(a);
+  std::vector<Eigen::Vector2d> pts;
+  std::vector<double> theta;
+  for (int i = 0; i < o.size(); ++i) {
+    pts.push_back(s * (rot * o.points[static_cast<size_t>(i)]) + d);
+    theta.push_back(o.theta[static_cast<size_t>(i)] + a);
+  }
+  return MakeObject(pts, theta, o.name);
+}
+
+/// The same boundary with indices shifted: new sample k is old sample k + shift.
+inline Object Shifted(const Object& o, int shift) {
+  const int n = o.size();
+  std::vector<Eigen::Vector2d> pts;
+  std::vector<double> theta;
+  for (int k = 0; k < n; ++k) {
+    const int old = Wrap(k + shift, n);
+    pts.push_back(o.points[static_cast<size_t>(old)]);
+    theta.push_back(o.theta[static_cast<size_t>(old)]);
+  }
+  return MakeObject(pts, theta, o.name);
+}
+
+/// The same boundary traversed the other way: new sample k is old sample n-1-k.
+inline Object Reversed(const Object& o) {
+  const int n = o.size();
+  std::vector<Eigen::Vector2d> pts;
+  std::vector<double> theta;
+  for (int k = 0; k < n; ++k) {
+    pts.push_back(o.points[static_cast<size_t>(n - 1 - k)]);
+    theta.push_back(o.theta[static_cast<size_t>(n - 1 - k)]);
+  }
+  return MakeObject(pts, theta, o.name);
+}
+
+}  // namespace trigrasp::testing

@@ -1,0 +1,93 @@
+#include "trigrasp/planner/object_io.hpp"
+
+#include "trigrasp/planner/atomic_file.hpp"
+#include "trigrasp/planner/shapes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+namespace trigrasp {
+namespace {
+
+std::string ErrorOf(const std::string& text) {
+  try {
+    (void)ParseObjectCsv(text, "obj.csv");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const char* kSquare = "x,y\n0,0\n1,0\n2,0\n2,1\n1,1\n0,1\n";
+
+TEST(ObjectIo, ParsesPointsCommentsAndEstimatesNormals) {
+  const Object o = ParseObjectCsv(std::string("# a square\n\n") + kSquare, "sq");
+  ASSERT_EQ(o.size(), 6);
+  EXPECT_TRUE(o.counter_clockwise);
+  // Inward normal at the middle of the bottom edge points up.
+  EXPECT_NEAR(o.theta[1], M_PI / 2, 1e-12);
+  // The same square clockwise keeps its order and still gets inward normals.
+  const Object cw = ParseObjectCsv("x,y\n0,1\n1,1\n2,1\n2,0\n1,0\n0,0\n", "cw");
+  EXPECT_FALSE(cw.counter_clockwise);
+  EXPECT_NEAR(cw.theta[1], -M_PI / 2, 1e-12);
+}
+
+TEST(ObjectIo, RoundTripsWithTheta) {
+  const Object e = MakeEllipse(40, 1, 3);
+  const Object back = ParseObjectCsv(FormatObjectCsv(e, "ellipse"), "e");
+  ASSERT_EQ(back.size(), 40);
+  for (int i = 0; i < 40; ++i) {
+    EXPECT_EQ(back.points[static_cast<size_t>(i)], e.points[static_cast<size_t>(i)]);
+    EXPECT_EQ(back.theta[static_cast<size_t>(i)], e.theta[static_cast<size_t>(i)]);
+  }
+}
+
+TEST(ObjectIo, BadInputNamesTheProblem) {
+  EXPECT_TRUE(std::regex_search(ErrorOf("x,y\n0,0\n1,zz\n"), std::regex(R"(obj\.csv:3: cannot parse y value 'zz')")));
+  EXPECT_TRUE(std::regex_search(ErrorOf("a,b\n0,0\n"), std::regex(R"(obj\.csv:1: expected a header)")));
+  EXPECT_TRUE(std::regex_search(ErrorOf("x,y\n0,0,1\n"), std::regex(R"(obj\.csv:2: expected 2 fields)")));
+  EXPECT_TRUE(std::regex_search(ErrorOf("x,y\n0,nan\n"), std::regex(R"(obj\.csv:2: y value 'nan' is not finite)")));
+  EXPECT_TRUE(std::regex_search(ErrorOf("x,y\n0,inf\n"), std::regex(R"(not finite)")));
+  EXPECT_TRUE(std::regex_search(ErrorOf("x,y\n0,0\n1,0\n1,1\n"), std::regex(R"(3 points, at least 6)")));
+  EXPECT_TRUE(std::regex_search(ErrorOf("x,y\n0,0\n1,0\n1,0\n2,1\n1,1\n0,1\n"),
+                                std::regex(R"(obj\.csv:4: point 3 repeats point 2)")));
+  // A bow tie: edges 1-2 and 4-5 cross.
+  EXPECT_TRUE(std::regex_search(ErrorOf("x,y\n0,0\n1,1\n2,2\n2,0\n1,-1\n0,2\n"), std::regex(R"(crosses itself)")));
+  EXPECT_TRUE(std::regex_search(ErrorOf("x,y,theta\n0,0,0\n1,0,1\n2,0,inf\n"), std::regex(R"(theta value 'inf')")));
+  EXPECT_TRUE(std::regex_search(ErrorOf("# only a comment\n"), std::regex(R"(no header)")));
+  EXPECT_TRUE(std::regex_search(ErrorOf("x,y\n0,0\n1,0\n2,0\n3,0\n4,0\n5,0\n"), std::regex(R"(crosses itself|no area)")));
+}
+
+TEST(ObjectIo, MissingFileIsNamed) {
+  try {
+    (void)ReadObjectCsv("/nonexistent/trigrasp/obj.csv");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_TRUE(std::regex_search(e.what(), std::regex(R"(/nonexistent/trigrasp/obj\.csv: cannot open)")));
+  }
+}
+
+TEST(AtomicFile, WritesWholeFilesAndLeavesNoTemporaries) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "trigrasp_atomic_test";
+  fs::remove_all(dir);
+  const std::string path = (dir / "sub" / "out.txt").string();
+  WriteFileAtomic(path, "first");
+  WriteFileAtomic(path, "second");
+  std::ifstream in(path);
+  std::string got;
+  std::getline(in, got);
+  EXPECT_EQ(got, "second");
+  int files = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir / "sub")) ++files;
+  EXPECT_EQ(files, 1);
+  EXPECT_THROW(WriteFileAtomic("/proc/trigrasp/cannot", "x"), InputError);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace trigrasp
