@@ -1,5 +1,0 @@
-if(EXISTS "/work/main/build/tests/test_force_closure[1]_tests.cmake")
-  include("/work/main/build/tests/test_force_closure[1]_tests.cmake")
-else()
-  add_test(test_force_closure_NOT_BUILT test_force_closure_NOT_BUILT)
-endif()

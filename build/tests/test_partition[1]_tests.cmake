@@ -1,5 +1,0 @@
-add_test([=[Example1.MaximumCellsMatchThePaper]=]  /work/main/build/tests/test_partition [==[--gtest_filter=Example1.MaximumCellsMatchThePaper]==] --gtest_also_run_disabled_tests)
-set_tests_properties([=[Example1.MaximumCellsMatchThePaper]=]  PROPERTIES WORKING_DIRECTORY /work/main/build/tests SKIP_REGULAR_EXPRESSION [==[\[  SKIPPED \]]==])
-add_test([=[Example1.Algorithm2MatchesThePaper]=]  /work/main/build/tests/test_partition [==[--gtest_filter=Example1.Algorithm2MatchesThePaper]==] --gtest_also_run_disabled_tests)
-set_tests_properties([=[Example1.Algorithm2MatchesThePaper]=]  PROPERTIES WORKING_DIRECTORY /work/main/build/tests SKIP_REGULAR_EXPRESSION [==[\[  SKIPPED \]]==])
-set(  test_partition_TESTS Example1.MaximumCellsMatchThePaper Example1.Algorithm2MatchesThePaper)
