@@ -11,3 +11,7 @@ endfunction()
 
 trigrasp_add_test(test_force_closure)
 trigrasp_add_test(test_partition)
+if(TRIGRASP_WITH_BULLET)
+  trigrasp_add_test(test_bullet_world)
+  target_link_libraries(test_bullet_world PRIVATE trigrasp::sim_bullet)
+endif()

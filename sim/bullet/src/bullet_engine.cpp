@@ -1,0 +1,311 @@
+#include "trigrasp/sim/bullet_engine.hpp"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#ifndef BT_USE_DOUBLE_PRECISION
+#error "trigrasp_sim_bullet must be built against bullet-float64 (BT_USE_DOUBLE_PRECISION)"
+#endif
+
+namespace trigrasp::sim {
+namespace {
+
+btVector3 ToBt(const Eigen::Vector2d& v, double z = 0.0) { return {v.x(), v.y(), z}; }
+
+// Rotation about z of a transform's basis.
+double AngleOf(const btTransform& t) {
+  const btMatrix3x3& m = t.getBasis();
+  return std::atan2(m[1][0], m[0][0]);
+}
+
+double WrapPi(double a) {
+  constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  a = std::fmod(a + std::numbers::pi, kTwoPi);
+  if (a < 0.0) a += kTwoPi;
+  return a - std::numbers::pi;
+}
+
+class BulletWorld final : public World {
+ public:
+  BulletWorld(const PlanarScene& scene, const BulletSettings& settings);
+  ~BulletWorld() override;
+  BulletWorld(const BulletWorld&) = delete;
+  BulletWorld& operator=(const BulletWorld&) = delete;
+
+  void SetFingerAxialForce(int finger, double force) override;
+  void SetObjectWrench(const Eigen::Vector2d& force_world, double torque) override;
+  void Step() override;
+  BodyState Object() const override;
+  BodyState Finger(int finger) const override;
+  bool FingerTouches(int finger) const override;
+  OutOfPlane ObjectOutOfPlane() const;
+
+ private:
+  static btDefaultCollisionConstructionInfo SmallPools();
+  void CheckFinger(int finger) const;
+
+  double time_step_;
+  double touch_distance_;
+  std::array<Eigen::Vector2d, 3> axes_;
+  std::array<double, 3> finger_force_{};
+  Eigen::Vector2d object_force_ = Eigen::Vector2d::Zero();
+  double object_torque_ = 0.0;
+  double object_angle_ = 0.0;  // unwrapped, continuous across +-pi
+
+  // Declaration order is construction order; the destructor takes bodies
+  // and constraints out of the world before any of these die.
+  btDefaultCollisionConfiguration config_;
+  btCollisionDispatcher dispatcher_;
+  btDbvtBroadphase broadphase_;
+  btSequentialImpulseConstraintSolver solver_;
+  btDiscreteDynamicsWorld world_;
+
+  std::vector<std::unique_ptr<btConvexHullShape>> hulls_;
+  std::unique_ptr<btCompoundShape> object_shape_;
+  std::unique_ptr<btSphereShape> finger_shape_;
+  std::unique_ptr<btRigidBody> object_;
+  std::array<std::unique_ptr<btRigidBody>, 3> fingers_;
+  std::array<std::unique_ptr<btSliderConstraint>, 3> sliders_;
+};
+
+btDefaultCollisionConstructionInfo BulletWorld::SmallPools() {
+  // Four bodies need a handful of manifolds; the default pools of 4096
+  // dominate world creation.
+  btDefaultCollisionConstructionInfo info;
+  info.m_defaultMaxPersistentManifoldPoolSize = 64;
+  info.m_defaultMaxCollisionAlgorithmPoolSize = 64;
+  return info;
+}
+
+BulletWorld::BulletWorld(const PlanarScene& scene, const BulletSettings& settings)
+    : time_step_(scene.time_step),
+      config_(SmallPools()),
+      dispatcher_(&config_),
+      world_(&dispatcher_, &broadphase_, &solver_, &config_) {
+  if (!(settings.margin > 0.0) || !(scene.time_step > 0.0) || !(scene.object_mass > 0.0) || !(scene.object_inertia > 0.0) ||
+      !(scene.finger_radius > 0.0) || !(scene.finger_mass > 0.0) || !(scene.mu > 0.0) ||
+      scene.pieces_body.empty()) {
+    throw std::invalid_argument("bullet: scene violates the PlanarScene invariants (time_step " +
+                                std::to_string(scene.time_step) + ", mass " +
+                                std::to_string(scene.object_mass) + ", inertia " +
+                                std::to_string(scene.object_inertia) + ", mu " +
+                                std::to_string(scene.mu) + ")");
+  }
+  world_.setGravity(btVector3(0, 0, 0));
+  btContactSolverInfo& info = world_.getSolverInfo();
+  info.m_numIterations = std::max(settings.min_solver_iterations, scene.velocity_iterations);
+  // Full warm start: the fingers are light and held by a slider that is not
+  // warm started, so a damped contact warm start leaks grip every step.
+  info.m_warmstartingFactor = 1.0;
+
+  double radius = 0.0;
+  for (const auto& piece : scene.pieces_body) {
+    for (const auto& p : piece) radius = std::max(radius, p.norm());
+  }
+  const double margin = settings.margin;
+  // Contacts within a few margins count as touching (Bullet keeps points up
+  // to the breaking threshold).
+  touch_distance_ = 4.0 * margin;
+  // The prism is thick enough that a finger sphere in z = 0 only meets its
+  // side walls.
+  const double half_thickness = std::max(4.0 * scene.finger_radius, 0.25 * radius);
+
+  object_shape_ = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false,
+                                                    static_cast<int>(scene.pieces_body.size()));
+  for (const auto& piece : scene.pieces_body) {
+    auto hull = std::make_unique<btConvexHullShape>();
+    for (const auto& p : piece) {
+      hull->addPoint(ToBt(p, -half_thickness), false);
+      hull->addPoint(ToBt(p, half_thickness), false);
+    }
+    hull->setMargin(margin);
+    hull->recalcLocalAabb();
+    object_shape_->addChildShape(btTransform::getIdentity(), hull.get());
+    hulls_.push_back(std::move(hull));
+  }
+  object_shape_->setMargin(margin);
+
+  // Exact planar inertia about z (the scene's); the tilt axes are locked, so
+  // their entries only need to be positive.
+  const btVector3 inertia(scene.object_inertia, scene.object_inertia, scene.object_inertia);
+  btTransform object_pose;
+  object_pose.setIdentity();
+  object_pose.setOrigin(ToBt(scene.object_position_world));
+  object_pose.setRotation(btQuaternion(btVector3(0, 0, 1), scene.object_angle));
+  btRigidBody::btRigidBodyConstructionInfo object_info(scene.object_mass, nullptr,
+                                                       object_shape_.get(), inertia);
+  object_info.m_startWorldTransform = object_pose;
+  object_info.m_friction = 1.0;  // Bullet multiplies the two coefficients.
+  object_info.m_restitution = 0.0;
+  object_ = std::make_unique<btRigidBody>(object_info);
+  object_->setLinearFactor(btVector3(1, 1, 0));
+  object_->setAngularFactor(btVector3(0, 0, 1));
+  object_->setActivationState(DISABLE_DEACTIVATION);
+  object_->setFlags(object_->getFlags() & ~BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
+  world_.addRigidBody(object_.get());
+  object_angle_ = scene.object_angle;
+
+  finger_shape_ = std::make_unique<btSphereShape>(scene.finger_radius);
+  for (int i = 0; i < 3; ++i) {
+    const FingerSpec& spec = scene.fingers[static_cast<std::size_t>(i)];
+    axes_[static_cast<std::size_t>(i)] = spec.axis_world.normalized();
+    btTransform pose;
+    pose.setIdentity();
+    pose.setOrigin(ToBt(spec.start_world));
+    btRigidBody::btRigidBodyConstructionInfo finger_info(scene.finger_mass, nullptr,
+                                                         finger_shape_.get(), btVector3(1, 1, 1));
+    finger_info.m_startWorldTransform = pose;
+    finger_info.m_friction = scene.mu;
+    finger_info.m_restitution = 0.0;
+    auto finger = std::make_unique<btRigidBody>(finger_info);
+    finger->setLinearFactor(btVector3(1, 1, 0));
+    finger->setAngularFactor(btVector3(0, 0, 0));
+    finger->setActivationState(DISABLE_DEACTIVATION);
+    world_.addRigidBody(finger.get());
+
+    // The slider's x axis is the finger axis: free translation along it,
+    // everything else locked (lower > upper leaves the linear axis free;
+    // equal angular limits lock the twist).
+    const Eigen::Vector2d& a = axes_[static_cast<std::size_t>(i)];
+    btTransform frame;
+    frame.setIdentity();
+    frame.setBasis(btMatrix3x3(a.x(), -a.y(), 0.0,  //
+                               a.y(), a.x(), 0.0,   //
+                               0.0, 0.0, 1.0));
+    auto slider = std::make_unique<btSliderConstraint>(*finger, frame, true);
+    slider->setLowerLinLimit(1.0);
+    slider->setUpperLinLimit(-1.0);
+    slider->setLowerAngLimit(0.0);
+    slider->setUpperAngLimit(0.0);
+    world_.addConstraint(slider.get(), /*disableCollisionsBetweenLinkedBodies=*/true);
+    fingers_[static_cast<std::size_t>(i)] = std::move(finger);
+    sliders_[static_cast<std::size_t>(i)] = std::move(slider);
+  }
+}
+
+BulletWorld::~BulletWorld() {
+  for (auto& s : sliders_) world_.removeConstraint(s.get());
+  for (auto& f : fingers_) world_.removeRigidBody(f.get());
+  world_.removeRigidBody(object_.get());
+}
+
+void BulletWorld::CheckFinger(int finger) const {
+  if (finger < 0 || finger > 2) {
+    throw std::out_of_range("bullet: finger index " + std::to_string(finger) + " not in 0..2");
+  }
+}
+
+void BulletWorld::SetFingerAxialForce(int finger, double force) {
+  CheckFinger(finger);
+  finger_force_[static_cast<std::size_t>(finger)] = force;
+}
+
+void BulletWorld::SetObjectWrench(const Eigen::Vector2d& force_world, double torque) {
+  object_force_ = force_world;
+  object_torque_ = torque;
+}
+
+void BulletWorld::Step() {
+  for (std::size_t i = 0; i < 3; ++i) {
+    fingers_[i]->applyCentralForce(ToBt(axes_[i] * finger_force_[i]));
+    finger_force_[i] = 0.0;
+  }
+  object_->applyCentralForce(ToBt(object_force_));
+  // applyTorque bypasses the friction rows (the object creeps while held);
+  // an impulse of T dt before the step is seen by the contact solver.
+  object_->applyTorqueImpulse(btVector3(0, 0, object_torque_ * time_step_));
+  object_force_.setZero();
+  object_torque_ = 0.0;
+
+  const double before = AngleOf(object_->getCenterOfMassTransform());
+  // maxSubSteps = 0: exactly one internal step of time_step_, no
+  // accumulation or interpolation.
+  world_.stepSimulation(time_step_, 0, time_step_);
+  const double after = AngleOf(object_->getCenterOfMassTransform());
+  object_angle_ += WrapPi(after - before);
+}
+
+BodyState BulletWorld::Object() const {
+  const btTransform& t = object_->getCenterOfMassTransform();
+  BodyState s;
+  s.position = {t.getOrigin().x(), t.getOrigin().y()};
+  s.angle = object_angle_;
+  s.velocity = {object_->getLinearVelocity().x(), object_->getLinearVelocity().y()};
+  s.angular_velocity = object_->getAngularVelocity().z();
+  return s;
+}
+
+BodyState BulletWorld::Finger(int finger) const {
+  CheckFinger(finger);
+  const btRigidBody& f = *fingers_[static_cast<std::size_t>(finger)];
+  BodyState s;
+  s.position = {f.getCenterOfMassPosition().x(), f.getCenterOfMassPosition().y()};
+  s.velocity = {f.getLinearVelocity().x(), f.getLinearVelocity().y()};
+  return s;
+}
+
+bool BulletWorld::FingerTouches(int finger) const {
+  CheckFinger(finger);
+  const btCollisionObject* f = fingers_[static_cast<std::size_t>(finger)].get();
+  const btCollisionObject* o = object_.get();
+  const int n = dispatcher_.getNumManifolds();
+  for (int m = 0; m < n; ++m) {
+    const btPersistentManifold* man = dispatcher_.getManifoldByIndexInternal(m);
+    const bool pair = (man->getBody0() == f && man->getBody1() == o) ||
+                      (man->getBody0() == o && man->getBody1() == f);
+    if (!pair) continue;
+    for (int k = 0; k < man->getNumContacts(); ++k) {
+      const btManifoldPoint& p = man->getContactPoint(k);
+      if (p.getAppliedImpulse() > 0.0 || p.getDistance() <= touch_distance_) return true;
+    }
+  }
+  return false;
+}
+
+OutOfPlane BulletWorld::ObjectOutOfPlane() const {
+  const btTransform& t = object_->getCenterOfMassTransform();
+  const btVector3 body_z = t.getBasis().getColumn(2);
+  OutOfPlane out;
+  out.z = t.getOrigin().z();
+  out.tilt = std::atan2(std::hypot(body_z.x(), body_z.y()), body_z.z());
+  return out;
+}
+
+class BulletEngine final : public Engine {
+ public:
+  explicit BulletEngine(const BulletSettings& settings) : settings_(settings) {}
+  EngineInfo Info() const override {
+    EngineInfo info;
+    info.name = "bullet";
+    info.version = std::to_string(btGetVersion() / 100) + "." + std::to_string(btGetVersion() % 100);
+    info.planar_native = false;
+    info.polygon_skin = settings_.margin;
+    return info;
+  }
+  std::unique_ptr<World> CreateWorld(const PlanarScene& scene) const override {
+    return std::make_unique<BulletWorld>(scene, settings_);
+  }
+
+ private:
+  BulletSettings settings_;
+};
+
+}  // namespace
+
+std::unique_ptr<Engine> MakeBulletEngine(const BulletSettings& settings) {
+  return std::make_unique<BulletEngine>(settings);
+}
+
+OutOfPlane ObjectOutOfPlane(const World& world) {
+  const auto* bullet = dynamic_cast<const BulletWorld*>(&world);
+  if (bullet == nullptr) throw std::invalid_argument("ObjectOutOfPlane: not a Bullet world");
+  return bullet->ObjectOutOfPlane();
+}
+
+}  // namespace trigrasp::sim
