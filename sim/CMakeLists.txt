@@ -1,4 +1,27 @@
-# sim: added by the physics-validation work
-if(TRIGRASP_WITH_BULLET)
+# sim: physics validation. The protocol (trigrasp_sim) sits above the engine
+# interface; each adapter is its own target in its own folder; the registry
+# (trigrasp_sim_engines) is the one place that knows which adapters exist.
+
+add_library(trigrasp_sim
+  src/geometry.cpp
+  src/preload.cpp
+  src/directions.cpp
+  src/statistics.cpp
+  src/protocol.cpp
+)
+add_library(trigrasp::sim ALIAS trigrasp_sim)
+target_include_directories(trigrasp_sim PUBLIC include)
+target_link_libraries(trigrasp_sim PUBLIC trigrasp::planner Eigen3::Eigen Threads::Threads PRIVATE trigrasp_options)
+
+add_library(trigrasp_sim_engines src/engines.cpp)
+add_library(trigrasp::sim_engines ALIAS trigrasp_sim_engines)
+target_link_libraries(trigrasp_sim_engines PUBLIC trigrasp::sim PRIVATE trigrasp_options)
+
+if(TRIGRASP_WITH_BOX2D)
+  add_subdirectory(box2d)
+  target_link_libraries(trigrasp_sim_engines PUBLIC trigrasp::sim_box2d)
+endif()
+if(TRIGRASP_WITH_BULLET AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bullet/CMakeLists.txt)
   add_subdirectory(bullet)
+  target_link_libraries(trigrasp_sim_engines PUBLIC trigrasp::sim_bullet)
 endif()

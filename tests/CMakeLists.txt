@@ -15,3 +15,8 @@ if(TRIGRASP_WITH_BULLET)
   trigrasp_add_test(test_bullet_world)
   target_link_libraries(test_bullet_world PRIVATE trigrasp::sim_bullet)
 endif()
+# Physics validation (sim/): the protocol, the Box2D adapter, the registry.
+foreach(t test_sim_protocol)
+  trigrasp_add_test(${t})
+  target_link_libraries(${t} PRIVATE trigrasp::sim_engines)
+endforeach()

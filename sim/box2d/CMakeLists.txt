@@ -1,0 +1,10 @@
+# The Box2D 2.4.1 adapter.
+find_package(box2d 2.4.1 REQUIRED CONFIG)
+
+add_library(trigrasp_sim_box2d
+  src/box2d_engine.cpp
+)
+add_library(trigrasp::sim_box2d ALIAS trigrasp_sim_box2d)
+target_include_directories(trigrasp_sim_box2d PUBLIC include ${PROJECT_SOURCE_DIR}/sim/include)
+target_link_libraries(trigrasp_sim_box2d PUBLIC trigrasp::planner Eigen3::Eigen PRIVATE box2d::box2d trigrasp_options)
+target_compile_definitions(trigrasp_sim_box2d PUBLIC TRIGRASP_WITH_BOX2D=1)

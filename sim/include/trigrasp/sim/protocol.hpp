@@ -1,0 +1,113 @@
+#pragma once
+/// @file protocol.hpp
+/// What one grasp trial is, written once above the engine interface
+/// (docs/protocol.md explains and justifies every choice):
+///  1. Contacts are boundary positions s (1-based, fractional along edges);
+///     LocateContact gives the point and the normal the engine sees there,
+///     and the analytic verdict IsForceClosure uses the same geometry.
+///  2. Preload: ComputePreload; each finger's approach axis is its preload
+///     force direction; the disc starts touching the face (radius + skin off).
+///  3. Settle: each finger pushes with its constant preload force.
+///  4. Hold: each finger becomes a stiff spring-damper along its axis about
+///     its settled position (on top of the preload force), while a constant
+///     disturbance wrench acts on the object.
+///  5. A direction is held when the object's displacement and rotation from
+///     its initial pose stay under the thresholds for the whole run and every
+///     finger touches the object at the end. One world per direction, plus
+///     one undisturbed run; a grasp is held when all are held.
+
+#include "trigrasp/planner/force_closure.hpp"
+#include "trigrasp/sim/engine.hpp"
+#include "trigrasp/sim/geometry.hpp"
+#include "trigrasp/sim/preload.hpp"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <vector>
+
+namespace trigrasp::sim {
+
+/// Every parameter of the protocol. Lengths, masses and times in engine
+/// units (the object is scaled to GeometryOptions::diameter, density 1).
+struct ProtocolParams {
+  double finger_radius = 0.02;        ///< Disc radius (1% of the engine diameter 2).
+  double finger_mass_ratio = 0.05;    ///< Finger mass / object mass.
+  double grip_per_mass = 10.0;        ///< F = grip_per_mass * object mass (largest preload force).
+  double time_step = 1.0 / 240.0;     ///< Fixed step (s).
+  int velocity_iterations = 8;        ///< Solver velocity iterations.
+  int position_iterations = 3;        ///< Solver position iterations.
+  double settle_time = 0.5;           ///< Constant-force squeeze before the disturbance (s).
+  double hold_time = 1.0;             ///< Disturbance duration (s).
+  double stiffness_per_grip = 300.0;  ///< Hold spring k = stiffness_per_grip * F per engine unit.
+  double damping_ratio = 0.7;         ///< Hold damper, relative to critical for the finger mass.
+  double magnitude = 0.05;            ///< Disturbance |(fx, fy, tau/rho)| relative to F.
+  double max_displacement = 0.02;     ///< Held threshold on the object's displacement (engine units).
+  double max_rotation_deg = 2.0;      ///< Held threshold on the object's rotation (degrees).
+  int directions = 26;                ///< Disturbance directions (DisturbanceDirections).
+  bool undisturbed_run = true;        ///< Also run once with no disturbance (must be held too).
+  bool stop_early = true;             ///< End a run once a threshold is crossed (it cannot be held).
+};
+
+/// Throws InputError naming the first parameter that makes no sense.
+void CheckParams(const ProtocolParams& params);
+
+/// A grasp ready to simulate. Invariant: scene.fingers[i].axis_world ==
+/// preload.direction[i]; contacts[i] is ToContact(geometry[i]).
+struct GraspSetup {
+  std::array<ContactGeometry, 3> geometry{};  ///< Where the fingers touch.
+  Triple contacts{};                          ///< The same, as analytic contacts (engine units).
+  double mu = 0.0;                            ///< Friction coefficient.
+  bool analytic_fc = false;                   ///< IsForceClosure(contacts, mu).
+  double critical_mu = 0.0;                   ///< CriticalFriction(contacts).
+  double local_faceting = 0.0;                ///< Largest local faceting of the three contacts (rad).
+  Preload preload;                            ///< Forces of the squeeze.
+  double grip_force = 0.0;                    ///< F (engine units).
+  PlanarScene scene;                          ///< The scene every run of this grasp starts from.
+};
+
+/// Locates the contacts, computes the analytic verdict and the preload, and
+/// builds the scene. Throws InputError for a position outside [1, N+1), two
+/// contacts closer than a finger diameter plus skin, or bad mu / params.
+GraspSetup PrepareGrasp(const SimObject& object, const std::array<double, 3>& s, double mu,
+                        const ProtocolParams& params, double polygon_skin);
+
+/// Outcome of one run (one world).
+struct RunOutcome {
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero();  ///< Normalised wrench direction (0 when undisturbed).
+  double magnitude = 0.0;          ///< Relative to F.
+  bool held = false;               ///< Under both thresholds, all fingers touching at the end.
+  bool contact_kept = false;       ///< Every finger touches the object at the end.
+  double max_displacement = 0.0;   ///< Largest displacement from the initial pose (engine units).
+  double max_rotation = 0.0;       ///< Largest |rotation| from the initial pose (rad).
+  int steps = 0;                   ///< Steps simulated.
+};
+
+/// Runs one fresh world: settle, then hold against the wrench
+/// magnitude * F * (d.x, d.y, d.z * rho).
+RunOutcome RunDisturbance(const Engine& engine, const SimObject& object, const GraspSetup& grasp,
+                          const Eigen::Vector3d& direction, double magnitude, const ProtocolParams& params);
+
+/// Result of a trial (one grasp, every direction).
+struct TrialResult {
+  bool held = false;             ///< Every run held.
+  int directions = 0;            ///< Disturbance directions run.
+  int held_directions = 0;       ///< Of those, held.
+  bool undisturbed_held = true;  ///< The undisturbed run held (true when not run).
+  double max_displacement = 0.0; ///< Over all runs, object units.
+  double max_rotation_deg = 0.0; ///< Over all runs, degrees.
+  long long steps = 0;           ///< Steps simulated in all runs.
+  std::vector<RunOutcome> runs;  ///< Undisturbed first (when run), then the directions in order.
+};
+
+/// Runs every direction (and the undisturbed run) for a prepared grasp.
+TrialResult RunTrial(const Engine& engine, const SimObject& object, const GraspSetup& grasp,
+                     const ProtocolParams& params);
+
+/// The largest magnitude (relative to F) held in @p direction: doubling from
+/// params.magnitude, then @p bisections halvings of the bracket. 0 when even
+/// the undisturbed grasp is not held; capped at 2^10 * params.magnitude.
+double FindBreakingMagnitude(const Engine& engine, const SimObject& object, const GraspSetup& grasp,
+                             const Eigen::Vector3d& direction, const ProtocolParams& params, int bisections = 10);
+
+}  // namespace trigrasp::sim

@@ -1,0 +1,188 @@
+#include "trigrasp/sim/protocol.hpp"
+
+#include "trigrasp/sim/directions.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+namespace trigrasp::sim {
+
+void CheckParams(const ProtocolParams& p) {
+  auto positive = [](const char* name, double v) {
+    if (!(v > 0) || !std::isfinite(v)) {
+      std::ostringstream m;
+      m << "protocol: " << name << " must be finite and > 0, got " << v;
+      throw InputError(m.str());
+    }
+  };
+  positive("finger radius", p.finger_radius);
+  positive("finger mass ratio", p.finger_mass_ratio);
+  positive("grip per mass", p.grip_per_mass);
+  positive("time step", p.time_step);
+  positive("settle time", p.settle_time);
+  positive("hold time", p.hold_time);
+  positive("stiffness per grip", p.stiffness_per_grip);
+  positive("max displacement", p.max_displacement);
+  positive("max rotation", p.max_rotation_deg);
+  if (!(p.damping_ratio >= 0) || !std::isfinite(p.damping_ratio)) {
+    throw InputError("protocol: damping ratio must be finite and >= 0, got " + std::to_string(p.damping_ratio));
+  }
+  if (!(p.magnitude >= 0) || !std::isfinite(p.magnitude)) {
+    std::ostringstream m;
+    m << "protocol: disturbance magnitude must be finite and >= 0, got " << p.magnitude;
+    throw InputError(m.str());
+  }
+  if (p.velocity_iterations < 1 || p.position_iterations < 0) {
+    throw InputError("protocol: solver iterations must be positive");
+  }
+  if (p.directions < 26) {
+    throw InputError("protocol: need at least 26 disturbance directions, got " + std::to_string(p.directions));
+  }
+  if (p.time_step > std::min(p.settle_time, p.hold_time)) {
+    throw InputError("protocol: time step longer than the settle or hold time");
+  }
+}
+
+GraspSetup PrepareGrasp(const SimObject& object, const std::array<double, 3>& s, double mu,
+                        const ProtocolParams& params, double polygon_skin) {
+  CheckParams(params);
+  FrictionHalfAngle(mu);  // Validates mu.
+  GraspSetup g;
+  g.mu = mu;
+  for (int i = 0; i < 3; ++i) {
+    g.geometry[static_cast<size_t>(i)] = LocateContact(object, s[static_cast<size_t>(i)], params.finger_radius, polygon_skin);
+    g.contacts[static_cast<size_t>(i)] = ToContact(g.geometry[static_cast<size_t>(i)]);
+    g.local_faceting = std::max(g.local_faceting, g.geometry[static_cast<size_t>(i)].local_faceting);
+  }
+  const double min_gap = 2.0 * (params.finger_radius + polygon_skin);
+  for (int i = 0; i < 3; ++i) {
+    for (int j = i + 1; j < 3; ++j) {
+      const double d = (g.geometry[static_cast<size_t>(i)].finger_centre_engine - g.geometry[static_cast<size_t>(j)].finger_centre_engine).norm();
+      if (d < min_gap) {
+        std::ostringstream m;
+        m << "contacts " << i + 1 << " (s=" << s[static_cast<size_t>(i)] << ") and " << j + 1 << " (s="
+          << s[static_cast<size_t>(j)] << ") are closer than a finger diameter: two fingers at one place";
+        throw InputError(m.str());
+      }
+    }
+  }
+  g.analytic_fc = IsForceClosure(g.contacts, mu);
+  g.critical_mu = CriticalFriction(g.contacts);
+  const double mass = object.area;
+  g.grip_force = params.grip_per_mass * mass;
+  g.preload = ComputePreload(g.contacts, mu, g.grip_force);
+
+  PlanarScene& sc = g.scene;
+  sc.pieces_body = object.pieces;
+  sc.object_position_world = Eigen::Vector2d::Zero();
+  sc.object_angle = 0.0;
+  sc.object_mass = mass;
+  sc.object_inertia = object.inertia;
+  sc.mu = mu;
+  sc.finger_radius = params.finger_radius;
+  sc.finger_mass = params.finger_mass_ratio * mass;
+  for (int i = 0; i < 3; ++i) {
+    sc.fingers[static_cast<size_t>(i)].start_world = g.geometry[static_cast<size_t>(i)].finger_centre_engine;
+    sc.fingers[static_cast<size_t>(i)].axis_world = g.preload.direction[static_cast<size_t>(i)];
+  }
+  sc.time_step = params.time_step;
+  sc.velocity_iterations = params.velocity_iterations;
+  sc.position_iterations = params.position_iterations;
+  return g;
+}
+
+RunOutcome RunDisturbance(const Engine& engine, const SimObject& object, const GraspSetup& grasp,
+                          const Eigen::Vector3d& direction, double magnitude, const ProtocolParams& params) {
+  RunOutcome out;
+  out.direction = direction;
+  out.magnitude = magnitude;
+  const auto world = engine.CreateWorld(grasp.scene);
+  const BodyState start = world->Object();
+  const int settle_steps = std::max(1, static_cast<int>(std::lround(params.settle_time / params.time_step)));
+  const int hold_steps = std::max(1, static_cast<int>(std::lround(params.hold_time / params.time_step)));
+  const double max_rotation = params.max_rotation_deg * std::numbers::pi / 180.0;
+  const double k = params.stiffness_per_grip * grasp.grip_force;
+  const double c = 2.0 * params.damping_ratio * std::sqrt(k * grasp.scene.finger_mass);
+  const double wrench_scale = magnitude * grasp.grip_force;
+  const Eigen::Vector2d force_world = wrench_scale * direction.head<2>();
+  const double torque = wrench_scale * direction.z() * object.radius_of_gyration;
+  std::array<double, 3> settled{};
+  auto axial = [&](int f) {
+    const auto& spec = grasp.scene.fingers[static_cast<size_t>(f)];
+    const BodyState s = world->Finger(f);
+    return std::pair<double, double>((s.position - spec.start_world).dot(spec.axis_world),
+                                     s.velocity.dot(spec.axis_world));
+  };
+  auto track = [&]() {
+    const BodyState s = world->Object();
+    out.max_displacement = std::max(out.max_displacement, (s.position - start.position).norm());
+    out.max_rotation = std::max(out.max_rotation, std::abs(s.angle - start.angle));
+    ++out.steps;
+    return out.max_displacement < params.max_displacement && out.max_rotation < max_rotation;
+  };
+  bool within = true;
+  for (int step = 0; step < settle_steps && (within || !params.stop_early); ++step) {
+    for (int f = 0; f < 3; ++f) world->SetFingerAxialForce(f, grasp.preload.magnitude[static_cast<size_t>(f)]);
+    world->Step();
+    within = track() && within;
+  }
+  for (int f = 0; f < 3; ++f) settled[static_cast<size_t>(f)] = axial(f).first;
+  for (int step = 0; step < hold_steps && (within || !params.stop_early); ++step) {
+    for (int f = 0; f < 3; ++f) {
+      const auto [x, v] = axial(f);
+      world->SetFingerAxialForce(f, grasp.preload.magnitude[static_cast<size_t>(f)] + k * (settled[static_cast<size_t>(f)] - x) - c * v);
+    }
+    world->SetObjectWrench(force_world, torque);
+    world->Step();
+    within = track() && within;
+  }
+  out.contact_kept = world->FingerTouches(0) && world->FingerTouches(1) && world->FingerTouches(2);
+  out.held = within && out.contact_kept;
+  return out;
+}
+
+TrialResult RunTrial(const Engine& engine, const SimObject& object, const GraspSetup& grasp,
+                     const ProtocolParams& params) {
+  TrialResult r;
+  auto add = [&](const RunOutcome& o) {
+    r.max_displacement = std::max(r.max_displacement, o.max_displacement / object.length_scale);
+    r.max_rotation_deg = std::max(r.max_rotation_deg, o.max_rotation * 180.0 / std::numbers::pi);
+    r.steps += o.steps;
+    r.runs.push_back(o);
+  };
+  if (params.undisturbed_run) {
+    const RunOutcome o = RunDisturbance(engine, object, grasp, Eigen::Vector3d::Zero(), 0.0, params);
+    r.undisturbed_held = o.held;
+    add(o);
+  }
+  for (const auto& d : DisturbanceDirections(params.directions)) {
+    const RunOutcome o = RunDisturbance(engine, object, grasp, d, params.magnitude, params);
+    ++r.directions;
+    r.held_directions += o.held ? 1 : 0;
+    add(o);
+  }
+  r.held = r.undisturbed_held && r.held_directions == r.directions;
+  return r;
+}
+
+double FindBreakingMagnitude(const Engine& engine, const SimObject& object, const GraspSetup& grasp,
+                             const Eigen::Vector3d& direction, const ProtocolParams& params, int bisections) {
+  if (!RunDisturbance(engine, object, grasp, Eigen::Vector3d::Zero(), 0.0, params).held) return 0.0;
+  double lo = 0.0;
+  double hi = std::max(params.magnitude, 1e-6);
+  for (int k = 0; k <= 10; ++k) {
+    if (!RunDisturbance(engine, object, grasp, direction, hi, params).held) break;
+    lo = hi;
+    if (k == 10) return hi;
+    hi *= 2.0;
+  }
+  for (int k = 0; k < bisections; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (RunDisturbance(engine, object, grasp, direction, mid, params).held ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+}  // namespace trigrasp::sim
