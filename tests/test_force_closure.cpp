@@ -127,6 +127,55 @@ TEST(ForceClosure, EvaluatorMatchesTheContactTest) {
   }
 }
 
+// The filtered fast test against the unfiltered 15-plane oracle on the same
+// wrenches: more than a million triples of convex and concave objects, with
+// repeated indices and near-frictionless contacts, and free contacts.
+TEST(ForceClosure, FastTestAgreesWithTheReferenceOnAMillionTriples) {
+  std::mt19937_64 rng(20261214);
+  const std::vector<Object> objects{MakeEllipse(40, 1, 3),   MakeEllipse(223, 2, 1), MakeDisc(97, 1.0),
+                                    MakeWobblyStar(180, 3),  MakeWobblyStar(301, 4), MakeWobblyStar(500, 11)};
+  long long total = 0, agree = 0, fc = 0;
+  for (double mu : {1e-9, 0.1, 0.3, 0.5, 1.0, 3.0}) {
+    for (const auto& o : objects) {
+      const FcEvaluator eval(o, mu);
+      std::uniform_int_distribution<int> pick(0, o.size() - 1);
+      for (int t = 0; t < 30000; ++t) {
+        const int i = pick(rng), j = t % 50 == 0 ? i : pick(rng), k = pick(rng);
+        const bool fast = eval(i, j, k);
+        agree += fast == eval.Reference(i, j, k);
+        fc += fast;
+        ++total;
+      }
+    }
+    for (int t = 0; t < 20000; ++t) {
+      const Triple tr = RandomFreeTriple(rng);
+      const bool fast = IsForceClosure(tr, mu);
+      agree += fast == IsForceClosureReference(tr, mu);
+      fc += fast;
+      ++total;
+    }
+  }
+  EXPECT_GE(total, 1000000);
+  EXPECT_EQ(agree, total);
+  EXPECT_GT(fc, total / 10);
+  EXPECT_LT(fc, total * 9 / 10);
+}
+
+// Grasps exactly on the boundary of the force-closure space (two antipodal
+// frictionless-looking contacts on a disc, three contacts at one point) are
+// decided by the reference in the fast test's place.
+TEST(ForceClosure, FastTestAgreesOnDegenerateGrasps) {
+  const Object disc = MakeDisc(120, 1.0);
+  for (double mu : {1e-14, 1e-6, 0.3}) {
+    const FcEvaluator eval(disc, mu);
+    for (int i = 0; i < 120; i += 7)
+      for (int j = 0; j < 120; j += 5)
+        for (int k : {0, 30, 60, 90, i, j}) EXPECT_EQ(eval(i, j, k), eval.Reference(i, j, k)) << i << " " << j << " " << k;
+  }
+  const Contact c{{0, 0}, 0.0};
+  EXPECT_FALSE(IsForceClosure(Triple{c, c, c}, 0.5));
+}
+
 TEST(ForceClosure, CriticalFrictionSeparatesVerdicts) {
   std::mt19937_64 rng(8);
   const Object star = MakeWobblyStar(160, 6);

@@ -56,16 +56,123 @@ double FrictionHalfAngle(double mu) {
   return std::atan(mu);
 }
 
-bool IsForceClosure(const Triple& contacts, double mu) {
-  const double phi = FrictionHalfAngle(mu);
+namespace {
+
+using Sample = FcEvaluator::Sample;
+
+// Signed distances within this of zero are not trusted by the fast test: the
+// reference classifies d / |v| against 1e-12 with |v| <= 2 (wrench
+// coordinates are at most sqrt(2) in size), so beyond 1e-11 both agree.
+constexpr double kFastTol = 1e-11;
+// Angular margin of the force-span pre-test.
+constexpr double kGapMargin = 1e-9;
+
+enum class Fast { kNo, kYes, kUnsure };
+
+inline double Dot3(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+inline std::array<double, 3> Cross3(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+// The verdict of one plane from the signed volumes det(w_x, w_y, w_z) of its
+// two wrenches x, y with the four others z (a global sign flip does not
+// matter): wrenches on both sides (kYes: this plane does not separate), all
+// clearly on one side (kNo), or some too close to the plane to tell.
+inline Fast PlaneVerdict(double d0, double d1, double d2, double d3) {
+  const double lo = std::min(std::min(d0, d1), std::min(d2, d3));
+  const double hi = std::max(std::max(d0, d1), std::max(d2, d3));
+  if (hi > kFastTol && lo < -kFastTol) return Fast::kYes;
+  if (hi < -kFastTol || lo > kFastTol) return Fast::kNo;
+  return Fast::kUnsure;
+}
+
+// Accumulates plane verdicts: false once some plane separates.
+struct Verdicts {
+  bool unsure = false;
+  bool Add(Fast f) {
+    unsure |= f == Fast::kUnsure;
+    return f != Fast::kNo;
+  }
+};
+
+// The filtered exact test (see FcEvaluator). The 15 planes through pairs of
+// the six wrenches w_0..w_5 (r, l of a, b, c) need only the C(6, 3) = 20
+// determinants D(x, y, z) = (w_x x w_y) . w_z: the 12 with two wrenches of
+// one contact are its precomputed apex normal dotted with another wrench,
+// the other 8 are D(s, t, u) with one wrench of each contact. Order: the
+// angular force-span test, the three planes of one contact, the 12 others.
+Fast FastForceClosure(const Sample& a, const Sample& b, const Sample& c, double gap_limit) {
+  double t0 = a.theta, t1 = b.theta, t2 = c.theta;
+  if (t0 > t1) std::swap(t0, t1);
+  if (t1 > t2) std::swap(t1, t2);
+  if (t0 > t1) std::swap(t0, t1);
+  const double gap = std::max({t1 - t0, t2 - t1, 2 * kPi - (t2 - t0)});
+  if (gap > gap_limit + kGapMargin) return Fast::kNo;
+
+  const std::array<double, 3>* w[6] = {&a.wr, &a.wl, &b.wr, &b.wl, &c.wr, &c.wl};
+  Verdicts v;
+  // A[z] = D(0, 1, z), B[z] = D(2, 3, z), C[z] = D(4, 5, z).
+  std::array<double, 6> A{}, B{}, C{};
+  for (int z = 2; z < 6; ++z) A[static_cast<size_t>(z)] = Dot3(a.apex, *w[z]);
+  if (!v.Add(PlaneVerdict(A[2], A[3], A[4], A[5]))) return Fast::kNo;
+  for (int z : {0, 1, 4, 5}) B[static_cast<size_t>(z)] = Dot3(b.apex, *w[z]);
+  if (!v.Add(PlaneVerdict(B[0], B[1], B[4], B[5]))) return Fast::kNo;
+  for (int z = 0; z < 4; ++z) C[static_cast<size_t>(z)] = Dot3(c.apex, *w[z]);
+  if (!v.Add(PlaneVerdict(C[0], C[1], C[2], C[3]))) return Fast::kNo;
+
+  // T[s][t][u] = D(s, 2 + t, 4 + u).
+  double T[2][2][2];
+  for (int s = 0; s < 2; ++s) {
+    for (int t = 0; t < 2; ++t) {
+      const std::array<double, 3> x = Cross3(*w[s], *w[2 + t]);
+      T[s][t][0] = Dot3(x, c.wr);
+      T[s][t][1] = Dot3(x, c.wl);
+    }
+  }
+  // Signs of the permutations that bring each determinant to its stored
+  // order, up to one sign per plane.
+  for (int s = 0; s < 2; ++s) {
+    const double ss = s == 0 ? -1.0 : 1.0;
+    for (int t = 0; t < 2; ++t) {
+      const double st = t == 0 ? 1.0 : -1.0;
+      // Plane (s, 2 + t): D(s, t, s'), D(s, t, t'), D(s, t, 4), D(s, t, 5).
+      if (!v.Add(PlaneVerdict(ss * A[static_cast<size_t>(2 + t)], st * B[static_cast<size_t>(s)], T[s][t][0],
+                              T[s][t][1])))
+        return Fast::kNo;
+    }
+    for (int u = 0; u < 2; ++u) {
+      const double su = u == 0 ? 1.0 : -1.0;
+      // Plane (s, 4 + u): D(s, u, s'), D(s, u, 2), D(s, u, 3), D(s, u, u').
+      if (!v.Add(PlaneVerdict(ss * A[static_cast<size_t>(4 + u)], -T[s][0][u], -T[s][1][u], su * C[static_cast<size_t>(s)])))
+        return Fast::kNo;
+    }
+  }
+  for (int t = 0; t < 2; ++t) {
+    const double st = t == 0 ? -1.0 : 1.0;
+    for (int u = 0; u < 2; ++u) {
+      const double su = u == 0 ? 1.0 : -1.0;
+      // Plane (2 + t, 4 + u): D(t, u, 0), D(t, u, 1), D(t, u, t'), D(t, u, u').
+      if (!v.Add(PlaneVerdict(T[0][t][u], T[1][t][u], st * B[static_cast<size_t>(4 + u)],
+                              su * C[static_cast<size_t>(2 + t)])))
+        return Fast::kNo;
+    }
+  }
+  return v.unsure ? Fast::kUnsure : Fast::kYes;
+}
+
+// Wrenches of the contacts about their centroid, divided by their spread.
+// False when all three are at one point.
+bool TripleWrenches(const Triple& contacts, double phi, std::array<Eigen::Vector3d, 6>& w) {
   // Torques about the contacts' centroid, divided by their spread, keep the
   // three wrench coordinates of comparable size; positive spanning is
   // invariant under this invertible linear change of coordinates.
   const Eigen::Vector2d centre = (contacts[0].p + contacts[1].p + contacts[2].p) / 3.0;
   double spread = 0.0;
   for (const auto& c : contacts) spread = std::max(spread, (c.p - centre).norm());
-  if (!(spread > 0.0)) return false;  // all three at one point
-  std::array<Eigen::Vector3d, 6> w;
+  if (!(spread > 0.0)) return false;
   for (int k = 0; k < 3; ++k) {
     const Eigen::Vector2d r = (contacts[static_cast<size_t>(k)].p - centre) / spread;
     for (int s = 0; s < 2; ++s) {
@@ -73,6 +180,36 @@ bool IsForceClosure(const Triple& contacts, double mu) {
       w[static_cast<size_t>(2 * k + s)] = Eigen::Vector3d(f.x(), f.y(), Cross2(r, f));
     }
   }
+  return true;
+}
+
+Sample MakeSample(const Eigen::Vector3d& wr, const Eigen::Vector3d& wl, double theta) {
+  Sample s;
+  s.wr = {wr.x(), wr.y(), wr.z()};
+  s.wl = {wl.x(), wl.y(), wl.z()};
+  s.apex = Cross3(s.wr, s.wl);
+  s.theta = WrapAngle(theta);
+  return s;
+}
+
+}  // namespace
+
+bool IsForceClosure(const Triple& contacts, double mu) {
+  const double phi = FrictionHalfAngle(mu);
+  std::array<Eigen::Vector3d, 6> w;
+  if (!TripleWrenches(contacts, phi, w)) return false;  // all three at one point
+  const Sample a = MakeSample(w[0], w[1], contacts[0].theta);
+  const Sample b = MakeSample(w[2], w[3], contacts[1].theta);
+  const Sample c = MakeSample(w[4], w[5], contacts[2].theta);
+  const Fast f = FastForceClosure(a, b, c, kPi + 2 * phi);
+  if (f == Fast::kUnsure) return PositivelySpanR3(w);
+  return f == Fast::kYes;
+}
+
+bool IsForceClosureReference(const Triple& contacts, double mu) {
+  const double phi = FrictionHalfAngle(mu);
+  std::array<Eigen::Vector3d, 6> w;
+  if (!TripleWrenches(contacts, phi, w)) return false;  // all three at one point
   return PositivelySpanR3(w);
 }
 
@@ -137,26 +274,39 @@ double CriticalFriction(const Triple& contacts, double mu_max) {
 
 FcEvaluator::FcEvaluator(const Object& object, double mu) {
   const double phi = FrictionHalfAngle(mu);
+  gap_limit_ = kPi + 2 * phi;
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();
   for (const auto& q : object.points) centre += q;
   centre /= static_cast<double>(object.size());
   double spread = 0.0;
   for (const auto& q : object.points) spread = std::max(spread, (q - centre).norm());
-  wrenches_.resize(object.points.size());
+  samples_.resize(object.points.size());
   for (int i = 0; i < object.size(); ++i) {
     const Eigen::Vector2d r = (object.points[static_cast<size_t>(i)] - centre) / spread;
+    std::array<Eigen::Vector3d, 2> w;
     for (int s = 0; s < 2; ++s) {
       const Eigen::Vector2d f = Direction(object.theta[static_cast<size_t>(i)] + (s == 0 ? -phi : phi));
-      wrenches_[static_cast<size_t>(i)][static_cast<size_t>(s)] = Eigen::Vector3d(f.x(), f.y(), Cross2(r, f));
+      w[static_cast<size_t>(s)] = Eigen::Vector3d(f.x(), f.y(), Cross2(r, f));
     }
+    samples_[static_cast<size_t>(i)] = MakeSample(w[0], w[1], object.theta[static_cast<size_t>(i)]);
   }
 }
 
 bool FcEvaluator::operator()(int i, int j, int k) const {
-  const auto& a = wrenches_[static_cast<size_t>(i)];
-  const auto& b = wrenches_[static_cast<size_t>(j)];
-  const auto& c = wrenches_[static_cast<size_t>(k)];
-  return PositivelySpanR3({a[0], a[1], b[0], b[1], c[0], c[1]});
+  const Sample& a = samples_[static_cast<size_t>(i)];
+  const Sample& b = samples_[static_cast<size_t>(j)];
+  const Sample& c = samples_[static_cast<size_t>(k)];
+  const Fast f = FastForceClosure(a, b, c, gap_limit_);
+  if (f == Fast::kUnsure) return Reference(i, j, k);
+  return f == Fast::kYes;
+}
+
+bool FcEvaluator::Reference(int i, int j, int k) const {
+  auto v = [](const std::array<double, 3>& x) { return Eigen::Vector3d(x[0], x[1], x[2]); };
+  const Sample& a = samples_[static_cast<size_t>(i)];
+  const Sample& b = samples_[static_cast<size_t>(j)];
+  const Sample& c = samples_[static_cast<size_t>(k)];
+  return PositivelySpanR3({v(a.wr), v(a.wl), v(b.wr), v(b.wl), v(c.wr), v(c.wl)});
 }
 
 bool IsForceClosure(const Object& object, double mu, int i, int j, int k) {

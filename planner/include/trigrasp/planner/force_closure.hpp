@@ -32,6 +32,11 @@ double FrictionHalfAngle(double mu);
 /// Throws InputError for bad mu.
 bool IsForceClosure(const Triple& contacts, double mu);
 
+/// The exact test as first written, kept as the oracle of the fast one: the
+/// 15 planes through pairs of the six wrenches, each normalised, with a
+/// relative tolerance. IsForceClosure must agree with it.
+bool IsForceClosureReference(const Triple& contacts, double mu);
+
 /// Proposition 1 of the paper, implemented on its own: (a) the primitive
 /// vectors positively span R^2, and (b) some intersection of the supporting
 /// lines of two primitive forces at two contacts lies inside the double-sided
@@ -55,6 +60,16 @@ bool IsForceClosure(const Object& object, double mu, int i, int j, int k);
 /// every sample computed once (torques about the centroid of the samples,
 /// divided by their largest distance from it). The fast path for
 /// enumerations; agrees with IsForceClosure(Triple, mu).
+///
+/// operator() is a filtered version of Reference() on the same wrenches:
+/// (1) the three normal angles must leave no gap of pi + 2 phi or more (the
+/// forces must positively span R^2), else it rejects; (2) the 15 planes are
+/// judged from the 20 determinants det(w_x, w_y, w_z) of the six wrenches
+/// (12 of them one dot product with a per-sample normal), unnormalised, the
+/// planes of one contact first, exiting at the first plane with every wrench
+/// on one side. Whenever a decision would rest on a determinant within
+/// 1e-11 of zero (which includes every nearly parallel pair of wrenches) it
+/// returns Reference(), so the two agree exactly.
 class FcEvaluator {
  public:
   /// Throws InputError for bad mu.
@@ -62,10 +77,24 @@ class FcEvaluator {
   /// Whether samples i, j, k (0-based, any order) are force closure. Two
   /// equal indices are a two-contact grasp and still tested as such.
   bool operator()(int i, int j, int k) const;
-  int size() const { return static_cast<int>(wrenches_.size()); }
+  /// The unfiltered 15-plane test (PositivelySpanR3) on the same wrenches:
+  /// the oracle of operator().
+  bool Reference(int i, int j, int k) const;
+  int size() const { return static_cast<int>(samples_.size()); }
+
+  /// Per-sample data of the fast test (public so that batched callers can
+  /// keep it in cache; read-only).
+  struct Sample {
+    std::array<double, 3> wr{};    ///< Wrench of the right primitive.
+    std::array<double, 3> wl{};    ///< Wrench of the left primitive.
+    std::array<double, 3> apex{};  ///< wr x wl: normal of the plane of both.
+    double theta = 0.0;            ///< Normal angle, in (-pi, pi].
+  };
+  const Sample& sample(int i) const { return samples_[static_cast<size_t>(i)]; }
 
  private:
-  std::vector<std::array<Eigen::Vector3d, 2>> wrenches_;
+  std::vector<Sample> samples_;
+  double gap_limit_ = 0.0;  // pi + 2 phi
 };
 
 /// The core of the exact test: whether six wrenches positively span R^3.
