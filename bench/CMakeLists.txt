@@ -3,3 +3,8 @@ find_package(benchmark REQUIRED)
 
 add_executable(bench_planner bench_planner.cpp)
 target_link_libraries(bench_planner PRIVATE trigrasp::planner benchmark::benchmark trigrasp_options)
+
+# Engine throughput under the trial protocol (Bullet beside Box2D).
+add_executable(bench_bullet bench_bullet.cpp)
+target_link_libraries(bench_bullet PRIVATE trigrasp::sim_engines benchmark::benchmark trigrasp_options)
+target_compile_definitions(bench_bullet PRIVATE TRIGRASP_BENCH_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}")

@@ -116,9 +116,12 @@ BulletWorld::BulletWorld(const PlanarScene& scene, const BulletSettings& setting
   // side walls.
   const double half_thickness = std::max(4.0 * scene.finger_radius, 0.25 * radius);
 
+  // Merging the pieces into larger hulls (Bullet has no vertex cap) was
+  // measured: no faster, since support-point cost grows as pairs drop.
+  const auto& pieces = scene.pieces_body;
   object_shape_ = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false,
-                                                    static_cast<int>(scene.pieces_body.size()));
-  for (const auto& piece : scene.pieces_body) {
+                                                    static_cast<int>(pieces.size()));
+  for (const auto& piece : pieces) {
     auto hull = std::make_unique<btConvexHullShape>();
     for (const auto& p : piece) {
       hull->addPoint(ToBt(p, -half_thickness), false);
@@ -167,6 +170,7 @@ BulletWorld::BulletWorld(const PlanarScene& scene, const BulletSettings& setting
     finger->setLinearFactor(btVector3(1, 1, 0));
     finger->setAngularFactor(btVector3(0, 0, 0));
     finger->setActivationState(DISABLE_DEACTIVATION);
+    finger->setFlags(finger->getFlags() & ~BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
     world_.addRigidBody(finger.get());
 
     // The slider's x axis is the finger axis: free translation along it,
