@@ -138,6 +138,70 @@ TEST(Partition, OddPairsAdmitAThirdContactOnAFineEllipse) {
   EXPECT_GE(static_cast<double>(found) / admitting, 0.5);
 }
 
+void ExpectSamePartition(const Partition& a, const Partition& b, const std::string& what) {
+  ASSERT_EQ(a.n, b.n) << what;
+  for (int c = 0; c < 2; ++c) {
+    for (int i = 0; i < a.n; ++i) {
+      const auto& x = a.pno[static_cast<size_t>(c)][static_cast<size_t>(i)];
+      const auto& y = b.pno[static_cast<size_t>(c)][static_cast<size_t>(i)];
+      ASSERT_EQ(x.size(), y.size()) << what << " primitive " << c << " sample " << i + 1;
+      for (size_t k = 0; k < x.size(); ++k) {
+        EXPECT_EQ(x[k].u, y[k].u) << what << " sample " << i + 1;
+        EXPECT_EQ(x[k].t, y[k].t) << what << " sample " << i + 1;
+        EXPECT_EQ(x[k].sign, y[k].sign) << what << " sample " << i + 1;
+      }
+    }
+  }
+  EXPECT_EQ(a.runs, b.runs) << what;
+  ASSERT_EQ(a.cells.size(), b.cells.size()) << what;
+  for (size_t k = 0; k < a.cells.size(); ++k) {
+    EXPECT_EQ(a.cells[k].i, b.cells[k].i) << what;
+    EXPECT_EQ(a.cells[k].j, b.cells[k].j) << what;
+    EXPECT_EQ(a.cells[k].c, b.cells[k].c) << what;
+  }
+}
+
+// The indexed PNO search against the paper's scan of every edge: the same
+// points, runs and cells, on convex and concave objects, either orientation,
+// shifted, and with a boundary that has straight (flat-normal) stretches.
+TEST(Partition, IndexedSearchMatchesTheFullScan) {
+  std::vector<Object> objects{MakeEllipse(40, 1, 3), MakeEllipse(401, 2, 1), MakeDisc(64, 1.0),
+                              MakeWobblyStar(211, 1), MakeWobblyStar(500, 6), MakeWobblyStar(97, 9)};
+  objects.push_back(testing::Reversed(objects[3]));
+  objects.push_back(testing::Shifted(objects[4], 123));
+  objects.push_back(testing::Transformed(objects[5], 2.5, 0.01, {3, 3}));
+  // A square with 10 samples per side: zero turn along the sides.
+  std::vector<Eigen::Vector2d> square;
+  for (int side = 0; side < 4; ++side) {
+    for (int k = 0; k < 10; ++k) {
+      const double f = k / 10.0;
+      const Eigen::Vector2d corners[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+      square.push_back(corners[side] + f * (corners[(side + 1) % 4] - corners[side]));
+    }
+  }
+  objects.push_back(MakeObject(square, std::nullopt, "square"));
+  for (double mu : {0.2, 0.5}) {
+    for (const auto& o : objects) {
+      ExpectSamePartition(ComputePartition(o, mu), ComputePartitionReference(o, mu), o.name);
+    }
+  }
+}
+
+// A boundary with a turn-back at every sample makes runs^2 cells; the limit
+// turns that into an error that names the cause.
+TEST(Partition, TooManyCellsIsAnError) {
+  const Object star = MakeWobblyStar(400, 5);
+  const Partition full = ComputePartition(star, 0.3);
+  ASSERT_GT(full.cells.size(), 10u);
+  try {
+    (void)ComputePartition(star, 0.3, PartitionOptions{10});
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cells"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("runs"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Partition, RejectsBadFriction) {
   EXPECT_THROW(ComputePartition(MakeEllipse(40, 1, 3), 0.0), InputError);
   EXPECT_THROW(ComputePartition(MakeEllipse(40, 1, 3), std::nan("")), InputError);

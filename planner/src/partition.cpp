@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <sstream>
 
 namespace trigrasp {
 namespace {
@@ -36,33 +38,184 @@ double NormalAt(const Object& o, double s) {
   return o.theta[static_cast<size_t>(u)] + f * EdgeTurn(o, u);
 }
 
-// Algorithm 1 for one sample and primitive: the edges where the normal passes
-// through the direction opposite to the primitive force (PNO points), with
-// the sign of Gamma (eq. 10) at each, 0 where the ends of the edge disagree
-// (the edge may hold a PNA point).
-std::vector<PnoPoint> FindPnoPoints(const Object& o, int i, Primitive c, double phi) {
+// WrapAngle, bit for bit, without fmod for |a| < 4 pi: there fmod(a, 2 pi)
+// is a -+ 2 pi, which is exact (Sterbenz).
+inline double WrapAngleFast(double a) {
+  constexpr double kTwoPi = 2 * kPi;
+  const double m = std::abs(a);
+  if (!(m < kTwoPi)) a = m < 2 * kTwoPi ? (a > 0 ? a - kTwoPi : a + kTwoPi) : std::fmod(a, kTwoPi);
+  if (a <= -kPi) a += kTwoPi;
+  if (a > kPi) a -= kTwoPi;
+  return a;
+}
+
+// Algorithm 1, the test of one edge u for one sample i: whether the normal
+// passes through the direction opposite to the primitive force (a PNO
+// point) on the edge, and if so the point with the sign of Gamma (eq. 10),
+// 0 where the ends of the edge disagree (the edge may hold a PNA point).
+bool PnoOnEdge(const Object& o, int i, int u, double force_angle, double delta, PnoPoint& out) {
   const int n = o.size();
-  const double force_angle = PrimitiveAngle(o, i, c, phi);
-  const Eigen::Vector2d d = Direction(force_angle);
   const double target = force_angle + kPi;
+  const double a = WrapAngleFast(o.theta[static_cast<size_t>(u)] - target);
+  const bool crosses = (delta > 0 && a <= 0 && a + delta > 0) || (delta < 0 && a >= 0 && a + delta < 0);
+  if (!crosses) return false;
+  const Eigen::Vector2d d = Direction(force_angle);
   const Eigen::Vector2d& qi = o.points[static_cast<size_t>(i)];
+  const int v = (u + 1) % n;
+  const int s1 = Sign(Cross2(qi - o.points[static_cast<size_t>(u)], d));
+  const int s2 = Sign(Cross2(qi - o.points[static_cast<size_t>(v)], d));
+  out = PnoPoint{u, -a / delta, s1 == s2 ? s1 : 0};
+  return true;
+}
+
+// Boundary order starting after sample i, so that signatures of
+// neighbouring samples compare like with like.
+void SortFromSample(std::vector<PnoPoint>& pts, int i, int n) {
+  std::sort(pts.begin(), pts.end(),
+            [&](const PnoPoint& x, const PnoPoint& y) { return Wrap(x.u - i, n) < Wrap(y.u - i, n); });
+}
+
+// Algorithm 1 by the paper's scan of every edge: O(N) per sample.
+std::vector<PnoPoint> FindPnoPointsScan(const Object& o, int i, Primitive c, double phi) {
+  const double force_angle = PrimitiveAngle(o, i, c, phi);
   std::vector<PnoPoint> out;
-  for (int u = 0; u < n; ++u) {
-    const double a = WrapAngle(o.theta[static_cast<size_t>(u)] - target);
-    const double delta = EdgeTurn(o, u);
-    const bool crosses = (delta > 0 && a <= 0 && a + delta > 0) || (delta < 0 && a >= 0 && a + delta < 0);
-    if (!crosses) continue;
-    const int v = (u + 1) % n;
-    const int s1 = Sign(Cross2(qi - o.points[static_cast<size_t>(u)], d));
-    const int s2 = Sign(Cross2(qi - o.points[static_cast<size_t>(v)], d));
-    out.push_back(PnoPoint{u, -a / delta, s1 == s2 ? s1 : 0});
+  PnoPoint p;
+  for (int u = 0; u < o.size(); ++u) {
+    if (PnoOnEdge(o, i, u, force_angle, EdgeTurn(o, u), p)) out.push_back(p);
   }
-  // Boundary order starting after sample i, so that signatures of
-  // neighbouring samples compare like with like.
-  std::stable_sort(out.begin(), out.end(), [&](const PnoPoint& x, const PnoPoint& y) {
-    return Wrap(x.u - i, n) < Wrap(y.u - i, n);
-  });
+  SortFromSample(out, i, o.size());
   return out;
+}
+
+// The edges whose normal-angle interval holds a given direction, found
+// through the unwrapped normal angle U (U_0 = theta_0, U_{u+1} = U_u + the
+// short turn of edge u): the boundary splits into monotone stretches of U,
+// each sorted, so one binary search finds its crossing; a tree of the
+// stretches' [min U, max U] ranges visits only stretches that hold the
+// direction (U is continuous, so a subtree whose range holds it holds a
+// crossing). A query costs O((1 + crossings) log N), concave objects
+// included.
+class NormalAngleIndex {
+ public:
+  explicit NormalAngleIndex(const Object& o) : n_(o.size()) {
+    unwrapped_.resize(static_cast<size_t>(n_) + 1);
+    turn_.resize(static_cast<size_t>(n_));
+    unwrapped_[0] = o.theta[0];
+    for (int u = 0; u < n_; ++u) {
+      turn_[static_cast<size_t>(u)] = EdgeTurn(o, u);
+      // Each U is theta plus a whole number of turns, so that rounding does
+      // not accumulate along the boundary.
+      const double next = unwrapped_[static_cast<size_t>(u)] + turn_[static_cast<size_t>(u)];
+      const double th = o.theta[static_cast<size_t>((u + 1) % n_)];
+      unwrapped_[static_cast<size_t>(u) + 1] = th + 2 * kPi * std::round((next - th) / (2 * kPi));
+    }
+    // Monotone stretches [first, end) of edges with turns of one sign.
+    int u = 0;
+    while (u < n_) {
+      const double d0 = unwrapped_[static_cast<size_t>(u) + 1] - unwrapped_[static_cast<size_t>(u)];
+      int e = u + 1;
+      while (e < n_) {
+        const double d = unwrapped_[static_cast<size_t>(e) + 1] - unwrapped_[static_cast<size_t>(e)];
+        if ((d > 0) != (d0 > 0) || (d < 0) != (d0 < 0)) break;
+        ++e;
+      }
+      stretches_.push_back({u, e, d0 > 0 ? 1 : (d0 < 0 ? -1 : 0)});
+      u = e;
+    }
+    size_ = 1;
+    while (size_ < static_cast<int>(stretches_.size())) size_ *= 2;
+    lo_.assign(static_cast<size_t>(2 * size_), std::numeric_limits<double>::infinity());
+    hi_.assign(static_cast<size_t>(2 * size_), -std::numeric_limits<double>::infinity());
+    for (size_t r = 0; r < stretches_.size(); ++r) {
+      const double a = unwrapped_[static_cast<size_t>(stretches_[r].first)];
+      const double b = unwrapped_[static_cast<size_t>(stretches_[r].end)];
+      lo_[static_cast<size_t>(size_) + r] = std::min(a, b);
+      hi_[static_cast<size_t>(size_) + r] = std::max(a, b);
+    }
+    for (int x = size_ - 1; x >= 1; --x) {
+      lo_[static_cast<size_t>(x)] = std::min(lo_[static_cast<size_t>(2 * x)], lo_[static_cast<size_t>(2 * x + 1)]);
+      hi_[static_cast<size_t>(x)] = std::max(hi_[static_cast<size_t>(2 * x)], hi_[static_cast<size_t>(2 * x + 1)]);
+    }
+  }
+
+  // EdgeTurn(o, u), computed once.
+  double turn(int u) const { return turn_[static_cast<size_t>(u)]; }
+
+  // Calls visit(u) for every edge u whose [U_u, U_{u+1}] holds angle + 2 pi m
+  // for some integer m, within a margin (callers confirm exactly), and for
+  // some neighbours of such edges.
+  template <class Visit>
+  void ForEachCandidate(double angle, Visit&& visit) const {
+    constexpr double kMargin = 1e-9;
+    const double lo = lo_[1], hi = hi_[1];
+    double a = angle + 2 * kPi * std::ceil((lo - kMargin - angle) / (2 * kPi));
+    for (; a <= hi + kMargin; a += 2 * kPi) Query(a, kMargin, visit);
+  }
+
+ private:
+  struct Stretch {
+    int first, end, dir;
+  };
+
+  template <class Visit>
+  void Query(double a, double margin, Visit& visit) const {
+    int stack[64];
+    int top = 0;
+    stack[top++] = 1;
+    while (top > 0) {
+      const int x = stack[--top];
+      if (lo_[static_cast<size_t>(x)] - margin > a || hi_[static_cast<size_t>(x)] + margin < a) continue;
+      if (x >= size_) {
+        SearchStretch(stretches_[static_cast<size_t>(x - size_)], a, visit);
+        continue;
+      }
+      stack[top++] = 2 * x + 1;
+      stack[top++] = 2 * x;
+    }
+  }
+
+  // The edge of a monotone stretch whose U interval holds a, and its two
+  // neighbours (rounding of U may put the exact crossing next door).
+  template <class Visit>
+  void SearchStretch(const Stretch& s, double a, Visit& visit) const {
+    if (s.dir == 0) {  // flat edges hold no crossing, but their neighbours may
+      visit(Wrap(s.first - 1, n_));
+      visit(Wrap(s.end, n_));
+      return;
+    }
+    int lo = s.first, hi = s.end - 1;  // find the last edge u with U_u on a's near side
+    while (lo < hi) {
+      const int mid = lo + (hi - lo + 1) / 2;
+      const double um = unwrapped_[static_cast<size_t>(mid)];
+      if (s.dir > 0 ? um <= a : um >= a) lo = mid;
+      else hi = mid - 1;
+    }
+    visit(Wrap(lo - 1, n_));
+    visit(lo);
+    visit((lo + 1) % n_);
+  }
+
+  int n_ = 0;
+  int size_ = 1;
+  std::vector<double> unwrapped_;  // n + 1 values
+  std::vector<double> turn_;
+  std::vector<Stretch> stretches_;
+  std::vector<double> lo_, hi_;  // implicit binary tree over the stretches
+};
+
+// Algorithm 1 through the index: the same points as FindPnoPointsScan.
+void FindPnoPoints(const Object& o, const NormalAngleIndex& index, int i, Primitive c, double phi,
+                   std::vector<PnoPoint>& out) {
+  const double force_angle = PrimitiveAngle(o, i, c, phi);
+  out.clear();
+  PnoPoint p;
+  index.ForEachCandidate(force_angle + kPi, [&](int u) {
+    for (const PnoPoint& q : out) {
+      if (q.u == u) return;
+    }
+    if (PnoOnEdge(o, i, u, force_angle, index.turn(u), p)) out.push_back(p);
+  });
+  SortFromSample(out, i, o.size());
 }
 
 bool SameSignature(const std::vector<PnoPoint>& a, const std::vector<PnoPoint>& b) {
@@ -128,19 +281,11 @@ int PairIndexC(const Object& object, const Partition& partition, int i, int j) {
   return c;
 }
 
-Partition ComputePartition(const Object& object, double mu) {
-  Partition part;
-  part.n = object.size();
-  part.mu = mu;
-  part.phi = FrictionHalfAngle(mu);
+namespace {
+
+// Runs and cells of T_pn from the PNO points (Section III-A).
+void BuildRunsAndCells(const Object& object, Partition& part, std::size_t max_cells) {
   const int n = part.n;
-  for (int c = 0; c < 2; ++c) {
-    part.pno[static_cast<size_t>(c)].resize(static_cast<size_t>(n));
-    for (int i = 0; i < n; ++i) {
-      part.pno[static_cast<size_t>(c)][static_cast<size_t>(i)] =
-          FindPnoPoints(object, i, static_cast<Primitive>(c), part.phi);
-    }
-  }
   // Axis breakpoints: between x and x+1 wherever the signs of Gamma for
   // either primitive change (a PNA point lies there) or a sample is uncertain.
   std::vector<int> starts;
@@ -165,6 +310,15 @@ Partition ComputePartition(const Object& object, double mu) {
     }
   }
   const size_t runs = part.runs.size();
+  const std::size_t cells = runs * (runs + 1) / 2;
+  if (cells > max_cells) {
+    std::ostringstream m;
+    m << object.name << ": T_pn would have " << cells << " cells (" << runs << " runs of " << n
+      << " samples), more than the limit of " << max_cells
+      << "; the normals change direction too often (a noisy boundary): smooth or resample it";
+    throw InputError(m.str());
+  }
+  part.cells.reserve(cells);
   for (size_t a = 0; a < runs; ++a) {
     for (size_t b = 0; b <= a; ++b) {
       Cell cell{part.runs[a], part.runs[b], 0};
@@ -177,6 +331,44 @@ Partition ComputePartition(const Object& object, double mu) {
       part.cells.push_back(cell);
     }
   }
+}
+
+Partition EmptyPartition(const Object& object, double mu) {
+  Partition part;
+  part.n = object.size();
+  part.mu = mu;
+  part.phi = FrictionHalfAngle(mu);
+  for (auto& v : part.pno) v.resize(static_cast<size_t>(part.n));
+  return part;
+}
+
+}  // namespace
+
+Partition ComputePartition(const Object& object, double mu) { return ComputePartition(object, mu, PartitionOptions{}); }
+
+Partition ComputePartition(const Object& object, double mu, const PartitionOptions& options) {
+  Partition part = EmptyPartition(object, mu);
+  const NormalAngleIndex index(object);
+  std::vector<PnoPoint> scratch;
+  for (int c = 0; c < 2; ++c) {
+    for (int i = 0; i < part.n; ++i) {
+      FindPnoPoints(object, index, i, static_cast<Primitive>(c), part.phi, scratch);
+      part.pno[static_cast<size_t>(c)][static_cast<size_t>(i)] = scratch;
+    }
+  }
+  BuildRunsAndCells(object, part, options.max_cells);
+  return part;
+}
+
+Partition ComputePartitionReference(const Object& object, double mu) {
+  Partition part = EmptyPartition(object, mu);
+  for (int c = 0; c < 2; ++c) {
+    for (int i = 0; i < part.n; ++i) {
+      part.pno[static_cast<size_t>(c)][static_cast<size_t>(i)] =
+          FindPnoPointsScan(object, i, static_cast<Primitive>(c), part.phi);
+    }
+  }
+  BuildRunsAndCells(object, part, std::numeric_limits<std::size_t>::max());
   return part;
 }
 

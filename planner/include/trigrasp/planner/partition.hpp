@@ -8,6 +8,7 @@
 #include "trigrasp/planner/object.hpp"
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -56,10 +57,29 @@ struct Partition {
   std::vector<Cell> cells;                               ///< Half of T_pn.
 };
 
+/// Options of ComputePartition.
+struct PartitionOptions {
+  /// Largest number of cells (half of T_pn) built. A boundary whose normals
+  /// turn back and forth at many samples (noise on a concave object) breaks
+  /// the axis into many runs, and the cells grow as runs^2 / 2; past this
+  /// limit ComputePartition throws instead of exhausting memory.
+  std::size_t max_cells = 20'000'000;
+};
+
 /// Builds T_pn for an object (Algorithm 1 and Section III-A). Throws
-/// InputError for bad mu. Cost O(N * PNO points) for the per-sample data
-/// plus one pair classification per cell.
+/// InputError for bad mu, and when the partition would have more than
+/// options.max_cells cells (the message gives the number of runs). The PNO
+/// points are found through a tree over the monotone stretches of the
+/// unwrapped normal angle, O(log N) per point, so the cost is O(N log N)
+/// for the per-sample data (with O(1) PNO points per sample, as on smooth
+/// objects) plus one pair classification per cell, and the memory O(N +
+/// cells); no N x N matrix.
 Partition ComputePartition(const Object& object, double mu);
+Partition ComputePartition(const Object& object, double mu, const PartitionOptions& options);
+
+/// The same partition with the PNO points found by the paper's scan of
+/// every edge for every sample (O(N^2)): the oracle of ComputePartition.
+Partition ComputePartitionReference(const Object& object, double mu);
 
 /// Classifies the pair (i, j) in the partition P_pn for primitives (ci, cj):
 /// the boundary points whose normals lie strictly between -c_i and -c_j (the
