@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 namespace trigrasp {
 namespace {
 
@@ -80,6 +82,61 @@ TEST(IndependentRegions, CertifiedOnConcaveObjects) {
       EXPECT_FALSE(CertifyGrasp(o, 0.01, g));
     }
   }
+}
+
+// The box certification against the exhaustive one: the same verdict on the
+// planned grasps, on grasps grown past their certified size, and on random
+// region triples, for convex and concave objects.
+TEST(IndependentRegions, BoxCertificationAgreesWithExhaustive) {
+  std::mt19937_64 rng(42);
+  const std::vector<Object> objects{MakeEllipse(40, 1, 3), MakeEllipse(300, 2, 1), MakeWobblyStar(160, 1),
+                                    MakeWobblyStar(240, 2), MakeWobblyStar(400, 3)};
+  int verified = 0, refuted = 0;
+  long long exact = 0, proven = 0;
+  for (const auto& o : objects) {
+    const int n = o.size();
+    for (double mu : {0.3, 0.6}) {
+      std::vector<Grasp> boxes = FindIndependentRegions(o, mu, ComputePartition(o, mu), RegionOptions{5, 8});
+      const size_t planned = boxes.size();
+      for (size_t x = 0; x < planned; ++x) {
+        for (int grow = 1; grow <= 3; ++grow) {
+          Grasp g = boxes[x];
+          g.K = {Wrap(g.K.first - grow, n), std::min(g.K.count + 2 * grow, n / 4)};
+          boxes.push_back(g);
+          g = boxes[x];
+          g.I = {Wrap(g.I.first - grow, n), std::min(g.I.count + grow, n / 4)};
+          boxes.push_back(g);
+        }
+      }
+      std::uniform_int_distribution<int> start(0, n - 1), len(1, std::max(2, n / 12));
+      for (int t = 0; t < 60; ++t) {
+        Grasp g;
+        g.I = {start(rng), len(rng)};
+        g.J = {Wrap(g.I.first + n / 3, n), len(rng)};
+        g.K = {Wrap(g.I.first + 2 * n / 3, n), len(rng)};
+        boxes.push_back(g);
+      }
+      for (Grasp g : boxes) {
+        Grasp e = g;
+        const bool fast = CertifyGraspByBoxes(o, mu, g);
+        ASSERT_EQ(fast, CertifyGrasp(o, mu, e)) << o.name << " mu " << mu << " I " << FormatInterval(g.I, n)
+                                                << " J " << FormatInterval(g.J, n) << " K " << FormatInterval(g.K, n);
+        if (fast) {
+          ++verified;
+          EXPECT_EQ(g.checked_triples, static_cast<long long>(g.I.count) * g.J.count * g.K.count);
+          EXPECT_LE(g.exact_tests, g.checked_triples);
+          exact += g.exact_tests;
+          proven += g.checked_triples;
+        } else {
+          ++refuted;
+        }
+      }
+    }
+  }
+  EXPECT_GT(verified, 20);
+  EXPECT_GT(refuted, 20);
+  // The boxes do the work: far fewer exact tests than certified triples.
+  EXPECT_LT(exact * 2, proven);
 }
 
 TEST(IndependentRegions, InvariantUnderMotionAndShift) {

@@ -98,6 +98,43 @@ struct Verdicts {
   }
 };
 
+// The 12 planes through one wrench of each of two contacts, each given to
+// judge as the four determinants D(x, y, z) of its wrenches x, y with the
+// others z, in terms of A[z] = D(0, 1, z), B[z] = D(2, 3, z), C[z] =
+// D(4, 5, z) and T[s][t][u] = D(s, 2 + t, 4 + u) (wrenches 0..5: r, l of
+// contacts a, b, c). The factors are the signs of the permutations that
+// bring each determinant to its stored order, up to one sign per plane.
+// Stops, returning false, when judge does.
+template <class V, class Judge>
+bool VisitPairPlanes(const std::array<V, 6>& A, const std::array<V, 6>& B, const std::array<V, 6>& C,
+                     const V (&T)[2][2][2], Judge&& judge) {
+  for (int s = 0; s < 2; ++s) {
+    const double ss = s == 0 ? -1.0 : 1.0;
+    for (int t = 0; t < 2; ++t) {
+      const double st = t == 0 ? 1.0 : -1.0;
+      // Plane (s, 2 + t): D(s, t, s'), D(s, t, t'), D(s, t, 4), D(s, t, 5).
+      if (!judge(ss * A[static_cast<size_t>(2 + t)], st * B[static_cast<size_t>(s)], T[s][t][0], T[s][t][1]))
+        return false;
+    }
+    for (int u = 0; u < 2; ++u) {
+      const double su = u == 0 ? 1.0 : -1.0;
+      // Plane (s, 4 + u): D(s, u, s'), D(s, u, 2), D(s, u, 3), D(s, u, u').
+      if (!judge(ss * A[static_cast<size_t>(4 + u)], -T[s][0][u], -T[s][1][u], su * C[static_cast<size_t>(s)]))
+        return false;
+    }
+  }
+  for (int t = 0; t < 2; ++t) {
+    const double st = t == 0 ? -1.0 : 1.0;
+    for (int u = 0; u < 2; ++u) {
+      const double su = u == 0 ? 1.0 : -1.0;
+      // Plane (2 + t, 4 + u): D(t, u, 0), D(t, u, 1), D(t, u, t'), D(t, u, u').
+      if (!judge(T[0][t][u], T[1][t][u], st * B[static_cast<size_t>(4 + u)], su * C[static_cast<size_t>(2 + t)]))
+        return false;
+    }
+  }
+  return true;
+}
+
 // The filtered exact test (see FcEvaluator). The 15 planes through pairs of
 // the six wrenches w_0..w_5 (r, l of a, b, c) need only the C(6, 3) = 20
 // determinants D(x, y, z) = (w_x x w_y) . w_z: the 12 with two wrenches of
@@ -132,34 +169,10 @@ Fast FastForceClosure(const Sample& a, const Sample& b, const Sample& c, double 
       T[s][t][1] = Dot3(x, c.wl);
     }
   }
-  // Signs of the permutations that bring each determinant to its stored
-  // order, up to one sign per plane.
-  for (int s = 0; s < 2; ++s) {
-    const double ss = s == 0 ? -1.0 : 1.0;
-    for (int t = 0; t < 2; ++t) {
-      const double st = t == 0 ? 1.0 : -1.0;
-      // Plane (s, 2 + t): D(s, t, s'), D(s, t, t'), D(s, t, 4), D(s, t, 5).
-      if (!v.Add(PlaneVerdict(ss * A[static_cast<size_t>(2 + t)], st * B[static_cast<size_t>(s)], T[s][t][0],
-                              T[s][t][1])))
-        return Fast::kNo;
-    }
-    for (int u = 0; u < 2; ++u) {
-      const double su = u == 0 ? 1.0 : -1.0;
-      // Plane (s, 4 + u): D(s, u, s'), D(s, u, 2), D(s, u, 3), D(s, u, u').
-      if (!v.Add(PlaneVerdict(ss * A[static_cast<size_t>(4 + u)], -T[s][0][u], -T[s][1][u], su * C[static_cast<size_t>(s)])))
-        return Fast::kNo;
-    }
-  }
-  for (int t = 0; t < 2; ++t) {
-    const double st = t == 0 ? -1.0 : 1.0;
-    for (int u = 0; u < 2; ++u) {
-      const double su = u == 0 ? 1.0 : -1.0;
-      // Plane (2 + t, 4 + u): D(t, u, 0), D(t, u, 1), D(t, u, t'), D(t, u, u').
-      if (!v.Add(PlaneVerdict(T[0][t][u], T[1][t][u], st * B[static_cast<size_t>(4 + u)],
-                              su * C[static_cast<size_t>(2 + t)])))
-        return Fast::kNo;
-    }
-  }
+  if (!VisitPairPlanes(A, B, C, T, [&](double d0, double d1, double d2, double d3) {
+        return v.Add(PlaneVerdict(d0, d1, d2, d3));
+      }))
+    return Fast::kNo;
   return v.unsure ? Fast::kUnsure : Fast::kYes;
 }
 
@@ -307,6 +320,145 @@ bool FcEvaluator::Reference(int i, int j, int k) const {
   const Sample& b = samples_[static_cast<size_t>(j)];
   const Sample& c = samples_[static_cast<size_t>(k)];
   return PositivelySpanR3({v(a.wr), v(a.wl), v(b.wr), v(b.wl), v(c.wr), v(c.wl)});
+}
+
+namespace {
+
+// A closed interval of reals. Rounding is not directed: the bounds are used
+// with the 1e-11 margin of the fast test, far above the rounding of O(1)
+// values.
+struct Iv {
+  double lo = 0.0, hi = 0.0;
+};
+inline Iv operator+(Iv a, Iv b) { return {a.lo + b.lo, a.hi + b.hi}; }
+inline Iv operator-(Iv a, Iv b) { return {a.lo - b.hi, a.hi - b.lo}; }
+inline Iv operator-(Iv a) { return {-a.hi, -a.lo}; }
+inline Iv operator*(double s, Iv a) { return s >= 0 ? Iv{s * a.lo, s * a.hi} : Iv{s * a.hi, s * a.lo}; }
+inline Iv operator*(Iv a, Iv b) {
+  const double p0 = a.lo * b.lo, p1 = a.lo * b.hi, p2 = a.hi * b.lo, p3 = a.hi * b.hi;
+  return {std::min(std::min(p0, p1), std::min(p2, p3)), std::max(std::max(p0, p1), std::max(p2, p3))};
+}
+using Iv3 = std::array<Iv, 3>;
+inline Iv Dot(const Iv3& a, const Iv3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline Iv3 Cross(const Iv3& a, const Iv3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+// Coordinate intervals of the wrenches and apex normals of a run of samples.
+struct RunBox {
+  Iv3 wr, wl, apex;
+};
+
+RunBox BoxOfRun(const FcEvaluator& fc, const CyclicInterval& run) {
+  RunBox b;
+  const int n = fc.size();
+  auto init = [](Iv3& box, const std::array<double, 3>& v) {
+    for (int c = 0; c < 3; ++c) box[static_cast<size_t>(c)] = {v[static_cast<size_t>(c)], v[static_cast<size_t>(c)]};
+  };
+  auto grow = [](Iv3& box, const std::array<double, 3>& v) {
+    for (int c = 0; c < 3; ++c) {
+      box[static_cast<size_t>(c)].lo = std::min(box[static_cast<size_t>(c)].lo, v[static_cast<size_t>(c)]);
+      box[static_cast<size_t>(c)].hi = std::max(box[static_cast<size_t>(c)].hi, v[static_cast<size_t>(c)]);
+    }
+  };
+  const FcEvaluator::Sample& s0 = fc.sample(run.first);
+  init(b.wr, s0.wr);
+  init(b.wl, s0.wl);
+  init(b.apex, s0.apex);
+  for (int x = 1; x < run.count; ++x) {
+    const FcEvaluator::Sample& s = fc.sample(run.at(x, n));
+    grow(b.wr, s.wr);
+    grow(b.wl, s.wl);
+    grow(b.apex, s.apex);
+  }
+  return b;
+}
+
+// The 15 planes over a box: kYes when every plane surely has wrenches on
+// both sides, kNo when some plane surely has all on one side, else kUnsure.
+Fast BoundBox(const RunBox& a, const RunBox& b, const RunBox& c) {
+  const Iv3* w[6] = {&a.wr, &a.wl, &b.wr, &b.wl, &c.wr, &c.wl};
+  bool unsure = false, refuted = false;
+  auto judge = [&](Iv d0, Iv d1, Iv d2, Iv d3) {
+    const Iv d[4] = {d0, d1, d2, d3};
+    bool pos = false, neg = false, all_pos = true, all_neg = true;
+    for (const Iv& x : d) {
+      pos |= x.lo > kFastTol;
+      neg |= x.hi < -kFastTol;
+      all_pos &= x.lo > kFastTol;
+      all_neg &= x.hi < -kFastTol;
+    }
+    if (all_pos || all_neg) {
+      refuted = true;
+      return false;
+    }
+    unsure |= !(pos && neg);
+    return true;
+  };
+  std::array<Iv, 6> A{}, B{}, C{};
+  for (int z = 2; z < 6; ++z) A[static_cast<size_t>(z)] = Dot(a.apex, *w[z]);
+  for (int z : {0, 1, 4, 5}) B[static_cast<size_t>(z)] = Dot(b.apex, *w[z]);
+  for (int z = 0; z < 4; ++z) C[static_cast<size_t>(z)] = Dot(c.apex, *w[z]);
+  if (!judge(A[2], A[3], A[4], A[5]) || !judge(B[0], B[1], B[4], B[5]) || !judge(C[0], C[1], C[2], C[3]))
+    return Fast::kNo;
+  Iv T[2][2][2];
+  for (int s = 0; s < 2; ++s) {
+    for (int t = 0; t < 2; ++t) {
+      const Iv3 x = Cross(*w[s], *w[2 + t]);
+      T[s][t][0] = Dot(x, c.wr);
+      T[s][t][1] = Dot(x, c.wl);
+    }
+  }
+  VisitPairPlanes(A, B, C, T, judge);
+  if (refuted) return Fast::kNo;
+  return unsure ? Fast::kUnsure : Fast::kYes;
+}
+
+CyclicInterval Half(const CyclicInterval& run, int part, int n) {
+  const int first_count = run.count / 2;
+  if (part == 0) return {run.first, first_count};
+  return {(run.first + first_count) % n, run.count - first_count};
+}
+
+// Depth first over sub-boxes; false at the first box with a failing triple.
+bool CertifyBoxRec(const FcEvaluator& fc, const CyclicInterval& I, const CyclicInterval& J, const CyclicInterval& K,
+                   BoxCertificate& out) {
+  const int n = fc.size();
+  const long long volume = static_cast<long long>(I.count) * J.count * K.count;
+  if (volume <= 8) {
+    for (int a = 0; a < I.count; ++a)
+      for (int b = 0; b < J.count; ++b)
+        for (int c = 0; c < K.count; ++c) {
+          ++out.exact_tests;
+          if (!fc(I.at(a, n), J.at(b, n), K.at(c, n))) return false;
+          ++out.certified_triples;
+        }
+    return true;
+  }
+  ++out.boxes;
+  const Fast f = BoundBox(BoxOfRun(fc, I), BoxOfRun(fc, J), BoxOfRun(fc, K));
+  if (f == Fast::kNo) return false;
+  if (f == Fast::kYes) {
+    out.certified_triples += volume;
+    return true;
+  }
+  if (I.count >= J.count && I.count >= K.count) {
+    return CertifyBoxRec(fc, Half(I, 0, n), J, K, out) && CertifyBoxRec(fc, Half(I, 1, n), J, K, out);
+  }
+  if (J.count >= K.count) {
+    return CertifyBoxRec(fc, I, Half(J, 0, n), K, out) && CertifyBoxRec(fc, I, Half(J, 1, n), K, out);
+  }
+  return CertifyBoxRec(fc, I, J, Half(K, 0, n), out) && CertifyBoxRec(fc, I, J, Half(K, 1, n), out);
+}
+
+}  // namespace
+
+BoxCertificate CertifyBox(const FcEvaluator& fc, const CyclicInterval& I, const CyclicInterval& J,
+                          const CyclicInterval& K) {
+  BoxCertificate out;
+  if (I.count <= 0 || J.count <= 0 || K.count <= 0) return out;
+  out.all_force_closure = CertifyBoxRec(fc, I, J, K, out);
+  return out;
 }
 
 bool IsForceClosure(const Object& object, double mu, int i, int j, int k) {

@@ -49,6 +49,33 @@ int MinRegion(const CyclicInterval& I, const CyclicInterval& J, const CyclicInte
   return std::min({I.count, J.count, K.count});
 }
 
+// The regions must be disjoint: a shared sample would be two fingers at one place.
+bool Disjoint(const Grasp& g, int n) {
+  for (int a = 0; a < g.I.count; ++a) {
+    const int i = g.I.at(a, n);
+    if (g.J.contains(i, n) || g.K.contains(i, n)) return false;
+  }
+  for (int b = 0; b < g.J.count; ++b) {
+    if (g.K.contains(g.J.at(b, n), n)) return false;
+  }
+  return true;
+}
+
+bool CertifyByBoxes(const FcEvaluator& fc, Grasp& grasp) {
+  grasp.verified = false;
+  grasp.checked_triples = 0;
+  grasp.exact_tests = 0;
+  if (grasp.I.count == 0 || grasp.J.count == 0 || grasp.K.count == 0) return false;
+  if (!Disjoint(grasp, fc.size())) return false;
+  const BoxCertificate cert = CertifyBox(fc, grasp.I, grasp.J, grasp.K);
+  grasp.checked_triples = cert.certified_triples;
+  grasp.exact_tests = cert.exact_tests;
+  grasp.verified = cert.all_force_closure;
+  return grasp.verified;
+}
+
+Grasp Grow(const FcEvaluator& fc, const Partition& partition, int cell_index);
+
 }  // namespace
 
 CyclicInterval FindThirdRegion(const Object& object, double mu, const CyclicInterval& I, const CyclicInterval& J) {
@@ -56,8 +83,13 @@ CyclicInterval FindThirdRegion(const Object& object, double mu, const CyclicInte
 }
 
 Grasp GrowRegions(const Object& object, double mu, const Partition& partition, int cell_index) {
-  const FcEvaluator fc(object, mu);
-  const int n = object.size();
+  return Grow(FcEvaluator(object, mu), partition, cell_index);
+}
+
+namespace {
+
+Grasp Grow(const FcEvaluator& fc, const Partition& partition, int cell_index) {
+  const int n = fc.size();
   const Cell& cell = partition.cells.at(static_cast<size_t>(cell_index));
   const bool diagonal = cell.i == cell.j;
   Grasp g;
@@ -127,30 +159,31 @@ Grasp GrowRegions(const Object& object, double mu, const Partition& partition, i
   return g;
 }
 
+}  // namespace
+
 bool CertifyGrasp(const Object& object, double mu, Grasp& grasp) {
   const FcEvaluator fc(object, mu);
   const int n = object.size();
   grasp.verified = false;
   grasp.checked_triples = 0;
+  grasp.exact_tests = 0;
   if (grasp.I.count == 0 || grasp.J.count == 0 || grasp.K.count == 0) return false;
-  // The regions must be disjoint: a shared sample would be two fingers at one place.
-  for (int a = 0; a < grasp.I.count; ++a) {
-    const int i = grasp.I.at(a, n);
-    if (grasp.J.contains(i, n) || grasp.K.contains(i, n)) return false;
-  }
-  for (int b = 0; b < grasp.J.count; ++b) {
-    if (grasp.K.contains(grasp.J.at(b, n), n)) return false;
-  }
+  if (!Disjoint(grasp, n)) return false;
   for (int a = 0; a < grasp.I.count; ++a) {
     for (int b = 0; b < grasp.J.count; ++b) {
       for (int c = 0; c < grasp.K.count; ++c) {
         ++grasp.checked_triples;
+        ++grasp.exact_tests;
         if (!fc(grasp.I.at(a, n), grasp.J.at(b, n), grasp.K.at(c, n))) return false;
       }
     }
   }
   grasp.verified = true;
   return true;
+}
+
+bool CertifyGraspByBoxes(const Object& object, double mu, Grasp& grasp) {
+  return CertifyByBoxes(FcEvaluator(object, mu), grasp);
 }
 
 std::vector<Grasp> FindIndependentRegions(const Object& object, double mu, const Partition& partition,
@@ -172,10 +205,11 @@ std::vector<Grasp> FindIndependentRegions(const Object& object, double mu, const
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return shortest_edge(a) > shortest_edge(b); });
   if (static_cast<int>(order.size()) > options.max_cells) order.resize(static_cast<size_t>(options.max_cells));
 
+  const FcEvaluator fc(object, mu);
   std::vector<Grasp> grasps;
   for (int x : order) {
-    Grasp g = GrowRegions(object, mu, partition, x);
-    if (!CertifyGrasp(object, mu, g)) continue;
+    Grasp g = Grow(fc, partition, x);
+    if (!CertifyByBoxes(fc, g)) continue;
     // The same three regions can grow from two cells: keep the first.
     auto key = [n](const Grasp& h) {
       std::array<std::pair<int, int>, 3> k{{{h.I.first, h.I.count}, {h.J.first, h.J.count}, {h.K.first, h.K.count}}};

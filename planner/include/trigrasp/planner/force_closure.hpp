@@ -3,6 +3,7 @@
 /// Force closure of three frictional point contacts (Coulomb friction,
 /// paper Section II-C), by two independent tests.
 
+#include "trigrasp/planner/interval.hpp"
 #include "trigrasp/planner/object.hpp"
 
 #include <Eigen/Core>
@@ -96,6 +97,31 @@ class FcEvaluator {
   std::vector<Sample> samples_;
   double gap_limit_ = 0.0;  // pi + 2 phi
 };
+
+/// What CertifyBox found.
+struct BoxCertificate {
+  bool all_force_closure = false;  ///< Every triple of I x J x K is force closure.
+  long long certified_triples = 0; ///< Triples proven (all of them when all_force_closure).
+  long long exact_tests = 0;       ///< Single triples given to the exact test.
+  long long boxes = 0;             ///< Sub-boxes bounded by interval arithmetic.
+};
+
+/// Whether fc(i, j, k) holds for every i in I, j in J, k in K (0-based runs
+/// of the evaluator's samples), without testing every triple: the wrenches
+/// of each run are enclosed in coordinate intervals, and the 20
+/// determinants behind the 15 planes (see FcEvaluator) are bounded by
+/// interval arithmetic. A box is proven when every plane has one
+/// determinant surely above 1e-11 and one surely below -1e-11 (so every
+/// triple in it passes Reference(), hence operator()), refuted when some
+/// plane has all four on one side, and otherwise split in half along its
+/// longest run; boxes of at most 8 triples go to operator(). Sound: it
+/// returns all_force_closure exactly when every triple passes operator()
+/// (the exhaustive check is its oracle in the tests). Costs about the
+/// number of boxes times the run lengths; robust grasps take few boxes,
+/// grasps at the edge of the force-closure space split down to the triples
+/// near it. Empty runs give all_force_closure = false.
+BoxCertificate CertifyBox(const FcEvaluator& fc, const CyclicInterval& I, const CyclicInterval& J,
+                          const CyclicInterval& K);
 
 /// The core of the exact test: whether six wrenches positively span R^3.
 bool PositivelySpanR3(const std::array<Eigen::Vector3d, 6>& w);

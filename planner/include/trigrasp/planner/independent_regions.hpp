@@ -23,6 +23,9 @@ struct Grasp {
   int cell_c = 0;          ///< C of that cell.
   bool verified = false;   ///< Exhaustive certification passed.
   long long checked_triples = 0;  ///< Triples the certification tested.
+  long long exact_tests = 0;      ///< Of those, given one by one to the exact test
+                                  ///< (all of them for CertifyGrasp; CertifyGraspByBoxes
+                                  ///< proves the rest in boxes).
 };
 
 /// Options of FindIndependentRegions.
@@ -48,8 +51,14 @@ Grasp GrowRegions(const Object& object, double mu, const Partition& partition, i
 /// checked_triples and returns verified.
 bool CertifyGrasp(const Object& object, double mu, Grasp& grasp);
 
+/// The same verdict as CertifyGrasp (its oracle in the tests), through
+/// CertifyBox: sets verified, checked_triples (the triples proven: all
+/// |I| x |J| x |K| when verified) and exact_tests (far fewer than
+/// checked_triples on robust grasps), and returns verified.
+bool CertifyGraspByBoxes(const Object& object, double mu, Grasp& grasp);
+
 /// Applies Algorithm 2 to up to max_cells cells of maximum C, longest
-/// shortest edge first, certifies every result and returns the verified ones
+/// shortest edge first, certifies every result (CertifyGraspByBoxes) and returns the verified ones
 /// ranked by min_region, then total length. May return fewer than max_grasps (none when no cell has C > 0).
 std::vector<Grasp> FindIndependentRegions(const Object& object, double mu,
                                           const Partition& partition,
