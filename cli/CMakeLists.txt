@@ -5,6 +5,9 @@ add_executable(trigrasp
   main.cpp
   cmd_plan.cpp
   cmd_fcspace.cpp
+  cmd_generate.cpp
+  cmd_import.cpp
+  cmd_quality.cpp
 )
 target_include_directories(trigrasp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(trigrasp PRIVATE trigrasp::planner CLI11::CLI11 nlohmann_json::nlohmann_json trigrasp_options)
+target_link_libraries(trigrasp PRIVATE trigrasp::planner trigrasp::silhouette CLI11::CLI11 nlohmann_json::nlohmann_json trigrasp_options)

@@ -10,5 +10,8 @@ namespace trigrasp::cli {
 
 void RegisterPlan(CLI::App& app);
 void RegisterFcSpace(CLI::App& app);
+void RegisterGenerateObjects(CLI::App& app);
+void RegisterImportSilhouette(CLI::App& app);
+void RegisterQuality(CLI::App& app);
 
 }  // namespace trigrasp::cli

@@ -10,7 +10,10 @@ add_library(trigrasp_planner
   src/shapes.cpp
   src/atomic_file.cpp
   src/interval.cpp
+  src/generators.cpp
+  src/partition_quality.cpp
 )
 add_library(trigrasp::planner ALIAS trigrasp_planner)
 target_include_directories(trigrasp_planner PUBLIC include)
 target_link_libraries(trigrasp_planner PUBLIC Eigen3::Eigen PRIVATE trigrasp_options)
+add_subdirectory(silhouette)

@@ -11,6 +11,12 @@ endfunction()
 
 trigrasp_add_test(test_force_closure)
 trigrasp_add_test(test_partition)
+trigrasp_add_test(test_generators)
+trigrasp_add_test(test_partition_quality)
+# Silhouette import: reads the MPEG-7 PNGs beside the checkout when present.
+find_package(ZLIB REQUIRED)
+trigrasp_add_test(test_silhouette)
+target_link_libraries(test_silhouette PRIVATE trigrasp::silhouette ZLIB::ZLIB)
 if(TRIGRASP_WITH_BULLET)
   trigrasp_add_test(test_bullet_world)
   target_link_libraries(test_bullet_world PRIVATE trigrasp::sim_bullet)

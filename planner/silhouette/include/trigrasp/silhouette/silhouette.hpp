@@ -1,0 +1,56 @@
+#pragma once
+/// @file silhouette.hpp
+/// Objects from binary silhouettes (white object on black, such as the
+/// MPEG-7 CE-Shape-1 images): threshold, keep the largest component, fill
+/// its holes, trace its outer boundary with sub-pixel accuracy and resample
+/// it uniformly by arc length.
+
+#include "trigrasp/planner/object.hpp"
+#include "trigrasp/silhouette/png.hpp"
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace trigrasp {
+
+/// Options of TraceSilhouette and ImportSilhouette.
+struct SilhouetteOptions {
+  int points = 200;      ///< Samples of the imported object (>= 6).
+  int threshold = 128;   ///< A pixel is object when its grey level is >= this (1..255).
+  double sigma = 1.0;    ///< Gaussian blur (pixels) before contouring; 0 contours the raw mask.
+};
+
+/// The traced outer boundary of a silhouette and pixel measures of the
+/// object it came from. Coordinates are pixel units with y flipped to grow
+/// upward: a pixel (px, py) of an image of height H has its centre at
+/// (px + 0.5, H - py - 0.5). Invariant: contour runs counter-clockwise and
+/// does not cross itself.
+struct Silhouette {
+  std::vector<Eigen::Vector2d> contour;  ///< Dense boundary (marching squares), counter-clockwise.
+  long long pixels = 0;                  ///< Pixels of the largest component with its holes filled.
+  long long holes_filled = 0;            ///< Background pixels inside it that were filled.
+  long long boundary_pixels = 0;         ///< Object pixels with a 4-neighbour outside.
+  long long crack_edges = 0;             ///< Pixel edges between the object and the outside.
+  int components = 0;                    ///< 8-connected object components found.
+};
+
+/// Thresholds the image, keeps the largest 8-connected component, fills its
+/// holes, blurs the mask with a Gaussian of @p options.sigma and traces the
+/// 0.5 level with marching squares (saddles resolved by the cell average);
+/// the contour of largest area is the outer boundary, rotated to start at
+/// its rightmost point. Throws InputError naming @p source when no pixel
+/// reaches the threshold or an option is out of range.
+Silhouette TraceSilhouette(const GreyImage& image, const SilhouetteOptions& options, const std::string& source);
+
+/// The object of a silhouette: TraceSilhouette, then options.points samples
+/// equally spaced in arc length along the contour (ResamplePolygon), with
+/// normals estimated by MakeObject from the samples (perpendicular to the
+/// central-difference chord; the blur has already smoothed the pixel
+/// staircase). Throws InputError for an unreadable or unsupported PNG, bad
+/// options, or a resampled boundary MakeObject rejects (too few points to
+/// keep a narrow gap open, for instance).
+Object ImportSilhouette(const std::string& png_path, const SilhouetteOptions& options);
+
+}  // namespace trigrasp

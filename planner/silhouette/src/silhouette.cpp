@@ -1,0 +1,303 @@
+#include "trigrasp/silhouette/silhouette.hpp"
+
+#include "trigrasp/planner/generators.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace trigrasp {
+namespace {
+
+constexpr double kLevel = 0.5;
+
+struct Segment {
+  long long from = 0;  // edge id where it starts
+  long long to = 0;    // edge id where it ends
+};
+
+// The scalar field on a padded grid and its marching-squares contours.
+class Contourer {
+ public:
+  Contourer(std::vector<double> f, int width, int height) : f_(std::move(f)), w_(width), h_(height) {}
+
+  std::vector<std::vector<Eigen::Vector2d>> Loops() const {
+    std::vector<Segment> segments;
+    for (int y = 0; y + 1 < h_; ++y) {
+      for (int x = 0; x + 1 < w_; ++x) CellSegments(x, y, segments);
+    }
+    std::unordered_map<long long, size_t> starting;
+    starting.reserve(segments.size() * 2);
+    for (size_t s = 0; s < segments.size(); ++s) starting.emplace(segments[s].from, s);
+    std::vector<bool> used(segments.size(), false);
+    std::vector<std::vector<Eigen::Vector2d>> loops;
+    for (size_t s0 = 0; s0 < segments.size(); ++s0) {
+      if (used[s0]) continue;
+      std::vector<Eigen::Vector2d> loop;
+      size_t s = s0;
+      while (!used[s]) {
+        used[s] = true;
+        loop.push_back(Crossing(segments[s].from));
+        const auto next = starting.find(segments[s].to);
+        if (next == starting.end()) throw std::logic_error("marching squares: open contour");
+        s = next->second;
+      }
+      if (s != s0) throw std::logic_error("marching squares: contours merge");
+      loops.push_back(std::move(loop));
+    }
+    return loops;
+  }
+
+ private:
+  double At(int x, int y) const { return f_[static_cast<size_t>(y) * w_ + x]; }
+  long long HorizontalEdge(int x, int y) const { return 2LL * (static_cast<long long>(y) * w_ + x); }
+  long long VerticalEdge(int x, int y) const { return 2LL * (static_cast<long long>(y) * w_ + x) + 1; }
+
+  // Where the level crosses an edge, interpolated linearly from its
+  // canonical first end, so both cells sharing the edge agree bit for bit.
+  Eigen::Vector2d Crossing(long long id) const {
+    const long long node = id / 2;
+    const int x = static_cast<int>(node % w_), y = static_cast<int>(node / w_);
+    const bool vertical = id % 2 == 1;
+    const double fa = At(x, y), fb = vertical ? At(x, y + 1) : At(x + 1, y);
+    const double t = std::clamp((kLevel - fa) / (fb - fa), 1e-9, 1.0 - 1e-9);
+    return vertical ? Eigen::Vector2d(x, y + t) : Eigen::Vector2d(x + t, y);
+  }
+
+  void CellSegments(int x, int y, std::vector<Segment>& out) const {
+    // Corners in cyclic order; edge k joins corner k and corner k + 1.
+    const std::array<Eigen::Vector2d, 4> corner = {Eigen::Vector2d(x, y), Eigen::Vector2d(x + 1, y),
+                                                   Eigen::Vector2d(x + 1, y + 1), Eigen::Vector2d(x, y + 1)};
+    const std::array<double, 4> v = {At(x, y), At(x + 1, y), At(x + 1, y + 1), At(x, y + 1)};
+    const std::array<long long, 4> edge = {HorizontalEdge(x, y), VerticalEdge(x + 1, y), HorizontalEdge(x, y + 1),
+                                           VerticalEdge(x, y)};
+    std::array<bool, 4> in{};
+    int inside = 0;
+    for (int k = 0; k < 4; ++k) {
+      in[static_cast<size_t>(k)] = v[static_cast<size_t>(k)] > kLevel;
+      inside += in[static_cast<size_t>(k)];
+    }
+    if (inside == 0 || inside == 4) return;
+    auto emit = [&](int ea, int eb) {
+      Segment s{edge[static_cast<size_t>(ea)], edge[static_cast<size_t>(eb)]};
+      // Orient so the inside lies to the right (in image coordinates, y
+      // down): after flipping y the contour runs counter-clockwise.
+      const Eigen::Vector2d a = Crossing(s.from), b = Crossing(s.to);
+      const Eigen::Vector2d p_in = in[static_cast<size_t>(ea)] ? corner[static_cast<size_t>(ea)]
+                                                               : corner[static_cast<size_t>((ea + 1) % 4)];
+      const Eigen::Vector2d d = b - a, r = p_in - a;
+      if (d.x() * r.y() - d.y() * r.x() > 0) std::swap(s.from, s.to);
+      out.push_back(s);
+    };
+    const bool saddle = inside == 2 && in[0] == in[2];
+    if (saddle) {
+      // Resolve by the cell average: cut off the corners whose state differs
+      // from the centre's.
+      const bool centre_in = 0.25 * (v[0] + v[1] + v[2] + v[3]) > kLevel;
+      for (int k = 0; k < 4; ++k) {
+        if (in[static_cast<size_t>(k)] != centre_in) emit((k + 3) % 4, k);
+      }
+      return;
+    }
+    int crossing[2] = {0, 0}, count = 0;
+    for (int k = 0; k < 4; ++k) {
+      if (in[static_cast<size_t>(k)] != in[static_cast<size_t>((k + 1) % 4)]) crossing[count++] = k;
+    }
+    emit(crossing[0], crossing[1]);
+  }
+
+  std::vector<double> f_;
+  int w_ = 0;
+  int h_ = 0;
+};
+
+std::vector<double> GaussianKernel(double sigma) {
+  const int radius = static_cast<int>(std::ceil(3.0 * sigma));
+  std::vector<double> k(static_cast<size_t>(2 * radius + 1));
+  double sum = 0.0;
+  for (int i = -radius; i <= radius; ++i) {
+    k[static_cast<size_t>(i + radius)] = std::exp(-0.5 * i * i / (sigma * sigma));
+    sum += k[static_cast<size_t>(i + radius)];
+  }
+  for (double& w : k) w /= sum;
+  return k;
+}
+
+void Blur(std::vector<double>& f, int w, int h, double sigma) {
+  const std::vector<double> k = GaussianKernel(sigma);
+  const int r = static_cast<int>(k.size() / 2);
+  std::vector<double> tmp(f.size(), 0.0);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      double s = 0.0;
+      for (int d = -r; d <= r; ++d) {
+        const int xx = x + d;
+        if (xx >= 0 && xx < w) s += k[static_cast<size_t>(d + r)] * f[static_cast<size_t>(y) * w + xx];
+      }
+      tmp[static_cast<size_t>(y) * w + x] = s;
+    }
+  }
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      double s = 0.0;
+      for (int d = -r; d <= r; ++d) {
+        const int yy = y + d;
+        if (yy >= 0 && yy < h) s += k[static_cast<size_t>(d + r)] * tmp[static_cast<size_t>(yy) * w + x];
+      }
+      f[static_cast<size_t>(y) * w + x] = s;
+    }
+  }
+}
+
+}  // namespace
+
+Silhouette TraceSilhouette(const GreyImage& image, const SilhouetteOptions& options, const std::string& source) {
+  if (options.threshold < 1 || options.threshold > 255) {
+    throw InputError(source + ": threshold must be in 1..255, got " + std::to_string(options.threshold));
+  }
+  if (!std::isfinite(options.sigma) || options.sigma < 0 || options.sigma > 20) {
+    std::ostringstream m;
+    m << source << ": blur sigma must be in [0, 20] pixels, got " << options.sigma;
+    throw InputError(m.str());
+  }
+  const int w = image.width, h = image.height;
+  if (w <= 0 || h <= 0 || image.pixels.size() != static_cast<size_t>(w) * h) {
+    throw InputError(source + ": empty or inconsistent image");
+  }
+  // 8-connected components of the thresholded image; keep the largest.
+  const size_t npix = static_cast<size_t>(w) * h;
+  std::vector<int> label(npix, 0);
+  std::vector<size_t> stack;
+  int components = 0, best = 0;
+  long long best_size = 0;
+  for (size_t p0 = 0; p0 < npix; ++p0) {
+    if (label[p0] != 0 || image.pixels[p0] < options.threshold) continue;
+    ++components;
+    long long size = 0;
+    label[p0] = components;
+    stack.assign(1, p0);
+    while (!stack.empty()) {
+      const size_t p = stack.back();
+      stack.pop_back();
+      ++size;
+      const int x = static_cast<int>(p % w), y = static_cast<int>(p / w);
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int xx = x + dx, yy = y + dy;
+          if (xx < 0 || yy < 0 || xx >= w || yy >= h) continue;
+          const size_t q = static_cast<size_t>(yy) * w + xx;
+          if (label[q] == 0 && image.pixels[q] >= options.threshold) {
+            label[q] = components;
+            stack.push_back(q);
+          }
+        }
+      }
+    }
+    if (size > best_size) {
+      best_size = size;
+      best = components;
+    }
+  }
+  if (components == 0) {
+    throw InputError(source + ": no pixel reaches the threshold " + std::to_string(options.threshold) +
+                     " (expected a light object on a dark background)");
+  }
+  // Fill holes: the outside is the background 4-connected to the border of
+  // an image padded by one pixel.
+  const int pw = w + 2, ph = h + 2;
+  std::vector<std::uint8_t> solid(static_cast<size_t>(pw) * ph, 0), outside(solid.size(), 0);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) solid[static_cast<size_t>(y + 1) * pw + x + 1] = label[static_cast<size_t>(y) * w + x] == best;
+  }
+  stack.assign(1, 0);
+  outside[0] = 1;
+  while (!stack.empty()) {
+    const size_t p = stack.back();
+    stack.pop_back();
+    const int x = static_cast<int>(p % pw), y = static_cast<int>(p / pw);
+    const std::array<std::array<int, 2>, 4> nb = {{{x - 1, y}, {x + 1, y}, {x, y - 1}, {x, y + 1}}};
+    for (const auto& c : nb) {
+      if (c[0] < 0 || c[1] < 0 || c[0] >= pw || c[1] >= ph) continue;
+      const size_t q = static_cast<size_t>(c[1]) * pw + c[0];
+      if (!outside[q] && !solid[q]) {
+        outside[q] = 1;
+        stack.push_back(q);
+      }
+    }
+  }
+  Silhouette result;
+  result.components = components;
+  for (int y = 1; y <= h; ++y) {
+    for (int x = 1; x <= w; ++x) {
+      const size_t p = static_cast<size_t>(y) * pw + x;
+      if (outside[p]) continue;
+      ++result.pixels;
+      int open = 0;
+      for (size_t q : {p - 1, p + 1, p - pw, p + pw}) open += outside[q];
+      result.crack_edges += open;
+      if (open > 0) ++result.boundary_pixels;
+    }
+  }
+  result.holes_filled = result.pixels - best_size;
+
+  // Contour the (blurred) filled mask at level 0.5 on a grid of pixel centres.
+  const int pad = static_cast<int>(std::ceil(3.0 * options.sigma)) + 2;
+  const int gw = w + 2 * pad, gh = h + 2 * pad;
+  std::vector<double> field(static_cast<size_t>(gw) * gh, 0.0);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      field[static_cast<size_t>(y + pad) * gw + x + pad] = outside[static_cast<size_t>(y + 1) * pw + x + 1] ? 0.0 : 1.0;
+    }
+  }
+  if (options.sigma > 0) Blur(field, gw, gh, options.sigma);
+  const auto loops = Contourer(std::move(field), gw, gh).Loops();
+  double best_area = 0.0;
+  std::vector<Eigen::Vector2d> contour;
+  for (const auto& loop : loops) {
+    std::vector<Eigen::Vector2d> pts;
+    pts.reserve(loop.size());
+    for (const auto& g : loop) {
+      const Eigen::Vector2d p(g.x() - pad + 0.5, h - (g.y() - pad + 0.5));
+      if (pts.empty() || (p - pts.back()).norm() > 1e-9) pts.push_back(p);
+    }
+    while (pts.size() > 1 && (pts.front() - pts.back()).norm() <= 1e-9) pts.pop_back();
+    if (pts.size() < 3) continue;
+    const double area = std::abs(SignedArea(pts));
+    if (area > best_area) {
+      best_area = area;
+      contour = std::move(pts);
+    }
+  }
+  if (contour.empty()) throw InputError(source + ": the object is too thin to trace at blur sigma " + std::to_string(options.sigma));
+  if (SignedArea(contour) < 0) std::reverse(contour.begin(), contour.end());
+  // Start at the rightmost point (the lowest of equals), as the ellipse of
+  // Example 1 starts at (a, 0).
+  const auto start = std::min_element(contour.begin(), contour.end(), [](const auto& a, const auto& b) {
+    return a.x() > b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  std::rotate(contour.begin(), start, contour.end());
+  result.contour = std::move(contour);
+  return result;
+}
+
+Object ImportSilhouette(const std::string& png_path, const SilhouetteOptions& options) {
+  if (options.points < 6) {
+    throw InputError(png_path + ": need at least 6 points, got " + std::to_string(options.points));
+  }
+  const GreyImage image = ReadPng(png_path);
+  const Silhouette s = TraceSilhouette(image, options, png_path);
+  if (static_cast<int>(s.contour.size()) < options.points) {
+    std::ostringstream m;
+    m << png_path << ": the traced boundary has " << s.contour.size() << " points, fewer than the "
+      << options.points << " requested";
+    throw InputError(m.str());
+  }
+  return MakeObject(ResamplePolygon(s.contour, options.points), std::nullopt,
+                    std::filesystem::path(png_path).stem().string());
+}
+
+}  // namespace trigrasp
