@@ -3,8 +3,15 @@ find_package(benchmark REQUIRED)
 
 add_executable(bench_planner bench_planner.cpp)
 target_link_libraries(bench_planner PRIVATE trigrasp::planner benchmark::benchmark trigrasp_options)
+target_compile_definitions(bench_planner PRIVATE TRIGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  TRIGRASP_BENCH_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE} -Wall -Wextra -Wpedantic -ffp-contract=off")
 
 # Engine throughput under the trial protocol (Bullet beside Box2D).
 add_executable(bench_bullet bench_bullet.cpp)
 target_link_libraries(bench_bullet PRIVATE trigrasp::sim_engines benchmark::benchmark trigrasp_options)
 target_compile_definitions(bench_bullet PRIVATE TRIGRASP_BENCH_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}")
+
+# Box2D trial-protocol throughput (issue 3).
+add_executable(bench_sim bench_sim.cpp)
+target_link_libraries(bench_sim PRIVATE trigrasp::sim_engines benchmark::benchmark trigrasp_options)
+target_compile_definitions(bench_sim PRIVATE TRIGRASP_BENCH_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}")

@@ -11,3 +11,7 @@ add_executable(trigrasp
 )
 target_include_directories(trigrasp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(trigrasp PRIVATE trigrasp::planner trigrasp::silhouette CLI11::CLI11 nlohmann_json::nlohmann_json trigrasp_options)
+# Scaling study (issue 6), with the build flags it reports.
+target_sources(trigrasp PRIVATE cmd_scaling.cpp)
+set_source_files_properties(cmd_scaling.cpp PROPERTIES COMPILE_DEFINITIONS
+  "TRIGRASP_BUILD_FLAGS=\"${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE} -Wall -Wextra -Wpedantic -ffp-contract=off\"")

@@ -10,6 +10,7 @@ namespace trigrasp::cli {
 
 void RegisterPlan(CLI::App& app);
 void RegisterFcSpace(CLI::App& app);
+void RegisterScaling(CLI::App& app);
 void RegisterGenerateObjects(CLI::App& app);
 void RegisterImportSilhouette(CLI::App& app);
 void RegisterQuality(CLI::App& app);

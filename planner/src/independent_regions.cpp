@@ -49,6 +49,36 @@ int MinRegion(const CyclicInterval& I, const CyclicInterval& J, const CyclicInte
   return std::min({I.count, J.count, K.count});
 }
 
+// The maximal cyclic runs of true entries.
+std::vector<CyclicInterval> TrueRuns(const std::vector<bool>& ok) {
+  const int n = static_cast<int>(ok.size());
+  std::vector<CyclicInterval> runs;
+  if (std::all_of(ok.begin(), ok.end(), [](bool b) { return b; })) return {CyclicInterval{0, n}};
+  for (int k = 0; k < n; ++k) {
+    if (!ok[static_cast<size_t>(k)] || ok[static_cast<size_t>(Wrap(k - 1, n))]) continue;
+    int count = 0;
+    while (ok[static_cast<size_t>((k + count) % n)]) ++count;
+    runs.push_back({k, count});
+  }
+  return runs;
+}
+
+// Clears ok[k] for the k of run whose triples (x, y, k), x in X, y in Y, are
+// not all force closure: the same result as testing every triple, found by
+// CertifyBox on the whole run and on halves only where it fails.
+void KeepClosing(const FcEvaluator& fc, const CyclicInterval& X, const CyclicInterval& Y, const CyclicInterval& run,
+                 std::vector<bool>& ok) {
+  if (run.count == 0 || CertifyBox(fc, X, Y, run).all_force_closure) return;
+  if (run.count == 1) {
+    ok[static_cast<size_t>(run.first)] = false;
+    return;
+  }
+  const int n = fc.size();
+  const int half = run.count / 2;
+  KeepClosing(fc, X, Y, {run.first, half}, ok);
+  KeepClosing(fc, X, Y, {(run.first + half) % n, run.count - half}, ok);
+}
+
 // The regions must be disjoint: a shared sample would be two fingers at one place.
 bool Disjoint(const Grasp& g, int n) {
   for (int a = 0; a < g.I.count; ++a) {
@@ -126,16 +156,7 @@ Grasp Grow(const FcEvaluator& fc, const Partition& partition, int cell_index) {
       ++grown.count;
       Candidate cand{grow_i ? grown : g.I, grow_i ? g.J : grown, {}, ok};
       cand.ok[static_cast<size_t>(x)] = false;
-      for (int k = 0; k < n; ++k) {
-        if (!cand.ok[static_cast<size_t>(k)]) continue;
-        for (int b = 0; b < other.count; ++b) {
-          const int y = other.at(b, n);
-          if (!fc(x, y, k)) {
-            cand.ok[static_cast<size_t>(k)] = false;
-            break;
-          }
-        }
-      }
+      for (const CyclicInterval& run : TrueRuns(cand.ok)) KeepClosing(fc, {x, 1}, other, run, cand.ok);
       cand.K = LongestRun(cand.ok);
       candidates.push_back(std::move(cand));
     }

@@ -1,0 +1,406 @@
+/// `trigrasp scaling`: the scaling study of issue 6. Times reading an object
+/// file, T_pn (ComputePartition), the whole plan (T_pn + Algorithm 2 with
+/// certification) and brute force (every triple, ComputeFcSpace) against N
+/// on ellipses and on an irregular concave object, fits the exponent of each
+/// stage (least squares on log-log), and writes scaling.md, scaling.csv,
+/// scaling.json and scaling.svg with the compiler, flags and CPU beside them.
+
+#include "commands.hpp"
+
+#include "trigrasp/planner/atomic_file.hpp"
+#include "trigrasp/planner/fc_space.hpp"
+#include "trigrasp/planner/independent_regions.hpp"
+#include "trigrasp/planner/object_io.hpp"
+#include "trigrasp/planner/partition.hpp"
+#include "trigrasp/planner/shapes.hpp"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#ifndef TRIGRASP_BUILD_FLAGS
+#define TRIGRASP_BUILD_FLAGS "unknown"
+#endif
+
+namespace trigrasp::cli {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+struct ScalingArgs {
+  std::string out_dir = "results/bench";
+  double mu = 0.3;
+  int max_n = 1'000'000;
+  int brute_max_n = 400;
+  double plan_budget_s = 20.0;  // skip plan at larger N once one run is predicted beyond this
+  double min_time_s = 0.2;      // repeat a measurement until this much CPU time is spent
+};
+
+// One timed stage at one size: the fastest of the repeats.
+struct Timing {
+  std::string object;
+  std::string stage;
+  int n = 0;
+  double cpu_s = 0.0;   // thread CPU time
+  double wall_s = 0.0;  // wall time of the same run
+  int repeats = 0;
+  std::string note;     // e.g. runs, cells, grasps
+};
+
+double ThreadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+double WallSeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// Runs f until min_time of CPU is spent (at least once, at most 50 times)
+// and keeps the fastest run.
+Timing Measure(const std::string& object, const std::string& stage, int n, double min_time,
+               const std::function<std::string()>& f) {
+  Timing t{object, stage, n, 1e300, 1e300, 0, ""};
+  double spent = 0.0;
+  while (t.repeats == 0 || (spent < min_time && t.repeats < 50)) {
+    const double c0 = ThreadCpuSeconds(), w0 = WallSeconds();
+    t.note = f();
+    const double c = ThreadCpuSeconds() - c0, w = WallSeconds() - w0;
+    t.cpu_s = std::min(t.cpu_s, c);
+    t.wall_s = std::min(t.wall_s, w);
+    spent += c;
+    ++t.repeats;
+  }
+  return t;
+}
+
+// The irregular object: a three-lobed radial curve with a fifth harmonic,
+// r(t) = 1 + 0.25 cos(3 t + 0.4) + 0.08 cos(5 t + 1.3), strongly concave,
+// sampled uniformly in t, normals estimated from the points by MakeObject.
+Object MakeIrregular(int n) {
+  std::vector<Eigen::Vector2d> pts;
+  pts.reserve(static_cast<size_t>(n));
+  for (int k = 0; k < n; ++k) {
+    const double t = 2 * kPi * k / n;
+    const double r = 1.0 + 0.25 * std::cos(3 * t + 0.4) + 0.08 * std::cos(5 * t + 1.3);
+    pts.emplace_back(r * std::cos(t), 1.2 * r * std::sin(t));
+  }
+  return MakeObject(std::move(pts), std::nullopt, "irregular");
+}
+
+std::string CpuModel() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  int cores = 0;
+  std::string model = "unknown";
+  while (std::getline(in, line)) {
+    if (line.rfind("model name", 0) == 0) {
+      ++cores;
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) model = line.substr(colon + 2);
+    }
+  }
+  return model + " (" + std::to_string(cores) + " logical CPUs)";
+}
+
+// Least-squares slope of log t against log N over the points above 50 us
+// (below that the timer and the cache dominate).
+struct Fit {
+  double exponent = std::nan("");
+  int points = 0;
+  int n_min = 0, n_max = 0;
+};
+
+Fit FitExponent(const std::vector<Timing>& all, const std::string& object, const std::string& stage) {
+  std::vector<std::pair<double, double>> xy;
+  Fit f;
+  for (const auto& t : all) {
+    if (t.object != object || t.stage != stage || t.cpu_s < 5e-5) continue;
+    xy.emplace_back(std::log(static_cast<double>(t.n)), std::log(t.cpu_s));
+    f.n_min = f.points == 0 ? t.n : std::min(f.n_min, t.n);
+    f.n_max = std::max(f.n_max, t.n);
+    ++f.points;
+  }
+  if (xy.size() < 2) return f;
+  double mx = 0, my = 0;
+  for (auto [x, y] : xy) mx += x, my += y;
+  mx /= static_cast<double>(xy.size());
+  my /= static_cast<double>(xy.size());
+  double sxx = 0, sxy = 0;
+  for (auto [x, y] : xy) sxx += (x - mx) * (x - mx), sxy += (x - mx) * (y - my);
+  if (sxx > 0) f.exponent = sxy / sxx;
+  return f;
+}
+
+std::string Fmt(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+// A log-log plot of CPU time against N, one polyline per (object, stage).
+std::string MakeSvg(const std::vector<Timing>& all, const std::vector<std::pair<std::string, std::string>>& series,
+                    const std::map<std::string, Fit>& fits) {
+  const double W = 880, H = 560, left = 80, right = 250, top = 40, bottom = 60;
+  double nmin = 1e300, nmax = 0, tmin = 1e300, tmax = 0;
+  for (const auto& t : all) {
+    nmin = std::min(nmin, static_cast<double>(t.n));
+    nmax = std::max(nmax, static_cast<double>(t.n));
+    tmin = std::min(tmin, std::max(t.cpu_s, 1e-7));
+    tmax = std::max(tmax, t.cpu_s);
+  }
+  const double lx0 = std::floor(std::log10(nmin)), lx1 = std::ceil(std::log10(nmax));
+  const double ly0 = std::floor(std::log10(tmin)), ly1 = std::ceil(std::log10(tmax));
+  auto X = [&](double n) { return left + (std::log10(n) - lx0) / (lx1 - lx0) * (W - left - right); };
+  auto Y = [&](double s) { return H - bottom - (std::log10(std::max(s, 1e-7)) - ly0) / (ly1 - ly0) * (H - top - bottom); };
+  std::ostringstream o;
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
+  o << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  o << "<text x=\"" << left << "\" y=\"24\" font-size=\"15\">trigrasp scaling: CPU time against N (log-log)</text>\n";
+  for (double e = lx0; e <= lx1; e += 1) {
+    const double x = X(std::pow(10, e));
+    o << "<line x1=\"" << x << "\" y1=\"" << top << "\" x2=\"" << x << "\" y2=\"" << H - bottom << "\" stroke=\"#ddd\"/>\n";
+    o << "<text x=\"" << x << "\" y=\"" << H - bottom + 18 << "\" text-anchor=\"middle\">1e" << e << "</text>\n";
+  }
+  for (double e = ly0; e <= ly1; e += 1) {
+    const double y = Y(std::pow(10, e));
+    o << "<line x1=\"" << left << "\" y1=\"" << y << "\" x2=\"" << W - right << "\" y2=\"" << y << "\" stroke=\"#ddd\"/>\n";
+    o << "<text x=\"" << left - 8 << "\" y=\"" << y + 4 << "\" text-anchor=\"end\">1e" << e << " s</text>\n";
+  }
+  o << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << W - left - right << "\" height=\"" << H - top - bottom
+    << "\" fill=\"none\" stroke=\"black\"/>\n";
+  o << "<text x=\"" << (left + W - right) / 2 << "\" y=\"" << H - 18 << "\" text-anchor=\"middle\">N (samples)</text>\n";
+  const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
+  int idx = 0;
+  for (const auto& [object, stage] : series) {
+    const char* col = colours[idx % 8];
+    const bool dashed = object != "ellipse";
+    std::ostringstream pts;
+    for (const auto& t : all) {
+      if (t.object != object || t.stage != stage) continue;
+      pts << X(t.n) << "," << Y(t.cpu_s) << " ";
+      o << "<circle cx=\"" << X(t.n) << "\" cy=\"" << Y(t.cpu_s) << "\" r=\"3\" fill=\"" << col << "\"/>\n";
+    }
+    o << "<polyline points=\"" << pts.str() << "\" fill=\"none\" stroke=\"" << col << "\" stroke-width=\"1.8\""
+      << (dashed ? " stroke-dasharray=\"6,3\"" : "") << "/>\n";
+    const double ly = top + 16 + 20 * idx;
+    o << "<line x1=\"" << W - right + 12 << "\" y1=\"" << ly << "\" x2=\"" << W - right + 40 << "\" y2=\"" << ly
+      << "\" stroke=\"" << col << "\" stroke-width=\"2\"" << (dashed ? " stroke-dasharray=\"6,3\"" : "") << "/>\n";
+    const auto it = fits.find(object + "/" + stage);
+    std::string label = object + " " + stage;
+    if (it != fits.end() && std::isfinite(it->second.exponent)) label += " (N^" + Fmt("%.2f", it->second.exponent) + ")";
+    o << "<text x=\"" << W - right + 46 << "\" y=\"" << ly + 4 << "\">" << label << "</text>\n";
+    ++idx;
+  }
+  o << "</svg>\n";
+  return o.str();
+}
+
+std::vector<int> Sizes(int max_n) {
+  std::vector<int> out;
+  for (int n : {40, 100, 223, 400, 1000, 2000, 5000, 10000, 20000, 50000, 100000, 200000, 500000, 1000000}) {
+    if (n <= max_n) out.push_back(n);
+  }
+  return out;
+}
+
+void RunScaling(const ScalingArgs& args) {
+  if (!(args.mu > 0) || !std::isfinite(args.mu)) throw InputError("--mu must be finite and > 0, got " + std::to_string(args.mu));
+  if (args.max_n < 40) throw InputError("--max-n must be >= 40, got " + std::to_string(args.max_n));
+  std::filesystem::create_directories(args.out_dir);
+  const std::string tmp_csv = (std::filesystem::path(args.out_dir) / ".scaling-object.csv").string();
+  std::vector<Timing> all;
+  const std::vector<std::string> objects{"ellipse", "irregular"};
+  for (const std::string& name : objects) {
+    double last_plan = 0.0;
+    int last_plan_n = 0;
+    bool plan_on = true;
+    for (int n : Sizes(args.max_n)) {
+      const Object o = name == "ellipse" ? MakeEllipse(n, 1, 2) : MakeIrregular(n);
+      std::cerr << "scaling: " << name << " N = " << n << "\n";
+      WriteFileAtomic(tmp_csv, FormatObjectCsv(o));
+      all.push_back(Measure(name, "read", n, args.min_time_s, [&] {
+        return std::to_string(ReadObjectCsv(tmp_csv).size()) + " points";
+      }));
+      all.push_back(Measure(name, "tpn", n, args.min_time_s, [&] {
+        const Partition p = ComputePartition(o, args.mu);
+        return std::to_string(p.runs.size()) + " runs, " + std::to_string(p.cells.size()) + " cells";
+      }));
+      {
+        Timing t = Measure(name, "read+tpn", n, 0.0, [&] {
+          const Object r = ReadObjectCsv(tmp_csv);
+          return std::to_string(ComputePartition(r, args.mu).cells.size()) + " cells";
+        });
+        all.push_back(t);
+      }
+      if (plan_on && last_plan_n > 0) {
+        // Algorithm 2's growth costs up to about N^3 in the region length.
+        const double predicted = last_plan * std::pow(static_cast<double>(n) / last_plan_n, 3.0);
+        if (predicted > args.plan_budget_s) {
+          plan_on = false;
+          std::cerr << "scaling: plan on " << name << " stops before N = " << n << " (predicted " << predicted
+                    << " s)\n";
+        }
+      }
+      if (plan_on) {
+        Timing t = Measure(name, "plan", n, args.min_time_s, [&] {
+          const Partition p = ComputePartition(o, args.mu);
+          const auto grasps = FindIndependentRegions(o, args.mu, p);
+          long long exact = 0, proven = 0;
+          for (const auto& g : grasps) exact += g.exact_tests, proven += g.checked_triples;
+          return std::to_string(grasps.size()) + " grasps, best min region " +
+                 (grasps.empty() ? std::string("-") : std::to_string(grasps[0].min_region)) + ", " +
+                 std::to_string(proven) + " triples certified with " + std::to_string(exact) + " exact tests";
+        });
+        last_plan = t.cpu_s;
+        last_plan_n = n;
+        all.push_back(t);
+      }
+      if (n <= args.brute_max_n) {
+        all.push_back(Measure(name, "brute", n, args.min_time_s, [&] {
+          const FcSpace s = ComputeFcSpace(o, args.mu, 1);
+          return std::to_string(s.fc_triples) + " of " + std::to_string(s.triples) + " triples FC";
+        }));
+      }
+    }
+  }
+  std::filesystem::remove(tmp_csv);
+
+  const std::vector<std::string> stages{"read", "tpn", "read+tpn", "plan", "brute"};
+  std::vector<std::pair<std::string, std::string>> series;
+  std::map<std::string, Fit> fits;
+  for (const auto& o : objects) {
+    for (const auto& s : stages) {
+      series.emplace_back(o, s);
+      fits[o + "/" + s] = FitExponent(all, o, s);
+    }
+  }
+  const std::string cpu = CpuModel();
+  const std::string compiler = std::string("GCC ") + __VERSION__;
+  const std::string flags = TRIGRASP_BUILD_FLAGS;
+
+  // CSV
+  std::ostringstream csv;
+  csv << "# trigrasp scaling, mu = " << args.mu << "; CPU: " << cpu << "; compiler: " << compiler
+      << "; flags: " << flags << "\n";
+  csv << "object,stage,n,cpu_s,wall_s,repeats,note\n";
+  for (const auto& t : all) {
+    csv << t.object << "," << t.stage << "," << t.n << "," << Fmt("%.6g", t.cpu_s) << "," << Fmt("%.6g", t.wall_s)
+        << "," << t.repeats << ",\"" << t.note << "\"\n";
+  }
+  WriteFileAtomic((std::filesystem::path(args.out_dir) / "scaling.csv").string(), csv.str());
+
+  // JSON
+  nlohmann::json j;
+  j["context"] = {{"cpu", cpu},
+                  {"compiler", compiler},
+                  {"flags", flags},
+                  {"mu", args.mu},
+                  {"hardware_threads", std::thread::hardware_concurrency()},
+                  {"timing", "fastest of repeats, thread CPU time (cpu_s) and wall time of the same run"}};
+  for (const auto& t : all) {
+    j["timings"].push_back({{"object", t.object},
+                            {"stage", t.stage},
+                            {"n", t.n},
+                            {"cpu_s", t.cpu_s},
+                            {"wall_s", t.wall_s},
+                            {"repeats", t.repeats},
+                            {"note", t.note}});
+  }
+  for (const auto& [key, f] : fits) {
+    j["fits"][key] = {{"exponent", std::isfinite(f.exponent) ? nlohmann::json(f.exponent) : nlohmann::json()},
+                      {"points", f.points},
+                      {"n_min", f.n_min},
+                      {"n_max", f.n_max}};
+  }
+  WriteFileAtomic((std::filesystem::path(args.out_dir) / "scaling.json").string(), j.dump(2) + "\n");
+
+  // Markdown
+  std::ostringstream md;
+  md << "# Scaling study (`trigrasp scaling`)\n\n"
+     << "CPU: " << cpu << "  \nCompiler: " << compiler << "  \nFlags: `" << flags << "`  \nmu = " << args.mu
+     << "; one thread; each entry the fastest of repeated runs (thread CPU time; wall time in scaling.csv).\n\n"
+     << "Objects: `ellipse` = MakeEllipse(N, 1, 2) with exact normals; `irregular` = the concave radial curve "
+        "r(t) = 1 + 0.25 cos(3t + 0.4) + 0.08 cos(5t + 1.3), x = r cos t, y = 1.2 r sin t, normals estimated.\n"
+     << "Stages: `read` = ReadObjectCsv of the object written as CSV (parsing and validation); `tpn` = "
+        "ComputePartition; `read+tpn` = both, once; `plan` = ComputePartition + FindIndependentRegions "
+        "(Algorithm 2 on up to 8 cells, box certification); `brute` = ComputeFcSpace (every triple, exact test).\n\n";
+  md << "## Fitted exponents (least squares of log t on log N, points above 50 us)\n\n"
+     << "| object | stage | exponent | points | N range |\n|---|---|---|---|---|\n";
+  for (const auto& o : objects) {
+    for (const auto& s : stages) {
+      const Fit& f = fits[o + "/" + s];
+      md << "| " << o << " | " << s << " | " << (std::isfinite(f.exponent) ? Fmt("%.2f", f.exponent) : "-") << " | "
+         << f.points << " | " << f.n_min << " - " << f.n_max << " |\n";
+    }
+  }
+  md << "\n## Times (ms, CPU)\n\n| object | N |";
+  for (const auto& s : stages) md << " " << s << " |";
+  md << " plan / brute |\n|---|---|";
+  for (size_t k = 0; k <= stages.size(); ++k) md << "---|";
+  md << "\n";
+  for (const auto& o : objects) {
+    for (int n : Sizes(args.max_n)) {
+      md << "| " << o << " | " << n << " |";
+      double plan = 0, brute = 0;
+      for (const auto& s : stages) {
+        std::string cell = "-";
+        for (const auto& t : all) {
+          if (t.object == o && t.stage == s && t.n == n) {
+            cell = Fmt("%.4g", t.cpu_s * 1e3);
+            if (s == "plan") plan = t.cpu_s;
+            if (s == "brute") brute = t.cpu_s;
+          }
+        }
+        md << " " << cell << " |";
+      }
+      md << " " << (plan > 0 && brute > 0 ? Fmt("%.1fx faster", brute / plan) : std::string("-")) << " |\n";
+    }
+  }
+  md << "\n## Notes\n\n";
+  for (const auto& t : all) {
+    if (t.stage == "tpn" || t.stage == "plan" || t.stage == "brute") {
+      md << "- " << t.object << " N = " << t.n << " " << t.stage << ": " << t.note << "\n";
+    }
+  }
+  md << "\nPlot: scaling.svg. Regenerate with `trigrasp scaling --out " << args.out_dir << "`.\n";
+  WriteFileAtomic((std::filesystem::path(args.out_dir) / "scaling.md").string(), md.str());
+  WriteFileAtomic((std::filesystem::path(args.out_dir) / "scaling.svg").string(), MakeSvg(all, series, fits));
+  std::cout << md.str();
+}
+
+}  // namespace
+
+void RegisterScaling(CLI::App& app) {
+  auto args = std::make_shared<ScalingArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "scaling", "Time reading, T_pn, plan and brute force against N on an ellipse and an irregular object; fit "
+                 "exponents; write scaling.md/.csv/.json/.svg");
+  cmd->add_option("--out", args->out_dir, "Output folder")->capture_default_str();
+  cmd->add_option("--mu", args->mu, "Friction coefficient")->capture_default_str();
+  cmd->add_option("--max-n", args->max_n, "Largest N (sizes 40 ... 1e6)")->capture_default_str();
+  cmd->add_option("--brute-max-n", args->brute_max_n, "Largest N for brute force")->capture_default_str();
+  cmd->add_option("--plan-budget", args->plan_budget_s, "Stop timing plan when one run is predicted beyond this (s)")
+      ->capture_default_str();
+  cmd->add_option("--min-time", args->min_time_s, "Repeat each measurement until this much CPU time (s)")
+      ->capture_default_str();
+  cmd->callback([args] { RunScaling(*args); });
+}
+
+}  // namespace trigrasp::cli
