@@ -15,3 +15,6 @@ target_link_libraries(trigrasp PRIVATE trigrasp::planner trigrasp::silhouette CL
 target_sources(trigrasp PRIVATE cmd_scaling.cpp)
 set_source_files_properties(cmd_scaling.cpp PROPERTIES COMPILE_DEFINITIONS
   "TRIGRASP_BUILD_FLAGS=\"${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE} -Wall -Wextra -Wpedantic -ffp-contract=off\"")
+# Physics commands (simulate, validate, judge) and their shared helpers.
+target_sources(trigrasp PRIVATE cmd_simulate.cpp cmd_validate.cpp cmd_judge.cpp progress.cpp sim_output.cpp)
+target_link_libraries(trigrasp PRIVATE trigrasp::sim_engines)

@@ -10,6 +10,9 @@ namespace trigrasp::cli {
 
 void RegisterPlan(CLI::App& app);
 void RegisterFcSpace(CLI::App& app);
+void RegisterSimulate(CLI::App& app);
+void RegisterValidate(CLI::App& app);
+void RegisterJudge(CLI::App& app);
 void RegisterScaling(CLI::App& app);
 void RegisterGenerateObjects(CLI::App& app);
 void RegisterImportSilhouette(CLI::App& app);

@@ -13,6 +13,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "trigrasp 0.1.0");
   trigrasp::cli::RegisterPlan(app);
   trigrasp::cli::RegisterFcSpace(app);
+  trigrasp::cli::RegisterSimulate(app);
+  trigrasp::cli::RegisterValidate(app);
+  trigrasp::cli::RegisterJudge(app);
   trigrasp::cli::RegisterScaling(app);
   trigrasp::cli::RegisterGenerateObjects(app);
   trigrasp::cli::RegisterImportSilhouette(app);

@@ -8,6 +8,9 @@ add_library(trigrasp_sim
   src/directions.cpp
   src/statistics.cpp
   src/protocol.cpp
+  src/parallel.cpp
+  src/judge.cpp
+  src/validation.cpp
 )
 add_library(trigrasp::sim ALIAS trigrasp_sim)
 target_include_directories(trigrasp_sim PUBLIC include)
@@ -25,3 +28,5 @@ if(TRIGRASP_WITH_BULLET AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bullet/CMakeLists
   add_subdirectory(bullet)
   target_link_libraries(trigrasp_sim_engines PUBLIC trigrasp::sim_bullet)
 endif()
+add_subdirectory(experiment)
+add_subdirectory(cross_engine)

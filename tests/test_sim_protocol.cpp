@@ -7,9 +7,19 @@
 
 #include <cmath>
 #include <numbers>
+#include <regex>
 
 namespace trigrasp::sim {
 namespace {
+
+std::string Message(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
 
 TEST(Protocol, DiscAt120DegreesHoldsAndIsForceClosure) {
   const SimObject disc = PrepareObject(MakeDisc(64, 0.05));
@@ -18,19 +28,69 @@ TEST(Protocol, DiscAt120DegreesHoldsAndIsForceClosure) {
   const GraspSetup g = PrepareGrasp(disc, {1.5, 1.5 + 64.0 / 3, 1.5 + 128.0 / 3}, 0.5, params, engine->Info().polygon_skin);
   EXPECT_TRUE(g.analytic_fc);
   EXPECT_TRUE(g.preload.equilibrium);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(g.scene.fingers[static_cast<size_t>(i)].axis_world, g.preload.direction[static_cast<size_t>(i)]);
   const TrialResult r = RunTrial(*engine, disc, g, params);
   EXPECT_TRUE(r.held) << r.held_directions << "/" << r.directions << " disp " << r.max_displacement;
   EXPECT_EQ(r.directions, 26);
+  EXPECT_EQ(r.runs.size(), 27u);
+  // Object units: the disc has radius 0.05, so displacements are tiny there too.
+  EXPECT_LT(r.max_displacement, 0.05 * 0.01);
 }
 
-TEST(Protocol, TwoFingersOnOneSideFail) {
+TEST(Protocol, ThreeFingersOnOneSideFail) {
   const SimObject disc = PrepareObject(MakeDisc(64, 0.05));
   const auto engine = MakeEngine("box2d");
   ProtocolParams params;
   const GraspSetup g = PrepareGrasp(disc, {1.5, 5.5, 9.5}, 0.3, params, engine->Info().polygon_skin);
   EXPECT_FALSE(g.analytic_fc);
+  EXPECT_FALSE(g.preload.equilibrium);
   const TrialResult r = RunTrial(*engine, disc, g, params);
   EXPECT_FALSE(r.held);
+  EXPECT_FALSE(r.undisturbed_held);
+}
+
+TEST(Protocol, SameGraspSameBits) {
+  const SimObject e = PrepareObject(MakeEllipse(40, 1.0, 3.0));
+  const auto engine = MakeEngine("box2d");
+  ProtocolParams params;
+  const GraspSetup g = PrepareGrasp(e, {1.5, 14.2, 27.8}, 0.5, params, engine->Info().polygon_skin);
+  const TrialResult a = RunTrial(*engine, e, g, params);
+  const TrialResult b = RunTrial(*engine, e, g, params);
+  ASSERT_EQ(a.runs.size(), b.runs.size());
+  for (size_t k = 0; k < a.runs.size(); ++k) {
+    EXPECT_EQ(a.runs[k].max_displacement, b.runs[k].max_displacement);
+    EXPECT_EQ(a.runs[k].max_rotation, b.runs[k].max_rotation);
+  }
+}
+
+TEST(Protocol, BreakingMagnitudeBracketsTheHeldVerdict) {
+  const SimObject e = PrepareObject(MakeEllipse(40, 1.0, 3.0));
+  const auto engine = MakeEngine("box2d");
+  ProtocolParams params;
+  const GraspSetup g = PrepareGrasp(e, {1.5, 14.2, 27.8}, 0.5, params, engine->Info().polygon_skin);
+  const Eigen::Vector3d d(0.0, 0.0, 1.0);
+  const double m = FindBreakingMagnitude(*engine, e, g, d, params, 6);
+  ASSERT_GT(m, params.magnitude);
+  EXPECT_TRUE(RunDisturbance(*engine, e, g, d, m, params).held);
+  EXPECT_FALSE(RunDisturbance(*engine, e, g, d, 2.0 * m, params).held);
+}
+
+TEST(Protocol, BadInputIsRejectedWithAMessage) {
+  const SimObject e = PrepareObject(MakeEllipse(40, 1.0, 3.0));
+  ProtocolParams params;
+  EXPECT_TRUE(std::regex_search(Message([&] { PrepareGrasp(e, {1.5, 1.5, 20.0}, 0.5, params, 0.01); }),
+                                std::regex("contacts 1 .* and 2 .* closer than a finger diameter")));
+  EXPECT_TRUE(std::regex_search(Message([&] { PrepareGrasp(e, {1.5, 10.0, 41.0}, 0.5, params, 0.01); }),
+                                std::regex("contact position 41 outside \\[1, 41\\)")));
+  EXPECT_TRUE(std::regex_search(Message([&] { PrepareGrasp(e, {1.5, 10.0, 20.0}, 0.0, params, 0.01); }),
+                                std::regex("mu")));
+  ProtocolParams bad = params;
+  bad.magnitude = -1.0;
+  EXPECT_TRUE(std::regex_search(Message([&] { CheckParams(bad); }), std::regex("magnitude .* -1")));
+  bad = params;
+  bad.directions = 6;
+  EXPECT_TRUE(std::regex_search(Message([&] { CheckParams(bad); }), std::regex("at least 26 .* got 6")));
+  EXPECT_TRUE(std::regex_search(Message([&] { MakeEngine("ode"); }), std::regex("unknown engine 'ode'.*box2d")));
 }
 
 }  // namespace

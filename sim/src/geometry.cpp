@@ -385,7 +385,7 @@ ContactGeometry LocateContact(const SimObject& object, double s, double finger_r
     g.normal_engine = (touch.q - g.finger_centre_engine).normalized();
     g.moved_out = true;
   }
-  // Local faceting: half the exterior angle at the nearest collision vertex, if the disc can reach it.
+  // Local faceting: half the exterior angle at the nearest collision vertex.
   int nearest_vertex = 0;
   double best = std::numeric_limits<double>::infinity();
   for (int v = 0; v < m; ++v) {
@@ -395,7 +395,9 @@ ContactGeometry LocateContact(const SimObject& object, double s, double finger_r
       nearest_vertex = v;
     }
   }
-  if (best <= reach) {
+  // A disc on a face touches a vertex only within the contact tolerance
+  // (a quarter of its radius) or when it sits in a concave corner.
+  if (best <= 0.25 * finger_radius || g.moved_out) {
     const Eigen::Vector2d e1 = poly[static_cast<size_t>(nearest_vertex)] - poly[static_cast<size_t>((nearest_vertex + m - 1) % m)];
     const Eigen::Vector2d e2 = poly[static_cast<size_t>((nearest_vertex + 1) % m)] - poly[static_cast<size_t>(nearest_vertex)];
     g.local_faceting = 0.5 * std::abs(std::atan2(Cross(e1, e2), e1.dot(e2)));

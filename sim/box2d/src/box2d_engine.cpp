@@ -170,9 +170,7 @@ class Box2dWorld final : public World {
 EngineInfo Box2dEngine::Info() const {
   EngineInfo info;
   info.name = "box2d";
-  std::ostringstream v;
-  v << b2_version.major << "." << b2_version.minor << "." << b2_version.revision;
-  info.version = v.str();
+  info.version = TRIGRASP_BOX2D_VERSION;
   info.planar_native = true;
   info.polygon_skin = b2_polygonRadius;
   return info;

@@ -64,7 +64,9 @@ struct ContactGeometry {
   Eigen::Vector2d normal_engine = Eigen::Vector2d::UnitX();  ///< Unit inward normal.
   Eigen::Vector2d finger_centre_engine = Eigen::Vector2d::Zero();  ///< Disc centre touching there.
   bool moved_out = false;           ///< The disc was moved out of a concave corner.
-  double local_faceting = 0.0;      ///< Half the exterior angle at the nearest vertex when within reach (rad), else 0.
+  /// Half the exterior angle at the nearest vertex (rad) when the contact is
+  /// within a quarter finger radius of it or the disc was moved out, else 0.
+  double local_faceting = 0.0;
 };
 
 /// Contact geometry at s for a disc of @p finger_radius resting @p skin off

@@ -32,7 +32,7 @@ namespace trigrasp::sim {
 /// units (the object is scaled to GeometryOptions::diameter, density 1).
 struct ProtocolParams {
   double finger_radius = 0.02;        ///< Disc radius (1% of the engine diameter 2).
-  double finger_mass_ratio = 0.05;    ///< Finger mass / object mass.
+  double finger_mass_ratio = 0.5;     ///< Finger mass / object mass (docs/protocol.md: why not 0.05).
   double grip_per_mass = 10.0;        ///< F = grip_per_mass * object mass (largest preload force).
   double time_step = 1.0 / 240.0;     ///< Fixed step (s).
   int velocity_iterations = 8;        ///< Solver velocity iterations.

@@ -1,0 +1,50 @@
+#pragma once
+/// @file progress.hpp
+/// Manners of long-running commands: a progress bar on stderr (only when it
+/// is a terminal) and a Ctrl-C that stops cleanly so the finished work can
+/// still be written.
+
+#include <atomic>
+#include <chrono>
+#include <string>
+
+namespace trigrasp::cli {
+
+/// While alive, SIGINT sets stop() instead of killing the process; a second
+/// SIGINT kills it as usual. Restores the previous handler on destruction.
+class InterruptGuard {
+ public:
+  InterruptGuard();
+  ~InterruptGuard();
+  InterruptGuard(const InterruptGuard&) = delete;
+  InterruptGuard& operator=(const InterruptGuard&) = delete;
+  /// The flag the signal handler sets.
+  static const std::atomic<bool>& stop();
+  /// Whether SIGINT arrived.
+  static bool interrupted() { return stop().load(); }
+
+ private:
+  void (*previous_)(int) = nullptr;
+};
+
+/// A one-line progress bar, redrawn at most ten times a second; silent when
+/// stderr is not a terminal.
+class ProgressBar {
+ public:
+  explicit ProgressBar(std::string label);
+  ~ProgressBar();
+  ProgressBar(const ProgressBar&) = delete;
+  ProgressBar& operator=(const ProgressBar&) = delete;
+  void Update(long long done, long long total);
+  /// Clears the line.
+  void Finish();
+
+ private:
+  std::string label_;
+  bool enabled_ = false;
+  bool drawn_ = false;
+  std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point last_;
+};
+
+}  // namespace trigrasp::cli

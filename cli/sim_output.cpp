@@ -1,0 +1,86 @@
+#include "sim_output.hpp"
+
+#include "trigrasp/planner/object.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <sstream>
+#include <system_error>
+
+namespace trigrasp::cli {
+
+SimJson EngineJson(const sim::EngineInfo& e) {
+  SimJson j;
+  j["name"] = e.name;
+  j["version"] = e.version;
+  j["planar_native"] = e.planar_native;
+  j["polygon_skin"] = e.polygon_skin;
+  return j;
+}
+
+SimJson ProtocolJson(const sim::ProtocolParams& p, const sim::EngineInfo& engine) {
+  SimJson j;
+  j["units"] = "engine: object scaled to diameter 2, density 1 (mass = area), seconds";
+  j["finger_radius"] = p.finger_radius;
+  j["finger_mass_ratio"] = p.finger_mass_ratio;
+  j["grip_per_mass"] = p.grip_per_mass;
+  j["time_step"] = p.time_step;
+  j["velocity_iterations"] = p.velocity_iterations;
+  j["position_iterations"] = p.position_iterations;
+  j["settle_time"] = p.settle_time;
+  j["hold_time"] = p.hold_time;
+  j["stiffness_per_grip"] = p.stiffness_per_grip;
+  j["damping_ratio"] = p.damping_ratio;
+  j["magnitude"] = p.magnitude;
+  j["max_displacement"] = p.max_displacement;
+  j["max_rotation_deg"] = p.max_rotation_deg;
+  j["directions"] = p.directions;
+  j["undisturbed_run"] = p.undisturbed_run;
+  j["stop_early"] = p.stop_early;
+  j["finger_offset"] = p.finger_radius + engine.polygon_skin;
+  return j;
+}
+
+SimJson SimObjectJson(const sim::SimObject& o, const std::string& file) {
+  SimJson j;
+  j["name"] = o.object.name;
+  if (!file.empty()) j["file"] = file;
+  j["samples"] = o.object.size();
+  j["length_scale"] = o.length_scale;
+  j["diameter"] = o.diameter / o.length_scale;
+  j["radius_of_gyration"] = o.radius_of_gyration / o.length_scale;
+  j["pieces"] = o.pieces.size();
+  j["dropped_pieces"] = o.dropped_pieces;
+  j["merged_vertices"] = o.merged_vertices;
+  return j;
+}
+
+double ParseNumber(const std::string& option, const std::string& text) {
+  std::string t = text;
+  if (!t.empty() && t[0] == '+') t.erase(0, 1);
+  double v = 0.0;
+  const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+  if (t.empty() || ec != std::errc() || ptr != t.data() + t.size()) {
+    throw InputError(option + " '" + text + "' is not a number");
+  }
+  if (!std::isfinite(v)) throw InputError(option + " '" + text + "' is not finite");
+  return v;
+}
+
+std::array<double, 3> ParseContacts(const std::string& text) {
+  std::array<double, 3> s{};
+  std::stringstream in(text);
+  std::string field;
+  int k = 0;
+  while (std::getline(in, field, ',')) {
+    if (k == 3) throw InputError("--contacts '" + text + "': need exactly three positions s1,s2,s3");
+    s[static_cast<size_t>(k)] = ParseNumber("--contacts position " + std::to_string(k + 1), field);
+    ++k;
+  }
+  if (k != 3) throw InputError("--contacts '" + text + "': need exactly three positions s1,s2,s3");
+  return s;
+}
+
+std::string DumpSimJson(const SimJson& j) { return j.dump(2) + "\n"; }
+
+}  // namespace trigrasp::cli

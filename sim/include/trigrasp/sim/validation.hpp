@@ -1,0 +1,100 @@
+#pragma once
+/// @file validation.hpp
+/// `trigrasp validate`: plan independent regions, then simulate grasps with
+/// each finger anywhere in its region, against a baseline of the region
+/// centres perturbed with the same spread.
+
+#include "trigrasp/planner/independent_regions.hpp"
+#include "trigrasp/planner/object.hpp"
+#include "trigrasp/sim/engine.hpp"
+#include "trigrasp/sim/geometry.hpp"
+#include "trigrasp/sim/parallel.hpp"
+#include "trigrasp/sim/protocol.hpp"
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace trigrasp::sim {
+
+/// The boundary arc a region of samples stands for: each sample owns the
+/// half edges on either side of it, so samples first..last span the
+/// positions from first + 0.5 to last + 1.5 (1-based, wrapping past N + 1),
+/// from the midpoint of the edge entering the first sample to the midpoint
+/// of the edge leaving the last.
+struct RegionArc {
+  CyclicInterval samples;   ///< The region, 0-based samples.
+  double arc_begin = 0.0;   ///< Arc length of its start from sample 1 (engine units).
+  double arc_length = 0.0;  ///< Its length (engine units).
+  double s_begin = 1.0;     ///< Start position (1-based).
+  double s_end = 1.0;       ///< End position (1-based; smaller than s_begin when it wraps).
+  double s_centre = 1.0;    ///< Position of the arc's midpoint.
+};
+
+/// The arc of a region of samples.
+RegionArc MakeRegionArc(const SimObject& object, const CyclicInterval& samples);
+
+/// Settings of a validation run.
+struct ValidationConfig {
+  double mu = 0.5;               ///< Friction coefficient.
+  long long trials = 200;        ///< Trials in each arm (regions, baseline).
+  std::uint64_t seed = 1;        ///< Run seed.
+  int threads = 0;               ///< 0: all cores.
+  ProtocolParams params;         ///< The protocol.
+};
+
+/// One simulated grasp of a validation run.
+struct ValidationTrial {
+  bool baseline = false;           ///< Baseline arm (else regions).
+  long long index = 0;             ///< Trial index within its arm.
+  std::uint64_t seed = 0;          ///< TrialSeed(run seed, arm, index).
+  std::array<double, 3> s{};       ///< Contact positions (1-based).
+  bool analytic_fc = false;        ///< Exact verdict at the simulated contacts.
+  bool held = false;               ///< Simulation verdict.
+  int held_directions = 0;         ///< Directions held.
+  int directions = 0;              ///< Directions run.
+  double max_displacement = 0.0;   ///< Object units.
+  double max_rotation_deg = 0.0;   ///< Degrees.
+};
+
+/// Counts of one arm. Invariant: held, analytic_fc, agree <= trials.
+struct ArmSummary {
+  long long trials = 0;                 ///< Finished trials.
+  long long held = 0;                   ///< Held in simulation.
+  long long analytic_fc = 0;            ///< Force closure by the exact test.
+  long long agree = 0;                  ///< held == analytic_fc.
+  double held_rate = 0.0;               ///< held / trials.
+  std::pair<double, double> ci95{0, 1}; ///< Wilson 95% interval of held_rate.
+  double analytic_rate = 0.0;           ///< analytic_fc / trials.
+  double agreement = 0.0;               ///< agree / trials.
+};
+
+ArmSummary Summarise(const std::vector<ValidationTrial>& trials);
+
+/// Result of a validation run. found is false when the planner returned
+/// no verified grasp (then nothing was simulated).
+struct ValidationResult {
+  bool found = false;                   ///< A verified grasp exists.
+  Grasp grasp;                          ///< The best verified grasp.
+  std::array<RegionArc, 3> arcs{};      ///< Arcs of I, J, K.
+  double baseline_spread = 0.0;         ///< Half-width h of the baseline perturbation (engine units).
+  std::vector<ValidationTrial> regions; ///< Finished region trials, by index.
+  std::vector<ValidationTrial> baseline;///< Finished baseline trials, by index.
+  ArmSummary regions_summary;           ///< Counts of the region arm.
+  ArmSummary baseline_summary;          ///< Counts of the baseline arm.
+  bool interrupted = false;             ///< Stopped before every trial ran.
+  double plan_seconds = 0.0;            ///< Planning wall time.
+};
+
+/// Plans (ComputePartition + FindIndependentRegions) and runs both arms.
+/// Region trials draw each contact uniformly by arc length in its region's
+/// arc; baseline trials put each contact at its arc's centre moved along the
+/// boundary by a uniform offset in [-h, h], h the mean half-length of the
+/// three arcs. Draws whose fingers would overlap are redrawn from the same
+/// trial generator. Throws InputError for bad mu, trials < 1 or bad params.
+ValidationResult RunValidation(const Engine& engine, const SimObject& object, const ValidationConfig& config,
+                               const RunControl& control = {});
+
+}  // namespace trigrasp::sim

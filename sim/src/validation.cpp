@@ -1,0 +1,133 @@
+#include "trigrasp/sim/validation.hpp"
+
+#include "trigrasp/planner/partition.hpp"
+#include "trigrasp/sim/statistics.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <random>
+
+namespace trigrasp::sim {
+namespace {
+
+double EdgeLength(const SimObject& o, int u) {
+  return o.arc_engine[static_cast<size_t>(u) + 1] - o.arc_engine[static_cast<size_t>(u)];
+}
+
+bool Apart(const SimObject& object, const std::array<double, 3>& s, const ProtocolParams& params, double skin) {
+  std::array<Eigen::Vector2d, 3> c;
+  for (int i = 0; i < 3; ++i) {
+    c[static_cast<size_t>(i)] = LocateContact(object, s[static_cast<size_t>(i)], params.finger_radius, skin).finger_centre_engine;
+  }
+  const double gap = 2.0 * (params.finger_radius + skin);
+  return (c[0] - c[1]).norm() >= gap && (c[1] - c[2]).norm() >= gap && (c[0] - c[2]).norm() >= gap;
+}
+
+}  // namespace
+
+RegionArc MakeRegionArc(const SimObject& object, const CyclicInterval& samples) {
+  const int n = object.object.size();
+  RegionArc r;
+  r.samples = samples;
+  const int first = samples.first;
+  const int last = samples.last(n);
+  const double perimeter = object.arc_engine.back();
+  r.arc_begin = object.arc_engine[static_cast<size_t>(first)] - 0.5 * EdgeLength(object, Wrap(first - 1, n));
+  if (r.arc_begin < 0) r.arc_begin += perimeter;
+  double end = object.arc_engine[static_cast<size_t>(last)] + 0.5 * EdgeLength(object, last);
+  r.arc_length = std::fmod(end - r.arc_begin + 2.0 * perimeter, perimeter);
+  if (samples.count >= n) r.arc_length = perimeter;
+  r.s_begin = PositionAtArc(object, r.arc_begin);
+  r.s_end = PositionAtArc(object, r.arc_begin + r.arc_length);
+  r.s_centre = PositionAtArc(object, r.arc_begin + 0.5 * r.arc_length);
+  return r;
+}
+
+ArmSummary Summarise(const std::vector<ValidationTrial>& trials) {
+  ArmSummary a;
+  for (const auto& t : trials) {
+    ++a.trials;
+    a.held += t.held ? 1 : 0;
+    a.analytic_fc += t.analytic_fc ? 1 : 0;
+    a.agree += t.held == t.analytic_fc ? 1 : 0;
+  }
+  if (a.trials > 0) {
+    const double n = static_cast<double>(a.trials);
+    a.held_rate = static_cast<double>(a.held) / n;
+    a.analytic_rate = static_cast<double>(a.analytic_fc) / n;
+    a.agreement = static_cast<double>(a.agree) / n;
+  }
+  a.ci95 = WilsonInterval(a.held, a.trials);
+  return a;
+}
+
+ValidationResult RunValidation(const Engine& engine, const SimObject& object, const ValidationConfig& config,
+                               const RunControl& control) {
+  FrictionHalfAngle(config.mu);
+  CheckParams(config.params);
+  if (config.trials < 1) throw InputError("--trials must be >= 1, got " + std::to_string(config.trials));
+  ResolveThreads(config.threads);
+  ValidationResult result;
+  const auto t0 = std::chrono::steady_clock::now();
+  const Partition partition = ComputePartition(object.object, config.mu);
+  const std::vector<Grasp> grasps = FindIndependentRegions(object.object, config.mu, partition);
+  result.plan_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const Grasp* best = nullptr;
+  for (const auto& g : grasps) {
+    if (g.verified) {
+      best = &g;
+      break;
+    }
+  }
+  if (!best) return result;
+  result.found = true;
+  result.grasp = *best;
+  result.arcs = {MakeRegionArc(object, best->I), MakeRegionArc(object, best->J), MakeRegionArc(object, best->K)};
+  result.baseline_spread = (result.arcs[0].arc_length + result.arcs[1].arc_length + result.arcs[2].arc_length) / 6.0;
+  const double skin = engine.Info().polygon_skin;
+
+  const long long total = 2 * config.trials;
+  std::vector<ValidationTrial> all(static_cast<size_t>(total));
+  const auto ran = ParallelFor(
+      total, config.threads,
+      [&](long long i) {
+        ValidationTrial& t = all[static_cast<size_t>(i)];
+        t.baseline = i % 2 == 1;
+        t.index = i / 2;
+        t.seed = TrialSeed(config.seed, t.baseline ? 2 : 1, static_cast<std::uint64_t>(t.index));
+        std::mt19937_64 rng(t.seed);
+        std::uniform_real_distribution<double> unit(0.0, 1.0);
+        for (int attempt = 0;; ++attempt) {
+          for (int k = 0; k < 3; ++k) {
+            const RegionArc& arc = result.arcs[static_cast<size_t>(k)];
+            const double a = t.baseline
+                                 ? arc.arc_begin + 0.5 * arc.arc_length + (2.0 * unit(rng) - 1.0) * result.baseline_spread
+                                 : arc.arc_begin + unit(rng) * arc.arc_length;
+            t.s[static_cast<size_t>(k)] = PositionAtArc(object, a);
+          }
+          if (Apart(object, t.s, config.params, skin)) break;
+          if (attempt == 1000) throw InputError("validate: fingers overlap in every draw (regions too close)");
+        }
+        const GraspSetup g = PrepareGrasp(object, t.s, config.mu, config.params, skin);
+        const TrialResult r = RunTrial(engine, object, g, config.params);
+        t.analytic_fc = g.analytic_fc;
+        t.held = r.held;
+        t.held_directions = r.held_directions;
+        t.directions = r.directions;
+        t.max_displacement = r.max_displacement;
+        t.max_rotation_deg = r.max_rotation_deg;
+      },
+      control);
+  for (long long i = 0; i < total; ++i) {
+    if (!ran[static_cast<size_t>(i)]) {
+      result.interrupted = true;
+      continue;
+    }
+    (i % 2 == 1 ? result.baseline : result.regions).push_back(all[static_cast<size_t>(i)]);
+  }
+  result.regions_summary = Summarise(result.regions);
+  result.baseline_summary = Summarise(result.baseline);
+  return result;
+}
+
+}  // namespace trigrasp::sim

@@ -1,0 +1,90 @@
+// Every engine adapter passes the same tests through the protocol.
+#include "trigrasp/sim/engines.hpp"
+#include "trigrasp/sim/protocol.hpp"
+
+#include "trigrasp/planner/shapes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace trigrasp::sim {
+namespace {
+
+class Conformance : public ::testing::TestWithParam<std::string> {
+ protected:
+  std::unique_ptr<Engine> engine_ = MakeEngine(GetParam());
+};
+
+TEST_P(Conformance, InfoNamesTheEngine) {
+  const EngineInfo info = engine_->Info();
+  EXPECT_EQ(info.name, GetParam());
+  EXPECT_FALSE(info.version.empty());
+  EXPECT_GE(info.polygon_skin, 0.0);
+  EXPECT_LT(info.polygon_skin, 0.05);
+}
+
+TEST_P(Conformance, BalancedSqueezeLeavesTheObjectInPlace) {
+  const SimObject disc = PrepareObject(MakeDisc(64, 1.0));
+  ProtocolParams params;
+  const GraspSetup g = PrepareGrasp(disc, {1.5, 1.5 + 64.0 / 3, 1.5 + 128.0 / 3}, 0.5, params, engine_->Info().polygon_skin);
+  const RunOutcome o = RunDisturbance(*engine_, disc, g, Eigen::Vector3d::Zero(), 0.0, params);
+  EXPECT_TRUE(o.held);
+  EXPECT_TRUE(o.contact_kept);
+  EXPECT_LT(o.max_displacement, 1e-3);
+  EXPECT_LT(o.max_rotation, 1e-3);
+}
+
+TEST_P(Conformance, FingersMoveOnlyAlongTheirAxes) {
+  const SimObject disc = PrepareObject(MakeDisc(64, 1.0));
+  ProtocolParams params;
+  const GraspSetup g = PrepareGrasp(disc, {1.5, 1.5 + 64.0 / 3, 1.5 + 128.0 / 3}, 0.5, params, engine_->Info().polygon_skin);
+  auto world = engine_->CreateWorld(g.scene);
+  for (int step = 0; step < 120; ++step) {
+    for (int f = 0; f < 3; ++f) world->SetFingerAxialForce(f, g.preload.magnitude[static_cast<size_t>(f)]);
+    world->SetObjectWrench(Eigen::Vector2d(0.3 * g.grip_force, 0.0), 0.0);
+    world->Step();
+  }
+  for (int f = 0; f < 3; ++f) {
+    const auto& spec = g.scene.fingers[static_cast<size_t>(f)];
+    const Eigen::Vector2d d = world->Finger(f).position - spec.start_world;
+    const double across = std::abs(d.x() * spec.axis_world.y() - d.y() * spec.axis_world.x());
+    EXPECT_LT(across, 1e-3) << "finger " << f;
+  }
+}
+
+TEST_P(Conformance, ForceClosureDiscGraspHoldsEveryDirection) {
+  const SimObject disc = PrepareObject(MakeDisc(64, 1.0));
+  ProtocolParams params;
+  const GraspSetup g = PrepareGrasp(disc, {1.5, 1.5 + 64.0 / 3, 1.5 + 128.0 / 3}, 0.5, params, engine_->Info().polygon_skin);
+  const TrialResult r = RunTrial(*engine_, disc, g, params);
+  EXPECT_TRUE(r.held) << r.held_directions << "/" << r.directions;
+}
+
+TEST_P(Conformance, NonForceClosureGraspFails) {
+  const SimObject disc = PrepareObject(MakeDisc(64, 1.0));
+  ProtocolParams params;
+  // All three fingers within 112 degrees of arc: the object escapes on the open side.
+  const GraspSetup g = PrepareGrasp(disc, {1.5, 11.5, 21.5}, 0.3, params, engine_->Info().polygon_skin);
+  ASSERT_FALSE(g.analytic_fc);
+  EXPECT_FALSE(RunTrial(*engine_, disc, g, params).held);
+}
+
+TEST_P(Conformance, PureTorqueBreaksNearTheCoulombLimit) {
+  const SimObject disc = PrepareObject(MakeDisc(64, 1.0));
+  ProtocolParams params;
+  const double skin = engine_->Info().polygon_skin;
+  const GraspSetup g = PrepareGrasp(disc, {1.5, 1.5 + 64.0 / 3, 1.5 + 128.0 / 3}, 0.5, params, skin);
+  double radius = 0.0;
+  for (const auto& k : g.geometry) radius += (-k.p_engine.dot(k.normal_engine) + skin) / 3.0;
+  const double predicted = 0.5 * 3.0 * g.grip_force * radius;
+  const double m = FindBreakingMagnitude(*engine_, disc, g, Eigen::Vector3d(0, 0, 1), params, 6);
+  EXPECT_NEAR(m * g.grip_force * disc.radius_of_gyration / predicted, 1.0, 0.15);
+}
+
+INSTANTIATE_TEST_SUITE_P(Engines, Conformance, ::testing::ValuesIn(AvailableEngines()),
+                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+
+}  // namespace
+}  // namespace trigrasp::sim

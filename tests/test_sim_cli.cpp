@@ -1,0 +1,108 @@
+// End to end: the physics commands through the trigrasp binary.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <algorithm>
+#include <cstdlib>
+#include <unistd.h>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+#include "trigrasp/planner/object_io.hpp"
+#include "trigrasp/planner/shapes.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CommandResult {
+  int status = -1;
+  std::string err;
+};
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class SimCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("trigrasp_sim_cli_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    std::ofstream(dir_ / "ellipse40.csv") << trigrasp::FormatObjectCsv(trigrasp::MakeEllipse(40, 1.0, 3.0));
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  CommandResult Trigrasp(const std::string& args) {
+    const fs::path err = dir_ / "stderr.txt";
+    const std::string cmd = std::string(TRIGRASP_BINARY) + " " + args + " > /dev/null 2> " + err.string();
+    CommandResult r;
+    const int raw = std::system(cmd.c_str());
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    r.err = Slurp(err);
+    return r;
+  }
+  fs::path dir_;
+};
+
+TEST_F(SimCli, ValidateBytesDoNotDependOnThreads) {
+  const std::string obj = (dir_ / "ellipse40.csv").string();
+  for (int threads : {1, 2}) {
+    const std::string t = std::to_string(threads);
+    const CommandResult r = Trigrasp("validate --object " + obj + " --mu 0.5 --trials 3 --seed 7 --threads " + t + " --json " +
+                           (dir_ / ("v" + t + ".json")).string() + " --csv " + (dir_ / ("v" + t + ".csv")).string());
+    ASSERT_EQ(r.status, 0) << r.err;
+  }
+  const std::string j1 = Slurp(dir_ / "v1.json");
+  EXPECT_EQ(j1, Slurp(dir_ / "v2.json"));
+  EXPECT_EQ(Slurp(dir_ / "v1.csv"), Slurp(dir_ / "v2.csv"));
+  for (const char* key : {"\"trials\": 3", "\"held_rate\"", "\"ci95\"", "\"agreement\"", "\"seed\": 7"}) {
+    EXPECT_NE(j1.find(key), std::string::npos) << key;
+  }
+  const std::string csv = Slurp(dir_ / "v1.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 7);
+}
+
+TEST_F(SimCli, SimulateWritesTheIssueFields) {
+  const CommandResult r = Trigrasp("simulate --object " + (dir_ / "ellipse40.csv").string() +
+                         " --mu 0.5 --contacts 1.5,14.2,27.8 --json " + (dir_ / "s.json").string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string j = Slurp(dir_ / "s.json");
+  for (const char* key : {"\"held\": true", "\"directions\": 26", "\"held_directions\": 26", "\"analytic_fc\": true",
+                          "\"max_displacement\"", "\"max_rotation_deg\"", "\"grip_per_mass\"", "\"stiffness_per_grip\""}) {
+    EXPECT_NE(j.find(key), std::string::npos) << key;
+  }
+}
+
+TEST_F(SimCli, BadInputExitsWithStatusTwoAndAMessage) {
+  const std::string obj = (dir_ / "ellipse40.csv").string();
+  struct Case {
+    std::string args;
+    std::string pattern;
+  };
+  const Case cases[] = {
+      {"simulate --object " + obj + " --mu 0.5 --contacts 1.5,14.2,41", "contact position 41 outside \\[1, 41\\)"},
+      {"simulate --object " + obj + " --mu 0.5 --contacts 1.5,1.5,20", "two fingers at one place"},
+      {"simulate --object " + obj + " --mu 0.5 --contacts 1.5,x,20", "--contacts position 2 'x' is not a number"},
+      {"simulate --object " + obj + " --mu 0.5 --contacts 1.5,20", "exactly three positions"},
+      {"simulate --object " + obj + " --mu 0.5 --contacts 1.5,14,27 --magnitude -1", "--magnitude '-1' must be greater than 0"},
+      {"simulate --object " + obj + " --mu 0 --contacts 1.5,14,27", "--mu '0' must be greater than 0"},
+      {"validate --object " + obj + " --mu 0.5 --trials 0", "--trials 0 must be at least 1"},
+      {"validate --object " + obj + " --mu 0.5 --threads -1", "--threads -1 must be >= 0"},
+      {"simulate --object " + obj + " --mu 0.5 --contacts 1.5,14,27 --engine ode", "unknown engine 'ode'"},
+  };
+  for (const auto& c : cases) {
+    const CommandResult r = Trigrasp(c.args);
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
+    EXPECT_TRUE(std::regex_search(r.err, std::regex(c.pattern))) << c.args << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+}
+
+}  // namespace

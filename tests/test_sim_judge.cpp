@@ -1,0 +1,66 @@
+// Fast subsets of the judge checks; `trigrasp judge` runs the full ones.
+#include "trigrasp/sim/judge.hpp"
+
+#include "trigrasp/sim/engines.hpp"
+
+#include <gtest/gtest.h>
+
+namespace trigrasp::sim {
+namespace {
+
+std::vector<SimObject> Objects() {
+  std::vector<SimObject> out;
+  for (const auto& o : BuiltinJudgeObjects()) out.push_back(PrepareObject(o));
+  return out;
+}
+
+TEST(Judge, DiscBreakingTorqueIsThreeMuFR) {
+  const auto engine = MakeEngine("box2d");
+  const DiscTorqueCheck c = CheckDiscTorque(*engine, 128, 0.5, ProtocolParams{}, 7);
+  EXPECT_TRUE(c.pass) << c.ratio[0] << " " << c.ratio[1];
+  EXPECT_NEAR(c.contact_radius, 1.0 + engine->Info().polygon_skin, 2e-3);
+}
+
+TEST(Judge, RandomTriplesSubsetAgreesWithTheExactTest) {
+  const auto engine = MakeEngine("box2d");
+  JudgeConfig config;
+  config.seed = 5;
+  config.triples_per_object = 16;
+  config.threads = 2;
+  const RandomTriplesCheck c = CheckRandomTriples(*engine, Objects(), config);
+  EXPECT_EQ(c.trials.size(), 48u);
+  const auto& h = c.confusion.held;
+  const auto& f = c.confusion.failed;
+  EXPECT_GT(h[0] + f[0], 5);   // Some clear force closure...
+  EXPECT_GT(h[2] + f[2], 5);   // ...and some not.
+  EXPECT_TRUE(c.pass) << "clear FC held " << c.held_rate_clear_fc << ", non-FC failed " << c.failed_rate_not_fc;
+}
+
+TEST(Judge, FrictionThresholdSubset) {
+  const auto engine = MakeEngine("box2d");
+  JudgeConfig config;
+  config.seed = 6;
+  config.threshold_triples_per_object = 4;
+  config.threads = 2;
+  const ThresholdCheck c = CheckFrictionThreshold(*engine, Objects(), config);
+  EXPECT_EQ(c.at_double.size(), 12u);
+  for (size_t k = 0; k < c.at_double.size(); ++k) {
+    EXPECT_NEAR(c.at_double[k].mu, 4.0 * c.at_half[k].mu, 1e-12);
+    EXPECT_TRUE(c.at_double[k].analytic_fc);
+    EXPECT_FALSE(c.at_half[k].analytic_fc);
+  }
+  EXPECT_TRUE(c.pass) << c.held_double << "/" << c.decided_double << " " << c.failed_half << "/" << c.decided_half;
+}
+
+TEST(Judge, VertexContactsNearTheirCriticalFrictionAreUndecidable) {
+  const auto engine = MakeEngine("box2d");
+  const SimObject disc = PrepareObject(BuiltinJudgeObjects()[0]);
+  // Integer positions are vertices: faceting is half the exterior angle there.
+  JudgeConfig config;
+  const LabelledTrial t = RunLabelledTrial(*engine, disc, {1.0, 14.0, 27.0}, 0.5, config.params, config.clear_margin_deg);
+  EXPECT_GT(t.faceting_deg, 0.0);
+  EXPECT_EQ(t.label == Label::kUndecidable, std::abs(t.margin_deg) < t.faceting_deg);
+}
+
+}  // namespace
+}  // namespace trigrasp::sim

@@ -1,0 +1,97 @@
+#include "trigrasp/sim/validation.hpp"
+
+#include "trigrasp/planner/shapes.hpp"
+#include "trigrasp/sim/engines.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <regex>
+
+namespace trigrasp::sim {
+namespace {
+
+TEST(Validation, RegionArcsRunFromHalfEdgeToHalfEdge) {
+  const SimObject e = PrepareObject(MakeEllipse(40, 1.0, 3.0));
+  const RegionArc a = MakeRegionArc(e, CyclicInterval{24, 5});  // Samples 25..29 (1-based).
+  EXPECT_NEAR(a.s_begin, 24.5, 1e-9);
+  EXPECT_NEAR(a.s_end, 29.5, 1e-9);
+  EXPECT_NEAR(a.arc_length, ArcAtPosition(e, 29.5) - ArcAtPosition(e, 24.5), 1e-12);
+  // A wrapping region: samples 37..40, 1..5.
+  const RegionArc w = MakeRegionArc(e, CyclicInterval{36, 9});
+  EXPECT_NEAR(w.s_begin, 36.5, 1e-9);
+  EXPECT_NEAR(w.s_end, 5.5, 1e-9);
+  EXPECT_NEAR(w.arc_length, e.arc_engine.back() - ArcAtPosition(e, 36.5) + ArcAtPosition(e, 5.5), 1e-12);
+}
+
+TEST(Validation, ResultsDoNotDependOnTheThreadCount) {
+  const SimObject e = PrepareObject(MakeEllipse(40, 1.0, 3.0));
+  const auto engine = MakeEngine("box2d");
+  ValidationConfig c;
+  c.mu = 0.5;
+  c.trials = 6;
+  c.seed = 99;
+  c.threads = 1;
+  const ValidationResult one = RunValidation(*engine, e, c);
+  c.threads = 3;
+  const ValidationResult three = RunValidation(*engine, e, c);
+  ASSERT_TRUE(one.found);
+  ASSERT_EQ(one.regions.size(), 6u);
+  ASSERT_EQ(one.baseline.size(), 6u);
+  ASSERT_EQ(three.regions.size(), 6u);
+  for (size_t k = 0; k < 6; ++k) {
+    for (const bool baseline : {false, true}) {
+      const auto& a = baseline ? one.baseline[k] : one.regions[k];
+      const auto& b = baseline ? three.baseline[k] : three.regions[k];
+      EXPECT_EQ(a.seed, b.seed);
+      EXPECT_EQ(a.s, b.s);
+      EXPECT_EQ(a.held, b.held);
+      EXPECT_EQ(a.held_directions, b.held_directions);
+      EXPECT_EQ(a.max_displacement, b.max_displacement);
+    }
+  }
+  // Region contacts lie on their arcs.
+  for (const auto& t : one.regions) {
+    for (int k = 0; k < 3; ++k) {
+      const RegionArc& arc = one.arcs[static_cast<size_t>(k)];
+      double d = ArcAtPosition(e, t.s[static_cast<size_t>(k)]) - arc.arc_begin;
+      if (d < 0) d += e.arc_engine.back();
+      EXPECT_LE(d, arc.arc_length + 1e-9);
+    }
+  }
+  // The planner's regions are force closure on the ellipse: the trials agree.
+  EXPECT_GE(one.regions_summary.held, 5);
+}
+
+TEST(Validation, StopFlagEndsTheRunWithTheFinishedTrials) {
+  const SimObject e = PrepareObject(MakeEllipse(40, 1.0, 3.0));
+  const auto engine = MakeEngine("box2d");
+  ValidationConfig c;
+  c.trials = 50;
+  c.threads = 1;
+  std::atomic<bool> stop{false};
+  RunControl control;
+  control.stop = &stop;
+  control.progress = [&stop](long long done, long long) {
+    if (done == 3) stop = true;
+  };
+  const ValidationResult r = RunValidation(*engine, e, c, control);
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_EQ(r.regions.size() + r.baseline.size(), 3u);
+}
+
+TEST(Validation, BadCountsAreRejected) {
+  const SimObject e = PrepareObject(MakeEllipse(40, 1.0, 3.0));
+  const auto engine = MakeEngine("box2d");
+  ValidationConfig c;
+  c.trials = 0;
+  try {
+    RunValidation(*engine, e, c);
+    FAIL();
+  } catch (const InputError& err) {
+    EXPECT_TRUE(std::regex_search(err.what(), std::regex("trials must be >= 1, got 0")));
+  }
+}
+
+}  // namespace
+}  // namespace trigrasp::sim
