@@ -5,6 +5,9 @@ add_executable(trigrasp
   main.cpp
   cmd_plan.cpp
   cmd_fcspace.cpp
+  cmd_experiment.cpp
+  cmd_table.cpp
+  cmd_merge.cpp
   cmd_generate.cpp
   cmd_import.cpp
   cmd_quality.cpp
@@ -18,3 +21,4 @@ set_source_files_properties(cmd_scaling.cpp PROPERTIES COMPILE_DEFINITIONS
 # Physics commands (simulate, validate, judge) and their shared helpers.
 target_sources(trigrasp PRIVATE cmd_simulate.cpp cmd_validate.cpp cmd_judge.cpp progress.cpp sim_output.cpp)
 target_link_libraries(trigrasp PRIVATE trigrasp::sim_engines)
+target_link_libraries(trigrasp PRIVATE trigrasp::experiment)

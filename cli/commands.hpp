@@ -10,6 +10,15 @@ namespace trigrasp::cli {
 
 void RegisterPlan(CLI::App& app);
 void RegisterFcSpace(CLI::App& app);
+void RegisterExperiment(CLI::App& app);
+void RegisterTable(CLI::App& app);
+void RegisterMerge(CLI::App& app);
+
+/// Thrown by a command that ran but must exit with a non-zero status
+/// (e.g. 1 when a regression check fails); main returns code.
+struct ExitStatus {
+  int code = 1;
+};
 void RegisterSimulate(CLI::App& app);
 void RegisterValidate(CLI::App& app);
 void RegisterJudge(CLI::App& app);

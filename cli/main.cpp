@@ -13,6 +13,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "trigrasp 0.1.0");
   trigrasp::cli::RegisterPlan(app);
   trigrasp::cli::RegisterFcSpace(app);
+  trigrasp::cli::RegisterExperiment(app);
+  trigrasp::cli::RegisterTable(app);
+  trigrasp::cli::RegisterMerge(app);
   trigrasp::cli::RegisterSimulate(app);
   trigrasp::cli::RegisterValidate(app);
   trigrasp::cli::RegisterJudge(app);
@@ -31,6 +34,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::cerr << "trigrasp: " << e.what() << "\n";
     return 2;
+  } catch (const trigrasp::cli::ExitStatus& e) {
+    return e.code;
   } catch (const trigrasp::InputError& e) {
     std::cerr << "trigrasp: " << e.what() << "\n";
     return 2;

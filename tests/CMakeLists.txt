@@ -29,3 +29,26 @@ endforeach()
 trigrasp_add_test(test_sim_cli)
 target_compile_definitions(test_sim_cli PRIVATE TRIGRASP_BINARY="$<TARGET_FILE:trigrasp>")
 add_dependencies(test_sim_cli trigrasp)
+# Experiments (sim/experiment/) and the Ferrari-Canny baseline grasp quality.
+trigrasp_add_test(test_grasp_quality)
+foreach(t test_experiment_spec test_experiment_runner test_experiment_regression)
+  trigrasp_add_test(${t})
+  target_link_libraries(${t} PRIVATE trigrasp::experiment)
+endforeach()
+# CI regression on held rates: ci.toml against the committed baseline, then
+# the same spec in two shards (one thread each) merged to the same bytes.
+set(TRIGRASP_CI_SPEC ${PROJECT_SOURCE_DIR}/scenarios/experiments/ci.toml)
+set(TRIGRASP_CI_OUT ${CMAKE_CURRENT_BINARY_DIR}/experiment_ci)
+add_test(NAME experiment_ci_regression
+  COMMAND trigrasp experiment ${TRIGRASP_CI_SPEC} --out ${TRIGRASP_CI_OUT}/whole --restart --quiet --threads 2
+          --check ${PROJECT_SOURCE_DIR}/results/baselines/ci.json)
+set_tests_properties(experiment_ci_regression PROPERTIES FIXTURES_SETUP experiment_ci TIMEOUT 900)
+foreach(k 1 2)
+  add_test(NAME experiment_ci_shard${k}
+    COMMAND trigrasp experiment ${TRIGRASP_CI_SPEC} --out ${TRIGRASP_CI_OUT}/shard${k} --shard ${k}/2 --restart --quiet --threads 1)
+  set_tests_properties(experiment_ci_shard${k} PROPERTIES FIXTURES_SETUP experiment_ci TIMEOUT 900)
+endforeach()
+add_test(NAME experiment_ci_merge
+  COMMAND ${CMAKE_COMMAND} -DTRIGRASP=$<TARGET_FILE:trigrasp> -DOUT=${TRIGRASP_CI_OUT}
+          -P ${PROJECT_SOURCE_DIR}/.ci/experiment_merge_check.cmake)
+set_tests_properties(experiment_ci_merge PROPERTIES FIXTURES_REQUIRED experiment_ci)

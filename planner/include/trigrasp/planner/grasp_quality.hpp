@@ -1,0 +1,69 @@
+#pragma once
+/// @file grasp_quality.hpp
+/// The Ferrari-Canny quality of a three-contact frictional grasp: the radius
+/// of the largest origin-centred ball inside the convex hull of the six
+/// primitive wrenches (C. Ferrari, J. Canny, "Planning optimal grasps",
+/// ICRA 1992, the "L1" measure with unit primitive forces), the best single
+/// grasp of an object by that measure, and a seeded random force-closure
+/// grasp. Baselines for the independent regions of the paper.
+
+#include "trigrasp/planner/force_closure.hpp"
+#include "trigrasp/planner/object.hpp"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <optional>
+
+namespace trigrasp {
+
+/// How wrenches are made dimensionless: w = (f, (p - origin) x f / length)
+/// for a unit primitive force f at contact p. Invariant: length > 0.
+struct WrenchFrame {
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();  ///< Torque reference point.
+  double length = 1.0;  ///< Divides torques (the radius of gyration, see ObjectWrenchFrame).
+};
+
+/// The frame used for an object's grasps: torques about the centroid of the
+/// sample polygon's area, divided by its radius of gyration
+/// rho = sqrt(J / A) (J the polar second moment of area about the centroid,
+/// A the area), the same rho as the disturbance directions of the sim.
+/// The quality is then invariant under rigid motion and uniform scaling.
+WrenchFrame ObjectWrenchFrame(const Object& object);
+
+/// Ferrari-Canny quality: the distance from the origin to the boundary of
+/// the convex hull of the six primitive wrenches (eqs. 2-3 of the paper:
+/// forces at theta -+ phi, unit length) in @p frame; 0 when the origin is not
+/// strictly inside (not force closure, or the hull is flat). Exact: the hull
+/// facets are found by brute force over the 20 triples of wrenches (a triple
+/// spans a facet when the other three lie on one side of its plane).
+/// Positive exactly when IsForceClosure is true (up to a 1e-12 relative
+/// tolerance on boundary cases). Throws InputError for bad mu or a frame
+/// length that is not finite and > 0.
+double FerrariCannyQuality(const Triple& contacts, double mu, const WrenchFrame& frame);
+
+/// The same for the six wrenches given directly (the primitive wrenches of
+/// a grasp in some frame).
+double LargestBallRadius(const std::array<Eigen::Vector3d, 6>& wrenches);
+
+/// A grasp at three samples of an object (0-based, distinct) and its quality.
+struct SampleGrasp {
+  std::array<int, 3> samples{};  ///< 0-based sample indices, increasing.
+  double quality = 0.0;          ///< FerrariCannyQuality in ObjectWrenchFrame.
+};
+
+/// The best single grasp over all N choose 3 sample triples (exhaustive,
+/// O(N^3) evaluations of 20 facets each; about a second for N = 223); the
+/// first in lexicographic order wins ties. nullopt when no triple is force
+/// closure. Throws InputError for bad mu.
+std::optional<SampleGrasp> FindBestQualityGrasp(const Object& object, double mu);
+
+/// A random force-closure grasp: triples of distinct samples drawn uniformly
+/// with std::mt19937_64 seeded by @p seed until one is force closure
+/// (IsForceClosure on the samples), at most @p max_draws draws; nullopt if
+/// none was found. Throws InputError for bad mu or max_draws < 1.
+std::optional<SampleGrasp> DrawRandomForceClosureGrasp(const Object& object, double mu,
+                                                       std::uint64_t seed, int max_draws = 100000);
+
+}  // namespace trigrasp

@@ -1,0 +1,162 @@
+#include "trigrasp/planner/grasp_quality.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <sstream>
+#include <vector>
+
+namespace trigrasp {
+namespace {
+
+// Relative tolerance for "on the plane" and "at the origin"; wrenches have
+// unit force parts, so absolute and relative scales agree.
+constexpr double kEps = 1e-12;
+
+double Cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+std::array<Eigen::Vector3d, 2> PrimitiveWrenches(const Contact& c, double phi, const WrenchFrame& frame) {
+  std::array<Eigen::Vector3d, 2> w;
+  const Eigen::Vector2d r = (c.p - frame.origin) / frame.length;
+  for (int s = 0; s < 2; ++s) {
+    const double a = c.theta + (s == 0 ? -phi : phi);
+    const Eigen::Vector2d f(std::cos(a), std::sin(a));
+    w[static_cast<size_t>(s)] = Eigen::Vector3d(f.x(), f.y(), Cross2(r, f));
+  }
+  return w;
+}
+
+void CheckFrame(const WrenchFrame& frame) {
+  if (!std::isfinite(frame.length) || !(frame.length > 0.0) || !frame.origin.allFinite()) {
+    std::ostringstream m;
+    m << "wrench frame length must be finite and > 0 with a finite origin, got length " << frame.length;
+    throw InputError(m.str());
+  }
+}
+
+// 0-based uniform integer in [0, n) from the top 53 bits of one draw: the
+// same on every standard library, unlike std::uniform_int_distribution.
+int UniformIndex(std::mt19937_64& rng, int n) {
+  const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
+  return std::min(n - 1, static_cast<int>(u * n));
+}
+
+}  // namespace
+
+WrenchFrame ObjectWrenchFrame(const Object& object) {
+  // Area, centroid and polar moment of the polygon by the shoelace sums.
+  const auto& p = object.points;
+  const size_t n = p.size();
+  double a2 = 0.0;
+  Eigen::Vector2d c = Eigen::Vector2d::Zero();
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d& u = p[i];
+    const Eigen::Vector2d& v = p[(i + 1) % n];
+    const double cr = Cross2(u, v);
+    a2 += cr;
+    c += cr * (u + v);
+  }
+  if (!(std::abs(a2) > 0.0)) throw InputError(object.name + ": zero area, no wrench frame");
+  c /= 3.0 * a2;
+  double j = 0.0;  // polar moment about c, times 12
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d u = p[i] - c;
+    const Eigen::Vector2d v = p[(i + 1) % n] - c;
+    const double cr = Cross2(u, v);
+    j += cr * (u.squaredNorm() + u.dot(v) + v.squaredNorm());
+  }
+  const double area = 0.5 * a2;
+  const double inertia = j / 12.0;
+  return WrenchFrame{c, std::sqrt(inertia / area)};
+}
+
+double LargestBallRadius(const std::array<Eigen::Vector3d, 6>& w) {
+  double best = std::numeric_limits<double>::infinity();
+  bool any_facet = false;
+  for (int a = 0; a < 6; ++a) {
+    for (int b = a + 1; b < 6; ++b) {
+      for (int c = b + 1; c < 6; ++c) {
+        Eigen::Vector3d nrm = (w[static_cast<size_t>(b)] - w[static_cast<size_t>(a)])
+                                  .cross(w[static_cast<size_t>(c)] - w[static_cast<size_t>(a)]);
+        const double len = nrm.norm();
+        if (len <= kEps) continue;  // collinear triple spans no plane
+        nrm /= len;
+        bool above = false, below = false;
+        for (int k = 0; k < 6; ++k) {
+          if (k == a || k == b || k == c) continue;
+          const double d = nrm.dot(w[static_cast<size_t>(k)] - w[static_cast<size_t>(a)]);
+          if (d > kEps) above = true;
+          else if (d < -kEps) below = true;
+        }
+        if (above && below) continue;  // not a supporting plane
+        if (!above && !below) return 0.0;  // all six coplanar: a flat hull
+        const Eigen::Vector3d outward = above ? Eigen::Vector3d(-nrm) : nrm;
+        const double offset = outward.dot(w[static_cast<size_t>(a)]);
+        if (offset <= kEps) return 0.0;  // origin on or beyond this facet
+        any_facet = true;
+        best = std::min(best, offset);
+      }
+    }
+  }
+  return any_facet ? best : 0.0;
+}
+
+double FerrariCannyQuality(const Triple& contacts, double mu, const WrenchFrame& frame) {
+  const double phi = FrictionHalfAngle(mu);
+  CheckFrame(frame);
+  std::array<Eigen::Vector3d, 6> w;
+  for (size_t k = 0; k < 3; ++k) {
+    const auto pw = PrimitiveWrenches(contacts[k], phi, frame);
+    w[2 * k] = pw[0];
+    w[2 * k + 1] = pw[1];
+  }
+  return LargestBallRadius(w);
+}
+
+std::optional<SampleGrasp> FindBestQualityGrasp(const Object& object, double mu) {
+  const double phi = FrictionHalfAngle(mu);
+  const WrenchFrame frame = ObjectWrenchFrame(object);
+  const int n = object.size();
+  std::vector<std::array<Eigen::Vector3d, 2>> pw(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) pw[static_cast<size_t>(i)] = PrimitiveWrenches(SampleContact(object, i), phi, frame);
+  std::optional<SampleGrasp> best;
+  std::array<Eigen::Vector3d, 6> w;
+  for (int i = 0; i < n; ++i) {
+    w[0] = pw[static_cast<size_t>(i)][0];
+    w[1] = pw[static_cast<size_t>(i)][1];
+    for (int j = i + 1; j < n; ++j) {
+      w[2] = pw[static_cast<size_t>(j)][0];
+      w[3] = pw[static_cast<size_t>(j)][1];
+      for (int k = j + 1; k < n; ++k) {
+        w[4] = pw[static_cast<size_t>(k)][0];
+        w[5] = pw[static_cast<size_t>(k)][1];
+        const double q = LargestBallRadius(w);
+        if (q > 0.0 && (!best || q > best->quality)) best = SampleGrasp{{i, j, k}, q};
+      }
+    }
+  }
+  return best;
+}
+
+std::optional<SampleGrasp> DrawRandomForceClosureGrasp(const Object& object, double mu, std::uint64_t seed,
+                                                       int max_draws) {
+  FrictionHalfAngle(mu);
+  if (max_draws < 1) throw InputError("max_draws must be >= 1, got " + std::to_string(max_draws));
+  const int n = object.size();
+  const WrenchFrame frame = ObjectWrenchFrame(object);
+  std::mt19937_64 rng(seed);
+  for (int d = 0; d < max_draws; ++d) {
+    std::array<int, 3> s{UniformIndex(rng, n), UniformIndex(rng, n), UniformIndex(rng, n)};
+    if (s[0] == s[1] || s[1] == s[2] || s[0] == s[2]) continue;
+    std::sort(s.begin(), s.end());
+    if (!IsForceClosure(object, mu, s[0], s[1], s[2])) continue;
+    const Triple t{SampleContact(object, s[0]), SampleContact(object, s[1]), SampleContact(object, s[2])};
+    return SampleGrasp{s, FerrariCannyQuality(t, mu, frame)};
+  }
+  return std::nullopt;
+}
+
+}  // namespace trigrasp

@@ -1,0 +1,42 @@
+#pragma once
+/// @file report.hpp
+/// Everything an experiment folder shows, re-rendered from its files alone
+/// (trials.csv, experiment.json, planning.json) without running anything:
+/// the summary (CSV and JSON), Table I (planner results beside the paper's)
+/// and Table II (held rates) in Markdown and LaTeX, and SVG plots.
+
+#include <string>
+#include <vector>
+
+namespace trigrasp::experiment {
+
+/// Held rate of one cell. Invariant: held <= valid <= trials; rate and the
+/// Wilson 95% interval are over the valid trials (0 and [0, 1] when none).
+struct SummaryRow {
+  std::string object, mu, method, position_error, magnitude, engine;  ///< As printed in trials.csv.
+  long long trials = 0;      ///< Rows of the cell.
+  long long valid = 0;       ///< Trials that ran (status ok).
+  long long held = 0;        ///< Of those, held.
+  long long analytic_fc = 0; ///< Of those, force closure at the simulated contacts.
+  long long agree = 0;       ///< Of those, held == analytic_fc.
+  long long no_grasp = 0;    ///< The method had no grasp.
+  long long rejected = 0;    ///< The protocol rejected the contacts.
+  double rate = 0.0;         ///< held / valid.
+  double ci_low = 0.0;       ///< Wilson 95% lower bound.
+  double ci_high = 1.0;      ///< Wilson 95% upper bound.
+};
+
+/// The row name used in messages and baselines.
+std::string RowName(const SummaryRow& row);
+
+/// Summarises trials.csv text, one row per cell in order of first
+/// appearance. Throws InputError "SOURCE:LINE: problem" for a malformed row.
+std::vector<SummaryRow> SummarizeTrials(const std::string& csv_text, const std::string& source);
+
+/// Reads DIR/trials.csv, DIR/experiment.json and DIR/planning.json and
+/// writes summary.csv, summary.json, table1.md, table1.tex, table2.md,
+/// table2.tex and plots/*.svg into DIR. Throws InputError for a folder that
+/// is not an experiment output.
+void WriteReport(const std::string& dir);
+
+}  // namespace trigrasp::experiment

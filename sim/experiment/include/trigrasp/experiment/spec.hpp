@@ -1,0 +1,83 @@
+#pragma once
+/// @file spec.hpp
+/// An experiment spec: the commented TOML file a user edits
+/// (scenarios/experiments/*.toml, docs/experiments.md describes every key),
+/// read and checked whole before any trial runs.
+
+#include "trigrasp/planner/object.hpp"
+#include "trigrasp/sim/protocol.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace trigrasp::experiment {
+
+/// The grasp methods compared by an experiment.
+enum class Method : int {
+  kRegions = 0,      ///< Contacts uniform by arc length inside the planner's I, J, K.
+  kCentres = 1,      ///< The arc-length centres of I, J, K plus the positioning error.
+  kBestQuality = 2,  ///< The Ferrari-Canny best sample triple plus the positioning error.
+  kRandomFc = 3,     ///< A fresh random force-closure sample triple per trial plus the error.
+};
+
+/// "regions", "centres", "best_quality", "random_fc".
+std::string MethodName(Method m);
+
+/// One published result of the paper (Section IV), shown beside ours in
+/// Table I. Text fields are printed as given.
+struct PublishedGrasp {
+  std::string cell_i;   ///< e.g. "[12..18]".
+  std::string cell_j;   ///< e.g. "[4..10]".
+  std::string I;        ///< e.g. "[12, 18]".
+  std::string J;        ///< e.g. "[4, 10]".
+  std::string K;        ///< e.g. "[31]".
+  int shortest = 0;     ///< Samples in the shortest region.
+};
+
+/// One object of the matrix.
+struct SpecObject {
+  std::string name;       ///< Label used in every output (unique in the spec).
+  std::string file;       ///< Path as written in the spec.
+  std::string path;       ///< Resolved path (relative to the spec file's folder).
+  Object object;          ///< The object read from path.
+  std::string paper_label;                 ///< e.g. "Example 1" (empty: none).
+  std::vector<PublishedGrasp> published;   ///< The paper's numbers, if any.
+};
+
+/// A whole spec. Invariants (checked by ParseSpec): every list non-empty and
+/// free of duplicates, mu > 0, position errors in [0, 0.5), magnitudes >= 0,
+/// trials >= 1, engine names known to MakeEngine, protocol valid.
+struct ExperimentSpec {
+  std::string source;               ///< Spec file path, for messages.
+  std::string name;                 ///< Experiment name (default: the file stem).
+  std::uint64_t seed = 1;           ///< Run seed.
+  int trials = 10;                  ///< Trials per cell.
+  std::vector<SpecObject> objects;  ///< Objects, spec order.
+  std::vector<double> mu;           ///< Friction coefficients.
+  std::vector<Method> methods;      ///< Methods, spec order.
+  /// Positioning errors: each contact is moved by an arc length drawn
+  /// uniformly from [-e P, e P], P the perimeter (so e is a fraction of it).
+  std::vector<double> position_error;
+  std::vector<double> magnitude;    ///< Disturbance magnitudes, relative to the grip F.
+  std::vector<std::string> engines; ///< Engine names.
+  sim::ProtocolParams protocol;     ///< Every protocol parameter but magnitude.
+  int max_grasps = 3;               ///< Planner: grasps listed in Table I.
+  int max_cells = 8;                ///< Planner: cells Algorithm 2 is applied to.
+  int random_fc_draws = 100000;     ///< Draws before random_fc gives up on a trial.
+  double plot_magnitude = 0.0;      ///< Magnitude of the held-vs-error plots (default: first).
+  double plot_error = 0.0;          ///< Error of the held-vs-magnitude plots (default: first).
+};
+
+/// Reads and checks a spec. Throws InputError "FILE:LINE: problem" naming
+/// the key for a TOML syntax error, an unknown key, a value of the wrong
+/// type or out of range, a missing required key, an empty or duplicated
+/// list, an unknown method or engine, and an object file that is missing or
+/// invalid (ReadObjectCsv's message follows).
+ExperimentSpec ReadSpec(const std::string& path);
+
+/// The same from text; @p source names it and relative object files are
+/// resolved against @p base_dir.
+ExperimentSpec ParseSpec(const std::string& text, const std::string& source, const std::string& base_dir);
+
+}  // namespace trigrasp::experiment

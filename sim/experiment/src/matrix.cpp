@@ -1,0 +1,162 @@
+#include "trigrasp/experiment/matrix.hpp"
+
+#include "trigrasp/planner/partition.hpp"
+#include "trigrasp/sim/statistics.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+namespace trigrasp::experiment {
+namespace {
+
+std::string G6(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+// Arc (engine units) covered by a run of samples: from sample first to
+// sample last going forward, as {start, length}.
+std::pair<double, double> RegionArc(const sim::SimObject& object, const CyclicInterval& run) {
+  const int n = object.object.size();
+  const double perimeter = object.arc_engine.back();
+  const double a0 = sim::ArcAtPosition(object, run.first + 1.0);
+  const double a1 = sim::ArcAtPosition(object, run.last(n) + 1.0);
+  double len = a1 - a0;
+  if (len < 0) len += perimeter;
+  if (run.count <= 1) len = 0.0;
+  return {a0, len};
+}
+
+}  // namespace
+
+double UnitDraw(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }
+
+std::vector<Cell> EnumerateCells(const ExperimentSpec& spec) {
+  std::vector<Cell> cells;
+  for (int o = 0; o < static_cast<int>(spec.objects.size()); ++o)
+    for (int m = 0; m < static_cast<int>(spec.mu.size()); ++m)
+      for (Method method : spec.methods) {
+        const int errors = method == Method::kRegions ? 1 : static_cast<int>(spec.position_error.size());
+        for (int e = 0; e < errors; ++e)
+          for (int g = 0; g < static_cast<int>(spec.magnitude.size()); ++g)
+            for (int x = 0; x < static_cast<int>(spec.engines.size()); ++x)
+              cells.push_back(Cell{o, m, method, method == Method::kRegions ? -1 : e, g, x});
+      }
+  return cells;
+}
+
+CellLabels LabelCell(const ExperimentSpec& spec, const Cell& c) {
+  CellLabels l;
+  l.object = spec.objects[static_cast<size_t>(c.object)].name;
+  l.mu = G6(spec.mu[static_cast<size_t>(c.mu)]);
+  l.method = MethodName(c.method);
+  l.position_error = c.error < 0 ? "region" : G6(spec.position_error[static_cast<size_t>(c.error)]);
+  l.magnitude = G6(spec.magnitude[static_cast<size_t>(c.magnitude)]);
+  l.engine = spec.engines[static_cast<size_t>(c.engine)];
+  return l;
+}
+
+std::string CellId(const ExperimentSpec& spec, const Cell& cell) {
+  const CellLabels l = LabelCell(spec, cell);
+  return l.object + "_mu" + l.mu + "_" + l.method + "_e" + l.position_error + "_m" + l.magnitude + "_" + l.engine;
+}
+
+std::string RowName(const CellLabels& l) {
+  return l.object + " mu=" + l.mu + " " + l.method + " error=" + l.position_error + " magnitude=" + l.magnitude +
+         " " + l.engine;
+}
+
+Shard ParseShard(const std::string& text) {
+  const size_t slash = text.find('/');
+  Shard s;
+  auto parse = [&](const std::string& part, int& out) {
+    const auto [p, ec] = std::from_chars(part.data(), part.data() + part.size(), out);
+    return ec == std::errc() && p == part.data() + part.size() && !part.empty();
+  };
+  if (slash == std::string::npos || !parse(text.substr(0, slash), s.k) || !parse(text.substr(slash + 1), s.n) ||
+      s.n < 1 || s.k < 1 || s.k > s.n) {
+    throw InputError("--shard '" + text + "' must be k/n with 1 <= k <= n, e.g. 2/8");
+  }
+  return s;
+}
+
+std::uint64_t Fnv1a64(const std::string& text) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+std::uint64_t ContactStream(const CellLabels& l) {
+  return Fnv1a64(l.object + "|" + l.mu + "|" + l.method + "|" + l.position_error);
+}
+
+std::uint64_t CellTrialSeed(std::uint64_t run_seed, const CellLabels& labels, int trial) {
+  return sim::TrialSeed(run_seed, ContactStream(labels), static_cast<std::uint64_t>(trial));
+}
+
+ObjectPlan PlanObject(const ExperimentSpec& spec, int object, double mu) {
+  const Object& o = spec.objects[static_cast<size_t>(object)].object;
+  ObjectPlan plan;
+  const Partition partition = ComputePartition(o, mu);
+  RegionOptions options;
+  options.max_grasps = spec.max_grasps;
+  options.max_cells = spec.max_cells;
+  plan.grasps = FindIndependentRegions(o, mu, partition, options);
+  for (const Grasp& g : plan.grasps) plan.grasp_cells.push_back(partition.cells.at(static_cast<size_t>(g.cell_index)));
+  if (std::find(spec.methods.begin(), spec.methods.end(), Method::kBestQuality) != spec.methods.end()) {
+    plan.best = FindBestQualityGrasp(o, mu);
+    plan.best_computed = true;
+  }
+  return plan;
+}
+
+std::optional<std::array<double, 3>> PlaceContacts(const ExperimentSpec& spec, const sim::SimObject& object,
+                                                   const ObjectPlan& plan, Method method, double mu, double error,
+                                                   std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  const double perimeter = object.arc_engine.back();
+  std::array<double, 3> arc{};
+  switch (method) {
+    case Method::kRegions:
+    case Method::kCentres: {
+      if (plan.grasps.empty()) return std::nullopt;
+      const Grasp& g = plan.grasps.front();
+      const std::array<CyclicInterval, 3> runs{g.I, g.J, g.K};
+      for (size_t f = 0; f < 3; ++f) {
+        const auto [a0, len] = RegionArc(object, runs[f]);
+        arc[f] = a0 + (method == Method::kRegions ? UnitDraw(rng()) : 0.5) * len;
+      }
+      break;
+    }
+    case Method::kBestQuality: {
+      if (!plan.best) return std::nullopt;
+      for (size_t f = 0; f < 3; ++f) arc[f] = sim::ArcAtPosition(object, plan.best->samples[f] + 1.0);
+      break;
+    }
+    case Method::kRandomFc: {
+      const auto g = DrawRandomForceClosureGrasp(object.object, mu, rng(), spec.random_fc_draws);
+      if (!g) return std::nullopt;
+      for (size_t f = 0; f < 3; ++f) arc[f] = sim::ArcAtPosition(object, g->samples[f] + 1.0);
+      break;
+    }
+  }
+  if (method != Method::kRegions) {
+    for (size_t f = 0; f < 3; ++f) arc[f] += (2.0 * UnitDraw(rng()) - 1.0) * error * perimeter;
+  }
+  std::array<double, 3> s{};
+  for (size_t f = 0; f < 3; ++f) {
+    double a = std::fmod(arc[f], perimeter);
+    if (a < 0) a += perimeter;
+    s[f] = sim::PositionAtArc(object, a);
+  }
+  return s;
+}
+
+}  // namespace trigrasp::experiment

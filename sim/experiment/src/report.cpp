@@ -1,0 +1,529 @@
+#include "trigrasp/experiment/report.hpp"
+
+#include "trigrasp/experiment/matrix.hpp"
+#include "trigrasp/planner/atomic_file.hpp"
+#include "trigrasp/planner/object.hpp"
+#include "trigrasp/sim/statistics.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace trigrasp::experiment {
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
+
+namespace {
+
+std::string ReadText(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string() + ": cannot read (not an experiment output folder?)");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string Fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+std::vector<std::string> Split(const std::string& line, char sep) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : line) {
+    if (c == sep) {
+      out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+std::string CellKey(const SummaryRow& r) {
+  return r.object + "|" + r.mu + "|" + r.method + "|" + r.position_error + "|" + r.magnitude + "|" + r.engine;
+}
+
+// "0.95 [0.76, 0.99] (19/20)", or "n/a (no grasp)".
+std::string RateText(const SummaryRow& r, bool latex) {
+  if (r.valid == 0) return r.no_grasp > 0 ? "n/a (no grasp)" : "n/a";
+  std::string s = Fmt("%.2f", r.rate) + " [" + Fmt("%.2f", r.ci_low) + ", " + Fmt("%.2f", r.ci_high) + "] (" +
+                  std::to_string(r.held) + "/" + std::to_string(r.valid) + ")";
+  if (latex) s = "$" + Fmt("%.2f", r.rate) + "$ {\\scriptsize [" + Fmt("%.2f", r.ci_low) + ", " + Fmt("%.2f", r.ci_high) +
+                 "] " + std::to_string(r.held) + "/" + std::to_string(r.valid) + "}";
+  return s;
+}
+
+std::string Latex(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '_' || c == '&' || c == '%' || c == '#') o += '\\';
+    o += c;
+  }
+  return o;
+}
+
+std::string MethodColour(const std::string& m) {
+  if (m == "regions") return "#1b9e77";
+  if (m == "centres") return "#d95f02";
+  if (m == "best_quality") return "#7570b3";
+  return "#e7298a";
+}
+
+// A table as rows of cells; rendered to Markdown or LaTeX.
+struct TextTable {
+  std::string caption;
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+};
+
+std::string Markdown(const TextTable& t) {
+  std::ostringstream o;
+  o << "**" << t.caption << "**\n\n|";
+  for (const auto& h : t.header) o << ' ' << h << " |";
+  o << "\n|";
+  for (size_t i = 0; i < t.header.size(); ++i) o << (i == 0 ? " :-- |" : " --: |");
+  o << "\n";
+  for (const auto& r : t.rows) {
+    o << "|";
+    for (const auto& c : r) o << ' ' << c << " |";
+    o << "\n";
+  }
+  o << "\n";
+  return o.str();
+}
+
+std::string LatexTable(const TextTable& t, bool rates) {
+  std::ostringstream o;
+  o << "\\begin{table}[t]\n\\centering\n\\caption{" << Latex(t.caption) << "}\n\\begin{tabular}{l";
+  for (size_t i = 1; i < t.header.size(); ++i) o << (rates ? "c" : "l");
+  o << "}\n\\hline\n";
+  for (size_t i = 0; i < t.header.size(); ++i) o << (i ? " & " : "") << Latex(t.header[i]);
+  o << " \\\\\n\\hline\n";
+  for (const auto& r : t.rows) {
+    for (size_t i = 0; i < r.size(); ++i) o << (i ? " & " : "") << (rates && i > 0 ? r[i] : Latex(r[i]));
+    o << " \\\\\n";
+  }
+  o << "\\hline\n\\end{tabular}\n\\end{table}\n\n";
+  return o.str();
+}
+
+// ---- SVG line plots with Wilson interval bars ----
+
+struct PlotPoint {
+  double x = 0.0, rate = 0.0, lo = 0.0, hi = 1.0;
+};
+struct PlotSeries {
+  std::string name;
+  std::string colour;
+  std::vector<PlotPoint> points;
+  bool band = false;  // one value drawn as a horizontal line with its interval as a band
+};
+
+std::string F2(double v) { return Fmt("%.2f", v); }
+
+std::string EscapeXml(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '<') o += "&lt;";
+    else if (c == '>') o += "&gt;";
+    else if (c == '&') o += "&amp;";
+    else o += c;
+  }
+  return o;
+}
+
+std::string LinePlotSvg(const std::string& title, const std::string& xlabel, const std::vector<double>& xticks,
+                        const std::vector<PlotSeries>& series) {
+  const double W = 720, H = 440, left = 70, right = 200, top = 50, bottom = 60;
+  const double pw = W - left - right, ph = H - top - bottom;
+  double xmin = xticks.empty() ? 0.0 : *std::min_element(xticks.begin(), xticks.end());
+  double xmax = xticks.empty() ? 1.0 : *std::max_element(xticks.begin(), xticks.end());
+  if (!(xmax > xmin)) {
+    xmin -= 0.5 * (std::abs(xmin) > 0 ? std::abs(xmin) : 1.0);
+    xmax += 0.5 * (std::abs(xmax) > 0 ? std::abs(xmax) : 1.0);
+  }
+  const double pad = 0.06 * (xmax - xmin);
+  xmin -= pad;
+  xmax += pad;
+  auto X = [&](double x) { return left + (x - xmin) / (xmax - xmin) * pw; };
+  auto Y = [&](double y) { return top + (1.0 - y) * ph; };
+  std::ostringstream o;
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << F2(W) << "\" height=\"" << F2(H) << "\" viewBox=\"0 0 "
+    << F2(W) << ' ' << F2(H) << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
+  o << "<rect width=\"" << F2(W) << "\" height=\"" << F2(H) << "\" fill=\"white\"/>\n";
+  o << "<text x=\"" << F2(left + pw / 2) << "\" y=\"24\" text-anchor=\"middle\" font-size=\"14\">" << EscapeXml(title)
+    << "</text>\n";
+  // Axes, grid and ticks.
+  for (int k = 0; k <= 5; ++k) {
+    const double y = k / 5.0;
+    o << "<line x1=\"" << F2(left) << "\" y1=\"" << F2(Y(y)) << "\" x2=\"" << F2(left + pw) << "\" y2=\"" << F2(Y(y))
+      << "\" stroke=\"#dddddd\"/>\n";
+    o << "<text x=\"" << F2(left - 8) << "\" y=\"" << F2(Y(y) + 4) << "\" text-anchor=\"end\">" << Fmt("%.1f", y)
+      << "</text>\n";
+  }
+  for (double x : xticks) {
+    o << "<line x1=\"" << F2(X(x)) << "\" y1=\"" << F2(top + ph) << "\" x2=\"" << F2(X(x)) << "\" y2=\""
+      << F2(top + ph + 5) << "\" stroke=\"black\"/>\n";
+    o << "<text x=\"" << F2(X(x)) << "\" y=\"" << F2(top + ph + 20) << "\" text-anchor=\"middle\">" << Fmt("%.6g", x)
+      << "</text>\n";
+  }
+  o << "<rect x=\"" << F2(left) << "\" y=\"" << F2(top) << "\" width=\"" << F2(pw) << "\" height=\"" << F2(ph)
+    << "\" fill=\"none\" stroke=\"black\"/>\n";
+  o << "<text x=\"" << F2(left + pw / 2) << "\" y=\"" << F2(H - 15) << "\" text-anchor=\"middle\">" << EscapeXml(xlabel)
+    << "</text>\n";
+  o << "<text x=\"18\" y=\"" << F2(top + ph / 2) << "\" text-anchor=\"middle\" transform=\"rotate(-90 18 "
+    << F2(top + ph / 2) << ")\">held rate (Wilson 95% interval)</text>\n";
+  // Series, dodged sideways so interval bars do not hide each other.
+  const double dodge = 6.0;
+  int drawn = 0;
+  for (size_t si = 0; si < series.size(); ++si) {
+    const PlotSeries& s = series[si];
+    const std::string id = "series-" + s.name;
+    o << "<g id=\"" << EscapeXml(id) << "\" stroke=\"" << s.colour << "\" fill=\"" << s.colour << "\">\n";
+    if (s.band && !s.points.empty()) {
+      const PlotPoint& p = s.points.front();
+      o << "<rect x=\"" << F2(left) << "\" y=\"" << F2(Y(p.hi)) << "\" width=\"" << F2(pw) << "\" height=\""
+        << F2(Y(p.lo) - Y(p.hi)) << "\" fill-opacity=\"0.15\" stroke=\"none\"/>\n";
+      o << "<line x1=\"" << F2(left) << "\" y1=\"" << F2(Y(p.rate)) << "\" x2=\"" << F2(left + pw) << "\" y2=\""
+        << F2(Y(p.rate)) << "\" stroke-width=\"2\" stroke-dasharray=\"6 4\"/>\n";
+    } else {
+      const double off = (static_cast<double>(drawn) - 1.5) * dodge;
+      ++drawn;
+      std::string path;
+      for (size_t k = 0; k < s.points.size(); ++k) {
+        const PlotPoint& p = s.points[k];
+        path += (k ? " L " : "M ") + F2(X(p.x) + off) + " " + F2(Y(p.rate));
+      }
+      if (s.points.size() > 1) o << "<path d=\"" << path << "\" fill=\"none\" stroke-width=\"2\"/>\n";
+      for (const PlotPoint& p : s.points) {
+        const double x = X(p.x) + off;
+        o << "<line x1=\"" << F2(x) << "\" y1=\"" << F2(Y(p.lo)) << "\" x2=\"" << F2(x) << "\" y2=\"" << F2(Y(p.hi))
+          << "\" stroke-width=\"1.5\"/>\n";
+        o << "<line x1=\"" << F2(x - 4) << "\" y1=\"" << F2(Y(p.lo)) << "\" x2=\"" << F2(x + 4) << "\" y2=\""
+          << F2(Y(p.lo)) << "\"/>\n";
+        o << "<line x1=\"" << F2(x - 4) << "\" y1=\"" << F2(Y(p.hi)) << "\" x2=\"" << F2(x + 4) << "\" y2=\""
+          << F2(Y(p.hi)) << "\"/>\n";
+        o << "<circle cx=\"" << F2(x) << "\" cy=\"" << F2(Y(p.rate)) << "\" r=\"3.5\"/>\n";
+      }
+    }
+    o << "</g>\n";
+    // Legend.
+    const double ly = top + 10 + 22.0 * static_cast<double>(si);
+    o << "<line x1=\"" << F2(left + pw + 15) << "\" y1=\"" << F2(ly) << "\" x2=\"" << F2(left + pw + 40) << "\" y2=\""
+      << F2(ly) << "\" stroke=\"" << s.colour << "\" stroke-width=\"2\"" << (s.band ? " stroke-dasharray=\"6 4\"" : "")
+      << "/>\n";
+    o << "<text x=\"" << F2(left + pw + 46) << "\" y=\"" << F2(ly + 4) << "\">" << EscapeXml(s.name) << "</text>\n";
+  }
+  o << "</svg>\n";
+  return o.str();
+}
+
+double Num(const std::string& s) { return std::strtod(s.c_str(), nullptr); }
+
+}  // namespace
+
+std::string RowName(const SummaryRow& r) {
+  return r.object + " mu=" + r.mu + " " + r.method + " error=" + r.position_error + " magnitude=" + r.magnitude + " " +
+         r.engine;
+}
+
+std::vector<SummaryRow> SummarizeTrials(const std::string& text, const std::string& source) {
+  std::vector<SummaryRow> rows;
+  std::map<std::string, size_t> index;
+  std::istringstream in(text);
+  std::string line;
+  int line_no = 0;
+  bool header = true;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    if (header) {
+      if (line.rfind("object,mu,method,", 0) != 0) throw InputError(source + ":" + std::to_string(line_no) + ": not a trials header");
+      header = false;
+      continue;
+    }
+    const auto f = Split(line, ',');
+    if (f.size() != 19) {
+      throw InputError(source + ":" + std::to_string(line_no) + ": expected 19 fields, got " + std::to_string(f.size()));
+    }
+    SummaryRow key;
+    key.object = f[0];
+    key.mu = f[1];
+    key.method = f[2];
+    key.position_error = f[3];
+    key.magnitude = f[4];
+    key.engine = f[5];
+    const std::string k = CellKey(key);
+    auto it = index.find(k);
+    if (it == index.end()) {
+      it = index.emplace(k, rows.size()).first;
+      rows.push_back(key);
+    }
+    SummaryRow& r = rows[it->second];
+    ++r.trials;
+    const std::string& status = f[11];
+    if (status == "ok") {
+      if ((f[12] != "0" && f[12] != "1") || (f[13] != "0" && f[13] != "1"))
+        throw InputError(source + ":" + std::to_string(line_no) + ": analytic_fc and held must be 0 or 1");
+      ++r.valid;
+      const bool fc = f[12] == "1", held = f[13] == "1";
+      r.held += held;
+      r.analytic_fc += fc;
+      r.agree += (fc == held);
+    } else if (status == "no_grasp") {
+      ++r.no_grasp;
+    } else if (status == "rejected") {
+      ++r.rejected;
+    } else {
+      throw InputError(source + ":" + std::to_string(line_no) + ": unknown status '" + status + "'");
+    }
+  }
+  if (header) throw InputError(source + ": no trials header");
+  for (SummaryRow& r : rows) {
+    r.rate = r.valid ? static_cast<double>(r.held) / static_cast<double>(r.valid) : 0.0;
+    const auto ci = sim::WilsonInterval(r.held, r.valid);
+    r.ci_low = ci.first;
+    r.ci_high = ci.second;
+  }
+  return rows;
+}
+
+void WriteReport(const std::string& dir_text) {
+  const fs::path dir(dir_text);
+  const json meta = json::parse(ReadText(dir / "experiment.json"));
+  const json planning = json::parse(ReadText(dir / "planning.json"));
+  const std::vector<SummaryRow> rows = SummarizeTrials(ReadText(dir / "trials.csv"), (dir / "trials.csv").string());
+  std::map<std::string, const SummaryRow*> by_key;
+  for (const auto& r : rows) by_key[CellKey(r)] = &r;
+
+  // summary.csv and summary.json
+  {
+    std::ostringstream csv;
+    csv << "object,mu,method,position_error,magnitude,engine,trials,valid,held,held_rate,ci95_low,ci95_high,"
+           "analytic_fc,agreement,no_grasp,rejected,contact_stream\n";
+    json jrows = json::array();
+    for (const auto& r : rows) {
+      CellLabels l{r.object, r.mu, r.method, r.position_error, r.magnitude, r.engine};
+      char stream[32];
+      std::snprintf(stream, sizeof stream, "%016llx", static_cast<unsigned long long>(ContactStream(l)));
+      const double agreement = r.valid ? static_cast<double>(r.agree) / static_cast<double>(r.valid) : 0.0;
+      csv << r.object << ',' << r.mu << ',' << r.method << ',' << r.position_error << ',' << r.magnitude << ','
+          << r.engine << ',' << r.trials << ',' << r.valid << ',' << r.held << ',' << Fmt("%.6f", r.rate) << ','
+          << Fmt("%.6f", r.ci_low) << ',' << Fmt("%.6f", r.ci_high) << ',' << r.analytic_fc << ','
+          << Fmt("%.6f", agreement) << ',' << r.no_grasp << ',' << r.rejected << ',' << stream << '\n';
+      json j;
+      j["row"] = RowName(r);
+      j["object"] = r.object;
+      j["mu"] = r.mu;
+      j["method"] = r.method;
+      j["position_error"] = r.position_error;
+      j["magnitude"] = r.magnitude;
+      j["engine"] = r.engine;
+      j["trials"] = r.trials;
+      j["valid"] = r.valid;
+      j["held"] = r.held;
+      j["held_rate"] = std::stod(Fmt("%.6f", r.rate));
+      j["ci95"] = {std::stod(Fmt("%.6f", r.ci_low)), std::stod(Fmt("%.6f", r.ci_high))};
+      j["analytic_fc"] = r.analytic_fc;
+      j["agreement"] = std::stod(Fmt("%.6f", agreement));
+      j["no_grasp"] = r.no_grasp;
+      j["rejected"] = r.rejected;
+      j["contact_stream"] = stream;
+      jrows.push_back(j);
+    }
+    WriteFileAtomic((dir / "summary.csv").string(), csv.str());
+    json s;
+    for (const char* k : {"format", "experiment", "spec_file", "seed", "trials_per_cell", "seeds", "position_error",
+                          "backend", "objects", "matrix", "engines", "protocol", "planner"}) {
+      if (meta.contains(k)) s[k] = meta[k];
+    }
+    s["cells_in_matrix"] = meta.at("cells").size();
+    s["cells_present"] = rows.size();
+    s["rows"] = jrows;
+    WriteFileAtomic((dir / "summary.json").string(), s.dump(2) + "\n");
+  }
+
+  // Table I: planner results beside the paper's.
+  {
+    std::string md = "# Table I: independent regions\n\n"
+                     "Cells of T_pn and the independent regions I, J, K found by Algorithm 2 (certified "
+                     "exhaustively), 1-based sample indices; the paper's published numbers (Section IV) "
+                     "beside ours. Shortest = samples in the shortest region.\n\n";
+    std::string tex;
+    for (const auto& p : planning) {
+      const std::string object = p.at("object").get<std::string>();
+      TextTable t;
+      t.caption = object + " (" + std::to_string(p.at("samples").get<int>()) + " samples), mu = " +
+                  p.at("mu").get<std::string>();
+      t.header = {"Source", "Cell i", "Cell j", "C", "I", "J", "K", "Shortest"};
+      for (const auto& o : meta.at("objects")) {
+        if (o.at("name") != object) continue;
+        const std::string label = o.contains("paper") ? o.at("paper").get<std::string>() : "paper";
+        int k = 1;
+        for (const auto& g : o.at("published")) {
+          t.rows.push_back({"paper, " + label + ", cell " + std::to_string(k++), g.at("cell_i").get<std::string>(),
+                            g.at("cell_j").get<std::string>(), "4", g.at("I").get<std::string>(),
+                            g.at("J").get<std::string>(), g.at("K").get<std::string>(),
+                            std::to_string(g.at("shortest").get<int>())});
+        }
+      }
+      for (const auto& g : p.at("grasps")) {
+        t.rows.push_back({"ours, rank " + std::to_string(g.at("rank").get<int>()), g.at("cell_i").get<std::string>(),
+                          g.at("cell_j").get<std::string>(), std::to_string(g.at("cell_c").get<int>()),
+                          g.at("I").get<std::string>(), g.at("J").get<std::string>(), g.at("K").get<std::string>(),
+                          std::to_string(g.at("shortest").get<int>())});
+      }
+      if (p.at("grasps").empty()) t.rows.push_back({"ours", "-", "-", "-", "-", "-", "-", "none found"});
+      if (p.contains("best_quality") && !p.at("best_quality").is_null()) {
+        const auto& b = p.at("best_quality");
+        t.caption += "; Ferrari-Canny best sample triple (" + std::to_string(b.at("samples")[0].get<int>()) + ", " +
+                     std::to_string(b.at("samples")[1].get<int>()) + ", " +
+                     std::to_string(b.at("samples")[2].get<int>()) + "), quality " +
+                     Fmt("%.4f", b.at("quality").get<double>());
+      }
+      md += Markdown(t);
+      tex += LatexTable(t, false);
+    }
+    WriteFileAtomic((dir / "table1.md").string(), md);
+    WriteFileAtomic((dir / "table1.tex").string(), tex);
+  }
+
+  // Table II and the plots: per object, mu and engine.
+  {
+    const double plot_magnitude = meta.at("report").at("plot_magnitude").get<double>();
+    const double plot_error = meta.at("report").at("plot_error").get<double>();
+    const std::string pm = Fmt("%.6g", plot_magnitude), pe = Fmt("%.6g", plot_error);
+    std::vector<std::string> errors, magnitudes, methods;
+    for (const auto& e : meta.at("matrix").at("position_error")) errors.push_back(Fmt("%.6g", e.get<double>()));
+    for (const auto& m : meta.at("matrix").at("magnitude")) magnitudes.push_back(Fmt("%.6g", m.get<double>()));
+    for (const auto& m : meta.at("matrix").at("methods")) methods.push_back(m.get<std::string>());
+    std::string md =
+        "# Table II: robustness of the grasp methods\n\n"
+        "Held rate (a grasp is held when it resists every disturbance direction), Wilson 95% interval and "
+        "held/valid trials. Positioning error e: each contact moved by an arc length uniform in [-e P, e P], "
+        "P the perimeter. regions: contacts uniform over I, J, K (no further error). Magnitude: disturbance "
+        "relative to the grip force F.\n\n";
+    std::string tex;
+    const auto get = [&](const std::string& o, const std::string& mu, const std::string& method,
+                         const std::string& err, const std::string& mag, const std::string& eng) -> const SummaryRow* {
+      SummaryRow k;
+      k.object = o;
+      k.mu = mu;
+      k.method = method;
+      k.position_error = err;
+      k.magnitude = mag;
+      k.engine = eng;
+      auto it = by_key.find(CellKey(k));
+      return it == by_key.end() ? nullptr : it->second;
+    };
+    std::vector<std::array<std::string, 3>> groups;  // object, mu, engine in order of first appearance
+    for (const auto& r : rows) {
+      const std::array<std::string, 3> g{r.object, r.mu, r.engine};
+      if (std::find(groups.begin(), groups.end(), g) == groups.end()) groups.push_back(g);
+    }
+    for (const auto& [object, mu, engine] : groups) {
+      const std::string tag = object + ", mu = " + mu + ", " + engine;
+      {
+        TextTable t;
+        t.caption = "Held rate vs positioning error: " + tag + ", magnitude " + pm;
+        t.header = {"Method", "in region"};
+        for (const auto& e : errors) t.header.push_back("e = " + e);
+        for (bool latex : {false, true}) {
+          t.rows.clear();
+          for (const auto& m : methods) {
+            std::vector<std::string> row{m};
+            const SummaryRow* reg = m == "regions" ? get(object, mu, m, "region", pm, engine) : nullptr;
+            row.push_back(reg ? RateText(*reg, latex) : "-");
+            for (const auto& e : errors) {
+              const SummaryRow* r = m == "regions" ? nullptr : get(object, mu, m, e, pm, engine);
+              row.push_back(r ? RateText(*r, latex) : "-");
+            }
+            t.rows.push_back(row);
+          }
+          if (latex) tex += LatexTable(t, true);
+          else md += Markdown(t);
+        }
+      }
+      {
+        TextTable t;
+        t.caption = "Held rate vs disturbance magnitude: " + tag + ", positioning error " + pe;
+        t.header = {"Method"};
+        for (const auto& g : magnitudes) t.header.push_back("magnitude " + g);
+        for (bool latex : {false, true}) {
+          t.rows.clear();
+          for (const auto& m : methods) {
+            std::vector<std::string> row{m + (m == "regions" ? " (in region)" : "")};
+            for (const auto& g : magnitudes) {
+              const SummaryRow* r = get(object, mu, m, m == "regions" ? "region" : pe, g, engine);
+              row.push_back(r ? RateText(*r, latex) : "-");
+            }
+            t.rows.push_back(row);
+          }
+          if (latex) tex += LatexTable(t, true);
+          else md += Markdown(t);
+        }
+      }
+      // Plots.
+      const std::string file_tag = object + "_mu" + mu + "_" + engine;
+      {
+        std::vector<PlotSeries> series;
+        std::vector<double> xt;
+        for (const auto& e : errors) xt.push_back(Num(e));
+        for (const auto& m : methods) {
+          PlotSeries s;
+          s.name = m == "regions" ? "regions (in region)" : m;
+          s.colour = MethodColour(m);
+          s.band = m == "regions";
+          if (s.band) {
+            const SummaryRow* r = get(object, mu, m, "region", pm, engine);
+            if (r && r->valid) s.points.push_back({0.0, r->rate, r->ci_low, r->ci_high});
+          } else {
+            for (const auto& e : errors) {
+              const SummaryRow* r = get(object, mu, m, e, pm, engine);
+              if (r && r->valid) s.points.push_back({Num(e), r->rate, r->ci_low, r->ci_high});
+            }
+          }
+          if (!s.points.empty()) series.push_back(s);
+        }
+        WriteFileAtomic((dir / "plots" / ("rate_vs_error_" + file_tag + ".svg")).string(),
+                        LinePlotSvg("Held rate vs positioning error: " + tag + ", magnitude " + pm,
+                                    "positioning error e (fraction of the perimeter)", xt, series));
+      }
+      {
+        std::vector<PlotSeries> series;
+        std::vector<double> xt;
+        for (const auto& g : magnitudes) xt.push_back(Num(g));
+        for (const auto& m : methods) {
+          PlotSeries s;
+          s.name = m == "regions" ? "regions (in region)" : m + " (e = " + pe + ")";
+          s.colour = MethodColour(m);
+          for (const auto& g : magnitudes) {
+            const SummaryRow* r = get(object, mu, m, m == "regions" ? "region" : pe, g, engine);
+            if (r && r->valid) s.points.push_back({Num(g), r->rate, r->ci_low, r->ci_high});
+          }
+          if (!s.points.empty()) series.push_back(s);
+        }
+        WriteFileAtomic((dir / "plots" / ("rate_vs_magnitude_" + file_tag + ".svg")).string(),
+                        LinePlotSvg("Held rate vs disturbance magnitude: " + tag, "disturbance magnitude (relative to F)",
+                                    xt, series));
+      }
+    }
+    WriteFileAtomic((dir / "table2.md").string(), md);
+    WriteFileAtomic((dir / "table2.tex").string(), tex);
+  }
+}
+
+}  // namespace trigrasp::experiment

@@ -1,0 +1,350 @@
+#include "trigrasp/experiment/spec.hpp"
+
+#include "trigrasp/planner/object_io.hpp"
+#include "trigrasp/sim/engines.hpp"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace trigrasp::experiment {
+namespace {
+
+// Every message is "SOURCE:LINE: key 'a.b': problem", so a user can go
+// straight to the line.
+class SpecReader {
+ public:
+  explicit SpecReader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void Fail(const toml::source_region& where, const std::string& key, const std::string& problem) const {
+    std::ostringstream m;
+    m << source_ << ":" << where.begin.line << ": ";
+    if (!key.empty()) m << "key '" << key << "': ";
+    m << problem;
+    throw InputError(m.str());
+  }
+
+  // Rejects keys of @p table not in @p allowed.
+  void OnlyKeys(const toml::table& table, const std::string& prefix, const std::set<std::string>& allowed) const {
+    for (auto&& [k, v] : table) {
+      const std::string key(k.str());
+      if (!allowed.count(key)) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        Fail(k.source(), Join(prefix, key), "unknown key (allowed: " + list + ")");
+      }
+    }
+  }
+
+  static std::string Join(const std::string& prefix, const std::string& key) {
+    return prefix.empty() ? key : prefix + "." + key;
+  }
+
+  const toml::node* Required(const toml::table& table, const std::string& prefix, const std::string& key) const {
+    const toml::node* n = table.get(key);
+    if (!n) Fail(table.source(), Join(prefix, key), "missing (required)");
+    return n;
+  }
+
+  double Number(const toml::node& n, const std::string& key) const {
+    if (auto i = n.value_exact<std::int64_t>()) return static_cast<double>(*i);
+    if (auto d = n.value_exact<double>()) {
+      if (!std::isfinite(*d)) Fail(n.source(), key, "must be finite");
+      return *d;
+    }
+    Fail(n.source(), key, std::string("expected a number, got ") + TypeName(n));
+  }
+
+  std::int64_t Integer(const toml::node& n, const std::string& key) const {
+    if (auto i = n.value_exact<std::int64_t>()) return *i;
+    Fail(n.source(), key, std::string("expected an integer, got ") + TypeName(n));
+  }
+
+  bool Boolean(const toml::node& n, const std::string& key) const {
+    if (auto b = n.value_exact<bool>()) return *b;
+    Fail(n.source(), key, std::string("expected true or false, got ") + TypeName(n));
+  }
+
+  std::string String(const toml::node& n, const std::string& key) const {
+    if (auto s = n.value_exact<std::string>()) return *s;
+    Fail(n.source(), key, std::string("expected a string, got ") + TypeName(n));
+  }
+
+  const toml::table& Table(const toml::node& n, const std::string& key) const {
+    if (const toml::table* t = n.as_table()) return *t;
+    Fail(n.source(), key, std::string("expected a table, got ") + TypeName(n));
+  }
+
+  // A non-empty array; each element passed to @p each with its key "a.b[i]".
+  void NonEmptyArray(const toml::node& n, const std::string& key,
+                     const std::function<void(const toml::node&, const std::string&)>& each) const {
+    const toml::array* a = n.as_array();
+    if (!a) Fail(n.source(), key, std::string("expected an array, got ") + TypeName(n));
+    if (a->empty()) Fail(n.source(), key, "is empty: the matrix would have no cells");
+    for (size_t i = 0; i < a->size(); ++i) each((*a)[i], key + "[" + std::to_string(i) + "]");
+  }
+
+  static const char* TypeName(const toml::node& n) {
+    switch (n.type()) {
+      case toml::node_type::table: return "a table";
+      case toml::node_type::array: return "an array";
+      case toml::node_type::string: return "a string";
+      case toml::node_type::integer: return "an integer";
+      case toml::node_type::floating_point: return "a floating-point number";
+      case toml::node_type::boolean: return "a boolean";
+      case toml::node_type::date: return "a date";
+      case toml::node_type::time: return "a time";
+      case toml::node_type::date_time: return "a date-time";
+      default: return "nothing";
+    }
+  }
+
+  template <typename T>
+  void NoDuplicates(const toml::node& n, const std::string& key, const std::vector<T>& values) const {
+    for (size_t i = 0; i < values.size(); ++i)
+      for (size_t j = 0; j < i; ++j)
+        if (values[i] == values[j]) Fail(n.source(), key, "lists a value twice (entry " + std::to_string(i) + ")");
+  }
+
+ private:
+  std::string source_;
+};
+
+Method ParseMethod(const SpecReader& r, const toml::node& n, const std::string& key) {
+  const std::string s = r.String(n, key);
+  if (s == "regions") return Method::kRegions;
+  if (s == "centres") return Method::kCentres;
+  if (s == "best_quality") return Method::kBestQuality;
+  if (s == "random_fc") return Method::kRandomFc;
+  r.Fail(n.source(), key, "unknown method '" + s + "' (known: regions, centres, best_quality, random_fc)");
+}
+
+void ParseProtocol(const SpecReader& r, const toml::table& t, sim::ProtocolParams& p) {
+  const std::string pre = "protocol";
+  r.OnlyKeys(t, pre,
+             {"finger_radius", "finger_mass_ratio", "grip_per_mass", "time_step", "velocity_iterations",
+              "position_iterations", "settle_time", "hold_time", "stiffness_per_grip", "damping_ratio",
+              "max_displacement", "max_rotation_deg", "directions", "undisturbed_run", "stop_early"});
+  auto num = [&](const char* key, double& out) {
+    if (const toml::node* n = t.get(key)) out = r.Number(*n, SpecReader::Join(pre, key));
+  };
+  auto integer = [&](const char* key, int& out) {
+    if (const toml::node* n = t.get(key)) {
+      const std::int64_t v = r.Integer(*n, SpecReader::Join(pre, key));
+      if (v < 0 || v > 1000000) r.Fail(n->source(), SpecReader::Join(pre, key), "out of range: " + std::to_string(v));
+      out = static_cast<int>(v);
+    }
+  };
+  auto boolean = [&](const char* key, bool& out) {
+    if (const toml::node* n = t.get(key)) out = r.Boolean(*n, SpecReader::Join(pre, key));
+  };
+  num("finger_radius", p.finger_radius);
+  num("finger_mass_ratio", p.finger_mass_ratio);
+  num("grip_per_mass", p.grip_per_mass);
+  num("time_step", p.time_step);
+  integer("velocity_iterations", p.velocity_iterations);
+  integer("position_iterations", p.position_iterations);
+  num("settle_time", p.settle_time);
+  num("hold_time", p.hold_time);
+  num("stiffness_per_grip", p.stiffness_per_grip);
+  num("damping_ratio", p.damping_ratio);
+  num("max_displacement", p.max_displacement);
+  num("max_rotation_deg", p.max_rotation_deg);
+  integer("directions", p.directions);
+  boolean("undisturbed_run", p.undisturbed_run);
+  boolean("stop_early", p.stop_early);
+  try {
+    sim::CheckParams(p);
+  } catch (const InputError& e) {
+    r.Fail(t.source(), pre, e.what());
+  }
+}
+
+}  // namespace
+
+std::string MethodName(Method m) {
+  switch (m) {
+    case Method::kRegions: return "regions";
+    case Method::kCentres: return "centres";
+    case Method::kBestQuality: return "best_quality";
+    case Method::kRandomFc: return "random_fc";
+  }
+  return "unknown";
+}
+
+ExperimentSpec ParseSpec(const std::string& text, const std::string& source, const std::string& base_dir) {
+  const SpecReader r(source);
+  toml::table root;
+  try {
+    root = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream m;
+    m << source << ":" << e.source().begin.line << ": TOML syntax error: " << e.description();
+    throw InputError(m.str());
+  }
+  ExperimentSpec spec;
+  spec.source = source;
+  spec.name = std::filesystem::path(source).stem().string();
+  r.OnlyKeys(root, "", {"name", "seed", "trials", "objects", "matrix", "protocol", "planner", "report"});
+
+  if (const toml::node* n = root.get("name")) spec.name = r.String(*n, "name");
+  {
+    const toml::node* n = r.Required(root, "", "seed");
+    const std::int64_t s = r.Integer(*n, "seed");
+    if (s < 0) r.Fail(n->source(), "seed", "must be >= 0, got " + std::to_string(s));
+    spec.seed = static_cast<std::uint64_t>(s);
+  }
+  {
+    const toml::node* n = r.Required(root, "", "trials");
+    const std::int64_t t = r.Integer(*n, "trials");
+    if (t < 1 || t > 10000000) r.Fail(n->source(), "trials", "must be in [1, 10^7], got " + std::to_string(t));
+    spec.trials = static_cast<int>(t);
+  }
+
+  // [[objects]]
+  {
+    const toml::node* n = r.Required(root, "", "objects");
+    std::set<std::string> names;
+    r.NonEmptyArray(*n, "objects", [&](const toml::node& e, const std::string& key) {
+      const toml::table& t = r.Table(e, key);
+      r.OnlyKeys(t, key, {"name", "file", "paper", "published"});
+      SpecObject o;
+      const toml::node* file = r.Required(t, key, "file");
+      o.file = r.String(*file, key + ".file");
+      o.name = std::filesystem::path(o.file).stem().string();
+      if (const toml::node* nm = t.get("name")) o.name = r.String(*nm, key + ".name");
+      if (o.name.empty() || o.name.find_first_of(" ,/\\\"'") != std::string::npos)
+        r.Fail(t.source(), key + ".name", "'" + o.name + "' must be non-empty without spaces, commas, slashes or quotes");
+      if (!names.insert(o.name).second) r.Fail(t.source(), key + ".name", "duplicate object name '" + o.name + "'");
+      std::filesystem::path p(o.file);
+      if (p.is_relative()) p = std::filesystem::path(base_dir) / p;
+      o.path = p.lexically_normal().string();
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(o.path, ec))
+        r.Fail(file->source(), key + ".file", "object file '" + o.path + "' does not exist or is not a file");
+      try {
+        o.object = ReadObjectCsv(o.path);
+      } catch (const InputError& ex) {
+        r.Fail(file->source(), key + ".file", std::string("invalid object: ") + ex.what());
+      }
+      o.object.name = o.name;
+      if (const toml::node* pl = t.get("paper")) o.paper_label = r.String(*pl, key + ".paper");
+      if (const toml::node* pub = t.get("published")) {
+        r.NonEmptyArray(*pub, key + ".published", [&](const toml::node& pe, const std::string& pkey) {
+          const toml::table& pt = r.Table(pe, pkey);
+          r.OnlyKeys(pt, pkey, {"cell_i", "cell_j", "I", "J", "K", "shortest"});
+          PublishedGrasp g;
+          g.cell_i = r.String(*r.Required(pt, pkey, "cell_i"), pkey + ".cell_i");
+          g.cell_j = r.String(*r.Required(pt, pkey, "cell_j"), pkey + ".cell_j");
+          g.I = r.String(*r.Required(pt, pkey, "I"), pkey + ".I");
+          g.J = r.String(*r.Required(pt, pkey, "J"), pkey + ".J");
+          g.K = r.String(*r.Required(pt, pkey, "K"), pkey + ".K");
+          const toml::node* sh = r.Required(pt, pkey, "shortest");
+          g.shortest = static_cast<int>(r.Integer(*sh, pkey + ".shortest"));
+          o.published.push_back(g);
+        });
+      }
+      spec.objects.push_back(std::move(o));
+    });
+  }
+
+  // [matrix]
+  {
+    const toml::node* n = r.Required(root, "", "matrix");
+    const toml::table& m = r.Table(*n, "matrix");
+    r.OnlyKeys(m, "matrix", {"mu", "methods", "position_error", "magnitude", "engines"});
+    auto numbers = [&](const char* key, std::vector<double>& out, double lo, double hi, bool lo_open) {
+      const std::string k = std::string("matrix.") + key;
+      const toml::node* a = r.Required(m, "matrix", key);
+      r.NonEmptyArray(*a, k, [&](const toml::node& e, const std::string& ek) {
+        const double v = r.Number(e, ek);
+        if ((lo_open ? !(v > lo) : !(v >= lo)) || !(v < hi)) {
+          std::ostringstream msg;
+          msg << v << " is out of range " << (lo_open ? "(" : "[") << lo << ", " << hi << ")";
+          r.Fail(e.source(), ek, msg.str());
+        }
+        out.push_back(v);
+      });
+      r.NoDuplicates(*a, k, out);
+    };
+    numbers("mu", spec.mu, 0.0, 100.0, true);
+    numbers("position_error", spec.position_error, 0.0, 0.5, false);
+    numbers("magnitude", spec.magnitude, 0.0, 1000.0, false);
+    {
+      const toml::node* a = r.Required(m, "matrix", "methods");
+      r.NonEmptyArray(*a, "matrix.methods",
+                      [&](const toml::node& e, const std::string& ek) { spec.methods.push_back(ParseMethod(r, e, ek)); });
+      r.NoDuplicates(*a, "matrix.methods", spec.methods);
+    }
+    {
+      const toml::node* a = r.Required(m, "matrix", "engines");
+      const std::vector<std::string> known = sim::AvailableEngines();
+      r.NonEmptyArray(*a, "matrix.engines", [&](const toml::node& e, const std::string& ek) {
+        const std::string s = r.String(e, ek);
+        if (std::find(known.begin(), known.end(), s) == known.end()) {
+          std::string list;
+          for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+          r.Fail(e.source(), ek, "unknown engine '" + s + "' (this build has: " + list + ")");
+        }
+        spec.engines.push_back(s);
+      });
+      r.NoDuplicates(*a, "matrix.engines", spec.engines);
+    }
+  }
+
+  if (const toml::node* n = root.get("protocol")) ParseProtocol(r, r.Table(*n, "protocol"), spec.protocol);
+
+  if (const toml::node* n = root.get("planner")) {
+    const toml::table& t = r.Table(*n, "planner");
+    r.OnlyKeys(t, "planner", {"max_grasps", "max_cells", "random_fc_draws"});
+    auto positive = [&](const char* key, int& out) {
+      if (const toml::node* v = t.get(key)) {
+        const std::int64_t x = r.Integer(*v, std::string("planner.") + key);
+        if (x < 1 || x > 100000000) r.Fail(v->source(), std::string("planner.") + key, "must be >= 1, got " + std::to_string(x));
+        out = static_cast<int>(x);
+      }
+    };
+    positive("max_grasps", spec.max_grasps);
+    positive("max_cells", spec.max_cells);
+    positive("random_fc_draws", spec.random_fc_draws);
+  }
+
+  spec.plot_magnitude = spec.magnitude.front();
+  spec.plot_error = spec.position_error.front();
+  if (const toml::node* n = root.get("report")) {
+    const toml::table& t = r.Table(*n, "report");
+    r.OnlyKeys(t, "report", {"plot_magnitude", "plot_error"});
+    if (const toml::node* v = t.get("plot_magnitude")) {
+      spec.plot_magnitude = r.Number(*v, "report.plot_magnitude");
+      if (std::find(spec.magnitude.begin(), spec.magnitude.end(), spec.plot_magnitude) == spec.magnitude.end())
+        r.Fail(v->source(), "report.plot_magnitude", "is not one of matrix.magnitude");
+    }
+    if (const toml::node* v = t.get("plot_error")) {
+      spec.plot_error = r.Number(*v, "report.plot_error");
+      if (std::find(spec.position_error.begin(), spec.position_error.end(), spec.plot_error) ==
+          spec.position_error.end())
+        r.Fail(v->source(), "report.plot_error", "is not one of matrix.position_error");
+    }
+  }
+  return spec;
+}
+
+ExperimentSpec ReadSpec(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path + ": spec file does not exist or is not a file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open spec file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string base = std::filesystem::path(path).parent_path().string();
+  return ParseSpec(text.str(), path, base.empty() ? "." : base);
+}
+
+}  // namespace trigrasp::experiment

@@ -1,0 +1,249 @@
+// The experiment machinery: determinism whatever the thread count, shards
+// that merge to the bytes of the unsharded run, resuming from finished
+// cells, and the report rendered from the CSV alone. Trials here come from
+// an ANALYTIC STAND-IN (held = exact force closure at the contacts), not
+// from a physics engine: these tests check the matrix, shard and merge
+// machinery only, and nothing they produce is a result.
+
+#include "trigrasp/experiment/report.hpp"
+#include "trigrasp/experiment/runner.hpp"
+#include "trigrasp/experiment/spec.hpp"
+
+#include "trigrasp/planner/atomic_file.hpp"
+#include "trigrasp/planner/force_closure.hpp"
+#include "trigrasp/planner/object_io.hpp"
+#include "trigrasp/planner/shapes.hpp"
+#include "trigrasp/sim/geometry.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace trigrasp::experiment {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Analytic stand-in for unit tests only: held when the contacts the engine
+// would see are force closure. Counts its calls.
+TrialBackend AnalyticStandInBackend(const ExperimentSpec& spec, std::atomic<long long>* calls) {
+  TrialBackend b;
+  b.name = "analytic-stand-in-for-tests";
+  for (const auto& e : spec.engines) b.engines.push_back({e, "stand-in"});
+  b.run = [calls](const TrialRequest& r) {
+    if (calls) ++*calls;
+    Triple t;
+    for (size_t k = 0; k < 3; ++k) t[k] = sim::ToContact(sim::LocateContact(*r.object, r.s[k], 0.02, 0.01));
+    TrialOutcome o;
+    o.analytic_fc = IsForceClosure(t, r.mu);
+    o.held = o.analytic_fc && r.magnitude < 0.2;
+    o.directions = 26;
+    o.held_directions = o.held ? 26 : 0;
+    return o;
+  };
+  return b;
+}
+
+std::string ReadText(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Every file under dir (relative path -> bytes).
+std::map<std::string, std::string> Snapshot(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = ReadText(e.path());
+  return files;
+}
+
+class RunnerTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("trigrasp_runner_test_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    WriteFileAtomic((dir_ / "ellipse.csv").string(), FormatObjectCsv(MakeEllipse(40, 1.0, 3.0)));
+    spec_ = ParseSpec(R"(seed = 9
+trials = 7
+[[objects]]
+file = "ellipse.csv"
+paper = "Example 1"
+[[objects.published]]
+cell_i = "[24..30]"
+cell_j = "[12..18]"
+I = "[24, 29]"
+J = "[13, 18]"
+K = "[39, 3]"
+shortest = 5
+[matrix]
+mu = [0.3]
+methods = ["regions", "centres", "best_quality", "random_fc"]
+position_error = [0.0, 0.03]
+magnitude = [0.05, 0.5]
+engines = ["box2d"]
+)",
+                      "unit.toml", dir_.string());
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  RunStats Run(const std::string& out, int threads, Shard shard = {}, bool restart = false,
+               std::atomic<long long>* calls = nullptr) {
+    RunOptions o;
+    o.out_dir = (dir_ / out).string();
+    o.threads = threads;
+    o.shard = shard;
+    o.restart = restart;
+    o.quiet = true;
+    return RunExperiment(spec_, AnalyticStandInBackend(spec_, calls), o);
+  }
+
+  fs::path dir_;
+  ExperimentSpec spec_;
+};
+
+TEST_F(RunnerTest, SameBytesWhateverTheThreadCount) {
+  Run("one", 1);
+  Run("three", 3);
+  const auto a = Snapshot(dir_ / "one"), b = Snapshot(dir_ / "three");
+  EXPECT_EQ(a, b);
+  // (1 regions + 3 methods x 2 errors) x 2 magnitudes cells.
+  EXPECT_EQ(a.count("cells/ellipse_mu0.3_regions_eregion_m0.05_box2d.csv"), 1u);
+  for (const char* f : {"trials.csv", "summary.csv", "summary.json", "table1.md", "table1.tex", "table2.md",
+                        "table2.tex", "experiment.json", "planning.json",
+                        "plots/rate_vs_error_ellipse_mu0.3_box2d.svg",
+                        "plots/rate_vs_magnitude_ellipse_mu0.3_box2d.svg", "figures/ellipse_mu0.3_regions.svg"}) {
+    EXPECT_EQ(a.count(f), 1u) << f;
+  }
+  const auto rows = SummarizeTrials(a.at("trials.csv"), "trials.csv");
+  EXPECT_EQ(rows.size(), 14u);
+  for (const auto& r : rows) EXPECT_EQ(r.trials, 7);
+}
+
+TEST_F(RunnerTest, ShardsMergeToTheUnshardedBytes) {
+  Run("whole", 2);
+  for (int k = 1; k <= 3; ++k) Run("shard" + std::to_string(k), 1, Shard{k, 3});
+  // A shard alone has only its own cells.
+  EXPECT_LT(Snapshot(dir_ / "shard2").size(), Snapshot(dir_ / "whole").size());
+  const int missing = MergeExperiments(
+      {(dir_ / "shard1").string(), (dir_ / "shard2").string(), (dir_ / "shard3").string()}, (dir_ / "merged").string());
+  EXPECT_EQ(missing, 0);
+  EXPECT_EQ(Snapshot(dir_ / "merged"), Snapshot(dir_ / "whole"));
+  // Two shards are not the whole matrix.
+  EXPECT_GT(MergeExperiments({(dir_ / "shard1").string(), (dir_ / "shard2").string()}, (dir_ / "partial").string()), 0);
+}
+
+TEST_F(RunnerTest, ResumesFromFinishedCells) {
+  std::atomic<long long> calls{0};
+  Run("out", 2, {}, false, &calls);
+  const long long first = calls.load();
+  EXPECT_GT(first, 0);
+  const auto before = Snapshot(dir_ / "out");
+  // Nothing to do on a rerun.
+  const RunStats again = Run("out", 2, {}, false, &calls);
+  EXPECT_EQ(again.trials_run, 0);
+  EXPECT_EQ(again.cells_resumed, again.cells);
+  EXPECT_EQ(calls.load(), first);
+  // An interrupted run: one cell file never written.
+  fs::remove(dir_ / "out" / "cells" / "ellipse_mu0.3_centres_e0.03_m0.5_box2d.csv");
+  const RunStats resumed = Run("out", 1, {}, false, &calls);
+  EXPECT_EQ(resumed.trials_run, 7);
+  EXPECT_EQ(Snapshot(dir_ / "out"), before);
+  // A different seed invalidates every finished cell.
+  spec_.seed = 10;
+  const RunStats reseeded = Run("out", 2);
+  EXPECT_EQ(reseeded.cells_resumed, 0);
+  EXPECT_NE(Snapshot(dir_ / "out").at("trials.csv"), before.at("trials.csv"));
+}
+
+TEST_F(RunnerTest, TrialSeedsDependOnIdentityNotPosition) {
+  Run("a", 1);
+  // The same cell in a larger matrix (one more magnitude) keeps its trials.
+  spec_.magnitude.push_back(0.1);
+  Run("b", 1);
+  const std::string cell = "cells/ellipse_mu0.3_random_fc_e0.03_m0.05_box2d.csv";
+  EXPECT_EQ(Snapshot(dir_ / "a").at(cell), Snapshot(dir_ / "b").at(cell));
+  // And trial t has the same contacts at every magnitude (paired design).
+  const auto rows_a = ReadText(dir_ / "a" / cell);
+  const auto rows_c = ReadText(dir_ / "b" / "cells/ellipse_mu0.3_random_fc_e0.03_m0.5_box2d.csv");
+  auto contacts = [](const std::string& text) {
+    std::vector<std::string> out;
+    std::istringstream in(text);
+    std::string line;
+    while (std::getline(in, line)) {
+      if (line.empty() || line[0] == '#' || line.rfind("object,", 0) == 0) continue;
+      // fields 8..10 are s1, s2, s3
+      size_t p = 0;
+      for (int f = 0; f < 8; ++f) p = line.find(',', p) + 1;
+      size_t q = p;
+      for (int f = 0; f < 3; ++f) q = line.find(',', q) + 1;
+      out.push_back(line.substr(p, q - p));
+    }
+    return out;
+  };
+  EXPECT_EQ(contacts(rows_a), contacts(rows_c));
+  EXPECT_EQ(contacts(rows_a).size(), 7u);
+}
+
+TEST_F(RunnerTest, TableRerendersFromTheCsvAlone) {
+  Run("out", 2);
+  const auto before = Snapshot(dir_ / "out");
+  for (const char* f : {"summary.csv", "summary.json", "table1.md", "table2.md", "table2.tex",
+                        "plots/rate_vs_error_ellipse_mu0.3_box2d.svg"})
+    fs::remove(dir_ / "out" / f);
+  WriteReport((dir_ / "out").string());
+  EXPECT_EQ(Snapshot(dir_ / "out"), before);
+  // Table I shows the paper's numbers beside ours.
+  const std::string t1 = before.at("table1.md");
+  EXPECT_NE(t1.find("paper, Example 1, cell 1 | [24..30] | [12..18] | 4 | [24, 29] | [13, 18] | [39, 3] | 5"),
+            std::string::npos)
+      << t1;
+  EXPECT_NE(t1.find("ours, rank 1"), std::string::npos);
+  // The stand-in holds every force-closure grasp at the small magnitude and
+  // none at the large one (its rule), so the summary must say exactly that.
+  const auto rows = SummarizeTrials(before.at("trials.csv"), "trials.csv");
+  for (const auto& r : rows) {
+    if (r.magnitude == "0.5") {
+      EXPECT_EQ(r.held, 0) << RowName(r);
+    } else {
+      EXPECT_EQ(r.held, r.analytic_fc) << RowName(r);
+    }
+    if (r.method == "regions") {
+      EXPECT_EQ(r.analytic_fc, r.valid) << "regions are certified: " << RowName(r);
+    }
+  }
+}
+
+TEST(Summary, MalformedTrialsAreNamed) {
+  EXPECT_THROW(SummarizeTrials("nonsense\n", "t.csv"), InputError);
+  const std::string header =
+      "object,mu,method,position_error,magnitude,engine,trial,seed,s1,s2,s3,status,analytic_fc,held,"
+      "held_directions,directions,max_displacement,max_rotation_deg,note\n";
+  try {
+    SummarizeTrials(header + "a,1,regions,region,0.05,box2d,1,5,1,2,3,ok,1,2,26,26,0,0,\n", "t.csv");
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("t.csv:2"), std::string::npos) << e.what();
+  }
+  const auto rows = SummarizeTrials(header + "a,1,regions,region,0.05,box2d,1,5,1,2,3,ok,1,1,26,26,0,0,\n" +
+                                        "a,1,regions,region,0.05,box2d,2,6,1,2,3,ok,1,0,20,26,0,0,\n" +
+                                        "a,1,regions,region,0.05,box2d,3,7,,,,no_grasp,,,,,,,\n",
+                                    "t.csv");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].trials, 3);
+  EXPECT_EQ(rows[0].valid, 2);
+  EXPECT_EQ(rows[0].held, 1);
+  EXPECT_EQ(rows[0].no_grasp, 1);
+  EXPECT_DOUBLE_EQ(rows[0].rate, 0.5);
+  EXPECT_LT(rows[0].ci_low, 0.5);
+  EXPECT_GT(rows[0].ci_high, 0.5);
+}
+
+}  // namespace
+}  // namespace trigrasp::experiment

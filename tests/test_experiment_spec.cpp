@@ -1,0 +1,151 @@
+// Experiment specs: a valid spec is read whole; every bad spec is rejected
+// before anything runs, with a message naming the file, the line and the key.
+
+#include "trigrasp/experiment/matrix.hpp"
+#include "trigrasp/experiment/spec.hpp"
+
+#include "trigrasp/planner/atomic_file.hpp"
+#include "trigrasp/planner/object_io.hpp"
+#include "trigrasp/planner/shapes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <regex>
+
+namespace trigrasp::experiment {
+namespace {
+
+namespace fs = std::filesystem;
+
+class SpecTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("trigrasp_spec_test_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    WriteFileAtomic((dir_ / "ellipse.csv").string(), FormatObjectCsv(MakeEllipse(40, 1.0, 3.0)));
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  ExperimentSpec Parse(const std::string& text) { return ParseSpec(text, "spec.toml", dir_.string()); }
+
+  // Expects InputError whose message matches @p pattern.
+  void ExpectError(const std::string& text, const std::string& pattern) {
+    try {
+      Parse(text);
+      ADD_FAILURE() << "no error for:\n" << text;
+    } catch (const InputError& e) {
+      EXPECT_TRUE(std::regex_search(e.what(), std::regex(pattern))) << e.what() << "\n  expected /" << pattern << "/";
+    }
+  }
+
+  fs::path dir_;
+};
+
+// kGood with the first @p from replaced by @p to.
+std::string With(const std::string& from, const std::string& to);
+
+const char* kGood = R"(seed = 5
+trials = 3
+[[objects]]
+file = "ellipse.csv"
+[matrix]
+mu = [0.3, 0.5]
+methods = ["regions", "centres", "random_fc"]
+position_error = [0.0, 0.01]
+magnitude = [0.05]
+engines = ["box2d"]
+[protocol]
+hold_time = 0.5
+)";
+
+std::string With(const std::string& from, const std::string& to) {
+  std::string t = kGood;
+  const size_t at = t.find(from);
+  if (at == std::string::npos) ADD_FAILURE() << "test bug: '" << from << "' not in the spec";
+  else t.replace(at, from.size(), to);
+  return t;
+}
+
+TEST_F(SpecTest, ReadsAValidSpec) {
+  const ExperimentSpec s = Parse(kGood);
+  EXPECT_EQ(s.seed, 5u);
+  EXPECT_EQ(s.trials, 3);
+  ASSERT_EQ(s.objects.size(), 1u);
+  EXPECT_EQ(s.objects[0].name, "ellipse");
+  EXPECT_EQ(s.objects[0].object.size(), 40);
+  EXPECT_EQ(s.mu, (std::vector<double>{0.3, 0.5}));
+  EXPECT_EQ(s.methods.size(), 3u);
+  EXPECT_DOUBLE_EQ(s.protocol.hold_time, 0.5);
+  EXPECT_DOUBLE_EQ(s.protocol.settle_time, sim::ProtocolParams{}.settle_time);
+  // regions has one error cell; the other two methods two each; x 2 mu.
+  EXPECT_EQ(EnumerateCells(s).size(), 2u * (1 + 2 + 2));
+}
+
+TEST_F(SpecTest, UnknownKeyNamesKeyAndLine) {
+  ExpectError(std::string(kGood) + "holdtime = 3\n", R"(spec\.toml:13: key 'protocol\.holdtime': unknown key)");
+  ExpectError("sed = 1\n" + std::string(kGood), R"(spec\.toml:1: key 'sed': unknown key)");
+}
+
+TEST_F(SpecTest, WrongTypeNamesKeyAndLine) {
+  std::string t;
+  t = With("trials = 3", "trials = \"3\"");
+  ExpectError(t, R"(spec\.toml:2: key 'trials': expected an integer, got a string)");
+  t = With("mu = [0.3, 0.5]", "mu = [0.3, \"x\"]");
+  ExpectError(t, R"(spec\.toml:6: key 'matrix\.mu\[1\]': expected a number)");
+  t = With("hold_time = 0.5", "hold_time = true");
+  ExpectError(t, R"(spec\.toml:12: key 'protocol\.hold_time': expected a number, got a boolean)");
+}
+
+TEST_F(SpecTest, MissingObjectFileNamesKeyAndLine) {
+  std::string t;
+  t = With("ellipse.csv", "nowhere.csv");
+  ExpectError(t, R"(spec\.toml:4: key 'objects\[0\]\.file': object file '.*nowhere\.csv' does not exist)");
+}
+
+TEST_F(SpecTest, EmptyMatrixListIsRejected) {
+  std::string t;
+  t = With("magnitude = [0.05]", "magnitude = []");
+  ExpectError(t, R"(spec\.toml:9: key 'matrix\.magnitude': is empty)");
+  t = With("methods = [\"regions\", \"centres\", \"random_fc\"]", "methods = []");
+  ExpectError(t, R"(spec\.toml:7: key 'matrix\.methods': is empty)");
+}
+
+TEST_F(SpecTest, BadValuesAreRejected) {
+  std::string t;
+  t = With("\"random_fc\"", "\"random\"");
+  ExpectError(t, R"(spec\.toml:7: key 'matrix\.methods\[2\]': unknown method 'random')");
+  t = With("\"box2d\"", "\"ode\"");
+  ExpectError(t, R"(spec\.toml:10: key 'matrix\.engines\[0\]': unknown engine 'ode')");
+  t = With("mu = [0.3, 0.5]", "mu = [0.3, -1]");
+  ExpectError(t, R"(spec\.toml:6: key 'matrix\.mu\[1\]': -1 is out of range)");
+  t = With("mu = [0.3, 0.5]", "mu = [0.3, 0.3]");
+  ExpectError(t, R"(spec\.toml:6: key 'matrix\.mu': lists a value twice)");
+  t = With("trials = 3", "trials = 0");
+  ExpectError(t, R"(spec\.toml:2: key 'trials': must be in)");
+  ExpectError(std::string(kGood) + "directions = 3\n", R"(spec\.toml:\d+: key 'protocol': .*26 disturbance directions)");
+}
+
+TEST_F(SpecTest, MissingKeysAndSyntaxErrors) {
+  std::string t;
+  t = With("seed = 5\n", "");
+  ExpectError(t, R"(spec\.toml:1: key 'seed': missing)");
+  ExpectError("seed = [1\n", R"(spec\.toml:\d+: TOML syntax error)");
+  EXPECT_THROW(ReadSpec((dir_ / "absent.toml").string()), InputError);
+}
+
+TEST(Shard, ParsesAndPartitions) {
+  EXPECT_EQ(ParseShard("2/5").k, 2);
+  EXPECT_EQ(ParseShard("2/5").n, 5);
+  for (const char* bad : {"0/3", "4/3", "1", "a/b", "1/0", "1/3x", "/3"}) {
+    EXPECT_THROW(ParseShard(bad), InputError) << bad;
+  }
+  int count[3] = {0, 0, 0};
+  for (int c = 0; c < 30; ++c)
+    for (int k = 1; k <= 3; ++k) count[k - 1] += InShard(c, Shard{k, 3});
+  EXPECT_EQ(count[0] + count[1] + count[2], 30);
+  EXPECT_EQ(count[0], 10);
+}
+
+}  // namespace
+}  // namespace trigrasp::experiment

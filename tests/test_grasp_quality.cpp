@@ -1,0 +1,199 @@
+// Ferrari-Canny quality: the exact hull-facet computation against a
+// brute-force directional-sampling oracle, agreement with the exact
+// force-closure test, invariances, the exhaustive best grasp and the seeded
+// random force-closure grasp.
+
+#include "trigrasp/planner/grasp_quality.hpp"
+
+#include "trigrasp/planner/force_closure.hpp"
+#include "trigrasp/planner/shapes.hpp"
+
+#include <Eigen/Geometry>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+namespace trigrasp {
+namespace {
+
+// Oracle: for the origin inside the hull, the largest ball radius is
+// min over unit directions u of max_i u . w_i (the support function). Sampled
+// on a Fibonacci sphere, then refined by local random search from the best
+// few directions; the sampled minimum can only overestimate the exact one.
+double SampledBallRadius(const std::array<Eigen::Vector3d, 6>& w, std::mt19937_64& rng) {
+  auto support = [&](const Eigen::Vector3d& u) {
+    double h = -1e300;
+    for (const auto& x : w) h = std::max(h, u.dot(x));
+    return h;
+  };
+  const int m = 20000;
+  Eigen::Vector3d best_u = Eigen::Vector3d::UnitX();
+  double best = 1e300;
+  const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
+  for (int k = 0; k < m; ++k) {
+    const double z = 1.0 - 2.0 * (k + 0.5) / m;
+    const double r = std::sqrt(1.0 - z * z);
+    const Eigen::Vector3d u(r * std::cos(golden * k), r * std::sin(golden * k), z);
+    const double h = support(u);
+    if (h < best) best = h, best_u = u;
+  }
+  std::normal_distribution<double> g(0.0, 1.0);
+  for (double step = 0.05; step > 1e-7; step *= 0.7) {
+    for (int t = 0; t < 200; ++t) {
+      Eigen::Vector3d u = best_u + step * Eigen::Vector3d(g(rng), g(rng), g(rng));
+      u.normalize();
+      const double h = support(u);
+      if (h < best) best = h, best_u = u;
+    }
+  }
+  return best;
+}
+
+Triple RandomTriple(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> p(-1.0, 1.0), a(-std::numbers::pi, std::numbers::pi);
+  Triple t;
+  for (auto& c : t) c = Contact{Eigen::Vector2d(p(rng), p(rng)), a(rng)};
+  return t;
+}
+
+std::array<Eigen::Vector3d, 6> Wrenches(const Triple& t, double mu, const WrenchFrame& f) {
+  const double phi = std::atan(mu);
+  std::array<Eigen::Vector3d, 6> w;
+  for (size_t k = 0; k < 3; ++k)
+    for (int s = 0; s < 2; ++s) {
+      const double a = t[k].theta + (s == 0 ? -phi : phi);
+      const Eigen::Vector2d fo(std::cos(a), std::sin(a));
+      const Eigen::Vector2d r = (t[k].p - f.origin) / f.length;
+      w[2 * k + static_cast<size_t>(s)] = Eigen::Vector3d(fo.x(), fo.y(), r.x() * fo.y() - r.y() * fo.x());
+    }
+  return w;
+}
+
+TEST(GraspQuality, MatchesDirectionalSamplingOracle) {
+  std::mt19937_64 rng(42);
+  const WrenchFrame frame{Eigen::Vector2d(0.1, -0.2), 0.7};
+  int positive = 0;
+  for (int trial = 0; trial < 400 && positive < 60; ++trial) {
+    const Triple t = RandomTriple(rng);
+    const double mu = 0.3 + 0.5 * (trial % 3);
+    const double q = FerrariCannyQuality(t, mu, frame);
+    if (q <= 0.0) continue;
+    ++positive;
+    const double oracle = SampledBallRadius(Wrenches(t, mu, frame), rng);
+    EXPECT_GE(oracle, q - 1e-9) << "trial " << trial;
+    EXPECT_NEAR(oracle, q, 1e-5 + 1e-4 * q) << "trial " << trial;
+  }
+  EXPECT_GE(positive, 60);
+}
+
+TEST(GraspQuality, PositiveExactlyWhenForceClosure) {
+  std::mt19937_64 rng(7);
+  const WrenchFrame frame;
+  int fc = 0, not_fc = 0;
+  for (int trial = 0; trial < 5000; ++trial) {
+    const Triple t = RandomTriple(rng);
+    const double mu = 0.2 + 0.1 * (trial % 8);
+    const bool closure = IsForceClosure(t, mu);
+    EXPECT_EQ(closure, FerrariCannyQuality(t, mu, frame) > 0.0) << "trial " << trial;
+    (closure ? fc : not_fc)++;
+  }
+  EXPECT_GT(fc, 200);
+  EXPECT_GT(not_fc, 200);
+}
+
+TEST(GraspQuality, OriginOutsideOrFlatHullIsZero) {
+  // Three contacts pushing the same way: no closure.
+  Triple t{Contact{{0, 0}, 0.0}, Contact{{0, 1}, 0.0}, Contact{{0, 2}, 0.0}};
+  EXPECT_EQ(FerrariCannyQuality(t, 0.5, WrenchFrame{}), 0.0);
+  std::array<Eigen::Vector3d, 6> flat;
+  for (int k = 0; k < 6; ++k) flat[static_cast<size_t>(k)] = Eigen::Vector3d(std::cos(k), std::sin(k), 0.0);
+  EXPECT_EQ(LargestBallRadius(flat), 0.0);
+}
+
+TEST(GraspQuality, DiscAt120DegreesHasTheClosedForm) {
+  // Contacts at 120 degrees on a unit disc, torque length 1: every
+  // primitive wrench is (f, sin(phi)) up to sign, and the hull is a
+  // triangular prism-like body; compare with the oracle and check symmetry
+  // under rotation of the disc.
+  const double mu = 0.4;
+  Triple t;
+  for (int k = 0; k < 3; ++k) {
+    const double a = 2.0 * std::numbers::pi * k / 3.0;
+    t[static_cast<size_t>(k)] = Contact{Eigen::Vector2d(std::cos(a), std::sin(a)), a + std::numbers::pi};
+  }
+  const double q = FerrariCannyQuality(t, mu, WrenchFrame{});
+  std::mt19937_64 rng(3);
+  EXPECT_NEAR(q, SampledBallRadius(Wrenches(t, mu, WrenchFrame{}), rng), 1e-6);
+  Triple r = t;
+  const Eigen::Rotation2Dd rot(0.37);
+  for (auto& c : r) c = Contact{rot * c.p, c.theta + 0.37};
+  EXPECT_NEAR(FerrariCannyQuality(r, mu, WrenchFrame{}), q, 1e-12);
+}
+
+TEST(GraspQuality, ObjectFrameIsInvariantUnderMotionAndScale) {
+  const Object e = MakeEllipse(40, 1.0, 3.0);
+  std::vector<Eigen::Vector2d> moved;
+  std::vector<double> theta;
+  const Eigen::Rotation2Dd rot(1.1);
+  for (int i = 0; i < e.size(); ++i) {
+    moved.push_back(2.5 * (rot * e.points[static_cast<size_t>(i)]) + Eigen::Vector2d(4, -3));
+    theta.push_back(WrapAngle(e.theta[static_cast<size_t>(i)] + 1.1));
+  }
+  const Object m = MakeObject(moved, theta, "moved");
+  const WrenchFrame fe = ObjectWrenchFrame(e), fm = ObjectWrenchFrame(m);
+  EXPECT_NEAR(fm.length, 2.5 * fe.length, 1e-12);
+  // Radius of gyration of an ellipse polygon close to sqrt((a^2 + b^2) / 4).
+  EXPECT_NEAR(fe.length, std::sqrt((1.0 + 9.0) / 4.0), 0.02);
+  for (auto [i, j, k] : {std::array<int, 3>{3, 16, 27}, std::array<int, 3>{13, 25, 39}}) {
+    const Triple te{SampleContact(e, i), SampleContact(e, j), SampleContact(e, k)};
+    const Triple tm{SampleContact(m, i), SampleContact(m, j), SampleContact(m, k)};
+    EXPECT_NEAR(FerrariCannyQuality(te, 0.3, fe), FerrariCannyQuality(tm, 0.3, fm), 1e-9);
+  }
+}
+
+TEST(GraspQuality, BestGraspIsTheMaximumOverAllTriples) {
+  const Object e = MakeEllipse(24, 1.0, 2.0);
+  const double mu = 0.3;
+  const auto best = FindBestQualityGrasp(e, mu);
+  ASSERT_TRUE(best.has_value());
+  const WrenchFrame f = ObjectWrenchFrame(e);
+  double max_q = 0.0;
+  for (int i = 0; i < e.size(); ++i)
+    for (int j = 0; j < e.size(); ++j)
+      for (int k = 0; k < e.size(); ++k) {
+        if (i == j || j == k || i == k) continue;
+        const Triple t{SampleContact(e, i), SampleContact(e, j), SampleContact(e, k)};
+        max_q = std::max(max_q, FerrariCannyQuality(t, mu, f));
+      }
+  EXPECT_NEAR(best->quality, max_q, 1e-12);
+  EXPECT_LT(best->samples[0], best->samples[1]);
+  EXPECT_LT(best->samples[1], best->samples[2]);
+}
+
+TEST(GraspQuality, RandomForceClosureGraspIsSeededAndForceClosure) {
+  const Object e = MakeEllipse(40, 1.0, 3.0);
+  const auto a = DrawRandomForceClosureGrasp(e, 0.3, 11);
+  const auto b = DrawRandomForceClosureGrasp(e, 0.3, 11);
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(a->samples, b->samples);
+  EXPECT_TRUE(IsForceClosure(e, 0.3, a->samples[0], a->samples[1], a->samples[2]));
+  EXPECT_GT(a->quality, 0.0);
+  int differ = 0;
+  for (std::uint64_t s = 0; s < 20; ++s) {
+    const auto g = DrawRandomForceClosureGrasp(e, 0.3, s);
+    ASSERT_TRUE(g);
+    differ += g->samples != a->samples;
+  }
+  EXPECT_GT(differ, 10);
+  // A disc with almost no friction: force closure needs mu > 0, so with
+  // mu tiny very few triples close; a draw limit of 1 may fail, never throw.
+  EXPECT_NO_THROW(DrawRandomForceClosureGrasp(MakeDisc(12, 1.0), 1e-6, 1, 1));
+  EXPECT_THROW(DrawRandomForceClosureGrasp(e, 0.3, 1, 0), InputError);
+  EXPECT_THROW(FerrariCannyQuality(Triple{}, -1.0, WrenchFrame{}), InputError);
+  EXPECT_THROW(FerrariCannyQuality(Triple{}, 0.5, WrenchFrame{Eigen::Vector2d::Zero(), 0.0}), InputError);
+}
+
+}  // namespace
+}  // namespace trigrasp
