@@ -68,12 +68,26 @@ std::vector<CyclicInterval> TrueRuns(const std::vector<bool>& ok) {
 // CertifyBox on the whole run and on halves only where it fails.
 void KeepClosing(const FcEvaluator& fc, const CyclicInterval& X, const CyclicInterval& Y, const CyclicInterval& run,
                  std::vector<bool>& ok) {
-  if (run.count == 0 || CertifyBox(fc, X, Y, run).all_force_closure) return;
+  const int n = fc.size();
+  if (static_cast<long long>(X.count) * Y.count * run.count <= 64) {  // small: test directly
+    for (int c = 0; c < run.count; ++c) {
+      const int k = run.at(c, n);
+      for (int a = 0; a < X.count && ok[static_cast<size_t>(k)]; ++a) {
+        for (int b = 0; b < Y.count; ++b) {
+          if (!fc(X.at(a, n), Y.at(b, n), k)) {
+            ok[static_cast<size_t>(k)] = false;
+            break;
+          }
+        }
+      }
+    }
+    return;
+  }
+  if (CertifyBox(fc, X, Y, run).all_force_closure) return;
   if (run.count == 1) {
     ok[static_cast<size_t>(run.first)] = false;
     return;
   }
-  const int n = fc.size();
   const int half = run.count / 2;
   KeepClosing(fc, X, Y, {run.first, half}, ok);
   KeepClosing(fc, X, Y, {(run.first + half) % n, run.count - half}, ok);
@@ -156,7 +170,17 @@ Grasp Grow(const FcEvaluator& fc, const Partition& partition, int cell_index) {
       ++grown.count;
       Candidate cand{grow_i ? grown : g.I, grow_i ? g.J : grown, {}, ok};
       cand.ok[static_cast<size_t>(x)] = false;
-      for (const CyclicInterval& run : TrueRuns(cand.ok)) KeepClosing(fc, {x, 1}, other, run, cand.ok);
+      // Runs of third contacts shorter than the current shortest region can
+      // only shrink and min_region never decreases, so they can never give
+      // an accepted step's K: drop them untested (the greedy choice is
+      // unchanged; see the comment above LongestRun for ties).
+      for (const CyclicInterval& run : TrueRuns(cand.ok)) {
+        if (run.count < g.min_region) {
+          for (int c = 0; c < run.count; ++c) cand.ok[static_cast<size_t>(run.at(c, n))] = false;
+        } else {
+          KeepClosing(fc, {x, 1}, other, run, cand.ok);
+        }
+      }
       cand.K = LongestRun(cand.ok);
       candidates.push_back(std::move(cand));
     }
