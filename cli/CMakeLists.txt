@@ -22,3 +22,6 @@ set_source_files_properties(cmd_scaling.cpp PROPERTIES COMPILE_DEFINITIONS
 target_sources(trigrasp PRIVATE cmd_simulate.cpp cmd_validate.cpp cmd_judge.cpp progress.cpp sim_output.cpp)
 target_link_libraries(trigrasp PRIVATE trigrasp::sim_engines)
 target_link_libraries(trigrasp PRIVATE trigrasp::experiment)
+# Cross-engine report (issue 4).
+target_sources(trigrasp PRIVATE cmd_cross_engine.cpp)
+target_link_libraries(trigrasp PRIVATE trigrasp::sim_cross)

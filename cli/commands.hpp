@@ -22,6 +22,7 @@ struct ExitStatus {
 void RegisterSimulate(CLI::App& app);
 void RegisterValidate(CLI::App& app);
 void RegisterJudge(CLI::App& app);
+void RegisterCrossEngine(CLI::App& app);
 void RegisterScaling(CLI::App& app);
 void RegisterGenerateObjects(CLI::App& app);
 void RegisterImportSilhouette(CLI::App& app);

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   trigrasp::cli::RegisterSimulate(app);
   trigrasp::cli::RegisterValidate(app);
   trigrasp::cli::RegisterJudge(app);
+  trigrasp::cli::RegisterCrossEngine(app);
   trigrasp::cli::RegisterScaling(app);
   trigrasp::cli::RegisterGenerateObjects(app);
   trigrasp::cli::RegisterImportSilhouette(app);

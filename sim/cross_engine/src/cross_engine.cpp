@@ -1,0 +1,301 @@
+#include "trigrasp/sim/cross_engine.hpp"
+
+#include "trigrasp/sim/statistics.hpp"
+
+#include <cmath>
+#include <map>
+#include <random>
+#include <sstream>
+#include <tuple>
+
+namespace trigrasp::sim {
+namespace {
+
+using Key = std::tuple<std::string, double, double, double>;
+
+EngineVerdict VerdictOf(const LabelledTrial& t) {
+  EngineVerdict v;
+  v.held = t.held;
+  v.undisturbed_held = t.undisturbed_held;
+  v.held_directions = t.held_directions;
+  v.directions = t.directions;
+  v.max_displacement = t.max_displacement;
+  v.mu = t.mu;
+  return v;
+}
+
+EngineVerdict VerdictOf(const ValidationTrial& t, double mu) {
+  EngineVerdict v;
+  v.held = t.held;
+  // A validate trial does not record the undisturbed run on its own; it is
+  // held when no direction failed for lack of it, which is all one can say.
+  v.undisturbed_held = t.held || t.held_directions > 0;
+  v.held_directions = t.held_directions;
+  v.directions = t.directions;
+  v.max_displacement = t.max_displacement;
+  v.mu = mu;
+  return v;
+}
+
+std::string Fixed(double x, int digits) {
+  std::ostringstream o;
+  o.setf(std::ios::fixed);
+  o.precision(digits);
+  o << x;
+  return o.str();
+}
+
+}  // namespace
+
+Agreement ComputeAgreement(const std::vector<PairedTrial>& trials) {
+  Agreement a;
+  for (const auto& t : trials) {
+    ++a.trials;
+    a.agree += t.agree ? 1 : 0;
+    if (t.label != LabelName(Label::kUndecidable)) {
+      ++a.decidable;
+      a.decidable_agree += t.agree ? 1 : 0;
+    }
+  }
+  a.rate = a.trials > 0 ? static_cast<double>(a.agree) / static_cast<double>(a.trials) : 0.0;
+  a.decidable_rate = a.decidable > 0 ? static_cast<double>(a.decidable_agree) / static_cast<double>(a.decidable) : 0.0;
+  return a;
+}
+
+std::vector<PairedTrial> PairLabelled(const std::string& set, const std::vector<LabelledTrial>& first,
+                                      const std::vector<LabelledTrial>& second, long long& unpaired) {
+  std::map<Key, const LabelledTrial*> by_key;
+  for (const auto& t : second) by_key.emplace(Key{t.object, t.s[0], t.s[1], t.s[2]}, &t);
+  std::vector<PairedTrial> out;
+  long long matched = 0;
+  for (const auto& a : first) {
+    const auto it = by_key.find(Key{a.object, a.s[0], a.s[1], a.s[2]});
+    if (it == by_key.end()) {
+      ++unpaired;
+      continue;
+    }
+    ++matched;
+    const LabelledTrial& b = *it->second;
+    PairedTrial p;
+    p.set = set;
+    p.object = a.object;
+    p.s = a.s;
+    p.analytic_fc = a.analytic_fc;
+    p.label = LabelName(a.label);
+    p.margin_deg = a.margin_deg;
+    p.faceting_deg = std::max(a.faceting_deg, b.faceting_deg);
+    p.moved_out = a.moved_out || b.moved_out;
+    p.verdict = {VerdictOf(a), VerdictOf(b)};
+    p.agree = a.held == b.held;
+    out.push_back(std::move(p));
+  }
+  unpaired += static_cast<long long>(second.size()) - matched;
+  return out;
+}
+
+std::vector<PairedTrial> PairValidation(const std::string& object, double mu, const ValidationResult& first,
+                                        const ValidationResult& second, long long& unpaired) {
+  std::vector<PairedTrial> out;
+  auto pair_arm = [&](const std::vector<ValidationTrial>& a, const std::vector<ValidationTrial>& b,
+                      const char* set) {
+    std::map<long long, const ValidationTrial*> by_index;
+    for (const auto& t : b) by_index.emplace(t.index, &t);
+    long long matched = 0;
+    for (const auto& ta : a) {
+      const auto it = by_index.find(ta.index);
+      if (it == by_index.end() || it->second->s != ta.s) {
+        ++unpaired;
+        continue;
+      }
+      ++matched;
+      const ValidationTrial& tb = *it->second;
+      PairedTrial p;
+      p.set = set;
+      p.object = object;
+      p.s = ta.s;
+      p.analytic_fc = ta.analytic_fc;
+      p.verdict = {VerdictOf(ta, mu), VerdictOf(tb, mu)};
+      p.agree = ta.held == tb.held;
+      out.push_back(std::move(p));
+    }
+    unpaired += static_cast<long long>(b.size()) - matched;
+  };
+  pair_arm(first.regions, second.regions, "validate_regions");
+  pair_arm(first.baseline, second.baseline, "validate_baseline");
+  return out;
+}
+
+std::string ExplainDisagreement(const PairedTrial& t, const std::array<std::string, 2>& names,
+                                double max_displacement_object) {
+  if (t.agree) return "";
+  const int held = t.verdict[0].held ? 0 : 1;
+  const int failed = 1 - held;
+  const EngineVerdict& f = t.verdict[static_cast<size_t>(failed)];
+  const EngineVerdict& h = t.verdict[static_cast<size_t>(held)];
+  std::vector<std::string> why;
+  if (t.verdict[0].mu != t.verdict[1].mu) {
+    why.push_back("the engines simulated different mu (" + Fixed(t.verdict[0].mu, 4) + " vs " +
+                  Fixed(t.verdict[1].mu, 4) + ": mu* was computed with each engine's skin)");
+  }
+  if (t.label == LabelName(Label::kUndecidable)) {
+    why.push_back("friction margin " + Fixed(t.margin_deg, 2) + " deg is below the local faceting " +
+                  Fixed(t.faceting_deg, 2) +
+                  " deg: the normal at the vertex decides, and Box2D's 0.01 skin rounds vertices where "
+                  "Bullet's 0.001 margin does not");
+  } else if (t.label == LabelName(Label::kMarginalFc)) {
+    why.push_back("marginal force closure (friction margin " + Fixed(t.margin_deg, 2) +
+                  " deg): near the cone edge the solvers' friction limits decide");
+  } else if (!t.label.empty() && std::abs(t.margin_deg) < 5.0) {
+    why.push_back("near the friction threshold (margin " + Fixed(t.margin_deg, 2) + " deg)");
+  }
+  if (t.moved_out) why.push_back("a finger sits in a concave corner, where the contact depends on the skin");
+  if (!t.analytic_fc && h.held) {
+    why.push_back("not force closure, yet " + names[static_cast<size_t>(held)] +
+                  " kept the object within the thresholds for the whole run (max displacement " +
+                  Fixed(h.max_displacement, 4) + ", threshold " + Fixed(max_displacement_object, 4) +
+                  "): the escape was slower than the trial");
+  }
+  if (!f.undisturbed_held && f.held_directions == 0) {
+    why.push_back(names[static_cast<size_t>(failed)] + " lost the grasp already while settling (undisturbed run)");
+  } else if (f.directions - f.held_directions <= 3) {
+    why.push_back(names[static_cast<size_t>(failed)] + " failed only " +
+                  std::to_string(f.directions - f.held_directions) + " of " + std::to_string(f.directions) +
+                  " directions: a borderline disturbance");
+  }
+  if (h.max_displacement > 0.5 * max_displacement_object) {
+    why.push_back(names[static_cast<size_t>(held)] + " held with a displacement of " +
+                  Fixed(h.max_displacement / max_displacement_object, 2) + " of the threshold");
+  }
+  if (why.empty()) why.push_back("no recorded cause: replay it");
+  std::string s = names[static_cast<size_t>(held)] + " held, " + names[static_cast<size_t>(failed)] + " failed (" +
+                  std::to_string(f.held_directions) + "/" + std::to_string(f.directions) + " directions): ";
+  for (size_t k = 0; k < why.size(); ++k) s += (k ? "; " : "") + why[k];
+  return s;
+}
+
+std::vector<LabelledWork> DrawLabelledWork(const std::vector<SimObject>& objects, const JudgeConfig& config,
+                                           double skin) {
+  std::vector<LabelledWork> work;
+  for (const bool at_samples : {false, true}) {
+    for (std::size_t o = 0; o < objects.size(); ++o) {
+      const int count = at_samples ? config.vertex_triples_per_object : config.triples_per_object;
+      for (const auto& s : SampleTriples(objects[o], count, TrialSeed(config.seed, at_samples ? 0x64 : 0x62, o),
+                                         config.params, skin, at_samples)) {
+        work.push_back({at_samples ? "vertex" : "random", o, s, config.mu});
+      }
+    }
+  }
+  for (std::size_t o = 0; o < objects.size(); ++o) {
+    std::mt19937_64 rng(TrialSeed(config.seed, 0x63, o));
+    int found = 0;
+    for (int batch = 0; batch < 200 && found < config.threshold_triples_per_object; ++batch) {
+      for (const auto& s : SampleTriples(objects[o], 16, rng(), config.params, skin)) {
+        if (found >= config.threshold_triples_per_object) break;
+        Triple contacts;
+        for (int i = 0; i < 3; ++i) {
+          contacts[static_cast<std::size_t>(i)] =
+              ToContact(LocateContact(objects[o], s[static_cast<std::size_t>(i)], config.params.finger_radius, skin));
+        }
+        const double mu_star = CriticalFriction(contacts);
+        if (mu_star >= config.threshold_mu_min && mu_star <= config.threshold_mu_max) {
+          work.push_back({"threshold_double", o, s, 2.0 * mu_star});
+          work.push_back({"threshold_half", o, s, 0.5 * mu_star});
+          ++found;
+        }
+      }
+    }
+  }
+  return work;
+}
+
+CrossJudge RunCrossJudge(const std::array<const Engine*, 2>& engines, const std::vector<SimObject>& objects,
+                         const JudgeConfig& config, const std::vector<LabelledWork>& work,
+                         const RunControl& control) {
+  CrossJudge c;
+  for (int e = 0; e < 2; ++e) {
+    EngineJudge& j = c.judge[static_cast<std::size_t>(e)];
+    const EngineInfo info = engines[static_cast<std::size_t>(e)]->Info();
+    j.engine = info.name;
+    j.version = info.version;
+    j.polygon_skin = info.polygon_skin;
+    j.disc = CheckDiscTorque(*engines[static_cast<std::size_t>(e)], config.disc_sides, config.disc_mu, config.params);
+  }
+  const long long n = static_cast<long long>(work.size());
+  std::vector<std::array<LabelledTrial, 2>> trials(work.size());
+  const auto ran = ParallelFor(
+      2 * n, config.threads,
+      [&](long long i) {
+        const LabelledWork& w = work[static_cast<std::size_t>(i / 2)];
+        trials[static_cast<std::size_t>(i / 2)][static_cast<std::size_t>(i % 2)] =
+            RunLabelledTrial(*engines[static_cast<std::size_t>(i % 2)], objects[w.object], w.s, w.mu, config.params,
+                             config.clear_margin_deg);
+      },
+      control);
+  // The friction-threshold pair is dropped whole when either half did not run.
+  std::map<std::pair<std::size_t, std::array<double, 3>>, bool> threshold_ran;
+  for (std::size_t k = 0; k < work.size(); ++k) {
+    if (work[k].set.rfind("threshold", 0) != 0) continue;
+    const bool done = ran[2 * k] && ran[2 * k + 1];
+    auto [it, fresh] = threshold_ran.emplace(std::pair{work[k].object, work[k].s}, done);
+    if (!fresh) it->second = it->second && done;
+  }
+  for (std::size_t k = 0; k < work.size(); ++k) {
+    const LabelledWork& w = work[k];
+    const bool threshold = w.set.rfind("threshold", 0) == 0;
+    if (!ran[2 * k] || !ran[2 * k + 1]) continue;
+    if (threshold && !threshold_ran[{w.object, w.s}]) continue;
+    for (int e = 0; e < 2; ++e) {
+      EngineJudge& j = c.judge[static_cast<std::size_t>(e)];
+      const LabelledTrial& t = trials[k][static_cast<std::size_t>(e)];
+      if (w.set == "random") {
+        j.random.trials.push_back(t);
+        j.random.confusion.Add(t);
+      } else if (w.set == "vertex") {
+        j.vertex.trials.push_back(t);
+        j.vertex.confusion.Add(t);
+      } else if (w.set == "threshold_double") {
+        j.threshold.at_double.push_back(t);
+        if (t.label != Label::kUndecidable) {
+          ++j.threshold.decided_double;
+          j.threshold.held_double += t.held ? 1 : 0;
+        }
+      } else {
+        j.threshold.at_half.push_back(t);
+        if (t.label != Label::kUndecidable) {
+          ++j.threshold.decided_half;
+          j.threshold.failed_half += t.held ? 0 : 1;
+        }
+      }
+    }
+    long long ignored = 0;
+    auto paired = PairLabelled(w.set, {trials[k][0]}, {trials[k][1]}, ignored);
+    for (auto& p : paired) {
+      // Both engines ran the same (s, mu); the label is the first engine's.
+      (w.set == "vertex" ? c.vertex : c.labelled).push_back(std::move(p));
+    }
+  }
+  auto rate = [](long long k, long long m) { return m > 0 ? static_cast<double>(k) / static_cast<double>(m) : 0.0; };
+  const std::size_t clear = static_cast<std::size_t>(Label::kClearFc);
+  const std::size_t notfc = static_cast<std::size_t>(Label::kNotFc);
+  for (EngineJudge& j : c.judge) {
+    for (RandomTriplesCheck* r : {&j.random, &j.vertex}) {
+      const auto& h = r->confusion.held;
+      const auto& f = r->confusion.failed;
+      r->held_rate_clear_fc = rate(h[clear], h[clear] + f[clear]);
+      r->failed_rate_not_fc = rate(f[notfc], h[notfc] + f[notfc]);
+      r->pass = h[clear] + f[clear] > 0 && h[notfc] + f[notfc] > 0 && r->held_rate_clear_fc >= config.required_rate &&
+                r->failed_rate_not_fc >= config.required_rate;
+    }
+    ThresholdCheck& t = j.threshold;
+    for (std::size_t k = 0; k < t.at_double.size() && k < t.at_half.size(); ++k) {
+      if (t.at_double[k].label == Label::kUndecidable || t.at_half[k].label == Label::kUndecidable) ++t.undecidable;
+    }
+    t.held_rate_double = rate(t.held_double, t.decided_double);
+    t.failed_rate_half = rate(t.failed_half, t.decided_half);
+    t.pass = t.decided_double > 0 && t.decided_half > 0 && t.held_rate_double >= config.required_rate &&
+             t.failed_rate_half >= config.required_rate;
+  }
+  return c;
+}
+
+}  // namespace trigrasp::sim
