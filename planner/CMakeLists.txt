@@ -10,6 +10,7 @@ add_library(trigrasp_planner
   src/shapes.cpp
   src/atomic_file.cpp
   src/interval.cpp
+  src/svg.cpp
   src/grasp_quality.cpp
   src/generators.cpp
   src/partition_quality.cpp

@@ -1,0 +1,366 @@
+#include "trigrasp/planner/svg.hpp"
+
+#include "trigrasp/planner/force_closure.hpp"
+#include "trigrasp/planner/interval.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <utility>
+
+namespace trigrasp {
+namespace {
+
+// Two decimals, never "-0.00", so output bytes do not depend on rounding noise.
+std::string F(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  std::string s(buf);
+  if (s == "-0.00") s = "0.00";
+  return s;
+}
+
+std::string Escape(const std::string& text) {
+  std::string out;
+  for (char ch : text) {
+    switch (ch) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += ch;
+    }
+  }
+  return out;
+}
+
+void Open(std::ostringstream& out, double width, double height) {
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << F(width) << "\" height=\"" << F(height)
+      << "\" viewBox=\"0 0 " << F(width) << " " << F(height)
+      << "\" font-family=\"DejaVu Sans, Arial, sans-serif\" font-size=\"12\">\n"
+      << "<rect x=\"0\" y=\"0\" width=\"" << F(width) << "\" height=\"" << F(height) << "\" fill=\"#ffffff\"/>\n";
+}
+
+void Text(std::ostringstream& out, double x, double y, const std::string& text, const std::string& extra = "") {
+  out << "<text x=\"" << F(x) << "\" y=\"" << F(y) << "\"" << (extra.empty() ? "" : " ") << extra << ">"
+      << Escape(text) << "</text>\n";
+}
+
+// 1-based tick values: 1 and the multiples of a round step, about ten of them.
+std::vector<int> Ticks(int n, int target) {
+  static const int kSteps[] = {1, 2, 5, 10, 20, 25, 50, 100, 200, 250, 500, 1000, 2000, 5000, 10000};
+  int step = kSteps[0];
+  for (int s : kSteps) {
+    step = s;
+    if (n / s <= target) break;
+  }
+  std::vector<int> ticks{1};
+  for (int v = step; v <= n; v += step)
+    if (v != 1) ticks.push_back(v);
+  return ticks;
+}
+
+// The (i, j) square of a matrix figure: pair (i, j) occupies
+// [x0 + i s, x0 + (i+1) s] x [y0 + size - (j+1) s, y0 + size - j s], so j runs upwards.
+struct MatrixFrame {
+  double x0 = 0.0;
+  double y0 = 0.0;
+  double size = 0.0;
+  int n = 1;
+  double s() const { return size / n; }
+  double X(double i) const { return x0 + i * s(); }
+  double Y(double j) const { return y0 + size - j * s(); }
+};
+
+template <typename ColorOf>
+void DrawMatrix(std::ostringstream& out, const MatrixFrame& f, const std::vector<int>& values, ColorOf color_of) {
+  out << "<g shape-rendering=\"crispEdges\" stroke=\"none\">\n";
+  for (const MatrixSpan& span : RunLengthRows(values, f.n)) {
+    out << "<rect x=\"" << F(f.X(span.row)) << "\" y=\"" << F(f.Y(span.col + span.length)) << "\" width=\""
+        << F(f.s()) << "\" height=\"" << F(span.length * f.s()) << "\" fill=\"" << color_of(span.value) << "\"/>\n";
+  }
+  out << "</g>\n";
+  out << "<rect x=\"" << F(f.x0) << "\" y=\"" << F(f.y0) << "\" width=\"" << F(f.size) << "\" height=\""
+      << F(f.size) << "\" fill=\"none\" stroke=\"#000000\" stroke-width=\"1\"/>\n";
+  for (int t : Ticks(f.n, 10)) {
+    const double x = f.X(t - 0.5), y = f.Y(t - 0.5);
+    out << "<line x1=\"" << F(x) << "\" y1=\"" << F(f.y0 + f.size) << "\" x2=\"" << F(x) << "\" y2=\""
+        << F(f.y0 + f.size + 4) << "\" stroke=\"#000000\"/>\n";
+    Text(out, x, f.y0 + f.size + 16, std::to_string(t), "text-anchor=\"middle\" font-size=\"10\"");
+    out << "<line x1=\"" << F(f.x0 - 4) << "\" y1=\"" << F(y) << "\" x2=\"" << F(f.x0) << "\" y2=\"" << F(y)
+        << "\" stroke=\"#000000\"/>\n";
+    Text(out, f.x0 - 6, y + 3.5, std::to_string(t), "text-anchor=\"end\" font-size=\"10\"");
+  }
+  Text(out, f.x0 + f.size / 2, f.y0 + f.size + 32, "i", "text-anchor=\"middle\" font-style=\"italic\"");
+  Text(out, f.x0 - 34, f.y0 + f.size / 2, "j", "text-anchor=\"middle\" font-style=\"italic\"");
+}
+
+// The linear pieces [begin, end) of a cyclic run of samples.
+std::vector<std::pair<int, int>> Pieces(const CyclicInterval& run, int n) {
+  if (run.count <= 0) return {};
+  const int end = run.first + run.count;
+  if (end <= n) return {{run.first, end}};
+  return {{run.first, n}, {0, end - n}};
+}
+
+void OutlineRect(std::ostringstream& out, const MatrixFrame& f, const CyclicInterval& i, const CyclicInterval& j,
+                 const std::string& color, bool dashed) {
+  for (auto [i0, i1] : Pieces(i, f.n)) {
+    for (auto [j0, j1] : Pieces(j, f.n)) {
+      out << "<rect x=\"" << F(f.X(i0)) << "\" y=\"" << F(f.Y(j1)) << "\" width=\"" << F((i1 - i0) * f.s())
+          << "\" height=\"" << F((j1 - j0) * f.s()) << "\" fill=\"none\" stroke=\"" << color
+          << "\" stroke-width=\"" << (dashed ? "1.5" : "2.5") << "\"" << (dashed ? " stroke-dasharray=\"4 3\"" : "")
+          << "/>\n";
+    }
+  }
+}
+
+const char* PrimitiveName(Primitive c) { return c == Primitive::kRight ? "r" : "l"; }
+
+}  // namespace
+
+std::vector<MatrixSpan> RunLengthRows(const std::vector<int>& values, int n) {
+  if (n < 1 || values.size() != static_cast<size_t>(n) * static_cast<size_t>(n)) {
+    throw InputError("RunLengthRows: need an n x n matrix with n >= 1, got " + std::to_string(values.size()) +
+                     " values for n = " + std::to_string(n));
+  }
+  std::vector<MatrixSpan> spans;
+  for (int r = 0; r < n; ++r) {
+    const int* row = values.data() + static_cast<size_t>(r) * n;
+    int c = 0;
+    while (c < n) {
+      int e = c + 1;
+      while (e < n && row[e] == row[c]) ++e;
+      spans.push_back({r, c, e - c, row[c]});
+      c = e;
+    }
+  }
+  return spans;
+}
+
+std::string TpnGrey(int c) {
+  if (c < 0 || c > 4) throw InputError("TpnGrey: C must be in 0..4, got " + std::to_string(c));
+  static const char* kGrey[] = {"#000000", "#404040", "#808080", "#bfbfbf", "#ffffff"};
+  return kGrey[c];
+}
+
+std::string RegionColor(int region) {
+  static const char* kColors[] = {"#d62728", "#1f77b4", "#2ca02c"};
+  return kColors[Wrap(region, 3)];
+}
+
+std::string GraspColor(int rank) {
+  static const char* kColors[] = {"#e6194b", "#1e90ff", "#3cb44b", "#f58231", "#911eb4", "#f032e6", "#bcbd22"};
+  return kColors[Wrap(rank, 7)];
+}
+
+std::string RenderPpnSvg(const std::array<std::vector<PairClass>, 4>& classes,
+                         const std::array<std::array<Primitive, 2>, 4>& primitives, int n,
+                         const std::string& title) {
+  const double panel = 260.0, left = 56.0, top = 56.0, gap_x = 80.0, gap_y = 84.0;
+  const double width = left + 2 * panel + gap_x + 24.0;
+  const double height = top + 2 * panel + gap_y + 70.0;
+  std::ostringstream out;
+  Open(out, width, height);
+  Text(out, width / 2, 22, title, "text-anchor=\"middle\" font-size=\"14\"");
+  static const char* kLetters[] = {"(a)", "(b)", "(c)", "(d)"};
+  for (int m = 0; m < 4; ++m) {
+    const auto& cls = classes[static_cast<size_t>(m)];
+    if (cls.size() != static_cast<size_t>(n) * static_cast<size_t>(n)) {
+      throw InputError("RenderPpnSvg: partition " + std::to_string(m + 1) + " has " + std::to_string(cls.size()) +
+                       " entries, expected n * n for n = " + std::to_string(n));
+    }
+    std::vector<int> values(cls.size());
+    for (size_t x = 0; x < cls.size(); ++x) values[x] = static_cast<int>(cls[x]);
+    MatrixFrame f{left + (m % 2) * (panel + gap_x), top + (m / 2) * (panel + gap_y), panel, n};
+    const auto& pr = primitives[static_cast<size_t>(m)];
+    Text(out, f.x0 + panel / 2, f.y0 - 10,
+         std::string(kLetters[m]) + " P_pn" + std::to_string(m + 1) + ": f_i^" + PrimitiveName(pr[0]) + ", f_j^" +
+             PrimitiveName(pr[1]),
+         "text-anchor=\"middle\"");
+    DrawMatrix(out, f, values, [](int v) {
+      switch (static_cast<PairClass>(v)) {
+        case PairClass::kOdd: return "#ffffff";
+        case PairClass::kEven: return "#000000";
+        default: return "#8c8c8c";
+      }
+    });
+  }
+  const double ly = height - 26;
+  const std::pair<const char*, const char*> legend[] = {{"#ffffff", "odd"}, {"#000000", "even"}, {"#8c8c8c", "uncertain"}};
+  double lx = left;
+  for (const auto& [color, name] : legend) {
+    out << "<rect x=\"" << F(lx) << "\" y=\"" << F(ly - 10) << "\" width=\"12\" height=\"12\" fill=\"" << color
+        << "\" stroke=\"#000000\"/>\n";
+    Text(out, lx + 18, ly, name);
+    lx += 110;
+  }
+  out << "</svg>\n";
+  return out.str();
+}
+
+std::string RenderTpnSvg(const std::vector<std::uint8_t>& dense_c, const Partition& partition,
+                         const std::vector<Grasp>& grasps, const std::string& title) {
+  const int n = partition.n;
+  if (n < 1 || dense_c.size() != static_cast<size_t>(n) * static_cast<size_t>(n)) {
+    throw InputError("RenderTpnSvg: C matrix has " + std::to_string(dense_c.size()) +
+                     " entries, expected n * n for n = " + std::to_string(n));
+  }
+  const MatrixFrame f{56.0, 44.0, 480.0, n};
+  const double width = f.x0 + f.size + 170.0, height = f.y0 + f.size + 56.0;
+  std::ostringstream out;
+  Open(out, width, height);
+  Text(out, f.x0 + f.size / 2, 24, title, "text-anchor=\"middle\" font-size=\"14\"");
+  std::vector<int> values(dense_c.begin(), dense_c.end());
+  DrawMatrix(out, f, values, [](int v) { return TpnGrey(v); });
+  const double lx = f.x0 + f.size + 24;
+  Text(out, lx, f.y0 + 10, "index C");
+  for (int c = 0; c <= 4; ++c) {
+    const double y = f.y0 + 24 + 20 * c;
+    out << "<rect x=\"" << F(lx) << "\" y=\"" << F(y) << "\" width=\"14\" height=\"14\" fill=\"" << TpnGrey(c)
+        << "\" stroke=\"#000000\"/>\n";
+    Text(out, lx + 22, y + 11, "C = " + std::to_string(c));
+  }
+  for (size_t r = 0; r < grasps.size(); ++r) {
+    const Grasp& g = grasps[r];
+    if (g.cell_index < 0 || g.cell_index >= static_cast<int>(partition.cells.size())) {
+      throw InputError("RenderTpnSvg: grasp " + std::to_string(r + 1) + " has cell index " +
+                       std::to_string(g.cell_index) + " outside the partition's " +
+                       std::to_string(partition.cells.size()) + " cells");
+    }
+    const Cell& cell = partition.cells[static_cast<size_t>(g.cell_index)];
+    const std::string color = GraspColor(static_cast<int>(r));
+    OutlineRect(out, f, cell.i, cell.j, color, false);
+    OutlineRect(out, f, g.I, g.J, color, true);
+    const std::string label = "Grasp " + std::to_string(r + 1);
+    // Label inside the first piece of the cell, near its top-left corner.
+    const auto ip = Pieces(cell.i, n).front();
+    const auto jp = Pieces(cell.j, n).back();
+    Text(out, f.X(ip.first) + 3, f.Y(jp.second) + 12, label,
+         "fill=\"" + color + "\" font-size=\"11\" font-weight=\"bold\"");
+    const double y = f.y0 + 150 + 52 * static_cast<double>(r);
+    out << "<line x1=\"" << F(lx) << "\" y1=\"" << F(y - 4) << "\" x2=\"" << F(lx + 20) << "\" y2=\"" << F(y - 4)
+        << "\" stroke=\"" << color << "\" stroke-width=\"2.5\"/>\n";
+    Text(out, lx + 26, y, label + ": cell C = " + std::to_string(cell.c));
+    Text(out, lx + 26, y + 14, "i " + FormatInterval(cell.i, n) + " x j " + FormatInterval(cell.j, n),
+         "font-size=\"10\"");
+    Text(out, lx + 26, y + 28, "dashed: I " + FormatInterval(g.I, n) + " x J " + FormatInterval(g.J, n),
+         "font-size=\"10\"");
+  }
+  out << "</svg>\n";
+  return out.str();
+}
+
+std::string RenderRegionsSvg(const Object& object, double mu, const Grasp& grasp, const std::string& title) {
+  const double phi = FrictionHalfAngle(mu);
+  const int n = object.size();
+  const std::array<const CyclicInterval*, 3> regions{&grasp.I, &grasp.J, &grasp.K};
+  static const char* kNames[] = {"I", "J", "K"};
+  for (int r = 0; r < 3; ++r) {
+    if (regions[static_cast<size_t>(r)]->count <= 0) {
+      throw InputError(std::string("RenderRegionsSvg: region ") + kNames[r] + " has no samples");
+    }
+  }
+  Eigen::Vector2d lo = object.points[0], hi = object.points[0];
+  for (const auto& p : object.points) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const double extent = std::max(hi.x() - lo.x(), hi.y() - lo.y());
+  const double cone_length = 0.22 * extent;
+  auto dir = [](double a) { return Eigen::Vector2d(std::cos(a), std::sin(a)); };
+  for (int r = 0; r < 3; ++r) {
+    const int k = regions[static_cast<size_t>(r)]->middle(n);
+    const Eigen::Vector2d p = object.points[static_cast<size_t>(k)];
+    const double th = object.theta[static_cast<size_t>(k)];
+    for (double a : {th - phi, th + phi}) {
+      lo = lo.cwiseMin(p + cone_length * dir(a));
+      hi = hi.cwiseMax(p + cone_length * dir(a));
+    }
+  }
+  const double plot = 480.0, pad = 36.0, top = 64.0;
+  const double scale = plot / std::max({hi.x() - lo.x(), hi.y() - lo.y(), 1e-300});
+  const double width = plot + 2 * pad, height = top + plot + 2 * pad;
+  // Centre the drawing; y upwards as in the paper.
+  const double ox = pad + (plot - scale * (hi.x() - lo.x())) / 2;
+  const double oy = top + pad + (plot - scale * (hi.y() - lo.y())) / 2;
+  auto sx = [&](const Eigen::Vector2d& p) { return ox + scale * (p.x() - lo.x()); };
+  auto sy = [&](const Eigen::Vector2d& p) { return oy + scale * (hi.y() - p.y()); };
+
+  std::ostringstream out;
+  Open(out, width, height);
+  Text(out, width / 2, 22, title, "text-anchor=\"middle\" font-size=\"14\"");
+  std::ostringstream legend;
+  legend << "I = " << FormatInterval(grasp.I, n) << "  J = " << FormatInterval(grasp.J, n)
+         << "  K = " << FormatInterval(grasp.K, n) << "  shortest " << grasp.min_region << "  "
+         << (grasp.verified ? "verified (" + std::to_string(grasp.checked_triples) + " triples)" : "not verified");
+  Text(out, width / 2, 42, legend.str(), "text-anchor=\"middle\"");
+
+  out << "<polygon fill=\"#f4f4f4\" stroke=\"#000000\" stroke-width=\"1\" points=\"";
+  for (int i = 0; i < n; ++i) {
+    const auto& p = object.points[static_cast<size_t>(i)];
+    out << (i ? " " : "") << F(sx(p)) << "," << F(sy(p));
+  }
+  out << "\"/>\n";
+
+  for (int r = 0; r < 3; ++r) {
+    const CyclicInterval& run = *regions[static_cast<size_t>(r)];
+    const std::string color = RegionColor(r);
+    out << "<g id=\"region-" << kNames[r] << "\" fill=\"" << color << "\" stroke=\"" << color << "\">\n";
+    if (run.count > 1) {
+      out << "<polyline fill=\"none\" stroke-width=\"5\" stroke-opacity=\"0.55\" stroke-linecap=\"round\" points=\"";
+      for (int o = 0; o < run.count; ++o) {
+        const auto& p = object.points[static_cast<size_t>(run.at(o, n))];
+        out << (o ? " " : "") << F(sx(p)) << "," << F(sy(p));
+      }
+      out << "\"/>\n";
+    }
+    for (int o = 0; o < run.count; ++o) {
+      const auto& p = object.points[static_cast<size_t>(run.at(o, n))];
+      out << "<circle cx=\"" << F(sx(p)) << "\" cy=\"" << F(sy(p)) << "\" r=\"3.5\" stroke=\"none\"/>\n";
+    }
+    out << "</g>\n";
+  }
+
+  // All samples, and every few a 1-based index just outside the boundary.
+  out << "<g fill=\"#000000\">\n";
+  for (int i = 0; i < n; ++i) {
+    const auto& p = object.points[static_cast<size_t>(i)];
+    out << "<circle cx=\"" << F(sx(p)) << "\" cy=\"" << F(sy(p)) << "\" r=\"1.6\"/>\n";
+  }
+  out << "</g>\n<g font-size=\"9\" fill=\"#555555\" text-anchor=\"middle\">\n";
+  for (int t : Ticks(n, 16)) {
+    const auto& p = object.points[static_cast<size_t>(t - 1)];
+    const Eigen::Vector2d nn = object.normal(t - 1);
+    // Outward in screen space: -normal, with y flipped.
+    Text(out, sx(p) - 11 * nn.x(), sy(p) + 11 * nn.y() + 3, std::to_string(t));
+  }
+  out << "</g>\n";
+
+  for (int r = 0; r < 3; ++r) {
+    const CyclicInterval& run = *regions[static_cast<size_t>(r)];
+    const int k = run.middle(n);
+    const Eigen::Vector2d p = object.points[static_cast<size_t>(k)];
+    const double th = object.theta[static_cast<size_t>(k)];
+    const Eigen::Vector2d a = p + cone_length * dir(th - phi), b = p + cone_length * dir(th + phi);
+    const Eigen::Vector2d m = p + cone_length * std::cos(phi) * dir(th);
+    const std::string color = RegionColor(r);
+    out << "<polygon id=\"cone-" << kNames[r] << "\" fill=\"" << color << "\" fill-opacity=\"0.22\" stroke=\""
+        << color << "\" stroke-width=\"1.2\" points=\"" << F(sx(p)) << "," << F(sy(p)) << " " << F(sx(a)) << ","
+        << F(sy(a)) << " " << F(sx(b)) << "," << F(sy(b)) << "\"/>\n";
+    out << "<line x1=\"" << F(sx(p)) << "\" y1=\"" << F(sy(p)) << "\" x2=\"" << F(sx(m)) << "\" y2=\"" << F(sy(m))
+        << "\" stroke=\"" << color << "\" stroke-dasharray=\"3 3\"/>\n";
+    // The label sits outside the boundary, anchored on the side facing away from it.
+    const Eigen::Vector2d nn = object.normal(k);
+    const char* anchor = -nn.x() > 0.35 ? "start" : (-nn.x() < -0.35 ? "end" : "middle");
+    Text(out, sx(p) - 26 * nn.x(), sy(p) + 26 * nn.y() + 4,
+         std::string(kNames[r]) + " = " + FormatInterval(run, n),
+         std::string("text-anchor=\"") + anchor + "\" font-weight=\"bold\" fill=\"" + color + "\"");
+  }
+  out << "</svg>\n";
+  return out.str();
+}
+
+}  // namespace trigrasp

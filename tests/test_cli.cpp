@@ -1,0 +1,381 @@
+// Runs the built `trigrasp` program (TRIGRASP_CLI_PATH) on files in a fresh
+// temporary directory: Example 1 through `plan` and `fcspace`, and every kind
+// of bad input of issue 2 item 10 (one stderr line naming the problem, exit
+// status 2, no output file left behind, never a crash).
+
+#include "trigrasp/planner/object_io.hpp"
+#include "trigrasp/planner/shapes.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#ifndef TRIGRASP_CLI_PATH
+#error "TRIGRASP_CLI_PATH must name the trigrasp executable"
+#endif
+
+namespace trigrasp {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RunResult {
+  bool exited = false;  ///< Ended by exit, not by a signal.
+  int status = -1;      ///< Exit status when exited.
+  std::string out;      ///< Standard output.
+  std::string err;      ///< Standard error.
+};
+
+std::string Quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void Spit(const fs::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary | std::ios::trunc);
+  out << text;
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir_ = fs::temp_directory_path() /
+           ("trigrasp_test_cli_" + std::to_string(::getpid()) + "_" + info->test_suite_name() + "_" + info->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    ellipse_ = (dir_ / "ellipse40.csv").string();
+    Spit(ellipse_, FormatObjectCsv(MakeEllipse(40, 1, 3), "Example 1: x = cos t, y = 3 sin t, t = 2 pi k / 40"));
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+
+  RunResult Run(const std::vector<std::string>& args) const {
+    std::string cmd = Quote(TRIGRASP_CLI_PATH);
+    for (const auto& a : args) cmd += " " + Quote(a);
+    const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+    cmd.append(" >").append(Quote(out.string())).append(" 2>").append(Quote(err.string())).append(" </dev/null");
+    const int raw = std::system(cmd.c_str());
+    RunResult r;
+    // std::system runs /bin/sh, which reports a child killed by a signal as 128 + signal.
+    r.exited = raw != -1 && WIFEXITED(raw) && WEXITSTATUS(raw) < 128;
+    r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+    r.out = Slurp(out);
+    r.err = Slurp(err);
+    fs::remove(out);
+    fs::remove(err);
+    return r;
+  }
+
+  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
+
+  // A file of the given CSV text in the temporary directory.
+  std::string Csv(const std::string& name, const std::string& text) const {
+    Spit(dir_ / name, text);
+    return Path(name);
+  }
+
+  // Runs plan (with --json and --svg) and fcspace (with --json) and expects
+  // the failure contract for both: exit 2, one stderr line matching
+  // @p pattern, nothing on stdout, no output file or figure directory.
+  void ExpectRejected(const std::vector<std::string>& args_after_command, const std::string& pattern) const {
+    for (const std::string command : {"plan", "fcspace"}) {
+      std::vector<std::string> args{command};
+      args.insert(args.end(), args_after_command.begin(), args_after_command.end());
+      args.insert(args.end(), {"--json", Path("out.json")});
+      if (command == "plan") args.insert(args.end(), {"--svg", Path("figs")});
+      const RunResult r = Run(args);
+      SCOPED_TRACE(command + " " + testing::PrintToString(args_after_command));
+      ASSERT_TRUE(r.exited) << "crashed: " << r.err;
+      EXPECT_EQ(r.status, 2) << r.err;
+      ASSERT_FALSE(r.err.empty());
+      EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << "more than one line: " << r.err;
+      EXPECT_TRUE(std::regex_search(r.err, std::regex(pattern))) << "stderr: " << r.err << "pattern: " << pattern;
+      EXPECT_EQ(r.out, "");
+      EXPECT_FALSE(fs::exists(Path("out.json")));
+      EXPECT_FALSE(fs::exists(Path("figs")));
+    }
+  }
+
+  fs::path dir_;
+  std::string ellipse_;
+};
+
+std::string Points(const std::vector<std::pair<double, double>>& pts, const std::string& header = "x,y") {
+  std::ostringstream s;
+  s << header << "\n";
+  for (const auto& [x, y] : pts) s << x << "," << y << "\n";
+  return s.str();
+}
+
+// A regular hexagon: the smallest valid object.
+std::vector<std::pair<double, double>> Hexagon() {
+  std::vector<std::pair<double, double>> p;
+  for (int k = 0; k < 6; ++k) p.emplace_back(std::cos(k * M_PI / 3), std::sin(k * M_PI / 3));
+  return p;
+}
+
+std::vector<int> Interval(const nlohmann::json& j) { return j.get<std::vector<int>>(); }
+
+TEST_F(CliTest, PlanPrintsTheRegionsOfExample1) {
+  std::vector<std::string> objects{ellipse_};
+  const std::string committed = TRIGRASP_SOURCE_DIR "/scenarios/objects/ellipse40.csv";
+  if (fs::exists(committed)) objects.push_back(committed);
+  for (const auto& object : objects) {
+    SCOPED_TRACE(object);
+    const RunResult r = Run({"plan", "--object", object, "--mu", "0.3"});
+    ASSERT_TRUE(r.exited);
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "");
+    EXPECT_NE(r.out.find("I = [24, 29], J = [13, 18], K = [39, 3]"), std::string::npos) << r.out;
+    // The paper's maximum-C cells, in the paper's notation.
+    EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(\[12\.\.18\]\s+\[4\.\.10\]\s+4)"))) << r.out;
+    EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(\[24\.\.30\]\s+\[12\.\.18\]\s+4)"))) << r.out;
+    // The grasp row: intervals, shortest region 5, verified.
+    EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(\[24, 29\]\s+\[13, 18\]\s+\[39, 3\]\s+5\s+yes)"))) << r.out;
+    EXPECT_TRUE(std::regex_search(r.out, std::regex(R"(partition \(Algorithm 1, T_pn\)\s+[0-9]+\.[0-9])")));
+  }
+}
+
+TEST_F(CliTest, PlanJsonHasThePaperIntervalsBestFirst) {
+  const RunResult r = Run({"plan", "--object", ellipse_, "--mu", "0.3", "--json", Path("out/plan.json")});
+  ASSERT_TRUE(r.exited);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(Slurp(Path("out/plan.json")));
+  EXPECT_EQ(j["points"], 40);
+  EXPECT_DOUBLE_EQ(j["mu"].get<double>(), 0.3);
+  EXPECT_EQ(j["object"], "ellipse40");
+  EXPECT_GT(j["runs"].get<int>(), 0);
+  ASSERT_TRUE(j["grasps"].is_array());
+  ASSERT_FALSE(j["grasps"].empty());
+  const auto& best = j["grasps"][0];
+  EXPECT_EQ(Interval(best["I"]), (std::vector<int>{24, 29}));
+  EXPECT_EQ(Interval(best["J"]), (std::vector<int>{13, 18}));
+  EXPECT_EQ(Interval(best["K"]), (std::vector<int>{39, 3}));
+  EXPECT_EQ(best["min_region"], 5);
+  EXPECT_EQ(best["verified"], true);
+  int previous = 1 << 30;
+  bool has_k31 = false;
+  for (const auto& g : j["grasps"]) {
+    EXPECT_LE(g["min_region"].get<int>(), previous);  // best first
+    previous = g["min_region"].get<int>();
+    EXPECT_EQ(g["verified"], true);
+    if (Interval(g["K"]) == std::vector<int>{31, 31}) has_k31 = true;  // a single sample is [a, a]
+  }
+  EXPECT_TRUE(has_k31);  // the paper's cell 1 gives K = [31]
+  bool cell1 = false, cell2 = false;
+  for (const auto& c : j["cells"]) {
+    ASSERT_EQ(c["i"].size(), 2u);
+    const int cc = c["c"];
+    EXPECT_TRUE(cc >= 0 && cc <= 4);
+    if (Interval(c["i"]) == std::vector<int>{12, 18} && Interval(c["j"]) == std::vector<int>{4, 10} && cc == 4)
+      cell1 = true;
+    if (Interval(c["i"]) == std::vector<int>{24, 30} && Interval(c["j"]) == std::vector<int>{12, 18} && cc == 4)
+      cell2 = true;
+  }
+  EXPECT_TRUE(cell1);
+  EXPECT_TRUE(cell2);
+  for (const char* stage : {"partition", "algorithm2", "certification"}) {
+    EXPECT_TRUE(j["timings_us"][stage].is_number()) << stage;
+  }
+}
+
+TEST_F(CliTest, PlanJsonToStdoutIsJsonOnlyAndReproducible) {
+  const RunResult a = Run({"plan", "--object", ellipse_, "--mu", "0.3", "--grasps", "2", "--json", "-"});
+  const RunResult b = Run({"plan", "--object", ellipse_, "--mu", "0.3", "--grasps", "2", "--json", "-"});
+  ASSERT_EQ(a.status, 0) << a.err;
+  auto ja = nlohmann::json::parse(a.out);
+  auto jb = nlohmann::json::parse(b.out);
+  EXPECT_EQ(ja["grasps"].size(), 2u);
+  ja.erase("timings_us");
+  jb.erase("timings_us");
+  EXPECT_EQ(ja.dump(), jb.dump());  // everything but the timing is the same bytes
+}
+
+TEST_F(CliTest, PlanSvgWritesTheFigures) {
+  const RunResult r = Run({"plan", "--object", ellipse_, "--mu", "0.3", "--svg", Path("figs")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* f : {"ppn.svg", "tpn.svg", "regions-1.svg", "regions-2.svg", "regions-3.svg"}) {
+    const std::string svg = Slurp(dir_ / "figs" / f);
+    EXPECT_EQ(svg.rfind("<?xml", 0), 0u) << f;
+    EXPECT_NE(svg.find("</svg>"), std::string::npos) << f;
+  }
+  EXPECT_NE(Slurp(dir_ / "figs" / "regions-1.svg").find("K = [39, 3]"), std::string::npos);
+  for (const auto& e : fs::directory_iterator(dir_ / "figs")) {
+    EXPECT_EQ(e.path().extension(), ".svg") << "left a temporary file: " << e.path();
+  }
+}
+
+TEST_F(CliTest, FcSpaceCountsDoNotDependOnThreads) {
+  const RunResult one = Run({"fcspace", "--object", ellipse_, "--mu", "0.3", "--json", Path("one.json")});
+  const RunResult two =
+      Run({"fcspace", "--object", ellipse_, "--mu", "0.3", "--threads", "2", "--json", Path("two.json")});
+  ASSERT_EQ(one.status, 0) << one.err;
+  ASSERT_EQ(two.status, 0) << two.err;
+  auto a = nlohmann::json::parse(Slurp(Path("one.json")));
+  auto b = nlohmann::json::parse(Slurp(Path("two.json")));
+  EXPECT_EQ(a["points"], 40);
+  EXPECT_EQ(a["triples"], 40 * 39 * 38 / 6);
+  EXPECT_EQ(a["pairs"], 40 * 39 / 2);
+  EXPECT_GT(a["fc_triples"].get<long>(), 0);
+  EXPECT_LE(a["pairs_admitting"].get<long>(), a["pairs"].get<long>());
+  EXPECT_DOUBLE_EQ(a["pairs_admitting_share"].get<double>(),
+                   a["pairs_admitting"].get<double>() / a["pairs"].get<double>());
+  EXPECT_EQ(b["threads"], 2);
+  for (const char* key : {"triples", "fc_triples", "pairs", "pairs_admitting"}) EXPECT_EQ(a[key], b[key]) << key;
+  // The printed table carries the same counts.
+  EXPECT_TRUE(std::regex_search(one.out, std::regex("force-closure triples\\s+" + a["fc_triples"].dump())));
+  EXPECT_TRUE(std::regex_search(one.out, std::regex("pairs admitting a third\\s+" + a["pairs_admitting"].dump())));
+}
+
+TEST_F(CliTest, MissingFile) {
+  ExpectRejected({"--object", Path("nope.csv"), "--mu", "0.3"}, R"(nope\.csv: cannot open object file)");
+}
+
+TEST_F(CliTest, DirectoryInsteadOfFile) {
+  fs::create_directories(dir_ / "adir");
+  ExpectRejected({"--object", Path("adir"), "--mu", "0.3"}, R"(adir: is a directory)");
+}
+
+TEST_F(CliTest, UnreadableFile) {
+  if (::geteuid() == 0) GTEST_SKIP() << "root reads files whatever their mode";
+  const std::string p = Csv("locked.csv", Points(Hexagon()));
+  ::chmod(p.c_str(), 0);
+  ExpectRejected({"--object", p, "--mu", "0.3"}, R"(locked\.csv: cannot open object file \(Permission denied\))");
+}
+
+TEST_F(CliTest, UnparsableLineIsNamed) {
+  std::string text = "# comment\n" + Points(Hexagon());
+  text += "1.5,abc\n";  // line 9
+  ExpectRejected({"--object", Csv("bad.csv", text), "--mu", "0.3"}, R"(bad\.csv:9: cannot parse y value 'abc')");
+  ExpectRejected({"--object", Csv("fields.csv", Points(Hexagon()) + "1,2,3\n"), "--mu", "0.3"},
+                 R"(fields\.csv:8: expected 2 fields, found 3)");
+  ExpectRejected({"--object", Csv("header.csv", "a,b\n0,0\n"), "--mu", "0.3"}, R"(header\.csv:1: expected a header)");
+  ExpectRejected({"--object", Csv("empty.csv", ""), "--mu", "0.3"}, R"(empty\.csv: no header)");
+}
+
+TEST_F(CliTest, NonFiniteNumbers) {
+  for (const std::string bad : {"nan", "inf", "-inf"}) {
+    ExpectRejected({"--object", Csv("nf.csv", Points(Hexagon()) + "0.5," + bad + "\n"), "--mu", "0.3"},
+                   "nf\\.csv:8: y value '" + std::regex_replace(bad, std::regex("-"), "\\-") + "' is not finite");
+  }
+  ExpectRejected({"--object", Csv("big.csv", Points(Hexagon()) + "1e999,0.5\n"), "--mu", "0.3"},
+                 R"(big\.csv:8: cannot parse x value '1e999')");
+  ExpectRejected({"--object", Csv("theta.csv", "x,y,theta\n0,0,0\n1,0,nan\n"), "--mu", "0.3"},
+                 R"(theta\.csv:3: theta value 'nan' is not finite)");
+}
+
+TEST_F(CliTest, FewerThanSixPoints) {
+  auto five = Hexagon();
+  five.pop_back();
+  ExpectRejected({"--object", Csv("five.csv", Points(five)), "--mu", "0.3"}, R"(five\.csv: 5 points, at least 6)");
+}
+
+TEST_F(CliTest, RepeatedConsecutivePoints) {
+  auto p = Hexagon();
+  p.insert(p.begin() + 3, p[2]);
+  ExpectRejected({"--object", Csv("rep.csv", Points(p)), "--mu", "0.3"}, R"(rep\.csv:5: point 4 repeats point 3)");
+}
+
+TEST_F(CliTest, SelfIntersectingBoundary) {
+  auto p = Hexagon();
+  std::swap(p[1], p[2]);
+  ExpectRejected({"--object", Csv("cross.csv", Points(p)), "--mu", "0.3"},
+                 R"(cross\.csv: the boundary crosses itself: edge [0-9]+-[0-9]+ meets edge [0-9]+-[0-9]+)");
+}
+
+TEST_F(CliTest, BadFriction) {
+  ExpectRejected({"--object", ellipse_, "--mu", "0"}, R"(--mu '0' must be greater than 0)");
+  ExpectRejected({"--object", ellipse_, "--mu=-0.3"}, R"(--mu '-0\.3' must be greater than 0)");
+  ExpectRejected({"--object", ellipse_, "--mu", "nan"}, R"(--mu 'nan' is not finite)");
+  ExpectRejected({"--object", ellipse_, "--mu", "inf"}, R"(--mu 'inf' is not finite)");
+  ExpectRejected({"--object", ellipse_, "--mu", "abc"}, R"(--mu 'abc' is not a number)");
+  ExpectRejected({"--object", ellipse_, "--mu", "0.3x"}, R"(--mu '0\.3x' is not a number)");
+  ExpectRejected({"--object", ellipse_}, R"(--mu is required)");
+}
+
+TEST_F(CliTest, UnknownFlagsAndBadCounts) {
+  ExpectRejected({"--object", ellipse_, "--mu", "0.3", "--bogus"}, R"(--bogus)");
+  ExpectRejected({"--mu", "0.3"}, R"(--object is required)");
+  const RunResult g = Run({"plan", "--object", ellipse_, "--mu", "0.3", "--grasps", "0", "--json", Path("o.json")});
+  EXPECT_EQ(g.status, 2);
+  EXPECT_TRUE(std::regex_search(g.err, std::regex("--grasps")));
+  EXPECT_FALSE(fs::exists(Path("o.json")));
+  const RunResult t = Run({"fcspace", "--object", ellipse_, "--mu", "0.3", "--threads", "0"});
+  EXPECT_EQ(t.status, 2);
+  EXPECT_TRUE(std::regex_search(t.err, std::regex("--threads")));
+  const RunResult none = Run({"frobnicate"});
+  EXPECT_EQ(none.status, 2);
+  EXPECT_EQ(none.err.find('\n'), none.err.size() - 1);
+}
+
+TEST_F(CliTest, UnwritableOutputLeavesNothingBehind) {
+  // The parent of the JSON path is a file, so the JSON cannot be written
+  // after the figures were: they must be removed again.
+  const RunResult r = Run({"plan", "--object", ellipse_, "--mu", "0.3", "--svg", Path("figs"), "--json",
+                           ellipse_ + "/out.json"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+  EXPECT_TRUE(std::regex_search(r.err, std::regex(R"(ellipse40\.csv/out\.json)"))) << r.err;
+  EXPECT_EQ(r.out, "");
+  if (fs::exists(Path("figs"))) EXPECT_TRUE(fs::is_empty(Path("figs")));
+}
+
+// Seeded mutations of a valid file: whatever the bytes, the program either
+// succeeds or fails with exit 2 and one line, and never crashes.
+TEST_F(CliTest, MutatedFilesNeverCrash) {
+  const std::string base = Slurp(ellipse_);
+  std::mt19937_64 rng(0x7269677261737000ULL);
+  const std::string alphabet = "0123456789.,-+eE\n #xytheta\t";
+  for (int trial = 0; trial < 24; ++trial) {
+    std::string text = base;
+    std::uniform_int_distribution<int> edits(1, 6);
+    for (int e = edits(rng); e > 0; --e) {
+      std::uniform_int_distribution<size_t> at(0, text.size() - 1);
+      std::uniform_int_distribution<size_t> ch(0, alphabet.size() - 1);
+      const size_t pos = at(rng);
+      switch (rng() % 3) {
+        case 0: text[pos] = alphabet[ch(rng)]; break;
+        case 1: text.erase(pos, 1 + rng() % 40); break;
+        default: text.insert(pos, 1, alphabet[ch(rng)]); break;
+      }
+    }
+    const RunResult r = Run({"plan", "--object", Csv("m.csv", text), "--mu", "0.3", "--json", Path("m.json")});
+    SCOPED_TRACE("trial " + std::to_string(trial) + ":\n" + text);
+    ASSERT_TRUE(r.exited);
+    ASSERT_TRUE(r.status == 0 || r.status == 2) << r.status << " " << r.err;
+    if (r.status == 2) {
+      EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+      EXPECT_FALSE(fs::exists(Path("m.json")));
+    } else {
+      EXPECT_NO_THROW(nlohmann::json::parse(Slurp(Path("m.json"))));
+    }
+    fs::remove(Path("m.json"));
+  }
+}
+
+}  // namespace
+}  // namespace trigrasp
