@@ -214,12 +214,23 @@ void RunPlan(const PlanArgs& args) {
         << " cells with i >= j, maximum C = " << max_c << " in " << max_cells.size() << " cells\n\n";
   table << "Cells of maximum C (1-based, inclusive)\n";
   table << "  " << Pad("cell", 5, true) << "  " << Pad("i", 12) << Pad("j", 12) << "C\n";
+  // Long lists (noisy boundaries) show the first cells and those the grasps grew from; --json has all.
+  constexpr size_t kShownCells = 12;
+  auto used = [&](int cell_index) {
+    return std::any_of(grasps.begin(), grasps.end(), [&](const Grasp& g) { return g.cell_index == cell_index; });
+  };
+  size_t hidden = 0;
   for (size_t r = 0; r < max_cells.size(); ++r) {
+    if (r >= kShownCells && !used(max_cells[r])) {
+      ++hidden;
+      continue;
+    }
     const Cell& c = partition.cells[static_cast<size_t>(max_cells[r])];
     table << "  " << Pad(std::to_string(r + 1), 5, true) << "  " << Pad(CellRun(c.i, n), 12)
           << Pad(CellRun(c.j, n), 12) << c.c << "\n";
   }
   if (max_cells.empty()) table << "  (none: no pair has C > 0)\n";
+  if (hidden > 0) table << "  (" << hidden << " more cells of maximum C not shown; all cells are in --json)\n";
 
   table << "\nIndependent regions (Algorithm 2 on " << t.cells_tried << " of these cells, best first)\n";
   table << "  " << Pad("grasp", 5, true) << "  " << Pad("cell", 4, true) << "  " << Pad("I", 11) << Pad("J", 11)

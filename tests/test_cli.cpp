@@ -341,7 +341,9 @@ TEST_F(CliTest, UnwritableOutputLeavesNothingBehind) {
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
   EXPECT_TRUE(std::regex_search(r.err, std::regex(R"(ellipse40\.csv/out\.json)"))) << r.err;
   EXPECT_EQ(r.out, "");
-  if (fs::exists(Path("figs"))) EXPECT_TRUE(fs::is_empty(Path("figs")));
+  if (fs::exists(Path("figs"))) {
+    EXPECT_TRUE(fs::is_empty(Path("figs")));
+  }
 }
 
 // Seeded mutations of a valid file: whatever the bytes, the program either

@@ -209,7 +209,7 @@ std::string RenderTpnSvg(const std::vector<std::uint8_t>& dense_c, const Partiti
                      " entries, expected n * n for n = " + std::to_string(n));
   }
   const MatrixFrame f{56.0, 44.0, 480.0, n};
-  const double width = f.x0 + f.size + 170.0, height = f.y0 + f.size + 56.0;
+  const double width = f.x0 + f.size + 240.0, height = f.y0 + f.size + 56.0;
   std::ostringstream out;
   Open(out, width, height);
   Text(out, f.x0 + f.size / 2, 24, title, "text-anchor=\"middle\" font-size=\"14\"");
@@ -280,7 +280,7 @@ std::string RenderRegionsSvg(const Object& object, double mu, const Grasp& grasp
       hi = hi.cwiseMax(p + cone_length * dir(a));
     }
   }
-  const double plot = 480.0, pad = 36.0, top = 64.0;
+  const double plot = 480.0, pad = 80.0, top = 64.0;
   const double scale = plot / std::max({hi.x() - lo.x(), hi.y() - lo.y(), 1e-300});
   const double width = plot + 2 * pad, height = top + plot + 2 * pad;
   // Centre the drawing; y upwards as in the paper.
