@@ -12,6 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -33,7 +34,8 @@ struct SimulateArgs {
   bool sweep = false;
 };
 
-void RunSimulate(const SimulateArgs& a) {
+// One engine's run; writes --json only when @p write_json.
+SimJson SimulateIn(const SimulateArgs& a, const std::string& engine_name, bool write_json) {
   const double mu = ParseMu(a.mu_text);
   const auto s = ParseContacts(a.contacts_text);
   sim::ProtocolParams params;
@@ -43,7 +45,7 @@ void RunSimulate(const SimulateArgs& a) {
     if (!(params.magnitude > 0)) throw InputError("--magnitude '" + a.magnitude_text + "' must be greater than 0");
   }
   sim::CheckParams(params);
-  const auto engine = sim::MakeEngine(a.engine);
+  const auto engine = sim::MakeEngine(engine_name);
   const sim::EngineInfo info = engine->Info();
   const sim::SimObject object = sim::PrepareObject(LoadObject(a.object_path));
   const sim::GraspSetup grasp = sim::PrepareGrasp(object, s, mu, params, info.polygon_skin);
@@ -105,7 +107,7 @@ void RunSimulate(const SimulateArgs& a) {
   }
   j["per_direction"] = per;
 
-  if (!a.json_path.empty()) WriteFileAtomic(a.json_path, DumpSimJson(j));
+  if (write_json && !a.json_path.empty()) WriteFileAtomic(a.json_path, DumpSimJson(j));
   if (a.json_path != "-") {
     std::printf("%s, mu %g, contacts %g,%g,%g (engine %s %s)\n", object.object.name.c_str(), mu, s[0], s[1], s[2],
                 info.name.c_str(), info.version.c_str());
@@ -124,6 +126,32 @@ void RunSimulate(const SimulateArgs& a) {
       }
     }
   }
+  return j;
+}
+
+// --engine both: the same grasp in Box2D and in Bullet, and whether they agree.
+void RunSimulate(const SimulateArgs& a) {
+  if (a.engine != "both") {
+    SimulateIn(a, a.engine, true);
+    return;
+  }
+  const std::array<std::string, 2> names = {"box2d", "bullet"};
+  std::array<SimJson, 2> runs;
+  for (int e = 0; e < 2; ++e) runs[static_cast<size_t>(e)] = SimulateIn(a, names[static_cast<size_t>(e)], false);
+  const bool h0 = runs[0]["held"].get<bool>();
+  const bool h1 = runs[1]["held"].get<bool>();
+  SimJson j;
+  j["engine"] = "both";
+  j["held"] = h0 && h1;
+  j["agree"] = h0 == h1;
+  j["held_by_engine"] = {{names[0], h0}, {names[1], h1}};
+  j["analytic_fc"] = runs[0]["analytic_fc"];
+  j["runs"] = {runs[0], runs[1]};
+  if (!a.json_path.empty()) WriteFileAtomic(a.json_path, DumpSimJson(j));
+  if (a.json_path != "-") {
+    std::printf("engines %s: %s %s, %s %s\n", h0 == h1 ? "agree" : "DISAGREE", names[0].c_str(),
+                h0 ? "held" : "not held", names[1].c_str(), h1 ? "held" : "not held");
+  }
 }
 
 }  // namespace
@@ -137,7 +165,7 @@ void RegisterSimulate(CLI::App& app) {
   cmd->add_option("--json", args->json_path, "Write JSON to PATH (- for stdout)");
   cmd->add_option("--magnitude", args->magnitude_text, "Disturbance magnitude relative to the grip force F (default 0.05)");
   cmd->add_option("--directions", args->directions, "Disturbance directions (>= 26)");
-  cmd->add_option("--engine", args->engine, "Physics engine");
+  cmd->add_option("--engine", args->engine, "Physics engine, or both (box2d and bullet, compared)");
   cmd->add_flag("--sweep", args->sweep, "Also find the breaking magnitude of every direction");
   cmd->callback([args]() { RunSimulate(*args); });
 }

@@ -9,12 +9,15 @@
 
 #include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/interval.hpp"
+#include "trigrasp/sim/cross_engine.hpp"
 #include "trigrasp/sim/engines.hpp"
 #include "trigrasp/sim/validation.hpp"
 
 #include <CLI/CLI.hpp>
 
+#include <array>
 #include <charconv>
+#include <filesystem>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -53,7 +56,10 @@ SimJson ArmJson(const sim::ArmSummary& a) {
   return j;
 }
 
-void RunValidate(const ValidateArgs& a) {
+// One engine's run. Writes --json and --csv only when @p write; hands the
+// result and the CSV text back for --engine both.
+SimJson ValidateIn(const ValidateArgs& a, const std::string& engine_name, bool write, sim::ValidationResult& result,
+                   std::string& csv_out) {
   sim::ValidationConfig config;
   config.mu = ParseMu(a.mu_text);
   if (a.trials < 1) throw InputError("--trials " + std::to_string(a.trials) + " must be at least 1");
@@ -65,17 +71,18 @@ void RunValidate(const ValidateArgs& a) {
     config.params.magnitude = ParseNumber("--magnitude", a.magnitude_text);
     if (!(config.params.magnitude > 0)) throw InputError("--magnitude '" + a.magnitude_text + "' must be greater than 0");
   }
-  const auto engine = sim::MakeEngine(a.engine);
+  const auto engine = sim::MakeEngine(engine_name);
   const sim::EngineInfo info = engine->Info();
   const sim::SimObject object = sim::PrepareObject(LoadObject(a.object_path));
   const int n = object.object.size();
 
   InterruptGuard guard;
-  ProgressBar bar("validate");
+  ProgressBar bar("validate (" + engine_name + ")");
   sim::RunControl control;
   control.stop = &InterruptGuard::stop();
   control.progress = [&bar](long long done, long long total) { bar.Update(done, total); };
-  const sim::ValidationResult r = sim::RunValidation(*engine, object, config, control);
+  result = sim::RunValidation(*engine, object, config, control);
+  const sim::ValidationResult& r = result;
   bar.Finish();
 
   SimJson j;
@@ -118,8 +125,8 @@ void RunValidate(const ValidateArgs& a) {
       "baseline: each contact at its arc's centre moved along the boundary by U[-h, h], h = mean arc half-length; "
       "trial seed = TrialSeed(seed, arm 1 regions / 2 baseline, index) (splitmix64)";
 
-  if (!a.json_path.empty()) WriteFileAtomic(a.json_path, DumpSimJson(j));
-  if (!a.csv_path.empty()) {
+  if (write && !a.json_path.empty()) WriteFileAtomic(a.json_path, DumpSimJson(j));
+  {
     std::string csv = "arm,trial,seed,s1,s2,s3,analytic_fc,held,held_directions,directions,max_displacement,max_rotation_deg\n";
     auto rows = [&](const std::vector<sim::ValidationTrial>& trials) {
       for (const auto& t : trials) {
@@ -131,14 +138,15 @@ void RunValidate(const ValidateArgs& a) {
     };
     rows(r.regions);
     rows(r.baseline);
-    WriteFileAtomic(a.csv_path, csv);
+    if (write && !a.csv_path.empty()) WriteFileAtomic(a.csv_path, csv);
+    csv_out = std::move(csv);
   }
   if (a.json_path != "-" && a.csv_path != "-") {
     std::printf("%s, mu %g, seed %llu, engine %s %s\n", object.object.name.c_str(), config.mu,
                 static_cast<unsigned long long>(config.seed), info.name.c_str(), info.version.c_str());
     if (!r.found) {
       std::printf("no verified grasp: nothing to simulate\n");
-      return;
+      return j;
     }
     std::printf("grasp I=%s J=%s K=%s (min region %d samples)\n", FormatInterval(r.grasp.I, n).c_str(),
                 FormatInterval(r.grasp.J, n).c_str(), FormatInterval(r.grasp.K, n).c_str(), r.grasp.min_region);
@@ -149,6 +157,71 @@ void RunValidate(const ValidateArgs& a) {
     line("regions", r.regions_summary);
     line("baseline", r.baseline_summary);
     if (r.interrupted) std::printf("interrupted: %lld of %lld trials per arm finished\n", r.regions_summary.trials, config.trials);
+  }
+  return j;
+}
+
+// --engine both: the same trials (same seeds, same contacts) in Box2D and in
+// Bullet, paired, with the agreement and every disagreement replayable.
+void RunValidate(const ValidateArgs& a) {
+  sim::ValidationResult result;
+  std::string csv;
+  if (a.engine != "both") {
+    ValidateIn(a, a.engine, true, result, csv);
+    return;
+  }
+  const std::array<std::string, 2> names = {"box2d", "bullet"};
+  std::array<SimJson, 2> runs;
+  std::array<sim::ValidationResult, 2> results;
+  std::string both_csv;
+  for (int e = 0; e < 2; ++e) {
+    runs[static_cast<size_t>(e)] = ValidateIn(a, names[static_cast<size_t>(e)], false, results[static_cast<size_t>(e)], csv);
+    const size_t header_end = csv.find('\n');
+    if (e == 0) both_csv = "engine," + csv.substr(0, header_end + 1);
+    size_t pos = header_end + 1;
+    while (pos < csv.size()) {
+      const size_t end = csv.find('\n', pos);
+      both_csv += names[static_cast<size_t>(e)] + "," + csv.substr(pos, end + 1 - pos);
+      pos = end + 1;
+    }
+  }
+  const double mu = ParseMu(a.mu_text);
+  long long unpaired = 0;
+  std::vector<sim::PairedTrial> paired;
+  if (results[0].found && results[1].found) {
+    paired = sim::PairValidation(std::filesystem::path(a.object_path).stem().string(), mu, results[0], results[1], unpaired);
+  }
+  const sim::Agreement ag = sim::ComputeAgreement(paired);
+  const sim::SimObject object = sim::PrepareObject(LoadObject(a.object_path));
+  SimJson disagreements = SimJson::array();
+  for (auto& t : paired) {
+    if (t.agree) continue;
+    t.object_file = a.object_path;
+    t.explanation = sim::ExplainDisagreement(t, names, sim::ProtocolParams{}.max_displacement / object.length_scale);
+    disagreements.push_back({{"arm", t.set},
+                             {"s", {t.s[0], t.s[1], t.s[2]}},
+                             {"analytic_fc", t.analytic_fc},
+                             {"held_by_engine", {{names[0], t.verdict[0].held}, {names[1], t.verdict[1].held}}},
+                             {"explanation", t.explanation},
+                             {"replay", "trigrasp simulate --object " + a.object_path + " --mu " + Num(mu) +
+                                            " --contacts " + Num(t.s[0]) + "," + Num(t.s[1]) + "," + Num(t.s[2]) +
+                                            " --engine both"}});
+  }
+  SimJson j;
+  j["engine"] = "both";
+  j["trials"] = ag.trials;
+  j["cross_engine_agreement"] = ag.rate;
+  j["cross_engine_agree"] = ag.agree;
+  j["unpaired"] = unpaired;
+  j["disagreements"] = disagreements;
+  j["runs"] = {runs[0], runs[1]};
+  if (!a.json_path.empty()) WriteFileAtomic(a.json_path, DumpSimJson(j));
+  if (!a.csv_path.empty()) WriteFileAtomic(a.csv_path, both_csv);
+  if (a.json_path != "-" && a.csv_path != "-") {
+    std::printf("engines agree on %lld/%lld trials = %.3f (unpaired %lld)\n", ag.agree, ag.trials, ag.rate, unpaired);
+    for (const auto& d : disagreements) {
+      std::printf("  %s\n    %s\n", d["explanation"].get<std::string>().c_str(), d["replay"].get<std::string>().c_str());
+    }
   }
 }
 
@@ -165,7 +238,7 @@ void RegisterValidate(CLI::App& app) {
   cmd->add_option("--json", args->json_path, "Write JSON to PATH (- for stdout)");
   cmd->add_option("--csv", args->csv_path, "Write one row per trial to PATH (- for stdout)");
   cmd->add_option("--magnitude", args->magnitude_text, "Disturbance magnitude relative to F (default 0.05)");
-  cmd->add_option("--engine", args->engine, "Physics engine");
+  cmd->add_option("--engine", args->engine, "Physics engine, or both (box2d and bullet, paired)");
   cmd->callback([args]() { RunValidate(*args); });
 }
 
