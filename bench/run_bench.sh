@@ -16,6 +16,10 @@ mkdir -p "$out"
 cpu="$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//')"
 "$bin" --benchmark_out="$out/bench_planner.json.tmp" --benchmark_out_format=json \
   --benchmark_context=cpu_model="$cpu" "$@" | tee "$out/bench_planner.txt.tmp"
-mv "$out/bench_planner.json.tmp" "$out/bench_planner.json"
+# No host names or machine paths in committed results.
+sed -e 's|"host_name": "[^"]*"|"host_name": "(omitted)"|' \
+    -e 's|"executable": "[^"]*"|"executable": "bench/bench_planner"|' \
+    "$out/bench_planner.json.tmp" > "$out/bench_planner.json"
+rm "$out/bench_planner.json.tmp"
 mv "$out/bench_planner.txt.tmp" "$out/bench_planner.txt"
 echo "run_bench.sh: wrote $out/bench_planner.json and bench_planner.txt"
