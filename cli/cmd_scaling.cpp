@@ -186,10 +186,11 @@ std::string MakeSvg(const std::vector<Timing>& all, const std::vector<std::pair<
   o << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << W - left - right << "\" height=\"" << H - top - bottom
     << "\" fill=\"none\" stroke=\"black\"/>\n";
   o << "<text x=\"" << (left + W - right) / 2 << "\" y=\"" << H - 18 << "\" text-anchor=\"middle\">N (samples)</text>\n";
-  const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
+  const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e",
+                           "#8c564b", "#e377c2", "#17becf", "#7f7f7f", "#bcbd22"};
   int idx = 0;
   for (const auto& [object, stage] : series) {
-    const char* col = colours[idx % 8];
+    const char* col = colours[idx % 10];
     const bool dashed = object != "ellipse";
     std::ostringstream pts;
     for (const auto& t : all) {
