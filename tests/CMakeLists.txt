@@ -59,3 +59,5 @@ add_test(NAME experiment_ci_merge
   COMMAND ${CMAKE_COMMAND} -DTRIGRASP=$<TARGET_FILE:trigrasp> -DOUT=${TRIGRASP_CI_OUT}
           -P ${PROJECT_SOURCE_DIR}/.ci/experiment_merge_check.cmake)
 set_tests_properties(experiment_ci_merge PROPERTIES FIXTURES_REQUIRED experiment_ci)
+trigrasp_add_test(test_cross_engine)
+target_link_libraries(test_cross_engine PRIVATE trigrasp::sim_cross)
