@@ -31,9 +31,9 @@ struct JudgeArgs {
   std::vector<std::string> objects;
   unsigned long long seed = 1;
   int threads = 0;
-  int triples = 200;
-  int threshold_triples = 40;
-  int vertex_triples = 60;
+  int triples = 100;
+  int threshold_triples = 25;
+  int vertex_triples = 40;
   std::string engine = "box2d";
 };
 
@@ -121,7 +121,7 @@ void RunJudge(const JudgeArgs& a) {
   for (const auto& o : objects) names.insert(o.name);
   for (const auto& f : files) {
     Object o = LoadObject(f);
-    if (o.name.empty() || o.name == "object") o.name = std::filesystem::path(f).stem().string();
+    o.name = std::filesystem::path(f).stem().string();
     if (names.insert(o.name).second) objects.push_back(std::move(o));
   }
   std::vector<sim::SimObject> prepared;
@@ -265,6 +265,32 @@ void RunJudge(const JudgeArgs& a) {
         t.label == sim::Label::kMarginalFc) {
       md << TrialRow(t);
     }
+  }
+  {
+    // What the misjudged and marginal trials have in common: their preload's force margin.
+    double fail_max = 0.0, held_min = 1e300, fail_margin_max = -1e300;
+    long long fails = 0, helds = 0, settle_fails = 0;
+    for (const auto& t : random.trials) {
+      if (t.label != sim::Label::kMarginalFc) continue;
+      if (t.held) {
+        ++helds;
+        held_min = std::min(held_min, t.preload_margin);
+      } else {
+        ++fails;
+        settle_fails += t.undisturbed_held ? 0 : 1;
+        fail_max = std::max(fail_max, t.preload_margin);
+        fail_margin_max = std::max(fail_margin_max, t.margin_deg);
+      }
+    }
+    md << "\nMarginal FC: " << helds << " held, " << fails << " not held (" << settle_fails
+       << " of them already while settling).";
+    if (fails > 0) {
+      md << " Every marginal FC not held has a friction margin of at most " << F(fail_margin_max, 2)
+         << " deg and a preload force margin of at most " << F(fail_max, 4) << " F";
+      if (helds > 0) md << " (the held ones: from " << F(held_min, 4) << " F)";
+      md << ", against a disturbance of " << F(config.params.magnitude, 3) << " F.";
+    }
+    md << "\n";
   }
   md << "\n## (c) Friction threshold (" << threshold.at_double.size() << " triples, mu* in [" << config.threshold_mu_min
      << ", " << config.threshold_mu_max << "])\n\n";
