@@ -8,8 +8,14 @@
 
 namespace trigrasp::cli {
 
+void RegisterDemo(CLI::App& app);
 void RegisterPlan(CLI::App& app);
 void RegisterFcSpace(CLI::App& app);
+void RegisterScaling(CLI::App& app);
+void RegisterSimulate(CLI::App& app);
+void RegisterValidate(CLI::App& app);
+void RegisterJudge(CLI::App& app);
+void RegisterCrossEngine(CLI::App& app);
 void RegisterExperiment(CLI::App& app);
 void RegisterTable(CLI::App& app);
 void RegisterMerge(CLI::App& app);
@@ -19,11 +25,6 @@ void RegisterMerge(CLI::App& app);
 struct ExitStatus {
   int code = 1;
 };
-void RegisterSimulate(CLI::App& app);
-void RegisterValidate(CLI::App& app);
-void RegisterJudge(CLI::App& app);
-void RegisterCrossEngine(CLI::App& app);
-void RegisterScaling(CLI::App& app);
 void RegisterGenerateObjects(CLI::App& app);
 void RegisterImportSilhouette(CLI::App& app);
 void RegisterQuality(CLI::App& app);

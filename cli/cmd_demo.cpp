@@ -1,0 +1,139 @@
+// `trigrasp demo`: the main job on the embedded default scenario. Plans the
+// paper's Example 1 (ellipse40) and an Example-2-like irregular object
+// (blob223, built in from the committed generator), prints Table I beside
+// the paper's published regions, then validates the best grasp of each in
+// every compiled engine and prints Table II.
+
+#include "commands.hpp"
+#include "progress.hpp"
+
+#include "trigrasp/planner/generators.hpp"
+#include "trigrasp/planner/independent_regions.hpp"
+#include "trigrasp/planner/partition.hpp"
+#include "trigrasp/sim/engines.hpp"
+#include "trigrasp/sim/geometry.hpp"
+#include "trigrasp/sim/validation.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace trigrasp::cli {
+namespace {
+
+struct DemoArgs {
+  long long trials = 100;
+  std::uint64_t seed = 1;
+  int threads = 0;
+  std::string engine = "all";
+};
+
+// The regions the paper publishes (Section IV), 1-based and inclusive.
+struct PaperGrasp {
+  const char* object;
+  const char* cell;
+  const char* regions;
+};
+constexpr PaperGrasp kPaper[] = {
+    {"ellipse40", "i=[12..18] j=[4..10]", "I=[12, 18] J=[4, 10] K=[31]"},
+    {"ellipse40", "i=[24..30] j=[12..18]", "I=[24, 29] J=[13, 18] K=[39, 3]"},
+    {"blob223", "i=[110..130] j=[39..49]", "I=[115, 130] J=[39, 53] K=[154, 168] (paper's object)"},
+    {"blob223", "i=[110..130] j=[162..175]", "I=[110, 126] J=[162, 175] K=[94, 108] (paper's object)"},
+};
+
+std::string Run(const CyclicInterval& r, int n) {
+  if (r.count == 1) return "[" + std::to_string(r.first + 1) + "]";
+  return "[" + std::to_string(r.first + 1) + ".." + std::to_string(r.last(n) + 1) + "]";
+}
+
+void RunDemo(const DemoArgs& a) {
+  if (a.trials < 1) throw InputError("--trials " + std::to_string(a.trials) + " must be at least 1");
+  if (a.threads < 0) throw InputError("--threads " + std::to_string(a.threads) + " must be >= 0 (0: all cores)");
+  std::vector<std::string> engines = a.engine == "all" ? sim::AvailableEngines() : std::vector<std::string>{a.engine};
+  std::vector<std::unique_ptr<sim::Engine>> made;
+  for (const auto& e : engines) made.push_back(sim::MakeEngine(e));  // throws for an unknown name
+
+  const double mu = 0.3;  // both examples of the paper use mu = 0.3
+  std::vector<Object> objects;
+  for (auto& s : MakeScenarioObjects()) {
+    if (s.file == "ellipse40.csv" || s.file == "blob223.csv") objects.push_back(std::move(s.object));
+  }
+
+  std::printf("Table I. Independent regions by T_pn and Algorithm 2, mu = %.1f (certified: every |I|x|J|x|K| triple is force closure)\n\n", mu);
+  std::printf("%-10s %4s %5s %6s  %-24s %2s  %-11s %-11s %-11s %8s %8s %9s\n", "object", "N", "runs", "cells", "cell (i x j)",
+              "C", "I", "J", "K", "shortest", "verified", "plan (us)");
+  for (const Object& o : objects) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const Partition p = ComputePartition(o, mu);
+    const auto grasps = FindIndependentRegions(o, mu, p);
+    const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    const int n = o.size();
+    if (grasps.empty()) std::printf("%-10s %4d %5zu %6zu  no verified grasp\n", o.name.c_str(), n, p.runs.size(), p.cells.size());
+    for (const auto& g : grasps) {
+      const Cell& c = p.cells[static_cast<size_t>(g.cell_index)];
+      const std::string cell = "i=" + Run(c.i, n) + " j=" + Run(c.j, n);
+      std::printf("%-10s %4d %5zu %6zu  %-24s %2d  %-11s %-11s %-11s %8d %8s %9.0f\n", o.name.c_str(), n, p.runs.size(),
+                  p.cells.size(), cell.c_str(), c.c, FormatInterval(g.I, n).c_str(), FormatInterval(g.J, n).c_str(),
+                  FormatInterval(g.K, n).c_str(), g.min_region, g.verified ? "yes" : "no", us);
+    }
+  }
+  std::printf("\nThe paper's published regions (Section IV):\n");
+  for (const auto& pg : kPaper) std::printf("  %-10s %-26s %s\n", pg.object, pg.cell, pg.regions);
+  std::printf("  (Example 2's 223-point object is not published; blob223 is a generated stand-in, so its regions differ.)\n");
+
+  std::printf("\nTable II. Validation in physics: %lld trials per arm, seed %llu. \"regions\": each finger uniform by arc\n"
+              "length in its region; \"centres\": the region centres perturbed by the same spread.\n\n",
+              a.trials, static_cast<unsigned long long>(a.seed));
+  std::printf("%-10s %-7s %-8s %7s %9s %17s %12s %10s %9s\n", "object", "engine", "arm", "trials", "held", "95% CI (Wilson)",
+              "analytic FC", "agreement", "time (s)");
+  InterruptGuard guard;
+  for (const Object& o : objects) {
+    const sim::SimObject so = sim::PrepareObject(o);
+    for (size_t e = 0; e < made.size(); ++e) {
+      sim::ValidationConfig config;
+      config.mu = mu;
+      config.trials = a.trials;
+      config.seed = a.seed;
+      config.threads = a.threads;
+      ProgressBar bar("demo " + o.name + " " + engines[e]);
+      sim::RunControl control;
+      control.stop = &InterruptGuard::stop();
+      control.progress = [&bar](long long done, long long total) { bar.Update(done, total); };
+      const auto t0 = std::chrono::steady_clock::now();
+      const sim::ValidationResult r = sim::RunValidation(*made[e], so, config, control);
+      bar.Finish();
+      const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (!r.found) {
+        std::printf("%-10s %-7s no verified grasp to validate\n", o.name.c_str(), engines[e].c_str());
+        continue;
+      }
+      auto row = [&](const char* arm, const sim::ArmSummary& s) {
+        std::printf("%-10s %-7s %-8s %7lld %9.3f    [%.3f, %.3f] %12.3f %10.3f %9.1f\n", o.name.c_str(), engines[e].c_str(),
+                    arm, s.trials, s.held_rate, s.ci95.first, s.ci95.second, s.analytic_rate, s.agreement, secs);
+      };
+      row("regions", r.regions_summary);
+      row("centres", r.baseline_summary);
+      if (r.interrupted) {
+        std::printf("interrupted: the rows above hold the finished trials\n");
+        return;
+      }
+    }
+  }
+  std::printf("\nMore: trigrasp plan --svg, trigrasp validate --csv, trigrasp experiment scenarios/experiments/paper.toml\n");
+}
+
+}  // namespace
+
+void RegisterDemo(CLI::App& app) {
+  auto args = std::make_shared<DemoArgs>();
+  CLI::App* cmd = app.add_subcommand("demo", "The main job on the embedded default scenario: plan ellipse40 and blob223, validate in the engines, print paper-style tables");
+  cmd->add_option("--trials", args->trials, "Trials per arm and engine")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Run seed")->capture_default_str();
+  cmd->add_option("--threads", args->threads, "Threads (0: all cores)")->capture_default_str();
+  cmd->add_option("--engine", args->engine, "box2d, bullet, or all compiled engines")->capture_default_str();
+  cmd->callback([args] { RunDemo(*args); });
+}
+
+}  // namespace trigrasp::cli
