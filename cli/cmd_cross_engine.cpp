@@ -348,11 +348,20 @@ void RunCrossEngine(const CrossArgs& a) {
     md << "- **" << t->set << "**, " << t->object << ", s = " << F(t->s[0], 4) << ", " << F(t->s[1], 4) << ", "
        << F(t->s[2], 4) << ", mu " << F(t->verdict[0].mu, 4) << ", exact " << (t->analytic_fc ? "FC" : "not FC")
        << (t->label.empty() ? "" : " (" + t->label + ")") << ": " << t->explanation << ".  \n  `" << Replay(*t, 0) << "`\n";
-    // Tally by the first cause given.
-    const std::string e = t->explanation;
-    const size_t colon = e.find(": ");
-    std::string cause = colon == std::string::npos ? e : e.substr(colon + 2);
-    cause = cause.substr(0, cause.find_first_of(";(0123456789"));
+    // Tally by the leading cause.
+    const std::string& e = t->explanation;
+    const char* cause = "other";
+    if (t->label == sim::LabelName(sim::Label::kUndecidable)) {
+      cause = "undecidable: friction margin below the vertex faceting";
+    } else if (t->label == sim::LabelName(sim::Label::kMarginalFc)) {
+      cause = "marginal force closure";
+    } else if (e.find("concave corner") != std::string::npos) {
+      cause = "finger in a concave corner";
+    } else if (e.find("borderline disturbance") != std::string::npos) {
+      cause = "borderline disturbance (few directions)";
+    } else if (e.find("while settling") != std::string::npos) {
+      cause = "lost while settling";
+    }
     ++causes[cause];
   }
   if (!causes.empty()) {
