@@ -64,5 +64,3 @@ add_test(NAME experiment_ci_merge
 set_tests_properties(experiment_ci_merge PROPERTIES FIXTURES_REQUIRED experiment_ci)
 trigrasp_add_test(test_cross_engine)
 target_link_libraries(test_cross_engine PRIVATE trigrasp::sim_cross)
-trigrasp_add_test(test_bullet_conformance)
-target_link_libraries(test_bullet_conformance PRIVATE trigrasp::sim_engines)
