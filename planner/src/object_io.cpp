@@ -4,28 +4,38 @@
 #include <cstring>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <optional>
 #include <sstream>
+#include <string_view>
 
 namespace trigrasp {
 namespace {
 
-std::string Trim(const std::string& s) {
+// Trims spaces, tabs and carriage returns from both ends.
+std::string_view Trim(std::string_view s) {
   const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
+  if (b == std::string_view::npos) return {};
   const auto e = s.find_last_not_of(" \t\r");
   return s.substr(b, e - b + 1);
 }
 
-std::vector<std::string> SplitCommas(const std::string& line) {
-  std::vector<std::string> out;
-  std::string field;
-  std::istringstream in(line);
-  while (std::getline(in, field, ',')) out.push_back(Trim(field));
-  if (!line.empty() && line.back() == ',') out.emplace_back();
-  return out;
+// Splits on commas into trimmed fields; a trailing comma gives an empty last
+// field. Reuses @p out to keep the per-line cost to the scan itself.
+void SplitCommas(std::string_view line, std::vector<std::string_view>& out) {
+  out.clear();
+  size_t start = 0;
+  for (;;) {
+    const size_t comma = line.find(',', start);
+    if (comma == std::string_view::npos) {
+      out.push_back(Trim(line.substr(start)));
+      return;
+    }
+    out.push_back(Trim(line.substr(start, comma - start)));
+    start = comma + 1;
+  }
 }
 
 [[noreturn]] void Fail(const std::string& source, int line, const std::string& what) {
@@ -34,40 +44,47 @@ std::vector<std::string> SplitCommas(const std::string& line) {
   throw InputError(m.str());
 }
 
-double ParseNumber(const std::string& field, const std::string& source, int line, const char* column) {
+double ParseNumber(std::string_view field, const std::string& source, int line, const char* column) {
   double v = 0.0;
   const char* begin = field.data();
   const char* end = begin + field.size();
   auto [ptr, ec] = std::from_chars(begin, end, v);
-  if (field.empty() || ec != std::errc() || ptr != end) {
-    Fail(source, line, std::string("cannot parse ") + column + " value '" + field + "'");
+  if (ec == std::errc::result_out_of_range && ptr == end) {
+    Fail(source, line, std::string(column) + " value '" + std::string(field) + "' is out of range");
   }
-  if (!std::isfinite(v)) Fail(source, line, std::string(column) + " value '" + field + "' is not finite");
+  if (field.empty() || ec != std::errc() || ptr != end) {
+    Fail(source, line, std::string("cannot parse ") + column + " value '" + std::string(field) + "'");
+  }
+  if (!std::isfinite(v)) Fail(source, line, std::string(column) + " value '" + std::string(field) + "' is not finite");
   return v;
 }
 
 }  // namespace
 
 Object ParseObjectCsv(const std::string& text, const std::string& source) {
-  std::istringstream in(text);
-  std::string raw;
   int line_no = 0;
   int columns = 0;
   std::vector<Eigen::Vector2d> points;
   std::vector<double> theta;
   std::vector<int> point_lines;
-  while (std::getline(in, raw)) {
+  std::vector<std::string_view> fields;
+  const std::string_view all(text);
+  size_t pos = 0;
+  while (pos < all.size()) {
+    size_t end = all.find('\n', pos);
+    if (end == std::string_view::npos) end = all.size();
+    const std::string_view line = Trim(all.substr(pos, end - pos));
+    pos = end + 1;
     ++line_no;
-    const std::string line = Trim(raw);
     if (line.empty() || line[0] == '#') continue;
-    const auto fields = SplitCommas(line);
+    SplitCommas(line, fields);
     if (columns == 0) {
       if (fields.size() == 2 && fields[0] == "x" && fields[1] == "y") {
         columns = 2;
       } else if (fields.size() == 3 && fields[0] == "x" && fields[1] == "y" && fields[2] == "theta") {
         columns = 3;
       } else {
-        Fail(source, line_no, "expected a header 'x,y' or 'x,y,theta', found '" + line + "'");
+        Fail(source, line_no, "expected a header 'x,y' or 'x,y,theta', found '" + std::string(line) + "'");
       }
       continue;
     }
@@ -100,14 +117,22 @@ Object ParseObjectCsv(const std::string& text, const std::string& source) {
 }
 
 Object ReadObjectCsv(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not an object file");
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     throw InputError(path + ": cannot open object file (" + std::string(std::strerror(errno)) + ")");
   }
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": read error");
-  return ParseObjectCsv(buffer.str(), path);
+  std::string text;
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  if (size > 0) {
+    text.resize(static_cast<size_t>(size));
+    in.seekg(0, std::ios::beg);
+    in.read(text.data(), size);
+  }
+  if (in.bad() || (size > 0 && in.gcount() != size)) throw InputError(path + ": read error");
+  return ParseObjectCsv(text, path);
 }
 
 std::string FormatObjectCsv(const Object& object, const std::string& comment) {
