@@ -283,7 +283,7 @@ TEST_F(CliTest, NonFiniteNumbers) {
                    "nf\\.csv:8: y value '" + std::regex_replace(bad, std::regex("-"), "\\-") + "' is not finite");
   }
   ExpectRejected({"--object", Csv("big.csv", Points(Hexagon()) + "1e999,0.5\n"), "--mu", "0.3"},
-                 R"(big\.csv:8: cannot parse x value '1e999')");
+                 R"(big\.csv:8: x value '1e999' is out of range)");
   ExpectRejected({"--object", Csv("theta.csv", "x,y,theta\n0,0,0\n1,0,nan\n"), "--mu", "0.3"},
                  R"(theta\.csv:3: theta value 'nan' is not finite)");
 }
