@@ -9,6 +9,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <thread>
+#include <vector>
 
 namespace trigrasp::sim {
 namespace {
@@ -82,6 +84,47 @@ TEST_P(Conformance, PureTorqueBreaksNearTheCoulombLimit) {
   const double predicted = 0.5 * 3.0 * g.grip_force * radius;
   const double m = FindBreakingMagnitude(*engine_, disc, g, Eigen::Vector3d(0, 0, 1), params, 6);
   EXPECT_NEAR(m * g.grip_force * disc.radius_of_gyration / predicted, 1.0, 0.15);
+}
+
+
+// The threading contract of engine.hpp: worlds of one engine, created,
+// stepped and destroyed on several threads at once, give the same states as
+// the same worlds run one after another. (Run under ThreadSanitizer in CI: a
+// world that touched shared adapter or library state would be reported.)
+TEST_P(Conformance, ConcurrentWorldsMatchSequentialRuns) {
+  const SimObject disc = PrepareObject(MakeDisc(32, 1.0));
+  ProtocolParams params;
+  const GraspSetup g = PrepareGrasp(disc, {1.5, 1.5 + 32.0 / 3, 1.5 + 64.0 / 3}, 0.5, params, engine_->Info().polygon_skin);
+  constexpr int kThreads = 4;
+  constexpr int kWorldsPerThread = 6;
+  // Each world gets its own push direction, so a mix-up between worlds shows.
+  const auto run = [&](int id) {
+    auto world = engine_->CreateWorld(g.scene);
+    const double angle = 0.7 * id;
+    for (int step = 0; step < 60; ++step) {
+      for (int f = 0; f < 3; ++f) world->SetFingerAxialForce(f, g.preload.magnitude[static_cast<size_t>(f)]);
+      world->SetObjectWrench(0.2 * g.grip_force * Eigen::Vector2d(std::cos(angle), std::sin(angle)), 0.0);
+      world->Step();
+    }
+    const BodyState s = world->Object();
+    return std::array<double, 3>{s.position.x(), s.position.y(), s.angle};
+  };
+  std::vector<std::array<double, 3>> sequential(kThreads * kWorldsPerThread);
+  for (int id = 0; id < kThreads * kWorldsPerThread; ++id) sequential[static_cast<size_t>(id)] = run(id);
+  std::vector<std::array<double, 3>> concurrent(sequential.size());
+  std::vector<std::thread> threads;
+  for (int t = 0; t < kThreads; ++t) {
+    threads.emplace_back([&, t] {
+      for (int w = 0; w < kWorldsPerThread; ++w) {
+        const int id = w * kThreads + t;
+        concurrent[static_cast<size_t>(id)] = run(id);
+      }
+    });
+  }
+  for (auto& t : threads) t.join();
+  for (size_t id = 0; id < sequential.size(); ++id) {
+    EXPECT_EQ(sequential[id], concurrent[id]) << "world " << id;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Engines, Conformance, ::testing::ValuesIn(AvailableEngines()),

@@ -70,6 +70,10 @@ class BulletWorld final : public World {
   std::unique_ptr<btCompoundShape> object_shape_;
   std::unique_ptr<btSphereShape> finger_shape_;
   std::unique_ptr<btRigidBody> object_;
+  // Body A of the finger sliders: static, never added to the world. One per
+  // world, because Bullet's btTypedConstraint::getFixedBody() is a single
+  // process-wide body whose constraint lists every world would edit at once.
+  btRigidBody anchor_{0.0, nullptr, nullptr};
   std::array<std::unique_ptr<btRigidBody>, 3> fingers_;
   std::array<std::unique_ptr<btSliderConstraint>, 3> sliders_;
 };
@@ -182,7 +186,11 @@ BulletWorld::BulletWorld(const PlanarScene& scene, const BulletSettings& setting
     frame.setBasis(btMatrix3x3(a.x(), -a.y(), 0.0,  //
                                a.y(), a.x(), 0.0,   //
                                0.0, 0.0, 1.0));
-    auto slider = std::make_unique<btSliderConstraint>(*finger, frame, true);
+    // The anchor sits at the world origin, so its frame is the finger's
+    // start pose times the slider frame (what the one-body constructor
+    // computes against the shared fixed body).
+    auto slider = std::make_unique<btSliderConstraint>(anchor_, *finger, pose * frame, frame,
+                                                       /*useLinearReferenceFrameA=*/true);
     slider->setLowerLinLimit(1.0);
     slider->setUpperLinLimit(-1.0);
     slider->setLowerAngLimit(0.0);

@@ -25,9 +25,12 @@ struct BulletSettings {
   int min_solver_iterations = 20;
 };
 
-/// Builds the Bullet engine. Worlds share no adapter state; Bullet itself
-/// only bumps a few global statistics counters, which nothing reads, so
-/// separate worlds may be stepped on separate threads.
+/// Builds the Bullet engine. Each world owns every Bullet object it uses,
+/// the static body its finger sliders are anchored to included (Bullet's
+/// shared btTypedConstraint::getFixedBody() is not used: its constraint
+/// lists would be edited by every world at once). Bullet itself only bumps
+/// a few global statistics counters, which nothing reads, so separate
+/// worlds may be created, stepped and destroyed on separate threads.
 std::unique_ptr<Engine> MakeBulletEngine(const BulletSettings& settings = {});
 
 /// The object's full 3D pose in a Bullet world, for checking the plane
