@@ -10,6 +10,7 @@
 
 #include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/object_io.hpp"
+#include "trigrasp/planner/region_planner.hpp"
 #include "trigrasp/sim/cross_engine.hpp"
 #include "trigrasp/sim/engines.hpp"
 #include "trigrasp/sim/statistics.hpp"
@@ -40,6 +41,7 @@ struct CrossArgs {
   int vertex_triples = 60;
   long long validate_trials = 100;
   double validate_mu = 0.5;
+  std::string method = "optimal";
 };
 
 std::string F(double v, int digits = 3) {
@@ -188,8 +190,16 @@ void RunCrossEngine(const CrossArgs& a) {
   bar.Finish();
   const std::array<sim::EngineJudge, 2>& judge = cross.judge;
   std::vector<std::vector<sim::ValidationResult>> validation(2);
+  // One plan per object, validated in both engines.
+  std::vector<Plan> plans;
+  if (a.validate_trials > 0) {
+    PlannerOptions plan_options;
+    plan_options.max_grasps = 1;
+    for (const auto& o : prepared) plans.push_back(MakeRegionPlanner(a.method)->Run(o.object, a.validate_mu, plan_options));
+  }
   for (int e = 0; e < 2; ++e) {
-    for (const auto& o : prepared) {
+    for (size_t k = 0; k < prepared.size(); ++k) {
+      const auto& o = prepared[k];
       ProgressBar vbar("cross-engine: validate " + o.object.name + " in " + names[static_cast<size_t>(e)]);
       control.progress = [&vbar](long long d, long long t) { vbar.Update(d, t); };
       sim::ValidationConfig vc;
@@ -198,7 +208,7 @@ void RunCrossEngine(const CrossArgs& a) {
       vc.seed = a.seed;
       vc.threads = a.threads;
       validation[static_cast<size_t>(e)].push_back(
-          a.validate_trials > 0 ? sim::RunValidation(*engines[static_cast<size_t>(e)], o, vc, control)
+          a.validate_trials > 0 ? sim::RunValidation(*engines[static_cast<size_t>(e)], o, plans[k], vc, control)
                                 : sim::ValidationResult{});
       vbar.Finish();
     }
@@ -242,7 +252,8 @@ void RunCrossEngine(const CrossArgs& a) {
                  {"vertex_triples_per_object", config.vertex_triples_per_object},
                  {"clear_margin_deg", config.clear_margin_deg},
                  {"validate_trials_per_arm", a.validate_trials},
-                 {"validate_mu", a.validate_mu}};
+                 {"validate_mu", a.validate_mu},
+                 {"method", a.method}};
   SimJson jo = SimJson::array();
   for (size_t k = 0; k < prepared.size(); ++k) jo.push_back(SimObjectJson(prepared[k], files[k]));
   j["objects"] = jo;
@@ -405,6 +416,8 @@ void RegisterCrossEngine(CLI::App& app) {
   cmd->add_option("--vertex-triples", args->vertex_triples, "Judge (d) vertex triples per object");
   cmd->add_option("--validate-trials", args->validate_trials, "Validate trials per arm and object");
   cmd->add_option("--validate-mu", args->validate_mu, "Friction of the validate runs");
+  cmd->add_option("--method", args->method, "Planner of the validate runs: optimal (default) or paper")
+      ->check(CLI::IsMember(RegionPlannerNames()));
   cmd->callback([args]() { RunCrossEngine(*args); });
 }
 

@@ -10,6 +10,7 @@
 #include "trigrasp/planner/generators.hpp"
 #include "trigrasp/planner/independent_regions.hpp"
 #include "trigrasp/planner/partition.hpp"
+#include "trigrasp/planner/region_planner.hpp"
 #include "trigrasp/sim/engines.hpp"
 #include "trigrasp/sim/geometry.hpp"
 #include "trigrasp/sim/validation.hpp"
@@ -61,22 +62,42 @@ void RunDemo(const DemoArgs& a) {
     if (s.file == "ellipse40.csv" || s.file == "blob223.csv") objects.push_back(std::move(s.object));
   }
 
-  std::printf("Table I. Independent regions by T_pn and Algorithm 2, mu = %.1f (certified: every |I|x|J|x|K| triple is force closure)\n\n", mu);
-  std::printf("%-10s %4s %5s %6s  %-24s %2s  %-11s %-11s %-11s %8s %8s %9s\n", "object", "N", "runs", "cells", "cell (i x j)",
-              "C", "I", "J", "K", "shortest", "verified", "plan (us)");
+  // Each object planned by every method once; Table II validates each plan.
+  struct Planned {
+    const Object* object;
+    Plan plan;
+  };
+  std::vector<Planned> plans;
   for (const Object& o : objects) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const Partition p = ComputePartition(o, mu);
-    const auto grasps = FindIndependentRegions(o, mu, p);
-    const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    for (const std::string& method : {std::string("paper"), std::string("optimal")}) {
+      PlannerOptions options;
+      options.with_partition = true;  // Table I shows the T_pn size for both
+      plans.push_back({&o, MakeRegionPlanner(method)->Run(o, mu, options)});
+    }
+  }
+
+  std::printf("Table I. Independent regions, mu = %.1f: \"paper\" is T_pn + Algorithm 2 (the reproduction), \"optimal\"\n"
+              "the largest regions the sampled force-closure space allows (certified: every |I|x|J|x|K| triple is force closure)\n\n", mu);
+  std::printf("%-10s %4s %5s %6s %-8s %-24s %2s  %-11s %-11s %-11s %8s %8s %9s\n", "object", "N", "runs", "cells", "method",
+              "cell (i x j)", "C", "I", "J", "K", "shortest", "verified", "plan (us)");
+  for (const Planned& pl : plans) {
+    const Object& o = *pl.object;
+    const Partition& p = *pl.plan.partition;
+    const double us = 1e6 * (pl.plan.method == "paper" ? pl.plan.timings.total : pl.plan.timings.regions);
     const int n = o.size();
-    if (grasps.empty()) std::printf("%-10s %4d %5zu %6zu  no verified grasp\n", o.name.c_str(), n, p.runs.size(), p.cells.size());
-    for (const auto& g : grasps) {
-      const Cell& c = p.cells[static_cast<size_t>(g.cell_index)];
-      const std::string cell = "i=" + Run(c.i, n) + " j=" + Run(c.j, n);
-      std::printf("%-10s %4d %5zu %6zu  %-24s %2d  %-11s %-11s %-11s %8d %8s %9.0f\n", o.name.c_str(), n, p.runs.size(),
-                  p.cells.size(), cell.c_str(), c.c, FormatInterval(g.I, n).c_str(), FormatInterval(g.J, n).c_str(),
-                  FormatInterval(g.K, n).c_str(), g.min_region, g.verified ? "yes" : "no", us);
+    if (pl.plan.grasps.empty()) std::printf("%-10s %4d %5zu %6zu %-8s no verified grasp\n", o.name.c_str(), n, p.runs.size(), p.cells.size(), pl.plan.method.c_str());
+    for (const auto& g : pl.plan.grasps) {
+      std::string cell = "-";
+      int c = 0;
+      if (g.cell_index >= 0) {
+        const Cell& x = p.cells[static_cast<size_t>(g.cell_index)];
+        cell = "i=" + Run(x.i, n) + " j=" + Run(x.j, n);
+        c = x.c;
+      }
+      std::printf("%-10s %4d %5zu %6zu %-8s %-24s %2s  %-11s %-11s %-11s %8d %8s %9.0f\n", o.name.c_str(), n, p.runs.size(),
+                  p.cells.size(), pl.plan.method.c_str(), cell.c_str(), c > 0 ? std::to_string(c).c_str() : "-",
+                  FormatInterval(g.I, n).c_str(), FormatInterval(g.J, n).c_str(), FormatInterval(g.K, n).c_str(),
+                  g.min_region, g.verified ? "yes" : "no", us);
     }
   }
   std::printf("\nThe paper's published regions (Section IV):\n");
@@ -86,10 +107,11 @@ void RunDemo(const DemoArgs& a) {
   std::printf("\nTable II. Validation in physics: %lld trials per arm, seed %llu. \"regions\": each finger uniform by arc\n"
               "length in its region; \"centres\": the region centres perturbed by the same spread.\n\n",
               a.trials, static_cast<unsigned long long>(a.seed));
-  std::printf("%-10s %-7s %-8s %7s %9s %17s %12s %10s %9s\n", "object", "engine", "arm", "trials", "held", "95% CI (Wilson)",
+  std::printf("%-10s %-8s %-7s %-8s %7s %9s %17s %12s %10s %9s\n", "object", "method", "engine", "arm", "trials", "held", "95% CI (Wilson)",
               "analytic FC", "agreement", "time (s)");
   InterruptGuard guard;
-  for (const Object& o : objects) {
+  for (const Planned& pl : plans) {
+    const Object& o = *pl.object;
     const sim::SimObject so = sim::PrepareObject(o);
     for (size_t e = 0; e < made.size(); ++e) {
       sim::ValidationConfig config;
@@ -97,21 +119,21 @@ void RunDemo(const DemoArgs& a) {
       config.trials = a.trials;
       config.seed = a.seed;
       config.threads = a.threads;
-      ProgressBar bar("demo " + o.name + " " + engines[e]);
+      ProgressBar bar("demo " + o.name + " " + pl.plan.method + " " + engines[e]);
       sim::RunControl control;
       control.stop = &InterruptGuard::stop();
       control.progress = [&bar](long long done, long long total) { bar.Update(done, total); };
       const auto t0 = std::chrono::steady_clock::now();
-      const sim::ValidationResult r = sim::RunValidation(*made[e], so, config, control);
+      const sim::ValidationResult r = sim::RunValidation(*made[e], so, pl.plan, config, control);
       bar.Finish();
       const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (!r.found) {
-        std::printf("%-10s %-7s no verified grasp to validate\n", o.name.c_str(), engines[e].c_str());
+        std::printf("%-10s %-8s %-7s no verified grasp to validate\n", o.name.c_str(), pl.plan.method.c_str(), engines[e].c_str());
         continue;
       }
       auto row = [&](const char* arm, const sim::ArmSummary& s) {
-        std::printf("%-10s %-7s %-8s %7lld %9.3f    [%.3f, %.3f] %12.3f %10.3f %9.1f\n", o.name.c_str(), engines[e].c_str(),
-                    arm, s.trials, s.held_rate, s.ci95.first, s.ci95.second, s.analytic_rate, s.agreement, secs);
+        std::printf("%-10s %-8s %-7s %-8s %7lld %9.3f    [%.3f, %.3f] %12.3f %10.3f %9.1f\n", o.name.c_str(),
+                    pl.plan.method.c_str(), engines[e].c_str(), arm, s.trials, s.held_rate, s.ci95.first, s.ci95.second, s.analytic_rate, s.agreement, secs);
       };
       row("regions", r.regions_summary);
       row("centres", r.baseline_summary);

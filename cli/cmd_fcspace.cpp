@@ -86,7 +86,7 @@ void RegisterFcSpace(CLI::App& app) {
   cmd->add_option("--object", args->object_path, "object CSV (x,y or x,y,theta)")->required();
   cmd->add_option("--mu", args->mu_text, "friction coefficient, > 0")->required();
   cmd->add_option("--threads", args->threads, "worker threads (the counts do not depend on it)")
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveInteger());
   cmd->add_option("--json", args->json_path, "write the counts as JSON to PATH ('-' = stdout, table suppressed)");
   cmd->callback([args] { RunFcSpace(*args); });
 }

@@ -10,6 +10,7 @@
 #include "trigrasp/planner/independent_regions.hpp"
 #include "trigrasp/planner/interval.hpp"
 #include "trigrasp/planner/partition.hpp"
+#include "trigrasp/planner/region_planner.hpp"
 #include "trigrasp/planner/svg.hpp"
 
 #include <CLI/CLI.hpp>
@@ -35,8 +36,11 @@ namespace {
 struct PlanArgs {
   std::string object_path;
   std::string mu_text;
+  std::string method = "optimal";
   int grasps = 3;
   int cells = 8;
+  double min_quality = 0.0;
+  long long budget = PlannerOptions{}.node_budget;
   std::string json_path;
   std::string svg_dir;
 };
@@ -44,12 +48,9 @@ struct PlanArgs {
 using Clock = std::chrono::steady_clock;
 using Json = nlohmann::ordered_json;
 
-double MicrosSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::micro>(Clock::now() - start).count();
-}
-
-// Rounded to a nanosecond so the JSON carries no meaningless digits.
-double RoundMicros(double us) { return std::round(us * 1000.0) / 1000.0; }
+// Seconds to microseconds, rounded to a nanosecond so the JSON carries no
+// meaningless digits.
+double RoundMicros(double seconds) { return std::round(seconds * 1e9) / 1000.0; }
 
 // Two-space indent at the top level, one element per line in arrays of
 // objects (cells, grasps), everything else compact.
@@ -95,70 +96,6 @@ std::string Fixed(double v, int decimals) {
   return buf;
 }
 
-struct StageTimes {
-  double partition_us = 0.0;      // ComputePartition.
-  double algorithm2_us = 0.0;     // GrowRegions on every tried cell.
-  double certification_us = 0.0;  // CertifyGraspByBoxes on every candidate.
-  double regions_us = 0.0;        // FindIndependentRegions as a whole.
-  int cells_tried = 0;
-  int runs = 0;                   // Repetitions the times are the best of.
-};
-
-// The cells FindIndependentRegions works on (its documented order: maximum
-// C, longest shortest edge first, at most max_cells), so that Algorithm 2
-// and the certification can be timed apart. Results come from the library.
-std::vector<int> CellsTried(const Partition& partition, int max_cells) {
-  int max_c = 0;
-  for (const Cell& c : partition.cells) max_c = std::max(max_c, c.c);
-  std::vector<int> order;
-  if (max_c == 0) return order;
-  for (size_t x = 0; x < partition.cells.size(); ++x)
-    if (partition.cells[x].c == max_c) order.push_back(static_cast<int>(x));
-  auto shortest_edge = [&](int x) {
-    const Cell& c = partition.cells[static_cast<size_t>(x)];
-    return std::min(c.i.count, c.j.count);
-  };
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return shortest_edge(a) > shortest_edge(b); });
-  if (static_cast<int>(order.size()) > max_cells) order.resize(static_cast<size_t>(max_cells));
-  return order;
-}
-
-// Each stage timed alone, best of up to five runs within about 50 ms, so
-// that one descheduling on a shared machine does not decide the number.
-StageTimes MeasureStages(const Object& object, double mu, const RegionOptions& options) {
-  StageTimes best;
-  const auto budget_start = Clock::now();
-  for (int run = 0; run < 5; ++run) {
-    StageTimes t;
-    const auto p0 = Clock::now();
-    const Partition partition = ComputePartition(object, mu);
-    t.partition_us = MicrosSince(p0);
-    const auto r0 = Clock::now();
-    const std::vector<Grasp> grasps = FindIndependentRegions(object, mu, partition, options);
-    t.regions_us = MicrosSince(r0);
-    const std::vector<int> cells = CellsTried(partition, options.max_cells);
-    t.cells_tried = static_cast<int>(cells.size());
-    std::vector<Grasp> candidates;
-    const auto a0 = Clock::now();
-    for (int x : cells) candidates.push_back(GrowRegions(object, mu, partition, x));
-    t.algorithm2_us = MicrosSince(a0);
-    const auto c0 = Clock::now();
-    for (Grasp& g : candidates) CertifyGraspByBoxes(object, mu, g);
-    t.certification_us = MicrosSince(c0);
-    if (run == 0) {
-      best = t;
-    } else {
-      best.partition_us = std::min(best.partition_us, t.partition_us);
-      best.algorithm2_us = std::min(best.algorithm2_us, t.algorithm2_us);
-      best.certification_us = std::min(best.certification_us, t.certification_us);
-      best.regions_us = std::min(best.regions_us, t.regions_us);
-    }
-    best.runs = run + 1;
-    if (MicrosSince(budget_start) > 50e3) break;
-  }
-  return best;
-}
-
 std::string ObjectLabel(const std::string& path) {
   const std::string stem = std::filesystem::path(path).stem().string();
   return stem.empty() ? path : stem;
@@ -187,12 +124,17 @@ void RunPlan(const PlanArgs& args) {
   const int n = object.size();
   const std::string label = ObjectLabel(args.object_path);
 
-  RegionOptions options;
+  PlannerOptions options;
   options.max_grasps = args.grasps;
   options.max_cells = args.cells;
-  const Partition partition = ComputePartition(object, mu);
-  const std::vector<Grasp> grasps = FindIndependentRegions(object, mu, partition, options);
-  const StageTimes t = MeasureStages(object, mu, options);
+  options.min_quality = args.min_quality;
+  options.node_budget = args.budget;
+  // The T_pn table and figures need the partition whatever the method.
+  options.with_partition = true;
+  const Plan plan = MakeRegionPlanner(args.method)->Run(object, mu, options);
+  const Partition& partition = *plan.partition;
+  const std::vector<Grasp>& grasps = plan.grasps;
+  const bool paper = plan.method == "paper";
 
   int max_c = 0;
   for (const Cell& c : partition.cells) max_c = std::max(max_c, c.c);
@@ -209,7 +151,9 @@ void RunPlan(const PlanArgs& args) {
 
   std::ostringstream table;
   table << "trigrasp plan: " << label << " (" << args.object_path << "), N = " << n << " points, mu = " << mu
-        << " (phi = " << Fixed(partition.phi * 180.0 / std::numbers::pi, 3) << " deg)\n";
+        << " (phi = " << Fixed(partition.phi * 180.0 / std::numbers::pi, 3) << " deg), method " << plan.method;
+  if (plan.min_quality > 0.0) table << ", minimum quality " << plan.min_quality;
+  table << "\n";
   table << "T_pn: " << partition.runs.size() << " runs per axis, " << partition.cells.size()
         << " cells with i >= j, maximum C = " << max_c << " in " << max_cells.size() << " cells\n\n";
   table << "Cells of maximum C (1-based, inclusive)\n";
@@ -232,35 +176,44 @@ void RunPlan(const PlanArgs& args) {
   if (max_cells.empty()) table << "  (none: no pair has C > 0)\n";
   if (hidden > 0) table << "  (" << hidden << " more cells of maximum C not shown; all cells are in --json)\n";
 
-  table << "\nIndependent regions (Algorithm 2 on " << t.cells_tried << " of these cells, best first)\n";
-  table << "  " << Pad("grasp", 5, true) << "  " << Pad("cell", 4, true) << "  " << Pad("I", 11) << Pad("J", 11)
-        << Pad("K", 11) << Pad("shortest", 8, true) << "  " << Pad("verified", 9) << Pad("triples", 9, true)
-        << Pad("exact tests", 13, true) << "\n";
-  for (size_t r = 0; r < grasps.size(); ++r) {
-    const Grasp& g = grasps[r];
-    table << "  " << Pad(std::to_string(r + 1), 5, true) << "  "
-          << Pad(std::to_string(table_number(g.cell_index)), 4, true) << "  " << Pad(FormatInterval(g.I, n), 11)
-          << Pad(FormatInterval(g.J, n), 11) << Pad(FormatInterval(g.K, n), 11)
-          << Pad(std::to_string(g.min_region), 8, true) << "  " << Pad(g.verified ? "yes" : "no", 9)
-          << Pad(std::to_string(g.checked_triples), 9, true) << Pad(std::to_string(g.exact_tests), 13, true) << "\n";
-  }
-  if (grasps.empty()) {
-    table << "  (none found)\n";
-  } else {
-    const Grasp& g = grasps.front();
-    table << "Best: I = " << FormatInterval(g.I, n) << ", J = " << FormatInterval(g.J, n)
-          << ", K = " << FormatInterval(g.K, n) << " (shortest region " << g.min_region << " samples, "
-          << (g.verified ? "verified" : "not verified") << ")\n";
+  if (args.grasps > 0) {
+    table << "\nIndependent regions ("
+          << (paper ? "Algorithm 2 on up to " + std::to_string(args.cells) + " of these cells"
+                    : std::string("largest certified regions, no cell boundaries"))
+          << ", best first)\n";
+    table << "  " << Pad("grasp", 5, true) << "  " << Pad("cell", 4, true) << "  " << Pad("I", 11) << Pad("J", 11)
+          << Pad("K", 11) << Pad("shortest", 8, true) << "  " << Pad("verified", 9) << Pad("triples", 9, true)
+          << "\n";
+    for (size_t r = 0; r < grasps.size(); ++r) {
+      const Grasp& g = grasps[r];
+      const std::string cell = g.cell_index >= 0 ? std::to_string(table_number(g.cell_index)) : "-";
+      table << "  " << Pad(std::to_string(r + 1), 5, true) << "  " << Pad(cell, 4, true) << "  "
+            << Pad(FormatInterval(g.I, n), 11) << Pad(FormatInterval(g.J, n), 11) << Pad(FormatInterval(g.K, n), 11)
+            << Pad(std::to_string(g.min_region), 8, true) << "  " << Pad(g.verified ? "yes" : "no", 9)
+            << Pad(std::to_string(g.checked_triples), 9, true) << "\n";
+    }
+    if (grasps.empty()) {
+      table << "  (none found)\n";
+    } else {
+      const Grasp& g = grasps.front();
+      table << "Best: I = " << FormatInterval(g.I, n) << ", J = " << FormatInterval(g.J, n)
+            << ", K = " << FormatInterval(g.K, n) << " (shortest region " << g.min_region << " samples, "
+            << (g.verified ? "verified" : "not verified") << ")\n";
+      if (!paper) {
+        const int gap = plan.upper_bound - g.min_region;
+        table << (gap == 0 ? "Optimal: no grasp has a longer shortest region (proven)\n"
+                           : "Search budget spent: the optimum's shortest region is at most " +
+                                 std::to_string(plan.upper_bound) + " (gap " + std::to_string(gap) + " samples)\n");
+      }
+    }
   }
 
-  table << "\nTiming (microseconds, best of " << t.runs << " runs)\n";
-  auto time_row = [&](const std::string& what, double us) {
-    table << "  " << Pad(what, 34) << Pad(Fixed(us, 1), 10, true) << "\n";
+  table << "\nTiming (microseconds)\n";
+  auto time_row = [&](const std::string& what, double seconds) {
+    table << "  " << Pad(what, 34) << Pad(Fixed(seconds * 1e6, 1), 10, true) << "\n";
   };
-  time_row("partition (Algorithm 1, T_pn)", t.partition_us);
-  time_row("Algorithm 2 (" + std::to_string(t.cells_tried) + " cells)", t.algorithm2_us);
-  time_row("certification (all triples, boxes)", t.certification_us);
-  time_row("FindIndependentRegions (both)", t.regions_us);
+  time_row("partition (Algorithm 1, T_pn)", plan.timings.partition);
+  if (args.grasps > 0) time_row(paper ? "Algorithm 2 and certification" : "optimal regions, certified", plan.timings.regions);
 
   std::vector<std::pair<std::string, std::string>> files;
   if (!args.svg_dir.empty()) {
@@ -277,8 +230,10 @@ void RunPlan(const PlanArgs& args) {
     files.emplace_back((dir / "tpn.svg").string(),
                        RenderTpnSvg(ComputeDenseC(object, partition), partition, grasps, "T_pn: " + head.str()));
     for (size_t r = 0; r < grasps.size(); ++r) {
-      const std::string title = "Independent regions, grasp " + std::to_string(r + 1) + " (cell " +
-                                std::to_string(table_number(grasps[r].cell_index)) + "): " + head.str();
+      const std::string from = grasps[r].cell_index >= 0
+                                   ? " (cell " + std::to_string(table_number(grasps[r].cell_index)) + ")"
+                                   : " (" + plan.method + ")";
+      const std::string title = "Independent regions, grasp " + std::to_string(r + 1) + from + ": " + head.str();
       files.emplace_back((dir / ("regions-" + std::to_string(r + 1) + ".svg")).string(),
                          RenderRegionsSvg(object, mu, grasps[r], title));
     }
@@ -292,32 +247,37 @@ void RunPlan(const PlanArgs& args) {
     j["phi"] = partition.phi;
     j["runs"] = partition.runs.size();
     j["max_c"] = max_c;
-    j["options"] = {{"grasps", args.grasps}, {"cells", args.cells}};
+    j["method"] = plan.method;
+    j["min_quality"] = plan.min_quality;
+    j["options"] = {{"grasps", args.grasps}, {"cells", args.cells}, {"budget", args.budget}};
     j["cells"] = Json::array();
     for (const Cell& c : partition.cells) {
       j["cells"].push_back({{"i", IntervalJson(c.i, n)}, {"j", IntervalJson(c.j, n)}, {"c", c.c}});
     }
-    j["cells_tried"] = t.cells_tried;
     j["grasps"] = Json::array();
     for (size_t r = 0; r < grasps.size(); ++r) {
       const Grasp& g = grasps[r];
-      const Cell& c = partition.cells[static_cast<size_t>(g.cell_index)];
-      j["grasps"].push_back({{"rank", r + 1},
-                             {"I", IntervalJson(g.I, n)},
-                             {"J", IntervalJson(g.J, n)},
-                             {"K", IntervalJson(g.K, n)},
-                             {"sizes", {g.I.count, g.J.count, g.K.count}},
-                             {"min_region", g.min_region},
-                             {"cell", {{"i", IntervalJson(c.i, n)}, {"j", IntervalJson(c.j, n)}, {"c", c.c}}},
-                             {"verified", g.verified},
-                             {"checked_triples", g.checked_triples},
-                             {"exact_tests", g.exact_tests}});
+      Json row = {{"rank", r + 1},
+                  {"I", IntervalJson(g.I, n)},
+                  {"J", IntervalJson(g.J, n)},
+                  {"K", IntervalJson(g.K, n)},
+                  {"sizes", {g.I.count, g.J.count, g.K.count}},
+                  {"min_region", g.min_region},
+                  {"verified", g.verified},
+                  {"checked_triples", g.checked_triples}};
+      if (g.cell_index >= 0) {
+        const Cell& c = partition.cells[static_cast<size_t>(g.cell_index)];
+        row["cell"] = {{"i", IntervalJson(c.i, n)}, {"j", IntervalJson(c.j, n)}, {"c", c.c}};
+      }
+      j["grasps"].push_back(row);
     }
-    j["timings_us"] = {{"partition", RoundMicros(t.partition_us)},
-                       {"algorithm2", RoundMicros(t.algorithm2_us)},
-                       {"certification", RoundMicros(t.certification_us)},
-                       {"find_independent_regions", RoundMicros(t.regions_us)},
-                       {"best_of_runs", t.runs}};
+    if (!paper && args.grasps > 0) {
+      j["upper_bound"] = plan.upper_bound;
+      j["boxes"] = plan.nodes;
+    }
+    j["timings_us"] = {{"partition", RoundMicros(plan.timings.partition)},
+                       {"regions", RoundMicros(plan.timings.regions)},
+                       {"total", RoundMicros(plan.timings.total)}};
     files.emplace_back(args.json_path, DumpJson(j));
   }
   WriteAll(std::move(files));
@@ -332,9 +292,19 @@ void RegisterPlan(CLI::App& app) {
       app.add_subcommand("plan", "T_pn partition and certified independent regions (paper, Algorithms 1 and 2)");
   cmd->add_option("--object", args->object_path, "object CSV (x,y or x,y,theta)")->required();
   cmd->add_option("--mu", args->mu_text, "friction coefficient, > 0")->required();
-  cmd->add_option("--grasps", args->grasps, "grasps to return, best first (default 3)")->check(CLI::PositiveNumber);
-  cmd->add_option("--cells", args->cells, "cells of maximum C that Algorithm 2 is applied to (default 8)")
-      ->check(CLI::PositiveNumber);
+  cmd->add_option("--method", args->method, "planner: optimal (default; largest certified regions) or paper (Algorithm 2)")
+      ->check(CLI::IsMember(RegionPlannerNames()));
+  cmd->add_option("--grasps", args->grasps, "grasps to return, best first (default 3; 0: T_pn only)")
+      ->check(NonNegativeInteger());
+  cmd->add_option("--cells", args->cells, "paper: cells of maximum C that Algorithm 2 is applied to (default 8)")
+      ->check(PositiveInteger());
+  cmd->add_option("--min-quality", args->min_quality,
+                  "every triple of a grasp has a Ferrari-Canny quality >= Q (default 0: plain force closure)")
+      ->check(NonNegativeReal());
+  cmd->add_option("--budget", args->budget,
+                  "optimal: block triples the search may decide before it returns its best with a gap (default " +
+                      std::to_string(PlannerOptions{}.node_budget) + "; 0: no limit)")
+      ->check(NonNegativeInteger());
   cmd->add_option("--json", args->json_path, "write the result as JSON to PATH ('-' = stdout, table suppressed)");
   cmd->add_option("--svg", args->svg_dir, "write the figures ppn.svg, tpn.svg and regions-R.svg to DIR");
   cmd->callback([args] { RunPlan(*args); });

@@ -35,6 +35,8 @@ struct ValidateArgs {
   std::string csv_path;
   std::string magnitude_text;
   std::string engine = "box2d";
+  std::string method = "optimal";
+  double min_quality = 0.0;
 };
 
 std::string Num(double v) {
@@ -81,13 +83,19 @@ SimJson ValidateIn(const ValidateArgs& a, const std::string& engine_name, bool w
   sim::RunControl control;
   control.stop = &InterruptGuard::stop();
   control.progress = [&bar](long long done, long long total) { bar.Update(done, total); };
-  result = sim::RunValidation(*engine, object, config, control);
+  PlannerOptions plan_options;
+  plan_options.max_grasps = 1;
+  plan_options.min_quality = a.min_quality;
+  const Plan plan = MakeRegionPlanner(a.method)->Run(object.object, config.mu, plan_options);
+  result = sim::RunValidation(*engine, object, plan, config, control);
   const sim::ValidationResult& r = result;
   bar.Finish();
 
   SimJson j;
   j["object"] = SimObjectJson(object, a.object_path);
   j["mu"] = config.mu;
+  j["method"] = plan.method;
+  j["min_quality"] = plan.min_quality;
   j["seed"] = config.seed;
   j["engine"] = EngineJson(info);
   j["found_grasp"] = r.found;
@@ -239,6 +247,11 @@ void RegisterValidate(CLI::App& app) {
   cmd->add_option("--csv", args->csv_path, "Write one row per trial to PATH (- for stdout)");
   cmd->add_option("--magnitude", args->magnitude_text, "Disturbance magnitude relative to F (default 0.05)");
   cmd->add_option("--engine", args->engine, "Physics engine, or both (box2d and bullet, paired)");
+  cmd->add_option("--method", args->method, "Planner: optimal (default) or paper")
+      ->check(CLI::IsMember(RegionPlannerNames()));
+  cmd->add_option("--min-quality", args->min_quality,
+                  "Plan with every triple of Ferrari-Canny quality >= Q (default 0: plain force closure)")
+      ->check(NonNegativeReal());
   cmd->callback([args]() { RunValidate(*args); });
 }
 

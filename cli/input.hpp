@@ -7,6 +7,8 @@
 #include "trigrasp/planner/object.hpp"
 #include "trigrasp/planner/object_io.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -39,6 +41,38 @@ inline Object LoadObject(const std::string& path) {
     throw InputError(path + ": is a directory, not an object file");
   }
   return ReadObjectCsv(path);
+}
+
+/// CLI11 checks of counts and amounts with a message that states the rule
+/// and the value ("must be an integer >= 1, got '0'"); CLI11's own
+/// PositiveNumber prints its internal range instead.
+inline CLI::Validator IntegerAtLeast(long long least) {
+  return CLI::Validator(
+      [least](std::string& text) -> std::string {
+        long long v = 0;
+        const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+        if (ec != std::errc() || ptr != text.data() + text.size() || v < least) {
+          return "must be an integer >= " + std::to_string(least) + ", got '" + text + "'";
+        }
+        return {};
+      },
+      "INT>=" + std::to_string(least));
+}
+inline CLI::Validator PositiveInteger() { return IntegerAtLeast(1); }
+inline CLI::Validator NonNegativeInteger() { return IntegerAtLeast(0); }
+
+/// A finite real >= 0.
+inline CLI::Validator NonNegativeReal() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double v = 0.0;
+        const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+        if (ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(v) || !(v >= 0.0)) {
+          return "must be a finite number >= 0, got '" + text + "'";
+        }
+        return {};
+      },
+      "REAL>=0");
 }
 
 }  // namespace trigrasp::cli

@@ -14,6 +14,9 @@ add_library(trigrasp_planner
   src/grasp_quality.cpp
   src/generators.cpp
   src/partition_quality.cpp
+  src/margin.cpp
+  src/optimal_regions.cpp
+  src/region_planner.cpp
 )
 add_library(trigrasp::planner ALIAS trigrasp_planner)
 target_include_directories(trigrasp_planner PUBLIC include)

@@ -146,7 +146,7 @@ TEST_F(CliTest, PlanPrintsTheRegionsOfExample1) {
   if (fs::exists(committed)) objects.push_back(committed);
   for (const auto& object : objects) {
     SCOPED_TRACE(object);
-    const RunResult r = Run({"plan", "--object", object, "--mu", "0.3"});
+    const RunResult r = Run({"plan", "--object", object, "--mu", "0.3", "--method", "paper"});
     ASSERT_TRUE(r.exited);
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.err, "");
@@ -161,7 +161,7 @@ TEST_F(CliTest, PlanPrintsTheRegionsOfExample1) {
 }
 
 TEST_F(CliTest, PlanJsonHasThePaperIntervalsBestFirst) {
-  const RunResult r = Run({"plan", "--object", ellipse_, "--mu", "0.3", "--json", Path("out/plan.json")});
+  const RunResult r = Run({"plan", "--object", ellipse_, "--mu", "0.3", "--method", "paper", "--json", Path("out/plan.json")});
   ASSERT_TRUE(r.exited);
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(Slurp(Path("out/plan.json")));
@@ -198,7 +198,8 @@ TEST_F(CliTest, PlanJsonHasThePaperIntervalsBestFirst) {
   }
   EXPECT_TRUE(cell1);
   EXPECT_TRUE(cell2);
-  for (const char* stage : {"partition", "algorithm2", "certification"}) {
+  EXPECT_EQ(j["method"], "paper");
+  for (const char* stage : {"partition", "regions", "total"}) {
     EXPECT_TRUE(j["timings_us"][stage].is_number()) << stage;
   }
 }
@@ -216,7 +217,7 @@ TEST_F(CliTest, PlanJsonToStdoutIsJsonOnlyAndReproducible) {
 }
 
 TEST_F(CliTest, PlanSvgWritesTheFigures) {
-  const RunResult r = Run({"plan", "--object", ellipse_, "--mu", "0.3", "--svg", Path("figs")});
+  const RunResult r = Run({"plan", "--object", ellipse_, "--mu", "0.3", "--method", "paper", "--svg", Path("figs")});
   ASSERT_EQ(r.status, 0) << r.err;
   for (const char* f : {"ppn.svg", "tpn.svg", "regions-1.svg", "regions-2.svg", "regions-3.svg"}) {
     const std::string svg = Slurp(dir_ / "figs" / f);
@@ -320,10 +321,16 @@ TEST_F(CliTest, BadFriction) {
 TEST_F(CliTest, UnknownFlagsAndBadCounts) {
   ExpectRejected({"--object", ellipse_, "--mu", "0.3", "--bogus"}, R"(--bogus)");
   ExpectRejected({"--mu", "0.3"}, R"(--object is required)");
-  const RunResult g = Run({"plan", "--object", ellipse_, "--mu", "0.3", "--grasps", "0", "--json", Path("o.json")});
+  const RunResult g = Run({"plan", "--object", ellipse_, "--mu", "0.3", "--grasps", "-1", "--json", Path("o.json")});
   EXPECT_EQ(g.status, 2);
-  EXPECT_TRUE(std::regex_search(g.err, std::regex("--grasps")));
+  EXPECT_TRUE(std::regex_search(g.err, std::regex("--grasps: must be an integer >= 0, got '-1'"))) << g.err;
   EXPECT_FALSE(fs::exists(Path("o.json")));
+  // --grasps 0 stops after T_pn: the cells, no grasp.
+  const RunResult t0 = Run({"plan", "--object", ellipse_, "--mu", "0.3", "--grasps", "0", "--json", Path("t.json")});
+  ASSERT_EQ(t0.status, 0) << t0.err;
+  const auto tj = nlohmann::json::parse(Slurp(Path("t.json")));
+  EXPECT_TRUE(tj["grasps"].empty());
+  EXPECT_FALSE(tj["cells"].empty());
   const RunResult t = Run({"fcspace", "--object", ellipse_, "--mu", "0.3", "--threads", "0"});
   EXPECT_EQ(t.status, 2);
   EXPECT_TRUE(std::regex_search(t.err, std::regex("--threads")));

@@ -24,6 +24,13 @@ TEST(Validation, RegionArcsRunFromHalfEdgeToHalfEdge) {
   EXPECT_NEAR(w.arc_length, e.arc_engine.back() - ArcAtPosition(e, 36.5) + ArcAtPosition(e, 5.5), 1e-12);
 }
 
+// The default planner's plan at the run's mu.
+Plan PlanFor(const SimObject& object, const ValidationConfig& c) {
+  PlannerOptions options;
+  options.max_grasps = 1;
+  return MakeRegionPlanner("optimal")->Run(object.object, c.mu, options);
+}
+
 TEST(Validation, ResultsDoNotDependOnTheThreadCount) {
   const SimObject e = PrepareObject(MakeEllipse(40, 1.0, 3.0));
   const auto engine = MakeEngine("box2d");
@@ -32,9 +39,9 @@ TEST(Validation, ResultsDoNotDependOnTheThreadCount) {
   c.trials = 6;
   c.seed = 99;
   c.threads = 1;
-  const ValidationResult one = RunValidation(*engine, e, c);
+  const ValidationResult one = RunValidation(*engine, e, PlanFor(e, c), c);
   c.threads = 3;
-  const ValidationResult three = RunValidation(*engine, e, c);
+  const ValidationResult three = RunValidation(*engine, e, PlanFor(e, c), c);
   ASSERT_TRUE(one.found);
   ASSERT_EQ(one.regions.size(), 6u);
   ASSERT_EQ(one.baseline.size(), 6u);
@@ -75,7 +82,7 @@ TEST(Validation, StopFlagEndsTheRunWithTheFinishedTrials) {
   control.progress = [&stop](long long done, long long) {
     if (done == 3) stop = true;
   };
-  const ValidationResult r = RunValidation(*engine, e, c, control);
+  const ValidationResult r = RunValidation(*engine, e, PlanFor(e, c), c, control);
   EXPECT_TRUE(r.interrupted);
   EXPECT_EQ(r.regions.size() + r.baseline.size(), 3u);
 }
@@ -86,10 +93,26 @@ TEST(Validation, BadCountsAreRejected) {
   ValidationConfig c;
   c.trials = 0;
   try {
-    RunValidation(*engine, e, c);
+    RunValidation(*engine, e, PlanFor(e, c), c);
     FAIL();
   } catch (const InputError& err) {
     EXPECT_TRUE(std::regex_search(err.what(), std::regex("trials must be >= 1, got 0")));
+  }
+}
+
+TEST(Validation, APlanForAnotherFrictionIsRejected) {
+  const SimObject e = PrepareObject(MakeEllipse(40, 1.0, 3.0));
+  const auto engine = MakeEngine("box2d");
+  ValidationConfig c;
+  c.mu = 0.5;
+  c.trials = 1;
+  ValidationConfig other = c;
+  other.mu = 0.3;
+  try {
+    RunValidation(*engine, e, PlanFor(e, other), c);
+    FAIL();
+  } catch (const InputError& err) {
+    EXPECT_TRUE(std::regex_search(err.what(), std::regex("plan was made at mu 0.3")));
   }
 }
 

@@ -22,6 +22,21 @@ Eigen::Vector2d Direction(double angle) { return {std::cos(angle), std::sin(angl
 
 }  // namespace
 
+// Interval arithmetic on RealInterval, at namespace scope so that the plane
+// visitor template finds it by argument-dependent lookup. Rounding is not
+// directed: the bounds are used with the 1e-11 margin of the fast test, far
+// above the rounding of O(1) values.
+inline RealInterval operator+(RealInterval a, RealInterval b) { return {a.lo + b.lo, a.hi + b.hi}; }
+inline RealInterval operator-(RealInterval a, RealInterval b) { return {a.lo - b.hi, a.hi - b.lo}; }
+inline RealInterval operator-(RealInterval a) { return {-a.hi, -a.lo}; }
+inline RealInterval operator*(double s, RealInterval a) {
+  return s >= 0 ? RealInterval{s * a.lo, s * a.hi} : RealInterval{s * a.hi, s * a.lo};
+}
+inline RealInterval operator*(RealInterval a, RealInterval b) {
+  const double p0 = a.lo * b.lo, p1 = a.lo * b.hi, p2 = a.hi * b.lo, p3 = a.hi * b.hi;
+  return {std::min(std::min(p0, p1), std::min(p2, p3)), std::max(std::max(p0, p1), std::max(p2, p3))};
+}
+
 bool PositivelySpanR3(const std::array<Eigen::Vector3d, 6>& w) {
   // The wrenches positively span R^3 iff no plane through the origin has them
   // all on one closed side. If one exists, one exists that contains two
@@ -305,6 +320,22 @@ FcEvaluator::FcEvaluator(const Object& object, double mu) {
   }
 }
 
+FcEvaluator::FcEvaluator(const std::vector<std::array<Eigen::Vector3d, 2>>& wrenches, const std::vector<double>& theta,
+                         double gap_limit)
+    : gap_limit_(gap_limit) {
+  if (wrenches.size() != theta.size()) {
+    throw InputError("FcEvaluator: " + std::to_string(wrenches.size()) + " wrench pairs but " +
+                     std::to_string(theta.size()) + " normal angles");
+  }
+  samples_.resize(wrenches.size());
+  for (size_t i = 0; i < wrenches.size(); ++i) {
+    if (!wrenches[i][0].allFinite() || !wrenches[i][1].allFinite() || !std::isfinite(theta[i])) {
+      throw InputError("FcEvaluator: sample " + std::to_string(i + 1) + " has a non-finite wrench or angle");
+    }
+    samples_[i] = MakeSample(wrenches[i][0], wrenches[i][1], theta[i]);
+  }
+}
+
 bool FcEvaluator::operator()(int i, int j, int k) const {
   const Sample& a = samples_[static_cast<size_t>(i)];
   const Sample& b = samples_[static_cast<size_t>(j)];
@@ -324,55 +355,58 @@ bool FcEvaluator::Reference(int i, int j, int k) const {
 
 namespace {
 
-// A closed interval of reals. Rounding is not directed: the bounds are used
-// with the 1e-11 margin of the fast test, far above the rounding of O(1)
-// values.
-struct Iv {
-  double lo = 0.0, hi = 0.0;
-};
-inline Iv operator+(Iv a, Iv b) { return {a.lo + b.lo, a.hi + b.hi}; }
-inline Iv operator-(Iv a, Iv b) { return {a.lo - b.hi, a.hi - b.lo}; }
-inline Iv operator-(Iv a) { return {-a.hi, -a.lo}; }
-inline Iv operator*(double s, Iv a) { return s >= 0 ? Iv{s * a.lo, s * a.hi} : Iv{s * a.hi, s * a.lo}; }
-inline Iv operator*(Iv a, Iv b) {
-  const double p0 = a.lo * b.lo, p1 = a.lo * b.hi, p2 = a.hi * b.lo, p3 = a.hi * b.hi;
-  return {std::min(std::min(p0, p1), std::min(p2, p3)), std::max(std::max(p0, p1), std::max(p2, p3))};
-}
+using Iv = RealInterval;
 using Iv3 = std::array<Iv, 3>;
 inline Iv Dot(const Iv3& a, const Iv3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 inline Iv3 Cross(const Iv3& a, const Iv3& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
-
-// Coordinate intervals of the wrenches and apex normals of a run of samples.
-struct RunBox {
-  Iv3 wr, wl, apex;
-};
+using RunBox = WrenchEnclosure;
 
 RunBox BoxOfRun(const FcEvaluator& fc, const CyclicInterval& run) {
-  RunBox b;
   const int n = fc.size();
-  auto init = [](Iv3& box, const std::array<double, 3>& v) {
-    for (int c = 0; c < 3; ++c) box[static_cast<size_t>(c)] = {v[static_cast<size_t>(c)], v[static_cast<size_t>(c)]};
-  };
-  auto grow = [](Iv3& box, const std::array<double, 3>& v) {
-    for (int c = 0; c < 3; ++c) {
-      box[static_cast<size_t>(c)].lo = std::min(box[static_cast<size_t>(c)].lo, v[static_cast<size_t>(c)]);
-      box[static_cast<size_t>(c)].hi = std::max(box[static_cast<size_t>(c)].hi, v[static_cast<size_t>(c)]);
-    }
-  };
-  const FcEvaluator::Sample& s0 = fc.sample(run.first);
-  init(b.wr, s0.wr);
-  init(b.wl, s0.wl);
-  init(b.apex, s0.apex);
-  for (int x = 1; x < run.count; ++x) {
-    const FcEvaluator::Sample& s = fc.sample(run.at(x, n));
-    grow(b.wr, s.wr);
-    grow(b.wl, s.wl);
-    grow(b.apex, s.apex);
-  }
+  RunBox b = EncloseSample(fc, run.first);
+  for (int x = 1; x < run.count; ++x) b = Hull(b, EncloseSample(fc, run.at(x, n)));
   return b;
 }
+
+}  // namespace
+
+WrenchEnclosure EncloseSample(const FcEvaluator& fc, int i) {
+  const FcEvaluator::Sample& s = fc.sample(i);
+  WrenchEnclosure e;
+  for (size_t c = 0; c < 3; ++c) {
+    e.wr[c] = {s.wr[c], s.wr[c]};
+    e.wl[c] = {s.wl[c], s.wl[c]};
+    e.apex[c] = {s.apex[c], s.apex[c]};
+    const double d = s.wl[c] - s.wr[c];
+    e.diff[c] = {d, d};
+  }
+  return e;
+}
+
+WrenchEnclosure Hull(const WrenchEnclosure& a, const WrenchEnclosure& b) {
+  auto join = [](const Iv3& x, const Iv3& y) {
+    Iv3 z;
+    for (size_t c = 0; c < 3; ++c) z[c] = {std::min(x[c].lo, y[c].lo), std::max(x[c].hi, y[c].hi)};
+    return z;
+  };
+  return {join(a.wr, b.wr), join(a.wl, b.wl), join(a.apex, b.apex), join(a.diff, b.diff)};
+}
+
+WrenchEnclosure ShiftEnclosure(const WrenchEnclosure& e, const Eigen::Vector3d& v) {
+  WrenchEnclosure s = e;
+  for (size_t c = 0; c < 3; ++c) {
+    s.wr[c] = {e.wr[c].lo - v[static_cast<Eigen::Index>(c)], e.wr[c].hi - v[static_cast<Eigen::Index>(c)]};
+    s.wl[c] = {e.wl[c].lo - v[static_cast<Eigen::Index>(c)], e.wl[c].hi - v[static_cast<Eigen::Index>(c)]};
+  }
+  const Iv3& d = e.diff;
+  const Iv3 dxv = {v.z() * d[1] - v.y() * d[2], v.x() * d[2] - v.z() * d[0], v.y() * d[0] - v.x() * d[1]};
+  for (size_t c = 0; c < 3; ++c) s.apex[c] = e.apex[c] + dxv[c];
+  return s;
+}
+
+namespace {
 
 // The 15 planes over a box: kYes when every plane surely has wrenches on
 // both sides, kNo when some plane surely has all on one side, else kUnsure.
@@ -452,6 +486,18 @@ bool CertifyBoxRec(const FcEvaluator& fc, const CyclicInterval& I, const CyclicI
 }
 
 }  // namespace
+
+BoxVerdict BoundTriple(const WrenchEnclosure& a, const WrenchEnclosure& b, const WrenchEnclosure& c) {
+  switch (BoundBox(a, b, c)) {
+    case Fast::kYes:
+      return BoxVerdict::kAllPass;
+    case Fast::kNo:
+      return BoxVerdict::kNonePass;
+    case Fast::kUnsure:
+      break;
+  }
+  return BoxVerdict::kUnsure;
+}
 
 BoxCertificate CertifyBox(const FcEvaluator& fc, const CyclicInterval& I, const CyclicInterval& J,
                           const CyclicInterval& K) {

@@ -18,16 +18,6 @@ constexpr double kEps = 1e-12;
 
 double Cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-std::array<Eigen::Vector3d, 2> PrimitiveWrenches(const Contact& c, double phi, const WrenchFrame& frame) {
-  std::array<Eigen::Vector3d, 2> w;
-  const Eigen::Vector2d r = (c.p - frame.origin) / frame.length;
-  for (int s = 0; s < 2; ++s) {
-    const double a = c.theta + (s == 0 ? -phi : phi);
-    const Eigen::Vector2d f(std::cos(a), std::sin(a));
-    w[static_cast<size_t>(s)] = Eigen::Vector3d(f.x(), f.y(), Cross2(r, f));
-  }
-  return w;
-}
 
 void CheckFrame(const WrenchFrame& frame) {
   if (!std::isfinite(frame.length) || !(frame.length > 0.0) || !frame.origin.allFinite()) {
@@ -45,6 +35,17 @@ int UniformIndex(std::mt19937_64& rng, int n) {
 }
 
 }  // namespace
+
+std::array<Eigen::Vector3d, 2> PrimitiveWrenches(const Contact& c, double phi, const WrenchFrame& frame) {
+  std::array<Eigen::Vector3d, 2> w;
+  const Eigen::Vector2d r = (c.p - frame.origin) / frame.length;
+  for (int s = 0; s < 2; ++s) {
+    const double a = c.theta + (s == 0 ? -phi : phi);
+    const Eigen::Vector2d f(std::cos(a), std::sin(a));
+    w[static_cast<size_t>(s)] = Eigen::Vector3d(f.x(), f.y(), Cross2(r, f));
+  }
+  return w;
+}
 
 WrenchFrame ObjectWrenchFrame(const Object& object) {
   // Area, centroid and polar moment of the polygon by the shoelace sums.

@@ -1,9 +1,7 @@
 #include "trigrasp/sim/validation.hpp"
 
-#include "trigrasp/planner/partition.hpp"
 #include "trigrasp/sim/statistics.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <random>
 
@@ -61,19 +59,27 @@ ArmSummary Summarise(const std::vector<ValidationTrial>& trials) {
   return a;
 }
 
-ValidationResult RunValidation(const Engine& engine, const SimObject& object, const ValidationConfig& config,
-                               const RunControl& control) {
+ValidationResult RunValidation(const Engine& engine, const SimObject& object, const Plan& plan,
+                               const ValidationConfig& config, const RunControl& control) {
   FrictionHalfAngle(config.mu);
   CheckParams(config.params);
   if (config.trials < 1) throw InputError("--trials must be >= 1, got " + std::to_string(config.trials));
+  if (plan.mu != config.mu) {
+    throw InputError("validate: the plan was made at mu " + std::to_string(plan.mu) + ", the run is at mu " +
+                     std::to_string(config.mu));
+  }
+  const int n = object.object.size();
+  for (const Grasp& g : plan.grasps) {
+    for (const CyclicInterval* r : {&g.I, &g.J, &g.K}) {
+      if (r->first < 0 || r->first >= n || r->count < 1 || r->count > n) {
+        throw InputError("validate: the plan's regions do not belong to this " + std::to_string(n) + "-point object");
+      }
+    }
+  }
   ResolveThreads(config.threads);
   ValidationResult result;
-  const auto t0 = std::chrono::steady_clock::now();
-  const Partition partition = ComputePartition(object.object, config.mu);
-  const std::vector<Grasp> grasps = FindIndependentRegions(object.object, config.mu, partition);
-  result.plan_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const Grasp* best = nullptr;
-  for (const auto& g : grasps) {
+  for (const auto& g : plan.grasps) {
     if (g.verified) {
       best = &g;
       break;

@@ -1,5 +1,7 @@
 #include "trigrasp/experiment/matrix.hpp"
 
+#include "trigrasp/planner/region_planner.hpp"
+
 #include "trigrasp/planner/partition.hpp"
 #include "trigrasp/sim/statistics.hpp"
 
@@ -104,12 +106,16 @@ std::uint64_t CellTrialSeed(std::uint64_t run_seed, const CellLabels& labels, in
 ObjectPlan PlanObject(const ExperimentSpec& spec, int object, double mu) {
   const Object& o = spec.objects[static_cast<size_t>(object)].object;
   ObjectPlan plan;
-  const Partition partition = ComputePartition(o, mu);
-  RegionOptions options;
+  PlannerOptions options;
   options.max_grasps = spec.max_grasps;
   options.max_cells = spec.max_cells;
-  plan.grasps = FindIndependentRegions(o, mu, partition, options);
-  for (const Grasp& g : plan.grasps) plan.grasp_cells.push_back(partition.cells.at(static_cast<size_t>(g.cell_index)));
+  options.min_quality = spec.min_quality;
+  Plan planned = MakeRegionPlanner(spec.planner)->Run(o, mu, options);
+  plan.grasps = std::move(planned.grasps);
+  for (const Grasp& g : plan.grasps) {
+    plan.grasp_cells.push_back(g.cell_index >= 0 ? planned.partition->cells.at(static_cast<size_t>(g.cell_index))
+                                                 : trigrasp::Cell{});
+  }
   if (std::find(spec.methods.begin(), spec.methods.end(), Method::kBestQuality) != spec.methods.end()) {
     plan.best = FindBestQualityGrasp(o, mu);
     plan.best_computed = true;

@@ -85,7 +85,7 @@ std::string Fingerprint(const ExperimentSpec& spec, const TrialBackend& backend,
   f["seed"] = spec.seed;
   f["trials"] = spec.trials;
   f["protocol"] = ProtocolJson(spec.protocol);
-  f["planner"] = {spec.max_grasps, spec.max_cells, spec.random_fc_draws};
+  f["planner"] = {spec.max_grasps, spec.max_cells, spec.random_fc_draws, spec.planner, spec.min_quality};
   f["object"] = Hex(Fnv1a64(FormatObjectCsv(spec.objects[static_cast<size_t>(c.object)].object)));
   f["cell"] = CellId(spec, c);
   return "# fingerprint=" + Hex(Fnv1a64(f.dump())) + "\n";
@@ -134,7 +134,8 @@ json ExperimentJson(const ExperimentSpec& spec, const TrialBackend& backend, con
   for (const auto& e : backend.engines) engines.push_back({{"name", e[0]}, {"version", e[1]}});
   j["engines"] = engines;
   j["protocol"] = ProtocolJson(spec.protocol);
-  j["planner"] = {{"max_grasps", spec.max_grasps}, {"max_cells", spec.max_cells},
+  j["planner"] = {{"method", spec.planner}, {"min_quality", spec.min_quality},
+                  {"max_grasps", spec.max_grasps}, {"max_cells", spec.max_cells},
                   {"random_fc_draws", spec.random_fc_draws},
                   {"quality", "Ferrari-Canny largest ball, unit primitive forces, torque / radius of gyration"}};
   j["report"] = {{"plot_magnitude", spec.plot_magnitude}, {"plot_error", spec.plot_error}};
@@ -165,9 +166,11 @@ json PlanningJson(const ExperimentSpec& spec, const std::vector<std::vector<Obje
         const Grasp& g = p.grasps[r];
         json jg;
         jg["rank"] = r + 1;
-        jg["cell_i"] = CellRun(p.grasp_cells[r].i, n);
-        jg["cell_j"] = CellRun(p.grasp_cells[r].j, n);
-        jg["cell_c"] = g.cell_c;
+        if (g.cell_index >= 0) {  // the paper's planner grows grasps from T_pn cells
+          jg["cell_i"] = CellRun(p.grasp_cells[r].i, n);
+          jg["cell_j"] = CellRun(p.grasp_cells[r].j, n);
+          jg["cell_c"] = g.cell_c;
+        }
         jg["I"] = FormatInterval(g.I, n);
         jg["J"] = FormatInterval(g.J, n);
         jg["K"] = FormatInterval(g.K, n);

@@ -1,5 +1,7 @@
 #include "trigrasp/experiment/spec.hpp"
 
+#include "trigrasp/planner/region_planner.hpp"
+
 #include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/sim/engines.hpp"
 
@@ -303,7 +305,22 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& source, con
 
   if (const toml::node* n = root.get("planner")) {
     const toml::table& t = r.Table(*n, "planner");
-    r.OnlyKeys(t, "planner", {"max_grasps", "max_cells", "random_fc_draws"});
+    r.OnlyKeys(t, "planner", {"method", "min_quality", "max_grasps", "max_cells", "random_fc_draws"});
+    if (const toml::node* v = t.get("method")) {
+      const std::string m = r.String(*v, "planner.method");
+      const std::vector<std::string> known = RegionPlannerNames();
+      if (std::find(known.begin(), known.end(), m) == known.end()) {
+        r.Fail(v->source(), "planner.method", "unknown planner '" + m + "' (known: optimal, paper)");
+      }
+      spec.planner = m;
+    }
+    if (const toml::node* v = t.get("min_quality")) {
+      const double q = r.Number(*v, "planner.min_quality");
+      if (!std::isfinite(q) || !(q >= 0.0) || q > 1.0) {
+        r.Fail(v->source(), "planner.min_quality", "must be in [0, 1], got " + std::to_string(q));
+      }
+      spec.min_quality = q;
+    }
     auto positive = [&](const char* key, int& out) {
       if (const toml::node* v = t.get(key)) {
         const std::int64_t x = r.Integer(*v, std::string("planner.") + key);

@@ -75,6 +75,14 @@ class FcEvaluator {
  public:
   /// Throws InputError for bad mu.
   FcEvaluator(const Object& object, double mu);
+  /// The same test on given wrenches: wrenches[i] = {w_r, w_l} of sample i,
+  /// theta[i] its normal angle. The pre-test (1) rejects when the normal
+  /// angles leave a gap above @p gap_limit: pi + 2 phi is right for the
+  /// primitive wrenches of friction half-angle phi; +infinity disables it
+  /// (for wrenches that are not primitive, such as shifted ones). Throws
+  /// InputError when the sizes differ or a value is not finite.
+  FcEvaluator(const std::vector<std::array<Eigen::Vector3d, 2>>& wrenches, const std::vector<double>& theta,
+              double gap_limit);
   /// Whether samples i, j, k (0-based, any order) are force closure. Two
   /// equal indices are a two-contact grasp and still tested as such.
   bool operator()(int i, int j, int k) const;
@@ -97,6 +105,42 @@ class FcEvaluator {
   std::vector<Sample> samples_;
   double gap_limit_ = 0.0;  // pi + 2 phi
 };
+
+/// A closed interval of reals [lo, hi].
+struct RealInterval {
+  double lo = 0.0;  ///< Lower end.
+  double hi = 0.0;  ///< Upper end.
+};
+
+/// Coordinate intervals that enclose, over a set of samples of one
+/// evaluator, the primitive wrenches w_r and w_l, their apex normal
+/// w_r x w_l and their difference w_l - w_r: the bounds CertifyBox works
+/// with, public for callers that keep the enclosures of many runs.
+struct WrenchEnclosure {
+  std::array<RealInterval, 3> wr{};    ///< Right primitive wrench.
+  std::array<RealInterval, 3> wl{};    ///< Left primitive wrench.
+  std::array<RealInterval, 3> apex{};  ///< w_r x w_l.
+  std::array<RealInterval, 3> diff{};  ///< w_l - w_r.
+};
+
+/// The enclosure of one sample (degenerate intervals).
+WrenchEnclosure EncloseSample(const FcEvaluator& fc, int i);
+/// The smallest enclosure of the union of two.
+WrenchEnclosure Hull(const WrenchEnclosure& a, const WrenchEnclosure& b);
+/// An enclosure of the shifted wrenches w - v of the same samples: w_r and
+/// w_l move by -v exactly, and (w_r - v) x (w_l - v) = w_r x w_l + (w_l -
+/// w_r) x v is bounded from the apex and difference intervals.
+WrenchEnclosure ShiftEnclosure(const WrenchEnclosure& e, const Eigen::Vector3d& v);
+
+/// What interval bounds say about every triple of a box.
+enum class BoxVerdict {
+  kAllPass,   ///< Every triple passes the evaluator's Reference() (hence operator()).
+  kNonePass,  ///< No triple does.
+  kUnsure,    ///< The bounds cannot tell.
+};
+
+/// The 15 planes of CertifyBox over the boxes of three enclosures.
+BoxVerdict BoundTriple(const WrenchEnclosure& a, const WrenchEnclosure& b, const WrenchEnclosure& c);
 
 /// What CertifyBox found.
 struct BoxCertificate {

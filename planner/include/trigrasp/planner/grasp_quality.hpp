@@ -32,6 +32,10 @@ struct WrenchFrame {
 /// The quality is then invariant under rigid motion and uniform scaling.
 WrenchFrame ObjectWrenchFrame(const Object& object);
 
+/// The unit primitive wrenches {w_r, w_l} of a contact (eqs. 2-3: forces at
+/// theta - phi and theta + phi) in @p frame.
+std::array<Eigen::Vector3d, 2> PrimitiveWrenches(const Contact& contact, double phi, const WrenchFrame& frame);
+
 /// Ferrari-Canny quality: the distance from the origin to the boundary of
 /// the convex hull of the six primitive wrenches (eqs. 2-3 of the paper:
 /// forces at theta -+ phi, unit length) in @p frame; 0 when the origin is not

@@ -40,6 +40,16 @@ class GraspPredicate {
   /// evaluator in turn (exact; stops at the first that fails).
   BoxCertificate Certify(const CyclicInterval& I, const CyclicInterval& J, const CyclicInterval& K) const;
   int size() const { return n_; }
+  /// The plain force-closure evaluator.
+  const FcEvaluator& plain() const { return evaluators_.front(); }
+  /// The vertices v of P_Q (empty without a margin): evaluator 1 + m tests
+  /// the plain evaluator's wrenches shifted by -shifts()[m], in
+  /// ObjectWrenchFrame coordinates. The plain evaluator's frame differs, so
+  /// shifted() returns the evaluator whose wrenches the shift applies to.
+  const std::vector<Eigen::Vector3d>& shifts() const { return shifts_; }
+  /// The unshifted wrenches of the margin tests (ObjectWrenchFrame); only
+  /// when shifts() is not empty.
+  const FcEvaluator& framed() const { return framed_.front(); }
   double mu() const { return mu_; }
   double min_quality() const { return min_quality_; }
 
@@ -48,6 +58,8 @@ class GraspPredicate {
   double mu_ = 0.0;
   double min_quality_ = 0.0;
   std::vector<FcEvaluator> evaluators_;  // [0]: plain force closure; then one per vertex
+  std::vector<FcEvaluator> framed_;      // the margin's unshifted wrenches (empty without a margin)
+  std::vector<Eigen::Vector3d> shifts_;  // the vertices of P_Q
 };
 
 }  // namespace trigrasp

@@ -6,6 +6,7 @@
 
 #include "trigrasp/planner/independent_regions.hpp"
 #include "trigrasp/planner/object.hpp"
+#include "trigrasp/planner/region_planner.hpp"
 #include "trigrasp/sim/engine.hpp"
 #include "trigrasp/sim/geometry.hpp"
 #include "trigrasp/sim/parallel.hpp"
@@ -38,7 +39,7 @@ RegionArc MakeRegionArc(const SimObject& object, const CyclicInterval& samples);
 
 /// Settings of a validation run.
 struct ValidationConfig {
-  double mu = 0.5;               ///< Friction coefficient.
+  double mu = 0.5;               ///< Friction coefficient (the plan's).
   long long trials = 200;        ///< Trials in each arm (regions, baseline).
   std::uint64_t seed = 1;        ///< Run seed.
   int threads = 0;               ///< 0: all cores.
@@ -73,11 +74,11 @@ struct ArmSummary {
 
 ArmSummary Summarise(const std::vector<ValidationTrial>& trials);
 
-/// Result of a validation run. found is false when the planner returned
-/// no verified grasp (then nothing was simulated).
+/// Result of a validation run. found is false when the plan has no
+/// verified grasp (then nothing was simulated).
 struct ValidationResult {
   bool found = false;                   ///< A verified grasp exists.
-  Grasp grasp;                          ///< The best verified grasp.
+  Grasp grasp;                          ///< The plan's best verified grasp.
   std::array<RegionArc, 3> arcs{};      ///< Arcs of I, J, K.
   double baseline_spread = 0.0;         ///< Half-width h of the baseline perturbation (engine units).
   std::vector<ValidationTrial> regions; ///< Finished region trials, by index.
@@ -85,16 +86,17 @@ struct ValidationResult {
   ArmSummary regions_summary;           ///< Counts of the region arm.
   ArmSummary baseline_summary;          ///< Counts of the baseline arm.
   bool interrupted = false;             ///< Stopped before every trial ran.
-  double plan_seconds = 0.0;            ///< Planning wall time.
 };
 
-/// Plans (ComputePartition + FindIndependentRegions) and runs both arms.
+/// Runs both arms on the plan's best verified grasp (plan it with
+/// MakeRegionPlanner(...)->Run on object.object and config.mu).
 /// Region trials draw each contact uniformly by arc length in its region's
 /// arc; baseline trials put each contact at its arc's centre moved along the
 /// boundary by a uniform offset in [-h, h], h the mean half-length of the
 /// three arcs. Draws whose fingers would overlap are redrawn from the same
-/// trial generator. Throws InputError for bad mu, trials < 1 or bad params.
-ValidationResult RunValidation(const Engine& engine, const SimObject& object, const ValidationConfig& config,
-                               const RunControl& control = {});
+/// trial generator. Throws InputError for bad mu, a plan made at another mu
+/// or for another object size, trials < 1 or bad params.
+ValidationResult RunValidation(const Engine& engine, const SimObject& object, const Plan& plan,
+                               const ValidationConfig& config, const RunControl& control = {});
 
 }  // namespace trigrasp::sim

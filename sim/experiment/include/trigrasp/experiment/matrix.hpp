@@ -73,7 +73,7 @@ std::uint64_t CellTrialSeed(std::uint64_t run_seed, const CellLabels& labels, in
 /// What the planner gives for one object and friction coefficient.
 struct ObjectPlan {
   std::vector<Grasp> grasps;            ///< Verified independent regions, best first.
-  std::vector<trigrasp::Cell> grasp_cells;  ///< The T_pn cell each grasp grew from.
+  std::vector<trigrasp::Cell> grasp_cells;  ///< The T_pn cell each grasp grew from (empty for the optimal planner).
   std::optional<SampleGrasp> best;      ///< Ferrari-Canny best sample triple.
   bool best_computed = false;           ///< best was searched for (a method needs it).
 };

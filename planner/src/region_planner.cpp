@@ -1,0 +1,108 @@
+#include "trigrasp/planner/region_planner.hpp"
+
+#include "trigrasp/planner/margin.hpp"
+#include "trigrasp/planner/optimal_regions.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace trigrasp {
+namespace {
+
+double Seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+void CheckOptions(double mu, const PlannerOptions& o) {
+  FrictionHalfAngle(mu);
+  if (o.max_grasps < 0) throw InputError("grasps to return must be >= 0, got " + std::to_string(o.max_grasps));
+  if (!std::isfinite(o.min_quality) || !(o.min_quality >= 0.0)) {
+    std::ostringstream m;
+    m << "minimum grasp quality must be finite and >= 0, got " << o.min_quality;
+    throw InputError(m.str());
+  }
+  if (o.max_cells < 1) throw InputError("cells to grow from must be >= 1, got " + std::to_string(o.max_cells));
+}
+
+// The paper's method: T_pn, then Algorithm 2 on the cells of maximum C,
+// each result certified; with a margin, the grasps that also pass it.
+class PaperPlanner final : public RegionPlanner {
+ public:
+  std::string_view Name() const override { return "paper"; }
+  Plan Run(const Object& object, double mu, const PlannerOptions& options) const override {
+    CheckOptions(mu, options);
+    const auto t0 = std::chrono::steady_clock::now();
+    Plan plan;
+    plan.method = "paper";
+    plan.mu = mu;
+    plan.min_quality = options.min_quality;
+    plan.partition = ComputePartition(object, mu);
+    plan.timings.partition = Seconds(t0);
+    if (options.max_grasps > 0) {
+      const auto t1 = std::chrono::steady_clock::now();
+      RegionOptions ro;
+      ro.max_cells = options.max_cells;
+      // Every certified grasp, so that a margin can still leave max_grasps.
+      ro.max_grasps = options.min_quality > 0.0 ? options.max_cells : options.max_grasps;
+      std::vector<Grasp> grasps = FindIndependentRegions(object, mu, *plan.partition, ro);
+      if (options.min_quality > 0.0) {
+        const GraspPredicate margin(object, mu, options.min_quality);
+        std::erase_if(grasps, [&](const Grasp& g) { return !margin.Certify(g.I, g.J, g.K).all_force_closure; });
+      }
+      if (static_cast<int>(grasps.size()) > options.max_grasps) grasps.resize(static_cast<size_t>(options.max_grasps));
+      plan.grasps = std::move(grasps);
+      plan.timings.regions = Seconds(t1);
+    }
+    plan.timings.total = Seconds(t0);
+    return plan;
+  }
+};
+
+// The branch and bound of optimal_regions.hpp.
+class OptimalPlanner final : public RegionPlanner {
+ public:
+  std::string_view Name() const override { return "optimal"; }
+  Plan Run(const Object& object, double mu, const PlannerOptions& options) const override {
+    CheckOptions(mu, options);
+    const auto t0 = std::chrono::steady_clock::now();
+    Plan plan;
+    plan.method = "optimal";
+    plan.mu = mu;
+    plan.min_quality = options.min_quality;
+    if (options.with_partition || options.max_grasps == 0) {
+      plan.partition = ComputePartition(object, mu);
+      plan.timings.partition = Seconds(t0);
+    }
+    if (options.max_grasps > 0) {
+      const auto t1 = std::chrono::steady_clock::now();
+      const GraspPredicate predicate(object, mu, options.min_quality);
+      OptimalRegionOptions oo;
+      oo.max_grasps = options.max_grasps;
+      oo.node_budget = options.node_budget;
+      OptimalRegions found = FindOptimalRegions(predicate, oo);
+      plan.grasps = std::move(found.grasps);
+      plan.upper_bound = found.upper_bound;
+      plan.nodes = found.nodes;
+      plan.timings.regions = Seconds(t1);
+    }
+    plan.timings.total = Seconds(t0);
+    return plan;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<RegionPlanner> MakeRegionPlanner(std::string_view method) {
+  if (method == "optimal") return std::make_unique<OptimalPlanner>();
+  if (method == "paper") return std::make_unique<PaperPlanner>();
+  throw InputError("unknown planning method '" + std::string(method) + "' (known: optimal, paper)");
+}
+
+std::vector<std::string> RegionPlannerNames() { return {"optimal", "paper"}; }
+
+bool GraspsOverlap(const Grasp& a, const Grasp& b, int n) {
+  return RegionsOverlap({a.I, a.J, a.K}, {b.I, b.J, b.K}, n);
+}
+
+}  // namespace trigrasp

@@ -1,0 +1,155 @@
+// The planner interface: both planners through MakeRegionPlanner, the paper's
+// Example 1 through it, the optimal planner's grasps certified and
+// different, the margin's guarantee, and the budget's gap.
+#include "trigrasp/planner/region_planner.hpp"
+
+#include "support/test_objects.hpp"
+#include "trigrasp/planner/force_closure.hpp"
+#include "trigrasp/planner/grasp_quality.hpp"
+#include "trigrasp/planner/margin.hpp"
+#include "trigrasp/planner/optimal_regions.hpp"
+#include "trigrasp/planner/shapes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <regex>
+
+namespace trigrasp {
+namespace {
+
+using testing::MakeWobblyStar;
+
+CyclicInterval Iv(int a, int b, int n) { return {a - 1, Wrap(b - a, n) + 1}; }
+
+// Every triple of the grasp passes the predicate (exhaustive).
+bool AllTriplesPass(const GraspPredicate& pred, const Grasp& g) {
+  const int n = pred.size();
+  for (int a = 0; a < g.I.count; ++a)
+    for (int b = 0; b < g.J.count; ++b)
+      for (int c = 0; c < g.K.count; ++c)
+        if (!pred(g.I.at(a, n), g.J.at(b, n), g.K.at(c, n))) return false;
+  return true;
+}
+
+TEST(RegionPlanner, UnknownMethodIsNamed) {
+  try {
+    MakeRegionPlanner("greedy");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_TRUE(std::regex_search(e.what(), std::regex("unknown planning method 'greedy' \\(known: optimal, paper\\)")));
+  }
+  EXPECT_EQ(RegionPlannerNames().front(), "optimal");
+}
+
+TEST(RegionPlanner, PaperPlannerGivesExample1) {
+  const Object e = MakeEllipse(40, 1, 3);
+  const Plan plan = MakeRegionPlanner("paper")->Run(e, 0.3, PlannerOptions{});
+  ASSERT_TRUE(plan.partition.has_value());
+  ASSERT_FALSE(plan.grasps.empty());
+  EXPECT_EQ(plan.grasps[0].I, Iv(24, 29, 40));
+  EXPECT_EQ(plan.grasps[0].J, Iv(13, 18, 40));
+  EXPECT_EQ(plan.grasps[0].K, Iv(39, 3, 40));
+}
+
+TEST(RegionPlanner, ZeroGraspsStopsAfterThePartition) {
+  const Object e = MakeEllipse(40, 1, 3);
+  PlannerOptions o;
+  o.max_grasps = 0;
+  for (const std::string& m : RegionPlannerNames()) {
+    const Plan plan = MakeRegionPlanner(m)->Run(e, 0.3, o);
+    EXPECT_TRUE(plan.partition.has_value()) << m;
+    EXPECT_TRUE(plan.grasps.empty()) << m;
+  }
+}
+
+TEST(RegionPlanner, OptimalGraspsAreCertifiedDifferentAndAtLeastThePapers) {
+  for (const Object& o : {MakeEllipse(40, 1, 3), MakeWobblyStar(90, 5)}) {
+    for (double mu : {0.3, 0.6}) {
+      SCOPED_TRACE(o.name + " mu " + std::to_string(mu));
+      const Plan optimal = MakeRegionPlanner("optimal")->Run(o, mu, PlannerOptions{});
+      const Plan paper = MakeRegionPlanner("paper")->Run(o, mu, PlannerOptions{});
+      ASSERT_FALSE(optimal.grasps.empty());
+      EXPECT_EQ(optimal.upper_bound, optimal.grasps[0].min_region);  // proven: no budget limit hit
+      const GraspPredicate pred(o, mu);
+      for (size_t a = 0; a < optimal.grasps.size(); ++a) {
+        const Grasp& g = optimal.grasps[a];
+        EXPECT_TRUE(g.verified);
+        EXPECT_TRUE(AllTriplesPass(pred, g));
+        EXPECT_FALSE(g.I.contains(g.J.first, o.size()) || g.J.contains(g.I.first, o.size()));
+        for (size_t b = 0; b < a; ++b) EXPECT_FALSE(GraspsOverlap(optimal.grasps[a], optimal.grasps[b], o.size()));
+        if (a > 0) EXPECT_LE(g.min_region, optimal.grasps[a - 1].min_region);
+      }
+      // The paper's grasps are candidates of the optimal search.
+      if (!paper.grasps.empty()) EXPECT_GE(optimal.grasps[0].min_region, paper.grasps[0].min_region);
+    }
+  }
+}
+
+TEST(RegionPlanner, MarginIsGuaranteedAndNearlyTight) {
+  const Object o = MakeWobblyStar(80, 9);
+  const double mu = 0.5, q = 0.05;
+  const GraspPredicate pred(o, mu, q);
+  const WrenchFrame frame = ObjectWrenchFrame(o);
+  std::mt19937_64 rng(4);
+  std::uniform_int_distribution<int> pick(0, o.size() - 1);
+  int passed = 0, strong = 0;
+  for (int t = 0; t < 20000; ++t) {
+    const int i = pick(rng), j = pick(rng), k = pick(rng);
+    if (i == j || j == k || i == k) continue;
+    const double quality = FerrariCannyQuality({SampleContact(o, i), SampleContact(o, j), SampleContact(o, k)}, mu, frame);
+    if (pred(i, j, k)) {
+      ++passed;
+      EXPECT_GE(quality, q - 1e-12) << i << " " << j << " " << k;
+    }
+    if (quality >= q / kIcosahedronInradius * (1 + 1e-9)) {
+      ++strong;
+      EXPECT_TRUE(pred(i, j, k)) << i << " " << j << " " << k << " quality " << quality;
+    }
+  }
+  EXPECT_GT(passed, 100);
+  EXPECT_GT(strong, 100);
+  // A plan with the margin: every triple of every grasp passes it.
+  PlannerOptions options;
+  options.min_quality = q;
+  const Plan plan = MakeRegionPlanner("optimal")->Run(o, mu, options);
+  ASSERT_FALSE(plan.grasps.empty());
+  for (const Grasp& g : plan.grasps) EXPECT_TRUE(AllTriplesPass(pred, g));
+  // The margin only shrinks the regions.
+  const Plan plain = MakeRegionPlanner("optimal")->Run(o, mu, PlannerOptions{});
+  EXPECT_LE(plan.grasps[0].min_region, plain.grasps[0].min_region);
+}
+
+TEST(RegionPlanner, ABudgetGivesACertifiedGraspAndItsGap) {
+  const Object o = MakeWobblyStar(120, 3);
+  PlannerOptions tight;
+  tight.max_grasps = 1;
+  tight.node_budget = 300;
+  const Plan limited = MakeRegionPlanner("optimal")->Run(o, 0.5, tight);
+  PlannerOptions free;
+  free.max_grasps = 1;
+  free.node_budget = 0;
+  const Plan exact = MakeRegionPlanner("optimal")->Run(o, 0.5, free);
+  ASSERT_FALSE(exact.grasps.empty());
+  EXPECT_EQ(exact.upper_bound, exact.grasps[0].min_region);
+  // The bound is proven, so it holds the optimum.
+  EXPECT_GE(limited.upper_bound, exact.grasps[0].min_region);
+  if (!limited.grasps.empty()) {
+    EXPECT_TRUE(limited.grasps[0].verified);
+    EXPECT_LE(limited.grasps[0].min_region, exact.grasps[0].min_region);
+  }
+}
+
+TEST(RegionPlanner, RegionsOverlapUpToAPermutation) {
+  const int n = 30;
+  const std::array<CyclicInterval, 3> a = {Iv(1, 5, n), Iv(10, 14, n), Iv(20, 24, n)};
+  const std::array<CyclicInterval, 3> rotated = {Iv(21, 22, n), Iv(3, 4, n), Iv(12, 13, n)};
+  const std::array<CyclicInterval, 3> apart = {Iv(6, 9, n), Iv(10, 14, n), Iv(20, 24, n)};
+  const std::array<CyclicInterval, 3> wrap = {Iv(29, 2, n), Iv(11, 11, n), Iv(24, 25, n)};
+  EXPECT_TRUE(RegionsOverlap(a, rotated, n));
+  EXPECT_FALSE(RegionsOverlap(a, apart, n));
+  EXPECT_TRUE(RegionsOverlap(a, wrap, n));
+}
+
+}  // namespace
+}  // namespace trigrasp
