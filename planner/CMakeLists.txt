@@ -14,6 +14,7 @@ add_library(trigrasp_planner
   src/grasp_quality.cpp
   src/generators.cpp
   src/partition_quality.cpp
+  src/region_oracle.cpp
 )
 add_library(trigrasp::planner ALIAS trigrasp_planner)
 target_include_directories(trigrasp_planner PUBLIC include)

@@ -13,6 +13,7 @@ trigrasp_add_test(test_force_closure)
 trigrasp_add_test(test_partition)
 trigrasp_add_test(test_generators)
 trigrasp_add_test(test_partition_quality)
+trigrasp_add_test(test_region_oracle)
 # Silhouette import: reads the MPEG-7 PNGs beside the checkout when present.
 find_package(ZLIB REQUIRED)
 trigrasp_add_test(test_silhouette)
