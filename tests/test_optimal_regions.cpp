@@ -1,0 +1,281 @@
+// The "optimal" planner (region_planner.hpp) against the brute-force oracle
+// (region_oracle.hpp) on the sample-level predicate (margin.hpp): on every
+// scenario object and every MPEG-7 silhouette, at several mu and margins;
+// and the optimum's invariance under motion, scaling, a cyclic shift and a
+// reversal of the point order, and its monotonicity in mu and Q.
+
+#include "trigrasp/planner/region_planner.hpp"
+
+#include "support/test_objects.hpp"
+#include "trigrasp/planner/margin.hpp"
+#include "trigrasp/planner/object_io.hpp"
+#include "trigrasp/planner/region_oracle.hpp"
+#include "trigrasp/silhouette/silhouette.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace trigrasp {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kObjects = std::string(TRIGRASP_SOURCE_DIR) + "/scenarios/objects";
+const std::string kMpeg7 = std::string(TRIGRASP_SOURCE_DIR) + "/../shared/datasets/mpeg7";
+constexpr double kMus[] = {0.2, 0.3, 0.5, 1.0};
+// The oracle holds 4 (n + 1)^3 bytes and takes about n^3 / 6 predicate
+// calls: larger objects are tested at every second point.
+constexpr int kMaxOracleSize = 250;
+constexpr int kSilhouettePoints = 200;
+
+// File stems in a folder with an extension, sorted (the test parameters).
+std::vector<std::string> Stems(const std::string& dir, const std::string& ext) {
+  std::vector<std::string> stems;
+  if (!fs::is_directory(dir)) return stems;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ext) stems.push_back(e.path().stem().string());
+  std::sort(stems.begin(), stems.end());
+  return stems;
+}
+
+Object EverySecondPoint(const Object& o) {
+  std::vector<Eigen::Vector2d> points;
+  std::vector<double> theta;
+  for (int i = 0; i < o.size(); i += 2) {
+    points.push_back(o.points[static_cast<size_t>(i)]);
+    theta.push_back(o.theta[static_cast<size_t>(i)]);
+  }
+  return MakeObject(points, theta, o.name + "/2");
+}
+
+Object LoadScenario(const std::string& stem) {
+  Object o = ReadObjectCsv(kObjects + "/" + stem + ".csv");
+  while (o.size() > kMaxOracleSize) o = EverySecondPoint(o);
+  return o;
+}
+
+Object LoadSilhouette(const std::string& stem) {
+  SilhouetteOptions options;
+  options.points = kSilhouettePoints;
+  return ImportSilhouette(kMpeg7 + "/" + stem + ".png", options);
+}
+
+RegionOptimum Oracle(const GraspPredicate& pred) {
+  return BruteForceOptimalRegions(pred.size(), [&](int i, int j, int k) { return pred(i, j, k); });
+}
+
+int Total(const Grasp& g) { return g.I.count + g.J.count + g.K.count; }
+
+std::string Describe(const Grasp& g, int n) {
+  std::ostringstream s;
+  s << "I=" << FormatInterval(g.I, n) << " J=" << FormatInterval(g.J, n) << " K=" << FormatInterval(g.K, n)
+    << " min=" << g.min_region << " total=" << Total(g);
+  return s.str();
+}
+
+std::string Describe(const RegionOptimum& opt, int n) {
+  std::ostringstream s;
+  s << "I=" << FormatInterval(opt.regions[0], n) << " J=" << FormatInterval(opt.regions[1], n)
+    << " K=" << FormatInterval(opt.regions[2], n) << " min=" << opt.min_region << " total=" << opt.total
+    << " (" << opt.boxes << " optimal boxes)";
+  return s.str();
+}
+
+// What the planner's best grasp achieved.
+struct Outcome {
+  int min_region = 0;
+  int total = 0;
+  bool proven = false;  // upper_bound == min_region
+};
+
+// Runs the optimal planner and checks it against the oracle's optimum:
+// exactly optimal when it claims a proof, never above the optimum, a sound
+// upper bound, and every grasp certified (each triple passes pred), disjoint,
+// ranked, and not overlapping an earlier one.
+Outcome ExpectPlanMatchesOracle(const Object& object, const GraspPredicate& pred, const RegionOptimum& opt,
+                                int max_grasps = 3) {
+  const int n = object.size();
+  PlannerOptions options;
+  options.max_grasps = max_grasps;
+  options.min_quality = pred.min_quality();
+  const Plan plan = MakeRegionPlanner("optimal")->Run(object, pred.mu(), options);
+  EXPECT_EQ(plan.method, "optimal");
+  EXPECT_LE(static_cast<int>(plan.grasps.size()), max_grasps);
+  EXPECT_GE(plan.upper_bound, opt.min_region) << "the plan's upper bound is below the optimum "
+                                              << Describe(opt, n);
+  Outcome out;
+  if (opt.min_region == 0) {
+    EXPECT_TRUE(plan.grasps.empty()) << "no triple passes, yet the planner returned "
+                                     << Describe(plan.grasps[0], n);
+    return out;
+  }
+  if (plan.grasps.empty()) {
+    ADD_FAILURE() << "the planner found no grasp; the oracle found " << Describe(opt, n);
+    return out;
+  }
+  const Grasp& best = plan.grasps[0];
+  out = {best.min_region, Total(best), plan.upper_bound == best.min_region};
+  EXPECT_LE(best.min_region, opt.min_region);
+  if (best.min_region == opt.min_region) {
+    EXPECT_LE(Total(best), opt.total);
+  }
+  if (out.proven) {
+    EXPECT_EQ(best.min_region, opt.min_region)
+        << "proven by the planner: " << Describe(best, n) << "; oracle: " << Describe(opt, n);
+    EXPECT_EQ(Total(best), opt.total)
+        << "proven by the planner: " << Describe(best, n) << "; oracle: " << Describe(opt, n);
+  }
+  for (size_t a = 0; a < plan.grasps.size(); ++a) {
+    const Grasp& g = plan.grasps[a];
+    SCOPED_TRACE(::testing::Message() << "grasp " << a << ": " << Describe(g, n));
+    EXPECT_TRUE(g.verified);
+    EXPECT_EQ(g.min_region, std::min({g.I.count, g.J.count, g.K.count}));
+    EXPECT_GE(g.min_region, 1);
+    std::vector<int> owners(static_cast<size_t>(n), 0);
+    for (const CyclicInterval& r : {g.I, g.J, g.K})
+      for (int t = 0; t < r.count; ++t) ++owners[static_cast<size_t>(r.at(t, n))];
+    EXPECT_LE(*std::max_element(owners.begin(), owners.end()), 1) << "regions overlap";
+    long long failing = 0;
+    for (int x = 0; x < g.I.count; ++x)
+      for (int y = 0; y < g.J.count; ++y)
+        for (int z = 0; z < g.K.count; ++z) failing += !pred(g.I.at(x, n), g.J.at(y, n), g.K.at(z, n));
+    EXPECT_EQ(failing, 0) << "triples of the grasp fail the predicate";
+    if (a > 0) {
+      const Grasp& prev = plan.grasps[a - 1];
+      EXPECT_TRUE(prev.min_region > g.min_region || (prev.min_region == g.min_region && Total(prev) >= Total(g)))
+          << "ranked after " << Describe(prev, n);
+    }
+    for (size_t b = 0; b < a; ++b)
+      EXPECT_FALSE(GraspsOverlap(plan.grasps[b], g, n)) << "overlaps grasp " << b << ": "
+                                                        << Describe(plan.grasps[b], n);
+  }
+  return out;
+}
+
+// At every mu of kMus: planner against oracle; then the optimum (the oracle's
+// and the planner's proven one) never shrinks as mu grows, since force
+// closure is monotone in mu.
+void ExpectOptimalAtEveryMu(const Object& object) {
+  int previous_oracle = 0, previous_planner = 0;
+  for (double mu : kMus) {
+    SCOPED_TRACE(::testing::Message() << object.name << " (N = " << object.size() << ") mu = " << mu);
+    const GraspPredicate pred(object, mu);
+    const RegionOptimum opt = Oracle(pred);
+    const Outcome out = ExpectPlanMatchesOracle(object, pred, opt);
+    EXPECT_GE(opt.min_region, previous_oracle) << "the optimum shrank as mu grew";
+    previous_oracle = opt.min_region;
+    if (out.proven) {
+      EXPECT_GE(out.min_region, previous_planner) << "the planner's optimum shrank as mu grew";
+      previous_planner = out.min_region;
+    }
+  }
+}
+
+// Under a rigid motion, a uniform scaling, a cyclic shift and a reversal of
+// the point order the optimum (shortest region, total, number of optimal
+// boxes) is the same, for the oracle and for the planner.
+void ExpectInvariantOptimum(const Object& object, double mu) {
+  const GraspPredicate pred(object, mu);
+  const RegionOptimum opt = Oracle(pred);
+  struct Variant {
+    const char* what;
+    Object object;
+  };
+  const Variant variants[] = {
+      {"rotated and moved", testing::Transformed(object, 0.7, 1.0, {5, -2})},
+      {"scaled", testing::Transformed(object, 0.0, 13.0, {0, 0})},
+      {"shifted", testing::Shifted(object, 17)},
+      {"reversed", testing::Reversed(object)},
+  };
+  for (const Variant& v : variants) {
+    SCOPED_TRACE(::testing::Message() << object.name << " (N = " << object.size() << ") mu = " << mu << ", "
+                                      << v.what);
+    const GraspPredicate moved(v.object, mu);
+    const RegionOptimum other = Oracle(moved);
+    EXPECT_EQ(other.min_region, opt.min_region);
+    EXPECT_EQ(other.total, opt.total);
+    EXPECT_EQ(other.boxes, opt.boxes);
+    ExpectPlanMatchesOracle(v.object, moved, opt);
+  }
+}
+
+std::string ParamName(const ::testing::TestParamInfo<std::string>& info) {
+  std::string name = info.param;
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return name;
+}
+
+class ScenarioObject : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ScenarioObject, PlannerMatchesTheOracleAtEveryMu) { ExpectOptimalAtEveryMu(LoadScenario(GetParam())); }
+
+TEST_P(ScenarioObject, OptimumIsInvariantUnderMotionScalingShiftAndReversal) {
+  ExpectInvariantOptimum(LoadScenario(GetParam()), 0.5);
+}
+
+INSTANTIATE_TEST_SUITE_P(OptimalRegions, ScenarioObject, ::testing::ValuesIn(Stems(kObjects, ".csv")), ParamName);
+
+// With the data set absent the suite has one case, which skips.
+std::vector<std::string> SilhouetteStems() {
+  std::vector<std::string> stems = Stems(kMpeg7, ".png");
+  if (stems.empty()) stems.push_back("absent");
+  return stems;
+}
+
+class Silhouette : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(Silhouette, PlannerMatchesTheOracleAtEveryMu) {
+  if (!fs::is_directory(kMpeg7)) GTEST_SKIP() << "no MPEG-7 silhouettes at " << kMpeg7;
+  ExpectOptimalAtEveryMu(LoadSilhouette(GetParam()));
+}
+
+TEST_P(Silhouette, OptimumIsInvariantUnderMotionScalingShiftAndReversal) {
+  if (!fs::is_directory(kMpeg7)) GTEST_SKIP() << "no MPEG-7 silhouettes at " << kMpeg7;
+  ExpectInvariantOptimum(LoadSilhouette(GetParam()), 0.5);
+}
+
+INSTANTIATE_TEST_SUITE_P(OptimalRegions, Silhouette, ::testing::ValuesIn(SilhouetteStems()), ParamName);
+
+// With a margin Q the planner matches the oracle on the margin predicate, and
+// the optimum never grows with Q (a triple that keeps the icosahedron of
+// inradius Q inside its wrench hull keeps every smaller one inside).
+TEST(OptimalRegions, PlannerMatchesTheOracleWithAMargin) {
+  for (const char* stem : {"ellipse40", "oval150", "kidney180"}) {
+    const Object object = LoadScenario(stem);
+    for (double mu : {0.5, 1.0}) {
+      int previous = object.size();
+      for (double q : {0.0, 0.02, 0.05}) {
+        SCOPED_TRACE(::testing::Message() << stem << " mu = " << mu << " Q = " << q);
+        const GraspPredicate pred(object, mu, q);
+        const RegionOptimum opt = Oracle(pred);
+        ExpectPlanMatchesOracle(object, pred, opt);
+        EXPECT_LE(opt.min_region, previous) << "the optimum grew with the margin";
+        previous = opt.min_region;
+      }
+    }
+  }
+}
+
+// One grasp asked for: the same best grasp as with several.
+TEST(OptimalRegions, OneGraspIsTheBestOfSeveral) {
+  for (const char* stem : {"ellipse40", "kidney180"}) {
+    SCOPED_TRACE(stem);
+    const Object object = LoadScenario(stem);
+    const GraspPredicate pred(object, 0.3);
+    const RegionOptimum opt = Oracle(pred);
+    const Outcome one = ExpectPlanMatchesOracle(object, pred, opt, 1);
+    const Outcome several = ExpectPlanMatchesOracle(object, pred, opt, 5);
+    EXPECT_EQ(one.min_region, several.min_region);
+    EXPECT_EQ(one.total, several.total);
+  }
+}
+
+}  // namespace
+}  // namespace trigrasp
