@@ -170,7 +170,7 @@ TEST(RegionOracle, MatchesNaiveOnRandomSymmetricPredicates) {
 
 TEST(RegionOracle, MatchesNaiveOnSpreadPredicates) {
   int large = 0;
-  for (int n = 6; n <= 12; ++n)
+  for (int n = 6; n <= 16; ++n)
     for (int gap = 1; gap <= n / 3; ++gap)
       for (double flip : {0.0, 0.02, 0.08})
         for (std::uint64_t seed = 1; seed <= 2; ++seed) {
@@ -182,12 +182,14 @@ TEST(RegionOracle, MatchesNaiveOnSpreadPredicates) {
   EXPECT_GT(large, 10);
 }
 
-TEST(RegionOracle, MatchesNaiveOnASmallEllipse) {
-  const Object e = MakeEllipse(12, 1, 2);
-  for (double mu : {0.2, 0.5, 1.0}) {
-    SCOPED_TRACE(mu);
-    const FcEvaluator fc(e, mu);
-    ExpectMatchesNaive(12, [&](int i, int j, int k) { return fc(i, j, k); });
+TEST(RegionOracle, MatchesNaiveOnSmallEllipses) {
+  for (int n : {12, 16}) {
+    const Object e = MakeEllipse(n, 1, 2);
+    for (double mu : {0.2, 0.5, 1.0}) {
+      SCOPED_TRACE(::testing::Message() << "n=" << n << " mu=" << mu);
+      const FcEvaluator fc(e, mu);
+      ExpectMatchesNaive(n, [&](int i, int j, int k) { return fc(i, j, k); });
+    }
   }
 }
 
