@@ -115,11 +115,12 @@ TEST(Margin, CertifyAgreesWithEveryTriple) {
   int proven = 0, refuted = 0;
   for (double q : {0.0, 0.02, 0.05}) {
     const GraspPredicate pred(o, 0.6, q);
-    std::uniform_int_distribution<int> first(0, n - 1), count(1, 7);
+    std::uniform_int_distribution<int> first(0, n - 1), count(1, 7), gap(8, 25);
     for (int draw = 0; draw < 300; ++draw) {
-      // Three disjoint runs at random places, so that some boxes pass.
-      const int a = first(rng);
-      const CyclicInterval I{a, count(rng)}, J{Wrap(a + 20, n), count(rng)}, K{Wrap(a + 40, n), count(rng)};
+      // Three disjoint runs at random places (runs of at most 7, starts at
+      // least 8 apart and at most 50 past the first one).
+      const int a = first(rng), b = a + gap(rng), c = b + gap(rng);
+      const CyclicInterval I{a, count(rng)}, J{Wrap(b, n), count(rng)}, K{Wrap(c, n), count(rng)};
       bool all = true;
       for (int x = 0; x < I.count && all; ++x)
         for (int y = 0; y < J.count && all; ++y)

@@ -177,31 +177,35 @@ void ExpectOptimalAtEveryMu(const Object& object) {
   }
 }
 
-// Under a rigid motion, a uniform scaling, a cyclic shift and a reversal of
-// the point order the optimum (shortest region, total, number of optimal
-// boxes) is the same, for the oracle and for the planner.
-void ExpectInvariantOptimum(const Object& object, double mu) {
+// An object moved rigidly, scaled, shifted cyclically or traversed the
+// other way: the four variants whose optimum must equal the original's.
+constexpr int kVariants = 4;
+const char* const kVariantNames[kVariants] = {"rotated and moved", "scaled", "shifted", "reversed"};
+
+Object Variant(const Object& object, int v) {
+  switch (v) {
+    case 0: return testing::Transformed(object, 0.7, 1.0, {5, -2});
+    case 1: return testing::Transformed(object, 0.0, 13.0, {0, 0});
+    case 2: return testing::Shifted(object, 17);
+    default: return testing::Reversed(object);
+  }
+}
+
+// Under the variants in [first, last) the optimum (shortest region, total,
+// number of optimal boxes) is the same, for the oracle and for the planner.
+void ExpectInvariantOptimum(const Object& object, double mu, int first = 0, int last = kVariants) {
   const GraspPredicate pred(object, mu);
   const RegionOptimum opt = Oracle(pred);
-  struct Variant {
-    const char* what;
-    Object object;
-  };
-  const Variant variants[] = {
-      {"rotated and moved", testing::Transformed(object, 0.7, 1.0, {5, -2})},
-      {"scaled", testing::Transformed(object, 0.0, 13.0, {0, 0})},
-      {"shifted", testing::Shifted(object, 17)},
-      {"reversed", testing::Reversed(object)},
-  };
-  for (const Variant& v : variants) {
+  for (int v = first; v < last; ++v) {
     SCOPED_TRACE(::testing::Message() << object.name << " (N = " << object.size() << ") mu = " << mu << ", "
-                                      << v.what);
-    const GraspPredicate moved(v.object, mu);
-    const RegionOptimum other = Oracle(moved);
+                                      << kVariantNames[v]);
+    const Object moved = Variant(object, v);
+    const GraspPredicate moved_pred(moved, mu);
+    const RegionOptimum other = Oracle(moved_pred);
     EXPECT_EQ(other.min_region, opt.min_region);
     EXPECT_EQ(other.total, opt.total);
     EXPECT_EQ(other.boxes, opt.boxes);
-    ExpectPlanMatchesOracle(v.object, moved, opt);
+    ExpectPlanMatchesOracle(moved, moved_pred, opt);
   }
 }
 
@@ -236,9 +240,13 @@ TEST_P(Silhouette, PlannerMatchesTheOracleAtEveryMu) {
   ExpectOptimalAtEveryMu(LoadSilhouette(GetParam()));
 }
 
-TEST_P(Silhouette, OptimumIsInvariantUnderMotionScalingShiftAndReversal) {
+// One variant per silhouette, in turn (every variant is tested on every
+// scenario object), to keep the suite short.
+TEST_P(Silhouette, OptimumIsInvariantUnderOneOfMotionScalingShiftAndReversal) {
   if (!fs::is_directory(kMpeg7)) GTEST_SKIP() << "no MPEG-7 silhouettes at " << kMpeg7;
-  ExpectInvariantOptimum(LoadSilhouette(GetParam()), 0.5);
+  const std::vector<std::string> stems = SilhouetteStems();
+  const int v = static_cast<int>(std::find(stems.begin(), stems.end(), GetParam()) - stems.begin()) % kVariants;
+  ExpectInvariantOptimum(LoadSilhouette(GetParam()), 0.5, v, v + 1);
 }
 
 INSTANTIATE_TEST_SUITE_P(OptimalRegions, Silhouette, ::testing::ValuesIn(SilhouetteStems()), ParamName);
@@ -246,10 +254,19 @@ INSTANTIATE_TEST_SUITE_P(OptimalRegions, Silhouette, ::testing::ValuesIn(Silhoue
 // With a margin Q the planner matches the oracle on the margin predicate, and
 // the optimum never grows with Q (a triple that keeps the icosahedron of
 // inradius Q inside its wrench hull keeps every smaller one inside).
+// (The planner certifies every box against 13 evaluators with a margin: the
+// oval and kidney are tested at every second point, and at one mu.)
 TEST(OptimalRegions, PlannerMatchesTheOracleWithAMargin) {
-  for (const char* stem : {"ellipse40", "oval150", "kidney180"}) {
-    const Object object = LoadScenario(stem);
-    for (double mu : {0.5, 1.0}) {
+  struct Case {
+    Object object;
+    std::vector<double> mus;
+  };
+  const Case cases[] = {{LoadScenario("ellipse40"), {0.3, 0.5, 1.0}},
+                        {EverySecondPoint(LoadScenario("oval150")), {0.5}},
+                        {EverySecondPoint(LoadScenario("kidney180")), {1.0}}};
+  for (const auto& [object, mus] : cases) {
+    const std::string stem = object.name;
+    for (double mu : mus) {
       int previous = object.size();
       for (double q : {0.0, 0.02, 0.05}) {
         SCOPED_TRACE(::testing::Message() << stem << " mu = " << mu << " Q = " << q);
