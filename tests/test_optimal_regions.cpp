@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -124,6 +125,12 @@ Outcome ExpectPlanMatchesOracle(const Object& object, const GraspPredicate& pred
   EXPECT_LE(best.min_region, opt.min_region);
   if (best.min_region == opt.min_region) {
     EXPECT_LE(Total(best), opt.total);
+  }
+  if (!out.proven) {
+    // Within the node budget the planner may stop with a gap: then only the
+    // bounds above are checked; the note shows how often that happens.
+    std::cout << "note: " << object.name << " mu = " << pred.mu() << " Q = " << pred.min_quality()
+              << ": not proven (upper bound " << plan.upper_bound << ", best " << Describe(best, n) << ")\n";
   }
   if (out.proven) {
     EXPECT_EQ(best.min_region, opt.min_region)
@@ -278,6 +285,25 @@ TEST(OptimalRegions, PlannerMatchesTheOracleWithAMargin) {
       }
     }
   }
+}
+
+// Near-frictionless contacts leave single-sample regions (the optimum's
+// ties are many); a margin no triple can reach leaves none, and the planner
+// must then return no grasp.
+TEST(OptimalRegions, PlannerMatchesTheOracleAtTheExtremes) {
+  for (const char* stem : {"ellipse40", "oval150"}) {
+    const Object object = LoadScenario(stem);
+    for (double mu : {0.01, 0.05}) {
+      SCOPED_TRACE(::testing::Message() << stem << " mu = " << mu);
+      const GraspPredicate pred(object, mu);
+      ExpectPlanMatchesOracle(object, pred, Oracle(pred));
+    }
+  }
+  const Object ellipse = LoadScenario("ellipse40");
+  const GraspPredicate unreachable(ellipse, 1.0, 1.0);
+  const RegionOptimum none = Oracle(unreachable);
+  EXPECT_EQ(none.min_region, 0);
+  ExpectPlanMatchesOracle(ellipse, unreachable, none);
 }
 
 // One grasp asked for: the same best grasp as with several.
