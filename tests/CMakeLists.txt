@@ -65,3 +65,9 @@ add_test(NAME experiment_ci_merge
 set_tests_properties(experiment_ci_merge PROPERTIES FIXTURES_REQUIRED experiment_ci)
 trigrasp_add_test(test_cross_engine)
 target_link_libraries(test_cross_engine PRIVATE trigrasp::sim_cross)
+# The optimal planner against the brute-force oracle on scenario objects and
+# the MPEG-7 silhouettes (skipped when absent).
+trigrasp_add_test(test_optimal_regions)
+target_link_libraries(test_optimal_regions PRIVATE trigrasp::silhouette)
+# The margin predicate against FerrariCannyQuality on random triples.
+trigrasp_add_test(test_margin)
