@@ -5,14 +5,12 @@
 
 #include "support/test_objects.hpp"
 #include "trigrasp/planner/force_closure.hpp"
-#include "trigrasp/planner/grasp_quality.hpp"
 #include "trigrasp/planner/margin.hpp"
 #include "trigrasp/planner/optimal_regions.hpp"
 #include "trigrasp/planner/shapes.hpp"
 
 #include <gtest/gtest.h>
 
-#include <random>
 #include <regex>
 
 namespace trigrasp {
@@ -86,29 +84,11 @@ TEST(RegionPlanner, OptimalGraspsAreCertifiedDifferentAndAtLeastThePapers) {
   }
 }
 
-TEST(RegionPlanner, MarginIsGuaranteedAndNearlyTight) {
+// The predicate's own soundness is in test_margin.cpp; here the plan.
+TEST(RegionPlanner, AMarginPlanPassesTheMarginEverywhere) {
   const Object o = MakeWobblyStar(80, 9);
   const double mu = 0.5, q = 0.05;
   const GraspPredicate pred(o, mu, q);
-  const WrenchFrame frame = ObjectWrenchFrame(o);
-  std::mt19937_64 rng(4);
-  std::uniform_int_distribution<int> pick(0, o.size() - 1);
-  int passed = 0, strong = 0;
-  for (int t = 0; t < 20000; ++t) {
-    const int i = pick(rng), j = pick(rng), k = pick(rng);
-    if (i == j || j == k || i == k) continue;
-    const double quality = FerrariCannyQuality({SampleContact(o, i), SampleContact(o, j), SampleContact(o, k)}, mu, frame);
-    if (pred(i, j, k)) {
-      ++passed;
-      EXPECT_GE(quality, q - 1e-12) << i << " " << j << " " << k;
-    }
-    if (quality >= q / kIcosahedronInradius * (1 + 1e-9)) {
-      ++strong;
-      EXPECT_TRUE(pred(i, j, k)) << i << " " << j << " " << k << " quality " << quality;
-    }
-  }
-  EXPECT_GT(passed, 100);
-  EXPECT_GT(strong, 100);
   // A plan with the margin: every triple of every grasp passes it.
   PlannerOptions options;
   options.min_quality = q;
