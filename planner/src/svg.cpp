@@ -225,27 +225,32 @@ std::string RenderTpnSvg(const std::vector<std::uint8_t>& dense_c, const Partiti
   }
   for (size_t r = 0; r < grasps.size(); ++r) {
     const Grasp& g = grasps[r];
-    if (g.cell_index < 0 || g.cell_index >= static_cast<int>(partition.cells.size())) {
+    // cell_index -1: a grasp of a planner that uses no cells (optimal).
+    if (g.cell_index < -1 || g.cell_index >= static_cast<int>(partition.cells.size())) {
       throw InputError("RenderTpnSvg: grasp " + std::to_string(r + 1) + " has cell index " +
                        std::to_string(g.cell_index) + " outside the partition's " +
                        std::to_string(partition.cells.size()) + " cells");
     }
-    const Cell& cell = partition.cells[static_cast<size_t>(g.cell_index)];
+    const Cell* cell = g.cell_index >= 0 ? &partition.cells[static_cast<size_t>(g.cell_index)] : nullptr;
     const std::string color = GraspColor(static_cast<int>(r));
-    OutlineRect(out, f, cell.i, cell.j, color, false);
+    if (cell) OutlineRect(out, f, cell->i, cell->j, color, false);
     OutlineRect(out, f, g.I, g.J, color, true);
     const std::string label = "Grasp " + std::to_string(r + 1);
-    // Label inside the first piece of the cell, near its top-left corner.
-    const auto ip = Pieces(cell.i, n).front();
-    const auto jp = Pieces(cell.j, n).back();
+    // Label inside the first piece of the cell (or of I x J), near its top-left corner.
+    const auto ip = Pieces(cell ? cell->i : g.I, n).front();
+    const auto jp = Pieces(cell ? cell->j : g.J, n).back();
     Text(out, f.X(ip.first) + 3, f.Y(jp.second) + 12, label,
          "fill=\"" + color + "\" font-size=\"11\" font-weight=\"bold\"");
     const double y = f.y0 + 150 + 52 * static_cast<double>(r);
     out << "<line x1=\"" << F(lx) << "\" y1=\"" << F(y - 4) << "\" x2=\"" << F(lx + 20) << "\" y2=\"" << F(y - 4)
         << "\" stroke=\"" << color << "\" stroke-width=\"2.5\"/>\n";
-    Text(out, lx + 26, y, label + ": cell C = " + std::to_string(cell.c));
-    Text(out, lx + 26, y + 14, "i " + FormatInterval(cell.i, n) + " x j " + FormatInterval(cell.j, n),
-         "font-size=\"10\"");
+    if (cell) {
+      Text(out, lx + 26, y, label + ": cell C = " + std::to_string(cell->c));
+      Text(out, lx + 26, y + 14, "i " + FormatInterval(cell->i, n) + " x j " + FormatInterval(cell->j, n),
+           "font-size=\"10\"");
+    } else {
+      Text(out, lx + 26, y, label + ": no cell");
+    }
     Text(out, lx + 26, y + 28, "dashed: I " + FormatInterval(g.I, n) + " x J " + FormatInterval(g.J, n),
          "font-size=\"10\"");
   }

@@ -50,8 +50,10 @@ std::string RenderPpnSvg(const std::array<std::vector<PairClass>, 4>& classes,
 /// cell each grasp grew from (grasp.cell_index into partition.cells) is
 /// outlined solid and its I x J rectangle dashed, in the grasp's colour
 /// (GraspColor of its rank), labelled "Grasp r" for rank r = 1, 2, ... Both
-/// may wrap past sample n and are then drawn in pieces. Throws InputError
-/// when dense_c does not have n * n entries or a cell index is out of range.
+/// may wrap past sample n and are then drawn in pieces. A grasp with
+/// cell_index -1 (a planner without cells) gets its I x J rectangle only.
+/// Throws InputError when dense_c does not have n * n entries or a cell
+/// index is out of range.
 std::string RenderTpnSvg(const std::vector<std::uint8_t>& dense_c, const Partition& partition,
                          const std::vector<Grasp>& grasps, const std::string& title);
 
