@@ -4,6 +4,7 @@
 /// committed baseline.
 
 #include "commands.hpp"
+#include "progress.hpp"
 
 #include "trigrasp/experiment/regression.hpp"
 #include "trigrasp/experiment/report.hpp"
@@ -36,14 +37,6 @@ struct ExperimentArgs {
   std::string write_baseline;
 };
 
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot read");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 void RunExperimentCommand(const ExperimentArgs& a) {
   // Everything that can be wrong with the input is checked before a trial runs.
   const experiment::Shard shard = experiment::ParseShard(a.shard);
@@ -58,33 +51,57 @@ void RunExperimentCommand(const ExperimentArgs& a) {
   if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 
   const experiment::TrialBackend backend = experiment::MakeProtocolBackend(spec, threads);
+  // Ctrl-C: no new trial starts, the finished cells are assembled and
+  // rendered, and the command says so and exits 130 (a rerun resumes).
+  InterruptGuard guard;
+  ProgressBar bar("experiment " + spec.name);
   experiment::RunOptions options;
   options.out_dir = out;
   options.shard = shard;
   options.threads = threads;
   options.restart = a.restart;
   options.quiet = a.quiet;
+  options.control.stop = &InterruptGuard::stop();
+  options.control.progress = [&bar](long long done, long long total) { bar.Update(done, total); };
+  options.log = [&bar](const std::string& line) {
+    bar.Finish();
+    std::fprintf(stderr, "%s\n", line.c_str());
+  };
   const experiment::RunStats stats = experiment::RunExperiment(spec, backend, options);
-  std::fprintf(stderr, "experiment %s: shard %d/%d, %d cells (%d resumed), %lld trials run, %.1f s on %d threads -> %s\n",
-               spec.name.c_str(), shard.k, shard.n, stats.cells, stats.cells_resumed, stats.trials_run, stats.seconds,
-               threads, out.c_str());
+  bar.Finish();
+  if (stats.interrupted) {
+    std::fprintf(stderr,
+                 "trigrasp: interrupted: %d of %d cells of shard %d/%d finished (%d resumed, %lld trials run), "
+                 "written to %s with a partial trials.csv and report; rerun the same command to resume\n",
+                 stats.cells - stats.cells_missing, stats.cells, shard.k, shard.n, stats.cells_resumed,
+                 stats.trials_run, out.c_str());
+    throw ExitStatus{130};
+  }
+  std::fprintf(stderr,
+               "experiment %s: shard %d/%d, %d cells (%d resumed, %d damaged and rerun), %lld trials run, %.1f s on "
+               "%d threads -> %s\n",
+               spec.name.c_str(), shard.k, shard.n, stats.cells, stats.cells_resumed, stats.cells_rerun,
+               stats.trials_run, stats.seconds, threads, out.c_str());
 
-  if (a.check.empty() && a.write_baseline.empty()) return;
-  const std::string trials = (std::filesystem::path(out) / "trials.csv").string();
-  const auto rows = experiment::SummarizeTrials(ReadFile(trials), trials);
   if (!a.write_baseline.empty()) {
+    const auto rows = experiment::SummarizeFolder(out);
     experiment::WriteBaseline(rows, a.write_baseline);
     std::fprintf(stderr, "baseline written: %s (%zu rows)\n", a.write_baseline.c_str(), rows.size());
   }
-  if (!a.check.empty()) {
-    const auto failures = experiment::CheckBaseline(rows, a.check);
-    for (const auto& f : failures) std::fprintf(stderr, "trigrasp: regression: %s\n", f.c_str());
-    if (!failures.empty()) throw ExitStatus{1};
-    std::fprintf(stderr, "regression check passed: %zu rows against %s\n", rows.size(), a.check.c_str());
-  }
+  if (!a.check.empty()) CheckExperimentFolder(out, a.check);
 }
 
 }  // namespace
+
+void CheckExperimentFolder(const std::string& dir, const std::string& baseline) {
+  if (!std::filesystem::is_regular_file(baseline)) throw InputError("--check " + baseline + ": baseline file does not exist");
+  const auto rows = experiment::SummarizeFolder(dir);
+  const auto failures = experiment::CheckBaseline(rows, baseline);
+  for (const auto& f : failures) std::fprintf(stderr, "trigrasp: regression: %s\n", f.c_str());
+  if (!failures.empty()) throw ExitStatus{1};
+  std::fprintf(stderr, "regression check passed: %zu rows of %s against %s\n", rows.size(), dir.c_str(),
+               baseline.c_str());
+}
 
 void RegisterExperiment(CLI::App& app) {
   auto args = std::make_shared<ExperimentArgs>();

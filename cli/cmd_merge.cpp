@@ -1,5 +1,6 @@
-/// `trigrasp merge DIR... --out DIR`: joins the folders of a sharded
-/// experiment into the same bytes as an unsharded run.
+/// `trigrasp merge DIR... --out DIR [--partial] [--check BASELINE]`: joins
+/// the folders of a sharded experiment into the same bytes as an unsharded
+/// run; an incomplete or inconsistent set is refused unless --partial.
 
 #include "commands.hpp"
 
@@ -18,16 +19,24 @@ void RegisterMerge(CLI::App& app) {
   struct Args {
     std::vector<std::string> dirs;
     std::string out;
+    bool partial = false;
+    std::string check;
   };
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("merge", "Join the output folders of experiment shards");
   cmd->add_option("dirs", args->dirs, "Shard output folders")->required();
   cmd->add_option("--out", args->out, "Merged output folder")->required();
+  cmd->add_flag("--partial", args->partial,
+                "Merge even when shards or cells are missing or damaged; every table then says it is partial");
+  cmd->add_option("--check", args->check, "Then compare held rates with this baseline JSON; exit 1 on a significant drop");
   cmd->callback([args]() {
-    const int missing = experiment::MergeExperiments(args->dirs, args->out);
+    const experiment::MergeResult r = experiment::MergeExperiments(args->dirs, args->out, args->partial);
+    for (const auto& w : r.warnings) std::fprintf(stderr, "trigrasp: warning: %s; left out\n", w.c_str());
     std::fprintf(stderr, "merged %zu folders into %s", args->dirs.size(), args->out.c_str());
-    if (missing > 0) std::fprintf(stderr, "; %d cells of the matrix are still missing", missing);
+    if (!r.missing.empty())
+      std::fprintf(stderr, "; PARTIAL: %zu of %d cells of the matrix missing", r.missing.size(), r.cells);
     std::fprintf(stderr, "\n");
+    if (!args->check.empty()) CheckExperimentFolder(args->out, args->check);
   });
 }
 

@@ -6,6 +6,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <string>
+
 namespace trigrasp::cli {
 
 void RegisterDemo(CLI::App& app);
@@ -25,6 +27,11 @@ void RegisterMerge(CLI::App& app);
 struct ExitStatus {
   int code = 1;
 };
+/// Checks the held rates of the experiment folder @p dir (its trials.csv)
+/// against the baseline JSON @p baseline: prints each failure on stderr and
+/// throws ExitStatus{1} when there is one. Shared by experiment, merge and
+/// table, so a merged folder is checked exactly as an unsharded run.
+void CheckExperimentFolder(const std::string& dir, const std::string& baseline);
 void RegisterGenerateObjects(CLI::App& app);
 void RegisterImportSilhouette(CLI::App& app);
 void RegisterQuality(CLI::App& app);

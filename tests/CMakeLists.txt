@@ -45,6 +45,7 @@ foreach(t test_experiment_spec test_experiment_runner test_experiment_regression
   trigrasp_add_test(${t})
   target_link_libraries(${t} PRIVATE trigrasp::experiment)
 endforeach()
+target_link_libraries(test_experiment_regression PRIVATE nlohmann_json::nlohmann_json)
 # CI regression on held rates: ci.toml against the committed baseline, then
 # the same spec in two shards (one thread each) merged to the same bytes.
 set(TRIGRASP_CI_SPEC ${PROJECT_SOURCE_DIR}/scenarios/experiments/ci.toml)
@@ -60,7 +61,31 @@ foreach(k 1 2)
 endforeach()
 add_test(NAME experiment_ci_merge
   COMMAND ${CMAKE_COMMAND} -DTRIGRASP=$<TARGET_FILE:trigrasp> -DOUT=${TRIGRASP_CI_OUT}
+          -DBASELINE=${PROJECT_SOURCE_DIR}/results/baselines/ci.json
           -P ${PROJECT_SOURCE_DIR}/.ci/experiment_merge_check.cmake)
 set_tests_properties(experiment_ci_merge PROPERTIES FIXTURES_REQUIRED experiment_ci)
+# Ctrl-C on a run: finished cells kept, exit 130, resumed to the same bytes.
+add_test(NAME experiment_interrupt
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiment_interrupt.sh $<TARGET_FILE:trigrasp> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/experiment_interrupt)
+set_tests_properties(experiment_interrupt PROPERTIES TIMEOUT 300)
 trigrasp_add_test(test_cross_engine)
 target_link_libraries(test_cross_engine PRIVATE trigrasp::sim_cross)
+# Cluster recipes (label cluster, in the default run; exit 77 = skipped when
+# Slurm or GNU parallel is absent): a private one-node Slurm cluster and GNU
+# parallel, each merged to the bytes of the unsharded run.
+foreach(c slurm parallel)
+  add_test(NAME cluster_${c}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster_${c}.sh $<TARGET_FILE:trigrasp> ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/cluster_${c})
+  set_tests_properties(cluster_${c} PROPERTIES LABELS cluster SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
+endforeach()
+# Mutation test of the CI gate (label mutation): off by default, it runs the
+# gate once per fault; cmake -DTRIGRASP_MUTATION_TESTS=ON adds it.
+option(TRIGRASP_MUTATION_TESTS "Add the mutation test of the CI held-rate gate (slow)" OFF)
+if(TRIGRASP_MUTATION_TESTS)
+  add_test(NAME mutation_gate
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mutation_gate.sh $<TARGET_FILE:trigrasp> ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/mutation_gate)
+  set_tests_properties(mutation_gate PROPERTIES LABELS mutation TIMEOUT 7200)
+endif()

@@ -2,12 +2,18 @@
 // baseline check, whose failure message names the row and both rates.
 
 #include "trigrasp/experiment/regression.hpp"
+#include "trigrasp/experiment/spec.hpp"
 
 #include "trigrasp/planner/object.hpp"
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
+#include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <random>
 #include <regex>
 
 namespace trigrasp::experiment {
@@ -30,21 +36,66 @@ SummaryRow Row(const std::string& method, long long held, long long valid) {
   return r;
 }
 
-TEST(Regression, ZTestPValues) {
-  // 30/30 vs 21/30: pooled 0.85, z = 0.3 / sqrt(0.85 0.15 / 15) = 3.254.
-  EXPECT_NEAR(OneSidedDropPValue(30, 30, 21, 30), 0.5 * std::erfc(3.2540 / std::sqrt(2.0)), 1e-4);
-  // No drop, or a rise: no evidence.
-  EXPECT_NEAR(OneSidedDropPValue(15, 30, 15, 30), 0.5, 1e-12);
-  EXPECT_GT(OneSidedDropPValue(10, 30, 25, 30), 0.99);
-  EXPECT_EQ(OneSidedDropPValue(30, 30, 30, 30), 1.0);
-  EXPECT_EQ(OneSidedDropPValue(0, 0, 0, 30), 1.0);
-  // Monotone in the new count.
+TEST(Regression, FisherPValues) {
+  // Fisher's tea tasting table: 3/4 against 1/4, P(X <= 1) = (1 + 16) / 70.
+  EXPECT_NEAR(FisherDropPValue(3, 4, 1, 4), 17.0 / 70.0, 1e-12);
+  // 30/30 against 25/30: with 55 held of 60 the new count is at least 25, so
+  // P(X <= 25) = C(30,25) C(30,30) / C(60,55).
+  {
+    double p = 0.0;
+    auto choose = [](int n, int k) {
+      double c = 1.0;
+      for (int i = 1; i <= k; ++i) c = c * (n - k + i) / i;
+      return c;
+    };
+    for (int x = 25; x <= 25; ++x) p += choose(30, x) * choose(30, 55 - x) / choose(60, 55);
+    EXPECT_NEAR(FisherDropPValue(30, 30, 25, 30), p, 1e-12);
+  }
+  // No drop, or a rise: no evidence; everything held on both sides: p = 1.
+  EXPECT_GT(FisherDropPValue(15, 30, 15, 30), 0.5);
+  EXPECT_GT(FisherDropPValue(10, 30, 25, 30), 0.99);
+  EXPECT_DOUBLE_EQ(FisherDropPValue(30, 30, 30, 30), 1.0);
+  EXPECT_EQ(FisherDropPValue(0, 0, 0, 30), 1.0);
+  EXPECT_THROW(FisherDropPValue(31, 30, 0, 30), InputError);
+  // Monotone in the new count, and a p-value.
   double last = 0.0;
   for (int h = 0; h <= 30; ++h) {
-    const double p = OneSidedDropPValue(24, 30, h, 30);
+    const double p = FisherDropPValue(24, 30, h, 30);
     EXPECT_GE(p, last);
+    EXPECT_LE(p, 1.0);
     last = p;
   }
+}
+
+// The exact power against a seeded simulation of the same gate.
+TEST(Regression, FisherPowerMatchesSimulation) {
+  std::mt19937_64 rng(20261213);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  auto draw = [&](int n, double p) {
+    int h = 0;
+    for (int i = 0; i < n; ++i) h += u(rng) < p;
+    return h;
+  };
+  const int n = 60, reps = 20000;
+  int rejected = 0;
+  for (int i = 0; i < reps; ++i) rejected += FisherDropPValue(draw(n, 0.95), n, draw(n, 0.8), n) < 0.01;
+  const double exact = FisherDropPower(n, 0.95, n, 0.8, 0.01);
+  EXPECT_NEAR(exact, static_cast<double>(rejected) / reps, 4.0 * std::sqrt(exact * (1 - exact) / reps));
+  // Fisher's test is conservative: no change is flagged less often than alpha.
+  EXPECT_LT(FisherDropPower(n, 0.9, n, 0.9, 0.01), 0.01);
+  EXPECT_GT(FisherDropPower(200, 0.97, 200, 0.87, 0.01), FisherDropPower(100, 0.97, 100, 0.87, 0.01));
+}
+
+// The committed CI gate: its trials per row catch a held rate falling from
+// 0.97 to 0.87 with power >= 0.9 at the baseline's alpha (docs/experiments.md).
+TEST(Regression, CommittedGateHasItsPower) {
+  const ExperimentSpec spec = ReadSpec(std::string(TRIGRASP_SOURCE_DIR) + "/scenarios/experiments/ci.toml");
+  std::ifstream in(std::string(TRIGRASP_SOURCE_DIR) + "/results/baselines/ci.json");
+  ASSERT_TRUE(in);
+  const auto base = nlohmann::json::parse(in);
+  const double alpha = base.at("alpha").get<double>();
+  EXPECT_LE(alpha, 0.01);
+  EXPECT_GE(FisherDropPower(spec.trials, 0.97, spec.trials, 0.87, alpha), 0.9) << spec.trials << " trials per row";
 }
 
 TEST(Regression, BaselineCheckNamesRowAndRates) {

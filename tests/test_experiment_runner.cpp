@@ -21,6 +21,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <sstream>
 
 namespace trigrasp::experiment {
@@ -94,15 +95,21 @@ engines = ["box2d"]
   void TearDown() override { fs::remove_all(dir_); }
 
   RunStats Run(const std::string& out, int threads, Shard shard = {}, bool restart = false,
-               std::atomic<long long>* calls = nullptr) {
+               std::atomic<long long>* calls = nullptr, std::vector<std::string>* log = nullptr,
+               const std::atomic<bool>* stop = nullptr) {
     RunOptions o;
     o.out_dir = (dir_ / out).string();
     o.threads = threads;
     o.shard = shard;
     o.restart = restart;
     o.quiet = true;
+    o.control.stop = stop;
+    o.log = [log](const std::string& line) {
+      if (log) log->push_back(line);
+    };
     return RunExperiment(spec_, AnalyticStandInBackend(spec_, calls), o);
   }
+  std::string Dir(const std::string& name) const { return (dir_ / name).string(); }
 
   fs::path dir_;
   ExperimentSpec spec_;
@@ -129,14 +136,87 @@ TEST_F(RunnerTest, SameBytesWhateverTheThreadCount) {
 TEST_F(RunnerTest, ShardsMergeToTheUnshardedBytes) {
   Run("whole", 2);
   for (int k = 1; k <= 3; ++k) Run("shard" + std::to_string(k), 1, Shard{k, 3});
-  // A shard alone has only its own cells.
+  // A shard alone has only its own cells, and says which shard it is.
   EXPECT_LT(Snapshot(dir_ / "shard2").size(), Snapshot(dir_ / "whole").size());
-  const int missing = MergeExperiments(
-      {(dir_ / "shard1").string(), (dir_ / "shard2").string(), (dir_ / "shard3").string()}, (dir_ / "merged").string());
-  EXPECT_EQ(missing, 0);
+  EXPECT_EQ(ReadShardMarker(Dir("shard2")).k, 2);
+  EXPECT_EQ(ReadShardMarker(Dir("shard2")).n, 3);
+  EXPECT_EQ(ReadShardMarker(Dir("whole")).n, 1);
+  const MergeResult r = MergeExperiments({Dir("shard1"), Dir("shard2"), Dir("shard3")}, Dir("merged"));
+  EXPECT_TRUE(r.missing.empty());
+  EXPECT_EQ(r.cells, 14);
   EXPECT_EQ(Snapshot(dir_ / "merged"), Snapshot(dir_ / "whole"));
-  // Two shards are not the whole matrix.
-  EXPECT_GT(MergeExperiments({(dir_ / "shard1").string(), (dir_ / "shard2").string()}, (dir_ / "partial").string()), 0);
+  // A complete report never says "missing" or "PARTIAL"; "-" marks what does not apply.
+  const std::string t2 = ReadText(dir_ / "whole" / "table2.md");
+  EXPECT_EQ(t2.find("missing |"), std::string::npos);
+  EXPECT_EQ(t2.find("PARTIAL"), std::string::npos);
+  EXPECT_NE(t2.find("| - |"), std::string::npos);
+}
+
+// The message of the InputError @p f throws ("" when it does not throw).
+template <class F>
+std::string ThrownMessage(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST_F(RunnerTest, MergeRefusesAnIncompleteSetUnlessPartial) {
+  for (int k = 1; k <= 3; ++k) Run("shard" + std::to_string(k), 1, Shard{k, 3});
+  // Shard 3 not given: refused, naming the shard and its cells, nothing written.
+  const std::string m = ThrownMessage([&] { MergeExperiments({Dir("shard1"), Dir("shard2")}, Dir("refused")); });
+  EXPECT_NE(m.find("incomplete"), std::string::npos) << m;
+  EXPECT_NE(m.find("shard 3/3 not given"), std::string::npos) << m;
+  EXPECT_NE(m.find("ellipse_mu0.3_centres_e0_m0.05_box2d"), std::string::npos) << m;  // cell index 2: shard 3
+  EXPECT_NE(m.find("--partial"), std::string::npos) << m;
+  EXPECT_FALSE(fs::exists(dir_ / "refused"));
+  // A shard folder that lacks one of its cells (a task killed mid-way).
+  fs::remove(dir_ / "shard2" / "cells" / "ellipse_mu0.3_regions_eregion_m0.5_box2d.csv");  // cell index 1
+  const std::string lacks =
+      ThrownMessage([&] { MergeExperiments({Dir("shard1"), Dir("shard2"), Dir("shard3")}, Dir("refused")); });
+  EXPECT_NE(lacks.find("shard 2/3 (" + Dir("shard2") + ") lacks 1 cells: ellipse_mu0.3_regions_eregion_m0.5_box2d"),
+            std::string::npos)
+      << lacks;
+  // --partial merges what is there, and every table says so.
+  const MergeResult r = MergeExperiments({Dir("shard1"), Dir("shard2")}, Dir("partial"), true);
+  ASSERT_FALSE(r.missing.empty());
+  const ReportInfo info = WriteReport(Dir("partial"));
+  EXPECT_EQ(info.missing, r.missing);
+  const std::string note = "PARTIAL: " + std::to_string(r.missing.size()) + " of 14 cells of the matrix missing";
+  for (const char* f : {"table1.md", "table1.tex", "table2.md", "table2.tex", "summary.json",
+                        "plots/rate_vs_error_ellipse_mu0.3_box2d.svg"}) {
+    EXPECT_NE(ReadText(dir_ / "partial" / f).find(note), std::string::npos) << f;
+  }
+  // Missing and not applicable look different.
+  const std::string t2 = ReadText(dir_ / "partial" / "table2.md");
+  EXPECT_NE(t2.find("| missing |"), std::string::npos) << t2;
+  EXPECT_NE(t2.find("| - |"), std::string::npos) << t2;
+}
+
+TEST_F(RunnerTest, MergeRefusesAnInconsistentSet) {
+  for (int k = 1; k <= 2; ++k) Run("shard" + std::to_string(k), 1, Shard{k, 2});
+  Run("third", 1, Shard{1, 3});
+  EXPECT_NE(ThrownMessage([&] { MergeExperiments({Dir("shard1"), Dir("shard2"), Dir("third")}, Dir("m")); })
+                .find("different splits"),
+            std::string::npos);
+  EXPECT_NE(ThrownMessage([&] { MergeExperiments({Dir("shard1"), Dir("shard2"), Dir("shard1")}, Dir("m")); })
+                .find("shard 1/2 given twice"),
+            std::string::npos);
+  // A damaged cell file is refused, even though another copy could be missing.
+  const fs::path cell = dir_ / "shard1" / "cells" / "ellipse_mu0.3_regions_eregion_m0.05_box2d.csv";
+  std::string text = ReadText(cell);
+  text[text.size() / 2] = text[text.size() / 2] == '1' ? '2' : '1';
+  WriteFileAtomic(cell.string(), text);
+  const std::string m = ThrownMessage([&] { MergeExperiments({Dir("shard1"), Dir("shard2")}, Dir("m")); });
+  EXPECT_NE(m.find("inconsistent"), std::string::npos) << m;
+  EXPECT_NE(m.find(cell.string() + " altered"), std::string::npos) << m;
+  EXPECT_FALSE(fs::exists(dir_ / "m"));
+  // With --partial it is left out with a warning.
+  const MergeResult r = MergeExperiments({Dir("shard1"), Dir("shard2")}, Dir("m"), true);
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_EQ(r.missing, std::vector<std::string>{"ellipse_mu0.3_regions_eregion_m0.05_box2d"});
 }
 
 TEST_F(RunnerTest, ResumesFromFinishedCells) {
@@ -160,6 +240,89 @@ TEST_F(RunnerTest, ResumesFromFinishedCells) {
   const RunStats reseeded = Run("out", 2);
   EXPECT_EQ(reseeded.cells_resumed, 0);
   EXPECT_NE(Snapshot(dir_ / "out").at("trials.csv"), before.at("trials.csv"));
+}
+
+TEST_F(RunnerTest, ResumeRerunsTruncatedAndAlteredCells) {
+  std::atomic<long long> calls{0};
+  Run("out", 2, {}, false, &calls);
+  const auto before = Snapshot(dir_ / "out");
+  const std::string name = "cells/ellipse_mu0.3_centres_e0.03_m0.05_box2d.csv";
+  const fs::path cell = dir_ / "out" / name;
+  const std::string text = before.at(name);
+  // Truncated: the fingerprint, the header and 3 of 7 rows.
+  size_t cut = 0;
+  for (int line = 0; line < 5; ++line) cut = text.find('\n', cut) + 1;
+  WriteFileAtomic(cell.string(), text.substr(0, cut));
+  std::vector<std::string> log;
+  calls = 0;
+  RunStats s = Run("out", 1, {}, false, &calls, &log);
+  EXPECT_EQ(s.cells_rerun, 1);
+  EXPECT_EQ(s.trials_run, 7);
+  EXPECT_EQ(calls.load(), 7);
+  ASSERT_EQ(log.size(), 1u);
+  EXPECT_NE(log[0].find("warning: cell file " + cell.string() + " truncated: 3 of 7 rows"), std::string::npos)
+      << log[0];
+  EXPECT_EQ(Snapshot(dir_ / "out"), before);
+  // Altered: one byte of a row changed (a held 1 becomes 0, or a digit of a seed).
+  std::string altered = text;
+  const size_t at = altered.find(",ok,1,1,");
+  ASSERT_NE(at, std::string::npos);
+  altered[at + 6] = '0';
+  WriteFileAtomic(cell.string(), altered);
+  log.clear();
+  s = Run("out", 1, {}, false, nullptr, &log);
+  EXPECT_EQ(s.cells_rerun, 1);
+  ASSERT_EQ(log.size(), 1u);
+  EXPECT_NE(log[0].find(cell.string() + " altered"), std::string::npos) << log[0];
+  EXPECT_EQ(Snapshot(dir_ / "out"), before);
+  // Rows dropped together with a forged end line: the row count gives it away.
+  const CellCheck good = CheckCellFile(cell.string(), text.substr(0, text.find('\n') + 1), 7);
+  ASSERT_EQ(good.status, CellCheck::Status::kGood);
+  const std::string first_row = good.rows.substr(0, good.rows.find('\n') + 1);
+  WriteFileAtomic(cell.string(), FormatCellFile(text.substr(0, text.find('\n') + 1), first_row));
+  const CellCheck short_cell = CheckCellFile(cell.string(), text.substr(0, text.find('\n') + 1), 7);
+  EXPECT_EQ(short_cell.status, CellCheck::Status::kDamaged);
+  EXPECT_NE(short_cell.problem.find("has 1 rows"), std::string::npos) << short_cell.problem;
+}
+
+TEST_F(RunnerTest, StopWritesTheFinishedCellsAndResumes) {
+  Run("whole", 1);
+  // The stand-in raises the stop flag during the 20th trial, as Ctrl-C would.
+  std::atomic<bool> stop{false};
+  RunOptions o;
+  o.out_dir = Dir("out");
+  o.threads = 2;
+  o.quiet = true;
+  o.control.stop = &stop;
+  long long last_done = 0;
+  o.control.progress = [&last_done](long long done, long long total) {
+    EXPECT_EQ(total, 14 * 7);
+    last_done = done;
+  };
+  TrialBackend b = AnalyticStandInBackend(spec_, nullptr);
+  auto inner = b.run;
+  auto count = std::make_shared<std::atomic<int>>(0);
+  b.run = [inner, count, &stop](const TrialRequest& r) {
+    if (++*count == 20) stop = true;
+    return inner(r);
+  };
+  const RunStats s = RunExperiment(spec_, b, o);
+  EXPECT_TRUE(s.interrupted);
+  EXPECT_GT(s.cells_missing, 0);
+  EXPECT_LT(s.cells_missing, 14);
+  EXPECT_GE(last_done, 20);
+  // What is written is whole cells only, and trials.csv holds exactly them.
+  const auto rows = SummarizeFolder(Dir("out"));
+  EXPECT_EQ(static_cast<int>(rows.size()), 14 - s.cells_missing);
+  for (const auto& r : rows) EXPECT_EQ(r.trials, 7);
+  EXPECT_NE(ReadText(dir_ / "out" / "table2.md").find("PARTIAL"), std::string::npos);
+  // The rerun resumes and ends with the bytes of the uninterrupted run.
+  std::atomic<long long> calls{0};
+  const RunStats again = Run("out", 2, {}, false, &calls);
+  EXPECT_FALSE(again.interrupted);
+  EXPECT_EQ(again.cells_resumed, 14 - s.cells_missing);
+  EXPECT_EQ(again.trials_run, 7LL * s.cells_missing);
+  EXPECT_EQ(Snapshot(dir_ / "out"), Snapshot(dir_ / "whole"));
 }
 
 TEST_F(RunnerTest, TrialSeedsDependOnIdentityNotPosition) {

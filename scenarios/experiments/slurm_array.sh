@@ -1,22 +1,28 @@
 #!/usr/bin/env bash
-# Runs one experiment spec across a Slurm job array: task k of n runs shard
-# k/n into its own folder; a dependent job merges the shards.
+# Runs one experiment spec across a Slurm job array: task k of an array of n
+# runs shard k/n into OUT/shard-k; a dependent job merges the shards.
 #
-#   sbatch --array=1-16 scenarios/experiments/slurm_array.sh scenarios/experiments/paper.toml build/paper-shards
-#   # when every task has finished (or as a dependent job, see docs/experiments.md):
-#   trigrasp merge build/paper-shards/shard-* --out results/paper
+#   jid=$(sbatch --parsable --array=1-16 --cpus-per-task=2 --time=02:00:00 \
+#           scenarios/experiments/slurm_array.sh scenarios/experiments/paper.toml build/paper-shards)
+#   sbatch --dependency=afterok:$jid --wrap "trigrasp merge build/paper-shards/shard-* --out results/paper"
 #
-# Interrupted or failed tasks can be resubmitted as they are: each resumes
-# from the cells it already finished.
+# Resources are sbatch's options, not fixed here: --cpus-per-task (the
+# shard's threads; default 1), --time, --mem, --partition as the cluster
+# needs. A task that failed or was cancelled is resubmitted alone with the
+# shard count as third argument (an array of one task does not know n):
+#
+#   sbatch --array=7 scenarios/experiments/slurm_array.sh SPEC OUT 16
+#
+# and resumes from the cells it already finished. Set TRIGRASP to the
+# program when it is not on PATH (sbatch exports the environment).
 #SBATCH --job-name=trigrasp-experiment
-#SBATCH --cpus-per-task=4
-#SBATCH --time=02:00:00
 #SBATCH --output=trigrasp-experiment-%A_%a.log
 set -euo pipefail
-spec=${1:?usage: slurm_array.sh SPEC OUT_DIR}
-out=${2:?usage: slurm_array.sh SPEC OUT_DIR}
-: "${SLURM_ARRAY_TASK_ID:?run this under sbatch --array=1-N}"
-: "${SLURM_ARRAY_TASK_COUNT:?run this under sbatch --array=1-N}"
+usage="usage: sbatch --array=1-N slurm_array.sh SPEC OUT_DIR [N]"
+spec=${1:?$usage}
+out=${2:?$usage}
+: "${SLURM_ARRAY_TASK_ID:?$usage}"
+n=${3:-${SLURM_ARRAY_TASK_COUNT:?$usage}}
 trigrasp=${TRIGRASP:-trigrasp}
-"$trigrasp" experiment "$spec" --shard "${SLURM_ARRAY_TASK_ID}/${SLURM_ARRAY_TASK_COUNT}" \
+exec "$trigrasp" experiment "$spec" --shard "${SLURM_ARRAY_TASK_ID}/${n}" \
   --threads "${SLURM_CPUS_PER_TASK:-1}" --out "$out/shard-${SLURM_ARRAY_TASK_ID}"

@@ -9,6 +9,7 @@ add_library(trigrasp_experiment
   src/runner.cpp
   src/report.cpp
   src/regression.cpp
+  src/fault.cpp
 )
 add_library(trigrasp::experiment ALIAS trigrasp_experiment)
 target_include_directories(trigrasp_experiment PUBLIC include)

@@ -1,5 +1,6 @@
 #include "trigrasp/experiment/matrix.hpp"
 
+#include "trigrasp/experiment/fault.hpp"
 #include "trigrasp/planner/partition.hpp"
 #include "trigrasp/sim/statistics.hpp"
 
@@ -20,14 +21,16 @@ std::string G6(double v) {
 
 // Arc (engine units) covered by a run of samples: from sample first to
 // sample last going forward, as {start, length}.
-std::pair<double, double> RegionArc(const sim::SimObject& object, const CyclicInterval& run) {
+// The regions_widened fault (fault.hpp) adds one sample at each end.
+std::pair<double, double> RegionArc(const sim::SimObject& object, const CyclicInterval& run, bool widen) {
   const int n = object.object.size();
   const double perimeter = object.arc_engine.back();
-  const double a0 = sim::ArcAtPosition(object, run.first + 1.0);
-  const double a1 = sim::ArcAtPosition(object, run.last(n) + 1.0);
+  const int pad = widen ? 1 : 0;
+  const double a0 = sim::ArcAtPosition(object, (run.first - pad + n) % n + 1.0);
+  const double a1 = sim::ArcAtPosition(object, (run.last(n) + pad) % n + 1.0);
   double len = a1 - a0;
   if (len < 0) len += perimeter;
-  if (run.count <= 1) len = 0.0;
+  if (run.count + 2 * pad <= 1) len = 0.0;
   return {a0, len};
 }
 
@@ -129,8 +132,9 @@ std::optional<std::array<double, 3>> PlaceContacts(const ExperimentSpec& spec, c
       if (plan.grasps.empty()) return std::nullopt;
       const Grasp& g = plan.grasps.front();
       const std::array<CyclicInterval, 3> runs{g.I, g.J, g.K};
+      const bool widen = ActiveFault() == Fault::kRegionsWidened;
       for (size_t f = 0; f < 3; ++f) {
-        const auto [a0, len] = RegionArc(object, runs[f]);
+        const auto [a0, len] = RegionArc(object, runs[f], widen);
         arc[f] = a0 + (method == Method::kRegions ? UnitDraw(rng()) : 0.5) * len;
       }
       break;

@@ -5,29 +5,66 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <vector>
 
 namespace trigrasp::experiment {
 using json = nlohmann::ordered_json;
 
-double OneSidedDropPValue(long long held_old, long long n_old, long long held_new, long long n_new) {
-  if (n_old <= 0 || n_new <= 0) return 1.0;
-  const double p1 = static_cast<double>(held_old) / static_cast<double>(n_old);
-  const double p2 = static_cast<double>(held_new) / static_cast<double>(n_new);
-  const double pooled = static_cast<double>(held_old + held_new) / static_cast<double>(n_old + n_new);
-  const double var = pooled * (1.0 - pooled) * (1.0 / static_cast<double>(n_old) + 1.0 / static_cast<double>(n_new));
-  if (!(var > 0.0)) return 1.0;
-  const double z = (p1 - p2) / std::sqrt(var);
-  return 0.5 * std::erfc(z / std::sqrt(2.0));
+namespace {
+
+// log C(n, k).
+double LogChoose(long long n, long long k) {
+  return std::lgamma(static_cast<double>(n) + 1.0) - std::lgamma(static_cast<double>(k) + 1.0) -
+         std::lgamma(static_cast<double>(n - k) + 1.0);
+}
+
+std::vector<double> BinomialPmf(long long n, double p) {
+  std::vector<double> pmf(static_cast<size_t>(n + 1), 0.0);
+  for (long long k = 0; k <= n; ++k) {
+    if (p <= 0.0) pmf[static_cast<size_t>(k)] = k == 0 ? 1.0 : 0.0;
+    else if (p >= 1.0) pmf[static_cast<size_t>(k)] = k == n ? 1.0 : 0.0;
+    else
+      pmf[static_cast<size_t>(k)] = std::exp(LogChoose(n, k) + static_cast<double>(k) * std::log(p) +
+                                             static_cast<double>(n - k) * std::log1p(-p));
+  }
+  return pmf;
+}
+
+}  // namespace
+
+double FisherDropPValue(long long held_old, long long n_old, long long held_new, long long n_new) {
+  if (held_old < 0 || held_old > n_old || held_new < 0 || held_new > n_new)
+    throw InputError("held counts must lie in [0, n]: " + std::to_string(held_old) + "/" + std::to_string(n_old) +
+                     ", " + std::to_string(held_new) + "/" + std::to_string(n_new));
+  if (n_old == 0 || n_new == 0) return 1.0;
+  const long long t = held_old + held_new, total = n_old + n_new;
+  const double denominator = LogChoose(total, t);
+  double p = 0.0;
+  for (long long x = std::max(0LL, t - n_old); x <= held_new; ++x)
+    p += std::exp(LogChoose(n_new, x) + LogChoose(n_old, t - x) - denominator);
+  return std::min(1.0, p);
+}
+
+double FisherDropPower(long long n_old, double p_old, long long n_new, double p_new, double alpha) {
+  const std::vector<double> a = BinomialPmf(n_old, p_old), b = BinomialPmf(n_new, p_new);
+  double power = 0.0;
+  for (long long ho = 0; ho <= n_old; ++ho) {
+    // The p-value grows with the new count, so the rejected counts are 0..c.
+    for (long long hn = 0; hn <= n_new && FisherDropPValue(ho, n_old, hn, n_new) < alpha; ++hn)
+      power += a[static_cast<size_t>(ho)] * b[static_cast<size_t>(hn)];
+  }
+  return power;
 }
 
 void WriteBaseline(const std::vector<SummaryRow>& rows, const std::string& path, double alpha) {
   json j;
-  j["test"] = "one-sided pooled two-proportion z-test per row; fails when p < alpha";
+  j["test"] = "one-sided Fisher exact test per row (held/valid now against held/valid here); fails when p < alpha";
   j["alpha"] = alpha;
   json jr = json::array();
   for (const auto& r : rows) jr.push_back({{"row", RowName(r)}, {"held", r.held}, {"valid", r.valid}});
@@ -61,12 +98,13 @@ std::vector<std::string> CheckBaseline(const std::vector<SummaryRow>& rows, cons
       continue;
     }
     const SummaryRow& r = *it->second;
-    const double p = OneSidedDropPValue(ho, no, r.held, r.valid);
+    if (ho < 0 || ho > no) throw InputError(path + ": row '" + name + "' has held outside [0, valid]");
+    const double p = FisherDropPValue(ho, no, r.held, r.valid);
     if (p < alpha) {
       char buf[512];
       std::snprintf(buf, sizeof buf,
                     "held rate dropped in row '%s': baseline %.3f (%lld/%lld), now %.3f (%lld/%lld), one-sided p = %.2g < "
-                    "alpha %.2g",
+                    "alpha %.2g (one-sided Fisher exact test)",
                     name.c_str(), no ? static_cast<double>(ho) / static_cast<double>(no) : 0.0, ho, no, r.rate, r.held,
                     r.valid, p, alpha);
       failures.push_back(buf);

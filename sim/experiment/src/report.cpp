@@ -301,13 +301,35 @@ std::vector<SummaryRow> SummarizeTrials(const std::string& text, const std::stri
   return rows;
 }
 
-void WriteReport(const std::string& dir_text) {
+ReportInfo WriteReport(const std::string& dir_text) {
   const fs::path dir(dir_text);
   const json meta = json::parse(ReadText(dir / "experiment.json"));
   const json planning = json::parse(ReadText(dir / "planning.json"));
   const std::vector<SummaryRow> rows = SummarizeTrials(ReadText(dir / "trials.csv"), (dir / "trials.csv").string());
   std::map<std::string, const SummaryRow*> by_key;
   for (const auto& r : rows) by_key[CellKey(r)] = &r;
+
+  // Cells of the matrix with no rows: the report is then partial and says so
+  // in every table and plot, so a shard or a --partial merge is never taken
+  // for the experiment.
+  ReportInfo info;
+  info.cells_in_matrix = static_cast<int>(meta.at("cells").size());
+  for (const auto& c : meta.at("cells")) {
+    SummaryRow k;
+    k.object = c.at("object").get<std::string>();
+    k.mu = c.at("mu").get<std::string>();
+    k.method = c.at("method").get<std::string>();
+    k.position_error = c.at("position_error").get<std::string>();
+    k.magnitude = c.at("magnitude").get<std::string>();
+    k.engine = c.at("engine").get<std::string>();
+    if (!by_key.count(CellKey(k))) info.missing.push_back(c.at("id").get<std::string>());
+  }
+  const std::string partial =
+      info.missing.empty() ? ""
+                           : "PARTIAL: " + std::to_string(info.missing.size()) + " of " +
+                                 std::to_string(info.cells_in_matrix) + " cells of the matrix missing";
+  const std::string partial_paragraph =
+      partial.empty() ? "" : "**" + partial + "** (a shard or a partial merge; missing cells show as `missing`).\n\n";
 
   // summary.csv and summary.json
   {
@@ -352,6 +374,11 @@ void WriteReport(const std::string& dir_text) {
     }
     s["cells_in_matrix"] = meta.at("cells").size();
     s["cells_present"] = rows.size();
+    if (!info.missing.empty()) {
+      s["partial"] = true;
+      s["partial_note"] = partial;
+      s["cells_missing"] = info.missing;
+    }
     s["rows"] = jrows;
     WriteFileAtomic((dir / "summary.json").string(), s.dump(2) + "\n");
   }
@@ -361,13 +388,13 @@ void WriteReport(const std::string& dir_text) {
     std::string md = "# Table I: independent regions\n\n"
                      "Cells of T_pn and the independent regions I, J, K found by Algorithm 2 (certified "
                      "exhaustively), 1-based sample indices; the paper's published numbers (Section IV) "
-                     "beside ours. Shortest = samples in the shortest region.\n\n";
+                     "beside ours. Shortest = samples in the shortest region.\n\n" + partial_paragraph;
     std::string tex;
     for (const auto& p : planning) {
       const std::string object = p.at("object").get<std::string>();
       TextTable t;
-      t.caption = object + " (" + std::to_string(p.at("samples").get<int>()) + " samples), mu = " +
-                  p.at("mu").get<std::string>();
+      t.caption = (partial.empty() ? "" : partial + ". ") + object + " (" +
+                  std::to_string(p.at("samples").get<int>()) + " samples), mu = " + p.at("mu").get<std::string>();
       t.header = {"Source", "Cell i", "Cell j", "C", "I", "J", "K", "Shortest"};
       for (const auto& o : meta.at("objects")) {
         if (o.at("name") != object) continue;
@@ -415,8 +442,16 @@ void WriteReport(const std::string& dir_text) {
         "Held rate (a grasp is held when it resists every disturbance direction), Wilson 95% interval and "
         "held/valid trials. Positioning error e: each contact moved by an arc length uniform in [-e P, e P], "
         "P the perimeter. regions: contacts uniform over I, J, K (no further error). Magnitude: disturbance "
-        "relative to the grip force F.\n\n";
+        "relative to the grip force F. `-`: not applicable (regions have no error axis, the other methods no "
+        "in-region column); `missing`: a cell of the matrix with no trials here.\n\n" +
+        partial_paragraph;
     std::string tex;
+    const std::string caption_prefix = partial.empty() ? "" : partial + ". ";
+    // A cell that applies but has no rows is missing, not "-".
+    const auto text = [](const SummaryRow* r, bool applicable, bool latex) -> std::string {
+      if (!applicable) return "-";
+      return r ? RateText(*r, latex) : "missing";
+    };
     const auto get = [&](const std::string& o, const std::string& mu, const std::string& method,
                          const std::string& err, const std::string& mag, const std::string& eng) -> const SummaryRow* {
       SummaryRow k;
@@ -430,27 +465,25 @@ void WriteReport(const std::string& dir_text) {
       return it == by_key.end() ? nullptr : it->second;
     };
     std::vector<std::array<std::string, 3>> groups;  // object, mu, engine in order of first appearance
-    for (const auto& r : rows) {
-      const std::array<std::string, 3> g{r.object, r.mu, r.engine};
+    // From the matrix, not the rows, so a group with no trials at all still shows as missing.
+    for (const auto& c : meta.at("cells")) {
+      const std::array<std::string, 3> g{c.at("object").get<std::string>(), c.at("mu").get<std::string>(),
+                                         c.at("engine").get<std::string>()};
       if (std::find(groups.begin(), groups.end(), g) == groups.end()) groups.push_back(g);
     }
     for (const auto& [object, mu, engine] : groups) {
       const std::string tag = object + ", mu = " + mu + ", " + engine;
       {
         TextTable t;
-        t.caption = "Held rate vs positioning error: " + tag + ", magnitude " + pm;
+        t.caption = caption_prefix + "Held rate vs positioning error: " + tag + ", magnitude " + pm;
         t.header = {"Method", "in region"};
         for (const auto& e : errors) t.header.push_back("e = " + e);
         for (bool latex : {false, true}) {
           t.rows.clear();
           for (const auto& m : methods) {
             std::vector<std::string> row{m};
-            const SummaryRow* reg = m == "regions" ? get(object, mu, m, "region", pm, engine) : nullptr;
-            row.push_back(reg ? RateText(*reg, latex) : "-");
-            for (const auto& e : errors) {
-              const SummaryRow* r = m == "regions" ? nullptr : get(object, mu, m, e, pm, engine);
-              row.push_back(r ? RateText(*r, latex) : "-");
-            }
+            row.push_back(text(get(object, mu, m, "region", pm, engine), m == "regions", latex));
+            for (const auto& e : errors) row.push_back(text(get(object, mu, m, e, pm, engine), m != "regions", latex));
             t.rows.push_back(row);
           }
           if (latex) tex += LatexTable(t, true);
@@ -459,7 +492,7 @@ void WriteReport(const std::string& dir_text) {
       }
       {
         TextTable t;
-        t.caption = "Held rate vs disturbance magnitude: " + tag + ", positioning error " + pe;
+        t.caption = caption_prefix + "Held rate vs disturbance magnitude: " + tag + ", positioning error " + pe;
         t.header = {"Method"};
         for (const auto& g : magnitudes) t.header.push_back("magnitude " + g);
         for (bool latex : {false, true}) {
@@ -467,8 +500,7 @@ void WriteReport(const std::string& dir_text) {
           for (const auto& m : methods) {
             std::vector<std::string> row{m + (m == "regions" ? " (in region)" : "")};
             for (const auto& g : magnitudes) {
-              const SummaryRow* r = get(object, mu, m, m == "regions" ? "region" : pe, g, engine);
-              row.push_back(r ? RateText(*r, latex) : "-");
+              row.push_back(text(get(object, mu, m, m == "regions" ? "region" : pe, g, engine), true, latex));
             }
             t.rows.push_back(row);
           }
@@ -499,7 +531,7 @@ void WriteReport(const std::string& dir_text) {
           if (!s.points.empty()) series.push_back(s);
         }
         WriteFileAtomic((dir / "plots" / ("rate_vs_error_" + file_tag + ".svg")).string(),
-                        LinePlotSvg("Held rate vs positioning error: " + tag + ", magnitude " + pm,
+                        LinePlotSvg(caption_prefix + "Held rate vs positioning error: " + tag + ", magnitude " + pm,
                                     "positioning error e (fraction of the perimeter)", xt, series));
       }
       {
@@ -517,13 +549,20 @@ void WriteReport(const std::string& dir_text) {
           if (!s.points.empty()) series.push_back(s);
         }
         WriteFileAtomic((dir / "plots" / ("rate_vs_magnitude_" + file_tag + ".svg")).string(),
-                        LinePlotSvg("Held rate vs disturbance magnitude: " + tag, "disturbance magnitude (relative to F)",
+                        LinePlotSvg(caption_prefix + "Held rate vs disturbance magnitude: " + tag,
+                                    "disturbance magnitude (relative to F)",
                                     xt, series));
       }
     }
     WriteFileAtomic((dir / "table2.md").string(), md);
     WriteFileAtomic((dir / "table2.tex").string(), tex);
   }
+  return info;
+}
+
+std::vector<SummaryRow> SummarizeFolder(const std::string& dir) {
+  const fs::path p = fs::path(dir) / "trials.csv";
+  return SummarizeTrials(ReadText(p), p.string());
 }
 
 }  // namespace trigrasp::experiment

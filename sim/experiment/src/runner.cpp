@@ -1,5 +1,6 @@
 #include "trigrasp/experiment/runner.hpp"
 
+#include "trigrasp/experiment/fault.hpp"
 #include "trigrasp/experiment/report.hpp"
 #include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/interval.hpp"
@@ -10,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -224,18 +226,94 @@ std::string TrialRow(const CellLabels& l, int trial, std::uint64_t seed, const s
 }
 
 // The first line of a cell file, or "" when it cannot be read.
-std::string FirstLine(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  if (!in || !std::getline(in, line)) return "";
-  return line + "\n";
+std::string FirstLine(const std::string& text) {
+  const size_t end = text.find('\n');
+  return end == std::string::npos ? text : text.substr(0, end + 1);
 }
+
+constexpr const char* kEndPrefix = "# end rows=";
+
+long long CountLines(const std::string& text) {
+  long long n = 0;
+  for (char c : text) n += c == '\n';
+  return n;
+}
+
+std::string JoinIds(const std::vector<std::string>& ids, size_t limit = 8) {
+  std::string out;
+  for (size_t i = 0; i < ids.size() && i < limit; ++i) out += (i ? ", " : "") + ids[i];
+  if (ids.size() > limit) out += " and " + std::to_string(ids.size() - limit) + " more";
+  return out;
+}
+
+std::string ShardText(const Shard& s) { return std::to_string(s.k) + "/" + std::to_string(s.n); }
 
 }  // namespace
 
+std::string FormatCellFile(const std::string& fingerprint_line, const std::string& rows) {
+  const std::string body = fingerprint_line + kTrialHeader + rows;
+  return body + kEndPrefix + std::to_string(CountLines(rows)) + " fnv1a=" + Hex(Fnv1a64(body)) + "\n";
+}
+
+CellCheck CheckCellFile(const std::string& path, const std::string& fingerprint_line, int trials) {
+  CellCheck c;
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) return c;
+  const std::string text = ReadText(path);
+  if (FirstLine(text) != fingerprint_line) {
+    c.status = CellCheck::Status::kOtherSpec;
+    return c;
+  }
+  c.status = CellCheck::Status::kDamaged;
+  const size_t rows_at = fingerprint_line.size() + std::char_traits<char>::length(kTrialHeader);
+  if (text.compare(fingerprint_line.size(), rows_at - fingerprint_line.size(), kTrialHeader) != 0) {
+    c.problem = "altered: the trials header differs";
+    return c;
+  }
+  // The end line is the last line; without it the file was cut short.
+  const size_t end_at = text.size() >= 2 ? text.rfind('\n', text.size() - 2) : std::string::npos;
+  const size_t last = end_at == std::string::npos ? 0 : end_at + 1;
+  if (last < rows_at || text.back() != '\n' || text.compare(last, std::char_traits<char>::length(kEndPrefix), kEndPrefix) != 0) {
+    const long long rows = CountLines(text.substr(std::min(rows_at, text.size())));
+    c.problem = "truncated: " + std::to_string(rows) + " of " + std::to_string(trials) + " rows, no end line";
+    return c;
+  }
+  const std::string body = text.substr(0, last);
+  const std::string rows = body.substr(rows_at);
+  const std::string expected_end =
+      std::string(kEndPrefix) + std::to_string(CountLines(rows)) + " fnv1a=" + Hex(Fnv1a64(body)) + "\n";
+  if (CountLines(rows) != trials) {
+    c.problem = "has " + std::to_string(CountLines(rows)) + " rows, the cell has " + std::to_string(trials) + " trials";
+    return c;
+  }
+  if (text.substr(last) != expected_end) {
+    c.problem = "altered: its rows do not match the row count and checksum of its end line";
+    return c;
+  }
+  c.status = CellCheck::Status::kGood;
+  c.rows = rows;
+  return c;
+}
+
+Shard ReadShardMarker(const std::string& dir) {
+  const fs::path p = fs::path(dir) / "shard.json";
+  std::error_code ec;
+  if (!fs::is_regular_file(p, ec)) return {};
+  try {
+    const json j = json::parse(ReadText(p.string()));
+    Shard s{j.at("k").get<int>(), j.at("n").get<int>()};
+    if (s.n < 1 || s.k < 1 || s.k > s.n) throw InputError("");
+    return s;
+  } catch (const std::exception&) {
+    throw InputError(p.string() + ": not a shard marker (expected {\"k\": K, \"n\": N} with 1 <= K <= N)");
+  }
+}
+
 TrialBackend MakeProtocolBackend(const ExperimentSpec& spec, int threads) {
   TrialBackend b;
-  b.name = "protocol";
+  const Fault fault = ActiveFault();
+  // A fault is part of the back end, so its cells never pass for sound ones.
+  b.name = fault == Fault::kNone ? "protocol" : "protocol+fault=" + FaultName(fault);
   // Engines are created per worker so adapters need not be thread-safe.
   auto engines = std::make_shared<std::vector<std::vector<std::unique_ptr<sim::Engine>>>>();
   for (int w = 0; w < std::max(1, threads); ++w) {
@@ -246,11 +324,13 @@ TrialBackend MakeProtocolBackend(const ExperimentSpec& spec, int threads) {
     const sim::EngineInfo info = (*engines)[0][e]->Info();
     b.engines.push_back({info.name, info.version});
   }
-  const sim::ProtocolParams base = spec.protocol;
-  b.run = [engines, base](const TrialRequest& r) {
+  sim::ProtocolParams base = spec.protocol;
+  if (fault == Fault::kSettleHalf) base.settle_time *= 0.5;
+  if (fault == Fault::kStiffnessLow) base.stiffness_per_grip *= 0.5;
+  b.run = [engines, base, fault](const TrialRequest& r) {
     const sim::Engine& engine = *(*engines)[static_cast<size_t>(r.worker)][static_cast<size_t>(r.engine)];
     sim::ProtocolParams params = base;
-    params.magnitude = r.magnitude;
+    params.magnitude = r.magnitude * (fault == Fault::kMagnitudeHigh ? 1.2 : 1.0);
     TrialOutcome out;
     sim::GraspSetup grasp;
     try {
@@ -260,11 +340,21 @@ TrialBackend MakeProtocolBackend(const ExperimentSpec& spec, int threads) {
       out.problem = e.what();
       return out;
     }
+    if (fault == Fault::kFrictionLow) grasp.scene.mu *= 0.9;
+    if (fault == Fault::kFingerMassHalf) grasp.scene.finger_mass *= 0.5;
+    if (fault == Fault::kPreloadLow)
+      for (double& m : grasp.preload.magnitude) m *= 0.8;
     const sim::TrialResult t = sim::RunTrial(engine, *r.object, grasp, params);
     out.analytic_fc = grasp.analytic_fc;
     out.held = t.held;
     out.directions = t.directions;
     out.held_directions = t.held_directions;
+    if (fault == Fault::kDirectionDropped && !t.runs.empty()) {
+      // The last direction's run no longer counts (runs: undisturbed first, then the directions).
+      out.held = std::all_of(t.runs.begin(), t.runs.end() - 1, [](const sim::RunOutcome& o) { return o.held; });
+      out.directions = t.directions - 1;
+      out.held_directions = t.held_directions - (t.runs.back().held ? 1 : 0);
+    }
     out.max_displacement = t.max_displacement;
     out.max_rotation_deg = t.max_rotation_deg;
     return out;
@@ -272,23 +362,21 @@ TrialBackend MakeProtocolBackend(const ExperimentSpec& spec, int threads) {
   return b;
 }
 
-int AssembleTrials(const std::string& dir) {
+std::vector<std::string> AssembleTrials(const std::string& dir) {
   const json meta = json::parse(ReadText((fs::path(dir) / "experiment.json").string()));
+  const int trials = meta.at("trials_per_cell").get<int>();
   std::string out = kTrialHeader;
-  int missing = 0;
+  std::vector<std::string> missing;
   for (const auto& c : meta.at("cells")) {
-    const fs::path p = fs::path(dir) / "cells" / (c.at("id").get<std::string>() + ".csv");
-    std::error_code ec;
-    const std::string expected = "# fingerprint=" + c.at("fingerprint").get<std::string>() + "\n";
-    if (!fs::is_regular_file(p, ec) || FirstLine(p.string()) != expected) {
-      ++missing;  // absent, or left by a run of another spec
-      continue;
+    const std::string id = c.at("id").get<std::string>();
+    const fs::path p = fs::path(dir) / "cells" / (id + ".csv");
+    const CellCheck check =
+        CheckCellFile(p.string(), "# fingerprint=" + c.at("fingerprint").get<std::string>() + "\n", trials);
+    if (check.status == CellCheck::Status::kGood) {
+      out += check.rows;
+    } else {
+      missing.push_back(id);  // absent, left by a run of another spec, or damaged
     }
-    const std::string text = ReadText(p.string());
-    // Skip the fingerprint and header lines.
-    size_t pos = text.find('\n');
-    pos = text.find('\n', pos + 1);
-    if (pos != std::string::npos) out += text.substr(pos + 1);
   }
   WriteFileAtomic((fs::path(dir) / "trials.csv").string(), out);
   return missing;
@@ -320,23 +408,55 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
     }
   }
 
+  // A shard folder says which slice it holds, so merge can name a shard
+  // that was never given; the whole run carries no marker (same bytes as a merge).
+  const fs::path marker = dir / "shard.json";
+  if (options.shard.n > 1) {
+    WriteFileAtomic(marker.string(), json{{"k", options.shard.k}, {"n", options.shard.n}}.dump() + "\n");
+  } else {
+    std::error_code ec;
+    fs::remove(marker, ec);
+  }
+  const auto log = [&options](const std::string& line) {
+    if (options.log) {
+      options.log(line);
+    } else {
+      std::fprintf(stderr, "%s\n", line.c_str());
+    }
+  };
+
+  // Which cells of the shard are finished: verified, not merely present.
   RunStats stats;
-  int shard_cells = 0;
-  for (int ci = 0; ci < static_cast<int>(cells.size()); ++ci)
-    if (InShard(ci, options.shard)) ++shard_cells;
-  stats.cells = shard_cells;
-  int done = 0;
+  std::vector<int> todo;
   for (int ci = 0; ci < static_cast<int>(cells.size()); ++ci) {
     if (!InShard(ci, options.shard)) continue;
-    ++done;
+    ++stats.cells;
+    const Cell& c = cells[static_cast<size_t>(ci)];
+    const fs::path path = dir / "cells" / (CellId(spec, c) + ".csv");
+    if (!options.restart) {
+      const CellCheck check = CheckCellFile(path.string(), Fingerprint(spec, backend, c), spec.trials);
+      if (check.status == CellCheck::Status::kGood) {
+        ++stats.cells_resumed;
+        continue;
+      }
+      if (check.status == CellCheck::Status::kDamaged) {
+        ++stats.cells_rerun;
+        log("trigrasp: warning: cell file " + path.string() + " " + check.problem + "; running the cell again");
+      }
+    }
+    todo.push_back(ci);
+  }
+
+  const long long total_trials = static_cast<long long>(todo.size()) * spec.trials;
+  std::atomic<long long> trials_done{0};
+  std::mutex progress_mutex;
+  const auto stopped = [&options]() { return options.control.stop && options.control.stop->load(); };
+  int done = stats.cells_resumed;
+  for (int ci : todo) {
+    if (stopped()) break;
     const Cell& c = cells[static_cast<size_t>(ci)];
     const CellLabels l = LabelCell(spec, c);
     const fs::path path = dir / "cells" / (CellId(spec, c) + ".csv");
-    const std::string fingerprint = Fingerprint(spec, backend, c);
-    if (!options.restart && FirstLine(path.string()) == fingerprint) {
-      ++stats.cells_resumed;
-      continue;
-    }
     const auto cell_start = std::chrono::steady_clock::now();
     const sim::SimObject& object = sim_objects[static_cast<size_t>(c.object)];
     const ObjectPlan& plan = plans[static_cast<size_t>(c.object)][static_cast<size_t>(c.mu)];
@@ -345,11 +465,13 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
     std::vector<std::string> rows(static_cast<size_t>(spec.trials));
     std::vector<int> held(static_cast<size_t>(spec.trials), 0);
     std::atomic<int> next{0};
+    std::atomic<int> finished{0};
     std::mutex error_mutex;
     std::exception_ptr failure;
     auto work = [&](int worker) {
       try {
-        for (int t = next++; t < spec.trials; t = next++) {
+        // No new trial once stopped; the trials in flight end normally.
+        for (int t = next++; t < spec.trials && !stopped(); t = next++) {
           const std::uint64_t seed = CellTrialSeed(spec.seed, l, t);
           const auto s = PlaceContacts(spec, object, plan, c.method, mu, error, seed);
           TrialOutcome outcome;
@@ -365,6 +487,12 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
           }
           held[static_cast<size_t>(t)] = s && outcome.valid && outcome.held ? 1 : 0;
           rows[static_cast<size_t>(t)] = TrialRow(l, t, seed, s, outcome);
+          ++finished;
+          const long long d = ++trials_done;
+          if (options.control.progress) {
+            std::lock_guard<std::mutex> lock(progress_mutex);
+            options.control.progress(d, total_trials);
+          }
         }
       } catch (...) {
         std::lock_guard<std::mutex> lock(error_mutex);
@@ -377,25 +505,30 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
     work(0);
     for (auto& th : pool) th.join();
     if (failure) std::rethrow_exception(failure);
-    std::string text = fingerprint + kTrialHeader;
+    if (finished.load() < spec.trials) break;  // stopped: a cell is written whole or not at all
+    std::string text;
     for (const auto& r : rows) text += r;
-    WriteFileAtomic(path.string(), text);
+    WriteFileAtomic(path.string(), FormatCellFile(Fingerprint(spec, backend, c), text));
     stats.trials_run += spec.trials;
+    ++done;
     if (!options.quiet) {
       int h = 0;
       for (int x : held) h += x;
       const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - cell_start).count();
-      std::fprintf(stderr, "[%d/%d] %s: %d/%d held (%.2f s)\n", done, shard_cells, RowName(l).c_str(), h,
-                   spec.trials, secs);
+      char buf[64];
+      std::snprintf(buf, sizeof buf, ": %d/%d held (%.2f s)", h, spec.trials, secs);
+      log("[" + std::to_string(done) + "/" + std::to_string(stats.cells) + "] " + RowName(l) + buf);
     }
   }
+  stats.interrupted = stopped() && done < stats.cells;
+  stats.cells_missing = stats.cells - done;
   AssembleTrials(dir.string());
   WriteReport(dir.string());
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return stats;
 }
 
-int MergeExperiments(const std::vector<std::string>& dirs, const std::string& out_dir) {
+MergeResult MergeExperiments(const std::vector<std::string>& dirs, const std::string& out_dir, bool partial) {
   if (dirs.empty()) throw InputError("merge: no input folders");
   std::string meta_text, plan_text;
   for (const auto& d : dirs) {
@@ -412,25 +545,94 @@ int MergeExperiments(const std::vector<std::string>& dirs, const std::string& ou
                        " (a different spec, seed or engine build)");
     }
   }
+  const json meta = json::parse(meta_text);
+  const int trials = meta.at("trials_per_cell").get<int>();
+  const auto& meta_cells = meta.at("cells");
+  const int ncells = static_cast<int>(meta_cells.size());
+
+  // The split the folders were written as, from their markers.
+  std::vector<Shard> shards;
+  for (const auto& d : dirs) shards.push_back(ReadShardMarker(d));
+  std::vector<std::string> problems;  // make the set inconsistent, whatever --partial says
+  std::vector<std::string> gaps;      // make it incomplete: refused unless --partial
+  const int split = shards.front().n;
+  std::map<int, std::string> given;  // shard k -> folder
+  for (size_t i = 0; i < dirs.size(); ++i) {
+    if (shards[i].n != split) {
+      problems.push_back(dirs[i] + " is shard " + ShardText(shards[i]) + " but " + dirs.front() + " is shard " +
+                         ShardText(shards.front()) + " (different splits)");
+    } else if (split > 1 && !given.emplace(shards[i].k, dirs[i]).second) {
+      problems.push_back("shard " + ShardText(shards[i]) + " given twice (" + given[shards[i].k] + ", " + dirs[i] + ")");
+    }
+  }
+
+  // Every cell, verified, from the first folder that holds it.
+  MergeResult result;
+  result.cells = ncells;
+  std::vector<std::string> texts(static_cast<size_t>(ncells));
+  std::map<int, std::vector<std::string>> missing_by_shard;  // only for shards that were given
+  for (int ci = 0; ci < ncells; ++ci) {
+    const auto& c = meta_cells[static_cast<size_t>(ci)];
+    const std::string id = c.at("id").get<std::string>();
+    const std::string fingerprint = "# fingerprint=" + c.at("fingerprint").get<std::string>() + "\n";
+    std::string found_in;
+    for (const auto& d : dirs) {
+      const fs::path p = fs::path(d) / "cells" / (id + ".csv");
+      const CellCheck check = CheckCellFile(p.string(), fingerprint, trials);
+      if (check.status == CellCheck::Status::kDamaged) {
+        const std::string w = "cell file " + p.string() + " " + check.problem;
+        (partial ? result.warnings : problems).push_back(w);
+      } else if (check.status == CellCheck::Status::kGood) {
+        const std::string text = ReadText(p.string());
+        if (found_in.empty()) {
+          found_in = d;
+          texts[static_cast<size_t>(ci)] = text;
+        } else if (text != texts[static_cast<size_t>(ci)]) {
+          problems.push_back("cell " + id + " differs between " + found_in + " and " + d);
+        }
+      }
+    }
+    if (found_in.empty()) {
+      result.missing.push_back(id);
+      missing_by_shard[split > 1 ? ci % split + 1 : 1].push_back(id);
+    }
+  }
+  for (const auto& [k, ids] : missing_by_shard) {
+    const std::string shard = "shard " + std::to_string(k) + "/" + std::to_string(split);
+    const std::string cells_text = std::to_string(ids.size()) + " cells: " + JoinIds(ids);
+    if (split == 1) {
+      gaps.push_back("the folders lack " + cells_text);
+    } else if (given.count(k)) {
+      gaps.push_back(shard + " (" + given[k] + ") lacks " + cells_text);
+    } else {
+      gaps.push_back(shard + " not given (its " + cells_text + ")");
+    }
+  }
+  if (!problems.empty()) {
+    std::string m = "merge: inconsistent shards: " + problems.front();
+    if (problems.size() > 1) m += " (and " + std::to_string(problems.size() - 1) + " more problems)";
+    throw InputError(m);
+  }
+  if (!gaps.empty() && !partial) {
+    std::string m = "merge: incomplete: " + std::to_string(result.missing.size()) + " of " + std::to_string(ncells) +
+                    " cells missing: ";
+    for (size_t i = 0; i < gaps.size(); ++i) m += (i ? "; " : "") + gaps[i];
+    throw InputError(m + "; pass --partial to merge what is there");
+  }
+
   const fs::path out(out_dir);
   WriteFileAtomic((out / "experiment.json").string(), meta_text);
   WriteFileAtomic((out / "planning.json").string(), plan_text);
-  const json meta = json::parse(meta_text);
-  for (const auto& c : meta.at("cells")) {
-    const std::string name = c.at("id").get<std::string>() + ".csv";
-    for (const auto& d : dirs) {
-      const fs::path p = fs::path(d) / "cells" / name;
-      std::error_code ec;
-      if (fs::is_regular_file(p, ec)) {
-        if (fs::weakly_canonical(p, ec) != fs::weakly_canonical(out / "cells" / name, ec))
-          WriteFileAtomic((out / "cells" / name).string(), ReadText(p.string()));
-        break;
-      }
-    }
+  for (int ci = 0; ci < ncells; ++ci) {
+    if (texts[static_cast<size_t>(ci)].empty()) continue;
+    const std::string name = meta_cells[static_cast<size_t>(ci)].at("id").get<std::string>() + ".csv";
+    WriteFileAtomic((out / "cells" / name).string(), texts[static_cast<size_t>(ci)]);
   }
+  // A merged folder is not a shard, whatever was there before.
+  std::error_code ec;
+  fs::remove(out / "shard.json", ec);
   // Figures come from planning, identical in every shard: copy the first's.
   const fs::path figures = fs::path(dirs.front()) / "figures";
-  std::error_code ec;
   if (fs::is_directory(figures, ec)) {
     for (const auto& e : fs::directory_iterator(figures)) {
       const fs::path target = out / "figures" / e.path().filename();
@@ -438,9 +640,9 @@ int MergeExperiments(const std::vector<std::string>& dirs, const std::string& ou
         WriteFileAtomic(target.string(), ReadText(e.path().string()));
     }
   }
-  const int missing = AssembleTrials(out.string());
+  AssembleTrials(out.string());
   WriteReport(out.string());
-  return missing;
+  return result;
 }
 
 }  // namespace trigrasp::experiment

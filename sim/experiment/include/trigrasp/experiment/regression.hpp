@@ -1,7 +1,7 @@
 #pragma once
 /// @file regression.hpp
 /// CI regression on held rates: a committed baseline of counts and a
-/// one-sided two-proportion z-test per row.
+/// one-sided Fisher exact test per row (docs/experiments.md: its power).
 
 #include "trigrasp/experiment/report.hpp"
 
@@ -10,12 +10,21 @@
 
 namespace trigrasp::experiment {
 
-/// One-sided p-value of the pooled two-proportion z-test for the
-/// hypothesis that the new rate is lower than the old one:
-/// z = (p_old - p_new) / sqrt(p (1 - p) (1/n_old + 1/n_new)), p pooled,
-/// p-value = 1 - Phi(z). 1 when either count is zero or the pooled rate is
-/// 0 or 1 (no evidence of a drop).
-double OneSidedDropPValue(long long held_old, long long n_old, long long held_new, long long n_new);
+/// One-sided p-value of Fisher's exact test for the hypothesis that the new
+/// rate is lower than the baseline's: conditional on the total held
+/// t = held_old + held_new, the new held count is hypergeometric (n_new
+/// draws from n_old + n_new with t held) under "no change", and the
+/// p-value is P(X <= held_new). Exact, valid for any counts (a baseline of
+/// 30/30 included); 1 when either n is zero. Throws InputError for counts
+/// outside 0 <= held <= n.
+double FisherDropPValue(long long held_old, long long n_old, long long held_new, long long n_new);
+
+/// Exact power of the gate for one row: the probability that
+/// FisherDropPValue < @p alpha when the baseline's held count is
+/// Binomial(n_old, p_old) and the new one Binomial(n_new, p_new), summed
+/// over every pair of counts. With p_new == p_old it is the false-alarm
+/// rate of a row whose true rate did not change.
+double FisherDropPower(long long n_old, double p_old, long long n_new, double p_new, double alpha);
 
 /// Writes the baseline JSON: every row's name, held and valid counts, and
 /// alpha (the significance level CheckBaseline uses).

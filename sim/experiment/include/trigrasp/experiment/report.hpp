@@ -33,10 +33,22 @@ std::string RowName(const SummaryRow& row);
 /// appearance. Throws InputError "SOURCE:LINE: problem" for a malformed row.
 std::vector<SummaryRow> SummarizeTrials(const std::string& csv_text, const std::string& source);
 
+/// SummarizeTrials of DIR/trials.csv.
+std::vector<SummaryRow> SummarizeFolder(const std::string& dir);
+
+/// What WriteReport rendered.
+struct ReportInfo {
+  int cells_in_matrix = 0;            ///< Cells listed in experiment.json.
+  std::vector<std::string> missing;   ///< Of those, the ids with no rows in trials.csv.
+};
+
 /// Reads DIR/trials.csv, DIR/experiment.json and DIR/planning.json and
 /// writes summary.csv, summary.json, table1.md, table1.tex, table2.md,
-/// table2.tex and plots/*.svg into DIR. Throws InputError for a folder that
-/// is not an experiment output.
-void WriteReport(const std::string& dir);
+/// table2.tex and plots/*.svg into DIR. When cells of the matrix have no
+/// rows the report is partial: every table caption, plot title and the
+/// summary JSON say so, and Table II shows such cells as "missing" ("-" is
+/// reserved for combinations that do not apply). Throws InputError for a
+/// folder that is not an experiment output.
+ReportInfo WriteReport(const std::string& dir);
 
 }  // namespace trigrasp::experiment

@@ -7,6 +7,7 @@
 #include "trigrasp/experiment/matrix.hpp"
 #include "trigrasp/experiment/spec.hpp"
 #include "trigrasp/sim/geometry.hpp"
+#include "trigrasp/sim/parallel.hpp"
 
 #include <array>
 #include <functional>
@@ -60,16 +61,50 @@ struct RunOptions {
   Shard shard;            ///< The slice to run.
   int threads = 1;        ///< Worker threads (results do not depend on it).
   bool restart = false;   ///< Ignore finished cells in out_dir and run everything.
-  bool quiet = false;     ///< No progress lines on stderr.
+  bool quiet = false;     ///< No per-cell lines (warnings are still logged).
+  /// stop: when set, no new trial starts; the cell in flight is dropped, the
+  /// finished ones are assembled and rendered. progress: trials done of the
+  /// trials this run has to simulate (resumed cells excluded).
+  sim::RunControl control;
+  /// Receives every per-cell line and warning (no trailing newline); empty:
+  /// they go to stderr.
+  std::function<void(const std::string&)> log;
 };
 
 /// What a run did.
 struct RunStats {
   int cells = 0;          ///< Cells of the shard.
   int cells_resumed = 0;  ///< Of those, found finished and kept.
-  long long trials_run = 0;  ///< Trials simulated now.
+  int cells_rerun = 0;    ///< Of the others, found damaged (truncated or altered) and run again.
+  long long trials_run = 0;  ///< Trials simulated now, in cells that were written.
+  bool interrupted = false;  ///< control.stop ended the run early.
+  int cells_missing = 0;  ///< Cells of the shard without a finished file at the end.
   double seconds = 0.0;   ///< Wall time.
 };
+
+/// What a cell file holds. A finished cell file is its fingerprint line, the
+/// trials header, one row per trial and an end line
+/// "# end rows=N fnv1a=H", H the FNV-1a-64 of every byte before it; a file
+/// cut short or changed by one byte fails the check.
+struct CellCheck {
+  enum class Status {
+    kAbsent,     ///< No file.
+    kOtherSpec,  ///< A fingerprint of another spec, seed, engine build or back end.
+    kDamaged,    ///< The right fingerprint, but truncated or altered (problem says how).
+    kGood,       ///< Verified.
+  };
+  Status status = Status::kAbsent;  ///< The verdict.
+  std::string rows;                 ///< kGood: the trial rows (no header, no end line).
+  std::string problem;              ///< kDamaged: e.g. "truncated: 10 of 30 rows, no end line".
+};
+
+/// Reads and verifies the cell file at @p path against the fingerprint line
+/// the cell must carry and its trial count.
+CellCheck CheckCellFile(const std::string& path, const std::string& fingerprint_line, int trials);
+
+/// The text of a finished cell file (see CellCheck) from its fingerprint
+/// line and rows.
+std::string FormatCellFile(const std::string& fingerprint_line, const std::string& rows);
 
 /// Writes DIR/experiment.json (every parameter and the engines) and
 /// DIR/planning.json, runs the shard's unfinished cells into
@@ -80,15 +115,33 @@ struct RunStats {
 /// output folder cannot be written.
 RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, const RunOptions& options);
 
-/// Joins shard folders into @p out_dir: checks their experiment.json and
-/// planning.json are identical, copies every cell file, assembles and renders
-/// as RunExperiment does, so the result has the same bytes as an unsharded
-/// run. Returns the number of matrix cells missing from all inputs. Throws
-/// InputError for a folder that is not an experiment output or differs.
-int MergeExperiments(const std::vector<std::string>& dirs, const std::string& out_dir);
+/// What a merge found.
+struct MergeResult {
+  int cells = 0;                       ///< Cells of the matrix.
+  std::vector<std::string> missing;    ///< Ids of the cells no input holds (a --partial merge only).
+  std::vector<std::string> warnings;   ///< Damaged cell files skipped (a --partial merge only).
+};
 
-/// Concatenates the present cells of DIR (in the canonical order listed in
-/// DIR/experiment.json) into DIR/trials.csv. Returns the number missing.
-int AssembleTrials(const std::string& dir);
+/// Joins shard folders into @p out_dir: checks their experiment.json and
+/// planning.json are identical, verifies and copies every cell file,
+/// assembles and renders as RunExperiment does, so the result has the same
+/// bytes as an unsharded run. Unless @p partial, refuses (InputError, before
+/// writing anything) an incomplete or inconsistent set: a shard of the split
+/// not given, a shard folder lacking some of its cells, a damaged cell file,
+/// the same cell with different bytes in two folders, shards of different
+/// splits; the message names the shards and cells. With @p partial, missing
+/// and damaged cells are left out and the report says it is partial.
+/// Throws InputError for a folder that is not an experiment output or
+/// differs, even with @p partial.
+MergeResult MergeExperiments(const std::vector<std::string>& dirs, const std::string& out_dir, bool partial = false);
+
+/// Concatenates the verified cells of DIR (in the canonical order listed in
+/// DIR/experiment.json) into DIR/trials.csv. Returns the ids of the cells
+/// missing (absent, of another spec, or damaged).
+std::vector<std::string> AssembleTrials(const std::string& dir);
+
+/// The shard a folder was written as ("shard.json", written by a run with
+/// --shard k/n, n > 1); {1, 1} when the folder holds no marker.
+Shard ReadShardMarker(const std::string& dir);
 
 }  // namespace trigrasp::experiment
