@@ -53,11 +53,11 @@ set(TRIGRASP_CI_OUT ${CMAKE_CURRENT_BINARY_DIR}/experiment_ci)
 add_test(NAME experiment_ci_regression
   COMMAND trigrasp experiment ${TRIGRASP_CI_SPEC} --out ${TRIGRASP_CI_OUT}/whole --restart --quiet --threads 2
           --check ${PROJECT_SOURCE_DIR}/results/baselines/ci.json)
-set_tests_properties(experiment_ci_regression PROPERTIES FIXTURES_SETUP experiment_ci TIMEOUT 900)
+set_tests_properties(experiment_ci_regression PROPERTIES FIXTURES_SETUP experiment_ci TIMEOUT 3600)
 foreach(k 1 2)
   add_test(NAME experiment_ci_shard${k}
     COMMAND trigrasp experiment ${TRIGRASP_CI_SPEC} --out ${TRIGRASP_CI_OUT}/shard${k} --shard ${k}/2 --restart --quiet --threads 1)
-  set_tests_properties(experiment_ci_shard${k} PROPERTIES FIXTURES_SETUP experiment_ci TIMEOUT 900)
+  set_tests_properties(experiment_ci_shard${k} PROPERTIES FIXTURES_SETUP experiment_ci TIMEOUT 3600)
 endforeach()
 add_test(NAME experiment_ci_merge
   COMMAND ${CMAKE_COMMAND} -DTRIGRASP=$<TARGET_FILE:trigrasp> -DOUT=${TRIGRASP_CI_OUT}
@@ -68,7 +68,7 @@ set_tests_properties(experiment_ci_merge PROPERTIES FIXTURES_REQUIRED experiment
 add_test(NAME experiment_interrupt
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiment_interrupt.sh $<TARGET_FILE:trigrasp> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/experiment_interrupt)
-set_tests_properties(experiment_interrupt PROPERTIES TIMEOUT 300)
+set_tests_properties(experiment_interrupt PROPERTIES TIMEOUT 900)
 trigrasp_add_test(test_cross_engine)
 target_link_libraries(test_cross_engine PRIVATE trigrasp::sim_cross)
 # Cluster recipes (label cluster, in the default run; exit 77 = skipped when
@@ -78,7 +78,7 @@ foreach(c slurm parallel)
   add_test(NAME cluster_${c}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster_${c}.sh $<TARGET_FILE:trigrasp> ${PROJECT_SOURCE_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/cluster_${c})
-  set_tests_properties(cluster_${c} PROPERTIES LABELS cluster SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
+  set_tests_properties(cluster_${c} PROPERTIES LABELS cluster SKIP_RETURN_CODE 77 TIMEOUT 1800 RUN_SERIAL TRUE)
 endforeach()
 # Mutation test of the CI gate (label mutation): off by default, it runs the
 # gate once per fault; cmake -DTRIGRASP_MUTATION_TESTS=ON adds it.

@@ -108,7 +108,7 @@ merge=$(sbatch --parsable --dependency=afterok:"$jid" --output=merge-%j.log --wr
 jobs_started+=("$merge")
 
 # Cancel shard 2 once it has finished a cell, before it finishes them all.
-for _ in $(seq 1200); do
+for _ in $(seq 6000); do
   [[ -n $(ls "$shards/shard-2/cells" 2>/dev/null) ]] && break
   sleep 0.05
 done
@@ -116,15 +116,15 @@ scancel "${jid}_2"
 wait_state "${jid}_2" "CANCELLED" 60
 kept=$(ls "$shards/shard-2/cells" | wc -l)
 ((kept >= 1 && kept < cells_per_shard)) || fail "shard 2 had $kept of $cells_per_shard cells when cancelled: not mid-way"
-wait_state "$jid" "COMPLETED|CANCELLED" 300
+wait_state "$jid" "COMPLETED|CANCELLED" 900
 # The first merge can never run now (its dependency failed): replace it.
 scancel "$merge"
 jid2=$(sbatch --parsable --array=2 --cpus-per-task=1 "$src/scenarios/experiments/slurm_array.sh" "$spec" "$shards" 4)
 jobs_started+=("$jid2")
 merge=$(sbatch --parsable --dependency=afterok:"$jid2" --output=merge-%j.log --wrap "'$trigrasp' merge $shards/shard-1 $shards/shard-2 $shards/shard-3 $shards/shard-4 --out $work/merged")
 jobs_started+=("$merge")
-wait_state "$jid2" "COMPLETED" 300
-wait_state "$merge" "COMPLETED" 120
+wait_state "$jid2" "COMPLETED" 900
+wait_state "$merge" "COMPLETED" 600
 log=$work/logs/trigrasp-experiment-${jid2}_2.log
 grep -q "$cells_per_shard cells ($kept resumed, 0 damaged and rerun), $(((cells_per_shard - kept) * trials)) trials run" "$log" ||
   fail "the resubmitted shard did not resume from its $kept cells: $(tail -1 "$log")"

@@ -1,4 +1,4 @@
-// CI regression on held rates: the one-sided two-proportion z-test and the
+// CI regression on held rates: the one-sided Fisher exact test, its exact power, and the
 // baseline check, whose failure message names the row and both rates.
 
 #include "trigrasp/experiment/regression.hpp"
