@@ -34,7 +34,8 @@ Fault ActiveFault() {
   std::string known;
   for (Fault f : AllFaults()) {
     if (FaultName(f) == value) return f;
-    known += (known.empty() ? "" : ", ") + FaultName(f);
+    if (!known.empty()) known += ", ";
+    known += FaultName(f);
   }
   throw InputError("TRIGRASP_FAULT='" + std::string(value) + "' is not a fault; known: " + known);
 }
