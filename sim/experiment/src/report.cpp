@@ -408,8 +408,11 @@ ReportInfo WriteReport(const std::string& dir_text) {
         }
       }
       for (const auto& g : p.at("grasps")) {
-        t.rows.push_back({"ours, rank " + std::to_string(g.at("rank").get<int>()), g.at("cell_i").get<std::string>(),
-                          g.at("cell_j").get<std::string>(), std::to_string(g.at("cell_c").get<int>()),
+        // The optimal planner grows no grasp from a cell: "-".
+        const bool cell = g.contains("cell_i");
+        t.rows.push_back({"ours, rank " + std::to_string(g.at("rank").get<int>()),
+                          cell ? g.at("cell_i").get<std::string>() : "-", cell ? g.at("cell_j").get<std::string>() : "-",
+                          cell ? std::to_string(g.at("cell_c").get<int>()) : "-",
                           g.at("I").get<std::string>(), g.at("J").get<std::string>(), g.at("K").get<std::string>(),
                           std::to_string(g.at("shortest").get<int>())});
       }
