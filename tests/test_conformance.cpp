@@ -95,13 +95,19 @@ TEST_P(Conformance, ConcurrentWorldsMatchSequentialRuns) {
   const SimObject disc = PrepareObject(MakeDisc(32, 1.0));
   ProtocolParams params;
   const GraspSetup g = PrepareGrasp(disc, {1.5, 1.5 + 32.0 / 3, 1.5 + 64.0 / 3}, 0.5, params, engine_->Info().polygon_skin);
-  constexpr int kThreads = 4;
-  constexpr int kWorldsPerThread = 6;
+  // Sized so that ThreadSanitizer catches a world-shared body on every run:
+  // with the Bullet adapter that anchored its sliders to Bullet's one
+  // process-wide fixed body, 8 threads x 25 worlds were reported (races and a
+  // heap-use-after-free in btRigidBody::addConstraintRef, then a crash) on 10
+  // runs of 10, 4 x 6 on only some. Short pushes keep the 2 x 200 worlds cheap.
+  constexpr int kThreads = 8;
+  constexpr int kWorldsPerThread = 25;
+  constexpr int kSteps = 20;
   // Each world gets its own push direction, so a mix-up between worlds shows.
   const auto run = [&](int id) {
     auto world = engine_->CreateWorld(g.scene);
     const double angle = 0.7 * id;
-    for (int step = 0; step < 60; ++step) {
+    for (int step = 0; step < kSteps; ++step) {
       for (int f = 0; f < 3; ++f) world->SetFingerAxialForce(f, g.preload.magnitude[static_cast<size_t>(f)]);
       world->SetObjectWrench(0.2 * g.grip_force * Eigen::Vector2d(std::cos(angle), std::sin(angle)), 0.0);
       world->Step();
