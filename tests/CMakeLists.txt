@@ -27,6 +27,8 @@ add_dependencies(test_cli trigrasp)
 trigrasp_add_test(test_independent_regions)
 trigrasp_add_test(test_fc_space)
 trigrasp_add_test(test_object_io)
+# Inputs the fuzz harnesses (tests/fuzz/) found, replayed in every build.
+trigrasp_add_test(test_fuzz_regressions)
 if(TRIGRASP_WITH_BULLET)
   trigrasp_add_test(test_bullet_world)
   target_link_libraries(test_bullet_world PRIVATE trigrasp::sim_bullet)

@@ -151,7 +151,10 @@ Object MakeObject(std::vector<Eigen::Vector2d> points, std::optional<std::vector
       // Left normal of a counter-clockwise boundary points inward.
       Eigen::Vector2d inward(-chord.y(), chord.x());
       if (!object.counter_clockwise) inward = -inward;
-      object.theta[static_cast<size_t>(i)] = std::atan2(inward.y(), inward.x());
+      // atan2 gives -pi for an inward normal along -x with y == -0; wrap it
+      // to pi so estimated angles keep the (-pi, pi] of given ones (found by
+      // fuzzing: the CSV round trip changed such a theta from -pi to pi).
+      object.theta[static_cast<size_t>(i)] = WrapAngle(std::atan2(inward.y(), inward.x()));
     }
   }
   object.points = std::move(points);
