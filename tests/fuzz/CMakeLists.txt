@@ -1,0 +1,30 @@
+# libFuzzer harnesses, one per reader of untrusted text or bytes. Built with
+# clang under ASan + UBSan (TRIGRASP_BUILD_FUZZ); docs/testing.md says how to
+# run them. Each harness also replays its committed seed corpus once as a
+# ctest test, so a crash once found stays fixed.
+find_package(nlohmann_json 3 REQUIRED)
+
+function(trigrasp_add_fuzzer name)
+  add_executable(${name} ${name}.cpp ${ARGN})
+  target_link_libraries(${name} PRIVATE trigrasp_options)
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  target_compile_definitions(${name} PRIVATE TRIGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # -runs=0 with a folder executes every corpus file once and stops.
+  add_test(NAME ${name}_corpus COMMAND ${name} -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+endfunction()
+
+trigrasp_add_fuzzer(fuzz_object_csv)
+target_link_libraries(fuzz_object_csv PRIVATE trigrasp::planner)
+
+trigrasp_add_fuzzer(fuzz_experiment_spec)
+target_link_libraries(fuzz_experiment_spec PRIVATE trigrasp::experiment)
+
+trigrasp_add_fuzzer(fuzz_silhouette_png)
+target_link_libraries(fuzz_silhouette_png PRIVATE trigrasp::silhouette)
+
+# The CLI's option parsers live in cli/ (no library of their own), so the
+# harness compiles the one source that defines them.
+trigrasp_add_fuzzer(fuzz_cli_numbers ${PROJECT_SOURCE_DIR}/cli/sim_output.cpp)
+target_include_directories(fuzz_cli_numbers PRIVATE ${PROJECT_SOURCE_DIR}/cli)
+target_link_libraries(fuzz_cli_numbers PRIVATE trigrasp::sim nlohmann_json::nlohmann_json)
