@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <latch>
+#include <memory>
 #include <numbers>
 #include <thread>
 #include <vector>
@@ -95,35 +97,46 @@ TEST_P(Conformance, ConcurrentWorldsMatchSequentialRuns) {
   const SimObject disc = PrepareObject(MakeDisc(32, 1.0));
   ProtocolParams params;
   const GraspSetup g = PrepareGrasp(disc, {1.5, 1.5 + 32.0 / 3, 1.5 + 64.0 / 3}, 0.5, params, engine_->Info().polygon_skin);
-  // Sized so that ThreadSanitizer catches a world-shared body on every run:
-  // with the Bullet adapter that anchored its sliders to Bullet's one
-  // process-wide fixed body, 8 threads x 25 worlds were reported (races and a
-  // heap-use-after-free in btRigidBody::addConstraintRef, then a crash) on 10
-  // runs of 10, 4 x 6 on only some. Short pushes keep the 2 x 200 worlds cheap.
+  // Sized for ThreadSanitizer: with the Bullet adapter that anchored its
+  // sliders to Bullet's one process-wide fixed body, it reported races and a
+  // heap-use-after-free in btRigidBody::addConstraintRef (then a crash) when
+  // that body's constraint list was regrown by several threads at once.
+  // Keeping kAlive worlds per thread alive together makes the list grow
+  // often; short pushes keep the 2 x 200 worlds cheap.
   constexpr int kThreads = 8;
   constexpr int kWorldsPerThread = 25;
+  constexpr int kAlive = 5;
   constexpr int kSteps = 20;
   // Each world gets its own push direction, so a mix-up between worlds shows.
-  const auto run = [&](int id) {
-    auto world = engine_->CreateWorld(g.scene);
+  const auto push = [&](World& world, int id) {
     const double angle = 0.7 * id;
     for (int step = 0; step < kSteps; ++step) {
-      for (int f = 0; f < 3; ++f) world->SetFingerAxialForce(f, g.preload.magnitude[static_cast<size_t>(f)]);
-      world->SetObjectWrench(0.2 * g.grip_force * Eigen::Vector2d(std::cos(angle), std::sin(angle)), 0.0);
-      world->Step();
+      for (int f = 0; f < 3; ++f) world.SetFingerAxialForce(f, g.preload.magnitude[static_cast<size_t>(f)]);
+      world.SetObjectWrench(0.2 * g.grip_force * Eigen::Vector2d(std::cos(angle), std::sin(angle)), 0.0);
+      world.Step();
     }
-    const BodyState s = world->Object();
+    const BodyState s = world.Object();
     return std::array<double, 3>{s.position.x(), s.position.y(), s.angle};
   };
   std::vector<std::array<double, 3>> sequential(kThreads * kWorldsPerThread);
-  for (int id = 0; id < kThreads * kWorldsPerThread; ++id) sequential[static_cast<size_t>(id)] = run(id);
+  for (int id = 0; id < kThreads * kWorldsPerThread; ++id) {
+    sequential[static_cast<size_t>(id)] = push(*engine_->CreateWorld(g.scene), id);
+  }
   std::vector<std::array<double, 3>> concurrent(sequential.size());
   std::vector<std::thread> threads;
+  // All threads start together, so world creation and destruction overlap
+  // from the first world on.
+  std::latch start(kThreads);
   for (int t = 0; t < kThreads; ++t) {
     threads.emplace_back([&, t] {
-      for (int w = 0; w < kWorldsPerThread; ++w) {
-        const int id = w * kThreads + t;
-        concurrent[static_cast<size_t>(id)] = run(id);
+      start.arrive_and_wait();
+      for (int w0 = 0; w0 < kWorldsPerThread; w0 += kAlive) {
+        std::vector<std::unique_ptr<World>> alive;
+        for (int w = w0; w < w0 + kAlive; ++w) alive.push_back(engine_->CreateWorld(g.scene));
+        for (int w = w0; w < w0 + kAlive; ++w) {
+          const int id = w * kThreads + t;
+          concurrent[static_cast<size_t>(id)] = push(*alive[static_cast<size_t>(w - w0)], id);
+        }
       }
     });
   }
