@@ -9,6 +9,14 @@
 /// Units: engine units throughout (the protocol scales the object to an
 /// engine-friendly size and converts back). Frames: "world" is the fixed
 /// plane; the object body frame has its origin at the centre of mass.
+///
+/// Threading contract (every adapter; the conformance suite checks it under
+/// ThreadSanitizer in CI): an Engine is immutable after construction, so one
+/// Engine may be shared by many threads and CreateWorld called on it
+/// concurrently; each World owns every library object it uses, so different
+/// Worlds may be created, stepped and destroyed on different threads at the
+/// same time and give the same states as when run one after another. One
+/// World must not be used by two threads at once.
 
 #include <Eigen/Core>
 
