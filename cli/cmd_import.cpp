@@ -25,10 +25,11 @@ struct ImportArgs {
 };
 
 void RunImport(const ImportArgs& args) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(args.png_path, ec)) throw InputError(args.png_path + ": is a directory, not a PNG file");
-  const Object object = ImportSilhouette(args.png_path, args.options);
+  // Options first, then the image is decoded and traced once.
+  CheckSilhouetteOptions(args.options, args.png_path);
   const Silhouette s = TraceSilhouette(ReadPng(args.png_path), args.options, args.png_path);
+  const Object object =
+      SilhouetteObject(s, args.options, std::filesystem::path(args.png_path).stem().string(), args.png_path);
   std::ostringstream comment;
   comment << "Imported from the silhouette " << std::filesystem::path(args.png_path).filename().string()
           << " by trigrasp import-silhouette --points " << args.options.points << " --threshold "
@@ -51,8 +52,8 @@ void RunImport(const ImportArgs& args) {
 void RegisterImportSilhouette(CLI::App& app) {
   auto args = std::make_shared<ImportArgs>();
   CLI::App* cmd = app.add_subcommand("import-silhouette", "object CSV from a silhouette PNG (light object on dark)");
-  cmd->add_option("--png", args->png_path, "silhouette image (8-bit PNG, not interlaced)")->required();
-  cmd->add_option("--points", args->options.points, "samples of the object (>= 6, default 200)");
+  cmd->add_option("--png", args->png_path, "silhouette image (PNG, at most 4096 x 4096 pixels)")->required();
+  cmd->add_option("--points", args->options.points, "samples of the object (6 to 10^6, default 200)");
   cmd->add_option("--out", args->out_path, "object CSV to write ('-' = stdout)")->required();
   cmd->add_option("--threshold", args->options.threshold, "grey level 1..255 from which a pixel is object (128)");
   cmd->add_option("--sigma", args->options.sigma, "Gaussian blur in pixels before tracing (1.0; 0 = none)");

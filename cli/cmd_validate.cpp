@@ -63,6 +63,9 @@ SimJson ValidateIn(const ValidateArgs& a, const std::string& engine_name, bool w
   sim::ValidationConfig config;
   config.mu = ParseMu(a.mu_text);
   if (a.trials < 1) throw InputError("--trials " + std::to_string(a.trials) + " must be at least 1");
+  if (a.trials > sim::kMaxTrials) {
+    throw InputError("--trials " + std::to_string(a.trials) + " must be at most " + std::to_string(sim::kMaxTrials));
+  }
   if (a.threads < 0) throw InputError("--threads " + std::to_string(a.threads) + " must be >= 0 (0: all cores)");
   config.trials = a.trials;
   config.seed = a.seed;
@@ -71,6 +74,7 @@ SimJson ValidateIn(const ValidateArgs& a, const std::string& engine_name, bool w
     config.params.magnitude = ParseNumber("--magnitude", a.magnitude_text);
     if (!(config.params.magnitude > 0)) throw InputError("--magnitude '" + a.magnitude_text + "' must be greater than 0");
   }
+  sim::CheckParams(config.params);
   const auto engine = sim::MakeEngine(engine_name);
   const sim::EngineInfo info = engine->Info();
   const sim::SimObject object = sim::PrepareObject(LoadObject(a.object_path));

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 #include <system_error>
+#include <vector>
 
 namespace trigrasp::cli {
 
@@ -68,16 +69,19 @@ double ParseNumber(const std::string& option, const std::string& text) {
 }
 
 std::array<double, 3> ParseContacts(const std::string& text) {
-  std::array<double, 3> s{};
-  std::stringstream in(text);
-  std::string field;
-  int k = 0;
-  while (std::getline(in, field, ',')) {
-    if (k == 3) throw InputError("--contacts '" + text + "': need exactly three positions s1,s2,s3");
-    s[static_cast<size_t>(k)] = ParseNumber("--contacts position " + std::to_string(k + 1), field);
-    ++k;
+  // Split on every comma ourselves: std::getline would drop a trailing empty
+  // field and accept "12.5,27,34,".
+  std::vector<std::string> fields(1);
+  for (const char c : text) {
+    if (c == ',') {
+      fields.emplace_back();
+    } else {
+      fields.back() += c;
+    }
   }
-  if (k != 3) throw InputError("--contacts '" + text + "': need exactly three positions s1,s2,s3");
+  if (fields.size() != 3) throw InputError("--contacts '" + text + "': need exactly three positions s1,s2,s3");
+  std::array<double, 3> s{};
+  for (size_t k = 0; k < 3; ++k) s[k] = ParseNumber("--contacts position " + std::to_string(k + 1), fields[k]);
   return s;
 }
 

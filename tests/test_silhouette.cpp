@@ -6,8 +6,9 @@
 
 #include "trigrasp/planner/generators.hpp"
 
+#include "support/png_writer.hpp"
+
 #include <gtest/gtest.h>
-#include <zlib.h>
 
 #include <algorithm>
 #include <cmath>
@@ -22,44 +23,6 @@ namespace {
 
 const std::string kMpeg7 = std::string(TRIGRASP_SOURCE_DIR) + "/../shared/datasets/mpeg7";
 
-// A PNG writer for the tests (filter 0 or 1 on every row).
-void PutU32(std::string& s, std::uint32_t v) {
-  for (int k = 3; k >= 0; --k) s.push_back(static_cast<char>((v >> (8 * k)) & 0xff));
-}
-
-std::string Chunk(const std::string& type, const std::string& data) {
-  std::string c;
-  PutU32(c, static_cast<std::uint32_t>(data.size()));
-  const std::string body = type + data;
-  c += body;
-  PutU32(c, static_cast<std::uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size()))));
-  return c;
-}
-
-std::string EncodePng(int w, int h, int colour, int channels, const std::vector<std::uint8_t>& samples,
-                      int depth = 8, int interlace = 0, const std::string& extra = "", int filter = 1) {
-  std::string ihdr;
-  PutU32(ihdr, static_cast<std::uint32_t>(w));
-  PutU32(ihdr, static_cast<std::uint32_t>(h));
-  ihdr += {static_cast<char>(depth), static_cast<char>(colour), 0, 0, static_cast<char>(interlace)};
-  std::string raw;
-  const size_t stride = static_cast<size_t>(w) * channels;
-  for (int y = 0; y < h; ++y) {
-    raw.push_back(static_cast<char>(filter));
-    for (size_t x = 0; x < stride; ++x) {
-      const int v = samples[y * stride + x];
-      const int left = (filter == 1 && x >= static_cast<size_t>(channels)) ? samples[y * stride + x - channels] : 0;
-      raw.push_back(static_cast<char>((v - left) & 0xff));
-    }
-  }
-  uLongf size = compressBound(static_cast<uLong>(raw.size()));
-  std::string z(size, '\0');
-  compress(reinterpret_cast<Bytef*>(z.data()), &size, reinterpret_cast<const Bytef*>(raw.data()),
-           static_cast<uLong>(raw.size()));
-  z.resize(size);
-  return std::string("\x89PNG\r\n\x1a\n", 8) + Chunk("IHDR", ihdr) + extra + Chunk("IDAT", z) + Chunk("IEND", "");
-}
-
 // A filled disc of radius r (pixels) centred in a w x w image.
 std::vector<std::uint8_t> Disc(int w, double r) {
   std::vector<std::uint8_t> px(static_cast<size_t>(w) * w, 0);
@@ -72,31 +35,53 @@ std::vector<std::uint8_t> Disc(int w, double r) {
   return px;
 }
 
-TEST(Png, DecodesGreyRgbRgbaAndPaletteAlike) {
+using testing::PngSpec;
+using testing::WritePng;
+
+PngSpec Spec(int w, int h, int colour, std::vector<std::uint16_t> samples, int depth = 8) {
+  PngSpec spec;
+  spec.width = w;
+  spec.height = h;
+  spec.colour = colour;
+  spec.depth = depth;
+  spec.samples = std::move(samples);
+  return spec;
+}
+
+TEST(Png, DecodesEveryColourTypeDepthAndInterlaceAlike) {
   const int w = 5, h = 3;
   std::vector<std::uint8_t> grey(w * h);
   for (int i = 0; i < w * h; ++i) grey[static_cast<size_t>(i)] = static_cast<std::uint8_t>(17 * i);
-  std::vector<std::uint8_t> rgb, rgba, index;
-  for (auto g : grey) {
+  std::vector<std::uint16_t> g8, rgb, rgba, index, g16;
+  PngSpec palette = Spec(w, h, PNG_COLOR_TYPE_PALETTE, {});
+  for (int i = 0; i < w * h; ++i) {
+    const std::uint16_t g = grey[static_cast<size_t>(i)];
+    g8.push_back(g);
     rgb.insert(rgb.end(), {g, g, g});
     rgba.insert(rgba.end(), {g, g, g, 255});
+    g16.push_back(static_cast<std::uint16_t>(g * 257));
+    palette.palette.push_back({static_cast<png_byte>(g), static_cast<png_byte>(g), static_cast<png_byte>(g)});
+    palette.samples.push_back(static_cast<std::uint16_t>(i));
   }
-  std::string plte;
-  for (int i = 0; i < w * h; ++i) {
-    plte += {static_cast<char>(grey[static_cast<size_t>(i)]), static_cast<char>(grey[static_cast<size_t>(i)]),
-             static_cast<char>(grey[static_cast<size_t>(i)])};
-    index.push_back(static_cast<std::uint8_t>(i));
-  }
-  for (const auto& bytes : {EncodePng(w, h, 0, 1, grey), EncodePng(w, h, 2, 3, rgb), EncodePng(w, h, 6, 4, rgba),
-                            EncodePng(w, h, 3, 1, index, 8, 0, Chunk("PLTE", plte)), EncodePng(w, h, 0, 1, grey, 8, 0, "", 0)}) {
-    const GreyImage img = DecodePng(bytes, "test.png");
+  PngSpec interlaced = Spec(w, h, PNG_COLOR_TYPE_GRAY, g8);
+  interlaced.interlaced = true;
+  for (const PngSpec& spec : {Spec(w, h, PNG_COLOR_TYPE_GRAY, g8), Spec(w, h, PNG_COLOR_TYPE_RGB, rgb),
+                              Spec(w, h, PNG_COLOR_TYPE_RGBA, rgba), palette, interlaced,
+                              Spec(w, h, PNG_COLOR_TYPE_GRAY, g16, 16)}) {
+    const GreyImage img = DecodePng(WritePng(spec), "test.png");
     ASSERT_EQ(img.width, w);
     ASSERT_EQ(img.height, h);
-    EXPECT_EQ(img.pixels, grey);
+    EXPECT_EQ(img.pixels, grey) << "colour type " << spec.colour << ", depth " << spec.depth;
   }
-  // Transparency composites over black.
-  const GreyImage half = DecodePng(EncodePng(1, 1, 6, 4, {255, 255, 255, 128}), "a.png");
-  EXPECT_EQ(half.pixels[0], 128);
+  // A 1-bit image: 0 and 1 read as black and white.
+  const GreyImage bits = DecodePng(WritePng(Spec(4, 1, PNG_COLOR_TYPE_GRAY, {0, 1, 1, 0}, 1)), "bits.png");
+  EXPECT_EQ(bits.pixels, (std::vector<std::uint8_t>{0, 255, 255, 0}));
+  // Transparency composites over black: an alpha channel and a palette tRNS.
+  EXPECT_EQ(DecodePng(WritePng(Spec(1, 1, PNG_COLOR_TYPE_RGBA, {255, 255, 255, 128})), "a.png").pixels[0], 128);
+  PngSpec see_through = Spec(2, 1, PNG_COLOR_TYPE_PALETTE, {0, 1});
+  see_through.palette = {{255, 255, 255}, {255, 255, 255}};
+  see_through.alpha = {0, 255};
+  EXPECT_EQ(DecodePng(WritePng(see_through), "t.png").pixels, (std::vector<std::uint8_t>{0, 255}));
 }
 
 TEST(Png, RejectsWhatItCannotReadWithAClearMessage) {
@@ -109,16 +94,17 @@ TEST(Png, RejectsWhatItCannotReadWithAClearMessage) {
       EXPECT_TRUE(std::regex_search(e.what(), std::regex("^img\\.png: .*" + pattern))) << e.what();
     }
   };
-  expect_error("not a png at all", "not a PNG");
-  expect_error(EncodePng(4, 4, 0, 1, px, 16), "bit depth 16");
-  expect_error(EncodePng(4, 4, 0, 1, px, 8, 1), "interlaced");
-  expect_error(EncodePng(4, 4, 5, 1, px), "colour type 5");
-  expect_error(EncodePng(4, 4, 3, 1, px), "without a PLTE");
-  std::string bad_crc = EncodePng(4, 4, 0, 1, px);
+  const std::string valid = testing::WriteGreyPng(4, 4, px);
+  expect_error("not a png at all", "not a readable PNG");
+  expect_error("", "not a readable PNG");
+  std::string bad_crc = valid;
   bad_crc[30] ^= 1;  // inside IHDR's CRC
   expect_error(bad_crc, "CRC");
-  const std::string full = EncodePng(4, 4, 0, 1, px);
-  expect_error(full.substr(0, full.size() - 20), "truncated|no IEND");
+  expect_error(valid.substr(0, valid.size() - 20), "corrupt or truncated|not a readable");
+  // The size bound is checked from the header, before the data is read.
+  expect_error(testing::WithClaimedSize(valid, 4097, 4096), "image size 4097 x 4096 is over the bound");
+  expect_error(testing::WithClaimedSize(valid, 16385, 1), "image size 16385 x 1 is over the bound");
+  expect_error(testing::WithClaimedSize(valid, 0x7fffffff, 0x7fffffff), "over the bound|not a readable");
   EXPECT_THROW(ReadPng("/nonexistent/silhouette.png"), InputError);
 }
 
@@ -163,23 +149,7 @@ TEST(Silhouette, BadOptionsAndEmptyImagesThrow) {
   EXPECT_THROW(TraceSilhouette(GreyImage{10, 10, Disc(10, 3)}, bad, "x"), InputError);
 }
 
-double ConvexHullArea(std::vector<Eigen::Vector2d> p) {
-  std::sort(p.begin(), p.end(), [](const auto& a, const auto& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
-  std::vector<Eigen::Vector2d> hull;
-  auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
-  };
-  for (int pass = 0; pass < 2; ++pass) {
-    const size_t base = hull.size();
-    for (const auto& q : p) {
-      while (hull.size() >= base + 2 && cross(hull[hull.size() - 2], hull.back(), q) <= 0) hull.pop_back();
-      hull.push_back(q);
-    }
-    hull.pop_back();
-    std::reverse(p.begin(), p.end());
-  }
-  return SignedArea(hull);
-}
+double ConvexHullArea(const std::vector<Eigen::Vector2d>& p) { return SignedArea(ConvexHull(p)); }
 
 TEST(Mpeg7, EverySilhouetteImportsIntoAValidObjectOfTheRightSize) {
   if (!std::filesystem::is_directory(kMpeg7)) GTEST_SKIP() << "no MPEG-7 silhouettes at " << kMpeg7;

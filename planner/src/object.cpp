@@ -1,6 +1,9 @@
 #include "trigrasp/planner/object.hpp"
 
 #include <algorithm>
+#include <array>
+#include <iterator>
+#include <set>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -32,34 +35,186 @@ bool SegmentsIntersect(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const
   return (o1 * o2 < 0) && (o3 * o4 < 0);
 }
 
-// Finds a pair of non-adjacent crossing edges; sweeps edges sorted by min x so
-// typical boundaries cost O(N log N + overlaps) rather than O(N^2).
-bool FindSelfIntersection(const std::vector<Eigen::Vector2d>& p, int& e1, int& e2) {
-  const int n = static_cast<int>(p.size());
-  std::vector<int> order(static_cast<size_t>(n));
-  for (int i = 0; i < n; ++i) order[static_cast<size_t>(i)] = i;
-  auto min_x = [&](int e) { return std::min(p[static_cast<size_t>(e)].x(), p[static_cast<size_t>((e + 1) % n)].x()); };
-  auto max_x = [&](int e) { return std::max(p[static_cast<size_t>(e)].x(), p[static_cast<size_t>((e + 1) % n)].x()); };
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return min_x(a) < min_x(b); });
-  for (size_t ia = 0; ia < order.size(); ++ia) {
-    const int a = order[ia];
-    const double a_max = max_x(a);
-    for (size_t ib = ia + 1; ib < order.size() && min_x(order[ib]) <= a_max; ++ib) {
-      const int b = order[ib];
-      const int d = std::abs(a - b);
-      if (d == 1 || d == n - 1) continue;  // adjacent edges share a vertex
-      if (SegmentsIntersect(p[static_cast<size_t>(a)], p[static_cast<size_t>((a + 1) % n)],
-                            p[static_cast<size_t>(b)], p[static_cast<size_t>((b + 1) % n)])) {
-        e1 = std::min(a, b);
-        e2 = std::max(a, b);
-        return true;
-      }
-    }
-  }
-  return false;
+bool LexLess(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
 }
 
+// Finds a pair of non-adjacent edges that meet (cross, touch or overlap):
+// the Shamos-Hoey sweep, O(N log N) in the worst case. The sweep line moves
+// in lexicographic (x, y) order, so vertical edges need no special case; the
+// status is a balanced tree (std::set) of the edges the line cuts, ordered
+// by height at the current event point. Each edge is tested against the
+// edges that become its neighbours in the status; the first meeting pair
+// found is returned (any meeting pair, not necessarily the leftmost).
+class SelfIntersectionSweep {
+ public:
+  explicit SelfIntersectionSweep(const std::vector<Eigen::Vector2d>& p) : p_(p), n_(static_cast<int>(p.size())) {
+    left_.resize(static_cast<size_t>(n_));
+    right_.resize(static_cast<size_t>(n_));
+    for (int e = 0; e < n_; ++e) {
+      const Eigen::Vector2d& a = p_[static_cast<size_t>(e)];
+      const Eigen::Vector2d& b = p_[static_cast<size_t>((e + 1) % n_)];
+      left_[static_cast<size_t>(e)] = LexLess(b, a) ? b : a;
+      right_[static_cast<size_t>(e)] = LexLess(b, a) ? a : b;
+    }
+  }
+
+  bool Find(int& e1, int& e2) {
+    // Two vertices at one place (not consecutive: those are rejected before)
+    // make the edges leaving them touch there.
+    std::vector<int> order(static_cast<size_t>(n_));
+    for (int i = 0; i < n_; ++i) order[static_cast<size_t>(i)] = i;
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+      return LexLess(p_[static_cast<size_t>(a)], p_[static_cast<size_t>(b)]) ||
+             (p_[static_cast<size_t>(a)] == p_[static_cast<size_t>(b)] && a < b);
+    });
+    for (size_t k = 0; k + 1 < order.size(); ++k) {
+      const int a = order[k], b = order[k + 1];
+      if (p_[static_cast<size_t>(a)] == p_[static_cast<size_t>(b)] && !Adjacent(a, b)) return Report(a, b, e1, e2);
+    }
+    // Every vertex is now one event point, with its two edges: insert the
+    // edges starting there, then remove those ending there.
+    Status status(Below{this});
+    std::vector<Status::iterator> where(static_cast<size_t>(n_));
+    for (const int v : order) {
+      event_ = p_[static_cast<size_t>(v)];
+      const std::array<int, 2> edges = {Wrap(v - 1, n_), v};
+      for (const int e : edges) {
+        if (left_[static_cast<size_t>(e)] != event_) continue;
+        const auto it = status.insert(e).first;
+        where[static_cast<size_t>(e)] = it;
+        if (MeetAround(status, it, e1, e2)) return true;
+      }
+      for (const int e : edges) {
+        if (right_[static_cast<size_t>(e)] != event_) continue;
+        const auto it = where[static_cast<size_t>(e)];
+        if (MeetAround(status, it, e1, e2)) return true;
+        if (it != status.begin() && std::next(it) != status.end()) {
+          const int below = *std::prev(it), above = *std::next(it);
+          if (Meet(below, above)) return Report(below, above, e1, e2);
+        }
+        status.erase(it);
+      }
+    }
+    return false;
+  }
+
+ private:
+  // Orders edges by height at the event point. Only an edge being inserted
+  // (starting at the event point) is ever compared with one in the status:
+  // by where the event point lies against the other's line, then by where
+  // the new edge's far end lies, then by index (collinear edges).
+  struct Below {
+    SelfIntersectionSweep* sweep;
+    bool operator()(int a, int b) const { return sweep->IsBelow(a, b); }
+  };
+  using Status = std::set<int, Below>;
+
+  bool IsBelow(int a, int b) {
+    if (a == b) return false;
+    if (left_[static_cast<size_t>(a)] != event_) return !IsBelow(b, a);
+    const Eigen::Vector2d& bl = left_[static_cast<size_t>(b)];
+    const Eigen::Vector2d& br = right_[static_cast<size_t>(b)];
+    const int side = Orient(bl, br, event_);
+    if (side != 0) return side < 0;
+    const int far = Orient(bl, br, right_[static_cast<size_t>(a)]);
+    if (far != 0) return far < 0;
+    return a < b;
+  }
+
+  // Tests edge *it, which starts or ends at the event point, against its
+  // neighbours on each side and, past them, the other edges through the
+  // event point (the block of edges tied with it there): an adjacent edge
+  // between two that touch there would otherwise hide them from each other.
+  // At most two edges are adjacent to it, so three steps reach the first
+  // tied edge that is not.
+  bool MeetAround(const Status& status, Status::const_iterator it, int& e1, int& e2) const {
+    const int e = *it;
+    auto up = std::next(it);
+    for (int k = 0; k < 3 && up != status.end(); ++k, ++up) {
+      if (Meet(e, *up)) return Report(e, *up, e1, e2);
+      if (!Through(*up)) break;
+    }
+    auto down = it;
+    for (int k = 0; k < 3 && down != status.begin(); ++k) {
+      --down;
+      if (Meet(e, *down)) return Report(e, *down, e1, e2);
+      if (!Through(*down)) break;
+    }
+    return false;
+  }
+
+  // Edge e (in the status, so spanning the event point) passes through it.
+  bool Through(int e) const { return Orient(left_[static_cast<size_t>(e)], right_[static_cast<size_t>(e)], event_) == 0; }
+
+  bool Adjacent(int a, int b) const {
+    const int d = std::abs(a - b);
+    return d == 1 || d == n_ - 1;
+  }
+
+  bool Meet(int a, int b) const {
+    return !Adjacent(a, b) && SegmentsIntersect(left_[static_cast<size_t>(a)], right_[static_cast<size_t>(a)],
+                                                left_[static_cast<size_t>(b)], right_[static_cast<size_t>(b)]);
+  }
+
+  static bool Report(int a, int b, int& e1, int& e2) {
+    e1 = std::min(a, b);
+    e2 = std::max(a, b);
+    return true;
+  }
+
+  const std::vector<Eigen::Vector2d>& p_;
+  int n_ = 0;
+  std::vector<Eigen::Vector2d> left_;   // Lexicographically smaller end of each edge.
+  std::vector<Eigen::Vector2d> right_;  // And the larger.
+  Eigen::Vector2d event_ = Eigen::Vector2d::Zero();  // The current event point.
+};
+
 }  // namespace
+
+bool FindSelfIntersection(const std::vector<Eigen::Vector2d>& points, int& e1, int& e2) {
+  if (points.size() < 4) return false;
+  return SelfIntersectionSweep(points).Find(e1, e2);
+}
+
+std::vector<Eigen::Vector2d> ConvexHull(std::vector<Eigen::Vector2d> points) {
+  std::sort(points.begin(), points.end(), LexLess);
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  if (points.size() < 3) return points;
+  // Andrew's monotone chain: lower hull left to right, upper right to left.
+  std::vector<Eigen::Vector2d> hull(2 * points.size());
+  size_t k = 0;
+  for (int pass = 0; pass < 2; ++pass) {
+    const size_t base = k;
+    for (const auto& q : points) {
+      while (k >= base + 2 && Cross(hull[k - 1] - hull[k - 2], q - hull[k - 2]) <= 0) --k;
+      hull[k++] = q;
+    }
+    --k;  // The last point starts the other chain.
+    std::reverse(points.begin(), points.end());
+  }
+  hull.resize(k);
+  return hull;
+}
+
+double Diameter(const std::vector<Eigen::Vector2d>& points) {
+  const std::vector<Eigen::Vector2d> h = ConvexHull(points);
+  const size_t m = h.size();
+  if (m < 2) return 0.0;
+  if (m == 2) return (h[0] - h[1]).norm();
+  // Rotating calipers: for each hull edge the farthest vertex advances
+  // monotonically, so every antipodal pair is visited in O(m).
+  double best = 0.0;
+  size_t j = 1;
+  for (size_t i = 0; i < m; ++i) {
+    const size_t ni = (i + 1) % m;
+    const Eigen::Vector2d edge = h[ni] - h[i];
+    while (Cross(edge, h[(j + 1) % m] - h[j]) > 0) j = (j + 1) % m;
+    best = std::max({best, (h[i] - h[j]).norm(), (h[ni] - h[j]).norm()});
+  }
+  return best;
+}
+
 
 Eigen::Vector2d Object::normal(int i) const {
   const double t = theta[static_cast<size_t>(i)];
@@ -90,6 +245,11 @@ double Perimeter(const std::vector<Eigen::Vector2d>& points) {
 
 Object MakeObject(std::vector<Eigen::Vector2d> points, std::optional<std::vector<double>> theta,
                   std::string name) {
+  if (points.size() > static_cast<size_t>(kMaxObjectPoints)) {
+    std::ostringstream m;
+    m << name << ": " << points.size() << " points, at most " << kMaxObjectPoints << " are allowed";
+    throw InputError(m.str());
+  }
   const int n = static_cast<int>(points.size());
   if (n < 6) {
     std::ostringstream m;

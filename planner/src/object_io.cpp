@@ -93,6 +93,9 @@ Object ParseObjectCsv(const std::string& text, const std::string& source) {
       m << "expected " << columns << " fields, found " << fields.size() << " in '" << line << "'";
       Fail(source, line_no, m.str());
     }
+    if (points.size() == static_cast<size_t>(kMaxObjectPoints)) {
+      Fail(source, line_no, "more than " + std::to_string(kMaxObjectPoints) + " points (the bound on object size)");
+    }
     const double x = ParseNumber(fields[0], source, line_no, "x");
     const double y = ParseNumber(fields[1], source, line_no, "y");
     points.emplace_back(x, y);
@@ -126,6 +129,10 @@ Object ReadObjectCsv(const std::string& path) {
   std::string text;
   in.seekg(0, std::ios::end);
   const std::streamoff size = in.tellg();
+  if (size > kMaxObjectFileBytes) {
+    throw InputError(path + ": file of " + std::to_string(size) + " bytes is over the bound of " +
+                     std::to_string(kMaxObjectFileBytes) + " for an object file");
+  }
   if (size > 0) {
     text.resize(static_cast<size_t>(size));
     in.seekg(0, std::ios::beg);

@@ -23,23 +23,33 @@ double TurnSine(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen:
 constexpr double kCollinearSine = 1e-9;
 
 // Removes vertices closer than spacing to their predecessor and collinear
-// vertices until neither remains. Returns the number removed.
+// vertices until neither remains. Returns the number removed. Each pass
+// visits the vertices in order and compacts the kept ones in place (as
+// erasing each and looking at the same index again would, in O(N) a pass
+// rather than O(N) an erase).
 int CleanPolygon(std::vector<Eigen::Vector2d>& poly, double spacing) {
   int removed = 0;
   bool changed = true;
   while (changed && poly.size() >= 3) {
     changed = false;
-    for (size_t i = 0; i < poly.size() && poly.size() >= 3; ++i) {
-      const size_t n = poly.size();
-      const Eigen::Vector2d& prev = poly[(i + n - 1) % n];
-      const Eigen::Vector2d& next = poly[(i + 1) % n];
+    const size_t n = poly.size();
+    const Eigen::Vector2d last = poly[n - 1];  // The first vertex's predecessor, until it is itself visited.
+    size_t kept = 0;
+    for (size_t i = 0; i < n; ++i) {
+      if (kept + (n - i) < 3) {  // Too few left to remove more: keep the rest.
+        for (; i < n; ++i) poly[kept++] = poly[i];
+        break;
+      }
+      const Eigen::Vector2d& prev = kept > 0 ? poly[kept - 1] : last;
+      const Eigen::Vector2d& next = i + 1 < n ? poly[i + 1] : poly[0];
       if ((poly[i] - prev).norm() < spacing || std::abs(TurnSine(prev, poly[i], next)) < kCollinearSine) {
-        poly.erase(poly.begin() + static_cast<std::ptrdiff_t>(i));
         ++removed;
         changed = true;
-        --i;
+      } else {
+        poly[kept++] = poly[i];
       }
     }
+    poly.resize(kept);
   }
   return removed;
 }
@@ -273,12 +283,7 @@ SimObject PrepareObject(const Object& object, const GeometryOptions& options) {
   SimObject so;
   so.object = object;
   const int n = object.size();
-  double diameter = 0.0;
-  for (int i = 0; i < n; ++i) {
-    for (int j = i + 1; j < n; ++j) {
-      diameter = std::max(diameter, (object.points[static_cast<size_t>(i)] - object.points[static_cast<size_t>(j)]).norm());
-    }
-  }
+  const double diameter = Diameter(object.points);
   if (!(diameter > 0) || !std::isfinite(diameter)) {
     throw InputError(object.name + ": degenerate object (diameter " + std::to_string(diameter) + ")");
   }
@@ -305,6 +310,11 @@ SimObject PrepareObject(const Object& object, const GeometryOptions& options) {
   if (so.collision.size() < 3) {
     throw InputError(object.name + ": the collision polygon degenerates after merging samples closer than " +
                      std::to_string(options.min_vertex_spacing / so.length_scale) + " object units");
+  }
+  if (static_cast<int>(so.collision.size()) > options.max_collision_vertices) {
+    throw InputError(object.name + ": the collision polygon keeps " + std::to_string(so.collision.size()) +
+                     " vertices after merging samples closer than 0.5% of the diameter, at most " +
+                     std::to_string(options.max_collision_vertices) + " are simulated");
   }
   for (auto& piece : DecomposeConvex(so.collision, options.max_piece_vertices)) {
     if (FinishPiece(piece, options)) {

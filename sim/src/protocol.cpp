@@ -6,42 +6,68 @@
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <string>
+#include <utility>
 
 namespace trigrasp::sim {
 
+namespace {
+
+// Steps of a phase of @p time at @p step, as RunDisturbance counts them.
+// Only called once both are finite and positive with the ratio bounded.
+int PhaseSteps(double time, double step) { return std::max(1, static_cast<int>(std::lround(time / step))); }
+
+}  // namespace
+
 void CheckParams(const ProtocolParams& p) {
-  auto positive = [](const char* name, double v) {
-    if (!(v > 0) || !std::isfinite(v)) {
-      std::ostringstream m;
-      m << "protocol: " << name << " must be finite and > 0, got " << v;
-      throw InputError(m.str());
-    }
-  };
-  positive("finger radius", p.finger_radius);
-  positive("finger mass ratio", p.finger_mass_ratio);
-  positive("grip per mass", p.grip_per_mass);
-  positive("time step", p.time_step);
-  positive("settle time", p.settle_time);
-  positive("hold time", p.hold_time);
-  positive("stiffness per grip", p.stiffness_per_grip);
-  positive("max displacement", p.max_displacement);
-  positive("max rotation", p.max_rotation_deg);
-  if (!(p.damping_ratio >= 0) || !std::isfinite(p.damping_ratio)) {
-    throw InputError("protocol: damping ratio must be finite and >= 0, got " + std::to_string(p.damping_ratio));
-  }
-  if (!(p.magnitude >= 0) || !std::isfinite(p.magnitude)) {
+  auto fail = [](const char* name, const char* want, double v) {
     std::ostringstream m;
-    m << "protocol: disturbance magnitude must be finite and >= 0, got " << p.magnitude;
+    m << "protocol: " << name << " must be " << want << ", got " << v;
     throw InputError(m.str());
+  };
+  // In (0, upper]; NaN fails every comparison and so is refused too.
+  auto positive = [&](const char* name, double v, double upper, const char* want) {
+    if (!(v > 0 && v <= upper)) fail(name, want, v);
+  };
+  positive("finger radius", p.finger_radius, kMaxFingerRadius, "in (0, 0.5]");
+  positive("finger mass ratio", p.finger_mass_ratio, kMaxParameter, "in (0, 1e6]");
+  positive("grip per mass", p.grip_per_mass, kMaxParameter, "in (0, 1e6]");
+  positive("time step", p.time_step, kMaxPhaseTime, "in (0, 60] s");
+  positive("settle time", p.settle_time, kMaxPhaseTime, "in (0, 60] s");
+  positive("hold time", p.hold_time, kMaxPhaseTime, "in (0, 60] s");
+  positive("stiffness per grip", p.stiffness_per_grip, kMaxParameter, "in (0, 1e6]");
+  positive("max displacement", p.max_displacement, kMaxParameter, "in (0, 1e6]");
+  positive("max rotation", p.max_rotation_deg, 360.0, "in (0, 360] degrees");
+  if (!(p.damping_ratio >= 0 && p.damping_ratio <= kMaxParameter)) fail("damping ratio", "in [0, 1e6]", p.damping_ratio);
+  if (!(p.magnitude >= 0 && p.magnitude <= kMaxMagnitude)) {
+    fail("disturbance magnitude", "in [0, 1000] (relative to the grip force F)", p.magnitude);
   }
-  if (p.velocity_iterations < 1 || p.position_iterations < 0) {
-    throw InputError("protocol: solver iterations must be positive");
+  if (p.velocity_iterations < 1 || p.velocity_iterations > kMaxSolverIterations) {
+    fail("velocity iterations", "in [1, 1000]", p.velocity_iterations);
+  }
+  if (p.position_iterations < 0 || p.position_iterations > kMaxSolverIterations) {
+    fail("position iterations", "in [0, 1000]", p.position_iterations);
   }
   if (p.directions < 26) {
     throw InputError("protocol: need at least 26 disturbance directions, got " + std::to_string(p.directions));
   }
+  if (p.directions > kMaxDirections) {
+    throw InputError("protocol: at most " + std::to_string(kMaxDirections) + " disturbance directions, got " +
+                     std::to_string(p.directions));
+  }
   if (p.time_step > std::min(p.settle_time, p.hold_time)) {
     throw InputError("protocol: time step longer than the settle or hold time");
+  }
+  // Compared as doubles first: the ratio of bounded times to a tiny step can
+  // exceed what an int holds.
+  for (const auto& [name, time] : {std::pair<const char*, double>{"settle", p.settle_time}, {"hold", p.hold_time}}) {
+    const double steps = time / p.time_step;
+    if (!(steps <= static_cast<double>(kMaxPhaseSteps)) || PhaseSteps(time, p.time_step) > kMaxPhaseSteps) {
+      std::ostringstream m;
+      m << "protocol: " << name << " time / time step = " << steps << " steps, at most " << kMaxPhaseSteps
+        << " are allowed";
+      throw InputError(m.str());
+    }
   }
 }
 
@@ -100,8 +126,9 @@ RunOutcome RunDisturbance(const Engine& engine, const SimObject& object, const G
   out.magnitude = magnitude;
   const auto world = engine.CreateWorld(grasp.scene);
   const BodyState start = world->Object();
-  const int settle_steps = std::max(1, static_cast<int>(std::lround(params.settle_time / params.time_step)));
-  const int hold_steps = std::max(1, static_cast<int>(std::lround(params.hold_time / params.time_step)));
+  CheckParams(params);
+  const int settle_steps = PhaseSteps(params.settle_time, params.time_step);
+  const int hold_steps = PhaseSteps(params.hold_time, params.time_step);
   const double max_rotation = params.max_rotation_deg * std::numbers::pi / 180.0;
   const double k = params.stiffness_per_grip * grasp.grip_force;
   const double c = 2.0 * params.damping_ratio * std::sqrt(k * grasp.scene.finger_mass);
@@ -109,14 +136,32 @@ RunOutcome RunDisturbance(const Engine& engine, const SimObject& object, const G
   const Eigen::Vector2d force_world = wrench_scale * direction.head<2>();
   const double torque = wrench_scale * direction.z() * object.radius_of_gyration;
   std::array<double, 3> settled{};
+  int step_total = 0;
+  // A NaN would slip through the std::max below and every threshold test,
+  // and an infinity would read as "not held": neither is a verdict.
+  auto require_finite = [&](const BodyState& s, const std::string& body) {
+    if (s.position.allFinite() && std::isfinite(s.angle) && s.velocity.allFinite() &&
+        std::isfinite(s.angular_velocity)) {
+      return;
+    }
+    std::ostringstream m;
+    m << engine.Info().name << ": the " << body << " state is not finite (position " << s.position.x() << ", "
+      << s.position.y() << ", angle " << s.angle << ") after step " << step_total << " of the run with disturbance "
+      << magnitude << " F along (" << direction.x() << ", " << direction.y() << ", " << direction.z()
+      << "): the simulation diverged and the trial has no verdict";
+    throw NonFiniteStateError(m.str());
+  };
   auto axial = [&](int f) {
     const auto& spec = grasp.scene.fingers[static_cast<size_t>(f)];
     const BodyState s = world->Finger(f);
+    require_finite(s, "finger " + std::to_string(f + 1));
     return std::pair<double, double>((s.position - spec.start_world).dot(spec.axis_world),
                                      s.velocity.dot(spec.axis_world));
   };
   auto track = [&]() {
+    ++step_total;
     const BodyState s = world->Object();
+    require_finite(s, "object");
     out.max_displacement = std::max(out.max_displacement, (s.position - start.position).norm());
     out.max_rotation = std::max(out.max_rotation, std::abs(s.angle - start.angle));
     ++out.steps;

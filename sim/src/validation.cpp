@@ -66,6 +66,9 @@ ValidationResult RunValidation(const Engine& engine, const SimObject& object, co
   FrictionHalfAngle(config.mu);
   CheckParams(config.params);
   if (config.trials < 1) throw InputError("--trials must be >= 1, got " + std::to_string(config.trials));
+  if (config.trials > kMaxTrials) {
+    throw InputError("--trials must be at most " + std::to_string(kMaxTrials) + ", got " + std::to_string(config.trials));
+  }
   ResolveThreads(config.threads);
   ValidationResult result;
   const auto t0 = std::chrono::steady_clock::now();

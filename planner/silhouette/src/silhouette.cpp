@@ -155,7 +155,11 @@ void Blur(std::vector<double>& f, int w, int h, double sigma) {
 
 }  // namespace
 
-Silhouette TraceSilhouette(const GreyImage& image, const SilhouetteOptions& options, const std::string& source) {
+void CheckSilhouetteOptions(const SilhouetteOptions& options, const std::string& source) {
+  if (options.points < 6 || options.points > kMaxObjectPoints) {
+    throw InputError(source + ": --points must be in [6, " + std::to_string(kMaxObjectPoints) + "], got " +
+                     std::to_string(options.points));
+  }
   if (options.threshold < 1 || options.threshold > 255) {
     throw InputError(source + ": threshold must be in 1..255, got " + std::to_string(options.threshold));
   }
@@ -164,6 +168,10 @@ Silhouette TraceSilhouette(const GreyImage& image, const SilhouetteOptions& opti
     m << source << ": blur sigma must be in [0, 20] pixels, got " << options.sigma;
     throw InputError(m.str());
   }
+}
+
+Silhouette TraceSilhouette(const GreyImage& image, const SilhouetteOptions& options, const std::string& source) {
+  CheckSilhouetteOptions(options, source);
   const int w = image.width, h = image.height;
   if (w <= 0 || h <= 0 || image.pixels.size() != static_cast<size_t>(w) * h) {
     throw InputError(source + ": empty or inconsistent image");
@@ -284,20 +292,22 @@ Silhouette TraceSilhouette(const GreyImage& image, const SilhouetteOptions& opti
   return result;
 }
 
-Object ImportSilhouette(const std::string& png_path, const SilhouetteOptions& options) {
-  if (options.points < 6) {
-    throw InputError(png_path + ": need at least 6 points, got " + std::to_string(options.points));
-  }
-  const GreyImage image = ReadPng(png_path);
-  const Silhouette s = TraceSilhouette(image, options, png_path);
-  if (static_cast<int>(s.contour.size()) < options.points) {
+Object SilhouetteObject(const Silhouette& silhouette, const SilhouetteOptions& options, const std::string& name,
+                        const std::string& source) {
+  CheckSilhouetteOptions(options, source);
+  if (static_cast<long long>(silhouette.contour.size()) < options.points) {
     std::ostringstream m;
-    m << png_path << ": the traced boundary has " << s.contour.size() << " points, fewer than the "
+    m << source << ": the traced boundary has " << silhouette.contour.size() << " points, fewer than the "
       << options.points << " requested";
     throw InputError(m.str());
   }
-  return MakeObject(ResamplePolygon(s.contour, options.points), std::nullopt,
-                    std::filesystem::path(png_path).stem().string());
+  return MakeObject(ResamplePolygon(silhouette.contour, options.points), std::nullopt, name);
+}
+
+Object ImportSilhouette(const std::string& png_path, const SilhouetteOptions& options) {
+  CheckSilhouetteOptions(options, png_path);
+  const Silhouette s = TraceSilhouette(ReadPng(png_path), options, png_path);
+  return SilhouetteObject(s, options, std::filesystem::path(png_path).stem().string(), png_path);
 }
 
 }  // namespace trigrasp

@@ -8,12 +8,17 @@
 
 namespace trigrasp {
 
+/// Largest object file ReadObjectCsv reads (bytes): room for kMaxObjectPoints
+/// full-precision x,y,theta lines and comments.
+inline constexpr long long kMaxObjectFileBytes = 256LL << 20;
+
 /// Reads an object from CSV: an optional run of `#` comment or blank lines, a
 /// header `x,y` or `x,y,theta`, then one point per line in boundary order
 /// (`theta` is the inward normal angle in radians). Throws InputError with
-/// "FILE:LINE: problem" for an unreadable file, a bad header, an unparsable
-/// or non-finite value, a wrong field count, and everything MakeObject
-/// rejects.
+/// "FILE:LINE: problem" for an unreadable file, a file over
+/// kMaxObjectFileBytes, a bad header, an unparsable or non-finite value, a
+/// wrong field count, a point beyond kMaxObjectPoints (named at its line,
+/// before the rest is parsed), and everything MakeObject rejects.
 Object ReadObjectCsv(const std::string& path);
 
 /// Parses CSV text; @p source names it in messages.

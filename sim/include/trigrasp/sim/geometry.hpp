@@ -21,6 +21,9 @@ struct GeometryOptions {
   double min_vertex_spacing = 0.01;  ///< Engine units; closer samples are merged for collision.
   int max_piece_vertices = 8;     ///< Box2D's b2_maxPolygonVertices.
   double min_piece_area = 1e-6;   ///< Engine units^2; thinner slivers are dropped.
+  /// Most vertices the collision polygon may keep after merging: the convex
+  /// decomposition is quadratic in them and every piece is a body fixture.
+  int max_collision_vertices = 2000;
 };
 
 /// A prepared object. Engine coordinates are p_engine = (p_object -
@@ -45,9 +48,11 @@ struct SimObject {
   double diameter = 0.0;                      ///< Largest distance between samples, engine units.
 };
 
-/// Scales, validates and decomposes an object. Throws InputError when the
-/// collision polygon degenerates (fewer than 3 vertices left after merging)
-/// or the decomposition fails (a self-touching boundary).
+/// Scales, validates and decomposes an object in O(N log N) before the
+/// decomposition. Throws InputError when the collision polygon degenerates
+/// (fewer than 3 vertices left after merging) or keeps more than
+/// options.max_collision_vertices, or the decomposition fails (a
+/// self-touching boundary).
 SimObject PrepareObject(const Object& object, const GeometryOptions& options = {});
 
 /// Where a finger touches the object at boundary position s, as the engine

@@ -17,6 +17,7 @@
 ///     one undisturbed run; a grasp is held when all are held.
 
 #include "trigrasp/planner/force_closure.hpp"
+#include "trigrasp/planner/object.hpp"
 #include "trigrasp/sim/engine.hpp"
 #include "trigrasp/sim/geometry.hpp"
 #include "trigrasp/sim/preload.hpp"
@@ -49,8 +50,28 @@ struct ProtocolParams {
   bool stop_early = true;             ///< End a run once a threshold is crossed (it cannot be held).
 };
 
-/// Throws InputError naming the first parameter that makes no sense.
+/// Upper bounds CheckParams enforces, so that no parameter can overflow the
+/// engines' float state, run a phase for more steps than an int counts, or
+/// allocate without bound (docs/protocol.md, "Bounds").
+inline constexpr double kMaxMagnitude = 1000.0;        ///< Disturbance magnitude, relative to F.
+inline constexpr double kMaxPhaseTime = 60.0;          ///< Settle or hold time (s).
+inline constexpr long long kMaxPhaseSteps = 100000;    ///< Steps of the settle or of the hold phase.
+inline constexpr int kMaxDirections = 1000;            ///< Disturbance directions.
+inline constexpr int kMaxSolverIterations = 1000;      ///< Velocity or position iterations.
+inline constexpr double kMaxFingerRadius = 0.5;        ///< Finger disc radius (engine units; the object is 2 across).
+inline constexpr double kMaxParameter = 1e6;           ///< Any other positive protocol parameter.
+
+/// Throws InputError naming the first parameter that makes no sense or
+/// exceeds its bound above (the bound is in the message).
 void CheckParams(const ProtocolParams& params);
+
+/// Thrown when an engine's body state becomes NaN or infinite during a run:
+/// the trial has no verdict. An InputError, so the CLI reports it in one line
+/// with exit status 2, like any other input the protocol cannot judge.
+class NonFiniteStateError : public InputError {
+ public:
+  using InputError::InputError;
+};
 
 /// A grasp ready to simulate. Invariant: scene.fingers[i].axis_world ==
 /// preload.direction[i]; contacts[i] is ToContact(geometry[i]).
@@ -84,7 +105,8 @@ struct RunOutcome {
 };
 
 /// Runs one fresh world: settle, then hold against the wrench
-/// magnitude * F * (d.x, d.y, d.z * rho).
+/// magnitude * F * (d.x, d.y, d.z * rho). Throws NonFiniteStateError when
+/// the object's or a finger's state stops being finite.
 RunOutcome RunDisturbance(const Engine& engine, const SimObject& object, const GraspSetup& grasp,
                           const Eigen::Vector3d& direction, double magnitude, const ProtocolParams& params);
 

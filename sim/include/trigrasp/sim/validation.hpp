@@ -36,10 +36,13 @@ struct RegionArc {
 /// The arc of a region of samples.
 RegionArc MakeRegionArc(const SimObject& object, const CyclicInterval& samples);
 
+/// Upper bound on ValidationConfig::trials (per arm), as for an experiment's trials.
+inline constexpr long long kMaxTrials = 10000000;
+
 /// Settings of a validation run.
 struct ValidationConfig {
   double mu = 0.5;               ///< Friction coefficient.
-  long long trials = 200;        ///< Trials in each arm (regions, baseline).
+  long long trials = 200;        ///< Trials in each arm (regions, baseline), in [1, kMaxTrials].
   std::uint64_t seed = 1;        ///< Run seed.
   int threads = 0;               ///< 0: all cores.
   ProtocolParams params;         ///< The protocol.

@@ -1,13 +1,21 @@
 #pragma once
 /// @file png.hpp
-/// A small PNG reader for silhouettes: 8-bit, non-interlaced grey, grey +
-/// alpha, RGB, RGBA and palette images, decoded to one grey level per pixel.
+/// The PNG reader for silhouettes (libpng): every PNG colour type, bit depth
+/// and interlace method, decoded to one grey level per pixel.
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
 namespace trigrasp {
+
+/// Largest width or height accepted (pixels).
+inline constexpr int kMaxPngSide = 16384;
+/// Largest width x height accepted (4096 x 4096), checked from the header
+/// before the image is decoded or any pixel buffer is allocated.
+inline constexpr std::int64_t kMaxPngPixels = std::int64_t{1} << 24;
+/// Largest PNG file ReadPng reads (bytes).
+inline constexpr std::int64_t kMaxPngBytes = std::int64_t{256} << 20;
 
 /// A grey image, row-major, y growing downward (pixel rows as stored).
 /// Invariant: pixels.size() == width * height.
@@ -19,17 +27,19 @@ struct GreyImage {
   std::uint8_t at(int x, int y) const { return pixels[static_cast<size_t>(y) * width + x]; }
 };
 
-/// Decodes PNG bytes. Colour is reduced to luma (0.299 R + 0.587 G +
-/// 0.114 B), and transparency (an alpha channel or a tRNS chunk) composites
-/// over black, so a white object on a transparent background reads as white
-/// on black. Throws InputError naming @p source and the problem: not a PNG, a
-/// bad CRC, a truncated or corrupt stream, a bit depth other than 8,
-/// interlacing, an unknown colour type or filter, a missing palette, or an
-/// image larger than 2^26 pixels.
+/// Decodes PNG bytes with libpng, as 8-bit sRGB (16-bit samples without
+/// gamma information are taken as sRGB too). Colour is reduced to luma
+/// (0.299 R + 0.587 G + 0.114 B), and transparency (an alpha channel or a
+/// tRNS chunk) composites over black, so a white object on a transparent
+/// background reads as white on black. Throws InputError naming @p source
+/// and the problem (libpng's message): not a PNG, a bad CRC, a truncated or
+/// corrupt stream, an invalid header, a missing palette, or an image over
+/// kMaxPngSide a side or kMaxPngPixels in all.
 GreyImage DecodePng(const std::string& bytes, const std::string& source);
 
 /// Reads and decodes a PNG file. Throws InputError when the file cannot be
-/// read, and for everything DecodePng rejects.
+/// read, is a directory or is larger than kMaxPngBytes, and for everything
+/// DecodePng rejects.
 GreyImage ReadPng(const std::string& path);
 
 }  // namespace trigrasp

@@ -36,6 +36,11 @@ struct Silhouette {
   int components = 0;                    ///< 8-connected object components found.
 };
 
+/// Throws InputError naming @p source when an option is out of range:
+/// points outside [6, kMaxObjectPoints], threshold outside 1..255, sigma
+/// outside [0, 20] pixels. Cheap: callers check before decoding an image.
+void CheckSilhouetteOptions(const SilhouetteOptions& options, const std::string& source);
+
 /// Thresholds the image, keeps the largest 8-connected component, fills its
 /// holes, blurs the mask with a Gaussian of @p options.sigma and traces the
 /// 0.5 level with marching squares (saddles resolved by the cell average);
@@ -44,13 +49,19 @@ struct Silhouette {
 /// reaches the threshold or an option is out of range.
 Silhouette TraceSilhouette(const GreyImage& image, const SilhouetteOptions& options, const std::string& source);
 
-/// The object of a silhouette: TraceSilhouette, then options.points samples
-/// equally spaced in arc length along the contour (ResamplePolygon), with
-/// normals estimated by MakeObject from the samples (perpendicular to the
-/// central-difference chord; the blur has already smoothed the pixel
-/// staircase). Throws InputError for an unreadable or unsupported PNG, bad
-/// options, or a resampled boundary MakeObject rejects (too few points to
-/// keep a narrow gap open, for instance).
+/// The object of a traced silhouette: options.points samples equally spaced
+/// in arc length along the contour (ResamplePolygon), with normals estimated
+/// by MakeObject from the samples (perpendicular to the central-difference
+/// chord; the blur has already smoothed the pixel staircase), named @p name.
+/// Throws InputError naming @p source when the contour has fewer points than
+/// requested, or for a resampled boundary MakeObject rejects (too few points
+/// to keep a narrow gap open, for instance).
+Object SilhouetteObject(const Silhouette& silhouette, const SilhouetteOptions& options, const std::string& name,
+                        const std::string& source);
+
+/// ReadPng, TraceSilhouette and SilhouetteObject named after the file's
+/// stem. Throws InputError for bad options (before reading the file), an
+/// unreadable or unsupported PNG, and everything those reject.
 Object ImportSilhouette(const std::string& png_path, const SilhouetteOptions& options);
 
 }  // namespace trigrasp

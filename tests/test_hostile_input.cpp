@@ -1,0 +1,324 @@
+// Hostile input for every command that reads files or numbers from a user:
+// each case runs the built program (TRIGRASP_CLI_PATH) and expects exit 2,
+// exactly one line on stderr made of printable ASCII (raw bytes from the
+// input escaped as \xNN) that matches the case's pattern, nothing on stdout
+// and no file left behind in the case's directory. Out-of-range values are
+// refused with their bound, before any work: never exit 3, a hang or a
+// huge allocation. Each case is well under a second.
+
+#include "trigrasp/planner/object_io.hpp"
+#include "trigrasp/planner/shapes.hpp"
+
+#include "support/png_writer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#ifndef TRIGRASP_CLI_PATH
+#error "TRIGRASP_CLI_PATH must name the trigrasp executable"
+#endif
+
+namespace trigrasp {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void Spit(const fs::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary | std::ios::trunc);
+  out << text;
+}
+
+// A file of @p size bytes that takes no disk space (a hole).
+void Sparse(const fs::path& p, std::uintmax_t size) {
+  Spit(p, "");
+  fs::resize_file(p, size);
+}
+
+std::string EllipseCsv() { return FormatObjectCsv(MakeEllipse(40, 1, 3)); }
+
+// A comb of @p teeth teeth (every edge overlaps every other in x), closed on
+// the right; with @p cross, one tip is pushed past its neighbour's edge.
+std::string SawtoothCsv(int teeth, bool cross) {
+  std::ostringstream s;
+  s << "x,y\n";
+  for (int i = 0; i < teeth; ++i) {
+    const double tip = 2.0 * i + 1.0 + (cross && i == teeth / 2 ? 3.0 : 0.0);
+    s << "0," << 2 * i << "\n1," << tip << "\n";
+  }
+  s << "3," << 2 * teeth - 1 << "\n3,-1\n";
+  return s.str();
+}
+
+std::string Spec(const std::string& body) {
+  return "name = \"h\"\nseed = 1\ntrials = 1\n[[objects]]\nfile = \"ellipse.csv\"\n"
+         "[matrix]\nmu = [0.5]\nmethods = [\"regions\"]\nposition_error = [0.0]\nmagnitude = [0.05]\n"
+         "engines = [\"box2d\"]\n" +
+         body;
+}
+
+/// One hostile case: the files it needs, the arguments ("@" stands for the
+/// case's directory) and the pattern its one stderr line must match.
+struct Case {
+  std::string name;                                               ///< Test name.
+  std::function<void(const fs::path& dir)> files;                 ///< Writes the inputs.
+  std::vector<std::string> args;                                  ///< Arguments after the program.
+  std::string pattern;                                            ///< Regex on the stderr line.
+};
+
+void NoFiles(const fs::path&) {}
+void Ellipse(const fs::path& d) { Spit(d / "ellipse.csv", EllipseCsv()); }
+auto Text(std::string name, std::string text) {
+  return [name, text](const fs::path& d) { Spit(d / name, text); };
+}
+auto Png(std::string name, std::function<std::string()> bytes) {
+  return [name, bytes](const fs::path& d) { Spit(d / name, bytes()); };
+}
+auto SpecFile(std::string body) {
+  return [body](const fs::path& d) {
+    Ellipse(d);
+    Spit(d / "spec.toml", Spec(body));
+  };
+}
+std::string SmallPng() { return testing::WriteGreyPng(4, 4, std::vector<std::uint8_t>(16, 255)); }
+
+std::vector<std::string> Simulate(std::vector<std::string> extra) {
+  std::vector<std::string> a = {"simulate", "--object", "@/ellipse.csv", "--mu", "0.5", "--contacts", "1.5,14,27",
+                                "--json", "@/out.json"};
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+std::vector<std::string> Validate(std::vector<std::string> extra) {
+  std::vector<std::string> a = {"validate", "--object", "@/ellipse.csv", "--mu", "0.5", "--trials", "1",
+                                "--json", "@/out.json", "--csv", "@/out.csv"};
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+std::vector<std::string> Plan(std::string object) {
+  return {"plan", "--object", "@/" + object, "--mu", "0.3", "--json", "@/out.json", "--svg", "@/figs"};
+}
+std::vector<std::string> Experiment() { return {"experiment", "@/spec.toml", "--out", "@/run", "--quiet"}; }
+std::vector<std::string> Import(std::string png, std::vector<std::string> extra = {}) {
+  std::vector<std::string> a = {"import-silhouette", "--png", "@/" + png, "--out", "@/out.csv"};
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+
+const std::vector<Case>& Cases() {
+  static const std::vector<Case> cases = {
+      // plan: the object reader.
+      {"PlanBinaryHeader", Text("bin.csv", std::string("\x01\xfe\x1b[2Jx,y\n0,0\n", 14)), Plan("bin.csv"),
+       R"(bin\.csv:1: expected a header .*'\\x01\\xfe\\x1b\[2Jx,y')"},
+      {"PlanCarriageReturnsOnly", Text("cr.csv", "x,y\r0,0\r1,0\r"), Plan("cr.csv"),
+       R"(cr\.csv:1: expected a header .*x,y\\x0d0,0)"},
+      {"PlanNulInValue", Text("nul.csv", std::string("x,y\n0,0\n1,\0" "0\n", 12)), Plan("nul.csv"),
+       R"(nul\.csv:3: cannot parse y value '\\x000')"},
+      {"PlanNewlineInFileName", NoFiles, Plan("no\nsuch\xff.csv"),
+       R"(no\\x0asuch\\xff\.csv: cannot open object file)"},
+      {"PlanDirectory", [](const fs::path& d) { fs::create_directory(d / "dir.csv"); }, Plan("dir.csv"),
+       R"(dir\.csv: is a directory)"},
+      {"PlanFileOverTheSizeBound", [](const fs::path& d) { Sparse(d / "huge.csv", (256ULL << 20) + 1); },
+       Plan("huge.csv"), R"(huge\.csv: file of 268435457 bytes is over the bound of 268435456)"},
+      {"PlanTooManyPoints",
+       [](const fs::path& d) {
+         std::string s = "x,y\n";
+         s.reserve(8 * 1000002);
+         for (int i = 0; i <= 1000000; ++i) s += std::to_string(i % 997) + "," + std::to_string(i / 997) + "\n";
+         Spit(d / "many.csv", s);
+       },
+       Plan("many.csv"), R"(many\.csv:1000002: more than 1000000 points \(the bound on object size\))"},
+      {"PlanSawtoothThatCrossesItself", Text("saw.csv", SawtoothCsv(5000, true)), Plan("saw.csv"),
+       R"(saw\.csv: the boundary crosses itself: edge [0-9]+-[0-9]+ meets edge [0-9]+-[0-9]+)"},
+      {"PlanMuOutOfRange", Ellipse,
+       {"plan", "--object", "@/ellipse.csv", "--mu", "1e400", "--json", "@/out.json"}, R"(--mu '1e400' is not)"},
+      // simulate: magnitudes, directions and contacts.
+      {"SimulateMagnitudeOverflowsFloat", Ellipse, Simulate({"--magnitude", "1e38"}),
+       R"(disturbance magnitude must be in \[0, 1000\] .*got 1e\+38)"},
+      {"SimulateMagnitude1e308InBullet", Ellipse, Simulate({"--magnitude", "1e308", "--engine", "bullet"}),
+       R"(disturbance magnitude must be in \[0, 1000\])"},
+      {"SimulateMagnitude1e200", Ellipse, Simulate({"--magnitude", "1e200"}), R"(must be in \[0, 1000\])"},
+      {"SimulateMagnitudeJustOverTheBound", Ellipse, Simulate({"--magnitude", "1000.5"}),
+       R"(must be in \[0, 1000\] .*got 1000\.5)"},
+      {"SimulateMagnitudeNan", Ellipse, Simulate({"--magnitude", "nan"}), R"(--magnitude 'nan' is not finite)"},
+      {"SimulateMagnitudeNegativeZero", Ellipse, Simulate({"--magnitude", "-0"}),
+       R"(--magnitude '-0' must be greater than 0)"},
+      {"SimulateTwoBillionDirections", Ellipse, Simulate({"--directions", "2000000000"}),
+       R"(at most 1000 disturbance directions, got 2000000000)"},
+      {"SimulateDirectionsOverInt", Ellipse, Simulate({"--directions", "99999999999"}), R"(--directions)"},
+      {"SimulateTrailingComma", Ellipse,
+       {"simulate", "--object", "@/ellipse.csv", "--mu", "0.5", "--contacts", "12.5,27,34,", "--json", "@/out.json"},
+       R"(--contacts '12\.5,27,34,': need exactly three positions)"},
+      {"SimulateLeadingComma", Ellipse,
+       {"simulate", "--object", "@/ellipse.csv", "--mu", "0.5", "--contacts", ",12.5,27", "--json", "@/out.json"},
+       R"(--contacts position 1 '' is not a number)"},
+      {"SimulateBinaryContact", Ellipse,
+       {"simulate", "--object", "@/ellipse.csv", "--mu", "0.5", "--contacts", "1\x7f,14,27", "--json", "@/out.json"},
+       R"(--contacts position 1 '1\\x7f' is not a number)"},
+      {"SimulateBinaryObjectHeader", Text("ellipse.csv", "\xef\xbb\xbfx,y\n0,0\n"), Simulate({}),
+       R"(ellipse\.csv:1: expected a header .*'\\xef\\xbb\\xbfx,y')"},
+      // validate: trials and magnitudes, before any planning.
+      {"ValidateZeroTrials", Ellipse, Validate({"--trials", "0"}), R"(--trials 0 must be at least 1)"},
+      {"ValidateTrialsOverTheBound", Ellipse, Validate({"--trials", "10000001"}),
+       R"(--trials 10000001 must be at most 10000000)"},
+      {"ValidateTrialsOverLongLong", Ellipse, Validate({"--trials", "99999999999999999999999"}), R"(--trials)"},
+      {"ValidateMagnitudeOverflowsFloat", Ellipse, Validate({"--magnitude", "1e38"}),
+       R"(disturbance magnitude must be in \[0, 1000\])"},
+      {"ValidateMagnitudeInfinite", Ellipse, Validate({"--magnitude", "inf"}), R"(--magnitude 'inf' is not finite)"},
+      {"ValidateNegativeThreads", Ellipse, Validate({"--threads", "-1"}), R"(--threads -1 must be >= 0)"},
+      {"ValidateUnknownEngine", Ellipse, Validate({"--engine", "\x1b]0;pwned\x07"}),
+       R"(unknown engine '\\x1b\]0;pwned\\x07')"},
+      // experiment: the protocol bounds through a spec.
+      {"ExperimentTinyTimeStep", SpecFile("[protocol]\ntime_step = 1e-300\n"), Experiment(),
+       R"(settle time / time step = 5e\+299 steps, at most 100000)"},
+      {"ExperimentStepsJustOverTheBound", SpecFile("[protocol]\ntime_step = 1e-5\nsettle_time = 1.5\n"), Experiment(),
+       R"(settle time / time step = 150000 steps, at most 100000)"},
+      {"ExperimentHugeSettleTime", SpecFile("[protocol]\nsettle_time = 1e300\n"), Experiment(),
+       R"(settle time must be in \(0, 60\] s, got 1e\+300)"},
+      {"ExperimentHugeHoldTime", SpecFile("[protocol]\nhold_time = 1e300\n"), Experiment(),
+       R"(hold time must be in \(0, 60\] s, got 1e\+300)"},
+      {"ExperimentTooManyDirections", SpecFile("[protocol]\ndirections = 5000\n"), Experiment(),
+       R"(at most 1000 disturbance directions, got 5000)"},
+      {"ExperimentTwoBillionDirections", SpecFile("[protocol]\ndirections = 2000000000\n"), Experiment(),
+       R"(directions)"},
+      {"ExperimentSolverIterations", SpecFile("[protocol]\nvelocity_iterations = 100000\n"), Experiment(),
+       R"(velocity iterations must be in \[1, 1000\], got 100000)"},
+      {"ExperimentStiffnessOverflows", SpecFile("[protocol]\nstiffness_per_grip = 1e300\n"), Experiment(),
+       R"(stiffness per grip must be in \(0, 1e6\])"},
+      {"ExperimentBinarySpec", Text("spec.toml", std::string("name = \"\x01\x02\"\n\xff\xfe", 13)), Experiment(),
+       R"(spec\.toml:[0-9]+: )"},
+      {"ExperimentBinaryObject",
+       [](const fs::path& d) {
+         Spit(d / "ellipse.csv", "\x80\x81,\x82\n");
+         Spit(d / "spec.toml", Spec(""));
+       },
+       Experiment(), R"(\\x80\\x81,\\x82)"},
+      // merge: folders that are not experiment outputs.
+      {"MergeMissingFolders", NoFiles, {"merge", "@/a", "@/b", "--out", "@/merged"},
+       R"(a: not an experiment output \(no experiment\.json\))"},
+      {"MergeControlCharactersInName", [](const fs::path& d) { fs::create_directory(d / "s\x1b[1m"); },
+       {"merge", "@/s\x1b[1m", "--out", "@/merged"}, R"(s\\x1b\[1m: not an experiment output)"},
+      {"MergeDifferentShards",
+       [](const fs::path& d) {
+         for (const char* s : {"a", "b"}) {
+           fs::create_directory(d / s);
+           Spit(d / s / "experiment.json", std::string("{\"shard\": \"") + s + "\"}");
+           Spit(d / s / "planning.json", "{}");
+         }
+       },
+       {"merge", "@/a", "@/b", "--out", "@/merged"}, R"(b: experiment\.json or planning\.json differs from)"},
+      // import-silhouette: libpng, the size bound, the options.
+      {"ImportHeaderClaims8192Squared", Png("big.png", [] { return testing::WithClaimedSize(SmallPng(), 8192, 8192); }),
+       Import("big.png"), R"(big\.png: image size 8192 x 8192 is over the bound of 16384 pixels a side and 16777216)"},
+      {"ImportHeaderClaimsHugeSides",
+       Png("huge.png", [] { return testing::WithClaimedSize(SmallPng(), 0x7fffffff, 0x7fffffff); }),
+       Import("huge.png"), R"(huge\.png: (image size|not a readable PNG))"},
+      {"ImportOneRowTooWide", Png("wide.png", [] { return testing::WithClaimedSize(SmallPng(), 20000, 1); }),
+       Import("wide.png"), R"(wide\.png: image size 20000 x 1 is over the bound)"},
+      {"ImportNotAPng", Text("text.png", "x,y\n0,0\n"), Import("text.png"), R"(text\.png: not a readable PNG)"},
+      {"ImportBinaryChunk",
+       Png("chunk.png",
+           [] {
+             std::string p = SmallPng();
+             p.replace(12, 4, std::string("\x01\xc8\x7f\x00", 4));  // IHDR's type
+             return p;
+           }),
+       Import("chunk.png"), R"(chunk\.png: not a readable PNG \(libpng: )"},
+      {"ImportBadCrc",
+       Png("crc.png",
+           [] {
+             std::string p = SmallPng();
+             p[30] = static_cast<char>(p[30] ^ 0x55);
+             return p;
+           }),
+       Import("crc.png"), R"(crc\.png: not a readable PNG \(libpng: .*CRC)"},
+      {"ImportTruncated", Png("cut.png", [] { const std::string p = SmallPng(); return p.substr(0, p.size() - 20); }),
+       Import("cut.png"), R"(cut\.png: (corrupt or truncated|not a readable) PNG)"},
+      {"ImportFileOverTheSizeBound", [](const fs::path& d) { Sparse(d / "fat.png", (256ULL << 20) + 1); },
+       Import("fat.png"), R"(fat\.png: file of 268435457 bytes is over the bound)"},
+      {"ImportAllBlack", Png("black.png", [] { return testing::WriteGreyPng(8, 8, std::vector<std::uint8_t>(64, 0)); }),
+       Import("black.png"), R"(black\.png: no pixel reaches the threshold 128)"},
+      {"ImportTooFewPoints", Png("ok.png", SmallPng), Import("ok.png", {"--points", "5"}),
+       R"(ok\.png: --points must be in \[6, 1000000\], got 5)"},
+      {"ImportTooManyPoints", Png("ok.png", SmallPng), Import("ok.png", {"--points", "2000000"}),
+       R"(ok\.png: --points must be in \[6, 1000000\], got 2000000)"},
+      {"ImportThresholdZero", Png("ok.png", SmallPng), Import("ok.png", {"--threshold", "0"}),
+       R"(threshold must be in 1\.\.255, got 0)"},
+      {"ImportSigmaHuge", Png("ok.png", SmallPng), Import("ok.png", {"--sigma", "1e300"}),
+       R"(blur sigma must be in \[0, 20\] pixels, got 1e\+300)"},
+      {"ImportDirectory", [](const fs::path& d) { fs::create_directory(d / "dir.png"); }, Import("dir.png"),
+       R"(dir\.png: is a directory)"},
+  };
+  return cases;
+}
+
+class HostileInput : public ::testing::TestWithParam<Case> {};
+
+TEST_P(HostileInput, IsRefusedInOnePrintableLineWithExitTwoAndNoOutput) {
+  const Case& c = GetParam();
+  const fs::path dir = fs::temp_directory_path() / ("trigrasp_hostile_" + std::to_string(::getpid()) + "_" + c.name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  c.files(dir);
+  std::set<fs::path> before;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) before.insert(e.path());
+
+  std::string cmd = "timeout 60 " + Quote(TRIGRASP_CLI_PATH);
+  for (std::string a : c.args) {
+    if (!a.empty() && a[0] == '@') a = dir.string() + a.substr(1);
+    cmd += " " + Quote(a);
+  }
+  const fs::path out = dir.parent_path() / (dir.filename().string() + ".stdout");
+  const fs::path err = dir.parent_path() / (dir.filename().string() + ".stderr");
+  cmd += " >" + Quote(out.string()) + " 2>" + Quote(err.string()) + " </dev/null";
+  const int raw = std::system(cmd.c_str());
+  const std::string stdout_text = Slurp(out), stderr_text = Slurp(err);
+  fs::remove(out);
+  fs::remove(err);
+
+  ASSERT_TRUE(WIFEXITED(raw)) << "killed";
+  EXPECT_EQ(WEXITSTATUS(raw), 2) << stderr_text;
+  EXPECT_EQ(stdout_text, "");
+  ASSERT_FALSE(stderr_text.empty());
+  EXPECT_EQ(stderr_text.find('\n'), stderr_text.size() - 1) << "not one line: " << stderr_text;
+  for (size_t i = 0; i + 1 < stderr_text.size(); ++i) {
+    const auto b = static_cast<unsigned char>(stderr_text[i]);
+    ASSERT_TRUE(b >= 0x20 && b < 0x7f) << "unprintable byte " << int{b} << " at " << i << " in " << stderr_text;
+  }
+  EXPECT_TRUE(std::regex_search(stderr_text, std::regex(c.pattern))) << "stderr: " << stderr_text
+                                                                      << "pattern: " << c.pattern;
+  // Nothing was written: the case's folder holds exactly its inputs.
+  std::set<fs::path> after;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) after.insert(e.path());
+  EXPECT_EQ(after, before);
+  fs::remove_all(dir);
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryCommand, HostileInput, ::testing::ValuesIn(Cases()),
+                         [](const ::testing::TestParamInfo<Case>& info) { return info.param.name; });
+
+}  // namespace
+}  // namespace trigrasp
