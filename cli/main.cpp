@@ -4,34 +4,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include <cstdio>
 #include <exception>
 #include <iostream>
-#include <string>
-#include <string_view>
-
-namespace {
-
-// Every message reaches stderr through here, and many quote input text (a
-// CSV header, a PNG chunk type, a file name): bytes outside printable ASCII
-// become \xNN so a message is always one printable line.
-std::string Printable(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (byte >= 0x20 && byte < 0x7f) {
-      out += c;
-    } else {
-      char hex[5];
-      std::snprintf(hex, sizeof hex, "\\x%02x", byte);
-      out += hex;
-    }
-  }
-  return out;
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"trigrasp: robust three-finger grasps of 2D objects, planned and proven in physics engines"};
@@ -60,15 +34,17 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "trigrasp: " << Printable(e.what()) << "\n";
+    // InputError escapes its own message; CLI11's and others' quote the
+    // command line, which may hold any byte too.
+    std::cerr << "trigrasp: " << trigrasp::EscapeNonPrintable(e.what()) << "\n";
     return 2;
   } catch (const trigrasp::cli::ExitStatus& e) {
     return e.code;
   } catch (const trigrasp::InputError& e) {
-    std::cerr << "trigrasp: " << Printable(e.what()) << "\n";
+    std::cerr << "trigrasp: " << trigrasp::EscapeNonPrintable(e.what()) << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "trigrasp: internal error: " << Printable(e.what()) << "\n";
+    std::cerr << "trigrasp: internal error: " << trigrasp::EscapeNonPrintable(e.what()) << "\n";
     return 3;
   }
   return 0;

@@ -1,7 +1,7 @@
 // Hostile input for every command that reads files or numbers from a user:
 // each case runs the built program (TRIGRASP_CLI_PATH) and expects exit 2,
 // exactly one line on stderr made of printable ASCII (raw bytes from the
-// input escaped as \xNN) that matches the case's pattern, nothing on stdout
+// input escaped as \xNN by InputError, a NUL included) that matches the case's pattern, nothing on stdout
 // and no file left behind in the case's directory. Out-of-range values are
 // refused with their bound, before any work: never exit 3, a hang or a
 // huge allocation. Each case is well under a second.
@@ -112,8 +112,8 @@ std::vector<std::string> Simulate(std::vector<std::string> extra) {
   a.insert(a.end(), extra.begin(), extra.end());
   return a;
 }
-std::vector<std::string> Validate(std::vector<std::string> extra) {
-  std::vector<std::string> a = {"validate", "--object", "@/ellipse.csv", "--mu", "0.5", "--trials", "1",
+std::vector<std::string> Validate(std::vector<std::string> extra, std::string trials = "1") {
+  std::vector<std::string> a = {"validate", "--object", "@/ellipse.csv", "--mu", "0.5", "--trials", trials,
                                 "--json", "@/out.json", "--csv", "@/out.csv"};
   a.insert(a.end(), extra.begin(), extra.end());
   return a;
@@ -181,10 +181,10 @@ const std::vector<Case>& Cases() {
       {"SimulateBinaryObjectHeader", Text("ellipse.csv", "\xef\xbb\xbfx,y\n0,0\n"), Simulate({}),
        R"(ellipse\.csv:1: expected a header .*'\\xef\\xbb\\xbfx,y')"},
       // validate: trials and magnitudes, before any planning.
-      {"ValidateZeroTrials", Ellipse, Validate({"--trials", "0"}), R"(--trials 0 must be at least 1)"},
-      {"ValidateTrialsOverTheBound", Ellipse, Validate({"--trials", "10000001"}),
+      {"ValidateZeroTrials", Ellipse, Validate({}, "0"), R"(--trials 0 must be at least 1)"},
+      {"ValidateTrialsOverTheBound", Ellipse, Validate({}, "10000001"),
        R"(--trials 10000001 must be at most 10000000)"},
-      {"ValidateTrialsOverLongLong", Ellipse, Validate({"--trials", "99999999999999999999999"}), R"(--trials)"},
+      {"ValidateTrialsOverLongLong", Ellipse, Validate({}, "99999999999999999999999"), R"(--trials)"},
       {"ValidateMagnitudeOverflowsFloat", Ellipse, Validate({"--magnitude", "1e38"}),
        R"(disturbance magnitude must be in \[0, 1000\])"},
       {"ValidateMagnitudeInfinite", Ellipse, Validate({"--magnitude", "inf"}), R"(--magnitude 'inf' is not finite)"},

@@ -216,6 +216,25 @@ double Diameter(const std::vector<Eigen::Vector2d>& points) {
 }
 
 
+std::string EscapeNonPrintable(std::string_view text) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte >= 0x20 && byte < 0x7f) {
+      out += c;
+    } else {
+      out += "\\x";
+      out += kHex[byte >> 4];
+      out += kHex[byte & 0xf];
+    }
+  }
+  return out;
+}
+
+InputError::InputError(const std::string& what) : std::runtime_error(EscapeNonPrintable(what)) {}
+
 Eigen::Vector2d Object::normal(int i) const {
   const double t = theta[static_cast<size_t>(i)];
   return {std::cos(t), std::sin(t)};

@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace trigrasp {
@@ -17,8 +18,16 @@ namespace trigrasp {
 /// region") are values, never this exception.
 class InputError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  /// Every message quoting input passes through here, so bytes outside
+  /// printable ASCII (a NUL, a newline, binary from a file) are escaped as
+  /// \xNN: what() is always one printable line, cut at no NUL.
+  explicit InputError(const std::string& what);
+  explicit InputError(const char* what) : InputError(std::string(what)) {}
 };
+
+/// @p text with every byte outside printable ASCII (0x20..0x7e) written as
+/// \xNN (two lower-case hex digits).
+std::string EscapeNonPrintable(std::string_view text);
 
 /// Largest number of samples an object may have (MakeObject, the CSV reader
 /// and import-silhouette refuse more): the planner's T_pn and the physics
