@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <ostream>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -89,6 +90,9 @@ struct Case {
   std::vector<std::string> args;                                  ///< Arguments after the program.
   std::string pattern;                                            ///< Regex on the stderr line.
 };
+
+// Names a case in test listings (not its bytes).
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 void NoFiles(const fs::path&) {}
 void Ellipse(const fs::path& d) { Spit(d / "ellipse.csv", EllipseCsv()); }
