@@ -34,15 +34,17 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "trigrasp: " << e.what() << "\n";
+    // InputError escapes its own message; CLI11's and others' quote the
+    // command line, which may hold any byte too.
+    std::cerr << "trigrasp: " << trigrasp::EscapeNonPrintable(e.what()) << "\n";
     return 2;
   } catch (const trigrasp::cli::ExitStatus& e) {
     return e.code;
   } catch (const trigrasp::InputError& e) {
-    std::cerr << "trigrasp: " << e.what() << "\n";
+    std::cerr << "trigrasp: " << trigrasp::EscapeNonPrintable(e.what()) << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "trigrasp: internal error: " << e.what() << "\n";
+    std::cerr << "trigrasp: internal error: " << trigrasp::EscapeNonPrintable(e.what()) << "\n";
     return 3;
   }
   return 0;

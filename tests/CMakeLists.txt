@@ -14,10 +14,12 @@ trigrasp_add_test(test_partition)
 trigrasp_add_test(test_generators)
 trigrasp_add_test(test_partition_quality)
 trigrasp_add_test(test_region_oracle)
-# Silhouette import: reads the MPEG-7 PNGs beside the checkout when present.
+# Silhouette import: reads the MPEG-7 PNGs beside the checkout when present;
+# its fixtures are written by libpng (support/png_writer.hpp).
+find_package(PNG REQUIRED)
 find_package(ZLIB REQUIRED)
 trigrasp_add_test(test_silhouette)
-target_link_libraries(test_silhouette PRIVATE trigrasp::silhouette ZLIB::ZLIB)
+target_link_libraries(test_silhouette PRIVATE trigrasp::silhouette PNG::PNG ZLIB::ZLIB)
 trigrasp_add_test(test_svg)
 # Runs the built trigrasp program on temporary files.
 find_package(nlohmann_json 3 REQUIRED)
@@ -25,10 +27,16 @@ trigrasp_add_test(test_cli)
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli PRIVATE TRIGRASP_CLI_PATH="$<TARGET_FILE:trigrasp>")
 add_dependencies(test_cli trigrasp)
+# Hostile input for every command: exit 2, one printable stderr line, no output.
+trigrasp_add_test(test_hostile_input)
+target_link_libraries(test_hostile_input PRIVATE PNG::PNG ZLIB::ZLIB)
+target_compile_definitions(test_hostile_input PRIVATE TRIGRASP_CLI_PATH="$<TARGET_FILE:trigrasp>")
+add_dependencies(test_hostile_input trigrasp)
 trigrasp_add_test(test_independent_regions)
 trigrasp_add_test(test_region_planner)
 trigrasp_add_test(test_fc_space)
 trigrasp_add_test(test_object_io)
+trigrasp_add_test(test_object)
 # Inputs the fuzz harnesses (tests/fuzz/) found, replayed in every build.
 trigrasp_add_test(test_fuzz_regressions)
 if(TRIGRASP_WITH_BULLET)
