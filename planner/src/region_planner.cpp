@@ -25,18 +25,24 @@ void CheckOptions(double mu, const PlannerOptions& o) {
   if (o.max_cells < 1) throw InputError("cells to grow from must be >= 1, got " + std::to_string(o.max_cells));
 }
 
+// The checked options and the fields every plan starts with.
+Plan StartPlan(std::string_view method, double mu, const PlannerOptions& options) {
+  CheckOptions(mu, options);
+  Plan plan;
+  plan.method = std::string(method);
+  plan.mu = mu;
+  plan.min_quality = options.min_quality;
+  return plan;
+}
+
 // The paper's method: T_pn, then Algorithm 2 on the cells of maximum C,
 // each result certified; with a margin, the grasps that also pass it.
 class PaperPlanner final : public RegionPlanner {
  public:
   std::string_view Name() const override { return "paper"; }
   Plan Run(const Object& object, double mu, const PlannerOptions& options) const override {
-    CheckOptions(mu, options);
     const auto t0 = std::chrono::steady_clock::now();
-    Plan plan;
-    plan.method = "paper";
-    plan.mu = mu;
-    plan.min_quality = options.min_quality;
+    Plan plan = StartPlan(Name(), mu, options);
     plan.partition = ComputePartition(object, mu);
     plan.timings.partition = Seconds(t0);
     if (options.max_grasps > 0) {
@@ -64,12 +70,8 @@ class OptimalPlanner final : public RegionPlanner {
  public:
   std::string_view Name() const override { return "optimal"; }
   Plan Run(const Object& object, double mu, const PlannerOptions& options) const override {
-    CheckOptions(mu, options);
     const auto t0 = std::chrono::steady_clock::now();
-    Plan plan;
-    plan.method = "optimal";
-    plan.mu = mu;
-    plan.min_quality = options.min_quality;
+    Plan plan = StartPlan(Name(), mu, options);
     if (options.with_partition || options.max_grasps == 0) {
       plan.partition = ComputePartition(object, mu);
       plan.timings.partition = Seconds(t0);
