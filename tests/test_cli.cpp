@@ -3,6 +3,7 @@
 // of bad input of issue 2 item 10 (one stderr line naming the problem, exit
 // status 2, no output file left behind, never a crash).
 
+#include "support/files.hpp"
 #include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/planner/shapes.hpp"
 
@@ -31,6 +32,9 @@ namespace trigrasp {
 namespace {
 
 namespace fs = std::filesystem;
+using trigrasp::testing::Quote;
+using trigrasp::testing::Slurp;
+using trigrasp::testing::Spit;
 
 struct RunResult {
   bool exited = false;  ///< Ended by exit, not by a signal.
@@ -38,24 +42,6 @@ struct RunResult {
   std::string out;      ///< Standard output.
   std::string err;      ///< Standard error.
 };
-
-std::string Quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void Spit(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  out << text;
-}
 
 class CliTest : public ::testing::Test {
  protected:
@@ -108,7 +94,7 @@ class CliTest : public ::testing::Test {
       args.insert(args.end(), {"--json", Path("out.json")});
       if (command == "plan") args.insert(args.end(), {"--svg", Path("figs")});
       const RunResult r = Run(args);
-      SCOPED_TRACE(command + " " + testing::PrintToString(args_after_command));
+      SCOPED_TRACE(command + " " + ::testing::PrintToString(args_after_command));
       ASSERT_TRUE(r.exited) << "crashed: " << r.err;
       EXPECT_EQ(r.status, 2) << r.err;
       ASSERT_FALSE(r.err.empty());

@@ -6,6 +6,7 @@
 // refused with their bound, before any work: never exit 3, a hang or a
 // huge allocation. Each case is well under a second.
 
+#include "support/files.hpp"
 #include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/planner/shapes.hpp"
 
@@ -35,24 +36,9 @@ namespace trigrasp {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string Quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void Spit(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  out << text;
-}
+using trigrasp::testing::Quote;
+using trigrasp::testing::Slurp;
+using trigrasp::testing::Spit;
 
 // A file of @p size bytes that takes no disk space (a hole).
 void Sparse(const fs::path& p, std::uintmax_t size) {

@@ -1,4 +1,5 @@
 // End to end: the physics commands through the trigrasp binary.
+#include "support/files.hpp"
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -18,18 +19,12 @@
 namespace {
 
 namespace fs = std::filesystem;
+using trigrasp::testing::Slurp;
 
 struct CommandResult {
   int status = -1;
   std::string err;
 };
-
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 class SimCli : public ::testing::Test {
  protected:
