@@ -18,7 +18,6 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -45,7 +44,6 @@ struct PlanArgs {
   std::string svg_dir;
 };
 
-using Clock = std::chrono::steady_clock;
 using Json = nlohmann::ordered_json;
 
 // Seconds to microseconds, rounded to a nanosecond so the JSON carries no
