@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -20,35 +21,56 @@ namespace {
 
 // Oracle: for the origin inside the hull, the largest ball radius is
 // min over unit directions u of max_i u . w_i (the support function). Sampled
-// on a Fibonacci sphere, then refined by local random search from the best
-// few directions; the sampled minimum can only overestimate the exact one.
+// on a Fibonacci sphere, then refined by local random search; the sampled
+// minimum can only overestimate the exact one. The search starts from the
+// best sample of each group of directions that share their maximising
+// wrench, not only from the best sample overall: the exact minimum is at the
+// normal of the nearest hull facet, which each of that facet's three wrenches
+// maximises next to it, whereas the best sample may lie by the normal of a
+// farther facet that is nearly as close (a clang build met such a triple:
+// 0.48673 from one start against the exact 0.48614).
 double SampledBallRadius(const std::array<Eigen::Vector3d, 6>& w, std::mt19937_64& rng) {
-  auto support = [&](const Eigen::Vector3d& u) {
+  auto support = [&](const Eigen::Vector3d& u, size_t* argmax = nullptr) {
     double h = -1e300;
-    for (const auto& x : w) h = std::max(h, u.dot(x));
+    for (size_t i = 0; i < w.size(); ++i) {
+      if (u.dot(w[i]) > h) {
+        h = u.dot(w[i]);
+        if (argmax) *argmax = i;
+      }
+    }
     return h;
   };
   const int m = 20000;
-  Eigen::Vector3d best_u = Eigen::Vector3d::UnitX();
-  double best = 1e300;
+  std::array<double, 6> group_best;
+  group_best.fill(1e300);
+  std::array<Eigen::Vector3d, 6> group_u;
+  group_u.fill(Eigen::Vector3d::UnitX());
   const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
   for (int k = 0; k < m; ++k) {
     const double z = 1.0 - 2.0 * (k + 0.5) / m;
     const double r = std::sqrt(1.0 - z * z);
     const Eigen::Vector3d u(r * std::cos(golden * k), r * std::sin(golden * k), z);
-    const double h = support(u);
-    if (h < best) best = h, best_u = u;
+    size_t i = 0;
+    const double h = support(u, &i);
+    if (h < group_best[i]) group_best[i] = h, group_u[i] = u;
   }
   std::normal_distribution<double> g(0.0, 1.0);
-  for (double step = 0.05; step > 1e-7; step *= 0.7) {
-    for (int t = 0; t < 200; ++t) {
-      Eigen::Vector3d u = best_u + step * Eigen::Vector3d(g(rng), g(rng), g(rng));
-      u.normalize();
-      const double h = support(u);
-      if (h < best) best = h, best_u = u;
+  double overall = 1e300;
+  for (size_t s = 0; s < w.size(); ++s) {
+    if (group_best[s] >= 1e300) continue;  // a wrench inside the hull maximises no direction
+    double best = group_best[s];
+    Eigen::Vector3d best_u = group_u[s];
+    for (double step = 0.05; step > 1e-7; step *= 0.7) {
+      for (int t = 0; t < 200; ++t) {
+        Eigen::Vector3d u = best_u + step * Eigen::Vector3d(g(rng), g(rng), g(rng));
+        u.normalize();
+        const double h = support(u);
+        if (h < best) best = h, best_u = u;
+      }
     }
+    overall = std::min(overall, best);
   }
-  return best;
+  return overall;
 }
 
 Triple RandomTriple(std::mt19937_64& rng) {
