@@ -29,7 +29,7 @@ target_compile_definitions(test_cli PRIVATE TRIGRASP_CLI_PATH="$<TARGET_FILE:tri
 add_dependencies(test_cli trigrasp)
 # Hostile input for every command: exit 2, one printable stderr line, no output.
 trigrasp_add_test(test_hostile_input)
-target_link_libraries(test_hostile_input PRIVATE PNG::PNG ZLIB::ZLIB)
+target_link_libraries(test_hostile_input PRIVATE trigrasp::experiment PNG::PNG ZLIB::ZLIB)
 target_compile_definitions(test_hostile_input PRIVATE TRIGRASP_CLI_PATH="$<TARGET_FILE:trigrasp>")
 add_dependencies(test_hostile_input trigrasp)
 trigrasp_add_test(test_independent_regions)

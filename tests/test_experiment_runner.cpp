@@ -22,6 +22,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <regex>
 #include <sstream>
 
 namespace trigrasp::experiment {
@@ -217,6 +218,49 @@ TEST_F(RunnerTest, MergeRefusesAnInconsistentSet) {
   const MergeResult r = MergeExperiments({Dir("shard1"), Dir("shard2")}, Dir("m"), true);
   ASSERT_EQ(r.warnings.size(), 1u);
   EXPECT_EQ(r.missing, std::vector<std::string>{"ellipse_mu0.3_regions_eregion_m0.05_box2d"});
+}
+
+TEST_F(RunnerTest, MergeOfCorruptFilesNamesThemAndWritesNothing) {
+  for (int k = 1; k <= 2; ++k) Run("shard" + std::to_string(k), 1, Shard{k, 2});
+  const auto merge_message = [&] { return ThrownMessage([&] { MergeExperiments({Dir("shard1"), Dir("shard2")}, Dir("m")); }); };
+  const auto both = [&](const std::string& file, const std::string& text) {
+    for (const char* d : {"shard1", "shard2"}) WriteFileAtomic((dir_ / d / file).string(), text);
+  };
+  const std::string meta = ReadText(dir_ / "shard1" / "experiment.json");
+  const std::string planning = ReadText(dir_ / "shard1" / "planning.json");
+  // experiment.json cut short, in both folders (they must be identical).
+  both("experiment.json", meta.substr(0, meta.size() / 2));
+  std::string m = merge_message();
+  EXPECT_NE(m.find(Dir("shard1") + "/experiment.json: not valid JSON (parse error"), std::string::npos) << m;
+  EXPECT_FALSE(fs::exists(dir_ / "m"));
+  // Valid JSON that lacks what the report reads.
+  both("experiment.json", std::regex_replace(meta, std::regex("\"plot_magnitude\""), "\"plot_size\""));
+  m = merge_message();
+  EXPECT_NE(m.find(Dir("shard1") + "/experiment.json: key 'plot_magnitude' not found"), std::string::npos) << m;
+  EXPECT_FALSE(fs::exists(dir_ / "m"));
+  both("experiment.json", meta);
+  // planning.json cut short: found by the report, which is rendered before anything is written.
+  both("planning.json", planning.substr(0, planning.size() - 3));
+  m = merge_message();
+  EXPECT_NE(m.find(Dir("shard1") + "/planning.json: not valid JSON"), std::string::npos) << m;
+  EXPECT_FALSE(fs::exists(dir_ / "m"));
+  both("planning.json", planning);
+  // A cell file whose checksum holds but whose rows the report cannot read.
+  const fs::path cell = dir_ / "shard1" / "cells" / "ellipse_mu0.3_regions_eregion_m0.05_box2d.csv";
+  const std::string text = ReadText(cell);
+  const std::string fingerprint = text.substr(0, text.find('\n') + 1);
+  const CellCheck good = CheckCellFile(cell.string(), fingerprint, 7);
+  ASSERT_EQ(good.status, CellCheck::Status::kGood);
+  WriteFileAtomic(cell.string(), FormatCellFile(fingerprint, std::regex_replace(good.rows, std::regex(",ok,"), ",maybe,")));
+  m = merge_message();
+  EXPECT_NE(m.find(cell.string() + " has a malformed row: " + cell.string() + ":3: unknown status 'maybe'"),
+            std::string::npos)
+      << m;
+  EXPECT_FALSE(fs::exists(dir_ / "m"));
+  // With --partial it is left out like any damaged cell.
+  const MergeResult r = MergeExperiments({Dir("shard1"), Dir("shard2")}, Dir("m"), true);
+  EXPECT_EQ(r.missing, std::vector<std::string>{"ellipse_mu0.3_regions_eregion_m0.05_box2d"});
+  ASSERT_EQ(r.warnings.size(), 1u);
 }
 
 TEST_F(RunnerTest, ResumesFromFinishedCells) {

@@ -7,6 +7,7 @@
 // huge allocation. Each case is well under a second.
 
 #include "support/files.hpp"
+#include "trigrasp/experiment/runner.hpp"
 #include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/planner/shapes.hpp"
 
@@ -118,6 +119,35 @@ std::vector<std::string> Import(std::string png, std::vector<std::string> extra 
   return a;
 }
 
+// A one-cell experiment folder, written by hand so that each merge case
+// differs from a folder that merges (MergeOfTheHandWrittenFolderSucceeds)
+// by one fault: experiment.json, planning.json and the cell file c1.csv.
+const char* kFingerprint = "0123456789abcdef";
+std::string MetaJson(const std::string& id = "c1", const std::string& object = "e") {
+  return R"({"format": "trigrasp-experiment-1", "trials_per_cell": 2, "cells": [{"id": ")" + id + R"(", "object": ")" +
+         object +
+         R"(", "mu": "0.5", "method": "regions", "position_error": "region", "magnitude": "0.05", "engine": "box2d", )"
+         R"("fingerprint": ")" + kFingerprint + R"("}], "objects": [], "matrix": {"mu": [0.5], "methods": ["regions"], )"
+         R"("position_error": [0.0], "magnitude": [0.05], "engines": ["box2d"]}, )"
+         R"("report": {"plot_magnitude": 0.05, "plot_error": 0.0}})";
+}
+const char* kPlanningJson = R"([{"object": "e", "mu": "0.5", "samples": 40, "grasps": []}])";
+std::string TrialRow(int trial) {
+  return "e,0.5,regions,region,0.05,box2d," + std::to_string(trial) + ",7,1.0,14.0,27.0,ok,1,1,26,26,0.001,0.1,\n";
+}
+std::string CellFile(const std::string& rows = TrialRow(1) + TrialRow(2)) {
+  return experiment::FormatCellFile(std::string("# fingerprint=") + kFingerprint + "\n", rows);
+}
+auto MergeFolder(std::string meta, std::string planning = kPlanningJson, std::string cell = CellFile()) {
+  return [=](const fs::path& d) {
+    fs::create_directories(d / "a" / "cells");
+    Spit(d / "a" / "experiment.json", meta);
+    Spit(d / "a" / "planning.json", planning);
+    Spit(d / "a" / "cells" / "c1.csv", cell);
+  };
+}
+std::vector<std::string> Merge() { return {"merge", "@/a", "--out", "@/merged"}; }
+
 const std::vector<Case>& Cases() {
   static const std::vector<Case> cases = {
       // plan: the object reader.
@@ -220,6 +250,36 @@ const std::vector<Case>& Cases() {
          }
        },
        {"merge", "@/a", "@/b", "--out", "@/merged"}, R"(b: experiment\.json or planning\.json differs from)"},
+      // merge: corrupt or truncated files of a folder, refused before any output.
+      {"MergeTruncatedExperimentJson", MergeFolder(MetaJson().substr(0, 80)), Merge(),
+       R"(a/experiment\.json: not valid JSON \(parse error at line 1, column 81: .*unexpected end of input)"},
+      {"MergeBinaryExperimentJson", MergeFolder(std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16)), Merge(),
+       R"(a/experiment\.json: not valid JSON \(parse error)"},
+      {"MergeExperimentJsonWithoutCells", MergeFolder(R"({"trials_per_cell": 2})"), Merge(),
+       R"(a/experiment\.json: key 'cells' not found)"},
+      {"MergeTrialsPerCellNotAnInteger", MergeFolder(R"({"trials_per_cell": 1e300, "cells": []})"), Merge(),
+       R"(a/experiment\.json: trials_per_cell must be an integer, got number)"},
+      {"MergeCellIdLeavesTheFolder", MergeFolder(MetaJson("../../../escape")), Merge(),
+       R"(a/experiment\.json: cell id '\.\./\.\./\.\./escape' cannot be a file name)"},
+      {"MergeCellLabelWithASlash", MergeFolder(MetaJson("c1", "../../plot")), Merge(),
+       R"(a/experiment\.json: cell object '\.\./\.\./plot' cannot be a file name)"},
+      {"MergeTruncatedPlanningJson", MergeFolder(MetaJson(), R"([{"object": "e", "mu": )"), Merge(),
+       R"(a/planning\.json: not valid JSON \(parse error)"},
+      {"MergePlanningJsonFieldOfTheWrongType",
+       MergeFolder(MetaJson(), R"([{"object": "e", "mu": "0.5", "samples": "forty", "grasps": []}])"), Merge(),
+       R"(a/planning\.json: samples must be an integer, got string)"},
+      {"MergeShardMarkerOutOfRange",
+       [](const fs::path& d) {
+         MergeFolder(MetaJson())(d);
+         Spit(d / "a" / "shard.json", R"({"k": 1e300, "n": 2})");  // get<int>() of it is undefined behaviour
+       },
+       Merge(), R"(a/shard\.json: not a shard marker)"},
+      {"MergeTruncatedCellFile",
+       MergeFolder(MetaJson(), kPlanningJson, CellFile().substr(0, CellFile().find(TrialRow(2)))), Merge(),
+       R"(cell file .*a/cells/c1\.csv truncated: 1 of 2 rows, no end line)"},
+      {"MergeCellFileWithAGoodChecksumAndAMalformedRow",
+       MergeFolder(MetaJson(), kPlanningJson, CellFile("e,0.5,\x01" "bad\n" + TrialRow(2))), Merge(),
+       R"(cell file .*a/cells/c1\.csv has a malformed row: .*c1\.csv:3: expected 19 fields, got 3)"},
       // import-silhouette: libpng, the size bound, the options.
       {"ImportHeaderClaims8192Squared", Png("big.png", [] { return testing::WithClaimedSize(SmallPng(), 8192, 8192); }),
        Import("big.png"), R"(big\.png: image size 8192 x 8192 is over the bound of 16384 pixels a side and 16777216)"},
@@ -304,6 +364,23 @@ TEST_P(HostileInput, IsRefusedInOnePrintableLineWithExitTwoAndNoOutput) {
   std::set<fs::path> after;
   for (const auto& e : fs::recursive_directory_iterator(dir)) after.insert(e.path());
   EXPECT_EQ(after, before);
+  fs::remove_all(dir);
+}
+
+// The control of the merge cases: the hand-written folder, unharmed, merges.
+TEST(HostileInputControl, MergeOfTheHandWrittenFolderSucceeds) {
+  const fs::path dir = fs::temp_directory_path() / ("trigrasp_hostile_" + std::to_string(::getpid()) + "_control");
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  MergeFolder(MetaJson())(dir);
+  const std::string cmd = "timeout 60 " + Quote(TRIGRASP_CLI_PATH) + " merge " + Quote((dir / "a").string()) +
+                          " --out " + Quote((dir / "merged").string()) + " >/dev/null 2>&1 </dev/null";
+  const int raw = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(raw));
+  EXPECT_EQ(WEXITSTATUS(raw), 0);
+  EXPECT_EQ(Slurp(dir / "merged" / "cells" / "c1.csv"), CellFile());
+  EXPECT_NE(Slurp(dir / "merged" / "trials.csv").find(TrialRow(2)), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir / "merged" / "table2.md"));
   fs::remove_all(dir);
 }
 

@@ -1,7 +1,10 @@
 #include "trigrasp/experiment/regression.hpp"
 
+#include "json_text.hpp"
+
 #include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/object.hpp"
+#include "trigrasp/sim/validation.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -75,30 +78,38 @@ void WriteBaseline(const std::vector<SummaryRow>& rows, const std::string& path,
 std::vector<std::string> CheckBaseline(const std::vector<SummaryRow>& rows, const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot read the baseline");
-  json base;
-  try {
-    base = json::parse(in);
-  } catch (const json::exception& e) {
-    throw InputError(path + ": not a baseline JSON: " + e.what());
-  }
-  if (!base.contains("alpha") || !base["alpha"].is_number() || !base.contains("rows") || !base["rows"].is_array())
-    throw InputError(path + ": a baseline needs \"alpha\" and \"rows\"");
-  const double alpha = base["alpha"].get<double>();
+  std::ostringstream text;
+  text << in.rdbuf();
+  const json base = ParseJsonText(text.str(), path);
+  struct BaseRow {
+    std::string name;
+    long long held = 0, valid = 0;
+  };
+  double alpha = 0.0;
+  std::vector<BaseRow> base_rows;
+  ReadJsonFields(path, [&] {
+    alpha = base.at("alpha").get<double>();
+    for (const auto& b : base.at("rows")) {
+      BaseRow row{b.at("row").get<std::string>(), JsonInt(b.at("held"), "held"), JsonInt(b.at("valid"), "valid")};
+      // The test's work grows with valid: at most a cell's trials.
+      if (row.held < 0 || row.held > row.valid || row.valid > sim::kMaxTrials) {
+        throw JsonFieldError("row '" + row.name + "' needs 0 <= held <= valid <= " + std::to_string(sim::kMaxTrials));
+      }
+      base_rows.push_back(std::move(row));
+    }
+  });
   std::map<std::string, const SummaryRow*> now;
   for (const auto& r : rows) now[RowName(r)] = &r;
   std::vector<std::string> failures;
-  for (const auto& b : base["rows"]) {
-    if (!b.contains("row") || !b.contains("held") || !b.contains("valid"))
-      throw InputError(path + ": every row needs \"row\", \"held\" and \"valid\"");
-    const std::string name = b["row"].get<std::string>();
-    const long long ho = b["held"].get<long long>(), no = b["valid"].get<long long>();
+  for (const auto& b : base_rows) {
+    const std::string& name = b.name;
+    const long long ho = b.held, no = b.valid;
     auto it = now.find(name);
     if (it == now.end()) {
       failures.push_back("row '" + name + "' is in the baseline but was not run");
       continue;
     }
     const SummaryRow& r = *it->second;
-    if (ho < 0 || ho > no) throw InputError(path + ": row '" + name + "' has held outside [0, valid]");
     const double p = FisherDropPValue(ho, no, r.held, r.valid);
     if (p < alpha) {
       char buf[512];

@@ -1,5 +1,7 @@
 #include "trigrasp/experiment/report.hpp"
 
+#include "json_text.hpp"
+
 #include "trigrasp/experiment/matrix.hpp"
 #include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/object.hpp"
@@ -301,28 +303,86 @@ std::vector<SummaryRow> SummarizeTrials(const std::string& text, const std::stri
   return rows;
 }
 
-ReportInfo WriteReport(const std::string& dir_text) {
-  const fs::path dir(dir_text);
-  const json meta = json::parse(ReadText(dir / "experiment.json"));
-  const json planning = json::parse(ReadText(dir / "planning.json"));
-  const std::vector<SummaryRow> rows = SummarizeTrials(ReadText(dir / "trials.csv"), (dir / "trials.csv").string());
+namespace {
+
+// What the report takes from experiment.json, read once so that a missing or
+// mistyped field is reported against that file.
+struct MetaView {
+  struct CellEntry {
+    SummaryRow key;  // labels only
+    std::string id;
+  };
+  std::vector<CellEntry> cells;
+  json summary;  // the fields summary.json repeats
+  std::map<std::string, std::vector<std::vector<std::string>>> published;  // object -> Table I rows
+  double plot_magnitude = 0.0, plot_error = 0.0;
+  std::vector<std::string> errors, magnitudes, methods;
+};
+
+// A cell label that becomes part of a plot's file name
+// (plots/rate_vs_error_OBJECT_muMU_ENGINE.svg).
+std::string FileLabel(const json& cell, const char* key) {
+  return FileNamePart(cell.at(key).get<std::string>(), std::string("cell ") + key);
+}
+
+MetaView ReadMeta(const json& meta, const std::string& source) {
+  return ReadJsonFields(source, [&] {
+    MetaView v;
+    for (const auto& c : meta.at("cells")) {
+      MetaView::CellEntry e;
+      e.key.object = FileLabel(c, "object");
+      e.key.mu = FileLabel(c, "mu");
+      e.key.method = c.at("method").get<std::string>();
+      e.key.position_error = c.at("position_error").get<std::string>();
+      e.key.magnitude = c.at("magnitude").get<std::string>();
+      e.key.engine = FileLabel(c, "engine");
+      e.id = c.at("id").get<std::string>();
+      v.cells.push_back(std::move(e));
+    }
+    for (const char* k : {"format", "experiment", "spec_file", "seed", "trials_per_cell", "seeds", "position_error",
+                          "backend", "objects", "matrix", "engines", "protocol", "planner"}) {
+      if (meta.contains(k)) v.summary[k] = meta[k];
+    }
+    for (const auto& o : meta.at("objects")) {
+      const std::string label = o.contains("paper") ? o.at("paper").get<std::string>() : "paper";
+      auto& rows = v.published[o.at("name").get<std::string>()];
+      int k = 1;
+      for (const auto& g : o.at("published")) {
+        rows.push_back({"paper, " + label + ", cell " + std::to_string(k++), g.at("cell_i").get<std::string>(),
+                        g.at("cell_j").get<std::string>(), "4", g.at("I").get<std::string>(),
+                        g.at("J").get<std::string>(), g.at("K").get<std::string>(),
+                        std::to_string(JsonInt(g.at("shortest"), "shortest"))});
+      }
+    }
+    v.plot_magnitude = meta.at("report").at("plot_magnitude").get<double>();
+    v.plot_error = meta.at("report").at("plot_error").get<double>();
+    for (const auto& e : meta.at("matrix").at("position_error")) v.errors.push_back(Fmt("%.6g", e.get<double>()));
+    for (const auto& m : meta.at("matrix").at("magnitude")) v.magnitudes.push_back(Fmt("%.6g", m.get<double>()));
+    for (const auto& m : meta.at("matrix").at("methods")) v.methods.push_back(m.get<std::string>());
+    return v;
+  });
+}
+
+}  // namespace
+
+Report RenderReport(const ReportSources& in) {
+  const MetaView meta = ReadMeta(ParseJsonText(in.meta_text, in.meta_source), in.meta_source);
+  const json planning = ParseJsonText(in.planning_text, in.planning_source);
+  const std::vector<SummaryRow> rows = SummarizeTrials(in.trials_text, in.trials_source);
   std::map<std::string, const SummaryRow*> by_key;
   for (const auto& r : rows) by_key[CellKey(r)] = &r;
+  Report report;
+  const auto emit = [&report](std::string file, std::string text) {
+    report.files.emplace_back(std::move(file), std::move(text));
+  };
 
   // Cells of the matrix with no rows: the report is then partial and says so
   // in every table and plot, so a shard or a --partial merge is never taken
   // for the experiment.
-  ReportInfo info;
-  info.cells_in_matrix = static_cast<int>(meta.at("cells").size());
-  for (const auto& c : meta.at("cells")) {
-    SummaryRow k;
-    k.object = c.at("object").get<std::string>();
-    k.mu = c.at("mu").get<std::string>();
-    k.method = c.at("method").get<std::string>();
-    k.position_error = c.at("position_error").get<std::string>();
-    k.magnitude = c.at("magnitude").get<std::string>();
-    k.engine = c.at("engine").get<std::string>();
-    if (!by_key.count(CellKey(k))) info.missing.push_back(c.at("id").get<std::string>());
+  ReportInfo& info = report.info;
+  info.cells_in_matrix = static_cast<int>(meta.cells.size());
+  for (const auto& c : meta.cells) {
+    if (!by_key.count(CellKey(c.key))) info.missing.push_back(c.id);
   }
   const std::string partial =
       info.missing.empty() ? ""
@@ -366,13 +426,9 @@ ReportInfo WriteReport(const std::string& dir_text) {
       j["contact_stream"] = stream;
       jrows.push_back(j);
     }
-    WriteFileAtomic((dir / "summary.csv").string(), csv.str());
-    json s;
-    for (const char* k : {"format", "experiment", "spec_file", "seed", "trials_per_cell", "seeds", "position_error",
-                          "backend", "objects", "matrix", "engines", "protocol", "planner"}) {
-      if (meta.contains(k)) s[k] = meta[k];
-    }
-    s["cells_in_matrix"] = meta.at("cells").size();
+    emit("summary.csv", csv.str());
+    json s = meta.summary;
+    s["cells_in_matrix"] = meta.cells.size();
     s["cells_present"] = rows.size();
     if (!info.missing.empty()) {
       s["partial"] = true;
@@ -380,7 +436,7 @@ ReportInfo WriteReport(const std::string& dir_text) {
       s["cells_missing"] = info.missing;
     }
     s["rows"] = jrows;
-    WriteFileAtomic((dir / "summary.json").string(), s.dump(2) + "\n");
+    emit("summary.json", s.dump(2) + "\n");
   }
 
   // Table I: planner results beside the paper's.
@@ -390,56 +446,45 @@ ReportInfo WriteReport(const std::string& dir_text) {
                      "exhaustively), 1-based sample indices; the paper's published numbers (Section IV) "
                      "beside ours. Shortest = samples in the shortest region.\n\n" + partial_paragraph;
     std::string tex;
-    for (const auto& p : planning) {
-      const std::string object = p.at("object").get<std::string>();
-      TextTable t;
-      t.caption = (partial.empty() ? "" : partial + ". ") + object + " (" +
-                  std::to_string(p.at("samples").get<int>()) + " samples), mu = " + p.at("mu").get<std::string>();
-      t.header = {"Source", "Cell i", "Cell j", "C", "I", "J", "K", "Shortest"};
-      for (const auto& o : meta.at("objects")) {
-        if (o.at("name") != object) continue;
-        const std::string label = o.contains("paper") ? o.at("paper").get<std::string>() : "paper";
-        int k = 1;
-        for (const auto& g : o.at("published")) {
-          t.rows.push_back({"paper, " + label + ", cell " + std::to_string(k++), g.at("cell_i").get<std::string>(),
-                            g.at("cell_j").get<std::string>(), "4", g.at("I").get<std::string>(),
-                            g.at("J").get<std::string>(), g.at("K").get<std::string>(),
-                            std::to_string(g.at("shortest").get<int>())});
+    ReadJsonFields(in.planning_source, [&] {
+      for (const auto& p : planning) {
+        const std::string object = p.at("object").get<std::string>();
+        TextTable t;
+        t.caption = (partial.empty() ? "" : partial + ". ") + object + " (" +
+                    std::to_string(JsonInt(p.at("samples"), "samples")) + " samples), mu = " + p.at("mu").get<std::string>();
+        t.header = {"Source", "Cell i", "Cell j", "C", "I", "J", "K", "Shortest"};
+        if (const auto it = meta.published.find(object); it != meta.published.end()) t.rows = it->second;
+        for (const auto& g : p.at("grasps")) {
+          // The optimal planner grows no grasp from a cell: "-".
+          const bool cell = g.contains("cell_i");
+          t.rows.push_back({"ours, rank " + std::to_string(JsonInt(g.at("rank"), "rank")),
+                            cell ? g.at("cell_i").get<std::string>() : "-", cell ? g.at("cell_j").get<std::string>() : "-",
+                            cell ? std::to_string(JsonInt(g.at("cell_c"), "cell_c")) : "-",
+                            g.at("I").get<std::string>(), g.at("J").get<std::string>(), g.at("K").get<std::string>(),
+                            std::to_string(JsonInt(g.at("shortest"), "shortest"))});
         }
+        if (p.at("grasps").empty()) t.rows.push_back({"ours", "-", "-", "-", "-", "-", "-", "none found"});
+        if (p.contains("best_quality") && !p.at("best_quality").is_null()) {
+          const auto& b = p.at("best_quality");
+          t.caption += "; Ferrari-Canny best sample triple (" + std::to_string(JsonInt(b.at("samples").at(0), "best_quality samples")) + ", " +
+                       std::to_string(JsonInt(b.at("samples").at(1), "best_quality samples")) + ", " +
+                       std::to_string(JsonInt(b.at("samples").at(2), "best_quality samples")) + "), quality " +
+                       Fmt("%.4f", b.at("quality").get<double>());
+        }
+        md += Markdown(t);
+        tex += LatexTable(t, false);
       }
-      for (const auto& g : p.at("grasps")) {
-        // The optimal planner grows no grasp from a cell: "-".
-        const bool cell = g.contains("cell_i");
-        t.rows.push_back({"ours, rank " + std::to_string(g.at("rank").get<int>()),
-                          cell ? g.at("cell_i").get<std::string>() : "-", cell ? g.at("cell_j").get<std::string>() : "-",
-                          cell ? std::to_string(g.at("cell_c").get<int>()) : "-",
-                          g.at("I").get<std::string>(), g.at("J").get<std::string>(), g.at("K").get<std::string>(),
-                          std::to_string(g.at("shortest").get<int>())});
-      }
-      if (p.at("grasps").empty()) t.rows.push_back({"ours", "-", "-", "-", "-", "-", "-", "none found"});
-      if (p.contains("best_quality") && !p.at("best_quality").is_null()) {
-        const auto& b = p.at("best_quality");
-        t.caption += "; Ferrari-Canny best sample triple (" + std::to_string(b.at("samples")[0].get<int>()) + ", " +
-                     std::to_string(b.at("samples")[1].get<int>()) + ", " +
-                     std::to_string(b.at("samples")[2].get<int>()) + "), quality " +
-                     Fmt("%.4f", b.at("quality").get<double>());
-      }
-      md += Markdown(t);
-      tex += LatexTable(t, false);
-    }
-    WriteFileAtomic((dir / "table1.md").string(), md);
-    WriteFileAtomic((dir / "table1.tex").string(), tex);
+    });
+    emit("table1.md", md);
+    emit("table1.tex", tex);
   }
 
   // Table II and the plots: per object, mu and engine.
   {
-    const double plot_magnitude = meta.at("report").at("plot_magnitude").get<double>();
-    const double plot_error = meta.at("report").at("plot_error").get<double>();
-    const std::string pm = Fmt("%.6g", plot_magnitude), pe = Fmt("%.6g", plot_error);
-    std::vector<std::string> errors, magnitudes, methods;
-    for (const auto& e : meta.at("matrix").at("position_error")) errors.push_back(Fmt("%.6g", e.get<double>()));
-    for (const auto& m : meta.at("matrix").at("magnitude")) magnitudes.push_back(Fmt("%.6g", m.get<double>()));
-    for (const auto& m : meta.at("matrix").at("methods")) methods.push_back(m.get<std::string>());
+    const std::string pm = Fmt("%.6g", meta.plot_magnitude), pe = Fmt("%.6g", meta.plot_error);
+    const std::vector<std::string>& errors = meta.errors;
+    const std::vector<std::string>& magnitudes = meta.magnitudes;
+    const std::vector<std::string>& methods = meta.methods;
     std::string md =
         "# Table II: robustness of the grasp methods\n\n"
         "Held rate (a grasp is held when it resists every disturbance direction), Wilson 95% interval and "
@@ -469,9 +514,8 @@ ReportInfo WriteReport(const std::string& dir_text) {
     };
     std::vector<std::array<std::string, 3>> groups;  // object, mu, engine in order of first appearance
     // From the matrix, not the rows, so a group with no trials at all still shows as missing.
-    for (const auto& c : meta.at("cells")) {
-      const std::array<std::string, 3> g{c.at("object").get<std::string>(), c.at("mu").get<std::string>(),
-                                         c.at("engine").get<std::string>()};
+    for (const auto& c : meta.cells) {
+      const std::array<std::string, 3> g{c.key.object, c.key.mu, c.key.engine};
       if (std::find(groups.begin(), groups.end(), g) == groups.end()) groups.push_back(g);
     }
     for (const auto& [object, mu, engine] : groups) {
@@ -533,7 +577,7 @@ ReportInfo WriteReport(const std::string& dir_text) {
           }
           if (!s.points.empty()) series.push_back(s);
         }
-        WriteFileAtomic((dir / "plots" / ("rate_vs_error_" + file_tag + ".svg")).string(),
+        emit("plots/rate_vs_error_" + file_tag + ".svg",
                         LinePlotSvg(caption_prefix + "Held rate vs positioning error: " + tag + ", magnitude " + pm,
                                     "positioning error e (fraction of the perimeter)", xt, series));
       }
@@ -551,16 +595,30 @@ ReportInfo WriteReport(const std::string& dir_text) {
           }
           if (!s.points.empty()) series.push_back(s);
         }
-        WriteFileAtomic((dir / "plots" / ("rate_vs_magnitude_" + file_tag + ".svg")).string(),
+        emit("plots/rate_vs_magnitude_" + file_tag + ".svg",
                         LinePlotSvg(caption_prefix + "Held rate vs disturbance magnitude: " + tag,
                                     "disturbance magnitude (relative to F)",
                                     xt, series));
       }
     }
-    WriteFileAtomic((dir / "table2.md").string(), md);
-    WriteFileAtomic((dir / "table2.tex").string(), tex);
+    emit("table2.md", md);
+    emit("table2.tex", tex);
   }
-  return info;
+  return report;
+}
+
+ReportInfo WriteReport(const std::string& dir_text) {
+  const fs::path dir(dir_text);
+  ReportSources in;
+  in.meta_source = (dir / "experiment.json").string();
+  in.planning_source = (dir / "planning.json").string();
+  in.trials_source = (dir / "trials.csv").string();
+  in.meta_text = ReadText(in.meta_source);
+  in.planning_text = ReadText(in.planning_source);
+  in.trials_text = ReadText(in.trials_source);
+  const Report report = RenderReport(in);
+  for (const auto& [file, text] : report.files) WriteFileAtomic((dir / file).string(), text);
+  return report.info;
 }
 
 std::vector<SummaryRow> SummarizeFolder(const std::string& dir) {

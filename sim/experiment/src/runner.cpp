@@ -1,5 +1,7 @@
 #include "trigrasp/experiment/runner.hpp"
 
+#include "json_text.hpp"
+
 #include "trigrasp/experiment/fault.hpp"
 #include "trigrasp/experiment/report.hpp"
 #include "trigrasp/planner/atomic_file.hpp"
@@ -304,7 +306,7 @@ Shard ReadShardMarker(const std::string& dir) {
   if (!fs::is_regular_file(p, ec)) return {};
   try {
     const json j = json::parse(ReadText(p.string()));
-    Shard s{j.at("k").get<int>(), j.at("n").get<int>()};
+    Shard s{JsonInt(j.at("k"), "k"), JsonInt(j.at("n"), "n")};
     if (s.n < 1 || s.k < 1 || s.k > s.n) throw InputError("");
     return s;
   } catch (const std::exception&) {
@@ -548,9 +550,25 @@ MergeResult MergeExperiments(const std::vector<std::string>& dirs, const std::st
                        " (a different spec, seed or engine build)");
     }
   }
-  const json meta = json::parse(meta_text);
-  const int trials = meta.at("trials_per_cell").get<int>();
-  const auto& meta_cells = meta.at("cells");
+  // Every folder holds the same two files: messages name the first's. Their
+  // every field is read (here and by RenderReport) before anything is
+  // written, so a corrupt or truncated one leaves no output.
+  const std::string meta_source = (fs::path(dirs.front()) / "experiment.json").string();
+  const std::string plan_source = (fs::path(dirs.front()) / "planning.json").string();
+  const json meta = ParseJsonText(meta_text, meta_source);
+  struct MetaCell {
+    std::string id, fingerprint;
+  };
+  int trials = 0;
+  std::vector<MetaCell> meta_cells;
+  ReadJsonFields(meta_source, [&] {
+    trials = JsonInt(meta.at("trials_per_cell"), "trials_per_cell");
+    if (trials < 1) throw JsonFieldError("trials_per_cell must be at least 1, got " + std::to_string(trials));
+    for (const auto& c : meta.at("cells")) {
+      meta_cells.push_back({FileNamePart(c.at("id").get<std::string>(), "cell id"),
+                            "# fingerprint=" + c.at("fingerprint").get<std::string>() + "\n"});
+    }
+  });
   const int ncells = static_cast<int>(meta_cells.size());
 
   // The split the folders were written as, from their markers.
@@ -572,24 +590,33 @@ MergeResult MergeExperiments(const std::vector<std::string>& dirs, const std::st
   // Every cell, verified, from the first folder that holds it.
   MergeResult result;
   result.cells = ncells;
-  std::vector<std::string> texts(static_cast<size_t>(ncells));
+  std::vector<std::string> texts(static_cast<size_t>(ncells)), rows(static_cast<size_t>(ncells));
   std::map<int, std::vector<std::string>> missing_by_shard;  // only for shards that were given
   for (int ci = 0; ci < ncells; ++ci) {
-    const auto& c = meta_cells[static_cast<size_t>(ci)];
-    const std::string id = c.at("id").get<std::string>();
-    const std::string fingerprint = "# fingerprint=" + c.at("fingerprint").get<std::string>() + "\n";
+    const std::string& id = meta_cells[static_cast<size_t>(ci)].id;
     std::string found_in;
     for (const auto& d : dirs) {
       const fs::path p = fs::path(d) / "cells" / (id + ".csv");
-      const CellCheck check = CheckCellFile(p.string(), fingerprint, trials);
+      CellCheck check = CheckCellFile(p.string(), meta_cells[static_cast<size_t>(ci)].fingerprint, trials);
+      std::string text;
+      if (check.status == CellCheck::Status::kGood) {
+        // Its checksum holds; its rows must also be rows the report can read.
+        text = ReadText(p.string());
+        try {
+          SummarizeTrials(text, p.string());
+        } catch (const InputError& e) {
+          check.status = CellCheck::Status::kDamaged;
+          check.problem = std::string("has a malformed row: ") + e.what();
+        }
+      }
       if (check.status == CellCheck::Status::kDamaged) {
         const std::string w = "cell file " + p.string() + " " + check.problem;
         (partial ? result.warnings : problems).push_back(w);
       } else if (check.status == CellCheck::Status::kGood) {
-        const std::string text = ReadText(p.string());
         if (found_in.empty()) {
           found_in = d;
           texts[static_cast<size_t>(ci)] = text;
+          rows[static_cast<size_t>(ci)] = check.rows;
         } else if (text != texts[static_cast<size_t>(ci)]) {
           problems.push_back("cell " + id + " differs between " + found_in + " and " + d);
         }
@@ -623,28 +650,41 @@ MergeResult MergeExperiments(const std::vector<std::string>& dirs, const std::st
     throw InputError(m + "; pass --partial to merge what is there");
   }
 
+  // Everything the merged folder will hold, read and rendered first.
   const fs::path out(out_dir);
-  WriteFileAtomic((out / "experiment.json").string(), meta_text);
-  WriteFileAtomic((out / "planning.json").string(), plan_text);
+  std::vector<std::pair<fs::path, std::string>> files;
+  files.emplace_back(out / "experiment.json", meta_text);
+  files.emplace_back(out / "planning.json", plan_text);
+  std::string trials_text = kTrialHeader;
   for (int ci = 0; ci < ncells; ++ci) {
     if (texts[static_cast<size_t>(ci)].empty()) continue;
-    const std::string name = meta_cells[static_cast<size_t>(ci)].at("id").get<std::string>() + ".csv";
-    WriteFileAtomic((out / "cells" / name).string(), texts[static_cast<size_t>(ci)]);
+    files.emplace_back(out / "cells" / (meta_cells[static_cast<size_t>(ci)].id + ".csv"), texts[static_cast<size_t>(ci)]);
+    trials_text += rows[static_cast<size_t>(ci)];
   }
-  // A merged folder is not a shard, whatever was there before.
-  std::error_code ec;
-  fs::remove(out / "shard.json", ec);
   // Figures come from planning, identical in every shard: copy the first's.
+  std::error_code ec;
   const fs::path figures = fs::path(dirs.front()) / "figures";
   if (fs::is_directory(figures, ec)) {
     for (const auto& e : fs::directory_iterator(figures)) {
       const fs::path target = out / "figures" / e.path().filename();
       if (fs::weakly_canonical(e.path(), ec) != fs::weakly_canonical(target, ec))
-        WriteFileAtomic(target.string(), ReadText(e.path().string()));
+        files.emplace_back(target, ReadText(e.path().string()));
     }
   }
-  AssembleTrials(out.string());
-  WriteReport(out.string());
+  ReportSources sources;
+  sources.meta_text = meta_text;
+  sources.meta_source = meta_source;
+  sources.planning_text = plan_text;
+  sources.planning_source = plan_source;
+  sources.trials_text = trials_text;
+  sources.trials_source = (out / "trials.csv").string();
+  const Report report = RenderReport(sources);
+  files.emplace_back(out / "trials.csv", trials_text);
+  for (const auto& [file, text] : report.files) files.emplace_back(out / file, text);
+
+  for (const auto& [file, text] : files) WriteFileAtomic(file.string(), text);
+  // A merged folder is not a shard, whatever was there before.
+  fs::remove(out / "shard.json", ec);
   return result;
 }
 

@@ -6,6 +6,7 @@
 /// and Table II (held rates) in Markdown and LaTeX, and SVG plots.
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace trigrasp::experiment {
@@ -42,13 +43,35 @@ struct ReportInfo {
   std::vector<std::string> missing;   ///< Of those, the ids with no rows in trials.csv.
 };
 
+/// The three files a report is rendered from, as text, each with the name
+/// messages give it.
+struct ReportSources {
+  std::string meta_text, meta_source;          ///< experiment.json.
+  std::string planning_text, planning_source;  ///< planning.json.
+  std::string trials_text, trials_source;      ///< trials.csv.
+};
+
+/// A rendered report: what WriteReport writes, in memory.
+struct Report {
+  ReportInfo info;                                          ///< What it shows.
+  std::vector<std::pair<std::string, std::string>> files;   ///< Path relative to the folder, content.
+};
+
+/// Renders the report of WriteReport without writing anything. Throws
+/// InputError "SOURCE: problem" when experiment.json or planning.json is not
+/// valid JSON or lacks a field the report reads (or holds one of the wrong
+/// type), when a cell label cannot be part of a plot's file name, or for a
+/// malformed trials row.
+Report RenderReport(const ReportSources& sources);
+
 /// Reads DIR/trials.csv, DIR/experiment.json and DIR/planning.json and
 /// writes summary.csv, summary.json, table1.md, table1.tex, table2.md,
 /// table2.tex and plots/*.svg into DIR. When cells of the matrix have no
 /// rows the report is partial: every table caption, plot title and the
 /// summary JSON say so, and Table II shows such cells as "missing" ("-" is
 /// reserved for combinations that do not apply). Throws InputError for a
-/// folder that is not an experiment output.
+/// folder that is not an experiment output, before writing anything
+/// (RenderReport).
 ReportInfo WriteReport(const std::string& dir);
 
 }  // namespace trigrasp::experiment

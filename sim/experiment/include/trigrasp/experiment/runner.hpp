@@ -132,7 +132,11 @@ struct MergeResult {
 /// splits; the message names the shards and cells. With @p partial, missing
 /// and damaged cells are left out and the report says it is partial.
 /// Throws InputError for a folder that is not an experiment output or
-/// differs, even with @p partial.
+/// differs, even with @p partial, and for an experiment.json or
+/// planning.json that is not valid JSON or lacks a field (the message names
+/// the file). A cell file whose checksum holds but whose rows are malformed
+/// counts as damaged. Nothing is written until every file the merged folder
+/// will hold has been read and the report rendered.
 MergeResult MergeExperiments(const std::vector<std::string>& dirs, const std::string& out_dir, bool partial = false);
 
 /// Concatenates the verified cells of DIR (in the canonical order listed in
