@@ -36,9 +36,9 @@ struct CrossArgs {
   std::vector<std::string> engines = {"box2d", "bullet"};
   unsigned long long seed = 1;
   int threads = 0;
-  int triples = 150;
-  int threshold_triples = 40;
-  int vertex_triples = 60;
+  long long triples = 150;
+  long long threshold_triples = 40;
+  long long vertex_triples = 60;
   long long validate_trials = 100;
   double validate_mu = 0.5;
   std::string method = "optimal";
@@ -123,9 +123,10 @@ SimJson JudgeJson(const sim::EngineJudge& j) {
 
 void RunCrossEngine(const CrossArgs& a) {
   if (a.engines.size() != 2) throw InputError("cross-engine: --engines needs exactly two names");
-  if (a.triples < 0 || a.threshold_triples < 0 || a.vertex_triples < 0 || a.validate_trials < 0) {
-    throw InputError("cross-engine: trial counts must be >= 0");
-  }
+  CheckCount("--triples", a.triples, 0, sim::kMaxTriplesPerObject);
+  CheckCount("--threshold-triples", a.threshold_triples, 0, sim::kMaxTriplesPerObject);
+  CheckCount("--vertex-triples", a.vertex_triples, 0, sim::kMaxTriplesPerObject);
+  CheckCount("--validate-trials", a.validate_trials, 0, sim::kMaxTrials);
   if (a.threads < 0) throw InputError("--threads " + std::to_string(a.threads) + " must be >= 0 (0: all cores)");
   if (!(a.validate_mu > 0) || !std::isfinite(a.validate_mu)) {
     throw InputError("--validate-mu " + G(a.validate_mu) + " must be finite and > 0");
@@ -138,13 +139,11 @@ void RunCrossEngine(const CrossArgs& a) {
 
   // The judge's objects, written out so every listed trial can be replayed
   // from a file, then the scenario objects by their own paths.
+  // They are written with the report, so a bad scenario object leaves no output.
   std::vector<Object> objects = sim::BuiltinJudgeObjects();
   std::vector<std::string> files;
-  for (const auto& o : objects) {
-    const std::string f = (out / "objects" / (o.name + ".csv")).string();
-    WriteFileAtomic(f, FormatObjectCsv(o, "judge object " + o.name + " (trigrasp cross-engine)"));
-    files.push_back(f);
-  }
+  for (const auto& o : objects) files.push_back((out / "objects" / (o.name + ".csv")).string());
+  const size_t builtin_objects = objects.size();
   std::vector<std::string> scenario_files;
   std::error_code ec;
   if (std::filesystem::is_directory(a.objects_dir, ec)) {
@@ -172,9 +171,9 @@ void RunCrossEngine(const CrossArgs& a) {
   sim::JudgeConfig config;
   config.seed = a.seed;
   config.threads = a.threads;
-  config.triples_per_object = a.triples;
-  config.threshold_triples_per_object = a.threshold_triples;
-  config.vertex_triples_per_object = a.vertex_triples;
+  config.triples_per_object = static_cast<int>(a.triples);
+  config.threshold_triples_per_object = static_cast<int>(a.threshold_triples);
+  config.vertex_triples_per_object = static_cast<int>(a.vertex_triples);
 
   InterruptGuard guard;
   sim::RunControl control;
@@ -386,6 +385,9 @@ void RunCrossEngine(const CrossArgs& a) {
   }
   md << ".\n\n```json\n" << ProtocolJson(config.params, info[0]).dump(2) << "\n```\n";
 
+  for (size_t k = 0; k < builtin_objects; ++k) {
+    WriteFileAtomic(files[k], FormatObjectCsv(objects[k], "judge object " + objects[k].name + " (trigrasp cross-engine)"));
+  }
   WriteFileAtomic((out / "report.json").string(), DumpSimJson(j));
   WriteFileAtomic((out / "report.md").string(), md.str());
   WriteFileAtomic((out / "trials.csv").string(), csv);

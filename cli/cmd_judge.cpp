@@ -31,9 +31,9 @@ struct JudgeArgs {
   std::vector<std::string> objects;
   unsigned long long seed = 1;
   int threads = 0;
-  int triples = 100;
-  int threshold_triples = 25;
-  int vertex_triples = 40;
+  long long triples = 100;
+  long long threshold_triples = 25;
+  long long vertex_triples = 40;
   std::string engine = "box2d";
 };
 
@@ -102,9 +102,9 @@ const char* kTrialHeader =
     "|---|---|---:|---:|---:|---:|---:|---|---:|---|\n";
 
 void RunJudge(const JudgeArgs& a) {
-  if (a.triples < 0 || a.threshold_triples < 0 || a.vertex_triples < 0) {
-    throw InputError("judge: triple counts must be >= 0");
-  }
+  CheckCount("--triples", a.triples, 0, sim::kMaxTriplesPerObject);
+  CheckCount("--threshold-triples", a.threshold_triples, 0, sim::kMaxTriplesPerObject);
+  CheckCount("--vertex-triples", a.vertex_triples, 0, sim::kMaxTriplesPerObject);
   if (a.threads < 0) throw InputError("--threads " + std::to_string(a.threads) + " must be >= 0 (0: all cores)");
   const auto engine = sim::MakeEngine(a.engine);
   const sim::EngineInfo info = engine->Info();
@@ -130,9 +130,9 @@ void RunJudge(const JudgeArgs& a) {
   sim::JudgeConfig config;
   config.seed = a.seed;
   config.threads = a.threads;
-  config.triples_per_object = a.triples;
-  config.threshold_triples_per_object = a.threshold_triples;
-  config.vertex_triples_per_object = a.vertex_triples;
+  config.triples_per_object = static_cast<int>(a.triples);
+  config.threshold_triples_per_object = static_cast<int>(a.threshold_triples);
+  config.vertex_triples_per_object = static_cast<int>(a.vertex_triples);
 
   InterruptGuard guard;
   sim::RunControl control;

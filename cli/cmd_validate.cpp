@@ -64,10 +64,7 @@ SimJson ValidateIn(const ValidateArgs& a, const std::string& engine_name, bool w
                    std::string& csv_out) {
   sim::ValidationConfig config;
   config.mu = ParseMu(a.mu_text);
-  if (a.trials < 1) throw InputError("--trials " + std::to_string(a.trials) + " must be at least 1");
-  if (a.trials > sim::kMaxTrials) {
-    throw InputError("--trials " + std::to_string(a.trials) + " must be at most " + std::to_string(sim::kMaxTrials));
-  }
+  CheckCount("--trials", a.trials, 1, sim::kMaxTrials);
   if (a.threads < 0) throw InputError("--threads " + std::to_string(a.threads) + " must be >= 0 (0: all cores)");
   config.trials = a.trials;
   config.seed = a.seed;

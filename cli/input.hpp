@@ -43,6 +43,17 @@ inline Object LoadObject(const std::string& path) {
   return ReadObjectCsv(path);
 }
 
+/// Checks a count option against its documented range before any work:
+/// "--trials 0 must be at least 1", "--triples 200000 must be at most 100000".
+inline void CheckCount(const std::string& option, long long value, long long least, long long most) {
+  if (value < least) {
+    throw InputError(option + " " + std::to_string(value) + " must be at least " + std::to_string(least));
+  }
+  if (value > most) {
+    throw InputError(option + " " + std::to_string(value) + " must be at most " + std::to_string(most));
+  }
+}
+
 /// CLI11 checks of counts and amounts with a message that states the rule
 /// and the value ("must be an integer >= 1, got '0'"); CLI11's own
 /// PositiveNumber prints its internal range instead.

@@ -119,6 +119,17 @@ std::vector<std::string> Import(std::string png, std::vector<std::string> extra 
   return a;
 }
 
+std::vector<std::string> Judge(std::vector<std::string> extra) {
+  std::vector<std::string> a = {"judge", "--out", "@/judge", "--objects-dir", "@/none"};
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+std::vector<std::string> CrossEngine(std::vector<std::string> extra, std::string objects_dir = "@/none") {
+  std::vector<std::string> a = {"cross-engine", "--out", "@/cross", "--objects-dir", objects_dir};
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+
 // A one-cell experiment folder, written by hand so that each merge case
 // differs from a folder that merges (MergeOfTheHandWrittenFolderSucceeds)
 // by one fault: experiment.json, planning.json and the cell file c1.csv.
@@ -280,6 +291,27 @@ const std::vector<Case>& Cases() {
       {"MergeCellFileWithAGoodChecksumAndAMalformedRow",
        MergeFolder(MetaJson(), kPlanningJson, CellFile("e,0.5,\x01" "bad\n" + TrialRow(2))), Merge(),
        R"(cell file .*a/cells/c1\.csv has a malformed row: .*c1\.csv:3: expected 19 fields, got 3)"},
+      // judge and cross-engine: counts over their bounds, bad objects, before any work.
+      {"JudgeTriplesOverTheBound", NoFiles, Judge({"--triples", "100001"}),
+       R"(--triples 100001 must be at most 100000)"},
+      {"JudgeThresholdTriplesOverInt", NoFiles, Judge({"--threshold-triples", "3000000000"}),
+       R"(--threshold-triples 3000000000 must be at most 100000)"},
+      {"JudgeNegativeVertexTriples", NoFiles, Judge({"--vertex-triples", "-1"}),
+       R"(--vertex-triples -1 must be at least 0)"},
+      {"JudgeBinaryObject", Text("bad.csv", "\x1b[31mx,y\n"), Judge({"--objects", "@/bad.csv"}),
+       R"(bad\.csv:1: expected a header .*\\x1b\[31mx,y)"},
+      {"CrossEngineTriplesOverTheBound", NoFiles, CrossEngine({"--triples", "2000000000"}),
+       R"(--triples 2000000000 must be at most 100000)"},
+      {"CrossEngineValidateTrialsOverTheBound", NoFiles, CrossEngine({"--validate-trials", "10000001"}),
+       R"(--validate-trials 10000001 must be at most 10000000)"},
+      {"CrossEngineNegativeThresholdTriples", NoFiles, CrossEngine({"--threshold-triples", "-5"}),
+       R"(--threshold-triples -5 must be at least 0)"},
+      {"CrossEngineBadScenarioObject",
+       [](const fs::path& d) {
+         fs::create_directory(d / "objects");
+         Spit(d / "objects" / "bad.csv", "x,y\n0,0\n1,0\n");
+       },
+       CrossEngine({}, "@/objects"), R"(bad\.csv: .*(points|at least))"},
       // import-silhouette: libpng, the size bound, the options.
       {"ImportHeaderClaims8192Squared", Png("big.png", [] { return testing::WithClaimedSize(SmallPng(), 8192, 8192); }),
        Import("big.png"), R"(big\.png: image size 8192 x 8192 is over the bound of 16384 pixels a side and 16777216)"},

@@ -4,6 +4,7 @@
 
 #include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/sim/engines.hpp"
+#include "trigrasp/sim/validation.hpp"
 
 #include <toml++/toml.h>
 
@@ -206,7 +207,7 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& source, con
   {
     const toml::node* n = r.Required(root, "", "trials");
     const std::int64_t t = r.Integer(*n, "trials");
-    if (t < 1 || t > 10000000) r.Fail(n->source(), "trials", "must be in [1, 10^7], got " + std::to_string(t));
+    if (t < 1 || t > sim::kMaxTrials) r.Fail(n->source(), "trials", "must be in [1, 10^7], got " + std::to_string(t));
     spec.trials = static_cast<int>(t);
   }
 

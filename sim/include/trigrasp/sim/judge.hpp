@@ -94,13 +94,20 @@ struct Confusion {
   void Add(const LabelledTrial& t);
 };
 
+/// Upper bound on each of JudgeConfig's per-object triple counts ((b), (c)
+/// and (d)), which `judge` and `cross-engine` check before any work: every
+/// labelled trial is kept in memory (and, by cross-engine, once per engine),
+/// so the bound keeps the lists of a few dozen objects within a few GB.
+/// (c) draws at most 3200 candidate triples per object whatever its count.
+inline constexpr int kMaxTriplesPerObject = 100000;
+
 /// Settings of the full judge run.
 struct JudgeConfig {
   std::uint64_t seed = 1;              ///< Run seed; every sample derives from it.
   int threads = 0;                     ///< 0: all cores.
   ProtocolParams params;               ///< The protocol judged.
   double mu = 0.5;                     ///< Friction of (b).
-  int triples_per_object = 150;        ///< (b) random triples per object.
+  int triples_per_object = 150;        ///< (b) random triples per object, in [0, kMaxTriplesPerObject].
   double clear_margin_deg = 5.0;       ///< (b) friction-angle margin called clear.
   int threshold_triples_per_object = 40;  ///< (c) triples per object.
   double threshold_mu_min = 0.1;       ///< (c) range of mu* drawn.
