@@ -14,6 +14,7 @@
 #include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/planner/shapes.hpp"
 #include "trigrasp/sim/geometry.hpp"
+#include "trigrasp/sim/protocol.hpp"
 
 #include <gtest/gtest.h>
 
@@ -261,6 +262,49 @@ TEST_F(RunnerTest, MergeOfCorruptFilesNamesThemAndWritesNothing) {
   const MergeResult r = MergeExperiments({Dir("shard1"), Dir("shard2")}, Dir("m"), true);
   EXPECT_EQ(r.missing, std::vector<std::string>{"ellipse_mu0.3_regions_eregion_m0.05_box2d"});
   ASSERT_EQ(r.warnings.size(), 1u);
+}
+
+TEST_F(RunnerTest, NonFiniteStateStopsTheRunNamingTheCellAndTrial) {
+  // The stand-in diverges on the third trial of the first cell at magnitude 0.5.
+  TrialBackend b = AnalyticStandInBackend(spec_, nullptr);
+  auto inner = b.run;
+  auto count = std::make_shared<std::atomic<int>>(0);
+  b.run = [inner, count](const TrialRequest& r) {
+    if (r.magnitude == 0.5 && ++*count == 3) {
+      throw sim::NonFiniteStateError("box2d: the object state is not finite (position nan, nan, angle nan)");
+    }
+    return inner(r);
+  };
+  RunOptions o;
+  o.out_dir = Dir("out");
+  o.threads = 1;
+  o.quiet = true;
+  std::string m;
+  try {
+    RunExperiment(spec_, b, o);
+    ADD_FAILURE() << "a non-finite state passed";
+  } catch (const sim::NonFiniteStateError& e) {
+    m = e.what();
+  }
+  std::smatch cell;
+  ASSERT_TRUE(std::regex_search(m, cell, std::regex("^cell ([^ ]+_m0\\.5_box2d), trial 3 of 7: box2d: the object state "
+                                                    "is not finite")))
+      << m;
+  // No verdict of that cell anywhere: its file is not written, and trials.csv
+  // and the partial report hold the cells finished before it, whole.
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "cells" / (cell[1].str() + ".csv")));
+  const auto rows = SummarizeFolder(Dir("out"));
+  ASSERT_FALSE(rows.empty());
+  for (const auto& r : rows) {
+    EXPECT_EQ(r.trials, 7) << RowName(r);
+    EXPECT_NE(r.magnitude, "0.5") << RowName(r);
+  }
+  EXPECT_NE(ReadText(dir_ / "out" / "table2.md").find("PARTIAL"), std::string::npos);
+  // They resume.
+  std::atomic<long long> calls{0};
+  const RunStats again = Run("out", 1, {}, false, &calls);
+  EXPECT_GT(again.cells_resumed, 0);
+  EXPECT_EQ(again.trials_run, 7LL * (again.cells - again.cells_resumed));
 }
 
 TEST_F(RunnerTest, ResumesFromFinishedCells) {

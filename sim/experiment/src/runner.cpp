@@ -488,7 +488,14 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
             req.mu = mu;
             req.s = *s;
             req.magnitude = spec.magnitude[static_cast<size_t>(c.magnitude)];
-            outcome = backend.run(req);
+            try {
+              outcome = backend.run(req);
+            } catch (const sim::NonFiniteStateError& e) {
+              // A diverged simulation has no verdict: the run stops here,
+              // naming the trial, and the cell is not written.
+              throw sim::NonFiniteStateError("cell " + CellId(spec, c) + ", trial " + std::to_string(t + 1) + " of " +
+                                             std::to_string(spec.trials) + ": " + e.what());
+            }
           }
           held[static_cast<size_t>(t)] = s && outcome.valid && outcome.held ? 1 : 0;
           rows[static_cast<size_t>(t)] = TrialRow(l, t, seed, s, outcome);
@@ -509,7 +516,18 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
     for (int w = 1; w < threads; ++w) pool.emplace_back(work, w);
     work(0);
     for (auto& th : pool) th.join();
-    if (failure) std::rethrow_exception(failure);
+    if (failure) {
+      // A trial without a verdict (or any other failure) ends the run; the
+      // cells finished so far are assembled and rendered as after Ctrl-C,
+      // so trials.csv and the report agree with experiment.json. The
+      // failure is what is reported, whatever happens while rendering.
+      try {
+        AssembleTrials(dir.string());
+        WriteReport(dir.string());
+      } catch (const std::exception&) {
+      }
+      std::rethrow_exception(failure);
+    }
     if (finished.load() < spec.trials) break;  // stopped: a cell is written whole or not at all
     std::string text;
     for (const auto& r : rows) text += r;

@@ -112,7 +112,11 @@ std::string FormatCellFile(const std::string& fingerprint_line, const std::strin
 /// the matrix that are present and renders the report (WriteReport). A cell
 /// file is kept only when its fingerprint (spec seed, trials, protocol,
 /// engine version, object, back end) matches. Throws InputError when the
-/// output folder cannot be written.
+/// output folder cannot be written. A trial whose engine state becomes NaN
+/// or infinite (sim::NonFiniteStateError from the back end) has no verdict:
+/// the run stops with a NonFiniteStateError naming the cell and the trial,
+/// after writing trials.csv and the (partial) report of the cells finished
+/// before it, as an interrupted run does; that cell is not written.
 RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, const RunOptions& options);
 
 /// What a merge found.
