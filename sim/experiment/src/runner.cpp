@@ -689,14 +689,8 @@ MergeResult MergeExperiments(const std::vector<std::string>& dirs, const std::st
         files.emplace_back(target, ReadText(e.path().string()));
     }
   }
-  ReportSources sources;
-  sources.meta_text = meta_text;
-  sources.meta_source = meta_source;
-  sources.planning_text = plan_text;
-  sources.planning_source = plan_source;
-  sources.trials_text = trials_text;
-  sources.trials_source = (out / "trials.csv").string();
-  const Report report = RenderReport(sources);
+  const Report report =
+      RenderReport({meta_text, meta_source, plan_text, plan_source, trials_text, (out / "trials.csv").string()});
   files.emplace_back(out / "trials.csv", trials_text);
   for (const auto& [file, text] : report.files) files.emplace_back(out / file, text);
 
