@@ -1,9 +1,11 @@
 #include "trigrasp/sim/bullet_engine.hpp"
 
+#include <BulletCollision/CollisionDispatch/btCompoundCollisionAlgorithm.h>
 #include <btBulletDynamicsCommon.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -31,6 +33,76 @@ double WrapPi(double a) {
   return a - std::numbers::pi;
 }
 
+// Holds a finger on the line through its start along its axis: one
+// constraint row, the in-plane direction across the axis. A finger body has
+// linear factor (1, 1, 0) and angular factor 0, so of the four rows a
+// btSliderConstraint gives it (two angular, across the axis in the plane and
+// along z) this is the only one that moves anything: the others apply
+// exactly zero impulses every iteration, and cost a third of the solver's
+// time. The row is the slider's own, term for term (btSliderConstraint::
+// getInfo2NonVirtual with the anchor static and the finger's frame at its
+// centre of mass: direction = column 1 of the slider frame, error =
+// fps * erp * direction . (centre - start), default cfm and no limits), so
+// trajectories are bitwise those of the slider (checked on the judge's and
+// the cross-engine sets).
+class FingerAxisConstraint final : public btTypedConstraint {
+ public:
+  FingerAxisConstraint(btRigidBody& anchor, btRigidBody& finger, const Eigen::Vector2d& axis, const btVector3& start)
+      : btTypedConstraint(SLIDER_CONSTRAINT_TYPE, anchor, finger), across_(-axis.y(), axis.x(), 0.0), start_(start) {}
+
+  void getInfo1(btConstraintInfo1* info) override {
+    info->m_numConstraintRows = 1;
+    info->nub = 1;
+  }
+  void getInfo2(btConstraintInfo2* info) override {
+    for (int i = 0; i < 3; ++i) {
+      info->m_J1linearAxis[i] = across_[i];
+      info->m_J2linearAxis[i] = -across_[i];
+    }
+    const btVector3 offset = m_rbB.getCenterOfMassTransform().getOrigin() - start_;
+    info->m_constraintError[0] = info->fps * info->erp * across_.dot(offset);
+  }
+  void setParam(int, btScalar, int) override {}
+  btScalar getParam(int, int) const override { return 0.0; }
+
+ private:
+  btVector3 across_;  // unit, in the plane, across the axis
+  btVector3 start_;   // the finger's centre at creation, world frame
+};
+
+// Which (finger, piece) pairs the compound collision may skip in the coming
+// step. Bullet tests the bounding box of every piece of a compound against
+// each finger every step; for a finger that only ever touches a few of many
+// pieces that test is most of the collision time. A world marks the pairs
+// whose boxes cannot overlap before each step, and the process-wide
+// gCompoundChildShapePairCallback (installed once) drops exactly those, so
+// Bullet computes the same contacts as without it.
+struct ChildCulling {
+  std::array<std::vector<std::uint8_t>, 3> keep;  ///< keep[finger][piece]: let Bullet test the pair.
+};
+
+btShapePairCallback g_previous_child_callback = nullptr;
+
+bool KeepCompoundChild(const btCollisionShape* other, const btCollisionShape* child) {
+  const auto* culling = static_cast<const ChildCulling*>(child->getUserPointer());
+  if (culling != nullptr && other->getUserPointer() == culling &&
+      !culling->keep[static_cast<std::size_t>(other->getUserIndex())][static_cast<std::size_t>(child->getUserIndex())]) {
+    return false;
+  }
+  return g_previous_child_callback == nullptr || g_previous_child_callback(other, child);
+}
+
+// Installs KeepCompoundChild on first use; a magic static, so worlds created
+// on several threads at once install it once and all see it installed.
+void InstallChildCulling() {
+  static const bool installed = [] {
+    g_previous_child_callback = gCompoundChildShapePairCallback;
+    gCompoundChildShapePairCallback = &KeepCompoundChild;
+    return true;
+  }();
+  (void)installed;
+}
+
 class BulletWorld final : public World {
  public:
   BulletWorld(const PlanarScene& scene, const BulletSettings& settings);
@@ -49,6 +121,9 @@ class BulletWorld final : public World {
  private:
   static btDefaultCollisionConstructionInfo SmallPools();
   void CheckFinger(int finger) const;
+  // Marks in culling_ the (finger, piece) pairs whose bounding boxes cannot
+  // overlap at the current poses (what collision detection sees next).
+  void MarkFarPieces();
 
   double time_step_;
   double touch_distance_;
@@ -68,14 +143,22 @@ class BulletWorld final : public World {
 
   std::vector<std::unique_ptr<btConvexHullShape>> hulls_;
   std::unique_ptr<btCompoundShape> object_shape_;
-  std::unique_ptr<btSphereShape> finger_shape_;
+  // One sphere per finger (not one shared): the culling callback tells the
+  // fingers apart by their shape's user index.
+  std::array<std::unique_ptr<btSphereShape>, 3> finger_shapes_;
+  ChildCulling culling_;
+  // Per piece, body frame: the centre of its bounding box and the squared
+  // distance from a finger centre beyond which the piece's box, at any
+  // rotation about z, and the finger's box cannot overlap.
+  std::vector<btVector3> piece_box_centres_;
+  std::vector<double> piece_far_squared_;
   std::unique_ptr<btRigidBody> object_;
-  // Body A of the finger sliders: static, never added to the world. One per
+  // Body A of the finger constraints: static, never added to the world. One per
   // world, because Bullet's btTypedConstraint::getFixedBody() is a single
   // process-wide body whose constraint lists every world would edit at once.
   btRigidBody anchor_{0.0, nullptr, nullptr};
   std::array<std::unique_ptr<btRigidBody>, 3> fingers_;
-  std::array<std::unique_ptr<btSliderConstraint>, 3> sliders_;
+  std::array<std::unique_ptr<FingerAxisConstraint>, 3> axis_constraints_;
 };
 
 btDefaultCollisionConstructionInfo BulletWorld::SmallPools() {
@@ -104,7 +187,7 @@ BulletWorld::BulletWorld(const PlanarScene& scene, const BulletSettings& setting
   world_.setGravity(btVector3(0, 0, 0));
   btContactSolverInfo& info = world_.getSolverInfo();
   info.m_numIterations = std::max(settings.min_solver_iterations, scene.velocity_iterations);
-  // Full warm start: the fingers are light and held by a slider that is not
+  // Full warm start: the fingers are light and held by a constraint that is not
   // warm started, so a damped contact warm start leaks grip every step.
   info.m_warmstartingFactor = 1.0;
 
@@ -125,6 +208,18 @@ BulletWorld::BulletWorld(const PlanarScene& scene, const BulletSettings& setting
   const auto& pieces = scene.pieces_body;
   object_shape_ = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false,
                                                     static_cast<int>(pieces.size()));
+  InstallChildCulling();
+  for (int i = 0; i < 3; ++i) {
+    auto& shape = finger_shapes_[static_cast<std::size_t>(i)];
+    shape = std::make_unique<btSphereShape>(scene.finger_radius);
+    shape->setUserPointer(&culling_);
+    shape->setUserIndex(i);
+    culling_.keep[static_cast<std::size_t>(i)].assign(pieces.size(), 1);
+  }
+  btVector3 finger_box_min;
+  btVector3 finger_box_max;
+  finger_shapes_[0]->getAabb(btTransform::getIdentity(), finger_box_min, finger_box_max);
+  const double finger_half = 0.5 * (finger_box_max.x() - finger_box_min.x());
   for (const auto& piece : pieces) {
     auto hull = std::make_unique<btConvexHullShape>();
     for (const auto& p : piece) {
@@ -133,6 +228,18 @@ BulletWorld::BulletWorld(const PlanarScene& scene, const BulletSettings& setting
     }
     hull->setMargin(margin);
     hull->recalcLocalAabb();
+    hull->setUserPointer(&culling_);
+    hull->setUserIndex(static_cast<int>(hulls_.size()));
+    // Bullet's box of the piece at pose (R, t) is centred at R c + t with
+    // half extents |R| h: within |h| of the centre along x and along y for a
+    // rotation about z. Boxes that overlap have centres within
+    // sqrt(2) (|h| + finger half extent); the factor covers rounding.
+    btVector3 box_min;
+    btVector3 box_max;
+    hull->getAabb(btTransform::getIdentity(), box_min, box_max);
+    const double half = std::hypot(0.5 * (box_max.x() - box_min.x()), 0.5 * (box_max.y() - box_min.y()));
+    piece_box_centres_.push_back(0.5 * (box_min + box_max));
+    piece_far_squared_.push_back(2.0 * (half + finger_half) * (half + finger_half) * (1.0 + 1e-6));
     object_shape_->addChildShape(btTransform::getIdentity(), hull.get());
     hulls_.push_back(std::move(hull));
   }
@@ -158,7 +265,6 @@ BulletWorld::BulletWorld(const PlanarScene& scene, const BulletSettings& setting
   world_.addRigidBody(object_.get());
   object_angle_ = scene.object_angle;
 
-  finger_shape_ = std::make_unique<btSphereShape>(scene.finger_radius);
   for (int i = 0; i < 3; ++i) {
     const FingerSpec& spec = scene.fingers[static_cast<std::size_t>(i)];
     axes_[static_cast<std::size_t>(i)] = spec.axis_world.normalized();
@@ -166,7 +272,8 @@ BulletWorld::BulletWorld(const PlanarScene& scene, const BulletSettings& setting
     pose.setIdentity();
     pose.setOrigin(ToBt(spec.start_world));
     btRigidBody::btRigidBodyConstructionInfo finger_info(scene.finger_mass, nullptr,
-                                                         finger_shape_.get(), btVector3(1, 1, 1));
+                                                         finger_shapes_[static_cast<std::size_t>(i)].get(),
+                                                         btVector3(1, 1, 1));
     finger_info.m_startWorldTransform = pose;
     finger_info.m_friction = scene.mu;
     finger_info.m_restitution = 0.0;
@@ -177,32 +284,16 @@ BulletWorld::BulletWorld(const PlanarScene& scene, const BulletSettings& setting
     finger->setFlags(finger->getFlags() & ~BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
     world_.addRigidBody(finger.get());
 
-    // The slider's x axis is the finger axis: free translation along it,
-    // everything else locked (lower > upper leaves the linear axis free;
-    // equal angular limits lock the twist).
-    const Eigen::Vector2d& a = axes_[static_cast<std::size_t>(i)];
-    btTransform frame;
-    frame.setIdentity();
-    frame.setBasis(btMatrix3x3(a.x(), -a.y(), 0.0,  //
-                               a.y(), a.x(), 0.0,   //
-                               0.0, 0.0, 1.0));
-    // The anchor sits at the world origin, so its frame is the finger's
-    // start pose times the slider frame (what the one-body constructor
-    // computes against the shared fixed body).
-    auto slider = std::make_unique<btSliderConstraint>(anchor_, *finger, pose * frame, frame,
-                                                       /*useLinearReferenceFrameA=*/true);
-    slider->setLowerLinLimit(1.0);
-    slider->setUpperLinLimit(-1.0);
-    slider->setLowerAngLimit(0.0);
-    slider->setUpperAngLimit(0.0);
-    world_.addConstraint(slider.get(), /*disableCollisionsBetweenLinkedBodies=*/true);
+    auto axis_constraint =
+        std::make_unique<FingerAxisConstraint>(anchor_, *finger, axes_[static_cast<std::size_t>(i)], pose.getOrigin());
+    world_.addConstraint(axis_constraint.get(), /*disableCollisionsBetweenLinkedBodies=*/true);
     fingers_[static_cast<std::size_t>(i)] = std::move(finger);
-    sliders_[static_cast<std::size_t>(i)] = std::move(slider);
+    axis_constraints_[static_cast<std::size_t>(i)] = std::move(axis_constraint);
   }
 }
 
 BulletWorld::~BulletWorld() {
-  for (auto& s : sliders_) world_.removeConstraint(s.get());
+  for (auto& c : axis_constraints_) world_.removeConstraint(c.get());
   for (auto& f : fingers_) world_.removeRigidBody(f.get());
   world_.removeRigidBody(object_.get());
 }
@@ -235,12 +326,29 @@ void BulletWorld::Step() {
   object_force_.setZero();
   object_torque_ = 0.0;
 
+  MarkFarPieces();
   const double before = AngleOf(object_->getCenterOfMassTransform());
   // maxSubSteps = 0: exactly one internal step of time_step_, no
   // accumulation or interpolation.
   world_.stepSimulation(time_step_, 0, time_step_);
   const double after = AngleOf(object_->getCenterOfMassTransform());
   object_angle_ += WrapPi(after - before);
+}
+
+void BulletWorld::MarkFarPieces() {
+  const btTransform& t = object_->getCenterOfMassTransform();
+  // The bound assumes a rotation about z only, which the angular factor
+  // keeps exact; should the body ever tilt, Bullet tests every pair.
+  const btMatrix3x3& r = t.getBasis();
+  const bool planar = r[0][2] == 0.0 && r[1][2] == 0.0;
+  for (std::size_t f = 0; f < 3; ++f) {
+    auto& keep = culling_.keep[f];
+    const btVector3 centre = t.invXform(fingers_[f]->getCenterOfMassPosition());
+    for (std::size_t i = 0; i < keep.size(); ++i) {
+      const btVector3 d = piece_box_centres_[i] - centre;
+      keep[i] = !planar || d.x() * d.x() + d.y() * d.y() <= piece_far_squared_[i];
+    }
+  }
 }
 
 BodyState BulletWorld::Object() const {

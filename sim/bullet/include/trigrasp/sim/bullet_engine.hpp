@@ -4,7 +4,9 @@
 /// constraint of a 3D engine: the object is a compound of convex-hull prisms
 /// extruded from the scene's pieces with linear factor (1, 1, 0) and angular
 /// factor (0, 0, 1); each finger is a sphere of the finger radius centred in
-/// the plane z = 0, held on its axis by a slider constraint to the world.
+/// the plane z = 0, held on its axis by a one-row constraint to a static
+/// anchor (the one row of a slider that acts on a body that cannot rotate or
+/// leave the plane).
 
 #include "trigrasp/sim/engine.hpp"
 
@@ -26,7 +28,7 @@ struct BulletSettings {
 };
 
 /// Builds the Bullet engine. Each world owns every Bullet object it uses,
-/// the static body its finger sliders are anchored to included (Bullet's
+/// the static body its finger constraints are anchored to included (Bullet's
 /// shared btTypedConstraint::getFixedBody() is not used: its constraint
 /// lists would be edited by every world at once). Bullet itself only bumps
 /// a few global statistics counters, which nothing reads, so separate
