@@ -8,6 +8,18 @@
 #include <numbers>
 #include <sstream>
 
+// Box2D 2.4.1 times every b2World::Step for b2World::GetProfile(): seven
+// timers a step, each a gettimeofday call, 15-20% of a step of an object
+// held by three fingers. trigrasp never reads the profile, so these
+// definitions replace the library's (the shared library calls b2Timer
+// through its PLT, so the program's definitions take precedence): the
+// profile reads 0 and nothing else changes. Were the library ever built to
+// bind its own symbols, these would go unused and the steps would only be
+// slower.
+b2Timer::b2Timer() {}
+void b2Timer::Reset() {}
+float b2Timer::GetMilliseconds() const { return 0.0f; }
+
 namespace trigrasp::sim {
 namespace {
 
