@@ -18,10 +18,10 @@ target_link_libraries(trigrasp PRIVATE trigrasp::experiment)
 # Physics commands (simulate, validate, judge) and their shared helpers.
 target_sources(trigrasp PRIVATE cmd_demo.cpp cmd_simulate.cpp cmd_validate.cpp cmd_judge.cpp progress.cpp sim_output.cpp)
 target_link_libraries(trigrasp PRIVATE trigrasp::sim_engines)
-# Cross-engine report (issue 4).
+# Cross-engine report.
 target_sources(trigrasp PRIVATE cmd_cross_engine.cpp)
 target_link_libraries(trigrasp PRIVATE trigrasp::sim_cross)
-# Scaling study (issue 6), with the build flags it reports.
+# Scaling study, with the build flags it reports.
 target_sources(trigrasp PRIVATE cmd_scaling.cpp)
 set_source_files_properties(cmd_scaling.cpp PROPERTIES COMPILE_DEFINITIONS
   "TRIGRASP_BUILD_FLAGS=\"${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE} -Wall -Wextra -Wpedantic -ffp-contract=off\"")

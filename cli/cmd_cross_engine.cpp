@@ -1,7 +1,7 @@
 /// `trigrasp cross-engine`: the judge's checks and validate runs in two
 /// engines (default box2d and bullet), paired trial by trial; writes the
 /// agreement, each engine's judge checks and every disagreement with the
-/// `trigrasp simulate` line that replays it (issue 4).
+/// `trigrasp simulate` line that replays it.
 
 #include "commands.hpp"
 #include "input.hpp"
@@ -330,7 +330,7 @@ void RunCrossEngine(const CrossArgs& a) {
 
   std::ostringstream md;
   md << "# Cross-engine report: " << names[0] << " " << info[0].version << " vs " << names[1] << " " << info[1].version
-     << " (issue 4)\n\n";
+     << "\n\n";
   md << "Made by `trigrasp cross-engine --out " << a.out_dir << " --seed " << config.seed << " --triples " << a.triples
      << " --threshold-triples " << a.threshold_triples << " --vertex-triples " << a.vertex_triples
      << " --validate-trials " << a.validate_trials << "`. Same protocol, same objects, same contacts in both engines; "

@@ -1,5 +1,5 @@
-/// `trigrasp judge`: the checks that the physics judge itself is right
-/// (issue 3, item 6), written as a Markdown report and JSON.
+/// `trigrasp judge`: the checks that the physics judge itself is right,
+/// written as a Markdown report and JSON.
 
 #include "commands.hpp"
 #include "input.hpp"
@@ -227,7 +227,7 @@ void RunJudge(const JudgeArgs& a) {
   j["d_undecidable"] = jd;
 
   std::ostringstream md;
-  md << "# Physics judge report (issue 3, item 6)\n\n";
+  md << "# Physics judge report\n\n";
   md << "Made by `trigrasp judge --out " << a.out_dir << " --seed " << config.seed << "` with engine " << info.name << " "
      << info.version << ". The output does not depend on the thread count." << (interrupted ? " **Interrupted: partial.**" : "")
      << "\n\n";

@@ -89,6 +89,45 @@ TEST_P(Conformance, PureTorqueBreaksNearTheCoulombLimit) {
 }
 
 
+// A world built from another's state starts where that world is, and
+// carries on as it does (its solver caches start empty, so not to the bit).
+TEST_P(Conformance, WorldFromAStateStartsThereAndCarriesOn) {
+  const SimObject disc = PrepareObject(MakeDisc(64, 1.0));
+  ProtocolParams params;
+  const GraspSetup g = PrepareGrasp(disc, {1.5, 1.5 + 64.0 / 3, 1.5 + 128.0 / 3}, 0.5, params, engine_->Info().polygon_skin);
+  const auto push = [&](World& world) {
+    for (int f = 0; f < 3; ++f) world.SetFingerAxialForce(f, g.preload.magnitude[static_cast<size_t>(f)]);
+    world.SetObjectWrench(Eigen::Vector2d(0.3 * g.grip_force, 0.1 * g.grip_force), 0.05 * g.grip_force);
+    world.Step();
+  };
+  auto world = engine_->CreateWorld(g.scene);
+  for (int step = 0; step < 60; ++step) push(*world);
+  const WorldState state = world->State();
+  ASSERT_GT(state.object.velocity.norm() + std::abs(state.object.angular_velocity), 0.0);
+  auto branch = engine_->CreateWorld(g.scene, state);
+  const WorldState start = branch->State();
+  const auto expect_same = [](const BodyState& a, const BodyState& b, double tolerance, const std::string& body) {
+    EXPECT_LT((a.position - b.position).norm(), tolerance) << body;
+    EXPECT_NEAR(a.angle, b.angle, tolerance) << body;
+    EXPECT_LT((a.velocity - b.velocity).norm(), tolerance) << body;
+    EXPECT_NEAR(a.angular_velocity, b.angular_velocity, tolerance) << body;
+  };
+  expect_same(start.object, state.object, 1e-9, "object");
+  for (int f = 0; f < 3; ++f) expect_same(start.fingers[static_cast<size_t>(f)], state.fingers[static_cast<size_t>(f)], 1e-9, "finger");
+  for (int step = 0; step < 60; ++step) {
+    push(*world);
+    push(*branch);
+  }
+  expect_same(branch->Object(), world->Object(), 1e-3, "object after 60 more steps");
+  for (int f = 0; f < 3; ++f) {
+    // Still on the axis through the scene's start, not through the state's position.
+    const auto& spec = g.scene.fingers[static_cast<size_t>(f)];
+    const Eigen::Vector2d d = branch->Finger(f).position - spec.start_world;
+    EXPECT_LT(std::abs(d.x() * spec.axis_world.y() - d.y() * spec.axis_world.x()), 1e-3) << "finger " << f;
+    EXPECT_TRUE(branch->FingerTouches(f)) << "finger " << f;
+  }
+}
+
 // The threading contract of engine.hpp: worlds of one engine, created,
 // stepped and destroyed on several threads at once, give the same states as
 // the same worlds run one after another. (Run under ThreadSanitizer in CI: a

@@ -63,6 +63,32 @@ TEST(Protocol, SameGraspSameBits) {
   }
 }
 
+// The settle is simulated once per grasp and every run continues from it:
+// the steps of a trial are one settle plus each run's hold, and its
+// undisturbed run is the run RunDisturbance gives, to the bit.
+TEST(Protocol, TrialSettlesOnce) {
+  const SimObject e = PrepareObject(MakeEllipse(40, 1.0, 3.0));
+  const auto engine = MakeEngine("box2d");
+  ProtocolParams params;
+  const GraspSetup g = PrepareGrasp(e, {1.5, 14.2, 27.8}, 0.5, params, engine->Info().polygon_skin);
+  const TrialResult r = RunTrial(*engine, e, g, params);
+  ASSERT_TRUE(r.held);
+  const int settle = static_cast<int>(std::lround(params.settle_time / params.time_step));
+  const int hold = static_cast<int>(std::lround(params.hold_time / params.time_step));
+  ASSERT_EQ(r.runs.size(), 27u);
+  for (const RunOutcome& o : r.runs) EXPECT_EQ(o.steps, settle + hold);
+  EXPECT_EQ(r.steps, settle + 27LL * hold);
+  const RunOutcome u = RunDisturbance(*engine, e, g, Eigen::Vector3d::Zero(), 0.0, params);
+  EXPECT_EQ(u.max_displacement, r.runs[0].max_displacement);
+  EXPECT_EQ(u.max_rotation, r.runs[0].max_rotation);
+  // A grasp lost while settling loses every run there, without a hold.
+  const GraspSetup one_side = PrepareGrasp(e, {1.5, 3.5, 5.5}, 0.3, params, engine->Info().polygon_skin);
+  const TrialResult lost = RunTrial(*engine, e, one_side, params);
+  ASSERT_FALSE(lost.undisturbed_held);
+  EXPECT_EQ(lost.held_directions, 0);
+  EXPECT_LT(lost.steps, settle);
+}
+
 TEST(Protocol, BreakingMagnitudeBracketsTheHeldVerdict) {
   const SimObject e = PrepareObject(MakeEllipse(40, 1.0, 3.0));
   const auto engine = MakeEngine("box2d");

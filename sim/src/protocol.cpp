@@ -119,91 +119,160 @@ GraspSetup PrepareGrasp(const SimObject& object, const std::array<double, 3>& s,
   return g;
 }
 
-RunOutcome RunDisturbance(const Engine& engine, const SimObject& object, const GraspSetup& grasp,
-                          const Eigen::Vector3d& direction, double magnitude, const ProtocolParams& params) {
-  RunOutcome out;
-  out.direction = direction;
-  out.magnitude = magnitude;
-  const auto world = engine.CreateWorld(grasp.scene);
-  const BodyState start = world->Object();
-  CheckParams(params);
-  const int settle_steps = PhaseSteps(params.settle_time, params.time_step);
-  const int hold_steps = PhaseSteps(params.hold_time, params.time_step);
-  const double max_rotation = params.max_rotation_deg * std::numbers::pi / 180.0;
-  const double k = params.stiffness_per_grip * grasp.grip_force;
-  const double c = 2.0 * params.damping_ratio * std::sqrt(k * grasp.scene.finger_mass);
-  const double wrench_scale = magnitude * grasp.grip_force;
-  const Eigen::Vector2d force_world = wrench_scale * direction.head<2>();
-  const double torque = wrench_scale * direction.z() * object.radius_of_gyration;
-  std::array<double, 3> settled{};
-  int step_total = 0;
-  // A NaN would slip through the std::max below and every threshold test,
+namespace {
+
+// The settle (phase 3), simulated once per grasp: every run of the grasp
+// continues from its end state in a world of its own.
+struct Settled {
+  BodyState start;                   // The object at creation: thresholds are measured from it.
+  WorldState state;                  // Every body at the end of the settle.
+  std::array<double, 3> axial{};     // Each finger's position along its axis then (the springs' rest points).
+  double max_displacement = 0.0;     // Over the settle (engine units).
+  double max_rotation = 0.0;         // Over the settle (rad).
+  int steps = 0;                     // Steps of the settle.
+  bool within = true;                // Under both thresholds throughout.
+  bool contact_kept = false;         // Every finger touches the object at its end.
+};
+
+// Steps one world under the protocol: reads and checks the states, keeps
+// the object's largest excursion from its initial pose.
+class Driver {
+ public:
+  Driver(const Engine& engine, World& world, const GraspSetup& grasp, const ProtocolParams& params,
+         const BodyState& start, std::string phase)
+      : engine_(engine), world_(world), grasp_(grasp), params_(params), start_(start), phase_(std::move(phase)),
+        max_rotation_(params.max_rotation_deg * std::numbers::pi / 180.0) {}
+
+  // Position and velocity of finger f along its axis, from its start.
+  std::pair<double, double> Axial(int f) const {
+    const auto& spec = grasp_.scene.fingers[static_cast<size_t>(f)];
+    const BodyState s = world_.Finger(f);
+    RequireFinite(s, f);
+    return {(s.position - spec.start_world).dot(spec.axis_world), s.velocity.dot(spec.axis_world)};
+  }
+
+  // Steps the world once and updates @p max_displacement and @p max_rotation;
+  // true while both stay under the thresholds.
+  bool Step(double& max_displacement, double& max_rotation) {
+    world_.Step();
+    ++steps_;
+    const BodyState s = world_.Object();
+    RequireFinite(s, -1);
+    max_displacement = std::max(max_displacement, (s.position - start_.position).norm());
+    max_rotation = std::max(max_rotation, std::abs(s.angle - start_.angle));
+    return max_displacement < params_.max_displacement && max_rotation < max_rotation_;
+  }
+
+ private:
+  // A NaN would slip through the std::max above and every threshold test,
   // and an infinity would read as "not held": neither is a verdict.
-  auto require_finite = [&](const BodyState& s, const std::string& body) {
+  void RequireFinite(const BodyState& s, int finger) const {
     if (s.position.allFinite() && std::isfinite(s.angle) && s.velocity.allFinite() &&
         std::isfinite(s.angular_velocity)) {
       return;
     }
     std::ostringstream m;
-    m << engine.Info().name << ": the " << body << " state is not finite (position " << s.position.x() << ", "
-      << s.position.y() << ", angle " << s.angle << ") after step " << step_total << " of the run with disturbance "
-      << magnitude << " F along (" << direction.x() << ", " << direction.y() << ", " << direction.z()
-      << "): the simulation diverged and the trial has no verdict";
+    m << engine_.Info().name << ": the " << (finger < 0 ? "object" : "finger " + std::to_string(finger + 1))
+      << " state is not finite (position " << s.position.x() << ", " << s.position.y() << ", angle " << s.angle
+      << ") after step " << steps_ << " of " << phase_ << ": the simulation diverged and the trial has no verdict";
     throw NonFiniteStateError(m.str());
-  };
-  auto axial = [&](int f) {
-    const auto& spec = grasp.scene.fingers[static_cast<size_t>(f)];
-    const BodyState s = world->Finger(f);
-    require_finite(s, "finger " + std::to_string(f + 1));
-    return std::pair<double, double>((s.position - spec.start_world).dot(spec.axis_world),
-                                     s.velocity.dot(spec.axis_world));
-  };
-  auto track = [&]() {
-    ++step_total;
-    const BodyState s = world->Object();
-    require_finite(s, "object");
-    out.max_displacement = std::max(out.max_displacement, (s.position - start.position).norm());
-    out.max_rotation = std::max(out.max_rotation, std::abs(s.angle - start.angle));
-    ++out.steps;
-    return out.max_displacement < params.max_displacement && out.max_rotation < max_rotation;
-  };
-  bool within = true;
-  for (int step = 0; step < settle_steps && (within || !params.stop_early); ++step) {
-    for (int f = 0; f < 3; ++f) world->SetFingerAxialForce(f, grasp.preload.magnitude[static_cast<size_t>(f)]);
-    world->Step();
-    within = track() && within;
   }
-  for (int f = 0; f < 3; ++f) settled[static_cast<size_t>(f)] = axial(f).first;
+
+  const Engine& engine_;
+  World& world_;
+  const GraspSetup& grasp_;
+  const ProtocolParams& params_;
+  BodyState start_;
+  std::string phase_;
+  double max_rotation_;
+  int steps_ = 0;
+};
+
+// Phase 3: the constant-force settle, from a fresh world.
+Settled Settle(const Engine& engine, const GraspSetup& grasp, const ProtocolParams& params) {
+  CheckParams(params);
+  Settled out;
+  const auto world = engine.CreateWorld(grasp.scene);
+  out.start = world->Object();
+  Driver driver(engine, *world, grasp, params, out.start, "the settle");
+  const int settle_steps = PhaseSteps(params.settle_time, params.time_step);
+  for (int step = 0; step < settle_steps && (out.within || !params.stop_early); ++step) {
+    for (int f = 0; f < 3; ++f) world->SetFingerAxialForce(f, grasp.preload.magnitude[static_cast<size_t>(f)]);
+    out.within = driver.Step(out.max_displacement, out.max_rotation) && out.within;
+    ++out.steps;
+  }
+  for (int f = 0; f < 3; ++f) out.axial[static_cast<size_t>(f)] = driver.Axial(f).first;
+  out.state = world->State();
+  out.contact_kept = world->FingerTouches(0) && world->FingerTouches(1) && world->FingerTouches(2);
+  return out;
+}
+
+// Phase 4: the hold against the wrench magnitude * F * (d.x, d.y, d.z * rho),
+// in a world that starts where the settle ended.
+RunOutcome Hold(const Engine& engine, const SimObject& object, const GraspSetup& grasp, const Settled& settled,
+                const Eigen::Vector3d& direction, double magnitude, const ProtocolParams& params) {
+  RunOutcome out;
+  out.direction = direction;
+  out.magnitude = magnitude;
+  out.max_displacement = settled.max_displacement;
+  out.max_rotation = settled.max_rotation;
+  out.steps = settled.steps;
+  if (!settled.within && params.stop_early) {  // Lost while settling: no hold to run.
+    out.contact_kept = settled.contact_kept;
+    return out;
+  }
+  bool within = settled.within;
+  const auto world = engine.CreateWorld(grasp.scene, settled.state);
+  std::ostringstream phase;
+  phase << "the hold against a disturbance of " << magnitude << " F along (" << direction.x() << ", "
+        << direction.y() << ", " << direction.z() << ")";
+  Driver driver(engine, *world, grasp, params, settled.start, phase.str());
+  const int hold_steps = PhaseSteps(params.hold_time, params.time_step);
+  const double k = params.stiffness_per_grip * grasp.grip_force;
+  const double c = 2.0 * params.damping_ratio * std::sqrt(k * grasp.scene.finger_mass);
+  const double wrench_scale = magnitude * grasp.grip_force;
+  const Eigen::Vector2d force_world = wrench_scale * direction.head<2>();
+  const double torque = wrench_scale * direction.z() * object.radius_of_gyration;
   for (int step = 0; step < hold_steps && (within || !params.stop_early); ++step) {
     for (int f = 0; f < 3; ++f) {
-      const auto [x, v] = axial(f);
-      world->SetFingerAxialForce(f, grasp.preload.magnitude[static_cast<size_t>(f)] + k * (settled[static_cast<size_t>(f)] - x) - c * v);
+      const auto [x, v] = driver.Axial(f);
+      world->SetFingerAxialForce(f, grasp.preload.magnitude[static_cast<size_t>(f)] +
+                                        k * (settled.axial[static_cast<size_t>(f)] - x) - c * v);
     }
     world->SetObjectWrench(force_world, torque);
-    world->Step();
-    within = track() && within;
+    within = driver.Step(out.max_displacement, out.max_rotation) && within;
+    ++out.steps;
   }
   out.contact_kept = world->FingerTouches(0) && world->FingerTouches(1) && world->FingerTouches(2);
   out.held = within && out.contact_kept;
   return out;
 }
 
+}  // namespace
+
+RunOutcome RunDisturbance(const Engine& engine, const SimObject& object, const GraspSetup& grasp,
+                          const Eigen::Vector3d& direction, double magnitude, const ProtocolParams& params) {
+  return Hold(engine, object, grasp, Settle(engine, grasp, params), direction, magnitude, params);
+}
+
 TrialResult RunTrial(const Engine& engine, const SimObject& object, const GraspSetup& grasp,
                      const ProtocolParams& params) {
   TrialResult r;
+  const Settled settled = Settle(engine, grasp, params);
+  r.steps = settled.steps;
   auto add = [&](const RunOutcome& o) {
     r.max_displacement = std::max(r.max_displacement, o.max_displacement / object.length_scale);
     r.max_rotation_deg = std::max(r.max_rotation_deg, o.max_rotation * 180.0 / std::numbers::pi);
-    r.steps += o.steps;
+    r.steps += o.steps - settled.steps;
     r.runs.push_back(o);
   };
   if (params.undisturbed_run) {
-    const RunOutcome o = RunDisturbance(engine, object, grasp, Eigen::Vector3d::Zero(), 0.0, params);
+    const RunOutcome o = Hold(engine, object, grasp, settled, Eigen::Vector3d::Zero(), 0.0, params);
     r.undisturbed_held = o.held;
     add(o);
   }
   for (const auto& d : DisturbanceDirections(params.directions)) {
-    const RunOutcome o = RunDisturbance(engine, object, grasp, d, params.magnitude, params);
+    const RunOutcome o = Hold(engine, object, grasp, settled, d, params.magnitude, params);
     ++r.directions;
     r.held_directions += o.held ? 1 : 0;
     add(o);
@@ -214,18 +283,22 @@ TrialResult RunTrial(const Engine& engine, const SimObject& object, const GraspS
 
 double FindBreakingMagnitude(const Engine& engine, const SimObject& object, const GraspSetup& grasp,
                              const Eigen::Vector3d& direction, const ProtocolParams& params, int bisections) {
-  if (!RunDisturbance(engine, object, grasp, Eigen::Vector3d::Zero(), 0.0, params).held) return 0.0;
+  const Settled settled = Settle(engine, grasp, params);
+  auto held = [&](const Eigen::Vector3d& d, double magnitude) {
+    return Hold(engine, object, grasp, settled, d, magnitude, params).held;
+  };
+  if (!held(Eigen::Vector3d::Zero(), 0.0)) return 0.0;
   double lo = 0.0;
   double hi = std::max(params.magnitude, 1e-6);
   for (int k = 0; k <= 10; ++k) {
-    if (!RunDisturbance(engine, object, grasp, direction, hi, params).held) break;
+    if (!held(direction, hi)) break;
     lo = hi;
     if (k == 10) return hi;
     hi *= 2.0;
   }
   for (int k = 0; k < bisections; ++k) {
     const double mid = 0.5 * (lo + hi);
-    (RunDisturbance(engine, object, grasp, direction, mid, params).held ? lo : hi) = mid;
+    (held(direction, mid) ? lo : hi) = mid;
   }
   return lo;
 }

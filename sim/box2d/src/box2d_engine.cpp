@@ -126,6 +126,19 @@ class Box2dWorld final : public World {
     }
   }
 
+  // Moves every body to @p state; the joints keep the axes through the
+  // scene's start positions.
+  void SetState(const WorldState& state) {
+    auto set = [](b2Body* b, const BodyState& s) {
+      b->SetTransform(b2Vec2(static_cast<float>(s.position.x()), static_cast<float>(s.position.y())),
+                      static_cast<float>(s.angle));
+      b->SetLinearVelocity(b2Vec2(static_cast<float>(s.velocity.x()), static_cast<float>(s.velocity.y())));
+      b->SetAngularVelocity(static_cast<float>(s.angular_velocity));
+    };
+    set(object_, state.object);
+    for (size_t f = 0; f < 3; ++f) set(fingers_[f], state.fingers[f]);
+  }
+
   void SetFingerAxialForce(int finger, double force) override {
     finger_force_[static_cast<size_t>(finger)] = static_cast<float>(force);
   }
@@ -186,6 +199,12 @@ EngineInfo Box2dEngine::Info() const {
   info.planar_native = true;
   info.polygon_skin = b2_polygonRadius;
   return info;
+}
+
+std::unique_ptr<World> Box2dEngine::CreateWorld(const PlanarScene& scene, const WorldState& state) const {
+  auto world = CreateWorld(scene);
+  static_cast<Box2dWorld&>(*world).SetState(state);
+  return world;
 }
 
 std::unique_ptr<World> Box2dEngine::CreateWorld(const PlanarScene& scene) const {

@@ -117,6 +117,9 @@ class BulletWorld final : public World {
   BodyState Finger(int finger) const override;
   bool FingerTouches(int finger) const override;
   OutOfPlane ObjectOutOfPlane() const;
+  // Moves every body to @p state; the constraints keep the axes through the
+  // scene's start positions.
+  void SetState(const WorldState& state);
 
  private:
   static btDefaultCollisionConstructionInfo SmallPools();
@@ -335,6 +338,26 @@ void BulletWorld::Step() {
   object_angle_ += WrapPi(after - before);
 }
 
+void BulletWorld::SetState(const WorldState& state) {
+  auto set = [](btRigidBody& b, const BodyState& s) {
+    btTransform t;
+    t.setIdentity();
+    t.setOrigin(ToBt(s.position));
+    t.setRotation(btQuaternion(btVector3(0, 0, 1), s.angle));
+    b.setCenterOfMassTransform(t);
+    b.setLinearVelocity(ToBt(s.velocity));
+    b.setAngularVelocity(btVector3(0, 0, s.angular_velocity));
+  };
+  set(*object_, state.object);
+  object_angle_ = state.object.angle;
+  for (std::size_t f = 0; f < 3; ++f) {
+    BodyState finger = state.fingers[f];
+    finger.angle = 0.0;  // Fingers never turn.
+    finger.angular_velocity = 0.0;
+    set(*fingers_[f], finger);
+  }
+}
+
 void BulletWorld::MarkFarPieces() {
   const btTransform& t = object_->getCenterOfMassTransform();
   // The bound assumes a rotation about z only, which the angular factor
@@ -410,6 +433,11 @@ class BulletEngine final : public Engine {
   }
   std::unique_ptr<World> CreateWorld(const PlanarScene& scene) const override {
     return std::make_unique<BulletWorld>(scene, settings_);
+  }
+  std::unique_ptr<World> CreateWorld(const PlanarScene& scene, const WorldState& state) const override {
+    auto world = std::make_unique<BulletWorld>(scene, settings_);
+    world->SetState(state);
+    return world;
   }
 
  private:

@@ -76,6 +76,13 @@ struct BodyState {
   double angular_velocity = 0.0;                       ///< Angular velocity.
 };
 
+/// Where every body of a world is and how it moves, world frame: what a
+/// world branched off another starts from.
+struct WorldState {
+  BodyState object;                  ///< The object.
+  std::array<BodyState, 3> fingers;  ///< The fingers, in the scene's order.
+};
+
 /// A world built from one scene. Forces set before Step() act during that
 /// step only and must be set again for the next (the protocol re-applies them
 /// every step).
@@ -93,6 +100,10 @@ class World {
   /// Whether the finger touches the object now (a contact point with
   /// non-negative normal impulse in the last step).
   virtual bool FingerTouches(int finger) const = 0;
+  /// Every body's state now.
+  WorldState State() const {
+    return {Object(), {Finger(0), Finger(1), Finger(2)}};
+  }
 };
 
 /// An engine: a factory of worlds.
@@ -103,6 +114,13 @@ class Engine {
   /// Builds a fresh world. Must never abort on a scene that satisfies the
   /// PlanarScene invariants.
   virtual std::unique_ptr<World> CreateWorld(const PlanarScene& scene) const = 0;
+  /// Builds a fresh world of @p scene whose bodies start in @p state (a
+  /// state of a world of the same scene): the fingers keep the axes through
+  /// the scene's start positions; contact and joint solver caches start
+  /// empty, as in any new world. Precondition: every value of @p state is
+  /// finite (the protocol checks each state it reads). Throws what
+  /// CreateWorld(scene) throws.
+  virtual std::unique_ptr<World> CreateWorld(const PlanarScene& scene, const WorldState& state) const = 0;
 };
 
 }  // namespace trigrasp::sim

@@ -1,6 +1,6 @@
 #pragma once
 /// @file judge.hpp
-/// Checks that the simulation judges grasps correctly (issue 3, item 6):
+/// Checks that the simulation judges grasps correctly (the physics judge):
 /// (a) the breaking torque of a disc against theory, (b) random triples
 /// labelled by the exact test, (c) the friction threshold at 2 mu* and mu*/2,
 /// (d) grasps too close to their critical friction for a faceted polygon to
@@ -46,7 +46,7 @@ enum class Label : int {
   kClearFc = 0,     ///< Force closure, margin >= clear margin.
   kMarginalFc = 1,  ///< Force closure, faceting <= margin < clear margin.
   kNotFc = 2,       ///< Not force closure, -margin >= faceting.
-  kUndecidable = 3, ///< |margin| < faceting: the vertex normal decides (item 6 d).
+  kUndecidable = 3, ///< |margin| < faceting: the vertex normal decides (check d).
 };
 const char* LabelName(Label label);
 
@@ -121,7 +121,7 @@ struct RandomTriplesCheck {
 };
 
 /// With @p at_samples, vertex_triples_per_object triples with every contact
-/// at a sample vertex (item 6 d: where the normal is ambiguous).
+/// at a sample vertex (check d: where the normal is ambiguous).
 RandomTriplesCheck CheckRandomTriples(const Engine& engine, const std::vector<SimObject>& objects,
                                       const JudgeConfig& config, const RunControl& control = {},
                                       bool at_samples = false);

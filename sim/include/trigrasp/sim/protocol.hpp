@@ -7,14 +7,16 @@
 ///     and the analytic verdict IsForceClosure uses the same geometry.
 ///  2. Preload: ComputePreload; each finger's approach axis is its preload
 ///     force direction; the disc starts touching the face (radius + skin off).
-///  3. Settle: each finger pushes with its constant preload force.
+///  3. Settle: each finger pushes with its constant preload force. Simulated
+///     once per grasp; every run continues from its end state.
 ///  4. Hold: each finger becomes a stiff spring-damper along its axis about
 ///     its settled position (on top of the preload force), while a constant
-///     disturbance wrench acts on the object.
+///     disturbance wrench acts on the object. Each run holds in a world of its
+///     own built at the settled state (solver caches start empty there).
 ///  5. A direction is held when the object's displacement and rotation from
-///     its initial pose stay under the thresholds for the whole run and every
-///     finger touches the object at the end. One world per direction, plus
-///     one undisturbed run; a grasp is held when all are held.
+///     its initial pose stay under the thresholds for the whole run (settle
+///     and hold) and every finger touches the object at the end. One run per
+///     direction, plus one undisturbed run; a grasp is held when all are held.
 
 #include "trigrasp/planner/force_closure.hpp"
 #include "trigrasp/planner/object.hpp"
@@ -93,7 +95,7 @@ struct GraspSetup {
 GraspSetup PrepareGrasp(const SimObject& object, const std::array<double, 3>& s, double mu,
                         const ProtocolParams& params, double polygon_skin);
 
-/// Outcome of one run (one world).
+/// Outcome of one run: the settle and the hold in one direction.
 struct RunOutcome {
   Eigen::Vector3d direction = Eigen::Vector3d::Zero();  ///< Normalised wrench direction (0 when undisturbed).
   double magnitude = 0.0;          ///< Relative to F.
@@ -101,12 +103,14 @@ struct RunOutcome {
   bool contact_kept = false;       ///< Every finger touches the object at the end.
   double max_displacement = 0.0;   ///< Largest displacement from the initial pose (engine units).
   double max_rotation = 0.0;       ///< Largest |rotation| from the initial pose (rad).
-  int steps = 0;                   ///< Steps simulated.
+  int steps = 0;                   ///< Steps of the run, the settle's included.
 };
 
-/// Runs one fresh world: settle, then hold against the wrench
-/// magnitude * F * (d.x, d.y, d.z * rho). Throws NonFiniteStateError when
-/// the object's or a finger's state stops being finite.
+/// Runs one run from a fresh world: settle, then hold against the wrench
+/// magnitude * F * (d.x, d.y, d.z * rho) in a world built at the settled
+/// state (the run RunTrial gives for that direction, to the bit). Throws
+/// NonFiniteStateError when the object's or a finger's state stops being
+/// finite.
 RunOutcome RunDisturbance(const Engine& engine, const SimObject& object, const GraspSetup& grasp,
                           const Eigen::Vector3d& direction, double magnitude, const ProtocolParams& params);
 
@@ -118,17 +122,19 @@ struct TrialResult {
   bool undisturbed_held = true;  ///< The undisturbed run held (true when not run).
   double max_displacement = 0.0; ///< Over all runs, object units.
   double max_rotation_deg = 0.0; ///< Over all runs, degrees.
-  long long steps = 0;           ///< Steps simulated in all runs.
+  long long steps = 0;           ///< Steps simulated: the settle once, plus every run's hold.
   std::vector<RunOutcome> runs;  ///< Undisturbed first (when run), then the directions in order.
 };
 
-/// Runs every direction (and the undisturbed run) for a prepared grasp.
+/// Settles once, then runs every direction (and the undisturbed run) from
+/// the settled state.
 TrialResult RunTrial(const Engine& engine, const SimObject& object, const GraspSetup& grasp,
                      const ProtocolParams& params);
 
 /// The largest magnitude (relative to F) held in @p direction: doubling from
-/// params.magnitude, then @p bisections halvings of the bracket. 0 when even
-/// the undisturbed grasp is not held; capped at 2^10 * params.magnitude.
+/// params.magnitude, then @p bisections halvings of the bracket, every run
+/// from one settle. 0 when even the undisturbed grasp is not held; capped at
+/// 2^10 * params.magnitude.
 double FindBreakingMagnitude(const Engine& engine, const SimObject& object, const GraspSetup& grasp,
                              const Eigen::Vector3d& direction, const ProtocolParams& params, int bisections = 10);
 

@@ -16,6 +16,7 @@ class Box2dEngine final : public Engine {
   /// Throws InputError when the scene breaks a PlanarScene invariant that
   /// would make Box2D assert (so it never aborts the process).
   std::unique_ptr<World> CreateWorld(const PlanarScene& scene) const override;
+  std::unique_ptr<World> CreateWorld(const PlanarScene& scene, const WorldState& state) const override;
 };
 
 }  // namespace trigrasp::sim

@@ -1,6 +1,6 @@
 #pragma once
 /// @file cross_engine.hpp
-/// The same trials judged by two engines (issue 4): the judge's checks
+/// The same trials judged by two engines (the cross-engine report): the judge's checks
 /// (disc torque, random labelled triples, the friction threshold pair, the
 /// vertex triples) and validate runs, each run in both engines, paired trial
 /// by trial, with the agreement rate and every disagreement explained.
