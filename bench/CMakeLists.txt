@@ -11,7 +11,7 @@ add_executable(bench_bullet bench_bullet.cpp)
 target_link_libraries(bench_bullet PRIVATE trigrasp::sim_engines benchmark::benchmark trigrasp_options)
 target_compile_definitions(bench_bullet PRIVATE TRIGRASP_BENCH_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}")
 
-# Box2D trial-protocol throughput (issue 3).
+# Trial-protocol throughput per engine: one-second trials, whole grasp trials, world creation.
 add_executable(bench_sim bench_sim.cpp)
 target_link_libraries(bench_sim PRIVATE trigrasp::sim_engines benchmark::benchmark trigrasp_options)
 target_compile_definitions(bench_sim PRIVATE TRIGRASP_BENCH_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}")

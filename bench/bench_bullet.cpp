@@ -2,7 +2,7 @@
 // (0.5 s settle + 0.5 s hold against a disturbance, 240 Hz, world creation
 // included) per second of one core, for every compiled engine, on discs of
 // growing side count and on the judge's concave outlines. Bullet is the
-// subject (issue 4 aims at >= 300 trials/s/core); Box2D runs beside it under
+// subject (the aim: >= 300 trials/s/core); Box2D runs beside it under
 // the same protocol for comparison. Write the JSON with
 //   bench_bullet --benchmark_out=results/cross_engine/bench_bullet.json
 // (compiler, flags and CPU go in its context).
