@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <regex>
 
@@ -49,11 +50,16 @@ TEST(Protocol, ThreeFingersOnOneSideFail) {
   EXPECT_FALSE(r.undisturbed_held);
 }
 
-TEST(Protocol, SameGraspSameBits) {
+// A grasp of the 40-point ellipse that holds.
+class EllipseGrasp : public ::testing::Test {
+ protected:
   const SimObject e = PrepareObject(MakeEllipse(40, 1.0, 3.0));
-  const auto engine = MakeEngine("box2d");
-  ProtocolParams params;
+  const std::unique_ptr<Engine> engine = MakeEngine("box2d");
+  const ProtocolParams params;
   const GraspSetup g = PrepareGrasp(e, {1.5, 14.2, 27.8}, 0.5, params, engine->Info().polygon_skin);
+};
+
+TEST_F(EllipseGrasp, SameGraspSameBits) {
   const TrialResult a = RunTrial(*engine, e, g, params);
   const TrialResult b = RunTrial(*engine, e, g, params);
   ASSERT_EQ(a.runs.size(), b.runs.size());
@@ -66,11 +72,7 @@ TEST(Protocol, SameGraspSameBits) {
 // The settle is simulated once per grasp and every run continues from it:
 // the steps of a trial are one settle plus each run's hold, and its
 // undisturbed run is the run RunDisturbance gives, to the bit.
-TEST(Protocol, TrialSettlesOnce) {
-  const SimObject e = PrepareObject(MakeEllipse(40, 1.0, 3.0));
-  const auto engine = MakeEngine("box2d");
-  ProtocolParams params;
-  const GraspSetup g = PrepareGrasp(e, {1.5, 14.2, 27.8}, 0.5, params, engine->Info().polygon_skin);
+TEST_F(EllipseGrasp, TrialSettlesOnce) {
   const TrialResult r = RunTrial(*engine, e, g, params);
   ASSERT_TRUE(r.held);
   const int settle = static_cast<int>(std::lround(params.settle_time / params.time_step));
@@ -89,11 +91,7 @@ TEST(Protocol, TrialSettlesOnce) {
   EXPECT_LT(lost.steps, settle);
 }
 
-TEST(Protocol, BreakingMagnitudeBracketsTheHeldVerdict) {
-  const SimObject e = PrepareObject(MakeEllipse(40, 1.0, 3.0));
-  const auto engine = MakeEngine("box2d");
-  ProtocolParams params;
-  const GraspSetup g = PrepareGrasp(e, {1.5, 14.2, 27.8}, 0.5, params, engine->Info().polygon_skin);
+TEST_F(EllipseGrasp, BreakingMagnitudeBracketsTheHeldVerdict) {
   const Eigen::Vector3d d(0.0, 0.0, 1.0);
   const double m = FindBreakingMagnitude(*engine, e, g, d, params, 6);
   ASSERT_GT(m, params.magnitude);
