@@ -58,6 +58,7 @@ foreach(t test_experiment_spec test_experiment_runner test_experiment_regression
   target_link_libraries(${t} PRIVATE trigrasp::experiment)
 endforeach()
 target_link_libraries(test_experiment_regression PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(test_experiment_runner PRIVATE nlohmann_json::nlohmann_json)
 # CI regression on held rates: ci.toml against the committed baseline, then
 # the same spec in two shards (one thread each) merged to the same bytes.
 set(TRIGRASP_CI_SPEC ${PROJECT_SOURCE_DIR}/scenarios/experiments/ci.toml)

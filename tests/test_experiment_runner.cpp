@@ -16,12 +16,14 @@
 #include "trigrasp/sim/geometry.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
+#include <regex>
 #include <sstream>
 
 namespace trigrasp::experiment {
@@ -47,6 +49,19 @@ TrialBackend AnalyticStandInBackend(const ExperimentSpec& spec, std::atomic<long
     return o;
   };
   return b;
+}
+
+// The arc a region [a, b] (1-based, inclusive, wrapping) stands for, in
+// percent of the perimeter: half the edge into a, the edges from a to b,
+// half the edge out of b.
+double RegionPercentOfPerimeter(const Object& o, int a, int b) {
+  const int n = o.size();
+  const auto edge = [&](int k) { return (o.points[static_cast<size_t>((k + 1) % n)] - o.points[static_cast<size_t>(k % n)]).norm(); };
+  double perimeter = 0.0;
+  for (int k = 0; k < n; ++k) perimeter += edge(k);
+  double length = 0.5 * edge((a - 2 + n) % n) + 0.5 * edge(b - 1);
+  for (int k = a - 1; k != b - 1; k = (k + 1) % n) length += edge(k);
+  return 100.0 * length / perimeter;
 }
 
 std::string ReadText(const fs::path& p) {
@@ -368,6 +383,44 @@ TEST_F(RunnerTest, TableRerendersFromTheCsvAlone) {
             std::string::npos)
       << t1;
   EXPECT_NE(t1.find("ours, rank 1"), std::string::npos);
+  // Region lengths in percent of the perimeter, for the paper's regions and
+  // ours, against the arcs measured here on the polygon itself.
+  const std::regex row(R"(\| (paper, Example 1, cell 1|ours, rank 1) \|[^|]*\|[^|]*\|[^|]*\| \[(\d+)(?:, (\d+))?\] \| \[(\d+)(?:, (\d+))?\] \| \[(\d+)(?:, (\d+))?\] \| \d+ \| ([0-9.]+) / ([0-9.]+) / ([0-9.]+) \|)");
+  int rows_checked = 0;
+  for (auto it = std::sregex_iterator(t1.begin(), t1.end(), row); it != std::sregex_iterator(); ++it, ++rows_checked) {
+    const std::smatch& m = *it;
+    for (int r = 0; r < 3; ++r) {
+      const int a = std::stoi(m[2 + 2 * r]);
+      const int b = m[3 + 2 * r].matched ? std::stoi(m[3 + 2 * r]) : a;
+      EXPECT_NEAR(std::stod(m[8 + r]), RegionPercentOfPerimeter(MakeEllipse(40, 1.0, 3.0), a, b), 0.051)
+          << m[1] << " region " << r;
+    }
+  }
+  EXPECT_EQ(rows_checked, 2) << t1;
+  // Not timed unless the spec asks: no timing.json, "-" in Table I.
+  EXPECT_EQ(before.count("timing.json"), 0u);
+  EXPECT_NE(t1.find("mu = 0.3; planning time -;"), std::string::npos) << t1;
+  // The LaTeX is one booktabs float per table, with $\mu$, the seed and the engine versions.
+  const auto count = [](const std::string& text, const std::string& what) {
+    size_t n = 0;
+    for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+  };
+  for (const char* f : {"table1.tex", "table2.tex"}) {
+    const std::string tex = before.at(f);
+    EXPECT_EQ(count(tex, "\\begin{table*}"), 1u) << f;
+    EXPECT_EQ(count(tex, "\\toprule"), 1u) << f;
+    EXPECT_EQ(count(tex, "\\bottomrule"), 1u) << f;
+    EXPECT_EQ(count(tex, "\\hline"), 0u) << f;
+    EXPECT_NE(tex.find("$\\mu = 0.3$"), std::string::npos) << f;
+    EXPECT_EQ(tex.find("mu = 0.3"), tex.find("\\mu = 0.3") + 1) << f << ": plain mu";
+  }
+  const std::string t2 = before.at("table2.tex");
+  EXPECT_NE(t2.find("seed 9; box2d stand-in."), std::string::npos) << t2;
+  // One group of method rows per object, mu and engine; every method in it.
+  EXPECT_EQ(count(t2, "\\multicolumn{6}{@{}l}"), 1u) << t2;  // method + in region + 2 errors + 2 magnitudes
+  for (const char* m : {"\nregions &", "\ncentres &", "\nbest\\_quality &", "\nrandom\\_fc &"})
+    EXPECT_EQ(count(t2, m), 1u) << m;
   // The stand-in holds every force-closure grasp at the small magnitude and
   // none at the large one (its rule), so the summary must say exactly that.
   const auto rows = SummarizeTrials(before.at("trials.csv"), "trials.csv");
@@ -381,6 +434,58 @@ TEST_F(RunnerTest, TableRerendersFromTheCsvAlone) {
       EXPECT_EQ(r.analytic_fc, r.valid) << "regions are certified: " << RowName(r);
     }
   }
+}
+
+// [report] planning_time: the planner is timed into timing.json and Table
+// I; a merge keeps the first shard's times. The paper's numbers of another
+// object go to a note under Table I, not beside our rows.
+TEST_F(RunnerTest, PlanningTimeAndAnotherObjectsPaperNumbers) {
+  spec_.planning_time = true;
+  spec_.objects[0].paper_label = "Example 2";
+  spec_.objects[0].paper_same_object = false;
+  Run("whole", 2);
+  const auto whole = Snapshot(dir_ / "whole");
+  ASSERT_EQ(whole.count("timing.json"), 1u);
+  const auto timing = nlohmann::json::parse(whole.at("timing.json"));
+  ASSERT_EQ(timing.at("planning").size(), 1u);
+  EXPECT_EQ(timing.at("planning")[0].at("object"), "ellipse");
+  EXPECT_GT(timing.at("planning")[0].at("seconds").get<double>(), 0.0);
+  const std::string t1 = whole.at("table1.md");
+  EXPECT_TRUE(std::regex_search(t1, std::regex(R"(mu = 0\.3; planning time [0-9.]+ (ms|s);)"))) << t1;
+  EXPECT_EQ(t1.find("| paper, "), std::string::npos) << t1;
+  EXPECT_NE(t1.find("Note: ellipse: the paper's Example 2 is not this object"), std::string::npos) << t1;
+  EXPECT_NE(t1.find("I [24, 29], J [13, 18], K [39, 3], shortest 5"), std::string::npos) << t1;
+  const std::string tex = whole.at("table1.tex");
+  EXPECT_NE(tex.find("\\textsuperscript{a}} \\\\"), std::string::npos) << tex;
+  EXPECT_NE(tex.find("\\textsuperscript{a}ellipse: the paper's Example 2"), std::string::npos) << tex;
+  for (int k = 1; k <= 2; ++k) Run("shard" + std::to_string(k), 1, Shard{k, 2});
+  MergeExperiments({Dir("shard1"), Dir("shard2")}, Dir("merged"));
+  EXPECT_EQ(ReadText(dir_ / "merged" / "timing.json"), ReadText(dir_ / "shard1" / "timing.json"));
+  // Every other file is the unsharded run's, the times in Table I aside.
+  auto merged = Snapshot(dir_ / "merged"), unsharded = whole;
+  for (auto* files : {&merged, &unsharded})
+    for (const char* f : {"timing.json", "table1.md", "table1.tex"}) files->erase(f);
+  EXPECT_EQ(merged, unsharded);
+}
+
+// The committed results/paper folder (written before the region lengths and
+// paper_same_object) still renders: blob223's paper numbers in the note.
+TEST(Report, CommittedPaperFolderRenders) {
+  const fs::path from = fs::path(TRIGRASP_SOURCE_DIR) / "results" / "paper";
+  const fs::path dir = fs::temp_directory_path() / ("trigrasp_paper_table_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const char* f : {"trials.csv", "experiment.json", "planning.json", "timing.json"})
+    if (fs::exists(from / f)) fs::copy_file(from / f, dir / f);
+  const ReportInfo info = WriteReport(dir.string());
+  EXPECT_TRUE(info.missing.empty());
+  const std::string t1 = ReadText(dir / "table1.md");
+  EXPECT_NE(t1.find("| paper, Example 1, cell 1 |"), std::string::npos) << t1;
+  EXPECT_EQ(t1.find("| paper, Example 2"), std::string::npos) << t1;
+  EXPECT_NE(t1.find("Note: blob223: the paper's Example 2"), std::string::npos) << t1;
+  const std::string t2 = ReadText(dir / "table2.tex");
+  EXPECT_NE(t2.find("seed 1998; box2d 2.4.1, bullet 3.24."), std::string::npos) << t2;
+  fs::remove_all(dir);
 }
 
 TEST(Summary, MalformedTrialsAreNamed) {

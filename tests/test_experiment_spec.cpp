@@ -82,6 +82,23 @@ TEST_F(SpecTest, ReadsAValidSpec) {
   EXPECT_EQ(EnumerateCells(s).size(), 2u * (1 + 2 + 2));
 }
 
+// The report keys of Table I: off and true by default, settable, typed.
+TEST_F(SpecTest, PaperObjectAndPlanningTimeKeys) {
+  const ExperimentSpec plain = Parse(kGood);
+  EXPECT_TRUE(plain.objects[0].paper_same_object);
+  EXPECT_FALSE(plain.planning_time);
+  const ExperimentSpec set =
+      Parse(With("file = \"ellipse.csv\"\n", "file = \"ellipse.csv\"\npaper = \"Example 2\"\npaper_same_object = false\n") +
+            "[report]\nplanning_time = true\n");
+  EXPECT_FALSE(set.objects[0].paper_same_object);
+  EXPECT_EQ(set.objects[0].paper_label, "Example 2");
+  EXPECT_TRUE(set.planning_time);
+  ExpectError(std::string(kGood) + "[report]\nplanning_time = 1\n",
+              R"(spec\.toml:14: key 'report\.planning_time': expected true or false, got an integer)");
+  ExpectError(With("file = \"ellipse.csv\"\n", "file = \"ellipse.csv\"\npaper_same_object = \"no\"\n"),
+              R"(spec\.toml:5: key 'objects\[0\]\.paper_same_object': expected true or false, got a string)");
+}
+
 TEST_F(SpecTest, UnknownKeyNamesKeyAndLine) {
   ExpectError(std::string(kGood) + "holdtime = 3\n", R"(spec\.toml:13: key 'protocol\.holdtime': unknown key)");
   ExpectError("sed = 1\n" + std::string(kGood), R"(spec\.toml:1: key 'sed': unknown key)");

@@ -55,14 +55,17 @@ std::string CellKey(const SummaryRow& r) {
   return r.object + "|" + r.mu + "|" + r.method + "|" + r.position_error + "|" + r.magnitude + "|" + r.engine;
 }
 
-// "0.95 [0.76, 0.99] (19/20)", or "n/a (no grasp)".
+// "0.95 [0.76, 0.99] (19/20)", or "n/a (no grasp)". In LaTeX the rate over
+// its interval, and the valid trials only when fewer than the cell's.
 std::string RateText(const SummaryRow& r, bool latex) {
   if (r.valid == 0) return r.no_grasp > 0 ? "n/a (no grasp)" : "n/a";
-  std::string s = Fmt("%.2f", r.rate) + " [" + Fmt("%.2f", r.ci_low) + ", " + Fmt("%.2f", r.ci_high) + "] (" +
-                  std::to_string(r.held) + "/" + std::to_string(r.valid) + ")";
-  if (latex) s = "$" + Fmt("%.2f", r.rate) + "$ {\\scriptsize [" + Fmt("%.2f", r.ci_low) + ", " + Fmt("%.2f", r.ci_high) +
-                 "] " + std::to_string(r.held) + "/" + std::to_string(r.valid) + "}";
-  return s;
+  if (latex) {
+    return "\\begin{tabular}[t]{@{}c@{}}$" + Fmt("%.2f", r.rate) + "$\\\\[-2pt]{\\tiny[" + Fmt("%.2f", r.ci_low) + ", " +
+           Fmt("%.2f", r.ci_high) + "]}" +
+           (r.valid < r.trials ? "\\\\[-3pt]{\\tiny $n=" + std::to_string(r.valid) + "$}" : "") + "\\end{tabular}";
+  }
+  return Fmt("%.2f", r.rate) + " [" + Fmt("%.2f", r.ci_low) + ", " + Fmt("%.2f", r.ci_high) + "] (" +
+         std::to_string(r.held) + "/" + std::to_string(r.valid) + ")";
 }
 
 std::string Latex(const std::string& s) {
@@ -104,18 +107,37 @@ std::string Markdown(const TextTable& t) {
   return o.str();
 }
 
-std::string LatexTable(const TextTable& t, bool rates) {
+// A LaTeX table a paper can use (booktabs): one float, a caption, groups of
+// rows each under a spanning title row, optional notes under the tabular.
+// Cells are LaTeX already.
+struct LatexFloat {
+  std::string caption;                   ///< LaTeX.
+  std::string label;                     ///< \label key.
+  std::string columns;                   ///< tabular column spec.
+  std::vector<std::string> head;         ///< Header lines, each ending in "\\" (and rules).
+  struct Group {
+    std::string title;                   ///< Spanning title row (LaTeX).
+    std::vector<std::vector<std::string>> rows;
+  };
+  std::vector<Group> groups;
+  std::vector<std::string> notes;        ///< Paragraphs under the tabular (LaTeX).
+};
+
+std::string Render(const LatexFloat& t, int ncols) {
   std::ostringstream o;
-  o << "\\begin{table}[t]\n\\centering\n\\caption{" << Latex(t.caption) << "}\n\\begin{tabular}{l";
-  for (size_t i = 1; i < t.header.size(); ++i) o << (rates ? "c" : "l");
-  o << "}\n\\hline\n";
-  for (size_t i = 0; i < t.header.size(); ++i) o << (i ? " & " : "") << Latex(t.header[i]);
-  o << " \\\\\n\\hline\n";
-  for (const auto& r : t.rows) {
-    for (size_t i = 0; i < r.size(); ++i) o << (i ? " & " : "") << (rates && i > 0 ? r[i] : Latex(r[i]));
-    o << " \\\\\n";
+  o << "% Needs \\usepackage{booktabs}.\n\\begin{table*}[t]\n\\centering\n\\caption{" << t.caption << "}\n\\label{"
+    << t.label << "}\n\\scriptsize\n\\setlength{\\tabcolsep}{2.5pt}\n\\begin{tabular}{" << t.columns << "}\n\\toprule\n";
+  for (const auto& h : t.head) o << h << "\n";
+  for (size_t g = 0; g < t.groups.size(); ++g) {
+    o << "\\midrule\n\\multicolumn{" << ncols << "}{@{}l}{" << t.groups[g].title << "} \\\\\n";
+    for (const auto& r : t.groups[g].rows) {
+      for (size_t i = 0; i < r.size(); ++i) o << (i ? " & " : "") << r[i];
+      o << " \\\\\n";
+    }
   }
-  o << "\\hline\n\\end{tabular}\n\\end{table}\n\n";
+  o << "\\bottomrule\n\\end{tabular}\n";
+  for (const auto& n : t.notes) o << "\n\\smallskip\n{\\footnotesize\\raggedright " << n << "\\par}\n";
+  o << "\\end{table*}\n";
   return o.str();
 }
 
@@ -383,52 +405,135 @@ ReportInfo WriteReport(const std::string& dir_text) {
     WriteFileAtomic((dir / "summary.json").string(), s.dump(2) + "\n");
   }
 
-  // Table I: planner results beside the paper's.
+  // Table I: planner results beside the paper's (only where the paper's
+  // object is ours), with each region's length and the planning time.
   {
+    // Planning times, when the run measured them (timing.json).
+    std::map<std::string, double> planning_seconds;  // "object|mu"
+    std::error_code ec;
+    if (fs::is_regular_file(dir / "timing.json", ec)) {
+      const json timing = json::parse(ReadText(dir / "timing.json"));
+      for (const auto& t : timing.at("planning")) {
+        planning_seconds[t.at("object").get<std::string>() + "|" + t.at("mu").get<std::string>()] =
+            t.at("seconds").get<double>();
+      }
+    }
+    const std::string planner = meta.contains("planner") ? meta.at("planner").value("method", "") : "";
     std::string md = "# Table I: independent regions\n\n"
-                     "Cells of T_pn and the independent regions I, J, K found by Algorithm 2 (certified "
-                     "exhaustively), 1-based sample indices; the paper's published numbers (Section IV) "
-                     "beside ours. Shortest = samples in the shortest region.\n\n" + partial_paragraph;
-    std::string tex;
+                     "Cells of T_pn and the independent regions I, J, K found by the " +
+                     (planner.empty() ? std::string("planner") : "'" + planner + "' planner") +
+                     " (certified exhaustively), 1-based sample indices; the paper's published numbers "
+                     "(Section IV) beside ours where the paper's object is ours, in a note under the table where "
+                     "it is not. Shortest = samples in the shortest region. Length = the arc each region stands "
+                     "for (from the midpoint of the edge before its first sample to the midpoint of the edge "
+                     "after its last), in percent of the perimeter P. Planning time: wall time of the planner "
+                     "alone, the fastest of 3 runs (`-` when the run did not time it: `[report] planning_time`).\n\n" +
+                     partial_paragraph;
+    LatexFloat tex;
+    tex.caption = Latex(partial.empty() ? "" : partial + ". ") + "Independent regions $I$, $J$, $K$ found by the " +
+                  Latex(planner.empty() ? std::string("planner") : planner + " planner") +
+                  " (certified exhaustively), 1-based sample indices, beside the paper's published numbers for the "
+                  "same object. Shortest: samples in the shortest region; length: the arc each region stands for, in "
+                  "percent of the perimeter $P$; planning time: wall time of the planner alone, fastest of 3 runs. "
+                  "Seed " + std::to_string(meta.at("seed").get<std::uint64_t>()) + ".";
+    tex.label = "tab:regions";
+    tex.columns = "@{}lllrlllrr@{}";
+    tex.head = {"Source & Cell $i$ & Cell $j$ & $\\mathcal{C}$ & $I$ & $J$ & $K$ & Shortest & Length (\\% of $P$) \\\\"};
+    // "12.3 / 4.5 / 6.7" from an [I, J, K] array of percentages ("-": none).
+    const auto lengths = [](const json& percent) -> std::string {
+      if (!percent.is_array()) return "-";
+      std::string out;
+      for (const auto& v : percent) out += (out.empty() ? "" : " / ") + Fmt("%.1f", v.get<double>());
+      return out;
+    };
     for (const auto& p : planning) {
       const std::string object = p.at("object").get<std::string>();
+      const std::string mu = p.at("mu").get<std::string>();
+      std::string title = object + " (" + std::to_string(p.at("samples").get<int>()) + " samples), mu = " + mu;
+      std::string title_tex = "\\textit{" + Latex(object) + "} (" + std::to_string(p.at("samples").get<int>()) +
+                              " samples), $\\mu = " + mu + "$";
+      const auto time = planning_seconds.find(object + "|" + mu);
+      const std::string time_text =
+          time == planning_seconds.end()
+              ? "-"
+              : (time->second < 1.0 ? Fmt("%.3g", 1e3 * time->second) + " ms" : Fmt("%.3g", time->second) + " s");
+      title += "; planning time " + time_text;
+      title_tex += "; planning time " + (time_text == "-" ? std::string("--") : time_text);
+      if (p.contains("best_quality") && !p.at("best_quality").is_null()) {
+        const auto& b = p.at("best_quality");
+        const std::string triple = "(" + std::to_string(b.at("samples")[0].get<int>()) + ", " +
+                                   std::to_string(b.at("samples")[1].get<int>()) + ", " +
+                                   std::to_string(b.at("samples")[2].get<int>()) + ")";
+        title += "; Ferrari-Canny best sample triple " + triple + ", quality " + Fmt("%.4f", b.at("quality").get<double>());
+        title_tex += "; Ferrari-Canny best sample triple " + triple + ", quality " +
+                     Fmt("%.4f", b.at("quality").get<double>());
+      }
       TextTable t;
-      t.caption = (partial.empty() ? "" : partial + ". ") + object + " (" +
-                  std::to_string(p.at("samples").get<int>()) + " samples), mu = " + p.at("mu").get<std::string>();
-      t.header = {"Source", "Cell i", "Cell j", "C", "I", "J", "K", "Shortest"};
+      t.caption = (partial.empty() ? "" : partial + ". ") + title;
+      t.header = {"Source", "Cell i", "Cell j", "C", "I", "J", "K", "Shortest", "Length I / J / K (% of P)"};
+      LatexFloat::Group group;
+      std::string note;  // the paper's numbers of a different object, for a note under the table
+      // Lengths of the paper's regions on this object, when planning.json has them.
+      const auto published_length = [&p](int k) -> json {
+        const json none;
+        if (!p.contains("published_length_percent")) return none;
+        const json& all = p.at("published_length_percent");
+        return k < static_cast<int>(all.size()) ? all.at(static_cast<size_t>(k)) : none;
+      };
       for (const auto& o : meta.at("objects")) {
         if (o.at("name") != object) continue;
         const std::string label = o.contains("paper") ? o.at("paper").get<std::string>() : "paper";
+        // Folders written before paper_same_object said so in the label only.
+        const bool same = o.contains("paper_same_object") ? o.at("paper_same_object").get<bool>()
+                                                          : label.find("different object") == std::string::npos;
         int k = 1;
         for (const auto& g : o.at("published")) {
-          t.rows.push_back({"paper, " + label + ", cell " + std::to_string(k++), g.at("cell_i").get<std::string>(),
-                            g.at("cell_j").get<std::string>(), "4", g.at("I").get<std::string>(),
-                            g.at("J").get<std::string>(), g.at("K").get<std::string>(),
-                            std::to_string(g.at("shortest").get<int>())});
+          const std::vector<std::string> row{"paper, " + label + ", cell " + std::to_string(k),
+                                             g.at("cell_i").get<std::string>(), g.at("cell_j").get<std::string>(), "4",
+                                             g.at("I").get<std::string>(), g.at("J").get<std::string>(),
+                                             g.at("K").get<std::string>(), std::to_string(g.at("shortest").get<int>()),
+                                             lengths(published_length(k - 1))};
+          if (same) {
+            t.rows.push_back(row);
+          } else {
+            note += std::string(note.empty() ? "" : "; ") + "cell " + std::to_string(k) + ": cell i " + row[1] +
+                    ", cell j " + row[2] + ", I " + row[4] + ", J " + row[5] + ", K " + row[6] + ", shortest " + row[7];
+          }
+          ++k;
         }
+        if (!note.empty()) {
+          note = object + ": the paper's " + label + " is not this object, so its published numbers are shown for "
+                 "scale only, not beside ours: " + note + ".";
+        }
+      }
+      if (!note.empty()) {
+        const std::string mark = "\\textsuperscript{" + std::string(1, static_cast<char>('a' + tex.notes.size())) + "}";
+        title_tex += mark;
+        tex.notes.push_back(mark + Latex(note));
       }
       for (const auto& g : p.at("grasps")) {
         // The optimal planner grows no grasp from a cell: "-".
         const bool cell = g.contains("cell_i");
         t.rows.push_back({"ours, rank " + std::to_string(g.at("rank").get<int>()),
                           cell ? g.at("cell_i").get<std::string>() : "-", cell ? g.at("cell_j").get<std::string>() : "-",
-                          cell ? std::to_string(g.at("cell_c").get<int>()) : "-",
-                          g.at("I").get<std::string>(), g.at("J").get<std::string>(), g.at("K").get<std::string>(),
-                          std::to_string(g.at("shortest").get<int>())});
+                          cell ? std::to_string(g.at("cell_c").get<int>()) : "-", g.at("I").get<std::string>(),
+                          g.at("J").get<std::string>(), g.at("K").get<std::string>(),
+                          std::to_string(g.at("shortest").get<int>()),
+                          lengths(g.contains("length_percent") ? g.at("length_percent") : json())});
       }
-      if (p.at("grasps").empty()) t.rows.push_back({"ours", "-", "-", "-", "-", "-", "-", "none found"});
-      if (p.contains("best_quality") && !p.at("best_quality").is_null()) {
-        const auto& b = p.at("best_quality");
-        t.caption += "; Ferrari-Canny best sample triple (" + std::to_string(b.at("samples")[0].get<int>()) + ", " +
-                     std::to_string(b.at("samples")[1].get<int>()) + ", " +
-                     std::to_string(b.at("samples")[2].get<int>()) + "), quality " +
-                     Fmt("%.4f", b.at("quality").get<double>());
-      }
+      if (p.at("grasps").empty()) t.rows.push_back({"ours", "-", "-", "-", "-", "-", "-", "none found", "-"});
       md += Markdown(t);
-      tex += LatexTable(t, false);
+      if (!note.empty()) md += "Note: " + note + "\n\n";
+      group.title = title_tex;
+      for (const auto& r : t.rows) {
+        std::vector<std::string> row;
+        for (const auto& c : r) row.push_back(c == "-" ? "--" : Latex(c));
+        group.rows.push_back(row);
+      }
+      tex.groups.push_back(group);
     }
     WriteFileAtomic((dir / "table1.md").string(), md);
-    WriteFileAtomic((dir / "table1.tex").string(), tex);
+    WriteFileAtomic((dir / "table1.tex").string(), Render(tex, 9));
   }
 
   // Table II and the plots: per object, mu and engine.
@@ -448,8 +553,40 @@ ReportInfo WriteReport(const std::string& dir_text) {
         "relative to the grip force F. `-`: not applicable (regions have no error axis, the other methods no "
         "in-region column); `missing`: a cell of the matrix with no trials here.\n\n" +
         partial_paragraph;
-    std::string tex;
     const std::string caption_prefix = partial.empty() ? "" : partial + ". ";
+    // LaTeX: one table, a group of method rows per object, mu and engine;
+    // the error sweep (at the plot magnitude) then the magnitude sweep (at
+    // the plot error) side by side.
+    std::string versions;
+    for (const auto& e : meta.at("engines")) {
+      versions += (versions.empty() ? "" : ", ") + e.at("name").get<std::string>() + " " +
+                  e.at("version").get<std::string>();
+    }
+    LatexFloat tex;
+    tex.caption = Latex(caption_prefix) +
+                  "Held rate of each grasp method (a grasp is held when it resists every disturbance direction), "
+                  "with its Wilson 95\\% interval below, against the positioning error $e$ (each contact "
+                  "moved by an arc length uniform in $[-eP, eP]$, $P$ the perimeter; disturbance " + pm +
+                  "~$F$) and against the disturbance magnitude (relative to the grip force $F$; $e = " + pe +
+                  "$). regions: contacts uniform over $I$, $J$, $K$, no further error. --: not applicable; "
+                  "missing: no trials. " + std::to_string(meta.at("trials_per_cell").get<int>()) +
+                  " trials per cell ($n$: the valid ones where fewer, the others had no grasp or were rejected), seed " + std::to_string(meta.at("seed").get<std::uint64_t>()) + "; " +
+                  Latex(versions) + ".";
+    tex.label = "tab:robustness";
+    const int ncols = 2 + static_cast<int>(errors.size() + magnitudes.size());
+    tex.columns = "@{}l" + std::string(static_cast<size_t>(ncols - 1), 'c') + "@{}";
+    {
+      const int e_last = 2 + static_cast<int>(errors.size());
+      std::string h1 = " & \\multicolumn{" + std::to_string(errors.size() + 1) + "}{c}{Positioning error $e$ (magnitude " +
+                       pm + ")} & \\multicolumn{" + std::to_string(magnitudes.size()) +
+                       "}{c}{Disturbance magnitude ($e = " + pe + "$)} \\\\";
+      std::string rules = "\\cmidrule(lr){2-" + std::to_string(e_last) + "}\\cmidrule(l){" + std::to_string(e_last + 1) +
+                          "-" + std::to_string(ncols) + "}";
+      std::string h2 = "Method & in region";
+      for (const auto& e : errors) h2 += " & " + e;
+      for (const auto& g : magnitudes) h2 += " & " + g;
+      tex.head = {h1, rules, h2 + " \\\\"};
+    }
     // A cell that applies but has no rows is missing, not "-".
     const auto text = [](const SummaryRow* r, bool applicable, bool latex) -> std::string {
       if (!applicable) return "-";
@@ -481,35 +618,43 @@ ReportInfo WriteReport(const std::string& dir_text) {
         t.caption = caption_prefix + "Held rate vs positioning error: " + tag + ", magnitude " + pm;
         t.header = {"Method", "in region"};
         for (const auto& e : errors) t.header.push_back("e = " + e);
-        for (bool latex : {false, true}) {
-          t.rows.clear();
-          for (const auto& m : methods) {
-            std::vector<std::string> row{m};
-            row.push_back(text(get(object, mu, m, "region", pm, engine), m == "regions", latex));
-            for (const auto& e : errors) row.push_back(text(get(object, mu, m, e, pm, engine), m != "regions", latex));
-            t.rows.push_back(row);
-          }
-          if (latex) tex += LatexTable(t, true);
-          else md += Markdown(t);
+        for (const auto& m : methods) {
+          std::vector<std::string> row{m};
+          row.push_back(text(get(object, mu, m, "region", pm, engine), m == "regions", false));
+          for (const auto& e : errors) row.push_back(text(get(object, mu, m, e, pm, engine), m != "regions", false));
+          t.rows.push_back(row);
         }
+        md += Markdown(t);
       }
       {
         TextTable t;
         t.caption = caption_prefix + "Held rate vs disturbance magnitude: " + tag + ", positioning error " + pe;
         t.header = {"Method"};
         for (const auto& g : magnitudes) t.header.push_back("magnitude " + g);
-        for (bool latex : {false, true}) {
-          t.rows.clear();
-          for (const auto& m : methods) {
-            std::vector<std::string> row{m + (m == "regions" ? " (in region)" : "")};
-            for (const auto& g : magnitudes) {
-              row.push_back(text(get(object, mu, m, m == "regions" ? "region" : pe, g, engine), true, latex));
-            }
-            t.rows.push_back(row);
+        for (const auto& m : methods) {
+          std::vector<std::string> row{m + (m == "regions" ? " (in region)" : "")};
+          for (const auto& g : magnitudes) {
+            row.push_back(text(get(object, mu, m, m == "regions" ? "region" : pe, g, engine), true, false));
           }
-          if (latex) tex += LatexTable(t, true);
-          else md += Markdown(t);
+          t.rows.push_back(row);
         }
+        md += Markdown(t);
+      }
+      {
+        LatexFloat::Group group;
+        group.title = "\\textit{" + Latex(object) + "}, $\\mu = " + mu + "$, " + Latex(engine);
+        for (const auto& m : methods) {
+          const auto cell = [&](const SummaryRow* r, bool applicable) {
+            const std::string c = text(r, applicable, true);
+            return c == "-" ? std::string("--") : c;
+          };
+          std::vector<std::string> row{Latex(m)};
+          row.push_back(cell(get(object, mu, m, "region", pm, engine), m == "regions"));
+          for (const auto& e : errors) row.push_back(cell(get(object, mu, m, e, pm, engine), m != "regions"));
+          for (const auto& g : magnitudes) row.push_back(cell(get(object, mu, m, m == "regions" ? "region" : pe, g, engine), true));
+          group.rows.push_back(row);
+        }
+        tex.groups.push_back(group);
       }
       // Plots.
       const std::string file_tag = object + "_mu" + mu + "_" + engine;
@@ -558,7 +703,7 @@ ReportInfo WriteReport(const std::string& dir_text) {
       }
     }
     WriteFileAtomic((dir / "table2.md").string(), md);
-    WriteFileAtomic((dir / "table2.tex").string(), tex);
+    WriteFileAtomic((dir / "table2.tex").string(), Render(tex, ncols));
   }
   return info;
 }

@@ -8,19 +8,23 @@
 #include "trigrasp/planner/svg.hpp"
 #include "trigrasp/sim/engines.hpp"
 #include "trigrasp/sim/protocol.hpp"
+#include "trigrasp/sim/validation.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -115,6 +119,7 @@ json ExperimentJson(const ExperimentSpec& spec, const TrialBackend& backend, con
     jo["samples"] = o.object.size();
     jo["csv_fnv1a"] = Hex(Fnv1a64(FormatObjectCsv(o.object)));
     if (!o.paper_label.empty()) jo["paper"] = o.paper_label;
+    if (!o.paper_same_object) jo["paper_same_object"] = false;
     json pub = json::array();
     for (const auto& p : o.published)
       pub.push_back({{"cell_i", p.cell_i}, {"cell_j", p.cell_j}, {"I", p.I}, {"J", p.J}, {"K", p.K},
@@ -141,6 +146,7 @@ json ExperimentJson(const ExperimentSpec& spec, const TrialBackend& backend, con
                   {"random_fc_draws", spec.random_fc_draws},
                   {"quality", "Ferrari-Canny largest ball, unit primitive forces, torque / radius of gyration"}};
   j["report"] = {{"plot_magnitude", spec.plot_magnitude}, {"plot_error", spec.plot_error}};
+  if (spec.planning_time) j["report"]["planning_time"] = true;
   json jc = json::array();
   for (const Cell& c : cells) {
     const CellLabels l = LabelCell(spec, c);
@@ -152,7 +158,31 @@ json ExperimentJson(const ExperimentSpec& spec, const TrialBackend& backend, con
   return j;
 }
 
-json PlanningJson(const ExperimentSpec& spec, const std::vector<std::vector<ObjectPlan>>& plans) {
+// The length of the arc each region stands for (sim::MakeRegionArc), in
+// percent of the perimeter, rounded to 4 significant digits.
+json LengthPercent(const sim::SimObject& object, const std::array<CyclicInterval, 3>& regions) {
+  json out = json::array();
+  for (const CyclicInterval& r : regions) {
+    out.push_back(std::stod(Fmt("%.4g", 100.0 * sim::MakeRegionArc(object, r).arc_length / object.arc_engine.back())));
+  }
+  return out;
+}
+
+// A published region "[a, b]" or "[a]" (1-based, inclusive, wrapping when
+// a > b) of an n-sample object; nullopt for any other text.
+std::optional<CyclicInterval> ParsePublishedRegion(const std::string& text, int n) {
+  int a = 0, b = 0;
+  char close = 0;
+  if (!(std::sscanf(text.c_str(), "[%d, %d%c", &a, &b, &close) == 3 && close == ']')) {
+    if (!(std::sscanf(text.c_str(), "[%d%c", &a, &close) == 2 && close == ']')) return std::nullopt;
+    b = a;
+  }
+  if (a < 1 || a > n || b < 1 || b > n) return std::nullopt;
+  return CyclicInterval{a - 1, ((b - a) % n + n) % n + 1};
+}
+
+json PlanningJson(const ExperimentSpec& spec, const std::vector<sim::SimObject>& sim_objects,
+                  const std::vector<std::vector<ObjectPlan>>& plans) {
   json all = json::array();
   for (size_t o = 0; o < spec.objects.size(); ++o) {
     const Object& obj = spec.objects[o].object;
@@ -177,11 +207,23 @@ json PlanningJson(const ExperimentSpec& spec, const std::vector<std::vector<Obje
         jg["J"] = FormatInterval(g.J, n);
         jg["K"] = FormatInterval(g.K, n);
         jg["shortest"] = g.min_region;
+        jg["length_percent"] = LengthPercent(sim_objects[o], {g.I, g.J, g.K});
         jg["verified"] = g.verified;
         jg["checked_triples"] = g.checked_triples;
         gs.push_back(jg);
       }
       jp["grasps"] = gs;
+      // The paper's regions measured on this object, in the order of the
+      // spec's published grasps (null where a region is not "[a, b]").
+      if (!spec.objects[o].published.empty()) {
+        json pub = json::array();
+        for (const PublishedGrasp& pg : spec.objects[o].published) {
+          const auto i = ParsePublishedRegion(pg.I, n), j = ParsePublishedRegion(pg.J, n),
+                     k = ParsePublishedRegion(pg.K, n);
+          pub.push_back(i && j && k ? LengthPercent(sim_objects[o], {*i, *j, *k}) : json(nullptr));
+        }
+        jp["published_length_percent"] = pub;
+      }
       if (p.best_computed) {
         if (p.best) {
           jp["best_quality"] = {{"samples", {p.best->samples[0] + 1, p.best->samples[1] + 1, p.best->samples[2] + 1}},
@@ -194,6 +236,32 @@ json PlanningJson(const ExperimentSpec& spec, const std::vector<std::vector<Obje
     }
   }
   return all;
+}
+
+// The wall times of a run (Table I's planning time): not part of the
+// outputs that are the same from run to run.
+const char* const kTimingFile = "timing.json";
+
+// Table I's planning time: the planner alone (PlanObject without the
+// best-quality search), the fastest of 3 runs, per object and mu.
+json PlanningTimeJson(const ExperimentSpec& spec) {
+  ExperimentSpec planner_only = spec;
+  planner_only.methods = {Method::kRegions};
+  json rows = json::array();
+  for (size_t o = 0; o < spec.objects.size(); ++o) {
+    for (double mu : spec.mu) {
+      double fastest = std::numeric_limits<double>::infinity();
+      for (int k = 0; k < 3; ++k) {
+        const auto t0 = std::chrono::steady_clock::now();
+        PlanObject(planner_only, static_cast<int>(o), mu);
+        fastest = std::min(fastest, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+      }
+      rows.push_back({{"object", spec.objects[o].name}, {"mu", Fmt("%.6g", mu)}, {"seconds", fastest}});
+    }
+  }
+  return {{"planner", spec.planner},
+          {"timing", "wall time of the planner alone (no best-quality search), the fastest of 3 runs"},
+          {"planning", rows}};
 }
 
 const char* kTrialHeader =
@@ -399,7 +467,15 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
     for (double mu : spec.mu) plans[o].push_back(PlanObject(spec, static_cast<int>(o), mu));
   }
   WriteFileAtomic((dir / "experiment.json").string(), ExperimentJson(spec, backend, cells).dump(2) + "\n");
-  WriteFileAtomic((dir / "planning.json").string(), PlanningJson(spec, plans).dump(2) + "\n");
+  WriteFileAtomic((dir / "planning.json").string(), PlanningJson(spec, sim_objects, plans).dump(2) + "\n");
+  // Wall times only when the spec asks ([report] planning_time): every
+  // other output is the same from run to run.
+  if (spec.planning_time) {
+    WriteFileAtomic((dir / kTimingFile).string(), PlanningTimeJson(spec).dump(2) + "\n");
+  } else {
+    std::error_code ec;
+    fs::remove(dir / kTimingFile, ec);
+  }
   for (size_t o = 0; o < spec.objects.size(); ++o) {
     for (size_t m = 0; m < spec.mu.size(); ++m) {
       if (plans[o][m].grasps.empty()) continue;
@@ -634,6 +710,14 @@ MergeResult MergeExperiments(const std::vector<std::string>& dirs, const std::st
   // A merged folder is not a shard, whatever was there before.
   std::error_code ec;
   fs::remove(out / "shard.json", ec);
+  // Wall times differ between shards: keep the first's.
+  const fs::path timing = fs::path(dirs.front()) / kTimingFile;
+  if (fs::is_regular_file(timing, ec)) {
+    if (fs::weakly_canonical(timing, ec) != fs::weakly_canonical(out / kTimingFile, ec))
+      WriteFileAtomic((out / kTimingFile).string(), ReadText(timing.string()));
+  } else {
+    fs::remove(out / kTimingFile, ec);
+  }
   // Figures come from planning, identical in every shard: copy the first's.
   const fs::path figures = fs::path(dirs.front()) / "figures";
   if (fs::is_directory(figures, ec)) {

@@ -216,7 +216,7 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& source, con
     std::set<std::string> names;
     r.NonEmptyArray(*n, "objects", [&](const toml::node& e, const std::string& key) {
       const toml::table& t = r.Table(e, key);
-      r.OnlyKeys(t, key, {"name", "file", "paper", "published"});
+      r.OnlyKeys(t, key, {"name", "file", "paper", "paper_same_object", "published"});
       SpecObject o;
       const toml::node* file = r.Required(t, key, "file");
       o.file = r.String(*file, key + ".file");
@@ -238,6 +238,9 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& source, con
       }
       o.object.name = o.name;
       if (const toml::node* pl = t.get("paper")) o.paper_label = r.String(*pl, key + ".paper");
+      if (const toml::node* same = t.get("paper_same_object")) {
+        o.paper_same_object = r.Boolean(*same, key + ".paper_same_object");
+      }
       if (const toml::node* pub = t.get("published")) {
         r.NonEmptyArray(*pub, key + ".published", [&](const toml::node& pe, const std::string& pkey) {
           const toml::table& pt = r.Table(pe, pkey);
@@ -337,7 +340,8 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& source, con
   spec.plot_error = spec.position_error.front();
   if (const toml::node* n = root.get("report")) {
     const toml::table& t = r.Table(*n, "report");
-    r.OnlyKeys(t, "report", {"plot_magnitude", "plot_error"});
+    r.OnlyKeys(t, "report", {"plot_magnitude", "plot_error", "planning_time"});
+    if (const toml::node* v = t.get("planning_time")) spec.planning_time = r.Boolean(*v, "report.planning_time");
     if (const toml::node* v = t.get("plot_magnitude")) {
       spec.plot_magnitude = r.Number(*v, "report.plot_magnitude");
       if (std::find(spec.magnitude.begin(), spec.magnitude.end(), spec.plot_magnitude) == spec.magnitude.end())

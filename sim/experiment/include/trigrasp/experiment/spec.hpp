@@ -43,6 +43,9 @@ struct SpecObject {
   Object object;          ///< The object read from path.
   std::string paper_label;                 ///< e.g. "Example 1" (empty: none).
   std::vector<PublishedGrasp> published;   ///< The paper's numbers, if any.
+  /// Whether the paper's numbers are of this very object. Table I shows them
+  /// beside our rows only then; otherwise in a note under the table.
+  bool paper_same_object = true;
 };
 
 /// A whole spec. Invariants (checked by ParseSpec): every list non-empty and
@@ -69,6 +72,9 @@ struct ExperimentSpec {
   int random_fc_draws = 100000;     ///< Draws before random_fc gives up on a trial.
   double plot_magnitude = 0.0;      ///< Magnitude of the held-vs-error plots (default: first).
   double plot_error = 0.0;          ///< Error of the held-vs-magnitude plots (default: first).
+  /// Time the planner of every object and mu for Table I (timing.json). Off
+  /// by default: wall times differ from run to run, every other output does not.
+  bool planning_time = false;
 };
 
 /// Reads and checks a spec. Throws InputError "FILE:LINE: problem" naming
