@@ -398,6 +398,9 @@ void RunCrossEngine(const CrossArgs& a) {
                 x.threshold.failed_rate_half);
   }
   std::printf("report: %s\n", (out / "report.md").string().c_str());
+  if (interrupted) {
+    ExitInterrupted("the report holds the trials that finished and says it is partial: " + (out / "report.md").string());
+  }
 }
 
 }  // namespace

@@ -138,8 +138,8 @@ void RunDemo(const DemoArgs& a) {
       row("regions", r.regions_summary);
       row("centres", r.baseline_summary);
       if (r.interrupted) {
-        std::printf("interrupted: the rows above hold the finished trials\n");
-        return;
+        std::fflush(stdout);
+        ExitInterrupted("the rows above hold the trials that finished");
       }
     }
   }

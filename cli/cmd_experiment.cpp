@@ -70,12 +70,13 @@ void RunExperimentCommand(const ExperimentArgs& a) {
   const experiment::RunStats stats = experiment::RunExperiment(spec, backend, options);
   bar.Finish();
   if (stats.interrupted) {
-    std::fprintf(stderr,
-                 "trigrasp: interrupted: %d of %d cells of shard %d/%d finished (%d resumed, %lld trials run), "
-                 "written to %s with a partial trials.csv and report; rerun the same command to resume\n",
-                 stats.cells - stats.cells_missing, stats.cells, shard.k, shard.n, stats.cells_resumed,
-                 stats.trials_run, out.c_str());
-    throw ExitStatus{130};
+    char what[512];
+    std::snprintf(what, sizeof what,
+                  "%d of %d cells of shard %d/%d finished (%d resumed, %lld trials run), written to %s with a partial "
+                  "trials.csv and report; rerun the same command to resume",
+                  stats.cells - stats.cells_missing, stats.cells, shard.k, shard.n, stats.cells_resumed,
+                  stats.trials_run, out.c_str());
+    ExitInterrupted(what);
   }
   std::fprintf(stderr,
                "experiment %s: shard %d/%d, %d cells (%d resumed, %d damaged and rerun), %lld trials run, %.1f s on "

@@ -326,6 +326,9 @@ void RunJudge(const JudgeArgs& a) {
   std::printf("(d) undecidable: random %lld, threshold %lld, vertex triples %lld of %zu\n", cb.held[undec] + cb.failed[undec],
               threshold.undecidable, vertex.confusion.held[undec] + vertex.confusion.failed[undec], vertex.trials.size());
   std::printf("report: %s\n", (out / "judge.md").string().c_str());
+  if (interrupted) {
+    ExitInterrupted("the report holds the trials that finished and says it is partial: " + (out / "judge.md").string());
+  }
 }
 
 }  // namespace

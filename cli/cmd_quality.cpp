@@ -1,9 +1,11 @@
 /// `trigrasp quality`: how good the partial representation T_pn is, measured
-/// against brute force on every scenario object (issue item 8). Writes a
-/// Markdown table, JSON, and a CSV listing every wrongly marked pair.
+/// against brute force on every scenario object. Writes a Markdown table,
+/// JSON, and a CSV listing every wrongly marked pair. Ctrl-C: the objects
+/// measured so far are written, marked partial, and the command exits 130.
 
 #include "commands.hpp"
 #include "input.hpp"
+#include "progress.hpp"
 
 #include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/generators.hpp"
@@ -120,10 +122,24 @@ void RunQuality(const QualityArgs& args) {
         "| cell sound. | cell compl. | C != cell C | cells | brute force ms | T_pn ms | dense C ms |\n"
      << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   csv << "object,mu,i,j,c,cell_c\n";
+  // Progress by object and mu, weighted by N^3 (brute force dominates);
+  // Ctrl-C stops after the measurement under way.
+  InterruptGuard guard;
+  ProgressBar bar("quality");
+  const long long items = static_cast<long long>(inputs.size() * mus.size());
+  double work_total = 0.0;
+  for (const Input& in : inputs) work_total += static_cast<double>(mus.size()) * std::pow(in.object.size(), 3.0);
+  long long done = 0;
+  double work_done = 0.0;
   for (const Input& in : inputs) {
+    if (InterruptGuard::interrupted()) break;
     const int reflex = CountReflexVertices(in.object.points);
     for (double mu : mus) {
+      if (InterruptGuard::interrupted()) break;
+      bar.Update(done, items, work_done, work_total);
       const PartitionQuality q = MeasurePartitionQuality(in.object, mu, args.threads);
+      ++done;
+      work_done += std::pow(in.object.size(), 3.0);
       md << "| " << in.label << " | " << q.n << " | " << reflex << " | " << mu << " | " << q.pairs << " | "
          << q.admitting << " | " << q.marked << " | " << Percent(q.marked_sound, q.marked) << " | "
          << Percent(q.marked_sound, q.admitting) << " | " << q.cell_marked << " | "
@@ -177,10 +193,17 @@ void RunQuality(const QualityArgs& args) {
       row["partition_seconds"] = Rounded(q.partition_seconds, 1e9);
       row["dense_c_seconds"] = Rounded(q.dense_seconds, 1e6);
       json["rows"].push_back(row);
+      bar.Finish();
       std::cout << in.label << " mu=" << mu << ": soundness " << Percent(q.marked_sound, q.marked)
                 << ", completeness " << Percent(q.marked_sound, q.admitting) << ", " << wrong.size()
                 << " wrong pairs\n";
     }
+  }
+  bar.Finish();
+  const bool interrupted = done < items;
+  json["interrupted"] = interrupted;
+  if (interrupted) {
+    md << "\n**Interrupted: partial.** " << done << " of " << items << " object and mu pairs measured.\n";
   }
   md << "\n## Wrongly marked pairs\n\n" << (wrong_md.str().empty() ? "None.\n" : wrong_md.str());
   md << "\n## Objects\n\n";
@@ -190,6 +213,11 @@ void RunQuality(const QualityArgs& args) {
   WriteFileAtomic((out / "quality.json").string(), json.dump(2) + "\n");
   WriteFileAtomic((out / "wrong_pairs.csv").string(), csv.str());
   std::cout << "wrote " << (out / "quality.md").string() << ", quality.json, wrong_pairs.csv\n";
+  if (interrupted) {
+    std::cout.flush();
+    ExitInterrupted(std::to_string(done) + " of " + std::to_string(items) + " object and mu pairs measured, written to " +
+                    (out / "quality.md").string() + " (marked partial), quality.json and wrong_pairs.csv");
+  }
 }
 
 }  // namespace

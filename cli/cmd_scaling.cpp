@@ -1,11 +1,14 @@
-/// `trigrasp scaling`: the scaling study of issue 6. Times reading an object
+/// `trigrasp scaling`: the scaling study. Times reading an object
 /// file, T_pn (ComputePartition), the whole plan (T_pn + Algorithm 2 with
 /// certification) and brute force (every triple, ComputeFcSpace) against N
 /// on ellipses and on an irregular concave object, fits the exponent of each
 /// stage (least squares on log-log), and writes scaling.md, scaling.csv,
 /// scaling.json and scaling.svg with the compiler, flags and CPU beside them.
+/// Ctrl-C: the sizes measured so far are written, marked partial, and the
+/// command exits 130.
 
 #include "commands.hpp"
+#include "progress.hpp"
 
 #include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/fc_space.hpp"
@@ -228,13 +231,26 @@ void RunScaling(const ScalingArgs& args) {
   const std::string tmp_csv = (std::filesystem::path(args.out_dir) / ".scaling-object.csv").string();
   std::vector<Timing> all;
   const std::vector<std::string> objects{"ellipse", "irregular"};
+  // Progress by object and size, weighted by N (the stages that run at
+  // every size are about linear); Ctrl-C stops after the size under way.
+  InterruptGuard guard;
+  ProgressBar bar("scaling");
+  const std::vector<int> sizes = Sizes(args.max_n);
+  const long long items = static_cast<long long>(objects.size() * sizes.size());
+  double work_total = 0.0;
+  for (int n : sizes) work_total += static_cast<double>(objects.size()) * n;
+  long long done = 0;
+  double work_done = 0.0;
   for (const std::string& name : objects) {
     double last_plan = 0.0;
     int last_plan_n = 0;
     bool plan_on = true;
-    for (int n : Sizes(args.max_n)) {
+    for (int n : sizes) {
+      if (InterruptGuard::interrupted()) break;
       const Object o = name == "ellipse" ? MakeEllipse(n, 1, 2) : MakeIrregular(n);
+      bar.Finish();
       std::cerr << "scaling: " << name << " N = " << n << "\n";
+      bar.Update(done, items, work_done, work_total);
       WriteFileAtomic(tmp_csv, FormatObjectCsv(o));
       all.push_back(Measure(name, "read", n, args.min_time_s, [&] {
         return std::to_string(ReadObjectCsv(tmp_csv).size()) + " points";
@@ -279,9 +295,16 @@ void RunScaling(const ScalingArgs& args) {
           return std::to_string(s.fc_triples) + " of " + std::to_string(s.triples) + " triples FC";
         }));
       }
+      ++done;
+      work_done += n;
     }
   }
+  bar.Finish();
   std::filesystem::remove(tmp_csv);
+  const bool interrupted = done < items;
+  const std::string partial =
+      interrupted ? "Interrupted: partial, " + std::to_string(done) + " of " + std::to_string(items) + " sizes measured."
+                  : "";
 
   const std::vector<std::string> stages{"read", "tpn", "read+tpn", "plan", "brute"};
   std::vector<std::pair<std::string, std::string>> series;
@@ -299,7 +322,7 @@ void RunScaling(const ScalingArgs& args) {
   // CSV
   std::ostringstream csv;
   csv << "# trigrasp scaling, mu = " << args.mu << "; CPU: " << cpu << "; compiler: " << compiler
-      << "; flags: " << flags << "\n";
+      << "; flags: " << flags << (interrupted ? "; " + partial : "") << "\n";
   csv << "object,stage,n,cpu_s,wall_s,repeats,note\n";
   for (const auto& t : all) {
     csv << t.object << "," << t.stage << "," << t.n << "," << Fmt("%.6g", t.cpu_s) << "," << Fmt("%.6g", t.wall_s)
@@ -315,6 +338,7 @@ void RunScaling(const ScalingArgs& args) {
                   {"mu", args.mu},
                   {"hardware_threads", std::thread::hardware_concurrency()},
                   {"timing", "fastest of repeats, thread CPU time (cpu_s) and wall time of the same run"}};
+  j["interrupted"] = interrupted;
   for (const auto& t : all) {
     j["timings"].push_back({{"object", t.object},
                             {"stage", t.stage},
@@ -337,6 +361,7 @@ void RunScaling(const ScalingArgs& args) {
   md << "# Scaling study (`trigrasp scaling`)\n\n"
      << "CPU: " << cpu << "  \nCompiler: " << compiler << "  \nFlags: `" << flags << "`  \nmu = " << args.mu
      << "; one thread; each entry the fastest of repeated runs (thread CPU time; wall time in scaling.csv).\n\n"
+     << (interrupted ? "**" + partial + "**\n\n" : "")
      << "Objects: `ellipse` = MakeEllipse(N, 1, 2) with exact normals; `irregular` = the concave radial curve "
         "r(t) = 1 + 0.25 cos(3t + 0.4) + 0.08 cos(5t + 1.3), x = r cos t, y = 1.2 r sin t, normals estimated.\n"
      << "Stages: `read` = ReadObjectCsv of the object written as CSV (parsing and validation); `tpn` = "
@@ -384,6 +409,11 @@ void RunScaling(const ScalingArgs& args) {
   WriteFileAtomic((std::filesystem::path(args.out_dir) / "scaling.md").string(), md.str());
   WriteFileAtomic((std::filesystem::path(args.out_dir) / "scaling.svg").string(), MakeSvg(all, series, fits));
   std::cout << md.str();
+  if (interrupted) {
+    std::cout.flush();
+    ExitInterrupted(std::to_string(done) + " of " + std::to_string(items) + " sizes measured, written to " +
+                    args.out_dir + "/scaling.md (marked partial), scaling.csv, scaling.json and scaling.svg");
+  }
 }
 
 }  // namespace

@@ -173,6 +173,19 @@ SimJson ValidateIn(const ValidateArgs& a, const std::string& engine_name, bool w
   return j;
 }
 
+// After Ctrl-C, once the finished trials are written: says where they are
+// and exits non-zero.
+void ExitIfInterrupted(const ValidateArgs& a, const sim::ValidationResult& r) {
+  if (!r.interrupted) return;
+  std::string where;
+  for (const std::string& p : {a.json_path, a.csv_path}) {
+    if (!p.empty() && p != "-") where += (where.empty() ? "" : " and ") + p;
+  }
+  ExitInterrupted(std::to_string(r.regions_summary.trials) + " of " + std::to_string(a.trials) +
+                  " trials per arm finished" +
+                  (where.empty() ? " (summary above)" : ", written to " + where + " with \"interrupted\": true"));
+}
+
 // --engine both: the same trials (same seeds, same contacts) in Box2D and in
 // Bullet, paired, with the agreement and every disagreement replayable.
 void RunValidate(const ValidateArgs& a) {
@@ -180,6 +193,7 @@ void RunValidate(const ValidateArgs& a) {
   std::string csv;
   if (a.engine != "both") {
     ValidateIn(a, a.engine, true, result, csv);
+    ExitIfInterrupted(a, result);
     return;
   }
   const std::array<std::string, 2> names = {"box2d", "bullet"};
@@ -235,6 +249,8 @@ void RunValidate(const ValidateArgs& a) {
       std::printf("  %s\n    %s\n", d["explanation"].get<std::string>().c_str(), d["replay"].get<std::string>().c_str());
     }
   }
+  // An interrupt stops the engine it lands in and leaves the other's run empty.
+  ExitIfInterrupted(a, results[0].interrupted ? results[0] : results[1]);
 }
 
 }  // namespace

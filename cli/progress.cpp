@@ -1,5 +1,8 @@
 #include "progress.hpp"
 
+#include "commands.hpp"
+
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <unistd.h>
@@ -26,21 +29,27 @@ InterruptGuard::~InterruptGuard() { std::signal(SIGINT, previous_ == SIG_ERR ? S
 
 const std::atomic<bool>& InterruptGuard::stop() { return g_stop; }
 
+void ExitInterrupted(const std::string& what) {
+  std::fprintf(stderr, "trigrasp: interrupted: %s\n", what.c_str());
+  throw ExitStatus{130};
+}
+
 ProgressBar::ProgressBar(std::string label)
     : label_(std::move(label)), enabled_(isatty(STDERR_FILENO) == 1), start_(std::chrono::steady_clock::now()) {}
 
 ProgressBar::~ProgressBar() { Finish(); }
 
-void ProgressBar::Update(long long done, long long total) {
-  if (!enabled_ || total <= 0) return;
+void ProgressBar::Update(long long done, long long total, double work_done, double work_total) {
+  if (!enabled_ || total <= 0 || !(work_total > 0)) return;
   const auto now = std::chrono::steady_clock::now();
   if (drawn_ && done < total && now - last_ < std::chrono::milliseconds(100)) return;
   last_ = now;
   drawn_ = true;
   constexpr int kWidth = 30;
-  const int filled = static_cast<int>(kWidth * done / total);
+  const double share = std::clamp(work_done / work_total, 0.0, 1.0);
+  const int filled = static_cast<int>(kWidth * share);
   const double elapsed = std::chrono::duration<double>(now - start_).count();
-  const double eta = done > 0 ? elapsed * static_cast<double>(total - done) / static_cast<double>(done) : 0.0;
+  const double eta = share > 0 ? elapsed * (1.0 - share) / share : 0.0;
   std::string bar(static_cast<size_t>(filled), '#');
   bar.append(static_cast<size_t>(kWidth - filled), '.');
   std::fprintf(stderr, "\r%s [%s] %lld/%lld  %.0fs left ", label_.c_str(), bar.c_str(), done, total, eta);

@@ -27,15 +27,27 @@ class InterruptGuard {
   void (*previous_)(int) = nullptr;
 };
 
-/// A one-line progress bar, redrawn at most ten times a second; silent when
-/// stderr is not a terminal.
+/// Ends a long command that Ctrl-C stopped once it has written what was
+/// finished: prints "trigrasp: interrupted: <what>" on stderr and exits with
+/// status 130 (128 + SIGINT, what a shell reports for a process that SIGINT
+/// ended). Every long command ends an interrupted run this way.
+[[noreturn]] void ExitInterrupted(const std::string& what);
+
+/// A one-line progress bar with the time left, redrawn at most ten times a
+/// second; silent when stderr is not a terminal.
 class ProgressBar {
  public:
   explicit ProgressBar(std::string label);
   ~ProgressBar();
   ProgressBar(const ProgressBar&) = delete;
   ProgressBar& operator=(const ProgressBar&) = delete;
-  void Update(long long done, long long total);
+  /// @p done of @p total items of about equal cost.
+  void Update(long long done, long long total) {
+    Update(done, total, static_cast<double>(done), static_cast<double>(total));
+  }
+  /// The same for items of unequal cost: the bar and the time left follow
+  /// the share of the work done, @p work_done of @p work_total.
+  void Update(long long done, long long total, double work_done, double work_total);
   /// Clears the line.
   void Finish();
 

@@ -82,6 +82,12 @@ add_test(NAME experiment_interrupt
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiment_interrupt.sh $<TARGET_FILE:trigrasp> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/experiment_interrupt)
 set_tests_properties(experiment_interrupt PROPERTIES TIMEOUT 900)
+# Ctrl-C on validate, judge, cross-engine, demo, quality and scaling: finished work written and
+# marked, a message, exit 130; progress bars with an ETA on a terminal.
+add_test(NAME cli_interrupt
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_interrupt.sh $<TARGET_FILE:trigrasp> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/cli_interrupt)
+set_tests_properties(cli_interrupt PROPERTIES TIMEOUT 600)
 trigrasp_add_test(test_cross_engine)
 target_link_libraries(test_cross_engine PRIVATE trigrasp::sim_cross)
 # The optimal planner against the brute-force oracle on scenario objects and
