@@ -32,7 +32,10 @@ struct BulletSettings {
 /// shared btTypedConstraint::getFixedBody() is not used: its constraint
 /// lists would be edited by every world at once). Bullet itself only bumps
 /// a few global statistics counters, which nothing reads, so separate
-/// worlds may be created, stepped and destroyed on separate threads.
+/// worlds may be created, stepped and destroyed on separate threads. The one
+/// process-wide setting the adapter makes, Bullet's compound child callback,
+/// is installed once, as the first world is built, and reads only the
+/// tables of the world whose shapes it is given.
 std::unique_ptr<Engine> MakeBulletEngine(const BulletSettings& settings = {});
 
 /// The object's full 3D pose in a Bullet world, for checking the plane
