@@ -8,6 +8,18 @@
 #include <numbers>
 #include <sstream>
 
+// Box2D 2.4.1 times every b2World::Step for b2World::GetProfile(): seven
+// timers a step, each a gettimeofday call, 15-20% of a step of an object
+// held by three fingers. trigrasp never reads the profile, so these
+// definitions replace the library's (the shared library calls b2Timer
+// through its PLT, so the program's definitions take precedence): the
+// profile reads 0 and nothing else changes. Were the library ever built to
+// bind its own symbols, these would go unused and the steps would only be
+// slower.
+b2Timer::b2Timer() {}
+void b2Timer::Reset() {}
+float b2Timer::GetMilliseconds() const { return 0.0f; }
+
 namespace trigrasp::sim {
 namespace {
 
@@ -114,6 +126,19 @@ class Box2dWorld final : public World {
     }
   }
 
+  // Moves every body to @p state; the joints keep the axes through the
+  // scene's start positions.
+  void SetState(const WorldState& state) {
+    auto set = [](b2Body* b, const BodyState& s) {
+      b->SetTransform(b2Vec2(static_cast<float>(s.position.x()), static_cast<float>(s.position.y())),
+                      static_cast<float>(s.angle));
+      b->SetLinearVelocity(b2Vec2(static_cast<float>(s.velocity.x()), static_cast<float>(s.velocity.y())));
+      b->SetAngularVelocity(static_cast<float>(s.angular_velocity));
+    };
+    set(object_, state.object);
+    for (size_t f = 0; f < 3; ++f) set(fingers_[f], state.fingers[f]);
+  }
+
   void SetFingerAxialForce(int finger, double force) override {
     finger_force_[static_cast<size_t>(finger)] = static_cast<float>(force);
   }
@@ -174,6 +199,12 @@ EngineInfo Box2dEngine::Info() const {
   info.planar_native = true;
   info.polygon_skin = b2_polygonRadius;
   return info;
+}
+
+std::unique_ptr<World> Box2dEngine::CreateWorld(const PlanarScene& scene, const WorldState& state) const {
+  auto world = CreateWorld(scene);
+  static_cast<Box2dWorld&>(*world).SetState(state);
+  return world;
 }
 
 std::unique_ptr<World> Box2dEngine::CreateWorld(const PlanarScene& scene) const {

@@ -43,12 +43,13 @@ struct ReportInfo {
   std::vector<std::string> missing;   ///< Of those, the ids with no rows in trials.csv.
 };
 
-/// The three files a report is rendered from, as text, each with the name
+/// The files a report is rendered from, as text, each with the name
 /// messages give it.
 struct ReportSources {
   std::string meta_text, meta_source;          ///< experiment.json.
   std::string planning_text, planning_source;  ///< planning.json.
   std::string trials_text, trials_source;      ///< trials.csv.
+  std::string timing_text, timing_source;      ///< timing.json; empty text when the run did not time planning.
 };
 
 /// A rendered report: what WriteReport writes, in memory.
@@ -58,13 +59,14 @@ struct Report {
 };
 
 /// Renders the report of WriteReport without writing anything. Throws
-/// InputError "SOURCE: problem" when experiment.json or planning.json is not
-/// valid JSON or lacks a field the report reads (or holds one of the wrong
-/// type), when a cell label cannot be part of a plot's file name, or for a
-/// malformed trials row.
+/// InputError "SOURCE: problem" when experiment.json, planning.json or
+/// timing.json is not valid JSON or lacks a field the report reads (or
+/// holds one of the wrong type), when a cell label cannot be part of a
+/// plot's file name, or for a malformed trials row.
 Report RenderReport(const ReportSources& sources);
 
-/// Reads DIR/trials.csv, DIR/experiment.json and DIR/planning.json and
+/// Reads DIR/trials.csv, DIR/experiment.json, DIR/planning.json and, when
+/// present, DIR/timing.json, and
 /// writes summary.csv, summary.json, table1.md, table1.tex, table2.md,
 /// table2.tex and plots/*.svg into DIR. When cells of the matrix have no
 /// rows the report is partial: every table caption, plot title and the
