@@ -94,6 +94,11 @@ std::string Fixed(double v, int decimals) {
   return buf;
 }
 
+// "[begin, end]" of an arc, 1-based positions to three decimals.
+std::string ArcText(const PositionArc& arc, int n) {
+  return "[" + Fixed(arc.begin, 3) + ", " + Fixed(arc.end(n), 3) + "]";
+}
+
 std::string ObjectLabel(const std::string& path) {
   const std::string stem = std::filesystem::path(path).stem().string();
   return stem.empty() ? path : stem;
@@ -197,6 +202,18 @@ void RunPlan(const PlanArgs& args) {
       table << "Best: I = " << FormatInterval(g.I, n) << ", J = " << FormatInterval(g.J, n)
             << ", K = " << FormatInterval(g.K, n) << " (shortest region " << g.min_region << " samples, "
             << (g.verified ? "verified" : "not verified") << ")\n";
+      table << "\nCertified arcs (1-based boundary positions, as simulate --contacts reads them): every contact on\n"
+               "the polygon arc, with the edge normal inside an edge and every normal of a vertex's cone, passes\n";
+      for (size_t r = 0; r < grasps.size(); ++r) {
+        const Grasp& a = grasps[r];
+        table << "  " << Pad(std::to_string(r + 1), 5, true) << "  ";
+        if (!a.arcs_certified) {
+          table << "none: the certificate fails on every trimming of the sample arcs\n";
+          continue;
+        }
+        for (const PositionArc& arc : a.arcs) table << Pad(ArcText(arc, n), 20);
+        table << "\n";
+      }
       if (!paper) {
         const int gap = plan.upper_bound - g.min_region;
         table << (gap == 0 ? "Optimal: no grasp has a longer shortest region (proven)\n"
@@ -212,6 +229,7 @@ void RunPlan(const PlanArgs& args) {
   };
   time_row("partition (Algorithm 1, T_pn)", plan.timings.partition);
   if (args.grasps > 0) time_row(paper ? "Algorithm 2 and certification" : "optimal regions, certified", plan.timings.regions);
+  if (args.grasps > 0) time_row("arc certificate", plan.timings.arcs);
 
   std::vector<std::pair<std::string, std::string>> files;
   if (!args.svg_dir.empty()) {
@@ -262,7 +280,14 @@ void RunPlan(const PlanArgs& args) {
                   {"sizes", {g.I.count, g.J.count, g.K.count}},
                   {"min_region", g.min_region},
                   {"verified", g.verified},
-                  {"checked_triples", g.checked_triples}};
+                  {"checked_triples", g.checked_triples},
+                  {"arcs_certified", g.arcs_certified}};
+      if (g.arcs_certified) {
+        row["arcs"] = Json::array();
+        for (const PositionArc& arc : g.arcs) {
+          row["arcs"].push_back({{"begin", arc.begin}, {"end", arc.end(n)}, {"length", arc.length}});
+        }
+      }
       if (g.cell_index >= 0) {
         const Cell& c = partition.cells[static_cast<size_t>(g.cell_index)];
         row["cell"] = {{"i", IntervalJson(c.i, n)}, {"j", IntervalJson(c.j, n)}, {"c", c.c}};
@@ -275,6 +300,7 @@ void RunPlan(const PlanArgs& args) {
     }
     j["timings_us"] = {{"partition", RoundMicros(plan.timings.partition)},
                        {"regions", RoundMicros(plan.timings.regions)},
+                       {"arcs", RoundMicros(plan.timings.arcs)},
                        {"total", RoundMicros(plan.timings.total)}};
     files.emplace_back(args.json_path, DumpJson(j));
   }

@@ -113,9 +113,10 @@ SimJson ValidateIn(const ValidateArgs& a, const std::string& engine_name, bool w
   if (r.found) {
     SimJson grasp;
     const char* names[3] = {"I", "J", "K"};
+    const std::array<CyclicInterval, 3> samples{r.grasp.I, r.grasp.J, r.grasp.K};
     for (int k = 0; k < 3; ++k) {
       const auto& arc = r.arcs[static_cast<size_t>(k)];
-      grasp[names[k]] = {{"samples", FormatInterval(arc.samples, n)},
+      grasp[names[k]] = {{"samples", FormatInterval(samples[static_cast<size_t>(k)], n)},
                          {"s_begin", arc.s_begin},
                          {"s_end", arc.s_end},
                          {"s_centre", arc.s_centre},
@@ -157,11 +158,13 @@ SimJson ValidateIn(const ValidateArgs& a, const std::string& engine_name, bool w
     std::printf("%s, mu %g, seed %llu, engine %s %s\n", object.object.name.c_str(), config.mu,
                 static_cast<unsigned long long>(config.seed), info.name.c_str(), info.version.c_str());
     if (!r.found) {
-      std::printf("no verified grasp: nothing to simulate\n");
+      std::printf("no verified grasp with certified arcs: nothing to simulate\n");
       return j;
     }
     std::printf("grasp I=%s J=%s K=%s (min region %d samples)\n", FormatInterval(r.grasp.I, n).c_str(),
                 FormatInterval(r.grasp.J, n).c_str(), FormatInterval(r.grasp.K, n).c_str(), r.grasp.min_region);
+    std::printf("certified arcs (positions) I=[%.3f, %.3f] J=[%.3f, %.3f] K=[%.3f, %.3f]\n", r.arcs[0].s_begin,
+                r.arcs[0].s_end, r.arcs[1].s_begin, r.arcs[1].s_end, r.arcs[2].s_begin, r.arcs[2].s_end);
     auto line = [](const char* name, const sim::ArmSummary& s) {
       std::printf("%-9s held %lld/%lld = %.3f, 95%% CI [%.3f, %.3f]; analytic FC %.3f; agreement %.3f\n", name, s.held,
                   s.trials, s.held_rate, s.ci95.first, s.ci95.second, s.analytic_rate, s.agreement);

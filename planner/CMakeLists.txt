@@ -18,6 +18,7 @@ add_library(trigrasp_planner
   src/optimal_regions.cpp
   src/region_planner.cpp
   src/region_oracle.cpp
+  src/arc_certificate.cpp
 )
 add_library(trigrasp::planner ALIAS trigrasp_planner)
 target_include_directories(trigrasp_planner PUBLIC include)

@@ -1,27 +1,63 @@
 #include "trigrasp/sim/validation.hpp"
 
+#include "trigrasp/planner/generators.hpp"
 #include "trigrasp/planner/shapes.hpp"
 #include "trigrasp/sim/engines.hpp"
 
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <random>
 #include <regex>
 
 namespace trigrasp::sim {
 namespace {
 
-TEST(Validation, RegionArcsRunFromHalfEdgeToHalfEdge) {
+TEST(Validation, RegionArcsAreTheCertifiedPositionArcsInEngineArcLength) {
   const SimObject e = PrepareObject(MakeEllipse(40, 1.0, 3.0));
-  const RegionArc a = MakeRegionArc(e, CyclicInterval{24, 5});  // Samples 25..29 (1-based).
-  EXPECT_NEAR(a.s_begin, 24.5, 1e-9);
-  EXPECT_NEAR(a.s_end, 29.5, 1e-9);
-  EXPECT_NEAR(a.arc_length, ArcAtPosition(e, 29.5) - ArcAtPosition(e, 24.5), 1e-12);
-  // A wrapping region: samples 37..40, 1..5.
-  const RegionArc w = MakeRegionArc(e, CyclicInterval{36, 9});
-  EXPECT_NEAR(w.s_begin, 36.5, 1e-9);
+  const RegionArc a = MakeRegionArc(e, PositionArc{25.25, 4.5});  // 25.25 .. 29.75
+  EXPECT_NEAR(a.s_begin, 25.25, 1e-9);
+  EXPECT_NEAR(a.s_end, 29.75, 1e-9);
+  EXPECT_NEAR(a.arc_length, ArcAtPosition(e, 29.75) - ArcAtPosition(e, 25.25), 1e-12);
+  EXPECT_NEAR(a.PositionAt(e, 0.0), 25.25, 1e-9);
+  EXPECT_NEAR(a.PositionAt(e, 1.0), 29.75, 1e-9);
+  // A wrapping arc: 37.5 .. 40, 1 .. 5.5.
+  const RegionArc w = MakeRegionArc(e, PositionArc{37.5, 8.0});
+  EXPECT_NEAR(w.s_begin, 37.5, 1e-9);
   EXPECT_NEAR(w.s_end, 5.5, 1e-9);
-  EXPECT_NEAR(w.arc_length, e.arc_engine.back() - ArcAtPosition(e, 36.5) + ArcAtPosition(e, 5.5), 1e-12);
+  EXPECT_NEAR(w.arc_length, e.arc_engine.back() - ArcAtPosition(e, 37.5) + ArcAtPosition(e, 5.5), 1e-12);
+  // A single sample is a point.
+  EXPECT_EQ(MakeRegionArc(e, PositionArc{7.0, 0.0}).arc_length, 0.0);
+}
+
+// The analytic verdict of the engines' contacts (LocateContact, as trials
+// make them) on random positions of the certified arcs: force closure every
+// time, because the certificate covers the polygon the engines simulate.
+TEST(Validation, ContactsOnCertifiedArcsAreForceClosureByConstruction) {
+  std::mt19937_64 rng(2026);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  long long draws = 0;
+  for (const auto& s : MakeScenarioObjects()) {
+    const SimObject o = PrepareObject(s.object);
+    for (double mu : {0.3, 0.5}) {
+      PlannerOptions options;
+      options.max_grasps = 1;
+      const Plan plan = MakeRegionPlanner("optimal")->Run(o.object, mu, options);
+      const Grasp* g = BestPlaceableGrasp(plan.grasps);
+      if (!g) continue;
+      const auto arcs = GraspArcs(o, *g);
+      const ProtocolParams params;
+      for (int k = 0; k < 9000; ++k, ++draws) {
+        Triple t;
+        for (size_t f = 0; f < 3; ++f) {
+          const double pos = arcs[f].PositionAt(o, unit(rng));
+          t[f] = ToContact(LocateContact(o, pos, params.finger_radius, 0.0));
+        }
+        ASSERT_TRUE(IsForceClosure(t, mu)) << s.file << " mu " << mu << " draw " << k;
+      }
+    }
+  }
+  EXPECT_GE(draws, 100000);
 }
 
 // The default planner's plan at the run's mu.

@@ -1,5 +1,7 @@
 #include "trigrasp/planner/force_closure.hpp"
 
+#include "trigrasp/planner/rounding.hpp"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -23,18 +25,18 @@ Eigen::Vector2d Direction(double angle) { return {std::cos(angle), std::sin(angl
 }  // namespace
 
 // Interval arithmetic on RealInterval, at namespace scope so that the plane
-// visitor template finds it by argument-dependent lookup. Rounding is not
-// directed: the bounds are used with the 1e-11 margin of the fast test, far
-// above the rounding of O(1) values.
-inline RealInterval operator+(RealInterval a, RealInterval b) { return {a.lo + b.lo, a.hi + b.hi}; }
-inline RealInterval operator-(RealInterval a, RealInterval b) { return {a.lo - b.hi, a.hi - b.lo}; }
+// visitor template finds it by argument-dependent lookup. Outward rounded
+// (rounding.hpp): each bound contains the exact result of its operation on
+// the exact bounds, so an enclosure stays an enclosure.
+inline RealInterval operator+(RealInterval a, RealInterval b) { return {RoundDown(a.lo + b.lo), RoundUp(a.hi + b.hi)}; }
+inline RealInterval operator-(RealInterval a, RealInterval b) { return {RoundDown(a.lo - b.hi), RoundUp(a.hi - b.lo)}; }
 inline RealInterval operator-(RealInterval a) { return {-a.hi, -a.lo}; }
 inline RealInterval operator*(double s, RealInterval a) {
-  return s >= 0 ? RealInterval{s * a.lo, s * a.hi} : RealInterval{s * a.hi, s * a.lo};
+  return s >= 0 ? RealInterval{RoundDown(s * a.lo), RoundUp(s * a.hi)} : RealInterval{RoundDown(s * a.hi), RoundUp(s * a.lo)};
 }
 inline RealInterval operator*(RealInterval a, RealInterval b) {
   const double p0 = a.lo * b.lo, p1 = a.lo * b.hi, p2 = a.hi * b.lo, p3 = a.hi * b.hi;
-  return {std::min(std::min(p0, p1), std::min(p2, p3)), std::max(std::max(p0, p1), std::max(p2, p3))};
+  return {RoundDown(std::min(std::min(p0, p1), std::min(p2, p3))), RoundUp(std::max(std::max(p0, p1), std::max(p2, p3)))};
 }
 
 bool PositivelySpanR3(const std::array<Eigen::Vector3d, 6>& w) {
@@ -372,17 +374,23 @@ RunBox BoxOfRun(const FcEvaluator& fc, const CyclicInterval& run) {
 
 }  // namespace
 
-WrenchEnclosure EncloseSample(const FcEvaluator& fc, int i) {
-  const FcEvaluator::Sample& s = fc.sample(i);
+WrenchEnclosure EnclosePoint(const Eigen::Vector3d& wr, const Eigen::Vector3d& wl) {
   WrenchEnclosure e;
   for (size_t c = 0; c < 3; ++c) {
-    e.wr[c] = {s.wr[c], s.wr[c]};
-    e.wl[c] = {s.wl[c], s.wl[c]};
-    e.apex[c] = {s.apex[c], s.apex[c]};
-    const double d = s.wl[c] - s.wr[c];
-    e.diff[c] = {d, d};
+    const auto x = static_cast<Eigen::Index>(c);
+    e.wr[c] = {wr[x], wr[x]};
+    e.wl[c] = {wl[x], wl[x]};
   }
+  // Outward-rounded, so that the apex and difference intervals contain the
+  // exact cross product and difference of the two wrenches.
+  e.apex = Cross(e.wr, e.wl);
+  for (size_t c = 0; c < 3; ++c) e.diff[c] = e.wl[c] - e.wr[c];
   return e;
+}
+
+WrenchEnclosure EncloseSample(const FcEvaluator& fc, int i) {
+  const FcEvaluator::Sample& s = fc.sample(i);
+  return EnclosePoint({s.wr[0], s.wr[1], s.wr[2]}, {s.wl[0], s.wl[1], s.wl[2]});
 }
 
 WrenchEnclosure Hull(const WrenchEnclosure& a, const WrenchEnclosure& b) {
@@ -396,12 +404,12 @@ WrenchEnclosure Hull(const WrenchEnclosure& a, const WrenchEnclosure& b) {
 
 WrenchEnclosure ShiftEnclosure(const WrenchEnclosure& e, const Eigen::Vector3d& v) {
   WrenchEnclosure s = e;
+  const Iv3 vi = {Iv{v.x(), v.x()}, Iv{v.y(), v.y()}, Iv{v.z(), v.z()}};
   for (size_t c = 0; c < 3; ++c) {
-    s.wr[c] = {e.wr[c].lo - v[static_cast<Eigen::Index>(c)], e.wr[c].hi - v[static_cast<Eigen::Index>(c)]};
-    s.wl[c] = {e.wl[c].lo - v[static_cast<Eigen::Index>(c)], e.wl[c].hi - v[static_cast<Eigen::Index>(c)]};
+    s.wr[c] = e.wr[c] - vi[c];
+    s.wl[c] = e.wl[c] - vi[c];
   }
-  const Iv3& d = e.diff;
-  const Iv3 dxv = {v.z() * d[1] - v.y() * d[2], v.x() * d[2] - v.z() * d[0], v.y() * d[0] - v.x() * d[1]};
+  const Iv3 dxv = Cross(e.diff, vi);
   for (size_t c = 0; c < 3; ++c) s.apex[c] = e.apex[c] + dxv[c];
   return s;
 }

@@ -105,6 +105,48 @@ double LargestBallRadius(const std::array<Eigen::Vector3d, 6>& w) {
   return any_facet ? best : 0.0;
 }
 
+namespace {
+
+// Squared distance from the origin to triangle abc (closest-point regions,
+// C. Ericson, Real-Time Collision Detection, 5.1.5).
+double SquaredDistanceToTriangle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return a.squaredNorm();
+  const Eigen::Vector3d bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return b.squaredNorm();
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return (a + (d1 / (d1 - d3)) * ab).squaredNorm();
+  const Eigen::Vector3d cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return c.squaredNorm();
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return (a + (d2 / (d2 - d6)) * ac).squaredNorm();
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+    return (b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b)).squaredNorm();
+  }
+  const double denom = va + vb + vc;
+  if (!(std::abs(denom) > 0)) return std::min({a.squaredNorm(), b.squaredNorm(), c.squaredNorm()});
+  return (a + (vb / denom) * ab + (vc / denom) * ac).squaredNorm();
+}
+
+}  // namespace
+
+double SignedQuality(const std::array<Eigen::Vector3d, 6>& w) {
+  const double inside = LargestBallRadius(w);
+  if (inside > 0.0) return inside;
+  // Outside (or on the boundary): every point of the hull lies in some
+  // triangle of three of the wrenches, so the nearest is on one of the 20.
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t a = 0; a < 6; ++a)
+    for (size_t b = a + 1; b < 6; ++b)
+      for (size_t c = b + 1; c < 6; ++c) best = std::min(best, SquaredDistanceToTriangle(w[a], w[b], w[c]));
+  return -std::sqrt(best);
+}
+
 double FerrariCannyQuality(const Triple& contacts, double mu, const WrenchFrame& frame) {
   const double phi = FrictionHalfAngle(mu);
   CheckFrame(frame);

@@ -1,5 +1,6 @@
 #include "trigrasp/planner/region_planner.hpp"
 
+#include "trigrasp/planner/arc_certificate.hpp"
 #include "trigrasp/planner/margin.hpp"
 #include "trigrasp/planner/optimal_regions.hpp"
 
@@ -35,6 +36,19 @@ Plan StartPlan(std::string_view method, double mu, const PlannerOptions& options
   return plan;
 }
 
+// The arc certificate of every grasp (arc_certificate.hpp), timed.
+void CertifyGraspArcs(const Object& object, const GraspPredicate& predicate, Plan& plan) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const ArcCertifier certifier(object, predicate);
+  const int n = object.size();
+  for (Grasp& g : plan.grasps) {
+    const ArcCertificate c = certifier.Trim({SampleArc(g.I, n), SampleArc(g.J, n), SampleArc(g.K, n)});
+    g.arcs = c.arcs;
+    g.arcs_certified = c.certified;
+  }
+  plan.timings.arcs = Seconds(t0);
+}
+
 // The paper's method: T_pn, then Algorithm 2 on the cells of maximum C,
 // each result certified; with a margin, the grasps that also pass it.
 class PaperPlanner final : public RegionPlanner {
@@ -52,13 +66,14 @@ class PaperPlanner final : public RegionPlanner {
       // Every certified grasp, so that a margin can still leave max_grasps.
       ro.max_grasps = options.min_quality > 0.0 ? options.max_cells : options.max_grasps;
       std::vector<Grasp> grasps = FindIndependentRegions(object, mu, *plan.partition, ro);
+      const GraspPredicate predicate(object, mu, options.min_quality);
       if (options.min_quality > 0.0) {
-        const GraspPredicate margin(object, mu, options.min_quality);
-        std::erase_if(grasps, [&](const Grasp& g) { return !margin.Certify(g.I, g.J, g.K).all_force_closure; });
+        std::erase_if(grasps, [&](const Grasp& g) { return !predicate.Certify(g.I, g.J, g.K).all_force_closure; });
       }
       if (static_cast<int>(grasps.size()) > options.max_grasps) grasps.resize(static_cast<size_t>(options.max_grasps));
       plan.grasps = std::move(grasps);
       plan.timings.regions = Seconds(t1);
+      CertifyGraspArcs(object, predicate, plan);
     }
     plan.timings.total = Seconds(t0);
     return plan;
@@ -87,6 +102,7 @@ class OptimalPlanner final : public RegionPlanner {
       plan.upper_bound = found.upper_bound;
       plan.nodes = found.nodes;
       plan.timings.regions = Seconds(t1);
+      CertifyGraspArcs(object, predicate, plan);
     }
     plan.timings.total = Seconds(t0);
     return plan;
@@ -102,6 +118,13 @@ std::unique_ptr<RegionPlanner> MakeRegionPlanner(std::string_view method) {
 }
 
 std::vector<std::string> RegionPlannerNames() { return {"optimal", "paper"}; }
+
+const Grasp* BestPlaceableGrasp(const std::vector<Grasp>& grasps) {
+  for (const Grasp& g : grasps) {
+    if (g.verified && g.arcs_certified) return &g;
+  }
+  return nullptr;
+}
 
 bool GraspsOverlap(const Grasp& a, const Grasp& b, int n) {
   return RegionsOverlap({a.I, a.J, a.K}, {b.I, b.J, b.K}, n);

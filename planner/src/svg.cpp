@@ -285,7 +285,7 @@ std::string RenderRegionsSvg(const Object& object, double mu, const Grasp& grasp
       hi = hi.cwiseMax(p + cone_length * dir(a));
     }
   }
-  const double plot = 480.0, pad = 80.0, top = 64.0;
+  const double plot = 480.0, pad = 80.0, top = 78.0;
   const double scale = plot / std::max({hi.x() - lo.x(), hi.y() - lo.y(), 1e-300});
   const double width = plot + 2 * pad, height = top + plot + 2 * pad;
   // Centre the drawing; y upwards as in the paper.
@@ -302,6 +302,17 @@ std::string RenderRegionsSvg(const Object& object, double mu, const Grasp& grasp
          << "  K = " << FormatInterval(grasp.K, n) << "  shortest " << grasp.min_region << "  "
          << (grasp.verified ? "verified (" + std::to_string(grasp.checked_triples) + " triples)" : "not verified");
   Text(out, width / 2, 42, legend.str(), "text-anchor=\"middle\"");
+  std::ostringstream arcs;
+  if (grasp.arcs_certified) {
+    arcs << "certified arcs (solid, positions):";
+    for (int r = 0; r < 3; ++r) {
+      const PositionArc& a = grasp.arcs[static_cast<size_t>(r)];
+      arcs << "  " << kNames[r] << " = [" << F(a.begin) << ", " << F(a.end(n)) << "]";
+    }
+  } else {
+    arcs << "no certified arcs";
+  }
+  Text(out, width / 2, 58, arcs.str(), "text-anchor=\"middle\" font-size=\"11\"");
 
   out << "<polygon fill=\"#f4f4f4\" stroke=\"#000000\" stroke-width=\"1\" points=\"";
   for (int i = 0; i < n; ++i) {
@@ -325,6 +336,27 @@ std::string RenderRegionsSvg(const Object& object, double mu, const Grasp& grasp
     for (int o = 0; o < run.count; ++o) {
       const auto& p = object.points[static_cast<size_t>(run.at(o, n))];
       out << "<circle cx=\"" << F(sx(p)) << "\" cy=\"" << F(sy(p)) << "\" r=\"3.5\" stroke=\"none\"/>\n";
+    }
+    // The certified arc (Grasp::arcs): where the finger may land, drawn
+    // over the sample run as a solid line along the polygon.
+    if (grasp.arcs_certified) {
+      const PositionArc& arc = grasp.arcs[static_cast<size_t>(r)];
+      auto at = [&](double pos) {
+        pos = WrapPosition(pos, n);
+        const int u = std::min(static_cast<int>(pos) - 1, n - 1);
+        const double t = pos - (u + 1);
+        return Eigen::Vector2d((1 - t) * object.points[static_cast<size_t>(u)] +
+                               t * object.points[static_cast<size_t>((u + 1) % n)]);
+      };
+      out << "<polyline id=\"arc-" << kNames[r] << "\" fill=\"none\" stroke-width=\"2.5\" points=\"";
+      const Eigen::Vector2d first = at(arc.begin);
+      out << F(sx(first)) << "," << F(sy(first));
+      for (double v = std::floor(arc.begin) + 1; v < arc.begin + arc.length; v += 1.0) {
+        const Eigen::Vector2d p = at(v);
+        out << " " << F(sx(p)) << "," << F(sy(p));
+      }
+      const Eigen::Vector2d last = at(arc.begin + arc.length);
+      out << " " << F(sx(last)) << "," << F(sy(last)) << "\"/>\n";
     }
     out << "</g>\n";
   }

@@ -8,10 +8,6 @@
 namespace trigrasp::sim {
 namespace {
 
-double EdgeLength(const SimObject& o, int u) {
-  return o.arc_engine[static_cast<size_t>(u) + 1] - o.arc_engine[static_cast<size_t>(u)];
-}
-
 bool Apart(const SimObject& object, const std::array<double, 3>& s, const ProtocolParams& params, double skin) {
   std::array<Eigen::Vector2d, 3> c;
   for (int i = 0; i < 3; ++i) {
@@ -23,22 +19,31 @@ bool Apart(const SimObject& object, const std::array<double, 3>& s, const Protoc
 
 }  // namespace
 
-RegionArc MakeRegionArc(const SimObject& object, const CyclicInterval& samples) {
+double RegionArc::PositionAt(const SimObject& object, double f) const {
+  return PositionAtArc(object, arc_begin + f * arc_length);
+}
+
+RegionArc MakeRegionArc(const SimObject& object, const PositionArc& arc) {
   const int n = object.object.size();
-  RegionArc r;
-  r.samples = samples;
-  const int first = samples.first;
-  const int last = samples.last(n);
   const double perimeter = object.arc_engine.back();
-  r.arc_begin = object.arc_engine[static_cast<size_t>(first)] - 0.5 * EdgeLength(object, Wrap(first - 1, n));
-  if (r.arc_begin < 0) r.arc_begin += perimeter;
-  double end = object.arc_engine[static_cast<size_t>(last)] + 0.5 * EdgeLength(object, last);
-  r.arc_length = std::fmod(end - r.arc_begin + 2.0 * perimeter, perimeter);
-  if (samples.count >= n) r.arc_length = perimeter;
+  RegionArc r;
+  r.positions = arc;
+  r.arc_begin = ArcAtPosition(object, WrapPosition(arc.begin, n));
+  if (arc.length >= n) {
+    r.arc_length = perimeter;
+  } else if (arc.length > 0) {
+    r.arc_length = std::fmod(ArcAtPosition(object, arc.end(n)) - r.arc_begin + perimeter, perimeter);
+  }
   r.s_begin = PositionAtArc(object, r.arc_begin);
   r.s_end = PositionAtArc(object, r.arc_begin + r.arc_length);
-  r.s_centre = PositionAtArc(object, r.arc_begin + 0.5 * r.arc_length);
+  r.s_centre = r.PositionAt(object, 0.5);
   return r;
+}
+
+std::array<RegionArc, 3> GraspArcs(const SimObject& object, const Grasp& grasp) {
+  if (!grasp.arcs_certified) throw InputError("the grasp has no certified arcs to place fingers on");
+  return {MakeRegionArc(object, grasp.arcs[0]), MakeRegionArc(object, grasp.arcs[1]),
+          MakeRegionArc(object, grasp.arcs[2])};
 }
 
 ArmSummary Summarise(const std::vector<ValidationTrial>& trials) {
@@ -81,17 +86,11 @@ ValidationResult RunValidation(const Engine& engine, const SimObject& object, co
   }
   ResolveThreads(config.threads);
   ValidationResult result;
-  const Grasp* best = nullptr;
-  for (const auto& g : plan.grasps) {
-    if (g.verified) {
-      best = &g;
-      break;
-    }
-  }
+  const Grasp* best = BestPlaceableGrasp(plan.grasps);
   if (!best) return result;
   result.found = true;
   result.grasp = *best;
-  result.arcs = {MakeRegionArc(object, best->I), MakeRegionArc(object, best->J), MakeRegionArc(object, best->K)};
+  result.arcs = GraspArcs(object, *best);
   result.baseline_spread = (result.arcs[0].arc_length + result.arcs[1].arc_length + result.arcs[2].arc_length) / 6.0;
   const double skin = engine.Info().polygon_skin;
 
@@ -109,10 +108,10 @@ ValidationResult RunValidation(const Engine& engine, const SimObject& object, co
         for (int attempt = 0;; ++attempt) {
           for (int k = 0; k < 3; ++k) {
             const RegionArc& arc = result.arcs[static_cast<size_t>(k)];
-            const double a = t.baseline
-                                 ? arc.arc_begin + 0.5 * arc.arc_length + (2.0 * unit(rng) - 1.0) * result.baseline_spread
-                                 : arc.arc_begin + unit(rng) * arc.arc_length;
-            t.s[static_cast<size_t>(k)] = PositionAtArc(object, a);
+            t.s[static_cast<size_t>(k)] =
+                t.baseline ? PositionAtArc(object, arc.arc_begin + 0.5 * arc.arc_length +
+                                                       (2.0 * unit(rng) - 1.0) * result.baseline_spread)
+                           : arc.PositionAt(object, unit(rng));
           }
           if (Apart(object, t.s, config.params, skin)) break;
           if (attempt == 1000) throw InputError("validate: fingers overlap in every draw (regions too close)");

@@ -5,6 +5,7 @@
 #include "trigrasp/planner/region_planner.hpp"
 #include "trigrasp/planner/partition.hpp"
 #include "trigrasp/sim/statistics.hpp"
+#include "trigrasp/sim/validation.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -19,21 +20,6 @@ std::string G6(double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.6g", v);
   return buf;
-}
-
-// Arc (engine units) covered by a run of samples: from sample first to
-// sample last going forward, as {start, length}.
-// The regions_widened fault (fault.hpp) adds one sample at each end.
-std::pair<double, double> RegionArc(const sim::SimObject& object, const CyclicInterval& run, bool widen) {
-  const int n = object.object.size();
-  const double perimeter = object.arc_engine.back();
-  const int pad = widen ? 1 : 0;
-  const double a0 = sim::ArcAtPosition(object, (run.first - pad + n) % n + 1.0);
-  const double a1 = sim::ArcAtPosition(object, (run.last(n) + pad) % n + 1.0);
-  double len = a1 - a0;
-  if (len < 0) len += perimeter;
-  if (run.count + 2 * pad <= 1) len = 0.0;
-  return {a0, len};
 }
 
 }  // namespace
@@ -135,13 +121,18 @@ std::optional<std::array<double, 3>> PlaceContacts(const ExperimentSpec& spec, c
   switch (method) {
     case Method::kRegions:
     case Method::kCentres: {
-      if (plan.grasps.empty()) return std::nullopt;
-      const Grasp& g = plan.grasps.front();
-      const std::array<CyclicInterval, 3> runs{g.I, g.J, g.K};
-      const bool widen = ActiveFault() == Fault::kRegionsWidened;
+      const Grasp* best = BestPlaceableGrasp(plan.grasps);
+      if (!best) return std::nullopt;
+      const Grasp& g = *best;
+      const int n = object.object.size();
       for (size_t f = 0; f < 3; ++f) {
-        const auto [a0, len] = RegionArc(object, runs[f], widen);
-        arc[f] = a0 + (method == Method::kRegions ? UnitDraw(rng()) : 0.5) * len;
+        PositionArc positions = g.arcs[f];
+        if (ActiveFault() == Fault::kRegionsWidened) {  // one sample beyond each end (fault.hpp)
+          positions.begin = WrapPosition(positions.begin - 1.0, n);
+          positions.length = std::min<double>(positions.length + 2.0, n);
+        }
+        const sim::RegionArc region = sim::MakeRegionArc(object, positions);
+        arc[f] = region.arc_begin + (method == Method::kRegions ? UnitDraw(rng()) : 0.5) * region.arc_length;
       }
       break;
     }

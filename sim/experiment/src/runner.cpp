@@ -179,6 +179,15 @@ json PlanningJson(const ExperimentSpec& spec, const std::vector<std::vector<Obje
         jg["shortest"] = g.min_region;
         jg["verified"] = g.verified;
         jg["checked_triples"] = g.checked_triples;
+        if (g.arcs_certified) {  // 1-based positions, as simulate --contacts reads them
+          json arcs = json::array();
+          for (const PositionArc& a : g.arcs) {
+            arcs.push_back({std::stod(Fmt("%.9g", a.begin)), std::stod(Fmt("%.9g", a.end(n)))});
+          }
+          jg["arcs"] = arcs;
+        } else {
+          jg["arcs"] = nullptr;
+        }
         gs.push_back(jg);
       }
       jp["grasps"] = gs;

@@ -123,7 +123,10 @@ struct WrenchEnclosure {
   std::array<RealInterval, 3> diff{};  ///< w_l - w_r.
 };
 
-/// The enclosure of one sample (degenerate intervals).
+/// The enclosure of one contact's primitive wrenches: degenerate intervals
+/// for w_r and w_l, outward-rounded ones for their apex and difference.
+WrenchEnclosure EnclosePoint(const Eigen::Vector3d& wr, const Eigen::Vector3d& wl);
+/// The enclosure of one sample of an evaluator (EnclosePoint of its wrenches).
 WrenchEnclosure EncloseSample(const FcEvaluator& fc, int i);
 /// The smallest enclosure of the union of two.
 WrenchEnclosure Hull(const WrenchEnclosure& a, const WrenchEnclosure& b);

@@ -51,6 +51,13 @@ double FerrariCannyQuality(const Triple& contacts, double mu, const WrenchFrame&
 /// a grasp in some frame).
 double LargestBallRadius(const std::array<Eigen::Vector3d, 6>& wrenches);
 
+/// The signed quality: LargestBallRadius when the origin is strictly
+/// inside the hull of the wrenches, else minus the distance from the origin
+/// to the hull (0 on its boundary). It is min over unit u of the hull's
+/// support value h(u), hence 1-Lipschitz: moving every wrench by at most e
+/// changes it by at most e. Force closure exactly when positive.
+double SignedQuality(const std::array<Eigen::Vector3d, 6>& wrenches);
+
 /// A grasp at three samples of an object (0-based, distinct) and its quality.
 struct SampleGrasp {
   std::array<int, 3> samples{};  ///< 0-based sample indices, increasing.

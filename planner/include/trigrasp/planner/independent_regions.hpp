@@ -7,6 +7,7 @@
 #include "trigrasp/planner/object.hpp"
 #include "trigrasp/planner/partition.hpp"
 
+#include <array>
 #include <vector>
 
 namespace trigrasp {
@@ -26,6 +27,13 @@ struct Grasp {
   long long exact_tests = 0;      ///< Of those, given one by one to the exact test
                                   ///< (all of them for CertifyGrasp; CertifyGraspByBoxes
                                   ///< proves the rest in boxes).
+  /// Where the fingers may land: arcs of the sample polygon on which every
+  /// contact (edge points with the edge normal, vertices with every normal of
+  /// their cone) passes the plan's predicate, sub-arcs of the sample arcs
+  /// SampleArc(I), SampleArc(J), SampleArc(K) (arc_certificate.hpp). Set by
+  /// the planners of region_planner.hpp; meaningful only when arcs_certified.
+  std::array<PositionArc, 3> arcs{};
+  bool arcs_certified = false;    ///< The arc certificate holds (else no arc does).
 };
 
 /// Options of FindIndependentRegions.

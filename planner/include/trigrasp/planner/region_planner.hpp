@@ -8,7 +8,9 @@
 ///
 /// Both return grasps whose every sample triple is certified: force closure
 /// by the exact test and, when PlannerOptions::min_quality > 0, with the
-/// margin of MarginEvaluator.
+/// margin of GraspPredicate (margin.hpp); and both then certify, for every
+/// grasp, the arcs of the sample polygon the fingers may land on
+/// (Grasp::arcs, arc_certificate.hpp).
 
 #include "trigrasp/planner/independent_regions.hpp"
 #include "trigrasp/planner/object.hpp"
@@ -46,7 +48,7 @@ struct PlannerOptions {
 struct PlanTimings {
   double partition = 0.0;  ///< T_pn (ComputePartition), when computed.
   double regions = 0.0;    ///< Finding the regions.
-  double certify = 0.0;    ///< Certifying them (included in regions for optimal).
+  double arcs = 0.0;       ///< The arc certificate of every grasp (arc_certificate.hpp).
   double total = 0.0;      ///< The whole Run.
 };
 
@@ -83,6 +85,10 @@ std::unique_ptr<RegionPlanner> MakeRegionPlanner(std::string_view method);
 
 /// The known method names, the default ("optimal") first.
 std::vector<std::string> RegionPlannerNames();
+
+/// The best grasp the fingers can be placed on: the first that is verified
+/// and has certified arcs; nullptr when there is none.
+const Grasp* BestPlaceableGrasp(const std::vector<Grasp>& grasps);
 
 /// Whether two grasps share a triple up to a permutation of the fingers:
 /// some assignment of a's regions to b's regions intersects pairwise. The

@@ -20,22 +20,28 @@
 
 namespace trigrasp::sim {
 
-/// The boundary arc a region of samples stands for: each sample owns the
-/// half edges on either side of it, so samples first..last span the
-/// positions from first + 0.5 to last + 1.5 (1-based, wrapping past N + 1),
-/// from the midpoint of the edge entering the first sample to the midpoint
-/// of the edge leaving the last.
+/// Where a finger of a grasp lands: the grasp's certified arc
+/// (Grasp::arcs, arc_certificate.hpp) measured in engine arc length. The one
+/// definition of a region's arc, used by validate, demo and experiment: every
+/// contact on it passes the plan's predicate.
 struct RegionArc {
-  CyclicInterval samples;   ///< The region, 0-based samples.
+  PositionArc positions;    ///< The certified arc (1-based positions).
   double arc_begin = 0.0;   ///< Arc length of its start from sample 1 (engine units).
   double arc_length = 0.0;  ///< Its length (engine units).
   double s_begin = 1.0;     ///< Start position (1-based).
   double s_end = 1.0;       ///< End position (1-based; smaller than s_begin when it wraps).
-  double s_centre = 1.0;    ///< Position of the arc's midpoint.
+  double s_centre = 1.0;    ///< Position of the arc's midpoint by arc length.
+
+  /// The position a fraction f in [0, 1] of the way along, by arc length.
+  double PositionAt(const SimObject& object, double f) const;
 };
 
-/// The arc of a region of samples.
-RegionArc MakeRegionArc(const SimObject& object, const CyclicInterval& samples);
+/// The engine arc of positions @p arc.
+RegionArc MakeRegionArc(const SimObject& object, const PositionArc& arc);
+
+/// The arcs of a grasp's three fingers. Throws InputError when the grasp's
+/// arcs are not certified (Grasp::arcs_certified).
+std::array<RegionArc, 3> GraspArcs(const SimObject& object, const Grasp& grasp);
 
 /// Upper bound on ValidationConfig::trials (per arm), as for an experiment's trials.
 inline constexpr long long kMaxTrials = 10000000;
@@ -78,10 +84,10 @@ struct ArmSummary {
 ArmSummary Summarise(const std::vector<ValidationTrial>& trials);
 
 /// Result of a validation run. found is false when the plan has no
-/// verified grasp (then nothing was simulated).
+/// verified grasp with certified arcs (then nothing was simulated).
 struct ValidationResult {
   bool found = false;                   ///< A verified grasp exists.
-  Grasp grasp;                          ///< The plan's best verified grasp.
+  Grasp grasp;                          ///< The plan's best grasp with certified arcs.
   std::array<RegionArc, 3> arcs{};      ///< Arcs of I, J, K.
   double baseline_spread = 0.0;         ///< Half-width h of the baseline perturbation (engine units).
   std::vector<ValidationTrial> regions; ///< Finished region trials, by index.
@@ -91,10 +97,10 @@ struct ValidationResult {
   bool interrupted = false;             ///< Stopped before every trial ran.
 };
 
-/// Runs both arms on the plan's best verified grasp (plan it with
-/// MakeRegionPlanner(...)->Run on object.object and config.mu).
-/// Region trials draw each contact uniformly by arc length in its region's
-/// arc; baseline trials put each contact at its arc's centre moved along the
+/// Runs both arms on the plan's best grasp whose arcs are certified (plan
+/// it with MakeRegionPlanner(...)->Run on object.object and config.mu).
+/// Region trials draw each contact uniformly by arc length in its certified
+/// arc (RegionArc); baseline trials put each contact at its arc's centre moved along the
 /// boundary by a uniform offset in [-h, h], h the mean half-length of the
 /// three arcs. Draws whose fingers would overlap are redrawn from the same
 /// trial generator. Throws InputError for bad mu, a plan made at another mu

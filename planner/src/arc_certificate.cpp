@@ -1,0 +1,434 @@
+#include "trigrasp/planner/arc_certificate.hpp"
+
+#include "trigrasp/planner/rounding.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <limits>
+
+namespace trigrasp {
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+// Widens every interval of an enclosure by @p tol on both sides.
+void Widen(WrenchEnclosure& e, double tol) {
+  for (auto* part : {&e.wr, &e.wl, &e.apex, &e.diff}) {
+    for (RealInterval& x : *part) x = {RoundDown(x.lo - tol), RoundUp(x.hi + tol)};
+  }
+}
+
+// Range of A cos x + B sin x over [lo, hi] (hi - lo < 2 pi), before widening.
+RealInterval SinusoidRange(double A, double B, double lo, double hi) {
+  const double r = std::hypot(A, B);
+  const double v0 = A * std::cos(lo) + B * std::sin(lo);
+  const double v1 = A * std::cos(hi) + B * std::sin(hi);
+  RealInterval out{std::min(v0, v1), std::max(v0, v1)};
+  if (r == 0.0) return out;
+  const double alpha = std::atan2(B, A);  // the maximum is at x = alpha (mod 2 pi)
+  auto hits = [&](double x) {  // whether x + 2 pi k lies in [lo, hi] for some k
+    const double k = std::ceil((lo - x) / kTwoPi);
+    return x + k * kTwoPi <= hi;
+  };
+  if (hits(alpha)) out.hi = r;
+  if (hits(alpha + std::numbers::pi)) out.lo = -r;
+  return out;
+}
+
+void Join(WrenchEnclosure& into, const WrenchEnclosure& e, bool& empty) {
+  into = empty ? e : Hull(into, e);
+  empty = false;
+}
+
+}  // namespace
+
+ArcCertifier::ArcCertifier(const Object& object, const GraspPredicate& predicate)
+    : object_(&object), predicate_(&predicate), phi_(FrictionHalfAngle(predicate.mu())),
+      frame_(ObjectWrenchFrame(object)) {
+  if (predicate.size() != object.size()) {
+    throw InputError("arc certificate: the predicate has " + std::to_string(predicate.size()) +
+                     " samples, the object " + std::to_string(object.size()));
+  }
+  const int n = object.size();
+  edge_theta_.resize(static_cast<size_t>(n));
+  for (int u = 0; u < n; ++u) {
+    const Eigen::Vector2d d = object.points[static_cast<size_t>((u + 1) % n)] - object.points[static_cast<size_t>(u)];
+    // Inward: to the left of the direction of travel when counter-clockwise.
+    const Eigen::Vector2d in = object.counter_clockwise ? Eigen::Vector2d(-d.y(), d.x()) : Eigen::Vector2d(d.y(), -d.x());
+    edge_theta_[static_cast<size_t>(u)] = std::atan2(in.y(), in.x());
+  }
+}
+
+RealInterval ArcCertifier::VertexCone(int v) const {
+  const int n = object_->size();
+  const double a = edge_theta_[static_cast<size_t>((v + n - 1) % n)];
+  const double b = edge_theta_[static_cast<size_t>(v)];
+  double d = std::remainder(b - a, kTwoPi);  // in [-pi, pi]
+  return d >= 0 ? RealInterval{a, a + d} : RealInterval{a + d, a};
+}
+
+WrenchEnclosure ArcCertifier::EnclosePointContact(const Eigen::Vector2d& p, double theta) const {
+  const auto w = PrimitiveWrenches(Contact{p, theta}, phi_, frame_);
+  WrenchEnclosure e = EnclosePoint(w[0], w[1]);
+  // The wrenches took a libm sine and cosine (within an ulp) and a few
+  // operations on the lever arm: 64 ulps of the largest term bounds it.
+  const double lever = (p - frame_.origin).norm() / frame_.length;
+  Widen(e, 0x1p-46 * (1.0 + lever));
+  return e;
+}
+
+WrenchEnclosure ArcCertifier::EncloseSegment(int u, double t0, double t1) const {
+  const int n = object_->size();
+  const Eigen::Vector2d a = object_->points[static_cast<size_t>(u)];
+  const Eigen::Vector2d b = object_->points[static_cast<size_t>((u + 1) % n)];
+  const double theta = edge_theta_[static_cast<size_t>(u)];
+  // With the normal fixed, every wrench coordinate, the apex w_r x w_l =
+  // sin 2 phi ((p - o)_y / L, -(p - o)_x / L, 1) and the difference are affine
+  // in the position along the edge: the hull of the two ends encloses them.
+  WrenchEnclosure e = EnclosePointContact(a + t0 * (b - a), theta);
+  if (t1 > t0) e = Hull(e, EnclosePointContact(a + t1 * (b - a), theta));
+  return e;
+}
+
+WrenchEnclosure ArcCertifier::EncloseCone(int v, const RealInterval& cone) const {
+  const Eigen::Vector2d q = (object_->points[static_cast<size_t>(v)] - frame_.origin) / frame_.length;
+  const double s = std::sin(phi_);
+  WrenchEnclosure e;
+  // w(psi) = (cos psi, sin psi, q_x sin psi - q_y cos psi), psi = theta -+ phi.
+  for (int side = 0; side < 2; ++side) {
+    const double shift = side == 0 ? -phi_ : phi_;
+    auto& w = side == 0 ? e.wr : e.wl;
+    w[0] = SinusoidRange(1.0, 0.0, cone.lo + shift, cone.hi + shift);
+    w[1] = SinusoidRange(0.0, 1.0, cone.lo + shift, cone.hi + shift);
+    w[2] = SinusoidRange(-q.y(), q.x(), cone.lo + shift, cone.hi + shift);
+  }
+  // w_l - w_r = 2 sin phi (-sin theta, cos theta, q_x cos theta + q_y sin theta).
+  e.diff[0] = SinusoidRange(0.0, -2.0 * s, cone.lo, cone.hi);
+  e.diff[1] = SinusoidRange(2.0 * s, 0.0, cone.lo, cone.hi);
+  e.diff[2] = SinusoidRange(2.0 * s * q.x(), 2.0 * s * q.y(), cone.lo, cone.hi);
+  // The apex does not depend on the normal: sin 2 phi (q_y, -q_x, 1).
+  const double s2 = std::sin(2.0 * phi_);
+  e.apex[0] = {s2 * q.y(), s2 * q.y()};
+  e.apex[1] = {-s2 * q.x(), -s2 * q.x()};
+  e.apex[2] = {s2, s2};
+  Widen(e, 0x1p-44 * (1.0 + q.norm()));
+  return e;
+}
+
+// Enclosures of the whole pieces of one arc, computed once: the cone of
+// every vertex and the whole of every edge, by unwrapped index from first.
+struct ArcCertifier::PieceCache {
+  long long first = 0;
+  std::vector<WrenchEnclosure> cones;
+  std::vector<WrenchEnclosure> edges;
+};
+
+WrenchEnclosure ArcCertifier::EncloseCached(const PositionArc& arc, const PieceCache* cache, bool cones) const {
+  const int n = object_->size();
+  // 0-based and unwrapped from here on; with a cache, relative to its first piece.
+  double x0 = arc.begin - 1.0;
+  if (cache) {
+    double d = std::fmod(x0 - static_cast<double>(cache->first), static_cast<double>(n));
+    if (d < 0) d += n;
+    x0 = static_cast<double>(cache->first) + d;
+  }
+  const double x1 = x0 + arc.length;
+  auto cached = [&](bool cone, long long k) -> const WrenchEnclosure* {
+    if (!cache) return nullptr;
+    const std::vector<WrenchEnclosure>& v = cone ? cache->cones : cache->edges;
+    const long long i = k - cache->first;
+    return i >= 0 && i < static_cast<long long>(v.size()) ? &v[static_cast<size_t>(i)] : nullptr;
+  };
+  WrenchEnclosure e;
+  bool empty = true;
+  const long long first_edge = static_cast<long long>(std::floor(x0));
+  for (long long u = first_edge; u == first_edge || static_cast<double>(u) < x1; ++u) {
+    const double t0 = std::max(x0 - static_cast<double>(u), 0.0);
+    const double t1 = std::min(x1 - static_cast<double>(u), 1.0);
+    const WrenchEnclosure* whole = t0 == 0.0 && t1 == 1.0 ? cached(false, u) : nullptr;
+    Join(e, whole ? *whole : EncloseSegment(static_cast<int>(u % n), t0, std::max(t0, t1)), empty);
+  }
+  for (long long v = static_cast<long long>(std::ceil(x0)); cones && static_cast<double>(v) <= x1; ++v) {
+    const WrenchEnclosure* c = cached(true, v);
+    const int vertex = static_cast<int>(v % n);
+    Join(e, c ? *c : EncloseCone(vertex, VertexCone(vertex)), empty);
+  }
+  return e;
+}
+
+WrenchEnclosure ArcCertifier::Enclose(const PositionArc& arc) const { return EncloseCached(arc, nullptr, true); }
+
+Contact ArcCertifier::ContactAt(double s) const {
+  const int n = object_->size();
+  s = WrapPosition(s, n);
+  const int u = std::min(static_cast<int>(std::floor(s)) - 1, n - 1);
+  const double t = s - (u + 1);
+  if (t == 0.0) {
+    const RealInterval cone = VertexCone(u);
+    return Contact{object_->points[static_cast<size_t>(u)], 0.5 * (cone.lo + cone.hi)};
+  }
+  const Eigen::Vector2d a = object_->points[static_cast<size_t>(u)];
+  const Eigen::Vector2d b = object_->points[static_cast<size_t>((u + 1) % n)];
+  return Contact{a + t * (b - a), edge_theta_[static_cast<size_t>(u)]};
+}
+
+// One finger's part of a box: the contacts of an arc (with or without its
+// vertices' cones), or one vertex with the normals of part of its cone.
+struct ArcCertifier::Piece {
+  PositionArc arc;
+  bool cones = true;   // the arc's vertices with their cones (else edge normals only)
+  int vertex = -1;     // >= 0: only this vertex, normals in cone
+  RealInterval cone;
+  PositionArc extent(int) const { return vertex >= 0 ? PositionArc{vertex + 1.0, 0.0} : arc; }
+};
+
+WrenchEnclosure ArcCertifier::EnclosePiece(const Piece& piece, const PieceCache* cache) const {
+  return piece.vertex >= 0 ? EncloseCone(piece.vertex, piece.cone) : EncloseCached(piece.arc, cache, piece.cones);
+}
+
+// The centre contact of a piece and a bound on the distance in wrench
+// space from its primitive wrenches to those of any contact of the piece:
+// the wrench path length from the centre to the farther end (|dp| / L along
+// an edge: the force is fixed and the torque moves by (dp x f) / L; at a
+// vertex, sqrt(1 + |q|^2) per radian of normal, the largest speed of
+// (cos psi, sin psi, q x (cos psi, sin psi))).
+Contact ArcCertifier::Centre(const Piece& piece, double& radius) const {
+  const int n = object_->size();
+  auto cone_speed = [&](int v) {
+    const Eigen::Vector2d q = (object_->points[static_cast<size_t>(v)] - frame_.origin) / frame_.length;
+    return std::sqrt(1.0 + q.squaredNorm());
+  };
+  if (piece.vertex >= 0) {
+    radius = 0.5 * (piece.cone.hi - piece.cone.lo) * cone_speed(piece.vertex);
+    return Contact{object_->points[static_cast<size_t>(piece.vertex)], 0.5 * (piece.cone.lo + piece.cone.hi)};
+  }
+  const double x0 = piece.arc.begin - 1.0;
+  const double xc = x0 + 0.5 * piece.arc.length;
+  const double x1 = x0 + piece.arc.length;
+  // Path length from a to b (unwrapped, a <= b): edge parts and the cones passed.
+  auto path = [&](double a, double b) {
+    double len = 0.0;
+    for (long long u = static_cast<long long>(std::floor(a)); static_cast<double>(u) < b; ++u) {
+      const double t0 = std::max(a - static_cast<double>(u), 0.0);
+      const double t1 = std::min(b - static_cast<double>(u), 1.0);
+      if (t1 <= t0) continue;
+      const int e = static_cast<int>(u % n);
+      const Eigen::Vector2d d = object_->points[static_cast<size_t>((e + 1) % n)] - object_->points[static_cast<size_t>(e)];
+      len += (t1 - t0) * d.norm() / frame_.length;
+    }
+    for (long long v = static_cast<long long>(std::ceil(a)); static_cast<double>(v) <= b; ++v) {
+      const int w = static_cast<int>(v % n);
+      const RealInterval cone = VertexCone(w);
+      len += (cone.hi - cone.lo) * cone_speed(w);
+    }
+    return len;
+  };
+  radius = std::max(path(x0, xc), path(xc, x1));
+  return ContactAt(xc + 1.0);
+}
+
+BoxVerdict ArcCertifier::Decide(const std::array<Piece, 3>& box, const std::array<const PieceCache*, 3>& caches) const {
+  std::array<Eigen::Vector3d, 6> w;
+  double radius = 0.0;
+  for (size_t f = 0; f < 3; ++f) {
+    double r = 0.0;
+    const auto pw = PrimitiveWrenches(Centre(box[f], r), phi_, frame_);
+    w[2 * f] = pw[0];
+    w[2 * f + 1] = pw[1];
+    radius = std::max(radius, r);
+  }
+  // The signed quality is 1-Lipschitz in the wrenches (grasp_quality.hpp):
+  // every triple of the box is within radius of the centre's value.
+  constexpr double kRounding = 1e-9;
+  const double g = SignedQuality(w);
+  if (g - radius > min_quality_ + kRounding) return BoxVerdict::kAllPass;
+  if (g + radius < min_quality_ - kRounding) return BoxVerdict::kNonePass;
+  // The interval bounds can still refute a box in which no triple is force closure.
+  if (BoundTriple(EnclosePiece(box[0], caches[0]), EnclosePiece(box[1], caches[1]), EnclosePiece(box[2], caches[2])) ==
+      BoxVerdict::kNonePass) {
+    return BoxVerdict::kNonePass;
+  }
+  return BoxVerdict::kUnsure;
+}
+
+void ArcCertifier::Collect(const std::array<Piece, 3>& box, const std::array<const PieceCache*, 3>& caches,
+                           const ArcOptions& options, int max_leaves, long long& boxes,
+                           std::vector<ArcBox>& out) const {
+  if (static_cast<int>(out.size()) >= max_leaves || boxes >= options.max_boxes) return;
+  const int n = object_->size();
+  ++boxes;
+  const BoxVerdict v = Decide(box, caches);
+  if (v == BoxVerdict::kAllPass) return;
+  auto fail = [&] { out.push_back({box[0].extent(n), box[1].extent(n), box[2].extent(n)}); };
+  if (v == BoxVerdict::kNonePass) return fail();
+  auto recurse = [&](size_t f, const Piece& p) {
+    std::array<Piece, 3> b = box;
+    b[f] = p;
+    Collect(b, caches, options, max_leaves, boxes, out);
+  };
+  // 1. The longest arc, halved (at the nearest sample inside when it spans
+  // more than an edge, so that a vertex is not cut from its cone).
+  size_t f = 3;
+  for (size_t k = 0; k < 3; ++k) {
+    if (box[k].vertex < 0 && box[k].arc.length > options.resolution &&
+        (f == 3 || box[k].arc.length > box[f].arc.length)) {
+      f = k;
+    }
+  }
+  if (f < 3) {
+    const PositionArc& arc = box[f].arc;
+    double half = 0.5 * arc.length;
+    if (arc.length > 1.0) {
+      const double mid = std::round(arc.begin + half);
+      half = std::clamp(mid - arc.begin, 0.5 * options.resolution, arc.length - 0.5 * options.resolution);
+    }
+    Piece p = box[f];
+    p.arc.length = half;
+    recurse(f, p);
+    p.arc.begin = WrapPosition(arc.begin + half, n);
+    p.arc.length = arc.length - half;
+    return recurse(f, p);
+  }
+  // 2. A short arc with vertices: each vertex with its cone, and the rest.
+  for (size_t k = 0; k < 3; ++k) {
+    const Piece& p = box[k];
+    if (p.vertex >= 0 || !p.cones) continue;
+    const double x0 = p.arc.begin - 1.0;
+    const long long v0 = static_cast<long long>(std::ceil(x0));
+    if (static_cast<double>(v0) > x0 + p.arc.length) continue;  // no vertex on it
+    Piece edges = p;
+    edges.cones = false;
+    recurse(k, edges);
+    for (long long v = v0; static_cast<double>(v) <= x0 + p.arc.length; ++v) {
+      Piece c;
+      c.vertex = static_cast<int>(v % n);
+      c.cone = VertexCone(c.vertex);
+      recurse(k, c);
+    }
+    return;
+  }
+  // 3. The widest cone, halved.
+  f = 3;
+  for (size_t k = 0; k < 3; ++k) {
+    const Piece& p = box[k];
+    if (p.vertex >= 0 && p.cone.hi - p.cone.lo > options.cone_resolution &&
+        (f == 3 || p.cone.hi - p.cone.lo > box[f].cone.hi - box[f].cone.lo)) {
+      f = k;
+    }
+  }
+  if (f < 3) {
+    Piece p = box[f];
+    const double mid = 0.5 * (p.cone.lo + p.cone.hi);
+    p.cone.hi = mid;
+    recurse(f, p);
+    p.cone = {mid, box[f].cone.hi};
+    return recurse(f, p);
+  }
+  fail();
+}
+
+std::vector<ArcBox> ArcCertifier::FailingBoxes(const ArcBox& arcs, const ArcOptions& options, int max_leaves,
+                                               long long& boxes) const {
+  std::vector<ArcBox> out;
+  std::array<Piece, 3> box;
+  for (size_t f = 0; f < 3; ++f) box[f].arc = arcs[f];
+  Collect(box, {nullptr, nullptr, nullptr}, options, max_leaves, boxes, out);
+  if (boxes >= options.max_boxes) return {arcs};
+  return out;
+}
+
+ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options) const {
+  const int n = object_->size();
+  // The pieces of the arcs given, enclosed once for every check.
+  std::array<PieceCache, 3> caches;
+  for (size_t f = 0; f < 3; ++f) {
+    PieceCache& c = caches[f];
+    const double x0 = arcs[f].begin - 1.0;
+    c.first = static_cast<long long>(std::floor(x0));
+    const long long last = static_cast<long long>(std::floor(x0 + arcs[f].length)) + 1;
+    for (long long k = c.first; k <= last; ++k) {
+      c.cones.push_back(EncloseCone(static_cast<int>(k % n), VertexCone(static_cast<int>(k % n))));
+      c.edges.push_back(EncloseSegment(static_cast<int>(k % n), 0.0, 1.0));
+    }
+  }
+  const std::array<const PieceCache*, 3> cache_ptrs{&caches[0], &caches[1], &caches[2]};
+  ArcCertificate out;
+  // Sub-arcs by their offsets from the begin of the arcs given: [b, e].
+  using Offsets = std::array<std::array<double, 2>, 3>;
+  auto box_of = [&](const Offsets& o) {
+    ArcBox box;
+    for (size_t f = 0; f < 3; ++f) box[f] = {WrapPosition(arcs[f].begin + o[f][0], n), o[f][1] - o[f][0]};
+    return box;
+  };
+  auto passes = [&](const Offsets& o) {
+    ++out.rounds;
+    std::vector<ArcBox> failing;
+    std::array<Piece, 3> box;
+    const ArcBox b = box_of(o);
+    for (size_t f = 0; f < 3; ++f) box[f].arc = b[f];
+    Collect(box, cache_ptrs, options, 1, out.boxes, failing);
+    return failing.empty() && out.boxes < options.max_boxes;
+  };
+  Offsets full;
+  for (size_t f = 0; f < 3; ++f) full[f] = {0.0, arcs[f].length};
+  auto shrunk = [&](double lambda) {  // every arc shrunk about its middle to 1 - lambda of its length
+    Offsets o;
+    for (size_t f = 0; f < 3; ++f) {
+      const double cut = 0.5 * lambda * arcs[f].length;
+      o[f] = {cut, arcs[f].length - cut};
+    }
+    return o;
+  };
+  Offsets best = full;
+  if (!passes(full)) {
+    // 1. The smallest uniform shrink that passes (sub-boxes of a proven box
+    // are proven, so passing is monotone in lambda), by bisection.
+    if (!passes(shrunk(1.0))) {
+      out.arcs = box_of(shrunk(1.0));
+      return out;  // not even the three middle points
+    }
+    double lo = 0.0, hi = 1.0;
+    for (int it = 0; it < options.shrink_steps; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (passes(shrunk(mid)) ? hi : lo) = mid;
+    }
+    best = shrunk(hi);
+    // 2. Each end in turn extended back towards the arc given as far as the
+    // certificate allows (bisection, the other ends fixed), twice round.
+    for (int pass = 0; pass < 2; ++pass) {
+      for (size_t f = 0; f < 3; ++f) {
+        for (int side = 0; side < 2; ++side) {
+          const double limit = side == 0 ? 0.0 : arcs[f].length;
+          double ok = best[f][static_cast<size_t>(side)];
+          double bad = limit;
+          if (ok == limit) continue;
+          Offsets trial = best;
+          trial[f][static_cast<size_t>(side)] = limit;
+          if (passes(trial)) {
+            best = trial;
+            continue;
+          }
+          for (int it = 0; it < options.extend_steps; ++it) {
+            const double mid = 0.5 * (ok + bad);
+            trial[f][static_cast<size_t>(side)] = mid;
+            (passes(trial) ? ok : bad) = mid;
+          }
+          best[f][static_cast<size_t>(side)] = ok;
+        }
+      }
+    }
+  }
+  out.arcs = box_of(best);
+  out.certified = out.boxes < options.max_boxes;
+  return out;
+}
+
+ArcCertificate CertifyArcs(const Object& object, const GraspPredicate& predicate, const CyclicInterval& I,
+                           const CyclicInterval& J, const CyclicInterval& K, const ArcOptions& options) {
+  const int n = object.size();
+  const ArcCertifier certifier(object, predicate);
+  return certifier.Trim({SampleArc(I, n), SampleArc(J, n), SampleArc(K, n)}, options);
+}
+
+}  // namespace trigrasp

@@ -1,0 +1,218 @@
+// Tests of arc_certificate.hpp: the enclosures contain the wrenches of
+// every contact of an arc (edge points with the edge normal, vertices with
+// any normal of their cone), and certified arcs hold: random contacts on them
+// pass the exact test and, with a margin, have quality >= Q. Both are
+// checked on random draws against force_closure.hpp and grasp_quality.hpp,
+// which the certificate does not call.
+
+#include "trigrasp/planner/arc_certificate.hpp"
+
+#include "support/test_objects.hpp"
+#include "trigrasp/planner/generators.hpp"
+#include "trigrasp/planner/region_planner.hpp"
+#include "trigrasp/planner/shapes.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <string>
+
+namespace trigrasp {
+namespace {
+
+Object Scenario(const std::string& file) {
+  for (auto& s : MakeScenarioObjects()) {
+    if (s.file == file) return s.object;
+  }
+  ADD_FAILURE() << "no scenario object " << file;
+  return MakeEllipse(40, 1, 3);
+}
+
+// A random engine contact on an arc: a point inside an edge with the edge's
+// normal, or (one draw in four) the vertex nearest the drawn point with a
+// random normal of its cone, if that vertex is on the arc.
+Contact DrawContact(const Object& o, const ArcCertifier& c, const PositionArc& arc, std::mt19937_64& rng) {
+  const int n = o.size();
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double s = arc.at(unit(rng), n);
+  const double vertex = std::round(s);
+  if (unit(rng) < 0.25 && arc.contains(vertex, n)) {
+    const int v = static_cast<int>(vertex - 1) % n;
+    const RealInterval cone = c.VertexCone(v);
+    return Contact{o.points[static_cast<size_t>(v)], cone.lo + unit(rng) * (cone.hi - cone.lo)};
+  }
+  const int u = std::min(static_cast<int>(std::floor(s)) - 1, n - 1);
+  const double t = s - (u + 1);
+  const Eigen::Vector2d p = (1 - t) * o.points[static_cast<size_t>(u)] + t * o.points[static_cast<size_t>((u + 1) % n)];
+  return Contact{p, c.EdgeNormal(u)};
+}
+
+bool Inside(const std::array<RealInterval, 3>& box, const Eigen::Vector3d& x) {
+  for (int i = 0; i < 3; ++i) {
+    if (!(box[static_cast<size_t>(i)].lo <= x[i] && x[i] <= box[static_cast<size_t>(i)].hi)) return false;
+  }
+  return true;
+}
+
+TEST(PositionArc, WrapsAndContains) {
+  const PositionArc a{38.5, 4.0};  // 38.5 .. 42.5 on 40 samples: wraps to 2.5
+  EXPECT_DOUBLE_EQ(a.end(40), 2.5);
+  EXPECT_TRUE(a.contains(40.9, 40));
+  EXPECT_TRUE(a.contains(1.0, 40));
+  EXPECT_TRUE(a.contains(2.5, 40));
+  EXPECT_FALSE(a.contains(2.6, 40));
+  EXPECT_FALSE(a.contains(38.4, 40));
+  EXPECT_DOUBLE_EQ(a.at(0.5, 40), 40.5);
+  const PositionArc s = SampleArc(CyclicInterval{38, 5}, 40);  // samples 39, 40, 1, 2, 3
+  EXPECT_DOUBLE_EQ(s.begin, 39.0);
+  EXPECT_DOUBLE_EQ(s.length, 4.0);
+  EXPECT_DOUBLE_EQ(s.end(40), 3.0);
+  EXPECT_DOUBLE_EQ(WrapPosition(0.999, 40), 40.999);
+}
+
+TEST(ArcCertifier, EnclosuresContainTheWrenchesOfEveryContactOfTheArc) {
+  std::mt19937_64 rng(7);
+  for (const Object& o : {Scenario("blob223.csv"), testing::MakeWobblyStar(120, 3), testing::Reversed(MakeEllipse(40, 1, 3))}) {
+    for (double mu : {0.2, 1.0}) {
+      const GraspPredicate pred(o, mu);
+      const ArcCertifier c(o, pred);
+      const WrenchFrame frame = ObjectWrenchFrame(o);
+      std::uniform_real_distribution<double> unit(0.0, 1.0);
+      for (int trial = 0; trial < 300; ++trial) {
+        const PositionArc arc{1.0 + unit(rng) * o.size(), trial % 3 == 0 ? 0.0 : unit(rng) * 6.0};
+        const WrenchEnclosure e = c.Enclose(arc);
+        for (int k = 0; k < 20; ++k) {
+          const Contact x = DrawContact(o, c, arc, rng);
+          const auto w = PrimitiveWrenches(x, std::atan(mu), frame);
+          ASSERT_TRUE(Inside(e.wr, w[0]) && Inside(e.wl, w[1])) << o.name << " arc " << arc.begin << "+" << arc.length;
+          ASSERT_TRUE(Inside(e.apex, w[0].cross(w[1])));
+          ASSERT_TRUE(Inside(e.diff, w[1] - w[0]));
+        }
+      }
+    }
+  }
+}
+
+TEST(ArcCertifier, VertexConesSpanTheTwoEdgeNormals) {
+  const Object o = testing::MakeWobblyStar(60, 5);
+  const GraspPredicate pred(o, 0.5);
+  const ArcCertifier c(o, pred);
+  for (int v = 0; v < o.size(); ++v) {
+    const RealInterval cone = c.VertexCone(v);
+    EXPECT_GE(cone.hi - cone.lo, 0.0);
+    EXPECT_LT(cone.hi - cone.lo, std::numbers::pi);
+    auto on = [&](double a) { return std::abs(std::remainder(a - cone.lo, 2 * std::numbers::pi)) < 1e-12 ||
+                                     std::abs(std::remainder(a - cone.hi, 2 * std::numbers::pi)) < 1e-12; };
+    EXPECT_TRUE(on(c.EdgeNormal(v)));
+    EXPECT_TRUE(on(c.EdgeNormal((v + o.size() - 1) % o.size())));
+  }
+}
+
+// Random contacts on certified arcs pass the exact test and, with a margin,
+// have a Ferrari-Canny quality of at least Q.
+void ExpectArcsHold(const Object& o, double mu, double q, const ArcCertificate& cert, int draws) {
+  ASSERT_TRUE(cert.certified);
+  const GraspPredicate pred(o, mu, q);
+  const ArcCertifier c(o, pred);
+  const WrenchFrame frame = ObjectWrenchFrame(o);
+  std::mt19937_64 rng(11);
+  for (int k = 0; k < draws; ++k) {
+    const Triple t{DrawContact(o, c, cert.arcs[0], rng), DrawContact(o, c, cert.arcs[1], rng),
+                   DrawContact(o, c, cert.arcs[2], rng)};
+    ASSERT_TRUE(IsForceClosure(t, mu)) << o.name << " mu " << mu << " draw " << k;
+    if (q > 0) {
+      ASSERT_GE(FerrariCannyQuality(t, mu, frame), q) << o.name << " mu " << mu << " draw " << k;
+    }
+  }
+}
+
+TEST(ArcCertifier, CertifiedArcsOfPlannedGraspsHoldOnRandomContacts) {
+  for (const char* file : {"ellipse40.csv", "blob223.csv", "kidney180.csv", "star5_300.csv"}) {
+    const Object o = Scenario(file);
+    const bool margin = std::string(file) == "ellipse40.csv" || std::string(file) == "kidney180.csv";
+    for (double mu : {0.3, 0.5}) {
+      for (double q : {0.0, 0.02}) {
+        if (q > 0 && !margin) continue;  // the margin's planning is slow; two objects show it
+        PlannerOptions opt;
+        opt.max_grasps = 1;
+        opt.min_quality = q;
+        const Plan plan = MakeRegionPlanner("optimal")->Run(o, mu, opt);
+        ASSERT_FALSE(plan.grasps.empty()) << file;
+        const Grasp& g = plan.grasps.front();
+        const GraspPredicate pred(o, mu, q);
+        const ArcCertificate cert = CertifyArcs(o, pred, g.I, g.J, g.K);
+        ExpectArcsHold(o, mu, q, cert, 3000);
+        // Sub-arcs of the sample arcs.
+        const int n = o.size();
+        const std::array<PositionArc, 3> full{SampleArc(g.I, n), SampleArc(g.J, n), SampleArc(g.K, n)};
+        for (size_t f = 0; f < 3; ++f) {
+          double d = std::fmod(cert.arcs[f].begin - full[f].begin + n, static_cast<double>(n));
+          if (d > n - 1e-9) d -= n;  // a begin a rounding step before the sample arc's
+          EXPECT_GE(d, -1e-9) << file;
+          EXPECT_LE(d + cert.arcs[f].length, full[f].length + 1e-9) << file;
+        }
+      }
+    }
+  }
+}
+
+TEST(ArcCertifier, TrimsArcsThatReachPastTheForceClosureSpace) {
+  // Widen a certified grasp's sample arcs by two samples at each end: the
+  // widened arcs fail, and trimming gives certified arcs again.
+  const Object o = Scenario("blob223.csv");
+  const int n = o.size();
+  const double mu = 0.3;
+  PlannerOptions opt;
+  opt.max_grasps = 1;
+  const Plan plan = MakeRegionPlanner("optimal")->Run(o, mu, opt);
+  ASSERT_FALSE(plan.grasps.empty());
+  const Grasp& g = plan.grasps.front();
+  const GraspPredicate pred(o, mu);
+  const ArcCertifier c(o, pred);
+  std::array<PositionArc, 3> wide{SampleArc(g.I, n), SampleArc(g.J, n), SampleArc(g.K, n)};
+  for (auto& a : wide) {
+    a.begin = WrapPosition(a.begin - 2.0, n);
+    a.length += 4.0;
+  }
+  long long boxes = 0;
+  EXPECT_FALSE(c.FailingBoxes(wide, ArcOptions{}, 16, boxes).empty());
+  const ArcCertificate cert = c.Trim(wide);
+  EXPECT_GT(cert.rounds, 1);
+  ExpectArcsHold(o, mu, 0.0, cert, 3000);
+}
+
+TEST(ArcCertifier, CertifiedLengthsAreInvariantUnderRotationScalingAndShift) {
+  const Object o = Scenario("kidney180.csv");
+  const int n = o.size();
+  const double mu = 0.5;
+  PlannerOptions opt;
+  opt.max_grasps = 1;
+  const Plan plan = MakeRegionPlanner("optimal")->Run(o, mu, opt);
+  ASSERT_FALSE(plan.grasps.empty());
+  const Grasp& g = plan.grasps.front();
+  const GraspPredicate pred(o, mu);
+  const ArcCertificate base = CertifyArcs(o, pred, g.I, g.J, g.K);
+  ASSERT_TRUE(base.certified);
+  const Object moved = testing::Transformed(o, 0.7, 3.5, {2.0, -1.0});
+  const GraspPredicate pm(moved, mu);
+  const ArcCertificate m = CertifyArcs(moved, pm, g.I, g.J, g.K);
+  const int shift = 17;
+  const Object shifted = testing::Shifted(o, shift);  // sample i of o is sample i - shift of shifted
+  const GraspPredicate ps(shifted, mu);
+  auto back = [&](CyclicInterval r) { return CyclicInterval{(r.first - shift + n) % n, r.count}; };
+  const ArcCertificate s = CertifyArcs(shifted, ps, back(g.I), back(g.J), back(g.K));
+  for (size_t f = 0; f < 3; ++f) {
+    // A cyclic shift changes no number: the same arcs, shifted.
+    EXPECT_NEAR(s.arcs[f].length, base.arcs[f].length, 1e-9) << f;
+    EXPECT_NEAR(WrapPosition(s.arcs[f].begin + shift, n), base.arcs[f].begin, 1e-9) << f;
+    // Rotation and scaling change the rounding of every bound, and where a
+    // box is undecided at the resolution the trimming may cut differently:
+    // the lengths agree to a few resolution steps.
+    EXPECT_NEAR(m.arcs[f].length, base.arcs[f].length, 4.0 / 32) << f;
+  }
+}
+
+}  // namespace
+}  // namespace trigrasp
