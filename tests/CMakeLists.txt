@@ -59,6 +59,7 @@ foreach(t test_experiment_spec test_experiment_runner test_experiment_regression
   target_link_libraries(${t} PRIVATE trigrasp::experiment)
 endforeach()
 target_link_libraries(test_experiment_regression PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(test_experiment_runner PRIVATE nlohmann_json::nlohmann_json)
 # CI regression on held rates: ci.toml against the committed baseline, then
 # the same spec in two shards (one thread each) merged to the same bytes.
 set(TRIGRASP_CI_SPEC ${PROJECT_SOURCE_DIR}/scenarios/experiments/ci.toml)
@@ -82,6 +83,12 @@ add_test(NAME experiment_interrupt
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiment_interrupt.sh $<TARGET_FILE:trigrasp> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/experiment_interrupt)
 set_tests_properties(experiment_interrupt PROPERTIES TIMEOUT 900)
+# Ctrl-C on validate, judge, cross-engine, demo, quality and scaling: finished work written and
+# marked, a message, exit 130; progress bars with an ETA on a terminal.
+add_test(NAME cli_interrupt
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_interrupt.sh $<TARGET_FILE:trigrasp> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/cli_interrupt)
+set_tests_properties(cli_interrupt PROPERTIES TIMEOUT 600)
 trigrasp_add_test(test_cross_engine)
 target_link_libraries(test_cross_engine PRIVATE trigrasp::sim_cross)
 # The optimal planner against the brute-force oracle on scenario objects and
