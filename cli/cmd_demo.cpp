@@ -67,6 +67,9 @@ void RunDemo(const DemoArgs& a) {
     const Object* object;
     Plan plan;
   };
+  // Installed before planning, so that a Ctrl-C during it stops the run at
+  // its first trial with the message (planning itself is not interruptible).
+  InterruptGuard guard;
   std::vector<Planned> plans;
   for (const Object& o : objects) {
     for (const std::string& method : {std::string("paper"), std::string("optimal")}) {
@@ -105,11 +108,10 @@ void RunDemo(const DemoArgs& a) {
   std::printf("  (Example 2's 223-point object is not published; blob223 is a generated stand-in, so its regions differ.)\n");
 
   std::printf("\nTable II. Validation in physics: %lld trials per arm, seed %llu. \"regions\": each finger uniform by arc\n"
-              "length in its region; \"centres\": the region centres perturbed by the same spread.\n\n",
+              "length on its certified arc (the polygon arc where every contact is certified); \"centres\": the region centres perturbed by the same spread.\n\n",
               a.trials, static_cast<unsigned long long>(a.seed));
   std::printf("%-10s %-8s %-7s %-8s %7s %9s %17s %12s %10s %9s\n", "object", "method", "engine", "arm", "trials", "held", "95% CI (Wilson)",
               "analytic FC", "agreement", "time (s)");
-  InterruptGuard guard;
   for (const Planned& pl : plans) {
     const Object& o = *pl.object;
     const sim::SimObject so = sim::PrepareObject(o);

@@ -134,7 +134,7 @@ SimJson ValidateIn(const ValidateArgs& a, const std::string& engine_name, bool w
   j["baseline"] = baseline;
   j["protocol"] = ProtocolJson(config.params, info);
   j["sampling"] =
-      "regions: each contact uniform by arc length on its region's arc (each sample owns the half edges beside it); "
+      "regions: each contact uniform by arc length on its certified arc (the polygon arc on which every contact is certified); "
       "baseline: each contact at its arc's centre moved along the boundary by U[-h, h], h = mean arc half-length; "
       "trial seed = TrialSeed(seed, arm 1 regions / 2 baseline, index) (splitmix64)";
 

@@ -158,12 +158,12 @@ json ExperimentJson(const ExperimentSpec& spec, const TrialBackend& backend, con
   return j;
 }
 
-// The length of the arc each region stands for (sim::MakeRegionArc), in
-// percent of the perimeter, rounded to 4 significant digits.
-json LengthPercent(const sim::SimObject& object, const std::array<CyclicInterval, 3>& regions) {
+// The lengths of three arcs (sim::MakeRegionArc) in percent of the
+// perimeter, rounded to 4 significant digits.
+json LengthPercent(const sim::SimObject& object, const std::array<PositionArc, 3>& arcs) {
   json out = json::array();
-  for (const CyclicInterval& r : regions) {
-    out.push_back(std::stod(Fmt("%.4g", 100.0 * sim::MakeRegionArc(object, r).arc_length / object.arc_engine.back())));
+  for (const PositionArc& a : arcs) {
+    out.push_back(std::stod(Fmt("%.4g", 100.0 * sim::MakeRegionArc(object, a).arc_length / object.arc_engine.back())));
   }
   return out;
 }
@@ -207,7 +207,8 @@ json PlanningJson(const ExperimentSpec& spec, const std::vector<sim::SimObject>&
         jg["J"] = FormatInterval(g.J, n);
         jg["K"] = FormatInterval(g.K, n);
         jg["shortest"] = g.min_region;
-        jg["length_percent"] = LengthPercent(sim_objects[o], {g.I, g.J, g.K});
+        // The certified arcs the fingers land on; null without them.
+        jg["length_percent"] = g.arcs_certified ? LengthPercent(sim_objects[o], g.arcs) : json(nullptr);
         jg["verified"] = g.verified;
         jg["checked_triples"] = g.checked_triples;
         if (g.arcs_certified) {  // 1-based positions, as simulate --contacts reads them
@@ -229,7 +230,9 @@ json PlanningJson(const ExperimentSpec& spec, const std::vector<sim::SimObject>&
         for (const PublishedGrasp& pg : spec.objects[o].published) {
           const auto i = ParsePublishedRegion(pg.I, n), j = ParsePublishedRegion(pg.J, n),
                      k = ParsePublishedRegion(pg.K, n);
-          pub.push_back(i && j && k ? LengthPercent(sim_objects[o], {*i, *j, *k}) : json(nullptr));
+          // A published region of samples spans its first to its last sample.
+          pub.push_back(i && j && k ? LengthPercent(sim_objects[o], {SampleArc(*i, n), SampleArc(*j, n), SampleArc(*k, n)})
+                                    : json(nullptr));
         }
         jp["published_length_percent"] = pub;
       }
