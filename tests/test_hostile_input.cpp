@@ -135,11 +135,11 @@ std::vector<std::string> CrossEngine(std::vector<std::string> extra, std::string
 // by one fault: experiment.json, planning.json and the cell file c1.csv.
 const char* kFingerprint = "0123456789abcdef";
 std::string MetaJson(const std::string& id = "c1", const std::string& object = "e") {
-  return R"({"format": "trigrasp-experiment-1", "trials_per_cell": 2, "cells": [{"id": ")" + id + R"(", "object": ")" +
+  return R"({"format": "trigrasp-experiment-1", "seed": 1, "trials_per_cell": 2, "cells": [{"id": ")" + id + R"(", "object": ")" +
          object +
          R"(", "mu": "0.5", "method": "regions", "position_error": "region", "magnitude": "0.05", "engine": "box2d", )"
          R"("fingerprint": ")" + kFingerprint + R"("}], "objects": [], "matrix": {"mu": [0.5], "methods": ["regions"], )"
-         R"("position_error": [0.0], "magnitude": [0.05], "engines": ["box2d"]}, )"
+         R"("position_error": [0.0], "magnitude": [0.05], "engines": ["box2d"]}, "engines": [{"name": "box2d", "version": "2.4.1"}], )"
          R"("report": {"plot_magnitude": 0.05, "plot_error": 0.0}})";
 }
 const char* kPlanningJson = R"([{"object": "e", "mu": "0.5", "samples": 40, "grasps": []}])";
@@ -270,6 +270,9 @@ const std::vector<Case>& Cases() {
        R"(a/experiment\.json: key 'cells' not found)"},
       {"MergeTrialsPerCellNotAnInteger", MergeFolder(R"({"trials_per_cell": 1e300, "cells": []})"), Merge(),
        R"(a/experiment\.json: trials_per_cell must be an integer, got number)"},
+      {"MergeSeedNotAnInteger",
+       MergeFolder(std::regex_replace(MetaJson(), std::regex(R"("seed": 1)"), R"("seed": -1e300)")), Merge(),
+       R"(a/experiment\.json: seed must be an integer >= 0, got -1e\+300)"},
       {"MergeCellIdLeavesTheFolder", MergeFolder(MetaJson("../../../escape")), Merge(),
        R"(a/experiment\.json: cell id '\.\./\.\./\.\./escape' cannot be a file name)"},
       {"MergeCellLabelWithASlash", MergeFolder(MetaJson("c1", "../../plot")), Merge(),
