@@ -55,7 +55,7 @@ class EllipseGrasp : public ::testing::Test {
  protected:
   const SimObject e = PrepareObject(MakeEllipse(40, 1.0, 3.0));
   const std::unique_ptr<Engine> engine = MakeEngine("box2d");
-  const ProtocolParams params;
+  const ProtocolParams params{};  // {}: without it clang 14 deletes the fixture's default constructor
   const GraspSetup g = PrepareGrasp(e, {1.5, 14.2, 27.8}, 0.5, params, engine->Info().polygon_skin);
 };
 
