@@ -22,6 +22,68 @@ std::string Message(const std::function<void()>& f) {
   return "(no error)";
 }
 
+// An engine whose object never moves and whose fingers always touch it, so
+// every run it gives holds; in the worlds of the hold (those made from a
+// settled state) finger 2 turns NaN once @p nan_after steps are done.
+class StillEngine final : public Engine {
+ public:
+  explicit StillEngine(long long nan_after) : nan_after_(nan_after) {}
+  EngineInfo Info() const override { return {"still", "test", true, 0.0}; }
+  std::unique_ptr<World> CreateWorld(const PlanarScene& scene) const override {
+    return std::make_unique<StillWorld>(scene, -1);
+  }
+  std::unique_ptr<World> CreateWorld(const PlanarScene& scene, const WorldState&) const override {
+    return std::make_unique<StillWorld>(scene, nan_after_);
+  }
+
+ private:
+  class StillWorld final : public World {
+   public:
+    StillWorld(const PlanarScene& scene, long long nan_after) : scene_(scene), nan_after_(nan_after) {}
+    void SetFingerAxialForce(int, double) override {}
+    void SetObjectWrench(const Eigen::Vector2d&, double) override {}
+    void Step() override { ++steps_; }
+    BodyState Object() const override {
+      BodyState b;
+      b.position = scene_.object_position_world;
+      return b;
+    }
+    BodyState Finger(int f) const override {
+      BodyState b;
+      b.position = scene_.fingers[static_cast<size_t>(f)].start_world;
+      if (f == 1 && nan_after_ >= 0 && steps_ >= nan_after_) b.position.x() = std::nan("");
+      return b;
+    }
+    bool FingerTouches(int) const override { return true; }
+
+   private:
+    PlanarScene scene_;
+    long long nan_after_;
+    long long steps_ = 0;
+  };
+  long long nan_after_;
+};
+
+TEST(Protocol, AFingerThatTurnsNanAtTheLastStepIsNoVerdict) {
+  const SimObject disc = PrepareObject(MakeDisc(64, 0.05));
+  ProtocolParams params;
+  const GraspSetup g = PrepareGrasp(disc, {1.5, 1.5 + 64.0 / 3, 1.5 + 128.0 / 3}, 0.5, params, 0.0);
+  const Eigen::Vector3d d = Eigen::Vector3d::UnitX();
+  // Finite throughout: the still object is held.
+  EXPECT_TRUE(RunDisturbance(StillEngine(-1), disc, g, d, params.magnitude, params).held);
+  // NaN after the last step of the hold, which no step reads the fingers
+  // after, and half-way through.
+  const long long hold = std::lround(params.hold_time / params.time_step);
+  for (const long long at : {hold, hold / 2}) {
+    try {
+      RunDisturbance(StillEngine(at), disc, g, d, params.magnitude, params);
+      ADD_FAILURE() << "a NaN finger after step " << at << " of the hold gave a verdict";
+    } catch (const NonFiniteStateError& e) {
+      EXPECT_NE(std::string(e.what()).find("still: the finger 2 state is not finite"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(Protocol, DiscAt120DegreesHoldsAndIsForceClosure) {
   const SimObject disc = PrepareObject(MakeDisc(64, 0.05));
   const auto engine = MakeEngine("box2d");

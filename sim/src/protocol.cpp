@@ -243,6 +243,9 @@ RunOutcome Hold(const Engine& engine, const SimObject& object, const GraspSetup&
     within = driver.Step(out.max_displacement, out.max_rotation) && within;
     ++out.steps;
   }
+  // No step above reads the fingers after the last one: a finger that
+  // diverged there must not pass for one that touches.
+  for (int f = 0; f < 3; ++f) driver.Axial(f);
   out.contact_kept = world->FingerTouches(0) && world->FingerTouches(1) && world->FingerTouches(2);
   out.held = within && out.contact_kept;
   return out;
