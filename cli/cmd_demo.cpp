@@ -71,16 +71,22 @@ void RunDemo(const DemoArgs& a) {
   // its first trial with the message (planning itself is not interruptible).
   InterruptGuard guard;
   std::vector<Planned> plans;
+  const double quality = sim::QualityForMagnitude(sim::ProtocolParams{}.magnitude);
   for (const Object& o : objects) {
     for (const std::string& method : {std::string("paper"), std::string("optimal")}) {
       PlannerOptions options;
       options.with_partition = true;  // Table I shows the T_pn size for both
+      // optimal plans with the margin the protocol's disturbance calls for;
+      // paper stays the reproduction (plain force closure, the published regions).
+      if (method == "optimal") options.min_quality = quality;
       plans.push_back({&o, MakeRegionPlanner(method)->Run(o, mu, options)});
     }
   }
 
   std::printf("Table I. Independent regions, mu = %.1f: \"paper\" is T_pn + Algorithm 2 (the reproduction), \"optimal\"\n"
-              "the largest regions the sampled force-closure space allows (certified: every |I|x|J|x|K| triple is force closure)\n\n", mu);
+              "the largest regions the sampled force-closure space allows with every |I|x|J|x|K| triple of Ferrari-Canny quality >= %g,\n"
+              "the margin the disturbance of magnitude %g F calls for (paper: every triple force closure)\n\n",
+              mu, quality, sim::ProtocolParams{}.magnitude);
   std::printf("%-10s %4s %5s %6s %-8s %-24s %2s  %-11s %-11s %-11s %8s %8s %9s\n", "object", "N", "runs", "cells", "method",
               "cell (i x j)", "C", "I", "J", "K", "shortest", "verified", "plan (us)");
   for (const Planned& pl : plans) {

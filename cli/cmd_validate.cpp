@@ -37,6 +37,7 @@ struct ValidateArgs {
   std::string engine = "box2d";
   std::string method = "optimal";
   double min_quality = 0.0;
+  bool min_quality_given = false;  ///< Else QualityForMagnitude(the magnitude).
 };
 
 std::string Num(double v) {
@@ -89,7 +90,7 @@ SimJson ValidateIn(const ValidateArgs& a, const std::string& engine_name, bool w
   control.progress = [&bar](long long done, long long total) { bar.Update(done, total); };
   PlannerOptions plan_options;
   plan_options.max_grasps = 1;
-  plan_options.min_quality = a.min_quality;
+  plan_options.min_quality = a.min_quality_given ? a.min_quality : sim::QualityForMagnitude(config.params.magnitude);
   const Plan plan = MakeRegionPlanner(a.method)->Run(object.object, config.mu, plan_options);
   result = sim::RunValidation(*engine, object, plan, config, control);
   const sim::ValidationResult& r = result;
@@ -155,8 +156,9 @@ SimJson ValidateIn(const ValidateArgs& a, const std::string& engine_name, bool w
     csv_out = std::move(csv);
   }
   if (a.json_path != "-" && a.csv_path != "-") {
-    std::printf("%s, mu %g, seed %llu, engine %s %s\n", object.object.name.c_str(), config.mu,
-                static_cast<unsigned long long>(config.seed), info.name.c_str(), info.version.c_str());
+    std::printf("%s, mu %g, magnitude %g, minimum quality %g, seed %llu, engine %s %s\n", object.object.name.c_str(),
+                config.mu, config.params.magnitude, plan.min_quality, static_cast<unsigned long long>(config.seed),
+                info.name.c_str(), info.version.c_str());
     if (!r.found) {
       std::printf("no verified grasp with certified arcs: nothing to simulate\n");
       return j;
@@ -272,10 +274,14 @@ void RegisterValidate(CLI::App& app) {
   cmd->add_option("--engine", args->engine, "Physics engine, or both (box2d and bullet, paired)");
   cmd->add_option("--method", args->method, "Planner: optimal (default) or paper")
       ->check(CLI::IsMember(RegionPlannerNames()));
-  cmd->add_option("--min-quality", args->min_quality,
-                  "Plan with every triple of Ferrari-Canny quality >= Q (default 0: plain force closure)")
-      ->check(NonNegativeReal());
-  cmd->callback([args]() { RunValidate(*args); });
+  CLI::Option* quality = cmd->add_option("--min-quality", args->min_quality,
+                                         "Plan with every triple of Ferrari-Canny quality >= Q (0: plain force closure; "
+                                         "default: the Q the magnitude calls for, docs/protocol.md)")
+                             ->check(NonNegativeReal());
+  cmd->callback([args, quality]() {
+    args->min_quality_given = quality->count() > 0;
+    RunValidate(*args);
+  });
 }
 
 }  // namespace trigrasp::cli

@@ -52,6 +52,7 @@ endforeach()
 trigrasp_add_test(test_sim_cli)
 target_compile_definitions(test_sim_cli PRIVATE TRIGRASP_BINARY="$<TARGET_FILE:trigrasp>")
 add_dependencies(test_sim_cli trigrasp)
+target_link_libraries(test_sim_cli PRIVATE trigrasp::sim)  # QualityForMagnitude, the default it checks
 # Experiments (sim/experiment/) and the Ferrari-Canny baseline grasp quality.
 trigrasp_add_test(test_grasp_quality)
 foreach(t test_experiment_spec test_experiment_runner test_experiment_regression)

@@ -82,6 +82,20 @@ TEST_F(SpecTest, ReadsAValidSpec) {
   EXPECT_EQ(EnumerateCells(s).size(), 2u * (1 + 2 + 2));
 }
 
+// Without [planner] min_quality the planner's margin follows the largest
+// magnitude of the matrix; the key overrides it, and 0 is plain force closure.
+TEST_F(SpecTest, MinQualityDefaultFollowsTheMagnitude) {
+  EXPECT_DOUBLE_EQ(Parse(kGood).min_quality, sim::QualityForMagnitude(0.05));
+  EXPECT_GT(Parse(kGood).min_quality, 0.0);
+  const ExperimentSpec two = Parse(With("magnitude = [0.05]", "magnitude = [0.1, 0.02]"));
+  EXPECT_DOUBLE_EQ(two.min_quality, sim::QualityForMagnitude(0.1));
+  EXPECT_GT(two.min_quality, Parse(kGood).min_quality);
+  EXPECT_DOUBLE_EQ(Parse(std::string(kGood) + "[planner]\nmethod = \"paper\"\n").min_quality,
+                   sim::QualityForMagnitude(0.05));
+  EXPECT_EQ(Parse(std::string(kGood) + "[planner]\nmin_quality = 0.0\n").min_quality, 0.0);
+  EXPECT_DOUBLE_EQ(Parse(std::string(kGood) + "[planner]\nmin_quality = 0.003\n").min_quality, 0.003);
+}
+
 // The report keys of Table I: off and true by default, settable, typed.
 TEST_F(SpecTest, PaperObjectAndPlanningTimeKeys) {
   const ExperimentSpec plain = Parse(kGood);

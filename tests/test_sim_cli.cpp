@@ -15,6 +15,7 @@
 
 #include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/planner/shapes.hpp"
+#include "trigrasp/sim/protocol.hpp"
 
 namespace {
 
@@ -62,6 +63,26 @@ TEST_F(SimCli, ValidateBytesDoNotDependOnThreads) {
   }
   const std::string csv = Slurp(dir_ / "v1.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 7);
+}
+
+// validate plans with the margin its magnitude calls for unless
+// --min-quality is given; --min-quality 0 stays plain force closure.
+TEST_F(SimCli, ValidateMinQualityDefaultFollowsTheMagnitude) {
+  const std::string obj = (dir_ / "ellipse40.csv").string();
+  auto quality = [&](const std::string& extra) {
+    const fs::path out = dir_ / "q.json";
+    const CommandResult r = Trigrasp("validate --object " + obj + " --mu 0.5 --trials 1 --seed 3 " + extra + " --json " + out.string());
+    EXPECT_EQ(r.status, 0) << extra << ": " << r.err;
+    const std::string j = Slurp(out);
+    const size_t at = j.find("\"min_quality\": ");
+    if (at == std::string::npos) return -1.0;
+    return std::stod(j.substr(at + 15));
+  };
+  EXPECT_DOUBLE_EQ(quality(""), trigrasp::sim::QualityForMagnitude(0.05));
+  EXPECT_DOUBLE_EQ(quality("--magnitude 0.1"), trigrasp::sim::QualityForMagnitude(0.1));
+  EXPECT_EQ(quality("--min-quality 0"), 0.0);
+  EXPECT_EQ(quality("--magnitude 0.1 --min-quality 0"), 0.0);
+  EXPECT_DOUBLE_EQ(quality("--min-quality 0.001"), 0.001);
 }
 
 TEST_F(SimCli, SimulateWritesTheIssueFields) {

@@ -22,6 +22,17 @@ std::string Message(const std::function<void()>& f) {
   return "(no error)";
 }
 
+// The planner's margin for a magnitude: proportional, 0 for no disturbance,
+// and the default magnitude's margin is a real one (not plain force closure).
+TEST(Protocol, QualityForMagnitudeFollowsTheMagnitude) {
+  EXPECT_EQ(QualityForMagnitude(0.0), 0.0);
+  EXPECT_GT(QualityForMagnitude(ProtocolParams{}.magnitude), 0.0);
+  EXPECT_DOUBLE_EQ(QualityForMagnitude(0.1), 2.0 * QualityForMagnitude(0.05));
+  EXPECT_DOUBLE_EQ(QualityForMagnitude(0.05), kQualityPerMagnitude * 0.05);
+  EXPECT_NE(Message([] { QualityForMagnitude(-0.1); }).find("magnitude must be finite and >= 0"), std::string::npos);
+  EXPECT_NE(Message([] { QualityForMagnitude(std::nan("")); }).find("magnitude"), std::string::npos);
+}
+
 TEST(Protocol, DiscAt120DegreesHoldsAndIsForceClosure) {
   const SimObject disc = PrepareObject(MakeDisc(64, 0.05));
   const auto engine = MakeEngine("box2d");

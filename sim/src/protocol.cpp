@@ -19,6 +19,15 @@ int PhaseSteps(double time, double step) { return std::max(1, static_cast<int>(s
 
 }  // namespace
 
+double QualityForMagnitude(double magnitude) {
+  if (!std::isfinite(magnitude) || magnitude < 0.0) {
+    std::ostringstream m;
+    m << "disturbance magnitude must be finite and >= 0, got " << magnitude;
+    throw InputError(m.str());
+  }
+  return kQualityPerMagnitude * magnitude;
+}
+
 void CheckParams(const ProtocolParams& p) {
   auto fail = [](const char* name, const char* want, double v) {
     std::ostringstream m;

@@ -336,6 +336,12 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& source, con
     positive("random_fc_draws", spec.random_fc_draws);
   }
 
+  // Without [planner] min_quality: the margin the largest disturbance of the
+  // matrix calls for (it covers the smaller ones too; docs/protocol.md).
+  if (!root.get("planner") || !root.get("planner")->as_table()->get("min_quality")) {
+    spec.min_quality = sim::QualityForMagnitude(*std::max_element(spec.magnitude.begin(), spec.magnitude.end()));
+  }
+
   spec.plot_magnitude = spec.magnitude.front();
   spec.plot_error = spec.position_error.front();
   if (const toml::node* n = root.get("report")) {

@@ -63,6 +63,16 @@ inline constexpr int kMaxSolverIterations = 1000;      ///< Velocity or position
 inline constexpr double kMaxFingerRadius = 0.5;        ///< Finger disc radius (engine units; the object is 2 across).
 inline constexpr double kMaxParameter = 1e6;           ///< Any other positive protocol parameter.
 
+/// The planner's minimum Ferrari-Canny quality Q (grasp_quality.hpp) that a
+/// disturbance of @p magnitude (relative to F) calls for:
+/// kQualityPerMagnitude * magnitude, the rule measured in docs/protocol.md
+/// ("Margin and disturbance magnitude"). The default of `validate
+/// --min-quality`, of `demo`'s optimal plans and of an experiment spec
+/// without `[planner] min_quality`. Throws InputError for a magnitude that is
+/// negative or not finite.
+inline constexpr double kQualityPerMagnitude = 0.4;
+double QualityForMagnitude(double magnitude);
+
 /// Throws InputError naming the first parameter that makes no sense or
 /// exceeds its bound above (the bound is in the message).
 void CheckParams(const ProtocolParams& params);

@@ -66,7 +66,8 @@ struct ExperimentSpec {
   std::vector<std::string> engines; ///< Engine names.
   sim::ProtocolParams protocol;     ///< Every protocol parameter but magnitude.
   std::string planner = "optimal";  ///< Planner of the regions and centres arms (RegionPlannerNames).
-  double min_quality = 0.0;         ///< Planner: minimum Ferrari-Canny quality of every triple (0: force closure).
+  double min_quality = 0.0;         ///< Planner: minimum Ferrari-Canny quality of every triple (0: force closure);
+                                    ///< without the key, sim::QualityForMagnitude(the largest magnitude).
   int max_grasps = 3;               ///< Planner: grasps listed in Table I.
   int max_cells = 8;                ///< Planner: cells Algorithm 2 is applied to.
   int random_fc_draws = 100000;     ///< Draws before random_fc gives up on a trial.
