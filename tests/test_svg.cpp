@@ -202,6 +202,23 @@ TEST_F(Example1Figures, SameInputSameBytes) {
   EXPECT_EQ(RenderRegionsSvg(object_, mu_, grasps_[0], "r"), RenderRegionsSvg(object_, mu_, grasps_[0], "r"));
 }
 
+TEST_F(Example1Figures, RegionsDrawTheCertifiedArcsOnlyWhenCertified) {
+  Grasp g = grasps_[0];
+  g.arcs_certified = false;
+  const std::string none = RenderRegionsSvg(object_, mu_, g, "r");
+  EXPECT_EQ(Count(none, "id=\"arc-"), 0);
+  EXPECT_NE(none.find("no certified arcs"), std::string::npos);
+  g.arcs_certified = true;
+  g.arcs = {PositionArc{24.5, 4.0}, PositionArc{13.0, 5.0}, PositionArc{39.25, 3.5}};
+  const std::string svg = RenderRegionsSvg(object_, mu_, g, "r");
+  EXPECT_TRUE(TagsBalance(svg));
+  EXPECT_EQ(Count(svg, "id=\"arc-I\""), 1);
+  EXPECT_EQ(Count(svg, "id=\"arc-J\""), 1);
+  EXPECT_EQ(Count(svg, "id=\"arc-K\""), 1);
+  // K runs 39.25 .. 42.75, wrapping: its end is position 2.75.
+  EXPECT_NE(svg.find("K = [39.25, 2.75]"), std::string::npos) << svg.substr(0, 600);
+}
+
 TEST_F(Example1Figures, RegionsRejectBadMuAndEmptyRegions) {
   EXPECT_THROW(RenderRegionsSvg(object_, 0.0, grasps_[0], "r"), InputError);
   EXPECT_THROW(RenderRegionsSvg(object_, std::nan(""), grasps_[0], "r"), InputError);

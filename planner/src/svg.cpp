@@ -304,7 +304,7 @@ std::string RenderRegionsSvg(const Object& object, double mu, const Grasp& grasp
   Text(out, width / 2, 42, legend.str(), "text-anchor=\"middle\"");
   std::ostringstream arcs;
   if (grasp.arcs_certified) {
-    arcs << "certified arcs (solid, positions):";
+    arcs << "certified arcs (solid):";
     for (int r = 0; r < 3; ++r) {
       const PositionArc& a = grasp.arcs[static_cast<size_t>(r)];
       arcs << "  " << kNames[r] << " = [" << F(a.begin) << ", " << F(a.end(n)) << "]";
@@ -337,18 +337,21 @@ std::string RenderRegionsSvg(const Object& object, double mu, const Grasp& grasp
       const auto& p = object.points[static_cast<size_t>(run.at(o, n))];
       out << "<circle cx=\"" << F(sx(p)) << "\" cy=\"" << F(sy(p)) << "\" r=\"3.5\" stroke=\"none\"/>\n";
     }
-    // The certified arc (Grasp::arcs): where the finger may land, drawn
-    // over the sample run as a solid line along the polygon.
+    // The certified arc (Grasp::arcs): where the finger may land, drawn as a
+    // solid line just outside the boundary beside the sample run.
     if (grasp.arcs_certified) {
       const PositionArc& arc = grasp.arcs[static_cast<size_t>(r)];
-      auto at = [&](double pos) {
+      const double offset = 7.0 / scale;  // object units for 7 px
+      auto at = [&](double pos) {  // the point at pos, moved outward
         pos = WrapPosition(pos, n);
         const int u = std::min(static_cast<int>(pos) - 1, n - 1);
         const double t = pos - (u + 1);
-        return Eigen::Vector2d((1 - t) * object.points[static_cast<size_t>(u)] +
-                               t * object.points[static_cast<size_t>((u + 1) % n)]);
+        const int w = (u + 1) % n;
+        const Eigen::Vector2d p = (1 - t) * object.points[static_cast<size_t>(u)] + t * object.points[static_cast<size_t>(w)];
+        const Eigen::Vector2d in = ((1 - t) * object.normal(u) + t * object.normal(w)).normalized();
+        return Eigen::Vector2d(p - offset * in);
       };
-      out << "<polyline id=\"arc-" << kNames[r] << "\" fill=\"none\" stroke-width=\"2.5\" points=\"";
+      out << "<polyline id=\"arc-" << kNames[r] << "\" fill=\"none\" stroke-width=\"3\" stroke-linecap=\"butt\" points=\"";
       const Eigen::Vector2d first = at(arc.begin);
       out << F(sx(first)) << "," << F(sy(first));
       for (double v = std::floor(arc.begin) + 1; v < arc.begin + arc.length; v += 1.0) {
