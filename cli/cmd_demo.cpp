@@ -15,6 +15,7 @@
 #include "trigrasp/sim/geometry.hpp"
 #include "trigrasp/sim/validation.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -81,8 +82,8 @@ void RunDemo(const DemoArgs& a) {
 
   std::printf("Table I. Independent regions, mu = %.1f: \"paper\" is T_pn + Algorithm 2 (the reproduction), \"optimal\"\n"
               "the largest regions the sampled force-closure space allows (certified: every |I|x|J|x|K| triple is force closure)\n\n", mu);
-  std::printf("%-10s %4s %5s %6s %-8s %-24s %2s  %-11s %-11s %-11s %8s %8s %9s\n", "object", "N", "runs", "cells", "method",
-              "cell (i x j)", "C", "I", "J", "K", "shortest", "verified", "plan (us)");
+  std::printf("%-10s %4s %5s %6s %-8s %-24s %2s  %-11s %-11s %-11s %8s %8s %9s %9s\n", "object", "N", "runs", "cells", "method",
+              "cell (i x j)", "C", "I", "J", "K", "shortest", "verified", "arc", "plan (us)");
   for (const Planned& pl : plans) {
     const Object& o = *pl.object;
     const Partition& p = *pl.plan.partition;
@@ -97,12 +98,19 @@ void RunDemo(const DemoArgs& a) {
         cell = "i=" + Run(x.i, n) + " j=" + Run(x.j, n);
         c = x.c;
       }
-      std::printf("%-10s %4d %5zu %6zu %-8s %-24s %2s  %-11s %-11s %-11s %8d %8s %9.0f\n", o.name.c_str(), n, p.runs.size(),
+      // The shortest certified arc (positions; the fingers land on these arcs).
+      char arc[32] = "none";
+      if (g.arcs_certified) {
+        std::snprintf(arc, sizeof arc, "%.2f", std::min({g.arcs[0].length, g.arcs[1].length, g.arcs[2].length}));
+      }
+      std::printf("%-10s %4d %5zu %6zu %-8s %-24s %2s  %-11s %-11s %-11s %8d %8s %9s %9.0f\n", o.name.c_str(), n, p.runs.size(),
                   p.cells.size(), pl.plan.method.c_str(), cell.c_str(), c > 0 ? std::to_string(c).c_str() : "-",
                   FormatInterval(g.I, n).c_str(), FormatInterval(g.J, n).c_str(), FormatInterval(g.K, n).c_str(),
-                  g.min_region, g.verified ? "yes" : "no", us);
+                  g.min_region, g.verified ? "yes" : "no", arc, us);
     }
   }
+  std::printf("(arc: the shortest certified arc in positions, where the fingers land: every contact on the polygon\n"
+              " there, between samples too, keeps force closure)\n");
   std::printf("\nThe paper's published regions (Section IV):\n");
   for (const auto& pg : kPaper) std::printf("  %-10s %-26s %s\n", pg.object, pg.cell, pg.regions);
   std::printf("  (Example 2's 223-point object is not published; blob223 is a generated stand-in, so its regions differ.)\n");
