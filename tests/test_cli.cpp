@@ -1,6 +1,6 @@
 // Runs the built `trigrasp` program (TRIGRASP_CLI_PATH) on files in a fresh
 // temporary directory: Example 1 through `plan` and `fcspace`, and every kind
-// of bad input of issue 2 item 10 (one stderr line naming the problem, exit
+// of bad input (one stderr line naming the problem, exit
 // status 2, no output file left behind, never a crash).
 
 #include "support/files.hpp"

@@ -1,7 +1,7 @@
 #pragma once
 /// @file partition_quality.hpp
 /// How good the partial representation T_pn is, measured against the brute
-/// force FC space (issue item 8): soundness, completeness, and how well one
+/// force FC space: soundness, completeness, and how well one
 /// C per cell stands for every pair of the cell.
 
 #include "trigrasp/planner/fc_space.hpp"
