@@ -89,7 +89,9 @@ SimJson ValidateIn(const ValidateArgs& a, const std::string& engine_name, bool w
   control.stop = &InterruptGuard::stop();
   control.progress = [&bar](long long done, long long total) { bar.Update(done, total); };
   PlannerOptions plan_options;
-  plan_options.max_grasps = 1;
+  // Three grasps, so that one with certified arcs remains when the best
+  // sample grasp has none (RunValidation takes the first that has them).
+  plan_options.max_grasps = 3;
   plan_options.min_quality = a.min_quality_given ? a.min_quality : sim::QualityForMagnitude(config.params.magnitude);
   const Plan plan = MakeRegionPlanner(a.method)->Run(object.object, config.mu, plan_options);
   result = sim::RunValidation(*engine, object, plan, config, control);
