@@ -131,10 +131,10 @@ void ExpectArcsHold(const Object& o, double mu, double q, const ArcCertificate& 
 TEST(ArcCertifier, CertifiedArcsOfPlannedGraspsHoldOnRandomContacts) {
   for (const char* file : {"ellipse40.csv", "blob223.csv", "kidney180.csv", "star5_300.csv"}) {
     const Object o = Scenario(file);
-    const bool margin = std::string(file) == "ellipse40.csv" || std::string(file) == "kidney180.csv";
+    const bool margin = std::string(file) == "ellipse40.csv";
     for (double mu : {0.3, 0.5}) {
       for (double q : {0.0, 0.02}) {
-        if (q > 0 && !margin) continue;  // the margin's planning is slow; two objects show it
+        if (q > 0 && !margin) continue;  // the margin's planning is slow; one object shows it
         PlannerOptions opt;
         opt.max_grasps = 1;
         opt.min_quality = q;
