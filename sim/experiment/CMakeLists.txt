@@ -10,9 +10,11 @@ add_library(trigrasp_experiment
   src/report.cpp
   src/regression.cpp
   src/fault.cpp
+  src/analysis.cpp
 )
 add_library(trigrasp::experiment ALIAS trigrasp_experiment)
 target_include_directories(trigrasp_experiment PUBLIC include)
 target_link_libraries(trigrasp_experiment
   PUBLIC trigrasp::sim trigrasp::sim_engines trigrasp::planner
+  PRIVATE trigrasp::silhouette
   PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Threads::Threads trigrasp_options)

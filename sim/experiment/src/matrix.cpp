@@ -30,13 +30,10 @@ std::vector<Cell> EnumerateCells(const ExperimentSpec& spec) {
   std::vector<Cell> cells;
   for (int o = 0; o < static_cast<int>(spec.objects.size()); ++o)
     for (int m = 0; m < static_cast<int>(spec.mu.size()); ++m)
-      for (Method method : spec.methods) {
-        const int errors = method == Method::kRegions ? 1 : static_cast<int>(spec.position_error.size());
-        for (int e = 0; e < errors; ++e)
+      for (int a = 0; a < static_cast<int>(spec.methods.size()); ++a)
+        for (int e = 0; e < static_cast<int>(spec.position_error.size()); ++e)
           for (int g = 0; g < static_cast<int>(spec.magnitude.size()); ++g)
-            for (int x = 0; x < static_cast<int>(spec.engines.size()); ++x)
-              cells.push_back(Cell{o, m, method, method == Method::kRegions ? -1 : e, g, x});
-      }
+            for (int x = 0; x < static_cast<int>(spec.engines.size()); ++x) cells.push_back(Cell{o, m, a, e, g, x});
   return cells;
 }
 
@@ -44,8 +41,8 @@ CellLabels LabelCell(const ExperimentSpec& spec, const Cell& c) {
   CellLabels l;
   l.object = spec.objects[static_cast<size_t>(c.object)].name;
   l.mu = G6(spec.mu[static_cast<size_t>(c.mu)]);
-  l.method = MethodName(c.method);
-  l.position_error = c.error < 0 ? "region" : G6(spec.position_error[static_cast<size_t>(c.error)]);
+  l.method = spec.methods[static_cast<size_t>(c.method)].name;
+  l.position_error = G6(spec.position_error[static_cast<size_t>(c.error)]);
   l.magnitude = G6(spec.magnitude[static_cast<size_t>(c.magnitude)]);
   l.engine = spec.engines[static_cast<size_t>(c.engine)];
   return l;
@@ -92,6 +89,12 @@ std::uint64_t CellTrialSeed(std::uint64_t run_seed, const CellLabels& labels, in
   return sim::TrialSeed(run_seed, ContactStream(labels), static_cast<std::uint64_t>(trial));
 }
 
+const PlannerGrasps& ObjectPlan::For(const std::string& planner) const {
+  for (const PlannerGrasps& p : planners)
+    if (p.planner == planner) return p;
+  throw std::out_of_range("planner '" + planner + "' was not planned");
+}
+
 ObjectPlan PlanObject(const ExperimentSpec& spec, int object, double mu) {
   const Object& o = spec.objects[static_cast<size_t>(object)].object;
   ObjectPlan plan;
@@ -99,13 +102,20 @@ ObjectPlan PlanObject(const ExperimentSpec& spec, int object, double mu) {
   options.max_grasps = spec.max_grasps;
   options.max_cells = spec.max_cells;
   options.min_quality = spec.min_quality;
-  Plan planned = MakeRegionPlanner(spec.planner)->Run(o, mu, options);
-  plan.grasps = std::move(planned.grasps);
-  for (const Grasp& g : plan.grasps) {
-    plan.grasp_cells.push_back(g.cell_index >= 0 ? planned.partition->cells.at(static_cast<size_t>(g.cell_index))
-                                                 : trigrasp::Cell{});
+  for (const std::string& name : SpecPlanners(spec)) {
+    Plan planned = MakeRegionPlanner(name)->Run(o, mu, options);
+    PlannerGrasps p;
+    p.planner = name;
+    p.grasps = std::move(planned.grasps);
+    for (const Grasp& g : p.grasps) {
+      p.grasp_cells.push_back(g.cell_index >= 0 ? planned.partition->cells.at(static_cast<size_t>(g.cell_index))
+                                                : trigrasp::Cell{});
+    }
+    plan.planners.push_back(std::move(p));
   }
-  if (std::find(spec.methods.begin(), spec.methods.end(), Method::kBestQuality) != spec.methods.end()) {
+  const bool best = std::any_of(spec.methods.begin(), spec.methods.end(),
+                                [](const Arm& a) { return a.method == Method::kBestQuality; });
+  if (best) {
     plan.best = FindBestQualityGrasp(o, mu);
     plan.best_computed = true;
   }
@@ -113,26 +123,28 @@ ObjectPlan PlanObject(const ExperimentSpec& spec, int object, double mu) {
 }
 
 std::optional<std::array<double, 3>> PlaceContacts(const ExperimentSpec& spec, const sim::SimObject& object,
-                                                   const ObjectPlan& plan, Method method, double mu, double error,
+                                                   const ObjectPlan& plan, const Arm& arm, double mu, double error,
                                                    std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   const double perimeter = object.arc_engine.back();
   std::array<double, 3> arc{};
-  switch (method) {
+  switch (arm.method) {
     case Method::kRegions:
     case Method::kCentres: {
-      const Grasp* best = BestPlaceableGrasp(plan.grasps);
+      const Grasp* best = BestPlaceableGrasp(plan.For(arm.planner).grasps);
       if (!best) return std::nullopt;
-      const Grasp& g = *best;
-      const int n = object.object.size();
-      for (size_t f = 0; f < 3; ++f) {
-        PositionArc positions = g.arcs[f];
-        if (ActiveFault() == Fault::kRegionsWidened) {  // one sample beyond each end (fault.hpp)
+      Grasp g = *best;
+      if (ActiveFault() == Fault::kRegionsWidened) {  // one sample beyond each end (fault.hpp)
+        const int n = object.object.size();
+        for (PositionArc& positions : g.arcs) {
           positions.begin = WrapPosition(positions.begin - 1.0, n);
           positions.length = std::min<double>(positions.length + 2.0, n);
         }
-        const sim::RegionArc region = sim::MakeRegionArc(object, positions);
-        arc[f] = region.arc_begin + (method == Method::kRegions ? UnitDraw(rng()) : 0.5) * region.arc_length;
+      }
+      const std::array<sim::RegionArc, 3> regions = sim::GraspArcs(object, g);
+      for (size_t f = 0; f < 3; ++f) {
+        arc[f] = regions[f].arc_begin +
+                 (arm.method == Method::kRegions ? UnitDraw(rng()) : 0.5) * regions[f].arc_length;
       }
       break;
     }
@@ -148,9 +160,9 @@ std::optional<std::array<double, 3>> PlaceContacts(const ExperimentSpec& spec, c
       break;
     }
   }
-  if (method != Method::kRegions) {
-    for (size_t f = 0; f < 3; ++f) arc[f] += (2.0 * UnitDraw(rng()) - 1.0) * error * perimeter;
-  }
+  // The positioning error, for every method: drawn after the aim, so the
+  // aims of trial t are the same at every error level.
+  for (size_t f = 0; f < 3; ++f) arc[f] += (2.0 * UnitDraw(rng()) - 1.0) * error * perimeter;
   std::array<double, 3> s{};
   for (size_t f = 0; f < 3; ++f) {
     double a = std::fmod(arc[f], perimeter);

@@ -110,14 +110,15 @@ json ExperimentJson(const ExperimentSpec& spec, const TrialBackend& backend, con
       "trial seed = sim::TrialSeed(seed, FNV-1a-64(\"object|mu|method|position_error\"), trial - 1); the same "
       "contacts for every magnitude and engine";
   j["position_error"] =
-      "each contact moved by an arc length uniform in [-e P, e P], P the perimeter; regions: contacts uniform by "
-      "arc length over I, J, K instead";
+      "every method: each contact aimed as the method says (regions: uniform by arc length on the certified arcs), "
+      "then moved by an arc length uniform in [-e P, e P], P the perimeter";
   j["backend"] = backend.name;
   json objs = json::array();
   for (const auto& o : spec.objects) {
     json jo;
     jo["name"] = o.name;
     jo["file"] = o.file;
+    if (o.silhouette_points > 0) jo["silhouette_points"] = o.silhouette_points;
     jo["samples"] = o.object.size();
     jo["csv_fnv1a"] = Hex(Fnv1a64(FormatObjectCsv(o.object)));
     if (!o.paper_label.empty()) jo["paper"] = o.paper_label;
@@ -132,9 +133,15 @@ json ExperimentJson(const ExperimentSpec& spec, const TrialBackend& backend, con
   j["objects"] = objs;
   json m;
   m["mu"] = spec.mu;
-  json methods = json::array();
-  for (Method x : spec.methods) methods.push_back(MethodName(x));
+  json methods = json::array(), arms = json::array();
+  for (const Arm& a : spec.methods) {
+    methods.push_back(a.name);
+    json arm = {{"name", a.name}, {"method", MethodName(a.method)}};
+    if (!a.planner.empty()) arm["planner"] = a.planner;
+    arms.push_back(arm);
+  }
   m["methods"] = methods;
+  m["arms"] = arms;
   m["position_error"] = spec.position_error;
   m["magnitude"] = spec.magnitude;
   m["engines"] = spec.engines;
@@ -143,7 +150,7 @@ json ExperimentJson(const ExperimentSpec& spec, const TrialBackend& backend, con
   for (const auto& e : backend.engines) engines.push_back({{"name", e[0]}, {"version", e[1]}});
   j["engines"] = engines;
   j["protocol"] = ProtocolJson(spec.protocol);
-  j["planner"] = {{"method", spec.planner}, {"min_quality", spec.min_quality},
+  j["planner"] = {{"method", spec.planner}, {"planners", SpecPlanners(spec)}, {"min_quality", spec.min_quality},
                   {"max_grasps", spec.max_grasps}, {"max_cells", spec.max_cells},
                   {"random_fc_draws", spec.random_fc_draws},
                   {"quality", "Ferrari-Canny largest ball, unit primitive forces, torque / radius of gyration"}};
@@ -195,16 +202,21 @@ json PlanningJson(const ExperimentSpec& spec, const std::vector<sim::SimObject>&
       jp["object"] = spec.objects[o].name;
       jp["mu"] = Fmt("%.6g", spec.mu[m]);
       jp["samples"] = n;
+      // Every planner's grasps, [planner] method's first.
       json gs = json::array();
-      for (size_t r = 0; r < p.grasps.size(); ++r) {
-        const Grasp& g = p.grasps[r];
+      for (const PlannerGrasps& pg : p.planners) {
+      for (size_t r = 0; r < pg.grasps.size(); ++r) {
+        const Grasp& g = pg.grasps[r];
         json jg;
+        jg["planner"] = pg.planner;
         jg["rank"] = r + 1;
         if (g.cell_index >= 0) {  // the paper's planner grows grasps from T_pn cells
-          jg["cell_i"] = CellRun(p.grasp_cells[r].i, n);
-          jg["cell_j"] = CellRun(p.grasp_cells[r].j, n);
+          jg["cell_i"] = CellRun(pg.grasp_cells[r].i, n);
+          jg["cell_j"] = CellRun(pg.grasp_cells[r].j, n);
           jg["cell_c"] = g.cell_c;
         }
+        // The grasp the regions and centres arms of this planner draw from.
+        if (&g == BestPlaceableGrasp(pg.grasps)) jg["placed"] = true;
         jg["I"] = FormatInterval(g.I, n);
         jg["J"] = FormatInterval(g.J, n);
         jg["K"] = FormatInterval(g.K, n);
@@ -223,6 +235,7 @@ json PlanningJson(const ExperimentSpec& spec, const std::vector<sim::SimObject>&
           jg["arcs"] = nullptr;
         }
         gs.push_back(jg);
+      }
       }
       jp["grasps"] = gs;
       // The paper's regions measured on this object, in the order of the
@@ -256,25 +269,29 @@ json PlanningJson(const ExperimentSpec& spec, const std::vector<sim::SimObject>&
 // outputs that are the same from run to run.
 const char* const kTimingFile = "timing.json";
 
-// Table I's planning time: the planner alone (PlanObject without the
-// best-quality search), the fastest of 3 runs, per object and mu.
+// Table I's planning time: each planner alone (no best-quality search), the
+// fastest of 3 runs, per object, mu and planner.
 json PlanningTimeJson(const ExperimentSpec& spec) {
-  ExperimentSpec planner_only = spec;
-  planner_only.methods = {Method::kRegions};
   json rows = json::array();
-  for (size_t o = 0; o < spec.objects.size(); ++o) {
-    for (double mu : spec.mu) {
-      double fastest = std::numeric_limits<double>::infinity();
-      for (int k = 0; k < 3; ++k) {
-        const auto t0 = std::chrono::steady_clock::now();
-        PlanObject(planner_only, static_cast<int>(o), mu);
-        fastest = std::min(fastest, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  for (const std::string& planner : SpecPlanners(spec)) {
+    ExperimentSpec planner_only = spec;
+    planner_only.planner = planner;
+    planner_only.methods = {Arm{Method::kRegions, planner, "regions"}};
+    for (size_t o = 0; o < spec.objects.size(); ++o) {
+      for (double mu : spec.mu) {
+        double fastest = std::numeric_limits<double>::infinity();
+        for (int k = 0; k < 3; ++k) {
+          const auto t0 = std::chrono::steady_clock::now();
+          PlanObject(planner_only, static_cast<int>(o), mu);
+          fastest = std::min(fastest, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        }
+        rows.push_back(
+            {{"object", spec.objects[o].name}, {"mu", Fmt("%.6g", mu)}, {"planner", planner}, {"seconds", fastest}});
       }
-      rows.push_back({{"object", spec.objects[o].name}, {"mu", Fmt("%.6g", mu)}, {"seconds", fastest}});
     }
   }
   return {{"planner", spec.planner},
-          {"timing", "wall time of the planner alone (no best-quality search), the fastest of 3 runs"},
+          {"timing", "wall time of each planner alone (no best-quality search), the fastest of 3 runs"},
           {"planning", rows}};
 }
 
@@ -490,14 +507,19 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
     std::error_code ec;
     fs::remove(dir / kTimingFile, ec);
   }
+  // The rank-1 regions of each planner; [planner] method's keep their old name.
   for (size_t o = 0; o < spec.objects.size(); ++o) {
     for (size_t m = 0; m < spec.mu.size(); ++m) {
-      if (plans[o][m].grasps.empty()) continue;
-      const std::string label = spec.objects[o].name + "_mu" + Fmt("%.6g", spec.mu[m]);
-      WriteFileAtomic((dir / "figures" / (label + "_regions.svg")).string(),
-                      RenderRegionsSvg(spec.objects[o].object, spec.mu[m], plans[o][m].grasps.front(),
-                                       spec.objects[o].name + ", mu = " + Fmt("%.6g", spec.mu[m]) +
-                                           ": independent regions (rank 1)"));
+      for (const PlannerGrasps& pg : plans[o][m].planners) {
+        if (pg.grasps.empty()) continue;
+        const bool primary = pg.planner == spec.planner;
+        const std::string label = spec.objects[o].name + "_mu" + Fmt("%.6g", spec.mu[m]) +
+                                  (primary ? "" : "_" + pg.planner);
+        WriteFileAtomic((dir / "figures" / (label + "_regions.svg")).string(),
+                        RenderRegionsSvg(spec.objects[o].object, spec.mu[m], pg.grasps.front(),
+                                         spec.objects[o].name + ", mu = " + Fmt("%.6g", spec.mu[m]) + ": " +
+                                             pg.planner + " planner's independent regions (rank 1)"));
+      }
     }
   }
 
@@ -554,7 +576,8 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
     const sim::SimObject& object = sim_objects[static_cast<size_t>(c.object)];
     const ObjectPlan& plan = plans[static_cast<size_t>(c.object)][static_cast<size_t>(c.mu)];
     const double mu = spec.mu[static_cast<size_t>(c.mu)];
-    const double error = c.error < 0 ? 0.0 : spec.position_error[static_cast<size_t>(c.error)];
+    const Arm& arm = spec.methods[static_cast<size_t>(c.method)];
+    const double error = spec.position_error[static_cast<size_t>(c.error)];
     std::vector<std::string> rows(static_cast<size_t>(spec.trials));
     std::vector<int> held(static_cast<size_t>(spec.trials), 0);
     std::atomic<int> next{0};
@@ -566,7 +589,7 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
         // No new trial once stopped; the trials in flight end normally.
         for (int t = next++; t < spec.trials && !stopped(); t = next++) {
           const std::uint64_t seed = CellTrialSeed(spec.seed, l, t);
-          const auto s = PlaceContacts(spec, object, plan, c.method, mu, error, seed);
+          const auto s = PlaceContacts(spec, object, plan, arm, mu, error, seed);
           TrialOutcome outcome;
           if (s) {
             TrialRequest req;

@@ -3,12 +3,14 @@
 #include "trigrasp/planner/region_planner.hpp"
 
 #include "trigrasp/planner/object_io.hpp"
+#include "trigrasp/silhouette/silhouette.hpp"
 #include "trigrasp/sim/engines.hpp"
 #include "trigrasp/sim/validation.hpp"
 
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +21,9 @@
 
 namespace trigrasp::experiment {
 namespace {
+
+// Samples of a silhouette PNG imported without `points`: as the tests import them.
+constexpr int kSpecSilhouettePoints = 200;
 
 // Every message is "SOURCE:LINE: key 'a.b': problem", so a user can go
 // straight to the line.
@@ -120,13 +125,39 @@ class SpecReader {
   std::string source_;
 };
 
-Method ParseMethod(const SpecReader& r, const toml::node& n, const std::string& key) {
-  const std::string s = r.String(n, key);
-  if (s == "regions") return Method::kRegions;
-  if (s == "centres") return Method::kCentres;
-  if (s == "best_quality") return Method::kBestQuality;
-  if (s == "random_fc") return Method::kRandomFc;
-  r.Fail(n.source(), key, "unknown method '" + s + "' (known: regions, centres, best_quality, random_fc)");
+// An arm by name: "regions", "centres", "best_quality", "random_fc", or
+// "<planner>_regions", "<planner>_centres" for a planner of
+// RegionPlannerNames. The planner of "regions" and "centres" is filled in
+// once [planner] is read.
+Arm ParseArm(const SpecReader& r, const toml::node& n, const std::string& key) {
+  Arm arm;
+  arm.name = r.String(n, key);
+  const std::string& s = arm.name;
+  if (s == "regions") return arm;
+  if (s == "centres") {
+    arm.method = Method::kCentres;
+    return arm;
+  }
+  if (s == "best_quality") {
+    arm.method = Method::kBestQuality;
+    return arm;
+  }
+  if (s == "random_fc") {
+    arm.method = Method::kRandomFc;
+    return arm;
+  }
+  std::string known = "regions, centres, best_quality, random_fc";
+  for (const std::string& p : RegionPlannerNames()) {
+    known += ", " + p + "_regions, " + p + "_centres";
+    for (const Method m : {Method::kRegions, Method::kCentres}) {
+      if (s == p + "_" + MethodName(m)) {
+        arm.method = m;
+        arm.planner = p;
+        return arm;
+      }
+    }
+  }
+  r.Fail(n.source(), key, "unknown method '" + s + "' (known: " + known + ")");
 }
 
 void ParseProtocol(const SpecReader& r, const toml::table& t, sim::ProtocolParams& p) {
@@ -171,6 +202,16 @@ void ParseProtocol(const SpecReader& r, const toml::table& t, sim::ProtocolParam
 }
 
 }  // namespace
+
+std::vector<std::string> SpecPlanners(const ExperimentSpec& spec) {
+  std::vector<std::string> planners{spec.planner};
+  for (const Arm& a : spec.methods) {
+    if (!a.planner.empty() && std::find(planners.begin(), planners.end(), a.planner) == planners.end()) {
+      planners.push_back(a.planner);
+    }
+  }
+  return planners;
+}
 
 std::string MethodName(Method m) {
   switch (m) {
@@ -217,7 +258,7 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& source, con
     std::set<std::string> names;
     r.NonEmptyArray(*n, "objects", [&](const toml::node& e, const std::string& key) {
       const toml::table& t = r.Table(e, key);
-      r.OnlyKeys(t, key, {"name", "file", "paper", "paper_same_object", "published"});
+      r.OnlyKeys(t, key, {"name", "file", "points", "paper", "paper_same_object", "published"});
       SpecObject o;
       const toml::node* file = r.Required(t, key, "file");
       o.file = r.String(*file, key + ".file");
@@ -229,11 +270,36 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& source, con
       std::filesystem::path p(o.file);
       if (p.is_relative()) p = std::filesystem::path(base_dir) / p;
       o.path = p.lexically_normal().string();
+      // A PNG is a silhouette, imported at `points` samples (200, as the tests do).
+      std::string ext = p.extension().string();
+      std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+      const bool png = ext == ".png";
+      if (const toml::node* pts = t.get("points")) {
+        if (!png) r.Fail(pts->source(), key + ".points", "applies to a silhouette PNG only, not to '" + o.file + "'");
+        const std::int64_t v = r.Integer(*pts, key + ".points");
+        if (v < 6 || v > 100000) r.Fail(pts->source(), key + ".points", "must be in [6, 10^5], got " + std::to_string(v));
+        o.silhouette_points = static_cast<int>(v);
+      } else if (png) {
+        o.silhouette_points = kSpecSilhouettePoints;
+      }
       std::error_code ec;
-      if (!std::filesystem::is_regular_file(o.path, ec))
+      if (!std::filesystem::is_regular_file(o.path, ec)) {
+        const std::filesystem::path folder = std::filesystem::path(o.path).parent_path();
+        if (png && !std::filesystem::is_directory(folder, ec)) {
+          r.Fail(file->source(), key + ".file",
+                 "silhouette '" + o.path + "': its dataset folder '" + folder.string() +
+                     "' is absent (this spec needs the MPEG-7 silhouettes there)");
+        }
         r.Fail(file->source(), key + ".file", "object file '" + o.path + "' does not exist or is not a file");
+      }
       try {
-        o.object = ReadObjectCsv(o.path);
+        if (png) {
+          SilhouetteOptions options;
+          options.points = o.silhouette_points;
+          o.object = ImportSilhouette(o.path, options);
+        } else {
+          o.object = ReadObjectCsv(o.path);
+        }
       } catch (const InputError& ex) {
         r.Fail(file->source(), key + ".file", std::string("invalid object: ") + ex.what());
       }
@@ -262,6 +328,7 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& source, con
   }
 
   // [matrix]
+  const toml::node* methods_node = nullptr;
   {
     const toml::node* n = r.Required(root, "", "matrix");
     const toml::table& m = r.Table(*n, "matrix");
@@ -284,10 +351,9 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& source, con
     numbers("position_error", spec.position_error, 0.0, 0.5, false);
     numbers("magnitude", spec.magnitude, 0.0, 1000.0, false);
     {
-      const toml::node* a = r.Required(m, "matrix", "methods");
-      r.NonEmptyArray(*a, "matrix.methods",
-                      [&](const toml::node& e, const std::string& ek) { spec.methods.push_back(ParseMethod(r, e, ek)); });
-      r.NoDuplicates(*a, "matrix.methods", spec.methods);
+      methods_node = r.Required(m, "matrix", "methods");
+      r.NonEmptyArray(*methods_node, "matrix.methods",
+                      [&](const toml::node& e, const std::string& ek) { spec.methods.push_back(ParseArm(r, e, ek)); });
     }
     {
       const toml::node* a = r.Required(m, "matrix", "engines");
@@ -335,6 +401,20 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& source, con
     positive("max_grasps", spec.max_grasps);
     positive("max_cells", spec.max_cells);
     positive("random_fc_draws", spec.random_fc_draws);
+  }
+
+  // "regions" and "centres" draw from [planner] method; no arm twice.
+  for (size_t i = 0; i < spec.methods.size(); ++i) {
+    Arm& a = spec.methods[i];
+    if (a.planner.empty() && (a.method == Method::kRegions || a.method == Method::kCentres)) a.planner = spec.planner;
+    for (size_t j = 0; j < i; ++j) {
+      const Arm& b = spec.methods[j];
+      if (a.method == b.method && a.planner == b.planner) {
+        r.Fail((*methods_node->as_array())[i].source(), "matrix.methods[" + std::to_string(i) + "]",
+               "'" + a.name + "' is the same arm as '" + b.name + "' (entry " + std::to_string(j) + ")" +
+                   (a.planner.empty() ? "" : ": both are the " + a.planner + " planner's " + MethodName(a.method)));
+      }
+    }
   }
 
   // Without [planner] min_quality: the margin the largest disturbance of the

@@ -17,14 +17,14 @@
 
 namespace trigrasp::experiment {
 
-/// One cell of the matrix: indices into the spec's lists. Invariant:
-/// error == -1 exactly when method is kRegions (its contacts are spread over
-/// the regions themselves, so the positioning-error axis does not apply).
+/// One cell of the matrix: indices into the spec's lists. Every method has
+/// the positioning-error axis (the regions arms too: fingers aimed inside
+/// the certified arcs, then moved by the error).
 struct Cell {
   int object = 0;     ///< Into spec.objects.
   int mu = 0;         ///< Into spec.mu.
-  Method method = Method::kRegions;  ///< The grasp method.
-  int error = -1;     ///< Into spec.position_error; -1 for kRegions.
+  int method = 0;     ///< Into spec.methods (the arm).
+  int error = 0;      ///< Into spec.position_error.
   int magnitude = 0;  ///< Into spec.magnitude.
   int engine = 0;     ///< Into spec.engines.
 };
@@ -34,7 +34,8 @@ struct Cell {
 std::vector<Cell> EnumerateCells(const ExperimentSpec& spec);
 
 /// The printed values of a cell, exactly as they appear in every CSV:
-/// numbers by "%.6g", the error "region" for kRegions.
+/// numbers by "%.6g", the method the arm's name. (Folders written before the
+/// regions arms had the error axis label their error "region".)
 struct CellLabels {
   std::string object, mu, method, position_error, magnitude, engine;
 };
@@ -70,30 +71,39 @@ std::uint64_t ContactStream(const CellLabels& labels);
 /// ContactStream, trial); independent of shards and threads.
 std::uint64_t CellTrialSeed(std::uint64_t run_seed, const CellLabels& labels, int trial);
 
-/// What the planner gives for one object and friction coefficient.
-struct ObjectPlan {
-  std::vector<Grasp> grasps;            ///< Verified independent regions, best first.
-  std::vector<trigrasp::Cell> grasp_cells;  ///< The T_pn cell each grasp grew from (empty for the optimal planner).
-  std::optional<SampleGrasp> best;      ///< Ferrari-Canny best sample triple.
-  bool best_computed = false;           ///< best was searched for (a method needs it).
+/// What one planner gives for one object and friction coefficient.
+struct PlannerGrasps {
+  std::string planner;                      ///< "paper" or "optimal".
+  std::vector<Grasp> grasps;                ///< Verified independent regions, best first.
+  std::vector<trigrasp::Cell> grasp_cells;  ///< The T_pn cell each grasp grew from (empty cells for the optimal planner).
 };
 
-/// Plans object @p object of the spec at mu; the best-quality search only
-/// when the spec has the best_quality method.
+/// What the planners give for one object and friction coefficient.
+struct ObjectPlan {
+  std::vector<PlannerGrasps> planners;  ///< Per planner of SpecPlanners, in that order.
+  std::optional<SampleGrasp> best;      ///< Ferrari-Canny best sample triple.
+  bool best_computed = false;           ///< best was searched for (a method needs it).
+
+  /// The grasps of @p planner. Throws std::out_of_range when it was not planned.
+  const PlannerGrasps& For(const std::string& planner) const;
+};
+
+/// Plans object @p object of the spec at mu with every planner of
+/// SpecPlanners; the best-quality search only when the spec has the
+/// best_quality method.
 ObjectPlan PlanObject(const ExperimentSpec& spec, int object, double mu);
 
 /// Where the fingers go in one trial (1-based boundary positions), drawn
 /// from std::mt19937_64 seeded by @p seed: kRegions uniform by arc length on
-/// the arc from the first to the last sample of each of I, J, K (a single
-/// sample region is that sample); kCentres the arc-length midpoints of those
-/// arcs; kBestQuality the plan's best triple; kRandomFc a random
-/// force-closure triple drawn for this trial. Except for kRegions each
-/// contact then moves by an arc length uniform in [-e P, e P] (P the
-/// perimeter), wrapping around. nullopt when the method has no grasp (no
-/// verified region, no force-closure triple, no random one within
-/// spec.random_fc_draws).
+/// each of the three certified arcs (sim::GraspArcs) of the arm's planner's
+/// first placeable grasp; kCentres the arc-length midpoints of those arcs;
+/// kBestQuality the plan's best triple; kRandomFc a random force-closure
+/// triple drawn for this trial. Every contact then moves by an arc length
+/// uniform in [-e P, e P] (P the perimeter), wrapping around. nullopt when
+/// the method has no grasp (no placeable grasp, no force-closure triple, no
+/// random one within spec.random_fc_draws).
 std::optional<std::array<double, 3>> PlaceContacts(const ExperimentSpec& spec, const sim::SimObject& object,
-                                                   const ObjectPlan& plan, Method method, double mu,
+                                                   const ObjectPlan& plan, const Arm& arm, double mu,
                                                    double error, std::uint64_t seed);
 
 /// Uniform double in [0, 1) from one 64-bit draw (53 bits): the same on

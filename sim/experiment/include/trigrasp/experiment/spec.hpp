@@ -24,6 +24,18 @@ enum class Method : int {
 /// "regions", "centres", "best_quality", "random_fc".
 std::string MethodName(Method m);
 
+/// One arm of the matrix: a method and, for kRegions and kCentres, the
+/// planner whose grasp it draws from. Its name is the method's label in every
+/// output: "regions" and "centres" use the spec's [planner] method (so specs
+/// with one planner keep their labels), "paper_regions", "optimal_centres",
+/// ... name their planner. Invariant: planner is empty exactly for
+/// kBestQuality and kRandomFc.
+struct Arm {
+  Method method = Method::kRegions;  ///< Where the fingers go.
+  std::string planner;               ///< "paper" or "optimal" for regions and centres, else empty.
+  std::string name;                  ///< As written in the spec's matrix.methods.
+};
+
 /// One published result of the paper (Section IV), shown beside ours in
 /// Table I. Text fields are printed as given.
 struct PublishedGrasp {
@@ -35,11 +47,13 @@ struct PublishedGrasp {
   int shortest = 0;     ///< Samples in the shortest region.
 };
 
-/// One object of the matrix.
+/// One object of the matrix: a CSV file, or a silhouette PNG imported at
+/// silhouette_points samples (ImportSilhouette, as the tests import them).
 struct SpecObject {
   std::string name;       ///< Label used in every output (unique in the spec).
-  std::string file;       ///< Path as written in the spec.
+  std::string file;       ///< Path as written in the spec (the CSV or the PNG).
   std::string path;       ///< Resolved path (relative to the spec file's folder).
+  int silhouette_points = 0;  ///< A PNG silhouette imported at this many samples; 0 for a CSV.
   Object object;          ///< The object read from path.
   std::string paper_label;                 ///< e.g. "Example 1" (empty: none).
   std::vector<PublishedGrasp> published;   ///< The paper's numbers, if any.
@@ -58,14 +72,15 @@ struct ExperimentSpec {
   int trials = 10;                  ///< Trials per cell.
   std::vector<SpecObject> objects;  ///< Objects, spec order.
   std::vector<double> mu;           ///< Friction coefficients.
-  std::vector<Method> methods;      ///< Methods, spec order.
-  /// Positioning errors: each contact is moved by an arc length drawn
-  /// uniformly from [-e P, e P], P the perimeter (so e is a fraction of it).
+  std::vector<Arm> methods;         ///< Arms, spec order; no two with the same method and planner.
+  /// Positioning errors, for every method: each contact (aimed as the method
+  /// says) is then moved by an arc length drawn uniformly from [-e P, e P],
+  /// P the perimeter (so e is a fraction of it).
   std::vector<double> position_error;
   std::vector<double> magnitude;    ///< Disturbance magnitudes, relative to the grip F.
   std::vector<std::string> engines; ///< Engine names.
   sim::ProtocolParams protocol;     ///< Every protocol parameter but magnitude.
-  std::string planner = "optimal";  ///< Planner of the regions and centres arms (RegionPlannerNames).
+  std::string planner = "optimal";  ///< Planner of the "regions" and "centres" arms (RegionPlannerNames).
   double min_quality = 0.0;         ///< Planner: minimum Ferrari-Canny quality of every triple (0: force closure);
                                     ///< without the key, sim::QualityForMagnitude(the largest magnitude).
   int max_grasps = 3;               ///< Planner: grasps listed in Table I.
@@ -78,11 +93,17 @@ struct ExperimentSpec {
   bool planning_time = false;
 };
 
+/// The planners the spec's arms draw from, [planner] method first (it is
+/// always planned: Table I shows it), then the others in arm order.
+std::vector<std::string> SpecPlanners(const ExperimentSpec& spec);
+
 /// Reads and checks a spec. Throws InputError "FILE:LINE: problem" naming
 /// the key for a TOML syntax error, an unknown key, a value of the wrong
 /// type or out of range, a missing required key, an empty or duplicated
-/// list, an unknown method or engine, and an object file that is missing or
-/// invalid (ReadObjectCsv's message follows).
+/// list, an unknown method or engine, the same arm twice ("regions" beside
+/// "paper_regions" when [planner] method is "paper"), and an object file that
+/// is missing or invalid (ReadObjectCsv's or ImportSilhouette's message
+/// follows; a silhouette whose dataset folder is absent says so).
 ExperimentSpec ReadSpec(const std::string& path);
 
 /// The same from text; @p source names it and relative object files are
