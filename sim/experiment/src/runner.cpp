@@ -495,8 +495,15 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
   std::vector<std::vector<ObjectPlan>> plans(spec.objects.size());
   for (size_t o = 0; o < spec.objects.size(); ++o) {
     sim_objects.push_back(sim::PrepareObject(spec.objects[o].object));
-    for (double mu : spec.mu) plans[o].push_back(PlanObject(spec, static_cast<int>(o), mu));
+    plans[o].resize(spec.mu.size());
   }
+  // Every object and mu is planned on the run's threads (each plan is
+  // deterministic, so the outputs do not depend on the thread count).
+  const long long nplans = static_cast<long long>(spec.objects.size() * spec.mu.size());
+  sim::ParallelFor(nplans, threads, [&](long long i) {
+    const size_t o = static_cast<size_t>(i) / spec.mu.size(), m = static_cast<size_t>(i) % spec.mu.size();
+    plans[o][m] = PlanObject(spec, static_cast<int>(o), spec.mu[m]);
+  });
   WriteFileAtomic((dir / "experiment.json").string(), ExperimentJson(spec, backend, cells).dump(2) + "\n");
   WriteFileAtomic((dir / "planning.json").string(), PlanningJson(spec, sim_objects, plans).dump(2) + "\n");
   // Wall times only when the spec asks ([report] planning_time): every
