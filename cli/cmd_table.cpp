@@ -26,7 +26,7 @@ void RegisterTable(CLI::App& app) {
   cmd->add_option("--check", args->check, "Then compare held rates with this baseline JSON; exit 1 on a significant drop");
   cmd->callback([args]() {
     const experiment::ReportInfo info = experiment::WriteReport(args->dir);
-    std::fprintf(stderr, "rendered %s: summary.csv, summary.json, table1/2 .md and .tex, plots/\n", args->dir.c_str());
+    std::fprintf(stderr, "rendered %s: summary.csv, summary.json, table1/2 .md and .tex, thresholds.md, appendix.md, pairwise.md, analysis.json, plots/\n", args->dir.c_str());
     if (!info.missing.empty()) {
       const experiment::Shard shard = experiment::ReadShardMarker(args->dir);
       std::fprintf(stderr,

@@ -55,7 +55,7 @@ add_dependencies(test_sim_cli trigrasp)
 target_link_libraries(test_sim_cli PRIVATE trigrasp::sim)  # QualityForMagnitude, the default it checks
 # Experiments (sim/experiment/) and the Ferrari-Canny baseline grasp quality.
 trigrasp_add_test(test_grasp_quality)
-foreach(t test_experiment_spec test_experiment_runner test_experiment_regression)
+foreach(t test_experiment_spec test_experiment_runner test_experiment_regression test_experiment_analysis)
   trigrasp_add_test(${t})
   target_link_libraries(${t} PRIVATE trigrasp::experiment)
 endforeach()

@@ -136,16 +136,18 @@ TEST_F(RunnerTest, SameBytesWhateverTheThreadCount) {
   Run("three", 3);
   const auto a = Snapshot(dir_ / "one"), b = Snapshot(dir_ / "three");
   EXPECT_EQ(a, b);
-  // (1 regions + 3 methods x 2 errors) x 2 magnitudes cells.
-  EXPECT_EQ(a.count("cells/ellipse_mu0.3_regions_eregion_m0.05_box2d.csv"), 1u);
+  // 4 methods x 2 errors (the regions too) x 2 magnitudes cells.
+  EXPECT_EQ(a.count("cells/ellipse_mu0.3_regions_e0_m0.05_box2d.csv"), 1u);
+  EXPECT_EQ(a.count("cells/ellipse_mu0.3_regions_e0.03_m0.05_box2d.csv"), 1u);
   for (const char* f : {"trials.csv", "summary.csv", "summary.json", "table1.md", "table1.tex", "table2.md",
                         "table2.tex", "experiment.json", "planning.json",
                         "plots/rate_vs_error_ellipse_mu0.3_box2d.svg",
-                        "plots/rate_vs_magnitude_ellipse_mu0.3_box2d.svg", "figures/ellipse_mu0.3_regions.svg"}) {
+                        "plots/rate_vs_magnitude_ellipse_mu0.3_box2d.svg", "figures/ellipse_mu0.3_regions.svg", "thresholds.md", "appendix.md",
+                        "pairwise.md", "analysis.json", "plots/pooled_rate_vs_error.svg"}) {
     EXPECT_EQ(a.count(f), 1u) << f;
   }
   const auto rows = SummarizeTrials(a.at("trials.csv"), "trials.csv");
-  EXPECT_EQ(rows.size(), 14u);
+  EXPECT_EQ(rows.size(), 16u);
   for (const auto& r : rows) EXPECT_EQ(r.trials, 7);
 }
 
@@ -159,13 +161,51 @@ TEST_F(RunnerTest, ShardsMergeToTheUnshardedBytes) {
   EXPECT_EQ(ReadShardMarker(Dir("whole")).n, 1);
   const MergeResult r = MergeExperiments({Dir("shard1"), Dir("shard2"), Dir("shard3")}, Dir("merged"));
   EXPECT_TRUE(r.missing.empty());
-  EXPECT_EQ(r.cells, 14);
+  EXPECT_EQ(r.cells, 16);
   EXPECT_EQ(Snapshot(dir_ / "merged"), Snapshot(dir_ / "whole"));
-  // A complete report never says "missing" or "PARTIAL"; "-" marks what does not apply.
+  // A complete report never says "missing" or "PARTIAL"; every method has
+  // the error axis, so nothing is "-" (not in the matrix) either.
   const std::string t2 = ReadText(dir_ / "whole" / "table2.md");
   EXPECT_EQ(t2.find("missing |"), std::string::npos);
   EXPECT_EQ(t2.find("PARTIAL"), std::string::npos);
-  EXPECT_NE(t2.find("| - |"), std::string::npos);
+  EXPECT_EQ(t2.find("| - |"), std::string::npos);
+  EXPECT_EQ(t2.find("in region"), std::string::npos);
+}
+
+// Arms of both planners in one matrix: both are planned, Table I lists each
+// planner's grasps, the regions arms at error 0 are certified, and the
+// analysis covers every method; the bytes still do not depend on threads.
+TEST_F(RunnerTest, ArmsOfBothPlannersAndTheAnalysis) {
+  spec_.methods = {Arm{Method::kRegions, "paper", "paper_regions"}, Arm{Method::kCentres, "paper", "paper_centres"},
+                   Arm{Method::kRegions, "optimal", "optimal_regions"}, Arm{Method::kRandomFc, "", "random_fc"}};
+  spec_.planner = "paper";
+  spec_.min_quality = 0.0;  // plain force closure: the paper planner finds the ellipse's regions
+  Run("one", 1);
+  Run("two", 2);
+  const auto a = Snapshot(dir_ / "one");
+  EXPECT_EQ(a, Snapshot(dir_ / "two"));
+  EXPECT_EQ(a.count("figures/ellipse_mu0.3_regions.svg"), 1u);          // the paper planner's ([planner] method)
+  EXPECT_EQ(a.count("figures/ellipse_mu0.3_optimal_regions.svg"), 1u);  // the other's
+  const std::string t1 = a.at("table1.md");
+  EXPECT_NE(t1.find("| ours (paper), rank 1 |"), std::string::npos) << t1;
+  EXPECT_NE(t1.find("| ours (optimal), rank 1 |"), std::string::npos) << t1;
+  EXPECT_NE(t1.find("'paper' and 'optimal' planners"), std::string::npos) << t1;
+  const auto meta = nlohmann::json::parse(a.at("experiment.json"));
+  EXPECT_EQ(meta.at("planner").at("planners"), (nlohmann::json{"paper", "optimal"}));
+  EXPECT_EQ(meta.at("matrix").at("arms").at(2).at("planner"), "optimal");
+  for (const auto& r : SummarizeTrials(a.at("trials.csv"), "trials.csv")) {
+    if (r.method.find("regions") != std::string::npos && r.position_error == "0") {
+      EXPECT_EQ(r.analytic_fc, r.valid) << "certified arcs: " << RowName(r);
+    }
+  }
+  const auto analysis = nlohmann::json::parse(a.at("analysis.json"));
+  EXPECT_EQ(analysis.at("pooled").size(), 4u * 2);  // methods x magnitudes (1 mu, 1 engine)
+  EXPECT_EQ(analysis.at("pairwise").size(), 6u);    // 4 choose 2
+  EXPECT_EQ(analysis.at("seed"), 9);
+  for (const char* m : {"paper_regions", "paper_centres", "optimal_regions", "random_fc"}) {
+    EXPECT_NE(a.at("thresholds.md").find("| " + std::string(m) + " |"), std::string::npos) << m;
+    EXPECT_NE(a.at("plots/pooled_rate_vs_error.svg").find("series-" + std::string(m)), std::string::npos) << m;
+  }
 }
 
 // The message of the InputError @p f throws ("" when it does not throw).
@@ -185,14 +225,14 @@ TEST_F(RunnerTest, MergeRefusesAnIncompleteSetUnlessPartial) {
   const std::string m = ThrownMessage([&] { MergeExperiments({Dir("shard1"), Dir("shard2")}, Dir("refused")); });
   EXPECT_NE(m.find("incomplete"), std::string::npos) << m;
   EXPECT_NE(m.find("shard 3/3 not given"), std::string::npos) << m;
-  EXPECT_NE(m.find("ellipse_mu0.3_centres_e0_m0.05_box2d"), std::string::npos) << m;  // cell index 2: shard 3
+  EXPECT_NE(m.find("ellipse_mu0.3_regions_e0.03_m0.05_box2d"), std::string::npos) << m;  // cell index 2: shard 3
   EXPECT_NE(m.find("--partial"), std::string::npos) << m;
   EXPECT_FALSE(fs::exists(dir_ / "refused"));
   // A shard folder that lacks one of its cells (a task killed mid-way).
-  fs::remove(dir_ / "shard2" / "cells" / "ellipse_mu0.3_regions_eregion_m0.5_box2d.csv");  // cell index 1
+  fs::remove(dir_ / "shard2" / "cells" / "ellipse_mu0.3_regions_e0_m0.5_box2d.csv");  // cell index 1
   const std::string lacks =
       ThrownMessage([&] { MergeExperiments({Dir("shard1"), Dir("shard2"), Dir("shard3")}, Dir("refused")); });
-  EXPECT_NE(lacks.find("shard 2/3 (" + Dir("shard2") + ") lacks 1 cells: ellipse_mu0.3_regions_eregion_m0.5_box2d"),
+  EXPECT_NE(lacks.find("shard 2/3 (" + Dir("shard2") + ") lacks 1 cells: ellipse_mu0.3_regions_e0_m0.5_box2d"),
             std::string::npos)
       << lacks;
   // --partial merges what is there, and every table says so.
@@ -200,15 +240,17 @@ TEST_F(RunnerTest, MergeRefusesAnIncompleteSetUnlessPartial) {
   ASSERT_FALSE(r.missing.empty());
   const ReportInfo info = WriteReport(Dir("partial"));
   EXPECT_EQ(info.missing, r.missing);
-  const std::string note = "PARTIAL: " + std::to_string(r.missing.size()) + " of 14 cells of the matrix missing";
+  const std::string note = "PARTIAL: " + std::to_string(r.missing.size()) + " of 16 cells of the matrix missing";
   for (const char* f : {"table1.md", "table1.tex", "table2.md", "table2.tex", "summary.json",
-                        "plots/rate_vs_error_ellipse_mu0.3_box2d.svg"}) {
+                        "plots/rate_vs_error_ellipse_mu0.3_box2d.svg", "thresholds.md", "appendix.md", "pairwise.md",
+                        "analysis.json", "plots/pooled_rate_vs_error.svg"}) {
     EXPECT_NE(ReadText(dir_ / "partial" / f).find(note), std::string::npos) << f;
   }
-  // Missing and not applicable look different.
+  // A missing cell says so; "-" (not in the matrix) is never used for it:
+  // every method of this matrix has every error.
   const std::string t2 = ReadText(dir_ / "partial" / "table2.md");
   EXPECT_NE(t2.find("| missing |"), std::string::npos) << t2;
-  EXPECT_NE(t2.find("| - |"), std::string::npos) << t2;
+  EXPECT_EQ(t2.find("| - |"), std::string::npos) << t2;
 }
 
 TEST_F(RunnerTest, MergeRefusesAnInconsistentSet) {
@@ -221,7 +263,7 @@ TEST_F(RunnerTest, MergeRefusesAnInconsistentSet) {
                 .find("shard 1/2 given twice"),
             std::string::npos);
   // A damaged cell file is refused, even though another copy could be missing.
-  const fs::path cell = dir_ / "shard1" / "cells" / "ellipse_mu0.3_regions_eregion_m0.05_box2d.csv";
+  const fs::path cell = dir_ / "shard1" / "cells" / "ellipse_mu0.3_regions_e0_m0.05_box2d.csv";
   std::string text = ReadText(cell);
   text[text.size() / 2] = text[text.size() / 2] == '1' ? '2' : '1';
   WriteFileAtomic(cell.string(), text);
@@ -232,7 +274,7 @@ TEST_F(RunnerTest, MergeRefusesAnInconsistentSet) {
   // With --partial it is left out with a warning.
   const MergeResult r = MergeExperiments({Dir("shard1"), Dir("shard2")}, Dir("m"), true);
   ASSERT_EQ(r.warnings.size(), 1u);
-  EXPECT_EQ(r.missing, std::vector<std::string>{"ellipse_mu0.3_regions_eregion_m0.05_box2d"});
+  EXPECT_EQ(r.missing, std::vector<std::string>{"ellipse_mu0.3_regions_e0_m0.05_box2d"});
 }
 
 TEST_F(RunnerTest, MergeOfCorruptFilesNamesThemAndWritesNothing) {
@@ -261,7 +303,7 @@ TEST_F(RunnerTest, MergeOfCorruptFilesNamesThemAndWritesNothing) {
   EXPECT_FALSE(fs::exists(dir_ / "m"));
   both("planning.json", planning);
   // A cell file whose checksum holds but whose rows the report cannot read.
-  const fs::path cell = dir_ / "shard1" / "cells" / "ellipse_mu0.3_regions_eregion_m0.05_box2d.csv";
+  const fs::path cell = dir_ / "shard1" / "cells" / "ellipse_mu0.3_regions_e0_m0.05_box2d.csv";
   const std::string text = ReadText(cell);
   const std::string fingerprint = text.substr(0, text.find('\n') + 1);
   const CellCheck good = CheckCellFile(cell.string(), fingerprint, 7);
@@ -274,7 +316,7 @@ TEST_F(RunnerTest, MergeOfCorruptFilesNamesThemAndWritesNothing) {
   EXPECT_FALSE(fs::exists(dir_ / "m"));
   // With --partial it is left out like any damaged cell.
   const MergeResult r = MergeExperiments({Dir("shard1"), Dir("shard2")}, Dir("m"), true);
-  EXPECT_EQ(r.missing, std::vector<std::string>{"ellipse_mu0.3_regions_eregion_m0.05_box2d"});
+  EXPECT_EQ(r.missing, std::vector<std::string>{"ellipse_mu0.3_regions_e0_m0.05_box2d"});
   ASSERT_EQ(r.warnings.size(), 1u);
 }
 
@@ -398,7 +440,7 @@ TEST_F(RunnerTest, StopWritesTheFinishedCellsAndResumes) {
   o.control.stop = &stop;
   long long last_done = 0;
   o.control.progress = [&last_done](long long done, long long total) {
-    EXPECT_EQ(total, 14 * 7);
+    EXPECT_EQ(total, 16 * 7);
     last_done = done;
   };
   TrialBackend b = AnalyticStandInBackend(spec_, nullptr);
@@ -411,18 +453,18 @@ TEST_F(RunnerTest, StopWritesTheFinishedCellsAndResumes) {
   const RunStats s = RunExperiment(spec_, b, o);
   EXPECT_TRUE(s.interrupted);
   EXPECT_GT(s.cells_missing, 0);
-  EXPECT_LT(s.cells_missing, 14);
+  EXPECT_LT(s.cells_missing, 16);
   EXPECT_GE(last_done, 20);
   // What is written is whole cells only, and trials.csv holds exactly them.
   const auto rows = SummarizeFolder(Dir("out"));
-  EXPECT_EQ(static_cast<int>(rows.size()), 14 - s.cells_missing);
+  EXPECT_EQ(static_cast<int>(rows.size()), 16 - s.cells_missing);
   for (const auto& r : rows) EXPECT_EQ(r.trials, 7);
   EXPECT_NE(ReadText(dir_ / "out" / "table2.md").find("PARTIAL"), std::string::npos);
   // The rerun resumes and ends with the bytes of the uninterrupted run.
   std::atomic<long long> calls{0};
   const RunStats again = Run("out", 2, {}, false, &calls);
   EXPECT_FALSE(again.interrupted);
-  EXPECT_EQ(again.cells_resumed, 14 - s.cells_missing);
+  EXPECT_EQ(again.cells_resumed, 16 - s.cells_missing);
   EXPECT_EQ(again.trials_run, 7LL * s.cells_missing);
   EXPECT_EQ(Snapshot(dir_ / "out"), Snapshot(dir_ / "whole"));
 }
@@ -512,7 +554,8 @@ TEST_F(RunnerTest, TableRerendersFromTheCsvAlone) {
   const std::string t2 = before.at("table2.tex");
   EXPECT_NE(t2.find("seed 9; box2d stand-in."), std::string::npos) << t2;
   // One group of method rows per object, mu and engine; every method in it.
-  EXPECT_EQ(count(t2, "\\multicolumn{6}{@{}l}"), 1u) << t2;  // method + in region + 2 errors + 2 magnitudes
+  EXPECT_EQ(count(t2, "\\multicolumn{5}{@{}l}"), 1u) << t2;  // method + 2 errors + 2 magnitudes
+  EXPECT_EQ(t2.find("in region"), std::string::npos) << t2;
   for (const char* m : {"\nregions &", "\ncentres &", "\nbest\\_quality &", "\nrandom\\_fc &"})
     EXPECT_EQ(count(t2, m), 1u) << m;
   // The stand-in holds every force-closure grasp at the small magnitude and
@@ -524,7 +567,7 @@ TEST_F(RunnerTest, TableRerendersFromTheCsvAlone) {
     } else {
       EXPECT_EQ(r.held, r.analytic_fc) << RowName(r);
     }
-    if (r.method == "regions") {
+    if (r.method == "regions" && r.position_error == "0") {
       EXPECT_EQ(r.analytic_fc, r.valid) << "regions are certified: " << RowName(r);
     }
   }

@@ -78,8 +78,58 @@ TEST_F(SpecTest, ReadsAValidSpec) {
   EXPECT_EQ(s.methods.size(), 3u);
   EXPECT_DOUBLE_EQ(s.protocol.hold_time, 0.5);
   EXPECT_DOUBLE_EQ(s.protocol.settle_time, sim::ProtocolParams{}.settle_time);
-  // regions has one error cell; the other two methods two each; x 2 mu.
-  EXPECT_EQ(EnumerateCells(s).size(), 2u * (1 + 2 + 2));
+  // Every method has the error axis (two levels), the regions too; x 2 mu.
+  EXPECT_EQ(EnumerateCells(s).size(), 2u * 3 * 2);
+  // Without planner-named arms, regions and centres draw from [planner] method.
+  EXPECT_EQ(s.methods[0].name, "regions");
+  EXPECT_EQ(s.methods[0].planner, "optimal");
+  EXPECT_EQ(s.methods[2].planner, "");
+  EXPECT_EQ(SpecPlanners(s), std::vector<std::string>{"optimal"});
+}
+
+// Arms of both planners in one spec: their labels name the planner, every
+// planner they use is planned ([planner] method first), and one arm twice is
+// refused, naming both entries.
+TEST_F(SpecTest, ArmsOfBothPlanners) {
+  const ExperimentSpec s = Parse(With("methods = [\"regions\", \"centres\", \"random_fc\"]",
+                                      "methods = [\"paper_regions\", \"optimal_centres\", \"centres\", \"best_quality\"]") +
+                                 "[planner]\nmethod = \"paper\"\n");
+  ASSERT_EQ(s.methods.size(), 4u);
+  EXPECT_EQ(s.methods[0].method, Method::kRegions);
+  EXPECT_EQ(s.methods[0].planner, "paper");
+  EXPECT_EQ(s.methods[1].method, Method::kCentres);
+  EXPECT_EQ(s.methods[1].planner, "optimal");
+  EXPECT_EQ(s.methods[2].planner, "paper");  // "centres": [planner] method's
+  EXPECT_EQ(SpecPlanners(s), (std::vector<std::string>{"paper", "optimal"}));
+  const auto cells = EnumerateCells(s);
+  EXPECT_EQ(cells.size(), 2u * 4 * 2);
+  EXPECT_EQ(CellId(s, cells[0]), "ellipse_mu0.3_paper_regions_e0_m0.05_box2d");
+  // Different arms, different contact streams: never the same trials.
+  EXPECT_NE(ContactStream(LabelCell(s, cells[0])), ContactStream(LabelCell(s, cells[2 * 2])));
+  ExpectError(With("methods = [\"regions\", \"centres\", \"random_fc\"]",
+                   "methods = [\"regions\", \"optimal_regions\"]"),
+              R"(spec\.toml:7: key 'matrix\.methods\[1\]': 'optimal_regions' is the same arm as 'regions' \(entry 0\): both are the optimal planner's regions)");
+  ExpectError(With("\"random_fc\"", "\"fast_regions\""),
+              R"(spec\.toml:7: key 'matrix\.methods\[2\]': unknown method 'fast_regions' \(known: .*paper_regions)");
+}
+
+// A silhouette PNG is an object, imported at 200 points unless `points`
+// says otherwise; a missing dataset folder is named.
+TEST_F(SpecTest, SilhouetteObjects) {
+  const std::string mpeg7 = std::string(TRIGRASP_SOURCE_DIR) + "/../shared/datasets/mpeg7";
+  ExpectError(With("file = \"ellipse.csv\"", "file = \"absent-dataset/apple-1.png\""),
+              R"(spec\.toml:4: key 'objects\[0\]\.file': silhouette '.*absent-dataset/apple-1\.png': its dataset folder '.*absent-dataset' is absent)");
+  ExpectError(With("file = \"ellipse.csv\"", "file = \"ellipse.csv\"\npoints = 50"),
+              R"(key 'objects\[0\]\.points': applies to a silhouette PNG only)");
+  if (!fs::is_directory(mpeg7)) GTEST_SKIP() << mpeg7 << " absent";
+  const ExperimentSpec s = Parse(With("file = \"ellipse.csv\"", "file = \"" + mpeg7 + "/key-1.png\""));
+  EXPECT_EQ(s.objects[0].name, "key-1");
+  EXPECT_EQ(s.objects[0].object.size(), 200);
+  EXPECT_EQ(s.objects[0].silhouette_points, 200);
+  const ExperimentSpec fewer = Parse(With("file = \"ellipse.csv\"", "file = \"" + mpeg7 + "/key-1.png\"\npoints = 80"));
+  EXPECT_EQ(fewer.objects[0].object.size(), 80);
+  ExpectError(With("file = \"ellipse.csv\"", "file = \"" + mpeg7 + "/key-1.png\"\npoints = 3"),
+              R"(key 'objects\[0\]\.points': must be in \[6, 10\^5\], got 3)");
 }
 
 // Without [planner] min_quality the planner's margin follows the largest

@@ -2,6 +2,7 @@
 
 #include "json_text.hpp"
 
+#include "trigrasp/experiment/analysis.hpp"
 #include "trigrasp/experiment/matrix.hpp"
 #include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/object.hpp"
@@ -14,6 +15,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -79,11 +81,12 @@ std::string Latex(const std::string& s) {
   return o;
 }
 
-std::string MethodColour(const std::string& m) {
-  if (m == "regions") return "#1b9e77";
-  if (m == "centres") return "#d95f02";
-  if (m == "best_quality") return "#7570b3";
-  return "#e7298a";
+// A method's colour: its place in the matrix's list, in the Dark2 palette.
+std::string MethodColour(const std::vector<std::string>& methods, const std::string& m) {
+  static const char* const kPalette[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a",
+                                         "#66a61e", "#e6ab02", "#a6761d", "#666666"};
+  const size_t k = static_cast<size_t>(std::find(methods.begin(), methods.end(), m) - methods.begin());
+  return kPalette[k % (sizeof kPalette / sizeof kPalette[0])];
 }
 
 // A table as rows of cells; rendered to Markdown or LaTeX.
@@ -168,10 +171,13 @@ std::string EscapeXml(const std::string& s) {
   return o;
 }
 
-std::string LinePlotSvg(const std::string& title, const std::string& xlabel, const std::vector<double>& xticks,
-                        const std::vector<PlotSeries>& series) {
-  const double W = 720, H = 440, left = 70, right = 200, top = 50, bottom = 60;
-  const double pw = W - left - right, ph = H - top - bottom;
+// One plot panel in the rectangle (left, top, pw, ph): grid, ticks, axes
+// labels, the series with Wilson interval bars, dodged sideways so bars do
+// not hide each other, and the legend to the right when @p legend. A
+// horizontal dotted line marks @p reference when it is in [0, 1].
+void DrawPanel(std::ostringstream& o, double left, double top, double pw, double ph, const std::string& title,
+               const std::string& xlabel, const std::vector<double>& xticks, const std::vector<PlotSeries>& series,
+               bool legend, double reference = -1.0) {
   double xmin = xticks.empty() ? 0.0 : *std::min_element(xticks.begin(), xticks.end());
   double xmax = xticks.empty() ? 1.0 : *std::max_element(xticks.begin(), xticks.end());
   if (!(xmax > xmin)) {
@@ -183,12 +189,8 @@ std::string LinePlotSvg(const std::string& title, const std::string& xlabel, con
   xmax += pad;
   auto X = [&](double x) { return left + (x - xmin) / (xmax - xmin) * pw; };
   auto Y = [&](double y) { return top + (1.0 - y) * ph; };
-  std::ostringstream o;
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << F2(W) << "\" height=\"" << F2(H) << "\" viewBox=\"0 0 "
-    << F2(W) << ' ' << F2(H) << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
-  o << "<rect width=\"" << F2(W) << "\" height=\"" << F2(H) << "\" fill=\"white\"/>\n";
-  o << "<text x=\"" << F2(left + pw / 2) << "\" y=\"24\" text-anchor=\"middle\" font-size=\"14\">" << EscapeXml(title)
-    << "</text>\n";
+  o << "<text x=\"" << F2(left + pw / 2) << "\" y=\"" << F2(top - 26) << "\" text-anchor=\"middle\" font-size=\"14\">"
+    << EscapeXml(title) << "</text>\n";
   // Axes, grid and ticks.
   for (int k = 0; k <= 5; ++k) {
     const double y = k / 5.0;
@@ -196,6 +198,10 @@ std::string LinePlotSvg(const std::string& title, const std::string& xlabel, con
       << "\" stroke=\"#dddddd\"/>\n";
     o << "<text x=\"" << F2(left - 8) << "\" y=\"" << F2(Y(y) + 4) << "\" text-anchor=\"end\">" << Fmt("%.1f", y)
       << "</text>\n";
+  }
+  if (reference >= 0.0 && reference <= 1.0) {
+    o << "<line x1=\"" << F2(left) << "\" y1=\"" << F2(Y(reference)) << "\" x2=\"" << F2(left + pw) << "\" y2=\""
+      << F2(Y(reference)) << "\" stroke=\"#888888\" stroke-dasharray=\"2 3\"/>\n";
   }
   for (double x : xticks) {
     o << "<line x1=\"" << F2(X(x)) << "\" y1=\"" << F2(top + ph) << "\" x2=\"" << F2(X(x)) << "\" y2=\""
@@ -205,11 +211,10 @@ std::string LinePlotSvg(const std::string& title, const std::string& xlabel, con
   }
   o << "<rect x=\"" << F2(left) << "\" y=\"" << F2(top) << "\" width=\"" << F2(pw) << "\" height=\"" << F2(ph)
     << "\" fill=\"none\" stroke=\"black\"/>\n";
-  o << "<text x=\"" << F2(left + pw / 2) << "\" y=\"" << F2(H - 15) << "\" text-anchor=\"middle\">" << EscapeXml(xlabel)
-    << "</text>\n";
-  o << "<text x=\"18\" y=\"" << F2(top + ph / 2) << "\" text-anchor=\"middle\" transform=\"rotate(-90 18 "
-    << F2(top + ph / 2) << ")\">held rate (Wilson 95% interval)</text>\n";
-  // Series, dodged sideways so interval bars do not hide each other.
+  o << "<text x=\"" << F2(left + pw / 2) << "\" y=\"" << F2(top + ph + 45) << "\" text-anchor=\"middle\">"
+    << EscapeXml(xlabel) << "</text>\n";
+  o << "<text x=\"" << F2(left - 52) << "\" y=\"" << F2(top + ph / 2) << "\" text-anchor=\"middle\" transform=\"rotate(-90 "
+    << F2(left - 52) << ' ' << F2(top + ph / 2) << ")\">held rate (Wilson 95% interval)</text>\n";
   const double dodge = 6.0;
   int drawn = 0;
   for (size_t si = 0; si < series.size(); ++si) {
@@ -223,7 +228,7 @@ std::string LinePlotSvg(const std::string& title, const std::string& xlabel, con
       o << "<line x1=\"" << F2(left) << "\" y1=\"" << F2(Y(p.rate)) << "\" x2=\"" << F2(left + pw) << "\" y2=\""
         << F2(Y(p.rate)) << "\" stroke-width=\"2\" stroke-dasharray=\"6 4\"/>\n";
     } else {
-      const double off = (static_cast<double>(drawn) - 1.5) * dodge;
+      const double off = (static_cast<double>(drawn) - 0.5 * static_cast<double>(series.size() - 1)) * dodge;
       ++drawn;
       std::string path;
       for (size_t k = 0; k < s.points.size(); ++k) {
@@ -243,12 +248,54 @@ std::string LinePlotSvg(const std::string& title, const std::string& xlabel, con
       }
     }
     o << "</g>\n";
-    // Legend.
+    if (!legend) continue;
     const double ly = top + 10 + 22.0 * static_cast<double>(si);
     o << "<line x1=\"" << F2(left + pw + 15) << "\" y1=\"" << F2(ly) << "\" x2=\"" << F2(left + pw + 40) << "\" y2=\""
       << F2(ly) << "\" stroke=\"" << s.colour << "\" stroke-width=\"2\"" << (s.band ? " stroke-dasharray=\"6 4\"" : "")
       << "/>\n";
     o << "<text x=\"" << F2(left + pw + 46) << "\" y=\"" << F2(ly + 4) << "\">" << EscapeXml(s.name) << "</text>\n";
+  }
+}
+
+std::string SvgOpen(double w, double h) {
+  return "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + F2(w) + "\" height=\"" + F2(h) + "\" viewBox=\"0 0 " +
+         F2(w) + ' ' + F2(h) + "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"" + F2(w) +
+         "\" height=\"" + F2(h) + "\" fill=\"white\"/>\n";
+}
+
+std::string LinePlotSvg(const std::string& title, const std::string& xlabel, const std::vector<double>& xticks,
+                        const std::vector<PlotSeries>& series) {
+  const double W = 720, H = 440, left = 70, right = 200, top = 50, bottom = 60;
+  std::ostringstream o;
+  o << SvgOpen(W, H);
+  DrawPanel(o, left, top, W - left - right, H - top - bottom, title, xlabel, xticks, series, true);
+  o << "</svg>\n";
+  return o.str();
+}
+
+// One plot panel of a figure of panels.
+struct Panel {
+  std::string title;
+  std::vector<PlotSeries> series;
+};
+
+// Panels in a grid of @p columns (row-major), one x axis and one legend
+// (the first panel's series) for all, a dotted line at @p reference.
+std::string PanelPlotSvg(const std::string& title, const std::string& xlabel, const std::vector<double>& xticks,
+                         const std::vector<Panel>& panels, int columns, double reference) {
+  const double pw = 300, ph = 240, left = 80, gap_x = 90, gap_y = 110, top = 90, legend = 200;
+  const int rows = static_cast<int>((panels.size() + static_cast<size_t>(columns) - 1) / static_cast<size_t>(columns));
+  const double W = left + columns * pw + (columns - 1) * gap_x + legend;
+  const double H = top + rows * ph + (rows - 1) * gap_y + 70;
+  std::ostringstream o;
+  o << SvgOpen(W, H);
+  o << "<text x=\"" << F2(W / 2) << "\" y=\"26\" text-anchor=\"middle\" font-size=\"15\">" << EscapeXml(title)
+    << "</text>\n";
+  for (size_t k = 0; k < panels.size(); ++k) {
+    const int r = static_cast<int>(k) / columns, c = static_cast<int>(k) % columns;
+    const double x0 = left + c * (pw + gap_x), y0 = top + r * (ph + gap_y);
+    DrawPanel(o, x0, y0, pw, ph, panels[k].title, xlabel, xticks, panels[k].series,
+              k + 1 == static_cast<size_t>(std::min<int>(columns, static_cast<int>(panels.size()))), reference);
   }
   o << "</svg>\n";
   return o.str();
@@ -343,11 +390,14 @@ struct MetaView {
   json summary;  // the fields summary.json repeats
   std::vector<PaperObject> objects;
   std::string planner;  // method, "" when not recorded
+  std::vector<std::string> planners;  // every planner planned ([planner] planners), empty when not recorded
+  std::map<std::string, std::string> arm_planner;  // method name -> its planner ("" for none)
+  std::string protocol_text;  // every protocol parameter, "key=value, ..."
   std::uint64_t seed = 0;
   int trials_per_cell = 0;
   std::string versions;  // "box2d 2.4.1, bullet 3.24"
   double plot_magnitude = 0.0, plot_error = 0.0;
-  std::vector<std::string> errors, magnitudes, methods;
+  std::vector<std::string> errors, magnitudes, methods, mus, engine_names;
 };
 
 // A cell label that becomes part of a plot's file name
@@ -389,6 +439,21 @@ MetaView ReadMeta(const json& meta, const std::string& source) {
       v.objects.push_back(std::move(po));
     }
     v.planner = meta.contains("planner") ? meta.at("planner").value("method", "") : "";
+    if (meta.contains("planner") && meta.at("planner").contains("planners")) {
+      for (const auto& p : meta.at("planner").at("planners")) v.planners.push_back(p.get<std::string>());
+    }
+    // Each arm's planner ("" for best_quality and random_fc); folders
+    // written before arms named planners: regions and centres use [planner] method.
+    if (meta.at("matrix").contains("arms")) {
+      for (const auto& a : meta.at("matrix").at("arms")) {
+        v.arm_planner[a.at("name").get<std::string>()] = a.contains("planner") ? a.at("planner").get<std::string>() : "";
+      }
+    } else {
+      for (const auto& m : meta.at("matrix").at("methods")) {
+        const std::string name = m.get<std::string>();
+        v.arm_planner[name] = name == "regions" || name == "centres" ? v.planner : "";
+      }
+    }
     // get<std::uint64_t>() of a float or a negative number would be undefined behaviour.
     const json& seed = meta.at("seed");
     if (!seed.is_number_unsigned()) throw JsonFieldError("seed must be an integer >= 0, got " + seed.dump());
@@ -401,23 +466,339 @@ MetaView ReadMeta(const json& meta, const std::string& source) {
     v.plot_magnitude = meta.at("report").at("plot_magnitude").get<double>();
     v.plot_error = meta.at("report").at("plot_error").get<double>();
     for (const auto& e : meta.at("matrix").at("position_error")) v.errors.push_back(Fmt("%.6g", e.get<double>()));
+    for (const auto& m : meta.at("matrix").at("mu")) v.mus.push_back(Fmt("%.6g", m.get<double>()));
+    for (const auto& e : meta.at("matrix").at("engines")) v.engine_names.push_back(e.get<std::string>());
+    for (const auto& [k, x] : meta.at("protocol").items()) {
+      if (k == "units") continue;
+      v.protocol_text += (v.protocol_text.empty() ? "" : ", ") + k + " " +
+                         (x.is_number_float() ? Fmt("%.6g", x.get<double>()) : x.dump());
+    }
     for (const auto& m : meta.at("matrix").at("magnitude")) v.magnitudes.push_back(Fmt("%.6g", m.get<double>()));
     for (const auto& m : meta.at("matrix").at("methods")) v.methods.push_back(m.get<std::string>());
     return v;
   });
 }
 
-// Planning times by "object|mu" from timing.json, when the run measured them.
-std::map<std::string, double> ReadPlanningTimes(const std::string& text, const std::string& source) {
+// Planning times by "object|mu|planner" from timing.json, when the run
+// measured them (rows without a planner are of [planner] method's).
+std::map<std::string, double> ReadPlanningTimes(const std::string& text, const std::string& source,
+                                                const std::string& planner) {
   std::map<std::string, double> seconds;
   if (text.empty()) return seconds;
   const json timing = ParseJsonText(text, source);
   ReadJsonFields(source, [&] {
     for (const auto& t : timing.at("planning")) {
-      seconds[t.at("object").get<std::string>() + "|" + t.at("mu").get<std::string>()] = t.at("seconds").get<double>();
+      const std::string p = t.contains("planner") ? t.at("planner").get<std::string>() : planner;
+      seconds[t.at("object").get<std::string>() + "|" + t.at("mu").get<std::string>() + "|" + p] =
+          t.at("seconds").get<double>();
     }
   });
   return seconds;
+}
+
+std::string SecondsText(double s) { return s < 1.0 ? Fmt("%.3g", 1e3 * s) + " ms" : Fmt("%.3g", s) + " s"; }
+
+// "0.031", "< 0.01" (below the grid), "> 0.32" (above it).
+std::string ErrorText(double e, double grid_min, double grid_max) {
+  if (std::isnan(e)) return "n/a";
+  if (e == -std::numeric_limits<double>::infinity()) return "< " + Fmt("%.3g", grid_min);
+  if (e == std::numeric_limits<double>::infinity()) return "> " + Fmt("%.3g", grid_max);
+  return Fmt("%.3g", e);
+}
+
+// "estimate [low, high]". An estimate below the grid is "none" when the
+// grid starts at 0 (the rate is below the target even without error); an
+// open low end is 0 (errors are >= 0).
+std::string ThresholdText(const ErrorThreshold& t, double grid_min, double grid_max) {
+  if (t.levels == 0) return "n/a";
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::string estimate =
+      t.estimate == -inf && grid_min == 0.0 ? std::string("none") : ErrorText(t.estimate, grid_min, grid_max);
+  const std::string low = t.low == -inf ? std::string("0") : ErrorText(t.low, grid_min, grid_max);
+  return estimate + " [" + low + ", " + ErrorText(t.high, grid_min, grid_max) + "]";
+}
+
+json ThresholdJson(const ErrorThreshold& t) {
+  const auto v = [](double x) -> json {
+    if (std::isnan(x)) return nullptr;
+    if (std::isinf(x)) return x < 0 ? "below the grid" : "above the grid";
+    return std::stod(Fmt("%.6g", x));
+  };
+  return {{"estimate", v(t.estimate)}, {"low", v(t.low)}, {"high", v(t.high)}, {"levels", t.levels}};
+}
+
+// The analysis across cells: thresholds.md (the error at which each
+// method's held rate, pooled over the objects, falls below 0.95),
+// appendix.md (the same per object, in fractions of the perimeter and in
+// region half-widths), pairwise.md (sign tests between methods over
+// independent strata, Holm-adjusted), analysis.json (all of it), and the
+// headline figure plots/pooled_rate_vs_error.svg (a panel per mu and
+// engine). Rendered from the same files as every table.
+template <class Emit>
+void RenderAnalysis(const MetaView& meta, const json& planning, const std::string& planning_source,
+                    const std::vector<SummaryRow>& rows, const std::string& partial, const Emit& emit) {
+  constexpr double kTarget = 0.95;
+  // The numeric error levels, ascending (a legacy "region" level is not one).
+  std::vector<std::pair<double, std::string>> levels;
+  for (const auto& e : meta.errors) levels.emplace_back(Num(e), e);
+  std::sort(levels.begin(), levels.end());
+  if (levels.empty()) return;
+  const double grid_min = levels.front().first, grid_max = levels.back().first;
+  const std::string caption_prefix = partial.empty() ? "" : partial + ". ";
+  const std::string protocol_line = "Seed " + std::to_string(meta.seed) + ", " + std::to_string(meta.trials_per_cell) +
+                                    " trials per cell; " + meta.versions + "; protocol: " + meta.protocol_text + ".\n\n";
+  const std::string partial_paragraph =
+      partial.empty() ? "" : "**" + partial + "**: every number below is of the cells present only.\n\n";
+
+  // Counts by (object, mu, method, error, magnitude, engine).
+  std::map<std::string, const SummaryRow*> by;
+  for (const auto& r : rows) by[CellKey(r)] = &r;
+  const auto counts = [&](const std::string& o, const std::string& mu, const std::string& m, const std::string& e,
+                          const std::string& g, const std::string& x) -> std::pair<long long, long long> {
+    SummaryRow k{o, mu, m, e, g, x};
+    const auto it = by.find(CellKey(k));
+    return it == by.end() ? std::pair<long long, long long>{0, 0} : std::pair{it->second->held, it->second->valid};
+  };
+  std::vector<std::string> objects;
+  for (const auto& c : meta.cells)
+    if (std::find(objects.begin(), objects.end(), c.key.object) == objects.end()) objects.push_back(c.key.object);
+
+  // Region half-width h (fraction of P) per object, mu and planner: half the
+  // shortest certified arc of the grasp the regions arms use.
+  std::map<std::string, double> half_width;
+  ReadJsonFields(planning_source, [&] {
+    for (const auto& p : planning) {
+      const std::string key = p.at("object").get<std::string>() + "|" + p.at("mu").get<std::string>() + "|";
+      for (const auto& g : p.at("grasps")) {
+        const std::string pl = g.contains("planner") ? g.at("planner").get<std::string>() : meta.planner;
+        if (half_width.count(key + pl)) continue;
+        const bool placed = g.contains("placed") ? g.at("placed").get<bool>() : true;
+        if (!placed || !g.contains("length_percent") || !g.at("length_percent").is_array()) continue;
+        double shortest = std::numeric_limits<double>::infinity();
+        for (const auto& v : g.at("length_percent")) shortest = std::min(shortest, v.get<double>());
+        if (shortest > 0 && std::isfinite(shortest)) half_width[key + pl] = shortest / 200.0;
+      }
+    }
+  });
+  const auto hw_of = [&](const std::string& o, const std::string& mu, const std::string& m) -> double {
+    const auto a = meta.arm_planner.find(m);
+    const std::string pl = a != meta.arm_planner.end() && !a->second.empty() ? a->second : meta.planner;
+    const auto it = half_width.find(o + "|" + mu + "|" + pl);
+    return it == half_width.end() ? std::numeric_limits<double>::quiet_NaN() : it->second;
+  };
+
+  json jout;
+  jout["target"] = kTarget;
+  jout["seed"] = meta.seed;
+  jout["trials_per_cell"] = meta.trials_per_cell;
+  jout["engines"] = meta.versions;
+  jout["protocol"] = meta.protocol_text;
+  if (!partial.empty()) jout["partial"] = partial;
+  jout["threshold_method"] =
+      "estimate: the first crossing of the observed held rates below the target, linearly interpolated between "
+      "the levels around it; interval [low, high]: low = the largest level below high whose Wilson 95% lower "
+      "bound is >= the target, high = the smallest level whose Wilson 95% upper bound is below it (pointwise, "
+      "not simultaneous over the grid); 'below the grid' / 'above the grid': open ends";
+
+  // Pooled over objects: per magnitude, engine, mu and method.
+  std::string md = "# The positioning error at which the held rate falls below 0.95\n\n" + partial_paragraph +
+                   "Per method, the held rate pooled over the " + std::to_string(objects.size()) +
+                   " objects (held / valid trials summed over the objects' cells) at each positioning error e "
+                   "(a fraction of the perimeter P; every method, the regions arms too: fingers aimed as the method "
+                   "says, then moved by an arc length uniform in [-e P, e P]). Each entry is `estimate [low, high]`: "
+                   "the estimate is the first crossing of 0.95 by the observed rates, linearly interpolated between "
+                   "the two levels around it; low is the largest level (below high) whose Wilson 95% lower bound "
+                   "is at least 0.95 (confidently holding), high the smallest level whose Wilson 95% upper bound is "
+                   "below 0.95 (confidently broken). Each end is one level's pointwise 95% bound chosen after "
+                   "seeing the data, so the bracket is not a simultaneous 95% statement over the grid, and it is "
+                   "never narrower than the grid spacing. `> e`: no level of the grid qualifies (the rate "
+                   "never falls below 0.95, or is never confidently below it); a low end of 0: no level is "
+                   "confidently at or above 0.95; `none`: below 0.95 already without error. In units of the region half-width: `appendix.md` (the half-width differs by "
+                   "object).\n\n" +
+                   protocol_line;
+  json jpooled = json::array();
+  std::vector<Panel> panels;
+  for (const auto& g : meta.magnitudes) {
+    for (const auto& x : meta.engine_names) {
+      TextTable t;
+      t.caption = caption_prefix + "Error at which the held rate falls below 0.95 (fraction of P), pooled over the "
+                  "objects: magnitude " + g + ", " + x;
+      t.header = {"Method"};
+      for (const auto& mu : meta.mus) t.header.push_back("mu = " + mu);
+      for (const auto& m : meta.methods) {
+        std::vector<std::string> row{m};
+        for (const auto& mu : meta.mus) {
+          std::vector<ErrorLevel> lv;
+          for (const auto& [e, label] : levels) {
+            ErrorLevel l{e, 0, 0};
+            for (const auto& o : objects) {
+              const auto [h, v] = counts(o, mu, m, label, g, x);
+              l.held += h;
+              l.valid += v;
+            }
+            lv.push_back(l);
+          }
+          const ErrorThreshold th = EstimateErrorThreshold(lv, kTarget);
+          row.push_back(ThresholdText(th, grid_min, grid_max));
+          json j = ThresholdJson(th);
+          j["method"] = m;
+          j["mu"] = mu;
+          j["magnitude"] = g;
+          j["engine"] = x;
+          json jl = json::array();
+          for (const auto& l : lv) jl.push_back({{"error", std::stod(Fmt("%.6g", l.error))}, {"held", l.held}, {"valid", l.valid}});
+          j["levels"] = jl;
+          jpooled.push_back(j);
+        }
+        t.rows.push_back(row);
+      }
+      md += Markdown(t);
+    }
+  }
+  jout["pooled"] = jpooled;
+  // The headline figure: pooled held rate against the error, a panel per mu
+  // (columns) and engine (rows), at the plot magnitude.
+  {
+    const std::string pm = Fmt("%.6g", meta.plot_magnitude);
+    std::vector<double> xt;
+    for (const auto& [e, label] : levels) xt.push_back(e);
+    for (const auto& x : meta.engine_names) {
+      for (const auto& mu : meta.mus) {
+        Panel panel;
+        panel.title = "mu = " + mu + ", " + x;
+        for (const auto& m : meta.methods) {
+          PlotSeries s;
+          s.name = m;
+          s.colour = MethodColour(meta.methods, m);
+          for (const auto& [e, label] : levels) {
+            long long held = 0, valid = 0;
+            for (const auto& o : objects) {
+              const auto [h, v] = counts(o, mu, m, label, pm, x);
+              held += h;
+              valid += v;
+            }
+            if (valid == 0) continue;
+            const auto ci = sim::WilsonInterval(held, valid);
+            s.points.push_back({e, static_cast<double>(held) / static_cast<double>(valid), ci.first, ci.second});
+          }
+          if (!s.points.empty()) panel.series.push_back(s);
+        }
+        panels.push_back(panel);
+      }
+    }
+    emit("plots/pooled_rate_vs_error.svg",
+         PanelPlotSvg(caption_prefix + "Held rate vs positioning error, pooled over " + std::to_string(objects.size()) +
+                          " objects (magnitude " + pm + "; dotted: 0.95; seed " + std::to_string(meta.seed) + ")",
+                      "positioning error e (fraction of the perimeter)", xt, panels,
+                      static_cast<int>(std::max<size_t>(1, meta.mus.size())), kTarget));
+  }
+  emit("thresholds.md", md);
+
+  // Per object: the same thresholds, in fractions of P and in half-widths.
+  std::string app = "# Appendix: per-object thresholds\n\n" + partial_paragraph +
+                    "The error at which each method's held rate on one object falls below 0.95, computed as in "
+                    "`thresholds.md` from that object's cells (so with far fewer trials per level: a level of " +
+                    std::to_string(meta.trials_per_cell) +
+                    " trials cannot be confidently at or above 0.95 unless it has enough of them, and the low end "
+                    "is then open). Each entry: `estimate [low, high]` in fractions of the perimeter P, then `/` the "
+                    "estimate in units of the region half-width h (half the shortest certified arc of the grasp the "
+                    "method's planner places fingers on; for best_quality and random_fc the half-width of the '" +
+                    meta.planner + "' planner's grasp). `h/P` columns: the half-width of each planner's grasp.\n\n" +
+                    protocol_line;
+  json jobjects = json::array();
+  std::vector<std::string> planners = meta.planners.empty() ? std::vector<std::string>{meta.planner} : meta.planners;
+  for (const auto& g : meta.magnitudes) {
+    for (const auto& x : meta.engine_names) {
+      TextTable t;
+      t.caption = caption_prefix + "Per object: error at which the held rate falls below 0.95, magnitude " + g + ", " + x;
+      t.header = {"Object", "mu"};
+      for (const auto& pl : planners) t.header.push_back("h/P " + pl);
+      for (const auto& m : meta.methods) t.header.push_back(m);
+      for (const auto& o : objects) {
+        for (const auto& mu : meta.mus) {
+          std::vector<std::string> row{o, mu};
+          for (const auto& pl : planners) {
+            const auto it = half_width.find(o + "|" + mu + "|" + pl);
+            row.push_back(it == half_width.end() ? "-" : Fmt("%.3g", it->second));
+          }
+          for (const auto& m : meta.methods) {
+            std::vector<ErrorLevel> lv;
+            for (const auto& [e, label] : levels) {
+              const auto [h, v] = counts(o, mu, m, label, g, x);
+              lv.push_back({e, h, v});
+            }
+            const ErrorThreshold th = EstimateErrorThreshold(lv, kTarget);
+            const double hw = hw_of(o, mu, m);
+            std::string cell = ThresholdText(th, grid_min, grid_max);
+            if (th.levels > 0 && std::isfinite(th.estimate)) {
+              cell += " / " + (std::isnan(hw) ? std::string("-") : Fmt("%.3g", th.estimate / hw) + " h");
+            }
+            row.push_back(cell);
+            json j = ThresholdJson(th);
+            j["object"] = o;
+            j["mu"] = mu;
+            j["method"] = m;
+            j["magnitude"] = g;
+            j["engine"] = x;
+            j["half_width_of_P"] = std::isnan(hw) ? json(nullptr) : json(std::stod(Fmt("%.6g", hw)));
+            jobjects.push_back(j);
+          }
+          t.rows.push_back(row);
+        }
+      }
+      app += Markdown(t);
+    }
+  }
+  jout["per_object"] = jobjects;
+  emit("appendix.md", app);
+
+  // Pairwise tests. A stratum is one object, mu and error: its cells of
+  // different magnitudes and engines share contacts (one contact stream),
+  // so they are summed, not counted as independent; different strata use
+  // different streams.
+  std::vector<StratumCounts> strata;
+  for (const auto& r : rows) {
+    if (r.position_error == "region") continue;
+    strata.push_back({r.object + "|" + r.mu + "|" + r.position_error, r.method, r.held, r.valid});
+  }
+  const std::vector<PairwiseTest> tests = ComparePairwise(meta.methods, strata);
+  std::string pw = "# Pairwise tests between methods\n\n" + partial_paragraph +
+                   "For each pair of methods a and b: the strata are the (object, mu, positioning error) "
+                   "combinations where both have valid trials; in each, the held counts are summed over the "
+                   "magnitudes and engines (those cells share the trials' contacts, so they are not independent; "
+                   "different strata draw from different contact streams). A stratum is a win for a when a's held "
+                   "rate is higher. Under \"no difference\" wins are a fair coin: the two-sided exact sign test "
+                   "(McNemar's test on the paired strata) gives p. The p-values of all pairs are adjusted together "
+                   "by Holm's step-down method (family-wise error rate); a difference is significant at 0.05 when "
+                   "the adjusted p is below 0.05. The pooled held rates are over the strata of the pair.\n\n" +
+                   protocol_line;
+  TextTable t;
+  t.caption = caption_prefix + "Pairwise sign tests, Holm-adjusted over " + std::to_string(tests.size()) + " pairs";
+  t.header = {"a", "b", "strata", "a higher", "b higher", "ties", "held a", "held b", "p", "p (Holm)", "at 0.05"};
+  json jp = json::array();
+  for (const PairwiseTest& x : tests) {
+    const auto rate = [](long long h, long long v) {
+      return v ? Fmt("%.3f", static_cast<double>(h) / static_cast<double>(v)) + " (" + std::to_string(h) + "/" +
+                     std::to_string(v) + ")"
+               : std::string("n/a");
+    };
+    const std::string verdict =
+        x.p_holm < 0.05 ? (x.wins_a > x.wins_b ? x.a + " better" : x.b + " better") : "not significant";
+    t.rows.push_back({x.a, x.b, std::to_string(x.strata), std::to_string(x.wins_a), std::to_string(x.wins_b),
+                      std::to_string(x.ties), rate(x.held_a, x.valid_a), rate(x.held_b, x.valid_b), Fmt("%.3g", x.p),
+                      Fmt("%.3g", x.p_holm), verdict});
+    jp.push_back({{"a", x.a}, {"b", x.b}, {"strata", x.strata}, {"wins_a", x.wins_a}, {"wins_b", x.wins_b},
+                  {"ties", x.ties}, {"held_a", x.held_a}, {"valid_a", x.valid_a}, {"held_b", x.held_b},
+                  {"valid_b", x.valid_b}, {"p", std::stod(Fmt("%.6g", x.p))}, {"p_holm", std::stod(Fmt("%.6g", x.p_holm))},
+                  {"significant_0.05", x.p_holm < 0.05}});
+  }
+  pw += Markdown(t);
+  jout["pairwise_test"] =
+      "two-sided exact sign test over (object, mu, error) strata, held counts summed over magnitudes and engines; "
+      "Holm-adjusted over every pair";
+  jout["pairwise"] = jp;
+  emit("pairwise.md", pw);
+  emit("analysis.json", jout.dump(2) + "\n");
 }
 
 }  // namespace
@@ -425,7 +806,8 @@ std::map<std::string, double> ReadPlanningTimes(const std::string& text, const s
 Report RenderReport(const ReportSources& in) {
   const MetaView meta = ReadMeta(ParseJsonText(in.meta_text, in.meta_source), in.meta_source);
   const json planning = ParseJsonText(in.planning_text, in.planning_source);
-  const std::map<std::string, double> planning_seconds = ReadPlanningTimes(in.timing_text, in.timing_source);
+  const std::map<std::string, double> planning_seconds =
+      ReadPlanningTimes(in.timing_text, in.timing_source, meta.planner);
   const std::vector<SummaryRow> rows = SummarizeTrials(in.trials_text, in.trials_source);
   std::map<std::string, const SummaryRow*> by_key;
   for (const auto& r : rows) by_key[CellKey(r)] = &r;
@@ -500,10 +882,18 @@ Report RenderReport(const ReportSources& in) {
   // Table I: planner results beside the paper's (only where the paper's
   // object is ours), with each region's length and the planning time.
   {
-    const std::string& planner = meta.planner;
+    // "'paper' planner", or "'optimal' and 'paper' planners" when the run planned several.
+    std::string planner = meta.planner.empty() ? "" : "'" + meta.planner + "'";
+    if (meta.planners.size() > 1) {
+      planner.clear();
+      for (size_t k = 0; k < meta.planners.size(); ++k) {
+        planner += (k == 0 ? "" : k + 1 == meta.planners.size() ? " and " : ", ") + ("'" + meta.planners[k] + "'");
+      }
+    }
+    const std::string planner_noun = meta.planners.size() > 1 ? " planners" : " planner";
     std::string md = "# Table I: independent regions\n\n"
                      "Cells of T_pn and the independent regions I, J, K found by the " +
-                     (planner.empty() ? std::string("planner") : "'" + planner + "' planner") +
+                     (planner.empty() ? std::string("planner") : planner + planner_noun) +
                      " (certified exhaustively), 1-based sample indices; the paper's published numbers "
                      "(Section IV) beside ours where the paper's object is ours, in a note under the table where "
                      "it is not. Shortest = samples in the shortest region. Length = the arc each region stands "
@@ -513,7 +903,7 @@ Report RenderReport(const ReportSources& in) {
                      partial_paragraph;
     LatexFloat tex;
     tex.caption = Latex(partial.empty() ? "" : partial + ". ") + "Independent regions $I$, $J$, $K$ found by the " +
-                  Latex(planner.empty() ? std::string("planner") : planner + " planner") +
+                  Latex(planner.empty() ? std::string("planner") : planner + planner_noun) +
                   " (certified exhaustively), 1-based sample indices, beside the paper's published numbers for the "
                   "same object. Shortest: samples in the shortest region; length: the arc each region stands for, in "
                   "percent of the perimeter $P$; planning time: wall time of the planner alone, fastest of 3 runs. "
@@ -535,13 +925,24 @@ Report RenderReport(const ReportSources& in) {
         std::string title = object + " (" + std::to_string(JsonInt(p.at("samples"), "samples")) + " samples), mu = " + mu;
         std::string title_tex = "\\textit{" + Latex(object) + "} (" + std::to_string(JsonInt(p.at("samples"), "samples")) +
                                 " samples), $\\mu = " + mu + "$";
-        const auto time = planning_seconds.find(object + "|" + mu);
-        const std::string time_text =
-            time == planning_seconds.end()
-                ? "-"
-                : (time->second < 1.0 ? Fmt("%.3g", 1e3 * time->second) + " ms" : Fmt("%.3g", time->second) + " s");
+        // The planners of this plan, in planning.json's order ([planner] method's first).
+        std::vector<std::string> planners;
+        for (const auto& g : p.at("grasps")) {
+          const std::string pl = g.contains("planner") ? g.at("planner").get<std::string>() : meta.planner;
+          if (std::find(planners.begin(), planners.end(), pl) == planners.end()) planners.push_back(pl);
+        }
+        for (const std::string& pl : meta.planners) {
+          if (std::find(planners.begin(), planners.end(), pl) == planners.end()) planners.push_back(pl);
+        }
+        if (planners.empty()) planners.push_back(meta.planner);
+        std::string time_text;
+        for (const std::string& pl : planners) {
+          const auto time = planning_seconds.find(object + "|" + mu + "|" + pl);
+          const std::string one = time == planning_seconds.end() ? "-" : SecondsText(time->second);
+          time_text += (time_text.empty() ? "" : ", ") + (planners.size() > 1 ? pl + " " : std::string()) + one;
+        }
         title += "; planning time " + time_text;
-        title_tex += "; planning time " + (time_text == "-" ? std::string("--") : time_text);
+        title_tex += "; planning time " + (time_text == "-" ? std::string("--") : Latex(time_text));
         if (p.contains("best_quality") && !p.at("best_quality").is_null()) {
           const auto& b = p.at("best_quality");
           const std::string triple = "(" + std::to_string(JsonInt(b.at("samples").at(0), "best_quality samples")) + ", " +
@@ -592,7 +993,9 @@ Report RenderReport(const ReportSources& in) {
         for (const auto& g : p.at("grasps")) {
           // The optimal planner grows no grasp from a cell: "-".
           const bool cell = g.contains("cell_i");
-          t.rows.push_back({"ours, rank " + std::to_string(JsonInt(g.at("rank"), "rank")),
+          const std::string pl = g.contains("planner") ? g.at("planner").get<std::string>() : meta.planner;
+          t.rows.push_back({(planners.size() > 1 ? "ours (" + pl + "), rank " : std::string("ours, rank ")) +
+                                std::to_string(JsonInt(g.at("rank"), "rank")),
                             cell ? g.at("cell_i").get<std::string>() : "-", cell ? g.at("cell_j").get<std::string>() : "-",
                             cell ? std::to_string(JsonInt(g.at("cell_c"), "cell_c")) : "-", g.at("I").get<std::string>(),
                             g.at("J").get<std::string>(), g.at("K").get<std::string>(),
@@ -624,10 +1027,10 @@ Report RenderReport(const ReportSources& in) {
     std::string md =
         "# Table II: robustness of the grasp methods\n\n"
         "Held rate (a grasp is held when it resists every disturbance direction), Wilson 95% interval and "
-        "held/valid trials. Positioning error e: each contact moved by an arc length uniform in [-e P, e P], "
-        "P the perimeter. regions: contacts uniform over I, J, K (no further error). Magnitude: disturbance "
-        "relative to the grip force F. `-`: not applicable (regions have no error axis, the other methods no "
-        "in-region column); `missing`: a cell of the matrix with no trials here.\n\n" +
+        "held/valid trials. Positioning error e, for every method: each contact aimed as the method says "
+        "(regions arms: uniform by arc length on the certified arcs), then moved by an arc length uniform in "
+        "[-e P, e P], P the perimeter. Magnitude: disturbance relative to the grip force F. `-`: not in the "
+        "matrix; `missing`: a cell of the matrix with no trials here.\n\n" +
         partial_paragraph;
     const std::string caption_prefix = partial.empty() ? "" : partial + ". ";
     // LaTeX: one table, a group of method rows per object, mu and engine;
@@ -640,21 +1043,32 @@ Report RenderReport(const ReportSources& in) {
                   "with its Wilson 95\\% interval below, against the positioning error $e$ (each contact "
                   "moved by an arc length uniform in $[-eP, eP]$, $P$ the perimeter; disturbance " + pm +
                   "~$F$) and against the disturbance magnitude (relative to the grip force $F$; $e = " + pe +
-                  "$). regions: contacts uniform over $I$, $J$, $K$, no further error. --: not applicable; "
+                  "$); regions arms: contacts uniform on the certified arcs, then the error. --: not in the matrix; "
                   "missing: no trials. " + std::to_string(meta.trials_per_cell) +
                   " trials per cell ($n$: the valid ones where fewer, the others had no grasp or were rejected), seed " + std::to_string(meta.seed) + "; " +
                   Latex(versions) + ".";
     tex.label = "tab:robustness";
-    const int ncols = 2 + static_cast<int>(errors.size() + magnitudes.size());
+    // Which method and error combinations the matrix has: "-" marks the
+    // others. Folders written before every method had the error axis hold
+    // regions cells at the error "region": they get an "in region" column.
+    std::set<std::string> in_matrix;
+    for (const auto& c : meta.cells) in_matrix.insert(c.key.method + "|" + c.key.position_error);
+    const auto has = [&](const std::string& m, const std::string& e) { return in_matrix.count(m + "|" + e) > 0; };
+    const bool region_column =
+        std::any_of(meta.cells.begin(), meta.cells.end(), [](const auto& c) { return c.key.position_error == "region"; });
+    // The error of a method's magnitude sweep: the plot error, or "region".
+    const auto sweep_error = [&](const std::string& m) { return has(m, pe) ? pe : std::string("region"); };
+    const int ncols = (region_column ? 2 : 1) + static_cast<int>(errors.size() + magnitudes.size());
     tex.columns = "@{}l" + std::string(static_cast<size_t>(ncols - 1), 'c') + "@{}";
     {
-      const int e_last = 2 + static_cast<int>(errors.size());
-      std::string h1 = " & \\multicolumn{" + std::to_string(errors.size() + 1) + "}{c}{Positioning error $e$ (magnitude " +
+      const int e_last = (region_column ? 2 : 1) + static_cast<int>(errors.size());
+      std::string h1 = " & \\multicolumn{" + std::to_string(errors.size() + (region_column ? 1 : 0)) +
+                       "}{c}{Positioning error $e$ (magnitude " +
                        pm + ")} & \\multicolumn{" + std::to_string(magnitudes.size()) +
                        "}{c}{Disturbance magnitude ($e = " + pe + "$)} \\\\";
       std::string rules = "\\cmidrule(lr){2-" + std::to_string(e_last) + "}\\cmidrule(l){" + std::to_string(e_last + 1) +
                           "-" + std::to_string(ncols) + "}";
-      std::string h2 = "Method & in region";
+      std::string h2 = region_column ? "Method & in region" : "Method";
       for (const auto& e : errors) h2 += " & " + e;
       for (const auto& g : magnitudes) h2 += " & " + g;
       tex.head = {h1, rules, h2 + " \\\\"};
@@ -687,12 +1101,13 @@ Report RenderReport(const ReportSources& in) {
       {
         TextTable t;
         t.caption = caption_prefix + "Held rate vs positioning error: " + tag + ", magnitude " + pm;
-        t.header = {"Method", "in region"};
+        t.header = {"Method"};
+        if (region_column) t.header.push_back("in region");
         for (const auto& e : errors) t.header.push_back("e = " + e);
         for (const auto& m : methods) {
           std::vector<std::string> row{m};
-          row.push_back(text(get(object, mu, m, "region", pm, engine), m == "regions", false));
-          for (const auto& e : errors) row.push_back(text(get(object, mu, m, e, pm, engine), m != "regions", false));
+          if (region_column) row.push_back(text(get(object, mu, m, "region", pm, engine), has(m, "region"), false));
+          for (const auto& e : errors) row.push_back(text(get(object, mu, m, e, pm, engine), has(m, e), false));
           t.rows.push_back(row);
         }
         md += Markdown(t);
@@ -703,9 +1118,9 @@ Report RenderReport(const ReportSources& in) {
         t.header = {"Method"};
         for (const auto& g : magnitudes) t.header.push_back("magnitude " + g);
         for (const auto& m : methods) {
-          std::vector<std::string> row{m + (m == "regions" ? " (in region)" : "")};
+          std::vector<std::string> row{m + (sweep_error(m) == "region" ? " (in region)" : "")};
           for (const auto& g : magnitudes) {
-            row.push_back(text(get(object, mu, m, m == "regions" ? "region" : pe, g, engine), true, false));
+            row.push_back(text(get(object, mu, m, sweep_error(m), g, engine), has(m, sweep_error(m)), false));
           }
           t.rows.push_back(row);
         }
@@ -720,9 +1135,11 @@ Report RenderReport(const ReportSources& in) {
             return c == "-" ? std::string("--") : c;
           };
           std::vector<std::string> row{Latex(m)};
-          row.push_back(cell(get(object, mu, m, "region", pm, engine), m == "regions"));
-          for (const auto& e : errors) row.push_back(cell(get(object, mu, m, e, pm, engine), m != "regions"));
-          for (const auto& g : magnitudes) row.push_back(cell(get(object, mu, m, m == "regions" ? "region" : pe, g, engine), true));
+          if (region_column) row.push_back(cell(get(object, mu, m, "region", pm, engine), has(m, "region")));
+          for (const auto& e : errors) row.push_back(cell(get(object, mu, m, e, pm, engine), has(m, e)));
+          for (const auto& g : magnitudes) {
+            row.push_back(cell(get(object, mu, m, sweep_error(m), g, engine), has(m, sweep_error(m))));
+          }
           group.rows.push_back(row);
         }
         tex.groups.push_back(group);
@@ -735,9 +1152,9 @@ Report RenderReport(const ReportSources& in) {
         for (const auto& e : errors) xt.push_back(Num(e));
         for (const auto& m : methods) {
           PlotSeries s;
-          s.name = m == "regions" ? "regions (in region)" : m;
-          s.colour = MethodColour(m);
-          s.band = m == "regions";
+          s.band = !has(m, errors.front()) && has(m, "region");
+          s.name = s.band ? m + " (in region)" : m;
+          s.colour = MethodColour(methods, m);
           if (s.band) {
             const SummaryRow* r = get(object, mu, m, "region", pm, engine);
             if (r && r->valid) s.points.push_back({0.0, r->rate, r->ci_low, r->ci_high});
@@ -759,10 +1176,10 @@ Report RenderReport(const ReportSources& in) {
         for (const auto& g : magnitudes) xt.push_back(Num(g));
         for (const auto& m : methods) {
           PlotSeries s;
-          s.name = m == "regions" ? "regions (in region)" : m + " (e = " + pe + ")";
-          s.colour = MethodColour(m);
+          s.name = sweep_error(m) == "region" ? m + " (in region)" : m + " (e = " + pe + ")";
+          s.colour = MethodColour(methods, m);
           for (const auto& g : magnitudes) {
-            const SummaryRow* r = get(object, mu, m, m == "regions" ? "region" : pe, g, engine);
+            const SummaryRow* r = get(object, mu, m, sweep_error(m), g, engine);
             if (r && r->valid) s.points.push_back({Num(g), r->rate, r->ci_low, r->ci_high});
           }
           if (!s.points.empty()) series.push_back(s);
@@ -776,6 +1193,7 @@ Report RenderReport(const ReportSources& in) {
     emit("table2.md", md);
     emit("table2.tex", Render(tex, ncols));
   }
+  RenderAnalysis(meta, planning, in.planning_source, rows, partial, emit);
   return report;
 }
 

@@ -569,6 +569,13 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
     todo.push_back(ci);
   }
 
+  // Magnitude by magnitude (spec order), each in the canonical order: a run
+  // stopped early, or merged with --partial, then holds whole magnitudes of
+  // every object rather than every magnitude of the first objects. The
+  // order changes no byte of the outputs.
+  std::stable_sort(todo.begin(), todo.end(), [&cells](int a, int b) {
+    return cells[static_cast<size_t>(a)].magnitude < cells[static_cast<size_t>(b)].magnitude;
+  });
   const long long total_trials = static_cast<long long>(todo.size()) * spec.trials;
   std::atomic<long long> trials_done{0};
   std::mutex progress_mutex;
