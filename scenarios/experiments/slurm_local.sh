@@ -91,8 +91,9 @@ slurm_job_states() {
 # can never be satisfied (a task it depends on failed: without this the wait
 # would last the whole timeout).
 slurm_wait_job() {
-  local job=$1 want=$2 seconds=$3 states="" state reason
-  for _ in $(seq $((seconds * 10))); do
+  local job=$1 want=$2 seconds=$3 states="" state reason polls=0
+  local deadline=$((SECONDS + seconds))
+  while ((SECONDS <= deadline)); do
     states=$(slurm_job_states "$job")
     [[ -n $states && $states =~ ^(($want) )+$ ]] && return 0
     for state in $states; do
@@ -106,7 +107,8 @@ slurm_wait_job() {
     if [[ $reason == *DependencyNeverSatisfied* ]]; then
       fail "job $job can never run: a job it depends on did not complete ($(scontrol -o show job "$job" 2>/dev/null | grep -o 'Dependency=[^ ]*' | head -1))"
     fi
-    sleep 0.1
+    # Ten polls a second at first (short test jobs), then one (long runs).
+    ((++polls < 100)) && sleep 0.1 || sleep 1
   done
   fail "job $job is '$states', expected $want after $seconds s"
 }
