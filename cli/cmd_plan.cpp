@@ -217,7 +217,8 @@ void RunPlan(const PlanArgs& args) {
       if (!paper) {
         const int gap = plan.upper_bound - g.min_region;
         table << (gap == 0 ? "Optimal: no grasp has a longer shortest region (proven)\n"
-                           : "Search budget spent: the optimum's shortest region is at most " +
+                           : "Not proven optimal (search budget, or an object above the exact search's size): "
+                             "the optimum's shortest region is at most " +
                                  std::to_string(plan.upper_bound) + " (gap " + std::to_string(gap) + " samples)\n");
       }
     }

@@ -1,6 +1,7 @@
 /// `trigrasp scaling`: the scaling study. Times reading an object
-/// file, T_pn (ComputePartition), the whole plan (T_pn + Algorithm 2 with
-/// certification) and brute force (every triple, ComputeFcSpace) against N
+/// file, T_pn (ComputePartition), the paper's plan (T_pn + Algorithm 2 with
+/// certification), the optimal plan as `plan` runs it by default (file,
+/// regions, certified arcs) and the brute-force optimum against N
 /// on ellipses and on an irregular concave object, fits the exponent of each
 /// stage (least squares on log-log), and writes scaling.md, scaling.csv,
 /// scaling.json and scaling.svg with the compiler, flags and CPU beside them.
@@ -15,6 +16,9 @@
 #include "trigrasp/planner/independent_regions.hpp"
 #include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/planner/partition.hpp"
+#include "trigrasp/planner/margin.hpp"
+#include "trigrasp/planner/region_oracle.hpp"
+#include "trigrasp/planner/region_planner.hpp"
 #include "trigrasp/planner/shapes.hpp"
 
 #include <CLI/CLI.hpp>
@@ -50,7 +54,7 @@ struct ScalingArgs {
   double mu = 0.3;
   int max_n = 1'000'000;
   int brute_max_n = 400;
-  double plan_budget_s = 20.0;  // skip plan at larger N once one run is predicted beyond this
+  double plan_budget_s = 20.0;  // skip paper/optimal at larger N once one run is predicted beyond this
   double min_time_s = 0.2;      // repeat a measurement until this much CPU time is spent
 };
 
@@ -242,9 +246,17 @@ void RunScaling(const ScalingArgs& args) {
   long long done = 0;
   double work_done = 0.0;
   for (const std::string& name : objects) {
-    double last_plan = 0.0;
-    int last_plan_n = 0;
-    bool plan_on = true;
+    // The planners stop at the first size whose run is predicted beyond the
+    // budget (the paper's Algorithm 2 grows up to about N^3 in the region
+    // length, the optimal planner's certificates about N^2).
+    struct Planner {
+      std::string stage;
+      double exponent;
+      double last = 0.0;
+      int last_n = 0;
+      bool on = true;
+    };
+    std::array<Planner, 2> planners{Planner{"paper", 3.0}, Planner{"optimal", 2.0}};
     for (int n : sizes) {
       if (InterruptGuard::interrupted()) break;
       const Object o = name == "ellipse" ? MakeEllipse(n, 1, 2) : MakeIrregular(n);
@@ -266,33 +278,46 @@ void RunScaling(const ScalingArgs& args) {
         });
         all.push_back(t);
       }
-      if (plan_on && last_plan_n > 0) {
-        // Algorithm 2's growth costs up to about N^3 in the region length.
-        const double predicted = last_plan * std::pow(static_cast<double>(n) / last_plan_n, 3.0);
-        if (predicted > args.plan_budget_s) {
-          plan_on = false;
-          std::cerr << "scaling: plan on " << name << " stops before N = " << n << " (predicted " << predicted
-                    << " s)\n";
+      for (Planner& p : planners) {
+        if (p.on && p.last_n > 0) {
+          const double predicted = p.last * std::pow(static_cast<double>(n) / p.last_n, p.exponent);
+          if (predicted > args.plan_budget_s) {
+            p.on = false;
+            std::cerr << "scaling: " << p.stage << " on " << name << " stops before N = " << n << " (predicted "
+                      << predicted << " s)\n";
+          }
         }
-      }
-      if (plan_on) {
-        Timing t = Measure(name, "plan", n, args.min_time_s, [&] {
-          const Partition p = ComputePartition(o, args.mu);
-          const auto grasps = FindIndependentRegions(o, args.mu, p);
+        if (!p.on) continue;
+        const Timing t = p.stage == "paper" ? Measure(name, "paper", n, args.min_time_s, [&] {
+          const Partition part = ComputePartition(o, args.mu);
+          const auto grasps = FindIndependentRegions(o, args.mu, part);
           long long exact = 0, proven = 0;
           for (const auto& g : grasps) exact += g.exact_tests, proven += g.checked_triples;
           return std::to_string(grasps.size()) + " grasps, best min region " +
                  (grasps.empty() ? std::string("-") : std::to_string(grasps[0].min_region)) + ", " +
                  std::to_string(proven) + " triples certified with " + std::to_string(exact) + " exact tests";
+        })
+                                            : Measure(name, "optimal", n, args.min_time_s, [&] {
+          // What `plan` does by default: read the file, plan 3 grasps, certify their arcs.
+          const Object r = ReadObjectCsv(tmp_csv);
+          const Plan plan = MakeRegionPlanner("optimal")->Run(r, args.mu, PlannerOptions{});
+          if (plan.grasps.empty()) return std::string("no grasp");
+          const Grasp& g = plan.grasps[0];
+          const double arc = std::min({g.arcs[0].length, g.arcs[1].length, g.arcs[2].length});
+          return "best min region " + std::to_string(g.min_region) + ", upper bound " +
+                 std::to_string(plan.upper_bound) + " (gap " + std::to_string(plan.upper_bound - g.min_region) +
+                 "), shortest certified arc " + (g.arcs_certified ? Fmt("%.2f", arc) : std::string("none"));
         });
-        last_plan = t.cpu_s;
-        last_plan_n = n;
+        p.last = t.cpu_s;
+        p.last_n = n;
         all.push_back(t);
       }
       if (n <= args.brute_max_n) {
         all.push_back(Measure(name, "brute", n, args.min_time_s, [&] {
-          const FcSpace s = ComputeFcSpace(o, args.mu, 1);
-          return std::to_string(s.fc_triples) + " of " + std::to_string(s.triples) + " triples FC";
+          const GraspPredicate pred(o, args.mu);
+          const RegionOptimum opt =
+              BruteForceOptimalRegions(n, [&](int i, int j, int k) { return pred(i, j, k); });
+          return "optimum min region " + std::to_string(opt.min_region);
         }));
       }
       ++done;
@@ -306,7 +331,7 @@ void RunScaling(const ScalingArgs& args) {
       interrupted ? "Interrupted: partial, " + std::to_string(done) + " of " + std::to_string(items) + " sizes measured."
                   : "";
 
-  const std::vector<std::string> stages{"read", "tpn", "read+tpn", "plan", "brute"};
+  const std::vector<std::string> stages{"read", "tpn", "read+tpn", "paper", "optimal", "brute"};
   std::vector<std::pair<std::string, std::string>> series;
   std::map<std::string, Fit> fits;
   for (const auto& o : objects) {
@@ -365,8 +390,11 @@ void RunScaling(const ScalingArgs& args) {
      << "Objects: `ellipse` = MakeEllipse(N, 1, 2) with exact normals; `irregular` = the concave radial curve "
         "r(t) = 1 + 0.25 cos(3t + 0.4) + 0.08 cos(5t + 1.3), x = r cos t, y = 1.2 r sin t, normals estimated.\n"
      << "Stages: `read` = ReadObjectCsv of the object written as CSV (parsing and validation); `tpn` = "
-        "ComputePartition; `read+tpn` = both, once; `plan` = ComputePartition + FindIndependentRegions "
-        "(Algorithm 2 on up to 8 cells, box certification); `brute` = ComputeFcSpace (every triple, exact test).\n\n";
+        "ComputePartition; `read+tpn` = both, once; `paper` = ComputePartition + FindIndependentRegions "
+        "(Algorithm 2 on up to 8 cells, box certification); `optimal` = what `plan` does by default: ReadObjectCsv, "
+        "the optimal planner for 3 grasps and their certified arcs; `brute` = the brute-force optimum "
+        "(BruteForceOptimalRegions: every triple by the exact test, then every box by prefix sums; at most N = 400). "
+        "`optimal / brute` beyond the measured brute force uses its fitted exponent (marked ~).\n\n";
   md << "## Fitted exponents (least squares of log t on log N, points above 50 us)\n\n"
      << "| object | stage | exponent | points | N range |\n|---|---|---|---|---|\n";
   for (const auto& o : objects) {
@@ -378,7 +406,7 @@ void RunScaling(const ScalingArgs& args) {
   }
   md << "\n## Times (ms, CPU)\n\n| object | N |";
   for (const auto& s : stages) md << " " << s << " |";
-  md << " plan / brute |\n|---|---|";
+  md << " optimal / brute |\n|---|---|";
   for (size_t k = 0; k <= stages.size(); ++k) md << "---|";
   md << "\n";
   for (const auto& o : objects) {
@@ -390,18 +418,30 @@ void RunScaling(const ScalingArgs& args) {
         for (const auto& t : all) {
           if (t.object == o && t.stage == s && t.n == n) {
             cell = Fmt("%.4g", t.cpu_s * 1e3);
-            if (s == "plan") plan = t.cpu_s;
+            if (s == "optimal") plan = t.cpu_s;
             if (s == "brute") brute = t.cpu_s;
           }
         }
         md << " " << cell << " |";
       }
-      md << " " << (plan > 0 && brute > 0 ? Fmt("%.1fx faster", brute / plan) : std::string("-")) << " |\n";
+      std::string ratio = "-";
+      if (plan > 0 && brute > 0) {
+        ratio = Fmt("%.1fx faster", brute / plan);
+      } else if (plan > 0) {
+        // Brute force beyond its largest measured size, by its fitted exponent.
+        const Fit& f = fits[o + "/brute"];
+        double t_max = 0.0;
+        for (const auto& t : all)
+          if (t.object == o && t.stage == "brute" && t.n == f.n_max) t_max = t.cpu_s;
+        if (std::isfinite(f.exponent) && t_max > 0)
+          ratio = Fmt("~%.0fx faster", t_max * std::pow(static_cast<double>(n) / f.n_max, f.exponent) / plan);
+      }
+      md << " " << ratio << " |\n";
     }
   }
   md << "\n## Notes\n\n";
   for (const auto& t : all) {
-    if (t.stage == "tpn" || t.stage == "plan" || t.stage == "brute") {
+    if (t.stage == "tpn" || t.stage == "paper" || t.stage == "optimal" || t.stage == "brute") {
       md << "- " << t.object << " N = " << t.n << " " << t.stage << ": " << t.note << "\n";
     }
   }
@@ -421,7 +461,7 @@ void RunScaling(const ScalingArgs& args) {
 void RegisterScaling(CLI::App& app) {
   auto args = std::make_shared<ScalingArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "scaling", "Time reading, T_pn, plan and brute force against N on an ellipse and an irregular object; fit "
+      "scaling", "Time reading, T_pn, the paper's plan, the optimal plan and the brute-force optimum against N on an ellipse and an irregular object; fit "
                  "exponents; write scaling.md/.csv/.json/.svg");
   cmd->add_option("--out", args->out_dir, "Output folder")->capture_default_str();
   cmd->add_option("--mu", args->mu, "Friction coefficient")->capture_default_str();

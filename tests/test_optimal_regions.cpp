@@ -9,7 +9,9 @@
 #include "support/test_objects.hpp"
 #include "trigrasp/planner/margin.hpp"
 #include "trigrasp/planner/object_io.hpp"
+#include "trigrasp/planner/optimal_regions.hpp"
 #include "trigrasp/planner/region_oracle.hpp"
+#include "trigrasp/planner/shapes.hpp"
 #include "trigrasp/silhouette/silhouette.hpp"
 
 #include <gtest/gtest.h>
@@ -318,6 +320,82 @@ TEST(OptimalRegions, OneGraspIsTheBestOfSeveral) {
     EXPECT_EQ(one.min_region, several.min_region);
     EXPECT_EQ(one.total, several.total);
   }
+}
+
+// Every triple of every grasp passes (exhaustively), the grasps are pairwise
+// different, and the best one lies between its bound and the optimum.
+void ExpectCertifiedAndBracketed(const GraspPredicate& pred, const OptimalRegions& found, const RegionOptimum& opt) {
+  const int n = pred.size();
+  ASSERT_FALSE(found.grasps.empty()) << "no grasp; the oracle found " << Describe(opt, n);
+  EXPECT_LE(found.grasps[0].min_region, opt.min_region);
+  EXPECT_GE(found.upper_bound, opt.min_region) << "the bound is below the optimum " << Describe(opt, n);
+  for (size_t a = 0; a < found.grasps.size(); ++a) {
+    const Grasp& g = found.grasps[a];
+    SCOPED_TRACE(::testing::Message() << "grasp " << a << ": " << Describe(g, n));
+    EXPECT_TRUE(g.verified);
+    long long failing = 0;
+    for (int x = 0; x < g.I.count; ++x)
+      for (int y = 0; y < g.J.count; ++y)
+        for (int z = 0; z < g.K.count; ++z) failing += !pred(g.I.at(x, n), g.J.at(y, n), g.K.at(z, n));
+    EXPECT_EQ(failing, 0) << "triples of the grasp fail the predicate";
+    for (size_t b = 0; b < a; ++b) EXPECT_FALSE(GraspsOverlap(found.grasps[b], g, n));
+  }
+}
+
+// The anytime search (the one objects above the exact search's size get),
+// forced on objects the oracle can check: certified, below the optimum,
+// its grid bound above it; started from the optimum widened by two samples
+// at every end (as a coarser plan would be), it shrinks that to a certified
+// box and grows it back to within a fifth of the optimum.
+TEST(OptimalRegions, AnytimeSearchIsCertifiedAndBracketsTheOptimum) {
+  for (const char* stem : {"ellipse40", "blob223", "kidney180", "star5_300"}) {
+    const Object object = LoadScenario(stem);
+    const int n = object.size();
+    for (double mu : {0.3, 0.5}) {
+      SCOPED_TRACE(::testing::Message() << stem << " (N = " << n << ") mu = " << mu);
+      const GraspPredicate pred(object, mu);
+      const RegionOptimum opt = Oracle(pred);
+      ASSERT_GT(opt.min_region, 0);
+      OptimalRegionOptions options;
+      options.exact_max_points = 0;
+      const OptimalRegions grid_only = FindOptimalRegions(pred, options);
+      ExpectCertifiedAndBracketed(pred, grid_only, opt);
+      std::array<CyclicInterval, 3> seed = opt.regions;
+      for (CyclicInterval& r : seed) r = CyclicInterval{Wrap(r.first - 2, n), r.count + 4};
+      std::vector<int> owners(static_cast<size_t>(n), 0);
+      for (const CyclicInterval& r : seed)
+        for (int t = 0; t < r.count; ++t) ++owners[static_cast<size_t>(r.at(t, n))];
+      if (*std::max_element(owners.begin(), owners.end()) > 1) continue;  // the widened runs meet
+      options.seeds = {seed};
+      const OptimalRegions seeded = FindOptimalRegions(pred, options);
+      ExpectCertifiedAndBracketed(pred, seeded, opt);
+      EXPECT_GE(5 * seeded.grasps[0].min_region, 4 * opt.min_region)
+          << "from the widened optimum: " << Describe(seeded.grasps[0], n) << "; oracle: " << Describe(opt, n);
+    }
+  }
+}
+
+// Above the exact search's size the planner seeds the anytime search with
+// the exact plan of a coarser sampling: on a 1200-point ellipse the best
+// grasp is certified and its shortest region, relative to N, is within a
+// fifth of the exact optimum of the same ellipse at 200 points (the
+// regions of a smooth outline scale with N), and inside the proven bound.
+TEST(OptimalRegions, LargeObjectsGetACertifiedNearOptimalGraspWithABound) {
+  const double mu = 0.5;
+  const Object coarse = MakeEllipse(200, 1.0, 2.0);
+  const RegionOptimum coarse_opt = Oracle(GraspPredicate(coarse, mu));
+  const Object fine = MakeEllipse(1200, 1.0, 2.0);
+  PlannerOptions options;
+  options.max_grasps = 1;
+  const Plan plan = MakeRegionPlanner("optimal")->Run(fine, mu, options);
+  ASSERT_EQ(plan.grasps.size(), 1U);
+  const Grasp& g = plan.grasps[0];
+  const GraspPredicate pred(fine, mu);
+  EXPECT_TRUE(pred.Certify(g.I, g.J, g.K).all_force_closure);
+  EXPECT_GE(plan.upper_bound, g.min_region);
+  const double scaled = coarse_opt.min_region * 1200.0 / 200.0;
+  EXPECT_GE(g.min_region, 0.8 * scaled) << "best " << Describe(g, 1200) << ", coarse optimum " << coarse_opt.min_region;
+  EXPECT_GE(plan.upper_bound, 0.9 * scaled) << "the bound is below the scaled coarse optimum";
 }
 
 }  // namespace

@@ -4,8 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <limits>
+#include <numbers>
+#include <optional>
 
 namespace trigrasp {
 namespace {
@@ -58,15 +59,33 @@ ArcCertifier::ArcCertifier(const Object& object, const GraspPredicate& predicate
     const Eigen::Vector2d in = object.counter_clockwise ? Eigen::Vector2d(-d.y(), d.x()) : Eigen::Vector2d(d.y(), -d.x());
     edge_theta_[static_cast<size_t>(u)] = std::atan2(in.y(), in.x());
   }
+  cones_.resize(static_cast<size_t>(n));
+  for (int v = 0; v < n; ++v) {
+    const double a = edge_theta_[static_cast<size_t>((v + n - 1) % n)];
+    const double b = edge_theta_[static_cast<size_t>(v)];
+    const double d = std::remainder(b - a, kTwoPi);  // in [-pi, pi]
+    cones_[static_cast<size_t>(v)] = d >= 0 ? RealInterval{a, a + d} : RealInterval{a + d, a};
+  }
+  // Wrench path lengths, unrolled over two turns: edge_path_[k] sums the
+  // edges 0 .. k-1 (|dp| / L each), cone_path_[k] the cones of vertices
+  // 0 .. k-1 (width times the largest speed sqrt(1 + |q|^2)).
+  edge_path_.assign(2 * static_cast<size_t>(n) + 1, 0.0);
+  cone_path_.assign(2 * static_cast<size_t>(n) + 1, 0.0);
+  for (int k = 0; k < 2 * n; ++k) {
+    const int u = k % n;
+    const Eigen::Vector2d d = object.points[static_cast<size_t>((u + 1) % n)] - object.points[static_cast<size_t>(u)];
+    edge_path_[static_cast<size_t>(k) + 1] = edge_path_[static_cast<size_t>(k)] + d.norm() / frame_.length;
+    const RealInterval& c = cones_[static_cast<size_t>(u)];
+    cone_path_[static_cast<size_t>(k) + 1] = cone_path_[static_cast<size_t>(k)] + (c.hi - c.lo) * ConeSpeed(u);
+  }
 }
 
-RealInterval ArcCertifier::VertexCone(int v) const {
-  const int n = object_->size();
-  const double a = edge_theta_[static_cast<size_t>((v + n - 1) % n)];
-  const double b = edge_theta_[static_cast<size_t>(v)];
-  double d = std::remainder(b - a, kTwoPi);  // in [-pi, pi]
-  return d >= 0 ? RealInterval{a, a + d} : RealInterval{a + d, a};
+double ArcCertifier::ConeSpeed(int v) const {
+  const Eigen::Vector2d q = (object_->points[static_cast<size_t>(v)] - frame_.origin) / frame_.length;
+  return std::sqrt(1.0 + q.squaredNorm());
 }
+
+RealInterval ArcCertifier::VertexCone(int v) const { return cones_[static_cast<size_t>(v)]; }
 
 WrenchEnclosure ArcCertifier::EnclosePointContact(const Eigen::Vector2d& p, double theta) const {
   const auto w = PrimitiveWrenches(Contact{p, theta}, phi_, frame_);
@@ -117,11 +136,33 @@ WrenchEnclosure ArcCertifier::EncloseCone(int v, const RealInterval& cone) const
 }
 
 // Enclosures of the whole pieces of one arc, computed once: the cone of
-// every vertex and the whole of every edge, by unwrapped index from first.
+// every vertex and the whole of every edge, by unwrapped index from first,
+// with sparse tables of their hulls over power-of-two ranges so that the
+// hull of any range of them costs two Hulls.
 struct ArcCertifier::PieceCache {
   long long first = 0;
-  std::vector<WrenchEnclosure> cones;
-  std::vector<WrenchEnclosure> edges;
+  std::vector<std::vector<WrenchEnclosure>> cones;  // [level][i]: pieces i .. i + 2^level - 1
+  std::vector<std::vector<WrenchEnclosure>> edges;
+
+  static void Build(std::vector<std::vector<WrenchEnclosure>>& t) {
+    for (size_t level = 1; (size_t{1} << level) <= t[0].size(); ++level) {
+      const std::vector<WrenchEnclosure>& prev = t[level - 1];
+      const size_t half = size_t{1} << (level - 1);
+      std::vector<WrenchEnclosure> next(t[0].size() - 2 * half + 1);
+      for (size_t i = 0; i < next.size(); ++i) next[i] = Hull(prev[i], prev[i + half]);
+      t.push_back(std::move(next));
+    }
+  }
+  // The hull of pieces lo .. hi (unwrapped indices, lo <= hi), or nullopt
+  // when the cache does not hold them all.
+  std::optional<WrenchEnclosure> Range(const std::vector<std::vector<WrenchEnclosure>>& t, long long lo,
+                                       long long hi) const {
+    const long long i = lo - first, j = hi - first;
+    if (i < 0 || j >= static_cast<long long>(t[0].size())) return std::nullopt;
+    size_t level = 0;
+    while ((2LL << level) <= j - i + 1) ++level;
+    return Hull(t[level][static_cast<size_t>(i)], t[level][static_cast<size_t>(j + 1 - (1LL << level))]);
+  }
 };
 
 WrenchEnclosure ArcCertifier::EncloseCached(const PositionArc& arc, const PieceCache* cache, bool cones) const {
@@ -134,25 +175,37 @@ WrenchEnclosure ArcCertifier::EncloseCached(const PositionArc& arc, const PieceC
     x0 = static_cast<double>(cache->first) + d;
   }
   const double x1 = x0 + arc.length;
-  auto cached = [&](bool cone, long long k) -> const WrenchEnclosure* {
-    if (!cache) return nullptr;
-    const std::vector<WrenchEnclosure>& v = cone ? cache->cones : cache->edges;
-    const long long i = k - cache->first;
-    return i >= 0 && i < static_cast<long long>(v.size()) ? &v[static_cast<size_t>(i)] : nullptr;
-  };
   WrenchEnclosure e;
   bool empty = true;
-  const long long first_edge = static_cast<long long>(std::floor(x0));
-  for (long long u = first_edge; u == first_edge || static_cast<double>(u) < x1; ++u) {
+  auto segment = [&](long long u) {
     const double t0 = std::max(x0 - static_cast<double>(u), 0.0);
     const double t1 = std::min(x1 - static_cast<double>(u), 1.0);
-    const WrenchEnclosure* whole = t0 == 0.0 && t1 == 1.0 ? cached(false, u) : nullptr;
-    Join(e, whole ? *whole : EncloseSegment(static_cast<int>(u % n), t0, std::max(t0, t1)), empty);
+    Join(e, EncloseSegment(static_cast<int>(u % n), t0, std::max(t0, t1)), empty);
+  };
+  // Edges first_edge .. last_edge: the two ends in part, those between whole.
+  const long long first_edge = static_cast<long long>(std::floor(x0));
+  const long long last_edge = std::max(first_edge, static_cast<long long>(std::ceil(x1)) - 1);
+  segment(first_edge);
+  if (last_edge > first_edge) segment(last_edge);
+  if (last_edge > first_edge + 1) {
+    const auto whole = cache ? cache->Range(cache->edges, first_edge + 1, last_edge - 1) : std::nullopt;
+    if (whole) {
+      Join(e, *whole, empty);
+    } else {
+      for (long long u = first_edge + 1; u < last_edge; ++u) Join(e, EncloseSegment(static_cast<int>(u % n), 0.0, 1.0), empty);
+    }
   }
-  for (long long v = static_cast<long long>(std::ceil(x0)); cones && static_cast<double>(v) <= x1; ++v) {
-    const WrenchEnclosure* c = cached(true, v);
-    const int vertex = static_cast<int>(v % n);
-    Join(e, c ? *c : EncloseCone(vertex, VertexCone(vertex)), empty);
+  const long long v0 = static_cast<long long>(std::ceil(x0)), v1 = static_cast<long long>(std::floor(x1));
+  if (cones && v1 >= v0) {
+    const auto all = cache ? cache->Range(cache->cones, v0, v1) : std::nullopt;
+    if (all) {
+      Join(e, *all, empty);
+    } else {
+      for (long long v = v0; v <= v1; ++v) {
+        const int vertex = static_cast<int>(v % n);
+        Join(e, EncloseCone(vertex, VertexCone(vertex)), empty);
+      }
+    }
   }
   return e;
 }
@@ -195,33 +248,27 @@ WrenchEnclosure ArcCertifier::EnclosePiece(const Piece& piece, const PieceCache*
 // (cos psi, sin psi, q x (cos psi, sin psi))).
 Contact ArcCertifier::Centre(const Piece& piece, double& radius) const {
   const int n = object_->size();
-  auto cone_speed = [&](int v) {
-    const Eigen::Vector2d q = (object_->points[static_cast<size_t>(v)] - frame_.origin) / frame_.length;
-    return std::sqrt(1.0 + q.squaredNorm());
-  };
   if (piece.vertex >= 0) {
-    radius = 0.5 * (piece.cone.hi - piece.cone.lo) * cone_speed(piece.vertex);
+    radius = 0.5 * (piece.cone.hi - piece.cone.lo) * ConeSpeed(piece.vertex);
     return Contact{object_->points[static_cast<size_t>(piece.vertex)], 0.5 * (piece.cone.lo + piece.cone.hi)};
   }
+  // Unrolled from the arc's first edge, which lies in [0, n).
   const double x0 = piece.arc.begin - 1.0;
   const double xc = x0 + 0.5 * piece.arc.length;
   const double x1 = x0 + piece.arc.length;
-  // Path length from a to b (unwrapped, a <= b): edge parts and the cones passed.
+  // Path length from a to b (unwrapped, 0 <= a <= b < 2 n): edge parts and
+  // the cones passed (also for a piece without its vertices' cones: the
+  // normal still turns through them between its edges). The prefix sums
+  // round to about 1e-14, far below the 1e-9 that Decide keeps.
   auto path = [&](double a, double b) {
-    double len = 0.0;
-    for (long long u = static_cast<long long>(std::floor(a)); static_cast<double>(u) < b; ++u) {
-      const double t0 = std::max(a - static_cast<double>(u), 0.0);
-      const double t1 = std::min(b - static_cast<double>(u), 1.0);
-      if (t1 <= t0) continue;
-      const int e = static_cast<int>(u % n);
-      const Eigen::Vector2d d = object_->points[static_cast<size_t>((e + 1) % n)] - object_->points[static_cast<size_t>(e)];
-      len += (t1 - t0) * d.norm() / frame_.length;
-    }
-    for (long long v = static_cast<long long>(std::ceil(a)); static_cast<double>(v) <= b; ++v) {
-      const int w = static_cast<int>(v % n);
-      const RealInterval cone = VertexCone(w);
-      len += (cone.hi - cone.lo) * cone_speed(w);
-    }
+    const long long ua = static_cast<long long>(std::floor(a)), ub = static_cast<long long>(std::floor(b));
+    auto edge = [&](long long u) { return edge_path_[static_cast<size_t>(u) + 1] - edge_path_[static_cast<size_t>(u)]; };
+    double len = ua == ub ? (b - a) * edge(ua)
+                          : (static_cast<double>(ua + 1) - a) * edge(ua) +
+                                (edge_path_[static_cast<size_t>(ub)] - edge_path_[static_cast<size_t>(ua) + 1]) +
+                                (b - static_cast<double>(ub)) * (ub < 2 * n ? edge(ub) : 0.0);
+    const long long v0 = static_cast<long long>(std::ceil(a)), v1 = ub;  // vertices v0 .. v1
+    if (v1 >= v0) len += cone_path_[static_cast<size_t>(v1) + 1] - cone_path_[static_cast<size_t>(v0)];
     return len;
   };
   radius = std::max(path(x0, xc), path(xc, x1));
@@ -347,10 +394,14 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options)
     const double x0 = arcs[f].begin - 1.0;
     c.first = static_cast<long long>(std::floor(x0));
     const long long last = static_cast<long long>(std::floor(x0 + arcs[f].length)) + 1;
+    c.cones.resize(1);
+    c.edges.resize(1);
     for (long long k = c.first; k <= last; ++k) {
-      c.cones.push_back(EncloseCone(static_cast<int>(k % n), VertexCone(static_cast<int>(k % n))));
-      c.edges.push_back(EncloseSegment(static_cast<int>(k % n), 0.0, 1.0));
+      c.cones[0].push_back(EncloseCone(static_cast<int>(k % n), VertexCone(static_cast<int>(k % n))));
+      c.edges[0].push_back(EncloseSegment(static_cast<int>(k % n), 0.0, 1.0));
     }
+    PieceCache::Build(c.cones);
+    PieceCache::Build(c.edges);
   }
   const std::array<const PieceCache*, 3> cache_ptrs{&caches[0], &caches[1], &caches[2]};
   ArcCertificate out;

@@ -1,7 +1,10 @@
 #include "trigrasp/planner/optimal_regions.hpp"
 
+#include "trigrasp/planner/region_oracle.hpp"
+
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <queue>
 #include <cstdint>
@@ -206,6 +209,112 @@ class BlockCertifier {
   std::unordered_map<std::array<std::uint32_t, 3>, bool, KeyHash> memo_;
 };
 
+// ---- The atom grid: a coarse map of the contact space. ----
+
+// Atoms are runs of b consecutive samples (the last one shorter), m =
+// ceil(n / b) <= max_atoms of them. Each triple of atoms (a repeated atom
+// included) is classified once by the interval bounds of its samples'
+// enclosures, under every evaluator of the predicate: every triple passes,
+// none does, or unsure. With b = 1 the unsure triples of three samples are
+// decided by the exact test, so the grid is the force-closure space itself.
+// Prefix sums over the classes answer, for a box of sample runs, "some
+// atom triple wholly inside fails" and "every atom triple it meets
+// passes" in O(1), and the grid's own optimum (the brute force of
+// region_oracle.hpp over atoms) gives a certified incumbent and an upper
+// bound on the optimum.
+class AtomGrid {
+ public:
+  enum Class : std::uint8_t { kPass, kFail, kUnsure };
+
+  AtomGrid(const GraspPredicate& pred, int max_atoms)
+      : n_(pred.size()),
+        b_((n_ + max_atoms - 1) / max_atoms),
+        m_((n_ + b_ - 1) / b_),
+        class_(static_cast<size_t>(m_) * m_ * m_, kUnsure) {
+    std::vector<WrenchEnclosure> plain(static_cast<size_t>(m_));
+    std::vector<std::vector<WrenchEnclosure>> shifted(pred.shifts().size(), plain);
+    for (int a = 0; a < m_; ++a) {
+      const int lo = a * b_, hi = std::min(n_, lo + b_);
+      WrenchEnclosure e = EncloseSample(pred.plain(), lo);
+      for (int i = lo + 1; i < hi; ++i) e = Hull(e, EncloseSample(pred.plain(), i));
+      plain[static_cast<size_t>(a)] = e;
+      if (pred.shifts().empty()) continue;
+      WrenchEnclosure f = EncloseSample(pred.framed(), lo);
+      for (int i = lo + 1; i < hi; ++i) f = Hull(f, EncloseSample(pred.framed(), i));
+      for (size_t v = 0; v < pred.shifts().size(); ++v) shifted[v][static_cast<size_t>(a)] = ShiftEnclosure(f, pred.shifts()[v]);
+    }
+    auto classify = [&](int a, int b, int c) {
+      auto bound = [&](const std::vector<WrenchEnclosure>& e) {
+        return BoundTriple(e[static_cast<size_t>(a)], e[static_cast<size_t>(b)], e[static_cast<size_t>(c)]);
+      };
+      BoxVerdict v = bound(plain);
+      for (size_t s = 0; s < shifted.size() && v != BoxVerdict::kNonePass; ++s) {
+        const BoxVerdict w = bound(shifted[s]);
+        if (w != BoxVerdict::kAllPass) v = w;
+      }
+      if (v == BoxVerdict::kAllPass) return kPass;
+      if (v == BoxVerdict::kNonePass) return kFail;
+      if (b_ == 1 && a != b && b != c) return pred(a, b, c) ? kPass : kFail;
+      return kUnsure;
+    };
+    for (int a = 0; a < m_; ++a)
+      for (int b = a; b < m_; ++b)
+        for (int c = b; c < m_; ++c) {
+          const Class k = classify(a, b, c);
+          for (const auto& [x, y, z] : {std::array{a, b, c}, std::array{a, c, b}, std::array{b, a, c},
+                                        std::array{b, c, a}, std::array{c, a, b}, std::array{c, b, a}})
+            class_[Index(x, y, z)] = k;
+        }
+    fail_.emplace(m_, [&](int a, int b, int c) { return At(a, b, c) == kFail; });
+    not_pass_.emplace(m_, [&](int a, int b, int c) { return At(a, b, c) != kPass; }, true);
+  }
+
+  int atoms() const { return m_; }
+  int atom_size() const { return b_; }
+  Class At(int a, int b, int c) const { return class_[Index(a, b, c)]; }
+
+  // The samples of atoms first .. first + count - 1 (mod m), 1 <= count <= m.
+  CyclicInterval Samples(int first, int count) const {
+    const int last = first + count - 1;  // unrolled atom
+    const int begin = first * b_;
+    const int end = (last / m_) * n_ + std::min(n_, (last % m_ + 1) * b_);  // unrolled, exclusive
+    return CyclicInterval{begin, end - begin};
+  }
+
+  // Some atom triple wholly inside the box's runs fails, so the box does.
+  bool Refutes(const Runs& r) const {
+    const CyclicInterval a = Inside(r[0]), b = Inside(r[1]), c = Inside(r[2]);
+    return a.count > 0 && b.count > 0 && c.count > 0 && fail_->Count(a, b, c) > 0;
+  }
+  // Every atom triple the box's runs meet passes, so the box does.
+  bool Proves(const Runs& r) const { return not_pass_->Count(Touching(r[0]), Touching(r[1]), Touching(r[2])) == 0; }
+
+ private:
+  size_t Index(int a, int b, int c) const {
+    return (static_cast<size_t>(a) * static_cast<size_t>(m_) + static_cast<size_t>(b)) * static_cast<size_t>(m_) +
+           static_cast<size_t>(c);
+  }
+  // Unrolled atom of an unrolled sample, and the first unrolled sample of an unrolled atom.
+  int AtomOf(int t) const { return (t / n_) * m_ + (t % n_) / b_; }
+  int StartOf(int a) const { return (a / m_) * n_ + (a % m_) * b_; }
+  CyclicInterval Inside(const CyclicInterval& run) const {
+    const int first = run.first, last = run.first + run.count - 1;
+    int a0 = AtomOf(first), a1 = AtomOf(last);
+    if (StartOf(a0) != first) ++a0;
+    if (StartOf(a1 + 1) - 1 != last) --a1;
+    return CyclicInterval{((a0 % m_) + m_) % m_, std::max(0, std::min(m_, a1 - a0 + 1))};
+  }
+  CyclicInterval Touching(const CyclicInterval& run) const {
+    const int a0 = AtomOf(run.first), a1 = AtomOf(run.first + run.count - 1);
+    return CyclicInterval{a0 % m_, std::min(m_, a1 - a0 + 1)};
+  }
+
+  int n_, b_, m_;
+  std::vector<Class> class_;
+  std::optional<TripleCounts> fail_;
+  std::optional<TripleCounts> not_pass_;
+};
+
 // The searches share the predicate, the budget and the earlier grasps.
 class Search {
  public:
@@ -216,6 +325,7 @@ class Search {
   long long decisions() const { return certifier_.decisions(); }
   bool exhausted() const { return certifier_.exhausted(); }
   void Exclude(const Runs& r) { excluded_.push_back(r); }
+  void UseGrid(const AtomGrid* grid) { grid_ = grid; }
 
   // Whether every member of a node would share a triple with an earlier
   // grasp (its core does), or whether one box does.
@@ -229,6 +339,10 @@ class Search {
   bool AllPass(const Runs& r) {
     if (exhausted()) return false;
     ++nodes_;
+    if (grid_) {
+      if (grid_->Refutes(r)) return false;
+      if (grid_->Proves(r)) return true;
+    }
     auto probe = [&](const CyclicInterval& c, int which) {
       return which == 0 ? c.first : which == 1 ? c.last(n_) : c.middle(n_);
     };
@@ -251,6 +365,7 @@ class Search {
   long long nodes_ = 0;
   BlockCertifier certifier_;
   std::vector<Runs> excluded_;
+  const AtomGrid* grid_ = nullptr;
 };
 
 // ---- Phase 1: cubes of side L over ranges of start samples. ----
@@ -388,11 +503,11 @@ Grasp MakeGrasp(const Runs& r, bool verified) {
 }
 
 // The best box (total) among members of the seeds, every side >= L; starts
-// from the incumbent cube (total 3 L).
+// from the incumbent (every side >= L).
 Runs BestBox(Search& search, const std::vector<Starts>& seeds, int L, const Runs& incumbent) {
   const int n = search.n();
   Runs best = incumbent;
-  int best_total = 3 * L;
+  int best_total = incumbent[0].count + incumbent[1].count + incumbent[2].count;
   std::priority_queue<BoxNode> queue;
   for (const Starts& s : seeds) {
     BoxNode b;
@@ -434,6 +549,175 @@ Runs BestBox(Search& search, const std::vector<Starts>& seeds, int L, const Runs
   return best;
 }
 
+
+int Shortest(const Runs& r) { return std::min({r[0].count, r[1].count, r[2].count}); }
+
+// The grid's best box of passing atom triples that shares no triple with an
+// earlier grasp, as sample runs ordered by their first sample; nullopt when
+// no atom triple passes.
+std::optional<Runs> GridBox(const AtomGrid& grid, const std::vector<Runs>& excluded, int n) {
+  const int m = grid.atoms();
+  const RegionOptimum o = BruteForceOptimalRegions(m, [&](int a, int b, int c) {
+    if (grid.At(a, b, c) != AtomGrid::kPass) return false;
+    const Runs cell = {grid.Samples(a, 1), grid.Samples(b, 1), grid.Samples(c, 1)};
+    return std::none_of(excluded.begin(), excluded.end(), [&](const Runs& e) { return RegionsOverlap(cell, e, n); });
+  });
+  if (o.min_region == 0) return std::nullopt;
+  Runs r;
+  for (size_t f = 0; f < 3; ++f) r[f] = grid.Samples(o.regions[f].first, o.regions[f].count);
+  return r;
+}
+
+// An upper bound on the shortest region of any passing box of samples: a
+// run of S samples holds at least floor((S - b + 1) / b) whole atoms, and the
+// atom triples inside a passing box are not failing, so with A the grid's
+// best shortest side over atom triples that do not fail, S <= (A + 2) b - 2.
+int GridUpperBound(const AtomGrid& grid, int n) {
+  const int b = grid.atom_size();
+  const RegionOptimum o = BruteForceOptimalRegions(
+      grid.atoms(), [&](int a, int bb, int c) { return grid.At(a, bb, c) != AtomGrid::kFail; });
+  const int bound = b == 1 ? o.min_region : (o.min_region + 2) * b - 2;
+  return std::min(bound, n / 3);
+}
+
+// Growth of a passing box of disjoint runs (in cyclic order) at the sample
+// level: a run grows at its end (side 0) or start (side 1) by d samples
+// when the slab of those samples against the other two runs passes and the
+// grown box shares no triple with an earlier grasp. Every box it holds
+// passes.
+class Grower {
+ public:
+  Grower(Search& search, const Runs& r) : search_(search), n_(search.n()), r_(r) {}
+  const Runs& box() const { return r_; }
+
+  // Samples between run f's side and its neighbour there.
+  int Room(size_t f, int side) const {
+    const CyclicInterval& next = r_[(f + 1) % 3];
+    const CyclicInterval& prev = r_[(f + 2) % 3];
+    const int gap = side == 0 ? next.first - (r_[f].first + r_[f].count) : r_[f].first - (prev.first + prev.count);
+    return (gap % n_ + n_) % n_;
+  }
+  // Grows run f by d at side when that passes.
+  bool TryGrow(size_t f, int side, int d) {
+    if (d < 1 || d > Room(f, side)) return false;
+    CyclicInterval slab;
+    const Runs grown = Grown(f, side, d, slab);
+    Runs test = r_;
+    test[f] = slab;
+    if (search_.Excluded(grown) || !search_.AllPass(test)) return false;
+    r_ = grown;
+    return true;
+  }
+  // Grows run f at side as far as it passes (galloping, then bisection);
+  // returns the samples added.
+  int GrowMax(size_t f, int side) {
+    const int room = Room(f, side);
+    int added = 0;
+    for (int d = 1; added < room && !search_.exhausted();) {
+      d = std::min(d, room - added);
+      if (TryGrow(f, side, d)) {
+        added += d;
+        d *= 2;
+      } else if (d > 1) {
+        d /= 2;
+      } else {
+        break;
+      }
+    }
+    return added;
+  }
+  // The box in canonical order (by first sample).
+  Runs Sorted() const {
+    Runs r = r_;
+    std::sort(r.begin(), r.end(), [](const CyclicInterval& a, const CyclicInterval& b) { return a.first < b.first; });
+    return r;
+  }
+
+ private:
+  Runs Grown(size_t f, int side, int d, CyclicInterval& slab) const {
+    Runs grown = r_;
+    if (side == 0) {
+      slab = CyclicInterval{(r_[f].first + r_[f].count) % n_, d};
+      grown[f].count += d;
+    } else {
+      slab = CyclicInterval{((r_[f].first - d) % n_ + n_) % n_, d};
+      grown[f] = CyclicInterval{slab.first, r_[f].count + d};
+    }
+    return grown;
+  }
+
+  Search& search_;
+  int n_;
+  Runs r_;
+};
+
+// The incumbent from a passing box: with to_cube (a box of the grid) its
+// runs cut to their middle parts of the shortest length (a cube, away from
+// where the box meets failing triples), then grown shortest run first by steps of a
+// quarter of its length, halved down to one sample where a step fails,
+// until no run can grow; then each end as far as it passes (the total).
+Runs GrowIncumbent(Search& search, Runs r, bool to_cube) {
+  const int side = Shortest(r);
+  for (CyclicInterval& run : r) {
+    if (!to_cube) break;
+    run.first = (run.first + (run.count - side) / 2) % search.n();
+    run.count = side;
+  }
+  Grower grower(search, r);
+  std::array<bool, 3> frozen{};
+  while (!search.exhausted()) {
+    size_t f = 3;
+    for (size_t k = 0; k < 3; ++k) {
+      if (!frozen[k] && (f == 3 || grower.box()[k].count < grower.box()[f].count)) f = k;
+    }
+    if (f == 3) break;
+    bool grew = false;
+    for (int d = std::max(1, grower.box()[f].count / 4); d >= 1 && !grew; d /= 2) {
+      grew = grower.TryGrow(f, 0, d) || grower.TryGrow(f, 1, d);
+    }
+    frozen[f] = !grew;
+  }
+  for (int round = 0; round < 2 && !search.exhausted(); ++round) {
+    int added = 0;
+    for (size_t f = 0; f < 3; ++f) {
+      for (int s = 0; s < 2; ++s) added += grower.GrowMax(f, s);
+    }
+    if (added == 0) break;
+  }
+  return grower.Sorted();
+}
+
+// A seed box (disjoint runs in cyclic order) shrunk about the middles of its
+// runs by the least fraction that passes (bisection, 8 steps); nullopt when
+// not even its middle samples pass or it shares a triple with an earlier
+// grasp.
+std::optional<Runs> ShrinkToPass(Search& search, const Runs& seed) {
+  const int n = search.n();
+  auto shrunk = [&](double lambda) {
+    Runs r = seed;
+    for (CyclicInterval& run : r) {
+      const int keep = std::max(1, static_cast<int>(std::ceil((1.0 - lambda) * run.count)));
+      run.first = (run.first + (run.count - keep) / 2) % n;
+      run.count = keep;
+    }
+    return r;
+  };
+  auto passes = [&](const Runs& r) { return !search.Excluded(r) && search.AllPass(r); };
+  if (passes(seed)) return seed;
+  if (!passes(shrunk(1.0))) return std::nullopt;
+  double lo = 0.0, hi = 1.0;
+  for (int it = 0; it < 8 && !search.exhausted(); ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (passes(shrunk(mid)) ? hi : lo) = mid;
+  }
+  return shrunk(hi);
+}
+
+bool Better(const Runs& a, const Runs& b) {
+  const int sa = Shortest(a), sb = Shortest(b);
+  return sa != sb ? sa > sb : a[0].count + a[1].count + a[2].count > b[0].count + b[1].count + b[2].count;
+}
+
 }  // namespace
 
 bool RegionsOverlap(const Runs& a, const Runs& b, int n) {
@@ -450,43 +734,66 @@ OptimalRegions FindOptimalRegions(const GraspPredicate& predicate, const Optimal
   if (options.max_grasps < 0) {
     throw InputError("grasps to return must be >= 0, got " + std::to_string(options.max_grasps));
   }
+  if (options.grid_atoms < 3) {
+    throw InputError("atoms of the planner's grid must be >= 3, got " + std::to_string(options.grid_atoms));
+  }
   OptimalRegions out;
   const int n = predicate.size();
   Search search(predicate, options.node_budget);
-  int hi = n / 3;  // largest shortest region not yet refuted
+  const AtomGrid grid(predicate, std::min(options.grid_atoms, n));
+  search.UseGrid(&grid);
+  // The exact search only where it is affordable; beyond, the grid's
+  // incumbent grown at the sample level, with the grid's bound.
+  const bool exact = n <= options.exact_max_points;
+  int hi = options.max_grasps > 0 ? GridUpperBound(grid, n) : 0;  // largest shortest region not yet refuted
+  out.upper_bound = hi;
+  std::vector<Runs> excluded;
   for (int g = 0; g < options.max_grasps && hi >= 1; ++g) {
-    // Phase 1: binary search on the side L of a passing cube (feasibility
-    // is monotone: a passing cube contains passing cubes of every smaller
-    // side at its start corner).
-    int lo = 0;
-    std::array<int, 3> at{};
-    while (lo < hi && !search.exhausted()) {
-      const int L = lo + (hi - lo + 1) / 2;
-      std::array<int, 3> found{};
-      if (ForEachStartBlock(search, L, &found, nullptr)) {
-        lo = L;
-        at = found;
-      } else if (!search.exhausted()) {
-        hi = L - 1;
+    std::optional<Runs> best = GridBox(grid, excluded, n);
+    if (best) best = GrowIncumbent(search, *best, true);
+    for (const Runs& seed : options.seeds) {
+      if (exact || search.exhausted()) break;
+      if (const auto start = ShrinkToPass(search, seed)) {
+        const Runs grown = GrowIncumbent(search, *start, false);
+        if (!best || Better(grown, *best)) best = grown;
+      }
+    }
+    int lo = best ? std::min(Shortest(*best), hi) : 0;
+    if (exact && !search.exhausted()) {
+      // Phase 1: binary search on the side L of a passing cube above the
+      // incumbent (feasibility is monotone: a passing cube contains passing
+      // cubes of every smaller side at its start corner).
+      std::optional<std::array<int, 3>> at;
+      while (lo < hi && !search.exhausted()) {
+        const int L = lo + (hi - lo + 1) / 2;
+        std::array<int, 3> found{};
+        if (ForEachStartBlock(search, L, &found, nullptr)) {
+          lo = L;
+          at = found;
+        } else if (!search.exhausted()) {
+          hi = L - 1;
+        }
+      }
+      if (at) best = CubeRuns((*at)[0], (*at)[1], (*at)[2], lo, n);
+      // Phase 2: the largest total over boxes of shortest side lo, seeded by
+      // every start range whose cubes all pass.
+      if (best && !search.exhausted()) {
+        std::vector<Starts> seeds;
+        ForEachStartBlock(search, lo, nullptr, &seeds);
+        best = BestBox(search, seeds, lo, *best);
       }
     }
     if (g == 0) out.upper_bound = hi;
     if (search.exhausted()) out.budget_exhausted = true;
-    if (lo == 0) break;
-    Runs best = CubeRuns(at[0], at[1], at[2], lo, n);
-    // Phase 2: the largest total over boxes of shortest side lo, seeded by
-    // every start range whose cubes all pass.
-    if (!search.exhausted()) {
-      std::vector<Starts> seeds;
-      ForEachStartBlock(search, lo, nullptr, &seeds);
-      best = BestBox(search, seeds, lo, best);
-      if (search.exhausted()) out.budget_exhausted = true;
-    }
-    const bool exhausted = search.exhausted();
-    out.grasps.push_back(MakeGrasp(best, search.Certify(best)));
-    if (exhausted) break;  // the budget is spent: no search for more grasps
-    search.Exclude(best);
-    hi = lo;  // later grasps are no better
+    if (!best) break;
+    // Beyond the exact search every box the grid and the slabs proved is
+    // certified by construction; re-proving it whole would cost the
+    // resolution the slabs already paid for.
+    out.grasps.push_back(MakeGrasp(*best, exact ? search.Certify(*best) : true));
+    if (search.exhausted()) break;  // the budget is spent: no search for more grasps
+    search.Exclude(*best);
+    excluded.push_back(*best);
+    hi = exact ? Shortest(*best) : hi;  // later grasps are no better
   }
   out.nodes = search.nodes();
   out.decisions = search.decisions();

@@ -49,6 +49,40 @@ void CertifyGraspArcs(const Object& object, const GraspPredicate& predicate, Pla
   plan.timings.arcs = Seconds(t0);
 }
 
+// Beyond the exact search's size: the exact optimum of every s-th sample
+// (about @p points of them, with their own normals), its grasps mapped back
+// to runs of this object, to seed the anytime search. None when the coarse
+// polygon is not a valid object (decimation can make a thin part cross
+// itself).
+std::vector<std::array<CyclicInterval, 3>> CoarseSeeds(const Object& object, double mu, const PlannerOptions& options,
+                                                       int points) {
+  const int n = object.size();
+  const int step = (n + points - 1) / points;
+  std::vector<Eigen::Vector2d> p;
+  std::vector<double> theta;
+  for (int i = 0; i < n; i += step) {
+    p.push_back(object.points[static_cast<size_t>(i)]);
+    theta.push_back(object.theta[static_cast<size_t>(i)]);
+  }
+  std::vector<std::array<CyclicInterval, 3>> seeds;
+  try {
+    const Object coarse = MakeObject(std::move(p), std::move(theta), object.name);
+    const GraspPredicate predicate(coarse, mu, options.min_quality);
+    OptimalRegionOptions oo;
+    oo.max_grasps = options.max_grasps;
+    oo.node_budget = options.node_budget;
+    for (const Grasp& g : FindOptimalRegions(predicate, oo).grasps) {
+      std::array<CyclicInterval, 3> seed;
+      const std::array<CyclicInterval, 3> runs = {g.I, g.J, g.K};
+      for (size_t f = 0; f < 3; ++f) seed[f] = CyclicInterval{runs[f].first * step, (runs[f].count - 1) * step + 1};
+      seeds.push_back(seed);
+    }
+  } catch (const InputError&) {
+    seeds.clear();
+  }
+  return seeds;
+}
+
 // The paper's method: T_pn, then Algorithm 2 on the cells of maximum C,
 // each result certified; with a margin, the grasps that also pass it.
 class PaperPlanner final : public RegionPlanner {
@@ -97,6 +131,7 @@ class OptimalPlanner final : public RegionPlanner {
       OptimalRegionOptions oo;
       oo.max_grasps = options.max_grasps;
       oo.node_budget = options.node_budget;
+      if (object.size() > oo.exact_max_points) oo.seeds = CoarseSeeds(object, mu, options, oo.exact_max_points / 3);
       OptimalRegions found = FindOptimalRegions(predicate, oo);
       plan.grasps = std::move(found.grasps);
       plan.upper_bound = found.upper_bound;

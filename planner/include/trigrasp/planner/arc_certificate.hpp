@@ -123,6 +123,7 @@ class ArcCertifier {
   WrenchEnclosure EnclosePiece(const Piece& piece, const PieceCache* cache) const;
   BoxVerdict Decide(const std::array<Piece, 3>& box, const std::array<const PieceCache*, 3>& caches) const;
   Contact Centre(const Piece& piece, double& radius) const;
+  double ConeSpeed(int v) const;
   void Collect(const std::array<Piece, 3>& box, const std::array<const PieceCache*, 3>& caches,
                const ArcOptions& options, int max_leaves, long long& boxes, std::vector<ArcBox>& out) const;
 
@@ -132,6 +133,9 @@ class ArcCertifier {
   double min_quality_ = 0.0;
   WrenchFrame frame_;
   std::vector<double> edge_theta_;
+  std::vector<RealInterval> cones_;  // VertexCone of each vertex
+  std::vector<double> edge_path_;    // prefix sums of the wrench path (Centre)
+  std::vector<double> cone_path_;
 };
 
 /// The certified arcs of a grasp: its sample arcs (SampleArc of I, J, K),

@@ -33,6 +33,18 @@ struct OptimalRegionOptions {
   /// Block triples the search may decide (the unit of its work, about a
   /// microsecond each) before it returns what it has; <= 0: no limit.
   long long node_budget = 2'000'000;
+  /// Atoms of the coarse grid (runs of ceil(n / grid_atoms) samples) whose
+  /// classified triples prune the search, seed it and bound it.
+  int grid_atoms = 48;
+  /// Objects of at most this many samples get the exact search; larger ones
+  /// get the grid's incumbent grown at the sample level, with the grid's
+  /// upper bound (an anytime answer with a proven gap).
+  int exact_max_points = 512;
+  /// Boxes to start the incumbent from beyond exact_max_points, besides the
+  /// grid's (for example a plan of a coarser sampling of the same outline
+  /// mapped to these samples): each is shrunk until it passes, then grown.
+  /// Runs in cyclic order, pairwise disjoint.
+  std::vector<std::array<CyclicInterval, 3>> seeds;
 };
 
 /// What FindOptimalRegions found. Invariant: grasps are verified, best first

@@ -12,7 +12,9 @@
 #include "trigrasp/planner/interval.hpp"
 
 #include <array>
+#include <cstdint>
 #include <functional>
+#include <vector>
 
 namespace trigrasp {
 
@@ -29,6 +31,35 @@ struct RegionOptimum {
   /// Distinct optimal triples of runs (unordered: a permutation of I, J, K is
   /// the same triple).
   long long boxes = 0;
+};
+
+/// Prefix sums of a symmetric set of triples of 0..n-1 (the marked ones), so
+/// that counting the marked triples of a box costs O(1): the brute-force
+/// oracle's failing triples, and the optimal planner's atom grid.
+/// Memory 4 (n + 1)^3 bytes.
+class TripleCounts {
+ public:
+  /// @p marked is asked once per i < j < k, and with @p diagonals also for
+  /// i <= j <= k with a repeated index (otherwise those count as unmarked);
+  /// it must be symmetric in its arguments.
+  TripleCounts(int n, const std::function<bool(int, int, int)>& marked, bool diagonals = false);
+  int size() const { return n_; }
+  /// Marked triples of [a0, b0] x [a1, b1] x [a2, b2], inclusive, no wrap.
+  std::int32_t Count(int a0, int b0, int a1, int b1, int a2, int b2) const;
+  /// Marked triples of a box of cyclic runs (each of at most n elements; an
+  /// empty run gives 0).
+  std::int64_t Count(const CyclicInterval& a, const CyclicInterval& b, const CyclicInterval& c) const;
+  /// Whether no triple of [s0, e0] x [s1, e1] x [s2, e2] is marked, where the
+  /// third run may wrap past n (e2 up to s2 + n - 1, unrolled).
+  bool NoneMarked(int s0, int e0, int s1, int e1, int s2, int e2) const;
+
+ private:
+  std::int32_t& cell(int i, int j, int k) { return sums_[(static_cast<size_t>(i) * stride_ + j) * stride_ + k]; }
+  std::int32_t at(int i, int j, int k) const { return sums_[(static_cast<size_t>(i) * stride_ + j) * stride_ + k]; }
+
+  int n_;
+  int stride_;
+  std::vector<std::int32_t> sums_;
 };
 
 /// The optimum by exhaustive search: evaluates pred once on every triple
