@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <functional>
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <unordered_map>
 
 namespace trigrasp {
 namespace {
@@ -412,14 +415,129 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options)
     for (size_t f = 0; f < 3; ++f) box[f] = {WrapPosition(arcs[f].begin + o[f][0], n), o[f][1] - o[f][0]};
     return box;
   };
-  auto passes = [&](const Offsets& o) {
-    ++out.rounds;
-    std::vector<ArcBox> failing;
+  // Every check is answered over one fixed dyadic subdivision of the arcs
+  // given (node (level, k) of finger f: offsets [k w, (k + 1) w], w = its
+  // length / 2^level), with the verdict of every node box remembered: a
+  // proven box proves each of its sub-boxes, so a check after a small
+  // change of the ends re-proves only the nodes near the ends that moved.
+  struct Node {
+    int level = 0;
+    long long k = 0;
+    double lo = 0.0, hi = 0.0;  // offsets
+  };
+  using Nodes = std::array<Node, 3>;
+  struct NodesHash {
+    size_t operator()(const std::array<std::uint64_t, 3>& key) const {
+      std::uint64_t h = 0x9e3779b97f4a7c15ULL;
+      for (std::uint64_t x : key) h = (h ^ x) * 0xff51afd7ed558ccdULL;
+      return static_cast<size_t>(h ^ (h >> 29));
+    }
+  };
+  std::unordered_map<std::array<std::uint64_t, 3>, bool, NodesHash> proven;
+  auto key_of = [](const Nodes& nodes) {
+    std::array<std::uint64_t, 3> key{};
+    for (size_t f = 0; f < 3; ++f) key[f] = static_cast<std::uint64_t>(nodes[f].level) << 56 | static_cast<std::uint64_t>(nodes[f].k);
+    return key;
+  };
+  auto span = [](size_t, const Node& node) { return std::array<double, 2>{node.lo, node.hi}; };
+  auto pieces_of = [&](const Offsets& o) {
     std::array<Piece, 3> box;
     const ArcBox b = box_of(o);
     for (size_t f = 0; f < 3; ++f) box[f].arc = b[f];
-    Collect(box, cache_ptrs, options, 1, out.boxes, failing);
-    return failing.empty() && out.boxes < options.max_boxes;
+    return box;
+  };
+  // A node's halves, split as Collect splits an arc: at the nearest sample
+  // when it spans more than an edge, so that a vertex stays at an end.
+  auto children = [&](size_t f, const Node& node) {
+    const double len = node.hi - node.lo;
+    double half = 0.5 * len;
+    if (len > 1.0) {
+      const double begin = arcs[f].begin + node.lo;
+      half = std::clamp(std::round(begin + half) - begin, 0.5 * options.resolution, len - 0.5 * options.resolution);
+    }
+    return std::array<Node, 2>{Node{node.level + 1, 2 * node.k, node.lo, node.lo + half},
+                               Node{node.level + 1, 2 * node.k + 1, node.lo + half, node.hi}};
+  };
+  constexpr int kMaxLevel = 48;
+  // Whether every triple of a node box passes (remembered).
+  std::function<bool(const Nodes&)> prove = [&](const Nodes& nodes) {
+    if (out.boxes >= options.max_boxes) return false;
+    const auto key = key_of(nodes);
+    if (const auto it = proven.find(key); it != proven.end()) return it->second;
+    Offsets o;
+    for (size_t f = 0; f < 3; ++f) o[f] = span(f, nodes[f]);
+    const std::array<Piece, 3> box = pieces_of(o);
+    ++out.boxes;
+    bool result = false;
+    switch (Decide(box, cache_ptrs)) {
+      case BoxVerdict::kAllPass: result = true; break;
+      case BoxVerdict::kNonePass: result = false; break;
+      case BoxVerdict::kUnsure: {
+        size_t f = 3;
+        for (size_t g = 0; g < 3; ++g) {
+          if (box[g].arc.length > options.resolution && nodes[g].level < kMaxLevel &&
+              (f == 3 || box[g].arc.length > box[f].arc.length)) {
+            f = g;
+          }
+        }
+        if (f == 3) {  // short arcs: their vertices and cones, as FailingBoxes splits them
+          std::vector<ArcBox> failing;
+          Collect(box, cache_ptrs, options, 1, out.boxes, failing);
+          result = failing.empty();
+          break;
+        }
+        result = true;
+        for (const Node& c : children(f, nodes[f])) {
+          Nodes sub = nodes;
+          sub[f] = c;
+          if (!prove(sub)) {
+            result = false;
+            break;
+          }
+        }
+        break;
+      }
+    }
+    if (out.boxes >= options.max_boxes) return false;  // unknown, not remembered
+    proven.emplace(key, result);
+    return result;
+  };
+  // Whether every triple of the query box q (offsets) inside a node box
+  // passes: the node box proven (a proof of a box reaching out of q is
+  // reused by every later check inside it), or split at its widest finger
+  // not inside q; at the finest level the part inside q directly.
+  std::function<bool(const Nodes&, const Offsets&)> query = [&](const Nodes& nodes, const Offsets& q) {
+    std::array<std::array<double, 2>, 3> sp;
+    for (size_t f = 0; f < 3; ++f) {
+      sp[f] = span(f, nodes[f]);
+      if (sp[f][1] < q[f][0] || sp[f][0] > q[f][1]) return true;  // no triple of q here
+    }
+    if (prove(nodes)) return true;
+    size_t f = 3;
+    for (size_t g = 0; g < 3; ++g) {
+      const bool inside = sp[g][0] >= q[g][0] && sp[g][1] <= q[g][1];
+      if (!inside && (f == 3 || sp[g][1] - sp[g][0] > sp[f][1] - sp[f][0])) f = g;
+    }
+    if (f == 3) return false;  // the node box lies in q and fails
+    if (sp[f][1] - sp[f][0] <= options.resolution || nodes[f].level >= kMaxLevel) {
+      Offsets clipped;
+      for (size_t g = 0; g < 3; ++g) clipped[g] = {std::max(sp[g][0], q[g][0]), std::min(sp[g][1], q[g][1])};
+      std::vector<ArcBox> failing;
+      Collect(pieces_of(clipped), cache_ptrs, options, 1, out.boxes, failing);
+      return failing.empty() && out.boxes < options.max_boxes;
+    }
+    for (const Node& c : children(f, nodes[f])) {
+      Nodes sub = nodes;
+      sub[f] = c;
+      if (!query(sub, q)) return false;
+    }
+    return true;
+  };
+  auto passes = [&](const Offsets& o) {
+    ++out.rounds;
+    Nodes root;
+    for (size_t f = 0; f < 3; ++f) root[f] = Node{0, 0, 0.0, arcs[f].length};
+    return query(root, o) && out.boxes < options.max_boxes;
   };
   Offsets full;
   for (size_t f = 0; f < 3; ++f) full[f] = {0.0, arcs[f].length};

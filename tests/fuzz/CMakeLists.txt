@@ -21,7 +21,11 @@ trigrasp_add_fuzzer(fuzz_experiment_spec)
 target_link_libraries(fuzz_experiment_spec PRIVATE trigrasp::experiment)
 
 trigrasp_add_fuzzer(fuzz_silhouette_png)
-target_link_libraries(fuzz_silhouette_png PRIVATE trigrasp::silhouette)
+# Its image-description mode writes PNGs with the tests' libpng writer.
+find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)
+target_link_libraries(fuzz_silhouette_png PRIVATE trigrasp::silhouette PNG::PNG ZLIB::ZLIB)
+target_include_directories(fuzz_silhouette_png PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 # The CLI's option parsers live in cli/ (no library of their own), so the
 # harness compiles the one source that defines them.
