@@ -48,7 +48,7 @@ void Join(WrenchEnclosure& into, const WrenchEnclosure& e, bool& empty) {
 }  // namespace
 
 ArcCertifier::ArcCertifier(const Object& object, const GraspPredicate& predicate)
-    : object_(&object), predicate_(&predicate), phi_(FrictionHalfAngle(predicate.mu())),
+    : object_(&object), phi_(FrictionHalfAngle(predicate.mu())),
       frame_(ObjectWrenchFrame(object)) {
   if (predicate.size() != object.size()) {
     throw InputError("arc certificate: the predicate has " + std::to_string(predicate.size()) +

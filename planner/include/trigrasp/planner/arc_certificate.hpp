@@ -128,7 +128,6 @@ class ArcCertifier {
                const ArcOptions& options, int max_leaves, long long& boxes, std::vector<ArcBox>& out) const;
 
   const Object* object_ = nullptr;
-  const GraspPredicate* predicate_ = nullptr;
   double phi_ = 0.0;
   double min_quality_ = 0.0;
   WrenchFrame frame_;
