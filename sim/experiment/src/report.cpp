@@ -468,7 +468,8 @@ MetaView ReadMeta(const json& meta, const std::string& source) {
     for (const auto& e : meta.at("matrix").at("position_error")) v.errors.push_back(Fmt("%.6g", e.get<double>()));
     for (const auto& m : meta.at("matrix").at("mu")) v.mus.push_back(Fmt("%.6g", m.get<double>()));
     for (const auto& e : meta.at("matrix").at("engines")) v.engine_names.push_back(e.get<std::string>());
-    for (const auto& [k, x] : meta.at("protocol").items()) {
+    const json protocol = meta.contains("protocol") ? meta.at("protocol") : json::object();
+    for (const auto& [k, x] : protocol.items()) {
       if (k == "units") continue;
       v.protocol_text += (v.protocol_text.empty() ? "" : ", ") + k + " " +
                          (x.is_number_float() ? Fmt("%.6g", x.get<double>()) : x.dump());

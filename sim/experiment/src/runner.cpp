@@ -38,6 +38,9 @@ namespace {
 
 constexpr const char* kFormatVersion = "trigrasp-experiment-1";
 
+// The plans of every object (outer) and mu (inner).
+using Plans = std::vector<std::vector<ObjectPlan>>;
+
 std::string ReadText(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot read");
@@ -85,7 +88,33 @@ std::string CellRun(const CyclicInterval& run, int n) {
   return "[" + std::to_string(run.first + 1) + ".." + std::to_string(run.last(n) + 1) + "]";
 }
 
-std::string Fingerprint(const ExperimentSpec& spec, const TrialBackend& backend, const Cell& c) {
+// What a cell's contacts take from the plans: the certified arcs of the
+// grasp a regions or centres arm places fingers on, the best triple of
+// best_quality; nothing for random_fc (its triples come from the object and
+// mu alone). Part of the fingerprint, so a cell planned by other planner
+// code is run again, never resumed beside a planning.json it does not match.
+json CellPlan(const ExperimentSpec& spec, const Plans& plans, const Cell& c) {
+  const ObjectPlan& plan = plans[static_cast<size_t>(c.object)][static_cast<size_t>(c.mu)];
+  const Arm& arm = spec.methods[static_cast<size_t>(c.method)];
+  switch (arm.method) {
+    case Method::kRegions:
+    case Method::kCentres: {
+      const Grasp* g = BestPlaceableGrasp(plan.For(arm.planner).grasps);
+      if (!g) return "none";
+      json arcs = json::array();
+      for (const PositionArc& a : g->arcs) arcs.push_back({Fmt("%.17g", a.begin), Fmt("%.17g", a.length)});
+      return arcs;
+    }
+    case Method::kBestQuality:
+      if (!plan.best) return "none";
+      return {plan.best->samples[0], plan.best->samples[1], plan.best->samples[2]};
+    case Method::kRandomFc:
+      break;
+  }
+  return nullptr;
+}
+
+std::string Fingerprint(const ExperimentSpec& spec, const TrialBackend& backend, const Plans& plans, const Cell& c) {
   json f;
   f["format"] = kFormatVersion;
   f["backend"] = backend.name;
@@ -96,10 +125,12 @@ std::string Fingerprint(const ExperimentSpec& spec, const TrialBackend& backend,
   f["planner"] = {spec.max_grasps, spec.max_cells, spec.random_fc_draws, spec.planner, spec.min_quality};
   f["object"] = Hex(Fnv1a64(FormatObjectCsv(spec.objects[static_cast<size_t>(c.object)].object)));
   f["cell"] = CellId(spec, c);
+  if (json plan = CellPlan(spec, plans, c); !plan.is_null()) f["plan"] = plan;
   return "# fingerprint=" + Hex(Fnv1a64(f.dump())) + "\n";
 }
 
-json ExperimentJson(const ExperimentSpec& spec, const TrialBackend& backend, const std::vector<Cell>& cells) {
+json ExperimentJson(const ExperimentSpec& spec, const TrialBackend& backend, const Plans& plans,
+                    const std::vector<Cell>& cells) {
   json j;
   j["format"] = kFormatVersion;
   j["experiment"] = spec.name;
@@ -161,7 +192,7 @@ json ExperimentJson(const ExperimentSpec& spec, const TrialBackend& backend, con
     const CellLabels l = LabelCell(spec, c);
     jc.push_back({{"id", CellId(spec, c)}, {"object", l.object}, {"mu", l.mu}, {"method", l.method},
                   {"position_error", l.position_error}, {"magnitude", l.magnitude}, {"engine", l.engine},
-                  {"fingerprint", Fingerprint(spec, backend, c).substr(14, 16)}});
+                  {"fingerprint", Fingerprint(spec, backend, plans, c).substr(14, 16)}});
   }
   j["cells"] = jc;
   return j;
@@ -504,7 +535,7 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
     const size_t o = static_cast<size_t>(i) / spec.mu.size(), m = static_cast<size_t>(i) % spec.mu.size();
     plans[o][m] = PlanObject(spec, static_cast<int>(o), spec.mu[m]);
   });
-  WriteFileAtomic((dir / "experiment.json").string(), ExperimentJson(spec, backend, cells).dump(2) + "\n");
+  WriteFileAtomic((dir / "experiment.json").string(), ExperimentJson(spec, backend, plans, cells).dump(2) + "\n");
   WriteFileAtomic((dir / "planning.json").string(), PlanningJson(spec, sim_objects, plans).dump(2) + "\n");
   // Wall times only when the spec asks ([report] planning_time): every
   // other output is the same from run to run.
@@ -556,7 +587,7 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
     const Cell& c = cells[static_cast<size_t>(ci)];
     const fs::path path = dir / "cells" / (CellId(spec, c) + ".csv");
     if (!options.restart) {
-      const CellCheck check = CheckCellFile(path.string(), Fingerprint(spec, backend, c), spec.trials);
+      const CellCheck check = CheckCellFile(path.string(), Fingerprint(spec, backend, plans, c), spec.trials);
       if (check.status == CellCheck::Status::kGood) {
         ++stats.cells_resumed;
         continue;
@@ -656,7 +687,7 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
     if (finished.load() < spec.trials) break;  // stopped: a cell is written whole or not at all
     std::string text;
     for (const auto& r : rows) text += r;
-    WriteFileAtomic(path.string(), FormatCellFile(Fingerprint(spec, backend, c), text));
+    WriteFileAtomic(path.string(), FormatCellFile(Fingerprint(spec, backend, plans, c), text));
     stats.trials_run += spec.trials;
     ++done;
     if (!options.quiet) {

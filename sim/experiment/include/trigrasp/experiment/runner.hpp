@@ -111,7 +111,10 @@ std::string FormatCellFile(const std::string& fingerprint_line, const std::strin
 /// DIR/cells/<CellId>.csv, then assembles DIR/trials.csv from the cells of
 /// the matrix that are present and renders the report (WriteReport). A cell
 /// file is kept only when its fingerprint (spec seed, trials, protocol,
-/// engine version, object, back end) matches. Throws InputError when the
+/// planner options, engine version, object, back end, and what the cell's
+/// contacts take from the plans: the certified arcs of a regions or centres
+/// arm's grasp, the best triple of best_quality) matches, so a planner change
+/// reruns the cells it affects. Throws InputError when the
 /// output folder cannot be written. A trial whose engine state becomes NaN
 /// or infinite (sim::NonFiniteStateError from the back end) has no verdict:
 /// the run stops with a NonFiniteStateError naming the cell and the trial,
