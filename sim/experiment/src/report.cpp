@@ -177,7 +177,7 @@ std::string EscapeXml(const std::string& s) {
 // horizontal dotted line marks @p reference when it is in [0, 1].
 void DrawPanel(std::ostringstream& o, double left, double top, double pw, double ph, const std::string& title,
                const std::string& xlabel, const std::vector<double>& xticks, const std::vector<PlotSeries>& series,
-               bool legend, double reference = -1.0) {
+               bool legend, double reference = -1.0, const std::vector<std::string>& tick_labels = {}) {
   double xmin = xticks.empty() ? 0.0 : *std::min_element(xticks.begin(), xticks.end());
   double xmax = xticks.empty() ? 1.0 : *std::max_element(xticks.begin(), xticks.end());
   if (!(xmax > xmin)) {
@@ -203,11 +203,12 @@ void DrawPanel(std::ostringstream& o, double left, double top, double pw, double
     o << "<line x1=\"" << F2(left) << "\" y1=\"" << F2(Y(reference)) << "\" x2=\"" << F2(left + pw) << "\" y2=\""
       << F2(Y(reference)) << "\" stroke=\"#888888\" stroke-dasharray=\"2 3\"/>\n";
   }
-  for (double x : xticks) {
+  for (size_t k = 0; k < xticks.size(); ++k) {
+    const double x = xticks[k];
     o << "<line x1=\"" << F2(X(x)) << "\" y1=\"" << F2(top + ph) << "\" x2=\"" << F2(X(x)) << "\" y2=\""
       << F2(top + ph + 5) << "\" stroke=\"black\"/>\n";
-    o << "<text x=\"" << F2(X(x)) << "\" y=\"" << F2(top + ph + 20) << "\" text-anchor=\"middle\">" << Fmt("%.6g", x)
-      << "</text>\n";
+    o << "<text x=\"" << F2(X(x)) << "\" y=\"" << F2(top + ph + 20) << "\" text-anchor=\"middle\">"
+      << (k < tick_labels.size() ? EscapeXml(tick_labels[k]) : Fmt("%.6g", x)) << "</text>\n";
   }
   o << "<rect x=\"" << F2(left) << "\" y=\"" << F2(top) << "\" width=\"" << F2(pw) << "\" height=\"" << F2(ph)
     << "\" fill=\"none\" stroke=\"black\"/>\n";
@@ -280,9 +281,11 @@ struct Panel {
 };
 
 // Panels in a grid of @p columns (row-major), one x axis and one legend
-// (the first panel's series) for all, a dotted line at @p reference.
+// (the first row's last panel's) for all, a dotted line at @p reference;
+// @p tick_labels, when given, label the x ticks.
 std::string PanelPlotSvg(const std::string& title, const std::string& xlabel, const std::vector<double>& xticks,
-                         const std::vector<Panel>& panels, int columns, double reference) {
+                         const std::vector<Panel>& panels, int columns, double reference,
+                         const std::vector<std::string>& tick_labels) {
   const double pw = 300, ph = 240, left = 80, gap_x = 90, gap_y = 110, top = 90, legend = 200;
   const int rows = static_cast<int>((panels.size() + static_cast<size_t>(columns) - 1) / static_cast<size_t>(columns));
   const double W = left + columns * pw + (columns - 1) * gap_x + legend;
@@ -295,7 +298,8 @@ std::string PanelPlotSvg(const std::string& title, const std::string& xlabel, co
     const int r = static_cast<int>(k) / columns, c = static_cast<int>(k) % columns;
     const double x0 = left + c * (pw + gap_x), y0 = top + r * (ph + gap_y);
     DrawPanel(o, x0, y0, pw, ph, panels[k].title, xlabel, xticks, panels[k].series,
-              k + 1 == static_cast<size_t>(std::min<int>(columns, static_cast<int>(panels.size()))), reference);
+              k + 1 == static_cast<size_t>(std::min<int>(columns, static_cast<int>(panels.size()))), reference,
+              tick_labels);
   }
   o << "</svg>\n";
   return o.str();
@@ -661,8 +665,13 @@ void RenderAnalysis(const MetaView& meta, const json& planning, const std::strin
   // (columns) and engine (rows), at the plot magnitude.
   {
     const std::string pm = Fmt("%.6g", meta.plot_magnitude);
+    // The levels equally spaced (they are usually geometric), labelled with their values.
     std::vector<double> xt;
-    for (const auto& [e, label] : levels) xt.push_back(e);
+    std::vector<std::string> tick_labels;
+    for (size_t k = 0; k < levels.size(); ++k) {
+      xt.push_back(static_cast<double>(k));
+      tick_labels.push_back(levels[k].second);
+    }
     for (const auto& x : meta.engine_names) {
       for (const auto& mu : meta.mus) {
         Panel panel;
@@ -671,7 +680,8 @@ void RenderAnalysis(const MetaView& meta, const json& planning, const std::strin
           PlotSeries s;
           s.name = m;
           s.colour = MethodColour(meta.methods, m);
-          for (const auto& [e, label] : levels) {
+          for (size_t k = 0; k < levels.size(); ++k) {
+            const std::string& label = levels[k].second;
             long long held = 0, valid = 0;
             for (const auto& o : objects) {
               const auto [h, v] = counts(o, mu, m, label, pm, x);
@@ -680,7 +690,8 @@ void RenderAnalysis(const MetaView& meta, const json& planning, const std::strin
             }
             if (valid == 0) continue;
             const auto ci = sim::WilsonInterval(held, valid);
-            s.points.push_back({e, static_cast<double>(held) / static_cast<double>(valid), ci.first, ci.second});
+            s.points.push_back({static_cast<double>(k), static_cast<double>(held) / static_cast<double>(valid), ci.first,
+                                ci.second});
           }
           if (!s.points.empty()) panel.series.push_back(s);
         }
@@ -690,8 +701,8 @@ void RenderAnalysis(const MetaView& meta, const json& planning, const std::strin
     emit("plots/pooled_rate_vs_error.svg",
          PanelPlotSvg(caption_prefix + "Held rate vs positioning error, pooled over " + std::to_string(objects.size()) +
                           " objects (magnitude " + pm + "; dotted: 0.95; seed " + std::to_string(meta.seed) + ")",
-                      "positioning error e (fraction of the perimeter)", xt, panels,
-                      static_cast<int>(std::max<size_t>(1, meta.mus.size())), kTarget));
+                      "error e (fraction of P), levels equally spaced", xt, panels,
+                      static_cast<int>(std::max<size_t>(1, meta.mus.size())), kTarget, tick_labels));
   }
   emit("thresholds.md", md);
 
