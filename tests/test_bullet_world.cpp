@@ -2,6 +2,7 @@
 // the disc squeeze of ENGINES.md against 3 mu F R, the plane constraint and
 // the effective friction coefficient.
 
+#include "trigrasp/planner/planar.hpp"
 #include "trigrasp/sim/bullet_engine.hpp"
 
 #include <gtest/gtest.h>
@@ -40,7 +41,7 @@ MassProperties ComputeMass(const std::vector<Polygon>& pieces, double density) {
     for (std::size_t i = 0; i < p.size(); ++i) {
       const Eigen::Vector2d& a = p[i];
       const Eigen::Vector2d& b = p[(i + 1) % p.size()];
-      const double c = a.x() * b.y() - b.x() * a.y();
+      const double c = Cross(a, b);
       area += c / 2.0;
       first += c * (a + b) / 6.0;
       jo += c * (a.squaredNorm() + a.dot(b) + b.squaredNorm()) / 12.0;
@@ -93,7 +94,7 @@ Polygon Box(double x0, double y0, double x1, double y1) {
 void PlaceFingersAround(PlanarScene& s, double reach) {
   for (int k = 0; k < 3; ++k) {
     const double a = kPi / 2 + 2 * kPi * k / 3;
-    const Eigen::Vector2d dir(std::cos(a), std::sin(a));
+    const Eigen::Vector2d dir = Direction(a);
     s.fingers[static_cast<std::size_t>(k)].start_world = (reach + s.finger_radius + 0.002) * dir;
     s.fingers[static_cast<std::size_t>(k)].axis_world = -dir;
   }
@@ -248,7 +249,7 @@ TEST(BulletWorld, FrictionBreakawayWithinOnePercentOfMuN) {
 TEST(BulletWorld, RejectsABadScene) {
   PlanarScene s = MakeScene({Box(0, 0, 1, 1)}, 1.0, 0.5, 0.01);
   s.mu = 0.0;
-  EXPECT_THROW(TestEngine()->CreateWorld(s), std::invalid_argument);
+  EXPECT_THROW(TestEngine()->CreateWorld(s), SceneError);
 }
 
 TEST(BulletWorld, OutOfPlaneRejectsOtherWorlds) {

@@ -1,4 +1,5 @@
 // Every engine adapter passes the same tests through the protocol.
+#include "trigrasp/planner/planar.hpp"
 #include "trigrasp/sim/engines.hpp"
 #include "trigrasp/sim/judge.hpp"
 #include "trigrasp/sim/protocol.hpp"
@@ -54,7 +55,7 @@ TEST_P(Conformance, FingersMoveOnlyAlongTheirAxes) {
   for (int f = 0; f < 3; ++f) {
     const auto& spec = g.scene.fingers[static_cast<size_t>(f)];
     const Eigen::Vector2d d = world->Finger(f).position - spec.start_world;
-    const double across = std::abs(d.x() * spec.axis_world.y() - d.y() * spec.axis_world.x());
+    const double across = std::abs(Cross(d, spec.axis_world));
     EXPECT_LT(across, 1e-3) << "finger " << f;
   }
 }
@@ -123,7 +124,7 @@ TEST_P(Conformance, WorldFromAStateStartsThereAndCarriesOn) {
     // Still on the axis through the scene's start, not through the state's position.
     const auto& spec = g.scene.fingers[static_cast<size_t>(f)];
     const Eigen::Vector2d d = branch->Finger(f).position - spec.start_world;
-    EXPECT_LT(std::abs(d.x() * spec.axis_world.y() - d.y() * spec.axis_world.x()), 1e-3) << "finger " << f;
+    EXPECT_LT(std::abs(Cross(d, spec.axis_world)), 1e-3) << "finger " << f;
     EXPECT_TRUE(branch->FingerTouches(f)) << "finger " << f;
   }
 }
@@ -151,7 +152,7 @@ TEST_P(Conformance, ConcurrentWorldsMatchSequentialRuns) {
     const double angle = 0.7 * id;
     for (int step = 0; step < kSteps; ++step) {
       for (int f = 0; f < 3; ++f) world.SetFingerAxialForce(f, g.preload.magnitude[static_cast<size_t>(f)]);
-      world.SetObjectWrench(0.2 * g.grip_force * Eigen::Vector2d(std::cos(angle), std::sin(angle)), 0.0);
+      world.SetObjectWrench(0.2 * g.grip_force * Direction(angle), 0.0);
       world.Step();
     }
     const BodyState s = world.Object();
@@ -183,6 +184,37 @@ TEST_P(Conformance, ConcurrentWorldsMatchSequentialRuns) {
   for (size_t id = 0; id < sequential.size(); ++id) {
     EXPECT_EQ(sequential[id], concurrent[id]) << "world " << id;
   }
+}
+
+// The error contract: a scene that breaks the PlanarScene invariants is a
+// SceneError (bad input, exit 2) naming the engine, in every engine.
+TEST_P(Conformance, BadSceneIsASceneErrorNamingTheEngine) {
+  const SimObject disc = PrepareObject(MakeDisc(64, 1.0));
+  ProtocolParams params;
+  const GraspSetup g = PrepareGrasp(disc, {1.5, 1.5 + 64.0 / 3, 1.5 + 128.0 / 3}, 0.5, params, engine_->Info().polygon_skin);
+  auto expect_scene_error = [&](PlanarScene bad, const char* what) {
+    try {
+      engine_->CreateWorld(bad);
+      ADD_FAILURE() << what << ": no exception";
+    } catch (const SceneError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(GetParam() + ":", 0), 0u) << what << ": " << e.what();
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << what << ": not a SceneError: " << e.what();
+    }
+  };
+  PlanarScene s = g.scene;
+  s.mu = 0.0;
+  expect_scene_error(s, "mu 0");
+  s = g.scene;
+  s.object_mass = -1.0;
+  expect_scene_error(s, "negative mass");
+  s = g.scene;
+  s.pieces_body.clear();
+  expect_scene_error(s, "no pieces");
+  s = g.scene;
+  s.time_step = 0.0;
+  expect_scene_error(s, "time step 0");
+  ASSERT_NE(engine_->CreateWorld(g.scene), nullptr);  // the control: the scene itself is fine
 }
 
 INSTANTIATE_TEST_SUITE_P(Engines, Conformance, ::testing::ValuesIn(AvailableEngines()),

@@ -4,6 +4,7 @@
 // random force-closure grasp.
 
 #include "trigrasp/planner/grasp_quality.hpp"
+#include "trigrasp/planner/planar.hpp"
 
 #include "trigrasp/planner/force_closure.hpp"
 #include "trigrasp/planner/shapes.hpp"
@@ -86,9 +87,9 @@ std::array<Eigen::Vector3d, 6> Wrenches(const Triple& t, double mu, const Wrench
   for (size_t k = 0; k < 3; ++k)
     for (int s = 0; s < 2; ++s) {
       const double a = t[k].theta + (s == 0 ? -phi : phi);
-      const Eigen::Vector2d fo(std::cos(a), std::sin(a));
+      const Eigen::Vector2d fo = Direction(a);
       const Eigen::Vector2d r = (t[k].p - f.origin) / f.length;
-      w[2 * k + static_cast<size_t>(s)] = Eigen::Vector3d(fo.x(), fo.y(), r.x() * fo.y() - r.y() * fo.x());
+      w[2 * k + static_cast<size_t>(s)] = Eigen::Vector3d(fo.x(), fo.y(), Cross(r, fo));
     }
   return w;
 }
@@ -143,7 +144,7 @@ TEST(GraspQuality, DiscAt120DegreesHasTheClosedForm) {
   Triple t;
   for (int k = 0; k < 3; ++k) {
     const double a = 2.0 * std::numbers::pi * k / 3.0;
-    t[static_cast<size_t>(k)] = Contact{Eigen::Vector2d(std::cos(a), std::sin(a)), a + std::numbers::pi};
+    t[static_cast<size_t>(k)] = Contact{Direction(a), a + std::numbers::pi};
   }
   const double q = FerrariCannyQuality(t, mu, WrenchFrame{});
   std::mt19937_64 rng(3);

@@ -6,6 +6,7 @@
 // overlap in x).
 
 #include "trigrasp/planner/object.hpp"
+#include "trigrasp/planner/planar.hpp"
 
 #include <gtest/gtest.h>
 
@@ -149,7 +150,7 @@ TEST(Hull, DiameterAndHullAgreeWithBruteForce) {
       for (const auto& q : p) {
         for (size_t i = 0; i < h.size(); ++i) {
           const P e = h[(i + 1) % h.size()] - h[i], r = q - h[i];
-          ASSERT_GE(e.x() * r.y() - e.y() * r.x(), -1e-9) << "trial " << trial;
+          ASSERT_GE(Cross(e, r), -1e-9) << "trial " << trial;
         }
       }
     }

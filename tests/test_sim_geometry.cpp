@@ -1,5 +1,6 @@
 #include "trigrasp/sim/geometry.hpp"
 
+#include "trigrasp/planner/planar.hpp"
 #include "trigrasp/planner/shapes.hpp"
 #include "trigrasp/sim/judge.hpp"
 
@@ -13,7 +14,6 @@
 namespace trigrasp::sim {
 namespace {
 
-double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 void ExpectValidPieces(const SimObject& o) {
   double area = 0.0;

@@ -1,5 +1,6 @@
 #include "trigrasp/sim/preload.hpp"
 
+#include "trigrasp/planner/planar.hpp"
 #include "trigrasp/planner/shapes.hpp"
 
 #include <gtest/gtest.h>
@@ -11,13 +12,12 @@
 namespace trigrasp::sim {
 namespace {
 
-double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 Triple DiscTriple(double offset) {
   Triple t;
   for (int i = 0; i < 3; ++i) {
     const double a = offset + 2.0 * std::numbers::pi * i / 3.0;
-    t[static_cast<size_t>(i)] = Contact{{std::cos(a), std::sin(a)}, WrapAngle(a + std::numbers::pi)};
+    t[static_cast<size_t>(i)] = Contact{Direction(a), WrapAngle(a + std::numbers::pi)};
   }
   return t;
 }
@@ -55,7 +55,7 @@ TEST(Preload, ForcesAreAConcurrentEquilibriumInsideTheCones) {
       sum += f;
       torque += Cross(t[static_cast<size_t>(c)].p, f);
       largest = std::max(largest, p.magnitude[static_cast<size_t>(c)]);
-      const Eigen::Vector2d n(std::cos(t[static_cast<size_t>(c)].theta), std::sin(t[static_cast<size_t>(c)].theta));
+      const Eigen::Vector2d n = Direction(t[static_cast<size_t>(c)].theta);
       EXPECT_LT(std::acos(std::clamp(p.direction[static_cast<size_t>(c)].dot(n), -1.0, 1.0)), phi);
       // The line of the force passes through the meeting point.
       EXPECT_NEAR(Cross(p.meeting_point - t[static_cast<size_t>(c)].p, p.direction[static_cast<size_t>(c)]) /
@@ -76,7 +76,7 @@ TEST(Preload, WithoutEquilibriumTheFingersPushAlongTheNormals) {
   Triple t;
   for (int i = 0; i < 3; ++i) {
     const double a = 0.2 * i;
-    t[static_cast<size_t>(i)] = Contact{{std::cos(a), std::sin(a)}, WrapAngle(a + std::numbers::pi)};
+    t[static_cast<size_t>(i)] = Contact{Direction(a), WrapAngle(a + std::numbers::pi)};
   }
   const Preload p = ComputePreload(t, 0.3, 5.0);
   EXPECT_FALSE(p.equilibrium);

@@ -1,5 +1,6 @@
 #include "trigrasp/planner/force_closure.hpp"
 
+#include "trigrasp/planner/planar.hpp"
 #include "trigrasp/planner/rounding.hpp"
 
 #include <Eigen/Geometry>
@@ -18,9 +19,7 @@ constexpr double kPi = std::numbers::pi;
 // the boundary of the force-closure space are reported as not force closure.
 constexpr double kEps = 1e-12;
 
-double Cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-Eigen::Vector2d Direction(double angle) { return {std::cos(angle), std::sin(angle)}; }
 
 }  // namespace
 
@@ -207,7 +206,7 @@ bool TripleWrenches(const Triple& contacts, double phi, std::array<Eigen::Vector
     const Eigen::Vector2d r = (contacts[static_cast<size_t>(k)].p - centre) / spread;
     for (int s = 0; s < 2; ++s) {
       const Eigen::Vector2d f = Direction(contacts[static_cast<size_t>(k)].theta + (s == 0 ? -phi : phi));
-      w[static_cast<size_t>(2 * k + s)] = Eigen::Vector3d(f.x(), f.y(), Cross2(r, f));
+      w[static_cast<size_t>(2 * k + s)] = Eigen::Vector3d(f.x(), f.y(), Cross(r, f));
     }
   }
   return true;
@@ -270,18 +269,18 @@ bool IsForceClosureProp1(const Triple& contacts, double mu) {
       const Eigen::Vector2d di = Direction(ci.theta + (si == 0 ? -phi : phi));
       for (int sj = 0; sj < 2; ++sj) {
         const Eigen::Vector2d dj = Direction(cj.theta + (sj == 0 ? -phi : phi));
-        const double den = Cross2(di, dj);
+        const double den = Cross(di, dj);
         if (std::abs(den) <= kEps) continue;  // parallel lines never meet
-        const double alpha = Cross2(cj.p - ci.p, dj) / den;
+        const double alpha = Cross(cj.p - ci.p, dj) / den;
         const Eigen::Vector2d v = ci.p + alpha * di - ck.p;
         if (v.norm() <= kEps * std::max(scale, 1.0)) continue;  // s at the apex
         // Angle between v and the line of n_k below phi: |v x n| < mu |v . n|.
-        if (!(std::abs(Cross2(nk, v)) < mu * std::abs(nk.dot(v)) * (1.0 - kEps))) continue;
+        if (!(std::abs(Cross(nk, v)) < mu * std::abs(nk.dot(v)) * (1.0 - kEps))) continue;
         // The pushing force at k along the line through s is +-v, whichever
         // lies in its cone; with c_i and c_j it must positively span R^2 for
         // the three concurrent forces to balance.
         const Eigen::Vector2d dk = (nk.dot(v) > 0 ? v : Eigen::Vector2d(-v)).normalized();
-        const double s1 = Cross2(di, dj), s2 = Cross2(dj, dk), s3 = Cross2(dk, di);
+        const double s1 = Cross(di, dj), s2 = Cross(dj, dk), s3 = Cross(dk, di);
         if ((s1 > kEps && s2 > kEps && s3 > kEps) || (s1 < -kEps && s2 < -kEps && s3 < -kEps)) return true;
       }
     }
@@ -316,7 +315,7 @@ FcEvaluator::FcEvaluator(const Object& object, double mu) {
     std::array<Eigen::Vector3d, 2> w;
     for (int s = 0; s < 2; ++s) {
       const Eigen::Vector2d f = Direction(object.theta[static_cast<size_t>(i)] + (s == 0 ? -phi : phi));
-      w[static_cast<size_t>(s)] = Eigen::Vector3d(f.x(), f.y(), Cross2(r, f));
+      w[static_cast<size_t>(s)] = Eigen::Vector3d(f.x(), f.y(), Cross(r, f));
     }
     samples_[static_cast<size_t>(i)] = MakeSample(w[0], w[1], object.theta[static_cast<size_t>(i)]);
   }

@@ -1,5 +1,7 @@
 #include "trigrasp/planner/grasp_quality.hpp"
 
+#include "trigrasp/planner/planar.hpp"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -16,7 +18,6 @@ namespace {
 // unit force parts, so absolute and relative scales agree.
 constexpr double kEps = 1e-12;
 
-double Cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 
 void CheckFrame(const WrenchFrame& frame) {
@@ -27,12 +28,6 @@ void CheckFrame(const WrenchFrame& frame) {
   }
 }
 
-// 0-based uniform integer in [0, n) from the top 53 bits of one draw: the
-// same on every standard library, unlike std::uniform_int_distribution.
-int UniformIndex(std::mt19937_64& rng, int n) {
-  const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;
-  return std::min(n - 1, static_cast<int>(u * n));
-}
 
 }  // namespace
 
@@ -41,8 +36,8 @@ std::array<Eigen::Vector3d, 2> PrimitiveWrenches(const Contact& c, double phi, c
   const Eigen::Vector2d r = (c.p - frame.origin) / frame.length;
   for (int s = 0; s < 2; ++s) {
     const double a = c.theta + (s == 0 ? -phi : phi);
-    const Eigen::Vector2d f(std::cos(a), std::sin(a));
-    w[static_cast<size_t>(s)] = Eigen::Vector3d(f.x(), f.y(), Cross2(r, f));
+    const Eigen::Vector2d f = Direction(a);
+    w[static_cast<size_t>(s)] = Eigen::Vector3d(f.x(), f.y(), Cross(r, f));
   }
   return w;
 }
@@ -56,7 +51,7 @@ WrenchFrame ObjectWrenchFrame(const Object& object) {
   for (size_t i = 0; i < n; ++i) {
     const Eigen::Vector2d& u = p[i];
     const Eigen::Vector2d& v = p[(i + 1) % n];
-    const double cr = Cross2(u, v);
+    const double cr = Cross(u, v);
     a2 += cr;
     c += cr * (u + v);
   }
@@ -66,7 +61,7 @@ WrenchFrame ObjectWrenchFrame(const Object& object) {
   for (size_t i = 0; i < n; ++i) {
     const Eigen::Vector2d u = p[i] - c;
     const Eigen::Vector2d v = p[(i + 1) % n] - c;
-    const double cr = Cross2(u, v);
+    const double cr = Cross(u, v);
     j += cr * (u.squaredNorm() + u.dot(v) + v.squaredNorm());
   }
   const double area = 0.5 * a2;

@@ -11,7 +11,6 @@
 namespace trigrasp {
 namespace {
 
-double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 // Orientation of (a, b, c): +1 left turn, -1 right turn, 0 collinear.
 int Orient(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
@@ -236,8 +235,7 @@ std::string EscapeNonPrintable(std::string_view text) {
 InputError::InputError(const std::string& what) : std::runtime_error(EscapeNonPrintable(what)) {}
 
 Eigen::Vector2d Object::normal(int i) const {
-  const double t = theta[static_cast<size_t>(i)];
-  return {std::cos(t), std::sin(t)};
+  return Direction(theta[static_cast<size_t>(i)]);
 }
 
 double WrapAngle(double a) {

@@ -1,6 +1,7 @@
 #include "trigrasp/planner/partition.hpp"
 
 #include "trigrasp/planner/force_closure.hpp"
+#include "trigrasp/planner/planar.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -14,8 +15,6 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kEps = 1e-12;
 
-double Cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
-Eigen::Vector2d Direction(double angle) { return {std::cos(angle), std::sin(angle)}; }
 int Sign(double v) { return (v > 0) - (v < 0); }
 
 double PrimitiveAngle(const Object& o, int i, Primitive c, double phi) {
@@ -62,8 +61,8 @@ bool PnoOnEdge(const Object& o, int i, int u, double force_angle, double delta, 
   const Eigen::Vector2d d = Direction(force_angle);
   const Eigen::Vector2d& qi = o.points[static_cast<size_t>(i)];
   const int v = (u + 1) % n;
-  const int s1 = Sign(Cross2(qi - o.points[static_cast<size_t>(u)], d));
-  const int s2 = Sign(Cross2(qi - o.points[static_cast<size_t>(v)], d));
+  const int s1 = Sign(Cross(qi - o.points[static_cast<size_t>(u)], d));
+  const int s2 = Sign(Cross(qi - o.points[static_cast<size_t>(v)], d));
   out = PnoPoint{u, -a / delta, s1 == s2 ? s1 : 0};
   return true;
 }
@@ -239,7 +238,7 @@ PairClass ClassifyPair(const Object& object, const Partition& partition, int i, 
   const int n = object.size();
   const Eigen::Vector2d di = Direction(PrimitiveAngle(object, i, ci, partition.phi));
   const Eigen::Vector2d dj = Direction(PrimitiveAngle(object, j, cj, partition.phi));
-  const double den = Cross2(-di, -dj);
+  const double den = Cross(-di, -dj);
   if (std::abs(den) <= kEps) return PairClass::kUncertain;  // F_i, F_j parallel: no s_ij
 
   std::vector<Event> events;
@@ -259,8 +258,8 @@ PairClass ClassifyPair(const Object& object, const Partition& partition, int i, 
     double end = b.s;
     if (k + 1 == m || end <= a.s) end += n;
     const Eigen::Vector2d nm = Direction(NormalAt(object, std::fmod(0.5 * (a.s + end), n)));
-    const double x = Cross2(nm, -dj) / den;
-    const double y = Cross2(-di, nm) / den;
+    const double x = Cross(nm, -dj) / den;
+    const double y = Cross(-di, nm) / den;
     if (!(x > 0 && y > 0)) continue;
     if (a.sign == 0 || b.sign == 0) {
       uncertain = true;
@@ -401,23 +400,23 @@ std::vector<bool> Lemma1Region(const Object& object, double mu, int i, int j, Pr
   std::vector<bool> region(static_cast<size_t>(n), false);
   const Eigen::Vector2d di = Direction(PrimitiveAngle(object, i, ci, phi));
   const Eigen::Vector2d dj = Direction(PrimitiveAngle(object, j, cj, phi));
-  const double den = Cross2(di, dj);
+  const double den = Cross(di, dj);
   if (std::abs(den) <= kEps || i == j) return region;
   const Eigen::Vector2d& pi = object.points[static_cast<size_t>(i)];
   const Eigen::Vector2d& pj = object.points[static_cast<size_t>(j)];
-  const Eigen::Vector2d s = pi + (Cross2(pj - pi, dj) / den) * di;
+  const Eigen::Vector2d s = pi + (Cross(pj - pi, dj) / den) * di;
   for (int k = 0; k < n; ++k) {
     if (k == i || k == j) continue;
     // (b) s inside the double-sided friction cone at k.
     const Eigen::Vector2d v = s - object.points[static_cast<size_t>(k)];
     const Eigen::Vector2d nk = object.normal(k);
-    if (!(std::abs(Cross2(nk, v)) < mu * std::abs(nk.dot(v)) * (1.0 - kEps))) continue;
+    if (!(std::abs(Cross(nk, v)) < mu * std::abs(nk.dot(v)) * (1.0 - kEps))) continue;
     // (a) The pushing force at k along the line through s, with c_i and c_j,
     // positively spans R^2, so the three concurrent forces balance. The
     // paper's wording (the cone at k with c_i and c_j) is weaker and admits
     // grasps that are not force closure; see docs/method.md.
     const Eigen::Vector2d dk = nk.dot(v) > 0 ? v : Eigen::Vector2d(-v);
-    const double s1 = Cross2(di, dj), s2 = Cross2(dj, dk), s3 = Cross2(dk, di);
+    const double s1 = Cross(di, dj), s2 = Cross(dj, dk), s3 = Cross(dk, di);
     const double tol = kEps * dk.norm();
     if ((s1 > kEps && s2 > tol && s3 > tol) || (s1 < -kEps && s2 < -tol && s3 < -tol)) region[static_cast<size_t>(k)] = true;
   }

@@ -1,5 +1,7 @@
 #include "trigrasp/sim/geometry.hpp"
 
+#include "trigrasp/planner/planar.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -10,7 +12,6 @@
 namespace trigrasp::sim {
 namespace {
 
-double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 // Sine of the turn at b (positive for a left turn), 0 for a degenerate edge.
 double TurnSine(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {

@@ -1,6 +1,7 @@
 #include "trigrasp/sim/preload.hpp"
 
 #include "trigrasp/planner/object.hpp"
+#include "trigrasp/planner/planar.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +11,6 @@
 namespace trigrasp::sim {
 namespace {
 
-double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 struct Candidate {
   double score = -1e300;  // Margin when feasible, a negative violation otherwise.
@@ -25,7 +25,7 @@ Candidate Evaluate(const Triple& c, double phi, const Eigen::Vector2d& point) {
   out.point = point;
   std::array<double, 3> slack{};
   for (int i = 0; i < 3; ++i) {
-    const Eigen::Vector2d n(std::cos(c[static_cast<size_t>(i)].theta), std::sin(c[static_cast<size_t>(i)].theta));
+    const Eigen::Vector2d n = Direction(c[static_cast<size_t>(i)].theta);
     Eigen::Vector2d d = point - c[static_cast<size_t>(i)].p;
     const double len = d.norm();
     if (!(len > 1e-12)) return out;
@@ -123,7 +123,7 @@ Preload ComputePreload(const Triple& contacts, double mu, double grip_force) {
   } else {
     for (int i = 0; i < 3; ++i) {
       const auto& k = contacts[static_cast<size_t>(i)];
-      pre.direction[static_cast<size_t>(i)] = Eigen::Vector2d(std::cos(k.theta), std::sin(k.theta));
+      pre.direction[static_cast<size_t>(i)] = Direction(k.theta);
       pre.magnitude[static_cast<size_t>(i)] = grip_force;
     }
     pre.meeting_point = centre;

@@ -1,6 +1,7 @@
 #include "trigrasp/silhouette/silhouette.hpp"
 
 #include "trigrasp/planner/generators.hpp"
+#include "trigrasp/planner/planar.hpp"
 
 #include <algorithm>
 #include <array>
@@ -90,7 +91,7 @@ class Contourer {
       const Eigen::Vector2d p_in = in[static_cast<size_t>(ea)] ? corner[static_cast<size_t>(ea)]
                                                                : corner[static_cast<size_t>((ea + 1) % 4)];
       const Eigen::Vector2d d = b - a, r = p_in - a;
-      if (d.x() * r.y() - d.y() * r.x() > 0) std::swap(s.from, s.to);
+      if (Cross(d, r) > 0) std::swap(s.from, s.to);
       out.push_back(s);
     };
     const bool saddle = inside == 2 && in[0] == in[2];

@@ -3,6 +3,8 @@
 /// A sampled 2D object boundary B_d = {q_i} with inward normal angles theta_i
 /// (paper, Section II-A), and its validation.
 
+#include "trigrasp/planner/planar.hpp"
+
 #include <Eigen/Core>
 
 #include <optional>
@@ -84,11 +86,5 @@ double Diameter(const std::vector<Eigen::Vector2d>& points);
 
 /// Total perimeter of the closed polygon.
 double Perimeter(const std::vector<Eigen::Vector2d>& points);
-
-/// Wraps an angle to (-pi, pi].
-double WrapAngle(double a);
-
-/// Index i modulo n into [0, n).
-inline int Wrap(int i, int n) { return ((i % n) + n) % n; }
 
 }  // namespace trigrasp

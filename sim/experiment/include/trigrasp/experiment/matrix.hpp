@@ -20,7 +20,7 @@ namespace trigrasp::experiment {
 /// One cell of the matrix: indices into the spec's lists. Invariant:
 /// error == -1 exactly when method is kRegions (its contacts are spread over
 /// the regions themselves, so the positioning-error axis does not apply).
-struct Cell {
+struct MatrixCell {
   int object = 0;     ///< Into spec.objects.
   int mu = 0;         ///< Into spec.mu.
   Method method = Method::kRegions;  ///< The grasp method.
@@ -31,18 +31,18 @@ struct Cell {
 
 /// Every cell, in the canonical order: objects, mu, methods, position
 /// errors, magnitudes, engines (the last varies fastest).
-std::vector<Cell> EnumerateCells(const ExperimentSpec& spec);
+std::vector<MatrixCell> EnumerateCells(const ExperimentSpec& spec);
 
 /// The printed values of a cell, exactly as they appear in every CSV:
 /// numbers by "%.6g", the error "region" for kRegions.
 struct CellLabels {
   std::string object, mu, method, position_error, magnitude, engine;
 };
-CellLabels LabelCell(const ExperimentSpec& spec, const Cell& cell);
+CellLabels LabelCell(const ExperimentSpec& spec, const MatrixCell& cell);
 
 /// A file-name-safe identifier, unique within the spec, e.g.
 /// "ellipse40_mu0.3_centres_e0.01_m0.05_box2d".
-std::string CellId(const ExperimentSpec& spec, const Cell& cell);
+std::string CellId(const ExperimentSpec& spec, const MatrixCell& cell);
 
 /// The row name used in messages, e.g.
 /// "ellipse40 mu=0.3 centres error=0.01 magnitude=0.05 box2d".
@@ -96,8 +96,5 @@ std::optional<std::array<double, 3>> PlaceContacts(const ExperimentSpec& spec, c
                                                    const ObjectPlan& plan, Method method, double mu,
                                                    double error, std::uint64_t seed);
 
-/// Uniform double in [0, 1) from one 64-bit draw (53 bits): the same on
-/// every standard library.
-double UnitDraw(std::uint64_t bits);
 
 }  // namespace trigrasp::experiment
