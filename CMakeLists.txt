@@ -14,7 +14,6 @@ if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
   set(TRIGRASP_TOP_LEVEL ON)
 endif()
 
-option(TRIGRASP_WITH_BOX2D "Build the Box2D engine adapter" ON)
 option(TRIGRASP_WITH_BULLET "Build the Bullet engine adapter" ON)
 option(TRIGRASP_BUILD_TESTS "Build the tests" ${TRIGRASP_TOP_LEVEL})
 option(TRIGRASP_BUILD_BENCH "Build the benchmarks" ${TRIGRASP_TOP_LEVEL})

@@ -14,6 +14,7 @@
 #include "trigrasp/sim/cross_engine.hpp"
 #include "trigrasp/sim/engines.hpp"
 #include "trigrasp/sim/statistics.hpp"
+#include "trigrasp/planner/text.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -33,7 +34,8 @@ namespace {
 struct CrossArgs {
   std::string out_dir = "results/cross_engine";
   std::string objects_dir = "scenarios/objects";
-  std::vector<std::string> engines = {"box2d", "bullet"};
+  std::string engine = "box2d,bullet";
+  std::vector<std::string> retired_engines;  // the old --engines A B
   unsigned long long seed = 1;
   int threads = 0;
   long long triples = 150;
@@ -44,27 +46,15 @@ struct CrossArgs {
   std::string method = "optimal";
 };
 
-std::string F(double v, int digits = 3) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
-// Round-trippable number for command lines.
-std::string G(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
 std::string Ci(long long k, long long n) {
   const auto [lo, hi] = sim::WilsonInterval(k, n);
-  return "[" + F(lo) + ", " + F(hi) + "]";
+  return "[" + Fixed(lo, 3) + ", " + Fixed(hi, 3) + "]";
 }
 
-std::string Replay(const sim::PairedTrial& t, int engine) {
-  return "trigrasp simulate --object " + t.object_file + " --mu " + G(t.verdict[static_cast<size_t>(engine)].mu) +
-         " --contacts " + G(t.s[0]) + "," + G(t.s[1]) + "," + G(t.s[2]) + " --engine both";
+std::string Replay(const sim::PairedTrial& t, int engine, const std::array<std::string, 2>& names) {
+  return "trigrasp simulate --object " + t.object_file + " --mu " + RoundTrip(t.verdict[static_cast<size_t>(engine)].mu) +
+         " --contacts " + RoundTrip(t.s[0]) + "," + RoundTrip(t.s[1]) + "," + RoundTrip(t.s[2]) + " --engine " +
+         names[0] + "," + names[1];
 }
 
 SimJson AgreementJson(const sim::Agreement& a) {
@@ -121,21 +111,20 @@ SimJson JudgeJson(const sim::EngineJudge& j) {
   return o;
 }
 
-void RunCrossEngine(const CrossArgs& a) {
-  if (a.engines.size() != 2) throw InputError("cross-engine: --engines needs exactly two names");
+// One pair of engines, written to @p out_dir.
+void RunCrossEnginePair(const CrossArgs& a, const std::array<std::string, 2>& pair, const std::string& out_dir) {
   CheckCount("--triples", a.triples, 0, sim::kMaxTriplesPerObject);
   CheckCount("--threshold-triples", a.threshold_triples, 0, sim::kMaxTriplesPerObject);
   CheckCount("--vertex-triples", a.vertex_triples, 0, sim::kMaxTriplesPerObject);
   CheckCount("--validate-trials", a.validate_trials, 0, sim::kMaxTrials);
   if (a.threads < 0) throw InputError("--threads " + std::to_string(a.threads) + " must be >= 0 (0: all cores)");
   if (!(a.validate_mu > 0) || !std::isfinite(a.validate_mu)) {
-    throw InputError("--validate-mu " + G(a.validate_mu) + " must be finite and > 0");
+    throw InputError("--validate-mu " + RoundTrip(a.validate_mu) + " must be finite and > 0");
   }
-  const std::array<std::unique_ptr<sim::Engine>, 2> engines = {sim::MakeEngine(a.engines[0]),
-                                                               sim::MakeEngine(a.engines[1])};
+  const std::array<std::unique_ptr<sim::Engine>, 2> engines = {sim::MakeEngine(pair[0]), sim::MakeEngine(pair[1])};
   const std::array<sim::EngineInfo, 2> info = {engines[0]->Info(), engines[1]->Info()};
   const std::array<std::string, 2> names = {info[0].name, info[1].name};
-  const std::filesystem::path out(a.out_dir);
+  const std::filesystem::path out(out_dir);
 
   // The judge's objects, written out so every listed trial can be replayed
   // from a file, then the scenario objects by their own paths.
@@ -176,7 +165,7 @@ void RunCrossEngine(const CrossArgs& a) {
   config.vertex_triples_per_object = static_cast<int>(a.vertex_triples);
 
   InterruptGuard guard;
-  sim::RunControl control;
+  RunControl control;
   control.stop = &InterruptGuard::stop();
   // The judge's trials drawn once with the larger skin: both engines get
   // the same contacts and mu, and the first engine's lists are those of
@@ -268,9 +257,9 @@ void RunCrossEngine(const CrossArgs& a) {
   std::vector<const sim::PairedTrial*> disagreements;
   for (const auto* list : {&labelled, &vertex, &validate}) {
     for (const auto& t : *list) {
-      csv += t.set + "," + t.object + "," + G(t.s[0]) + "," + G(t.s[1]) + "," + G(t.s[2]) + "," + G(t.verdict[0].mu) +
-             "," + G(t.verdict[1].mu) + "," + (t.analytic_fc ? "1" : "0") + "," + t.label + "," + F(t.margin_deg, 3) +
-             "," + F(t.faceting_deg, 3) + "," + (t.verdict[0].held ? "1" : "0") + "," + (t.verdict[1].held ? "1" : "0") +
+      csv += t.set + "," + t.object + "," + RoundTrip(t.s[0]) + "," + RoundTrip(t.s[1]) + "," + RoundTrip(t.s[2]) + "," + RoundTrip(t.verdict[0].mu) +
+             "," + RoundTrip(t.verdict[1].mu) + "," + (t.analytic_fc ? "1" : "0") + "," + t.label + "," + Fixed(t.margin_deg, 3) +
+             "," + Fixed(t.faceting_deg, 3) + "," + (t.verdict[0].held ? "1" : "0") + "," + (t.verdict[1].held ? "1" : "0") +
              "," + std::to_string(t.verdict[0].held_directions) + "," + std::to_string(t.verdict[1].held_directions) +
              "," + (t.agree ? "1" : "0") + "\n";
       if (t.agree) continue;
@@ -286,7 +275,7 @@ void RunCrossEngine(const CrossArgs& a) {
                     {names[0], VerdictJson(t.verdict[0])},
                     {names[1], VerdictJson(t.verdict[1])},
                     {"explanation", t.explanation},
-                    {"replay", Replay(t, 0)}});
+                    {"replay", Replay(t, 0, names)}});
     }
   }
   j["disagreements"] = jd;
@@ -297,40 +286,41 @@ void RunCrossEngine(const CrossArgs& a) {
     md << "| check | " << names[0] << " " << info[0].version << " | " << names[1] << " " << info[1].version
        << " |\n|---|---|---|\n";
     md << "| (a) disc breaking torque / 3 mu F R (+tau, -tau; within 10%) |";
-    for (const auto& x : judge) md << " " << F(x.disc.ratio[0]) << ", " << F(x.disc.ratio[1]) << (x.disc.pass ? " pass" : " FAIL") << " |";
+    for (const auto& x : judge) md << " " << Fixed(x.disc.ratio[0], 3) << ", " << Fixed(x.disc.ratio[1], 3) << (x.disc.pass ? " pass" : " FAIL") << " |";
     md << "\n| (b) held among clear-margin force closure (>= 95%) |";
     for (const auto& x : judge) {
       const auto& c = x.random.confusion;
-      md << " " << c.held[clear] << "/" << c.held[clear] + c.failed[clear] << " = " << F(x.random.held_rate_clear_fc) << " "
+      md << " " << c.held[clear] << "/" << c.held[clear] + c.failed[clear] << " = " << Fixed(x.random.held_rate_clear_fc, 3) << " "
          << Ci(c.held[clear], c.held[clear] + c.failed[clear]) << " |";
     }
     md << "\n| (b) not held among not force closure (>= 95%) |";
     for (const auto& x : judge) {
       const auto& c = x.random.confusion;
-      md << " " << c.failed[notfc] << "/" << c.held[notfc] + c.failed[notfc] << " = " << F(x.random.failed_rate_not_fc) << " "
+      md << " " << c.failed[notfc] << "/" << c.held[notfc] + c.failed[notfc] << " = " << Fixed(x.random.failed_rate_not_fc, 3) << " "
          << Ci(c.failed[notfc], c.held[notfc] + c.failed[notfc]) << " |";
     }
     md << "\n| (c) held at 2 mu* (>= 95%) |";
     for (const auto& x : judge) {
-      md << " " << x.threshold.held_double << "/" << x.threshold.decided_double << " = " << F(x.threshold.held_rate_double) << " |";
+      md << " " << x.threshold.held_double << "/" << x.threshold.decided_double << " = " << Fixed(x.threshold.held_rate_double, 3) << " |";
     }
     md << "\n| (c) not held at mu*/2 (>= 95%) |";
     for (const auto& x : judge) {
-      md << " " << x.threshold.failed_half << "/" << x.threshold.decided_half << " = " << F(x.threshold.failed_rate_half) << " |";
+      md << " " << x.threshold.failed_half << "/" << x.threshold.decided_half << " = " << Fixed(x.threshold.failed_rate_half, 3) << " |";
     }
     md << "\n| judge checks pass |";
     for (const auto& x : judge) md << " " << (x.disc.pass && x.random.pass && x.threshold.pass ? "yes" : "no") << " |";
     md << "\n\n";
   };
   auto agreement_row = [&](std::ostringstream& md, const char* what, const sim::Agreement& g) {
-    md << "| " << what << " | " << g.agree << "/" << g.trials << " = " << F(g.rate) << " " << Ci(g.agree, g.trials) << " | "
-       << g.decidable_agree << "/" << g.decidable << " = " << F(g.decidable_rate) << " |\n";
+    md << "| " << what << " | " << g.agree << "/" << g.trials << " = " << Fixed(g.rate, 3) << " " << Ci(g.agree, g.trials) << " | "
+       << g.decidable_agree << "/" << g.decidable << " = " << Fixed(g.decidable_rate, 3) << " |\n";
   };
 
   std::ostringstream md;
   md << "# Cross-engine report: " << names[0] << " " << info[0].version << " vs " << names[1] << " " << info[1].version
      << "\n\n";
-  md << "Made by `trigrasp cross-engine --out " << a.out_dir << " --seed " << config.seed << " --triples " << a.triples
+  md << "Made by `trigrasp cross-engine --out " << a.out_dir << (a.engine == CrossArgs{}.engine ? "" : " --engine " + a.engine)
+     << " --seed " << config.seed << " --triples " << a.triples
      << " --threshold-triples " << a.threshold_triples << " --vertex-triples " << a.vertex_triples
      << " --validate-trials " << a.validate_trials << "`. Same protocol, same objects, same contacts in both engines; "
         "the output does not depend on the thread count."
@@ -355,9 +345,9 @@ void RunCrossEngine(const CrossArgs& a) {
         "(objects in `objects/` or `scenarios/objects/`).\n\n";
   std::map<std::string, int> causes;
   for (const auto* t : disagreements) {
-    md << "- **" << t->set << "**, " << t->object << ", s = " << F(t->s[0], 4) << ", " << F(t->s[1], 4) << ", "
-       << F(t->s[2], 4) << ", mu " << F(t->verdict[0].mu, 4) << ", exact " << (t->analytic_fc ? "FC" : "not FC")
-       << (t->label.empty() ? "" : " (" + t->label + ")") << ": " << t->explanation << ".  \n  `" << Replay(*t, 0) << "`\n";
+    md << "- **" << t->set << "**, " << t->object << ", s = " << Fixed(t->s[0], 4) << ", " << Fixed(t->s[1], 4) << ", "
+       << Fixed(t->s[2], 4) << ", mu " << Fixed(t->verdict[0].mu, 4) << ", exact " << (t->analytic_fc ? "FC" : "not FC")
+       << (t->label.empty() ? "" : " (" + t->label + ")") << ": " << t->explanation << ".  \n  `" << Replay(*t, 0, names) << "`\n";
     // Tally by the leading cause.
     const std::string& e = t->explanation;
     const char* cause = "other";
@@ -405,6 +395,24 @@ void RunCrossEngine(const CrossArgs& a) {
   }
 }
 
+// --engine A,B compares A with B in --out; a list of more engines compares
+// every pair, each in its own folder --out/A_B.
+void RunCrossEngine(const CrossArgs& a) {
+  if (!a.retired_engines.empty()) {
+    throw InputError("cross-engine: --engines A B is now spelled --engine A,B (--engine " + a.retired_engines[0] + "," +
+                     a.retired_engines.back() + ")");
+  }
+  const std::vector<std::string> list = sim::ParseEngineList(a.engine);
+  if (list.size() < 2) throw InputError("cross-engine: --engine " + a.engine + " needs two or more engines (box2d,bullet)");
+  for (size_t i = 0; i < list.size(); ++i) {
+    for (size_t k = i + 1; k < list.size(); ++k) {
+      const std::string dir =
+          list.size() == 2 ? a.out_dir : (std::filesystem::path(a.out_dir) / (list[i] + "_" + list[k])).string();
+      RunCrossEnginePair(a, {list[i], list[k]}, dir);
+    }
+  }
+}
+
 }  // namespace
 
 void RegisterCrossEngine(CLI::App& app) {
@@ -413,7 +421,9 @@ void RegisterCrossEngine(CLI::App& app) {
       "cross-engine", "Judge checks and validate runs in two engines, paired; write results/cross_engine/");
   cmd->add_option("--out", args->out_dir, "Output directory");
   cmd->add_option("--objects-dir", args->objects_dir, "Directory of scenario object CSVs, used when present");
-  cmd->add_option("--engines", args->engines, "The two engines compared")->expected(2);
+  cmd->add_option("--engine", args->engine, "Engines compared, as a comma list (more than two: every pair)")
+      ->capture_default_str();
+  cmd->add_option("--engines", args->retired_engines, "Retired: use --engine A,B")->expected(1, 2)->group("");
   cmd->add_option("--seed", args->seed, "Run seed");
   cmd->add_option("--threads", args->threads, "Threads (0: all cores)");
   cmd->add_option("--triples", args->triples, "Judge (b) random triples per object");

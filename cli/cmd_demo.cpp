@@ -14,6 +14,7 @@
 #include "trigrasp/sim/engines.hpp"
 #include "trigrasp/sim/geometry.hpp"
 #include "trigrasp/sim/validation.hpp"
+#include "trigrasp/planner/text.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -29,7 +30,7 @@ struct DemoArgs {
   long long trials = 100;
   std::uint64_t seed = 1;
   int threads = 0;
-  std::string engine = "all";
+  std::string engine;  // empty: every compiled engine
 };
 
 // The regions the paper publishes (Section IV), 1-based and inclusive.
@@ -53,9 +54,9 @@ std::string Run(const CyclicInterval& r, int n) {
 void RunDemo(const DemoArgs& a) {
   if (a.trials < 1) throw InputError("--trials " + std::to_string(a.trials) + " must be at least 1");
   if (a.threads < 0) throw InputError("--threads " + std::to_string(a.threads) + " must be >= 0 (0: all cores)");
-  std::vector<std::string> engines = a.engine == "all" ? sim::AvailableEngines() : std::vector<std::string>{a.engine};
+  const std::vector<std::string> engines = a.engine.empty() ? sim::AvailableEngines() : sim::ParseEngineList(a.engine);
   std::vector<std::unique_ptr<sim::Engine>> made;
-  for (const auto& e : engines) made.push_back(sim::MakeEngine(e));  // throws for an unknown name
+  for (const auto& e : engines) made.push_back(sim::MakeEngine(e));
 
   const double mu = 0.3;  // both examples of the paper use mu = 0.3
   std::vector<Object> objects;
@@ -105,14 +106,12 @@ void RunDemo(const DemoArgs& a) {
         c = x.c;
       }
       // The shortest certified arc (positions; the fingers land on these arcs).
-      char arc[32] = "none";
-      if (g.arcs_certified) {
-        std::snprintf(arc, sizeof arc, "%.2f", std::min({g.arcs[0].length, g.arcs[1].length, g.arcs[2].length}));
-      }
+      const std::string arc =
+          g.arcs_certified ? Fixed(std::min({g.arcs[0].length, g.arcs[1].length, g.arcs[2].length}), 2) : "none";
       std::printf("%-10s %4d %5zu %6zu %-8s %-24s %2s  %-11s %-11s %-11s %8d %8s %9s %9.0f\n", o.name.c_str(), n, p.runs.size(),
                   p.cells.size(), pl.plan.method.c_str(), cell.c_str(), c > 0 ? std::to_string(c).c_str() : "-",
                   FormatInterval(g.I, n).c_str(), FormatInterval(g.J, n).c_str(), FormatInterval(g.K, n).c_str(),
-                  g.min_region, g.verified ? "yes" : "no", arc, us);
+                  g.min_region, g.verified ? "yes" : "no", arc.c_str(), us);
     }
   }
   std::printf("(arc: the shortest certified arc in positions, where the fingers land: every contact on the polygon\n"
@@ -136,7 +135,7 @@ void RunDemo(const DemoArgs& a) {
       config.seed = a.seed;
       config.threads = a.threads;
       ProgressBar bar("demo " + o.name + " " + pl.plan.method + " " + engines[e]);
-      sim::RunControl control;
+      RunControl control;
       control.stop = &InterruptGuard::stop();
       control.progress = [&bar](long long done, long long total) { bar.Update(done, total); };
       const auto t0 = std::chrono::steady_clock::now();
@@ -170,7 +169,7 @@ void RegisterDemo(CLI::App& app) {
   cmd->add_option("--trials", args->trials, "Trials per arm and engine")->capture_default_str();
   cmd->add_option("--seed", args->seed, "Run seed")->capture_default_str();
   cmd->add_option("--threads", args->threads, "Threads (0: all cores)")->capture_default_str();
-  cmd->add_option("--engine", args->engine, "box2d, bullet, or all compiled engines")->capture_default_str();
+  cmd->add_option("--engine", args->engine, "Engines as a comma list (box2d,bullet); default: every compiled engine");
   cmd->callback([args] { RunDemo(*args); });
 }
 

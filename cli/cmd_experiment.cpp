@@ -11,6 +11,8 @@
 #include "trigrasp/experiment/runner.hpp"
 #include "trigrasp/experiment/spec.hpp"
 #include "trigrasp/planner/object.hpp"
+#include "trigrasp/planner/parallel.hpp"
+#include "trigrasp/planner/text.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -21,7 +23,6 @@
 #include <memory>
 #include <sstream>
 #include <string>
-#include <thread>
 
 namespace trigrasp::cli {
 namespace {
@@ -40,15 +41,14 @@ struct ExperimentArgs {
 void RunExperimentCommand(const ExperimentArgs& a) {
   // Everything that can be wrong with the input is checked before a trial runs.
   const experiment::Shard shard = experiment::ParseShard(a.shard);
-  if (a.threads < 0) throw InputError("--threads must be >= 1, got " + std::to_string(a.threads));
+  if (a.threads < 0) throw InputError("--threads must be >= 0 (0: all cores), got " + std::to_string(a.threads));
   const experiment::ExperimentSpec spec = experiment::ReadSpec(a.spec);
   if ((!a.check.empty() || !a.write_baseline.empty()) && shard.n != 1)
     throw InputError("--check and --write-baseline need the whole matrix, not --shard " + a.shard);
   if (!a.check.empty() && !std::filesystem::is_regular_file(a.check))
     throw InputError("--check " + a.check + ": baseline file does not exist");
   const std::string out = a.out.empty() ? "results/" + spec.name : a.out;
-  int threads = a.threads;
-  if (threads == 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = ResolveThreads(a.threads);
 
   const experiment::TrialBackend backend = experiment::MakeProtocolBackend(spec, threads);
   // Ctrl-C: no new trial starts, the finished cells are assembled and
@@ -70,13 +70,11 @@ void RunExperimentCommand(const ExperimentArgs& a) {
   const experiment::RunStats stats = experiment::RunExperiment(spec, backend, options);
   bar.Finish();
   if (stats.interrupted) {
-    char what[512];
-    std::snprintf(what, sizeof what,
+    ExitInterrupted(Printf(
                   "%d of %d cells of shard %d/%d finished (%d resumed, %lld trials run), written to %s with a partial "
                   "trials.csv and report; rerun the same command to resume",
                   stats.cells - stats.cells_missing, stats.cells, shard.k, shard.n, stats.cells_resumed,
-                  stats.trials_run, out.c_str());
-    ExitInterrupted(what);
+                  stats.trials_run, out.c_str()));
   }
   std::fprintf(stderr,
                "experiment %s: shard %d/%d, %d cells (%d resumed, %d damaged and rerun), %lld trials run, %.1f s on "

@@ -6,6 +6,7 @@
 
 #include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/fc_space.hpp"
+#include "trigrasp/planner/text.hpp"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -32,12 +33,6 @@ double Share(std::int64_t part, std::int64_t whole) {
   return whole > 0 ? static_cast<double>(part) / static_cast<double>(whole) : 0.0;
 }
 
-std::string Percent(double share) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f %%", 100.0 * share);
-  return buf;
-}
-
 void RunFcSpace(const FcSpaceArgs& args) {
   const double mu = ParseMu(args.mu_text);
   const Object object = LoadObject(args.object_path);
@@ -51,12 +46,11 @@ void RunFcSpace(const FcSpaceArgs& args) {
     std::ostringstream out;
     out << "trigrasp fcspace: " << label << " (" << args.object_path << "), N = " << space.n
         << " points, mu = " << mu << ", threads = " << args.threads << "\n";
-    char time_buf[64];
-    std::snprintf(time_buf, sizeof time_buf, "%.3f ms", space.seconds * 1e3);
+    const std::string time_buf = Fixed(space.seconds * 1e3, 3) + " ms";
     out << "  triples                      " << space.triples << "\n"
-        << "  force-closure triples        " << space.fc_triples << " (" << Percent(fc_share) << ")\n"
+        << "  force-closure triples        " << space.fc_triples << " (" << Percent(fc_share, 2) << ")\n"
         << "  pairs                        " << space.pairs << "\n"
-        << "  pairs admitting a third      " << space.pairs_admitting << " (" << Percent(pair_share) << ")\n"
+        << "  pairs admitting a third      " << space.pairs_admitting << " (" << Percent(pair_share, 2) << ")\n"
         << "  time                         " << time_buf << "\n";
     std::cout << out.str() << std::flush;
   }

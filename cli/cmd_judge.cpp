@@ -10,6 +10,7 @@
 #include "trigrasp/sim/engines.hpp"
 #include "trigrasp/sim/judge.hpp"
 #include "trigrasp/sim/statistics.hpp"
+#include "trigrasp/planner/text.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -37,15 +38,9 @@ struct JudgeArgs {
   std::string engine = "box2d";
 };
 
-std::string F(double v, int digits = 3) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
 std::string Ci(long long k, long long n) {
   const auto [lo, hi] = sim::WilsonInterval(k, n);
-  return "[" + F(lo) + ", " + F(hi) + "]";
+  return "[" + Fixed(lo, 3) + ", " + Fixed(hi, 3) + "]";
 }
 
 SimJson TrialJson(const sim::LabelledTrial& t) {
@@ -90,9 +85,9 @@ std::string ConfusionTable(const sim::Confusion& c) {
 }
 
 std::string TrialRow(const sim::LabelledTrial& t) {
-  return "| " + t.object + " | " + F(t.s[0], 3) + ", " + F(t.s[1], 3) + ", " + F(t.s[2], 3) + " | " + F(t.mu, 3) +
-         " | " + (std::isfinite(t.critical_mu) ? F(t.critical_mu, 3) : std::string("inf")) + " | " +
-         F(t.margin_deg, 2) + " | " + F(t.faceting_deg, 2) + " | " + F(t.preload_margin, 4) + " | " +
+  return "| " + t.object + " | " + Fixed(t.s[0], 3) + ", " + Fixed(t.s[1], 3) + ", " + Fixed(t.s[2], 3) + " | " + Fixed(t.mu, 3) +
+         " | " + (std::isfinite(t.critical_mu) ? Fixed(t.critical_mu, 3) : std::string("inf")) + " | " +
+         Fixed(t.margin_deg, 2) + " | " + Fixed(t.faceting_deg, 2) + " | " + Fixed(t.preload_margin, 4) + " | " +
          (t.undisturbed_held ? "yes" : "no") + " | " + std::to_string(t.held_directions) + "/" +
          std::to_string(t.directions) + " | " + (t.held ? "held" : "not held") + " |\n";
 }
@@ -106,7 +101,12 @@ void RunJudge(const JudgeArgs& a) {
   CheckCount("--threshold-triples", a.threshold_triples, 0, sim::kMaxTriplesPerObject);
   CheckCount("--vertex-triples", a.vertex_triples, 0, sim::kMaxTriplesPerObject);
   if (a.threads < 0) throw InputError("--threads " + std::to_string(a.threads) + " must be >= 0 (0: all cores)");
-  const auto engine = sim::MakeEngine(a.engine);
+  const std::vector<std::string> list = sim::ParseEngineList(a.engine);
+  if (list.size() != 1) {
+    throw InputError("--engine " + a.engine + ": judge checks one engine; cross-engine --engine " + a.engine +
+                     " compares them");
+  }
+  const auto engine = sim::MakeEngine(list[0]);
   const sim::EngineInfo info = engine->Info();
   std::vector<Object> objects = sim::BuiltinJudgeObjects();
   std::vector<std::string> files = a.objects;
@@ -135,7 +135,7 @@ void RunJudge(const JudgeArgs& a) {
   config.vertex_triples_per_object = static_cast<int>(a.vertex_triples);
 
   InterruptGuard guard;
-  sim::RunControl control;
+  RunControl control;
   control.stop = &InterruptGuard::stop();
   ProgressBar bar_a("judge (a) disc");
   const sim::DiscTorqueCheck disc = sim::CheckDiscTorque(*engine, config.disc_sides, config.disc_mu, config.params);
@@ -232,32 +232,32 @@ void RunJudge(const JudgeArgs& a) {
      << info.version << ". The output does not depend on the thread count." << (interrupted ? " **Interrupted: partial.**" : "")
      << "\n\n";
   md << "## Summary\n\n| check | result | pass |\n|---|---|---|\n";
-  md << "| (a) disc breaking torque / 3 mu F R | +tau " << F(disc.ratio[0]) << ", -tau " << F(disc.ratio[1])
-     << " (within " << F(100 * disc.tolerance, 0) << "%) | " << (disc.pass ? "yes" : "no") << " |\n";
-  md << "| (b) held among clear-margin FC | " << cb.held[clear] << "/" << n_clear << " = " << F(random.held_rate_clear_fc)
+  md << "| (a) disc breaking torque / 3 mu F R | +tau " << Fixed(disc.ratio[0], 3) << ", -tau " << Fixed(disc.ratio[1], 3)
+     << " (within " << Fixed(100 * disc.tolerance, 0) << "%) | " << (disc.pass ? "yes" : "no") << " |\n";
+  md << "| (b) held among clear-margin FC | " << cb.held[clear] << "/" << n_clear << " = " << Fixed(random.held_rate_clear_fc, 3)
      << " " << Ci(cb.held[clear], n_clear) << " | " << (random.held_rate_clear_fc >= config.required_rate ? "yes" : "no") << " |\n";
-  md << "| (b) not held among non-FC | " << cb.failed[notfc] << "/" << n_notfc << " = " << F(random.failed_rate_not_fc)
+  md << "| (b) not held among non-FC | " << cb.failed[notfc] << "/" << n_notfc << " = " << Fixed(random.failed_rate_not_fc, 3)
      << " " << Ci(cb.failed[notfc], n_notfc) << " | " << (random.failed_rate_not_fc >= config.required_rate ? "yes" : "no")
      << " |\n";
   md << "| (c) held at 2 mu* | " << threshold.held_double << "/" << threshold.decided_double << " = "
-     << F(threshold.held_rate_double) << " " << Ci(threshold.held_double, threshold.decided_double) << " | "
+     << Fixed(threshold.held_rate_double, 3) << " " << Ci(threshold.held_double, threshold.decided_double) << " | "
      << (threshold.held_rate_double >= config.required_rate ? "yes" : "no") << " |\n";
   md << "| (c) not held at mu*/2 | " << threshold.failed_half << "/" << threshold.decided_half << " = "
-     << F(threshold.failed_rate_half) << " " << Ci(threshold.failed_half, threshold.decided_half) << " | "
+     << Fixed(threshold.failed_rate_half, 3) << " " << Ci(threshold.failed_half, threshold.decided_half) << " | "
      << (threshold.failed_rate_half >= config.required_rate ? "yes" : "no") << " |\n";
   md << "| (d) undecidable, left out | random " << cb.held[undec] + cb.failed[undec] << "/" << random.trials.size()
      << ", threshold " << threshold.undecidable << "/" << threshold.at_double.size() << ", vertex triples "
      << vertex.confusion.held[undec] + vertex.confusion.failed[undec] << "/" << vertex.trials.size() << " | - |\n\n";
   md << "Intervals are Wilson 95%. Labels: margin = atan(mu) - atan(mu*) at the simulated contacts; clear FC: margin >= "
-     << F(config.clear_margin_deg, 1) << " deg; undecidable: |margin| < local faceting (half the exterior angle at a "
+     << Fixed(config.clear_margin_deg, 1) << " deg; undecidable: |margin| < local faceting (half the exterior angle at a "
         "vertex the finger touches). See docs/protocol.md.\n\n";
   md << "## Parameters\n\nseed " << config.seed << "; objects:";
   for (const auto& o : prepared) md << " " << o.object.name << " (" << o.object.size() << " samples, " << o.pieces.size() << " pieces)";
   md << ".\n\n```json\n" << ProtocolJson(config.params, info).dump(2) << "\n" << jc.dump(2) << "\n```\n\n";
   md << "## (a) Disc torque\n\n" << disc.sides << "-sided disc, mu " << disc.mu << ", fingers at 120 degrees; F = "
-     << F(disc.grip_force, 4) << ", R = " << F(disc.contact_radius, 4) << " (face + skin), predicted 3 mu F R = "
-     << F(disc.predicted_torque, 4) << "; breaking torque +tau " << F(disc.breaking_torque[0], 4) << ", -tau "
-     << F(disc.breaking_torque[1], 4) << " (engine units).\n\n";
+     << Fixed(disc.grip_force, 4) << ", R = " << Fixed(disc.contact_radius, 4) << " (face + skin), predicted 3 mu F R = "
+     << Fixed(disc.predicted_torque, 4) << "; breaking torque +tau " << Fixed(disc.breaking_torque[0], 4) << ", -tau "
+     << Fixed(disc.breaking_torque[1], 4) << " (engine units).\n\n";
   md << "## (b) Random triples at mu " << config.mu << " (" << random.trials.size() << " labelled)\n\n" << ConfusionTable(cb) << "\n";
   md << "Misjudged (clear FC not held, non-FC held) and every marginal FC:\n\n" << kTrialHeader;
   for (const auto& t : random.trials) {
@@ -285,10 +285,10 @@ void RunJudge(const JudgeArgs& a) {
     md << "\nMarginal FC: " << helds << " held, " << fails << " not held (" << settle_fails
        << " of them already while settling).";
     if (fails > 0) {
-      md << " Every marginal FC not held has a friction margin of at most " << F(fail_margin_max, 2)
-         << " deg and a preload force margin of at most " << F(fail_max, 4) << " F";
-      if (helds > 0) md << " (the held ones: from " << F(held_min, 4) << " F)";
-      md << ", against a disturbance of " << F(config.params.magnitude, 3) << " F.";
+      md << " Every marginal FC not held has a friction margin of at most " << Fixed(fail_margin_max, 2)
+         << " deg and a preload force margin of at most " << Fixed(fail_max, 4) << " F";
+      if (helds > 0) md << " (the held ones: from " << Fixed(held_min, 4) << " F)";
+      md << ", against a disturbance of " << Fixed(config.params.magnitude, 3) << " F.";
     }
     md << "\n";
   }
@@ -344,7 +344,7 @@ void RegisterJudge(CLI::App& app) {
   cmd->add_option("--triples", args->triples, "(b) random triples per object");
   cmd->add_option("--threshold-triples", args->threshold_triples, "(c) triples per object");
   cmd->add_option("--vertex-triples", args->vertex_triples, "(d) vertex triples per object");
-  cmd->add_option("--engine", args->engine, "Physics engine");
+  cmd->add_option("--engine", args->engine, "Physics engine (one name: box2d or bullet)");
   cmd->callback([args]() { RunJudge(*args); });
 }
 

@@ -12,6 +12,7 @@
 #include "trigrasp/planner/partition.hpp"
 #include "trigrasp/planner/region_planner.hpp"
 #include "trigrasp/planner/svg.hpp"
+#include "trigrasp/planner/text.hpp"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -86,12 +87,6 @@ std::string CellRun(const CyclicInterval& run, int n) {
 std::string Pad(const std::string& s, size_t width, bool right = false) {
   if (s.size() >= width) return s;
   return right ? std::string(width - s.size(), ' ') + s : s + std::string(width - s.size(), ' ');
-}
-
-std::string Fixed(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
 }
 
 // "[begin, end]" of an arc, 1-based positions to three decimals.

@@ -11,6 +11,7 @@
 #include "trigrasp/planner/generators.hpp"
 #include "trigrasp/planner/partition_quality.hpp"
 #include "trigrasp/silhouette/silhouette.hpp"
+#include "trigrasp/planner/text.hpp"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -55,12 +56,6 @@ std::vector<fs::path> FilesWithExtension(const std::string& dir, const std::stri
   std::sort(out.begin(), out.end());
   if (out.empty()) throw InputError(dir + ": no " + ext + " files");
   return out;
-}
-
-std::string Fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
 }
 
 std::string Percent(std::int64_t part, std::int64_t whole) {

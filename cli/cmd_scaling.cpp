@@ -16,6 +16,8 @@
 #include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/planner/partition.hpp"
 #include "trigrasp/planner/shapes.hpp"
+#include "trigrasp/planner/svg_writer.hpp"
+#include "trigrasp/planner/text.hpp"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -93,20 +95,6 @@ Timing Measure(const std::string& object, const std::string& stage, int n, doubl
   return t;
 }
 
-// The irregular object: a three-lobed radial curve with a fifth harmonic,
-// r(t) = 1 + 0.25 cos(3 t + 0.4) + 0.08 cos(5 t + 1.3), strongly concave,
-// sampled uniformly in t, normals estimated from the points by MakeObject.
-Object MakeIrregular(int n) {
-  std::vector<Eigen::Vector2d> pts;
-  pts.reserve(static_cast<size_t>(n));
-  for (int k = 0; k < n; ++k) {
-    const double t = 2 * kPi * k / n;
-    const double r = 1.0 + 0.25 * std::cos(3 * t + 0.4) + 0.08 * std::cos(5 * t + 1.3);
-    pts.emplace_back(r * std::cos(t), 1.2 * r * std::sin(t));
-  }
-  return MakeObject(std::move(pts), std::nullopt, "irregular");
-}
-
 std::string CpuModel() {
   std::ifstream in("/proc/cpuinfo");
   std::string line;
@@ -151,12 +139,6 @@ Fit FitExponent(const std::vector<Timing>& all, const std::string& object, const
   return f;
 }
 
-std::string Fmt(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
-
 // A log-log plot of CPU time against N, one polyline per (object, stage).
 std::string MakeSvg(const std::vector<Timing>& all, const std::vector<std::pair<std::string, std::string>>& series,
                     const std::map<std::string, Fit>& fits) {
@@ -172,47 +154,45 @@ std::string MakeSvg(const std::vector<Timing>& all, const std::vector<std::pair<
   const double ly0 = std::floor(std::log10(tmin)), ly1 = std::ceil(std::log10(tmax));
   auto X = [&](double n) { return left + (std::log10(n) - lx0) / (lx1 - lx0) * (W - left - right); };
   auto Y = [&](double s) { return H - bottom - (std::log10(std::max(s, 1e-7)) - ly0) / (ly1 - ly0) * (H - top - bottom); };
-  std::ostringstream o;
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
-  o << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  o << "<text x=\"" << left << "\" y=\"24\" font-size=\"15\">trigrasp scaling: CPU time against N (log-log)</text>\n";
+  // Numbers as an ostream writes them (six significant digits).
+  SvgWriter o([](double v) { return Significant(v, 6); });
+  o.Begin(W, H, false, "font-family=\"sans-serif\" font-size=\"12\"");
+  o.Element("rect", {{"width", "100%"}, {"height", "100%"}}, "fill=\"white\"");
+  o.Text(left, 24, "trigrasp scaling: CPU time against N (log-log)", "font-size=\"15\"");
   for (double e = lx0; e <= lx1; e += 1) {
     const double x = X(std::pow(10, e));
-    o << "<line x1=\"" << x << "\" y1=\"" << top << "\" x2=\"" << x << "\" y2=\"" << H - bottom << "\" stroke=\"#ddd\"/>\n";
-    o << "<text x=\"" << x << "\" y=\"" << H - bottom + 18 << "\" text-anchor=\"middle\">1e" << e << "</text>\n";
+    o.Line(x, top, x, H - bottom, "stroke=\"#ddd\"");
+    o.Text(x, H - bottom + 18, "1e" + o.Num(e), "text-anchor=\"middle\"");
   }
   for (double e = ly0; e <= ly1; e += 1) {
     const double y = Y(std::pow(10, e));
-    o << "<line x1=\"" << left << "\" y1=\"" << y << "\" x2=\"" << W - right << "\" y2=\"" << y << "\" stroke=\"#ddd\"/>\n";
-    o << "<text x=\"" << left - 8 << "\" y=\"" << y + 4 << "\" text-anchor=\"end\">1e" << e << " s</text>\n";
+    o.Line(left, y, W - right, y, "stroke=\"#ddd\"");
+    o.Text(left - 8, y + 4, "1e" + o.Num(e) + " s", "text-anchor=\"end\"");
   }
-  o << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << W - left - right << "\" height=\"" << H - top - bottom
-    << "\" fill=\"none\" stroke=\"black\"/>\n";
-  o << "<text x=\"" << (left + W - right) / 2 << "\" y=\"" << H - 18 << "\" text-anchor=\"middle\">N (samples)</text>\n";
-  const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e",
+  o.Rect(left, top, W - left - right, H - top - bottom, "fill=\"none\" stroke=\"black\"");
+  o.Text((left + W - right) / 2, H - 18, "N (samples)", "text-anchor=\"middle\"");
+  const char* colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e",
                            "#8c564b", "#e377c2", "#17becf", "#7f7f7f", "#bcbd22"};
   int idx = 0;
   for (const auto& [object, stage] : series) {
-    const char* col = colours[idx % 10];
-    const bool dashed = object != "ellipse";
-    std::ostringstream pts;
+    const std::string col = colors[idx % 10];
+    const std::string dash = object != "ellipse" ? " stroke-dasharray=\"6,3\"" : "";
+    std::string pts;
     for (const auto& t : all) {
       if (t.object != object || t.stage != stage) continue;
-      pts << X(t.n) << "," << Y(t.cpu_s) << " ";
-      o << "<circle cx=\"" << X(t.n) << "\" cy=\"" << Y(t.cpu_s) << "\" r=\"3\" fill=\"" << col << "\"/>\n";
+      pts += o.Num(X(t.n)) + "," + o.Num(Y(t.cpu_s)) + " ";
+      o.Circle(X(t.n), Y(t.cpu_s), "r=\"3\" fill=\"" + col + "\"");
     }
-    o << "<polyline points=\"" << pts.str() << "\" fill=\"none\" stroke=\"" << col << "\" stroke-width=\"1.8\""
-      << (dashed ? " stroke-dasharray=\"6,3\"" : "") << "/>\n";
+    o.Element("polyline", {{"points", pts}}, "fill=\"none\" stroke=\"" + col + "\" stroke-width=\"1.8\"" + dash);
     const double ly = top + 16 + 20 * idx;
-    o << "<line x1=\"" << W - right + 12 << "\" y1=\"" << ly << "\" x2=\"" << W - right + 40 << "\" y2=\"" << ly
-      << "\" stroke=\"" << col << "\" stroke-width=\"2\"" << (dashed ? " stroke-dasharray=\"6,3\"" : "") << "/>\n";
+    o.Line(W - right + 12, ly, W - right + 40, ly, "stroke=\"" + col + "\" stroke-width=\"2\"" + dash);
     const auto it = fits.find(object + "/" + stage);
     std::string label = object + " " + stage;
-    if (it != fits.end() && std::isfinite(it->second.exponent)) label += " (N^" + Fmt("%.2f", it->second.exponent) + ")";
-    o << "<text x=\"" << W - right + 46 << "\" y=\"" << ly + 4 << "\">" << label << "</text>\n";
+    if (it != fits.end() && std::isfinite(it->second.exponent)) label += " (N^" + Fixed(it->second.exponent, 2) + ")";
+    o.Text(W - right + 46, ly + 4, label);
     ++idx;
   }
-  o << "</svg>\n";
+  o.Close("svg");
   return o.str();
 }
 
@@ -325,7 +305,7 @@ void RunScaling(const ScalingArgs& args) {
       << "; flags: " << flags << (interrupted ? "; " + partial : "") << "\n";
   csv << "object,stage,n,cpu_s,wall_s,repeats,note\n";
   for (const auto& t : all) {
-    csv << t.object << "," << t.stage << "," << t.n << "," << Fmt("%.6g", t.cpu_s) << "," << Fmt("%.6g", t.wall_s)
+    csv << t.object << "," << t.stage << "," << t.n << "," << Printf("%.6g", t.cpu_s) << "," << Printf("%.6g", t.wall_s)
         << "," << t.repeats << ",\"" << t.note << "\"\n";
   }
   WriteFileAtomic((std::filesystem::path(args.out_dir) / "scaling.csv").string(), csv.str());
@@ -372,7 +352,7 @@ void RunScaling(const ScalingArgs& args) {
   for (const auto& o : objects) {
     for (const auto& s : stages) {
       const Fit& f = fits[o + "/" + s];
-      md << "| " << o << " | " << s << " | " << (std::isfinite(f.exponent) ? Fmt("%.2f", f.exponent) : "-") << " | "
+      md << "| " << o << " | " << s << " | " << (std::isfinite(f.exponent) ? Printf("%.2f", f.exponent) : "-") << " | "
          << f.points << " | " << f.n_min << " - " << f.n_max << " |\n";
     }
   }
@@ -389,14 +369,14 @@ void RunScaling(const ScalingArgs& args) {
         std::string cell = "-";
         for (const auto& t : all) {
           if (t.object == o && t.stage == s && t.n == n) {
-            cell = Fmt("%.4g", t.cpu_s * 1e3);
+            cell = Printf("%.4g", t.cpu_s * 1e3);
             if (s == "plan") plan = t.cpu_s;
             if (s == "brute") brute = t.cpu_s;
           }
         }
         md << " " << cell << " |";
       }
-      md << " " << (plan > 0 && brute > 0 ? Fmt("%.1fx faster", brute / plan) : std::string("-")) << " |\n";
+      md << " " << (plan > 0 && brute > 0 ? Printf("%.1fx faster", brute / plan) : std::string("-")) << " |\n";
     }
   }
   md << "\n## Notes\n\n";

@@ -129,29 +129,35 @@ SimJson SimulateIn(const SimulateArgs& a, const std::string& engine_name, bool w
   return j;
 }
 
-// --engine both: the same grasp in Box2D and in Bullet, and whether they agree.
+// --engine with two or more engines (box2d,bullet): the same grasp in each,
+// and whether they agree.
 void RunSimulate(const SimulateArgs& a) {
-  if (a.engine != "both") {
-    SimulateIn(a, a.engine, true);
+  const std::vector<std::string> names = sim::ParseEngineList(a.engine);
+  if (names.size() == 1) {
+    SimulateIn(a, names[0], true);
     return;
   }
-  const std::array<std::string, 2> names = {"box2d", "bullet"};
-  std::array<SimJson, 2> runs;
-  for (int e = 0; e < 2; ++e) runs[static_cast<size_t>(e)] = SimulateIn(a, names[static_cast<size_t>(e)], false);
-  const bool h0 = runs[0]["held"].get<bool>();
-  const bool h1 = runs[1]["held"].get<bool>();
-  SimJson j;
-  j["engine"] = "both";
-  j["held"] = h0 && h1;
-  j["agree"] = h0 == h1;
-  j["held_by_engine"] = {{names[0], h0}, {names[1], h1}};
-  j["analytic_fc"] = runs[0]["analytic_fc"];
-  j["runs"] = {runs[0], runs[1]};
-  if (!a.json_path.empty()) WriteFileAtomic(a.json_path, DumpSimJson(j));
-  if (a.json_path != "-") {
-    std::printf("engines %s: %s %s, %s %s\n", h0 == h1 ? "agree" : "DISAGREE", names[0].c_str(),
-                h0 ? "held" : "not held", names[1].c_str(), h1 ? "held" : "not held");
+  std::vector<SimJson> runs;
+  for (const auto& name : names) runs.push_back(SimulateIn(a, name, false));
+  bool all_held = true, agree = true;
+  SimJson held_by_engine;
+  std::string verdicts;
+  for (size_t e = 0; e < names.size(); ++e) {
+    const bool h = runs[e]["held"].get<bool>();
+    all_held = all_held && h;
+    agree = agree && h == runs[0]["held"].get<bool>();
+    held_by_engine[names[e]] = h;
+    verdicts += (e == 0 ? "" : ", ") + names[e] + (h ? " held" : " not held");
   }
+  SimJson j;
+  j["engine"] = sim::EngineListText(names);
+  j["held"] = all_held;
+  j["agree"] = agree;
+  j["held_by_engine"] = held_by_engine;
+  j["analytic_fc"] = runs[0]["analytic_fc"];
+  j["runs"] = runs;
+  if (!a.json_path.empty()) WriteFileAtomic(a.json_path, DumpSimJson(j));
+  if (a.json_path != "-") std::printf("engines %s: %s\n", agree ? "agree" : "DISAGREE", verdicts.c_str());
 }
 
 }  // namespace
@@ -165,7 +171,7 @@ void RegisterSimulate(CLI::App& app) {
   cmd->add_option("--json", args->json_path, "Write JSON to PATH (- for stdout)");
   cmd->add_option("--magnitude", args->magnitude_text, "Disturbance magnitude relative to the grip force F (default 0.05)");
   cmd->add_option("--directions", args->directions, "Disturbance directions (>= 26)");
-  cmd->add_option("--engine", args->engine, "Physics engine, or both (box2d and bullet, compared)");
+  cmd->add_option("--engine", args->engine, "Physics engine, or a comma list (box2d,bullet) to compare them");
   cmd->add_flag("--sweep", args->sweep, "Also find the breaking magnitude of every direction");
   cmd->callback([args]() { RunSimulate(*args); });
 }

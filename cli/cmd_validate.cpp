@@ -12,6 +12,7 @@
 #include "trigrasp/sim/cross_engine.hpp"
 #include "trigrasp/sim/engines.hpp"
 #include "trigrasp/sim/validation.hpp"
+#include "trigrasp/planner/text.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -40,12 +41,6 @@ struct ValidateArgs {
   bool min_quality_given = false;  ///< Else QualityForMagnitude(the magnitude).
 };
 
-std::string Num(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
 SimJson ArmJson(const sim::ArmSummary& a) {
   SimJson j;
   j["trials"] = a.trials;
@@ -60,7 +55,7 @@ SimJson ArmJson(const sim::ArmSummary& a) {
 }
 
 // One engine's run. Writes --json and --csv only when @p write; hands the
-// result and the CSV text back for --engine both.
+// result and the CSV text back for an engine list.
 SimJson ValidateIn(const ValidateArgs& a, const std::string& engine_name, bool write, sim::ValidationResult& result,
                    std::string& csv_out) {
   sim::ValidationConfig config;
@@ -82,7 +77,7 @@ SimJson ValidateIn(const ValidateArgs& a, const std::string& engine_name, bool w
 
   InterruptGuard guard;
   ProgressBar bar("validate (" + engine_name + ")");
-  sim::RunControl control;
+  RunControl control;
   control.stop = &InterruptGuard::stop();
   control.progress = [&bar](long long done, long long total) { bar.Update(done, total); };
   PlannerOptions plan_options;
@@ -144,9 +139,9 @@ SimJson ValidateIn(const ValidateArgs& a, const std::string& engine_name, bool w
     auto rows = [&](const std::vector<sim::ValidationTrial>& trials) {
       for (const auto& t : trials) {
         csv += std::string(t.baseline ? "baseline" : "regions") + "," + std::to_string(t.index) + "," +
-               std::to_string(t.seed) + "," + Num(t.s[0]) + "," + Num(t.s[1]) + "," + Num(t.s[2]) + "," +
+               std::to_string(t.seed) + "," + Shortest(t.s[0]) + "," + Shortest(t.s[1]) + "," + Shortest(t.s[2]) + "," +
                (t.analytic_fc ? "1" : "0") + "," + (t.held ? "1" : "0") + "," + std::to_string(t.held_directions) +
-               "," + std::to_string(t.directions) + "," + Num(t.max_displacement) + "," + Num(t.max_rotation_deg) + "\n";
+               "," + std::to_string(t.directions) + "," + Shortest(t.max_displacement) + "," + Shortest(t.max_rotation_deg) + "\n";
       }
     };
     rows(r.regions);
@@ -190,17 +185,22 @@ void ExitIfInterrupted(const ValidateArgs& a, const sim::ValidationResult& r) {
                   (where.empty() ? " (summary above)" : ", written to " + where + " with \"interrupted\": true"));
 }
 
-// --engine both: the same trials (same seeds, same contacts) in Box2D and in
-// Bullet, paired, with the agreement and every disagreement replayable.
+// --engine with two engines (box2d,bullet): the same trials (same seeds, same
+// contacts) in each, paired, with the agreement and every disagreement
+// replayable.
 void RunValidate(const ValidateArgs& a) {
   sim::ValidationResult result;
   std::string csv;
-  if (a.engine != "both") {
-    ValidateIn(a, a.engine, true, result, csv);
+  const std::vector<std::string> list = sim::ParseEngineList(a.engine);
+  if (list.size() == 1) {
+    ValidateIn(a, list[0], true, result, csv);
     ExitIfInterrupted(a, result);
     return;
   }
-  const std::array<std::string, 2> names = {"box2d", "bullet"};
+  if (list.size() != 2) {
+    throw InputError("--engine " + a.engine + ": validate pairs two engines; run it once per pair");
+  }
+  const std::array<std::string, 2> names = {list[0], list[1]};
   std::array<SimJson, 2> runs;
   std::array<sim::ValidationResult, 2> results;
   std::string both_csv;
@@ -233,12 +233,12 @@ void RunValidate(const ValidateArgs& a) {
                              {"analytic_fc", t.analytic_fc},
                              {"held_by_engine", {{names[0], t.verdict[0].held}, {names[1], t.verdict[1].held}}},
                              {"explanation", t.explanation},
-                             {"replay", "trigrasp simulate --object " + a.object_path + " --mu " + Num(mu) +
-                                            " --contacts " + Num(t.s[0]) + "," + Num(t.s[1]) + "," + Num(t.s[2]) +
-                                            " --engine both"}});
+                             {"replay", "trigrasp simulate --object " + a.object_path + " --mu " + Shortest(mu) +
+                                            " --contacts " + Shortest(t.s[0]) + "," + Shortest(t.s[1]) + "," + Shortest(t.s[2]) +
+                                            " --engine " + sim::EngineListText(list)}});
   }
   SimJson j;
-  j["engine"] = "both";
+  j["engine"] = sim::EngineListText(list);
   j["trials"] = ag.trials;
   j["cross_engine_agreement"] = ag.rate;
   j["cross_engine_agree"] = ag.agree;
@@ -270,7 +270,7 @@ void RegisterValidate(CLI::App& app) {
   cmd->add_option("--json", args->json_path, "Write JSON to PATH (- for stdout)");
   cmd->add_option("--csv", args->csv_path, "Write one row per trial to PATH (- for stdout)");
   cmd->add_option("--magnitude", args->magnitude_text, "Disturbance magnitude relative to F (default 0.05)");
-  cmd->add_option("--engine", args->engine, "Physics engine, or both (box2d and bullet, paired)");
+  cmd->add_option("--engine", args->engine, "Physics engine, or two as a comma list (box2d,bullet), paired");
   cmd->add_option("--method", args->method, "Planner: optimal (default) or paper")
       ->check(CLI::IsMember(RegionPlannerNames()));
   CLI::Option* quality = cmd->add_option("--min-quality", args->min_quality,

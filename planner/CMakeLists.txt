@@ -5,12 +5,15 @@ add_library(trigrasp_planner
   src/object_io.cpp
   src/force_closure.cpp
   src/fc_space.cpp
+  src/parallel.cpp
   src/partition.cpp
   src/independent_regions.cpp
   src/shapes.cpp
   src/atomic_file.cpp
   src/interval.cpp
   src/svg.cpp
+  src/svg_writer.cpp
+  src/text.cpp
   src/grasp_quality.cpp
   src/generators.cpp
   src/partition_quality.cpp
@@ -22,5 +25,5 @@ add_library(trigrasp_planner
 )
 add_library(trigrasp::planner ALIAS trigrasp_planner)
 target_include_directories(trigrasp_planner PUBLIC include)
-target_link_libraries(trigrasp_planner PUBLIC Eigen3::Eigen PRIVATE trigrasp_options)
+target_link_libraries(trigrasp_planner PUBLIC Eigen3::Eigen Threads::Threads PRIVATE trigrasp_options)
 add_subdirectory(silhouette)

@@ -1,12 +1,19 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test file per header; each links the libraries it exercises.
+# One test file per header; each links the libraries it exercises. Every
+# test carries one label: unit (the libraries, no physics), physics (runs an
+# engine), cli (runs the trigrasp program); the cluster recipes add cluster,
+# the mutation test mutation. `ctest -L unit` runs one group.
 function(trigrasp_add_test name)
-  add_executable(${name} ${name}.cpp ${ARGN})
+  cmake_parse_arguments(T "" "LABEL" "" ${ARGN})
+  if(NOT T_LABEL)
+    set(T_LABEL unit)
+  endif()
+  add_executable(${name} ${name}.cpp ${T_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE trigrasp::planner GTest::gtest_main trigrasp_options)
   target_compile_definitions(${name} PRIVATE TRIGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${T_LABEL})
 endfunction()
 
 trigrasp_add_test(test_force_closure)
@@ -24,12 +31,12 @@ target_link_libraries(test_silhouette PRIVATE trigrasp::silhouette PNG::PNG ZLIB
 trigrasp_add_test(test_svg)
 # Runs the built trigrasp program on temporary files.
 find_package(nlohmann_json 3 REQUIRED)
-trigrasp_add_test(test_cli)
+trigrasp_add_test(test_cli LABEL cli)
 target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(test_cli PRIVATE TRIGRASP_CLI_PATH="$<TARGET_FILE:trigrasp>")
 add_dependencies(test_cli trigrasp)
 # Hostile input for every command: exit 2, one printable stderr line, no output.
-trigrasp_add_test(test_hostile_input)
+trigrasp_add_test(test_hostile_input LABEL cli)
 target_link_libraries(test_hostile_input PRIVATE trigrasp::experiment PNG::PNG ZLIB::ZLIB)
 target_compile_definitions(test_hostile_input PRIVATE TRIGRASP_CLI_PATH="$<TARGET_FILE:trigrasp>")
 add_dependencies(test_hostile_input trigrasp)
@@ -41,22 +48,25 @@ trigrasp_add_test(test_object)
 # Inputs the fuzz harnesses (tests/fuzz/) found, replayed in every build.
 trigrasp_add_test(test_fuzz_regressions)
 if(TRIGRASP_WITH_BULLET)
-  trigrasp_add_test(test_bullet_world)
+  trigrasp_add_test(test_bullet_world LABEL physics)
   target_link_libraries(test_bullet_world PRIVATE trigrasp::sim_bullet)
 endif()
 # Physics validation (sim/): the protocol, the Box2D adapter, the registry.
 foreach(t test_sim_geometry test_sim_preload test_sim_statistics test_sim_protocol test_sim_validation test_sim_judge test_conformance)
-  trigrasp_add_test(${t})
+  trigrasp_add_test(${t} LABEL physics)
   target_link_libraries(${t} PRIVATE trigrasp::sim_engines)
 endforeach()
-trigrasp_add_test(test_sim_cli)
+trigrasp_add_test(test_sim_cli LABEL cli)
 target_compile_definitions(test_sim_cli PRIVATE TRIGRASP_BINARY="$<TARGET_FILE:trigrasp>")
 add_dependencies(test_sim_cli trigrasp)
 target_link_libraries(test_sim_cli PRIVATE trigrasp::sim)  # QualityForMagnitude, the default it checks
+if(TRIGRASP_WITH_BULLET)
+  target_compile_definitions(test_sim_cli PRIVATE TRIGRASP_WITH_BULLET=1)
+endif()
 # Experiments (sim/experiment/) and the Ferrari-Canny baseline grasp quality.
 trigrasp_add_test(test_grasp_quality)
 foreach(t test_experiment_spec test_experiment_runner test_experiment_regression)
-  trigrasp_add_test(${t})
+  trigrasp_add_test(${t} LABEL physics)
   target_link_libraries(${t} PRIVATE trigrasp::experiment)
 endforeach()
 target_link_libraries(test_experiment_regression PRIVATE nlohmann_json::nlohmann_json)
@@ -68,29 +78,34 @@ set(TRIGRASP_CI_OUT ${CMAKE_CURRENT_BINARY_DIR}/experiment_ci)
 add_test(NAME experiment_ci_regression
   COMMAND trigrasp experiment ${TRIGRASP_CI_SPEC} --out ${TRIGRASP_CI_OUT}/whole --restart --quiet --threads 2
           --check ${PROJECT_SOURCE_DIR}/results/baselines/ci.json)
-set_tests_properties(experiment_ci_regression PROPERTIES FIXTURES_SETUP experiment_ci TIMEOUT 3600)
+set_tests_properties(experiment_ci_regression PROPERTIES FIXTURES_SETUP experiment_ci TIMEOUT 3600 LABELS cli)
 foreach(k 1 2)
   add_test(NAME experiment_ci_shard${k}
     COMMAND trigrasp experiment ${TRIGRASP_CI_SPEC} --out ${TRIGRASP_CI_OUT}/shard${k} --shard ${k}/2 --restart --quiet --threads 1)
-  set_tests_properties(experiment_ci_shard${k} PROPERTIES FIXTURES_SETUP experiment_ci TIMEOUT 3600)
+  set_tests_properties(experiment_ci_shard${k} PROPERTIES FIXTURES_SETUP experiment_ci TIMEOUT 3600 LABELS cli)
 endforeach()
 add_test(NAME experiment_ci_merge
   COMMAND ${CMAKE_COMMAND} -DTRIGRASP=$<TARGET_FILE:trigrasp> -DOUT=${TRIGRASP_CI_OUT}
           -DBASELINE=${PROJECT_SOURCE_DIR}/results/baselines/ci.json
           -P ${PROJECT_SOURCE_DIR}/.ci/experiment_merge_check.cmake)
-set_tests_properties(experiment_ci_merge PROPERTIES FIXTURES_REQUIRED experiment_ci)
+set_tests_properties(experiment_ci_merge PROPERTIES FIXTURES_REQUIRED experiment_ci LABELS cli)
 # Ctrl-C on a run: finished cells kept, exit 130, resumed to the same bytes.
 add_test(NAME experiment_interrupt
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiment_interrupt.sh $<TARGET_FILE:trigrasp> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/experiment_interrupt)
-set_tests_properties(experiment_interrupt PROPERTIES TIMEOUT 900)
+set_tests_properties(experiment_interrupt PROPERTIES TIMEOUT 900 LABELS cli)
 # Ctrl-C on validate, judge, cross-engine, demo, quality and scaling: finished work written and
 # marked, a message, exit 130; progress bars with an ETA on a terminal.
 add_test(NAME cli_interrupt
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_interrupt.sh $<TARGET_FILE:trigrasp> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/cli_interrupt)
-set_tests_properties(cli_interrupt PROPERTIES TIMEOUT 600)
-trigrasp_add_test(test_cross_engine)
+set_tests_properties(cli_interrupt PROPERTIES TIMEOUT 600 LABELS cli)
+trigrasp_add_test(test_cross_engine LABEL physics)
+# Every command of the README with tiny counts (docs/testing.md).
+add_test(NAME readme_smoke
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/readme_smoke.sh $<TARGET_FILE:trigrasp> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/readme_smoke)
+set_tests_properties(readme_smoke PROPERTIES TIMEOUT 900 LABELS cli)
 target_link_libraries(test_cross_engine PRIVATE trigrasp::sim_cross)
 # The optimal planner against the brute-force oracle on scenario objects and
 # the MPEG-7 silhouettes (skipped when absent).
@@ -105,7 +120,7 @@ foreach(c slurm parallel)
   add_test(NAME cluster_${c}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster_${c}.sh $<TARGET_FILE:trigrasp> ${PROJECT_SOURCE_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/cluster_${c})
-  set_tests_properties(cluster_${c} PROPERTIES LABELS cluster SKIP_RETURN_CODE 77 TIMEOUT 1800 RUN_SERIAL TRUE)
+  set_tests_properties(cluster_${c} PROPERTIES LABELS "cli;cluster" SKIP_RETURN_CODE 77 TIMEOUT 1800 RUN_SERIAL TRUE)
 endforeach()
 # Mutation test of the CI gate (label mutation): off by default, it runs the
 # gate once per fault; cmake -DTRIGRASP_MUTATION_TESTS=ON adds it.
@@ -114,5 +129,5 @@ if(TRIGRASP_MUTATION_TESTS)
   add_test(NAME mutation_gate
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mutation_gate.sh $<TARGET_FILE:trigrasp> ${PROJECT_SOURCE_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/mutation_gate)
-  set_tests_properties(mutation_gate PROPERTIES LABELS mutation TIMEOUT 7200)
+  set_tests_properties(mutation_gate PROPERTIES LABELS "cli;mutation" TIMEOUT 7200)
 endif()

@@ -38,17 +38,17 @@ std::vector<std::uint8_t> Disc(int w, double r) {
 using testing::PngSpec;
 using testing::WritePng;
 
-PngSpec Spec(int w, int h, int colour, std::vector<std::uint16_t> samples, int depth = 8) {
+PngSpec Spec(int w, int h, int color, std::vector<std::uint16_t> samples, int depth = 8) {
   PngSpec spec;
   spec.width = w;
   spec.height = h;
-  spec.colour = colour;
+  spec.color = color;
   spec.depth = depth;
   spec.samples = std::move(samples);
   return spec;
 }
 
-TEST(Png, DecodesEveryColourTypeDepthAndInterlaceAlike) {
+TEST(Png, DecodesEveryColorTypeDepthAndInterlaceAlike) {
   const int w = 5, h = 3;
   std::vector<std::uint8_t> grey(w * h);
   for (int i = 0; i < w * h; ++i) grey[static_cast<size_t>(i)] = static_cast<std::uint8_t>(17 * i);
@@ -71,7 +71,7 @@ TEST(Png, DecodesEveryColourTypeDepthAndInterlaceAlike) {
     const GreyImage img = DecodePng(WritePng(spec), "test.png");
     ASSERT_EQ(img.width, w);
     ASSERT_EQ(img.height, h);
-    EXPECT_EQ(img.pixels, grey) << "colour type " << spec.colour << ", depth " << spec.depth;
+    EXPECT_EQ(img.pixels, grey) << "color type " << spec.color << ", depth " << spec.depth;
   }
   // A 1-bit image: 0 and 1 read as black and white.
   const GreyImage bits = DecodePng(WritePng(Spec(4, 1, PNG_COLOR_TYPE_GRAY, {0, 1, 1, 0}, 1)), "bits.png");

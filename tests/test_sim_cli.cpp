@@ -47,6 +47,42 @@ class SimCli : public ::testing::Test {
   fs::path dir_;
 };
 
+// --engine has one spelling, a comma list; the retired spellings are refused
+// with a message naming the list, and a bad list names its problem.
+TEST_F(SimCli, EngineIsACommaListEverywhere) {
+  const std::string obj = (dir_ / "ellipse40.csv").string();
+  const std::string sim = "simulate --object " + obj + " --mu 0.5 --contacts 1.5,14.2,27.8 --engine ";
+  for (const std::string retired : {"both", "all"}) {
+    const CommandResult r = Trigrasp(sim + retired);
+    EXPECT_EQ(r.status, 2) << retired;
+    EXPECT_TRUE(std::regex_search(r.err, std::regex("--engine " + retired + " is now spelled as a list: --engine box2d")))
+        << r.err;
+  }
+  const CommandResult twice = Trigrasp(sim + "box2d,box2d");
+  EXPECT_EQ(twice.status, 2);
+  EXPECT_TRUE(std::regex_search(twice.err, std::regex("box2d named twice"))) << twice.err;
+  const CommandResult unknown = Trigrasp(sim + "box2d,ode");
+  EXPECT_EQ(unknown.status, 2);
+  EXPECT_TRUE(std::regex_search(unknown.err, std::regex("unknown engine 'ode'"))) << unknown.err;
+  const CommandResult empty = Trigrasp(sim + "box2d,");
+  EXPECT_EQ(empty.status, 2);
+  EXPECT_TRUE(std::regex_search(empty.err, std::regex("empty engine name"))) << empty.err;
+  const CommandResult old = Trigrasp("cross-engine --out " + (dir_ / "x").string() + " --engines box2d bullet");
+  EXPECT_EQ(old.status, 2);
+  EXPECT_TRUE(std::regex_search(old.err, std::regex("now spelled --engine A,B \\(--engine box2d,bullet\\)"))) << old.err;
+  EXPECT_FALSE(fs::exists(dir_ / "x"));
+  const CommandResult judge = Trigrasp("judge --out " + (dir_ / "j").string() + " --engine box2d,bullet");
+  EXPECT_EQ(judge.status, 2);
+  EXPECT_TRUE(std::regex_search(judge.err, std::regex("judge checks one engine"))) << judge.err;
+  // The control: one engine, and (when Bullet is compiled in) two, compared.
+  EXPECT_EQ(Trigrasp(sim + "box2d").status, 0);
+#if defined(TRIGRASP_WITH_BULLET)
+  const CommandResult pair = Trigrasp(sim + "box2d,bullet --json " + (dir_ / "pair.json").string());
+  ASSERT_EQ(pair.status, 0) << pair.err;
+  EXPECT_NE(Slurp(dir_ / "pair.json").find("\"engine\": \"box2d,bullet\""), std::string::npos);
+#endif
+}
+
 TEST_F(SimCli, ValidateBytesDoNotDependOnThreads) {
   const std::string obj = (dir_ / "ellipse40.csv").string();
   for (int threads : {1, 2}) {

@@ -2,11 +2,14 @@
 #include "trigrasp/sim/judge.hpp"
 
 #include "trigrasp/sim/engines.hpp"
+#include "support/engine_test.hpp"
 
 #include <gtest/gtest.h>
 
 namespace trigrasp::sim {
 namespace {
+
+using JudgeInEveryEngine = EngineTest;
 
 std::vector<SimObject> Objects() {
   std::vector<SimObject> out;
@@ -14,15 +17,13 @@ std::vector<SimObject> Objects() {
   return out;
 }
 
-TEST(Judge, DiscBreakingTorqueIsThreeMuFR) {
-  const auto engine = MakeEngine("box2d");
+TEST_P(JudgeInEveryEngine, DiscBreakingTorqueIsThreeMuFR) {
   const DiscTorqueCheck c = CheckDiscTorque(*engine, 128, 0.5, ProtocolParams{}, 7);
   EXPECT_TRUE(c.pass) << c.ratio[0] << " " << c.ratio[1];
   EXPECT_NEAR(c.contact_radius, 1.0 + engine->Info().polygon_skin, 2e-3);
 }
 
-TEST(Judge, RandomTriplesSubsetAgreesWithTheExactTest) {
-  const auto engine = MakeEngine("box2d");
+TEST_P(JudgeInEveryEngine, RandomTriplesSubsetAgreesWithTheExactTest) {
   JudgeConfig config;
   config.seed = 5;
   config.triples_per_object = 16;
@@ -36,8 +37,7 @@ TEST(Judge, RandomTriplesSubsetAgreesWithTheExactTest) {
   EXPECT_TRUE(c.pass) << "clear FC held " << c.held_rate_clear_fc << ", non-FC failed " << c.failed_rate_not_fc;
 }
 
-TEST(Judge, FrictionThresholdSubset) {
-  const auto engine = MakeEngine("box2d");
+TEST_P(JudgeInEveryEngine, FrictionThresholdSubset) {
   JudgeConfig config;
   config.seed = 6;
   config.threshold_triples_per_object = 4;
@@ -52,8 +52,7 @@ TEST(Judge, FrictionThresholdSubset) {
   EXPECT_TRUE(c.pass) << c.held_double << "/" << c.decided_double << " " << c.failed_half << "/" << c.decided_half;
 }
 
-TEST(Judge, VertexContactsNearTheirCriticalFrictionAreUndecidable) {
-  const auto engine = MakeEngine("box2d");
+TEST_P(JudgeInEveryEngine, VertexContactsNearTheirCriticalFrictionAreUndecidable) {
   const SimObject disc = PrepareObject(BuiltinJudgeObjects()[0]);
   // Integer positions are vertices: faceting is half the exterior angle there.
   JudgeConfig config;
@@ -61,6 +60,8 @@ TEST(Judge, VertexContactsNearTheirCriticalFrictionAreUndecidable) {
   EXPECT_GT(t.faceting_deg, 0.0);
   EXPECT_EQ(t.label == Label::kUndecidable, std::abs(t.margin_deg) < t.faceting_deg);
 }
+
+TRIGRASP_INSTANTIATE_FOR_ENGINES(JudgeInEveryEngine);
 
 }  // namespace
 }  // namespace trigrasp::sim

@@ -2,6 +2,7 @@
 
 #include "trigrasp/planner/shapes.hpp"
 #include "trigrasp/sim/engines.hpp"
+#include "support/engine_test.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,6 +13,8 @@
 
 namespace trigrasp::sim {
 namespace {
+
+using ProtocolInEveryEngine = EngineTest;
 
 std::string Message(const std::function<void()>& f) {
   try {
@@ -95,9 +98,8 @@ TEST(Protocol, QualityForMagnitudeFollowsTheMagnitude) {
   EXPECT_NE(Message([] { QualityForMagnitude(std::nan("")); }).find("magnitude"), std::string::npos);
 }
 
-TEST(Protocol, DiscAt120DegreesHoldsAndIsForceClosure) {
+TEST_P(ProtocolInEveryEngine, DiscAt120DegreesHoldsAndIsForceClosure) {
   const SimObject disc = PrepareObject(MakeDisc(64, 0.05));
-  const auto engine = MakeEngine("box2d");
   ProtocolParams params;
   const GraspSetup g = PrepareGrasp(disc, {1.5, 1.5 + 64.0 / 3, 1.5 + 128.0 / 3}, 0.5, params, engine->Info().polygon_skin);
   EXPECT_TRUE(g.analytic_fc);
@@ -111,9 +113,8 @@ TEST(Protocol, DiscAt120DegreesHoldsAndIsForceClosure) {
   EXPECT_LT(r.max_displacement, 0.05 * 0.01);
 }
 
-TEST(Protocol, ThreeFingersOnOneSideFail) {
+TEST_P(ProtocolInEveryEngine, ThreeFingersOnOneSideFail) {
   const SimObject disc = PrepareObject(MakeDisc(64, 0.05));
-  const auto engine = MakeEngine("box2d");
   ProtocolParams params;
   const GraspSetup g = PrepareGrasp(disc, {1.5, 5.5, 9.5}, 0.3, params, engine->Info().polygon_skin);
   EXPECT_FALSE(g.analytic_fc);
@@ -124,15 +125,14 @@ TEST(Protocol, ThreeFingersOnOneSideFail) {
 }
 
 // A grasp of the 40-point ellipse that holds.
-class EllipseGrasp : public ::testing::Test {
+class EllipseGrasp : public EngineTest {
  protected:
   const SimObject e = PrepareObject(MakeEllipse(40, 1.0, 3.0));
-  const std::unique_ptr<Engine> engine = MakeEngine("box2d");
   const ProtocolParams params{};  // {}: without it clang 14 deletes the fixture's default constructor
   const GraspSetup g = PrepareGrasp(e, {1.5, 14.2, 27.8}, 0.5, params, engine->Info().polygon_skin);
 };
 
-TEST_F(EllipseGrasp, SameGraspSameBits) {
+TEST_P(EllipseGrasp, SameGraspSameBits) {
   const TrialResult a = RunTrial(*engine, e, g, params);
   const TrialResult b = RunTrial(*engine, e, g, params);
   ASSERT_EQ(a.runs.size(), b.runs.size());
@@ -145,7 +145,7 @@ TEST_F(EllipseGrasp, SameGraspSameBits) {
 // The settle is simulated once per grasp and every run continues from it:
 // the steps of a trial are one settle plus each run's hold, and its
 // undisturbed run is the run RunDisturbance gives, to the bit.
-TEST_F(EllipseGrasp, TrialSettlesOnce) {
+TEST_P(EllipseGrasp, TrialSettlesOnce) {
   const TrialResult r = RunTrial(*engine, e, g, params);
   ASSERT_TRUE(r.held);
   const int settle = static_cast<int>(std::lround(params.settle_time / params.time_step));
@@ -164,7 +164,7 @@ TEST_F(EllipseGrasp, TrialSettlesOnce) {
   EXPECT_LT(lost.steps, settle);
 }
 
-TEST_F(EllipseGrasp, BreakingMagnitudeBracketsTheHeldVerdict) {
+TEST_P(EllipseGrasp, BreakingMagnitudeBracketsTheHeldVerdict) {
   const Eigen::Vector3d d(0.0, 0.0, 1.0);
   const double m = FindBreakingMagnitude(*engine, e, g, d, params, 6);
   ASSERT_GT(m, params.magnitude);
@@ -189,6 +189,9 @@ TEST(Protocol, BadInputIsRejectedWithAMessage) {
   EXPECT_TRUE(std::regex_search(Message([&] { CheckParams(bad); }), std::regex("at least 26 .* got 6")));
   EXPECT_TRUE(std::regex_search(Message([&] { MakeEngine("ode"); }), std::regex("unknown engine 'ode'.*box2d")));
 }
+
+TRIGRASP_INSTANTIATE_FOR_ENGINES(ProtocolInEveryEngine);
+TRIGRASP_INSTANTIATE_FOR_ENGINES(EllipseGrasp);
 
 }  // namespace
 }  // namespace trigrasp::sim

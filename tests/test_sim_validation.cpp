@@ -3,6 +3,7 @@
 #include "trigrasp/planner/generators.hpp"
 #include "trigrasp/planner/shapes.hpp"
 #include "trigrasp/sim/engines.hpp"
+#include "support/engine_test.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,6 +13,8 @@
 
 namespace trigrasp::sim {
 namespace {
+
+using ValidationInEveryEngine = EngineTest;
 
 TEST(Validation, RegionArcsAreTheCertifiedPositionArcsInEngineArcLength) {
   const SimObject e = PrepareObject(MakeEllipse(40, 1.0, 3.0));
@@ -67,9 +70,8 @@ Plan PlanFor(const SimObject& object, const ValidationConfig& c) {
   return MakeRegionPlanner("optimal")->Run(object.object, c.mu, options);
 }
 
-TEST(Validation, ResultsDoNotDependOnTheThreadCount) {
+TEST_P(ValidationInEveryEngine, ResultsDoNotDependOnTheThreadCount) {
   const SimObject e = PrepareObject(MakeEllipse(40, 1.0, 3.0));
-  const auto engine = MakeEngine("box2d");
   ValidationConfig c;
   c.mu = 0.5;
   c.trials = 6;
@@ -106,9 +108,8 @@ TEST(Validation, ResultsDoNotDependOnTheThreadCount) {
   EXPECT_GE(one.regions_summary.held, 5);
 }
 
-TEST(Validation, StopFlagEndsTheRunWithTheFinishedTrials) {
+TEST_P(ValidationInEveryEngine, StopFlagEndsTheRunWithTheFinishedTrials) {
   const SimObject e = PrepareObject(MakeEllipse(40, 1.0, 3.0));
-  const auto engine = MakeEngine("box2d");
   ValidationConfig c;
   c.trials = 50;
   c.threads = 1;
@@ -123,9 +124,8 @@ TEST(Validation, StopFlagEndsTheRunWithTheFinishedTrials) {
   EXPECT_EQ(r.regions.size() + r.baseline.size(), 3u);
 }
 
-TEST(Validation, BadCountsAreRejected) {
+TEST_P(ValidationInEveryEngine, BadCountsAreRejected) {
   const SimObject e = PrepareObject(MakeEllipse(40, 1.0, 3.0));
-  const auto engine = MakeEngine("box2d");
   ValidationConfig c;
   c.trials = 0;
   try {
@@ -136,9 +136,8 @@ TEST(Validation, BadCountsAreRejected) {
   }
 }
 
-TEST(Validation, APlanForAnotherFrictionIsRejected) {
+TEST_P(ValidationInEveryEngine, APlanForAnotherFrictionIsRejected) {
   const SimObject e = PrepareObject(MakeEllipse(40, 1.0, 3.0));
-  const auto engine = MakeEngine("box2d");
   ValidationConfig c;
   c.mu = 0.5;
   c.trials = 1;
@@ -151,6 +150,8 @@ TEST(Validation, APlanForAnotherFrictionIsRejected) {
     EXPECT_TRUE(std::regex_search(err.what(), std::regex("plan was made at mu 0.3")));
   }
 }
+
+TRIGRASP_INSTANTIATE_FOR_ENGINES(ValidationInEveryEngine);
 
 }  // namespace
 }  // namespace trigrasp::sim

@@ -185,7 +185,7 @@ TEST_F(Example1Figures, RegionsDrawConesOfHalfAngleAtanMuAroundTheInwardNormal) 
       EXPECT_NEAR(half, std::atan(mu), 0.02) << names[r];  // two-decimal coordinates
       const Eigen::Vector2d bisector = (a_up.normalized() + b_up.normalized()).normalized();
       EXPECT_GT(bisector.dot(object_.normal(runs[static_cast<size_t>(r)]->middle(n))), 0.999) << names[r];
-      // Every sample of the region is drawn in the region's colour.
+      // Every sample of the region is drawn in the region's color.
       const std::string group = "<g id=\"region-" + std::string(names[r]) + "\"";
       const size_t start = svg.find(group), end = svg.find("</g>", start);
       ASSERT_NE(start, std::string::npos);

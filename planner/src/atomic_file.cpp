@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <unistd.h>
 
 namespace trigrasp {
@@ -40,6 +41,14 @@ void WriteFileAtomic(const std::string& path, const std::string& content) {
     fs::remove(tmp, ignored);
     throw InputError(path + ": cannot be replaced: " + ec.message());
   }
+}
+
+std::string ReadFileText(const std::string& path, const std::string& action) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot " + action);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 }  // namespace trigrasp

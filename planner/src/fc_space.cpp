@@ -1,9 +1,10 @@
 #include "trigrasp/planner/fc_space.hpp"
 
 #include "trigrasp/planner/force_closure.hpp"
+#include "trigrasp/planner/parallel.hpp"
 
+#include <algorithm>
 #include <chrono>
-#include <thread>
 
 namespace trigrasp {
 
@@ -16,32 +17,28 @@ FcSpace ComputeFcSpace(const Object& object, double mu, int threads) {
   space.n = n;
   space.mu = mu;
   const size_t nn = static_cast<size_t>(n) * static_cast<size_t>(n);
-  // Each thread takes the rows i = t, t + T, ... and keeps its own counts;
-  // integer sums make the result independent of the thread count.
-  std::vector<std::vector<std::int32_t>> counts(static_cast<size_t>(threads), std::vector<std::int32_t>(nn, 0));
-  std::vector<std::int64_t> fc_total(static_cast<size_t>(threads), 0);
-  auto work = [&](int t) {
-    auto& c = counts[static_cast<size_t>(t)];
+  // Each worker keeps its own counts over the rows it claims; integer sums
+  // make the result independent of the thread count.
+  const int workers = std::min(threads, std::max(1, n));
+  std::vector<std::vector<std::int32_t>> counts(static_cast<size_t>(workers), std::vector<std::int32_t>(nn, 0));
+  std::vector<std::int64_t> fc_total(static_cast<size_t>(workers), 0);
+  ParallelFor(n, workers, [&](long long row, int worker) {
+    auto& c = counts[static_cast<size_t>(worker)];
+    const int i = static_cast<int>(row);
     std::int64_t total = 0;
-    for (int i = t; i < n; i += threads) {
-      for (int j = i + 1; j < n; ++j) {
-        for (int k = j + 1; k < n; ++k) {
-          if (!fc(i, j, k)) continue;
-          ++total;
-          ++c[static_cast<size_t>(i) * n + j];
-          ++c[static_cast<size_t>(i) * n + k];
-          ++c[static_cast<size_t>(j) * n + k];
-        }
+    for (int j = i + 1; j < n; ++j) {
+      for (int k = j + 1; k < n; ++k) {
+        if (!fc(i, j, k)) continue;
+        ++total;
+        ++c[static_cast<size_t>(i) * n + j];
+        ++c[static_cast<size_t>(i) * n + k];
+        ++c[static_cast<size_t>(j) * n + k];
       }
     }
-    fc_total[static_cast<size_t>(t)] = total;
-  };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work, t);
-  work(0);
-  for (auto& th : pool) th.join();
+    fc_total[static_cast<size_t>(worker)] += total;
+  });
   space.pair_thirds.assign(nn, 0);
-  for (int t = 0; t < threads; ++t) {
+  for (int t = 0; t < workers; ++t) {
     space.fc_triples += fc_total[static_cast<size_t>(t)];
     for (size_t x = 0; x < nn; ++x) space.pair_thirds[x] += counts[static_cast<size_t>(t)][x];
   }

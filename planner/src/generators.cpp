@@ -1,6 +1,8 @@
 #include "trigrasp/planner/generators.hpp"
 
+#include "trigrasp/planner/planar.hpp"
 #include "trigrasp/planner/shapes.hpp"
+#include "trigrasp/planner/text.hpp"
 
 #include <algorithm>
 #include <array>
@@ -48,22 +50,12 @@ std::vector<double> CumulativeLength(const FourierCurve& c) {
   return s;
 }
 
-// A double in [0, 1) from the top 53 bits of the generator, so the stream
-// does not depend on the standard library's distributions.
-double Uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
-
-std::string Fmt(double v) {
-  std::ostringstream o;
-  o.precision(17);
-  o << v;
-  return o.str();
-}
 
 std::string Describe(const FourierCurve& c) {
   std::ostringstream o;
-  o << "r(t) = " << Fmt(c.radius) << " * (1";
-  for (const auto& h : c.harmonics) o << " + " << Fmt(h.a) << " cos(" << h.k << " t + " << Fmt(h.p) << ")";
-  o << "), x = " << Fmt(c.sx) << " r cos t, y = " << Fmt(c.sy) << " r sin t";
+  o << "r(t) = " << RoundTrip(c.radius) << " * (1";
+  for (const auto& h : c.harmonics) o << " + " << RoundTrip(h.a) << " cos(" << h.k << " t + " << RoundTrip(h.p) << ")";
+  o << "), x = " << RoundTrip(c.sx) << " r cos t, y = " << RoundTrip(c.sy) << " r sin t";
   return o.str();
 }
 
@@ -71,9 +63,9 @@ std::string Describe(const FourierCurve& c) {
 
 void CheckFourierCurve(const FourierCurve& c) {
   auto positive = [](double v) { return std::isfinite(v) && v > 0; };
-  if (!positive(c.radius)) throw InputError("Fourier curve: radius must be finite and > 0, got " + Fmt(c.radius));
+  if (!positive(c.radius)) throw InputError("Fourier curve: radius must be finite and > 0, got " + RoundTrip(c.radius));
   if (!positive(c.sx) || !positive(c.sy)) {
-    throw InputError("Fourier curve: scales must be finite and > 0, got sx=" + Fmt(c.sx) + " sy=" + Fmt(c.sy));
+    throw InputError("Fourier curve: scales must be finite and > 0, got sx=" + RoundTrip(c.sx) + " sy=" + RoundTrip(c.sy));
   }
   double sum = 0.0;
   for (const auto& h : c.harmonics) {
@@ -85,7 +77,7 @@ void CheckFourierCurve(const FourierCurve& c) {
   }
   // r(t) >= r0 (1 - sum |a_k|) > 0: star-shaped, hence simple and regular.
   if (!(sum < 1.0)) {
-    throw InputError("Fourier curve: sum of |a_k| must be < 1 so that r(t) > 0, got " + Fmt(sum));
+    throw InputError("Fourier curve: sum of |a_k| must be < 1 so that r(t) > 0, got " + RoundTrip(sum));
   }
 }
 
@@ -139,9 +131,9 @@ Object SampleFourierCurve(const FourierCurve& c, int n, std::string name) {
 
 FourierCurve RandomFourierCurve(std::uint64_t seed, int max_k, double roughness, double max_aspect) {
   if (max_k < 2) throw InputError("random curve: max_k must be >= 2, got " + std::to_string(max_k));
-  if (!(roughness > 0 && roughness < 1)) throw InputError("random curve: roughness must be in (0, 1), got " + Fmt(roughness));
+  if (!(roughness > 0 && roughness < 1)) throw InputError("random curve: roughness must be in (0, 1), got " + RoundTrip(roughness));
   if (!(max_aspect >= 1) || !std::isfinite(max_aspect)) {
-    throw InputError("random curve: max_aspect must be finite and >= 1, got " + Fmt(max_aspect));
+    throw InputError("random curve: max_aspect must be finite and >= 1, got " + RoundTrip(max_aspect));
   }
   std::mt19937_64 rng(seed);
   FourierCurve c;
@@ -171,7 +163,7 @@ FourierCurve StarCurve(int arms, double depth, double radius) {
 }
 
 FourierCurve KidneyCurve(double dent, double radius) {
-  if (!(dent > 0 && dent < 0.5)) throw InputError("kidney: dent must be in (0, 0.5), got " + Fmt(dent));
+  if (!(dent > 0 && dent < 0.5)) throw InputError("kidney: dent must be in (0, 0.5), got " + RoundTrip(dent));
   // A smooth bump at t = pi/2 (Fejer weights 1 - k/5 for k = 1..4) pushed
   // into a wide oval: the top side becomes concave.
   FourierCurve c;
@@ -217,7 +209,7 @@ int CountReflexVertices(const std::vector<Eigen::Vector2d>& points, double tol) 
   for (size_t i = 0; i < m; ++i) {
     const Eigen::Vector2d a = points[i] - points[(i + m - 1) % m];
     const Eigen::Vector2d b = points[(i + 1) % m] - points[i];
-    const double cross = orientation * (a.x() * b.y() - a.y() * b.x());
+    const double cross = orientation * Cross(a, b);
     if (cross < -tol * a.norm() * b.norm()) ++reflex;
   }
   return reflex;

@@ -1,12 +1,14 @@
-#include "trigrasp/sim/parallel.hpp"
+#include "trigrasp/planner/parallel.hpp"
 
 #include "trigrasp/planner/object.hpp"
 
+#include <algorithm>
 #include <exception>
 #include <mutex>
+#include <string>
 #include <thread>
 
-namespace trigrasp::sim {
+namespace trigrasp {
 
 int ResolveThreads(int threads) {
   if (threads < 0) throw InputError("threads must be >= 0 (0: all cores), got " + std::to_string(threads));
@@ -17,22 +19,22 @@ int ResolveThreads(int threads) {
   return threads;
 }
 
-std::vector<char> ParallelFor(long long count, int threads, const std::function<void(long long)>& trial,
+std::vector<char> ParallelFor(long long count, int threads, const std::function<void(long long, int)>& item,
                               const RunControl& control) {
-  std::vector<char> ran(static_cast<size_t>(count), 0);
+  std::vector<char> ran(static_cast<size_t>(std::max(0LL, count)), 0);
   const int n = static_cast<int>(std::min<long long>(ResolveThreads(threads), std::max(1LL, count)));
   std::atomic<long long> next{0};
   std::atomic<long long> done{0};
   std::mutex mutex;  // Guards first_error and progress calls.
   std::exception_ptr first_error;
   std::atomic<bool> failed{false};
-  auto worker = [&]() {
+  auto worker = [&](int w) {
     for (;;) {
       if (failed.load() || (control.stop && control.stop->load())) return;
       const long long i = next.fetch_add(1);
       if (i >= count) return;
       try {
-        trial(i);
+        item(i, w);
       } catch (...) {
         std::lock_guard<std::mutex> lock(mutex);
         if (!first_error) first_error = std::current_exception();
@@ -48,11 +50,11 @@ std::vector<char> ParallelFor(long long count, int threads, const std::function<
     }
   };
   std::vector<std::thread> pool;
-  for (int t = 1; t < n; ++t) pool.emplace_back(worker);
-  worker();
+  for (int t = 1; t < n; ++t) pool.emplace_back(worker, t);
+  worker(0);
   for (auto& t : pool) t.join();
   if (first_error) std::rethrow_exception(first_error);
   return ran;
 }
 
-}  // namespace trigrasp::sim
+}  // namespace trigrasp

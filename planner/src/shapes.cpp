@@ -1,5 +1,6 @@
 #include "trigrasp/planner/shapes.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -29,6 +30,22 @@ Object MakeDisc(int n, double r) {
   Object o = MakeEllipse(n, r, r);
   o.name = "disc" + std::to_string(n);
   return o;
+}
+
+Object MakePolar(int n, const std::string& name, const std::function<double(double)>& radius, double y_scale) {
+  std::vector<Eigen::Vector2d> p;
+  p.reserve(static_cast<size_t>(std::max(n, 0)));
+  for (int k = 0; k < n; ++k) {
+    const double t = 2.0 * std::numbers::pi * k / n;
+    const double r = radius(t);
+    p.emplace_back(r * std::cos(t), y_scale * r * std::sin(t));
+  }
+  return MakeObject(std::move(p), std::nullopt, name);
+}
+
+Object MakeIrregular(int n) {
+  return MakePolar(
+      n, "irregular", [](double t) { return 1.0 + 0.25 * std::cos(3 * t + 0.4) + 0.08 * std::cos(5 * t + 1.3); }, 1.2);
 }
 
 }  // namespace trigrasp

@@ -2,6 +2,9 @@
 
 #include "trigrasp/planner/force_closure.hpp"
 #include "trigrasp/planner/interval.hpp"
+#include "trigrasp/planner/planar.hpp"
+#include "trigrasp/planner/svg_writer.hpp"
+#include "trigrasp/planner/text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -12,40 +15,17 @@
 namespace trigrasp {
 namespace {
 
-// Two decimals, never "-0.00", so output bytes do not depend on rounding noise.
-std::string F(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  std::string s(buf);
-  if (s == "-0.00") s = "0.00";
-  return s;
+// Numbers with two decimals, never "-0.00" (SvgWriter's default).
+std::string F(double v) { return SvgWriter::TwoDecimals(v); }
+
+void Open(SvgWriter& out, double width, double height) {
+  out.Raw("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+  out.Begin(width, height, true, "font-family=\"DejaVu Sans, Arial, sans-serif\" font-size=\"12\"");
+  out.Element("rect", {{"x", "0"}, {"y", "0"}, {"width", F(width)}, {"height", F(height)}}, "fill=\"#ffffff\"");
 }
 
-std::string Escape(const std::string& text) {
-  std::string out;
-  for (char ch : text) {
-    switch (ch) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += ch;
-    }
-  }
-  return out;
-}
-
-void Open(std::ostringstream& out, double width, double height) {
-  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << F(width) << "\" height=\"" << F(height)
-      << "\" viewBox=\"0 0 " << F(width) << " " << F(height)
-      << "\" font-family=\"DejaVu Sans, Arial, sans-serif\" font-size=\"12\">\n"
-      << "<rect x=\"0\" y=\"0\" width=\"" << F(width) << "\" height=\"" << F(height) << "\" fill=\"#ffffff\"/>\n";
-}
-
-void Text(std::ostringstream& out, double x, double y, const std::string& text, const std::string& extra = "") {
-  out << "<text x=\"" << F(x) << "\" y=\"" << F(y) << "\"" << (extra.empty() ? "" : " ") << extra << ">"
-      << Escape(text) << "</text>\n";
+void Text(SvgWriter& out, double x, double y, const std::string& text, const std::string& extra = "") {
+  out.Text(x, y, text, extra);
 }
 
 // 1-based tick values: 1 and the multiples of a round step, about ten of them.
@@ -75,22 +55,19 @@ struct MatrixFrame {
 };
 
 template <typename ColorOf>
-void DrawMatrix(std::ostringstream& out, const MatrixFrame& f, const std::vector<int>& values, ColorOf color_of) {
-  out << "<g shape-rendering=\"crispEdges\" stroke=\"none\">\n";
+void DrawMatrix(SvgWriter& out, const MatrixFrame& f, const std::vector<int>& values, ColorOf color_of) {
+  out.Open("g", {}, "shape-rendering=\"crispEdges\" stroke=\"none\"");
   for (const MatrixSpan& span : RunLengthRows(values, f.n)) {
-    out << "<rect x=\"" << F(f.X(span.row)) << "\" y=\"" << F(f.Y(span.col + span.length)) << "\" width=\""
-        << F(f.s()) << "\" height=\"" << F(span.length * f.s()) << "\" fill=\"" << color_of(span.value) << "\"/>\n";
+    out.Rect(f.X(span.row), f.Y(span.col + span.length), f.s(), span.length * f.s(),
+             "fill=\"" + std::string(color_of(span.value)) + "\"");
   }
-  out << "</g>\n";
-  out << "<rect x=\"" << F(f.x0) << "\" y=\"" << F(f.y0) << "\" width=\"" << F(f.size) << "\" height=\""
-      << F(f.size) << "\" fill=\"none\" stroke=\"#000000\" stroke-width=\"1\"/>\n";
+  out.Close("g");
+  out.Rect(f.x0, f.y0, f.size, f.size, "fill=\"none\" stroke=\"#000000\" stroke-width=\"1\"");
   for (int t : Ticks(f.n, 10)) {
     const double x = f.X(t - 0.5), y = f.Y(t - 0.5);
-    out << "<line x1=\"" << F(x) << "\" y1=\"" << F(f.y0 + f.size) << "\" x2=\"" << F(x) << "\" y2=\""
-        << F(f.y0 + f.size + 4) << "\" stroke=\"#000000\"/>\n";
+    out.Line(x, f.y0 + f.size, x, f.y0 + f.size + 4, "stroke=\"#000000\"");
     Text(out, x, f.y0 + f.size + 16, std::to_string(t), "text-anchor=\"middle\" font-size=\"10\"");
-    out << "<line x1=\"" << F(f.x0 - 4) << "\" y1=\"" << F(y) << "\" x2=\"" << F(f.x0) << "\" y2=\"" << F(y)
-        << "\" stroke=\"#000000\"/>\n";
+    out.Line(f.x0 - 4, y, f.x0, y, "stroke=\"#000000\"");
     Text(out, f.x0 - 6, y + 3.5, std::to_string(t), "text-anchor=\"end\" font-size=\"10\"");
   }
   Text(out, f.x0 + f.size / 2, f.y0 + f.size + 32, "i", "text-anchor=\"middle\" font-style=\"italic\"");
@@ -105,14 +82,13 @@ std::vector<std::pair<int, int>> Pieces(const CyclicInterval& run, int n) {
   return {{run.first, n}, {0, end - n}};
 }
 
-void OutlineRect(std::ostringstream& out, const MatrixFrame& f, const CyclicInterval& i, const CyclicInterval& j,
+void OutlineRect(SvgWriter& out, const MatrixFrame& f, const CyclicInterval& i, const CyclicInterval& j,
                  const std::string& color, bool dashed) {
   for (auto [i0, i1] : Pieces(i, f.n)) {
     for (auto [j0, j1] : Pieces(j, f.n)) {
-      out << "<rect x=\"" << F(f.X(i0)) << "\" y=\"" << F(f.Y(j1)) << "\" width=\"" << F((i1 - i0) * f.s())
-          << "\" height=\"" << F((j1 - j0) * f.s()) << "\" fill=\"none\" stroke=\"" << color
-          << "\" stroke-width=\"" << (dashed ? "1.5" : "2.5") << "\"" << (dashed ? " stroke-dasharray=\"4 3\"" : "")
-          << "/>\n";
+      out.Rect(f.X(i0), f.Y(j1), (i1 - i0) * f.s(), (j1 - j0) * f.s(),
+               "fill=\"none\" stroke=\"" + color + "\" stroke-width=\"" + (dashed ? "1.5" : "2.5") + "\"" +
+                   (dashed ? " stroke-dasharray=\"4 3\"" : ""));
     }
   }
 }
@@ -162,7 +138,7 @@ std::string RenderPpnSvg(const std::array<std::vector<PairClass>, 4>& classes,
   const double panel = 260.0, left = 56.0, top = 56.0, gap_x = 80.0, gap_y = 84.0;
   const double width = left + 2 * panel + gap_x + 24.0;
   const double height = top + 2 * panel + gap_y + 70.0;
-  std::ostringstream out;
+  SvgWriter out;
   Open(out, width, height);
   Text(out, width / 2, 22, title, "text-anchor=\"middle\" font-size=\"14\"");
   static const char* kLetters[] = {"(a)", "(b)", "(c)", "(d)"};
@@ -192,12 +168,12 @@ std::string RenderPpnSvg(const std::array<std::vector<PairClass>, 4>& classes,
   const std::pair<const char*, const char*> legend[] = {{"#ffffff", "odd"}, {"#000000", "even"}, {"#8c8c8c", "uncertain"}};
   double lx = left;
   for (const auto& [color, name] : legend) {
-    out << "<rect x=\"" << F(lx) << "\" y=\"" << F(ly - 10) << "\" width=\"12\" height=\"12\" fill=\"" << color
-        << "\" stroke=\"#000000\"/>\n";
+    out.Element("rect", {{"x", F(lx)}, {"y", F(ly - 10)}, {"width", "12"}, {"height", "12"}},
+                "fill=\"" + std::string(color) + "\" stroke=\"#000000\"");
     Text(out, lx + 18, ly, name);
     lx += 110;
   }
-  out << "</svg>\n";
+  out.Close("svg");
   return out.str();
 }
 
@@ -210,7 +186,7 @@ std::string RenderTpnSvg(const std::vector<std::uint8_t>& dense_c, const Partiti
   }
   const MatrixFrame f{56.0, 44.0, 480.0, n};
   const double width = f.x0 + f.size + 240.0, height = f.y0 + f.size + 56.0;
-  std::ostringstream out;
+  SvgWriter out;
   Open(out, width, height);
   Text(out, f.x0 + f.size / 2, 24, title, "text-anchor=\"middle\" font-size=\"14\"");
   std::vector<int> values(dense_c.begin(), dense_c.end());
@@ -219,8 +195,8 @@ std::string RenderTpnSvg(const std::vector<std::uint8_t>& dense_c, const Partiti
   Text(out, lx, f.y0 + 10, "index C");
   for (int c = 0; c <= 4; ++c) {
     const double y = f.y0 + 24 + 20 * c;
-    out << "<rect x=\"" << F(lx) << "\" y=\"" << F(y) << "\" width=\"14\" height=\"14\" fill=\"" << TpnGrey(c)
-        << "\" stroke=\"#000000\"/>\n";
+    out.Element("rect", {{"x", F(lx)}, {"y", F(y)}, {"width", "14"}, {"height", "14"}},
+                "fill=\"" + TpnGrey(c) + "\" stroke=\"#000000\"");
     Text(out, lx + 22, y + 11, "C = " + std::to_string(c));
   }
   for (size_t r = 0; r < grasps.size(); ++r) {
@@ -242,8 +218,7 @@ std::string RenderTpnSvg(const std::vector<std::uint8_t>& dense_c, const Partiti
     Text(out, f.X(ip.first) + 3, f.Y(jp.second) + 12, label,
          "fill=\"" + color + "\" font-size=\"11\" font-weight=\"bold\"");
     const double y = f.y0 + 150 + 52 * static_cast<double>(r);
-    out << "<line x1=\"" << F(lx) << "\" y1=\"" << F(y - 4) << "\" x2=\"" << F(lx + 20) << "\" y2=\"" << F(y - 4)
-        << "\" stroke=\"" << color << "\" stroke-width=\"2.5\"/>\n";
+    out.Line(lx, y - 4, lx + 20, y - 4, "stroke=\"" + color + "\" stroke-width=\"2.5\"");
     if (cell) {
       Text(out, lx + 26, y, label + ": cell C = " + std::to_string(cell->c));
       Text(out, lx + 26, y + 14, "i " + FormatInterval(cell->i, n) + " x j " + FormatInterval(cell->j, n),
@@ -254,7 +229,7 @@ std::string RenderTpnSvg(const std::vector<std::uint8_t>& dense_c, const Partiti
     Text(out, lx + 26, y + 28, "dashed: I " + FormatInterval(g.I, n) + " x J " + FormatInterval(g.J, n),
          "font-size=\"10\"");
   }
-  out << "</svg>\n";
+  out.Close("svg");
   return out.str();
 }
 
@@ -275,14 +250,13 @@ std::string RenderRegionsSvg(const Object& object, double mu, const Grasp& grasp
   }
   const double extent = std::max(hi.x() - lo.x(), hi.y() - lo.y());
   const double cone_length = 0.22 * extent;
-  auto dir = [](double a) { return Eigen::Vector2d(std::cos(a), std::sin(a)); };
   for (int r = 0; r < 3; ++r) {
     const int k = regions[static_cast<size_t>(r)]->middle(n);
     const Eigen::Vector2d p = object.points[static_cast<size_t>(k)];
     const double th = object.theta[static_cast<size_t>(k)];
     for (double a : {th - phi, th + phi}) {
-      lo = lo.cwiseMin(p + cone_length * dir(a));
-      hi = hi.cwiseMax(p + cone_length * dir(a));
+      lo = lo.cwiseMin(p + cone_length * Direction(a));
+      hi = hi.cwiseMax(p + cone_length * Direction(a));
     }
   }
   const double plot = 480.0, pad = 80.0, top = 78.0;
@@ -294,7 +268,7 @@ std::string RenderRegionsSvg(const Object& object, double mu, const Grasp& grasp
   auto sx = [&](const Eigen::Vector2d& p) { return ox + scale * (p.x() - lo.x()); };
   auto sy = [&](const Eigen::Vector2d& p) { return oy + scale * (hi.y() - p.y()); };
 
-  std::ostringstream out;
+  SvgWriter out;
   Open(out, width, height);
   Text(out, width / 2, 22, title, "text-anchor=\"middle\" font-size=\"14\"");
   std::ostringstream legend;
@@ -314,28 +288,25 @@ std::string RenderRegionsSvg(const Object& object, double mu, const Grasp& grasp
   }
   Text(out, width / 2, 58, arcs.str(), "text-anchor=\"middle\" font-size=\"11\"");
 
-  out << "<polygon fill=\"#f4f4f4\" stroke=\"#000000\" stroke-width=\"1\" points=\"";
-  for (int i = 0; i < n; ++i) {
-    const auto& p = object.points[static_cast<size_t>(i)];
-    out << (i ? " " : "") << F(sx(p)) << "," << F(sy(p));
-  }
-  out << "\"/>\n";
+  auto screen = [&](const Eigen::Vector2d& p) { return Eigen::Vector2d(sx(p), sy(p)); };
+  std::vector<Eigen::Vector2d> outline;
+  for (const auto& p : object.points) outline.push_back(screen(p));
+  out.Element("polygon", {}, "fill=\"#f4f4f4\" stroke=\"#000000\" stroke-width=\"1\" points=\"" + out.Points(outline) + "\"");
 
   for (int r = 0; r < 3; ++r) {
     const CyclicInterval& run = *regions[static_cast<size_t>(r)];
     const std::string color = RegionColor(r);
-    out << "<g id=\"region-" << kNames[r] << "\" fill=\"" << color << "\" stroke=\"" << color << "\">\n";
+    out.Open("g", {{"id", std::string("region-") + kNames[r]}, {"fill", color}, {"stroke", color}});
     if (run.count > 1) {
-      out << "<polyline fill=\"none\" stroke-width=\"5\" stroke-opacity=\"0.55\" stroke-linecap=\"round\" points=\"";
-      for (int o = 0; o < run.count; ++o) {
-        const auto& p = object.points[static_cast<size_t>(run.at(o, n))];
-        out << (o ? " " : "") << F(sx(p)) << "," << F(sy(p));
-      }
-      out << "\"/>\n";
+      std::vector<Eigen::Vector2d> samples;
+      for (int o = 0; o < run.count; ++o) samples.push_back(screen(object.points[static_cast<size_t>(run.at(o, n))]));
+      out.Element("polyline", {},
+                  "fill=\"none\" stroke-width=\"5\" stroke-opacity=\"0.55\" stroke-linecap=\"round\" points=\"" +
+                      out.Points(samples) + "\"");
     }
     for (int o = 0; o < run.count; ++o) {
       const auto& p = object.points[static_cast<size_t>(run.at(o, n))];
-      out << "<circle cx=\"" << F(sx(p)) << "\" cy=\"" << F(sy(p)) << "\" r=\"3.5\" stroke=\"none\"/>\n";
+      out.Circle(sx(p), sy(p), "r=\"3.5\" stroke=\"none\"");
     }
     // The certified arc (Grasp::arcs): where the finger may land, drawn as a
     // solid line just outside the boundary beside the sample run.
@@ -351,47 +322,44 @@ std::string RenderRegionsSvg(const Object& object, double mu, const Grasp& grasp
         const Eigen::Vector2d in = ((1 - t) * object.normal(u) + t * object.normal(w)).normalized();
         return Eigen::Vector2d(p - offset * in);
       };
-      out << "<polyline id=\"arc-" << kNames[r] << "\" fill=\"none\" stroke-width=\"3\" stroke-linecap=\"butt\" points=\"";
-      const Eigen::Vector2d first = at(arc.begin);
-      out << F(sx(first)) << "," << F(sy(first));
-      for (double v = std::floor(arc.begin) + 1; v < arc.begin + arc.length; v += 1.0) {
-        const Eigen::Vector2d p = at(v);
-        out << " " << F(sx(p)) << "," << F(sy(p));
-      }
-      const Eigen::Vector2d last = at(arc.begin + arc.length);
-      out << " " << F(sx(last)) << "," << F(sy(last)) << "\"/>\n";
+      std::vector<Eigen::Vector2d> line{screen(at(arc.begin))};
+      for (double v = std::floor(arc.begin) + 1; v < arc.begin + arc.length; v += 1.0) line.push_back(screen(at(v)));
+      line.push_back(screen(at(arc.begin + arc.length)));
+      out.Element("polyline", {{"id", std::string("arc-") + kNames[r]}},
+                  "fill=\"none\" stroke-width=\"3\" stroke-linecap=\"butt\" points=\"" + out.Points(line) + "\"");
     }
-    out << "</g>\n";
+    out.Close("g");
   }
 
   // All samples, and every few a 1-based index just outside the boundary.
-  out << "<g fill=\"#000000\">\n";
-  for (int i = 0; i < n; ++i) {
-    const auto& p = object.points[static_cast<size_t>(i)];
-    out << "<circle cx=\"" << F(sx(p)) << "\" cy=\"" << F(sy(p)) << "\" r=\"1.6\"/>\n";
-  }
-  out << "</g>\n<g font-size=\"9\" fill=\"#555555\" text-anchor=\"middle\">\n";
+  out.Open("g", {{"fill", "#000000"}});
+  for (const auto& p : object.points) out.Circle(sx(p), sy(p), "r=\"1.6\"");
+  out.Close("g");
+  out.Open("g", {{"font-size", "9"}, {"fill", "#555555"}, {"text-anchor", "middle"}});
   for (int t : Ticks(n, 16)) {
     const auto& p = object.points[static_cast<size_t>(t - 1)];
     const Eigen::Vector2d nn = object.normal(t - 1);
     // Outward in screen space: -normal, with y flipped.
     Text(out, sx(p) - 11 * nn.x(), sy(p) + 11 * nn.y() + 3, std::to_string(t));
   }
-  out << "</g>\n";
+  out.Close("g");
 
   for (int r = 0; r < 3; ++r) {
     const CyclicInterval& run = *regions[static_cast<size_t>(r)];
     const int k = run.middle(n);
     const Eigen::Vector2d p = object.points[static_cast<size_t>(k)];
     const double th = object.theta[static_cast<size_t>(k)];
-    const Eigen::Vector2d a = p + cone_length * dir(th - phi), b = p + cone_length * dir(th + phi);
-    const Eigen::Vector2d m = p + cone_length * std::cos(phi) * dir(th);
+    const Eigen::Vector2d a = p + cone_length * Direction(th - phi), b = p + cone_length * Direction(th + phi);
+    const Eigen::Vector2d m = p + cone_length * std::cos(phi) * Direction(th);
     const std::string color = RegionColor(r);
-    out << "<polygon id=\"cone-" << kNames[r] << "\" fill=\"" << color << "\" fill-opacity=\"0.22\" stroke=\""
-        << color << "\" stroke-width=\"1.2\" points=\"" << F(sx(p)) << "," << F(sy(p)) << " " << F(sx(a)) << ","
-        << F(sy(a)) << " " << F(sx(b)) << "," << F(sy(b)) << "\"/>\n";
-    out << "<line x1=\"" << F(sx(p)) << "\" y1=\"" << F(sy(p)) << "\" x2=\"" << F(sx(m)) << "\" y2=\"" << F(sy(m))
-        << "\" stroke=\"" << color << "\" stroke-dasharray=\"3 3\"/>\n";
+    out.Element("polygon",
+                {{"id", std::string("cone-") + kNames[r]},
+                 {"fill", color},
+                 {"fill-opacity", "0.22"},
+                 {"stroke", color},
+                 {"stroke-width", "1.2"},
+                 {"points", out.Points({screen(p), screen(a), screen(b)})}});
+    out.Line(sx(p), sy(p), sx(m), sy(m), "stroke=\"" + color + "\" stroke-dasharray=\"3 3\"");
     // The label sits outside the boundary, anchored on the side facing away from it.
     const Eigen::Vector2d nn = object.normal(k);
     const char* anchor = -nn.x() > 0.35 ? "start" : (-nn.x() < -0.35 ? "end" : "middle");
@@ -399,7 +367,7 @@ std::string RenderRegionsSvg(const Object& object, double mu, const Grasp& grasp
          std::string(kNames[r]) + " = " + FormatInterval(run, n),
          std::string("text-anchor=\"") + anchor + "\" font-weight=\"bold\" fill=\"" + color + "\"");
   }
-  out << "</svg>\n";
+  out.Close("svg");
   return out.str();
 }
 

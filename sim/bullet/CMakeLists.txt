@@ -9,8 +9,8 @@ add_library(trigrasp_sim_bullet
   src/bullet_engine.cpp
 )
 add_library(trigrasp::sim_bullet ALIAS trigrasp_sim_bullet)
-# Only the engine interface header is needed from sim/, so this target stays
-# below the registry that links it.
-target_include_directories(trigrasp_sim_bullet PUBLIC include ${PROJECT_SOURCE_DIR}/sim/include)
-target_link_libraries(trigrasp_sim_bullet PUBLIC Eigen3::Eigen PRIVATE PkgConfig::BULLET trigrasp_options)
+# Only the engine API is needed from sim/, so this target stays below the
+# registry that links it.
+target_include_directories(trigrasp_sim_bullet PUBLIC include)
+target_link_libraries(trigrasp_sim_bullet PUBLIC trigrasp::engine_api PRIVATE PkgConfig::BULLET trigrasp_options)
 target_compile_definitions(trigrasp_sim_bullet PUBLIC TRIGRASP_WITH_BULLET=1)

@@ -2,9 +2,7 @@
 
 #include "trigrasp/planner/object.hpp"
 
-#if defined(TRIGRASP_WITH_BOX2D)
 #include "trigrasp/sim/box2d_engine.hpp"
-#endif
 #if defined(TRIGRASP_WITH_BULLET)
 #include "trigrasp/sim/bullet_engine.hpp"
 #endif
@@ -17,12 +15,10 @@ struct Entry {
   std::unique_ptr<Engine> (*make)();
 };
 
-// One #if block per adapter; the first entry is the default engine.
+// Box2D, the default engine, first and always; one #if block per optional adapter.
 const std::vector<Entry>& Registry() {
   static const std::vector<Entry> entries = {
-#if defined(TRIGRASP_WITH_BOX2D)
       {"box2d", []() -> std::unique_ptr<Engine> { return std::make_unique<Box2dEngine>(); }},
-#endif
 #if defined(TRIGRASP_WITH_BULLET)
       {"bullet", []() -> std::unique_ptr<Engine> { return MakeBulletEngine(); }},
 #endif
@@ -45,6 +41,34 @@ std::unique_ptr<Engine> MakeEngine(const std::string& name) {
   std::string list;
   for (const auto& e : Registry()) list += (list.empty() ? "" : ", ") + std::string(e.name);
   throw InputError("unknown engine '" + name + "' (available: " + (list.empty() ? "none" : list) + ")");
+}
+
+std::vector<std::string> ParseEngineList(const std::string& text) {
+  const std::string every = EngineListText(AvailableEngines());
+  if (text == "both" || text == "all") {
+    throw InputError("--engine " + text + " is now spelled as a list: --engine " + every);
+  }
+  std::vector<std::string> names;
+  std::size_t begin = 0;
+  for (;;) {
+    const std::size_t comma = text.find(',', begin);
+    const std::string name = text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
+    if (name.empty()) throw InputError("--engine '" + text + "': empty engine name (a list is box2d,bullet)");
+    MakeEngine(name);  // throws naming the unknown engine and the available ones
+    for (const auto& n : names) {
+      if (n == name) throw InputError("--engine '" + text + "': " + name + " named twice");
+    }
+    names.push_back(name);
+    if (comma == std::string::npos) break;
+    begin = comma + 1;
+  }
+  return names;
+}
+
+std::string EngineListText(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ",") + n;
+  return out;
 }
 
 }  // namespace trigrasp::sim

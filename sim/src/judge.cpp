@@ -27,22 +27,12 @@ bool FingersApart(const SimObject& object, const std::array<double, 3>& s, const
   return true;
 }
 
-Object Polar(int n, const std::string& name, double (*radius)(double)) {
-  std::vector<Eigen::Vector2d> p;
-  for (int k = 0; k < n; ++k) {
-    const double t = 2.0 * std::numbers::pi * k / n;
-    const double r = radius(t);
-    p.emplace_back(r * std::cos(t), r * std::sin(t));
-  }
-  return MakeObject(std::move(p), std::nullopt, name);
-}
-
 }  // namespace
 
 std::vector<Object> BuiltinJudgeObjects() {
   return {MakeEllipse(40, 1.0, 3.0),
-          Polar(120, "star5", [](double t) { return 1.0 + 0.25 * std::cos(5.0 * t) + 0.08 * std::cos(2.0 * t + 1.0); }),
-          Polar(96, "bean", [](double t) { return 1.0 + 0.18 * std::cos(2.0 * t) - 0.28 * std::pow(std::sin(t), 3); })};
+          MakePolar(120, "star5", [](double t) { return 1.0 + 0.25 * std::cos(5.0 * t) + 0.08 * std::cos(2.0 * t + 1.0); }),
+          MakePolar(96, "bean", [](double t) { return 1.0 + 0.18 * std::cos(2.0 * t) - 0.28 * std::pow(std::sin(t), 3); })};
 }
 
 const char* LabelName(Label label) {
@@ -134,32 +124,47 @@ void Confusion::Add(const LabelledTrial& t) {
   (t.held ? held : failed)[static_cast<size_t>(t.label)] += 1;
 }
 
-RandomTriplesCheck CheckRandomTriples(const Engine& engine, const std::vector<SimObject>& objects,
-                                      const JudgeConfig& config, const RunControl& control, bool at_samples) {
-  RandomTriplesCheck c;
-  const double skin = engine.Info().polygon_skin;
-  std::vector<std::pair<size_t, std::array<double, 3>>> work;
+std::vector<LabelledWork> DrawRandomWork(const std::vector<SimObject>& objects, const JudgeConfig& config, double skin,
+                                         bool at_samples) {
+  std::vector<LabelledWork> work;
   for (size_t o = 0; o < objects.size(); ++o) {
     const int count = at_samples ? config.vertex_triples_per_object : config.triples_per_object;
     for (const auto& s : SampleTriples(objects[o], count, TrialSeed(config.seed, at_samples ? 0x64 : 0x62, o),
                                        config.params, skin, at_samples)) {
-      work.emplace_back(o, s);
+      work.push_back({at_samples ? "vertex" : "random", o, s, config.mu});
     }
   }
-  c.trials.resize(work.size());
-  const auto ran = ParallelFor(
-      static_cast<long long>(work.size()), config.threads,
-      [&](long long i) {
-        const auto& [o, s] = work[static_cast<size_t>(i)];
-        c.trials[static_cast<size_t>(i)] =
-            RunLabelledTrial(engine, objects[o], s, config.mu, config.params, config.clear_margin_deg);
-      },
-      control);
-  std::vector<LabelledTrial> finished;
-  for (size_t i = 0; i < ran.size(); ++i) {
-    if (ran[i]) finished.push_back(c.trials[i]);
+  return work;
+}
+
+std::vector<LabelledWork> DrawThresholdWork(const std::vector<SimObject>& objects, const JudgeConfig& config,
+                                            double skin) {
+  std::vector<LabelledWork> work;
+  for (size_t o = 0; o < objects.size(); ++o) {
+    std::mt19937_64 rng(TrialSeed(config.seed, 0x63, o));
+    int found = 0;
+    for (int batch = 0; batch < 200 && found < config.threshold_triples_per_object; ++batch) {
+      for (const auto& s : SampleTriples(objects[o], 16, rng(), config.params, skin)) {
+        if (found >= config.threshold_triples_per_object) break;
+        Triple contacts;
+        for (int i = 0; i < 3; ++i) {
+          contacts[static_cast<size_t>(i)] =
+              ToContact(LocateContact(objects[o], s[static_cast<size_t>(i)], config.params.finger_radius, skin));
+        }
+        const double mu_star = CriticalFriction(contacts);
+        if (mu_star >= config.threshold_mu_min && mu_star <= config.threshold_mu_max) {
+          work.push_back({"threshold_double", o, s, 2.0 * mu_star});
+          work.push_back({"threshold_half", o, s, 0.5 * mu_star});
+          ++found;
+        }
+      }
+    }
   }
-  c.trials = std::move(finished);
+  return work;
+}
+
+void SummarizeRandomTriples(RandomTriplesCheck& c, const JudgeConfig& config) {
+  c.confusion = Confusion{};
   for (const auto& t : c.trials) c.confusion.Add(t);
   const auto& h = c.confusion.held;
   const auto& f = c.confusion.failed;
@@ -169,58 +174,11 @@ RandomTriplesCheck CheckRandomTriples(const Engine& engine, const std::vector<Si
   c.failed_rate_not_fc = Rate(f[notfc], h[notfc] + f[notfc]);
   c.pass = h[clear] + f[clear] > 0 && h[notfc] + f[notfc] > 0 && c.held_rate_clear_fc >= config.required_rate &&
            c.failed_rate_not_fc >= config.required_rate;
-  return c;
 }
 
-ThresholdCheck CheckFrictionThreshold(const Engine& engine, const std::vector<SimObject>& objects,
-                                      const JudgeConfig& config, const RunControl& control) {
-  ThresholdCheck c;
-  const double skin = engine.Info().polygon_skin;
-  struct Item {
-    size_t object;
-    std::array<double, 3> s;
-    double mu_star;
-  };
-  std::vector<Item> work;
-  for (size_t o = 0; o < objects.size(); ++o) {
-    std::mt19937_64 rng(TrialSeed(config.seed, 0x63, o));
-    int found = 0;
-    for (int batch = 0; batch < 200 && found < config.threshold_triples_per_object; ++batch) {
-      for (const auto& s : SampleTriples(objects[o], 16, rng(), config.params, skin)) {
-        if (found >= config.threshold_triples_per_object) break;
-        Triple contacts;
-        for (int i = 0; i < 3; ++i) {
-          contacts[static_cast<size_t>(i)] = ToContact(LocateContact(objects[o], s[static_cast<size_t>(i)], config.params.finger_radius, skin));
-        }
-        const double mu_star = CriticalFriction(contacts);
-        if (mu_star >= config.threshold_mu_min && mu_star <= config.threshold_mu_max) {
-          work.push_back({o, s, mu_star});
-          ++found;
-        }
-      }
-    }
-  }
-  c.at_double.resize(work.size());
-  c.at_half.resize(work.size());
-  const auto ran = ParallelFor(
-      2 * static_cast<long long>(work.size()), config.threads,
-      [&](long long i) {
-        const Item& it = work[static_cast<size_t>(i / 2)];
-        const bool dbl = i % 2 == 0;
-        (dbl ? c.at_double : c.at_half)[static_cast<size_t>(i / 2)] =
-            RunLabelledTrial(engine, objects[it.object], it.s, dbl ? 2.0 * it.mu_star : 0.5 * it.mu_star,
-                             config.params, config.clear_margin_deg);
-      },
-      control);
-  std::vector<LabelledTrial> d, h;
-  for (size_t k = 0; k < work.size(); ++k) {
-    if (!ran[2 * k] || !ran[2 * k + 1]) continue;
-    d.push_back(c.at_double[k]);
-    h.push_back(c.at_half[k]);
-  }
-  c.at_double = std::move(d);
-  c.at_half = std::move(h);
-  for (size_t k = 0; k < c.at_double.size(); ++k) {
+void SummarizeThreshold(ThresholdCheck& c, const JudgeConfig& config) {
+  c.decided_double = c.held_double = c.decided_half = c.failed_half = c.undecidable = 0;
+  for (size_t k = 0; k < c.at_double.size() && k < c.at_half.size(); ++k) {
     const auto& a = c.at_double[k];
     const auto& b = c.at_half[k];
     if (a.label == Label::kUndecidable || b.label == Label::kUndecidable) ++c.undecidable;
@@ -237,6 +195,53 @@ ThresholdCheck CheckFrictionThreshold(const Engine& engine, const std::vector<Si
   c.failed_rate_half = Rate(c.failed_half, c.decided_half);
   c.pass = c.decided_double > 0 && c.decided_half > 0 && c.held_rate_double >= config.required_rate &&
            c.failed_rate_half >= config.required_rate;
+}
+
+namespace {
+
+// Runs @p work in @p engine; false where a stop request left a trial unrun.
+std::vector<char> RunWork(const Engine& engine, const std::vector<SimObject>& objects, const JudgeConfig& config,
+                          const std::vector<LabelledWork>& work, std::vector<LabelledTrial>& trials,
+                          const RunControl& control) {
+  trials.resize(work.size());
+  return ParallelFor(
+      static_cast<long long>(work.size()), config.threads,
+      [&](long long i, int) {
+        const LabelledWork& w = work[static_cast<size_t>(i)];
+        trials[static_cast<size_t>(i)] =
+            RunLabelledTrial(engine, objects[w.object], w.s, w.mu, config.params, config.clear_margin_deg);
+      },
+      control);
+}
+
+}  // namespace
+
+RandomTriplesCheck CheckRandomTriples(const Engine& engine, const std::vector<SimObject>& objects,
+                                      const JudgeConfig& config, const RunControl& control, bool at_samples) {
+  RandomTriplesCheck c;
+  const auto work = DrawRandomWork(objects, config, engine.Info().polygon_skin, at_samples);
+  std::vector<LabelledTrial> trials;
+  const auto ran = RunWork(engine, objects, config, work, trials, control);
+  for (size_t i = 0; i < ran.size(); ++i) {
+    if (ran[i]) c.trials.push_back(trials[i]);
+  }
+  SummarizeRandomTriples(c, config);
+  return c;
+}
+
+ThresholdCheck CheckFrictionThreshold(const Engine& engine, const std::vector<SimObject>& objects,
+                                      const JudgeConfig& config, const RunControl& control) {
+  ThresholdCheck c;
+  const auto work = DrawThresholdWork(objects, config, engine.Info().polygon_skin);
+  std::vector<LabelledTrial> trials;
+  const auto ran = RunWork(engine, objects, config, work, trials, control);
+  // A pair is kept whole or dropped whole.
+  for (size_t k = 0; k + 1 < work.size(); k += 2) {
+    if (!ran[k] || !ran[k + 1]) continue;
+    c.at_double.push_back(trials[k]);
+    c.at_half.push_back(trials[k + 1]);
+  }
+  SummarizeThreshold(c, config);
   return c;
 }
 

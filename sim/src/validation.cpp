@@ -46,7 +46,7 @@ std::array<RegionArc, 3> GraspArcs(const SimObject& object, const Grasp& grasp) 
           MakeRegionArc(object, grasp.arcs[2])};
 }
 
-ArmSummary Summarise(const std::vector<ValidationTrial>& trials) {
+ArmSummary Summarize(const std::vector<ValidationTrial>& trials) {
   ArmSummary a;
   for (const auto& t : trials) {
     ++a.trials;
@@ -98,7 +98,7 @@ ValidationResult RunValidation(const Engine& engine, const SimObject& object, co
   std::vector<ValidationTrial> all(static_cast<size_t>(total));
   const auto ran = ParallelFor(
       total, config.threads,
-      [&](long long i) {
+      [&](long long i, int) {
         ValidationTrial& t = all[static_cast<size_t>(i)];
         t.baseline = i % 2 == 1;
         t.index = i / 2;
@@ -120,6 +120,7 @@ ValidationResult RunValidation(const Engine& engine, const SimObject& object, co
         const TrialResult r = RunTrial(engine, object, g, config.params);
         t.analytic_fc = g.analytic_fc;
         t.held = r.held;
+        t.undisturbed_held = r.undisturbed_held;
         t.held_directions = r.held_directions;
         t.directions = r.directions;
         t.max_displacement = r.max_displacement;
@@ -133,8 +134,8 @@ ValidationResult RunValidation(const Engine& engine, const SimObject& object, co
     }
     (i % 2 == 1 ? result.baseline : result.regions).push_back(all[static_cast<size_t>(i)]);
   }
-  result.regions_summary = Summarise(result.regions);
-  result.baseline_summary = Summarise(result.baseline);
+  result.regions_summary = Summarize(result.regions);
+  result.baseline_summary = Summarize(result.baseline);
   return result;
 }
 

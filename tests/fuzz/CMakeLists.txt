@@ -12,6 +12,7 @@ function(trigrasp_add_fuzzer name)
   target_compile_definitions(${name} PRIVATE TRIGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # -runs=0 with a folder executes every corpus file once and stops.
   add_test(NAME ${name}_corpus COMMAND ${name} -runs=0 ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+  set_tests_properties(${name}_corpus PROPERTIES LABELS unit)
 endfunction()
 
 trigrasp_add_fuzzer(fuzz_object_csv)

@@ -14,12 +14,12 @@
 namespace trigrasp::testing {
 
 /// What to write: @p samples holds height rows of width * channels samples
-/// (channels from the colour type), each 0..2^depth - 1 (16-bit samples
+/// (channels from the color type), each 0..2^depth - 1 (16-bit samples
 /// as one value per sample, written big-endian by libpng).
 struct PngSpec {
   int width = 1;                      ///< Pixels per row.
   int height = 1;                     ///< Rows.
-  int colour = PNG_COLOR_TYPE_GRAY;   ///< PNG_COLOR_TYPE_*.
+  int color = PNG_COLOR_TYPE_GRAY;   ///< PNG_COLOR_TYPE_*.
   int depth = 8;                      ///< Bits per sample.
   bool interlaced = false;            ///< Adam7.
   std::vector<std::uint16_t> samples; ///< Row-major samples.
@@ -37,10 +37,10 @@ inline void Flush(png_structp) {}
 
 /// The PNG bytes of @p spec. Throws std::runtime_error when libpng refuses it.
 inline std::string WritePng(const PngSpec& spec) {
-  const int channels = spec.colour == PNG_COLOR_TYPE_GRAY         ? 1
-                       : spec.colour == PNG_COLOR_TYPE_GRAY_ALPHA ? 2
-                       : spec.colour == PNG_COLOR_TYPE_RGB        ? 3
-                       : spec.colour == PNG_COLOR_TYPE_RGBA       ? 4
+  const int channels = spec.color == PNG_COLOR_TYPE_GRAY         ? 1
+                       : spec.color == PNG_COLOR_TYPE_GRAY_ALPHA ? 2
+                       : spec.color == PNG_COLOR_TYPE_RGB        ? 3
+                       : spec.color == PNG_COLOR_TYPE_RGBA       ? 4
                                                                   : 1;
   // Pack the rows before libpng's setjmp: nothing below it owns memory.
   const size_t row_bytes =
@@ -73,7 +73,7 @@ inline std::string WritePng(const PngSpec& spec) {
   }
   png_set_write_fn(png, &out, detail::Append, detail::Flush);
   png_set_IHDR(png, info, static_cast<png_uint_32>(spec.width), static_cast<png_uint_32>(spec.height), spec.depth,
-               spec.colour, spec.interlaced ? PNG_INTERLACE_ADAM7 : PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               spec.color, spec.interlaced ? PNG_INTERLACE_ADAM7 : PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                PNG_FILTER_TYPE_DEFAULT);
   if (!spec.palette.empty()) png_set_PLTE(png, info, spec.palette.data(), static_cast<int>(spec.palette.size()));
   if (!spec.alpha.empty()) png_set_tRNS(png, info, spec.alpha.data(), static_cast<int>(spec.alpha.size()), nullptr);

@@ -2,6 +2,7 @@
 // Objects shared by the planner tests.
 
 #include "trigrasp/planner/object.hpp"
+#include "trigrasp/planner/shapes.hpp"
 
 #include <Eigen/Geometry>
 
@@ -18,13 +19,7 @@ inline Object MakeWobblyStar(int n, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> phase(0, 2 * kPi);
   const double p1 = phase(rng), p2 = phase(rng);
-  std::vector<Eigen::Vector2d> pts;
-  for (int k = 0; k < n; ++k) {
-    const double t = 2 * kPi * k / n;
-    const double r = 1.0 + 0.35 * std::cos(5 * t + p1) + 0.1 * std::cos(3 * t + p2);
-    pts.emplace_back(r * std::cos(t), r * std::sin(t));
-  }
-  return MakeObject(pts, std::nullopt, "star");
+  return MakePolar(n, "star", [&](double t) { return 1.0 + 0.35 * std::cos(5 * t + p1) + 0.1 * std::cos(3 * t + p2); });
 }
 
 /// The object moved rigidly and scaled: every point p -> s R(a) p + d, normals turned by a.

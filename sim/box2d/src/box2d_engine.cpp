@@ -23,7 +23,6 @@ float b2Timer::GetMilliseconds() const { return 0.0f; }
 namespace trigrasp::sim {
 namespace {
 
-double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 // The checks b2PolygonShape::Set asserts on, done in double before it sees
 // the points: vertex count, welded points, a hull of at least 3 vertices.
@@ -31,7 +30,7 @@ void CheckPiece(const std::vector<Eigen::Vector2d>& piece, size_t index) {
   std::ostringstream m;
   if (piece.size() < 3 || piece.size() > static_cast<size_t>(b2_maxPolygonVertices)) {
     m << "box2d: piece " << index << " has " << piece.size() << " vertices (need 3.." << b2_maxPolygonVertices << ")";
-    throw InputError(m.str());
+    throw SceneError(m.str());
   }
   double area2 = 0.0;
   for (size_t i = 0; i < piece.size(); ++i) {
@@ -40,24 +39,24 @@ void CheckPiece(const std::vector<Eigen::Vector2d>& piece, size_t index) {
     const auto& c = piece[(i + 2) % piece.size()];
     if (!a.allFinite()) {
       m << "box2d: piece " << index << " has a non-finite vertex";
-      throw InputError(m.str());
+      throw SceneError(m.str());
     }
     for (size_t j = i + 1; j < piece.size(); ++j) {
       if ((a - piece[j]).norm() < 4.0 * 0.5 * b2_linearSlop) {
         m << "box2d: piece " << index << " has vertices " << i << " and " << j << " closer than "
           << 2.0 * b2_linearSlop;
-        throw InputError(m.str());
+        throw SceneError(m.str());
       }
     }
     if (Cross(b - a, c - b) <= 0) {
       m << "box2d: piece " << index << " is not strictly convex counter-clockwise at vertex " << (i + 1) % piece.size();
-      throw InputError(m.str());
+      throw SceneError(m.str());
     }
     area2 += Cross(a, b);
   }
   if (!(area2 > 2e-6)) {
     m << "box2d: piece " << index << " has area " << 0.5 * area2;
-    throw InputError(m.str());
+    throw SceneError(m.str());
   }
 }
 
@@ -209,18 +208,18 @@ std::unique_ptr<World> Box2dEngine::CreateWorld(const PlanarScene& scene, const 
 
 std::unique_ptr<World> Box2dEngine::CreateWorld(const PlanarScene& scene) const {
   std::ostringstream m;
-  if (scene.pieces_body.empty()) throw InputError("box2d: scene has no object pieces");
+  if (scene.pieces_body.empty()) throw SceneError("box2d: scene has no object pieces");
   for (size_t i = 0; i < scene.pieces_body.size(); ++i) CheckPiece(scene.pieces_body[i], i);
   if (!(scene.object_mass > 0) || !(scene.object_inertia > 0) || !(scene.finger_mass > 0) ||
       !(scene.finger_radius > 0) || !(scene.time_step > 0) || !(scene.mu > 0) || !std::isfinite(scene.mu)) {
     m << "box2d: scene needs positive mass " << scene.object_mass << ", inertia " << scene.object_inertia
       << ", finger mass " << scene.finger_mass << ", finger radius " << scene.finger_radius << ", time step "
       << scene.time_step << " and mu " << scene.mu;
-    throw InputError(m.str());
+    throw SceneError(m.str());
   }
   for (const auto& f : scene.fingers) {
     if (!f.start_world.allFinite() || !(std::abs(f.axis_world.norm() - 1.0) < 1e-6)) {
-      throw InputError("box2d: finger needs a finite start and a unit axis");
+      throw SceneError("box2d: finger needs a finite start and a unit axis");
     }
   }
   return std::make_unique<Box2dWorld>(scene);

@@ -26,6 +26,9 @@ double AngleOf(const btTransform& t) {
   return std::atan2(m[1][0], m[0][0]);
 }
 
+// The turn of one step in [-pi, pi). Not WrapAngle (planar.hpp): this one
+// rounds the turn to pi's ulp on the way, and the committed Bullet results
+// (results/paper, results/margin) were made with it.
 double WrapPi(double a) {
   constexpr double kTwoPi = 2.0 * std::numbers::pi;
   a = std::fmod(a + std::numbers::pi, kTwoPi);
@@ -181,7 +184,7 @@ BulletWorld::BulletWorld(const PlanarScene& scene, const BulletSettings& setting
   if (!(settings.margin > 0.0) || !(scene.time_step > 0.0) || !(scene.object_mass > 0.0) || !(scene.object_inertia > 0.0) ||
       !(scene.finger_radius > 0.0) || !(scene.finger_mass > 0.0) || !(scene.mu > 0.0) ||
       scene.pieces_body.empty()) {
-    throw std::invalid_argument("bullet: scene violates the PlanarScene invariants (time_step " +
+    throw SceneError("bullet: scene violates the PlanarScene invariants (time_step " +
                                 std::to_string(scene.time_step) + ", mass " +
                                 std::to_string(scene.object_mass) + ", inertia " +
                                 std::to_string(scene.object_inertia) + ", mu " +

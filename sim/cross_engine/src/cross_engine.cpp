@@ -1,6 +1,7 @@
 #include "trigrasp/sim/cross_engine.hpp"
 
 #include "trigrasp/sim/statistics.hpp"
+#include "trigrasp/planner/text.hpp"
 
 #include <cmath>
 #include <map>
@@ -13,36 +14,17 @@ namespace {
 
 using Key = std::tuple<std::string, double, double, double>;
 
-EngineVerdict VerdictOf(const LabelledTrial& t) {
+// The verdict fields LabelledTrial and ValidationTrial share.
+template <typename Trial>
+EngineVerdict VerdictOf(const Trial& t, double mu) {
   EngineVerdict v;
   v.held = t.held;
   v.undisturbed_held = t.undisturbed_held;
   v.held_directions = t.held_directions;
   v.directions = t.directions;
   v.max_displacement = t.max_displacement;
-  v.mu = t.mu;
-  return v;
-}
-
-EngineVerdict VerdictOf(const ValidationTrial& t, double mu) {
-  EngineVerdict v;
-  v.held = t.held;
-  // A validate trial does not record the undisturbed run on its own; it is
-  // held when no direction failed for lack of it, which is all one can say.
-  v.undisturbed_held = t.held || t.held_directions > 0;
-  v.held_directions = t.held_directions;
-  v.directions = t.directions;
-  v.max_displacement = t.max_displacement;
   v.mu = mu;
   return v;
-}
-
-std::string Fixed(double x, int digits) {
-  std::ostringstream o;
-  o.setf(std::ios::fixed);
-  o.precision(digits);
-  o << x;
-  return o.str();
 }
 
 }  // namespace
@@ -85,7 +67,7 @@ std::vector<PairedTrial> PairLabelled(const std::string& set, const std::vector<
     p.margin_deg = a.margin_deg;
     p.faceting_deg = std::max(a.faceting_deg, b.faceting_deg);
     p.moved_out = a.moved_out || b.moved_out;
-    p.verdict = {VerdictOf(a), VerdictOf(b)};
+    p.verdict = {VerdictOf(a, a.mu), VerdictOf(b, b.mu)};
     p.agree = a.held == b.held;
     out.push_back(std::move(p));
   }
@@ -175,36 +157,11 @@ std::string ExplainDisagreement(const PairedTrial& t, const std::array<std::stri
 
 std::vector<LabelledWork> DrawLabelledWork(const std::vector<SimObject>& objects, const JudgeConfig& config,
                                            double skin) {
-  std::vector<LabelledWork> work;
-  for (const bool at_samples : {false, true}) {
-    for (std::size_t o = 0; o < objects.size(); ++o) {
-      const int count = at_samples ? config.vertex_triples_per_object : config.triples_per_object;
-      for (const auto& s : SampleTriples(objects[o], count, TrialSeed(config.seed, at_samples ? 0x64 : 0x62, o),
-                                         config.params, skin, at_samples)) {
-        work.push_back({at_samples ? "vertex" : "random", o, s, config.mu});
-      }
-    }
-  }
-  for (std::size_t o = 0; o < objects.size(); ++o) {
-    std::mt19937_64 rng(TrialSeed(config.seed, 0x63, o));
-    int found = 0;
-    for (int batch = 0; batch < 200 && found < config.threshold_triples_per_object; ++batch) {
-      for (const auto& s : SampleTriples(objects[o], 16, rng(), config.params, skin)) {
-        if (found >= config.threshold_triples_per_object) break;
-        Triple contacts;
-        for (int i = 0; i < 3; ++i) {
-          contacts[static_cast<std::size_t>(i)] =
-              ToContact(LocateContact(objects[o], s[static_cast<std::size_t>(i)], config.params.finger_radius, skin));
-        }
-        const double mu_star = CriticalFriction(contacts);
-        if (mu_star >= config.threshold_mu_min && mu_star <= config.threshold_mu_max) {
-          work.push_back({"threshold_double", o, s, 2.0 * mu_star});
-          work.push_back({"threshold_half", o, s, 0.5 * mu_star});
-          ++found;
-        }
-      }
-    }
-  }
+  std::vector<LabelledWork> work = DrawRandomWork(objects, config, skin, false);
+  const std::vector<LabelledWork> vertex = DrawRandomWork(objects, config, skin, true);
+  const std::vector<LabelledWork> threshold = DrawThresholdWork(objects, config, skin);
+  work.insert(work.end(), vertex.begin(), vertex.end());
+  work.insert(work.end(), threshold.begin(), threshold.end());
   return work;
 }
 
@@ -224,7 +181,7 @@ CrossJudge RunCrossJudge(const std::array<const Engine*, 2>& engines, const std:
   std::vector<std::array<LabelledTrial, 2>> trials(work.size());
   const auto ran = ParallelFor(
       2 * n, config.threads,
-      [&](long long i) {
+      [&](long long i, int) {
         const LabelledWork& w = work[static_cast<std::size_t>(i / 2)];
         trials[static_cast<std::size_t>(i / 2)][static_cast<std::size_t>(i % 2)] =
             RunLabelledTrial(*engines[static_cast<std::size_t>(i % 2)], objects[w.object], w.s, w.mu, config.params,
@@ -249,22 +206,10 @@ CrossJudge RunCrossJudge(const std::array<const Engine*, 2>& engines, const std:
       const LabelledTrial& t = trials[k][static_cast<std::size_t>(e)];
       if (w.set == "random") {
         j.random.trials.push_back(t);
-        j.random.confusion.Add(t);
       } else if (w.set == "vertex") {
         j.vertex.trials.push_back(t);
-        j.vertex.confusion.Add(t);
-      } else if (w.set == "threshold_double") {
-        j.threshold.at_double.push_back(t);
-        if (t.label != Label::kUndecidable) {
-          ++j.threshold.decided_double;
-          j.threshold.held_double += t.held ? 1 : 0;
-        }
       } else {
-        j.threshold.at_half.push_back(t);
-        if (t.label != Label::kUndecidable) {
-          ++j.threshold.decided_half;
-          j.threshold.failed_half += t.held ? 0 : 1;
-        }
+        (w.set == "threshold_double" ? j.threshold.at_double : j.threshold.at_half).push_back(t);
       }
     }
     long long ignored = 0;
@@ -274,26 +219,10 @@ CrossJudge RunCrossJudge(const std::array<const Engine*, 2>& engines, const std:
       (w.set == "vertex" ? c.vertex : c.labelled).push_back(std::move(p));
     }
   }
-  auto rate = [](long long k, long long m) { return m > 0 ? static_cast<double>(k) / static_cast<double>(m) : 0.0; };
-  const std::size_t clear = static_cast<std::size_t>(Label::kClearFc);
-  const std::size_t notfc = static_cast<std::size_t>(Label::kNotFc);
   for (EngineJudge& j : c.judge) {
-    for (RandomTriplesCheck* r : {&j.random, &j.vertex}) {
-      const auto& h = r->confusion.held;
-      const auto& f = r->confusion.failed;
-      r->held_rate_clear_fc = rate(h[clear], h[clear] + f[clear]);
-      r->failed_rate_not_fc = rate(f[notfc], h[notfc] + f[notfc]);
-      r->pass = h[clear] + f[clear] > 0 && h[notfc] + f[notfc] > 0 && r->held_rate_clear_fc >= config.required_rate &&
-                r->failed_rate_not_fc >= config.required_rate;
-    }
-    ThresholdCheck& t = j.threshold;
-    for (std::size_t k = 0; k < t.at_double.size() && k < t.at_half.size(); ++k) {
-      if (t.at_double[k].label == Label::kUndecidable || t.at_half[k].label == Label::kUndecidable) ++t.undecidable;
-    }
-    t.held_rate_double = rate(t.held_double, t.decided_double);
-    t.failed_rate_half = rate(t.failed_half, t.decided_half);
-    t.pass = t.decided_double > 0 && t.decided_half > 0 && t.held_rate_double >= config.required_rate &&
-             t.failed_rate_half >= config.required_rate;
+    SummarizeRandomTriples(j.random, config);
+    SummarizeRandomTriples(j.vertex, config);
+    SummarizeThreshold(j.threshold, config);
   }
   return c;
 }

@@ -1,11 +1,13 @@
 #include "trigrasp/experiment/matrix.hpp"
 
 #include "trigrasp/experiment/fault.hpp"
+#include "trigrasp/planner/planar.hpp"
 
 #include "trigrasp/planner/region_planner.hpp"
 #include "trigrasp/planner/partition.hpp"
 #include "trigrasp/sim/statistics.hpp"
 #include "trigrasp/sim/validation.hpp"
+#include "trigrasp/planner/text.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -16,18 +18,11 @@
 namespace trigrasp::experiment {
 namespace {
 
-std::string G6(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
 }  // namespace
 
-double UnitDraw(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53; }
 
-std::vector<Cell> EnumerateCells(const ExperimentSpec& spec) {
-  std::vector<Cell> cells;
+std::vector<MatrixCell> EnumerateCells(const ExperimentSpec& spec) {
+  std::vector<MatrixCell> cells;
   for (int o = 0; o < static_cast<int>(spec.objects.size()); ++o)
     for (int m = 0; m < static_cast<int>(spec.mu.size()); ++m)
       for (Method method : spec.methods) {
@@ -35,23 +30,23 @@ std::vector<Cell> EnumerateCells(const ExperimentSpec& spec) {
         for (int e = 0; e < errors; ++e)
           for (int g = 0; g < static_cast<int>(spec.magnitude.size()); ++g)
             for (int x = 0; x < static_cast<int>(spec.engines.size()); ++x)
-              cells.push_back(Cell{o, m, method, method == Method::kRegions ? -1 : e, g, x});
+              cells.push_back(MatrixCell{o, m, method, method == Method::kRegions ? -1 : e, g, x});
       }
   return cells;
 }
 
-CellLabels LabelCell(const ExperimentSpec& spec, const Cell& c) {
+CellLabels LabelCell(const ExperimentSpec& spec, const MatrixCell& c) {
   CellLabels l;
   l.object = spec.objects[static_cast<size_t>(c.object)].name;
-  l.mu = G6(spec.mu[static_cast<size_t>(c.mu)]);
+  l.mu = Significant(spec.mu[static_cast<size_t>(c.mu)], 6);
   l.method = MethodName(c.method);
-  l.position_error = c.error < 0 ? "region" : G6(spec.position_error[static_cast<size_t>(c.error)]);
-  l.magnitude = G6(spec.magnitude[static_cast<size_t>(c.magnitude)]);
+  l.position_error = c.error < 0 ? "region" : Significant(spec.position_error[static_cast<size_t>(c.error)], 6);
+  l.magnitude = Significant(spec.magnitude[static_cast<size_t>(c.magnitude)], 6);
   l.engine = spec.engines[static_cast<size_t>(c.engine)];
   return l;
 }
 
-std::string CellId(const ExperimentSpec& spec, const Cell& cell) {
+std::string CellId(const ExperimentSpec& spec, const MatrixCell& cell) {
   const CellLabels l = LabelCell(spec, cell);
   return l.object + "_mu" + l.mu + "_" + l.method + "_e" + l.position_error + "_m" + l.magnitude + "_" + l.engine;
 }

@@ -5,6 +5,7 @@
 #include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/object.hpp"
 #include "trigrasp/sim/validation.hpp"
+#include "trigrasp/planner/text.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -76,11 +77,7 @@ void WriteBaseline(const std::vector<SummaryRow>& rows, const std::string& path,
 }
 
 std::vector<std::string> CheckBaseline(const std::vector<SummaryRow>& rows, const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot read the baseline");
-  std::ostringstream text;
-  text << in.rdbuf();
-  const json base = ParseJsonText(text.str(), path);
+  const json base = ParseJsonText(ReadFileText(path, "read the baseline"), path);
   struct BaseRow {
     std::string name;
     long long held = 0, valid = 0;
@@ -112,13 +109,11 @@ std::vector<std::string> CheckBaseline(const std::vector<SummaryRow>& rows, cons
     const SummaryRow& r = *it->second;
     const double p = FisherDropPValue(ho, no, r.held, r.valid);
     if (p < alpha) {
-      char buf[512];
-      std::snprintf(buf, sizeof buf,
+      failures.push_back(Printf(
                     "held rate dropped in row '%s': baseline %.3f (%lld/%lld), now %.3f (%lld/%lld), one-sided p = %.2g < "
                     "alpha %.2g (one-sided Fisher exact test)",
                     name.c_str(), no ? static_cast<double>(ho) / static_cast<double>(no) : 0.0, ho, no, r.rate, r.held,
-                    r.valid, p, alpha);
-      failures.push_back(buf);
+                    r.valid, p, alpha));
     }
   }
   return failures;

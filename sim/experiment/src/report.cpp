@@ -6,6 +6,8 @@
 #include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/object.hpp"
 #include "trigrasp/sim/statistics.hpp"
+#include "trigrasp/planner/svg_writer.hpp"
+#include "trigrasp/planner/text.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -24,19 +26,8 @@ using json = nlohmann::ordered_json;
 
 namespace {
 
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot read (not an experiment output folder?)");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string Fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
+// What a missing file of an output folder says.
+constexpr const char* kNotAnOutput = "read (not an experiment output folder?)";
 
 std::vector<std::string> Split(const std::string& line, char sep) {
   std::vector<std::string> out;
@@ -62,11 +53,11 @@ std::string CellKey(const SummaryRow& r) {
 std::string RateText(const SummaryRow& r, bool latex) {
   if (r.valid == 0) return r.no_grasp > 0 ? "n/a (no grasp)" : "n/a";
   if (latex) {
-    return "\\begin{tabular}[t]{@{}c@{}}$" + Fmt("%.2f", r.rate) + "$\\\\[-2pt]{\\tiny[" + Fmt("%.2f", r.ci_low) + ", " +
-           Fmt("%.2f", r.ci_high) + "]}" +
+    return "\\begin{tabular}[t]{@{}c@{}}$" + Printf("%.2f", r.rate) + "$\\\\[-2pt]{\\tiny[" + Printf("%.2f", r.ci_low) + ", " +
+           Printf("%.2f", r.ci_high) + "]}" +
            (r.valid < r.trials ? "\\\\[-3pt]{\\tiny $n=" + std::to_string(r.valid) + "$}" : "") + "\\end{tabular}";
   }
-  return Fmt("%.2f", r.rate) + " [" + Fmt("%.2f", r.ci_low) + ", " + Fmt("%.2f", r.ci_high) + "] (" +
+  return Printf("%.2f", r.rate) + " [" + Printf("%.2f", r.ci_low) + ", " + Printf("%.2f", r.ci_high) + "] (" +
          std::to_string(r.held) + "/" + std::to_string(r.valid) + ")";
 }
 
@@ -79,7 +70,7 @@ std::string Latex(const std::string& s) {
   return o;
 }
 
-std::string MethodColour(const std::string& m) {
+std::string MethodColor(const std::string& m) {
   if (m == "regions") return "#1b9e77";
   if (m == "centres") return "#d95f02";
   if (m == "best_quality") return "#7570b3";
@@ -150,23 +141,12 @@ struct PlotPoint {
 };
 struct PlotSeries {
   std::string name;
-  std::string colour;
+  std::string color;
   std::vector<PlotPoint> points;
   bool band = false;  // one value drawn as a horizontal line with its interval as a band
 };
 
-std::string F2(double v) { return Fmt("%.2f", v); }
-
-std::string EscapeXml(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else o += c;
-  }
-  return o;
-}
+std::string F2(double v) { return SvgWriter::TwoDecimals(v); }
 
 std::string LinePlotSvg(const std::string& title, const std::string& xlabel, const std::vector<double>& xticks,
                         const std::vector<PlotSeries>& series) {
@@ -183,45 +163,34 @@ std::string LinePlotSvg(const std::string& title, const std::string& xlabel, con
   xmax += pad;
   auto X = [&](double x) { return left + (x - xmin) / (xmax - xmin) * pw; };
   auto Y = [&](double y) { return top + (1.0 - y) * ph; };
-  std::ostringstream o;
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << F2(W) << "\" height=\"" << F2(H) << "\" viewBox=\"0 0 "
-    << F2(W) << ' ' << F2(H) << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
-  o << "<rect width=\"" << F2(W) << "\" height=\"" << F2(H) << "\" fill=\"white\"/>\n";
-  o << "<text x=\"" << F2(left + pw / 2) << "\" y=\"24\" text-anchor=\"middle\" font-size=\"14\">" << EscapeXml(title)
-    << "</text>\n";
+  SvgWriter o;
+  o.Begin(W, H, true, "font-family=\"sans-serif\" font-size=\"12\"");
+  o.Element("rect", {{"width", F2(W)}, {"height", F2(H)}}, "fill=\"white\"");
+  o.Text(F2(left + pw / 2), "24", title, "text-anchor=\"middle\" font-size=\"14\"");
   // Axes, grid and ticks.
   for (int k = 0; k <= 5; ++k) {
     const double y = k / 5.0;
-    o << "<line x1=\"" << F2(left) << "\" y1=\"" << F2(Y(y)) << "\" x2=\"" << F2(left + pw) << "\" y2=\"" << F2(Y(y))
-      << "\" stroke=\"#dddddd\"/>\n";
-    o << "<text x=\"" << F2(left - 8) << "\" y=\"" << F2(Y(y) + 4) << "\" text-anchor=\"end\">" << Fmt("%.1f", y)
-      << "</text>\n";
+    o.Line(left, Y(y), left + pw, Y(y), "stroke=\"#dddddd\"");
+    o.Text(left - 8, Y(y) + 4, Fixed(y, 1), "text-anchor=\"end\"");
   }
   for (double x : xticks) {
-    o << "<line x1=\"" << F2(X(x)) << "\" y1=\"" << F2(top + ph) << "\" x2=\"" << F2(X(x)) << "\" y2=\""
-      << F2(top + ph + 5) << "\" stroke=\"black\"/>\n";
-    o << "<text x=\"" << F2(X(x)) << "\" y=\"" << F2(top + ph + 20) << "\" text-anchor=\"middle\">" << Fmt("%.6g", x)
-      << "</text>\n";
+    o.Line(X(x), top + ph, X(x), top + ph + 5, "stroke=\"black\"");
+    o.Text(X(x), top + ph + 20, Significant(x, 6), "text-anchor=\"middle\"");
   }
-  o << "<rect x=\"" << F2(left) << "\" y=\"" << F2(top) << "\" width=\"" << F2(pw) << "\" height=\"" << F2(ph)
-    << "\" fill=\"none\" stroke=\"black\"/>\n";
-  o << "<text x=\"" << F2(left + pw / 2) << "\" y=\"" << F2(H - 15) << "\" text-anchor=\"middle\">" << EscapeXml(xlabel)
-    << "</text>\n";
-  o << "<text x=\"18\" y=\"" << F2(top + ph / 2) << "\" text-anchor=\"middle\" transform=\"rotate(-90 18 "
-    << F2(top + ph / 2) << ")\">held rate (Wilson 95% interval)</text>\n";
+  o.Rect(left, top, pw, ph, "fill=\"none\" stroke=\"black\"");
+  o.Text(left + pw / 2, H - 15, xlabel, "text-anchor=\"middle\"");
+  o.Text("18", F2(top + ph / 2), "held rate (Wilson 95% interval)",
+         "text-anchor=\"middle\" transform=\"rotate(-90 18 " + F2(top + ph / 2) + ")\"");
   // Series, dodged sideways so interval bars do not hide each other.
   const double dodge = 6.0;
   int drawn = 0;
   for (size_t si = 0; si < series.size(); ++si) {
     const PlotSeries& s = series[si];
-    const std::string id = "series-" + s.name;
-    o << "<g id=\"" << EscapeXml(id) << "\" stroke=\"" << s.colour << "\" fill=\"" << s.colour << "\">\n";
+    o.Open("g", {{"id", EscapeXml("series-" + s.name)}, {"stroke", s.color}, {"fill", s.color}});
     if (s.band && !s.points.empty()) {
       const PlotPoint& p = s.points.front();
-      o << "<rect x=\"" << F2(left) << "\" y=\"" << F2(Y(p.hi)) << "\" width=\"" << F2(pw) << "\" height=\""
-        << F2(Y(p.lo) - Y(p.hi)) << "\" fill-opacity=\"0.15\" stroke=\"none\"/>\n";
-      o << "<line x1=\"" << F2(left) << "\" y1=\"" << F2(Y(p.rate)) << "\" x2=\"" << F2(left + pw) << "\" y2=\""
-        << F2(Y(p.rate)) << "\" stroke-width=\"2\" stroke-dasharray=\"6 4\"/>\n";
+      o.Rect(left, Y(p.hi), pw, Y(p.lo) - Y(p.hi), "fill-opacity=\"0.15\" stroke=\"none\"");
+      o.Line(left, Y(p.rate), left + pw, Y(p.rate), "stroke-width=\"2\" stroke-dasharray=\"6 4\"");
     } else {
       const double off = (static_cast<double>(drawn) - 1.5) * dodge;
       ++drawn;
@@ -230,27 +199,23 @@ std::string LinePlotSvg(const std::string& title, const std::string& xlabel, con
         const PlotPoint& p = s.points[k];
         path += (k ? " L " : "M ") + F2(X(p.x) + off) + " " + F2(Y(p.rate));
       }
-      if (s.points.size() > 1) o << "<path d=\"" << path << "\" fill=\"none\" stroke-width=\"2\"/>\n";
+      if (s.points.size() > 1) o.Element("path", {{"d", path}}, "fill=\"none\" stroke-width=\"2\"");
       for (const PlotPoint& p : s.points) {
         const double x = X(p.x) + off;
-        o << "<line x1=\"" << F2(x) << "\" y1=\"" << F2(Y(p.lo)) << "\" x2=\"" << F2(x) << "\" y2=\"" << F2(Y(p.hi))
-          << "\" stroke-width=\"1.5\"/>\n";
-        o << "<line x1=\"" << F2(x - 4) << "\" y1=\"" << F2(Y(p.lo)) << "\" x2=\"" << F2(x + 4) << "\" y2=\""
-          << F2(Y(p.lo)) << "\"/>\n";
-        o << "<line x1=\"" << F2(x - 4) << "\" y1=\"" << F2(Y(p.hi)) << "\" x2=\"" << F2(x + 4) << "\" y2=\""
-          << F2(Y(p.hi)) << "\"/>\n";
-        o << "<circle cx=\"" << F2(x) << "\" cy=\"" << F2(Y(p.rate)) << "\" r=\"3.5\"/>\n";
+        o.Line(x, Y(p.lo), x, Y(p.hi), "stroke-width=\"1.5\"");
+        o.Line(x - 4, Y(p.lo), x + 4, Y(p.lo));
+        o.Line(x - 4, Y(p.hi), x + 4, Y(p.hi));
+        o.Circle(x, Y(p.rate), "r=\"3.5\"");
       }
     }
-    o << "</g>\n";
+    o.Close("g");
     // Legend.
     const double ly = top + 10 + 22.0 * static_cast<double>(si);
-    o << "<line x1=\"" << F2(left + pw + 15) << "\" y1=\"" << F2(ly) << "\" x2=\"" << F2(left + pw + 40) << "\" y2=\""
-      << F2(ly) << "\" stroke=\"" << s.colour << "\" stroke-width=\"2\"" << (s.band ? " stroke-dasharray=\"6 4\"" : "")
-      << "/>\n";
-    o << "<text x=\"" << F2(left + pw + 46) << "\" y=\"" << F2(ly + 4) << "\">" << EscapeXml(s.name) << "</text>\n";
+    o.Line(left + pw + 15, ly, left + pw + 40, ly,
+           "stroke=\"" + s.color + "\" stroke-width=\"2\"" + (s.band ? " stroke-dasharray=\"6 4\"" : ""));
+    o.Text(left + pw + 46, ly + 4, s.name);
   }
-  o << "</svg>\n";
+  o.Close("svg");
   return o.str();
 }
 
@@ -400,8 +365,8 @@ MetaView ReadMeta(const json& meta, const std::string& source) {
     }
     v.plot_magnitude = meta.at("report").at("plot_magnitude").get<double>();
     v.plot_error = meta.at("report").at("plot_error").get<double>();
-    for (const auto& e : meta.at("matrix").at("position_error")) v.errors.push_back(Fmt("%.6g", e.get<double>()));
-    for (const auto& m : meta.at("matrix").at("magnitude")) v.magnitudes.push_back(Fmt("%.6g", m.get<double>()));
+    for (const auto& e : meta.at("matrix").at("position_error")) v.errors.push_back(Printf("%.6g", e.get<double>()));
+    for (const auto& m : meta.at("matrix").at("magnitude")) v.magnitudes.push_back(Printf("%.6g", m.get<double>()));
     for (const auto& m : meta.at("matrix").at("methods")) v.methods.push_back(m.get<std::string>());
     return v;
   });
@@ -457,13 +422,12 @@ Report RenderReport(const ReportSources& in) {
     json jrows = json::array();
     for (const auto& r : rows) {
       CellLabels l{r.object, r.mu, r.method, r.position_error, r.magnitude, r.engine};
-      char stream[32];
-      std::snprintf(stream, sizeof stream, "%016llx", static_cast<unsigned long long>(ContactStream(l)));
+      const std::string stream = Hex64(ContactStream(l));
       const double agreement = r.valid ? static_cast<double>(r.agree) / static_cast<double>(r.valid) : 0.0;
       csv << r.object << ',' << r.mu << ',' << r.method << ',' << r.position_error << ',' << r.magnitude << ','
-          << r.engine << ',' << r.trials << ',' << r.valid << ',' << r.held << ',' << Fmt("%.6f", r.rate) << ','
-          << Fmt("%.6f", r.ci_low) << ',' << Fmt("%.6f", r.ci_high) << ',' << r.analytic_fc << ','
-          << Fmt("%.6f", agreement) << ',' << r.no_grasp << ',' << r.rejected << ',' << stream << '\n';
+          << r.engine << ',' << r.trials << ',' << r.valid << ',' << r.held << ',' << Printf("%.6f", r.rate) << ','
+          << Printf("%.6f", r.ci_low) << ',' << Printf("%.6f", r.ci_high) << ',' << r.analytic_fc << ','
+          << Printf("%.6f", agreement) << ',' << r.no_grasp << ',' << r.rejected << ',' << stream << '\n';
       json j;
       j["row"] = RowName(r);
       j["object"] = r.object;
@@ -475,10 +439,10 @@ Report RenderReport(const ReportSources& in) {
       j["trials"] = r.trials;
       j["valid"] = r.valid;
       j["held"] = r.held;
-      j["held_rate"] = std::stod(Fmt("%.6f", r.rate));
-      j["ci95"] = {std::stod(Fmt("%.6f", r.ci_low)), std::stod(Fmt("%.6f", r.ci_high))};
+      j["held_rate"] = std::stod(Printf("%.6f", r.rate));
+      j["ci95"] = {std::stod(Printf("%.6f", r.ci_low)), std::stod(Printf("%.6f", r.ci_high))};
       j["analytic_fc"] = r.analytic_fc;
-      j["agreement"] = std::stod(Fmt("%.6f", agreement));
+      j["agreement"] = std::stod(Printf("%.6f", agreement));
       j["no_grasp"] = r.no_grasp;
       j["rejected"] = r.rejected;
       j["contact_stream"] = stream;
@@ -525,7 +489,7 @@ Report RenderReport(const ReportSources& in) {
     const auto lengths = [](const json& percent) -> std::string {
       if (!percent.is_array()) return "-";
       std::string out;
-      for (const auto& v : percent) out += (out.empty() ? "" : " / ") + Fmt("%.1f", v.get<double>());
+      for (const auto& v : percent) out += (out.empty() ? "" : " / ") + Printf("%.1f", v.get<double>());
       return out;
     };
     ReadJsonFields(in.planning_source, [&] {
@@ -539,7 +503,7 @@ Report RenderReport(const ReportSources& in) {
         const std::string time_text =
             time == planning_seconds.end()
                 ? "-"
-                : (time->second < 1.0 ? Fmt("%.3g", 1e3 * time->second) + " ms" : Fmt("%.3g", time->second) + " s");
+                : (time->second < 1.0 ? Printf("%.3g", 1e3 * time->second) + " ms" : Printf("%.3g", time->second) + " s");
         title += "; planning time " + time_text;
         title_tex += "; planning time " + (time_text == "-" ? std::string("--") : time_text);
         if (p.contains("best_quality") && !p.at("best_quality").is_null()) {
@@ -547,9 +511,9 @@ Report RenderReport(const ReportSources& in) {
           const std::string triple = "(" + std::to_string(JsonInt(b.at("samples").at(0), "best_quality samples")) + ", " +
                                      std::to_string(JsonInt(b.at("samples").at(1), "best_quality samples")) + ", " +
                                      std::to_string(JsonInt(b.at("samples").at(2), "best_quality samples")) + ")";
-          title += "; Ferrari-Canny best sample triple " + triple + ", quality " + Fmt("%.4f", b.at("quality").get<double>());
+          title += "; Ferrari-Canny best sample triple " + triple + ", quality " + Printf("%.4f", b.at("quality").get<double>());
           title_tex += "; Ferrari-Canny best sample triple " + triple + ", quality " +
-                       Fmt("%.4f", b.at("quality").get<double>());
+                       Printf("%.4f", b.at("quality").get<double>());
         }
         TextTable t;
         t.caption = (partial.empty() ? "" : partial + ". ") + title;
@@ -617,7 +581,7 @@ Report RenderReport(const ReportSources& in) {
 
   // Table II and the plots: per object, mu and engine.
   {
-    const std::string pm = Fmt("%.6g", meta.plot_magnitude), pe = Fmt("%.6g", meta.plot_error);
+    const std::string pm = Printf("%.6g", meta.plot_magnitude), pe = Printf("%.6g", meta.plot_error);
     const std::vector<std::string>& errors = meta.errors;
     const std::vector<std::string>& magnitudes = meta.magnitudes;
     const std::vector<std::string>& methods = meta.methods;
@@ -736,7 +700,7 @@ Report RenderReport(const ReportSources& in) {
         for (const auto& m : methods) {
           PlotSeries s;
           s.name = m == "regions" ? "regions (in region)" : m;
-          s.colour = MethodColour(m);
+          s.color = MethodColor(m);
           s.band = m == "regions";
           if (s.band) {
             const SummaryRow* r = get(object, mu, m, "region", pm, engine);
@@ -760,7 +724,7 @@ Report RenderReport(const ReportSources& in) {
         for (const auto& m : methods) {
           PlotSeries s;
           s.name = m == "regions" ? "regions (in region)" : m + " (e = " + pe + ")";
-          s.colour = MethodColour(m);
+          s.color = MethodColor(m);
           for (const auto& g : magnitudes) {
             const SummaryRow* r = get(object, mu, m, m == "regions" ? "region" : pe, g, engine);
             if (r && r->valid) s.points.push_back({Num(g), r->rate, r->ci_low, r->ci_high});
@@ -786,11 +750,11 @@ ReportInfo WriteReport(const std::string& dir_text) {
   in.planning_source = (dir / "planning.json").string();
   in.trials_source = (dir / "trials.csv").string();
   in.timing_source = (dir / "timing.json").string();
-  in.meta_text = ReadText(in.meta_source);
-  in.planning_text = ReadText(in.planning_source);
-  in.trials_text = ReadText(in.trials_source);
+  in.meta_text = ReadFileText(in.meta_source, kNotAnOutput);
+  in.planning_text = ReadFileText(in.planning_source, kNotAnOutput);
+  in.trials_text = ReadFileText(in.trials_source, kNotAnOutput);
   std::error_code ec;
-  if (fs::is_regular_file(in.timing_source, ec)) in.timing_text = ReadText(in.timing_source);
+  if (fs::is_regular_file(in.timing_source, ec)) in.timing_text = ReadFileText(in.timing_source, kNotAnOutput);
   const Report report = RenderReport(in);
   for (const auto& [file, text] : report.files) WriteFileAtomic((dir / file).string(), text);
   return report.info;
@@ -798,7 +762,7 @@ ReportInfo WriteReport(const std::string& dir_text) {
 
 std::vector<SummaryRow> SummarizeFolder(const std::string& dir) {
   const fs::path p = fs::path(dir) / "trials.csv";
-  return SummarizeTrials(ReadText(p), p.string());
+  return SummarizeTrials(ReadFileText(p.string(), kNotAnOutput), p.string());
 }
 
 }  // namespace trigrasp::experiment

@@ -11,6 +11,7 @@
 #include "trigrasp/sim/engines.hpp"
 #include "trigrasp/sim/protocol.hpp"
 #include "trigrasp/sim/validation.hpp"
+#include "trigrasp/planner/text.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -37,26 +38,6 @@ using json = nlohmann::ordered_json;
 namespace {
 
 constexpr const char* kFormatVersion = "trigrasp-experiment-1";
-
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot read");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string Fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
-std::string Hex(std::uint64_t v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(v));
-  return buf;
-}
 
 json ProtocolJson(const sim::ProtocolParams& p) {
   json j;
@@ -85,7 +66,7 @@ std::string CellRun(const CyclicInterval& run, int n) {
   return "[" + std::to_string(run.first + 1) + ".." + std::to_string(run.last(n) + 1) + "]";
 }
 
-std::string Fingerprint(const ExperimentSpec& spec, const TrialBackend& backend, const Cell& c) {
+std::string Fingerprint(const ExperimentSpec& spec, const TrialBackend& backend, const MatrixCell& c) {
   json f;
   f["format"] = kFormatVersion;
   f["backend"] = backend.name;
@@ -94,12 +75,12 @@ std::string Fingerprint(const ExperimentSpec& spec, const TrialBackend& backend,
   f["trials"] = spec.trials;
   f["protocol"] = ProtocolJson(spec.protocol);
   f["planner"] = {spec.max_grasps, spec.max_cells, spec.random_fc_draws, spec.planner, spec.min_quality};
-  f["object"] = Hex(Fnv1a64(FormatObjectCsv(spec.objects[static_cast<size_t>(c.object)].object)));
+  f["object"] = Hex64(Fnv1a64(FormatObjectCsv(spec.objects[static_cast<size_t>(c.object)].object)));
   f["cell"] = CellId(spec, c);
-  return "# fingerprint=" + Hex(Fnv1a64(f.dump())) + "\n";
+  return "# fingerprint=" + Hex64(Fnv1a64(f.dump())) + "\n";
 }
 
-json ExperimentJson(const ExperimentSpec& spec, const TrialBackend& backend, const std::vector<Cell>& cells) {
+json ExperimentJson(const ExperimentSpec& spec, const TrialBackend& backend, const std::vector<MatrixCell>& cells) {
   json j;
   j["format"] = kFormatVersion;
   j["experiment"] = spec.name;
@@ -119,7 +100,7 @@ json ExperimentJson(const ExperimentSpec& spec, const TrialBackend& backend, con
     jo["name"] = o.name;
     jo["file"] = o.file;
     jo["samples"] = o.object.size();
-    jo["csv_fnv1a"] = Hex(Fnv1a64(FormatObjectCsv(o.object)));
+    jo["csv_fnv1a"] = Hex64(Fnv1a64(FormatObjectCsv(o.object)));
     if (!o.paper_label.empty()) jo["paper"] = o.paper_label;
     if (!o.paper_same_object) jo["paper_same_object"] = false;
     json pub = json::array();
@@ -150,7 +131,7 @@ json ExperimentJson(const ExperimentSpec& spec, const TrialBackend& backend, con
   j["report"] = {{"plot_magnitude", spec.plot_magnitude}, {"plot_error", spec.plot_error}};
   if (spec.planning_time) j["report"]["planning_time"] = true;
   json jc = json::array();
-  for (const Cell& c : cells) {
+  for (const MatrixCell& c : cells) {
     const CellLabels l = LabelCell(spec, c);
     jc.push_back({{"id", CellId(spec, c)}, {"object", l.object}, {"mu", l.mu}, {"method", l.method},
                   {"position_error", l.position_error}, {"magnitude", l.magnitude}, {"engine", l.engine},
@@ -165,7 +146,7 @@ json ExperimentJson(const ExperimentSpec& spec, const TrialBackend& backend, con
 json LengthPercent(const sim::SimObject& object, const std::array<PositionArc, 3>& arcs) {
   json out = json::array();
   for (const PositionArc& a : arcs) {
-    out.push_back(std::stod(Fmt("%.4g", 100.0 * sim::MakeRegionArc(object, a).arc_length / object.arc_engine.back())));
+    out.push_back(std::stod(Printf("%.4g", 100.0 * sim::MakeRegionArc(object, a).arc_length / object.arc_engine.back())));
   }
   return out;
 }
@@ -193,7 +174,7 @@ json PlanningJson(const ExperimentSpec& spec, const std::vector<sim::SimObject>&
       const ObjectPlan& p = plans[o][m];
       json jp;
       jp["object"] = spec.objects[o].name;
-      jp["mu"] = Fmt("%.6g", spec.mu[m]);
+      jp["mu"] = Printf("%.6g", spec.mu[m]);
       jp["samples"] = n;
       json gs = json::array();
       for (size_t r = 0; r < p.grasps.size(); ++r) {
@@ -216,7 +197,7 @@ json PlanningJson(const ExperimentSpec& spec, const std::vector<sim::SimObject>&
         if (g.arcs_certified) {  // 1-based positions, as simulate --contacts reads them
           json arcs = json::array();
           for (const PositionArc& a : g.arcs) {
-            arcs.push_back({std::stod(Fmt("%.9g", a.begin)), std::stod(Fmt("%.9g", a.end(n)))});
+            arcs.push_back({std::stod(Printf("%.9g", a.begin)), std::stod(Printf("%.9g", a.end(n)))});
           }
           jg["arcs"] = arcs;
         } else {
@@ -241,7 +222,7 @@ json PlanningJson(const ExperimentSpec& spec, const std::vector<sim::SimObject>&
       if (p.best_computed) {
         if (p.best) {
           jp["best_quality"] = {{"samples", {p.best->samples[0] + 1, p.best->samples[1] + 1, p.best->samples[2] + 1}},
-                                {"quality", std::stod(Fmt("%.9g", p.best->quality))}};
+                                {"quality", std::stod(Printf("%.9g", p.best->quality))}};
         } else {
           jp["best_quality"] = nullptr;
         }
@@ -270,7 +251,7 @@ json PlanningTimeJson(const ExperimentSpec& spec) {
         PlanObject(planner_only, static_cast<int>(o), mu);
         fastest = std::min(fastest, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       }
-      rows.push_back({{"object", spec.objects[o].name}, {"mu", Fmt("%.6g", mu)}, {"seconds", fastest}});
+      rows.push_back({{"object", spec.objects[o].name}, {"mu", Printf("%.6g", mu)}, {"seconds", fastest}});
     }
   }
   return {{"planner", spec.planner},
@@ -294,7 +275,7 @@ std::string TrialRow(const CellLabels& l, int trial, std::uint64_t seed, const s
   r << l.object << ',' << l.mu << ',' << l.method << ',' << l.position_error << ',' << l.magnitude << ',' << l.engine
     << ',' << trial + 1 << ',' << seed << ',';
   if (s) {
-    r << Fmt("%.9f", (*s)[0]) << ',' << Fmt("%.9f", (*s)[1]) << ',' << Fmt("%.9f", (*s)[2]) << ',';
+    r << Printf("%.9f", (*s)[0]) << ',' << Printf("%.9f", (*s)[1]) << ',' << Printf("%.9f", (*s)[2]) << ',';
   } else {
     r << ",,,";
   }
@@ -304,7 +285,7 @@ std::string TrialRow(const CellLabels& l, int trial, std::uint64_t seed, const s
     r << "rejected,,,,,,," << NoCommas(t.problem);
   } else {
     r << "ok," << (t.analytic_fc ? 1 : 0) << ',' << (t.held ? 1 : 0) << ',' << t.held_directions << ','
-      << t.directions << ',' << Fmt("%.6g", t.max_displacement) << ',' << Fmt("%.6g", t.max_rotation_deg) << ',';
+      << t.directions << ',' << Printf("%.6g", t.max_displacement) << ',' << Printf("%.6g", t.max_rotation_deg) << ',';
   }
   r << '\n';
   return r.str();
@@ -337,14 +318,14 @@ std::string ShardText(const Shard& s) { return std::to_string(s.k) + "/" + std::
 
 std::string FormatCellFile(const std::string& fingerprint_line, const std::string& rows) {
   const std::string body = fingerprint_line + kTrialHeader + rows;
-  return body + kEndPrefix + std::to_string(CountLines(rows)) + " fnv1a=" + Hex(Fnv1a64(body)) + "\n";
+  return body + kEndPrefix + std::to_string(CountLines(rows)) + " fnv1a=" + Hex64(Fnv1a64(body)) + "\n";
 }
 
 CellCheck CheckCellFile(const std::string& path, const std::string& fingerprint_line, int trials) {
   CellCheck c;
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) return c;
-  const std::string text = ReadText(path);
+  const std::string text = ReadFileText(path);
   if (FirstLine(text) != fingerprint_line) {
     c.status = CellCheck::Status::kOtherSpec;
     return c;
@@ -366,7 +347,7 @@ CellCheck CheckCellFile(const std::string& path, const std::string& fingerprint_
   const std::string body = text.substr(0, last);
   const std::string rows = body.substr(rows_at);
   const std::string expected_end =
-      std::string(kEndPrefix) + std::to_string(CountLines(rows)) + " fnv1a=" + Hex(Fnv1a64(body)) + "\n";
+      std::string(kEndPrefix) + std::to_string(CountLines(rows)) + " fnv1a=" + Hex64(Fnv1a64(body)) + "\n";
   if (CountLines(rows) != trials) {
     c.problem = "has " + std::to_string(CountLines(rows)) + " rows, the cell has " + std::to_string(trials) + " trials";
     return c;
@@ -385,7 +366,7 @@ Shard ReadShardMarker(const std::string& dir) {
   std::error_code ec;
   if (!fs::is_regular_file(p, ec)) return {};
   try {
-    const json j = json::parse(ReadText(p.string()));
+    const json j = json::parse(ReadFileText(p.string()));
     Shard s{JsonInt(j.at("k"), "k"), JsonInt(j.at("n"), "n")};
     if (s.n < 1 || s.k < 1 || s.k > s.n) throw InputError("");
     return s;
@@ -448,7 +429,7 @@ TrialBackend MakeProtocolBackend(const ExperimentSpec& spec, int threads) {
 }
 
 std::vector<std::string> AssembleTrials(const std::string& dir) {
-  const json meta = json::parse(ReadText((fs::path(dir) / "experiment.json").string()));
+  const json meta = json::parse(ReadFileText((fs::path(dir) / "experiment.json").string()));
   const int trials = meta.at("trials_per_cell").get<int>();
   std::string out = kTrialHeader;
   std::vector<std::string> missing;
@@ -470,7 +451,7 @@ std::vector<std::string> AssembleTrials(const std::string& dir) {
 RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const fs::path dir(options.out_dir);
-  const std::vector<Cell> cells = EnumerateCells(spec);
+  const std::vector<MatrixCell> cells = EnumerateCells(spec);
   const int threads = std::max(1, options.threads);
 
   // Objects in engine form, and the plans every method draws from.
@@ -493,10 +474,10 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
   for (size_t o = 0; o < spec.objects.size(); ++o) {
     for (size_t m = 0; m < spec.mu.size(); ++m) {
       if (plans[o][m].grasps.empty()) continue;
-      const std::string label = spec.objects[o].name + "_mu" + Fmt("%.6g", spec.mu[m]);
+      const std::string label = spec.objects[o].name + "_mu" + Printf("%.6g", spec.mu[m]);
       WriteFileAtomic((dir / "figures" / (label + "_regions.svg")).string(),
                       RenderRegionsSvg(spec.objects[o].object, spec.mu[m], plans[o][m].grasps.front(),
-                                       spec.objects[o].name + ", mu = " + Fmt("%.6g", spec.mu[m]) +
+                                       spec.objects[o].name + ", mu = " + Printf("%.6g", spec.mu[m]) +
                                            ": independent regions (rank 1)"));
     }
   }
@@ -524,7 +505,7 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
   for (int ci = 0; ci < static_cast<int>(cells.size()); ++ci) {
     if (!InShard(ci, options.shard)) continue;
     ++stats.cells;
-    const Cell& c = cells[static_cast<size_t>(ci)];
+    const MatrixCell& c = cells[static_cast<size_t>(ci)];
     const fs::path path = dir / "cells" / (CellId(spec, c) + ".csv");
     if (!options.restart) {
       const CellCheck check = CheckCellFile(path.string(), Fingerprint(spec, backend, c), spec.trials);
@@ -541,13 +522,12 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
   }
 
   const long long total_trials = static_cast<long long>(todo.size()) * spec.trials;
-  std::atomic<long long> trials_done{0};
-  std::mutex progress_mutex;
+  long long trials_done = 0;
   const auto stopped = [&options]() { return options.control.stop && options.control.stop->load(); };
   int done = stats.cells_resumed;
   for (int ci : todo) {
     if (stopped()) break;
-    const Cell& c = cells[static_cast<size_t>(ci)];
+    const MatrixCell& c = cells[static_cast<size_t>(ci)];
     const CellLabels l = LabelCell(spec, c);
     const fs::path path = dir / "cells" / (CellId(spec, c) + ".csv");
     const auto cell_start = std::chrono::steady_clock::now();
@@ -557,53 +537,50 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
     const double error = c.error < 0 ? 0.0 : spec.position_error[static_cast<size_t>(c.error)];
     std::vector<std::string> rows(static_cast<size_t>(spec.trials));
     std::vector<int> held(static_cast<size_t>(spec.trials), 0);
-    std::atomic<int> next{0};
-    std::atomic<int> finished{0};
-    std::mutex error_mutex;
+    // No new trial once stopped; the trials in flight end normally.
+    RunControl cell_control;
+    cell_control.stop = options.control.stop;
+    const long long trials_before = trials_done;
+    if (options.control.progress) {
+      cell_control.progress = [&](long long d, long long) { options.control.progress(trials_before + d, total_trials); };
+    }
     std::exception_ptr failure;
-    auto work = [&](int worker) {
-      try {
-        // No new trial once stopped; the trials in flight end normally.
-        for (int t = next++; t < spec.trials && !stopped(); t = next++) {
-          const std::uint64_t seed = CellTrialSeed(spec.seed, l, t);
-          const auto s = PlaceContacts(spec, object, plan, c.method, mu, error, seed);
-          TrialOutcome outcome;
-          if (s) {
-            TrialRequest req;
-            req.worker = worker;
-            req.engine = c.engine;
-            req.object = &object;
-            req.mu = mu;
-            req.s = *s;
-            req.magnitude = spec.magnitude[static_cast<size_t>(c.magnitude)];
-            try {
-              outcome = backend.run(req);
-            } catch (const sim::NonFiniteStateError& e) {
-              // A diverged simulation has no verdict: the run stops here,
-              // naming the trial, and the cell is not written.
-              throw sim::NonFiniteStateError("cell " + CellId(spec, c) + ", trial " + std::to_string(t + 1) + " of " +
-                                             std::to_string(spec.trials) + ": " + e.what());
+    std::vector<char> ran;
+    try {
+      ran = ParallelFor(
+          spec.trials, threads,
+          [&](long long trial, int worker) {
+            const int t = static_cast<int>(trial);
+            const std::uint64_t seed = CellTrialSeed(spec.seed, l, t);
+            const auto s = PlaceContacts(spec, object, plan, c.method, mu, error, seed);
+            TrialOutcome outcome;
+            if (s) {
+              TrialRequest req;
+              req.worker = worker;
+              req.engine = c.engine;
+              req.object = &object;
+              req.mu = mu;
+              req.s = *s;
+              req.magnitude = spec.magnitude[static_cast<size_t>(c.magnitude)];
+              try {
+                outcome = backend.run(req);
+              } catch (const sim::NonFiniteStateError& e) {
+                // A diverged simulation has no verdict: the run stops here,
+                // naming the trial, and the cell is not written.
+                throw sim::NonFiniteStateError("cell " + CellId(spec, c) + ", trial " + std::to_string(t + 1) +
+                                               " of " + std::to_string(spec.trials) + ": " + e.what());
+              }
             }
-          }
-          held[static_cast<size_t>(t)] = s && outcome.valid && outcome.held ? 1 : 0;
-          rows[static_cast<size_t>(t)] = TrialRow(l, t, seed, s, outcome);
-          ++finished;
-          const long long d = ++trials_done;
-          if (options.control.progress) {
-            std::lock_guard<std::mutex> lock(progress_mutex);
-            options.control.progress(d, total_trials);
-          }
-        }
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (!failure) failure = std::current_exception();
-        next = spec.trials;
-      }
-    };
-    std::vector<std::thread> pool;
-    for (int w = 1; w < threads; ++w) pool.emplace_back(work, w);
-    work(0);
-    for (auto& th : pool) th.join();
+            held[static_cast<size_t>(t)] = s && outcome.valid && outcome.held ? 1 : 0;
+            rows[static_cast<size_t>(t)] = TrialRow(l, t, seed, s, outcome);
+          },
+          cell_control);
+    } catch (...) {
+      failure = std::current_exception();
+    }
+    int finished = 0;
+    for (char r : ran) finished += r;
+    trials_done += finished;
     if (failure) {
       // A trial without a verdict (or any other failure) ends the run; the
       // cells finished so far are assembled and rendered as after Ctrl-C,
@@ -616,7 +593,7 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
       }
       std::rethrow_exception(failure);
     }
-    if (finished.load() < spec.trials) break;  // stopped: a cell is written whole or not at all
+    if (finished < spec.trials) break;  // stopped: a cell is written whole or not at all
     std::string text;
     for (const auto& r : rows) text += r;
     WriteFileAtomic(path.string(), FormatCellFile(Fingerprint(spec, backend, c), text));
@@ -626,9 +603,8 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
       int h = 0;
       for (int x : held) h += x;
       const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - cell_start).count();
-      char buf[64];
-      std::snprintf(buf, sizeof buf, ": %d/%d held (%.2f s)", h, spec.trials, secs);
-      log("[" + std::to_string(done) + "/" + std::to_string(stats.cells) + "] " + RowName(l) + buf);
+      log("[" + std::to_string(done) + "/" + std::to_string(stats.cells) + "] " + RowName(l) +
+          Printf(": %d/%d held (%.2f s)", h, spec.trials, secs));
     }
   }
   stats.interrupted = stopped() && done < stats.cells;
@@ -646,8 +622,8 @@ MergeResult MergeExperiments(const std::vector<std::string>& dirs, const std::st
     const fs::path m = fs::path(d) / "experiment.json";
     std::error_code ec;
     if (!fs::is_regular_file(m, ec)) throw InputError(d + ": not an experiment output (no experiment.json)");
-    const std::string mt = ReadText(m.string());
-    const std::string pt = ReadText((fs::path(d) / "planning.json").string());
+    const std::string mt = ReadFileText(m.string());
+    const std::string pt = ReadFileText((fs::path(d) / "planning.json").string());
     if (meta_text.empty()) {
       meta_text = mt;
       plan_text = pt;
@@ -707,7 +683,7 @@ MergeResult MergeExperiments(const std::vector<std::string>& dirs, const std::st
       std::string text;
       if (check.status == CellCheck::Status::kGood) {
         // Its checksum holds; its rows must also be rows the report can read.
-        text = ReadText(p.string());
+        text = ReadFileText(p.string());
         try {
           SummarizeTrials(text, p.string());
         } catch (const InputError& e) {
@@ -774,12 +750,12 @@ MergeResult MergeExperiments(const std::vector<std::string>& dirs, const std::st
     for (const auto& e : fs::directory_iterator(figures)) {
       const fs::path target = out / "figures" / e.path().filename();
       if (fs::weakly_canonical(e.path(), ec) != fs::weakly_canonical(target, ec))
-        files.emplace_back(target, ReadText(e.path().string()));
+        files.emplace_back(target, ReadFileText(e.path().string()));
     }
   }
   // Wall times differ between shards: keep the first's.
   const fs::path timing = fs::path(dirs.front()) / kTimingFile;
-  const std::string timing_text = fs::is_regular_file(timing, ec) ? ReadText(timing.string()) : "";
+  const std::string timing_text = fs::is_regular_file(timing, ec) ? ReadFileText(timing.string()) : "";
   if (!timing_text.empty()) files.emplace_back(out / kTimingFile, timing_text);
   const Report report = RenderReport({meta_text, meta_source, plan_text, plan_source, trials_text,
                                       (out / "trials.csv").string(), timing_text, timing.string()});

@@ -1,5 +1,6 @@
 #include "trigrasp/experiment/spec.hpp"
 
+#include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/region_planner.hpp"
 
 #include "trigrasp/planner/object_io.hpp"
@@ -367,12 +368,9 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& source, con
 ExperimentSpec ReadSpec(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path + ": spec file does not exist or is not a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open spec file");
-  std::ostringstream text;
-  text << in.rdbuf();
+  const std::string text = ReadFileText(path, "open spec file");
   const std::string base = std::filesystem::path(path).parent_path().string();
-  return ParseSpec(text.str(), path, base.empty() ? "." : base);
+  return ParseSpec(text, path, base.empty() ? "." : base);
 }
 
 }  // namespace trigrasp::experiment

@@ -1,6 +1,6 @@
 #pragma once
 /// @file atomic_file.hpp
-/// Output files appear whole or not at all.
+/// Whole files: output appears whole or not at all; input is read whole.
 
 #include <string>
 
@@ -11,5 +11,10 @@ namespace trigrasp {
 /// missing parent directories. Throws InputError naming the path on failure.
 /// The path "-" writes to standard output.
 void WriteFileAtomic(const std::string& path, const std::string& content);
+
+/// The bytes of the file at @p path. Throws InputError "PATH: cannot
+/// ACTION" when it cannot be opened (@p action default "read", e.g.
+/// "read the baseline").
+std::string ReadFileText(const std::string& path, const std::string& action = "read");
 
 }  // namespace trigrasp

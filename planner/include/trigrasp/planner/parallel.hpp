@@ -1,29 +1,36 @@
 #pragma once
 /// @file parallel.hpp
-/// Runs independent trials on several threads. Trials are claimed in index
-/// order; each writes only its own slot, so results do not depend on the
-/// thread count.
+/// The one thread pool: runs independent work items on several threads,
+/// each call told which worker runs it. Items are claimed in index order;
+/// each writes only its own slot (or its worker's scratch, summed in a fixed
+/// order afterwards), so results do not depend on the thread count.
 
 #include <atomic>
 #include <functional>
 #include <vector>
 
-namespace trigrasp::sim {
+namespace trigrasp {
 
 /// Progress and cancellation shared with the caller.
 struct RunControl {
-  const std::atomic<bool>* stop = nullptr;          ///< When set, no new trial starts.
+  const std::atomic<bool>* stop = nullptr;                        ///< When set, no new item starts.
   std::function<void(long long done, long long total)> progress;  ///< Called from one thread at a time.
 };
 
-/// Calls @p trial(i) for i in [0, count) on @p threads threads (0: all
-/// hardware threads). Returns a flag per index: whether it ran (false only
-/// when stopped). Rethrows the first exception a trial threw, after all
-/// threads have joined.
-std::vector<char> ParallelFor(long long count, int threads, const std::function<void(long long)>& trial,
+/// Calls @p item(i, worker) for i in [0, count) on min(ResolveThreads(@p
+/// threads), count) workers; worker ids run from 0 to that number - 1, worker
+/// 0 is the calling thread, and one worker runs one item at a time (so
+/// per-worker state such as an engine needs no lock). Returns a flag per
+/// index: whether it ran (false only when stopped or after a failure).
+/// Rethrows the first exception an item threw, after all workers have
+/// joined; no new item starts once one has thrown.
+/// @throws InputError when @p threads < 0.
+std::vector<char> ParallelFor(long long count, int threads, const std::function<void(long long i, int worker)>& item,
                               const RunControl& control = {});
 
-/// The thread count ParallelFor uses for @p threads (0 means all cores).
+/// The number of workers @p threads asks for: itself when > 0, every
+/// hardware thread when 0 (at least 1).
+/// @throws InputError when @p threads < 0.
 int ResolveThreads(int threads);
 
-}  // namespace trigrasp::sim
+}  // namespace trigrasp

@@ -48,7 +48,7 @@ std::string RenderPpnSvg(const std::array<std::vector<PairClass>, 4>& classes,
 /// Fig. 6 and 9: T_pn with C (n x n row-major, as ComputeDenseC) as grey
 /// levels, i on the horizontal axis and j upwards with 1-based ticks. The
 /// cell each grasp grew from (grasp.cell_index into partition.cells) is
-/// outlined solid and its I x J rectangle dashed, in the grasp's colour
+/// outlined solid and its I x J rectangle dashed, in the grasp's color
 /// (GraspColor of its rank), labelled "Grasp r" for rank r = 1, 2, ... Both
 /// may wrap past sample n and are then drawn in pieces. A grasp with
 /// cell_index -1 (a planner without cells) gets its I x J rectangle only.
@@ -67,10 +67,10 @@ std::string RenderTpnSvg(const std::vector<std::uint8_t>& dense_c, const Partiti
 std::string RenderRegionsSvg(const Object& object, double mu, const Grasp& grasp,
                              const std::string& title);
 
-/// Colour of region 0 (I), 1 (J) or 2 (K) in RenderRegionsSvg.
+/// Color of region 0 (I), 1 (J) or 2 (K) in RenderRegionsSvg.
 std::string RegionColor(int region);
 
-/// Colour of the grasp of rank r (0-based) in RenderTpnSvg; cycles.
+/// Color of the grasp of rank r (0-based) in RenderTpnSvg; cycles.
 std::string GraspColor(int rank);
 
 }  // namespace trigrasp

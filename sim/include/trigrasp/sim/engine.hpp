@@ -17,6 +17,20 @@
 /// Worlds may be created, stepped and destroyed on different threads at the
 /// same time and give the same states as when run one after another. One
 /// World must not be used by two threads at once.
+///
+/// Error contract (every adapter; the conformance suite checks it): a scene
+/// that breaks the PlanarScene invariants the adapter can see makes
+/// CreateWorld throw SceneError, whose message starts with the engine's name;
+/// the CLI reports it as bad input (exit 2) in every engine. Never an abort,
+/// never another exception type for a bad scene. Misuse of a World (a finger
+/// index outside 0..2) throws std::out_of_range.
+///
+/// A third engine is one folder beside sim/box2d and sim/bullet (a target
+/// trigrasp::sim_<name> implementing Engine and World), one CMake option and
+/// one line in the registry (sim/src/engines.cpp); docs/protocol.md says what
+/// it has to pass.
+
+#include "trigrasp/planner/object.hpp"
 
 #include <Eigen/Core>
 
@@ -26,6 +40,15 @@
 #include <vector>
 
 namespace trigrasp::sim {
+
+/// A scene an engine cannot build: it breaks the PlanarScene invariants (a
+/// non-convex or degenerate piece, a non-positive mass, inertia, radius,
+/// time step or mu, no pieces, a finger without a unit axis). An InputError,
+/// so every command reports it as bad input (exit 2) whatever the engine.
+class SceneError : public InputError {
+ public:
+  using InputError::InputError;
+};
 
 /// What an engine is and can do (in the spirit of OMPL's PlannerSpecs).
 struct EngineInfo {
@@ -89,16 +112,25 @@ struct WorldState {
 class World {
  public:
   virtual ~World() = default;
-  /// Force along the finger's axis (positive pushes towards the object).
+  /// Force along finger @p finger's axis (0..2, scene order; positive pushes
+  /// towards the object), acting during the next Step() only.
   virtual void SetFingerAxialForce(int finger, double force) = 0;
-  /// External wrench on the object at its centre of mass, world frame.
+  /// External wrench on the object at its centre of mass, world frame,
+  /// acting during the next Step() only.
   virtual void SetObjectWrench(const Eigen::Vector2d& force_world, double torque) = 0;
-  /// Advances one time step.
+  /// Advances one time step of scene.time_step with the forces set since the
+  /// last step; then clears them.
   virtual void Step() = 0;
+  /// The object's state now (centre of mass, world frame).
   virtual BodyState Object() const = 0;
+  /// Finger @p finger's state now (0..2, scene order; its centre).
   virtual BodyState Finger(int finger) const = 0;
-  /// Whether the finger touches the object now (a contact point with
-  /// non-negative normal impulse in the last step).
+  /// Whether finger @p finger touches the object now: after the last Step()
+  /// the engine's narrow phase holds a contact point between the two. No
+  /// impulse is required: Box2D counts a touching contact with at least one
+  /// manifold point; Bullet a manifold point with positive applied normal
+  /// impulse or a separation of at most four collision margins (its contact
+  /// threshold). Before the first Step() it may be false even at contact.
   virtual bool FingerTouches(int finger) const = 0;
   /// Every body's state now.
   WorldState State() const {
@@ -110,16 +142,18 @@ class World {
 class Engine {
  public:
   virtual ~Engine() = default;
+  /// Name, version and capabilities; the same on every call.
   virtual EngineInfo Info() const = 0;
-  /// Builds a fresh world. Must never abort on a scene that satisfies the
-  /// PlanarScene invariants.
+  /// Builds a fresh world: every body at rest at the scene's start poses, no
+  /// force set. Must never abort on a scene that satisfies the PlanarScene
+  /// invariants. @throws SceneError for a scene that breaks them.
   virtual std::unique_ptr<World> CreateWorld(const PlanarScene& scene) const = 0;
   /// Builds a fresh world of @p scene whose bodies start in @p state (a
   /// state of a world of the same scene): the fingers keep the axes through
   /// the scene's start positions; contact and joint solver caches start
   /// empty, as in any new world. Precondition: every value of @p state is
   /// finite (the protocol checks each state it reads). Throws what
-  /// CreateWorld(scene) throws.
+  /// CreateWorld(scene) throws (SceneError).
   virtual std::unique_ptr<World> CreateWorld(const PlanarScene& scene, const WorldState& state) const = 0;
 };
 

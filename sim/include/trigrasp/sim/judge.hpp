@@ -10,7 +10,7 @@
 #include "trigrasp/planner/object.hpp"
 #include "trigrasp/sim/engine.hpp"
 #include "trigrasp/sim/geometry.hpp"
-#include "trigrasp/sim/parallel.hpp"
+#include "trigrasp/planner/parallel.hpp"
 #include "trigrasp/sim/protocol.hpp"
 
 #include <array>
@@ -150,5 +150,36 @@ struct ThresholdCheck {
 
 ThresholdCheck CheckFrictionThreshold(const Engine& engine, const std::vector<SimObject>& objects,
                                       const JudgeConfig& config, const RunControl& control = {});
+
+// The judge's pipeline, one step a function, so that cross-engine composes
+// the same draw, the same trial and the same rules: Draw*Work gives the
+// trials, RunLabelledTrial runs each, Summarize* scores them.
+
+/// One labelled trial of the judge: its set, object, contacts and friction.
+struct LabelledWork {
+  std::string set;             ///< "random", "threshold_double", "threshold_half" or "vertex".
+  std::size_t object = 0;      ///< Index into the objects.
+  std::array<double, 3> s{};   ///< Contact positions (1-based).
+  double mu = 0.0;             ///< Friction.
+};
+
+/// (b) "random" (or, with @p at_samples, (d) "vertex") trials: per object
+/// triples_per_object (vertex_triples_per_object) triples at config.mu from
+/// the run seed's stream of that set, @p skin for the finger-spacing test.
+std::vector<LabelledWork> DrawRandomWork(const std::vector<SimObject>& objects, const JudgeConfig& config, double skin,
+                                         bool at_samples);
+
+/// (c) pairs: per object threshold_triples_per_object triples with mu* in
+/// [threshold_mu_min, threshold_mu_max] (mu* with @p skin), each as a
+/// "threshold_double" trial at 2 mu* followed by a "threshold_half" at mu*/2.
+std::vector<LabelledWork> DrawThresholdWork(const std::vector<SimObject>& objects, const JudgeConfig& config,
+                                            double skin);
+
+/// The scores of (b)/(d) from c.trials: the confusion, both rates, pass.
+void SummarizeRandomTriples(RandomTriplesCheck& c, const JudgeConfig& config);
+
+/// The scores of (c) from c.at_double and c.at_half (pairs in the same
+/// order): decided, held and failed counts, undecidable pairs, rates, pass.
+void SummarizeThreshold(ThresholdCheck& c, const JudgeConfig& config);
 
 }  // namespace trigrasp::sim

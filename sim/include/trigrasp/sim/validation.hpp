@@ -9,7 +9,7 @@
 #include "trigrasp/planner/region_planner.hpp"
 #include "trigrasp/sim/engine.hpp"
 #include "trigrasp/sim/geometry.hpp"
-#include "trigrasp/sim/parallel.hpp"
+#include "trigrasp/planner/parallel.hpp"
 #include "trigrasp/sim/protocol.hpp"
 
 #include <array>
@@ -63,6 +63,7 @@ struct ValidationTrial {
   std::array<double, 3> s{};       ///< Contact positions (1-based).
   bool analytic_fc = false;        ///< Exact verdict at the simulated contacts.
   bool held = false;               ///< Simulation verdict.
+  bool undisturbed_held = false;   ///< The undisturbed run (the settle and a hold without disturbance) held.
   int held_directions = 0;         ///< Directions held.
   int directions = 0;              ///< Directions run.
   double max_displacement = 0.0;   ///< Object units.
@@ -81,7 +82,7 @@ struct ArmSummary {
   double agreement = 0.0;               ///< agree / trials.
 };
 
-ArmSummary Summarise(const std::vector<ValidationTrial>& trials);
+ArmSummary Summarize(const std::vector<ValidationTrial>& trials);
 
 /// Result of a validation run. found is false when the plan has no
 /// verified grasp with certified arcs (then nothing was simulated).

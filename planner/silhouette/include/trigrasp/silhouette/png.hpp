@@ -1,6 +1,6 @@
 #pragma once
 /// @file png.hpp
-/// The PNG reader for silhouettes (libpng): every PNG colour type, bit depth
+/// The PNG reader for silhouettes (libpng): every PNG color type, bit depth
 /// and interlace method, decoded to one grey level per pixel.
 
 #include <cstdint>
@@ -28,7 +28,7 @@ struct GreyImage {
 };
 
 /// Decodes PNG bytes with libpng, as 8-bit sRGB (16-bit samples without
-/// gamma information are taken as sRGB too). Colour is reduced to luma
+/// gamma information are taken as sRGB too). Color is reduced to luma
 /// (0.299 R + 0.587 G + 0.114 B), and transparency (an alpha channel or a
 /// tRNS chunk) composites over black, so a white object on a transparent
 /// background reads as white on black. Throws InputError naming @p source

@@ -83,17 +83,9 @@ struct EngineJudge {
   RandomTriplesCheck vertex;      ///< (d), every contact at a sample vertex.
 };
 
-/// One labelled trial to run in both engines.
-struct LabelledWork {
-  std::string set;             ///< "random", "threshold_double", "threshold_half" or "vertex".
-  std::size_t object = 0;      ///< Index into the objects.
-  std::array<double, 3> s{};   ///< Contact positions (1-based).
-  double mu = 0.0;             ///< Friction.
-};
-
-/// The judge's trials of JudgeConfig, drawn exactly as CheckRandomTriples
-/// and CheckFrictionThreshold draw them (same seeds, streams and order) but
-/// once, with one @p skin for the finger-spacing test and mu*, so both
+/// The judge's trials of JudgeConfig, drawn by the judge's own draws
+/// (DrawRandomWork for (b) and (d), DrawThresholdWork for (c): same seeds,
+/// streams and order) but once, with one @p skin for the finger-spacing test and mu*, so both
 /// engines simulate the same contacts at the same mu. With the larger skin
 /// of the two engines (Box2D's) the lists are those of `trigrasp judge`
 /// in Box2D.

@@ -30,7 +30,7 @@ struct SummaryRow {
 /// The row name used in messages and baselines.
 std::string RowName(const SummaryRow& row);
 
-/// Summarises trials.csv text, one row per cell in order of first
+/// Summarizes trials.csv text, one row per cell in order of first
 /// appearance. Throws InputError "SOURCE:LINE: problem" for a malformed row.
 std::vector<SummaryRow> SummarizeTrials(const std::string& csv_text, const std::string& source);
 

@@ -7,7 +7,7 @@
 #include "trigrasp/experiment/matrix.hpp"
 #include "trigrasp/experiment/spec.hpp"
 #include "trigrasp/sim/geometry.hpp"
-#include "trigrasp/sim/parallel.hpp"
+#include "trigrasp/planner/parallel.hpp"
 
 #include <array>
 #include <functional>
@@ -65,7 +65,7 @@ struct RunOptions {
   /// stop: when set, no new trial starts; the cell in flight is dropped, the
   /// finished ones are assembled and rendered. progress: trials done of the
   /// trials this run has to simulate (resumed cells excluded).
-  sim::RunControl control;
+  RunControl control;
   /// Receives every per-cell line and warning (no trailing newline); empty:
   /// they go to stderr.
   std::function<void(const std::string&)> log;
