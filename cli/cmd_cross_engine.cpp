@@ -5,6 +5,7 @@
 
 #include "commands.hpp"
 #include "input.hpp"
+#include "judge_options.hpp"
 #include "progress.hpp"
 #include "sim_output.hpp"
 
@@ -113,11 +114,8 @@ SimJson JudgeJson(const sim::EngineJudge& j) {
 
 // One pair of engines, written to @p out_dir.
 void RunCrossEnginePair(const CrossArgs& a, const std::array<std::string, 2>& pair, const std::string& out_dir) {
-  CheckCount("--triples", a.triples, 0, sim::kMaxTriplesPerObject);
-  CheckCount("--threshold-triples", a.threshold_triples, 0, sim::kMaxTriplesPerObject);
-  CheckCount("--vertex-triples", a.vertex_triples, 0, sim::kMaxTriplesPerObject);
+  const sim::JudgeConfig config = JudgeConfigFrom(a.seed, a.threads, a.triples, a.threshold_triples, a.vertex_triples);
   CheckCount("--validate-trials", a.validate_trials, 0, sim::kMaxTrials);
-  if (a.threads < 0) throw InputError("--threads " + std::to_string(a.threads) + " must be >= 0 (0: all cores)");
   if (!(a.validate_mu > 0) || !std::isfinite(a.validate_mu)) {
     throw InputError("--validate-mu " + RoundTrip(a.validate_mu) + " must be finite and > 0");
   }
@@ -133,14 +131,7 @@ void RunCrossEnginePair(const CrossArgs& a, const std::array<std::string, 2>& pa
   std::vector<std::string> files;
   for (const auto& o : objects) files.push_back((out / "objects" / (o.name + ".csv")).string());
   const size_t builtin_objects = objects.size();
-  std::vector<std::string> scenario_files;
-  std::error_code ec;
-  if (std::filesystem::is_directory(a.objects_dir, ec)) {
-    for (const auto& e : std::filesystem::directory_iterator(a.objects_dir)) {
-      if (e.path().extension() == ".csv") scenario_files.push_back(e.path().string());
-    }
-    std::sort(scenario_files.begin(), scenario_files.end());
-  }
+  const std::vector<std::string> scenario_files = CsvFilesIn(a.objects_dir);
   std::set<std::string> seen;
   for (const auto& o : objects) seen.insert(o.name);
   for (const auto& f : scenario_files) {
@@ -156,13 +147,6 @@ void RunCrossEnginePair(const CrossArgs& a, const std::array<std::string, 2>& pa
     file_of[objects[k].name] = files[k];
     prepared.push_back(sim::PrepareObject(objects[k]));
   }
-
-  sim::JudgeConfig config;
-  config.seed = a.seed;
-  config.threads = a.threads;
-  config.triples_per_object = static_cast<int>(a.triples);
-  config.threshold_triples_per_object = static_cast<int>(a.threshold_triples);
-  config.vertex_triples_per_object = static_cast<int>(a.vertex_triples);
 
   InterruptGuard guard;
   RunControl control;

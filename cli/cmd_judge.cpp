@@ -3,6 +3,7 @@
 
 #include "commands.hpp"
 #include "input.hpp"
+#include "judge_options.hpp"
 #include "progress.hpp"
 #include "sim_output.hpp"
 
@@ -97,10 +98,7 @@ const char* kTrialHeader =
     "|---|---|---:|---:|---:|---:|---:|---|---:|---|\n";
 
 void RunJudge(const JudgeArgs& a) {
-  CheckCount("--triples", a.triples, 0, sim::kMaxTriplesPerObject);
-  CheckCount("--threshold-triples", a.threshold_triples, 0, sim::kMaxTriplesPerObject);
-  CheckCount("--vertex-triples", a.vertex_triples, 0, sim::kMaxTriplesPerObject);
-  if (a.threads < 0) throw InputError("--threads " + std::to_string(a.threads) + " must be >= 0 (0: all cores)");
+  const sim::JudgeConfig config = JudgeConfigFrom(a.seed, a.threads, a.triples, a.threshold_triples, a.vertex_triples);
   const std::vector<std::string> list = sim::ParseEngineList(a.engine);
   if (list.size() != 1) {
     throw InputError("--engine " + a.engine + ": judge checks one engine; cross-engine --engine " + a.engine +
@@ -109,14 +107,7 @@ void RunJudge(const JudgeArgs& a) {
   const auto engine = sim::MakeEngine(list[0]);
   const sim::EngineInfo info = engine->Info();
   std::vector<Object> objects = sim::BuiltinJudgeObjects();
-  std::vector<std::string> files = a.objects;
-  std::error_code ec;
-  if (files.empty() && std::filesystem::is_directory(a.objects_dir, ec)) {
-    for (const auto& e : std::filesystem::directory_iterator(a.objects_dir)) {
-      if (e.path().extension() == ".csv") files.push_back(e.path().string());
-    }
-    std::sort(files.begin(), files.end());
-  }
+  const std::vector<std::string> files = a.objects.empty() ? CsvFilesIn(a.objects_dir) : a.objects;
   std::set<std::string> names;
   for (const auto& o : objects) names.insert(o.name);
   for (const auto& f : files) {
@@ -126,13 +117,6 @@ void RunJudge(const JudgeArgs& a) {
   }
   std::vector<sim::SimObject> prepared;
   for (const auto& o : objects) prepared.push_back(sim::PrepareObject(o));
-
-  sim::JudgeConfig config;
-  config.seed = a.seed;
-  config.threads = a.threads;
-  config.triples_per_object = static_cast<int>(a.triples);
-  config.threshold_triples_per_object = static_cast<int>(a.threshold_triples);
-  config.vertex_triples_per_object = static_cast<int>(a.vertex_triples);
 
   InterruptGuard guard;
   RunControl control;

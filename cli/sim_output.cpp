@@ -22,22 +22,7 @@ SimJson EngineJson(const sim::EngineInfo& e) {
 SimJson ProtocolJson(const sim::ProtocolParams& p, const sim::EngineInfo& engine) {
   SimJson j;
   j["units"] = "engine: object scaled to diameter 2, density 1 (mass = area), seconds";
-  j["finger_radius"] = p.finger_radius;
-  j["finger_mass_ratio"] = p.finger_mass_ratio;
-  j["grip_per_mass"] = p.grip_per_mass;
-  j["time_step"] = p.time_step;
-  j["velocity_iterations"] = p.velocity_iterations;
-  j["position_iterations"] = p.position_iterations;
-  j["settle_time"] = p.settle_time;
-  j["hold_time"] = p.hold_time;
-  j["stiffness_per_grip"] = p.stiffness_per_grip;
-  j["damping_ratio"] = p.damping_ratio;
-  j["magnitude"] = p.magnitude;
-  j["max_displacement"] = p.max_displacement;
-  j["max_rotation_deg"] = p.max_rotation_deg;
-  j["directions"] = p.directions;
-  j["undisturbed_run"] = p.undisturbed_run;
-  j["stop_early"] = p.stop_early;
+  sim::ForEachProtocolField(p, [&](const char* name, const auto& value) { j[name] = value; });
   j["finger_offset"] = p.finger_radius + engine.polygon_skin;
   return j;
 }

@@ -41,21 +41,10 @@ constexpr const char* kFormatVersion = "trigrasp-experiment-1";
 
 json ProtocolJson(const sim::ProtocolParams& p) {
   json j;
-  j["finger_radius"] = p.finger_radius;
-  j["finger_mass_ratio"] = p.finger_mass_ratio;
-  j["grip_per_mass"] = p.grip_per_mass;
-  j["time_step"] = p.time_step;
-  j["velocity_iterations"] = p.velocity_iterations;
-  j["position_iterations"] = p.position_iterations;
-  j["settle_time"] = p.settle_time;
-  j["hold_time"] = p.hold_time;
-  j["stiffness_per_grip"] = p.stiffness_per_grip;
-  j["damping_ratio"] = p.damping_ratio;
-  j["max_displacement"] = p.max_displacement;
-  j["max_rotation_deg"] = p.max_rotation_deg;
-  j["directions"] = p.directions;
-  j["undisturbed_run"] = p.undisturbed_run;
-  j["stop_early"] = p.stop_early;
+  // The magnitude is an axis of the matrix, recorded there.
+  sim::ForEachProtocolField(p, [&](const std::string& name, const auto& value) {
+    if (name != "magnitude") j[name] = value;
+  });
   j["units"] = "engine units: the object is scaled to diameter 2, density 1; displacement threshold in engine units";
   return j;
 }

@@ -10,6 +10,7 @@
 #include <toml++/toml.h>
 
 #include <algorithm>
+#include <type_traits>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -132,38 +133,26 @@ Method ParseMethod(const SpecReader& r, const toml::node& n, const std::string& 
 
 void ParseProtocol(const SpecReader& r, const toml::table& t, sim::ProtocolParams& p) {
   const std::string pre = "protocol";
-  r.OnlyKeys(t, pre,
-             {"finger_radius", "finger_mass_ratio", "grip_per_mass", "time_step", "velocity_iterations",
-              "position_iterations", "settle_time", "hold_time", "stiffness_per_grip", "damping_ratio",
-              "max_displacement", "max_rotation_deg", "directions", "undisturbed_run", "stop_early"});
-  auto num = [&](const char* key, double& out) {
-    if (const toml::node* n = t.get(key)) out = r.Number(*n, SpecReader::Join(pre, key));
-  };
-  auto integer = [&](const char* key, int& out) {
-    if (const toml::node* n = t.get(key)) {
+  // Every field of the protocol table but the magnitude, an axis of the matrix.
+  std::set<std::string> keys;
+  sim::ForEachProtocolField(p, [&](const std::string& key, auto&) {
+    if (key != "magnitude") keys.insert(key);
+  });
+  r.OnlyKeys(t, pre, keys);
+  sim::ForEachProtocolField(p, [&](const std::string& key, auto& out) {
+    const toml::node* n = key == "magnitude" ? nullptr : t.get(key);
+    if (!n) return;
+    using Field = std::remove_reference_t<decltype(out)>;
+    if constexpr (std::is_same_v<Field, bool>) {
+      out = r.Boolean(*n, SpecReader::Join(pre, key));
+    } else if constexpr (std::is_same_v<Field, int>) {
       const std::int64_t v = r.Integer(*n, SpecReader::Join(pre, key));
       if (v < 0 || v > 1000000) r.Fail(n->source(), SpecReader::Join(pre, key), "out of range: " + std::to_string(v));
       out = static_cast<int>(v);
+    } else {
+      out = r.Number(*n, SpecReader::Join(pre, key));
     }
-  };
-  auto boolean = [&](const char* key, bool& out) {
-    if (const toml::node* n = t.get(key)) out = r.Boolean(*n, SpecReader::Join(pre, key));
-  };
-  num("finger_radius", p.finger_radius);
-  num("finger_mass_ratio", p.finger_mass_ratio);
-  num("grip_per_mass", p.grip_per_mass);
-  num("time_step", p.time_step);
-  integer("velocity_iterations", p.velocity_iterations);
-  integer("position_iterations", p.position_iterations);
-  num("settle_time", p.settle_time);
-  num("hold_time", p.hold_time);
-  num("stiffness_per_grip", p.stiffness_per_grip);
-  num("damping_ratio", p.damping_ratio);
-  num("max_displacement", p.max_displacement);
-  num("max_rotation_deg", p.max_rotation_deg);
-  integer("directions", p.directions);
-  boolean("undisturbed_run", p.undisturbed_run);
-  boolean("stop_early", p.stop_early);
+  });
   try {
     sim::CheckParams(p);
   } catch (const InputError& e) {

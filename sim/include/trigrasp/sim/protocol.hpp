@@ -52,6 +52,31 @@ struct ProtocolParams {
   bool stop_early = true;             ///< End a run once a threshold is crossed (it cannot be held).
 };
 
+/// The one table of ProtocolParams fields: calls @p visit(name, field) for
+/// every field, in declaration order (field a double&, int& or bool&, const
+/// when @p p is). The experiment TOML reader and the JSON writers of the
+/// commands and the experiment iterate it, so a field added here is read
+/// and recorded everywhere.
+template <typename Params, typename Visit>
+void ForEachProtocolField(Params& p, Visit&& visit) {
+  visit("finger_radius", p.finger_radius);
+  visit("finger_mass_ratio", p.finger_mass_ratio);
+  visit("grip_per_mass", p.grip_per_mass);
+  visit("time_step", p.time_step);
+  visit("velocity_iterations", p.velocity_iterations);
+  visit("position_iterations", p.position_iterations);
+  visit("settle_time", p.settle_time);
+  visit("hold_time", p.hold_time);
+  visit("stiffness_per_grip", p.stiffness_per_grip);
+  visit("damping_ratio", p.damping_ratio);
+  visit("magnitude", p.magnitude);
+  visit("max_displacement", p.max_displacement);
+  visit("max_rotation_deg", p.max_rotation_deg);
+  visit("directions", p.directions);
+  visit("undisturbed_run", p.undisturbed_run);
+  visit("stop_early", p.stop_early);
+}
+
 /// Upper bounds CheckParams enforces, so that no parameter can overflow the
 /// engines' float state, run a phase for more steps than an int counts, or
 /// allocate without bound (docs/protocol.md, "Bounds").
