@@ -8,8 +8,12 @@
 #include "trigrasp/planner/fc_space.hpp"
 #include "trigrasp/planner/force_closure.hpp"
 #include "trigrasp/planner/independent_regions.hpp"
+#include "trigrasp/planner/margin.hpp"
 #include "trigrasp/planner/object_io.hpp"
+#include "trigrasp/planner/optimal_regions.hpp"
 #include "trigrasp/planner/partition.hpp"
+#include "trigrasp/planner/region_oracle.hpp"
+#include "trigrasp/planner/region_planner.hpp"
 #include "trigrasp/planner/shapes.hpp"
 
 #include <benchmark/benchmark.h>
@@ -191,6 +195,49 @@ BENCHMARK(BM_FcSpace_Ellipse40)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Plan_Blob223)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FcSpace_Blob223)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Plan_Ellipse)->RangeMultiplier(2)->Range(40, 1280)->Unit(benchmark::kMillisecond)->Complexity();
+
+// --- The optimal planner (the default) beside the brute-force optimum ------
+
+// What `plan` runs by default: 3 grasps, regions and certified arcs; arg 1 =
+// 0 leaves the arcs out (FindOptimalRegions alone, so above 512 points also
+// without the coarse plan's seeds: a smaller grasp, a wider gap).
+void BM_Optimal_Ellipse(benchmark::State& state) {
+  const Object o = Ellipse(static_cast<int>(state.range(0)));
+  const bool arcs = state.range(1) != 0;
+  int min_region = 0, bound = 0;
+  for (auto _ : state) {
+    if (arcs) {
+      const Plan plan = MakeRegionPlanner("optimal")->Run(o, kMu, PlannerOptions{});
+      min_region = plan.grasps.empty() ? 0 : plan.grasps[0].min_region;
+      bound = plan.upper_bound;
+    } else {
+      const OptimalRegions r = FindOptimalRegions(GraspPredicate(o, kMu));
+      min_region = r.grasps.empty() ? 0 : r.grasps[0].min_region;
+      bound = r.upper_bound;
+    }
+  }
+  state.counters["min_region"] = min_region;
+  state.counters["gap"] = bound - min_region;
+  state.SetComplexityN(state.range(0));
+}
+BENCHMARK(BM_Optimal_Ellipse)
+    ->ArgsProduct({{40, 100, 223, 400, 1000, 4000, 10000}, {0, 1}})
+    ->Unit(benchmark::kMillisecond);
+
+// The oracle: every triple by the exact test, then every box by prefix sums.
+void BM_BruteForceOptimum_Ellipse(benchmark::State& state) {
+  const Object o = Ellipse(static_cast<int>(state.range(0)));
+  const GraspPredicate pred(o, kMu);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        BruteForceOptimalRegions(o.size(), [&](int i, int j, int k) { return pred(i, j, k); }).min_region);
+  }
+  state.SetComplexityN(state.range(0));
+}
+BENCHMARK(BM_BruteForceOptimum_Ellipse)
+    ->Arg(40)->Arg(100)->Arg(223)->Arg(400)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity(benchmark::oNCubed);
 
 }  // namespace
 }  // namespace trigrasp
