@@ -564,8 +564,10 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options)
     }
     best = shrunk(hi);
     // 2. Each end in turn extended back towards the arc given as far as the
-    // certificate allows (bisection, the other ends fixed), twice round.
-    for (int pass = 0; pass < 2; ++pass) {
+    // certificate allows (bisection, the other ends fixed), once round: a
+    // second round could not get further, as every end it revisits failed
+    // its bisection with the others no longer than they are now.
+    for (int pass = 0; pass < 1; ++pass) {
       for (size_t f = 0; f < 3; ++f) {
         for (int side = 0; side < 2; ++side) {
           const double limit = side == 0 ? 0.0 : arcs[f].length;

@@ -104,7 +104,7 @@ class ArcCertifier {
   /// a proven box is proven), so: if the arcs fail, the smallest uniform
   /// shrink of the three about their middles that passes (bisection), then
   /// each of the six ends extended back as far as it passes with the others
-  /// fixed (bisection, twice round). Not certified when not even the three
+  /// fixed (bisection, once round). Not certified when not even the three
   /// middle points pass or options.max_boxes is reached.
   ArcCertificate Trim(const ArcBox& arcs, const ArcOptions& options = {}) const;
 
