@@ -104,7 +104,7 @@ class ArcCertifier {
   /// a proven box is proven), so: if the arcs fail, the smallest uniform
   /// shrink of the three about their middles that passes (bisection), then
   /// each of the six ends extended back as far as it passes with the others
-  /// fixed (bisection, twice round). Not certified when not even the three
+  /// fixed (bisection, once round). Not certified when not even the three
   /// middle points pass or options.max_boxes is reached.
   ArcCertificate Trim(const ArcBox& arcs, const ArcOptions& options = {}) const;
 
@@ -128,7 +128,6 @@ class ArcCertifier {
                const ArcOptions& options, int max_leaves, long long& boxes, std::vector<ArcBox>& out) const;
 
   const Object* object_ = nullptr;
-  const GraspPredicate* predicate_ = nullptr;
   double phi_ = 0.0;
   double min_quality_ = 0.0;
   WrenchFrame frame_;
