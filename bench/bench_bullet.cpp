@@ -13,6 +13,8 @@
 #include "trigrasp/sim/judge.hpp"
 #include "trigrasp/sim/protocol.hpp"
 
+#include "bench_main.hpp"
+
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -90,19 +92,7 @@ void RegisterAll() {
 }  // namespace trigrasp::sim
 
 int main(int argc, char** argv) {
-  benchmark::AddCustomContext("compiler", __VERSION__);
-#ifdef TRIGRASP_BENCH_FLAGS
-  benchmark::AddCustomContext("flags", TRIGRASP_BENCH_FLAGS);
-#endif
-  benchmark::AddCustomContext("engines", [] {
-    std::string s;
-    for (const auto& n : trigrasp::sim::AvailableEngines()) s += (s.empty() ? "" : ",") + n;
-    return s;
-  }());
   trigrasp::sim::RegisterAll();
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return trigrasp::bench::RunBenchmarks(argc, argv, "flags",
+                                        {{"engines", trigrasp::sim::EngineListText(trigrasp::sim::AvailableEngines())}});
 }

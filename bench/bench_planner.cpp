@@ -16,6 +16,8 @@
 #include "trigrasp/planner/region_planner.hpp"
 #include "trigrasp/planner/shapes.hpp"
 
+#include "bench_main.hpp"
+
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -24,10 +26,6 @@
 #include <random>
 #include <string>
 #include <vector>
-
-#ifndef TRIGRASP_BENCH_FLAGS
-#define TRIGRASP_BENCH_FLAGS "unknown"
-#endif
 
 namespace trigrasp {
 namespace {
@@ -242,13 +240,4 @@ BENCHMARK(BM_BruteForceOptimum_Ellipse)
 }  // namespace
 }  // namespace trigrasp
 
-int main(int argc, char** argv) {
-  benchmark::AddCustomContext("compiler", __VERSION__);
-  benchmark::AddCustomContext("flags", TRIGRASP_BENCH_FLAGS);
-  benchmark::AddCustomContext("mu", "0.3");
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
+int main(int argc, char** argv) { return trigrasp::bench::RunBenchmarks(argc, argv, "flags", {{"mu", "0.3"}}); }

@@ -20,6 +20,8 @@
 #include "trigrasp/sim/preload.hpp"
 #include "trigrasp/sim/protocol.hpp"
 
+#include "bench_main.hpp"
+
 #include <benchmark/benchmark.h>
 
 #include <array>
@@ -105,12 +107,6 @@ void RegisterAll() {
 }  // namespace trigrasp::sim
 
 int main(int argc, char** argv) {
-  benchmark::AddCustomContext("compiler", __VERSION__);
-  benchmark::AddCustomContext("trigrasp_flags", TRIGRASP_BENCH_FLAGS);
   trigrasp::sim::RegisterAll();
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
+  return trigrasp::bench::RunBenchmarks(argc, argv, "trigrasp_flags");
 }

@@ -34,7 +34,8 @@ void SvgWriter::Start(std::string_view tag, SvgAttributes attributes, std::strin
 void SvgWriter::Begin(double width, double height, bool view_box, std::string_view extra) {
   const std::string w = Num(width), h = Num(height);
   if (view_box) {
-    Open("svg", {{"xmlns", "http://www.w3.org/2000/svg"}, {"width", w}, {"height", h}, {"viewBox", "0 0 " + w + " " + h}},
+    Open("svg",
+         {{"xmlns", "http://www.w3.org/2000/svg"}, {"width", w}, {"height", h}, {"viewBox", "0 0 " + w + " " + h}},
          extra);
   } else {
     Open("svg", {{"xmlns", "http://www.w3.org/2000/svg"}, {"width", w}, {"height", h}}, extra);

@@ -20,6 +20,6 @@ class EngineTest : public ::testing::TestWithParam<std::string> {
 
 }  // namespace trigrasp::sim
 
-#define TRIGRASP_INSTANTIATE_FOR_ENGINES(suite)                                          \
+#define TRIGRASP_INSTANTIATE_FOR_ENGINES(suite)                                                      \
   INSTANTIATE_TEST_SUITE_P(Engines, suite, ::testing::ValuesIn(::trigrasp::sim::AvailableEngines()), \
                            [](const ::testing::TestParamInfo<std::string>& info) { return info.param; })
