@@ -43,4 +43,4 @@ slurm_jobs+=("$merge")
 echo "slurm_local_run: array job $jid ($n shards of $spec), merge job $merge into $out"
 slurm_wait_job "$merge" "COMPLETED" $((24 * 3600))
 echo "slurm_local_run: merged into $out in $(($(date +%s) - start)) s"
-tail -1 "$work"/logs/trigrasp-experiment-*.log
+for f in "$work"/logs/trigrasp-experiment-*.log; do tail -n 1 "$f"; done

@@ -7,6 +7,8 @@
 #include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/object.hpp"
 #include "trigrasp/sim/statistics.hpp"
+#include "trigrasp/planner/svg_writer.hpp"
+#include "trigrasp/planner/text.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -26,19 +28,8 @@ using json = nlohmann::ordered_json;
 
 namespace {
 
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot read (not an experiment output folder?)");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string Fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
+// What a missing file of an output folder says.
+constexpr const char* kNotAnOutput = "read (not an experiment output folder?)";
 
 std::vector<std::string> Split(const std::string& line, char sep) {
   std::vector<std::string> out;
@@ -64,11 +55,11 @@ std::string CellKey(const SummaryRow& r) {
 std::string RateText(const SummaryRow& r, bool latex) {
   if (r.valid == 0) return r.no_grasp > 0 ? "n/a (no grasp)" : "n/a";
   if (latex) {
-    return "\\begin{tabular}[t]{@{}c@{}}$" + Fmt("%.2f", r.rate) + "$\\\\[-2pt]{\\tiny[" + Fmt("%.2f", r.ci_low) + ", " +
-           Fmt("%.2f", r.ci_high) + "]}" +
+    return "\\begin{tabular}[t]{@{}c@{}}$" + Printf("%.2f", r.rate) + "$\\\\[-2pt]{\\tiny[" + Printf("%.2f", r.ci_low) + ", " +
+           Printf("%.2f", r.ci_high) + "]}" +
            (r.valid < r.trials ? "\\\\[-3pt]{\\tiny $n=" + std::to_string(r.valid) + "$}" : "") + "\\end{tabular}";
   }
-  return Fmt("%.2f", r.rate) + " [" + Fmt("%.2f", r.ci_low) + ", " + Fmt("%.2f", r.ci_high) + "] (" +
+  return Printf("%.2f", r.rate) + " [" + Printf("%.2f", r.ci_low) + ", " + Printf("%.2f", r.ci_high) + "] (" +
          std::to_string(r.held) + "/" + std::to_string(r.valid) + ")";
 }
 
@@ -82,7 +73,7 @@ std::string Latex(const std::string& s) {
 }
 
 // A method's colour: its place in the matrix's list, in the Dark2 palette.
-std::string MethodColour(const std::vector<std::string>& methods, const std::string& m) {
+std::string MethodColor(const std::vector<std::string>& methods, const std::string& m) {
   static const char* const kPalette[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a",
                                          "#66a61e", "#e6ab02", "#a6761d", "#666666"};
   const size_t k = static_cast<size_t>(std::find(methods.begin(), methods.end(), m) - methods.begin());
@@ -153,29 +144,19 @@ struct PlotPoint {
 };
 struct PlotSeries {
   std::string name;
-  std::string colour;
+  std::string color;
   std::vector<PlotPoint> points;
   bool band = false;  // one value drawn as a horizontal line with its interval as a band
 };
 
-std::string F2(double v) { return Fmt("%.2f", v); }
-
-std::string EscapeXml(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else o += c;
-  }
-  return o;
-}
+std::string F2(double v) { return SvgWriter::TwoDecimals(v); }
 
 // One plot panel in the rectangle (left, top, pw, ph): grid, ticks, axes
 // labels, the series with Wilson interval bars, dodged sideways so bars do
 // not hide each other, and the legend to the right when @p legend. A
-// horizontal dotted line marks @p reference when it is in [0, 1].
-void DrawPanel(std::ostringstream& o, double left, double top, double pw, double ph, const std::string& title,
+// horizontal dotted line marks @p reference when it is in [0, 1];
+// @p tick_labels, when given, label the x ticks.
+void DrawPanel(SvgWriter& o, double left, double top, double pw, double ph, const std::string& title,
                const std::string& xlabel, const std::vector<double>& xticks, const std::vector<PlotSeries>& series,
                bool legend, double reference = -1.0, const std::vector<std::string>& tick_labels = {}) {
   double xmin = xticks.empty() ? 0.0 : *std::min_element(xticks.begin(), xticks.end());
@@ -189,45 +170,34 @@ void DrawPanel(std::ostringstream& o, double left, double top, double pw, double
   xmax += pad;
   auto X = [&](double x) { return left + (x - xmin) / (xmax - xmin) * pw; };
   auto Y = [&](double y) { return top + (1.0 - y) * ph; };
-  o << "<text x=\"" << F2(left + pw / 2) << "\" y=\"" << F2(top - 26) << "\" text-anchor=\"middle\" font-size=\"14\">"
-    << EscapeXml(title) << "</text>\n";
+  o.Text(left + pw / 2, top - 26, title, "text-anchor=\"middle\" font-size=\"14\"");
   // Axes, grid and ticks.
   for (int k = 0; k <= 5; ++k) {
     const double y = k / 5.0;
-    o << "<line x1=\"" << F2(left) << "\" y1=\"" << F2(Y(y)) << "\" x2=\"" << F2(left + pw) << "\" y2=\"" << F2(Y(y))
-      << "\" stroke=\"#dddddd\"/>\n";
-    o << "<text x=\"" << F2(left - 8) << "\" y=\"" << F2(Y(y) + 4) << "\" text-anchor=\"end\">" << Fmt("%.1f", y)
-      << "</text>\n";
+    o.Line(left, Y(y), left + pw, Y(y), "stroke=\"#dddddd\"");
+    o.Text(left - 8, Y(y) + 4, Fixed(y, 1), "text-anchor=\"end\"");
   }
   if (reference >= 0.0 && reference <= 1.0) {
-    o << "<line x1=\"" << F2(left) << "\" y1=\"" << F2(Y(reference)) << "\" x2=\"" << F2(left + pw) << "\" y2=\""
-      << F2(Y(reference)) << "\" stroke=\"#888888\" stroke-dasharray=\"2 3\"/>\n";
+    o.Line(left, Y(reference), left + pw, Y(reference), "stroke=\"#888888\" stroke-dasharray=\"2 3\"");
   }
   for (size_t k = 0; k < xticks.size(); ++k) {
     const double x = xticks[k];
-    o << "<line x1=\"" << F2(X(x)) << "\" y1=\"" << F2(top + ph) << "\" x2=\"" << F2(X(x)) << "\" y2=\""
-      << F2(top + ph + 5) << "\" stroke=\"black\"/>\n";
-    o << "<text x=\"" << F2(X(x)) << "\" y=\"" << F2(top + ph + 20) << "\" text-anchor=\"middle\">"
-      << (k < tick_labels.size() ? EscapeXml(tick_labels[k]) : Fmt("%.6g", x)) << "</text>\n";
+    o.Line(X(x), top + ph, X(x), top + ph + 5, "stroke=\"black\"");
+    o.Text(X(x), top + ph + 20, k < tick_labels.size() ? tick_labels[k] : Significant(x, 6), "text-anchor=\"middle\"");
   }
-  o << "<rect x=\"" << F2(left) << "\" y=\"" << F2(top) << "\" width=\"" << F2(pw) << "\" height=\"" << F2(ph)
-    << "\" fill=\"none\" stroke=\"black\"/>\n";
-  o << "<text x=\"" << F2(left + pw / 2) << "\" y=\"" << F2(top + ph + 45) << "\" text-anchor=\"middle\">"
-    << EscapeXml(xlabel) << "</text>\n";
-  o << "<text x=\"" << F2(left - 52) << "\" y=\"" << F2(top + ph / 2) << "\" text-anchor=\"middle\" transform=\"rotate(-90 "
-    << F2(left - 52) << ' ' << F2(top + ph / 2) << ")\">held rate (Wilson 95% interval)</text>\n";
+  o.Rect(left, top, pw, ph, "fill=\"none\" stroke=\"black\"");
+  o.Text(left + pw / 2, top + ph + 45, xlabel, "text-anchor=\"middle\"");
+  o.Text(left - 52, top + ph / 2, "held rate (Wilson 95% interval)",
+         "text-anchor=\"middle\" transform=\"rotate(-90 " + F2(left - 52) + " " + F2(top + ph / 2) + ")\"");
   const double dodge = 6.0;
   int drawn = 0;
   for (size_t si = 0; si < series.size(); ++si) {
     const PlotSeries& s = series[si];
-    const std::string id = "series-" + s.name;
-    o << "<g id=\"" << EscapeXml(id) << "\" stroke=\"" << s.colour << "\" fill=\"" << s.colour << "\">\n";
+    o.Open("g", {{"id", EscapeXml("series-" + s.name)}, {"stroke", s.color}, {"fill", s.color}});
     if (s.band && !s.points.empty()) {
       const PlotPoint& p = s.points.front();
-      o << "<rect x=\"" << F2(left) << "\" y=\"" << F2(Y(p.hi)) << "\" width=\"" << F2(pw) << "\" height=\""
-        << F2(Y(p.lo) - Y(p.hi)) << "\" fill-opacity=\"0.15\" stroke=\"none\"/>\n";
-      o << "<line x1=\"" << F2(left) << "\" y1=\"" << F2(Y(p.rate)) << "\" x2=\"" << F2(left + pw) << "\" y2=\""
-        << F2(Y(p.rate)) << "\" stroke-width=\"2\" stroke-dasharray=\"6 4\"/>\n";
+      o.Rect(left, Y(p.hi), pw, Y(p.lo) - Y(p.hi), "fill-opacity=\"0.15\" stroke=\"none\"");
+      o.Line(left, Y(p.rate), left + pw, Y(p.rate), "stroke-width=\"2\" stroke-dasharray=\"6 4\"");
     } else {
       const double off = (static_cast<double>(drawn) - 0.5 * static_cast<double>(series.size() - 1)) * dodge;
       ++drawn;
@@ -236,41 +206,36 @@ void DrawPanel(std::ostringstream& o, double left, double top, double pw, double
         const PlotPoint& p = s.points[k];
         path += (k ? " L " : "M ") + F2(X(p.x) + off) + " " + F2(Y(p.rate));
       }
-      if (s.points.size() > 1) o << "<path d=\"" << path << "\" fill=\"none\" stroke-width=\"2\"/>\n";
+      if (s.points.size() > 1) o.Element("path", {{"d", path}}, "fill=\"none\" stroke-width=\"2\"");
       for (const PlotPoint& p : s.points) {
         const double x = X(p.x) + off;
-        o << "<line x1=\"" << F2(x) << "\" y1=\"" << F2(Y(p.lo)) << "\" x2=\"" << F2(x) << "\" y2=\"" << F2(Y(p.hi))
-          << "\" stroke-width=\"1.5\"/>\n";
-        o << "<line x1=\"" << F2(x - 4) << "\" y1=\"" << F2(Y(p.lo)) << "\" x2=\"" << F2(x + 4) << "\" y2=\""
-          << F2(Y(p.lo)) << "\"/>\n";
-        o << "<line x1=\"" << F2(x - 4) << "\" y1=\"" << F2(Y(p.hi)) << "\" x2=\"" << F2(x + 4) << "\" y2=\""
-          << F2(Y(p.hi)) << "\"/>\n";
-        o << "<circle cx=\"" << F2(x) << "\" cy=\"" << F2(Y(p.rate)) << "\" r=\"3.5\"/>\n";
+        o.Line(x, Y(p.lo), x, Y(p.hi), "stroke-width=\"1.5\"");
+        o.Line(x - 4, Y(p.lo), x + 4, Y(p.lo));
+        o.Line(x - 4, Y(p.hi), x + 4, Y(p.hi));
+        o.Circle(x, Y(p.rate), "r=\"3.5\"");
       }
     }
-    o << "</g>\n";
+    o.Close("g");
     if (!legend) continue;
     const double ly = top + 10 + 22.0 * static_cast<double>(si);
-    o << "<line x1=\"" << F2(left + pw + 15) << "\" y1=\"" << F2(ly) << "\" x2=\"" << F2(left + pw + 40) << "\" y2=\""
-      << F2(ly) << "\" stroke=\"" << s.colour << "\" stroke-width=\"2\"" << (s.band ? " stroke-dasharray=\"6 4\"" : "")
-      << "/>\n";
-    o << "<text x=\"" << F2(left + pw + 46) << "\" y=\"" << F2(ly + 4) << "\">" << EscapeXml(s.name) << "</text>\n";
+    o.Line(left + pw + 15, ly, left + pw + 40, ly,
+           "stroke=\"" + s.color + "\" stroke-width=\"2\"" + (s.band ? " stroke-dasharray=\"6 4\"" : ""));
+    o.Text(left + pw + 46, ly + 4, s.name);
   }
 }
 
-std::string SvgOpen(double w, double h) {
-  return "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + F2(w) + "\" height=\"" + F2(h) + "\" viewBox=\"0 0 " +
-         F2(w) + ' ' + F2(h) + "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"" + F2(w) +
-         "\" height=\"" + F2(h) + "\" fill=\"white\"/>\n";
+void BeginPlot(SvgWriter& o, double w, double h) {
+  o.Begin(w, h, true, "font-family=\"sans-serif\" font-size=\"12\"");
+  o.Element("rect", {{"width", F2(w)}, {"height", F2(h)}}, "fill=\"white\"");
 }
 
 std::string LinePlotSvg(const std::string& title, const std::string& xlabel, const std::vector<double>& xticks,
                         const std::vector<PlotSeries>& series) {
   const double W = 720, H = 440, left = 70, right = 200, top = 50, bottom = 60;
-  std::ostringstream o;
-  o << SvgOpen(W, H);
+  SvgWriter o;
+  BeginPlot(o, W, H);
   DrawPanel(o, left, top, W - left - right, H - top - bottom, title, xlabel, xticks, series, true);
-  o << "</svg>\n";
+  o.Close("svg");
   return o.str();
 }
 
@@ -290,10 +255,9 @@ std::string PanelPlotSvg(const std::string& title, const std::string& xlabel, co
   const int rows = static_cast<int>((panels.size() + static_cast<size_t>(columns) - 1) / static_cast<size_t>(columns));
   const double W = left + columns * pw + (columns - 1) * gap_x + legend;
   const double H = top + rows * ph + (rows - 1) * gap_y + 70;
-  std::ostringstream o;
-  o << SvgOpen(W, H);
-  o << "<text x=\"" << F2(W / 2) << "\" y=\"26\" text-anchor=\"middle\" font-size=\"15\">" << EscapeXml(title)
-    << "</text>\n";
+  SvgWriter o;
+  BeginPlot(o, W, H);
+  o.Text(W / 2, 26, title, "text-anchor=\"middle\" font-size=\"15\"");
   for (size_t k = 0; k < panels.size(); ++k) {
     const int r = static_cast<int>(k) / columns, c = static_cast<int>(k) % columns;
     const double x0 = left + c * (pw + gap_x), y0 = top + r * (ph + gap_y);
@@ -301,7 +265,7 @@ std::string PanelPlotSvg(const std::string& title, const std::string& xlabel, co
               k + 1 == static_cast<size_t>(std::min<int>(columns, static_cast<int>(panels.size()))), reference,
               tick_labels);
   }
-  o << "</svg>\n";
+  o.Close("svg");
   return o.str();
 }
 
@@ -469,16 +433,16 @@ MetaView ReadMeta(const json& meta, const std::string& source) {
     }
     v.plot_magnitude = meta.at("report").at("plot_magnitude").get<double>();
     v.plot_error = meta.at("report").at("plot_error").get<double>();
-    for (const auto& e : meta.at("matrix").at("position_error")) v.errors.push_back(Fmt("%.6g", e.get<double>()));
-    for (const auto& m : meta.at("matrix").at("mu")) v.mus.push_back(Fmt("%.6g", m.get<double>()));
+    for (const auto& e : meta.at("matrix").at("position_error")) v.errors.push_back(Printf("%.6g", e.get<double>()));
+    for (const auto& m : meta.at("matrix").at("mu")) v.mus.push_back(Printf("%.6g", m.get<double>()));
     for (const auto& e : meta.at("matrix").at("engines")) v.engine_names.push_back(e.get<std::string>());
     const json protocol = meta.contains("protocol") ? meta.at("protocol") : json::object();
     for (const auto& [k, x] : protocol.items()) {
       if (k == "units") continue;
       v.protocol_text += (v.protocol_text.empty() ? "" : ", ") + k + " " +
-                         (x.is_number_float() ? Fmt("%.6g", x.get<double>()) : x.dump());
+                         (x.is_number_float() ? Printf("%.6g", x.get<double>()) : x.dump());
     }
-    for (const auto& m : meta.at("matrix").at("magnitude")) v.magnitudes.push_back(Fmt("%.6g", m.get<double>()));
+    for (const auto& m : meta.at("matrix").at("magnitude")) v.magnitudes.push_back(Printf("%.6g", m.get<double>()));
     for (const auto& m : meta.at("matrix").at("methods")) v.methods.push_back(m.get<std::string>());
     return v;
   });
@@ -501,14 +465,14 @@ std::map<std::string, double> ReadPlanningTimes(const std::string& text, const s
   return seconds;
 }
 
-std::string SecondsText(double s) { return s < 1.0 ? Fmt("%.3g", 1e3 * s) + " ms" : Fmt("%.3g", s) + " s"; }
+std::string SecondsText(double s) { return s < 1.0 ? Printf("%.3g", 1e3 * s) + " ms" : Printf("%.3g", s) + " s"; }
 
 // "0.031", "< 0.01" (below the grid), "> 0.32" (above it).
 std::string ErrorText(double e, double grid_min, double grid_max) {
   if (std::isnan(e)) return "n/a";
-  if (e == -std::numeric_limits<double>::infinity()) return "< " + Fmt("%.3g", grid_min);
-  if (e == std::numeric_limits<double>::infinity()) return "> " + Fmt("%.3g", grid_max);
-  return Fmt("%.3g", e);
+  if (e == -std::numeric_limits<double>::infinity()) return "< " + Printf("%.3g", grid_min);
+  if (e == std::numeric_limits<double>::infinity()) return "> " + Printf("%.3g", grid_max);
+  return Printf("%.3g", e);
 }
 
 // "estimate [low, high]". An estimate below the grid is "none" when the
@@ -527,7 +491,7 @@ json ThresholdJson(const ErrorThreshold& t) {
   const auto v = [](double x) -> json {
     if (std::isnan(x)) return nullptr;
     if (std::isinf(x)) return x < 0 ? "below the grid" : "above the grid";
-    return std::stod(Fmt("%.6g", x));
+    return std::stod(Printf("%.6g", x));
   };
   return {{"estimate", v(t.estimate)}, {"low", v(t.low)}, {"high", v(t.high)}, {"levels", t.levels}};
 }
@@ -651,7 +615,7 @@ void RenderAnalysis(const MetaView& meta, const json& planning, const std::strin
           j["magnitude"] = g;
           j["engine"] = x;
           json jl = json::array();
-          for (const auto& l : lv) jl.push_back({{"error", std::stod(Fmt("%.6g", l.error))}, {"held", l.held}, {"valid", l.valid}});
+          for (const auto& l : lv) jl.push_back({{"error", std::stod(Printf("%.6g", l.error))}, {"held", l.held}, {"valid", l.valid}});
           j["levels"] = jl;
           jpooled.push_back(j);
         }
@@ -664,7 +628,7 @@ void RenderAnalysis(const MetaView& meta, const json& planning, const std::strin
   // The headline figure: pooled held rate against the error, a panel per mu
   // (columns) and engine (rows), at the plot magnitude.
   {
-    const std::string pm = Fmt("%.6g", meta.plot_magnitude);
+    const std::string pm = Printf("%.6g", meta.plot_magnitude);
     // The levels equally spaced (they are usually geometric), labelled with their values.
     std::vector<double> xt;
     std::vector<std::string> tick_labels;
@@ -679,7 +643,7 @@ void RenderAnalysis(const MetaView& meta, const json& planning, const std::strin
         for (const auto& m : meta.methods) {
           PlotSeries s;
           s.name = m;
-          s.colour = MethodColour(meta.methods, m);
+          s.color = MethodColor(meta.methods, m);
           for (size_t k = 0; k < levels.size(); ++k) {
             const std::string& label = levels[k].second;
             long long held = 0, valid = 0;
@@ -731,7 +695,7 @@ void RenderAnalysis(const MetaView& meta, const json& planning, const std::strin
           std::vector<std::string> row{o, mu};
           for (const auto& pl : planners) {
             const auto it = half_width.find(o + "|" + mu + "|" + pl);
-            row.push_back(it == half_width.end() ? "-" : Fmt("%.3g", it->second));
+            row.push_back(it == half_width.end() ? "-" : Printf("%.3g", it->second));
           }
           for (const auto& m : meta.methods) {
             std::vector<ErrorLevel> lv;
@@ -743,7 +707,7 @@ void RenderAnalysis(const MetaView& meta, const json& planning, const std::strin
             const double hw = hw_of(o, mu, m);
             std::string cell = ThresholdText(th, grid_min, grid_max);
             if (th.levels > 0 && std::isfinite(th.estimate)) {
-              cell += " / " + (std::isnan(hw) ? std::string("-") : Fmt("%.3g", th.estimate / hw) + " h");
+              cell += " / " + (std::isnan(hw) ? std::string("-") : Printf("%.3g", th.estimate / hw) + " h");
             }
             row.push_back(cell);
             json j = ThresholdJson(th);
@@ -752,7 +716,7 @@ void RenderAnalysis(const MetaView& meta, const json& planning, const std::strin
             j["method"] = m;
             j["magnitude"] = g;
             j["engine"] = x;
-            j["half_width_of_P"] = std::isnan(hw) ? json(nullptr) : json(std::stod(Fmt("%.6g", hw)));
+            j["half_width_of_P"] = std::isnan(hw) ? json(nullptr) : json(std::stod(Printf("%.6g", hw)));
             jobjects.push_back(j);
           }
           t.rows.push_back(row);
@@ -790,18 +754,18 @@ void RenderAnalysis(const MetaView& meta, const json& planning, const std::strin
   json jp = json::array();
   for (const PairwiseTest& x : tests) {
     const auto rate = [](long long h, long long v) {
-      return v ? Fmt("%.3f", static_cast<double>(h) / static_cast<double>(v)) + " (" + std::to_string(h) + "/" +
+      return v ? Printf("%.3f", static_cast<double>(h) / static_cast<double>(v)) + " (" + std::to_string(h) + "/" +
                      std::to_string(v) + ")"
                : std::string("n/a");
     };
     const std::string verdict =
         x.p_holm < 0.05 ? (x.wins_a > x.wins_b ? x.a + " better" : x.b + " better") : "not significant";
     t.rows.push_back({x.a, x.b, std::to_string(x.strata), std::to_string(x.wins_a), std::to_string(x.wins_b),
-                      std::to_string(x.ties), rate(x.held_a, x.valid_a), rate(x.held_b, x.valid_b), Fmt("%.3g", x.p),
-                      Fmt("%.3g", x.p_holm), verdict});
+                      std::to_string(x.ties), rate(x.held_a, x.valid_a), rate(x.held_b, x.valid_b), Printf("%.3g", x.p),
+                      Printf("%.3g", x.p_holm), verdict});
     jp.push_back({{"a", x.a}, {"b", x.b}, {"strata", x.strata}, {"wins_a", x.wins_a}, {"wins_b", x.wins_b},
                   {"ties", x.ties}, {"held_a", x.held_a}, {"valid_a", x.valid_a}, {"held_b", x.held_b},
-                  {"valid_b", x.valid_b}, {"p", std::stod(Fmt("%.6g", x.p))}, {"p_holm", std::stod(Fmt("%.6g", x.p_holm))},
+                  {"valid_b", x.valid_b}, {"p", std::stod(Printf("%.6g", x.p))}, {"p_holm", std::stod(Printf("%.6g", x.p_holm))},
                   {"significant_0.05", x.p_holm < 0.05}});
   }
   pw += Markdown(t);
@@ -851,13 +815,12 @@ Report RenderReport(const ReportSources& in) {
     json jrows = json::array();
     for (const auto& r : rows) {
       CellLabels l{r.object, r.mu, r.method, r.position_error, r.magnitude, r.engine};
-      char stream[32];
-      std::snprintf(stream, sizeof stream, "%016llx", static_cast<unsigned long long>(ContactStream(l)));
+      const std::string stream = Hex64(ContactStream(l));
       const double agreement = r.valid ? static_cast<double>(r.agree) / static_cast<double>(r.valid) : 0.0;
       csv << r.object << ',' << r.mu << ',' << r.method << ',' << r.position_error << ',' << r.magnitude << ','
-          << r.engine << ',' << r.trials << ',' << r.valid << ',' << r.held << ',' << Fmt("%.6f", r.rate) << ','
-          << Fmt("%.6f", r.ci_low) << ',' << Fmt("%.6f", r.ci_high) << ',' << r.analytic_fc << ','
-          << Fmt("%.6f", agreement) << ',' << r.no_grasp << ',' << r.rejected << ',' << stream << '\n';
+          << r.engine << ',' << r.trials << ',' << r.valid << ',' << r.held << ',' << Printf("%.6f", r.rate) << ','
+          << Printf("%.6f", r.ci_low) << ',' << Printf("%.6f", r.ci_high) << ',' << r.analytic_fc << ','
+          << Printf("%.6f", agreement) << ',' << r.no_grasp << ',' << r.rejected << ',' << stream << '\n';
       json j;
       j["row"] = RowName(r);
       j["object"] = r.object;
@@ -869,10 +832,10 @@ Report RenderReport(const ReportSources& in) {
       j["trials"] = r.trials;
       j["valid"] = r.valid;
       j["held"] = r.held;
-      j["held_rate"] = std::stod(Fmt("%.6f", r.rate));
-      j["ci95"] = {std::stod(Fmt("%.6f", r.ci_low)), std::stod(Fmt("%.6f", r.ci_high))};
+      j["held_rate"] = std::stod(Printf("%.6f", r.rate));
+      j["ci95"] = {std::stod(Printf("%.6f", r.ci_low)), std::stod(Printf("%.6f", r.ci_high))};
       j["analytic_fc"] = r.analytic_fc;
-      j["agreement"] = std::stod(Fmt("%.6f", agreement));
+      j["agreement"] = std::stod(Printf("%.6f", agreement));
       j["no_grasp"] = r.no_grasp;
       j["rejected"] = r.rejected;
       j["contact_stream"] = stream;
@@ -927,7 +890,7 @@ Report RenderReport(const ReportSources& in) {
     const auto lengths = [](const json& percent) -> std::string {
       if (!percent.is_array()) return "-";
       std::string out;
-      for (const auto& v : percent) out += (out.empty() ? "" : " / ") + Fmt("%.1f", v.get<double>());
+      for (const auto& v : percent) out += (out.empty() ? "" : " / ") + Printf("%.1f", v.get<double>());
       return out;
     };
     ReadJsonFields(in.planning_source, [&] {
@@ -960,9 +923,9 @@ Report RenderReport(const ReportSources& in) {
           const std::string triple = "(" + std::to_string(JsonInt(b.at("samples").at(0), "best_quality samples")) + ", " +
                                      std::to_string(JsonInt(b.at("samples").at(1), "best_quality samples")) + ", " +
                                      std::to_string(JsonInt(b.at("samples").at(2), "best_quality samples")) + ")";
-          title += "; Ferrari-Canny best sample triple " + triple + ", quality " + Fmt("%.4f", b.at("quality").get<double>());
+          title += "; Ferrari-Canny best sample triple " + triple + ", quality " + Printf("%.4f", b.at("quality").get<double>());
           title_tex += "; Ferrari-Canny best sample triple " + triple + ", quality " +
-                       Fmt("%.4f", b.at("quality").get<double>());
+                       Printf("%.4f", b.at("quality").get<double>());
         }
         TextTable t;
         t.caption = (partial.empty() ? "" : partial + ". ") + title;
@@ -1032,7 +995,7 @@ Report RenderReport(const ReportSources& in) {
 
   // Table II and the plots: per object, mu and engine.
   {
-    const std::string pm = Fmt("%.6g", meta.plot_magnitude), pe = Fmt("%.6g", meta.plot_error);
+    const std::string pm = Printf("%.6g", meta.plot_magnitude), pe = Printf("%.6g", meta.plot_error);
     const std::vector<std::string>& errors = meta.errors;
     const std::vector<std::string>& magnitudes = meta.magnitudes;
     const std::vector<std::string>& methods = meta.methods;
@@ -1166,7 +1129,7 @@ Report RenderReport(const ReportSources& in) {
           PlotSeries s;
           s.band = !has(m, errors.front()) && has(m, "region");
           s.name = s.band ? m + " (in region)" : m;
-          s.colour = MethodColour(methods, m);
+          s.color = MethodColor(methods, m);
           if (s.band) {
             const SummaryRow* r = get(object, mu, m, "region", pm, engine);
             if (r && r->valid) s.points.push_back({0.0, r->rate, r->ci_low, r->ci_high});
@@ -1189,7 +1152,7 @@ Report RenderReport(const ReportSources& in) {
         for (const auto& m : methods) {
           PlotSeries s;
           s.name = sweep_error(m) == "region" ? m + " (in region)" : m + " (e = " + pe + ")";
-          s.colour = MethodColour(methods, m);
+          s.color = MethodColor(methods, m);
           for (const auto& g : magnitudes) {
             const SummaryRow* r = get(object, mu, m, sweep_error(m), g, engine);
             if (r && r->valid) s.points.push_back({Num(g), r->rate, r->ci_low, r->ci_high});
@@ -1216,11 +1179,11 @@ ReportInfo WriteReport(const std::string& dir_text) {
   in.planning_source = (dir / "planning.json").string();
   in.trials_source = (dir / "trials.csv").string();
   in.timing_source = (dir / "timing.json").string();
-  in.meta_text = ReadText(in.meta_source);
-  in.planning_text = ReadText(in.planning_source);
-  in.trials_text = ReadText(in.trials_source);
+  in.meta_text = ReadFileText(in.meta_source, kNotAnOutput);
+  in.planning_text = ReadFileText(in.planning_source, kNotAnOutput);
+  in.trials_text = ReadFileText(in.trials_source, kNotAnOutput);
   std::error_code ec;
-  if (fs::is_regular_file(in.timing_source, ec)) in.timing_text = ReadText(in.timing_source);
+  if (fs::is_regular_file(in.timing_source, ec)) in.timing_text = ReadFileText(in.timing_source, kNotAnOutput);
   const Report report = RenderReport(in);
   for (const auto& [file, text] : report.files) WriteFileAtomic((dir / file).string(), text);
   return report.info;
@@ -1228,7 +1191,7 @@ ReportInfo WriteReport(const std::string& dir_text) {
 
 std::vector<SummaryRow> SummarizeFolder(const std::string& dir) {
   const fs::path p = fs::path(dir) / "trials.csv";
-  return SummarizeTrials(ReadText(p), p.string());
+  return SummarizeTrials(ReadFileText(p.string(), kNotAnOutput), p.string());
 }
 
 }  // namespace trigrasp::experiment
