@@ -332,20 +332,7 @@ void RunCrossEnginePair(const CrossArgs& a, const std::array<std::string, 2>& pa
     md << "- **" << t->set << "**, " << t->object << ", s = " << Fixed(t->s[0], 4) << ", " << Fixed(t->s[1], 4) << ", "
        << Fixed(t->s[2], 4) << ", mu " << Fixed(t->verdict[0].mu, 4) << ", exact " << (t->analytic_fc ? "FC" : "not FC")
        << (t->label.empty() ? "" : " (" + t->label + ")") << ": " << t->explanation << ".  \n  `" << Replay(*t, 0, names) << "`\n";
-    // Tally by the leading cause.
-    const std::string& e = t->explanation;
-    const char* cause = "other";
-    if (t->label == sim::LabelName(sim::Label::kUndecidable)) {
-      cause = "undecidable: friction margin below the vertex faceting";
-    } else if (t->label == sim::LabelName(sim::Label::kMarginalFc)) {
-      cause = "marginal force closure";
-    } else if (e.find("concave corner") != std::string::npos) {
-      cause = "finger in a concave corner";
-    } else if (e.find("borderline disturbance") != std::string::npos) {
-      cause = "borderline disturbance (few directions)";
-    } else if (e.find("while settling") != std::string::npos) {
-      cause = "lost while settling";
-    }
+    const std::string cause = sim::DisagreementCause(*t);
     ++causes[cause];
   }
   if (!causes.empty()) {

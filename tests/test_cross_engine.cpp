@@ -73,6 +73,30 @@ TEST(CrossEngine, ExplanationNamesTheEnginesAndTheCause) {
   EXPECT_EQ(ExplainDisagreement(p[0], {"box2d", "bullet"}, 0.01), "");
 }
 
+// The tally's cause comes from the trial's facts, in the explanation's order.
+TEST(CrossEngine, DisagreementCauseFollowsTheFacts) {
+  long long unpaired = 0;
+  auto p = PairLabelled("random", {Trial("o", {1, 2, 3}, true)}, {Trial("o", {1, 2, 3}, false)}, unpaired);
+  ASSERT_EQ(p.size(), 1u);
+  PairedTrial t = p[0];
+  EXPECT_EQ(DisagreementCause(t), "borderline disturbance (few directions)");  // 24 of 26 held
+  t.verdict[1].held_directions = 10;
+  EXPECT_EQ(DisagreementCause(t), "other");
+  t.verdict[1].held_directions = 0;
+  t.verdict[1].undisturbed_held = false;
+  EXPECT_EQ(DisagreementCause(t), "lost while settling");
+  EXPECT_NE(ExplainDisagreement(t, {"box2d", "bullet"}, 0.01).find("while settling"), std::string::npos);
+  t.moved_out = true;
+  EXPECT_EQ(DisagreementCause(t), "finger in a concave corner");
+  t.label = LabelName(Label::kMarginalFc);
+  EXPECT_EQ(DisagreementCause(t), "marginal force closure");
+  t.label = LabelName(Label::kUndecidable);
+  EXPECT_EQ(DisagreementCause(t), "undecidable: friction margin below the vertex faceting");
+  t.verdict[1].held = true;
+  t.agree = true;
+  EXPECT_EQ(DisagreementCause(t), "");
+}
+
 TEST(CrossEngine, DrawsTheJudgeTriplesOfTheSameSeeds) {
   const std::vector<SimObject> objects = {PrepareObject(BuiltinJudgeObjects()[1])};
   JudgeConfig config;

@@ -155,6 +155,18 @@ std::string ExplainDisagreement(const PairedTrial& t, const std::array<std::stri
   return s;
 }
 
+std::string DisagreementCause(const PairedTrial& t) {
+  if (t.agree) return "";
+  const EngineVerdict& f = t.verdict[t.verdict[0].held ? 1 : 0];
+  const bool lost_settling = !f.undisturbed_held && f.held_directions == 0;
+  if (t.label == LabelName(Label::kUndecidable)) return "undecidable: friction margin below the vertex faceting";
+  if (t.label == LabelName(Label::kMarginalFc)) return "marginal force closure";
+  if (t.moved_out) return "finger in a concave corner";
+  if (!lost_settling && f.directions - f.held_directions <= 3) return "borderline disturbance (few directions)";
+  if (lost_settling) return "lost while settling";
+  return "other";
+}
+
 std::vector<LabelledWork> DrawLabelledWork(const std::vector<SimObject>& objects, const JudgeConfig& config,
                                            double skin) {
   std::vector<LabelledWork> work = DrawRandomWork(objects, config, skin, false);

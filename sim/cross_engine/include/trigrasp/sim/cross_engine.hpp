@@ -72,6 +72,13 @@ std::vector<PairedTrial> PairValidation(const std::string& object, double mu, co
 std::string ExplainDisagreement(const PairedTrial& trial, const std::array<std::string, 2>& names,
                                 double max_displacement_object);
 
+/// The leading cause of a disagreement, from the same facts as
+/// ExplainDisagreement (not from its prose), for the report's tally: the
+/// judge label (undecidable, marginal force closure), then a finger in a
+/// concave corner, a grasp lost while settling, a borderline disturbance
+/// (three or fewer directions failed), else "other". "" when they agree.
+std::string DisagreementCause(const PairedTrial& trial);
+
 /// The judge's checks in one engine.
 struct EngineJudge {
   std::string engine;             ///< Engine name.
