@@ -5,7 +5,7 @@
 ///
 /// Two modes, by the first byte. Odd (as the PNG signature's 0x89): the bytes are the PNG file itself
 /// (header and chunk handling). Even: the bytes describe an image (size,
-/// colour type, depth, interlacing, samples) that libpng writes as a valid
+/// color type, depth, interlacing, samples) that libpng writes as a valid
 /// PNG first; random file bytes rarely survive libpng's CRC and zlib
 /// checks, so without this mode tracing would only ever see the seeds.
 
@@ -22,23 +22,23 @@
 namespace {
 
 // The PNG of the image the bytes describe: width and height 1..64, one of
-// the five colour types with a depth it allows, samples cycled from the
+// the five color types with a depth it allows, samples cycled from the
 // rest of the bytes.
 std::string DescribedPng(const std::uint8_t* data, std::size_t size) {
   trigrasp::testing::PngSpec spec;
   auto byte = [&](std::size_t i) { return i < size ? data[i] : std::uint8_t{0}; };
   spec.width = 1 + byte(1) % 64;
   spec.height = 1 + byte(2) % 64;
-  static constexpr int kColours[] = {PNG_COLOR_TYPE_GRAY, PNG_COLOR_TYPE_GRAY_ALPHA, PNG_COLOR_TYPE_RGB,
+  static constexpr int kColors[] = {PNG_COLOR_TYPE_GRAY, PNG_COLOR_TYPE_GRAY_ALPHA, PNG_COLOR_TYPE_RGB,
                                      PNG_COLOR_TYPE_RGBA, PNG_COLOR_TYPE_PALETTE};
-  spec.colour = kColours[byte(3) % 5];
-  const bool grey = spec.colour == PNG_COLOR_TYPE_GRAY, palette = spec.colour == PNG_COLOR_TYPE_PALETTE;
+  spec.color = kColors[byte(3) % 5];
+  const bool grey = spec.color == PNG_COLOR_TYPE_GRAY, palette = spec.color == PNG_COLOR_TYPE_PALETTE;
   static constexpr int kDepths[] = {1, 2, 4, 8, 16};
   spec.depth = grey ? kDepths[byte(4) % 5] : palette ? kDepths[byte(4) % 4] : (byte(4) & 1 ? 16 : 8);
   spec.interlaced = (byte(5) & 1) != 0;
-  const int channels = spec.colour == PNG_COLOR_TYPE_GRAY_ALPHA ? 2
-                       : spec.colour == PNG_COLOR_TYPE_RGB      ? 3
-                       : spec.colour == PNG_COLOR_TYPE_RGBA     ? 4
+  const int channels = spec.color == PNG_COLOR_TYPE_GRAY_ALPHA ? 2
+                       : spec.color == PNG_COLOR_TYPE_RGB      ? 3
+                       : spec.color == PNG_COLOR_TYPE_RGBA     ? 4
                                                                 : 1;
   const int max = (1 << spec.depth) - 1;
   const std::size_t count = static_cast<std::size_t>(spec.width) * spec.height * channels;
