@@ -19,12 +19,15 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <memory>
 #include <regex>
+#include <set>
 #include <sstream>
 
 namespace trigrasp::experiment {
@@ -384,6 +387,97 @@ TEST_F(RunnerTest, ResumesFromFinishedCells) {
   const RunStats reseeded = Run("out", 2);
   EXPECT_EQ(reseeded.cells_resumed, 0);
   EXPECT_NE(Snapshot(dir_ / "out").at("trials.csv"), before.at("trials.csv"));
+}
+
+// A planner change reruns exactly the cells whose contacts it changes: a
+// cell's fingerprint holds what it takes from the plans (the certified arcs
+// of the grasp the regions and centres arms use, best_quality's triple;
+// random_fc takes nothing). A stand-in for changed planner code
+// (RunOptions::plan_object) first shortens the certified arcs at one mu only,
+// then moves the best triple at the other; each time exactly the cells that
+// draw on what changed are run again, the others are resumed, and the folder
+// ends with the bytes of a fresh run of the changed planner.
+TEST_F(RunnerTest, APlanChangeRerunsExactlyTheCellsItAffects) {
+  spec_.mu = {0.3, 0.5};
+  using Planner = std::function<ObjectPlan(const ExperimentSpec&, int, double)>;
+  const Planner shorter_arcs_at_05 = [](const ExperimentSpec& spec, int object, double mu) {
+    ObjectPlan plan = PlanObject(spec, object, mu);
+    if (mu == 0.5) {
+      for (PlannerGrasps& p : plan.planners)
+        for (Grasp& g : p.grasps) g.arcs[0].length *= 0.5;
+    }
+    return plan;
+  };
+  const Planner also_other_best_at_03 = [shorter_arcs_at_05](const ExperimentSpec& spec, int object, double mu) {
+    ObjectPlan plan = shorter_arcs_at_05(spec, object, mu);
+    if (mu == 0.3 && plan.best) {
+      const int n = spec.objects[static_cast<size_t>(object)].object.size();
+      for (int& s : plan.best->samples) s = (s + 1) % n;
+      std::sort(plan.best->samples.begin(), plan.best->samples.end());
+    }
+    return plan;
+  };
+  std::atomic<long long> calls{0};
+  // The rows of the cells a run simulated, from its per-cell lines.
+  const auto run = [&](const std::string& out, const Planner& planner) {
+    std::set<std::string> ran;
+    RunOptions o;
+    o.out_dir = Dir(out);
+    o.threads = 2;
+    o.plan_object = planner;
+    o.log = [&ran](const std::string& line) {
+      const size_t from = line.find("] ") + 2;
+      ran.insert(line.substr(from, line.find(": ", from) - from));
+    };
+    calls = 0;
+    const RunStats s = RunExperiment(spec_, AnalyticStandInBackend(spec_, &calls), o);
+    EXPECT_EQ(s.cells_rerun, 0);  // nothing damaged: a changed plan is another fingerprint
+    EXPECT_EQ(s.trials_run, 7LL * static_cast<long long>(ran.size()));
+    EXPECT_EQ(calls.load(), s.trials_run);
+    EXPECT_EQ(s.cells_resumed, s.cells - static_cast<int>(ran.size()));
+    return ran;
+  };
+  const auto rows_where = [this](const std::function<bool(const CellLabels&)>& affected) {
+    std::set<std::string> rows;
+    for (const MatrixCell& c : EnumerateCells(spec_)) {
+      const CellLabels l = LabelCell(spec_, c);
+      if (affected(l)) rows.insert(RowName(l));
+    }
+    return rows;
+  };
+  const std::set<std::string> all = run("out", nullptr);
+  ASSERT_EQ(all.size(), 32u);
+  const auto before = Snapshot(dir_ / "out");
+
+  const std::set<std::string> arcs_changed = run("out", shorter_arcs_at_05);
+  EXPECT_EQ(arcs_changed, rows_where([](const CellLabels& l) {
+              return l.mu == "0.5" && (l.method == "regions" || l.method == "centres");
+            }));
+  EXPECT_EQ(arcs_changed.size(), 8u);
+  run("fresh_arcs", shorter_arcs_at_05);
+  const auto after_arcs = Snapshot(dir_ / "out");
+  EXPECT_EQ(after_arcs, Snapshot(dir_ / "fresh_arcs"));
+  // Shorter arcs move the regions and centres contacts, so those cells and
+  // the planning file differ from the first run; every other cell is as it was.
+  EXPECT_NE(after_arcs.at("planning.json"), before.at("planning.json"));
+  for (const auto& [name, bytes] : before) {
+    if (name.rfind("cells/", 0) != 0) continue;
+    const bool moved = name.find("_mu0.5_regions_") != std::string::npos ||
+                       name.find("_mu0.5_centres_") != std::string::npos;
+    if (!moved) {
+      EXPECT_EQ(after_arcs.at(name), bytes) << name;
+    }
+  }
+  EXPECT_NE(after_arcs.at("cells/ellipse_mu0.5_centres_e0_m0.05_box2d.csv"),
+            before.at("cells/ellipse_mu0.5_centres_e0_m0.05_box2d.csv"));
+
+  const std::set<std::string> best_changed = run("out", also_other_best_at_03);
+  EXPECT_EQ(best_changed, rows_where([](const CellLabels& l) { return l.mu == "0.3" && l.method == "best_quality"; }));
+  EXPECT_EQ(best_changed.size(), 4u);
+  run("fresh_best", also_other_best_at_03);
+  EXPECT_EQ(Snapshot(dir_ / "out"), Snapshot(dir_ / "fresh_best"));
+  // The same planner again: everything resumes.
+  EXPECT_TRUE(run("out", also_other_best_at_03).empty());
 }
 
 TEST_F(RunnerTest, ResumeRerunsTruncatedAndAlteredCells) {

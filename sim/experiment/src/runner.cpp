@@ -503,7 +503,8 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
   const long long nplans = static_cast<long long>(spec.objects.size() * spec.mu.size());
   ParallelFor(nplans, threads, [&](long long i, int) {
     const size_t o = static_cast<size_t>(i) / spec.mu.size(), m = static_cast<size_t>(i) % spec.mu.size();
-    plans[o][m] = PlanObject(spec, static_cast<int>(o), spec.mu[m]);
+    plans[o][m] = options.plan_object ? options.plan_object(spec, static_cast<int>(o), spec.mu[m])
+                                      : PlanObject(spec, static_cast<int>(o), spec.mu[m]);
   });
   WriteFileAtomic((dir / "experiment.json").string(), ExperimentJson(spec, backend, plans, cells).dump(2) + "\n");
   WriteFileAtomic((dir / "planning.json").string(), PlanningJson(spec, sim_objects, plans).dump(2) + "\n");

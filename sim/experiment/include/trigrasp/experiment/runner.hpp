@@ -69,6 +69,10 @@ struct RunOptions {
   /// Receives every per-cell line and warning (no trailing newline); empty:
   /// they go to stderr.
   std::function<void(const std::string&)> log;
+  /// Plans one object of the spec at one mu; empty: PlanObject. A seam for
+  /// tests: a stand-in for changed planner code shows that exactly the cells
+  /// whose plans it changes are run again.
+  std::function<ObjectPlan(const ExperimentSpec& spec, int object, double mu)> plan_object;
 };
 
 /// What a run did.
