@@ -462,8 +462,8 @@ TEST_F(RunnerTest, APlanChangeRerunsExactlyTheCellsItAffects) {
   EXPECT_NE(after_arcs.at("planning.json"), before.at("planning.json"));
   for (const auto& [name, bytes] : before) {
     if (name.rfind("cells/", 0) != 0) continue;
-    const bool moved = name.find("_mu0.5_regions_") != std::string::npos ||
-                       name.find("_mu0.5_centres_") != std::string::npos;
+    const bool moved =
+        name.find("_mu0.5_regions_") != std::string::npos || name.find("_mu0.5_centres_") != std::string::npos;
     if (!moved) {
       EXPECT_EQ(after_arcs.at(name), bytes) << name;
     }
