@@ -15,3 +15,9 @@ target_compile_definitions(bench_bullet PRIVATE TRIGRASP_BENCH_FLAGS="${CMAKE_CX
 add_executable(bench_sim bench_sim.cpp)
 target_link_libraries(bench_sim PRIVATE trigrasp::sim_engines benchmark::benchmark trigrasp_options)
 target_compile_definitions(bench_sim PRIVATE TRIGRASP_BENCH_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE}")
+
+# The scaling study's stages (scaling_study.hpp, as `trigrasp scaling` times them) against N, with ->Complexity().
+add_executable(bench_scaling bench_scaling.cpp)
+target_link_libraries(bench_scaling PRIVATE trigrasp::planner_report benchmark::benchmark trigrasp_options)
+target_compile_definitions(bench_scaling PRIVATE
+  TRIGRASP_BENCH_FLAGS="${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE} -Wall -Wextra -Wpedantic -ffp-contract=off")

@@ -13,7 +13,7 @@ add_executable(trigrasp
   cmd_quality.cpp
 )
 target_include_directories(trigrasp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(trigrasp PRIVATE trigrasp::planner trigrasp::silhouette CLI11::CLI11 nlohmann_json::nlohmann_json trigrasp_options)
+target_link_libraries(trigrasp PRIVATE trigrasp::planner trigrasp::planner_report trigrasp::silhouette CLI11::CLI11 nlohmann_json::nlohmann_json trigrasp_options)
 target_link_libraries(trigrasp PRIVATE trigrasp::experiment)
 # Physics commands (simulate, validate, judge) and their shared helpers.
 target_sources(trigrasp PRIVATE cmd_demo.cpp cmd_simulate.cpp cmd_validate.cpp cmd_judge.cpp progress.cpp sim_output.cpp)
@@ -21,7 +21,5 @@ target_link_libraries(trigrasp PRIVATE trigrasp::sim_engines)
 # Cross-engine report.
 target_sources(trigrasp PRIVATE cmd_cross_engine.cpp)
 target_link_libraries(trigrasp PRIVATE trigrasp::sim_cross)
-# Scaling study, with the build flags it reports.
+# Scaling study (planner_report's scaling_study, which records the build flags).
 target_sources(trigrasp PRIVATE cmd_scaling.cpp)
-set_source_files_properties(cmd_scaling.cpp PROPERTIES COMPILE_DEFINITIONS
-  "TRIGRASP_BUILD_FLAGS=\"${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE} -Wall -Wextra -Wpedantic -ffp-contract=off\"")

@@ -2,6 +2,7 @@
 
 #include "trigrasp/planner/object.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -40,6 +41,21 @@ void WriteFileAtomic(const std::string& path, const std::string& content) {
     std::error_code ignored;
     fs::remove(tmp, ignored);
     throw InputError(path + ": cannot be replaced: " + ec.message());
+  }
+}
+
+void WriteFilesAtomic(std::vector<std::pair<std::string, std::string>> files) {
+  std::stable_partition(files.begin(), files.end(), [](const auto& f) { return f.first != "-"; });
+  std::vector<std::string> written;
+  try {
+    for (const auto& [path, content] : files) {
+      WriteFileAtomic(path, content);
+      if (path != "-") written.push_back(path);
+    }
+  } catch (...) {
+    std::error_code ec;
+    for (const auto& p : written) std::filesystem::remove(p, ec);
+    throw;
   }
 }
 

@@ -11,6 +11,12 @@ std::string FormatInterval(const CyclicInterval& run, int n) {
   return "[" + std::to_string(run.first + 1) + ", " + std::to_string(run.last(n) + 1) + "]";
 }
 
+std::string FormatCellRun(const CyclicInterval& run, int n) {
+  if (run.count == 0) return "[]";
+  if (run.count == 1) return "[" + std::to_string(run.first + 1) + "]";
+  return "[" + std::to_string(run.first + 1) + ".." + std::to_string(run.last(n) + 1) + "]";
+}
+
 double WrapPosition(double s, int n) {
   double x = std::fmod(s - 1.0, static_cast<double>(n));
   if (x < 0) x += n;

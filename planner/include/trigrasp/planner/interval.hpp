@@ -32,6 +32,10 @@ struct CyclicInterval {
 /// "[a, b]" 1-based inclusive, or "[a]" for a single sample.
 std::string FormatInterval(const CyclicInterval& run, int n);
 
+/// The paper's cell notation: "[a..b]" 1-based inclusive, "[a]" for a single
+/// sample, "[]" for an empty run.
+std::string FormatCellRun(const CyclicInterval& run, int n);
+
 /// An arc of the sample polygon in 1-based fractional boundary positions, as
 /// `simulate --contacts` reads them: position s = u + 1 + t (0 <= t < 1) is
 /// the point (1 - t) q_u + t q_{u+1} of edge u, and integer positions are the

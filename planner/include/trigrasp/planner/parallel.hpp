@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace trigrasp {
@@ -15,6 +16,16 @@ namespace trigrasp {
 struct RunControl {
   const std::atomic<bool>* stop = nullptr;                        ///< When set, no new item starts.
   std::function<void(long long done, long long total)> progress;  ///< Called from one thread at a time.
+};
+
+/// Progress, log lines and cancellation of a study whose items differ in
+/// cost (the scaling and partition-quality studies): the progress follows
+/// the work, and each line of log is one finished step to show.
+struct StudyControl {
+  const std::atomic<bool>* stop = nullptr;  ///< When set, no new item starts.
+  /// Items done of total, and the work done of the total (in the study's unit).
+  std::function<void(long long done, long long total, double work_done, double work_total)> progress;
+  std::function<void(const std::string& line)> log;  ///< One line, no newline.
 };
 
 /// Calls @p item(i, worker) for i in [0, count) on min(ResolveThreads(@p
