@@ -41,6 +41,7 @@ struct PlanArgs {
   int cells = 8;
   double min_quality = 0.0;
   long long budget = PlannerOptions{}.node_budget;
+  int threads = 0;
   std::string json_path;
   std::string svg_dir;
 };
@@ -127,6 +128,7 @@ void RunPlan(const PlanArgs& args) {
   options.max_cells = args.cells;
   options.min_quality = args.min_quality;
   options.node_budget = args.budget;
+  options.threads = args.threads;
   // The T_pn table and figures need the partition whatever the method.
   options.with_partition = true;
   const Plan plan = MakeRegionPlanner(args.method)->Run(object, mu, options);
@@ -324,6 +326,10 @@ void RegisterPlan(CLI::App& app) {
   cmd->add_option("--budget", args->budget,
                   "optimal: block triples the search may decide before it returns its best with a gap (default " +
                       std::to_string(PlannerOptions{}.node_budget) + "; 0: no limit)")
+      ->check(NonNegativeInteger());
+  cmd->add_option("--threads", args->threads,
+                  "workers: each grasp's arc certificate runs beside the search for the next (default 0: every "
+                  "core; the plan is the same for every value)")
       ->check(NonNegativeInteger());
   cmd->add_option("--json", args->json_path, "write the result as JSON to PATH ('-' = stdout, table suppressed)");
   cmd->add_option("--svg", args->svg_dir, "write the figures ppn.svg, tpn.svg and regions-R.svg to DIR");

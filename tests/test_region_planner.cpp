@@ -84,6 +84,40 @@ TEST(RegionPlanner, OptimalGraspsAreCertifiedDifferentAndAtLeastThePapers) {
   }
 }
 
+// The arc certificates run beside the search on other workers: the plan
+// (regions, arcs, bound) is the same for every thread count, in both
+// planners, and a thread count below 0 is refused.
+TEST(RegionPlanner, ThePlanDoesNotDependOnTheThreadCount) {
+  const Object o = MakeWobblyStar(150, 4);
+  for (const std::string& m : RegionPlannerNames()) {
+    PlannerOptions one;
+    one.threads = 1;
+    const Plan base = MakeRegionPlanner(m)->Run(o, 0.4, one);
+    ASSERT_FALSE(base.grasps.empty()) << m;
+    for (int threads : {2, 3, 0}) {
+      PlannerOptions many;
+      many.threads = threads;
+      const Plan p = MakeRegionPlanner(m)->Run(o, 0.4, many);
+      SCOPED_TRACE(m + " threads " + std::to_string(threads));
+      ASSERT_EQ(p.grasps.size(), base.grasps.size());
+      EXPECT_EQ(p.upper_bound, base.upper_bound);
+      for (size_t g = 0; g < p.grasps.size(); ++g) {
+        EXPECT_EQ(p.grasps[g].I, base.grasps[g].I);
+        EXPECT_EQ(p.grasps[g].J, base.grasps[g].J);
+        EXPECT_EQ(p.grasps[g].K, base.grasps[g].K);
+        EXPECT_EQ(p.grasps[g].arcs_certified, base.grasps[g].arcs_certified);
+        for (size_t f = 0; f < 3; ++f) {
+          EXPECT_EQ(p.grasps[g].arcs[f].begin, base.grasps[g].arcs[f].begin);
+          EXPECT_EQ(p.grasps[g].arcs[f].length, base.grasps[g].arcs[f].length);
+        }
+      }
+    }
+  }
+  PlannerOptions bad;
+  bad.threads = -1;
+  EXPECT_THROW(MakeRegionPlanner("optimal")->Run(o, 0.4, bad), InputError);
+}
+
 // The predicate's own soundness is in test_margin.cpp; here the plan.
 TEST(RegionPlanner, AMarginPlanPassesTheMarginEverywhere) {
   const Object o = MakeWobblyStar(80, 9);

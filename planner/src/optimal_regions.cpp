@@ -7,9 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <queue>
-#include <cstdint>
 #include <string>
-#include <unordered_map>
 
 namespace trigrasp {
 namespace {
@@ -81,7 +79,6 @@ class BlockCertifier {
   BlockCertifier(const GraspPredicate& pred, long long budget)
       : pred_(pred), n_(pred.size()), budget_(budget), plain_(pred.plain()) {
     if (!pred.shifts().empty()) framed_.emplace(pred.framed());
-    memo_.reserve(1 << 16);
   }
 
   long long decisions() const { return decisions_; }
@@ -124,12 +121,51 @@ class BlockCertifier {
     int log2 = 0;   // 2^log2 samples
     std::uint32_t Key() const { return static_cast<std::uint32_t>(first) << 5 | static_cast<std::uint32_t>(log2); }
   };
-  struct KeyHash {
-    size_t operator()(const std::array<std::uint32_t, 3>& k) const {
+  using Key = std::array<std::uint32_t, 3>;
+  // Verdicts of decided block triples, in an open-addressing table (linear
+  // probing, at most half full): std::unordered_map spent a fifth of the
+  // search in its lookups.
+  class Memo {
+   public:
+    Memo() : slots_(1 << 16) {}
+    // The verdict of @p k, or nullptr when not decided.
+    const bool* Find(const Key& k) const {
+      for (size_t i = Home(k);; i = (i + 1) & (slots_.size() - 1)) {
+        const Slot& s = slots_[i];
+        if (!s.used) return nullptr;
+        if (s.key == k) return &s.pass;
+      }
+    }
+    void Insert(const Key& k, bool pass) {
+      if (2 * (used_ + 1) > slots_.size()) Grow();
+      Place(Slot{k, pass, true});
+      ++used_;
+    }
+
+   private:
+    struct Slot {
+      Key key{};
+      bool pass = false;
+      bool used = false;
+    };
+    size_t Home(const Key& k) const {
       std::uint64_t h = 0x9e3779b97f4a7c15ULL;
       for (std::uint32_t x : k) h = (h ^ x) * 0xff51afd7ed558ccdULL;
-      return static_cast<size_t>(h ^ (h >> 29));
+      return static_cast<size_t>(h ^ (h >> 29)) & (slots_.size() - 1);
     }
+    void Place(const Slot& slot) {
+      size_t i = Home(slot.key);
+      while (slots_[i].used) i = (i + 1) & (slots_.size() - 1);
+      slots_[i] = slot;
+    }
+    void Grow() {
+      std::vector<Slot> old(slots_.size() * 2);
+      old.swap(slots_);
+      for (const Slot& s : old)
+        if (s.used) Place(s);
+    }
+    std::vector<Slot> slots_;
+    size_t used_ = 0;
   };
 
   bool Decide(Block a, Block b, Block c) {
@@ -145,8 +181,8 @@ class BlockCertifier {
             if (!pred_((a.first + x) % n_, (b.first + y) % n_, (c.first + z) % n_)) return false;
       return true;
     }
-    const std::array<std::uint32_t, 3> key = {a.Key(), b.Key(), c.Key()};
-    if (const auto it = memo_.find(key); it != memo_.end()) return it->second;
+    const Key key = {a.Key(), b.Key(), c.Key()};
+    if (const bool* known = memo_.Find(key)) return *known;
     if (budget_ > 0 && decisions_ >= budget_) {
       exhausted_ = true;
       return false;  // not memoised: unknown, not failed
@@ -177,7 +213,7 @@ class BlockCertifier {
       }
     }
     if (exhausted_) return false;  // a part is unknown
-    memo_.emplace(key, result);
+    memo_.Insert(key, result);
     return result;
   }
 
@@ -206,7 +242,7 @@ class BlockCertifier {
   bool exhausted_ = false;
   EnclosureTree plain_;
   std::optional<EnclosureTree> framed_;
-  std::unordered_map<std::array<std::uint32_t, 3>, bool, KeyHash> memo_;
+  Memo memo_;
 };
 
 // ---- The atom grid: a coarse map of the contact space. ----
@@ -760,18 +796,25 @@ OptimalRegions FindOptimalRegions(const GraspPredicate& predicate, const Optimal
     }
     int lo = best ? std::min(Shortest(*best), hi) : 0;
     if (exact && !search.exhausted()) {
-      // Phase 1: binary search on the side L of a passing cube above the
-      // incumbent (feasibility is monotone: a passing cube contains passing
-      // cubes of every smaller side at its start corner).
+      // Phase 1: the largest side L of a passing cube above the incumbent
+      // (feasibility is monotone: a passing cube contains passing cubes of
+      // every smaller side at its start corner). The incumbent is usually
+      // within a few samples of the optimum, and refuting a side far above
+      // it is wasted work, so L gallops up from the incumbent (lo + 1,
+      // lo + 2, lo + 4, ...) until a side fails, then bisects.
       std::optional<std::array<int, 3>> at;
+      int step = 1;
+      bool bracketed = false;
       while (lo < hi && !search.exhausted()) {
-        const int L = lo + (hi - lo + 1) / 2;
+        const int L = bracketed ? lo + (hi - lo + 1) / 2 : std::min(hi, lo + step);
         std::array<int, 3> found{};
         if (ForEachStartBlock(search, L, &found, nullptr)) {
           lo = L;
           at = found;
+          step *= 2;
         } else if (!search.exhausted()) {
           hi = L - 1;
+          bracketed = true;
         }
       }
       if (at) best = CubeRuns((*at)[0], (*at)[1], (*at)[2], lo, n);
@@ -790,6 +833,7 @@ OptimalRegions FindOptimalRegions(const GraspPredicate& predicate, const Optimal
     // certified by construction; re-proving it whole would cost the
     // resolution the slabs already paid for.
     out.grasps.push_back(MakeGrasp(*best, exact ? search.Certify(*best) : true));
+    if (options.on_grasp) options.on_grasp(out.grasps.back());
     if (search.exhausted()) break;  // the budget is spent: no search for more grasps
     search.Exclude(*best);
     excluded.push_back(*best);

@@ -4,8 +4,14 @@
 #include "trigrasp/planner/margin.hpp"
 #include "trigrasp/planner/optimal_regions.hpp"
 
+#include "trigrasp/planner/parallel.hpp"
+
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <optional>
 #include <sstream>
 
 namespace trigrasp {
@@ -24,6 +30,7 @@ void CheckOptions(double mu, const PlannerOptions& o) {
     throw InputError(m.str());
   }
   if (o.max_cells < 1) throw InputError("cells to grow from must be >= 1, got " + std::to_string(o.max_cells));
+  ResolveThreads(o.threads);
 }
 
 // The checked options and the fields every plan starts with.
@@ -36,17 +43,84 @@ Plan StartPlan(std::string_view method, double mu, const PlannerOptions& options
   return plan;
 }
 
-// The arc certificate of every grasp (arc_certificate.hpp), timed.
-void CertifyGraspArcs(const Object& object, const GraspPredicate& predicate, Plan& plan) {
-  const auto t0 = std::chrono::steady_clock::now();
+// Grasps as a search publishes them, for the arc certificates that run
+// beside the search.
+class GraspStream {
+ public:
+  void Publish(const Grasp& g) {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      grasps_.push_back(g);
+    }
+    changed_.notify_all();
+  }
+  void Finish() {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      finished_ = true;
+    }
+    changed_.notify_all();
+  }
+  // Grasp i once published; nullopt when the search finished with fewer.
+  std::optional<Grasp> Wait(size_t i) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    changed_.wait(lock, [&] { return grasps_.size() > i || finished_; });
+    if (grasps_.size() > i) return grasps_[i];
+    return std::nullopt;
+  }
+  std::vector<Grasp> Take() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return std::move(grasps_);
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::vector<Grasp> grasps_;
+  bool finished_ = false;
+};
+
+// Runs @p search, which publishes up to @p max_grasps grasps, while the arc
+// certificate (arc_certificate.hpp) of each grasp runs as soon as it is
+// published, on options.threads workers: work item 0 is the search, item
+// g + 1 the certificate of grasp g (items start in index order, so the
+// search never waits and one worker runs everything in order). Each
+// certificate writes only its grasp's arcs, so the plan does not depend on
+// the thread count. Times: timings.regions is the search's wall time,
+// timings.arcs the certificates' wall times summed.
+void SearchAndCertify(const Object& object, const GraspPredicate& predicate, const PlannerOptions& options,
+                      const std::function<void(GraspStream&)>& search, Plan& plan) {
   const ArcCertifier certifier(object, predicate);
   const int n = object.size();
-  for (Grasp& g : plan.grasps) {
-    const ArcCertificate c = certifier.Trim({SampleArc(g.I, n), SampleArc(g.J, n), SampleArc(g.K, n)});
-    g.arcs = c.arcs;
-    g.arcs_certified = c.certified;
+  GraspStream stream;
+  const size_t slots = static_cast<size_t>(options.max_grasps);
+  std::vector<ArcCertificate> certificates(slots);
+  std::vector<double> arc_seconds(slots, 0.0);
+  ParallelFor(static_cast<long long>(slots) + 1, options.threads, [&](long long item, int) {
+    if (item == 0) {
+      const auto t0 = std::chrono::steady_clock::now();
+      struct Finisher {
+        GraspStream& s;
+        ~Finisher() { s.Finish(); }
+      } finisher{stream};
+      search(stream);
+      plan.timings.regions = Seconds(t0);
+      return;
+    }
+    const size_t g = static_cast<size_t>(item - 1);
+    const std::optional<Grasp> grasp = stream.Wait(g);
+    if (!grasp) return;
+    const auto t0 = std::chrono::steady_clock::now();
+    certificates[g] = certifier.Trim({SampleArc(grasp->I, n), SampleArc(grasp->J, n), SampleArc(grasp->K, n)});
+    arc_seconds[g] = Seconds(t0);
+  });
+  plan.grasps = stream.Take();
+  plan.timings.arcs = 0.0;
+  for (size_t g = 0; g < plan.grasps.size(); ++g) {
+    plan.grasps[g].arcs = certificates[g].arcs;
+    plan.grasps[g].arcs_certified = certificates[g].certified;
+    plan.timings.arcs += arc_seconds[g];
   }
-  plan.timings.arcs = Seconds(t0);
 }
 
 // Beyond the exact search's size: the exact optimum of every s-th sample
@@ -94,20 +168,19 @@ class PaperPlanner final : public RegionPlanner {
     plan.partition = ComputePartition(object, mu);
     plan.timings.partition = Seconds(t0);
     if (options.max_grasps > 0) {
-      const auto t1 = std::chrono::steady_clock::now();
-      RegionOptions ro;
-      ro.max_cells = options.max_cells;
-      // Every certified grasp, so that a margin can still leave max_grasps.
-      ro.max_grasps = options.min_quality > 0.0 ? options.max_cells : options.max_grasps;
-      std::vector<Grasp> grasps = FindIndependentRegions(object, mu, *plan.partition, ro);
       const GraspPredicate predicate(object, mu, options.min_quality);
-      if (options.min_quality > 0.0) {
-        std::erase_if(grasps, [&](const Grasp& g) { return !predicate.Certify(g.I, g.J, g.K).all_force_closure; });
-      }
-      if (static_cast<int>(grasps.size()) > options.max_grasps) grasps.resize(static_cast<size_t>(options.max_grasps));
-      plan.grasps = std::move(grasps);
-      plan.timings.regions = Seconds(t1);
-      CertifyGraspArcs(object, predicate, plan);
+      SearchAndCertify(object, predicate, options, [&](GraspStream& stream) {
+        RegionOptions ro;
+        ro.max_cells = options.max_cells;
+        // Every certified grasp, so that a margin can still leave max_grasps.
+        ro.max_grasps = options.min_quality > 0.0 ? options.max_cells : options.max_grasps;
+        std::vector<Grasp> grasps = FindIndependentRegions(object, mu, *plan.partition, ro);
+        if (options.min_quality > 0.0) {
+          std::erase_if(grasps, [&](const Grasp& g) { return !predicate.Certify(g.I, g.J, g.K).all_force_closure; });
+        }
+        if (static_cast<int>(grasps.size()) > options.max_grasps) grasps.resize(static_cast<size_t>(options.max_grasps));
+        for (const Grasp& g : grasps) stream.Publish(g);
+      }, plan);
     }
     plan.timings.total = Seconds(t0);
     return plan;
@@ -126,18 +199,17 @@ class OptimalPlanner final : public RegionPlanner {
       plan.timings.partition = Seconds(t0);
     }
     if (options.max_grasps > 0) {
-      const auto t1 = std::chrono::steady_clock::now();
       const GraspPredicate predicate(object, mu, options.min_quality);
-      OptimalRegionOptions oo;
-      oo.max_grasps = options.max_grasps;
-      oo.node_budget = options.node_budget;
-      if (object.size() > oo.exact_max_points) oo.seeds = CoarseSeeds(object, mu, options, oo.exact_max_points / 3);
-      OptimalRegions found = FindOptimalRegions(predicate, oo);
-      plan.grasps = std::move(found.grasps);
-      plan.upper_bound = found.upper_bound;
-      plan.nodes = found.nodes;
-      plan.timings.regions = Seconds(t1);
-      CertifyGraspArcs(object, predicate, plan);
+      SearchAndCertify(object, predicate, options, [&](GraspStream& stream) {
+        OptimalRegionOptions oo;
+        oo.max_grasps = options.max_grasps;
+        oo.node_budget = options.node_budget;
+        if (object.size() > oo.exact_max_points) oo.seeds = CoarseSeeds(object, mu, options, oo.exact_max_points / 3);
+        oo.on_grasp = [&](const Grasp& g) { stream.Publish(g); };
+        const OptimalRegions found = FindOptimalRegions(predicate, oo);
+        plan.upper_bound = found.upper_bound;
+        plan.nodes = found.nodes;
+      }, plan);
     }
     plan.timings.total = Seconds(t0);
     return plan;

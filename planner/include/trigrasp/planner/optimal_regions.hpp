@@ -23,6 +23,7 @@
 #include "trigrasp/planner/independent_regions.hpp"
 #include "trigrasp/planner/margin.hpp"
 
+#include <functional>
 #include <vector>
 
 namespace trigrasp {
@@ -45,6 +46,10 @@ struct OptimalRegionOptions {
   /// mapped to these samples): each is shrunk until it passes, then grown.
   /// Runs in cyclic order, pairwise disjoint.
   std::vector<std::array<CyclicInterval, 3>> seeds;
+  /// Called with each grasp as soon as it is found, best first, before the
+  /// search for the next one starts (so that its arc certificate can run
+  /// beside that search). May be empty.
+  std::function<void(const Grasp&)> on_grasp;
 };
 
 /// What FindOptimalRegions found. Invariant: grasps are verified, best first

@@ -42,13 +42,18 @@ struct PlannerOptions {
   /// Also compute T_pn when the planner does not need it (optimal), for
   /// tables and figures.
   bool with_partition = false;
+  /// Workers: the arc certificate of each grasp runs beside the search for
+  /// the next (region_planner.cpp). 0: every core. The plan is the same for
+  /// every value.
+  int threads = 1;
 };
 
 /// Wall times of a plan's stages (seconds).
 struct PlanTimings {
   double partition = 0.0;  ///< T_pn (ComputePartition), when computed.
   double regions = 0.0;    ///< Finding the regions.
-  double arcs = 0.0;       ///< The arc certificate of every grasp (arc_certificate.hpp).
+  double arcs = 0.0;       ///< The arc certificates of the grasps (arc_certificate.hpp), summed; with
+                           ///< threads != 1 they overlap the search, so regions + arcs may exceed total.
   double total = 0.0;      ///< The whole Run.
 };
 
