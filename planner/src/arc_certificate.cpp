@@ -278,15 +278,35 @@ Contact ArcCertifier::Centre(const Piece& piece, double& radius) const {
   return ContactAt(xc + 1.0);
 }
 
+// What Decide needs of one piece: the primitive wrenches of its centre
+// contact, the radius about them (Centre), and its enclosure once asked
+// for. Trim keeps one per node of its subdivision, since a node's piece
+// meets many others.
+struct ArcCertifier::PieceBound {
+  std::array<Eigen::Vector3d, 2> wrenches;
+  double radius = 0.0;
+  std::optional<WrenchEnclosure> enclosure;
+};
+
+ArcCertifier::PieceBound ArcCertifier::BoundPiece(const Piece& piece) const {
+  PieceBound b;
+  b.wrenches = PrimitiveWrenches(Centre(piece, b.radius), phi_, frame_);
+  return b;
+}
+
 BoxVerdict ArcCertifier::Decide(const std::array<Piece, 3>& box, const std::array<const PieceCache*, 3>& caches) const {
+  std::array<PieceBound, 3> b = {BoundPiece(box[0]), BoundPiece(box[1]), BoundPiece(box[2])};
+  return Decide(box, caches, {&b[0], &b[1], &b[2]});
+}
+
+BoxVerdict ArcCertifier::Decide(const std::array<Piece, 3>& box, const std::array<const PieceCache*, 3>& caches,
+                                const std::array<PieceBound*, 3>& bounds) const {
   std::array<Eigen::Vector3d, 6> w;
   double radius = 0.0;
   for (size_t f = 0; f < 3; ++f) {
-    double r = 0.0;
-    const auto pw = PrimitiveWrenches(Centre(box[f], r), phi_, frame_);
-    w[2 * f] = pw[0];
-    w[2 * f + 1] = pw[1];
-    radius = std::max(radius, r);
+    w[2 * f] = bounds[f]->wrenches[0];
+    w[2 * f + 1] = bounds[f]->wrenches[1];
+    radius = std::max(radius, bounds[f]->radius);
   }
   // The signed quality is 1-Lipschitz in the wrenches (grasp_quality.hpp):
   // every triple of the box is within radius of the centre's value.
@@ -295,8 +315,10 @@ BoxVerdict ArcCertifier::Decide(const std::array<Piece, 3>& box, const std::arra
   if (g - radius > min_quality_ + kRounding) return BoxVerdict::kAllPass;
   if (g + radius < min_quality_ - kRounding) return BoxVerdict::kNonePass;
   // The interval bounds can still refute a box in which no triple is force closure.
-  if (BoundTriple(EnclosePiece(box[0], caches[0]), EnclosePiece(box[1], caches[1]), EnclosePiece(box[2], caches[2])) ==
-      BoxVerdict::kNonePass) {
+  for (size_t f = 0; f < 3; ++f) {
+    if (!bounds[f]->enclosure) bounds[f]->enclosure = EnclosePiece(box[f], caches[f]);
+  }
+  if (BoundTriple(*bounds[0]->enclosure, *bounds[1]->enclosure, *bounds[2]->enclosure) == BoxVerdict::kNonePass) {
     return BoxVerdict::kNonePass;
   }
   return BoxVerdict::kUnsure;
@@ -434,6 +456,7 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options)
     }
   };
   std::unordered_map<std::array<std::uint64_t, 3>, bool, NodesHash> proven;
+  std::array<std::unordered_map<std::uint64_t, PieceBound>, 3> node_bounds;  // per finger, by node key
   auto key_of = [](const Nodes& nodes) {
     std::array<std::uint64_t, 3> key{};
     for (size_t f = 0; f < 3; ++f) key[f] = static_cast<std::uint64_t>(nodes[f].level) << 56 | static_cast<std::uint64_t>(nodes[f].k);
@@ -468,8 +491,14 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options)
     for (size_t f = 0; f < 3; ++f) o[f] = span(f, nodes[f]);
     const std::array<Piece, 3> box = pieces_of(o);
     ++out.boxes;
+    std::array<PieceBound*, 3> bounds;
+    for (size_t f = 0; f < 3; ++f) {
+      auto [it, fresh] = node_bounds[f].try_emplace(key[f]);
+      if (fresh) it->second = BoundPiece(box[f]);
+      bounds[f] = &it->second;
+    }
     bool result = false;
-    switch (Decide(box, cache_ptrs)) {
+    switch (Decide(box, cache_ptrs, bounds)) {
       case BoxVerdict::kAllPass: result = true; break;
       case BoxVerdict::kNonePass: result = false; break;
       case BoxVerdict::kUnsure: {

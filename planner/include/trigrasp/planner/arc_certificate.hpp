@@ -121,7 +121,11 @@ class ArcCertifier {
   WrenchEnclosure EnclosePointContact(const Eigen::Vector2d& p, double theta) const;
   WrenchEnclosure EncloseCached(const PositionArc& arc, const PieceCache* cache, bool cones) const;
   WrenchEnclosure EnclosePiece(const Piece& piece, const PieceCache* cache) const;
+  struct PieceBound;
+  PieceBound BoundPiece(const Piece& piece) const;
   BoxVerdict Decide(const std::array<Piece, 3>& box, const std::array<const PieceCache*, 3>& caches) const;
+  BoxVerdict Decide(const std::array<Piece, 3>& box, const std::array<const PieceCache*, 3>& caches,
+                    const std::array<PieceBound*, 3>& bounds) const;
   Contact Centre(const Piece& piece, double& radius) const;
   double ConeSpeed(int v) const;
   void Collect(const std::array<Piece, 3>& box, const std::array<const PieceCache*, 3>& caches,
