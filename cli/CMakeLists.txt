@@ -23,3 +23,10 @@ target_sources(trigrasp PRIVATE cmd_cross_engine.cpp)
 target_link_libraries(trigrasp PRIVATE trigrasp::sim_cross)
 # Scaling study (planner_report's scaling_study, which records the build flags).
 target_sources(trigrasp PRIVATE cmd_scaling.cpp)
+# demo runs the paper's spec compiled in, so the paper's published numbers
+# have one home (scenarios/experiments/paper.toml); editing it reconfigures.
+set(TRIGRASP_PAPER_SPEC ${PROJECT_SOURCE_DIR}/scenarios/experiments/paper.toml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${TRIGRASP_PAPER_SPEC})
+file(READ ${TRIGRASP_PAPER_SPEC} TRIGRASP_PAPER_SPEC_TEXT)
+configure_file(demo_spec.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/demo_spec.hpp @ONLY)
+target_include_directories(trigrasp PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

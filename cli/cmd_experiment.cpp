@@ -61,12 +61,8 @@ void RunExperimentCommand(const ExperimentArgs& a) {
   options.threads = threads;
   options.restart = a.restart;
   options.quiet = a.quiet;
-  options.control.stop = &InterruptGuard::stop();
-  options.control.progress = [&bar](long long done, long long total) { bar.Update(done, total); };
-  options.log = [&bar](const std::string& line) {
-    bar.Finish();
-    std::fprintf(stderr, "%s\n", line.c_str());
-  };
+  options.control = BarRunControl(bar);
+  options.log = BarLog(bar, std::cerr);
   const experiment::RunStats stats = experiment::RunExperiment(spec, backend, options);
   bar.Finish();
   if (stats.interrupted) {

@@ -70,16 +70,7 @@ void RunQuality(const QualityArgs& args) {
   }
   InterruptGuard guard;
   ProgressBar bar("quality");
-  StudyControl control;
-  control.stop = &InterruptGuard::stop();
-  control.progress = [&bar](long long done, long long total, double work_done, double work_total) {
-    bar.Update(done, total, work_done, work_total);
-  };
-  control.log = [&bar](const std::string& line) {
-    bar.Finish();
-    std::cout << line << "\n";
-  };
-  RunQualityStudy(study, control);
+  RunQualityStudy(study, BarStudyControl(bar, std::cout));
   bar.Finish();
   const QualityFiles files = RenderQualityStudy(study);
   const fs::path out(args.out_dir);

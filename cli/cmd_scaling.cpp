@@ -30,16 +30,7 @@ void RunScaling(const ScalingArgs& args) {
   study.scratch_csv = (out / ".scaling-object.csv").string();
   InterruptGuard guard;
   ProgressBar bar("scaling");
-  StudyControl control;
-  control.stop = &InterruptGuard::stop();
-  control.progress = [&bar](long long done, long long total, double work_done, double work_total) {
-    bar.Update(done, total, work_done, work_total);
-  };
-  control.log = [&bar](const std::string& line) {
-    bar.Finish();
-    std::cerr << line << "\n";
-  };
-  const ScalingResult result = RunScalingStudy(study, control);
+  const ScalingResult result = RunScalingStudy(study, BarStudyControl(bar, std::cerr));
   bar.Finish();
   const ScalingFiles files = RenderScalingStudy(result, study, args.out_dir);
   WriteFilesAtomic({{(out / "scaling.csv").string(), files.csv},

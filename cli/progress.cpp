@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <csignal>
 #include <cstdio>
+#include <ostream>
 #include <unistd.h>
 
 namespace trigrasp::cli {
@@ -62,6 +63,30 @@ void ProgressBar::Finish() {
     std::fflush(stderr);
     drawn_ = false;
   }
+}
+
+RunControl BarRunControl(ProgressBar& bar) {
+  RunControl control;
+  control.stop = &InterruptGuard::stop();
+  control.progress = [&bar](long long done, long long total) { bar.Update(done, total); };
+  return control;
+}
+
+std::function<void(const std::string&)> BarLog(ProgressBar& bar, std::ostream& out) {
+  return [&bar, &out](const std::string& line) {
+    bar.Finish();
+    out << line << "\n";
+  };
+}
+
+StudyControl BarStudyControl(ProgressBar& bar, std::ostream& out) {
+  StudyControl control;
+  control.stop = &InterruptGuard::stop();
+  control.progress = [&bar](long long done, long long total, double work_done, double work_total) {
+    bar.Update(done, total, work_done, work_total);
+  };
+  control.log = BarLog(bar, out);
+  return control;
 }
 
 }  // namespace trigrasp::cli

@@ -4,8 +4,12 @@
 /// is a terminal) and a Ctrl-C that stops cleanly so the finished work can
 /// still be written.
 
+#include "trigrasp/planner/parallel.hpp"
+
 #include <atomic>
 #include <chrono>
+#include <functional>
+#include <iosfwd>
 #include <string>
 
 namespace trigrasp::cli {
@@ -58,5 +62,12 @@ class ProgressBar {
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_;
 };
+
+/// The controls of a long command's library call, for the life of an
+/// InterruptGuard and of @p bar: Ctrl-C stops it, @p bar follows its
+/// progress, and each log line is printed on @p out after the bar is cleared.
+RunControl BarRunControl(ProgressBar& bar);
+std::function<void(const std::string&)> BarLog(ProgressBar& bar, std::ostream& out);
+StudyControl BarStudyControl(ProgressBar& bar, std::ostream& out);
 
 }  // namespace trigrasp::cli

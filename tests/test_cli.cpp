@@ -14,6 +14,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -214,6 +215,39 @@ TEST_F(CliTest, PlanSvgWritesTheFigures) {
   for (const auto& e : fs::directory_iterator(dir_ / "figs")) {
     EXPECT_EQ(e.path().extension(), ".svg") << "left a temporary file: " << e.path();
   }
+}
+
+// demo is the paper's experiment (paper.toml, compiled in) on its two
+// built-in objects: the published regions beside ours in Table I, the
+// planners' arms at two errors in Table II, the folder kept with --out.
+TEST_F(CliTest, DemoIsThePaperExperimentOnItsBuiltInObjects) {
+  const RunResult r = Run({"demo", "--trials", "1", "--engine", "box2d", "--threads", "2", "--out", Path("demo")});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("# Table I"), std::string::npos);
+  EXPECT_NE(r.out.find("# Table II"), std::string::npos);
+  EXPECT_NE(r.out.find("| paper, Example 1, cell 1 | [12..18] | [4..10] | 4 | [12, 18] | [4, 10] | [31] | 1 |"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("| ours (paper), rank 1 | [24..30] | [12..18] | 4 | [24, 29] | [13, 18] | [39, 3] | 5 |"),
+            std::string::npos);
+  EXPECT_NE(r.out.find("Note: blob223: the paper's Example 2 is not this object"), std::string::npos);
+  EXPECT_NE(r.out.find("| optimal_centres | "), std::string::npos);
+  EXPECT_EQ(r.out.find("bullet"), std::string::npos);    // --engine box2d only
+  EXPECT_EQ(r.out.find("horseshoe"), std::string::npos);  // no silhouette is built in
+  const auto meta = nlohmann::json::parse(Slurp(dir_ / "demo" / "experiment.json"));
+  EXPECT_EQ(meta["experiment"], "demo");
+  EXPECT_EQ(meta["spec_file"], "paper.toml (built in)");
+  EXPECT_EQ(meta["trials_per_cell"], 1);
+  ASSERT_EQ(meta["objects"].size(), 2u);
+  EXPECT_EQ(meta["objects"][0]["name"], "ellipse40");
+  EXPECT_EQ(meta["objects"][1]["name"], "blob223");
+  // 2 objects x 4 arms x 2 errors x 1 magnitude x 1 engine, one trial each, after the header.
+  const std::string trials = Slurp(dir_ / "demo" / "trials.csv");
+  EXPECT_EQ(std::count(trials.begin(), trials.end(), '\n'), 17) << trials;
+
+  const RunResult bad = Run({"demo", "--trials", "0"});
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--trials 0 must be at least 1"), std::string::npos) << bad.err;
 }
 
 TEST_F(CliTest, FcSpaceCountsDoNotDependOnThreads) {
