@@ -6,6 +6,7 @@
 #include "input.hpp"
 
 #include "trigrasp/planner/atomic_file.hpp"
+#include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/planner/plan_report.hpp"
 #include "trigrasp/planner/region_planner.hpp"
 
@@ -45,7 +46,7 @@ void RunPlan(const PlanArgs& args) {
   options.with_partition = true;  // the T_pn table and figures need it whatever the method
   const Plan plan = MakeRegionPlanner(args.method)->Run(object, mu, options);
 
-  const PlanRequest request{PlanObjectLabel(args.object_path), args.object_path, args.grasps, args.cells, args.budget};
+  const PlanRequest request{ObjectFileLabel(args.object_path), args.object_path, args.grasps, args.cells, args.budget};
   std::vector<std::pair<std::string, std::string>> files;
   if (!args.svg_dir.empty()) files = RenderPlanFigures(object, plan, request, args.svg_dir);
   if (!args.json_path.empty()) files.emplace_back(args.json_path, FormatPlanJson(object, plan, request));

@@ -27,7 +27,7 @@ add_library(trigrasp::planner ALIAS trigrasp_planner)
 target_include_directories(trigrasp_planner PUBLIC include)
 target_link_libraries(trigrasp_planner PUBLIC Eigen3::Eigen Threads::Threads PRIVATE trigrasp_options)
 
-# The reports of the planner's commands (plan, quality, scaling): text, JSON
+# The reports of the planner's commands (plan, fcspace, quality, scaling): text, JSON
 # and figures, one definition each, which the CLI renders and the benchmarks
 # and tests call.
 find_package(nlohmann_json 3 REQUIRED)
@@ -35,6 +35,7 @@ add_library(trigrasp_planner_report
   src/plan_report.cpp
   src/scaling_study.cpp
   src/partition_quality_report.cpp
+  src/fc_space_report.cpp
 )
 add_library(trigrasp::planner_report ALIAS trigrasp_planner_report)
 target_link_libraries(trigrasp_planner_report PUBLIC trigrasp_planner PRIVATE nlohmann_json::nlohmann_json trigrasp_options)

@@ -41,8 +41,8 @@ target_link_libraries(test_hostile_input PRIVATE trigrasp::experiment PNG::PNG Z
 target_compile_definitions(test_hostile_input PRIVATE TRIGRASP_CLI_PATH="$<TARGET_FILE:trigrasp>")
 add_dependencies(test_hostile_input trigrasp)
 trigrasp_add_test(test_independent_regions)
-# The reports of plan, quality and scaling (planner_report).
-foreach(t test_plan_report test_partition_quality_report test_scaling_study)
+# The reports of plan, fcspace, quality and scaling (planner_report).
+foreach(t test_plan_report test_fc_space_report test_partition_quality_report test_scaling_study)
   trigrasp_add_test(${t})
   target_link_libraries(${t} PRIVATE trigrasp::planner_report nlohmann_json::nlohmann_json)
 endforeach()

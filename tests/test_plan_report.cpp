@@ -6,6 +6,7 @@
 
 #include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/interval.hpp"
+#include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/planner/shapes.hpp"
 
 #include <gtest/gtest.h>
@@ -104,10 +105,10 @@ TEST(PlanReport, APlanWithoutItsPartitionIsRefused) {
   EXPECT_THROW(FormatPlanJson(o, plan, {}), InputError);
 }
 
-TEST(PlanReport, ObjectLabelIsTheFileStem) {
-  EXPECT_EQ(PlanObjectLabel("scenarios/objects/blob223.csv"), "blob223");
-  EXPECT_EQ(PlanObjectLabel("blob"), "blob");
-  EXPECT_EQ(PlanObjectLabel("/"), "/");
+TEST(ObjectIo, ObjectFileLabelIsTheFileStem) {
+  EXPECT_EQ(ObjectFileLabel("scenarios/objects/blob223.csv"), "blob223");
+  EXPECT_EQ(ObjectFileLabel("blob"), "blob");
+  EXPECT_EQ(ObjectFileLabel("/"), "/");
 }
 
 TEST(Interval, CellRunIsThePapersNotation) {

@@ -157,4 +157,9 @@ std::string FormatObjectCsv(const Object& object, const std::string& comment) {
   return out.str();
 }
 
+std::string ObjectFileLabel(const std::string& path) {
+  const std::string stem = std::filesystem::path(path).stem().string();
+  return stem.empty() ? path : stem;
+}
+
 }  // namespace trigrasp

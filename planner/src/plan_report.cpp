@@ -84,11 +84,6 @@ struct MaxCells {
 
 }  // namespace
 
-std::string PlanObjectLabel(const std::string& path) {
-  const std::string stem = std::filesystem::path(path).stem().string();
-  return stem.empty() ? path : stem;
-}
-
 std::string FormatPlanReport(const Object& object, const Plan& plan, const PlanRequest& request) {
   const Partition& partition = PartitionOf(plan);
   const std::vector<Grasp>& grasps = plan.grasps;

@@ -25,6 +25,10 @@ Object ReadObjectCsv(const std::string& path);
 Object ParseObjectCsv(const std::string& text, const std::string& source);
 
 /// CSV text with header `x,y,theta`, full double precision, round-trippable.
+/// The name outputs give the object read from @p path: the file's stem
+/// ("blob223" for "scenarios/objects/blob223.csv"), or the path when it has none.
+std::string ObjectFileLabel(const std::string& path);
+
 std::string FormatObjectCsv(const Object& object, const std::string& comment = "");
 
 }  // namespace trigrasp

@@ -17,15 +17,12 @@ namespace trigrasp {
 /// The request a plan answers, as the report states it. Invariant: the
 /// plan was made with with_partition (the report needs T_pn).
 struct PlanRequest {
-  std::string label;     ///< Object name (PlanObjectLabel of the source).
+  std::string label;     ///< Object name (ObjectFileLabel of the source).
   std::string source;    ///< Object file as given.
   int grasps = 3;        ///< Grasps asked for (0: T_pn only).
   int cells = 8;         ///< paper: cells of maximum C Algorithm 2 was applied to.
   long long budget = 0;  ///< optimal: the search's node budget.
 };
-
-/// The object's name for a file path: its stem, or the path when it has none.
-std::string PlanObjectLabel(const std::string& path);
 
 /// The text report (ends with the timing table). Throws InputError when the
 /// plan has no partition.
