@@ -15,12 +15,11 @@ add_executable(trigrasp
 target_include_directories(trigrasp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(trigrasp PRIVATE trigrasp::planner trigrasp::silhouette CLI11::CLI11 nlohmann_json::nlohmann_json trigrasp_options)
 target_link_libraries(trigrasp PRIVATE trigrasp::experiment)
-# Physics commands (simulate, validate, judge) and their shared helpers.
+# Physics commands (simulate, validate, judge, cross-engine): each parses
+# its options, calls its report (sim/report) and writes what it returns.
 target_sources(trigrasp PRIVATE cmd_demo.cpp cmd_simulate.cpp cmd_validate.cpp cmd_judge.cpp progress.cpp sim_output.cpp)
-target_link_libraries(trigrasp PRIVATE trigrasp::sim_engines)
-# Cross-engine report.
 target_sources(trigrasp PRIVATE cmd_cross_engine.cpp)
-target_link_libraries(trigrasp PRIVATE trigrasp::sim_cross)
+target_link_libraries(trigrasp PRIVATE trigrasp::sim_engines trigrasp::sim_report)
 # Scaling study, with the build flags it reports.
 target_sources(trigrasp PRIVATE cmd_scaling.cpp)
 set_source_files_properties(cmd_scaling.cpp PROPERTIES COMPILE_DEFINITIONS

@@ -2,7 +2,7 @@
 /// @file judge_options.hpp
 /// What `judge` and `cross-engine` read the same way: the judge's counts,
 /// seed and threads become one sim::JudgeConfig, and the scenario objects
-/// come from one folder listing.
+/// come from one folder listing, each named after its file.
 
 #include "input.hpp"
 
@@ -26,6 +26,13 @@ inline std::vector<std::string> CsvFilesIn(const std::string& dir) {
   }
   std::sort(files.begin(), files.end());
   return files;
+}
+
+/// The object in the CSV @p path (LoadObject), named after the file's stem.
+inline Object LoadNamedObject(const std::string& path) {
+  Object o = LoadObject(path);
+  o.name = std::filesystem::path(path).stem().string();
+  return o;
 }
 
 /// The judge's settings from the options the two commands share. Throws

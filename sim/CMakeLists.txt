@@ -35,3 +35,4 @@ if(TRIGRASP_WITH_BULLET AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bullet/CMakeLists
 endif()
 add_subdirectory(experiment)
 add_subdirectory(cross_engine)
+add_subdirectory(report)

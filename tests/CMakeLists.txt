@@ -107,6 +107,9 @@ add_test(NAME readme_smoke
           ${CMAKE_CURRENT_BINARY_DIR}/readme_smoke)
 set_tests_properties(readme_smoke PROPERTIES TIMEOUT 900 LABELS cli)
 target_link_libraries(test_cross_engine PRIVATE trigrasp::sim_cross)
+# The physics commands' reports (sim/report).
+trigrasp_add_test(test_sim_report LABEL physics)
+target_link_libraries(test_sim_report PRIVATE trigrasp::sim_report)
 # The optimal planner against the brute-force oracle on scenario objects and
 # the MPEG-7 silhouettes (skipped when absent).
 trigrasp_add_test(test_optimal_regions)

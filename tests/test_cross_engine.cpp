@@ -19,12 +19,12 @@ LabelledTrial Trial(const std::string& object, std::array<double, 3> s, bool hel
   t.object = object;
   t.s = s;
   t.mu = 0.5;
-  t.held = held;
-  t.undisturbed_held = true;
+  t.verdict.held = held;
+  t.verdict.undisturbed_held = true;
   t.label = label;
   t.analytic_fc = label != Label::kNotFc;
-  t.directions = 26;
-  t.held_directions = held ? 26 : 24;
+  t.verdict.directions = 26;
+  t.verdict.held_directions = held ? 26 : 24;
   return t;
 }
 
@@ -138,8 +138,8 @@ TEST(CrossEngine, BothEnginesRunTheSameTrials) {
   ASSERT_EQ(c.labelled.size(), work.size());
   for (size_t k = 0; k < work.size(); ++k) {
     EXPECT_EQ(c.labelled[k].s, work[k].s);
-    EXPECT_EQ(c.labelled[k].verdict[0].mu, work[k].mu);
-    EXPECT_EQ(c.labelled[k].verdict[1].mu, work[k].mu);
+    EXPECT_EQ(c.labelled[k].mu[0], work[k].mu);
+    EXPECT_EQ(c.labelled[k].mu[1], work[k].mu);
   }
   EXPECT_EQ(c.judge[0].engine, "box2d");
   EXPECT_EQ(c.judge[1].engine, "bullet");

@@ -44,9 +44,9 @@ TrialBackend AnalyticStandInBackend(const ExperimentSpec& spec, std::atomic<long
     for (size_t k = 0; k < 3; ++k) t[k] = sim::ToContact(sim::LocateContact(*r.object, r.s[k], 0.02, 0.01));
     TrialOutcome o;
     o.analytic_fc = IsForceClosure(t, r.mu);
-    o.held = o.analytic_fc && r.magnitude < 0.2;
-    o.directions = 26;
-    o.held_directions = o.held ? 26 : 0;
+    o.verdict.held = o.analytic_fc && r.magnitude < 0.2;
+    o.verdict.directions = 26;
+    o.verdict.held_directions = o.verdict.held ? 26 : 0;
     return o;
   };
   return b;

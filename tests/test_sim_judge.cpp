@@ -61,6 +61,19 @@ TEST_P(JudgeInEveryEngine, VertexContactsNearTheirCriticalFrictionAreUndecidable
   EXPECT_EQ(t.label == Label::kUndecidable, std::abs(t.margin_deg) < t.faceting_deg);
 }
 
+TEST_P(JudgeInEveryEngine, LabelledTrialHoldsRunTrialsVerdictWhole) {
+  const SimObject ellipse = PrepareObject(BuiltinJudgeObjects()[0]);
+  const ProtocolParams params;
+  const std::array<double, 3> s = {3.5, 17.2, 30.1};
+  const LabelledTrial t = RunLabelledTrial(*engine, ellipse, s, 0.5, params, 5.0);
+  const GraspSetup g = PrepareGrasp(ellipse, s, 0.5, params, engine->Info().polygon_skin);
+  const TrialResult r = RunTrial(*engine, ellipse, g, params);
+  const TrialVerdict& expected = r;
+  EXPECT_EQ(t.verdict, expected);
+  EXPECT_EQ(t.verdict.directions, params.directions);
+  EXPECT_GT(t.verdict.max_rotation_deg, 0.0);  // every field is kept, not only those the judge prints
+}
+
 TRIGRASP_INSTANTIATE_FOR_ENGINES(JudgeInEveryEngine);
 
 }  // namespace

@@ -90,9 +90,9 @@ TEST_P(ValidationInEveryEngine, ResultsDoNotDependOnTheThreadCount) {
       const auto& b = baseline ? three.baseline[k] : three.regions[k];
       EXPECT_EQ(a.seed, b.seed);
       EXPECT_EQ(a.s, b.s);
-      EXPECT_EQ(a.held, b.held);
-      EXPECT_EQ(a.held_directions, b.held_directions);
-      EXPECT_EQ(a.max_displacement, b.max_displacement);
+      EXPECT_EQ(a.verdict.held, b.verdict.held);
+      EXPECT_EQ(a.verdict.held_directions, b.verdict.held_directions);
+      EXPECT_EQ(a.verdict.max_displacement, b.verdict.max_displacement);
     }
   }
   // Region contacts lie on their arcs.

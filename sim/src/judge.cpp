@@ -95,12 +95,7 @@ LabelledTrial RunLabelledTrial(const Engine& engine, const SimObject& object, co
   t.preload_equilibrium = g.preload.equilibrium;
   t.preload_margin = g.preload.min_margin;
   for (const auto& k : g.geometry) t.moved_out = t.moved_out || k.moved_out;
-  const TrialResult r = RunTrial(engine, object, g, params);
-  t.held = r.held;
-  t.undisturbed_held = r.undisturbed_held;
-  t.held_directions = r.held_directions;
-  t.directions = r.directions;
-  t.max_displacement = r.max_displacement;
+  t.verdict = RunTrial(engine, object, g, params);
   return t;
 }
 
@@ -121,7 +116,7 @@ std::vector<std::array<double, 3>> SampleTriples(const SimObject& object, int co
 }
 
 void Confusion::Add(const LabelledTrial& t) {
-  (t.held ? held : failed)[static_cast<size_t>(t.label)] += 1;
+  (t.verdict.held ? held : failed)[static_cast<size_t>(t.label)] += 1;
 }
 
 std::vector<LabelledWork> DrawRandomWork(const std::vector<SimObject>& objects, const JudgeConfig& config, double skin,
@@ -184,11 +179,11 @@ void SummarizeThreshold(ThresholdCheck& c, const JudgeConfig& config) {
     if (a.label == Label::kUndecidable || b.label == Label::kUndecidable) ++c.undecidable;
     if (a.label != Label::kUndecidable) {
       ++c.decided_double;
-      c.held_double += a.held ? 1 : 0;
+      c.held_double += a.verdict.held ? 1 : 0;
     }
     if (b.label != Label::kUndecidable) {
       ++c.decided_half;
-      c.failed_half += b.held ? 0 : 1;
+      c.failed_half += b.verdict.held ? 0 : 1;
     }
   }
   c.held_rate_double = Rate(c.held_double, c.decided_double);

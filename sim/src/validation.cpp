@@ -50,9 +50,9 @@ ArmSummary Summarize(const std::vector<ValidationTrial>& trials) {
   ArmSummary a;
   for (const auto& t : trials) {
     ++a.trials;
-    a.held += t.held ? 1 : 0;
+    a.held += t.verdict.held ? 1 : 0;
     a.analytic_fc += t.analytic_fc ? 1 : 0;
-    a.agree += t.held == t.analytic_fc ? 1 : 0;
+    a.agree += t.verdict.held == t.analytic_fc ? 1 : 0;
   }
   if (a.trials > 0) {
     const double n = static_cast<double>(a.trials);
@@ -117,14 +117,8 @@ ValidationResult RunValidation(const Engine& engine, const SimObject& object, co
           if (attempt == 1000) throw InputError("validate: fingers overlap in every draw (regions too close)");
         }
         const GraspSetup g = PrepareGrasp(object, t.s, config.mu, config.params, skin);
-        const TrialResult r = RunTrial(engine, object, g, config.params);
         t.analytic_fc = g.analytic_fc;
-        t.held = r.held;
-        t.undisturbed_held = r.undisturbed_held;
-        t.held_directions = r.held_directions;
-        t.directions = r.directions;
-        t.max_displacement = r.max_displacement;
-        t.max_rotation_deg = r.max_rotation_deg;
+        t.verdict = RunTrial(engine, object, g, config.params);
       },
       control);
   for (long long i = 0; i < total; ++i) {

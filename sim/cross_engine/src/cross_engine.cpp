@@ -14,19 +14,6 @@ namespace {
 
 using Key = std::tuple<std::string, double, double, double>;
 
-// The verdict fields LabelledTrial and ValidationTrial share.
-template <typename Trial>
-EngineVerdict VerdictOf(const Trial& t, double mu) {
-  EngineVerdict v;
-  v.held = t.held;
-  v.undisturbed_held = t.undisturbed_held;
-  v.held_directions = t.held_directions;
-  v.directions = t.directions;
-  v.max_displacement = t.max_displacement;
-  v.mu = mu;
-  return v;
-}
-
 }  // namespace
 
 Agreement ComputeAgreement(const std::vector<PairedTrial>& trials) {
@@ -67,8 +54,9 @@ std::vector<PairedTrial> PairLabelled(const std::string& set, const std::vector<
     p.margin_deg = a.margin_deg;
     p.faceting_deg = std::max(a.faceting_deg, b.faceting_deg);
     p.moved_out = a.moved_out || b.moved_out;
-    p.verdict = {VerdictOf(a, a.mu), VerdictOf(b, b.mu)};
-    p.agree = a.held == b.held;
+    p.verdict = {a.verdict, b.verdict};
+    p.mu = {a.mu, b.mu};
+    p.agree = a.verdict.held == b.verdict.held;
     out.push_back(std::move(p));
   }
   unpaired += static_cast<long long>(second.size()) - matched;
@@ -96,8 +84,9 @@ std::vector<PairedTrial> PairValidation(const std::string& object, double mu, co
       p.object = object;
       p.s = ta.s;
       p.analytic_fc = ta.analytic_fc;
-      p.verdict = {VerdictOf(ta, mu), VerdictOf(tb, mu)};
-      p.agree = ta.held == tb.held;
+      p.verdict = {ta.verdict, tb.verdict};
+      p.mu = {mu, mu};
+      p.agree = ta.verdict.held == tb.verdict.held;
       out.push_back(std::move(p));
     }
     unpaired += static_cast<long long>(b.size()) - matched;
@@ -112,12 +101,11 @@ std::string ExplainDisagreement(const PairedTrial& t, const std::array<std::stri
   if (t.agree) return "";
   const int held = t.verdict[0].held ? 0 : 1;
   const int failed = 1 - held;
-  const EngineVerdict& f = t.verdict[static_cast<size_t>(failed)];
-  const EngineVerdict& h = t.verdict[static_cast<size_t>(held)];
+  const TrialVerdict& f = t.verdict[static_cast<size_t>(failed)];
+  const TrialVerdict& h = t.verdict[static_cast<size_t>(held)];
   std::vector<std::string> why;
-  if (t.verdict[0].mu != t.verdict[1].mu) {
-    why.push_back("the engines simulated different mu (" + Fixed(t.verdict[0].mu, 4) + " vs " +
-                  Fixed(t.verdict[1].mu, 4) + ": mu* was computed with each engine's skin)");
+  if (t.mu[0] != t.mu[1]) {
+    why.push_back("the engines simulated different mu (" + Fixed(t.mu[0], 4) + " vs " + Fixed(t.mu[1], 4) + ": mu* was computed with each engine's skin)");
   }
   if (t.label == LabelName(Label::kUndecidable)) {
     why.push_back("friction margin " + Fixed(t.margin_deg, 2) + " deg is below the local faceting " +
@@ -157,7 +145,7 @@ std::string ExplainDisagreement(const PairedTrial& t, const std::array<std::stri
 
 std::string DisagreementCause(const PairedTrial& t) {
   if (t.agree) return "";
-  const EngineVerdict& f = t.verdict[t.verdict[0].held ? 1 : 0];
+  const TrialVerdict& f = t.verdict[t.verdict[0].held ? 1 : 0];
   const bool lost_settling = !f.undisturbed_held && f.held_directions == 0;
   if (t.label == LabelName(Label::kUndecidable)) return "undecidable: friction margin below the vertex faceting";
   if (t.label == LabelName(Label::kMarginalFc)) return "marginal force closure";

@@ -321,8 +321,9 @@ std::string TrialRow(const CellLabels& l, int trial, std::uint64_t seed, const s
   } else if (!t.valid) {
     r << "rejected,,,,,,," << NoCommas(t.problem);
   } else {
-    r << "ok," << (t.analytic_fc ? 1 : 0) << ',' << (t.held ? 1 : 0) << ',' << t.held_directions << ','
-      << t.directions << ',' << Printf("%.6g", t.max_displacement) << ',' << Printf("%.6g", t.max_rotation_deg) << ',';
+    const sim::TrialVerdict& v = t.verdict;
+    r << "ok," << (t.analytic_fc ? 1 : 0) << ',' << (v.held ? 1 : 0) << ',' << v.held_directions << ','
+      << v.directions << ',' << Printf("%.6g", v.max_displacement) << ',' << Printf("%.6g", v.max_rotation_deg) << ',';
   }
   r << '\n';
   return r.str();
@@ -449,17 +450,13 @@ TrialBackend MakeProtocolBackend(const ExperimentSpec& spec, int threads) {
       for (double& m : grasp.preload.magnitude) m *= 0.8;
     const sim::TrialResult t = sim::RunTrial(engine, *r.object, grasp, params);
     out.analytic_fc = grasp.analytic_fc;
-    out.held = t.held;
-    out.directions = t.directions;
-    out.held_directions = t.held_directions;
+    out.verdict = t;
     if (fault == Fault::kDirectionDropped && !t.runs.empty()) {
       // The last direction's run no longer counts (runs: undisturbed first, then the directions).
-      out.held = std::all_of(t.runs.begin(), t.runs.end() - 1, [](const sim::RunOutcome& o) { return o.held; });
-      out.directions = t.directions - 1;
-      out.held_directions = t.held_directions - (t.runs.back().held ? 1 : 0);
+      out.verdict.held = std::all_of(t.runs.begin(), t.runs.end() - 1, [](const sim::RunOutcome& o) { return o.held; });
+      out.verdict.directions = t.directions - 1;
+      out.verdict.held_directions = t.held_directions - (t.runs.back().held ? 1 : 0);
     }
-    out.max_displacement = t.max_displacement;
-    out.max_rotation_deg = t.max_rotation_deg;
     return out;
   };
   return b;
@@ -628,7 +625,7 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
                                                " of " + std::to_string(spec.trials) + ": " + e.what());
               }
             }
-            held[static_cast<size_t>(t)] = s && outcome.valid && outcome.held ? 1 : 0;
+            held[static_cast<size_t>(t)] = s && outcome.valid && outcome.verdict.held ? 1 : 0;
             rows[static_cast<size_t>(t)] = TrialRow(l, t, seed, s, outcome);
           },
           cell_control);

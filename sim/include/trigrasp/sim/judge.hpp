@@ -63,11 +63,7 @@ struct LabelledTrial {
   bool preload_equilibrium = false;  ///< The preload found an equilibrium.
   double preload_margin = 0.0;       ///< Its smallest force margin / F.
   bool moved_out = false;            ///< Some finger was moved out of a concave corner.
-  bool held = false;                 ///< Simulation verdict.
-  bool undisturbed_held = false;     ///< The undisturbed run held.
-  int held_directions = 0;           ///< Directions held.
-  int directions = 0;                ///< Directions run.
-  double max_displacement = 0.0;     ///< Object units.
+  TrialVerdict verdict;              ///< Simulation verdict (RunTrial's).
 };
 
 /// Labels and simulates one grasp.
@@ -92,6 +88,12 @@ struct Confusion {
   std::array<long long, 4> held{};    ///< Indexed by Label.
   std::array<long long, 4> failed{};  ///< Indexed by Label.
   void Add(const LabelledTrial& t);
+  /// Held trials labelled @p l.
+  long long Held(Label l) const { return held[static_cast<std::size_t>(l)]; }
+  /// Failed trials labelled @p l.
+  long long Failed(Label l) const { return failed[static_cast<std::size_t>(l)]; }
+  /// Trials labelled @p l.
+  long long Total(Label l) const { return Held(l) + Failed(l); }
 };
 
 /// Upper bound on each of JudgeConfig's per-object triple counts ((b), (c)

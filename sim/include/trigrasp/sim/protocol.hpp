@@ -149,14 +149,25 @@ struct RunOutcome {
 RunOutcome RunDisturbance(const Engine& engine, const SimObject& object, const GraspSetup& grasp,
                           const Eigen::Vector3d& direction, double magnitude, const ProtocolParams& params);
 
-/// Result of a trial (one grasp, every direction).
-struct TrialResult {
+/// The verdict of a trial: the one record of what a trial decided. Every
+/// trial record (the judge's LabelledTrial, validate's ValidationTrial, an
+/// experiment's TrialOutcome, a cross-engine PairedTrial per engine) embeds
+/// it, filled once from RunTrial's TrialResult, whose base it is.
+/// Invariant: held_directions <= directions; held implies undisturbed_held.
+struct TrialVerdict {
   bool held = false;             ///< Every run held.
   int directions = 0;            ///< Disturbance directions run.
   int held_directions = 0;       ///< Of those, held.
   bool undisturbed_held = true;  ///< The undisturbed run held (true when not run).
   double max_displacement = 0.0; ///< Over all runs, object units.
   double max_rotation_deg = 0.0; ///< Over all runs, degrees.
+
+  bool operator==(const TrialVerdict&) const = default;
+};
+
+/// Result of a trial (one grasp, every direction): its verdict (the base,
+/// what a record keeps: `record.verdict = result`) plus the cost and every run.
+struct TrialResult : TrialVerdict {
   long long steps = 0;           ///< Steps simulated: the settle once, plus every run's hold.
   std::vector<RunOutcome> runs;  ///< Undisturbed first (when run), then the directions in order.
 };

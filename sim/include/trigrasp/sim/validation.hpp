@@ -62,12 +62,7 @@ struct ValidationTrial {
   std::uint64_t seed = 0;          ///< TrialSeed(run seed, arm, index).
   std::array<double, 3> s{};       ///< Contact positions (1-based).
   bool analytic_fc = false;        ///< Exact verdict at the simulated contacts.
-  bool held = false;               ///< Simulation verdict.
-  bool undisturbed_held = false;   ///< The undisturbed run (the settle and a hold without disturbance) held.
-  int held_directions = 0;         ///< Directions held.
-  int directions = 0;              ///< Directions run.
-  double max_displacement = 0.0;   ///< Object units.
-  double max_rotation_deg = 0.0;   ///< Degrees.
+  TrialVerdict verdict;            ///< Simulation verdict (RunTrial's).
 };
 
 /// Counts of one arm. Invariant: held, analytic_fc, agree <= trials.

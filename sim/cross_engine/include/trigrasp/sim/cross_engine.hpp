@@ -15,16 +15,6 @@
 
 namespace trigrasp::sim {
 
-/// A trial's verdict in one engine.
-struct EngineVerdict {
-  bool held = false;              ///< Every run held.
-  bool undisturbed_held = false;  ///< The undisturbed run held.
-  int held_directions = 0;        ///< Directions held.
-  int directions = 0;             ///< Directions run.
-  double max_displacement = 0.0;  ///< Object units.
-  double mu = 0.0;                ///< Friction simulated (the threshold set derives it per engine).
-};
-
 /// One trial in both engines. Pairing is by set, object and contact
 /// positions (bitwise), so both engines saw the same contacts.
 struct PairedTrial {
@@ -37,7 +27,8 @@ struct PairedTrial {
   double margin_deg = 0.0;        ///< atan(mu) - atan(mu*), degrees (labelled sets).
   double faceting_deg = 0.0;      ///< Local faceting, degrees (labelled sets).
   bool moved_out = false;         ///< A finger was moved out of a concave corner (labelled sets).
-  std::array<EngineVerdict, 2> verdict{};  ///< Per engine, in the order given.
+  std::array<TrialVerdict, 2> verdict{};   ///< Per engine, in the order given.
+  std::array<double, 2> mu{};              ///< Friction each engine simulated (the threshold set derives it per engine).
   bool agree = false;             ///< verdict[0].held == verdict[1].held.
   std::string explanation;        ///< Why they differ (empty when they agree).
 };

@@ -7,6 +7,7 @@
 #include "trigrasp/experiment/matrix.hpp"
 #include "trigrasp/experiment/spec.hpp"
 #include "trigrasp/sim/geometry.hpp"
+#include "trigrasp/sim/protocol.hpp"
 #include "trigrasp/planner/parallel.hpp"
 
 #include <array>
@@ -32,11 +33,7 @@ struct TrialOutcome {
   bool valid = true;              ///< The trial ran.
   std::string problem;            ///< Why not, when !valid (no commas).
   bool analytic_fc = false;       ///< Exact force closure at the simulated contacts.
-  bool held = false;              ///< Every direction held.
-  int directions = 0;             ///< Directions run.
-  int held_directions = 0;        ///< Of those, held.
-  double max_displacement = 0.0;  ///< Object units.
-  double max_rotation_deg = 0.0;  ///< Degrees.
+  sim::TrialVerdict verdict;      ///< Simulation verdict (RunTrial's, as a fault left it).
 };
 
 /// Runs trials. run must be safe to call concurrently for different

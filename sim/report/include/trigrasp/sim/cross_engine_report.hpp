@@ -1,0 +1,73 @@
+#pragma once
+/// @file cross_engine_report.hpp
+/// `trigrasp cross-engine`'s report for one pair of engines: the judge's
+/// trials drawn once and run in both (RunCrossJudge), one validate run per
+/// object and engine (paired with PairValidation), every disagreement
+/// explained (ExplainDisagreement) and tallied by its cause
+/// (DisagreementCause); rendered as report.json, report.md, trials.csv and
+/// the judge's objects as CSV, plus the lines the command prints.
+
+#include "trigrasp/planner/object.hpp"
+#include "trigrasp/sim/cross_engine.hpp"
+#include "trigrasp/sim/report.hpp"
+
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace trigrasp::sim {
+
+/// The engines cross-engine compares when given none.
+inline constexpr const char* kDefaultCrossEngines = "box2d,bullet";
+
+/// Settings of a cross-engine report besides the judge's (JudgeConfig).
+struct CrossEngineOptions {
+  std::string out_dir;            ///< Folder the command was given (named in the report).
+  std::string write_dir;          ///< Folder this pair's files go to (out_dir, or out_dir/A_B for a longer list).
+  std::string engine_list;        ///< The --engine list, named in the report unless kDefaultCrossEngines.
+  long long validate_trials = 100;  ///< Validate trials per arm and object (0: no validate runs).
+  double validate_mu = 0.5;         ///< Friction of the validate runs.
+  std::string method = "optimal";   ///< Planner of the validate runs (MakeRegionPlanner).
+};
+
+/// An object of the report and the CSV it replays from.
+struct ReportObject {
+  Object object;     ///< Named.
+  std::string file;  ///< Where it is read from (or written to, for the judge's objects).
+};
+
+/// A cross-engine run of one pair and its rendering.
+struct CrossEngineReport {
+  std::array<EngineInfo, 2> engines{};   ///< In the order given.
+  std::vector<SimObject> objects;        ///< The judge's objects, then the scenario objects.
+  CrossJudge judge;                      ///< Both engines' judge checks and the labelled pairs.
+  std::vector<PairedTrial> validate;     ///< Validate pairs of every object with a grasp in both engines.
+  std::vector<std::string> no_grasp;     ///< Objects without a verified grasp (validate runs asked for).
+  long long unpaired = 0;                ///< Validate trials one engine ran and the other did not (or drew differently).
+  Agreement labelled_agreement;          ///< Of judge.labelled.
+  Agreement vertex_agreement;            ///< Of judge.vertex.
+  Agreement validate_agreement;          ///< Of validate.
+  std::map<std::string, int> causes;     ///< Disagreements by DisagreementCause.
+  bool interrupted = false;              ///< A stop request cut the run short (the files say so).
+  std::vector<ReportFile> files;         ///< The judge's objects/NAME.csv, report.json, report.md, trials.csv.
+  std::string summary;                   ///< The agreement, each engine's checks, "report: DIR/report.md".
+};
+
+/// The `trigrasp simulate` command that replays @p trial in both engines,
+/// at the friction engine @p engine simulated.
+std::string ReplayCommand(const PairedTrial& trial, int engine, const std::array<std::string, 2>& names);
+
+/// Runs and renders the report of @p engines on BuiltinJudgeObjects() (their
+/// files are written under write_dir/objects/) followed by @p scenario
+/// objects (a name the judge uses already gets the prefix "scenario_"): the
+/// judge's trials of @p config drawn with the larger skin of the two
+/// engines, then options.validate_trials per arm of each object at
+/// options.validate_mu, planned once by options.method. One phase per
+/// engine's validate run of each object. Throws InputError for an object
+/// PrepareObject rejects, bad mu or bad config.
+CrossEngineReport RunCrossEngineReport(const std::array<const Engine*, 2>& engines,
+                                       const std::vector<ReportObject>& scenario, const JudgeConfig& config,
+                                       const CrossEngineOptions& options, const ReportControl& control = {});
+
+}  // namespace trigrasp::sim

@@ -1,0 +1,57 @@
+#pragma once
+/// @file report.hpp
+/// What the physics reports (judge_report.hpp, cross_engine_report.hpp,
+/// validate_report.hpp, simulate_report.hpp) share: the JSON of every
+/// protocol parameter, of the engine and of a prepared object; the files a
+/// report hands back to be written; and the progress of a run in phases.
+
+#include "trigrasp/planner/parallel.hpp"
+#include "trigrasp/sim/engine.hpp"
+#include "trigrasp/sim/geometry.hpp"
+#include "trigrasp/sim/protocol.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace trigrasp::sim {
+
+/// The JSON of the reports: keys in insertion order.
+using ReportJson = nlohmann::ordered_json;
+
+/// Every ProtocolParams field (ForEachProtocolField), with units, plus the
+/// finger offset the engine's skin gives.
+ReportJson ProtocolJson(const ProtocolParams& params, const EngineInfo& engine);
+/// Engine name, version, planarity and skin.
+ReportJson EngineJson(const EngineInfo& engine);
+/// Object name, @p file when not empty, samples, scale (object units) and decomposition.
+ReportJson SimObjectJson(const SimObject& object, const std::string& file);
+/// The JSON text of every report file: two-space indent, a final newline.
+std::string DumpReportJson(const ReportJson& j);
+
+/// "[lo, hi]", the Wilson 95% interval of @p k of @p n with three decimals.
+std::string WilsonText(long long k, long long n);
+
+/// One file of a report: where it goes and its bytes.
+struct ReportFile {
+  std::string path;  ///< Path as the command was given it ("-": standard output).
+  std::string text;  ///< Contents.
+};
+
+/// Progress and cancellation of a report run made of phases (the judge's
+/// checks, each engine's validate run, ...).
+struct ReportControl {
+  const std::atomic<bool>* stop = nullptr;  ///< When set, no new trial starts; the report says it is partial.
+  std::function<void(const std::string& phase)> phase;      ///< A phase starts (the previous one has ended).
+  std::function<void(long long done, long long total)> progress;  ///< Trials of the current phase.
+
+  /// Whether stop was requested.
+  bool Stopped() const { return stop != nullptr && stop->load(); }
+  /// Announces @p name and returns the RunControl of its trials.
+  RunControl Phase(const std::string& name) const;
+};
+
+}  // namespace trigrasp::sim

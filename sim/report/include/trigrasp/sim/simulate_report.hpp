@@ -1,0 +1,45 @@
+#pragma once
+/// @file simulate_report.hpp
+/// `trigrasp simulate`'s report: one grasp (RunTrial, optionally the
+/// breaking magnitude of every direction) in one or more engines, with the
+/// analytic verdict at the same contacts; rendered as JSON and the lines the
+/// command prints.
+
+#include "trigrasp/planner/object.hpp"
+#include "trigrasp/sim/protocol.hpp"
+#include "trigrasp/sim/report.hpp"
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace trigrasp::sim {
+
+/// One engine's trial of the grasp.
+struct SimulateRun {
+  EngineInfo engine;              ///< The engine.
+  GraspSetup grasp;               ///< PrepareGrasp with the engine's skin.
+  TrialResult trial;              ///< RunTrial.
+  std::vector<double> breaking;   ///< With sweep: FindBreakingMagnitude per direction (relative to F).
+};
+
+/// A simulate run in every engine and its rendering.
+struct SimulateReport {
+  SimObject object;               ///< The prepared object.
+  std::vector<SimulateRun> runs;  ///< Per engine, in the order given.
+  bool held = false;              ///< Held in every engine.
+  bool agree = true;              ///< Every engine gave the first one's verdict.
+  std::string json;               ///< One engine: its run; more: the verdicts and every run.
+  std::string summary;            ///< What the command prints: each run, then (more engines) whether they agree.
+};
+
+/// Simulates the grasp at positions @p s and friction @p mu in each of
+/// @p engines with @p params; with @p sweep also finds each direction's
+/// breaking magnitude. @p object_path is recorded in the JSON. Throws
+/// InputError for no engine, and whatever PrepareObject, PrepareGrasp and
+/// RunTrial throw.
+SimulateReport RunSimulateReport(const std::vector<const Engine*>& engines, const Object& object,
+                                 const std::string& object_path, const std::array<double, 3>& s, double mu,
+                                 const ProtocolParams& params, bool sweep);
+
+}  // namespace trigrasp::sim

@@ -1,0 +1,50 @@
+#pragma once
+/// @file validate_report.hpp
+/// `trigrasp validate`'s report: one plan, RunValidation in one engine, or
+/// in two with the trials paired (PairValidation) and every disagreement
+/// explained; rendered as JSON, one CSV row per trial and the lines the
+/// command prints.
+
+#include "trigrasp/planner/object.hpp"
+#include "trigrasp/sim/cross_engine.hpp"
+#include "trigrasp/sim/report.hpp"
+#include "trigrasp/sim/validation.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace trigrasp::sim {
+
+/// Settings of a validate report besides the run's (ValidationConfig).
+struct ValidateOptions {
+  std::string object_path;            ///< The object's file, recorded in the JSON and the replay lines.
+  std::string method = "optimal";     ///< Planner (MakeRegionPlanner).
+  std::optional<double> min_quality;  ///< Plan's minimum quality; none: QualityForMagnitude(params.magnitude).
+};
+
+/// A validate run in one or two engines and its rendering.
+struct ValidateReport {
+  std::vector<EngineInfo> engines;       ///< In the order given.
+  Plan plan;                             ///< The plan every engine validated.
+  std::vector<ValidationResult> results; ///< Per engine.
+  std::vector<PairedTrial> paired;       ///< Two engines: the trials paired by arm and index.
+  Agreement agreement;                   ///< Two engines: of paired.
+  long long unpaired = 0;                ///< Two engines: trials not paired.
+  bool interrupted = false;              ///< Some engine's run stopped before every trial ran.
+  long long finished_trials = 0;         ///< Trials per arm that finished in the run a stop cut short.
+  std::string json;                      ///< The JSON text (one engine: its run; two: the pairing and both runs).
+  std::string csv;                       ///< One row per trial (two engines: with an engine column).
+  std::string summary;                   ///< What the command prints: each run, then the pairing.
+};
+
+/// Plans @p object with options.method at config.mu (three grasps, so that
+/// one with certified arcs remains), then runs RunValidation in each of
+/// @p engines (one phase each, "validate (NAME)"); with two, pairs them.
+/// Throws InputError for no engine or more than two, and whatever
+/// PrepareObject, the planner or RunValidation throw.
+ValidateReport RunValidateReport(const std::vector<const Engine*>& engines, const Object& object,
+                                 const ValidationConfig& config, const ValidateOptions& options,
+                                 const ReportControl& control = {});
+
+}  // namespace trigrasp::sim

@@ -1,0 +1,354 @@
+#include "trigrasp/sim/cross_engine_report.hpp"
+
+#include "trigrasp/planner/object_io.hpp"
+#include "trigrasp/planner/region_planner.hpp"
+#include "trigrasp/planner/text.hpp"
+#include "trigrasp/sim/statistics.hpp"
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+namespace trigrasp::sim {
+namespace {
+
+ReportJson AgreementJson(const Agreement& a) {
+  return {{"trials", a.trials},
+          {"agree", a.agree},
+          {"rate", a.rate},
+          {"ci95", {WilsonInterval(a.agree, a.trials).first, WilsonInterval(a.agree, a.trials).second}},
+          {"decidable", a.decidable},
+          {"decidable_agree", a.decidable_agree},
+          {"decidable_rate", a.decidable_rate}};
+}
+
+ReportJson VerdictJson(const TrialVerdict& v, double mu) {
+  return {{"held", v.held},
+          {"undisturbed_held", v.undisturbed_held},
+          {"held_directions", v.held_directions},
+          {"directions", v.directions},
+          {"max_displacement", v.max_displacement},
+          {"mu", mu}};
+}
+
+ReportJson JudgeJson(const EngineJudge& j) {
+  const Confusion& cb = j.random.confusion;
+  ReportJson o;
+  o["engine"] = j.engine;
+  o["version"] = j.version;
+  o["polygon_skin"] = j.polygon_skin;
+  o["a_disc_torque"] = {{"predicted_torque", j.disc.predicted_torque},
+                        {"breaking_torque", {j.disc.breaking_torque[0], j.disc.breaking_torque[1]}},
+                        {"ratio", {j.disc.ratio[0], j.disc.ratio[1]}},
+                        {"pass", j.disc.pass}};
+  o["b_random_triples"] = {{"labelled", j.random.trials.size()},
+                           {"clear_fc_held", cb.Held(Label::kClearFc)},
+                           {"clear_fc", cb.Total(Label::kClearFc)},
+                           {"held_rate_clear_fc", j.random.held_rate_clear_fc},
+                           {"not_fc_failed", cb.Failed(Label::kNotFc)},
+                           {"not_fc", cb.Total(Label::kNotFc)},
+                           {"failed_rate_not_fc", j.random.failed_rate_not_fc},
+                           {"undecidable", cb.Total(Label::kUndecidable)},
+                           {"pass", j.random.pass}};
+  o["c_friction_threshold"] = {{"held_double", j.threshold.held_double},
+                               {"decided_double", j.threshold.decided_double},
+                               {"held_rate_double", j.threshold.held_rate_double},
+                               {"failed_half", j.threshold.failed_half},
+                               {"decided_half", j.threshold.decided_half},
+                               {"failed_rate_half", j.threshold.failed_rate_half},
+                               {"undecidable", j.threshold.undecidable},
+                               {"pass", j.threshold.pass}};
+  o["d_vertex_triples"] = {{"labelled", j.vertex.trials.size()},
+                           {"undecidable", j.vertex.confusion.Total(Label::kUndecidable)}};
+  return o;
+}
+
+// The lists of pairs in report order.
+std::array<const std::vector<PairedTrial>*, 3> PairLists(const CrossEngineReport& r) {
+  return {&r.judge.labelled, &r.judge.vertex, &r.validate};
+}
+
+ReportJson ReportJsonOf(const CrossEngineReport& r, const std::vector<std::string>& files, const JudgeConfig& config,
+                        const CrossEngineOptions& options, const std::array<std::string, 2>& names) {
+  ReportJson j;
+  j["seed"] = config.seed;
+  j["engines"] = {EngineJson(r.engines[0]), EngineJson(r.engines[1])};
+  j["protocol"] = ProtocolJson(config.params, r.engines[0]);
+  j["interrupted"] = r.interrupted;
+  j["config"] = {{"mu", config.mu},
+                 {"triples_per_object", config.triples_per_object},
+                 {"threshold_triples_per_object", config.threshold_triples_per_object},
+                 {"vertex_triples_per_object", config.vertex_triples_per_object},
+                 {"clear_margin_deg", config.clear_margin_deg},
+                 {"validate_trials_per_arm", options.validate_trials},
+                 {"validate_mu", options.validate_mu},
+                 {"method", options.method}};
+  ReportJson jo = ReportJson::array();
+  for (size_t k = 0; k < r.objects.size(); ++k) jo.push_back(SimObjectJson(r.objects[k], files[k]));
+  j["objects"] = jo;
+  j["judge"] = {JudgeJson(r.judge.judge[0]), JudgeJson(r.judge.judge[1])};
+  j["agreement"] = {{"labelled", AgreementJson(r.labelled_agreement)},
+                    {"vertex", AgreementJson(r.vertex_agreement)},
+                    {"validate", AgreementJson(r.validate_agreement)},
+                    {"unpaired", r.unpaired},
+                    {"validate_without_grasp", r.no_grasp}};
+  ReportJson jd = ReportJson::array();
+  for (const auto* list : PairLists(r)) {
+    for (const auto& t : *list) {
+      if (t.agree) continue;
+      jd.push_back({{"set", t.set},
+                    {"object", t.object},
+                    {"object_file", t.object_file},
+                    {"s", {t.s[0], t.s[1], t.s[2]}},
+                    {"analytic_fc", t.analytic_fc},
+                    {"label", t.label},
+                    {"margin_deg", t.margin_deg},
+                    {"faceting_deg", t.faceting_deg},
+                    {names[0], VerdictJson(t.verdict[0], t.mu[0])},
+                    {names[1], VerdictJson(t.verdict[1], t.mu[1])},
+                    {"explanation", t.explanation},
+                    {"replay", ReplayCommand(t, 0, names)}});
+    }
+  }
+  j["disagreements"] = jd;
+  return j;
+}
+
+std::string TrialsCsv(const CrossEngineReport& r, const std::array<std::string, 2>& names) {
+  std::string csv = "set,object,s1,s2,s3,mu_" + names[0] + ",mu_" + names[1] +
+                    ",analytic_fc,label,margin_deg,faceting_deg,held_" + names[0] + ",held_" + names[1] + ",dirs_" +
+                    names[0] + ",dirs_" + names[1] + ",agree\n";
+  for (const auto* list : PairLists(r)) {
+    for (const auto& t : *list) {
+      csv += t.set + "," + t.object + "," + RoundTrip(t.s[0]) + "," + RoundTrip(t.s[1]) + "," + RoundTrip(t.s[2]) +
+             "," + RoundTrip(t.mu[0]) + "," + RoundTrip(t.mu[1]) + "," + (t.analytic_fc ? "1" : "0") + "," + t.label +
+             "," + Fixed(t.margin_deg, 3) + "," + Fixed(t.faceting_deg, 3) + "," + (t.verdict[0].held ? "1" : "0") +
+             "," + (t.verdict[1].held ? "1" : "0") + "," + std::to_string(t.verdict[0].held_directions) + "," +
+             std::to_string(t.verdict[1].held_directions) + "," + (t.agree ? "1" : "0") + "\n";
+    }
+  }
+  return csv;
+}
+
+void JudgeRows(std::ostringstream& md, const CrossEngineReport& r, const std::array<std::string, 2>& names) {
+  const auto& judge = r.judge.judge;
+  md << "| check | " << names[0] << " " << r.engines[0].version << " | " << names[1] << " " << r.engines[1].version
+     << " |\n|---|---|---|\n";
+  md << "| (a) disc breaking torque / 3 mu F R (+tau, -tau; within 10%) |";
+  for (const auto& x : judge) {
+    md << " " << Fixed(x.disc.ratio[0], 3) << ", " << Fixed(x.disc.ratio[1], 3) << (x.disc.pass ? " pass" : " FAIL")
+       << " |";
+  }
+  md << "\n| (b) held among clear-margin force closure (>= 95%) |";
+  // k of n = rate [Wilson interval], one cell per engine.
+  auto cells = [&](auto k, auto n, auto rate) {
+    for (const auto& x : judge) {
+      md << " " << k(x) << "/" << n(x) << " = " << Fixed(rate(x), 3) << " " << WilsonText(k(x), n(x)) << " |";
+    }
+  };
+  cells([](const EngineJudge& x) { return x.random.confusion.Held(Label::kClearFc); },
+        [](const EngineJudge& x) { return x.random.confusion.Total(Label::kClearFc); },
+        [](const EngineJudge& x) { return x.random.held_rate_clear_fc; });
+  md << "\n| (b) not held among not force closure (>= 95%) |";
+  cells([](const EngineJudge& x) { return x.random.confusion.Failed(Label::kNotFc); },
+        [](const EngineJudge& x) { return x.random.confusion.Total(Label::kNotFc); },
+        [](const EngineJudge& x) { return x.random.failed_rate_not_fc; });
+  md << "\n| (c) held at 2 mu* (>= 95%) |";
+  for (const auto& x : judge) {
+    md << " " << x.threshold.held_double << "/" << x.threshold.decided_double << " = "
+       << Fixed(x.threshold.held_rate_double, 3) << " |";
+  }
+  md << "\n| (c) not held at mu*/2 (>= 95%) |";
+  for (const auto& x : judge) {
+    md << " " << x.threshold.failed_half << "/" << x.threshold.decided_half << " = "
+       << Fixed(x.threshold.failed_rate_half, 3) << " |";
+  }
+  md << "\n| judge checks pass |";
+  for (const auto& x : judge) md << " " << (x.disc.pass && x.random.pass && x.threshold.pass ? "yes" : "no") << " |";
+  md << "\n\n";
+}
+
+void AgreementRow(std::ostringstream& md, const char* what, const Agreement& g) {
+  md << "| " << what << " | " << g.agree << "/" << g.trials << " = " << Fixed(g.rate, 3) << " "
+     << WilsonText(g.agree, g.trials) << " | " << g.decidable_agree << "/" << g.decidable << " = "
+     << Fixed(g.decidable_rate, 3) << " |\n";
+}
+
+std::string MarkdownOf(const CrossEngineReport& r, const std::vector<std::string>& files, const JudgeConfig& config,
+                       const CrossEngineOptions& options, const std::array<std::string, 2>& names, double draw_skin) {
+  std::ostringstream md;
+  md << "# Cross-engine report: " << names[0] << " " << r.engines[0].version << " vs " << names[1] << " "
+     << r.engines[1].version << "\n\n";
+  md << "Made by `trigrasp cross-engine --out " << options.out_dir
+     << (options.engine_list == kDefaultCrossEngines ? "" : " --engine " + options.engine_list) << " --seed "
+     << config.seed << " --triples " << config.triples_per_object << " --threshold-triples "
+     << config.threshold_triples_per_object << " --vertex-triples " << config.vertex_triples_per_object
+     << " --validate-trials " << options.validate_trials
+     << "`. Same protocol, same objects, same contacts in both engines; "
+        "the output does not depend on the thread count."
+     << (r.interrupted ? " **Interrupted: partial.**" : "") << "\n\n";
+  md << "## Agreement (held / not held, same verdict)\n\n| trials | all | decidable only |\n|---|---|---|\n";
+  AgreementRow(md, "judge's labelled set: random triples + friction threshold pairs", r.labelled_agreement);
+  AgreementRow(md, "triples with every contact at a polygon vertex", r.vertex_agreement);
+  AgreementRow(md, "validate runs (regions + baseline arms) of every object", r.validate_agreement);
+  md << "\nJudge trials are drawn once (skin " << draw_skin
+     << " for the finger-spacing test and mu*) and run in both "
+        "engines, each with its own skin; validate trials are paired by arm and index when both engines drew the "
+        "same contacts (unpaired: "
+     << r.unpaired << "). Intervals are Wilson 95%. "
+     << "Decidable only leaves out trials whose friction margin is smaller than the local faceting (judge label "
+        "`undecidable`): there the contact normal depends on how each engine rounds the vertex.";
+  if (!r.no_grasp.empty()) {
+    md << " Objects without a verified grasp at mu " << options.validate_mu << " (nothing to validate):";
+    for (const auto& n : r.no_grasp) md << " " << n;
+    md << ".";
+  }
+  md << "\n\n## The judge's checks in each engine\n\n";
+  JudgeRows(md, r, names);
+  long long disagreements = 0;
+  for (const auto* list : PairLists(r)) {
+    for (const auto& t : *list) disagreements += t.agree ? 0 : 1;
+  }
+  md << "## Disagreements (" << disagreements
+     << ")\n\nEach line replays with its `trigrasp simulate` command "
+        "(objects in `objects/` or `scenarios/objects/`).\n\n";
+  for (const auto* list : PairLists(r)) {
+    for (const auto& t : *list) {
+      if (t.agree) continue;
+      md << "- **" << t.set << "**, " << t.object << ", s = " << Fixed(t.s[0], 4) << ", " << Fixed(t.s[1], 4) << ", "
+         << Fixed(t.s[2], 4) << ", mu " << Fixed(t.mu[0], 4) << ", exact " << (t.analytic_fc ? "FC" : "not FC")
+         << (t.label.empty() ? "" : " (" + t.label + ")") << ": " << t.explanation << ".  \n  `"
+         << ReplayCommand(t, 0, names) << "`\n";
+    }
+  }
+  if (!r.causes.empty()) {
+    md << "\n### By first cause\n\n| cause | trials |\n|---|---:|\n";
+    for (const auto& [c, n] : r.causes) md << "| " << c << " | " << n << " |\n";
+  }
+  md << "\n## Parameters\n\nObjects:";
+  for (size_t k = 0; k < r.objects.size(); ++k) {
+    md << " " << r.objects[k].object.name << " (" << r.objects[k].object.size() << " samples, "
+       << r.objects[k].pieces.size() << " pieces, `" << files[k] << "`)";
+  }
+  md << ".\n\n```json\n" << ProtocolJson(config.params, r.engines[0]).dump(2) << "\n```\n";
+  return md.str();
+}
+
+std::string SummaryOf(const CrossEngineReport& r, const std::string& report_path) {
+  const Agreement& l = r.labelled_agreement;
+  const Agreement& v = r.vertex_agreement;
+  const Agreement& w = r.validate_agreement;
+  std::string s = Printf("agreement: labelled %lld/%lld = %.3f, vertex %lld/%lld = %.3f, validate %lld/%lld = %.3f\n",
+                         l.agree, l.trials, l.rate, v.agree, v.trials, v.rate, w.agree, w.trials, w.rate);
+  for (const auto& x : r.judge.judge) {
+    s += Printf("%s: disc %.3f/%.3f, (b) %.3f/%.3f, (c) %.3f/%.3f\n", x.engine.c_str(), x.disc.ratio[0],
+                x.disc.ratio[1], x.random.held_rate_clear_fc, x.random.failed_rate_not_fc,
+                x.threshold.held_rate_double, x.threshold.failed_rate_half);
+  }
+  return s + "report: " + report_path + "\n";
+}
+
+}  // namespace
+
+std::string ReplayCommand(const PairedTrial& t, int engine, const std::array<std::string, 2>& names) {
+  return "trigrasp simulate --object " + t.object_file + " --mu " + RoundTrip(t.mu[static_cast<size_t>(engine)]) +
+         " --contacts " + RoundTrip(t.s[0]) + "," + RoundTrip(t.s[1]) + "," + RoundTrip(t.s[2]) + " --engine " +
+         names[0] + "," + names[1];
+}
+
+CrossEngineReport RunCrossEngineReport(const std::array<const Engine*, 2>& engines,
+                                       const std::vector<ReportObject>& scenario, const JudgeConfig& config,
+                                       const CrossEngineOptions& options, const ReportControl& control) {
+  CrossEngineReport r;
+  r.engines = {engines[0]->Info(), engines[1]->Info()};
+  const std::array<std::string, 2> names = {r.engines[0].name, r.engines[1].name};
+  const std::filesystem::path out(options.write_dir);
+
+  // The judge's objects, written out so every listed trial can be replayed
+  // from a file, then the scenario objects by their own paths.
+  std::vector<Object> objects = BuiltinJudgeObjects();
+  std::vector<std::string> files;
+  for (const auto& o : objects) files.push_back((out / "objects" / (o.name + ".csv")).string());
+  const size_t builtin_objects = objects.size();
+  std::set<std::string> seen;
+  for (const auto& o : objects) seen.insert(o.name);
+  for (const auto& s : scenario) {
+    Object o = s.object;
+    if (!seen.insert(o.name).second) o.name = "scenario_" + o.name;  // e.g. the paper's ellipse is both
+    objects.push_back(std::move(o));
+    files.push_back(s.file);
+  }
+  std::map<std::string, std::string> file_of;
+  for (size_t k = 0; k < objects.size(); ++k) {
+    file_of[objects[k].name] = files[k];
+    r.objects.push_back(PrepareObject(objects[k]));
+  }
+
+  // The judge's trials drawn once with the larger skin: both engines get
+  // the same contacts and mu, and the first engine's lists are those of
+  // `trigrasp judge` when it is the one with that skin.
+  const double draw_skin = std::max(r.engines[0].polygon_skin, r.engines[1].polygon_skin);
+  const std::vector<LabelledWork> work = DrawLabelledWork(r.objects, config, draw_skin);
+  r.judge = RunCrossJudge(engines, r.objects, config, work, control.Phase("cross-engine: judge trials in both engines"));
+
+  // One plan per object, validated in both engines.
+  std::vector<Plan> plans;
+  if (options.validate_trials > 0) {
+    PlannerOptions plan_options;
+    plan_options.max_grasps = 1;
+    for (const auto& o : r.objects) {
+      plans.push_back(MakeRegionPlanner(options.method)->Run(o.object, options.validate_mu, plan_options));
+    }
+  }
+  std::array<std::vector<ValidationResult>, 2> validation;
+  for (size_t e = 0; e < 2; ++e) {
+    for (size_t k = 0; k < r.objects.size(); ++k) {
+      const SimObject& o = r.objects[k];
+      const RunControl run = control.Phase("cross-engine: validate " + o.object.name + " in " + names[e]);
+      ValidationConfig vc;
+      vc.mu = options.validate_mu;
+      vc.trials = options.validate_trials;
+      vc.seed = config.seed;
+      vc.threads = config.threads;
+      validation[e].push_back(options.validate_trials > 0 ? RunValidation(*engines[e], o, plans[k], vc, run)
+                                                          : ValidationResult{});
+    }
+  }
+  r.interrupted = control.Stopped();
+
+  for (size_t k = 0; k < r.objects.size(); ++k) {
+    if (!validation[0][k].found || !validation[1][k].found) {
+      if (options.validate_trials > 0) r.no_grasp.push_back(r.objects[k].object.name);
+      continue;
+    }
+    const auto p = PairValidation(r.objects[k].object.name, options.validate_mu, validation[0][k], validation[1][k],
+                                  r.unpaired);
+    r.validate.insert(r.validate.end(), p.begin(), p.end());
+  }
+  std::map<std::string, double> threshold_of;
+  for (const auto& o : r.objects) threshold_of[o.object.name] = config.params.max_displacement / o.length_scale;
+  for (auto* list : {&r.judge.labelled, &r.judge.vertex, &r.validate}) {
+    for (auto& t : *list) {
+      t.object_file = file_of[t.object];
+      t.explanation = ExplainDisagreement(t, names, threshold_of[t.object]);
+      if (!t.agree) ++r.causes[DisagreementCause(t)];
+    }
+  }
+  r.labelled_agreement = ComputeAgreement(r.judge.labelled);
+  r.vertex_agreement = ComputeAgreement(r.judge.vertex);
+  r.validate_agreement = ComputeAgreement(r.validate);
+
+  const std::string md_path = (out / "report.md").string();
+  for (size_t k = 0; k < builtin_objects; ++k) {
+    r.files.push_back(
+        {files[k], FormatObjectCsv(objects[k], "judge object " + objects[k].name + " (trigrasp cross-engine)")});
+  }
+  r.files.push_back({(out / "report.json").string(), DumpReportJson(ReportJsonOf(r, files, config, options, names))});
+  r.files.push_back({md_path, MarkdownOf(r, files, config, options, names, draw_skin)});
+  r.files.push_back({(out / "trials.csv").string(), TrialsCsv(r, names)});
+  r.summary = SummaryOf(r, md_path);
+  return r;
+}
+
+}  // namespace trigrasp::sim

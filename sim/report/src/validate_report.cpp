@@ -1,0 +1,191 @@
+#include "trigrasp/sim/validate_report.hpp"
+
+#include "trigrasp/planner/interval.hpp"
+#include "trigrasp/planner/region_planner.hpp"
+#include "trigrasp/planner/text.hpp"
+#include "trigrasp/sim/engines.hpp"
+
+#include <array>
+#include <filesystem>
+
+namespace trigrasp::sim {
+namespace {
+
+ReportJson ArmJson(const ArmSummary& a) {
+  ReportJson j;
+  j["trials"] = a.trials;
+  j["held"] = a.held;
+  j["held_rate"] = a.held_rate;
+  j["ci95"] = {a.ci95.first, a.ci95.second};
+  j["analytic_fc"] = a.analytic_fc;
+  j["analytic_fc_rate"] = a.analytic_rate;
+  j["agree"] = a.agree;
+  j["agreement"] = a.agreement;
+  return j;
+}
+
+ReportJson RunJson(const SimObject& object, const ValidationResult& r, const Plan& plan, const EngineInfo& info,
+                   const ValidationConfig& config, const std::string& object_path) {
+  const int n = object.object.size();
+  ReportJson j;
+  j["object"] = SimObjectJson(object, object_path);
+  j["mu"] = config.mu;
+  j["method"] = plan.method;
+  j["min_quality"] = plan.min_quality;
+  j["seed"] = config.seed;
+  j["engine"] = EngineJson(info);
+  j["found_grasp"] = r.found;
+  j["trials"] = r.regions_summary.trials;
+  j["held_rate"] = r.regions_summary.held_rate;
+  j["ci95"] = {r.regions_summary.ci95.first, r.regions_summary.ci95.second};
+  j["agreement"] = r.regions_summary.agreement;
+  j["analytic_fc_rate"] = r.regions_summary.analytic_rate;
+  j["requested_trials"] = config.trials;
+  j["interrupted"] = r.interrupted;
+  if (r.found) {
+    ReportJson grasp;
+    const char* names[3] = {"I", "J", "K"};
+    const std::array<CyclicInterval, 3> samples{r.grasp.I, r.grasp.J, r.grasp.K};
+    for (int k = 0; k < 3; ++k) {
+      const auto& arc = r.arcs[static_cast<size_t>(k)];
+      grasp[names[k]] = {{"samples", FormatInterval(samples[static_cast<size_t>(k)], n)},
+                         {"s_begin", arc.s_begin},
+                         {"s_end", arc.s_end},
+                         {"s_centre", arc.s_centre},
+                         {"arc_length", arc.arc_length / object.length_scale}};
+    }
+    grasp["min_region"] = r.grasp.min_region;
+    grasp["verified"] = r.grasp.verified;
+    j["grasp"] = grasp;
+  } else {
+    j["grasp"] = nullptr;
+  }
+  j["regions"] = ArmJson(r.regions_summary);
+  ReportJson baseline = ArmJson(r.baseline_summary);
+  baseline["spread_half_width"] = r.baseline_spread / object.length_scale;
+  j["baseline"] = baseline;
+  j["protocol"] = ProtocolJson(config.params, info);
+  j["sampling"] =
+      "regions: each contact uniform by arc length on its certified arc (the polygon arc on which every contact is "
+      "certified); "
+      "baseline: each contact at its arc's centre moved along the boundary by U[-h, h], h = mean arc half-length; "
+      "trial seed = TrialSeed(seed, arm 1 regions / 2 baseline, index) (splitmix64)";
+  return j;
+}
+
+constexpr const char* kCsvHeader =
+    "arm,trial,seed,s1,s2,s3,analytic_fc,held,held_directions,directions,max_displacement,max_rotation_deg\n";
+
+// The CSV rows of a run, each after @p prefix.
+std::string CsvRows(const ValidationResult& r, const std::string& prefix) {
+  std::string csv;
+  for (const auto* arm : {&r.regions, &r.baseline}) {
+    for (const auto& t : *arm) {
+      csv += prefix + (t.baseline ? "baseline" : "regions") + "," + std::to_string(t.index) + "," +
+             std::to_string(t.seed) + "," + Shortest(t.s[0]) + "," + Shortest(t.s[1]) + "," + Shortest(t.s[2]) + "," +
+             (t.analytic_fc ? "1" : "0") + "," + (t.verdict.held ? "1" : "0") + "," +
+             std::to_string(t.verdict.held_directions) + "," + std::to_string(t.verdict.directions) + "," +
+             Shortest(t.verdict.max_displacement) + "," + Shortest(t.verdict.max_rotation_deg) + "\n";
+    }
+  }
+  return csv;
+}
+
+std::string RunSummary(const SimObject& object, const ValidationResult& r, const Plan& plan, const EngineInfo& info,
+                       const ValidationConfig& config) {
+  const int n = object.object.size();
+  std::string s = Printf("%s, mu %g, magnitude %g, minimum quality %g, seed %llu, engine %s %s\n",
+                         object.object.name.c_str(), config.mu, config.params.magnitude, plan.min_quality,
+                         static_cast<unsigned long long>(config.seed), info.name.c_str(), info.version.c_str());
+  if (!r.found) return s + "no verified grasp with certified arcs: nothing to simulate\n";
+  s += Printf("grasp I=%s J=%s K=%s (min region %d samples)\n", FormatInterval(r.grasp.I, n).c_str(),
+              FormatInterval(r.grasp.J, n).c_str(), FormatInterval(r.grasp.K, n).c_str(), r.grasp.min_region);
+  s += Printf("certified arcs (positions) I=[%.3f, %.3f] J=[%.3f, %.3f] K=[%.3f, %.3f]\n", r.arcs[0].s_begin,
+              r.arcs[0].s_end, r.arcs[1].s_begin, r.arcs[1].s_end, r.arcs[2].s_begin, r.arcs[2].s_end);
+  for (const auto& [name, a] : {std::pair{"regions", &r.regions_summary}, std::pair{"baseline", &r.baseline_summary}}) {
+    s += Printf("%-9s held %lld/%lld = %.3f, 95%% CI [%.3f, %.3f]; analytic FC %.3f; agreement %.3f\n", name, a->held,
+                a->trials, a->held_rate, a->ci95.first, a->ci95.second, a->analytic_rate, a->agreement);
+  }
+  if (r.interrupted) {
+    s += Printf("interrupted: %lld of %lld trials per arm finished\n", r.regions_summary.trials, config.trials);
+  }
+  return s;
+}
+
+}  // namespace
+
+ValidateReport RunValidateReport(const std::vector<const Engine*>& engines, const Object& object,
+                                 const ValidationConfig& config, const ValidateOptions& options,
+                                 const ReportControl& control) {
+  if (engines.empty() || engines.size() > 2) {
+    throw InputError("validate: " + std::to_string(engines.size()) + " engines; it runs one or pairs two");
+  }
+  ValidateReport report;
+  const SimObject prepared = PrepareObject(object);
+  PlannerOptions plan_options;
+  // Three grasps, so that one with certified arcs remains when the best
+  // sample grasp has none (RunValidation takes the first that has them).
+  plan_options.max_grasps = 3;
+  plan_options.min_quality = options.min_quality ? *options.min_quality : QualityForMagnitude(config.params.magnitude);
+  report.plan = MakeRegionPlanner(options.method)->Run(prepared.object, config.mu, plan_options);
+  std::vector<ReportJson> runs;
+  std::vector<std::string> names;
+  for (const Engine* engine : engines) {
+    report.engines.push_back(engine->Info());
+    const EngineInfo& info = report.engines.back();
+    names.push_back(info.name);
+    report.results.push_back(
+        RunValidation(*engine, prepared, report.plan, config, control.Phase("validate (" + info.name + ")")));
+    const ValidationResult& r = report.results.back();
+    runs.push_back(RunJson(prepared, r, report.plan, info, config, options.object_path));
+    report.summary += RunSummary(prepared, r, report.plan, info, config);
+    if (r.interrupted && !report.interrupted) {
+      report.interrupted = true;
+      report.finished_trials = r.regions_summary.trials;
+    }
+  }
+  if (engines.size() == 1) {
+    report.json = DumpReportJson(runs[0]);
+    report.csv = kCsvHeader + CsvRows(report.results[0], "");
+    return report;
+  }
+
+  const std::array<std::string, 2> pair = {names[0], names[1]};
+  if (report.results[0].found && report.results[1].found) {
+    report.paired = PairValidation(std::filesystem::path(options.object_path).stem().string(), config.mu,
+                                   report.results[0], report.results[1], report.unpaired);
+  }
+  report.agreement = ComputeAgreement(report.paired);
+  ReportJson disagreements = ReportJson::array();
+  report.summary += Printf("engines agree on %lld/%lld trials = %.3f (unpaired %lld)\n", report.agreement.agree,
+                           report.agreement.trials, report.agreement.rate, report.unpaired);
+  for (auto& t : report.paired) {
+    if (t.agree) continue;
+    t.object_file = options.object_path;
+    t.explanation = ExplainDisagreement(t, pair, config.params.max_displacement / prepared.length_scale);
+    const std::string replay = "trigrasp simulate --object " + options.object_path + " --mu " + Shortest(config.mu) +
+                               " --contacts " + Shortest(t.s[0]) + "," + Shortest(t.s[1]) + "," + Shortest(t.s[2]) +
+                               " --engine " + EngineListText(names);
+    disagreements.push_back({{"arm", t.set},
+                             {"s", {t.s[0], t.s[1], t.s[2]}},
+                             {"analytic_fc", t.analytic_fc},
+                             {"held_by_engine", {{pair[0], t.verdict[0].held}, {pair[1], t.verdict[1].held}}},
+                             {"explanation", t.explanation},
+                             {"replay", replay}});
+    report.summary += "  " + t.explanation + "\n    " + replay + "\n";
+  }
+  ReportJson j;
+  j["engine"] = EngineListText(names);
+  j["trials"] = report.agreement.trials;
+  j["cross_engine_agreement"] = report.agreement.rate;
+  j["cross_engine_agree"] = report.agreement.agree;
+  j["unpaired"] = report.unpaired;
+  j["disagreements"] = disagreements;
+  j["runs"] = {runs[0], runs[1]};
+  report.json = DumpReportJson(j);
+  report.csv = std::string("engine,") + kCsvHeader + CsvRows(report.results[0], names[0] + ",") +
+               CsvRows(report.results[1], names[1] + ",");
+  return report;
+}
+
+}  // namespace trigrasp::sim

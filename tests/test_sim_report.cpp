@@ -1,0 +1,275 @@
+// The physics commands' reports (sim/report): what each hands back to be
+// written agrees with the results it ran, names its files, follows the
+// thread-independence the reports promise and says when it is partial.
+#include "trigrasp/sim/cross_engine_report.hpp"
+#include "trigrasp/sim/judge_report.hpp"
+#include "trigrasp/sim/report.hpp"
+#include "trigrasp/sim/simulate_report.hpp"
+#include "trigrasp/sim/validate_report.hpp"
+
+#include "trigrasp/sim/engines.hpp"
+#include "trigrasp/sim/statistics.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace trigrasp::sim {
+namespace {
+
+using nlohmann::json;
+
+long long Lines(const std::string& text) { return std::count(text.begin(), text.end(), '\n'); }
+
+const ReportFile& FileNamed(const std::vector<ReportFile>& files, const std::string& path) {
+  const auto it = std::find_if(files.begin(), files.end(), [&](const ReportFile& f) { return f.path == path; });
+  if (it == files.end()) throw std::runtime_error("no file " + path);
+  return *it;
+}
+
+// A judge run small enough for a test: a few trials per set.
+JudgeConfig TinyJudge(int threads) {
+  JudgeConfig config;
+  config.seed = 3;
+  config.threads = threads;
+  config.triples_per_object = 3;
+  config.threshold_triples_per_object = 1;
+  config.vertex_triples_per_object = 1;
+  config.disc_sides = 32;
+  return config;
+}
+
+TEST(Report, ProtocolJsonRecordsEveryProtocolField) {
+  ProtocolParams p;
+  p.magnitude = 0.25;
+  EngineInfo info;
+  info.polygon_skin = 0.01;
+  const ReportJson j = ProtocolJson(p, info);
+  int fields = 0;
+  ForEachProtocolField(p, [&](const char* name, const auto&) {
+    ++fields;
+    EXPECT_TRUE(j.contains(name)) << name;
+  });
+  EXPECT_EQ(j.size(), static_cast<size_t>(fields) + 2);  // + units, finger_offset
+  EXPECT_EQ(j["magnitude"], 0.25);
+  EXPECT_DOUBLE_EQ(j["finger_offset"].get<double>(), p.finger_radius + 0.01);
+}
+
+TEST(Report, WilsonTextIsTheWilsonInterval) {
+  const auto [lo, hi] = WilsonInterval(7, 10);
+  const std::string text = WilsonText(7, 10);
+  ASSERT_EQ(text.size(), std::string("[0.397, 0.892]").size()) << text;
+  EXPECT_NEAR(std::stod(text.substr(1, 5)), lo, 5e-4);
+  EXPECT_NEAR(std::stod(text.substr(8, 5)), hi, 5e-4);
+  EXPECT_EQ(WilsonText(10, 10).substr(8), "1.000]");
+}
+
+TEST(Report, PhaseAnnouncesItselfAndPassesStopAndProgressOn) {
+  std::atomic<bool> stop{false};
+  std::vector<std::string> phases;
+  long long last = -1;
+  ReportControl control;
+  control.stop = &stop;
+  control.phase = [&](const std::string& p) { phases.push_back(p); };
+  control.progress = [&](long long d, long long) { last = d; };
+  const RunControl run = control.Phase("first");
+  control.Phase("second");
+  EXPECT_EQ(phases, (std::vector<std::string>{"first", "second"}));
+  EXPECT_EQ(run.stop, &stop);
+  ASSERT_TRUE(run.progress);
+  run.progress(4, 9);
+  EXPECT_EQ(last, 4);
+  EXPECT_FALSE(control.Stopped());
+  stop = true;
+  EXPECT_TRUE(control.Stopped());
+  EXPECT_FALSE(ReportControl{}.Stopped());
+}
+
+TEST(JudgeReport, FilesMatchTheChecksAndDoNotDependOnThreads) {
+  const auto engine = MakeEngine("box2d");
+  Object taken = BuiltinJudgeObjects()[0];  // a name the judge uses already: left out
+  const std::vector<std::string> phases_expected = {"judge (a) disc", "judge (b) random triples",
+                                                    "judge (c) friction threshold", "judge (d) vertex triples"};
+  std::vector<std::string> phases;
+  ReportControl control;
+  control.phase = [&](const std::string& p) { phases.push_back(p); };
+  const JudgeReport one = RunJudgeReport(*engine, {taken}, TinyJudge(1), "out/judge", control);
+  EXPECT_EQ(phases, phases_expected);
+  ASSERT_EQ(one.files.size(), 2u);
+  EXPECT_EQ(one.objects.size(), BuiltinJudgeObjects().size());
+  EXPECT_FALSE(one.interrupted);
+
+  const json j = json::parse(FileNamed(one.files, "out/judge/judge.json").text);
+  EXPECT_EQ(j["seed"], 3);
+  EXPECT_FALSE(j["interrupted"].get<bool>());
+  ASSERT_EQ(j["b_random_triples"]["trials"].size(), one.random.trials.size());
+  EXPECT_EQ(one.random.trials.size(), 3 * one.objects.size());
+  for (size_t k = 0; k < one.random.trials.size(); ++k) {
+    const json& t = j["b_random_triples"]["trials"][k];
+    EXPECT_EQ(t["held"].get<bool>(), one.random.trials[k].verdict.held);
+    EXPECT_EQ(t["held_directions"].get<int>(), one.random.trials[k].verdict.held_directions);
+  }
+  EXPECT_EQ(j["c_friction_threshold"]["trials"].size(), one.threshold.at_double.size());
+  EXPECT_EQ(j["d_undecidable"]["vertex_labelled"], one.vertex.trials.size());
+  EXPECT_EQ(j["a_disc_torque"]["pass"].get<bool>(), one.disc.pass);
+
+  const std::string& md = FileNamed(one.files, "out/judge/judge.md").text;
+  EXPECT_NE(md.find("Made by `trigrasp judge --out out/judge --seed 3` with engine box2d"), std::string::npos);
+  EXPECT_EQ(md.find("Interrupted"), std::string::npos);
+  EXPECT_EQ(Lines(one.summary), 5);
+  EXPECT_NE(one.summary.find("report: out/judge/judge.md\n"), std::string::npos);
+
+  const JudgeReport two = RunJudgeReport(*engine, {taken}, TinyJudge(2), "out/judge");
+  ASSERT_EQ(two.files.size(), one.files.size());
+  for (size_t k = 0; k < one.files.size(); ++k) EXPECT_EQ(two.files[k].text, one.files[k].text) << one.files[k].path;
+  EXPECT_EQ(two.summary, one.summary);
+}
+
+TEST(JudgeReport, AStopBeforeTheTrialsGivesAReportThatSaysItIsPartial) {
+  const auto engine = MakeEngine("box2d");
+  std::atomic<bool> stop{true};
+  ReportControl control;
+  control.stop = &stop;
+  const JudgeReport r = RunJudgeReport(*engine, {}, TinyJudge(1), "out", control);
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_TRUE(r.random.trials.empty());
+  EXPECT_TRUE(json::parse(r.files[0].text)["interrupted"].get<bool>());
+  EXPECT_NE(r.files[1].text.find("**Interrupted: partial.**"), std::string::npos);
+}
+
+TEST(CrossEngineReport, TwoInstancesOfOneEngineAgreeOnEveryTrial) {
+  const auto a = MakeEngine("box2d");
+  const auto b = MakeEngine("box2d");
+  Object scenario = BuiltinJudgeObjects()[1];  // the judge's name: renamed scenario_NAME
+  const std::string name = scenario.name;
+  CrossEngineOptions options;
+  options.out_dir = "cross";
+  options.write_dir = "cross";
+  options.engine_list = kDefaultCrossEngines;
+  options.validate_trials = 1;
+  JudgeConfig config = TinyJudge(2);
+  config.triples_per_object = 2;
+  const CrossEngineReport r =
+      RunCrossEngineReport({a.get(), b.get()}, {{scenario, "scenario.csv"}}, config, options);
+  ASSERT_EQ(r.objects.size(), BuiltinJudgeObjects().size() + 1);
+  EXPECT_EQ(r.objects.back().object.name, "scenario_" + name);
+  EXPECT_GT(r.labelled_agreement.trials, 0);
+  EXPECT_EQ(r.labelled_agreement.agree, r.labelled_agreement.trials);
+  EXPECT_EQ(r.vertex_agreement.agree, r.vertex_agreement.trials);
+  EXPECT_EQ(r.validate_agreement.agree, r.validate_agreement.trials);
+  EXPECT_EQ(r.validate.size() + 2 * r.no_grasp.size(), 2 * r.objects.size());  // one trial per arm
+  EXPECT_TRUE(r.causes.empty());
+  EXPECT_EQ(r.unpaired, 0);
+
+  // The judge's objects as CSV, then the three report files.
+  ASSERT_EQ(r.files.size(), BuiltinJudgeObjects().size() + 3);
+  EXPECT_EQ(r.files[0].path, "cross/objects/" + BuiltinJudgeObjects()[0].name + ".csv");
+  const std::string& csv = FileNamed(r.files, "cross/trials.csv").text;
+  EXPECT_EQ(Lines(csv), 1 + static_cast<long long>(r.judge.labelled.size() + r.judge.vertex.size() + r.validate.size()));
+  const json j = json::parse(FileNamed(r.files, "cross/report.json").text);
+  EXPECT_TRUE(j["disagreements"].empty());
+  EXPECT_EQ(j["agreement"]["labelled"]["trials"], r.labelled_agreement.trials);
+  EXPECT_EQ(j["objects"].back()["file"], "scenario.csv");
+  const std::string& md = FileNamed(r.files, "cross/report.md").text;
+  EXPECT_NE(md.find("## Disagreements (0)"), std::string::npos);
+  EXPECT_EQ(md.find("By first cause"), std::string::npos);
+  EXPECT_NE(md.find("`trigrasp cross-engine --out cross --seed 3 --triples 2"), std::string::npos);
+  EXPECT_NE(r.summary.find("report: cross/report.md\n"), std::string::npos);
+}
+
+TEST(CrossEngineReport, ReplayCommandNamesTheObjectFrictionContactsAndEngines) {
+  PairedTrial t;
+  t.object_file = "objects/star.csv";
+  t.s = {1.5, 2.25, 3.0};
+  t.mu = {0.5, 0.25};
+  EXPECT_EQ(ReplayCommand(t, 1, {"box2d", "bullet"}),
+            "trigrasp simulate --object objects/star.csv --mu 0.25 --contacts 1.5,2.25,3 --engine box2d,bullet");
+}
+
+ValidationConfig TinyValidation() {
+  ValidationConfig c;
+  c.mu = 0.5;
+  c.trials = 3;
+  c.seed = 2;
+  c.threads = 2;
+  return c;
+}
+
+TEST(ValidateReport, OneEngineRowsAreItsTrialsAndVerdictsAreRunTrials) {
+  const auto engine = MakeEngine("box2d");
+  const Object ellipse = BuiltinJudgeObjects()[0];
+  ValidateOptions options;
+  options.object_path = "ellipse.csv";
+  const ValidateReport r = RunValidateReport({engine.get()}, ellipse, TinyValidation(), options);
+  ASSERT_EQ(r.results.size(), 1u);
+  ASSERT_TRUE(r.results[0].found);
+  EXPECT_EQ(Lines(r.csv), 1 + 2 * 3);
+  EXPECT_EQ(r.csv.rfind("arm,trial,seed,", 0), 0u);
+  const json j = json::parse(r.json);
+  EXPECT_EQ(j["trials"], 3);
+  EXPECT_EQ(j["object"]["file"], "ellipse.csv");
+  EXPECT_EQ(j["min_quality"].get<double>(), QualityForMagnitude(ProtocolParams{}.magnitude));
+  EXPECT_FALSE(r.interrupted);
+  // Each trial's verdict is RunTrial's at its contacts, whole.
+  const SimObject object = PrepareObject(ellipse);
+  const ValidationTrial& t = r.results[0].regions[1];
+  const GraspSetup g = PrepareGrasp(object, t.s, 0.5, ProtocolParams{}, engine->Info().polygon_skin);
+  const TrialVerdict expected = RunTrial(*engine, object, g, ProtocolParams{});
+  EXPECT_EQ(t.verdict, expected);
+}
+
+TEST(ValidateReport, TwoEnginesArePairedTrialByTrial) {
+  const auto a = MakeEngine("box2d");
+  const auto b = MakeEngine("box2d");
+  ValidateOptions options;
+  options.object_path = "ellipse.csv";
+  options.min_quality = 0.0;
+  const ValidateReport r = RunValidateReport({a.get(), b.get()}, BuiltinJudgeObjects()[0], TinyValidation(), options);
+  EXPECT_EQ(r.paired.size(), 6u);
+  EXPECT_EQ(r.agreement.agree, 6);
+  EXPECT_EQ(r.unpaired, 0);
+  EXPECT_EQ(r.plan.min_quality, 0.0);
+  EXPECT_EQ(Lines(r.csv), 1 + 2 * 6);
+  EXPECT_EQ(r.csv.rfind("engine,arm,", 0), 0u);
+  const json j = json::parse(r.json);
+  EXPECT_EQ(j["engine"], "box2d,box2d");
+  EXPECT_EQ(j["runs"].size(), 2u);
+  EXPECT_EQ(j["cross_engine_agree"], 6);
+  EXPECT_NE(r.summary.find("engines agree on 6/6 trials = 1.000 (unpaired 0)\n"), std::string::npos);
+  EXPECT_THROW(RunValidateReport({}, BuiltinJudgeObjects()[0], TinyValidation(), options), InputError);
+  EXPECT_THROW(RunValidateReport({a.get(), b.get(), a.get()}, BuiltinJudgeObjects()[0], TinyValidation(), options),
+               InputError);
+}
+
+TEST(SimulateReport, JsonIsTheTrialAndEnginesAreCompared) {
+  const auto a = MakeEngine("box2d");
+  const auto b = MakeEngine("box2d");
+  const Object ellipse = BuiltinJudgeObjects()[0];
+  const std::array<double, 3> s = {3.5, 17.2, 30.1};
+  const SimulateReport one = RunSimulateReport({a.get()}, ellipse, "e.csv", s, 0.5, ProtocolParams{}, false);
+  ASSERT_EQ(one.runs.size(), 1u);
+  const json j = json::parse(one.json);
+  EXPECT_EQ(j["held"].get<bool>(), one.runs[0].trial.held);
+  EXPECT_EQ(j["held_directions"], one.runs[0].trial.held_directions);
+  EXPECT_EQ(j["per_direction"].size(), 26u);
+  EXPECT_EQ(j["analytic_fc"].get<bool>(), one.runs[0].grasp.analytic_fc);
+  EXPECT_EQ(Lines(one.summary), 3);
+
+  const SimulateReport two = RunSimulateReport({a.get(), b.get()}, ellipse, "e.csv", s, 0.5, ProtocolParams{}, false);
+  EXPECT_TRUE(two.agree);
+  EXPECT_EQ(two.held, one.runs[0].trial.held);
+  const json both = json::parse(two.json);
+  EXPECT_EQ(both["runs"].size(), 2u);
+  EXPECT_EQ(both["runs"][0], j);
+  const std::string verdict = one.runs[0].trial.held ? " held" : " not held";
+  EXPECT_NE(two.summary.find("engines agree: box2d" + verdict + ", box2d" + verdict + "\n"), std::string::npos);
+  EXPECT_THROW(RunSimulateReport({}, ellipse, "e.csv", s, 0.5, ProtocolParams{}, false), InputError);
+}
+
+}  // namespace
+}  // namespace trigrasp::sim
