@@ -8,8 +8,8 @@
 #include "judge_options.hpp"
 #include "progress.hpp"
 #include "report_output.hpp"
-#include "sim_output.hpp"
 
+#include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/region_planner.hpp"
 #include "trigrasp/planner/text.hpp"
 #include "trigrasp/sim/cross_engine_report.hpp"
@@ -18,6 +18,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -64,7 +65,7 @@ void RunCrossEnginePair(const CrossArgs& a, const std::array<std::string, 2>& pa
   const sim::CrossEngineReport report = sim::RunCrossEngineReport(
       {engines[0].get(), engines[1].get()}, scenario, config, options, bars.Control(&InterruptGuard::stop()));
   bars.Finish();
-  WriteReportFiles(report.files);
+  WriteFilesAtomic(report.files);
   std::fputs(report.summary.c_str(), stdout);
   if (report.interrupted) {
     ExitInterrupted("the report holds the trials that finished and says it is partial: " +

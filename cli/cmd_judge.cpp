@@ -5,13 +5,14 @@
 #include "judge_options.hpp"
 #include "progress.hpp"
 #include "report_output.hpp"
-#include "sim_output.hpp"
 
+#include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/sim/engines.hpp"
 #include "trigrasp/sim/judge_report.hpp"
 
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -48,7 +49,7 @@ void RunJudge(const JudgeArgs& a) {
   const sim::JudgeReport report =
       sim::RunJudgeReport(*engine, objects, config, a.out_dir, bars.Control(&InterruptGuard::stop()));
   bars.Finish();
-  WriteReportFiles(report.files);
+  WriteFilesAtomic(report.files);
   std::fputs(report.summary.c_str(), stdout);
   if (report.interrupted) {
     ExitInterrupted("the report holds the trials that finished and says it is partial: " +

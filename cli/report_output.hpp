@@ -1,12 +1,12 @@
 #pragma once
 /// @file report_output.hpp
 /// What the physics commands (simulate, validate, judge, cross-engine) do
-/// around their one report call: make the engines of an --engine list, show
-/// the report's phases as progress bars, and write the files it returns.
+/// around their one report call: make the engines of an --engine list and
+/// show the report's phases as progress bars (the files it returns are
+/// written with WriteFilesAtomic).
 
 #include "progress.hpp"
 
-#include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/sim/engines.hpp"
 #include "trigrasp/sim/report.hpp"
 
@@ -60,10 +60,5 @@ class PhaseBars {
  private:
   std::unique_ptr<ProgressBar> bar_;
 };
-
-/// Writes every file of a report (WriteFileAtomic), in order.
-inline void WriteReportFiles(const std::vector<sim::ReportFile>& files) {
-  for (const auto& f : files) WriteFileAtomic(f.path, f.text);
-}
 
 }  // namespace trigrasp::cli

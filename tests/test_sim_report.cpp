@@ -27,7 +27,7 @@ using nlohmann::json;
 long long Lines(const std::string& text) { return std::count(text.begin(), text.end(), '\n'); }
 
 const ReportFile& FileNamed(const std::vector<ReportFile>& files, const std::string& path) {
-  const auto it = std::find_if(files.begin(), files.end(), [&](const ReportFile& f) { return f.path == path; });
+  const auto it = std::find_if(files.begin(), files.end(), [&](const ReportFile& f) { return f.first == path; });
   if (it == files.end()) throw std::runtime_error("no file " + path);
   return *it;
 }
@@ -104,7 +104,7 @@ TEST(JudgeReport, FilesMatchTheChecksAndDoNotDependOnThreads) {
   EXPECT_EQ(one.objects.size(), BuiltinJudgeObjects().size());
   EXPECT_FALSE(one.interrupted);
 
-  const json j = json::parse(FileNamed(one.files, "out/judge/judge.json").text);
+  const json j = json::parse(FileNamed(one.files, "out/judge/judge.json").second);
   EXPECT_EQ(j["seed"], 3);
   EXPECT_FALSE(j["interrupted"].get<bool>());
   ASSERT_EQ(j["b_random_triples"]["trials"].size(), one.random.trials.size());
@@ -118,7 +118,7 @@ TEST(JudgeReport, FilesMatchTheChecksAndDoNotDependOnThreads) {
   EXPECT_EQ(j["d_undecidable"]["vertex_labelled"], one.vertex.trials.size());
   EXPECT_EQ(j["a_disc_torque"]["pass"].get<bool>(), one.disc.pass);
 
-  const std::string& md = FileNamed(one.files, "out/judge/judge.md").text;
+  const std::string& md = FileNamed(one.files, "out/judge/judge.md").second;
   EXPECT_NE(md.find("Made by `trigrasp judge --out out/judge --seed 3` with engine box2d"), std::string::npos);
   EXPECT_EQ(md.find("Interrupted"), std::string::npos);
   EXPECT_EQ(Lines(one.summary), 5);
@@ -126,7 +126,7 @@ TEST(JudgeReport, FilesMatchTheChecksAndDoNotDependOnThreads) {
 
   const JudgeReport two = RunJudgeReport(*engine, {taken}, TinyJudge(2), "out/judge");
   ASSERT_EQ(two.files.size(), one.files.size());
-  for (size_t k = 0; k < one.files.size(); ++k) EXPECT_EQ(two.files[k].text, one.files[k].text) << one.files[k].path;
+  for (size_t k = 0; k < one.files.size(); ++k) EXPECT_EQ(two.files[k].second, one.files[k].second) << one.files[k].first;
   EXPECT_EQ(two.summary, one.summary);
 }
 
@@ -138,8 +138,8 @@ TEST(JudgeReport, AStopBeforeTheTrialsGivesAReportThatSaysItIsPartial) {
   const JudgeReport r = RunJudgeReport(*engine, {}, TinyJudge(1), "out", control);
   EXPECT_TRUE(r.interrupted);
   EXPECT_TRUE(r.random.trials.empty());
-  EXPECT_TRUE(json::parse(r.files[0].text)["interrupted"].get<bool>());
-  EXPECT_NE(r.files[1].text.find("**Interrupted: partial.**"), std::string::npos);
+  EXPECT_TRUE(json::parse(r.files[0].second)["interrupted"].get<bool>());
+  EXPECT_NE(r.files[1].second.find("**Interrupted: partial.**"), std::string::npos);
 }
 
 TEST(CrossEngineReport, TwoInstancesOfOneEngineAgreeOnEveryTrial) {
@@ -168,14 +168,14 @@ TEST(CrossEngineReport, TwoInstancesOfOneEngineAgreeOnEveryTrial) {
 
   // The judge's objects as CSV, then the three report files.
   ASSERT_EQ(r.files.size(), BuiltinJudgeObjects().size() + 3);
-  EXPECT_EQ(r.files[0].path, "cross/objects/" + BuiltinJudgeObjects()[0].name + ".csv");
-  const std::string& csv = FileNamed(r.files, "cross/trials.csv").text;
+  EXPECT_EQ(r.files[0].first, "cross/objects/" + BuiltinJudgeObjects()[0].name + ".csv");
+  const std::string& csv = FileNamed(r.files, "cross/trials.csv").second;
   EXPECT_EQ(Lines(csv), 1 + static_cast<long long>(r.judge.labelled.size() + r.judge.vertex.size() + r.validate.size()));
-  const json j = json::parse(FileNamed(r.files, "cross/report.json").text);
+  const json j = json::parse(FileNamed(r.files, "cross/report.json").second);
   EXPECT_TRUE(j["disagreements"].empty());
   EXPECT_EQ(j["agreement"]["labelled"]["trials"], r.labelled_agreement.trials);
   EXPECT_EQ(j["objects"].back()["file"], "scenario.csv");
-  const std::string& md = FileNamed(r.files, "cross/report.md").text;
+  const std::string& md = FileNamed(r.files, "cross/report.md").second;
   EXPECT_NE(md.find("## Disagreements (0)"), std::string::npos);
   EXPECT_EQ(md.find("By first cause"), std::string::npos);
   EXPECT_NE(md.find("`trigrasp cross-engine --out cross --seed 3 --triples 2"), std::string::npos);

@@ -15,6 +15,7 @@
 #include <atomic>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace trigrasp::sim {
@@ -35,11 +36,9 @@ std::string DumpReportJson(const ReportJson& j);
 /// "[lo, hi]", the Wilson 95% interval of @p k of @p n with three decimals.
 std::string WilsonText(long long k, long long n);
 
-/// One file of a report: where it goes and its bytes.
-struct ReportFile {
-  std::string path;  ///< Path as the command was given it ("-": standard output).
-  std::string text;  ///< Contents.
-};
+/// One file of a report: (path, contents), as WriteFilesAtomic
+/// (atomic_file.hpp) writes them.
+using ReportFile = std::pair<std::string, std::string>;
 
 /// Progress and cancellation of a report run made of phases (the judge's
 /// checks, each engine's validate run, ...).
