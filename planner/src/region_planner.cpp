@@ -157,33 +157,47 @@ std::vector<std::array<CyclicInterval, 3>> CoarseSeeds(const Object& object, dou
   return seeds;
 }
 
+// The frame every planner runs in: the checked options, T_pn when
+// @p partition (timed), then @p search with the arc certificates beside it
+// (SearchAndCertify).
+Plan RunPlanner(std::string_view method, const Object& object, double mu, const PlannerOptions& options, bool partition,
+                const std::function<void(Plan&, const GraspPredicate&, GraspStream&)>& search) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Plan plan = StartPlan(method, mu, options);
+  if (partition) {
+    plan.partition = ComputePartition(object, mu);
+    plan.timings.partition = Seconds(t0);
+  }
+  if (options.max_grasps > 0) {
+    const GraspPredicate predicate(object, mu, options.min_quality);
+    SearchAndCertify(
+        object, predicate, options, [&](GraspStream& stream) { search(plan, predicate, stream); }, plan);
+  }
+  plan.timings.total = Seconds(t0);
+  return plan;
+}
+
 // The paper's method: T_pn, then Algorithm 2 on the cells of maximum C,
 // each result certified; with a margin, the grasps that also pass it.
 class PaperPlanner final : public RegionPlanner {
  public:
   std::string_view Name() const override { return "paper"; }
   Plan Run(const Object& object, double mu, const PlannerOptions& options) const override {
-    const auto t0 = std::chrono::steady_clock::now();
-    Plan plan = StartPlan(Name(), mu, options);
-    plan.partition = ComputePartition(object, mu);
-    plan.timings.partition = Seconds(t0);
-    if (options.max_grasps > 0) {
-      const GraspPredicate predicate(object, mu, options.min_quality);
-      SearchAndCertify(object, predicate, options, [&](GraspStream& stream) {
-        RegionOptions ro;
-        ro.max_cells = options.max_cells;
-        // Every certified grasp, so that a margin can still leave max_grasps.
-        ro.max_grasps = options.min_quality > 0.0 ? options.max_cells : options.max_grasps;
-        std::vector<Grasp> grasps = FindIndependentRegions(object, mu, *plan.partition, ro);
-        if (options.min_quality > 0.0) {
-          std::erase_if(grasps, [&](const Grasp& g) { return !predicate.Certify(g.I, g.J, g.K).all_force_closure; });
-        }
-        if (static_cast<int>(grasps.size()) > options.max_grasps) grasps.resize(static_cast<size_t>(options.max_grasps));
-        for (const Grasp& g : grasps) stream.Publish(g);
-      }, plan);
-    }
-    plan.timings.total = Seconds(t0);
-    return plan;
+    return RunPlanner(
+        Name(), object, mu, options, true, [&](Plan& plan, const GraspPredicate& predicate, GraspStream& stream) {
+          RegionOptions ro;
+          ro.max_cells = options.max_cells;
+          // Every certified grasp, so that a margin can still leave max_grasps.
+          ro.max_grasps = options.min_quality > 0.0 ? options.max_cells : options.max_grasps;
+          std::vector<Grasp> grasps = FindIndependentRegions(object, mu, *plan.partition, ro);
+          if (options.min_quality > 0.0) {
+            std::erase_if(grasps, [&](const Grasp& g) { return !predicate.Certify(g.I, g.J, g.K).all_force_closure; });
+          }
+          if (static_cast<int>(grasps.size()) > options.max_grasps) {
+            grasps.resize(static_cast<size_t>(options.max_grasps));
+          }
+          for (const Grasp& g : grasps) stream.Publish(g);
+        });
   }
 };
 
@@ -192,27 +206,20 @@ class OptimalPlanner final : public RegionPlanner {
  public:
   std::string_view Name() const override { return "optimal"; }
   Plan Run(const Object& object, double mu, const PlannerOptions& options) const override {
-    const auto t0 = std::chrono::steady_clock::now();
-    Plan plan = StartPlan(Name(), mu, options);
-    if (options.with_partition || options.max_grasps == 0) {
-      plan.partition = ComputePartition(object, mu);
-      plan.timings.partition = Seconds(t0);
-    }
-    if (options.max_grasps > 0) {
-      const GraspPredicate predicate(object, mu, options.min_quality);
-      SearchAndCertify(object, predicate, options, [&](GraspStream& stream) {
-        OptimalRegionOptions oo;
-        oo.max_grasps = options.max_grasps;
-        oo.node_budget = options.node_budget;
-        if (object.size() > oo.exact_max_points) oo.seeds = CoarseSeeds(object, mu, options, oo.exact_max_points / 3);
-        oo.on_grasp = [&](const Grasp& g) { stream.Publish(g); };
-        const OptimalRegions found = FindOptimalRegions(predicate, oo);
-        plan.upper_bound = found.upper_bound;
-        plan.nodes = found.nodes;
-      }, plan);
-    }
-    plan.timings.total = Seconds(t0);
-    return plan;
+    const bool partition = options.with_partition || options.max_grasps == 0;
+    return RunPlanner(Name(), object, mu, options, partition,
+                      [&](Plan& plan, const GraspPredicate& predicate, GraspStream& stream) {
+                        OptimalRegionOptions oo;
+                        oo.max_grasps = options.max_grasps;
+                        oo.node_budget = options.node_budget;
+                        if (object.size() > oo.exact_max_points) {
+                          oo.seeds = CoarseSeeds(object, mu, options, oo.exact_max_points / 3);
+                        }
+                        oo.on_grasp = [&](const Grasp& g) { stream.Publish(g); };
+                        const OptimalRegions found = FindOptimalRegions(predicate, oo);
+                        plan.upper_bound = found.upper_bound;
+                        plan.nodes = found.nodes;
+                      });
   }
 };
 
