@@ -28,10 +28,10 @@ inline std::vector<std::string> CsvFilesIn(const std::string& dir) {
   return files;
 }
 
-/// The object in the CSV @p path (LoadObject), named after the file's stem.
+/// The object in the CSV @p path (LoadObject), named ObjectFileLabel(@p path).
 inline Object LoadNamedObject(const std::string& path) {
   Object o = LoadObject(path);
-  o.name = std::filesystem::path(path).stem().string();
+  o.name = ObjectFileLabel(path);
   return o;
 }
 

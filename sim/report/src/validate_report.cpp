@@ -1,12 +1,12 @@
 #include "trigrasp/sim/validate_report.hpp"
 
 #include "trigrasp/planner/interval.hpp"
+#include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/planner/region_planner.hpp"
 #include "trigrasp/planner/text.hpp"
 #include "trigrasp/sim/engines.hpp"
 
 #include <array>
-#include <filesystem>
 
 namespace trigrasp::sim {
 namespace {
@@ -152,7 +152,7 @@ ValidateReport RunValidateReport(const std::vector<const Engine*>& engines, cons
 
   const std::array<std::string, 2> pair = {names[0], names[1]};
   if (report.results[0].found && report.results[1].found) {
-    report.paired = PairValidation(std::filesystem::path(options.object_path).stem().string(), config.mu,
+    report.paired = PairValidation(ObjectFileLabel(options.object_path), config.mu,
                                    report.results[0], report.results[1], report.unpaired);
   }
   report.agreement = ComputeAgreement(report.paired);
