@@ -147,7 +147,7 @@ void BM_Certify_Ellipse(benchmark::State& state) {
   long long triples = 0, exact = 0;
   for (auto _ : state) {
     triples = exact = 0;
-    for (Grasp g : grasps) {
+    for (IndependentRegions g : grasps) {
       benchmark::DoNotOptimize(exhaustive ? CertifyGrasp(o, kMu, g) : CertifyGraspByBoxes(o, kMu, g));
       triples += g.checked_triples;
       exact += g.exact_tests;

@@ -140,7 +140,7 @@ TEST(ArcCertifier, CertifiedArcsOfPlannedGraspsHoldOnRandomContacts) {
         opt.min_quality = q;
         const Plan plan = MakeRegionPlanner("optimal")->Run(o, mu, opt);
         ASSERT_FALSE(plan.grasps.empty()) << file;
-        const Grasp& g = plan.grasps.front();
+        const IndependentRegions& g = plan.grasps.front();
         const GraspPredicate pred(o, mu, q);
         const ArcCertificate cert = CertifyArcs(o, pred, g.I, g.J, g.K);
         ExpectArcsHold(o, mu, q, cert, 3000);
@@ -168,7 +168,7 @@ TEST(ArcCertifier, TrimsArcsThatReachPastTheForceClosureSpace) {
   opt.max_grasps = 1;
   const Plan plan = MakeRegionPlanner("optimal")->Run(o, mu, opt);
   ASSERT_FALSE(plan.grasps.empty());
-  const Grasp& g = plan.grasps.front();
+  const IndependentRegions& g = plan.grasps.front();
   const GraspPredicate pred(o, mu);
   const ArcCertifier c(o, pred);
   std::array<PositionArc, 3> wide{SampleArc(g.I, n), SampleArc(g.J, n), SampleArc(g.K, n)};
@@ -191,7 +191,7 @@ TEST(ArcCertifier, CertifiedLengthsAreInvariantUnderRotationScalingAndShift) {
   opt.max_grasps = 1;
   const Plan plan = MakeRegionPlanner("optimal")->Run(o, mu, opt);
   ASSERT_FALSE(plan.grasps.empty());
-  const Grasp& g = plan.grasps.front();
+  const IndependentRegions& g = plan.grasps.front();
   const GraspPredicate pred(o, mu);
   const ArcCertificate base = CertifyArcs(o, pred, g.I, g.J, g.K);
   ASSERT_TRUE(base.certified);

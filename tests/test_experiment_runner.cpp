@@ -404,7 +404,7 @@ TEST_F(RunnerTest, APlanChangeRerunsExactlyTheCellsItAffects) {
     ObjectPlan plan = PlanObject(spec, object, mu);
     if (mu == 0.5) {
       for (PlannerGrasps& p : plan.planners)
-        for (Grasp& g : p.grasps) g.arcs[0].length *= 0.5;
+        for (IndependentRegions& g : p.grasps) g.arcs[0].length *= 0.5;
     }
     return plan;
   };

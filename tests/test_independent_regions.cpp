@@ -26,12 +26,12 @@ int CellOf(const Partition& p, CyclicInterval i, CyclicInterval j) {
 TEST(IndependentRegions, Example1MatchesThePaper) {
   const Object e = MakeEllipse(40, 1, 3);
   const Partition p = ComputePartition(e, 0.3);
-  Grasp g1 = GrowRegions(e, 0.3, p, CellOf(p, Iv(12, 18, 40), Iv(4, 10, 40)));
+  IndependentRegions g1 = GrowRegions(e, 0.3, p, CellOf(p, Iv(12, 18, 40), Iv(4, 10, 40)));
   EXPECT_EQ(g1.I, Iv(12, 18, 40));
   EXPECT_EQ(g1.J, Iv(4, 10, 40));
   EXPECT_EQ(g1.K, Iv(31, 31, 40));
   EXPECT_TRUE(CertifyGrasp(e, 0.3, g1));
-  Grasp g2 = GrowRegions(e, 0.3, p, CellOf(p, Iv(24, 30, 40), Iv(12, 18, 40)));
+  IndependentRegions g2 = GrowRegions(e, 0.3, p, CellOf(p, Iv(24, 30, 40), Iv(12, 18, 40)));
   EXPECT_EQ(g2.I, Iv(24, 29, 40));
   EXPECT_EQ(g2.J, Iv(13, 18, 40));
   EXPECT_EQ(g2.K, Iv(39, 3, 40));
@@ -96,11 +96,12 @@ TEST(IndependentRegions, BoxCertificationAgreesWithExhaustive) {
   for (const auto& o : objects) {
     const int n = o.size();
     for (double mu : {0.3, 0.6}) {
-      std::vector<Grasp> boxes = FindIndependentRegions(o, mu, ComputePartition(o, mu), RegionOptions{5, 8});
+      std::vector<IndependentRegions> boxes =
+          FindIndependentRegions(o, mu, ComputePartition(o, mu), RegionOptions{5, 8});
       const size_t planned = boxes.size();
       for (size_t x = 0; x < planned; ++x) {
         for (int grow = 1; grow <= 3; ++grow) {
-          Grasp g = boxes[x];
+          IndependentRegions g = boxes[x];
           g.K = {Wrap(g.K.first - grow, n), std::min(g.K.count + 2 * grow, n / 4)};
           boxes.push_back(g);
           g = boxes[x];
@@ -110,14 +111,14 @@ TEST(IndependentRegions, BoxCertificationAgreesWithExhaustive) {
       }
       std::uniform_int_distribution<int> start(0, n - 1), len(1, std::max(2, n / 12));
       for (int t = 0; t < 60; ++t) {
-        Grasp g;
+        IndependentRegions g;
         g.I = {start(rng), len(rng)};
         g.J = {Wrap(g.I.first + n / 3, n), len(rng)};
         g.K = {Wrap(g.I.first + 2 * n / 3, n), len(rng)};
         boxes.push_back(g);
       }
-      for (Grasp g : boxes) {
-        Grasp e = g;
+      for (IndependentRegions g : boxes) {
+        IndependentRegions e = g;
         const bool fast = CertifyGraspByBoxes(o, mu, g);
         ASSERT_EQ(fast, CertifyGrasp(o, mu, e)) << o.name << " mu " << mu << " I " << FormatInterval(g.I, n)
                                                 << " J " << FormatInterval(g.J, n) << " K " << FormatInterval(g.K, n);

@@ -73,9 +73,9 @@ RegionOptimum Oracle(const GraspPredicate& pred) {
   return BruteForceOptimalRegions(pred.size(), [&](int i, int j, int k) { return pred(i, j, k); });
 }
 
-int Total(const Grasp& g) { return g.I.count + g.J.count + g.K.count; }
+int Total(const IndependentRegions& g) { return g.I.count + g.J.count + g.K.count; }
 
-std::string Describe(const Grasp& g, int n) {
+std::string Describe(const IndependentRegions& g, int n) {
   std::ostringstream s;
   s << "I=" << FormatInterval(g.I, n) << " J=" << FormatInterval(g.J, n) << " K=" << FormatInterval(g.K, n)
     << " min=" << g.min_region << " total=" << Total(g);
@@ -122,7 +122,7 @@ Outcome ExpectPlanMatchesOracle(const Object& object, const GraspPredicate& pred
     ADD_FAILURE() << "the planner found no grasp; the oracle found " << Describe(opt, n);
     return out;
   }
-  const Grasp& best = plan.grasps[0];
+  const IndependentRegions& best = plan.grasps[0];
   out = {best.min_region, Total(best), plan.upper_bound == best.min_region};
   EXPECT_LE(best.min_region, opt.min_region);
   if (best.min_region == opt.min_region) {
@@ -141,7 +141,7 @@ Outcome ExpectPlanMatchesOracle(const Object& object, const GraspPredicate& pred
         << "proven by the planner: " << Describe(best, n) << "; oracle: " << Describe(opt, n);
   }
   for (size_t a = 0; a < plan.grasps.size(); ++a) {
-    const Grasp& g = plan.grasps[a];
+    const IndependentRegions& g = plan.grasps[a];
     SCOPED_TRACE(::testing::Message() << "grasp " << a << ": " << Describe(g, n));
     EXPECT_TRUE(g.verified);
     EXPECT_EQ(g.min_region, std::min({g.I.count, g.J.count, g.K.count}));
@@ -156,7 +156,7 @@ Outcome ExpectPlanMatchesOracle(const Object& object, const GraspPredicate& pred
         for (int z = 0; z < g.K.count; ++z) failing += !pred(g.I.at(x, n), g.J.at(y, n), g.K.at(z, n));
     EXPECT_EQ(failing, 0) << "triples of the grasp fail the predicate";
     if (a > 0) {
-      const Grasp& prev = plan.grasps[a - 1];
+      const IndependentRegions& prev = plan.grasps[a - 1];
       EXPECT_TRUE(prev.min_region > g.min_region || (prev.min_region == g.min_region && Total(prev) >= Total(g)))
           << "ranked after " << Describe(prev, n);
     }
@@ -330,7 +330,7 @@ void ExpectCertifiedAndBracketed(const GraspPredicate& pred, const OptimalRegion
   EXPECT_LE(found.grasps[0].min_region, opt.min_region);
   EXPECT_GE(found.upper_bound, opt.min_region) << "the bound is below the optimum " << Describe(opt, n);
   for (size_t a = 0; a < found.grasps.size(); ++a) {
-    const Grasp& g = found.grasps[a];
+    const IndependentRegions& g = found.grasps[a];
     SCOPED_TRACE(::testing::Message() << "grasp " << a << ": " << Describe(g, n));
     EXPECT_TRUE(g.verified);
     long long failing = 0;
@@ -389,7 +389,7 @@ TEST(OptimalRegions, LargeObjectsGetACertifiedNearOptimalGraspWithABound) {
   options.max_grasps = 1;
   const Plan plan = MakeRegionPlanner("optimal")->Run(fine, mu, options);
   ASSERT_EQ(plan.grasps.size(), 1U);
-  const Grasp& g = plan.grasps[0];
+  const IndependentRegions& g = plan.grasps[0];
   const GraspPredicate pred(fine, mu);
   EXPECT_TRUE(pred.Certify(g.I, g.J, g.K).all_force_closure);
   EXPECT_GE(plan.upper_bound, g.min_region);

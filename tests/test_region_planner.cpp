@@ -21,7 +21,7 @@ using testing::MakeWobblyStar;
 CyclicInterval Iv(int a, int b, int n) { return {a - 1, Wrap(b - a, n) + 1}; }
 
 // Every triple of the grasp passes the predicate (exhaustive).
-bool AllTriplesPass(const GraspPredicate& pred, const Grasp& g) {
+bool AllTriplesPass(const GraspPredicate& pred, const IndependentRegions& g) {
   const int n = pred.size();
   for (int a = 0; a < g.I.count; ++a)
     for (int b = 0; b < g.J.count; ++b)
@@ -71,7 +71,7 @@ TEST(RegionPlanner, OptimalGraspsAreCertifiedDifferentAndAtLeastThePapers) {
       EXPECT_EQ(optimal.upper_bound, optimal.grasps[0].min_region);  // proven: no budget limit hit
       const GraspPredicate pred(o, mu);
       for (size_t a = 0; a < optimal.grasps.size(); ++a) {
-        const Grasp& g = optimal.grasps[a];
+        const IndependentRegions& g = optimal.grasps[a];
         EXPECT_TRUE(g.verified);
         EXPECT_TRUE(AllTriplesPass(pred, g));
         EXPECT_FALSE(g.I.contains(g.J.first, o.size()) || g.J.contains(g.I.first, o.size()));
@@ -128,7 +128,7 @@ TEST(RegionPlanner, AMarginPlanPassesTheMarginEverywhere) {
   options.min_quality = q;
   const Plan plan = MakeRegionPlanner("optimal")->Run(o, mu, options);
   ASSERT_FALSE(plan.grasps.empty());
-  for (const Grasp& g : plan.grasps) EXPECT_TRUE(AllTriplesPass(pred, g));
+  for (const IndependentRegions& g : plan.grasps) EXPECT_TRUE(AllTriplesPass(pred, g));
   // The margin only shrinks the regions.
   const Plan plain = MakeRegionPlanner("optimal")->Run(o, mu, PlannerOptions{});
   EXPECT_LE(plan.grasps[0].min_region, plain.grasps[0].min_region);

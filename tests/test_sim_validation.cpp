@@ -46,7 +46,7 @@ TEST(Validation, ContactsOnCertifiedArcsAreForceClosureByConstruction) {
       PlannerOptions options;
       options.max_grasps = 1;
       const Plan plan = MakeRegionPlanner("optimal")->Run(o.object, mu, options);
-      const Grasp* g = BestPlaceableGrasp(plan.grasps);
+      const IndependentRegions* g = BestPlaceableGrasp(plan.grasps);
       if (!g) continue;
       const auto arcs = GraspArcs(o, *g);
       const ProtocolParams params;

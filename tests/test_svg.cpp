@@ -87,7 +87,7 @@ class Example1Figures : public ::testing::Test {
   const double mu_ = 0.3;
   Object object_;
   Partition partition_;
-  std::vector<Grasp> grasps_;
+  std::vector<IndependentRegions> grasps_;
 };
 
 TEST_F(Example1Figures, TpnFillsEveryPairWithItsGreyAndOutlinesEachGraspCell) {
@@ -128,7 +128,7 @@ TEST_F(Example1Figures, TpnFillsEveryPairWithItsGreyAndOutlinesEachGraspCell) {
 
 TEST_F(Example1Figures, TpnRejectsABadCellIndex) {
   const auto dense = ComputeDenseC(object_, partition_);
-  std::vector<Grasp> bad = grasps_;
+  std::vector<IndependentRegions> bad = grasps_;
   bad[0].cell_index = static_cast<int>(partition_.cells.size());
   EXPECT_THROW(RenderTpnSvg(dense, partition_, bad, "t"), InputError);
   EXPECT_THROW(RenderTpnSvg({}, partition_, grasps_, "t"), InputError);
@@ -169,7 +169,7 @@ std::vector<Eigen::Vector2d> ConePoints(const std::string& svg, const std::strin
 
 TEST_F(Example1Figures, RegionsDrawConesOfHalfAngleAtanMuAroundTheInwardNormal) {
   for (double mu : {0.3, 0.8}) {
-    const Grasp& g = grasps_.front();
+    const IndependentRegions& g = grasps_.front();
     const std::string svg = RenderRegionsSvg(object_, mu, g, "regions");
     EXPECT_TRUE(TagsBalance(svg));
     const int n = object_.size();
@@ -203,7 +203,7 @@ TEST_F(Example1Figures, SameInputSameBytes) {
 }
 
 TEST_F(Example1Figures, RegionsDrawTheCertifiedArcsOnlyWhenCertified) {
-  Grasp g = grasps_[0];
+  IndependentRegions g = grasps_[0];
   g.arcs_certified = false;
   const std::string none = RenderRegionsSvg(object_, mu_, g, "r");
   EXPECT_EQ(Count(none, "id=\"arc-"), 0);
@@ -222,7 +222,7 @@ TEST_F(Example1Figures, RegionsDrawTheCertifiedArcsOnlyWhenCertified) {
 TEST_F(Example1Figures, RegionsRejectBadMuAndEmptyRegions) {
   EXPECT_THROW(RenderRegionsSvg(object_, 0.0, grasps_[0], "r"), InputError);
   EXPECT_THROW(RenderRegionsSvg(object_, std::nan(""), grasps_[0], "r"), InputError);
-  Grasp empty = grasps_[0];
+  IndependentRegions empty = grasps_[0];
   empty.K.count = 0;
   EXPECT_THROW(RenderRegionsSvg(object_, mu_, empty, "r"), InputError);
 }

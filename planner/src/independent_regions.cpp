@@ -94,7 +94,7 @@ void KeepClosing(const FcEvaluator& fc, const CyclicInterval& X, const CyclicInt
 }
 
 // The regions must be disjoint: a shared sample would be two fingers at one place.
-bool Disjoint(const Grasp& g, int n) {
+bool Disjoint(const IndependentRegions& g, int n) {
   for (int a = 0; a < g.I.count; ++a) {
     const int i = g.I.at(a, n);
     if (g.J.contains(i, n) || g.K.contains(i, n)) return false;
@@ -105,7 +105,7 @@ bool Disjoint(const Grasp& g, int n) {
   return true;
 }
 
-bool CertifyByBoxes(const FcEvaluator& fc, Grasp& grasp) {
+bool CertifyByBoxes(const FcEvaluator& fc, IndependentRegions& grasp) {
   grasp.verified = false;
   grasp.checked_triples = 0;
   grasp.exact_tests = 0;
@@ -118,7 +118,7 @@ bool CertifyByBoxes(const FcEvaluator& fc, Grasp& grasp) {
   return grasp.verified;
 }
 
-Grasp Grow(const FcEvaluator& fc, const Partition& partition, int cell_index);
+IndependentRegions Grow(const FcEvaluator& fc, const Partition& partition, int cell_index);
 
 }  // namespace
 
@@ -126,17 +126,17 @@ CyclicInterval FindThirdRegion(const Object& object, double mu, const CyclicInte
   return LongestRun(ThirdContacts(FcEvaluator(object, mu), I, J));
 }
 
-Grasp GrowRegions(const Object& object, double mu, const Partition& partition, int cell_index) {
+IndependentRegions GrowRegions(const Object& object, double mu, const Partition& partition, int cell_index) {
   return Grow(FcEvaluator(object, mu), partition, cell_index);
 }
 
 namespace {
 
-Grasp Grow(const FcEvaluator& fc, const Partition& partition, int cell_index) {
+IndependentRegions Grow(const FcEvaluator& fc, const Partition& partition, int cell_index) {
   const int n = fc.size();
   const Cell& cell = partition.cells.at(static_cast<size_t>(cell_index));
   const bool diagonal = cell.i == cell.j;
-  Grasp g;
+  IndependentRegions g;
   g.cell_index = cell_index;
   g.cell_c = cell.c;
   // Step 1: the middle of the cell (its two ends for a diagonal cell, where
@@ -206,7 +206,7 @@ Grasp Grow(const FcEvaluator& fc, const Partition& partition, int cell_index) {
 
 }  // namespace
 
-bool CertifyGrasp(const Object& object, double mu, Grasp& grasp) {
+bool CertifyGrasp(const Object& object, double mu, IndependentRegions& grasp) {
   const FcEvaluator fc(object, mu);
   const int n = object.size();
   grasp.verified = false;
@@ -227,12 +227,12 @@ bool CertifyGrasp(const Object& object, double mu, Grasp& grasp) {
   return true;
 }
 
-bool CertifyGraspByBoxes(const Object& object, double mu, Grasp& grasp) {
+bool CertifyGraspByBoxes(const Object& object, double mu, IndependentRegions& grasp) {
   return CertifyByBoxes(FcEvaluator(object, mu), grasp);
 }
 
-std::vector<Grasp> FindIndependentRegions(const Object& object, double mu, const Partition& partition,
-                                          const RegionOptions& options) {
+std::vector<IndependentRegions> FindIndependentRegions(const Object& object, double mu, const Partition& partition,
+                                                       const RegionOptions& options) {
   std::vector<int> order(partition.cells.size());
   std::iota(order.begin(), order.end(), 0);
   int max_c = 0;
@@ -251,21 +251,22 @@ std::vector<Grasp> FindIndependentRegions(const Object& object, double mu, const
   if (static_cast<int>(order.size()) > options.max_cells) order.resize(static_cast<size_t>(options.max_cells));
 
   const FcEvaluator fc(object, mu);
-  std::vector<Grasp> grasps;
+  std::vector<IndependentRegions> grasps;
   for (int x : order) {
-    Grasp g = Grow(fc, partition, x);
+    IndependentRegions g = Grow(fc, partition, x);
     if (!CertifyByBoxes(fc, g)) continue;
     // The same three regions can grow from two cells: keep the first.
-    auto key = [n](const Grasp& h) {
+    auto key = [n](const IndependentRegions& h) {
       std::array<std::pair<int, int>, 3> k{{{h.I.first, h.I.count}, {h.J.first, h.J.count}, {h.K.first, h.K.count}}};
       std::sort(k.begin(), k.end());
       (void)n;
       return k;
     };
-    const bool seen = std::any_of(grasps.begin(), grasps.end(), [&](const Grasp& h) { return key(h) == key(g); });
+    const bool seen =
+        std::any_of(grasps.begin(), grasps.end(), [&](const IndependentRegions& h) { return key(h) == key(g); });
     if (!seen) grasps.push_back(g);
   }
-  std::stable_sort(grasps.begin(), grasps.end(), [](const Grasp& a, const Grasp& b) {
+  std::stable_sort(grasps.begin(), grasps.end(), [](const IndependentRegions& a, const IndependentRegions& b) {
     const int ta = a.I.count + a.J.count + a.K.count, tb = b.I.count + b.J.count + b.K.count;
     return std::tie(a.min_region, ta) > std::tie(b.min_region, tb);
   });

@@ -527,8 +527,8 @@ bool PropagateBox(BoxNode& b, int L, int n) {
   return true;
 }
 
-Grasp MakeGrasp(const Runs& r, bool verified) {
-  Grasp g;
+IndependentRegions MakeGrasp(const Runs& r, bool verified) {
+  IndependentRegions g;
   g.I = r[0];
   g.J = r[1];
   g.K = r[2];

@@ -86,7 +86,7 @@ struct MaxCells {
 
 std::string FormatPlanReport(const Object& object, const Plan& plan, const PlanRequest& request) {
   const Partition& partition = PartitionOf(plan);
-  const std::vector<Grasp>& grasps = plan.grasps;
+  const std::vector<IndependentRegions>& grasps = plan.grasps;
   const int n = object.size();
   const bool paper = plan.method == "paper";
   const MaxCells max(partition);
@@ -104,7 +104,8 @@ std::string FormatPlanReport(const Object& object, const Plan& plan, const PlanR
   // Long lists (noisy boundaries) show the first cells and those the grasps grew from; --json has all.
   constexpr size_t kShownCells = 12;
   auto used = [&](int cell_index) {
-    return std::any_of(grasps.begin(), grasps.end(), [&](const Grasp& g) { return g.cell_index == cell_index; });
+    return std::any_of(grasps.begin(), grasps.end(),
+                       [&](const IndependentRegions& g) { return g.cell_index == cell_index; });
   };
   size_t hidden = 0;
   for (size_t r = 0; r < max.cells.size(); ++r) {
@@ -128,7 +129,7 @@ std::string FormatPlanReport(const Object& object, const Plan& plan, const PlanR
           << Pad("K", 11) << Pad("shortest", 8, true) << "  " << Pad("verified", 9) << Pad("triples", 9, true)
           << "\n";
     for (size_t r = 0; r < grasps.size(); ++r) {
-      const Grasp& g = grasps[r];
+      const IndependentRegions& g = grasps[r];
       const std::string cell = g.cell_index >= 0 ? std::to_string(max.Number(g.cell_index)) : "-";
       table << "  " << Pad(std::to_string(r + 1), 5, true) << "  " << Pad(cell, 4, true) << "  "
             << Pad(FormatInterval(g.I, n), 11) << Pad(FormatInterval(g.J, n), 11) << Pad(FormatInterval(g.K, n), 11)
@@ -138,14 +139,14 @@ std::string FormatPlanReport(const Object& object, const Plan& plan, const PlanR
     if (grasps.empty()) {
       table << "  (none found)\n";
     } else {
-      const Grasp& g = grasps.front();
+      const IndependentRegions& g = grasps.front();
       table << "Best: I = " << FormatInterval(g.I, n) << ", J = " << FormatInterval(g.J, n)
             << ", K = " << FormatInterval(g.K, n) << " (shortest region " << g.min_region << " samples, "
             << (g.verified ? "verified" : "not verified") << ")\n";
       table << "\nCertified arcs (1-based boundary positions, as simulate --contacts reads them): every contact on\n"
                "the polygon arc, with the edge normal inside an edge and every normal of a vertex's cone, passes\n";
       for (size_t r = 0; r < grasps.size(); ++r) {
-        const Grasp& a = grasps[r];
+        const IndependentRegions& a = grasps[r];
         table << "  " << Pad(std::to_string(r + 1), 5, true) << "  ";
         if (!a.arcs_certified) {
           table << "none: the certificate fails on every trimming of the sample arcs\n";
@@ -196,7 +197,7 @@ std::string FormatPlanJson(const Object& object, const Plan& plan, const PlanReq
   }
   j["grasps"] = Json::array();
   for (size_t r = 0; r < plan.grasps.size(); ++r) {
-    const Grasp& g = plan.grasps[r];
+    const IndependentRegions& g = plan.grasps[r];
     Json row = {{"rank", r + 1},
                 {"I", IntervalJson(g.I, n)},
                 {"J", IntervalJson(g.J, n)},

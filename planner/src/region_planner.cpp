@@ -47,7 +47,7 @@ Plan StartPlan(std::string_view method, double mu, const PlannerOptions& options
 // beside the search.
 class GraspStream {
  public:
-  void Publish(const Grasp& g) {
+  void Publish(const IndependentRegions& g) {
     {
       const std::lock_guard<std::mutex> lock(mutex_);
       grasps_.push_back(g);
@@ -62,13 +62,13 @@ class GraspStream {
     changed_.notify_all();
   }
   // Grasp i once published; nullopt when the search finished with fewer.
-  std::optional<Grasp> Wait(size_t i) {
+  std::optional<IndependentRegions> Wait(size_t i) {
     std::unique_lock<std::mutex> lock(mutex_);
     changed_.wait(lock, [&] { return grasps_.size() > i || finished_; });
     if (grasps_.size() > i) return grasps_[i];
     return std::nullopt;
   }
-  std::vector<Grasp> Take() {
+  std::vector<IndependentRegions> Take() {
     const std::lock_guard<std::mutex> lock(mutex_);
     return std::move(grasps_);
   }
@@ -76,7 +76,7 @@ class GraspStream {
  private:
   std::mutex mutex_;
   std::condition_variable changed_;
-  std::vector<Grasp> grasps_;
+  std::vector<IndependentRegions> grasps_;
   bool finished_ = false;
 };
 
@@ -108,7 +108,7 @@ void SearchAndCertify(const Object& object, const GraspPredicate& predicate, con
       return;
     }
     const size_t g = static_cast<size_t>(item - 1);
-    const std::optional<Grasp> grasp = stream.Wait(g);
+    const std::optional<IndependentRegions> grasp = stream.Wait(g);
     if (!grasp) return;
     const auto t0 = std::chrono::steady_clock::now();
     certificates[g] = certifier.Trim({SampleArc(grasp->I, n), SampleArc(grasp->J, n), SampleArc(grasp->K, n)});
@@ -145,7 +145,7 @@ std::vector<std::array<CyclicInterval, 3>> CoarseSeeds(const Object& object, dou
     OptimalRegionOptions oo;
     oo.max_grasps = options.max_grasps;
     oo.node_budget = options.node_budget;
-    for (const Grasp& g : FindOptimalRegions(predicate, oo).grasps) {
+    for (const IndependentRegions& g : FindOptimalRegions(predicate, oo).grasps) {
       std::array<CyclicInterval, 3> seed;
       const std::array<CyclicInterval, 3> runs = {g.I, g.J, g.K};
       for (size_t f = 0; f < 3; ++f) seed[f] = CyclicInterval{runs[f].first * step, (runs[f].count - 1) * step + 1};
@@ -189,14 +189,16 @@ class PaperPlanner final : public RegionPlanner {
           ro.max_cells = options.max_cells;
           // Every certified grasp, so that a margin can still leave max_grasps.
           ro.max_grasps = options.min_quality > 0.0 ? options.max_cells : options.max_grasps;
-          std::vector<Grasp> grasps = FindIndependentRegions(object, mu, *plan.partition, ro);
+          std::vector<IndependentRegions> grasps = FindIndependentRegions(object, mu, *plan.partition, ro);
           if (options.min_quality > 0.0) {
-            std::erase_if(grasps, [&](const Grasp& g) { return !predicate.Certify(g.I, g.J, g.K).all_force_closure; });
+            std::erase_if(grasps, [&](const IndependentRegions& g) {
+              return !predicate.Certify(g.I, g.J, g.K).all_force_closure;
+            });
           }
           if (static_cast<int>(grasps.size()) > options.max_grasps) {
             grasps.resize(static_cast<size_t>(options.max_grasps));
           }
-          for (const Grasp& g : grasps) stream.Publish(g);
+          for (const IndependentRegions& g : grasps) stream.Publish(g);
         });
   }
 };
@@ -215,7 +217,7 @@ class OptimalPlanner final : public RegionPlanner {
                         if (object.size() > oo.exact_max_points) {
                           oo.seeds = CoarseSeeds(object, mu, options, oo.exact_max_points / 3);
                         }
-                        oo.on_grasp = [&](const Grasp& g) { stream.Publish(g); };
+                        oo.on_grasp = [&](const IndependentRegions& g) { stream.Publish(g); };
                         const OptimalRegions found = FindOptimalRegions(predicate, oo);
                         plan.upper_bound = found.upper_bound;
                         plan.nodes = found.nodes;
@@ -233,14 +235,14 @@ std::unique_ptr<RegionPlanner> MakeRegionPlanner(std::string_view method) {
 
 std::vector<std::string> RegionPlannerNames() { return {"optimal", "paper"}; }
 
-const Grasp* BestPlaceableGrasp(const std::vector<Grasp>& grasps) {
-  for (const Grasp& g : grasps) {
+const IndependentRegions* BestPlaceableGrasp(const std::vector<IndependentRegions>& grasps) {
+  for (const IndependentRegions& g : grasps) {
     if (g.verified && g.arcs_certified) return &g;
   }
   return nullptr;
 }
 
-bool GraspsOverlap(const Grasp& a, const Grasp& b, int n) {
+bool GraspsOverlap(const IndependentRegions& a, const IndependentRegions& b, int n) {
   return RegionsOverlap({a.I, a.J, a.K}, {b.I, b.J, b.K}, n);
 }
 

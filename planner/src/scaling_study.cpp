@@ -168,7 +168,7 @@ std::string RunScalingStage(const std::string& stage, const Object& o, const std
     const Object r = ReadObjectCsv(csv_path);
     const Plan plan = MakeRegionPlanner("optimal")->Run(r, mu, PlannerOptions{});
     if (plan.grasps.empty()) return "no grasp";
-    const Grasp& g = plan.grasps[0];
+    const IndependentRegions& g = plan.grasps[0];
     const double arc = std::min({g.arcs[0].length, g.arcs[1].length, g.arcs[2].length});
     return "best min region " + std::to_string(g.min_region) + ", upper bound " + std::to_string(plan.upper_bound) +
            " (gap " + std::to_string(plan.upper_bound - g.min_region) + "), shortest certified arc " +

@@ -178,7 +178,7 @@ std::string RenderPpnSvg(const std::array<std::vector<PairClass>, 4>& classes,
 }
 
 std::string RenderTpnSvg(const std::vector<std::uint8_t>& dense_c, const Partition& partition,
-                         const std::vector<Grasp>& grasps, const std::string& title) {
+                         const std::vector<IndependentRegions>& grasps, const std::string& title) {
   const int n = partition.n;
   if (n < 1 || dense_c.size() != static_cast<size_t>(n) * static_cast<size_t>(n)) {
     throw InputError("RenderTpnSvg: C matrix has " + std::to_string(dense_c.size()) +
@@ -200,7 +200,7 @@ std::string RenderTpnSvg(const std::vector<std::uint8_t>& dense_c, const Partiti
     Text(out, lx + 22, y + 11, "C = " + std::to_string(c));
   }
   for (size_t r = 0; r < grasps.size(); ++r) {
-    const Grasp& g = grasps[r];
+    const IndependentRegions& g = grasps[r];
     // cell_index -1: a grasp of a planner that uses no cells (optimal).
     if (g.cell_index < -1 || g.cell_index >= static_cast<int>(partition.cells.size())) {
       throw InputError("RenderTpnSvg: grasp " + std::to_string(r + 1) + " has cell index " +
@@ -233,7 +233,8 @@ std::string RenderTpnSvg(const std::vector<std::uint8_t>& dense_c, const Partiti
   return out.str();
 }
 
-std::string RenderRegionsSvg(const Object& object, double mu, const Grasp& grasp, const std::string& title) {
+std::string RenderRegionsSvg(const Object& object, double mu, const IndependentRegions& grasp,
+                             const std::string& title) {
   const double phi = FrictionHalfAngle(mu);
   const int n = object.size();
   const std::array<const CyclicInterval*, 3> regions{&grasp.I, &grasp.J, &grasp.K};
@@ -308,7 +309,7 @@ std::string RenderRegionsSvg(const Object& object, double mu, const Grasp& grasp
       const auto& p = object.points[static_cast<size_t>(run.at(o, n))];
       out.Circle(sx(p), sy(p), "r=\"3.5\" stroke=\"none\"");
     }
-    // The certified arc (Grasp::arcs): where the finger may land, drawn as a
+    // The certified arc (IndependentRegions::arcs): where the finger may land, drawn as a
     // solid line just outside the boundary beside the sample run.
     if (grasp.arcs_certified) {
       const PositionArc& arc = grasp.arcs[static_cast<size_t>(r)];

@@ -40,7 +40,7 @@ RegionArc MakeRegionArc(const SimObject& object, const PositionArc& arc) {
   return r;
 }
 
-std::array<RegionArc, 3> GraspArcs(const SimObject& object, const Grasp& grasp) {
+std::array<RegionArc, 3> GraspArcs(const SimObject& object, const IndependentRegions& grasp) {
   if (!grasp.arcs_certified) throw InputError("the grasp has no certified arcs to place fingers on");
   return {MakeRegionArc(object, grasp.arcs[0]), MakeRegionArc(object, grasp.arcs[1]),
           MakeRegionArc(object, grasp.arcs[2])};
@@ -77,7 +77,7 @@ ValidationResult RunValidation(const Engine& engine, const SimObject& object, co
                      std::to_string(config.mu));
   }
   const int n = object.object.size();
-  for (const Grasp& g : plan.grasps) {
+  for (const IndependentRegions& g : plan.grasps) {
     for (const CyclicInterval* r : {&g.I, &g.J, &g.K}) {
       if (r->first < 0 || r->first >= n || r->count < 1 || r->count > n) {
         throw InputError("validate: the plan's regions do not belong to this " + std::to_string(n) + "-point object");
@@ -86,7 +86,7 @@ ValidationResult RunValidation(const Engine& engine, const SimObject& object, co
   }
   ResolveThreads(config.threads);
   ValidationResult result;
-  const Grasp* best = BestPlaceableGrasp(plan.grasps);
+  const IndependentRegions* best = BestPlaceableGrasp(plan.grasps);
   if (!best) return result;
   result.found = true;
   result.grasp = *best;

@@ -102,7 +102,7 @@ ObjectPlan PlanObject(const ExperimentSpec& spec, int object, double mu) {
     PlannerGrasps p;
     p.planner = name;
     p.grasps = std::move(planned.grasps);
-    for (const Grasp& g : p.grasps) {
+    for (const IndependentRegions& g : p.grasps) {
       p.grasp_cells.push_back(g.cell_index >= 0 ? planned.partition->cells.at(static_cast<size_t>(g.cell_index))
                                                 : trigrasp::Cell{});
     }
@@ -126,9 +126,9 @@ std::optional<std::array<double, 3>> PlaceContacts(const ExperimentSpec& spec, c
   switch (arm.method) {
     case Method::kRegions:
     case Method::kCentres: {
-      const Grasp* best = BestPlaceableGrasp(plan.For(arm.planner).grasps);
+      const IndependentRegions* best = BestPlaceableGrasp(plan.For(arm.planner).grasps);
       if (!best) return std::nullopt;
-      Grasp g = *best;
+      IndependentRegions g = *best;
       if (ActiveFault() == Fault::kRegionsWidened) {  // one sample beyond each end (fault.hpp)
         const int n = object.object.size();
         for (PositionArc& positions : g.arcs) {

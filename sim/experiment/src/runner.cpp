@@ -69,7 +69,7 @@ json CellPlan(const ExperimentSpec& spec, const Plans& plans, const MatrixCell& 
   switch (arm.method) {
     case Method::kRegions:
     case Method::kCentres: {
-      const Grasp* g = BestPlaceableGrasp(plan.For(arm.planner).grasps);
+      const IndependentRegions* g = BestPlaceableGrasp(plan.For(arm.planner).grasps);
       if (!g) return "none";
       json arcs = json::array();
       for (const PositionArc& a : g->arcs) arcs.push_back({Printf("%.17g", a.begin), Printf("%.17g", a.length)});
@@ -207,7 +207,7 @@ json PlanningJson(const ExperimentSpec& spec, const std::vector<sim::SimObject>&
       json gs = json::array();
       for (const PlannerGrasps& pg : p.planners) {
       for (size_t r = 0; r < pg.grasps.size(); ++r) {
-        const Grasp& g = pg.grasps[r];
+        const IndependentRegions& g = pg.grasps[r];
         json jg;
         jg["planner"] = pg.planner;
         jg["rank"] = r + 1;

@@ -15,7 +15,7 @@ namespace trigrasp {
 /// Three independent regions: any sample i in I, j in J, k in K gives a
 /// force-closure grasp. Invariant: I, J, K pairwise disjoint; when verified
 /// is true every |I| x |J| x |K| triple passed IsForceClosure.
-struct Grasp {
+struct IndependentRegions {
   CyclicInterval I;        ///< Region of the first finger.
   CyclicInterval J;        ///< Region of the second finger.
   CyclicInterval K;        ///< Region of the third finger.
@@ -36,6 +36,9 @@ struct Grasp {
   bool arcs_certified = false;    ///< The arc certificate holds (else no arc does).
 };
 
+/// The struct's former name, kept for code written against it.
+using Grasp [[deprecated("Grasp is now IndependentRegions")]] = IndependentRegions;
+
 /// Options of FindIndependentRegions.
 struct RegionOptions {
   int max_grasps = 3;      ///< Grasps to return, best first.
@@ -53,23 +56,22 @@ CyclicInterval FindThirdRegion(const Object& object, double mu, const CyclicInte
 /// maximises the shortest region, ties broken by the larger total length then
 /// by the order I-, I+, J-, J+; it stops when every extension would shrink
 /// the shortest region. The result is not yet certified.
-Grasp GrowRegions(const Object& object, double mu, const Partition& partition, int cell_index);
+IndependentRegions GrowRegions(const Object& object, double mu, const Partition& partition, int cell_index);
 
 /// Exhaustive check of all |I| x |J| x |K| triples; sets verified and
 /// checked_triples and returns verified.
-bool CertifyGrasp(const Object& object, double mu, Grasp& grasp);
+bool CertifyGrasp(const Object& object, double mu, IndependentRegions& grasp);
 
 /// The same verdict as CertifyGrasp (its oracle in the tests), through
 /// CertifyBox: sets verified, checked_triples (the triples proven: all
 /// |I| x |J| x |K| when verified) and exact_tests (far fewer than
 /// checked_triples on robust grasps), and returns verified.
-bool CertifyGraspByBoxes(const Object& object, double mu, Grasp& grasp);
+bool CertifyGraspByBoxes(const Object& object, double mu, IndependentRegions& grasp);
 
 /// Applies Algorithm 2 to up to max_cells cells of maximum C, longest
 /// shortest edge first, certifies every result (CertifyGraspByBoxes) and returns the verified ones
 /// ranked by min_region, then total length. May return fewer than max_grasps (none when no cell has C > 0).
-std::vector<Grasp> FindIndependentRegions(const Object& object, double mu,
-                                          const Partition& partition,
-                                          const RegionOptions& options = {});
+std::vector<IndependentRegions> FindIndependentRegions(const Object& object, double mu, const Partition& partition,
+                                                       const RegionOptions& options = {});
 
 }  // namespace trigrasp

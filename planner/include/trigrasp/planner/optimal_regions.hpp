@@ -49,14 +49,14 @@ struct OptimalRegionOptions {
   /// Called with each grasp as soon as it is found, best first, before the
   /// search for the next one starts (so that its arc certificate can run
   /// beside that search). May be empty.
-  std::function<void(const Grasp&)> on_grasp;
+  std::function<void(const IndependentRegions&)> on_grasp;
 };
 
 /// What FindOptimalRegions found. Invariant: grasps are verified, best first
 /// (min_region, then total), pairwise not GraspsOverlap; when the budget was
 /// not exhausted grasps[0] is optimal and upper_bound == its min_region.
 struct OptimalRegions {
-  std::vector<Grasp> grasps;     ///< Certified grasps, best first.
+  std::vector<IndependentRegions> grasps;  ///< Certified grasps, best first.
   /// No grasp has a shortest region longer than this (proven); the gap of
   /// grasps[0] is upper_bound - grasps[0].min_region.
   int upper_bound = 0;

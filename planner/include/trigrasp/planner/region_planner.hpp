@@ -10,7 +10,7 @@
 /// by the exact test and, when PlannerOptions::min_quality > 0, with the
 /// margin of GraspPredicate (margin.hpp); and both then certify, for every
 /// grasp, the arcs of the sample polygon the fingers may land on
-/// (Grasp::arcs, arc_certificate.hpp).
+/// (IndependentRegions::arcs, arc_certificate.hpp).
 
 #include "trigrasp/planner/independent_regions.hpp"
 #include "trigrasp/planner/object.hpp"
@@ -65,7 +65,7 @@ struct Plan {
   double mu = 0.0;                      ///< Friction coefficient.
   double min_quality = 0.0;             ///< Q the grasps satisfy.
   std::optional<Partition> partition;   ///< T_pn, when computed.
-  std::vector<Grasp> grasps;            ///< Certified grasps, best first.
+  std::vector<IndependentRegions> grasps;  ///< Certified grasps, best first.
   /// optimal: a proven upper bound on the shortest region of any grasp
   /// (samples); upper_bound - grasps[0].min_region is the optimality gap,
   /// 0 when the optimum is proven. paper: 0 (no bound is claimed).
@@ -93,11 +93,11 @@ std::vector<std::string> RegionPlannerNames();
 
 /// The best grasp the fingers can be placed on: the first that is verified
 /// and has certified arcs; nullptr when there is none.
-const Grasp* BestPlaceableGrasp(const std::vector<Grasp>& grasps);
+const IndependentRegions* BestPlaceableGrasp(const std::vector<IndependentRegions>& grasps);
 
 /// Whether two grasps share a triple up to a permutation of the fingers:
 /// some assignment of a's regions to b's regions intersects pairwise. The
 /// grasps of one plan never do.
-bool GraspsOverlap(const Grasp& a, const Grasp& b, int n);
+bool GraspsOverlap(const IndependentRegions& a, const IndependentRegions& b, int n);
 
 }  // namespace trigrasp

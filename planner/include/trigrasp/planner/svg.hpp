@@ -55,7 +55,7 @@ std::string RenderPpnSvg(const std::array<std::vector<PairClass>, 4>& classes,
 /// Throws InputError when dense_c does not have n * n entries or a cell
 /// index is out of range.
 std::string RenderTpnSvg(const std::vector<std::uint8_t>& dense_c, const Partition& partition,
-                         const std::vector<Grasp>& grasps, const std::string& title);
+                         const std::vector<IndependentRegions>& grasps, const std::string& title);
 
 /// Fig. 7 and 10: the object outline with its samples (every few labelled
 /// with its 1-based index), the regions I, J and K highlighted in
@@ -64,7 +64,7 @@ std::string RenderTpnSvg(const std::vector<std::uint8_t>& dense_c, const Partiti
 /// theta -+ atan(mu) around the inward normal, and the id "cone-I", "cone-J"
 /// or "cone-K". The y axis points up as in the paper. Throws InputError for
 /// bad mu or a region with no samples.
-std::string RenderRegionsSvg(const Object& object, double mu, const Grasp& grasp,
+std::string RenderRegionsSvg(const Object& object, double mu, const IndependentRegions& grasp,
                              const std::string& title);
 
 /// Color of region 0 (I), 1 (J) or 2 (K) in RenderRegionsSvg.

@@ -21,7 +21,7 @@
 namespace trigrasp::sim {
 
 /// Where a finger of a grasp lands: the grasp's certified arc
-/// (Grasp::arcs, arc_certificate.hpp) measured in engine arc length. The one
+/// (IndependentRegions::arcs, arc_certificate.hpp) measured in engine arc length. The one
 /// definition of a region's arc, used by validate, demo and experiment: every
 /// contact on it passes the plan's predicate.
 struct RegionArc {
@@ -40,8 +40,8 @@ struct RegionArc {
 RegionArc MakeRegionArc(const SimObject& object, const PositionArc& arc);
 
 /// The arcs of a grasp's three fingers. Throws InputError when the grasp's
-/// arcs are not certified (Grasp::arcs_certified).
-std::array<RegionArc, 3> GraspArcs(const SimObject& object, const Grasp& grasp);
+/// arcs are not certified (IndependentRegions::arcs_certified).
+std::array<RegionArc, 3> GraspArcs(const SimObject& object, const IndependentRegions& grasp);
 
 /// Upper bound on ValidationConfig::trials (per arm), as for an experiment's trials.
 inline constexpr long long kMaxTrials = 10000000;
@@ -83,7 +83,7 @@ ArmSummary Summarize(const std::vector<ValidationTrial>& trials);
 /// verified grasp with certified arcs (then nothing was simulated).
 struct ValidationResult {
   bool found = false;                   ///< A verified grasp exists.
-  Grasp grasp;                          ///< The plan's best grasp with certified arcs.
+  IndependentRegions grasp;             ///< The plan's best grasp with certified arcs.
   std::array<RegionArc, 3> arcs{};      ///< Arcs of I, J, K.
   double baseline_spread = 0.0;         ///< Half-width h of the baseline perturbation (engine units).
   std::vector<ValidationTrial> regions; ///< Finished region trials, by index.

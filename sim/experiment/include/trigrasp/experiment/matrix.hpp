@@ -74,7 +74,7 @@ std::uint64_t CellTrialSeed(std::uint64_t run_seed, const CellLabels& labels, in
 /// What one planner gives for one object and friction coefficient.
 struct PlannerGrasps {
   std::string planner;                      ///< "paper" or "optimal".
-  std::vector<Grasp> grasps;                ///< Verified independent regions, best first.
+  std::vector<IndependentRegions> grasps;   ///< Verified independent regions, best first.
   std::vector<trigrasp::Cell> grasp_cells;  ///< The T_pn cell each grasp grew from (empty cells for the optimal planner).
 };
 
