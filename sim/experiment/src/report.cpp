@@ -871,16 +871,18 @@ Report RenderReport(const ReportSources& in) {
                      (planner.empty() ? std::string("planner") : planner + planner_noun) +
                      " (certified exhaustively), 1-based sample indices; the paper's published numbers "
                      "(Section IV) beside ours where the paper's object is ours, in a note under the table where "
-                     "it is not. Shortest = samples in the shortest region. Length = the arc each region stands "
-                     "for (from the midpoint of the edge before its first sample to the midpoint of the edge "
-                     "after its last), in percent of the perimeter P. Planning time: wall time of the planner "
+                     "it is not. Shortest = samples in the shortest region. Length = for our grasps, the certified "
+                     "arc of each region (where its finger may land: a part of the arc from the region's first "
+                     "sample to its last), for the paper's published regions that whole sample arc, in percent "
+                     "of the perimeter P (`-`: no certified arc). Planning time: wall time of the planner "
                      "alone, the fastest of 3 runs (`-` when the run did not time it: `[report] planning_time`).\n\n" +
                      partial_paragraph;
     LatexFloat tex;
     tex.caption = Latex(partial.empty() ? "" : partial + ". ") + "Independent regions $I$, $J$, $K$ found by the " +
                   Latex(planner.empty() ? std::string("planner") : planner + planner_noun) +
                   " (certified exhaustively), 1-based sample indices, beside the paper's published numbers for the "
-                  "same object. Shortest: samples in the shortest region; length: the arc each region stands for, in "
+                  "same object. Shortest: samples in the shortest region; length: the certified arc of each of our "
+                  "regions (for the published regions, the arc from first to last sample), in "
                   "percent of the perimeter $P$; planning time: wall time of the planner alone, fastest of 3 runs. "
                   "Seed " + std::to_string(meta.seed) + ".";
     tex.label = "tab:regions";
