@@ -23,13 +23,11 @@ ReportJson AgreementJson(const Agreement& a) {
           {"decidable_rate", a.decidable_rate}};
 }
 
-ReportJson VerdictJson(const TrialVerdict& v, double mu) {
-  return {{"held", v.held},
-          {"undisturbed_held", v.undisturbed_held},
-          {"held_directions", v.held_directions},
-          {"directions", v.directions},
-          {"max_displacement", v.max_displacement},
-          {"mu", mu}};
+// One engine's verdict and the mu it simulated.
+ReportJson EngineVerdictJson(const TrialVerdict& v, double mu) {
+  ReportJson j = VerdictJson(v);
+  j["mu"] = mu;
+  return j;
 }
 
 ReportJson JudgeJson(const EngineJudge& j) {
@@ -105,8 +103,8 @@ ReportJson ReportJsonOf(const CrossEngineReport& r, const std::vector<std::strin
                     {"label", t.label},
                     {"margin_deg", t.margin_deg},
                     {"faceting_deg", t.faceting_deg},
-                    {names[0], VerdictJson(t.verdict[0], t.mu[0])},
-                    {names[1], VerdictJson(t.verdict[1], t.mu[1])},
+                    {names[0], EngineVerdictJson(t.verdict[0], t.mu[0])},
+                    {names[1], EngineVerdictJson(t.verdict[1], t.mu[1])},
                     {"explanation", t.explanation},
                     {"replay", ReplayCommand(t, 0, names)}});
     }

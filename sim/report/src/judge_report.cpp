@@ -25,11 +25,7 @@ ReportJson TrialJson(const LabelledTrial& t) {
   j["preload_equilibrium"] = t.preload_equilibrium;
   j["preload_margin"] = t.preload_margin;
   j["moved_out"] = t.moved_out;
-  j["held"] = t.verdict.held;
-  j["undisturbed_held"] = t.verdict.undisturbed_held;
-  j["held_directions"] = t.verdict.held_directions;
-  j["directions"] = t.verdict.directions;
-  j["max_displacement"] = t.verdict.max_displacement;
+  j.update(VerdictJson(t.verdict));
   return j;
 }
 

@@ -14,6 +14,14 @@ ReportJson EngineJson(const EngineInfo& e) {
   return j;
 }
 
+ReportJson VerdictJson(const TrialVerdict& v) {
+  return {{"held", v.held},
+          {"undisturbed_held", v.undisturbed_held},
+          {"held_directions", v.held_directions},
+          {"directions", v.directions},
+          {"max_displacement", v.max_displacement}};
+}
+
 ReportJson ProtocolJson(const ProtocolParams& p, const EngineInfo& engine) {
   ReportJson j;
   j["units"] = "engine: object scaled to diameter 2, density 1 (mass = area), seconds";
