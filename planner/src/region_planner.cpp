@@ -80,7 +80,7 @@ class GraspStream {
   bool finished_ = false;
 };
 
-// Runs @p search, which publishes up to @p max_grasps grasps, while the arc
+// Runs @p search, which publishes up to options.max_grasps grasps, while the arc
 // certificate (arc_certificate.hpp) of each grasp runs as soon as it is
 // published, on options.threads workers: work item 0 is the search, item
 // g + 1 the certificate of grasp g (items start in index order, so the
