@@ -467,13 +467,15 @@ bool CertifyBoxRec(const FcEvaluator& fc, const CyclicInterval& I, const CyclicI
   const int n = fc.size();
   const long long volume = static_cast<long long>(I.count) * J.count * K.count;
   if (volume <= 8) {
-    for (int a = 0; a < I.count; ++a)
-      for (int b = 0; b < J.count; ++b)
+    for (int a = 0; a < I.count; ++a) {
+      for (int b = 0; b < J.count; ++b) {
         for (int c = 0; c < K.count; ++c) {
           ++out.exact_tests;
           if (!fc(I.at(a, n), J.at(b, n), K.at(c, n))) return false;
           ++out.certified_triples;
         }
+      }
+    }
     return true;
   }
   ++out.boxes;

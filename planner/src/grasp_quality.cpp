@@ -136,9 +136,10 @@ double SignedQuality(const std::array<Eigen::Vector3d, 6>& w) {
   // Outside (or on the boundary): every point of the hull lies in some
   // triangle of three of the wrenches, so the nearest is on one of the 20.
   double best = std::numeric_limits<double>::infinity();
-  for (size_t a = 0; a < 6; ++a)
+  for (size_t a = 0; a < 6; ++a) {
     for (size_t b = a + 1; b < 6; ++b)
       for (size_t c = b + 1; c < 6; ++c) best = std::min(best, SquaredDistanceToTriangle(w[a], w[b], w[c]));
+  }
   return -std::sqrt(best);
 }
 

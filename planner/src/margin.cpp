@@ -47,7 +47,7 @@ GraspPredicate::GraspPredicate(const Object& object, double mu, double min_quali
   const double no_gap_test = std::numeric_limits<double>::infinity();
   framed_.emplace_back(wrenches, object.theta, no_gap_test);
   for (const Eigen::Vector3d& u : IcosahedronVertices()) {
-    shifts_.push_back(radius * u);
+    shifts_.emplace_back(radius * u);
     std::vector<std::array<Eigen::Vector3d, 2>> shifted = wrenches;
     for (auto& w : shifted) {
       w[0] -= radius * u;

@@ -175,10 +175,12 @@ class BlockCertifier {
     if (a.Key() > b.Key()) std::swap(a, b);
     const int volume_log2 = a.log2 + b.log2 + c.log2;
     if (volume_log2 <= 3) {
-      for (int x = 0; x < (1 << a.log2); ++x)
-        for (int y = 0; y < (1 << b.log2); ++y)
+      for (int x = 0; x < (1 << a.log2); ++x) {
+        for (int y = 0; y < (1 << b.log2); ++y) {
           for (int z = 0; z < (1 << c.log2); ++z)
             if (!pred_((a.first + x) % n_, (b.first + y) % n_, (c.first + z) % n_)) return false;
+        }
+      }
       return true;
     }
     const Key key = {a.Key(), b.Key(), c.Key()};
@@ -293,14 +295,16 @@ class AtomGrid {
       if (b_ == 1 && a != b && b != c) return pred(a, b, c) ? kPass : kFail;
       return kUnsure;
     };
-    for (int a = 0; a < m_; ++a)
-      for (int b = a; b < m_; ++b)
+    for (int a = 0; a < m_; ++a) {
+      for (int b = a; b < m_; ++b) {
         for (int c = b; c < m_; ++c) {
           const Class k = classify(a, b, c);
           for (const auto& [x, y, z] : {std::array{a, b, c}, std::array{a, c, b}, std::array{b, a, c},
                                         std::array{b, c, a}, std::array{c, a, b}, std::array{c, b, a}})
             class_[Index(x, y, z)] = k;
         }
+      }
+    }
     fail_.emplace(m_, [&](int a, int b, int c) { return At(a, b, c) == kFail; });
     not_pass_.emplace(m_, [&](int a, int b, int c) { return At(a, b, c) != kPass; }, true);
   }

@@ -23,8 +23,8 @@ struct Candidate {
 TripleCounts::TripleCounts(int n, const std::function<bool(int, int, int)>& marked, bool diagonals)
     : n_(n), stride_(n + 1), sums_(static_cast<size_t>(stride_) * stride_ * stride_, 0) {
   const int d = diagonals ? 0 : 1;
-  for (int i = 0; i < n; ++i)
-    for (int j = i + d; j < n; ++j)
+  for (int i = 0; i < n; ++i) {
+    for (int j = i + d; j < n; ++j) {
       for (int k = j + d; k < n; ++k) {
         if (!marked(i, j, k)) continue;
         // marked is symmetric: one call fills all six orderings.
@@ -32,26 +32,33 @@ TripleCounts::TripleCounts(int n, const std::function<bool(int, int, int)>& mark
                                       std::tuple{j, k, i}, std::tuple{k, i, j}, std::tuple{k, j, i}})
           cell(a + 1, b + 1, c + 1) = 1;
       }
-  for (int i = 1; i <= n; ++i)
+    }
+  }
+  for (int i = 1; i <= n; ++i) {
     for (int j = 0; j <= n; ++j)
       for (int k = 0; k <= n; ++k) cell(i, j, k) += cell(i - 1, j, k);
-  for (int i = 0; i <= n; ++i)
+  }
+  for (int i = 0; i <= n; ++i) {
     for (int j = 1; j <= n; ++j)
       for (int k = 0; k <= n; ++k) cell(i, j, k) += cell(i, j - 1, k);
-  for (int i = 0; i <= n; ++i)
+  }
+  for (int i = 0; i <= n; ++i) {
     for (int j = 0; j <= n; ++j)
       for (int k = 1; k <= n; ++k) cell(i, j, k) += cell(i, j, k - 1);
+  }
 }
 
 std::int32_t TripleCounts::Count(int a0, int b0, int a1, int b1, int a2, int b2) const {
   const int x[2] = {a0, b0 + 1}, y[2] = {a1, b1 + 1}, z[2] = {a2, b2 + 1};
   std::int32_t sum = 0;
-  for (int p = 0; p < 2; ++p)
-    for (int q = 0; q < 2; ++q)
+  for (int p = 0; p < 2; ++p) {
+    for (int q = 0; q < 2; ++q) {
       for (int r = 0; r < 2; ++r) {
         const std::int32_t v = at(x[p], y[q], z[r]);
         sum += ((p + q + r) % 2 == 1) ? v : -v;
       }
+    }
+  }
   return sum;
 }
 
@@ -76,9 +83,10 @@ std::int64_t TripleCounts::Count(const CyclicInterval& a, const CyclicInterval& 
   std::array<std::array<int, 2>, 2> ra{}, rb{}, rc{};
   const int na = split(a, ra), nb = split(b, rb), nc = split(c, rc);
   std::int64_t sum = 0;
-  for (int p = 0; p < na; ++p)
+  for (int p = 0; p < na; ++p) {
     for (int q = 0; q < nb; ++q)
       for (int r = 0; r < nc; ++r) sum += Count(ra[p][0], ra[p][1], rb[q][0], rb[q][1], rc[r][0], rc[r][1]);
+  }
   return sum;
 }
 
@@ -97,10 +105,12 @@ RegionOptimum BruteForceOptimalRegions(int n, const std::function<bool(int, int,
   // The best shortest region: a passing box contains the passing cube of its
   // shortest side at the same starts, so the best cube side is the optimum.
   int m = 0;
-  for (int s0 = 0; s0 < n; ++s0)
-    for (int s1 = s0 + 1; s1 < n; ++s1)
+  for (int s0 = 0; s0 < n; ++s0) {
+    for (int s1 = s0 + 1; s1 < n; ++s1) {
       for (int s2 = s1 + 1; s2 < n; ++s2)
         while (cube_passes(s0, s1, s2, m + 1)) ++m;
+    }
+  }
   RegionOptimum best;
   if (m == 0) return best;
   best.min_region = m;
@@ -110,8 +120,8 @@ RegionOptimum BruteForceOptimalRegions(int n, const std::function<bool(int, int,
   // every passing box there is a superset of the cube, so each run is
   // within its own bound.
   std::vector<Candidate> candidates;
-  for (int s0 = 0; s0 < n; ++s0)
-    for (int s1 = s0 + 1; s1 < n; ++s1)
+  for (int s0 = 0; s0 < n; ++s0) {
+    for (int s1 = s0 + 1; s1 < n; ++s1) {
       for (int s2 = s1 + 1; s2 < n; ++s2) {
         if (!cube_passes(s0, s1, s2, m)) continue;
         const int c0 = s0 + m - 1, c1 = s1 + m - 1, c2 = s2 + m - 1;
@@ -123,6 +133,8 @@ RegionOptimum BruteForceOptimalRegions(int n, const std::function<bool(int, int,
         candidates.push_back({bound, static_cast<std::int16_t>(s0), static_cast<std::int16_t>(s1),
                               static_cast<std::int16_t>(s2)});
       }
+    }
+  }
   std::stable_sort(candidates.begin(), candidates.end(),
                    [](const Candidate& a, const Candidate& b) { return a.bound > b.bound; });
 

@@ -118,17 +118,17 @@ std::vector<MatrixSpan> RunLengthRows(const std::vector<int>& values, int n) {
 
 std::string TpnGrey(int c) {
   if (c < 0 || c > 4) throw InputError("TpnGrey: C must be in 0..4, got " + std::to_string(c));
-  static const char* kGrey[] = {"#000000", "#404040", "#808080", "#bfbfbf", "#ffffff"};
+  static const char* const kGrey[] = {"#000000", "#404040", "#808080", "#bfbfbf", "#ffffff"};
   return kGrey[c];
 }
 
 std::string RegionColor(int region) {
-  static const char* kColors[] = {"#d62728", "#1f77b4", "#2ca02c"};
+  static const char* const kColors[] = {"#d62728", "#1f77b4", "#2ca02c"};
   return kColors[Wrap(region, 3)];
 }
 
 std::string GraspColor(int rank) {
-  static const char* kColors[] = {"#e6194b", "#1e90ff", "#3cb44b", "#f58231", "#911eb4", "#f032e6", "#bcbd22"};
+  static const char* const kColors[] = {"#e6194b", "#1e90ff", "#3cb44b", "#f58231", "#911eb4", "#f032e6", "#bcbd22"};
   return kColors[Wrap(rank, 7)];
 }
 
@@ -141,7 +141,7 @@ std::string RenderPpnSvg(const std::array<std::vector<PairClass>, 4>& classes,
   SvgWriter out;
   Open(out, width, height);
   Text(out, width / 2, 22, title, "text-anchor=\"middle\" font-size=\"14\"");
-  static const char* kLetters[] = {"(a)", "(b)", "(c)", "(d)"};
+  static const char* const kLetters[] = {"(a)", "(b)", "(c)", "(d)"};
   for (int m = 0; m < 4; ++m) {
     const auto& cls = classes[static_cast<size_t>(m)];
     if (cls.size() != static_cast<size_t>(n) * static_cast<size_t>(n)) {
@@ -150,7 +150,8 @@ std::string RenderPpnSvg(const std::array<std::vector<PairClass>, 4>& classes,
     }
     std::vector<int> values(cls.size());
     for (size_t x = 0; x < cls.size(); ++x) values[x] = static_cast<int>(cls[x]);
-    MatrixFrame f{left + (m % 2) * (panel + gap_x), top + (m / 2) * (panel + gap_y), panel, n};
+    const int column = m % 2, row = m / 2;  // the four panels in two rows of two
+    MatrixFrame f{left + column * (panel + gap_x), top + row * (panel + gap_y), panel, n};
     const auto& pr = primitives[static_cast<size_t>(m)];
     Text(out, f.x0 + panel / 2, f.y0 - 10,
          std::string(kLetters[m]) + " P_pn" + std::to_string(m + 1) + ": f_i^" + PrimitiveName(pr[0]) + ", f_j^" +
@@ -238,7 +239,7 @@ std::string RenderRegionsSvg(const Object& object, double mu, const IndependentR
   const double phi = FrictionHalfAngle(mu);
   const int n = object.size();
   const std::array<const CyclicInterval*, 3> regions{&grasp.I, &grasp.J, &grasp.K};
-  static const char* kNames[] = {"I", "J", "K"};
+  static const char* const kNames[] = {"I", "J", "K"};
   for (int r = 0; r < 3; ++r) {
     if (regions[static_cast<size_t>(r)]->count <= 0) {
       throw InputError(std::string("RenderRegionsSvg: region ") + kNames[r] + " has no samples");
@@ -300,6 +301,7 @@ std::string RenderRegionsSvg(const Object& object, double mu, const IndependentR
     out.Open("g", {{"id", std::string("region-") + kNames[r]}, {"fill", color}, {"stroke", color}});
     if (run.count > 1) {
       std::vector<Eigen::Vector2d> samples;
+      samples.reserve(static_cast<size_t>(run.count));
       for (int o = 0; o < run.count; ++o) samples.push_back(screen(object.points[static_cast<size_t>(run.at(o, n))]));
       out.Element("polyline", {},
                   "fill=\"none\" stroke-width=\"5\" stroke-opacity=\"0.55\" stroke-linecap=\"round\" points=\"" +
