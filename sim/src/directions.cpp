@@ -29,7 +29,7 @@ std::vector<Eigen::Vector3d> DisturbanceDirections(int count) {
   for (int k = 0; k < extra; ++k) {
     const double z = 1.0 - 2.0 * (k + 0.5) / extra;
     const double r = std::sqrt(1.0 - z * z);
-    out.push_back(Eigen::Vector3d(r * std::cos(golden * k), r * std::sin(golden * k), z));
+    out.emplace_back(r * std::cos(golden * k), r * std::sin(golden * k), z);
   }
   return out;
 }

@@ -142,7 +142,7 @@ MassProperties ComputeMassProperties(const std::vector<Eigen::Vector2d>& polygon
   MassProperties m;
   const size_t n = polygon.size();
   if (n < 3) return m;
-  const Eigen::Vector2d o = polygon[0];
+  const Eigen::Vector2d& o = polygon[0];
   double a2 = 0.0;
   Eigen::Vector2d c = Eigen::Vector2d::Zero();
   double j = 0.0;
@@ -222,6 +222,7 @@ std::vector<std::vector<Eigen::Vector2d>> DecomposeConvex(const std::vector<Eige
 
   // Hertel-Mehlhorn: merge pieces across shared diagonals while convex.
   std::vector<std::vector<int>> pieces;
+  pieces.reserve(triangles.size());
   for (const auto& t : triangles) pieces.push_back({t[0], t[1], t[2]});
   std::vector<char> piece_alive(pieces.size(), 1);
   auto key = [](int u, int v) { return std::pair<int, int>(std::min(u, v), std::max(u, v)); };
@@ -292,7 +293,7 @@ SimObject PrepareObject(const Object& object, const GeometryOptions& options) {
   const MassProperties m_object = ComputeMassProperties(object.points);
   so.origin_object = m_object.centroid;
   so.points_engine.reserve(static_cast<size_t>(n));
-  for (const auto& p : object.points) so.points_engine.push_back((p - so.origin_object) * so.length_scale);
+  for (const auto& p : object.points) so.points_engine.emplace_back((p - so.origin_object) * so.length_scale);
   so.arc_engine.assign(static_cast<size_t>(n) + 1, 0.0);
   for (int i = 0; i < n; ++i) {
     so.arc_engine[static_cast<size_t>(i) + 1] =

@@ -118,7 +118,7 @@ std::string ExplainDisagreement(const PairedTrial& t, const std::array<std::stri
   } else if (!t.label.empty() && std::abs(t.margin_deg) < 5.0) {
     why.push_back("near the friction threshold (margin " + Fixed(t.margin_deg, 2) + " deg)");
   }
-  if (t.moved_out) why.push_back("a finger sits in a concave corner, where the contact depends on the skin");
+  if (t.moved_out) why.emplace_back("a finger sits in a concave corner, where the contact depends on the skin");
   if (!t.analytic_fc && h.held) {
     why.push_back("not force closure, yet " + names[static_cast<size_t>(held)] +
                   " kept the object within the thresholds for the whole run (max displacement " +
@@ -136,7 +136,7 @@ std::string ExplainDisagreement(const PairedTrial& t, const std::array<std::stri
     why.push_back(names[static_cast<size_t>(held)] + " held with a displacement of " +
                   Fixed(h.max_displacement / max_displacement_object, 2) + " of the threshold");
   }
-  if (why.empty()) why.push_back("no recorded cause: replay it");
+  if (why.empty()) why.emplace_back("no recorded cause: replay it");
   std::string s = names[static_cast<size_t>(held)] + " held, " + names[static_cast<size_t>(failed)] + " failed (" +
                   std::to_string(f.held_directions) + "/" + std::to_string(f.directions) + " directions): ";
   for (size_t k = 0; k < why.size(); ++k) s += (k ? "; " : "") + why[k];

@@ -126,6 +126,7 @@ std::vector<PairwiseTest> ComparePairwise(const std::vector<std::string>& method
     }
   }
   std::vector<double> p;
+  p.reserve(tests.size());
   for (const PairwiseTest& t : tests) p.push_back(t.p);
   const std::vector<double> adjusted = HolmAdjust(p);
   for (size_t k = 0; k < tests.size(); ++k) tests[k].p_holm = adjusted[k];

@@ -31,11 +31,14 @@ double LogChoose(long long n, long long k) {
 std::vector<double> BinomialPmf(long long n, double p) {
   std::vector<double> pmf(static_cast<size_t>(n + 1), 0.0);
   for (long long k = 0; k <= n; ++k) {
-    if (p <= 0.0) pmf[static_cast<size_t>(k)] = k == 0 ? 1.0 : 0.0;
-    else if (p >= 1.0) pmf[static_cast<size_t>(k)] = k == n ? 1.0 : 0.0;
-    else
+    if (p <= 0.0) {
+      pmf[static_cast<size_t>(k)] = k == 0 ? 1.0 : 0.0;
+    } else if (p >= 1.0) {
+      pmf[static_cast<size_t>(k)] = k == n ? 1.0 : 0.0;
+    } else {
       pmf[static_cast<size_t>(k)] = std::exp(LogChoose(n, k) + static_cast<double>(k) * std::log(p) +
                                              static_cast<double>(n - k) * std::log1p(-p));
+    }
   }
   return pmf;
 }
@@ -43,9 +46,10 @@ std::vector<double> BinomialPmf(long long n, double p) {
 }  // namespace
 
 double FisherDropPValue(long long held_old, long long n_old, long long held_new, long long n_new) {
-  if (held_old < 0 || held_old > n_old || held_new < 0 || held_new > n_new)
+  if (held_old < 0 || held_old > n_old || held_new < 0 || held_new > n_new) {
     throw InputError("held counts must lie in [0, n]: " + std::to_string(held_old) + "/" + std::to_string(n_old) +
                      ", " + std::to_string(held_new) + "/" + std::to_string(n_new));
+  }
   if (n_old == 0 || n_new == 0) return 1.0;
   const long long t = held_old + held_new, total = n_old + n_new;
   const double denominator = LogChoose(total, t);

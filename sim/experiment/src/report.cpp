@@ -124,9 +124,9 @@ std::string Render(const LatexFloat& t, int ncols) {
   o << "% Needs \\usepackage{booktabs}.\n\\begin{table*}[t]\n\\centering\n\\caption{" << t.caption << "}\n\\label{"
     << t.label << "}\n\\scriptsize\n\\setlength{\\tabcolsep}{2.5pt}\n\\begin{tabular}{" << t.columns << "}\n\\toprule\n";
   for (const auto& h : t.head) o << h << "\n";
-  for (size_t g = 0; g < t.groups.size(); ++g) {
-    o << "\\midrule\n\\multicolumn{" << ncols << "}{@{}l}{" << t.groups[g].title << "} \\\\\n";
-    for (const auto& r : t.groups[g].rows) {
+  for (const auto& group : t.groups) {
+    o << "\\midrule\n\\multicolumn{" << ncols << "}{@{}l}{" << group.title << "} \\\\\n";
+    for (const auto& r : group.rows) {
       for (size_t i = 0; i < r.size(); ++i) o << (i ? " & " : "") << r[i];
       o << " \\\\\n";
     }
@@ -344,6 +344,9 @@ namespace {
 
 // What the report takes from experiment.json, read once so that a missing or
 // mistyped field is reported against that file.
+// Its implicit move is noexcept; clang-tidy 14 follows nlohmann::json's noexcept move
+// into a constructor branch that throws and is never taken there.
+// NOLINTNEXTLINE(bugprone-exception-escape)
 struct MetaView {
   struct CellEntry {
     SummaryRow key;  // labels only
@@ -936,7 +939,7 @@ Report RenderReport(const ReportSources& in) {
         std::string note;  // the paper's numbers of a different object, for a note under the table
         // Lengths of the paper's regions on this object, when planning.json has them.
         const auto published_length = [&p](int k) -> json {
-          const json none;
+          json none;
           if (!p.contains("published_length_percent")) return none;
           const json& all = p.at("published_length_percent");
           return k < static_cast<int>(all.size()) ? all.at(static_cast<size_t>(k)) : none;
@@ -985,6 +988,7 @@ Report RenderReport(const ReportSources& in) {
         group.title = title_tex;
         for (const auto& r : t.rows) {
           std::vector<std::string> row;
+          row.reserve(r.size());
           for (const auto& c : r) row.push_back(c == "-" ? "--" : Latex(c));
           group.rows.push_back(row);
         }
@@ -1079,7 +1083,7 @@ Report RenderReport(const ReportSources& in) {
         TextTable t;
         t.caption = caption_prefix + "Held rate vs positioning error: " + tag + ", magnitude " + pm;
         t.header = {"Method"};
-        if (region_column) t.header.push_back("in region");
+        if (region_column) t.header.emplace_back("in region");
         for (const auto& e : errors) t.header.push_back("e = " + e);
         for (const auto& m : methods) {
           std::vector<std::string> row{m};
@@ -1126,6 +1130,7 @@ Report RenderReport(const ReportSources& in) {
       {
         std::vector<PlotSeries> series;
         std::vector<double> xt;
+        xt.reserve(errors.size());
         for (const auto& e : errors) xt.push_back(Num(e));
         for (const auto& m : methods) {
           PlotSeries s;
@@ -1150,6 +1155,7 @@ Report RenderReport(const ReportSources& in) {
       {
         std::vector<PlotSeries> series;
         std::vector<double> xt;
+        xt.reserve(magnitudes.size());
         for (const auto& g : magnitudes) xt.push_back(Num(g));
         for (const auto& m : methods) {
           PlotSeries s;

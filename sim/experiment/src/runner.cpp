@@ -125,9 +125,10 @@ json ExperimentJson(const ExperimentSpec& spec, const TrialBackend& backend, con
     if (!o.paper_label.empty()) jo["paper"] = o.paper_label;
     if (!o.paper_same_object) jo["paper_same_object"] = false;
     json pub = json::array();
-    for (const auto& p : o.published)
+    for (const auto& p : o.published) {
       pub.push_back({{"cell_i", p.cell_i}, {"cell_j", p.cell_j}, {"I", p.I}, {"J", p.J}, {"K", p.K},
                      {"shortest", p.shortest}});
+    }
     jo["published"] = pub;
     objs.push_back(jo);
   }
@@ -296,7 +297,7 @@ json PlanningTimeJson(const ExperimentSpec& spec) {
           {"planning", rows}};
 }
 
-const char* kTrialHeader =
+const char* const kTrialHeader =
     "object,mu,method,position_error,magnitude,engine,trial,seed,s1,s2,s3,status,analytic_fc,held,"
     "held_directions,directions,max_displacement,max_rotation_deg,note\n";
 
@@ -710,6 +711,7 @@ MergeResult MergeExperiments(const std::vector<std::string>& dirs, const std::st
 
   // The split the folders were written as, from their markers.
   std::vector<Shard> shards;
+  shards.reserve(dirs.size());
   for (const auto& d : dirs) shards.push_back(ReadShardMarker(d));
   std::vector<std::string> problems;  // make the set inconsistent, whatever --partial says
   std::vector<std::string> gaps;      // make it incomplete: refused unless --partial

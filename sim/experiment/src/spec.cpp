@@ -118,9 +118,10 @@ class SpecReader {
 
   template <typename T>
   void NoDuplicates(const toml::node& n, const std::string& key, const std::vector<T>& values) const {
-    for (size_t i = 0; i < values.size(); ++i)
+    for (size_t i = 0; i < values.size(); ++i) {
       for (size_t j = 0; j < i; ++j)
         if (values[i] == values[j]) Fail(n.source(), key, "lists a value twice (entry " + std::to_string(i) + ")");
+    }
   }
 
  private:

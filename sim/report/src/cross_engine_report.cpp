@@ -267,6 +267,7 @@ CrossEngineReport RunCrossEngineReport(const std::array<const Engine*, 2>& engin
   // from a file, then the scenario objects by their own paths.
   std::vector<Object> objects = BuiltinJudgeObjects();
   std::vector<std::string> files;
+  files.reserve(objects.size() + scenario.size());
   for (const auto& o : objects) files.push_back((out / "objects" / (o.name + ".csv")).string());
   const size_t builtin_objects = objects.size();
   std::set<std::string> seen;
@@ -339,12 +340,12 @@ CrossEngineReport RunCrossEngineReport(const std::array<const Engine*, 2>& engin
 
   const std::string md_path = (out / "report.md").string();
   for (size_t k = 0; k < builtin_objects; ++k) {
-    r.files.push_back(
-        {files[k], FormatObjectCsv(objects[k], "judge object " + objects[k].name + " (trigrasp cross-engine)")});
+    r.files.emplace_back(files[k],
+                         FormatObjectCsv(objects[k], "judge object " + objects[k].name + " (trigrasp cross-engine)"));
   }
-  r.files.push_back({(out / "report.json").string(), DumpReportJson(ReportJsonOf(r, files, config, options, names))});
-  r.files.push_back({md_path, MarkdownOf(r, files, config, options, names, draw_skin)});
-  r.files.push_back({(out / "trials.csv").string(), TrialsCsv(r, names)});
+  r.files.emplace_back((out / "report.json").string(), DumpReportJson(ReportJsonOf(r, files, config, options, names)));
+  r.files.emplace_back(md_path, MarkdownOf(r, files, config, options, names, draw_skin));
+  r.files.emplace_back((out / "trials.csv").string(), TrialsCsv(r, names));
   r.summary = SummaryOf(r, md_path);
   return r;
 }

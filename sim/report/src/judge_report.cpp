@@ -57,7 +57,7 @@ std::string TrialRow(const LabelledTrial& t) {
          std::to_string(t.verdict.directions) + " | " + (t.verdict.held ? "held" : "not held") + " |\n";
 }
 
-const char* kTrialHeader =
+const char* const kTrialHeader =
     "| object | s | mu | mu* | margin (deg) | faceting (deg) | preload margin / F | settles | dirs held | sim |\n"
     "|---|---|---:|---:|---:|---:|---:|---|---:|---|\n";
 
@@ -291,8 +291,8 @@ JudgeReport RunJudgeReport(const Engine& engine, const std::vector<Object>& extr
 
   const std::filesystem::path out(out_dir);
   const std::string md_path = (out / "judge.md").string();
-  r.files.push_back({(out / "judge.json").string(), DumpReportJson(ReportJsonOf(r, config, info))});
-  r.files.push_back({md_path, MarkdownOf(r, config, info, out_dir)});
+  r.files.emplace_back((out / "judge.json").string(), DumpReportJson(ReportJsonOf(r, config, info)));
+  r.files.emplace_back(md_path, MarkdownOf(r, config, info, out_dir));
   r.summary = SummaryOf(r, md_path);
   return r;
 }
