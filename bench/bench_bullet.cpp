@@ -63,6 +63,7 @@ void RunConcave(benchmark::State& state, const std::string& engine_name) {
   const SimObject object = PrepareObject(objects[static_cast<size_t>(state.range(0))]);
   const auto triples = SampleTriples(object, 16, 7, params, engine->Info().polygon_skin);
   std::vector<GraspSetup> grasps;
+  grasps.reserve(triples.size());
   for (const auto& s : triples) grasps.push_back(PrepareGrasp(object, s, 0.5, params, engine->Info().polygon_skin));
   const Eigen::Vector3d direction(0.0, 0.6, 0.8);
   size_t k = 0;

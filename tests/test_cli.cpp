@@ -121,6 +121,7 @@ std::string Points(const std::vector<std::pair<double, double>>& pts, const std:
 // A regular hexagon: the smallest valid object.
 std::vector<std::pair<double, double>> Hexagon() {
   std::vector<std::pair<double, double>> p;
+  p.reserve(6);
   for (int k = 0; k < 6; ++k) p.emplace_back(std::cos(k * M_PI / 3), std::sin(k * M_PI / 3));
   return p;
 }

@@ -164,6 +164,7 @@ TEST_P(Conformance, ConcurrentWorldsMatchSequentialRuns) {
   }
   std::vector<std::array<double, 3>> concurrent(sequential.size());
   std::vector<std::thread> threads;
+  threads.reserve(kThreads);
   // All threads start together, so world creation and destruction overlap
   // from the first world on.
   std::latch start(kThreads);
@@ -192,7 +193,7 @@ TEST_P(Conformance, BadSceneIsASceneErrorNamingTheEngine) {
   const SimObject disc = PrepareObject(MakeDisc(64, 1.0));
   ProtocolParams params;
   const GraspSetup g = PrepareGrasp(disc, {1.5, 1.5 + 64.0 / 3, 1.5 + 128.0 / 3}, 0.5, params, engine_->Info().polygon_skin);
-  auto expect_scene_error = [&](PlanarScene bad, const char* what) {
+  auto expect_scene_error = [&](const PlanarScene& bad, const char* what) {
     try {
       engine_->CreateWorld(bad);
       ADD_FAILURE() << what << ": no exception";
@@ -238,7 +239,7 @@ class ConformanceConcave : public ::testing::TestWithParam<std::string> {
   GraspSetup FindGrasp(double mu, Keep keep) const {
     const double skin = 0.01;  // the larger skin: the same triples for every engine
     for (const auto& s : SampleTriples(star_, 200, 11, params_, skin)) {
-      const GraspSetup g = PrepareGrasp(star_, s, mu, params_, engine_->Info().polygon_skin);
+      GraspSetup g = PrepareGrasp(star_, s, mu, params_, engine_->Info().polygon_skin);
       if (g.local_faceting == 0.0 && keep(g)) return g;
     }
     ADD_FAILURE() << "no triple found";

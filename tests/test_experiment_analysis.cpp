@@ -121,11 +121,12 @@ TEST(Holm, FamilyWiseErrorUnderTheNull) {
   for (int r = 0; r < runs; ++r) {
     std::vector<double> p(15);
     for (double& v : p) v = static_cast<double>(rng() >> 11) * 0x1.0p-53;
-    for (double v : HolmAdjust(p))
+    for (double v : HolmAdjust(p)) {
       if (v < 0.05) {
         ++rejections;
         break;
       }
+    }
   }
   EXPECT_LE(static_cast<double>(rejections) / runs, 0.05 + 3 * std::sqrt(0.05 * 0.95 / runs));
 }

@@ -486,7 +486,7 @@ TEST_F(RunnerTest, ResumeRerunsTruncatedAndAlteredCells) {
   const auto before = Snapshot(dir_ / "out");
   const std::string name = "cells/ellipse_mu0.3_centres_e0.03_m0.05_box2d.csv";
   const fs::path cell = dir_ / "out" / name;
-  const std::string text = before.at(name);
+  const std::string& text = before.at(name);
   // Truncated: the fingerprint, the header and 3 of 7 rows.
   size_t cut = 0;
   for (int line = 0; line < 5; ++line) cut = text.find('\n', cut) + 1;

@@ -45,7 +45,7 @@ class SpecTest : public ::testing::Test {
 // kGood with the first @p from replaced by @p to.
 std::string With(const std::string& from, const std::string& to);
 
-const char* kGood = R"(seed = 5
+const char* const kGood = R"(seed = 5
 trials = 3
 [[objects]]
 file = "ellipse.csv"

@@ -15,13 +15,15 @@ TEST(FcSpace, CountsMatchADirectEnumerationOfOrderedTriples) {
   const FcSpace s = ComputeFcSpace(o, 0.4, 1);
   long long ordered = 0;
   std::vector<int> thirds(static_cast<size_t>(n) * n, 0);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
       for (int k = 0; k < n; ++k) {
         if (i == j || j == k || i == k || !IsForceClosure(o, 0.4, i, j, k)) continue;
         ++ordered;
         ++thirds[static_cast<size_t>(i) * n + j];
       }
+    }
+  }
   EXPECT_EQ(s.fc_triples * 6, ordered);
   EXPECT_EQ(s.triples, 48LL * 47 * 46 / 6);
   for (int i = 0; i < n; ++i)

@@ -168,9 +168,10 @@ TEST(ForceClosure, FastTestAgreesOnDegenerateGrasps) {
   const Object disc = MakeDisc(120, 1.0);
   for (double mu : {1e-14, 1e-6, 0.3}) {
     const FcEvaluator eval(disc, mu);
-    for (int i = 0; i < 120; i += 7)
+    for (int i = 0; i < 120; i += 7) {
       for (int j = 0; j < 120; j += 5)
         for (int k : {0, 30, 60, 90, i, j}) EXPECT_EQ(eval(i, j, k), eval.Reference(i, j, k)) << i << " " << j << " " << k;
+    }
   }
   const Contact c{{0, 0}, 0.0};
   EXPECT_FALSE(IsForceClosure(Triple{c, c, c}, 0.5));

@@ -84,13 +84,14 @@ Triple RandomTriple(std::mt19937_64& rng) {
 std::array<Eigen::Vector3d, 6> Wrenches(const Triple& t, double mu, const WrenchFrame& f) {
   const double phi = std::atan(mu);
   std::array<Eigen::Vector3d, 6> w;
-  for (size_t k = 0; k < 3; ++k)
+  for (size_t k = 0; k < 3; ++k) {
     for (int s = 0; s < 2; ++s) {
       const double a = t[k].theta + (s == 0 ? -phi : phi);
       const Eigen::Vector2d fo = Direction(a);
       const Eigen::Vector2d r = (t[k].p - f.origin) / f.length;
       w[2 * k + static_cast<size_t>(s)] = Eigen::Vector3d(fo.x(), fo.y(), Cross(r, fo));
     }
+  }
   return w;
 }
 
@@ -161,7 +162,7 @@ TEST(GraspQuality, ObjectFrameIsInvariantUnderMotionAndScale) {
   std::vector<double> theta;
   const Eigen::Rotation2Dd rot(1.1);
   for (int i = 0; i < e.size(); ++i) {
-    moved.push_back(2.5 * (rot * e.points[static_cast<size_t>(i)]) + Eigen::Vector2d(4, -3));
+    moved.emplace_back(2.5 * (rot * e.points[static_cast<size_t>(i)]) + Eigen::Vector2d(4, -3));
     theta.push_back(WrapAngle(e.theta[static_cast<size_t>(i)] + 1.1));
   }
   const Object m = MakeObject(moved, theta, "moved");
@@ -183,13 +184,15 @@ TEST(GraspQuality, BestGraspIsTheMaximumOverAllTriples) {
   ASSERT_TRUE(best.has_value());
   const WrenchFrame f = ObjectWrenchFrame(e);
   double max_q = 0.0;
-  for (int i = 0; i < e.size(); ++i)
-    for (int j = 0; j < e.size(); ++j)
+  for (int i = 0; i < e.size(); ++i) {
+    for (int j = 0; j < e.size(); ++j) {
       for (int k = 0; k < e.size(); ++k) {
         if (i == j || j == k || i == k) continue;
         const Triple t{SampleContact(e, i), SampleContact(e, j), SampleContact(e, k)};
         max_q = std::max(max_q, FerrariCannyQuality(t, mu, f));
       }
+    }
+  }
   EXPECT_NEAR(best->quality, max_q, 1e-12);
   EXPECT_LT(best->samples[0], best->samples[1]);
   EXPECT_LT(best->samples[1], best->samples[2]);

@@ -83,13 +83,13 @@ void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
 void NoFiles(const fs::path&) {}
 void Ellipse(const fs::path& d) { Spit(d / "ellipse.csv", EllipseCsv()); }
-auto Text(std::string name, std::string text) {
+auto Text(const std::string& name, const std::string& text) {
   return [name, text](const fs::path& d) { Spit(d / name, text); };
 }
-auto Png(std::string name, std::function<std::string()> bytes) {
+auto Png(const std::string& name, const std::function<std::string()>& bytes) {
   return [name, bytes](const fs::path& d) { Spit(d / name, bytes()); };
 }
-auto SpecFile(std::string body) {
+auto SpecFile(const std::string& body) {
   return [body](const fs::path& d) {
     Ellipse(d);
     Spit(d / "spec.toml", Spec(body));
@@ -103,17 +103,17 @@ std::vector<std::string> Simulate(std::vector<std::string> extra) {
   a.insert(a.end(), extra.begin(), extra.end());
   return a;
 }
-std::vector<std::string> Validate(std::vector<std::string> extra, std::string trials = "1") {
+std::vector<std::string> Validate(std::vector<std::string> extra, const std::string& trials = "1") {
   std::vector<std::string> a = {"validate", "--object", "@/ellipse.csv", "--mu", "0.5", "--trials", trials,
                                 "--json", "@/out.json", "--csv", "@/out.csv"};
   a.insert(a.end(), extra.begin(), extra.end());
   return a;
 }
-std::vector<std::string> Plan(std::string object) {
+std::vector<std::string> Plan(const std::string& object) {
   return {"plan", "--object", "@/" + object, "--mu", "0.3", "--json", "@/out.json", "--svg", "@/figs"};
 }
 std::vector<std::string> Experiment() { return {"experiment", "@/spec.toml", "--out", "@/run", "--quiet"}; }
-std::vector<std::string> Import(std::string png, std::vector<std::string> extra = {}) {
+std::vector<std::string> Import(const std::string& png, std::vector<std::string> extra = {}) {
   std::vector<std::string> a = {"import-silhouette", "--png", "@/" + png, "--out", "@/out.csv"};
   a.insert(a.end(), extra.begin(), extra.end());
   return a;
@@ -124,7 +124,7 @@ std::vector<std::string> Judge(std::vector<std::string> extra) {
   a.insert(a.end(), extra.begin(), extra.end());
   return a;
 }
-std::vector<std::string> CrossEngine(std::vector<std::string> extra, std::string objects_dir = "@/none") {
+std::vector<std::string> CrossEngine(std::vector<std::string> extra, const std::string& objects_dir = "@/none") {
   std::vector<std::string> a = {"cross-engine", "--out", "@/cross", "--objects-dir", objects_dir};
   a.insert(a.end(), extra.begin(), extra.end());
   return a;
@@ -133,7 +133,7 @@ std::vector<std::string> CrossEngine(std::vector<std::string> extra, std::string
 // A one-cell experiment folder, written by hand so that each merge case
 // differs from a folder that merges (MergeOfTheHandWrittenFolderSucceeds)
 // by one fault: experiment.json, planning.json and the cell file c1.csv.
-const char* kFingerprint = "0123456789abcdef";
+const char* const kFingerprint = "0123456789abcdef";
 std::string MetaJson(const std::string& id = "c1", const std::string& object = "e") {
   return R"({"format": "trigrasp-experiment-1", "seed": 1, "trials_per_cell": 2, "cells": [{"id": ")" + id + R"(", "object": ")" +
          object +
@@ -142,14 +142,15 @@ std::string MetaJson(const std::string& id = "c1", const std::string& object = "
          R"("position_error": [0.0], "magnitude": [0.05], "engines": ["box2d"]}, "engines": [{"name": "box2d", "version": "2.4.1"}], )"
          R"("report": {"plot_magnitude": 0.05, "plot_error": 0.0}})";
 }
-const char* kPlanningJson = R"([{"object": "e", "mu": "0.5", "samples": 40, "grasps": []}])";
+const char* const kPlanningJson = R"([{"object": "e", "mu": "0.5", "samples": 40, "grasps": []}])";
 std::string TrialRow(int trial) {
   return "e,0.5,regions,region,0.05,box2d," + std::to_string(trial) + ",7,1.0,14.0,27.0,ok,1,1,26,26,0.001,0.1,\n";
 }
 std::string CellFile(const std::string& rows = TrialRow(1) + TrialRow(2)) {
   return experiment::FormatCellFile(std::string("# fingerprint=") + kFingerprint + "\n", rows);
 }
-auto MergeFolder(std::string meta, std::string planning = kPlanningJson, std::string cell = CellFile()) {
+auto MergeFolder(const std::string& meta, const std::string& planning = kPlanningJson,
+                 const std::string& cell = CellFile()) {
   return [=](const fs::path& d) {
     fs::create_directories(d / "a" / "cells");
     Spit(d / "a" / "experiment.json", meta);

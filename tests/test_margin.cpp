@@ -122,9 +122,10 @@ TEST(Margin, CertifyAgreesWithEveryTriple) {
       const int a = first(rng), b = a + gap(rng), c = b + gap(rng);
       const CyclicInterval I{a, count(rng)}, J{Wrap(b, n), count(rng)}, K{Wrap(c, n), count(rng)};
       bool all = true;
-      for (int x = 0; x < I.count && all; ++x)
+      for (int x = 0; x < I.count && all; ++x) {
         for (int y = 0; y < J.count && all; ++y)
           for (int z = 0; z < K.count && all; ++z) all = pred(I.at(x, n), J.at(y, n), K.at(z, n));
+      }
       EXPECT_EQ(pred.Certify(I, J, K).all_force_closure, all)
           << "Q = " << q << " " << FormatInterval(I, n) << FormatInterval(J, n) << FormatInterval(K, n);
       proven += all;

@@ -53,6 +53,7 @@ bool BruteForceSelfIntersects(const std::vector<P>& p) {
 
 std::vector<std::pair<double, double>> Coordinates(const std::vector<P>& p) {
   std::vector<std::pair<double, double>> c;
+  c.reserve(p.size());
   for (const auto& q : p) c.emplace_back(q.x(), q.y());
   return c;
 }
@@ -134,6 +135,7 @@ TEST(Hull, DiameterAndHullAgreeWithBruteForce) {
   for (int trial = 0; trial < 2000; ++trial) {
     const int n = 1 + static_cast<int>(rng() % 40);
     std::vector<P> p;
+    p.reserve(static_cast<size_t>(n));
     for (int i = 0; i < n; ++i) {
       // Every third trial on a coarse grid, for duplicates and collinear points.
       p.emplace_back(trial % 3 == 0 ? std::round(u(rng)) : u(rng), trial % 3 == 0 ? std::round(u(rng)) : u(rng));

@@ -22,7 +22,7 @@ std::string ErrorOf(const std::string& text) {
   return "";
 }
 
-const char* kSquare = "x,y\n0,0\n1,0\n2,0\n2,1\n1,1\n0,1\n";
+const char* const kSquare = "x,y\n0,0\n1,0\n2,0\n2,1\n1,1\n0,1\n";
 
 TEST(ObjectIo, ParsesPointsCommentsAndEstimatesNormals) {
   const Object o = ParseObjectCsv(std::string("# a square\n\n") + kSquare, "sq");

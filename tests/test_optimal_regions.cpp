@@ -151,18 +151,20 @@ Outcome ExpectPlanMatchesOracle(const Object& object, const GraspPredicate& pred
       for (int t = 0; t < r.count; ++t) ++owners[static_cast<size_t>(r.at(t, n))];
     EXPECT_LE(*std::max_element(owners.begin(), owners.end()), 1) << "regions overlap";
     long long failing = 0;
-    for (int x = 0; x < g.I.count; ++x)
+    for (int x = 0; x < g.I.count; ++x) {
       for (int y = 0; y < g.J.count; ++y)
         for (int z = 0; z < g.K.count; ++z) failing += !pred(g.I.at(x, n), g.J.at(y, n), g.K.at(z, n));
+    }
     EXPECT_EQ(failing, 0) << "triples of the grasp fail the predicate";
     if (a > 0) {
       const IndependentRegions& prev = plan.grasps[a - 1];
       EXPECT_TRUE(prev.min_region > g.min_region || (prev.min_region == g.min_region && Total(prev) >= Total(g)))
           << "ranked after " << Describe(prev, n);
     }
-    for (size_t b = 0; b < a; ++b)
+    for (size_t b = 0; b < a; ++b) {
       EXPECT_FALSE(GraspsOverlap(plan.grasps[b], g, n)) << "overlaps grasp " << b << ": "
                                                         << Describe(plan.grasps[b], n);
+    }
   }
   return out;
 }
@@ -238,7 +240,7 @@ INSTANTIATE_TEST_SUITE_P(OptimalRegions, ScenarioObject, ::testing::ValuesIn(Ste
 // With the data set absent the suite has one case, which skips.
 std::vector<std::string> SilhouetteStems() {
   std::vector<std::string> stems = Stems(kMpeg7, ".png");
-  if (stems.empty()) stems.push_back("absent");
+  if (stems.empty()) stems.emplace_back("absent");
   return stems;
 }
 
@@ -334,9 +336,10 @@ void ExpectCertifiedAndBracketed(const GraspPredicate& pred, const OptimalRegion
     SCOPED_TRACE(::testing::Message() << "grasp " << a << ": " << Describe(g, n));
     EXPECT_TRUE(g.verified);
     long long failing = 0;
-    for (int x = 0; x < g.I.count; ++x)
+    for (int x = 0; x < g.I.count; ++x) {
       for (int y = 0; y < g.J.count; ++y)
         for (int z = 0; z < g.K.count; ++z) failing += !pred(g.I.at(x, n), g.J.at(y, n), g.K.at(z, n));
+    }
     EXPECT_EQ(failing, 0) << "triples of the grasp fail the predicate";
     for (size_t b = 0; b < a; ++b) EXPECT_FALSE(GraspsOverlap(found.grasps[b], g, n));
   }

@@ -176,7 +176,7 @@ TEST(Partition, IndexedSearchMatchesTheFullScan) {
     for (int k = 0; k < 10; ++k) {
       const double f = k / 10.0;
       const Eigen::Vector2d corners[4] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-      square.push_back(corners[side] + f * (corners[(side + 1) % 4] - corners[side]));
+      square.emplace_back(corners[side] + f * (corners[(side + 1) % 4] - corners[side]));
     }
   }
   objects.push_back(MakeObject(square, std::nullopt, "square"));

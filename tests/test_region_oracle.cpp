@@ -51,16 +51,19 @@ NaiveOptimum Naive(int n, const Pred& pred) {
   for (int first = 0; first < n; ++first)
     for (int count = 1; count <= n; ++count) runs.push_back({first, count});
   std::vector<Mask> masks;
+  masks.reserve(runs.size());
   for (const auto& r : runs) masks.push_back(RunMask(r, n));
   auto all_pass = [&](const CyclicInterval& I, const CyclicInterval& J, const CyclicInterval& K) {
-    for (int a = 0; a < I.count; ++a)
-      for (int b = 0; b < J.count; ++b)
+    for (int a = 0; a < I.count; ++a) {
+      for (int b = 0; b < J.count; ++b) {
         for (int c = 0; c < K.count; ++c)
           if (!pred(I.at(a, n), J.at(b, n), K.at(c, n))) return false;
+      }
+    }
     return true;
   };
   NaiveOptimum best;
-  for (size_t x = 0; x < runs.size(); ++x)
+  for (size_t x = 0; x < runs.size(); ++x) {
     for (size_t y = 0; y < runs.size(); ++y) {
       if (masks[x] & masks[y]) continue;
       for (size_t z = 0; z < runs.size(); ++z) {
@@ -79,6 +82,7 @@ NaiveOptimum Naive(int n, const Pred& pred) {
         best.boxes.insert(Sorted(masks[x], masks[y], masks[z]));
       }
     }
+  }
   return best;
 }
 
@@ -87,9 +91,10 @@ Pred RandomSymmetric(int n, double p_pass, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::bernoulli_distribution pass(p_pass);
   auto table = std::make_shared<std::vector<char>>(static_cast<size_t>(n) * n * n, 0);
-  for (int i = 0; i < n; ++i)
+  for (int i = 0; i < n; ++i) {
     for (int j = i + 1; j < n; ++j)
       for (int k = j + 1; k < n; ++k) (*table)[(static_cast<size_t>(i) * n + j) * n + k] = pass(rng);
+  }
   return [n, table](int i, int j, int k) {
     std::array<int, 3> s{i, j, k};
     std::sort(s.begin(), s.end());
@@ -127,9 +132,10 @@ void ExpectConsistent(int n, const Pred& pred, const RegionOptimum& opt) {
   for (const auto& r : opt.regions)
     for (int t = 0; t < r.count; ++t) ++owners[static_cast<size_t>(r.at(t, n))];
   EXPECT_LE(*std::max_element(owners.begin(), owners.end()), 1);
-  for (int a = 0; a < I.count; ++a)
+  for (int a = 0; a < I.count; ++a) {
     for (int b = 0; b < J.count; ++b)
       for (int c = 0; c < K.count; ++c) ASSERT_TRUE(pred(I.at(a, n), J.at(b, n), K.at(c, n)));
+  }
   EXPECT_GE(opt.boxes, 1);
 }
 
@@ -152,7 +158,7 @@ void ExpectMatchesNaive(int n, const Pred& pred) {
 
 TEST(RegionOracle, MatchesNaiveOnRandomSymmetricPredicates) {
   int nonzero = 0, ties = 0;
-  for (int n = 3; n <= 12; ++n)
+  for (int n = 3; n <= 12; ++n) {
     for (double p : {0.3, 0.7, 0.9, 0.97}) {
       for (std::uint64_t seed = 1; seed <= 4; ++seed) {
         SCOPED_TRACE(::testing::Message() << "n=" << n << " p=" << p << " seed=" << seed);
@@ -163,6 +169,7 @@ TEST(RegionOracle, MatchesNaiveOnRandomSymmetricPredicates) {
         ties += naive.boxes.size() > 1;
       }
     }
+  }
   // The draws exercise both answers and ties (so the test could fail).
   EXPECT_GT(nonzero, 100);
   EXPECT_GT(ties, 20);
@@ -170,15 +177,18 @@ TEST(RegionOracle, MatchesNaiveOnRandomSymmetricPredicates) {
 
 TEST(RegionOracle, MatchesNaiveOnSpreadPredicates) {
   int large = 0;
-  for (int n = 6; n <= 16; ++n)
-    for (int gap = 1; gap <= n / 3; ++gap)
-      for (double flip : {0.0, 0.02, 0.08})
+  for (int n = 6; n <= 16; ++n) {
+    for (int gap = 1; gap <= n / 3; ++gap) {
+      for (double flip : {0.0, 0.02, 0.08}) {
         for (std::uint64_t seed = 1; seed <= 2; ++seed) {
           SCOPED_TRACE(::testing::Message() << "n=" << n << " gap=" << gap << " flip=" << flip << " seed=" << seed);
           const Pred pred = SpreadWithFlips(n, gap, flip, 77 * n + 5 * gap + seed);
           ExpectMatchesNaive(n, pred);
           large += BruteForceOptimalRegions(n, pred).min_region >= 2;
         }
+      }
+    }
+  }
   EXPECT_GT(large, 10);
 }
 

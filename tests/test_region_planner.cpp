@@ -23,10 +23,12 @@ CyclicInterval Iv(int a, int b, int n) { return {a - 1, Wrap(b - a, n) + 1}; }
 // Every triple of the grasp passes the predicate (exhaustive).
 bool AllTriplesPass(const GraspPredicate& pred, const IndependentRegions& g) {
   const int n = pred.size();
-  for (int a = 0; a < g.I.count; ++a)
-    for (int b = 0; b < g.J.count; ++b)
+  for (int a = 0; a < g.I.count; ++a) {
+    for (int b = 0; b < g.J.count; ++b) {
       for (int c = 0; c < g.K.count; ++c)
         if (!pred(g.I.at(a, n), g.J.at(b, n), g.K.at(c, n))) return false;
+    }
+  }
   return true;
 }
 

@@ -18,9 +18,9 @@ std::vector<SimObject> Objects() {
 }
 
 TEST_P(JudgeInEveryEngine, DiscBreakingTorqueIsThreeMuFR) {
-  const DiscTorqueCheck c = CheckDiscTorque(*engine, 128, 0.5, ProtocolParams{}, 7);
+  const DiscTorqueCheck c = CheckDiscTorque(*engine_, 128, 0.5, ProtocolParams{}, 7);
   EXPECT_TRUE(c.pass) << c.ratio[0] << " " << c.ratio[1];
-  EXPECT_NEAR(c.contact_radius, 1.0 + engine->Info().polygon_skin, 2e-3);
+  EXPECT_NEAR(c.contact_radius, 1.0 + engine_->Info().polygon_skin, 2e-3);
 }
 
 TEST_P(JudgeInEveryEngine, RandomTriplesSubsetAgreesWithTheExactTest) {
@@ -28,7 +28,7 @@ TEST_P(JudgeInEveryEngine, RandomTriplesSubsetAgreesWithTheExactTest) {
   config.seed = 5;
   config.triples_per_object = 16;
   config.threads = 2;
-  const RandomTriplesCheck c = CheckRandomTriples(*engine, Objects(), config);
+  const RandomTriplesCheck c = CheckRandomTriples(*engine_, Objects(), config);
   EXPECT_EQ(c.trials.size(), 48u);
   const auto& h = c.confusion.held;
   const auto& f = c.confusion.failed;
@@ -42,7 +42,7 @@ TEST_P(JudgeInEveryEngine, FrictionThresholdSubset) {
   config.seed = 6;
   config.threshold_triples_per_object = 4;
   config.threads = 2;
-  const ThresholdCheck c = CheckFrictionThreshold(*engine, Objects(), config);
+  const ThresholdCheck c = CheckFrictionThreshold(*engine_, Objects(), config);
   EXPECT_EQ(c.at_double.size(), 12u);
   for (size_t k = 0; k < c.at_double.size(); ++k) {
     EXPECT_NEAR(c.at_double[k].mu, 4.0 * c.at_half[k].mu, 1e-12);
@@ -56,7 +56,8 @@ TEST_P(JudgeInEveryEngine, VertexContactsNearTheirCriticalFrictionAreUndecidable
   const SimObject disc = PrepareObject(BuiltinJudgeObjects()[0]);
   // Integer positions are vertices: faceting is half the exterior angle there.
   JudgeConfig config;
-  const LabelledTrial t = RunLabelledTrial(*engine, disc, {1.0, 14.0, 27.0}, 0.5, config.params, config.clear_margin_deg);
+  const LabelledTrial t =
+      RunLabelledTrial(*engine_, disc, {1.0, 14.0, 27.0}, 0.5, config.params, config.clear_margin_deg);
   EXPECT_GT(t.faceting_deg, 0.0);
   EXPECT_EQ(t.label == Label::kUndecidable, std::abs(t.margin_deg) < t.faceting_deg);
 }
@@ -65,9 +66,9 @@ TEST_P(JudgeInEveryEngine, LabelledTrialHoldsRunTrialsVerdictWhole) {
   const SimObject ellipse = PrepareObject(BuiltinJudgeObjects()[0]);
   const ProtocolParams params;
   const std::array<double, 3> s = {3.5, 17.2, 30.1};
-  const LabelledTrial t = RunLabelledTrial(*engine, ellipse, s, 0.5, params, 5.0);
-  const GraspSetup g = PrepareGrasp(ellipse, s, 0.5, params, engine->Info().polygon_skin);
-  const TrialResult r = RunTrial(*engine, ellipse, g, params);
+  const LabelledTrial t = RunLabelledTrial(*engine_, ellipse, s, 0.5, params, 5.0);
+  const GraspSetup g = PrepareGrasp(ellipse, s, 0.5, params, engine_->Info().polygon_skin);
+  const TrialResult r = RunTrial(*engine_, ellipse, g, params);
   const TrialVerdict& expected = r;
   EXPECT_EQ(t.verdict, expected);
   EXPECT_EQ(t.verdict.directions, params.directions);

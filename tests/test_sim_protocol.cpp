@@ -101,11 +101,12 @@ TEST(Protocol, QualityForMagnitudeFollowsTheMagnitude) {
 TEST_P(ProtocolInEveryEngine, DiscAt120DegreesHoldsAndIsForceClosure) {
   const SimObject disc = PrepareObject(MakeDisc(64, 0.05));
   ProtocolParams params;
-  const GraspSetup g = PrepareGrasp(disc, {1.5, 1.5 + 64.0 / 3, 1.5 + 128.0 / 3}, 0.5, params, engine->Info().polygon_skin);
+  const GraspSetup g =
+      PrepareGrasp(disc, {1.5, 1.5 + 64.0 / 3, 1.5 + 128.0 / 3}, 0.5, params, engine_->Info().polygon_skin);
   EXPECT_TRUE(g.analytic_fc);
   EXPECT_TRUE(g.preload.equilibrium);
   for (int i = 0; i < 3; ++i) EXPECT_EQ(g.scene.fingers[static_cast<size_t>(i)].axis_world, g.preload.direction[static_cast<size_t>(i)]);
-  const TrialResult r = RunTrial(*engine, disc, g, params);
+  const TrialResult r = RunTrial(*engine_, disc, g, params);
   EXPECT_TRUE(r.held) << r.held_directions << "/" << r.directions << " disp " << r.max_displacement;
   EXPECT_EQ(r.directions, 26);
   EXPECT_EQ(r.runs.size(), 27u);
@@ -116,10 +117,10 @@ TEST_P(ProtocolInEveryEngine, DiscAt120DegreesHoldsAndIsForceClosure) {
 TEST_P(ProtocolInEveryEngine, ThreeFingersOnOneSideFail) {
   const SimObject disc = PrepareObject(MakeDisc(64, 0.05));
   ProtocolParams params;
-  const GraspSetup g = PrepareGrasp(disc, {1.5, 5.5, 9.5}, 0.3, params, engine->Info().polygon_skin);
+  const GraspSetup g = PrepareGrasp(disc, {1.5, 5.5, 9.5}, 0.3, params, engine_->Info().polygon_skin);
   EXPECT_FALSE(g.analytic_fc);
   EXPECT_FALSE(g.preload.equilibrium);
-  const TrialResult r = RunTrial(*engine, disc, g, params);
+  const TrialResult r = RunTrial(*engine_, disc, g, params);
   EXPECT_FALSE(r.held);
   EXPECT_FALSE(r.undisturbed_held);
 }
@@ -127,14 +128,14 @@ TEST_P(ProtocolInEveryEngine, ThreeFingersOnOneSideFail) {
 // A grasp of the 40-point ellipse that holds.
 class EllipseGrasp : public EngineTest {
  protected:
-  const SimObject e = PrepareObject(MakeEllipse(40, 1.0, 3.0));
-  const ProtocolParams params{};  // {}: without it clang 14 deletes the fixture's default constructor
-  const GraspSetup g = PrepareGrasp(e, {1.5, 14.2, 27.8}, 0.5, params, engine->Info().polygon_skin);
+  const SimObject e_ = PrepareObject(MakeEllipse(40, 1.0, 3.0));
+  const ProtocolParams params_{};  // {}: without it clang 14 deletes the fixture's default constructor
+  const GraspSetup g_ = PrepareGrasp(e_, {1.5, 14.2, 27.8}, 0.5, params_, engine_->Info().polygon_skin);
 };
 
 TEST_P(EllipseGrasp, SameGraspSameBits) {
-  const TrialResult a = RunTrial(*engine, e, g, params);
-  const TrialResult b = RunTrial(*engine, e, g, params);
+  const TrialResult a = RunTrial(*engine_, e_, g_, params_);
+  const TrialResult b = RunTrial(*engine_, e_, g_, params_);
   ASSERT_EQ(a.runs.size(), b.runs.size());
   for (size_t k = 0; k < a.runs.size(); ++k) {
     EXPECT_EQ(a.runs[k].max_displacement, b.runs[k].max_displacement);
@@ -146,19 +147,19 @@ TEST_P(EllipseGrasp, SameGraspSameBits) {
 // the steps of a trial are one settle plus each run's hold, and its
 // undisturbed run is the run RunDisturbance gives, to the bit.
 TEST_P(EllipseGrasp, TrialSettlesOnce) {
-  const TrialResult r = RunTrial(*engine, e, g, params);
+  const TrialResult r = RunTrial(*engine_, e_, g_, params_);
   ASSERT_TRUE(r.held);
-  const int settle = static_cast<int>(std::lround(params.settle_time / params.time_step));
-  const int hold = static_cast<int>(std::lround(params.hold_time / params.time_step));
+  const int settle = static_cast<int>(std::lround(params_.settle_time / params_.time_step));
+  const int hold = static_cast<int>(std::lround(params_.hold_time / params_.time_step));
   ASSERT_EQ(r.runs.size(), 27u);
   for (const RunOutcome& o : r.runs) EXPECT_EQ(o.steps, settle + hold);
   EXPECT_EQ(r.steps, settle + 27LL * hold);
-  const RunOutcome u = RunDisturbance(*engine, e, g, Eigen::Vector3d::Zero(), 0.0, params);
+  const RunOutcome u = RunDisturbance(*engine_, e_, g_, Eigen::Vector3d::Zero(), 0.0, params_);
   EXPECT_EQ(u.max_displacement, r.runs[0].max_displacement);
   EXPECT_EQ(u.max_rotation, r.runs[0].max_rotation);
   // A grasp lost while settling loses every run there, without a hold.
-  const GraspSetup one_side = PrepareGrasp(e, {1.5, 3.5, 5.5}, 0.3, params, engine->Info().polygon_skin);
-  const TrialResult lost = RunTrial(*engine, e, one_side, params);
+  const GraspSetup one_side = PrepareGrasp(e_, {1.5, 3.5, 5.5}, 0.3, params_, engine_->Info().polygon_skin);
+  const TrialResult lost = RunTrial(*engine_, e_, one_side, params_);
   ASSERT_FALSE(lost.undisturbed_held);
   EXPECT_EQ(lost.held_directions, 0);
   EXPECT_LT(lost.steps, settle);
@@ -166,10 +167,10 @@ TEST_P(EllipseGrasp, TrialSettlesOnce) {
 
 TEST_P(EllipseGrasp, BreakingMagnitudeBracketsTheHeldVerdict) {
   const Eigen::Vector3d d(0.0, 0.0, 1.0);
-  const double m = FindBreakingMagnitude(*engine, e, g, d, params, 6);
-  ASSERT_GT(m, params.magnitude);
-  EXPECT_TRUE(RunDisturbance(*engine, e, g, d, m, params).held);
-  EXPECT_FALSE(RunDisturbance(*engine, e, g, d, 2.0 * m, params).held);
+  const double m = FindBreakingMagnitude(*engine_, e_, g_, d, params_, 6);
+  ASSERT_GT(m, params_.magnitude);
+  EXPECT_TRUE(RunDisturbance(*engine_, e_, g_, d, m, params_).held);
+  EXPECT_FALSE(RunDisturbance(*engine_, e_, g_, d, 2.0 * m, params_).held);
 }
 
 TEST(Protocol, BadInputIsRejectedWithAMessage) {

@@ -77,9 +77,9 @@ TEST_P(ValidationInEveryEngine, ResultsDoNotDependOnTheThreadCount) {
   c.trials = 6;
   c.seed = 99;
   c.threads = 1;
-  const ValidationResult one = RunValidation(*engine, e, PlanFor(e, c), c);
+  const ValidationResult one = RunValidation(*engine_, e, PlanFor(e, c), c);
   c.threads = 3;
-  const ValidationResult three = RunValidation(*engine, e, PlanFor(e, c), c);
+  const ValidationResult three = RunValidation(*engine_, e, PlanFor(e, c), c);
   ASSERT_TRUE(one.found);
   ASSERT_EQ(one.regions.size(), 6u);
   ASSERT_EQ(one.baseline.size(), 6u);
@@ -119,7 +119,7 @@ TEST_P(ValidationInEveryEngine, StopFlagEndsTheRunWithTheFinishedTrials) {
   control.progress = [&stop](long long done, long long) {
     if (done == 3) stop = true;
   };
-  const ValidationResult r = RunValidation(*engine, e, PlanFor(e, c), c, control);
+  const ValidationResult r = RunValidation(*engine_, e, PlanFor(e, c), c, control);
   EXPECT_TRUE(r.interrupted);
   EXPECT_EQ(r.regions.size() + r.baseline.size(), 3u);
 }
@@ -129,7 +129,7 @@ TEST_P(ValidationInEveryEngine, BadCountsAreRejected) {
   ValidationConfig c;
   c.trials = 0;
   try {
-    RunValidation(*engine, e, PlanFor(e, c), c);
+    RunValidation(*engine_, e, PlanFor(e, c), c);
     FAIL();
   } catch (const InputError& err) {
     EXPECT_TRUE(std::regex_search(err.what(), std::regex("trials must be >= 1, got 0")));
@@ -144,7 +144,7 @@ TEST_P(ValidationInEveryEngine, APlanForAnotherFrictionIsRejected) {
   ValidationConfig other = c;
   other.mu = 0.3;
   try {
-    RunValidation(*engine, e, PlanFor(e, other), c);
+    RunValidation(*engine_, e, PlanFor(e, other), c);
     FAIL();
   } catch (const InputError& err) {
     EXPECT_TRUE(std::regex_search(err.what(), std::regex("plan was made at mu 0.3")));

@@ -15,7 +15,7 @@ namespace trigrasp::sim {
 
 class EngineTest : public ::testing::TestWithParam<std::string> {
  protected:
-  const std::unique_ptr<Engine> engine = MakeEngine(GetParam());
+  const std::unique_ptr<Engine> engine_ = MakeEngine(GetParam());
 };
 
 }  // namespace trigrasp::sim

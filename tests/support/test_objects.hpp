@@ -28,7 +28,7 @@ inline Object Transformed(const Object& o, double a, double s, const Eigen::Vect
   std::vector<Eigen::Vector2d> pts;
   std::vector<double> theta;
   for (int i = 0; i < o.size(); ++i) {
-    pts.push_back(s * (rot * o.points[static_cast<size_t>(i)]) + d);
+    pts.emplace_back(s * (rot * o.points[static_cast<size_t>(i)]) + d);
     theta.push_back(o.theta[static_cast<size_t>(i)] + a);
   }
   return MakeObject(pts, theta, o.name);
