@@ -4,7 +4,16 @@
 # ctest test, so a crash once found stays fixed.
 find_package(nlohmann_json 3 REQUIRED)
 
+# Without TRIGRASP_BUILD_FUZZ (any other build with tests) each harness is an
+# object library outside `all`: nothing builds it, but compile_commands.json
+# has its flags, so .ci/tidy-check checks it in a GCC build too.
 function(trigrasp_add_fuzzer name)
+  if(NOT TRIGRASP_BUILD_FUZZ)
+    add_library(${name} OBJECT EXCLUDE_FROM_ALL ${name}.cpp)
+    target_link_libraries(${name} PRIVATE trigrasp_options)
+    target_compile_definitions(${name} PRIVATE TRIGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    return()
+  endif()
   add_executable(${name} ${name}.cpp ${ARGN})
   target_link_libraries(${name} PRIVATE trigrasp_options)
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
