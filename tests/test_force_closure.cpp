@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -159,6 +160,58 @@ TEST(ForceClosure, FastTestAgreesWithTheReferenceOnAMillionTriples) {
   EXPECT_EQ(agree, total);
   EXPECT_GT(fc, total / 10);
   EXPECT_LT(fc, total * 9 / 10);
+}
+
+// The interval bound of three runs' enclosures (BoundTriple, what the
+// planner's block certifier and the arc certificate prune with): on single
+// samples it agrees with the exact test wherever it is sure, and is sure
+// almost everywhere; on boxes of up to 8 x 8 x 8 samples an "all pass" or
+// "none pass" holds for every triple inside.
+TEST(ForceClosure, IntervalBoundIsSoundOnBoxesAndSureOnSingleSamples) {
+  std::mt19937_64 rng(20261217);
+  long long points = 0, point_unsure = 0, all_pass = 0, none_pass = 0;
+  for (const Object& o : {MakeWobblyStar(180, 3), MakeEllipse(223, 2, 1)}) {
+    const int n = o.size();
+    std::uniform_int_distribution<int> pick(0, n - 1), len(1, 8);
+    for (double mu : {0.3, 1.0}) {
+      const FcEvaluator eval(o, mu);
+      for (int t = 0; t < 20000; ++t) {
+        const int i = pick(rng), j = pick(rng), k = pick(rng);
+        if (i == j || j == k || i == k) continue;
+        const BoxVerdict v = BoundTriple(EncloseSample(eval, i), EncloseSample(eval, j), EncloseSample(eval, k));
+        ++points;
+        if (v == BoxVerdict::kUnsure) {
+          ++point_unsure;
+          continue;
+        }
+        ASSERT_EQ(v == BoxVerdict::kAllPass, eval(i, j, k)) << i << " " << j << " " << k << " mu " << mu;
+      }
+      for (int t = 0; t < 3000; ++t) {
+        std::array<CyclicInterval, 3> runs;
+        std::array<WrenchEnclosure, 3> e;
+        for (size_t f = 0; f < 3; ++f) {
+          runs[f] = CyclicInterval{pick(rng), len(rng)};
+          e[f] = EncloseSample(eval, runs[f].first);
+          for (int x = 1; x < runs[f].count; ++x) e[f] = Hull(e[f], EncloseSample(eval, runs[f].at(x, n)));
+        }
+        const BoxVerdict v = BoundTriple(e[0], e[1], e[2]);
+        if (v == BoxVerdict::kUnsure) continue;
+        (v == BoxVerdict::kAllPass ? all_pass : none_pass)++;
+        for (int a = 0; a < runs[0].count; ++a)
+          for (int b = 0; b < runs[1].count; ++b)
+            for (int c = 0; c < runs[2].count; ++c) {
+              const int i = runs[0].at(a, n), j = runs[1].at(b, n), k = runs[2].at(c, n);
+              if (i == j || j == k || i == k) continue;
+              ASSERT_EQ(eval(i, j, k), v == BoxVerdict::kAllPass) << "box at " << runs[0].first << " " << runs[1].first
+                                                                  << " " << runs[2].first << " mu " << mu;
+            }
+      }
+    }
+  }
+  EXPECT_GT(points, 70000);
+  EXPECT_LT(point_unsure, points / 100);
+  EXPECT_GT(all_pass, 1000);
+  EXPECT_GT(none_pass, 1000);
 }
 
 // Grasps exactly on the boundary of the force-closure space (two antipodal

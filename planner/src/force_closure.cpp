@@ -415,9 +415,52 @@ WrenchEnclosure ShiftEnclosure(const WrenchEnclosure& e, const Eigen::Vector3d& 
 
 namespace {
 
+// Interval products x[i] * y[i] of N pairs at once, stored as separate
+// arrays of lower and upper ends so that the compiler runs the lanes in
+// vector registers. Each product is the one of operator* above, operation
+// for operation (the same four products, min, max and outward rounding), so
+// the bounds are the same bits.
+template <int N>
+struct IvLanes {
+  double lo[N];
+  double hi[N];
+  void Set(int i, const Iv& v) {
+    lo[i] = v.lo;
+    hi[i] = v.hi;
+  }
+  Iv Get(int i) const { return {lo[i], hi[i]}; }
+};
+
+template <int N>
+inline void MulLanes(const IvLanes<N>& x, const IvLanes<N>& y, IvLanes<N>& out) {
+  for (int i = 0; i < N; ++i) {
+    const double p0 = x.lo[i] * y.lo[i], p1 = x.lo[i] * y.hi[i], p2 = x.hi[i] * y.lo[i], p3 = x.hi[i] * y.hi[i];
+    out.lo[i] = RoundDown(std::min(std::min(p0, p1), std::min(p2, p3)));
+    out.hi[i] = RoundUp(std::max(std::max(p0, p1), std::max(p2, p3)));
+  }
+}
+
+// Dot products of three-term lanes: lane d of the result is (p[d] + p[D + d])
+// + p[2 D + d], the association of Dot above.
+template <int D>
+inline void SumLanes(const IvLanes<3 * D>& p, IvLanes<D>& out) {
+  for (int d = 0; d < D; ++d) {
+    const double lo = RoundDown(p.lo[d] + p.lo[D + d]), hi = RoundUp(p.hi[d] + p.hi[D + d]);
+    out.lo[d] = RoundDown(lo + p.lo[2 * D + d]);
+    out.hi[d] = RoundUp(hi + p.hi[2 * D + d]);
+  }
+}
+
 // The 15 planes over a box: kYes when every plane surely has wrenches on
 // both sides, kNo when some plane surely has all on one side, else kUnsure.
-Fast BoundBox(const RunBox& a, const RunBox& b, const RunBox& c) {
+// The 20 determinants are bounded as in the formulas of VisitPairPlanes
+// (A, B, C: a contact's apex dotted with the other four wrenches; T: the 4
+// cross products of one wrench of a and one of b, dotted with c's two), the
+// interval products of each stage computed together in lanes. Compiled
+// twice, for AVX2 (four lanes a register) and for the baseline (two), and
+// chosen at load time; the two run the same IEEE operations (no fused
+// multiply-add: -ffp-contract=off), so they give the same bits.
+__attribute__((target_clones("avx2", "default"))) Fast BoundBox(const RunBox& a, const RunBox& b, const RunBox& c) {
   const Iv3* w[6] = {&a.wr, &a.wl, &b.wr, &b.wl, &c.wr, &c.wl};
   bool unsure = false, refuted = false;
   auto judge = [&](Iv d0, Iv d1, Iv d2, Iv d3) {
@@ -436,20 +479,69 @@ Fast BoundBox(const RunBox& a, const RunBox& b, const RunBox& c) {
     unsure |= !(pos && neg);
     return true;
   };
-  std::array<Iv, 6> A{}, B{}, C{};
-  for (int z = 2; z < 6; ++z) A[static_cast<size_t>(z)] = Dot(a.apex, *w[z]);
-  for (int z : {0, 1, 4, 5}) B[static_cast<size_t>(z)] = Dot(b.apex, *w[z]);
-  for (int z = 0; z < 4; ++z) C[static_cast<size_t>(z)] = Dot(c.apex, *w[z]);
-  if (!judge(A[2], A[3], A[4], A[5]) || !judge(B[0], B[1], B[4], B[5]) || !judge(C[0], C[1], C[2], C[3]))
-    return Fast::kNo;
-  Iv T[2][2][2];
-  for (int s = 0; s < 2; ++s) {
-    for (int t = 0; t < 2; ++t) {
-      const Iv3 x = Cross(*w[s], *w[2 + t]);
-      T[s][t][0] = Dot(x, c.wr);
-      T[s][t][1] = Dot(x, c.wl);
+  // The 12 apex determinants: lane 4 q + z' for contact q's apex and the
+  // z'-th of the four wrenches of the other contacts; term k in lane block k.
+  constexpr int kApexOthers[3][4] = {{2, 3, 4, 5}, {0, 1, 4, 5}, {0, 1, 2, 3}};
+  const Iv3* apex[3] = {&a.apex, &b.apex, &c.apex};
+  IvLanes<36> x, y, p;
+  for (int q = 0; q < 3; ++q) {
+    for (int z = 0; z < 4; ++z) {
+      const int d = 4 * q + z;
+      for (int k = 0; k < 3; ++k) {
+        x.Set(12 * k + d, (*apex[q])[static_cast<size_t>(k)]);
+        y.Set(12 * k + d, (*w[kApexOthers[q][z]])[static_cast<size_t>(k)]);
+      }
     }
   }
+  MulLanes(x, y, p);
+  IvLanes<12> dots;
+  SumLanes<12>(p, dots);
+  std::array<Iv, 6> A{}, B{}, C{};
+  for (int z = 0; z < 4; ++z) {
+    A[static_cast<size_t>(kApexOthers[0][z])] = dots.Get(z);
+    B[static_cast<size_t>(kApexOthers[1][z])] = dots.Get(4 + z);
+    C[static_cast<size_t>(kApexOthers[2][z])] = dots.Get(8 + z);
+  }
+  if (!judge(A[2], A[3], A[4], A[5]) || !judge(B[0], B[1], B[4], B[5]) || !judge(C[0], C[1], C[2], C[3]))
+    return Fast::kNo;
+  // Cross(w_s, w_{2+t}) component m = u[m1] v[m2] - u[m2] v[m1]: lane
+  // 3 (2 s + t) + m holds the first product, lane 12 + that the second.
+  constexpr int kNext[3][2] = {{1, 2}, {2, 0}, {0, 1}};
+  IvLanes<24> cx, cy, cp;
+  for (int s = 0; s < 2; ++s) {
+    for (int t = 0; t < 2; ++t) {
+      const Iv3& u = *w[s];
+      const Iv3& v = *w[2 + t];
+      for (int m = 0; m < 3; ++m) {
+        const int lane = 3 * (2 * s + t) + m;
+        const auto m1 = static_cast<size_t>(kNext[m][0]), m2 = static_cast<size_t>(kNext[m][1]);
+        cx.Set(lane, u[m1]);
+        cy.Set(lane, v[m2]);
+        cx.Set(12 + lane, u[m2]);
+        cy.Set(12 + lane, v[m1]);
+      }
+    }
+  }
+  MulLanes(cx, cy, cp);
+  // T[s][t][u] = Dot(cross, c.w_u): lane 2 (2 s + t) + u, term k in lane block k.
+  IvLanes<24> tx, ty, tp;
+  for (int st = 0; st < 4; ++st) {
+    for (int m = 0; m < 3; ++m) {
+      const int lane = 3 * st + m;
+      const Iv cross = {RoundDown(cp.lo[lane] - cp.hi[12 + lane]), RoundUp(cp.hi[lane] - cp.lo[12 + lane])};
+      for (int u = 0; u < 2; ++u) {
+        tx.Set(8 * m + 2 * st + u, cross);
+        ty.Set(8 * m + 2 * st + u, (*w[4 + u])[static_cast<size_t>(m)]);
+      }
+    }
+  }
+  MulLanes(tx, ty, tp);
+  IvLanes<8> tdots;
+  SumLanes<8>(tp, tdots);
+  Iv T[2][2][2];
+  for (int s = 0; s < 2; ++s)
+    for (int t = 0; t < 2; ++t)
+      for (int u = 0; u < 2; ++u) T[s][t][u] = tdots.Get(2 * (2 * s + t) + u);
   VisitPairPlanes(A, B, C, T, judge);
   if (refuted) return Fast::kNo;
   return unsure ? Fast::kUnsure : Fast::kYes;
