@@ -11,6 +11,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <regex>
 
 namespace trigrasp::experiment {
@@ -130,6 +132,31 @@ TEST_F(SpecTest, SilhouetteObjects) {
   EXPECT_EQ(fewer.objects[0].object.size(), 80);
   ExpectError(With("file = \"ellipse.csv\"", "file = \"" + mpeg7 + "/key-1.png\"\npoints = 3"),
               R"(key 'objects\[0\]\.points': must be in \[6, 10\^5\], got 3)");
+}
+
+// Every spec committed under scenarios/experiments reads (those naming
+// ../shared silhouettes only where that folder is present), with the
+// planner's margin its comments promise: the in-region target spec plans
+// with QualityForMagnitude of its magnitude, one trial count of 1000.
+TEST(CommittedSpecs, EveryCommittedSpecReads) {
+  const fs::path specs = fs::path(TRIGRASP_SOURCE_DIR) / "scenarios" / "experiments";
+  const bool shared = fs::is_directory(fs::path(TRIGRASP_SOURCE_DIR) / ".." / "shared" / "datasets" / "mpeg7");
+  int read = 0;
+  for (const auto& entry : fs::directory_iterator(specs)) {
+    if (entry.path().extension() != ".toml") continue;
+    std::ifstream in(entry.path());
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (!shared && text.find("shared/datasets") != std::string::npos) continue;
+    const ExperimentSpec s = ReadSpec(entry.path().string());
+    EXPECT_FALSE(s.objects.empty()) << entry.path();
+    ++read;
+    if (entry.path().stem() == "in_region") {
+      EXPECT_EQ(s.trials, 1000);
+      EXPECT_DOUBLE_EQ(s.min_quality, sim::QualityForMagnitude(0.05));
+      EXPECT_EQ(s.objects.size(), 18u);
+    }
+  }
+  EXPECT_GE(read, shared ? 4 : 1);  // ci.toml needs no dataset
 }
 
 // Without [planner] min_quality the planner's margin follows the largest
