@@ -259,6 +259,16 @@ TEST(SimulateReport, JsonIsTheTrialAndEnginesAreCompared) {
   EXPECT_EQ(j["per_direction"].size(), 26u);
   EXPECT_EQ(j["analytic_fc"].get<bool>(), one.runs[0].grasp.analytic_fc);
   EXPECT_EQ(Lines(one.summary), 3);
+  // The trial's verdict opens the JSON, keys and values as VerdictJson writes them.
+  const ReportJson ordered = ReportJson::parse(one.json);
+  const ReportJson verdict_keys = VerdictJson(one.runs[0].trial);
+  auto key = ordered.begin();
+  for (auto it = verdict_keys.begin(); it != verdict_keys.end(); ++it, ++key) {
+    ASSERT_NE(key, ordered.end());
+    EXPECT_EQ(key.key(), it.key());
+    EXPECT_EQ(key.value(), it.value());
+  }
+  EXPECT_EQ(key.key(), "analytic_fc");
 
   const SimulateReport two = RunSimulateReport({a.get(), b.get()}, ellipse, "e.csv", s, 0.5, ProtocolParams{}, false);
   EXPECT_TRUE(two.agree);

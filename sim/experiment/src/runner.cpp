@@ -52,12 +52,6 @@ json ProtocolJson(const sim::ProtocolParams& p) {
   return j;
 }
 
-std::string CellRun(const CyclicInterval& run, int n) {
-  if (run.count == 0) return "[]";
-  if (run.count == 1) return "[" + std::to_string(run.first + 1) + "]";
-  return "[" + std::to_string(run.first + 1) + ".." + std::to_string(run.last(n) + 1) + "]";
-}
-
 // What a cell's contacts take from the plans: the certified arcs of the
 // grasp a regions or centres arm places fingers on, the best triple of
 // best_quality; nothing for random_fc (its triples come from the object and
@@ -212,8 +206,8 @@ json PlanningJson(const ExperimentSpec& spec, const std::vector<sim::SimObject>&
         jg["planner"] = pg.planner;
         jg["rank"] = r + 1;
         if (g.cell_index >= 0) {  // the paper's planner grows grasps from T_pn cells
-          jg["cell_i"] = CellRun(pg.grasp_cells[r].i, n);
-          jg["cell_j"] = CellRun(pg.grasp_cells[r].j, n);
+          jg["cell_i"] = FormatCellRun(pg.grasp_cells[r].i, n);
+          jg["cell_j"] = FormatCellRun(pg.grasp_cells[r].j, n);
           jg["cell_c"] = g.cell_c;
         }
         // The grasp the regions and centres arms of this planner draw from.

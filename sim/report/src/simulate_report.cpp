@@ -16,14 +16,10 @@ ReportJson RunJson(const SimObject& object, const SimulateRun& run, const std::s
   const double L = object.length_scale;
   const GraspSetup& grasp = run.grasp;
   const TrialResult& r = run.trial;
-  ReportJson j;
-  j["held"] = r.held;
-  j["directions"] = r.directions;
-  j["held_directions"] = r.held_directions;
-  j["undisturbed_held"] = r.undisturbed_held;
+  // The verdict's keys as every report writes them, then the grasp's.
+  ReportJson j = VerdictJson(r);
   j["analytic_fc"] = grasp.analytic_fc;
   j["critical_mu"] = std::isfinite(grasp.critical_mu) ? ReportJson(grasp.critical_mu) : ReportJson(nullptr);
-  j["max_displacement"] = r.max_displacement;
   j["max_rotation_deg"] = r.max_rotation_deg;
   j["mu"] = mu;
   j["engine"] = EngineJson(run.engine);

@@ -30,8 +30,8 @@ ReportJson ProtocolJson(const ProtocolParams& params, const EngineInfo& engine);
 ReportJson EngineJson(const EngineInfo& engine);
 /// Object name, @p file when not empty, samples, scale (object units) and decomposition.
 ReportJson SimObjectJson(const SimObject& object, const std::string& file);
-/// A trial's verdict as the judge and cross-engine reports write it: held,
-/// undisturbed_held, held_directions, directions, max_displacement.
+/// A trial's verdict as the judge, cross-engine and simulate reports write
+/// it: held, undisturbed_held, held_directions, directions, max_displacement.
 ReportJson VerdictJson(const TrialVerdict& verdict);
 /// The JSON text of every report file: two-space indent, a final newline.
 std::string DumpReportJson(const ReportJson& j);
