@@ -6,10 +6,9 @@
 #include "commands.hpp"
 #include "input.hpp"
 #include "judge_options.hpp"
-#include "progress.hpp"
-#include "report_output.hpp"
 
 #include "trigrasp/planner/atomic_file.hpp"
+#include "trigrasp/planner/progress.hpp"
 #include "trigrasp/planner/region_planner.hpp"
 #include "trigrasp/planner/text.hpp"
 #include "trigrasp/sim/cross_engine_report.hpp"
@@ -63,7 +62,7 @@ void RunCrossEnginePair(const CrossArgs& a, const std::array<std::string, 2>& pa
   InterruptGuard guard;
   PhaseBars bars;
   const sim::CrossEngineReport report = sim::RunCrossEngineReport(
-      {engines[0].get(), engines[1].get()}, scenario, config, options, bars.Control(&InterruptGuard::stop()));
+      {engines[0].get(), engines[1].get()}, scenario, config, options, sim::BarReportControl(bars));
   bars.Finish();
   WriteFilesAtomic(report.files);
   std::fputs(report.summary.c_str(), stdout);

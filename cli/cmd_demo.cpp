@@ -10,7 +10,6 @@
 
 #include "commands.hpp"
 #include "input.hpp"
-#include "progress.hpp"
 
 #include "trigrasp/experiment/runner.hpp"
 #include "trigrasp/experiment/spec.hpp"
@@ -18,6 +17,7 @@
 #include "trigrasp/planner/generators.hpp"
 #include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/planner/parallel.hpp"
+#include "trigrasp/planner/progress.hpp"
 #include "trigrasp/sim/engines.hpp"
 
 #include "demo_spec.hpp"  // kPaperSpecToml, generated from scenarios/experiments/paper.toml

@@ -4,7 +4,6 @@
 /// committed baseline.
 
 #include "commands.hpp"
-#include "progress.hpp"
 
 #include "trigrasp/experiment/regression.hpp"
 #include "trigrasp/experiment/report.hpp"
@@ -12,6 +11,7 @@
 #include "trigrasp/experiment/spec.hpp"
 #include "trigrasp/planner/object.hpp"
 #include "trigrasp/planner/parallel.hpp"
+#include "trigrasp/planner/progress.hpp"
 #include "trigrasp/planner/text.hpp"
 
 #include <CLI/CLI.hpp>

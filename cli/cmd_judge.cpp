@@ -3,10 +3,9 @@
 
 #include "commands.hpp"
 #include "judge_options.hpp"
-#include "progress.hpp"
-#include "report_output.hpp"
 
 #include "trigrasp/planner/atomic_file.hpp"
+#include "trigrasp/planner/progress.hpp"
 #include "trigrasp/sim/engines.hpp"
 #include "trigrasp/sim/judge_report.hpp"
 
@@ -47,7 +46,7 @@ void RunJudge(const JudgeArgs& a) {
   InterruptGuard guard;
   PhaseBars bars;
   const sim::JudgeReport report =
-      sim::RunJudgeReport(*engine, objects, config, a.out_dir, bars.Control(&InterruptGuard::stop()));
+      sim::RunJudgeReport(*engine, objects, config, a.out_dir, sim::BarReportControl(bars));
   bars.Finish();
   WriteFilesAtomic(report.files);
   std::fputs(report.summary.c_str(), stdout);

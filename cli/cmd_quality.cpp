@@ -6,10 +6,10 @@
 
 #include "commands.hpp"
 #include "input.hpp"
-#include "progress.hpp"
 
 #include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/partition_quality_report.hpp"
+#include "trigrasp/planner/progress.hpp"
 #include "trigrasp/silhouette/silhouette.hpp"
 
 #include <CLI/CLI.hpp>

@@ -4,9 +4,9 @@
 /// command exits 130.
 
 #include "commands.hpp"
-#include "progress.hpp"
 
 #include "trigrasp/planner/atomic_file.hpp"
+#include "trigrasp/planner/progress.hpp"
 #include "trigrasp/planner/scaling_study.hpp"
 
 #include <CLI/CLI.hpp>

@@ -4,7 +4,6 @@
 
 #include "commands.hpp"
 #include "input.hpp"
-#include "report_output.hpp"
 #include "sim_output.hpp"
 
 #include "trigrasp/planner/atomic_file.hpp"
@@ -41,7 +40,7 @@ void RunSimulate(const SimulateArgs& a) {
   params.directions = a.directions;
   if (!a.magnitude_text.empty()) params.magnitude = ParseMagnitude(a.magnitude_text);
   sim::CheckParams(params);
-  const EngineSet engines(names);
+  const sim::EngineSet engines(names);
   const sim::SimulateReport report =
       sim::RunSimulateReport(engines.Pointers(), LoadObject(a.object_path), a.object_path, s, mu, params, a.sweep);
   if (!a.json_path.empty()) WriteFileAtomic(a.json_path, report.json);

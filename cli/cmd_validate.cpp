@@ -4,11 +4,10 @@
 
 #include "commands.hpp"
 #include "input.hpp"
-#include "progress.hpp"
-#include "report_output.hpp"
 #include "sim_output.hpp"
 
 #include "trigrasp/planner/atomic_file.hpp"
+#include "trigrasp/planner/progress.hpp"
 #include "trigrasp/planner/region_planner.hpp"
 #include "trigrasp/sim/engines.hpp"
 #include "trigrasp/sim/validate_report.hpp"
@@ -52,7 +51,7 @@ void RunValidate(const ValidateArgs& a) {
   config.threads = a.threads;
   if (!a.magnitude_text.empty()) config.params.magnitude = ParseMagnitude(a.magnitude_text);
   sim::CheckParams(config.params);
-  const EngineSet engines(list);
+  const sim::EngineSet engines(list);
   sim::ValidateOptions options;
   options.object_path = a.object_path;
   options.method = a.method;
@@ -62,7 +61,7 @@ void RunValidate(const ValidateArgs& a) {
   InterruptGuard guard;
   PhaseBars bars;
   const sim::ValidateReport report =
-      sim::RunValidateReport(engines.Pointers(), object, config, options, bars.Control(&InterruptGuard::stop()));
+      sim::RunValidateReport(engines.Pointers(), object, config, options, sim::BarReportControl(bars));
   bars.Finish();
   if (!a.json_path.empty()) WriteFileAtomic(a.json_path, report.json);
   if (!a.csv_path.empty()) WriteFileAtomic(a.csv_path, report.csv);

@@ -27,6 +27,11 @@ void RegisterMerge(CLI::App& app);
 struct ExitStatus {
   int code = 1;
 };
+/// Ends a long command that Ctrl-C stopped once it has written what was
+/// finished: prints "trigrasp: interrupted: <what>" on stderr and exits with
+/// status 130 (128 + SIGINT, what a shell reports for a process that SIGINT
+/// ended). Every long command ends an interrupted run this way.
+[[noreturn]] void ExitInterrupted(const std::string& what);
 /// Checks the held rates of the experiment folder @p dir (its trials.csv)
 /// against the baseline JSON @p baseline: prints each failure on stderr and
 /// throws ExitStatus{1} when there is one. Shared by experiment, merge and

@@ -4,8 +4,14 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
 #include <exception>
 #include <iostream>
+
+void trigrasp::cli::ExitInterrupted(const std::string& what) {
+  std::fprintf(stderr, "trigrasp: interrupted: %s\n", what.c_str());
+  throw ExitStatus{130};
+}
 
 int main(int argc, char** argv) {
   CLI::App app{"trigrasp: robust three-finger grasps of 2D objects, planned and proven in physics engines"};

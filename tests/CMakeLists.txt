@@ -50,6 +50,8 @@ trigrasp_add_test(test_region_planner)
 trigrasp_add_test(test_fc_space)
 trigrasp_add_test(test_object_io)
 trigrasp_add_test(test_object)
+# Progress bars and Ctrl-C handling of long runs (progress.hpp).
+trigrasp_add_test(test_progress)
 # Inputs the fuzz harnesses (tests/fuzz/) found, replayed in every build.
 trigrasp_add_test(test_fuzz_regressions)
 if(TRIGRASP_WITH_BULLET)

@@ -59,4 +59,12 @@ RunControl ReportControl::Phase(const std::string& name) const {
   return c;
 }
 
+ReportControl BarReportControl(PhaseBars& bars) {
+  ReportControl c;
+  c.stop = &InterruptGuard::stop();
+  c.phase = [&bars](const std::string& label) { bars.Phase(label); };
+  c.progress = [&bars](long long done, long long total) { bars.Update(done, total); };
+  return c;
+}
+
 }  // namespace trigrasp::sim

@@ -27,4 +27,21 @@ std::vector<std::string> ParseEngineList(const std::string& text);
 /// The list as ParseEngineList reads it: names joined by commas.
 std::string EngineListText(const std::vector<std::string>& names);
 
+/// The engines of a list (ParseEngineList), each made once with MakeEngine.
+class EngineSet {
+ public:
+  explicit EngineSet(const std::vector<std::string>& names) {
+    for (const auto& name : names) {
+      engines_.push_back(MakeEngine(name));
+      pointers_.push_back(engines_.back().get());
+    }
+  }
+  /// In the list's order; valid while this set lives.
+  const std::vector<const Engine*>& Pointers() const { return pointers_; }
+
+ private:
+  std::vector<std::unique_ptr<Engine>> engines_;
+  std::vector<const Engine*> pointers_;
+};
+
 }  // namespace trigrasp::sim

@@ -6,6 +6,7 @@
 /// report hands back to be written; and the progress of a run in phases.
 
 #include "trigrasp/planner/parallel.hpp"
+#include "trigrasp/planner/progress.hpp"
 #include "trigrasp/sim/engine.hpp"
 #include "trigrasp/sim/geometry.hpp"
 #include "trigrasp/sim/protocol.hpp"
@@ -55,5 +56,9 @@ struct ReportControl {
   /// Announces @p name and returns the RunControl of its trials.
   RunControl Phase(const std::string& name) const;
 };
+
+/// The control of a report run for the life of an InterruptGuard and of
+/// @p bars: Ctrl-C stops it and each phase is drawn as its own bar.
+ReportControl BarReportControl(PhaseBars& bars);
 
 }  // namespace trigrasp::sim

@@ -1,14 +1,14 @@
-#include "progress.hpp"
-
-#include "commands.hpp"
+#include "trigrasp/planner/progress.hpp"
 
 #include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <ostream>
+#include <string>
 #include <unistd.h>
+#include <utility>
 
-namespace trigrasp::cli {
+namespace trigrasp {
 namespace {
 
 std::atomic<bool> g_stop{false};
@@ -29,11 +29,6 @@ InterruptGuard::InterruptGuard() {
 InterruptGuard::~InterruptGuard() { std::signal(SIGINT, previous_ == SIG_ERR ? SIG_DFL : previous_); }
 
 const std::atomic<bool>& InterruptGuard::stop() { return g_stop; }
-
-void ExitInterrupted(const std::string& what) {
-  std::fprintf(stderr, "trigrasp: interrupted: %s\n", what.c_str());
-  throw ExitStatus{130};
-}
 
 ProgressBar::ProgressBar(std::string label)
     : label_(std::move(label)), enabled_(isatty(STDERR_FILENO) == 1), start_(std::chrono::steady_clock::now()) {}
@@ -65,6 +60,20 @@ void ProgressBar::Finish() {
   }
 }
 
+void PhaseBars::Phase(const std::string& label) {
+  Finish();
+  bar_ = std::make_unique<ProgressBar>(label);
+}
+
+void PhaseBars::Update(long long done, long long total) {
+  if (bar_) bar_->Update(done, total);
+}
+
+void PhaseBars::Finish() {
+  if (bar_) bar_->Finish();
+  bar_.reset();
+}
+
 RunControl BarRunControl(ProgressBar& bar) {
   RunControl control;
   control.stop = &InterruptGuard::stop();
@@ -89,4 +98,4 @@ StudyControl BarStudyControl(ProgressBar& bar, std::ostream& out) {
   return control;
 }
 
-}  // namespace trigrasp::cli
+}  // namespace trigrasp

@@ -1,8 +1,10 @@
 #pragma once
 /// @file progress.hpp
-/// Manners of long-running commands: a progress bar on stderr (only when it
-/// is a terminal) and a Ctrl-C that stops cleanly so the finished work can
-/// still be written.
+/// Manners of long runs (the commands' studies, experiments and reports): a
+/// progress bar on stderr (only when it is a terminal) and a Ctrl-C that
+/// stops cleanly so the finished work can still be written. The controls
+/// the runners take (RunControl, StudyControl in parallel.hpp) are made here
+/// from a bar.
 
 #include "trigrasp/planner/parallel.hpp"
 
@@ -10,9 +12,10 @@
 #include <chrono>
 #include <functional>
 #include <iosfwd>
+#include <memory>
 #include <string>
 
-namespace trigrasp::cli {
+namespace trigrasp {
 
 /// While alive, SIGINT sets stop() instead of killing the process; a second
 /// SIGINT kills it as usual. Restores the previous handler on destruction.
@@ -30,12 +33,6 @@ class InterruptGuard {
  private:
   void (*previous_)(int) = nullptr;
 };
-
-/// Ends a long command that Ctrl-C stopped once it has written what was
-/// finished: prints "trigrasp: interrupted: <what>" on stderr and exits with
-/// status 130 (128 + SIGINT, what a shell reports for a process that SIGINT
-/// ended). Every long command ends an interrupted run this way.
-[[noreturn]] void ExitInterrupted(const std::string& what);
 
 /// A one-line progress bar with the time left, redrawn at most ten times a
 /// second; silent when stderr is not a terminal.
@@ -63,11 +60,28 @@ class ProgressBar {
   std::chrono::steady_clock::time_point last_;
 };
 
-/// The controls of a long command's library call, for the life of an
-/// InterruptGuard and of @p bar: Ctrl-C stops it, @p bar follows its
-/// progress, and each log line is printed on @p out after the bar is cleared.
+/// One progress bar per phase of a run made of phases (the physics
+/// reports: the judge's checks, each engine's validate run), labelled with
+/// the phase.
+class PhaseBars {
+ public:
+  /// A phase starts: the previous bar is cleared and one labelled @p label begins.
+  void Phase(const std::string& label);
+  /// @p done of @p total items of the current phase (nothing before the first phase).
+  void Update(long long done, long long total);
+  /// Clears the current bar.
+  void Finish();
+
+ private:
+  std::unique_ptr<ProgressBar> bar_;
+};
+
+/// The controls of a long run, for the life of an InterruptGuard and of
+/// @p bar: Ctrl-C stops it, @p bar follows its progress, and (BarLog,
+/// BarStudyControl) each log line is printed on @p out after the bar is
+/// cleared.
 RunControl BarRunControl(ProgressBar& bar);
 std::function<void(const std::string&)> BarLog(ProgressBar& bar, std::ostream& out);
 StudyControl BarStudyControl(ProgressBar& bar, std::ostream& out);
 
-}  // namespace trigrasp::cli
+}  // namespace trigrasp
