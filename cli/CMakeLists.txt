@@ -17,7 +17,7 @@ target_link_libraries(trigrasp PRIVATE trigrasp::planner trigrasp::planner_repor
 target_link_libraries(trigrasp PRIVATE trigrasp::experiment)
 # Physics commands (simulate, validate, judge, cross-engine): each parses
 # its options, calls its report (sim/report) and writes what it returns.
-target_sources(trigrasp PRIVATE cmd_demo.cpp cmd_simulate.cpp cmd_validate.cpp cmd_judge.cpp sim_output.cpp)
+target_sources(trigrasp PRIVATE cmd_demo.cpp cmd_simulate.cpp cmd_validate.cpp cmd_judge.cpp)
 target_sources(trigrasp PRIVATE cmd_cross_engine.cpp)
 target_link_libraries(trigrasp PRIVATE trigrasp::sim_engines trigrasp::sim_report)
 # Scaling study (planner_report's scaling_study, which records the build flags).

@@ -1,21 +1,17 @@
-/// `trigrasp demo`: the main job, as `experiment` on an embedded spec. The
-/// spec is the paper's (scenarios/experiments/paper.toml, compiled in, so the
-/// paper's published numbers of Section IV have one home) on its two objects
-/// built into the program - the paper's Example 1 (ellipse40) and blob223,
-/// an Example-2-like irregular object from the committed generator - with
-/// the planners' arms (regions and centres of paper and optimal) at no
-/// positioning error and at the plots' error, at the plots' magnitude, in the
+/// `trigrasp demo`: the main job, as `experiment` on an embedded spec: the
+/// paper's (scenarios/experiments/paper.toml, compiled in, so the paper's
+/// published numbers of Section IV have one home) on its two objects built
+/// into the program, with the planners' arms (regions and centres of paper
+/// and optimal), as experiment::MakeDemoSpec (demo.hpp) sets it up, in the
 /// engines of --engine. Prints the report's Table I (both planners beside the
 /// published regions) and Table II (held rates with Wilson intervals).
 
 #include "commands.hpp"
-#include "input.hpp"
 
+#include "trigrasp/experiment/demo.hpp"
 #include "trigrasp/experiment/runner.hpp"
-#include "trigrasp/experiment/spec.hpp"
 #include "trigrasp/planner/atomic_file.hpp"
-#include "trigrasp/planner/generators.hpp"
-#include "trigrasp/planner/object_io.hpp"
+#include "trigrasp/planner/option_values.hpp"
 #include "trigrasp/planner/parallel.hpp"
 #include "trigrasp/planner/progress.hpp"
 #include "trigrasp/sim/engines.hpp"
@@ -27,7 +23,6 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <unistd.h>
 
@@ -44,54 +39,14 @@ struct DemoArgs {
   std::string out;     // empty: a temporary folder, removed at the end
 };
 
-// paper.toml without its [[objects]] blocks that name a silhouette PNG (the
-// MPEG-7 set is not built in); every other line as written.
-std::string WithoutSilhouettes(const std::string& toml) {
-  std::istringstream in(toml);
-  std::string out, block, line;
-  bool object = false;
-  auto flush = [&] {
-    if (!(object && block.find(".png\"") != std::string::npos)) out += block;
-    block.clear();
-  };
-  while (std::getline(in, line)) {
-    if (line.rfind("[[objects]]", 0) == 0 || (line.rfind("[", 0) == 0 && line.rfind("[[objects.", 0) != 0)) {
-      flush();
-      object = line.rfind("[[objects]]", 0) == 0;
-    }
-    block += line + "\n";
-  }
-  flush();
-  return out;
-}
-
-// Removes the folder when the demo made it.
-struct TemporaryFolder {
-  fs::path path;
-  ~TemporaryFolder() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
-
 void RunDemo(const DemoArgs& a) {
   CheckCount("--trials", a.trials, 1, 10'000'000);
-  if (a.threads < 0) throw InputError("--threads " + std::to_string(a.threads) + " must be >= 0 (0: all cores)");
+  CheckThreads(a.threads);
   const std::vector<std::string> engines = a.engine.empty() ? sim::AvailableEngines() : sim::ParseEngineList(a.engine);
 
-  TemporaryFolder scratch{fs::temp_directory_path() / ("trigrasp-demo-" + std::to_string(::getpid()))};
-  for (const ScenarioObject& s : MakeScenarioObjects()) {
-    WriteFileAtomic((scratch.path / "objects" / s.file).string(), FormatObjectCsv(s.object, s.comment));
-  }
-  experiment::ExperimentSpec spec = experiment::ParseSpec(
-      WithoutSilhouettes(kPaperSpecToml), "paper.toml (built in)", (scratch.path / "experiments").string());
-  spec.name = "demo";
-  spec.trials = static_cast<int>(a.trials);
-  spec.seed = a.seed;
-  spec.engines = engines;
-  std::erase_if(spec.methods, [](const experiment::Arm& arm) { return arm.planner.empty(); });
-  spec.position_error = {0.0, spec.plot_error};
-  spec.magnitude = {spec.plot_magnitude};
+  const experiment::TemporaryFolder scratch(fs::temp_directory_path() / ("trigrasp-demo-" + std::to_string(::getpid())));
+  const experiment::ExperimentSpec spec =
+      experiment::MakeDemoSpec(kPaperSpecToml, scratch.path, static_cast<int>(a.trials), a.seed, engines);
   const std::string out = a.out.empty() ? (scratch.path / "demo").string() : a.out;
 
   const int threads = ResolveThreads(a.threads);

@@ -17,11 +17,8 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <string>
 
 namespace trigrasp::cli {
@@ -45,8 +42,7 @@ void RunExperimentCommand(const ExperimentArgs& a) {
   const experiment::ExperimentSpec spec = experiment::ReadSpec(a.spec);
   if ((!a.check.empty() || !a.write_baseline.empty()) && shard.n != 1)
     throw InputError("--check and --write-baseline need the whole matrix, not --shard " + a.shard);
-  if (!a.check.empty() && !std::filesystem::is_regular_file(a.check))
-    throw InputError("--check " + a.check + ": baseline file does not exist");
+  if (!a.check.empty()) experiment::RequireBaselineFile(a.check);
   const std::string out = a.out.empty() ? "results/" + spec.name : a.out;
   const int threads = ResolveThreads(a.threads);
 
@@ -89,12 +85,10 @@ void RunExperimentCommand(const ExperimentArgs& a) {
 }  // namespace
 
 void CheckExperimentFolder(const std::string& dir, const std::string& baseline) {
-  if (!std::filesystem::is_regular_file(baseline)) throw InputError("--check " + baseline + ": baseline file does not exist");
-  const auto rows = experiment::SummarizeFolder(dir);
-  const auto failures = experiment::CheckBaseline(rows, baseline);
-  for (const auto& f : failures) std::fprintf(stderr, "trigrasp: regression: %s\n", f.c_str());
-  if (!failures.empty()) throw ExitStatus{1};
-  std::fprintf(stderr, "regression check passed: %zu rows of %s against %s\n", rows.size(), dir.c_str(),
+  const experiment::FolderCheck check = experiment::CheckFolder(dir, baseline);
+  for (const auto& f : check.failures) std::fprintf(stderr, "trigrasp: regression: %s\n", f.c_str());
+  if (!check.failures.empty()) throw ExitStatus{1};
+  std::fprintf(stderr, "regression check passed: %zu rows of %s against %s\n", check.rows, dir.c_str(),
                baseline.c_str());
 }
 

@@ -9,10 +9,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include <filesystem>
+#include <cmath>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <string>
 
 namespace trigrasp::cli {
@@ -25,24 +24,11 @@ struct ImportArgs {
 };
 
 void RunImport(const ImportArgs& args) {
-  // Options first, then the image is decoded and traced once.
-  CheckSilhouetteOptions(args.options, args.png_path);
-  const Silhouette s = TraceSilhouette(ReadPng(args.png_path), args.options, args.png_path);
-  const Object object =
-      SilhouetteObject(s, args.options, std::filesystem::path(args.png_path).stem().string(), args.png_path);
-  std::ostringstream comment;
-  comment << "Imported from the silhouette " << std::filesystem::path(args.png_path).filename().string()
-          << " by trigrasp import-silhouette --points " << args.options.points << " --threshold "
-          << args.options.threshold << " --sigma " << args.options.sigma << ".\n"
-          << "Largest 8-connected component (" << s.components << " found), holes filled (" << s.holes_filled
-          << " pixels), " << s.pixels << " pixels;\n"
-          << "outer boundary by marching squares at level 0.5 after a Gaussian blur, resampled uniformly by arc "
-             "length.\n"
-          << "Units are pixels, y flipped to grow upward. Normals estimated from the samples (perpendicular to the "
-             "central-difference chord).";
-  WriteFileAtomic(args.out_path, FormatObjectCsv(object, comment.str()));
+  const ImportedSilhouette imported = ImportSilhouetteTrace(args.png_path, args.options);
+  const Object& object = imported.object;
+  WriteFileAtomic(args.out_path, FormatObjectCsv(object, SilhouetteCsvComment(imported, args.options, args.png_path)));
   if (args.out_path != "-") {
-    std::cout << args.out_path << ": " << object.size() << " points from " << s.pixels << " pixels, area "
+    std::cout << args.out_path << ": " << object.size() << " points from " << imported.trace.pixels << " pixels, area "
               << std::abs(SignedArea(object.points)) << " px^2, perimeter " << Perimeter(object.points) << " px\n";
   }
 }

@@ -3,10 +3,11 @@
 /// figures like Fig. 5, 6/9 and 7/10 (the report is plan_report.hpp's).
 
 #include "commands.hpp"
-#include "input.hpp"
+#include "options.hpp"
 
 #include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/object_io.hpp"
+#include "trigrasp/planner/option_values.hpp"
 #include "trigrasp/planner/plan_report.hpp"
 #include "trigrasp/planner/region_planner.hpp"
 
@@ -35,8 +36,8 @@ struct PlanArgs {
 };
 
 void RunPlan(const PlanArgs& args) {
-  const double mu = ParseMu(args.mu_text);
-  const Object object = LoadObject(args.object_path);
+  const double mu = ParsePositiveNumber("--mu", args.mu_text);
+  const Object object = ReadObjectCsv(args.object_path);
   PlannerOptions options;
   options.max_grasps = args.grasps;
   options.max_cells = args.cells;
@@ -60,10 +61,8 @@ void RegisterPlan(CLI::App& app) {
   auto args = std::make_shared<PlanArgs>();
   CLI::App* cmd =
       app.add_subcommand("plan", "T_pn partition and certified independent regions (paper, Algorithms 1 and 2)");
-  cmd->add_option("--object", args->object_path, "object CSV (x,y or x,y,theta)")->required();
-  cmd->add_option("--mu", args->mu_text, "friction coefficient, > 0")->required();
-  cmd->add_option("--method", args->method, "planner: optimal (default; largest certified regions) or paper (Algorithm 2)")
-      ->check(CLI::IsMember(RegionPlannerNames()));
+  AddObjectMuOptions(cmd, args->object_path, args->mu_text, kPlannerObjectMu);
+  AddMethodOption(cmd, args->method, "planner: optimal (default; largest certified regions) or paper (Algorithm 2)");
   cmd->add_option("--grasps", args->grasps, "grasps to return, best first (default 3; 0: T_pn only)")
       ->check(NonNegativeInteger());
   cmd->add_option("--cells", args->cells, "paper: cells of maximum C that Algorithm 2 is applied to (default 8)")

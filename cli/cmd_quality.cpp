@@ -5,16 +5,16 @@
 /// command exits 130.
 
 #include "commands.hpp"
-#include "input.hpp"
 
 #include "trigrasp/planner/atomic_file.hpp"
+#include "trigrasp/planner/object_io.hpp"
+#include "trigrasp/planner/option_values.hpp"
 #include "trigrasp/planner/partition_quality_report.hpp"
 #include "trigrasp/planner/progress.hpp"
 #include "trigrasp/silhouette/silhouette.hpp"
 
 #include <CLI/CLI.hpp>
 
-#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -35,33 +35,21 @@ struct QualityArgs {
   int threads = 2;
 };
 
-std::vector<fs::path> FilesWithExtension(const std::string& dir, const std::string& ext) {
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw InputError(dir + ": not a directory");
-  std::vector<fs::path> out;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    if (e.is_regular_file() && e.path().extension() == ext) out.push_back(e.path());
-  }
-  std::sort(out.begin(), out.end());
-  if (out.empty()) throw InputError(dir + ": no " + ext + " files");
-  return out;
-}
-
 void RunQuality(const QualityArgs& args) {
   QualityStudy study;
-  for (const auto& t : args.mu_texts) study.mus.push_back(ParseMu(t));
+  for (const auto& t : args.mu_texts) study.mus.push_back(ParsePositiveNumber("--mu", t));
   study.mu_texts = args.mu_texts;
   study.threads = args.threads;
   if (args.threads < 1) throw InputError("--threads must be >= 1, got " + std::to_string(args.threads));
-  for (const auto& p : FilesWithExtension(args.objects_dir, ".csv")) {
-    study.inputs.push_back({p.stem().string(), "scenarios/objects/" + p.filename().string(), LoadObject(p.string())});
+  for (const fs::path p : FilesWithExtension(args.objects_dir, ".csv")) {
+    study.inputs.push_back({p.stem().string(), "scenarios/objects/" + p.filename().string(), ReadObjectCsv(p.string())});
   }
   if (!args.silhouettes_dir.empty()) {
     study.silhouettes_dir = args.silhouettes_dir;
     study.silhouette_points = args.silhouette_points;
     SilhouetteOptions options;
     options.points = args.silhouette_points;
-    for (const auto& p : FilesWithExtension(args.silhouettes_dir, ".png")) {
+    for (const fs::path p : FilesWithExtension(args.silhouettes_dir, ".png")) {
       study.inputs.push_back({p.stem().string(),
                               "mpeg7/" + p.filename().string() + " (import-silhouette --points " +
                                   std::to_string(options.points) + ")",

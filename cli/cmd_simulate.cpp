@@ -3,10 +3,11 @@
 /// (sim::RunSimulateReport).
 
 #include "commands.hpp"
-#include "input.hpp"
-#include "sim_output.hpp"
+#include "options.hpp"
 
 #include "trigrasp/planner/atomic_file.hpp"
+#include "trigrasp/planner/object_io.hpp"
+#include "trigrasp/planner/option_values.hpp"
 #include "trigrasp/sim/engines.hpp"
 #include "trigrasp/sim/simulate_report.hpp"
 
@@ -34,15 +35,15 @@ struct SimulateArgs {
 // and whether they agree.
 void RunSimulate(const SimulateArgs& a) {
   const std::vector<std::string> names = sim::ParseEngineList(a.engine);
-  const double mu = ParseMu(a.mu_text);
-  const auto s = ParseContacts(a.contacts_text);
+  const double mu = ParsePositiveNumber("--mu", a.mu_text);
+  const auto s = sim::ParseContacts(a.contacts_text);
   sim::ProtocolParams params;
   params.directions = a.directions;
-  if (!a.magnitude_text.empty()) params.magnitude = ParseMagnitude(a.magnitude_text);
+  if (!a.magnitude_text.empty()) params.magnitude = ParsePositiveNumber("--magnitude", a.magnitude_text);
   sim::CheckParams(params);
   const sim::EngineSet engines(names);
   const sim::SimulateReport report =
-      sim::RunSimulateReport(engines.Pointers(), LoadObject(a.object_path), a.object_path, s, mu, params, a.sweep);
+      sim::RunSimulateReport(engines.Pointers(), ReadObjectCsv(a.object_path), a.object_path, s, mu, params, a.sweep);
   if (!a.json_path.empty()) WriteFileAtomic(a.json_path, report.json);
   if (a.json_path != "-") std::fputs(report.summary.c_str(), stdout);
 }
@@ -52,8 +53,7 @@ void RunSimulate(const SimulateArgs& a) {
 void RegisterSimulate(CLI::App& app) {
   auto args = std::make_shared<SimulateArgs>();
   CLI::App* cmd = app.add_subcommand("simulate", "Simulate one grasp against every disturbance direction");
-  cmd->add_option("--object", args->object_path, "Object CSV file")->required();
-  cmd->add_option("--mu", args->mu_text, "Friction coefficient (> 0)")->required();
+  AddObjectMuOptions(cmd, args->object_path, args->mu_text, kPhysicsObjectMu);
   cmd->add_option("--contacts", args->contacts_text, "Boundary positions s1,s2,s3 in [1, N+1), 1-based")->required();
   cmd->add_option("--json", args->json_path, "Write JSON to PATH (- for stdout)");
   cmd->add_option("--magnitude", args->magnitude_text, "Disturbance magnitude relative to the grip force F (default 0.05)");

@@ -27,16 +27,8 @@ void RegisterTable(CLI::App& app) {
   cmd->callback([args]() {
     const experiment::ReportInfo info = experiment::WriteReport(args->dir);
     std::fprintf(stderr, "rendered %s: summary.csv, summary.json, table1/2 .md and .tex, thresholds.md, appendix.md, pairwise.md, analysis.json, plots/\n", args->dir.c_str());
-    if (!info.missing.empty()) {
-      const experiment::Shard shard = experiment::ReadShardMarker(args->dir);
-      std::fprintf(stderr,
-                   "trigrasp: warning: %s is partial: %zu of %d cells of the matrix missing%s; the tables say so\n",
-                   args->dir.c_str(), info.missing.size(), info.cells_in_matrix,
-                   shard.n > 1 ? (" (it is shard " + std::to_string(shard.k) + "/" + std::to_string(shard.n) +
-                                  ": merge the shards with trigrasp merge)")
-                                     .c_str()
-                               : "");
-    }
+    const std::string partial = experiment::PartialFolderWarning(args->dir, info);
+    if (!partial.empty()) std::fprintf(stderr, "trigrasp: warning: %s\n", partial.c_str());
     if (!args->check.empty()) CheckExperimentFolder(args->dir, args->check);
   });
 }

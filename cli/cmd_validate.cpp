@@ -3,12 +3,12 @@
 /// centres perturbed with the same spread (sim::RunValidateReport).
 
 #include "commands.hpp"
-#include "input.hpp"
-#include "sim_output.hpp"
+#include "options.hpp"
 
 #include "trigrasp/planner/atomic_file.hpp"
+#include "trigrasp/planner/object_io.hpp"
+#include "trigrasp/planner/option_values.hpp"
 #include "trigrasp/planner/progress.hpp"
-#include "trigrasp/planner/region_planner.hpp"
 #include "trigrasp/sim/engines.hpp"
 #include "trigrasp/sim/validate_report.hpp"
 
@@ -43,20 +43,20 @@ void RunValidate(const ValidateArgs& a) {
   const std::vector<std::string> list = sim::ParseEngineList(a.engine);
   if (list.size() > 2) throw InputError("--engine " + a.engine + ": validate pairs two engines; run it once per pair");
   sim::ValidationConfig config;
-  config.mu = ParseMu(a.mu_text);
+  config.mu = ParsePositiveNumber("--mu", a.mu_text);
   CheckCount("--trials", a.trials, 1, sim::kMaxTrials);
-  if (a.threads < 0) throw InputError("--threads " + std::to_string(a.threads) + " must be >= 0 (0: all cores)");
+  CheckThreads(a.threads);
   config.trials = a.trials;
   config.seed = a.seed;
   config.threads = a.threads;
-  if (!a.magnitude_text.empty()) config.params.magnitude = ParseMagnitude(a.magnitude_text);
+  if (!a.magnitude_text.empty()) config.params.magnitude = ParsePositiveNumber("--magnitude", a.magnitude_text);
   sim::CheckParams(config.params);
   const sim::EngineSet engines(list);
   sim::ValidateOptions options;
   options.object_path = a.object_path;
   options.method = a.method;
   if (a.min_quality_given) options.min_quality = a.min_quality;
-  const Object object = LoadObject(a.object_path);
+  const Object object = ReadObjectCsv(a.object_path);
 
   InterruptGuard guard;
   PhaseBars bars;
@@ -82,8 +82,7 @@ void RunValidate(const ValidateArgs& a) {
 void RegisterValidate(CLI::App& app) {
   auto args = std::make_shared<ValidateArgs>();
   CLI::App* cmd = app.add_subcommand("validate", "Plan independent regions and simulate grasps inside them");
-  cmd->add_option("--object", args->object_path, "Object CSV file")->required();
-  cmd->add_option("--mu", args->mu_text, "Friction coefficient (> 0)")->required();
+  AddObjectMuOptions(cmd, args->object_path, args->mu_text, kPhysicsObjectMu);
   cmd->add_option("--trials", args->trials, "Trials per arm (regions and baseline)");
   cmd->add_option("--seed", args->seed, "Run seed");
   cmd->add_option("--threads", args->threads, "Threads (0: all cores)");
@@ -91,8 +90,7 @@ void RegisterValidate(CLI::App& app) {
   cmd->add_option("--csv", args->csv_path, "Write one row per trial to PATH (- for stdout)");
   cmd->add_option("--magnitude", args->magnitude_text, "Disturbance magnitude relative to F (default 0.05)");
   cmd->add_option("--engine", args->engine, "Physics engine, or two as a comma list (box2d,bullet), paired");
-  cmd->add_option("--method", args->method, "Planner: optimal (default) or paper")
-      ->check(CLI::IsMember(RegionPlannerNames()));
+  AddMethodOption(cmd, args->method, "Planner: optimal (default) or paper");
   CLI::Option* quality = cmd->add_option("--min-quality", args->min_quality,
                                          "Plan with every triple of Ferrari-Canny quality >= Q (0: plain force closure; "
                                          "default: the Q the magnitude calls for, docs/protocol.md)")

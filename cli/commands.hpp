@@ -4,8 +4,13 @@
 /// command reports bad input by throwing trigrasp::InputError; main turns it
 /// into one line on stderr and exit status 2.
 
+#include "trigrasp/planner/atomic_file.hpp"
+#include "trigrasp/planner/progress.hpp"
+#include "trigrasp/sim/report.hpp"
+
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
 #include <string>
 
 namespace trigrasp::cli {
@@ -32,6 +37,22 @@ struct ExitStatus {
 /// status 130 (128 + SIGINT, what a shell reports for a process that SIGINT
 /// ended). Every long command ends an interrupted run this way.
 [[noreturn]] void ExitInterrupted(const std::string& what);
+/// Runs a physics report that hands back files (judge, cross-engine): calls
+/// @p run with the ReportControl of Ctrl-C and a progress bar per phase,
+/// writes the report's files, prints its summary, and after Ctrl-C ends the
+/// command naming @p partial_file, the report that says it is partial.
+template <class Run>
+void RunFileReport(Run&& run, const std::string& partial_file) {
+  InterruptGuard guard;
+  PhaseBars bars;
+  const auto report = run(sim::BarReportControl(bars));
+  bars.Finish();
+  WriteFilesAtomic(report.files);
+  std::fputs(report.summary.c_str(), stdout);
+  if (report.interrupted) {
+    ExitInterrupted("the report holds the trials that finished and says it is partial: " + partial_file);
+  }
+}
 /// Checks the held rates of the experiment folder @p dir (its trials.csv)
 /// against the baseline JSON @p baseline: prints each failure on stderr and
 /// throws ExitStatus{1} when there is one. Shared by experiment, merge and

@@ -23,6 +23,7 @@ add_library(trigrasp_planner
   src/region_oracle.cpp
   src/arc_certificate.cpp
   src/progress.cpp
+  src/option_values.cpp
 )
 add_library(trigrasp::planner ALIAS trigrasp_planner)
 target_include_directories(trigrasp_planner PUBLIC include)

@@ -52,6 +52,7 @@ trigrasp_add_test(test_object_io)
 trigrasp_add_test(test_object)
 # Progress bars and Ctrl-C handling of long runs (progress.hpp).
 trigrasp_add_test(test_progress)
+trigrasp_add_test(test_option_values)
 # Inputs the fuzz harnesses (tests/fuzz/) found, replayed in every build.
 trigrasp_add_test(test_fuzz_regressions)
 if(TRIGRASP_WITH_BULLET)

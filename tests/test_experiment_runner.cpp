@@ -5,6 +5,7 @@
 // from a physics engine: these tests check the matrix, shard and merge
 // machinery only, and nothing they produce is a result.
 
+#include "trigrasp/experiment/regression.hpp"
 #include "trigrasp/experiment/report.hpp"
 #include "trigrasp/experiment/runner.hpp"
 #include "trigrasp/experiment/spec.hpp"
@@ -15,6 +16,8 @@
 #include "trigrasp/planner/shapes.hpp"
 #include "trigrasp/sim/geometry.hpp"
 #include "trigrasp/sim/protocol.hpp"
+
+#include "support/messages.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -211,16 +214,7 @@ TEST_F(RunnerTest, ArmsOfBothPlannersAndTheAnalysis) {
   }
 }
 
-// The message of the InputError @p f throws ("" when it does not throw).
-template <class F>
-std::string ThrownMessage(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::ThrownMessage;
 
 TEST_F(RunnerTest, MergeRefusesAnIncompleteSetUnlessPartial) {
   for (int k = 1; k <= 3; ++k) Run("shard" + std::to_string(k), 1, Shard{k, 3});
@@ -254,6 +248,35 @@ TEST_F(RunnerTest, MergeRefusesAnIncompleteSetUnlessPartial) {
   const std::string t2 = ReadText(dir_ / "partial" / "table2.md");
   EXPECT_NE(t2.find("| missing |"), std::string::npos) << t2;
   EXPECT_EQ(t2.find("| - |"), std::string::npos) << t2;
+}
+
+// What `trigrasp table` warns of a partial folder, and the regression check
+// of a folder that experiment, merge and table run.
+TEST_F(RunnerTest, APartialFolderIsNamedAndAFolderIsCheckedAgainstABaseline) {
+  Run("whole", 2);
+  Run("shard1", 1, Shard{1, 3});
+  EXPECT_EQ(PartialFolderWarning(Dir("whole"), WriteReport(Dir("whole"))), "");
+  const ReportInfo info = WriteReport(Dir("shard1"));
+  ASSERT_FALSE(info.missing.empty());
+  EXPECT_EQ(PartialFolderWarning(Dir("shard1"), info),
+            Dir("shard1") + " is partial: " + std::to_string(info.missing.size()) +
+                " of 16 cells of the matrix missing (it is shard 1/3: merge the shards with trigrasp merge); the "
+                "tables say so");
+  EXPECT_EQ(PartialFolderWarning(Dir("whole"), ReportInfo{16, {"a", "b"}}),
+            Dir("whole") + " is partial: 2 of 16 cells of the matrix missing; the tables say so");
+
+  const std::string baseline = Dir("baseline.json");
+  WriteBaseline(SummarizeFolder(Dir("whole")), baseline);
+  const FolderCheck pass = CheckFolder(Dir("whole"), baseline);
+  EXPECT_TRUE(pass.failures.empty());
+  EXPECT_EQ(pass.rows, SummarizeFolder(Dir("whole")).size());
+  EXPECT_GT(pass.rows, 0u);
+  EXPECT_FALSE(CheckFolder(Dir("shard1"), baseline).failures.empty());  // rows of the baseline missing
+  EXPECT_EQ(ThrownMessage([&] { CheckFolder(Dir("whole"), Dir("none.json")); }),
+            "--check " + Dir("none.json") + ": baseline file does not exist");
+  EXPECT_EQ(ThrownMessage([&] { RequireBaselineFile(Dir("whole")); }),
+            "--check " + Dir("whole") + ": baseline file does not exist");
+  EXPECT_NO_THROW(RequireBaselineFile(baseline));
 }
 
 TEST_F(RunnerTest, MergeRefusesAnInconsistentSet) {

@@ -1,6 +1,7 @@
 // Experiment specs: a valid spec is read whole; every bad spec is rejected
 // before anything runs, with a message naming the file, the line and the key.
 
+#include "trigrasp/experiment/demo.hpp"
 #include "trigrasp/experiment/matrix.hpp"
 #include "trigrasp/experiment/spec.hpp"
 
@@ -12,6 +13,9 @@
 
 #include <filesystem>
 #include <regex>
+#include <string>
+#include <unistd.h>
+#include <vector>
 
 namespace trigrasp::experiment {
 namespace {
@@ -213,6 +217,40 @@ TEST_F(SpecTest, MissingKeysAndSyntaxErrors) {
   ExpectError(t, R"(spec\.toml:1: key 'seed': missing)");
   ExpectError("seed = [1\n", R"(spec\.toml:\d+: TOML syntax error)");
   EXPECT_THROW(ReadSpec((dir_ / "absent.toml").string()), InputError);
+}
+
+// The demo's spec: paper.toml on the objects built into the program.
+TEST(DemoSpec, SilhouetteObjectsAreLeftOutWithTheirSubTables) {
+  const std::string toml =
+      "name = \"x\"\n[[objects]]\nfile = \"a.csv\"\n[[objects.published]]\nI = \"[1, 2]\"\n"
+      "[[objects]]\nfile = \"b.png\"\n[[objects.published]]\nI = \"[3, 4]\"\n"
+      "[matrix]\nmu = [0.5]  # \"c.png\" outside an object stays\n";
+  EXPECT_EQ(WithoutSilhouetteObjects(toml),
+            "name = \"x\"\n[[objects]]\nfile = \"a.csv\"\n[[objects.published]]\nI = \"[1, 2]\"\n"
+            "[matrix]\nmu = [0.5]  # \"c.png\" outside an object stays\n");
+}
+
+TEST(DemoSpec, ThePapersSpecOnTheBuiltInObjects) {
+  const std::string toml = ReadFileText(std::string(TRIGRASP_SOURCE_DIR) + "/scenarios/experiments/paper.toml");
+  const fs::path scratch = fs::temp_directory_path() / ("trigrasp_demo_spec_" + std::to_string(::getpid()));
+  {
+    const TemporaryFolder folder(scratch);
+    const ExperimentSpec spec = MakeDemoSpec(toml, scratch, 3, 7, {"box2d"});
+    EXPECT_EQ(spec.name, "demo");
+    EXPECT_EQ(spec.trials, 3);
+    EXPECT_EQ(spec.seed, 7u);
+    EXPECT_EQ(spec.engines, std::vector<std::string>{"box2d"});
+    std::vector<std::string> objects;
+    for (const auto& o : spec.objects) objects.push_back(o.name);
+    EXPECT_EQ(objects, (std::vector<std::string>{"ellipse40", "blob223"}));
+    ASSERT_EQ(spec.methods.size(), 4u);  // the planners' regions and centres arms
+    for (const Arm& arm : spec.methods) EXPECT_FALSE(arm.planner.empty()) << arm.name;
+    EXPECT_EQ(spec.position_error, (std::vector<double>{0.0, spec.plot_error}));
+    EXPECT_GT(spec.plot_error, 0.0);
+    EXPECT_EQ(spec.magnitude, std::vector<double>{spec.plot_magnitude});
+    EXPECT_TRUE(fs::is_regular_file(scratch / "objects" / "blob223.csv"));
+  }
+  EXPECT_FALSE(fs::exists(scratch));  // the temporary folder is gone with everything in it
 }
 
 TEST(Shard, ParsesAndPartitions) {

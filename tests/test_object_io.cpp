@@ -3,12 +3,16 @@
 #include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/shapes.hpp"
 
+#include "support/messages.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <string>
+#include <vector>
 
 namespace trigrasp {
 namespace {
@@ -97,6 +101,32 @@ TEST(AtomicFile, WritesWholeFilesAndLeavesNoTemporaries) {
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir / "sub")) ++files;
   EXPECT_EQ(files, 1);
   EXPECT_THROW(WriteFileAtomic("/proc/trigrasp/cannot", "x"), InputError);
+  fs::remove_all(dir);
+}
+
+TEST(AtomicFile, FolderListingsAreSortedAndSayWhatIsMissing) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "trigrasp_listing_test";
+  fs::remove_all(dir);
+  WriteFileAtomic((dir / "b.csv").string(), kSquare);
+  WriteFileAtomic((dir / "a.csv").string(), kSquare);
+  WriteFileAtomic((dir / "c.txt").string(), "x");
+  fs::create_directories(dir / "folder.csv");
+  const std::string a = (dir / "a.csv").string(), b = (dir / "b.csv").string();
+  // Every entry so named, a folder too (its reader refuses it); none for a missing folder.
+  EXPECT_EQ(EntriesWithExtension(dir.string(), ".csv"),
+            (std::vector<std::string>{a, b, (dir / "folder.csv").string()}));
+  EXPECT_TRUE(EntriesWithExtension((dir / "none").string(), ".csv").empty());
+  // Regular files only, and a missing folder or no file is an error.
+  EXPECT_EQ(FilesWithExtension(dir.string(), ".csv"), (std::vector<std::string>{a, b}));
+  const auto message = [](const std::string& d, const std::string& ext) {
+    return testing::ThrownMessage([&] { (void)FilesWithExtension(d, ext); });
+  };
+  EXPECT_EQ(message((dir / "none").string(), ".csv"), (dir / "none").string() + ": not a directory");
+  EXPECT_EQ(message(dir.string(), ".png"), dir.string() + ": no .png files");
+  // The object of a listed file is named after it.
+  EXPECT_EQ(ReadNamedObjectCsv(b).name, "b");
+  EXPECT_EQ(ReadNamedObjectCsv(b).size(), 6);
   fs::remove_all(dir);
 }
 

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <regex>
 #include <string>
@@ -147,6 +148,37 @@ TEST(Silhouette, BadOptionsAndEmptyImagesThrow) {
   bad = SilhouetteOptions{};
   bad.sigma = std::nan("");
   EXPECT_THROW(TraceSilhouette(GreyImage{10, 10, Disc(10, 3)}, bad, "x"), InputError);
+}
+
+TEST(Silhouette, ImportKeepsTheTraceAndTheCommentRecordsIt) {
+  const int w = 100;
+  std::vector<std::uint8_t> px = Disc(w, 30);
+  for (int y = 45; y < 55; ++y) {
+    for (int x = 45; x < 55; ++x) px[static_cast<size_t>(y) * w + x] = 0;  // a hole
+  }
+  const std::filesystem::path path = std::filesystem::temp_directory_path() / "trigrasp_import_disc.png";
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << WritePng(Spec(w, w, PNG_COLOR_TYPE_GRAY, std::vector<std::uint16_t>(px.begin(), px.end())));
+  }
+  SilhouetteOptions options;
+  options.points = 60;
+  options.sigma = 0.5;
+  const ImportedSilhouette imported = ImportSilhouetteTrace(path.string(), options);
+  EXPECT_EQ(imported.object.size(), 60);
+  EXPECT_EQ(imported.object.name, "trigrasp_import_disc");
+  EXPECT_EQ(imported.trace.components, 1);
+  EXPECT_EQ(imported.trace.holes_filled, 100);
+  EXPECT_EQ(ImportSilhouette(path.string(), options).points, imported.object.points);
+  const std::string comment = SilhouetteCsvComment(imported, options, path.string());
+  EXPECT_EQ(comment.substr(0, comment.find('\n')),
+            "Imported from the silhouette trigrasp_import_disc.png by trigrasp import-silhouette --points 60 "
+            "--threshold 128 --sigma 0.5.");
+  EXPECT_NE(comment.find("\nLargest 8-connected component (1 found), holes filled (100 pixels), " +
+                         std::to_string(imported.trace.pixels) + " pixels;\n"),
+            std::string::npos);
+  EXPECT_EQ(std::count(comment.begin(), comment.end(), '\n'), 3);
+  std::filesystem::remove(path);
 }
 
 double ConvexHullArea(const std::vector<Eigen::Vector2d>& p) { return SignedArea(ConvexHull(p)); }

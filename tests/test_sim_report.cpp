@@ -10,11 +10,15 @@
 #include "trigrasp/sim/engines.hpp"
 #include "trigrasp/sim/statistics.hpp"
 
+#include "support/messages.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -23,6 +27,7 @@ namespace trigrasp::sim {
 namespace {
 
 using nlohmann::json;
+using testing::ThrownMessage;
 
 long long Lines(const std::string& text) { return std::count(text.begin(), text.end(), '\n'); }
 
@@ -182,6 +187,52 @@ TEST(CrossEngineReport, TwoInstancesOfOneEngineAgreeOnEveryTrial) {
   EXPECT_NE(r.summary.find("report: cross/report.md\n"), std::string::npos);
 }
 
+TEST(JudgeReport, OptionsBecomeTheConfigOrAreNamed) {
+  JudgeOptions options{.seed = 5, .threads = 2, .triples = 7, .threshold_triples = 0, .vertex_triples = 100000};
+  const JudgeConfig config = options.Config();
+  EXPECT_EQ(config.seed, 5u);
+  EXPECT_EQ(config.threads, 2);
+  EXPECT_EQ(config.triples_per_object, 7);
+  EXPECT_EQ(config.threshold_triples_per_object, 0);
+  EXPECT_EQ(config.vertex_triples_per_object, 100000);
+  EXPECT_EQ(config.disc_sides, JudgeConfig{}.disc_sides);  // the rest keeps its defaults
+  options.vertex_triples = 100001;
+  EXPECT_EQ(ThrownMessage([&] { options.Config(); }), "--vertex-triples 100001 must be at most 100000");
+  options.vertex_triples = 1;
+  options.triples = -1;  // counts are checked first, in option order
+  options.threads = -3;
+  EXPECT_EQ(ThrownMessage([&] { options.Config(); }), "--triples -1 must be at least 0");
+  options.triples = 1LL << 40;  // beyond an int: named, not wrapped
+  EXPECT_EQ(ThrownMessage([&] { options.Config(); }), "--triples 1099511627776 must be at most 100000");
+  options.triples = 1;
+  EXPECT_EQ(ThrownMessage([&] { options.Config(); }), "--threads -3 must be >= 0 (0: all cores)");
+}
+
+TEST(CrossEngineReport, EnginePairsAndOptionsAreChecked) {
+  EXPECT_EQ(ThrownMessage([] { CrossEnginePairs("box2d", "out"); }),
+            "cross-engine: --engine box2d needs two or more engines (box2d,bullet)");
+  EXPECT_EQ(ThrownMessage([] { CrossEnginePairs("box2d,box2d", "out"); }), "--engine 'box2d,box2d': box2d named twice");
+  const std::vector<std::string> all = AvailableEngines();
+  if (all.size() >= 2) {
+    const auto pairs = CrossEnginePairs(all[0] + "," + all[1], "out");
+    ASSERT_EQ(pairs.size(), 1u);
+    EXPECT_EQ(pairs[0].engines, (std::array<std::string, 2>{all[0], all[1]}));
+    EXPECT_EQ(pairs[0].dir, "out");  // two engines: the folder itself
+  }
+  CrossEngineOptions options;
+  EXPECT_NO_THROW(CheckCrossEngineOptions(options));
+  options.validate_trials = -1;
+  EXPECT_EQ(ThrownMessage([&] { CheckCrossEngineOptions(options); }), "--validate-trials -1 must be at least 0");
+  options.validate_trials = 0;
+  options.validate_mu = 0.0;
+  EXPECT_EQ(ThrownMessage([&] { CheckCrossEngineOptions(options); }), "--validate-mu 0 must be finite and > 0");
+  options.validate_mu = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(ThrownMessage([&] { CheckCrossEngineOptions(options); }), "--validate-mu inf must be finite and > 0");
+  // The report refuses them too.
+  const auto a = MakeEngine("box2d");
+  EXPECT_THROW(RunCrossEngineReport({a.get(), a.get()}, {}, TinyJudge(1), options), InputError);
+}
+
 TEST(CrossEngineReport, ReplayCommandNamesTheObjectFrictionContactsAndEngines) {
   PairedTrial t;
   t.object_file = "objects/star.csv";
@@ -279,6 +330,17 @@ TEST(SimulateReport, JsonIsTheTrialAndEnginesAreCompared) {
   const std::string verdict = one.runs[0].trial.held ? " held" : " not held";
   EXPECT_NE(two.summary.find("engines agree: box2d" + verdict + ", box2d" + verdict + "\n"), std::string::npos);
   EXPECT_THROW(RunSimulateReport({}, ellipse, "e.csv", s, 0.5, ProtocolParams{}, false), InputError);
+}
+
+TEST(SimulateReport, ContactsAreThreePositions) {
+  EXPECT_EQ(ParseContacts("12.5,27,+34"), (std::array<double, 3>{12.5, 27.0, 34.0}));
+  const auto message = [](const std::string& text) { return ThrownMessage([&] { (void)ParseContacts(text); }); };
+  EXPECT_EQ(message("1,2"), "--contacts '1,2': need exactly three positions s1,s2,s3");
+  EXPECT_EQ(message("1,2,3,"), "--contacts '1,2,3,': need exactly three positions s1,s2,s3");
+  EXPECT_EQ(message(""), "--contacts '': need exactly three positions s1,s2,s3");
+  EXPECT_EQ(message("1,x,3"), "--contacts position 2 'x' is not a number");
+  EXPECT_EQ(message(",2,3"), "--contacts position 1 '' is not a number");
+  EXPECT_EQ(message("1,2,inf"), "--contacts position 3 'inf' is not finite");
 }
 
 }  // namespace

@@ -8,7 +8,10 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <string>
+#include <system_error>
 #include <unistd.h>
+#include <vector>
 
 namespace trigrasp {
 
@@ -65,6 +68,34 @@ std::string ReadFileText(const std::string& path, const std::string& action) {
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+namespace {
+
+// The entries of @p dir named *@p ext, of every kind or only regular files.
+std::vector<std::string> ListWithExtension(const std::string& dir, const std::string& ext, bool regular_only) {
+  std::vector<std::string> out;
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) return out;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    if ((!regular_only || e.is_regular_file()) && e.path().extension() == ext) out.push_back(e.path().string());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> EntriesWithExtension(const std::string& dir, const std::string& ext) {
+  return ListWithExtension(dir, ext, false);
+}
+
+std::vector<std::string> FilesWithExtension(const std::string& dir, const std::string& ext) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) throw InputError(dir + ": not a directory");
+  std::vector<std::string> out = ListWithExtension(dir, ext, true);
+  if (out.empty()) throw InputError(dir + ": no " + ext + " files");
+  return out;
 }
 
 }  // namespace trigrasp

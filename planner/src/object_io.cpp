@@ -162,4 +162,10 @@ std::string ObjectFileLabel(const std::string& path) {
   return stem.empty() ? path : stem;
 }
 
+Object ReadNamedObjectCsv(const std::string& path) {
+  Object o = ReadObjectCsv(path);
+  o.name = ObjectFileLabel(path);
+  return o;
+}
+
 }  // namespace trigrasp

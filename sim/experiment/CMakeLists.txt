@@ -11,6 +11,7 @@ add_library(trigrasp_experiment
   src/regression.cpp
   src/fault.cpp
   src/analysis.cpp
+  src/demo.cpp
 )
 add_library(trigrasp::experiment ALIAS trigrasp_experiment)
 target_include_directories(trigrasp_experiment PUBLIC include)

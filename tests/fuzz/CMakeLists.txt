@@ -28,8 +28,7 @@ find_package(ZLIB REQUIRED)
 target_link_libraries(fuzz_silhouette_png PRIVATE trigrasp::silhouette PNG::PNG ZLIB::ZLIB)
 target_include_directories(fuzz_silhouette_png PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
-# The CLI's option parsers live in cli/ (no library of their own), so the
-# harness compiles the one source that defines them.
-trigrasp_add_fuzzer(fuzz_cli_numbers ${PROJECT_SOURCE_DIR}/cli/sim_output.cpp)
-target_include_directories(fuzz_cli_numbers PRIVATE ${PROJECT_SOURCE_DIR}/cli)
-target_link_libraries(fuzz_cli_numbers PRIVATE trigrasp::sim nlohmann_json::nlohmann_json)
+# The command-line value parsers: option_values.hpp (planner) and
+# --contacts (simulate_report.hpp).
+trigrasp_add_fuzzer(fuzz_cli_numbers)
+target_link_libraries(fuzz_cli_numbers PRIVATE trigrasp::sim_report)

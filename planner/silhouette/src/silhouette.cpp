@@ -306,9 +306,32 @@ Object SilhouetteObject(const Silhouette& silhouette, const SilhouetteOptions& o
 }
 
 Object ImportSilhouette(const std::string& png_path, const SilhouetteOptions& options) {
+  return ImportSilhouetteTrace(png_path, options).object;
+}
+
+ImportedSilhouette ImportSilhouetteTrace(const std::string& png_path, const SilhouetteOptions& options) {
+  // Options first, then the image is decoded and traced once.
   CheckSilhouetteOptions(options, png_path);
-  const Silhouette s = TraceSilhouette(ReadPng(png_path), options, png_path);
-  return SilhouetteObject(s, options, std::filesystem::path(png_path).stem().string(), png_path);
+  ImportedSilhouette out;
+  out.trace = TraceSilhouette(ReadPng(png_path), options, png_path);
+  out.object = SilhouetteObject(out.trace, options, std::filesystem::path(png_path).stem().string(), png_path);
+  return out;
+}
+
+std::string SilhouetteCsvComment(const ImportedSilhouette& imported, const SilhouetteOptions& options,
+                                 const std::string& png_path) {
+  const Silhouette& s = imported.trace;
+  std::ostringstream comment;
+  comment << "Imported from the silhouette " << std::filesystem::path(png_path).filename().string()
+          << " by trigrasp import-silhouette --points " << options.points << " --threshold " << options.threshold
+          << " --sigma " << options.sigma << ".\n"
+          << "Largest 8-connected component (" << s.components << " found), holes filled (" << s.holes_filled
+          << " pixels), " << s.pixels << " pixels;\n"
+          << "outer boundary by marching squares at level 0.5 after a Gaussian blur, resampled uniformly by arc "
+             "length.\n"
+          << "Units are pixels, y flipped to grow upward. Normals estimated from the samples (perpendicular to the "
+             "central-difference chord).";
+  return comment.str();
 }
 
 }  // namespace trigrasp

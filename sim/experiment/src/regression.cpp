@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -117,6 +118,19 @@ std::vector<std::string> CheckBaseline(const std::vector<SummaryRow>& rows, cons
     }
   }
   return failures;
+}
+
+void RequireBaselineFile(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) throw InputError("--check " + path + ": baseline file does not exist");
+}
+
+FolderCheck CheckFolder(const std::string& dir, const std::string& baseline) {
+  RequireBaselineFile(baseline);
+  FolderCheck check;
+  const std::vector<SummaryRow> rows = SummarizeFolder(dir);
+  check.rows = rows.size();
+  check.failures = CheckBaseline(rows, baseline);
+  return check;
 }
 
 }  // namespace trigrasp::experiment

@@ -819,4 +819,13 @@ MergeResult MergeExperiments(const std::vector<std::string>& dirs, const std::st
   return result;
 }
 
+std::string PartialFolderWarning(const std::string& dir, const ReportInfo& info) {
+  if (info.missing.empty()) return "";
+  const Shard shard = ReadShardMarker(dir);
+  return Printf("%s is partial: %zu of %d cells of the matrix missing%s; the tables say so", dir.c_str(),
+                info.missing.size(), info.cells_in_matrix,
+                shard.n > 1 ? Printf(" (it is shard %d/%d: merge the shards with trigrasp merge)", shard.k, shard.n).c_str()
+                            : "");
+}
+
 }  // namespace trigrasp::experiment

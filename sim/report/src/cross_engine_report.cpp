@@ -1,11 +1,14 @@
 #include "trigrasp/sim/cross_engine_report.hpp"
 
 #include "trigrasp/planner/object_io.hpp"
+#include "trigrasp/planner/option_values.hpp"
 #include "trigrasp/planner/region_planner.hpp"
 #include "trigrasp/planner/text.hpp"
+#include "trigrasp/sim/engines.hpp"
 #include "trigrasp/sim/statistics.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <set>
 #include <sstream>
@@ -255,9 +258,33 @@ std::string ReplayCommand(const PairedTrial& t, int engine, const std::array<std
          names[0] + "," + names[1];
 }
 
+void CheckCrossEngineOptions(const CrossEngineOptions& options) {
+  CheckCount("--validate-trials", options.validate_trials, 0, kMaxTrials);
+  if (!(options.validate_mu > 0) || !std::isfinite(options.validate_mu)) {
+    throw InputError("--validate-mu " + RoundTrip(options.validate_mu) + " must be finite and > 0");
+  }
+}
+
+std::vector<CrossEnginePair> CrossEnginePairs(const std::string& engine_list, const std::string& out_dir) {
+  const std::vector<std::string> list = ParseEngineList(engine_list);
+  if (list.size() < 2) {
+    throw InputError("cross-engine: --engine " + engine_list + " needs two or more engines (box2d,bullet)");
+  }
+  std::vector<CrossEnginePair> pairs;
+  for (size_t i = 0; i < list.size(); ++i) {
+    for (size_t k = i + 1; k < list.size(); ++k) {
+      const std::string dir =
+          list.size() == 2 ? out_dir : (std::filesystem::path(out_dir) / (list[i] + "_" + list[k])).string();
+      pairs.push_back({{list[i], list[k]}, dir});
+    }
+  }
+  return pairs;
+}
+
 CrossEngineReport RunCrossEngineReport(const std::array<const Engine*, 2>& engines,
                                        const std::vector<ReportObject>& scenario, const JudgeConfig& config,
                                        const CrossEngineOptions& options, const ReportControl& control) {
+  CheckCrossEngineOptions(options);
   CrossEngineReport r;
   r.engines = {engines[0]->Info(), engines[1]->Info()};
   const std::array<std::string, 2> names = {r.engines[0].name, r.engines[1].name};

@@ -1,5 +1,6 @@
 #include "trigrasp/sim/judge_report.hpp"
 
+#include "trigrasp/planner/option_values.hpp"
 #include "trigrasp/planner/text.hpp"
 #include "trigrasp/sim/statistics.hpp"
 
@@ -269,6 +270,20 @@ std::string SummaryOf(const JudgeReport& r, const std::string& report_path) {
 }
 
 }  // namespace
+
+JudgeConfig JudgeOptions::Config() const {
+  CheckCount("--triples", triples, 0, kMaxTriplesPerObject);
+  CheckCount("--threshold-triples", threshold_triples, 0, kMaxTriplesPerObject);
+  CheckCount("--vertex-triples", vertex_triples, 0, kMaxTriplesPerObject);
+  CheckThreads(threads);
+  JudgeConfig config;
+  config.seed = seed;
+  config.threads = threads;
+  config.triples_per_object = static_cast<int>(triples);
+  config.threshold_triples_per_object = static_cast<int>(threshold_triples);
+  config.vertex_triples_per_object = static_cast<int>(vertex_triples);
+  return config;
+}
 
 JudgeReport RunJudgeReport(const Engine& engine, const std::vector<Object>& extra_objects, const JudgeConfig& config,
                            const std::string& out_dir, const ReportControl& control) {

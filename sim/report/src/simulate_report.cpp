@@ -1,11 +1,14 @@
 #include "trigrasp/sim/simulate_report.hpp"
 
+#include "trigrasp/planner/option_values.hpp"
 #include "trigrasp/planner/text.hpp"
 #include "trigrasp/sim/directions.hpp"
 #include "trigrasp/sim/engines.hpp"
 
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <vector>
 
 namespace trigrasp::sim {
 namespace {
@@ -89,6 +92,23 @@ std::string RunSummary(const SimObject& object, const SimulateRun& run, const st
 }
 
 }  // namespace
+
+std::array<double, 3> ParseContacts(const std::string& text) {
+  // Split on every comma ourselves: std::getline would drop a trailing empty
+  // field and accept "12.5,27,34,".
+  std::vector<std::string> fields(1);
+  for (const char c : text) {
+    if (c == ',') {
+      fields.emplace_back();
+    } else {
+      fields.back() += c;
+    }
+  }
+  if (fields.size() != 3) throw InputError("--contacts '" + text + "': need exactly three positions s1,s2,s3");
+  std::array<double, 3> s{};
+  for (size_t k = 0; k < 3; ++k) s[k] = ParseNumber("--contacts position " + std::to_string(k + 1), fields[k]);
+  return s;
+}
 
 SimulateReport RunSimulateReport(const std::vector<const Engine*>& engines, const Object& object,
                                  const std::string& object_path, const std::array<double, 3>& s, double mu,

@@ -24,11 +24,14 @@ Object ReadObjectCsv(const std::string& path);
 /// Parses CSV text; @p source names it in messages.
 Object ParseObjectCsv(const std::string& text, const std::string& source);
 
-/// CSV text with header `x,y,theta`, full double precision, round-trippable.
 /// The name outputs give the object read from @p path: the file's stem
 /// ("blob223" for "scenarios/objects/blob223.csv"), or the path when it has none.
 std::string ObjectFileLabel(const std::string& path);
 
+/// ReadObjectCsv(@p path), the object named ObjectFileLabel(@p path).
+Object ReadNamedObjectCsv(const std::string& path);
+
+/// CSV text with header `x,y,theta`, full double precision, round-trippable.
 std::string FormatObjectCsv(const Object& object, const std::string& comment = "");
 
 }  // namespace trigrasp

@@ -64,4 +64,22 @@ Object SilhouetteObject(const Silhouette& silhouette, const SilhouetteOptions& o
 /// unreadable or unsupported PNG, and everything those reject.
 Object ImportSilhouette(const std::string& png_path, const SilhouetteOptions& options);
 
+/// A silhouette imported with ImportSilhouetteTrace: the object and the
+/// trace it was sampled from.
+struct ImportedSilhouette {
+  Silhouette trace;
+  Object object;
+};
+
+/// ImportSilhouette, also returning the trace (its component and pixel
+/// counts, which the CSV comment records). Throws as ImportSilhouette.
+ImportedSilhouette ImportSilhouetteTrace(const std::string& png_path, const SilhouetteOptions& options);
+
+/// The provenance comment `trigrasp import-silhouette` writes atop the
+/// object CSV (FormatObjectCsv): the image's file name, the options, the
+/// component and pixel counts of @p imported and how its boundary was
+/// traced and sampled, and the units.
+std::string SilhouetteCsvComment(const ImportedSilhouette& imported, const SilhouetteOptions& options,
+                                 const std::string& png_path);
+
 }  // namespace trigrasp

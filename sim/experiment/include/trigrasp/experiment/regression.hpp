@@ -37,4 +37,21 @@ void WriteBaseline(const std::vector<SummaryRow>& rows, const std::string& path,
 /// malformed baseline.
 std::vector<std::string> CheckBaseline(const std::vector<SummaryRow>& rows, const std::string& path);
 
+/// Throws InputError "--check PATH: baseline file does not exist" unless
+/// @p path is a regular file: checked before an experiment runs, and before
+/// a folder is compared (CheckFolder).
+void RequireBaselineFile(const std::string& path);
+
+/// The regression check of an experiment folder.
+struct FolderCheck {
+  size_t rows = 0;                    ///< Summary rows of the folder.
+  std::vector<std::string> failures;  ///< CheckBaseline's messages; empty when the check passes.
+};
+
+/// Checks the held rates of the experiment folder @p dir (SummarizeFolder,
+/// from its trials.csv) against the baseline JSON @p baseline
+/// (RequireBaselineFile, then CheckBaseline), the same for an unsharded
+/// run and a merged folder.
+FolderCheck CheckFolder(const std::string& dir, const std::string& baseline);
+
 }  // namespace trigrasp::experiment

@@ -5,6 +5,7 @@
 /// interrupted run resumes from the finished cells; then the report.
 
 #include "trigrasp/experiment/matrix.hpp"
+#include "trigrasp/experiment/report.hpp"
 #include "trigrasp/experiment/spec.hpp"
 #include "trigrasp/sim/geometry.hpp"
 #include "trigrasp/sim/protocol.hpp"
@@ -155,5 +156,12 @@ std::vector<std::string> AssembleTrials(const std::string& dir);
 /// The shard a folder was written as ("shard.json", written by a run with
 /// --shard k/n, n > 1); {1, 1} when the folder holds no marker.
 Shard ReadShardMarker(const std::string& dir);
+
+/// The warning `trigrasp table` gives for the folder @p dir whose report
+/// (WriteReport's @p info) misses cells: "DIR is partial: M of C cells of
+/// the matrix missing; the tables say so", for a shard's folder
+/// (ReadShardMarker) naming the shard and that `trigrasp merge` joins the
+/// shards. Empty when no cell is missing.
+std::string PartialFolderWarning(const std::string& dir, const ReportInfo& info);
 
 }  // namespace trigrasp::experiment

@@ -31,6 +31,23 @@ struct CrossEngineOptions {
   std::string method = "optimal";   ///< Planner of the validate runs (MakeRegionPlanner).
 };
 
+/// Throws InputError for options.validate_trials outside [0, kMaxTrials]
+/// ("--validate-trials N must be at least 0") or options.validate_mu not
+/// finite and > 0 ("--validate-mu X must be finite and > 0").
+void CheckCrossEngineOptions(const CrossEngineOptions& options);
+
+/// One pair of engines of a cross-engine --engine list and the folder its
+/// report is written to.
+struct CrossEnginePair {
+  std::array<std::string, 2> engines;  ///< In list order.
+  std::string dir;                     ///< CrossEngineOptions::write_dir of this pair.
+};
+
+/// The pairs @p engine_list (ParseEngineList) compares: two engines write
+/// to @p out_dir, a longer list has every pair in list order, each in
+/// out_dir/A_B. Throws InputError for fewer than two engines.
+std::vector<CrossEnginePair> CrossEnginePairs(const std::string& engine_list, const std::string& out_dir);
+
 /// An object of the report and the CSV it replays from.
 struct ReportObject {
   Object object;     ///< Named.
@@ -65,7 +82,7 @@ std::string ReplayCommand(const PairedTrial& trial, int engine, const std::array
 /// engines, then options.validate_trials per arm of each object at
 /// options.validate_mu, planned once by options.method. One phase per
 /// engine's validate run of each object. Throws InputError for an object
-/// PrepareObject rejects, bad mu or bad config.
+/// PrepareObject rejects, bad options (CheckCrossEngineOptions) or bad config.
 CrossEngineReport RunCrossEngineReport(const std::array<const Engine*, 2>& engines,
                                        const std::vector<ReportObject>& scenario, const JudgeConfig& config,
                                        const CrossEngineOptions& options, const ReportControl& control = {});

@@ -33,6 +33,11 @@ struct SimulateReport {
   std::string summary;            ///< What the command prints: each run, then (more engines) whether they agree.
 };
 
+/// Parses --contacts "s1,s2,s3", three boundary positions (each as
+/// ParseNumber reads it). Throws InputError for another number of fields
+/// (a trailing comma is one more, empty field) and naming the bad position.
+std::array<double, 3> ParseContacts(const std::string& text);
+
 /// Simulates the grasp at positions @p s and friction @p mu in each of
 /// @p engines with @p params; with @p sweep also finds each direction's
 /// breaking magnitude. @p object_path is recorded in the JSON. Throws
