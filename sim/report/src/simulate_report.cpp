@@ -1,11 +1,14 @@
 #include "trigrasp/sim/simulate_report.hpp"
 
+#include "trigrasp/planner/option_values.hpp"
 #include "trigrasp/planner/text.hpp"
 #include "trigrasp/sim/directions.hpp"
 #include "trigrasp/sim/engines.hpp"
 
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <vector>
 
 namespace trigrasp::sim {
 namespace {
@@ -16,14 +19,10 @@ ReportJson RunJson(const SimObject& object, const SimulateRun& run, const std::s
   const double L = object.length_scale;
   const GraspSetup& grasp = run.grasp;
   const TrialResult& r = run.trial;
-  ReportJson j;
-  j["held"] = r.held;
-  j["directions"] = r.directions;
-  j["held_directions"] = r.held_directions;
-  j["undisturbed_held"] = r.undisturbed_held;
+  // The verdict's keys as every report writes them, then the grasp's.
+  ReportJson j = VerdictJson(r);
   j["analytic_fc"] = grasp.analytic_fc;
   j["critical_mu"] = std::isfinite(grasp.critical_mu) ? ReportJson(grasp.critical_mu) : ReportJson(nullptr);
-  j["max_displacement"] = r.max_displacement;
   j["max_rotation_deg"] = r.max_rotation_deg;
   j["mu"] = mu;
   j["engine"] = EngineJson(run.engine);
@@ -93,6 +92,23 @@ std::string RunSummary(const SimObject& object, const SimulateRun& run, const st
 }
 
 }  // namespace
+
+std::array<double, 3> ParseContacts(const std::string& text) {
+  // Split on every comma ourselves: std::getline would drop a trailing empty
+  // field and accept "12.5,27,34,".
+  std::vector<std::string> fields(1);
+  for (const char c : text) {
+    if (c == ',') {
+      fields.emplace_back();
+    } else {
+      fields.back() += c;
+    }
+  }
+  if (fields.size() != 3) throw InputError("--contacts '" + text + "': need exactly three positions s1,s2,s3");
+  std::array<double, 3> s{};
+  for (size_t k = 0; k < 3; ++k) s[k] = ParseNumber("--contacts position " + std::to_string(k + 1), fields[k]);
+  return s;
+}
 
 SimulateReport RunSimulateReport(const std::vector<const Engine*>& engines, const Object& object,
                                  const std::string& object_path, const std::array<double, 3>& s, double mu,

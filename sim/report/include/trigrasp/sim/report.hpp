@@ -6,6 +6,7 @@
 /// report hands back to be written; and the progress of a run in phases.
 
 #include "trigrasp/planner/parallel.hpp"
+#include "trigrasp/planner/progress.hpp"
 #include "trigrasp/sim/engine.hpp"
 #include "trigrasp/sim/geometry.hpp"
 #include "trigrasp/sim/protocol.hpp"
@@ -30,8 +31,8 @@ ReportJson ProtocolJson(const ProtocolParams& params, const EngineInfo& engine);
 ReportJson EngineJson(const EngineInfo& engine);
 /// Object name, @p file when not empty, samples, scale (object units) and decomposition.
 ReportJson SimObjectJson(const SimObject& object, const std::string& file);
-/// A trial's verdict as the judge and cross-engine reports write it: held,
-/// undisturbed_held, held_directions, directions, max_displacement.
+/// A trial's verdict as the judge, cross-engine and simulate reports write
+/// it: held, undisturbed_held, held_directions, directions, max_displacement.
 ReportJson VerdictJson(const TrialVerdict& verdict);
 /// The JSON text of every report file: two-space indent, a final newline.
 std::string DumpReportJson(const ReportJson& j);
@@ -55,5 +56,9 @@ struct ReportControl {
   /// Announces @p name and returns the RunControl of its trials.
   RunControl Phase(const std::string& name) const;
 };
+
+/// The control of a report run for the life of an InterruptGuard and of
+/// @p bars: Ctrl-C stops it and each phase is drawn as its own bar.
+ReportControl BarReportControl(PhaseBars& bars);
 
 }  // namespace trigrasp::sim
