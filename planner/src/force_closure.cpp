@@ -415,6 +415,22 @@ WrenchEnclosure ShiftEnclosure(const WrenchEnclosure& e, const Eigen::Vector3d& 
 
 namespace {
 
+// Functions compiled for AVX2 and the baseline, one chosen at load time (an
+// ifunc). Not under ThreadSanitizer, whose runtime is not up yet when the
+// loader runs the resolver (the program crashes), nor off x86-64.
+#if defined(__x86_64__) && !defined(__SANITIZE_THREAD__)
+#if defined(__has_feature)
+#if !__has_feature(thread_sanitizer)
+#define TRIGRASP_LANE_CLONES __attribute__((target_clones("avx2", "default")))
+#endif
+#else
+#define TRIGRASP_LANE_CLONES __attribute__((target_clones("avx2", "default")))
+#endif
+#endif
+#ifndef TRIGRASP_LANE_CLONES
+#define TRIGRASP_LANE_CLONES
+#endif
+
 // Interval products x[i] * y[i] of N pairs at once, stored as separate
 // arrays of lower and upper ends so that the compiler runs the lanes in
 // vector registers. Each product is the one of operator* above, operation
@@ -459,8 +475,9 @@ inline void SumLanes(const IvLanes<3 * D>& p, IvLanes<D>& out) {
 // interval products of each stage computed together in lanes. Compiled
 // twice, for AVX2 (four lanes a register) and for the baseline (two), and
 // chosen at load time; the two run the same IEEE operations (no fused
-// multiply-add: -ffp-contract=off), so they give the same bits.
-__attribute__((target_clones("avx2", "default"))) Fast BoundBox(const RunBox& a, const RunBox& b, const RunBox& c) {
+// multiply-add: -ffp-contract=off), so they give the same bits (see
+// TRIGRASP_LANE_CLONES).
+TRIGRASP_LANE_CLONES Fast BoundBox(const RunBox& a, const RunBox& b, const RunBox& c) {
   const Iv3* w[6] = {&a.wr, &a.wl, &b.wr, &b.wl, &c.wr, &c.wl};
   bool unsure = false, refuted = false;
   auto judge = [&](Iv d0, Iv d1, Iv d2, Iv d3) {
