@@ -197,14 +197,16 @@ TEST(ForceClosure, IntervalBoundIsSoundOnBoxesAndSureOnSingleSamples) {
         const BoxVerdict v = BoundTriple(e[0], e[1], e[2]);
         if (v == BoxVerdict::kUnsure) continue;
         (v == BoxVerdict::kAllPass ? all_pass : none_pass)++;
-        for (int a = 0; a < runs[0].count; ++a)
-          for (int b = 0; b < runs[1].count; ++b)
+        for (int a = 0; a < runs[0].count; ++a) {
+          for (int b = 0; b < runs[1].count; ++b) {
             for (int c = 0; c < runs[2].count; ++c) {
               const int i = runs[0].at(a, n), j = runs[1].at(b, n), k = runs[2].at(c, n);
               if (i == j || j == k || i == k) continue;
               ASSERT_EQ(eval(i, j, k), v == BoxVerdict::kAllPass) << "box at " << runs[0].first << " " << runs[1].first
                                                                   << " " << runs[2].first << " mu " << mu;
             }
+          }
+        }
       }
     }
   }

@@ -556,9 +556,10 @@ TRIGRASP_LANE_CLONES Fast BoundBox(const RunBox& a, const RunBox& b, const RunBo
   IvLanes<8> tdots;
   SumLanes<8>(tp, tdots);
   Iv T[2][2][2];
-  for (int s = 0; s < 2; ++s)
+  for (int s = 0; s < 2; ++s) {
     for (int t = 0; t < 2; ++t)
       for (int u = 0; u < 2; ++u) T[s][t][u] = tdots.Get(2 * (2 * s + t) + u);
+  }
   VisitPairPlanes(A, B, C, T, judge);
   if (refuted) return Fast::kNo;
   return unsure ? Fast::kUnsure : Fast::kYes;

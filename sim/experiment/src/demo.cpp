@@ -18,7 +18,7 @@ std::string WithoutSilhouetteObjects(const std::string& toml) {
     block.clear();
   };
   while (std::getline(in, line)) {
-    if (line.rfind("[[objects]]", 0) == 0 || (line.rfind("[", 0) == 0 && line.rfind("[[objects.", 0) != 0)) {
+    if (line.rfind("[[objects]]", 0) == 0 || (line.rfind('[', 0) == 0 && line.rfind("[[objects.", 0) != 0)) {
       flush();
       object = line.rfind("[[objects]]", 0) == 0;
     }
