@@ -21,14 +21,12 @@ namespace trigrasp::cli {
 namespace {
 
 struct CrossArgs {
-  std::string out_dir = "results/cross_engine";
+  // --out, --engine, --validate-trials, --validate-mu, --method; write_dir is each pair's.
+  sim::CrossEngineOptions options{
+      .out_dir = "results/cross_engine", .write_dir = {}, .engine_list = sim::kDefaultCrossEngines};
   std::string objects_dir = "scenarios/objects";
-  std::string engine = sim::kDefaultCrossEngines;
   std::vector<std::string> retired_engines;  // the old --engines A B
   sim::JudgeOptions judge{.triples = 150, .threshold_triples = 40, .vertex_triples = 60};
-  long long validate_trials = 100;
-  double validate_mu = 0.5;
-  std::string method = "optimal";
 };
 
 // --engine A,B compares A with B in --out; a list of more engines compares
@@ -38,14 +36,9 @@ void RunCrossEngine(const CrossArgs& a) {
     throw InputError("cross-engine: --engines A B is now spelled --engine A,B (--engine " + a.retired_engines[0] + "," +
                      a.retired_engines.back() + ")");
   }
-  const std::vector<sim::CrossEnginePair> pairs = sim::CrossEnginePairs(a.engine, a.out_dir);
+  sim::CrossEngineOptions options = a.options;
+  const std::vector<sim::CrossEnginePair> pairs = sim::CrossEnginePairs(options.engine_list, options.out_dir);
   const sim::JudgeConfig config = a.judge.Config();
-  sim::CrossEngineOptions options;
-  options.out_dir = a.out_dir;
-  options.engine_list = a.engine;
-  options.validate_trials = a.validate_trials;
-  options.validate_mu = a.validate_mu;
-  options.method = a.method;
   sim::CheckCrossEngineOptions(options);
   // Read before any work, so a bad scenario object leaves no output.
   std::vector<sim::ReportObject> scenario;
@@ -54,10 +47,12 @@ void RunCrossEngine(const CrossArgs& a) {
   for (const sim::CrossEnginePair& pair : pairs) {
     const sim::EngineSet engines({pair.engines[0], pair.engines[1]});
     options.write_dir = pair.dir;
-    RunFileReport([&](const sim::ReportControl& control) {
-      return sim::RunCrossEngineReport({engines.Pointers()[0], engines.Pointers()[1]}, scenario, config, options,
-                                       control);
-    }, (std::filesystem::path(pair.dir) / "report.md").string());
+    RunFileReport(
+        [&](const sim::ReportControl& control) {
+          return sim::RunCrossEngineReport({engines.Pointers()[0], engines.Pointers()[1]}, scenario, config, options,
+                                           control);
+        },
+        (std::filesystem::path(pair.dir) / "report.md").string());
   }
 }
 
@@ -67,15 +62,16 @@ void RegisterCrossEngine(CLI::App& app) {
   auto args = std::make_shared<CrossArgs>();
   CLI::App* cmd = app.add_subcommand(
       "cross-engine", "Judge checks and validate runs in two engines, paired; write results/cross_engine/");
-  cmd->add_option("--out", args->out_dir, "Output directory");
+  cmd->add_option("--out", args->options.out_dir, "Output directory");
   cmd->add_option("--objects-dir", args->objects_dir, "Directory of scenario object CSVs, used when present");
-  cmd->add_option("--engine", args->engine, "Engines compared, as a comma list (more than two: every pair)")
+  cmd->add_option("--engine", args->options.engine_list,
+                  "Engines compared, as a comma list (more than two: every pair)")
       ->capture_default_str();
   cmd->add_option("--engines", args->retired_engines, "Retired: use --engine A,B")->expected(1, 2)->group("");
   AddJudgeOptions(cmd, args->judge, "Judge ");
-  cmd->add_option("--validate-trials", args->validate_trials, "Validate trials per arm and object");
-  cmd->add_option("--validate-mu", args->validate_mu, "Friction of the validate runs");
-  AddMethodOption(cmd, args->method, "Planner of the validate runs: optimal (default) or paper");
+  cmd->add_option("--validate-trials", args->options.validate_trials, "Validate trials per arm and object");
+  cmd->add_option("--validate-mu", args->options.validate_mu, "Friction of the validate runs");
+  AddMethodOption(cmd, args->options.method, "Planner of the validate runs: optimal (default) or paper");
   cmd->callback([args]() { RunCrossEngine(*args); });
 }
 

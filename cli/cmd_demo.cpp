@@ -20,11 +20,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
-#include <unistd.h>
 
 namespace trigrasp::cli {
 namespace {
@@ -44,22 +44,18 @@ void RunDemo(const DemoArgs& a) {
   CheckThreads(a.threads);
   const std::vector<std::string> engines = a.engine.empty() ? sim::AvailableEngines() : sim::ParseEngineList(a.engine);
 
-  const experiment::TemporaryFolder scratch(fs::temp_directory_path() / ("trigrasp-demo-" + std::to_string(::getpid())));
+  const experiment::TemporaryFolder scratch(fs::temp_directory_path() /
+                                            ("trigrasp-demo-" + std::to_string(::getpid())));
   const experiment::ExperimentSpec spec =
       experiment::MakeDemoSpec(kPaperSpecToml, scratch.path, static_cast<int>(a.trials), a.seed, engines);
   const std::string out = a.out.empty() ? (scratch.path / "demo").string() : a.out;
 
-  const int threads = ResolveThreads(a.threads);
   InterruptGuard guard;
-  ProgressBar bar("demo");
   experiment::RunOptions options;
   options.out_dir = out;
-  options.threads = threads;
+  options.threads = ResolveThreads(a.threads);
   options.quiet = true;
-  options.control = BarRunControl(bar);
-  options.log = BarLog(bar, std::cerr);
-  const experiment::RunStats stats = experiment::RunExperiment(spec, experiment::MakeProtocolBackend(spec, threads), options);
-  bar.Finish();
+  const experiment::RunStats stats = experiment::RunExperimentWithProgress(spec, options, "demo");
   std::cout << ReadFileText((fs::path(out) / "table1.md").string()) << "\n"
             << ReadFileText((fs::path(out) / "table2.md").string());
   if (!a.out.empty()) std::cout << "\nThe whole report (plots, summary, LaTeX tables): " << out << "\n";

@@ -12,12 +12,10 @@
 #include "trigrasp/planner/object.hpp"
 #include "trigrasp/planner/parallel.hpp"
 #include "trigrasp/planner/progress.hpp"
-#include "trigrasp/planner/text.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
-#include <iostream>
 #include <memory>
 #include <string>
 
@@ -29,8 +27,7 @@ struct ExperimentArgs {
   std::string out;
   std::string shard = "1/1";
   int threads = 0;
-  bool restart = false;
-  bool quiet = false;
+  experiment::RunOptions run;  // --restart, --quiet; the rest is set from the other options
   std::string check;
   std::string write_baseline;
 };
@@ -43,36 +40,18 @@ void RunExperimentCommand(const ExperimentArgs& a) {
   if ((!a.check.empty() || !a.write_baseline.empty()) && shard.n != 1)
     throw InputError("--check and --write-baseline need the whole matrix, not --shard " + a.shard);
   if (!a.check.empty()) experiment::RequireBaselineFile(a.check);
-  const std::string out = a.out.empty() ? "results/" + spec.name : a.out;
-  const int threads = ResolveThreads(a.threads);
+  experiment::RunOptions options = a.run;
+  options.out_dir = a.out.empty() ? "results/" + spec.name : a.out;
+  options.shard = shard;
+  options.threads = ResolveThreads(a.threads);
+  const std::string& out = options.out_dir;
 
-  const experiment::TrialBackend backend = experiment::MakeProtocolBackend(spec, threads);
   // Ctrl-C: no new trial starts, the finished cells are assembled and
   // rendered, and the command says so and exits 130 (a rerun resumes).
   InterruptGuard guard;
-  ProgressBar bar("experiment " + spec.name);
-  experiment::RunOptions options;
-  options.out_dir = out;
-  options.shard = shard;
-  options.threads = threads;
-  options.restart = a.restart;
-  options.quiet = a.quiet;
-  options.control = BarRunControl(bar);
-  options.log = BarLog(bar, std::cerr);
-  const experiment::RunStats stats = experiment::RunExperiment(spec, backend, options);
-  bar.Finish();
-  if (stats.interrupted) {
-    ExitInterrupted(Printf(
-                  "%d of %d cells of shard %d/%d finished (%d resumed, %lld trials run), written to %s with a partial "
-                  "trials.csv and report; rerun the same command to resume",
-                  stats.cells - stats.cells_missing, stats.cells, shard.k, shard.n, stats.cells_resumed,
-                  stats.trials_run, out.c_str()));
-  }
-  std::fprintf(stderr,
-               "experiment %s: shard %d/%d, %d cells (%d resumed, %d damaged and rerun), %lld trials run, %.1f s on "
-               "%d threads -> %s\n",
-               spec.name.c_str(), shard.k, shard.n, stats.cells, stats.cells_resumed, stats.cells_rerun,
-               stats.trials_run, stats.seconds, threads, out.c_str());
+  const experiment::RunStats stats = experiment::RunExperimentWithProgress(spec, options, "experiment " + spec.name);
+  if (stats.interrupted) ExitInterrupted(experiment::InterruptedRunNote(options, stats));
+  std::fprintf(stderr, "%s\n", experiment::RunStatsLine(spec, options, stats).c_str());
 
   if (!a.write_baseline.empty()) {
     const auto rows = experiment::SummarizeFolder(out);
@@ -99,8 +78,8 @@ void RegisterExperiment(CLI::App& app) {
   cmd->add_option("--out", args->out, "Output folder (default results/<spec name>)");
   cmd->add_option("--shard", args->shard, "Run the k-th of n deterministic slices of the matrix (k/n)");
   cmd->add_option("--threads", args->threads, "Worker threads (default: all cores; results do not depend on it)");
-  cmd->add_flag("--restart", args->restart, "Discard finished cells in the output folder and run everything");
-  cmd->add_flag("--quiet", args->quiet, "No per-cell progress lines");
+  cmd->add_flag("--restart", args->run.restart, "Discard finished cells in the output folder and run everything");
+  cmd->add_flag("--quiet", args->run.quiet, "No per-cell progress lines");
   cmd->add_option("--check", args->check, "Compare held rates with this baseline JSON; exit 1 on a significant drop");
   cmd->add_option("--write-baseline", args->write_baseline, "Write the held counts of this run as the baseline JSON");
   cmd->callback([args]() { RunExperimentCommand(*args); });

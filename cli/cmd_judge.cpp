@@ -37,9 +37,11 @@ void RunJudge(const JudgeArgs& a) {
   std::vector<Object> objects;
   for (const auto& f : files) objects.push_back(ReadNamedObjectCsv(f));
 
-  RunFileReport([&](const sim::ReportControl& control) {
-    return sim::RunJudgeReport(*engine, objects, config, a.out_dir, control);
-  }, (std::filesystem::path(a.out_dir) / "judge.md").string());
+  RunFileReport(
+      [&](const sim::ReportControl& control) {
+        return sim::RunJudgeReport(*engine, objects, config, a.out_dir, control);
+      },
+      (std::filesystem::path(a.out_dir) / "judge.md").string());
 }
 
 }  // namespace

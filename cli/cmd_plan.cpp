@@ -26,11 +26,9 @@ struct PlanArgs {
   std::string object_path;
   std::string mu_text;
   std::string method = "optimal";
-  int grasps = 3;
-  int cells = 8;
-  double min_quality = 0.0;
-  long long budget = PlannerOptions{}.node_budget;
-  int threads = 0;
+  // --grasps, --cells, --min-quality, --budget, --threads; the T_pn table
+  // and figures need the partition whatever the method.
+  PlannerOptions planner{.with_partition = true, .threads = 0};
   std::string json_path;
   std::string svg_dir;
 };
@@ -38,16 +36,11 @@ struct PlanArgs {
 void RunPlan(const PlanArgs& args) {
   const double mu = ParsePositiveNumber("--mu", args.mu_text);
   const Object object = ReadObjectCsv(args.object_path);
-  PlannerOptions options;
-  options.max_grasps = args.grasps;
-  options.max_cells = args.cells;
-  options.min_quality = args.min_quality;
-  options.node_budget = args.budget;
-  options.threads = args.threads;
-  options.with_partition = true;  // the T_pn table and figures need it whatever the method
+  const PlannerOptions& options = args.planner;
   const Plan plan = MakeRegionPlanner(args.method)->Run(object, mu, options);
 
-  const PlanRequest request{ObjectFileLabel(args.object_path), args.object_path, args.grasps, args.cells, args.budget};
+  const PlanRequest request{ObjectFileLabel(args.object_path), args.object_path, options.max_grasps, options.max_cells,
+                            options.node_budget};
   std::vector<std::pair<std::string, std::string>> files;
   if (!args.svg_dir.empty()) files = RenderPlanFigures(object, plan, request, args.svg_dir);
   if (!args.json_path.empty()) files.emplace_back(args.json_path, FormatPlanJson(object, plan, request));
@@ -63,18 +56,19 @@ void RegisterPlan(CLI::App& app) {
       app.add_subcommand("plan", "T_pn partition and certified independent regions (paper, Algorithms 1 and 2)");
   AddObjectMuOptions(cmd, args->object_path, args->mu_text, kPlannerObjectMu);
   AddMethodOption(cmd, args->method, "planner: optimal (default; largest certified regions) or paper (Algorithm 2)");
-  cmd->add_option("--grasps", args->grasps, "grasps to return, best first (default 3; 0: T_pn only)")
+  cmd->add_option("--grasps", args->planner.max_grasps, "grasps to return, best first (default 3; 0: T_pn only)")
       ->check(NonNegativeInteger());
-  cmd->add_option("--cells", args->cells, "paper: cells of maximum C that Algorithm 2 is applied to (default 8)")
+  cmd->add_option("--cells", args->planner.max_cells,
+                  "paper: cells of maximum C that Algorithm 2 is applied to (default 8)")
       ->check(PositiveInteger());
-  cmd->add_option("--min-quality", args->min_quality,
+  cmd->add_option("--min-quality", args->planner.min_quality,
                   "every triple of a grasp has a Ferrari-Canny quality >= Q (default 0: plain force closure)")
       ->check(NonNegativeReal());
-  cmd->add_option("--budget", args->budget,
+  cmd->add_option("--budget", args->planner.node_budget,
                   "optimal: block triples the search may decide before it returns its best with a gap (default " +
                       std::to_string(PlannerOptions{}.node_budget) + "; 0: no limit)")
       ->check(NonNegativeInteger());
-  cmd->add_option("--threads", args->threads,
+  cmd->add_option("--threads", args->planner.threads,
                   "workers: each grasp's arc certificate runs beside the search for the next (default 0: every "
                   "core; the plan is the same for every value)")
       ->check(NonNegativeInteger());

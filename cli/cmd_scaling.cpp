@@ -33,10 +33,7 @@ void RunScaling(const ScalingArgs& args) {
   const ScalingResult result = RunScalingStudy(study, BarStudyControl(bar, std::cerr));
   bar.Finish();
   const ScalingFiles files = RenderScalingStudy(result, study, args.out_dir);
-  WriteFilesAtomic({{(out / "scaling.csv").string(), files.csv},
-                    {(out / "scaling.json").string(), files.json},
-                    {(out / "scaling.md").string(), files.md},
-                    {(out / "scaling.svg").string(), files.svg}});
+  WriteFilesAtomic(files.InFolder(args.out_dir));
   std::cout << files.md;
   if (result.interrupted()) {
     std::cout.flush();

@@ -27,7 +27,7 @@ struct SimulateArgs {
   std::string json_path;
   std::string magnitude_text;
   std::string engine = "box2d";
-  int directions = 26;
+  sim::ProtocolParams params;  // --directions; the rest the defaults
   bool sweep = false;
 };
 
@@ -37,10 +37,7 @@ void RunSimulate(const SimulateArgs& a) {
   const std::vector<std::string> names = sim::ParseEngineList(a.engine);
   const double mu = ParsePositiveNumber("--mu", a.mu_text);
   const auto s = sim::ParseContacts(a.contacts_text);
-  sim::ProtocolParams params;
-  params.directions = a.directions;
-  if (!a.magnitude_text.empty()) params.magnitude = ParsePositiveNumber("--magnitude", a.magnitude_text);
-  sim::CheckParams(params);
+  const sim::ProtocolParams params = sim::WithMagnitudeOption(a.params, a.magnitude_text);
   const sim::EngineSet engines(names);
   const sim::SimulateReport report =
       sim::RunSimulateReport(engines.Pointers(), ReadObjectCsv(a.object_path), a.object_path, s, mu, params, a.sweep);
@@ -57,7 +54,7 @@ void RegisterSimulate(CLI::App& app) {
   cmd->add_option("--contacts", args->contacts_text, "Boundary positions s1,s2,s3 in [1, N+1), 1-based")->required();
   cmd->add_option("--json", args->json_path, "Write JSON to PATH (- for stdout)");
   cmd->add_option("--magnitude", args->magnitude_text, "Disturbance magnitude relative to the grip force F (default 0.05)");
-  cmd->add_option("--directions", args->directions, "Disturbance directions (>= 26)");
+  cmd->add_option("--directions", args->params.directions, "Disturbance directions (>= 26)");
   cmd->add_option("--engine", args->engine, "Physics engine, or a comma list (box2d,bullet) to compare them");
   cmd->add_flag("--sweep", args->sweep, "Also find the breaking magnitude of every direction");
   cmd->callback([args]() { RunSimulate(*args); });

@@ -24,14 +24,12 @@ namespace {
 struct ValidateArgs {
   std::string object_path;
   std::string mu_text;
-  long long trials = 200;
-  unsigned long long seed = 1;
-  int threads = 0;
+  sim::ValidationConfig config;  // --trials, --seed, --threads; mu and the protocol are set from their text
   std::string json_path;
   std::string csv_path;
   std::string magnitude_text;
   std::string engine = "box2d";
-  std::string method = "optimal";
+  sim::ValidateOptions options;  // --method; object_path and min_quality are set from their options
   double min_quality = 0.0;
   bool min_quality_given = false;  ///< Else QualityForMagnitude(the magnitude).
 };
@@ -42,19 +40,14 @@ struct ValidateArgs {
 void RunValidate(const ValidateArgs& a) {
   const std::vector<std::string> list = sim::ParseEngineList(a.engine);
   if (list.size() > 2) throw InputError("--engine " + a.engine + ": validate pairs two engines; run it once per pair");
-  sim::ValidationConfig config;
+  sim::ValidationConfig config = a.config;
   config.mu = ParsePositiveNumber("--mu", a.mu_text);
-  CheckCount("--trials", a.trials, 1, sim::kMaxTrials);
-  CheckThreads(a.threads);
-  config.trials = a.trials;
-  config.seed = a.seed;
-  config.threads = a.threads;
-  if (!a.magnitude_text.empty()) config.params.magnitude = ParsePositiveNumber("--magnitude", a.magnitude_text);
-  sim::CheckParams(config.params);
+  CheckCount("--trials", config.trials, 1, sim::kMaxTrials);
+  CheckThreads(config.threads);
+  config.params = sim::WithMagnitudeOption(config.params, a.magnitude_text);
   const sim::EngineSet engines(list);
-  sim::ValidateOptions options;
+  sim::ValidateOptions options = a.options;
   options.object_path = a.object_path;
-  options.method = a.method;
   if (a.min_quality_given) options.min_quality = a.min_quality;
   const Object object = ReadObjectCsv(a.object_path);
 
@@ -66,15 +59,9 @@ void RunValidate(const ValidateArgs& a) {
   if (!a.json_path.empty()) WriteFileAtomic(a.json_path, report.json);
   if (!a.csv_path.empty()) WriteFileAtomic(a.csv_path, report.csv);
   if (a.json_path != "-" && a.csv_path != "-") std::fputs(report.summary.c_str(), stdout);
-  if (!report.interrupted) return;
   // After Ctrl-C, once the finished trials are written: where they are.
-  std::string where;
-  for (const std::string& p : {a.json_path, a.csv_path}) {
-    if (!p.empty() && p != "-") where += (where.empty() ? "" : " and ") + p;
-  }
-  ExitInterrupted(std::to_string(report.finished_trials) + " of " + std::to_string(a.trials) +
-                  " trials per arm finished" +
-                  (where.empty() ? " (summary above)" : ", written to " + where + " with \"interrupted\": true"));
+  if (report.interrupted)
+    ExitInterrupted(sim::InterruptedValidateNote(report, config.trials, {a.json_path, a.csv_path}));
 }
 
 }  // namespace
@@ -83,14 +70,14 @@ void RegisterValidate(CLI::App& app) {
   auto args = std::make_shared<ValidateArgs>();
   CLI::App* cmd = app.add_subcommand("validate", "Plan independent regions and simulate grasps inside them");
   AddObjectMuOptions(cmd, args->object_path, args->mu_text, kPhysicsObjectMu);
-  cmd->add_option("--trials", args->trials, "Trials per arm (regions and baseline)");
-  cmd->add_option("--seed", args->seed, "Run seed");
-  cmd->add_option("--threads", args->threads, "Threads (0: all cores)");
+  cmd->add_option("--trials", args->config.trials, "Trials per arm (regions and baseline)");
+  cmd->add_option("--seed", args->config.seed, "Run seed");
+  cmd->add_option("--threads", args->config.threads, "Threads (0: all cores)");
   cmd->add_option("--json", args->json_path, "Write JSON to PATH (- for stdout)");
   cmd->add_option("--csv", args->csv_path, "Write one row per trial to PATH (- for stdout)");
   cmd->add_option("--magnitude", args->magnitude_text, "Disturbance magnitude relative to F (default 0.05)");
   cmd->add_option("--engine", args->engine, "Physics engine, or two as a comma list (box2d,bullet), paired");
-  AddMethodOption(cmd, args->method, "Planner: optimal (default) or paper");
+  AddMethodOption(cmd, args->options.method, "Planner: optimal (default) or paper");
   CLI::Option* quality = cmd->add_option("--min-quality", args->min_quality,
                                          "Plan with every triple of Ferrari-Canny quality >= Q (0: plain force closure; "
                                          "default: the Q the magnitude calls for, docs/protocol.md)")

@@ -61,7 +61,8 @@ inline constexpr ObjectMuHelp kPhysicsObjectMu{"Object CSV file", "Friction coef
 
 /// Registers the required --object FILE and --mu MU (kept as text, read by
 /// ReadObjectCsv and ParsePositiveNumber).
-inline void AddObjectMuOptions(CLI::App* cmd, std::string& object_path, std::string& mu_text, const ObjectMuHelp& help) {
+inline void AddObjectMuOptions(CLI::App* cmd, std::string& object_path, std::string& mu_text,
+                               const ObjectMuHelp& help) {
   cmd->add_option("--object", object_path, help.object)->required();
   cmd->add_option("--mu", mu_text, help.mu)->required();
 }

@@ -13,6 +13,7 @@
 #include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/force_closure.hpp"
 #include "trigrasp/planner/object_io.hpp"
+#include "trigrasp/planner/progress.hpp"
 #include "trigrasp/planner/shapes.hpp"
 #include "trigrasp/sim/geometry.hpp"
 #include "trigrasp/sim/protocol.hpp"
@@ -277,6 +278,44 @@ TEST_F(RunnerTest, APartialFolderIsNamedAndAFolderIsCheckedAgainstABaseline) {
   EXPECT_EQ(ThrownMessage([&] { RequireBaselineFile(Dir("whole")); }),
             "--check " + Dir("whole") + ": baseline file does not exist");
   EXPECT_NO_THROW(RequireBaselineFile(baseline));
+}
+
+// The commands' run: the protocol back end (a physics engine), the same
+// bytes as RunExperiment on it, and the lines the command prints.
+TEST_F(RunnerTest, TheCommandsRunIsRunExperimentOnTheProtocolAndItsLines) {
+  spec_.trials = 1;
+  RunOptions options;
+  options.out_dir = Dir("direct");
+  options.threads = 2;
+  options.quiet = true;
+  RunExperiment(spec_, MakeProtocolBackend(spec_, 2), options);
+  options.out_dir = Dir("command");
+  options.quiet = false;  // the per-cell lines go to the log, not into any file
+  InterruptGuard guard;
+  const RunStats stats = RunExperimentWithProgress(spec_, options, "test");
+  EXPECT_FALSE(stats.interrupted);
+  EXPECT_EQ(stats.cells, 16);
+  EXPECT_EQ(stats.trials_run, 16);
+  auto direct = Snapshot(dir_ / "direct"), command = Snapshot(dir_ / "command");
+  direct.erase("timing.json");  // wall times
+  command.erase("timing.json");
+  EXPECT_EQ(command, direct);
+
+  options.shard = Shard{2, 3};
+  RunStats s;
+  s.cells = 6;
+  s.cells_resumed = 2;
+  s.cells_rerun = 1;
+  s.cells_missing = 3;
+  s.trials_run = 40;
+  s.seconds = 1.25;
+  EXPECT_EQ(RunStatsLine(spec_, options, s),
+            "experiment unit: shard 2/3, 6 cells (2 resumed, 1 damaged and rerun), 40 "
+            "trials run, 1.2 s on 2 threads -> " +
+                Dir("command"));
+  EXPECT_EQ(InterruptedRunNote(options, s),
+            "3 of 6 cells of shard 2/3 finished (2 resumed, 40 trials run), written to " + Dir("command") +
+                " with a partial trials.csv and report; rerun the same command to resume");
 }
 
 TEST_F(RunnerTest, MergeRefusesAnInconsistentSet) {

@@ -11,10 +11,10 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <regex>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 namespace trigrasp::experiment {

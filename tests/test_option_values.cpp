@@ -39,7 +39,8 @@ TEST(OptionValues, CountsAndThreadsStayInTheirRange) {
   EXPECT_NO_THROW(CheckCount("--trials", 1, 1, 10));
   EXPECT_NO_THROW(CheckCount("--trials", 10, 1, 10));
   EXPECT_EQ(ThrownMessage([] { CheckCount("--trials", 0, 1, 10); }), "--trials 0 must be at least 1");
-  EXPECT_EQ(ThrownMessage([] { CheckCount("--triples", 200000, 0, 100000); }), "--triples 200000 must be at most 100000");
+  EXPECT_EQ(ThrownMessage([] { CheckCount("--triples", 200000, 0, 100000); }),
+            "--triples 200000 must be at most 100000");
   EXPECT_NO_THROW(CheckThreads(0));
   EXPECT_NO_THROW(CheckThreads(8));
   EXPECT_EQ(ThrownMessage([] { CheckThreads(-1); }), "--threads -1 must be >= 0 (0: all cores)");

@@ -4,14 +4,19 @@
 
 #include "trigrasp/planner/partition_quality_report.hpp"
 
+#include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/generators.hpp"
+#include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/planner/shapes.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
 #include <atomic>
+#include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace trigrasp {
@@ -95,6 +100,30 @@ TEST(PartitionQualityReport, AStopBeforeTheFirstPairLeavesAPartialReport) {
   const QualityFiles files = RenderQualityStudy(study);
   EXPECT_NE(files.md.find("**Interrupted: partial.** 0 of 4 object and mu pairs measured."), std::string::npos);
   EXPECT_TRUE(nlohmann::json::parse(files.json)["interrupted"].get<bool>());
+}
+
+TEST(PartitionQualityReport, InputsFromAFolderAndTheFilesInAFolder) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("trigrasp_quality_inputs_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  WriteFileAtomic((dir / "b40.csv").string(), FormatObjectCsv(MakeEllipse(40, 1.0, 2.0)));
+  WriteFileAtomic((dir / "a30.csv").string(), FormatObjectCsv(MakeEllipse(30, 1.0, 3.0)));
+  WriteFileAtomic((dir / "note.txt").string(), "not an object");
+  const std::vector<QualityInput> inputs = QualityObjectInputs(dir.string());
+  ASSERT_EQ(inputs.size(), 2u);  // in name order, the .csv files only
+  EXPECT_EQ(inputs[0].label, "a30");
+  EXPECT_EQ(inputs[0].source, "scenarios/objects/a30.csv");  // no machine path
+  EXPECT_EQ(inputs[0].object.size(), 30);
+  EXPECT_EQ(inputs[1].label, "b40");
+  EXPECT_THROW(QualityObjectInputs((dir / "none").string()), InputError);
+  fs::remove_all(dir);
+
+  const QualityFiles files{"md", "json", "csv"};
+  const auto in = files.InFolder("out");
+  ASSERT_EQ(in.size(), 3u);
+  EXPECT_EQ(in[0], (std::pair<std::string, std::string>{"out/quality.md", "md"}));
+  EXPECT_EQ(in[1], (std::pair<std::string, std::string>{"out/quality.json", "json"}));
+  EXPECT_EQ(in[2], (std::pair<std::string, std::string>{"out/wrong_pairs.csv", "csv"}));
 }
 
 TEST(PartitionQualityReport, RefusesNoThreads) {

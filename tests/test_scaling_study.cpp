@@ -101,6 +101,16 @@ TEST(ScalingStudy, StudyTimesEveryStageUpToItsLimitsAndRenders) {
   const auto j = nlohmann::json::parse(files.json);
   EXPECT_EQ(j["timings"].size(), r.timings.size());
   EXPECT_TRUE(j["fits"].contains("irregular/optimal"));
+  const auto in = files.InFolder("out/bench");
+  ASSERT_EQ(in.size(), 4u);
+  EXPECT_EQ(in[0].first, "out/bench/scaling.csv");
+  EXPECT_EQ(in[0].second, files.csv);
+  EXPECT_EQ(in[1].first, "out/bench/scaling.json");
+  EXPECT_EQ(in[1].second, files.json);
+  EXPECT_EQ(in[2].first, "out/bench/scaling.md");
+  EXPECT_EQ(in[2].second, files.md);
+  EXPECT_EQ(in[3].first, "out/bench/scaling.svg");
+  EXPECT_EQ(in[3].second, files.svg);
 }
 
 TEST(ScalingStudy, PlannerBudgetAndStop) {

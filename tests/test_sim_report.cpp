@@ -274,6 +274,28 @@ TEST(ValidateReport, OneEngineRowsAreItsTrialsAndVerdictsAreRunTrials) {
   EXPECT_EQ(t.verdict, expected);
 }
 
+TEST(ValidateReport, AnInterruptedRunSaysWhatFinishedAndWhere) {
+  ValidateReport report;
+  report.finished_trials = 12;
+  EXPECT_EQ(InterruptedValidateNote(report, 200, {"", ""}), "12 of 200 trials per arm finished (summary above)");
+  EXPECT_EQ(InterruptedValidateNote(report, 200, {"-", "t.csv"}),
+            "12 of 200 trials per arm finished, written to t.csv with \"interrupted\": true");
+  EXPECT_EQ(InterruptedValidateNote(report, 200, {"v.json", "t.csv"}),
+            "12 of 200 trials per arm finished, written to v.json and t.csv with \"interrupted\": true");
+}
+
+TEST(Report, TheMagnitudeOptionSetsTheProtocol) {
+  ProtocolParams base;
+  base.directions = 30;
+  EXPECT_EQ(WithMagnitudeOption(base, "").magnitude, base.magnitude);
+  EXPECT_EQ(WithMagnitudeOption(base, "0.2").magnitude, 0.2);
+  EXPECT_EQ(WithMagnitudeOption(base, "0.2").directions, 30);
+  EXPECT_EQ(ThrownMessage([&] { WithMagnitudeOption(base, "0"); }), "--magnitude '0' must be greater than 0");
+  EXPECT_NE(ThrownMessage([&] { WithMagnitudeOption(base, "5000"); }), "");  // over the protocol's bound
+  base.directions = 3;
+  EXPECT_NE(ThrownMessage([&] { WithMagnitudeOption(base, ""); }), "");  // the protocol is checked
+}
+
 TEST(ValidateReport, TwoEnginesArePairedTrialByTrial) {
   const auto a = MakeEngine("box2d");
   const auto b = MakeEngine("box2d");

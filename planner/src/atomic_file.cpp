@@ -2,6 +2,7 @@
 
 #include "trigrasp/planner/object.hpp"
 
+#include <unistd.h>
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -10,7 +11,6 @@
 #include <sstream>
 #include <string>
 #include <system_error>
-#include <unistd.h>
 #include <vector>
 
 namespace trigrasp {

@@ -1,12 +1,15 @@
 #include "trigrasp/planner/partition_quality_report.hpp"
 
+#include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/generators.hpp"
+#include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/planner/text.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 namespace trigrasp {
@@ -56,6 +59,21 @@ std::string QualityRowLine(const QualityStudy& study, const QualityMeasurement& 
   line << study.inputs[row.input].label << " mu=" << row.mu << ": soundness " << Percent(q.marked_sound, q.marked)
        << ", completeness " << Percent(q.marked_sound, q.admitting) << ", " << row.wrong.size() << " wrong pairs";
   return line.str();
+}
+
+std::vector<QualityInput> QualityObjectInputs(const std::string& dir) {
+  std::vector<QualityInput> inputs;
+  for (const std::filesystem::path p : FilesWithExtension(dir, ".csv")) {
+    inputs.push_back({p.stem().string(), "scenarios/objects/" + p.filename().string(), ReadObjectCsv(p.string())});
+  }
+  return inputs;
+}
+
+std::vector<std::pair<std::string, std::string>> QualityFiles::InFolder(const std::string& dir) const {
+  const std::filesystem::path out(dir);
+  return {{(out / "quality.md").string(), md},
+          {(out / "quality.json").string(), json},
+          {(out / "wrong_pairs.csv").string(), csv}};
 }
 
 QualityFiles RenderQualityStudy(const QualityStudy& study) {

@@ -1,11 +1,11 @@
 #include "trigrasp/planner/progress.hpp"
 
+#include <unistd.h>
 #include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <ostream>
 #include <string>
-#include <unistd.h>
 #include <utility>
 
 namespace trigrasp {

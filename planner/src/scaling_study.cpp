@@ -281,6 +281,14 @@ std::string CpuModel() {
   return model + " (" + std::to_string(cores) + " logical CPUs)";
 }
 
+std::vector<std::pair<std::string, std::string>> ScalingFiles::InFolder(const std::string& dir) const {
+  const std::filesystem::path out(dir);
+  return {{(out / "scaling.csv").string(), csv},
+          {(out / "scaling.json").string(), json},
+          {(out / "scaling.md").string(), md},
+          {(out / "scaling.svg").string(), svg}};
+}
+
 ScalingFiles RenderScalingStudy(const ScalingResult& result, const ScalingOptions& args, const std::string& out_dir) {
   const std::vector<ScalingTiming>& all = result.timings;
   const std::vector<std::string>& objects = ScalingObjects();

@@ -7,11 +7,12 @@
 #include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/interval.hpp"
 #include "trigrasp/planner/object_io.hpp"
+#include "trigrasp/planner/progress.hpp"
 #include "trigrasp/planner/svg.hpp"
+#include "trigrasp/planner/text.hpp"
 #include "trigrasp/sim/engines.hpp"
 #include "trigrasp/sim/protocol.hpp"
 #include "trigrasp/sim/validation.hpp"
-#include "trigrasp/planner/text.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -824,8 +825,35 @@ std::string PartialFolderWarning(const std::string& dir, const ReportInfo& info)
   const Shard shard = ReadShardMarker(dir);
   return Printf("%s is partial: %zu of %d cells of the matrix missing%s; the tables say so", dir.c_str(),
                 info.missing.size(), info.cells_in_matrix,
-                shard.n > 1 ? Printf(" (it is shard %d/%d: merge the shards with trigrasp merge)", shard.k, shard.n).c_str()
-                            : "");
+                shard.n > 1
+                    ? Printf(" (it is shard %d/%d: merge the shards with trigrasp merge)", shard.k, shard.n).c_str()
+                    : "");
+}
+
+RunStats RunExperimentWithProgress(const ExperimentSpec& spec, RunOptions options, const std::string& label) {
+  const TrialBackend backend = MakeProtocolBackend(spec, options.threads);
+  ProgressBar bar(label);
+  options.control = BarRunControl(bar);
+  options.log = BarLog(bar, std::cerr);
+  const RunStats stats = RunExperiment(spec, backend, options);
+  bar.Finish();
+  return stats;
+}
+
+std::string RunStatsLine(const ExperimentSpec& spec, const RunOptions& options, const RunStats& stats) {
+  return Printf(
+      "experiment %s: shard %d/%d, %d cells (%d resumed, %d damaged and rerun), %lld trials run, %.1f s on "
+      "%d threads -> %s",
+      spec.name.c_str(), options.shard.k, options.shard.n, stats.cells, stats.cells_resumed, stats.cells_rerun,
+      stats.trials_run, stats.seconds, options.threads, options.out_dir.c_str());
+}
+
+std::string InterruptedRunNote(const RunOptions& options, const RunStats& stats) {
+  return Printf(
+      "%d of %d cells of shard %d/%d finished (%d resumed, %lld trials run), written to %s with a partial "
+      "trials.csv and report; rerun the same command to resume",
+      stats.cells - stats.cells_missing, stats.cells, options.shard.k, options.shard.n, stats.cells_resumed,
+      stats.trials_run, options.out_dir.c_str());
 }
 
 }  // namespace trigrasp::experiment

@@ -1,5 +1,6 @@
 #include "trigrasp/sim/report.hpp"
 
+#include "trigrasp/planner/option_values.hpp"
 #include "trigrasp/planner/text.hpp"
 #include "trigrasp/sim/statistics.hpp"
 
@@ -42,6 +43,12 @@ ReportJson SimObjectJson(const SimObject& o, const std::string& file) {
   j["dropped_pieces"] = o.dropped_pieces;
   j["merged_vertices"] = o.merged_vertices;
   return j;
+}
+
+ProtocolParams WithMagnitudeOption(ProtocolParams params, const std::string& magnitude_text) {
+  if (!magnitude_text.empty()) params.magnitude = ParsePositiveNumber("--magnitude", magnitude_text);
+  CheckParams(params);
+  return params;
 }
 
 std::string DumpReportJson(const ReportJson& j) { return j.dump(2) + "\n"; }

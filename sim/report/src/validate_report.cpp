@@ -188,4 +188,14 @@ ValidateReport RunValidateReport(const std::vector<const Engine*>& engines, cons
   return report;
 }
 
+std::string InterruptedValidateNote(const ValidateReport& report, long long trials,
+                                    const std::vector<std::string>& outputs) {
+  std::string where;
+  for (const std::string& p : outputs) {
+    if (!p.empty() && p != "-") where += (where.empty() ? "" : " and ") + p;
+  }
+  return std::to_string(report.finished_trials) + " of " + std::to_string(trials) + " trials per arm finished" +
+         (where.empty() ? " (summary above)" : ", written to " + where + " with \"interrupted\": true");
+}
+
 }  // namespace trigrasp::sim

@@ -9,6 +9,7 @@
 #include "trigrasp/planner/partition_quality.hpp"
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace trigrasp {
@@ -53,9 +54,19 @@ void RunQualityStudy(QualityStudy& study, const StudyControl& control = {});
 /// "blob223 mu=0.3: soundness 100.00 %, completeness 98.12 %, 0 wrong pairs".
 std::string QualityRowLine(const QualityStudy& study, const QualityMeasurement& row);
 
+/// The study's inputs from the object CSVs directly in the folder @p dir
+/// (FilesWithExtension), in name order: each labelled by its file's stem,
+/// its source "scenarios/objects/FILE" (no machine path). Throws InputError
+/// for a folder that is missing or holds no .csv file, and what
+/// ReadObjectCsv throws.
+std::vector<QualityInput> QualityObjectInputs(const std::string& dir);
+
 /// The three files of a study.
 struct QualityFiles {
   std::string md, json, csv;
+  /// quality.md, quality.json and wrong_pairs.csv in the folder @p dir, as
+  /// WriteFilesAtomic takes them.
+  std::vector<std::pair<std::string, std::string>> InFolder(const std::string& dir) const;
 };
 QualityFiles RenderQualityStudy(const QualityStudy& study);
 

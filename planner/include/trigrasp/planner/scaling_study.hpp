@@ -14,6 +14,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace trigrasp {
@@ -82,6 +83,9 @@ ScalingResult RunScalingStudy(const ScalingOptions& options, const StudyControl&
 /// The four files of a study, as written to the output folder.
 struct ScalingFiles {
   std::string md, csv, json, svg;
+  /// The four files in the folder @p dir, as WriteFilesAtomic takes them:
+  /// scaling.csv, scaling.json, scaling.md and scaling.svg.
+  std::vector<std::pair<std::string, std::string>> InFolder(const std::string& dir) const;
 };
 /// Renders @p result; @p out_dir is named in the regenerate line.
 ScalingFiles RenderScalingStudy(const ScalingResult& result, const ScalingOptions& options,

@@ -7,9 +7,9 @@
 #include "trigrasp/experiment/matrix.hpp"
 #include "trigrasp/experiment/report.hpp"
 #include "trigrasp/experiment/spec.hpp"
+#include "trigrasp/planner/parallel.hpp"
 #include "trigrasp/sim/geometry.hpp"
 #include "trigrasp/sim/protocol.hpp"
-#include "trigrasp/planner/parallel.hpp"
 
 #include <array>
 #include <functional>
@@ -123,6 +123,24 @@ std::string FormatCellFile(const std::string& fingerprint_line, const std::strin
 /// after writing trials.csv and the (partial) report of the cells finished
 /// before it, as an interrupted run does; that cell is not written.
 RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, const RunOptions& options);
+
+/// RunExperiment on the protocol back end (MakeProtocolBackend with
+/// options.threads) as the experiment and demo commands run it, for the
+/// life of an InterruptGuard (which the caller keeps while it writes what
+/// follows): Ctrl-C stops it as options.control.stop would, and a progress
+/// bar labelled @p label follows it on a terminal, each log line printed on
+/// stderr above the bar (options.control and options.log are replaced).
+RunStats RunExperimentWithProgress(const ExperimentSpec& spec, RunOptions options, const std::string& label);
+
+/// The line the experiment command ends with: "experiment NAME: shard
+/// k/n, C cells (R resumed, D damaged and rerun), T trials run, S s on N
+/// threads -> OUT".
+std::string RunStatsLine(const ExperimentSpec& spec, const RunOptions& options, const RunStats& stats);
+
+/// What an interrupted experiment leaves: "F of C cells of shard k/n
+/// finished (R resumed, T trials run), written to OUT with a partial
+/// trials.csv and report; rerun the same command to resume".
+std::string InterruptedRunNote(const RunOptions& options, const RunStats& stats);
 
 /// What a merge found.
 struct MergeResult {

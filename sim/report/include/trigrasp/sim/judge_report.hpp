@@ -18,11 +18,11 @@ namespace trigrasp::sim {
 /// commands take them (counts as long long, so one beyond an int is named
 /// rather than wrapped).
 struct JudgeOptions {
-  unsigned long long seed = 1;      ///< --seed
-  int threads = 0;                  ///< --threads (0: all cores)
-  long long triples = 100;          ///< --triples: (b) random triples per object
-  long long threshold_triples = 25; ///< --threshold-triples: (c) triples per object
-  long long vertex_triples = 40;    ///< --vertex-triples: (d) vertex triples per object
+  unsigned long long seed = 1;       ///< --seed
+  int threads = 0;                   ///< --threads (0: all cores)
+  long long triples = 100;           ///< --triples: (b) random triples per object
+  long long threshold_triples = 25;  ///< --threshold-triples: (c) triples per object
+  long long vertex_triples = 40;     ///< --vertex-triples: (d) vertex triples per object
 
   /// The JudgeConfig of these options. Throws InputError naming the option
   /// for a count outside [0, kMaxTriplesPerObject] or threads < 0.

@@ -34,6 +34,11 @@ ReportJson SimObjectJson(const SimObject& object, const std::string& file);
 /// A trial's verdict as the judge, cross-engine and simulate reports write
 /// it: held, undisturbed_held, held_directions, directions, max_displacement.
 ReportJson VerdictJson(const TrialVerdict& verdict);
+/// The protocol of the simulate and validate commands: @p params with the
+/// --magnitude option's text, when not empty, as the magnitude
+/// (ParsePositiveNumber), then checked (CheckParams). Throws InputError
+/// naming the option or the parameter.
+ProtocolParams WithMagnitudeOption(ProtocolParams params, const std::string& magnitude_text);
 /// The JSON text of every report file: two-space indent, a final newline.
 std::string DumpReportJson(const ReportJson& j);
 

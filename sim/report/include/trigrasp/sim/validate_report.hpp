@@ -47,4 +47,12 @@ ValidateReport RunValidateReport(const std::vector<const Engine*>& engines, cons
                                  const ValidationConfig& config, const ValidateOptions& options,
                                  const ReportControl& control = {});
 
+/// What a validate run that a stop cut short left: "F of T trials per arm
+/// finished, written to A and B with "interrupted": true" naming the files
+/// of @p outputs written (neither empty nor "-", standard output), or "F of
+/// T trials per arm finished (summary above)" when there is none. @p trials
+/// is the trials per arm asked for.
+std::string InterruptedValidateNote(const ValidateReport& report, long long trials,
+                                    const std::vector<std::string>& outputs);
+
 }  // namespace trigrasp::sim
