@@ -57,9 +57,7 @@ void RunQuality(const QualityArgs& args) {
   std::cout << "wrote " << (out / "quality.md").string() << ", quality.json, wrong_pairs.csv\n";
   if (study.interrupted()) {
     std::cout.flush();
-    ExitInterrupted(std::to_string(study.rows.size()) + " of " + std::to_string(study.total) +
-                    " object and mu pairs measured, written to " + (out / "quality.md").string() +
-                    " (marked partial), quality.json and wrong_pairs.csv");
+    ExitInterrupted(InterruptedQualityNote(study, args.out_dir));
   }
 }
 

@@ -37,9 +37,7 @@ void RunScaling(const ScalingArgs& args) {
   std::cout << files.md;
   if (result.interrupted()) {
     std::cout.flush();
-    ExitInterrupted(std::to_string(result.sizes_done) + " of " + std::to_string(result.sizes_total) +
-                    " sizes measured, written to " + args.out_dir +
-                    "/scaling.md (marked partial), scaling.csv, scaling.json and scaling.svg");
+    ExitInterrupted(InterruptedScalingNote(result, args.out_dir));
   }
 }
 

@@ -100,6 +100,9 @@ TEST(PartitionQualityReport, AStopBeforeTheFirstPairLeavesAPartialReport) {
   const QualityFiles files = RenderQualityStudy(study);
   EXPECT_NE(files.md.find("**Interrupted: partial.** 0 of 4 object and mu pairs measured."), std::string::npos);
   EXPECT_TRUE(nlohmann::json::parse(files.json)["interrupted"].get<bool>());
+  EXPECT_EQ(InterruptedQualityNote(study, "out"),
+            "0 of 4 object and mu pairs measured, written to out/quality.md (marked partial), quality.json and "
+            "wrong_pairs.csv");
 }
 
 TEST(PartitionQualityReport, InputsFromAFolderAndTheFilesInAFolder) {

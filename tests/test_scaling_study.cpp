@@ -132,6 +132,10 @@ TEST(ScalingStudy, PlannerBudgetAndStop) {
   const ScalingResult none = RunScalingStudy(options, control);
   EXPECT_TRUE(none.interrupted());
   EXPECT_TRUE(none.timings.empty());
+  EXPECT_EQ(
+      InterruptedScalingNote(none, "out"),
+      "0 of " + std::to_string(none.sizes_total) +
+          " sizes measured, written to out/scaling.md (marked partial), scaling.csv, scaling.json and scaling.svg");
   options.max_n = 39;
   EXPECT_THROW(RunScalingStudy(options), InputError);
 }

@@ -76,6 +76,12 @@ std::vector<std::pair<std::string, std::string>> QualityFiles::InFolder(const st
           {(out / "wrong_pairs.csv").string(), csv}};
 }
 
+std::string InterruptedQualityNote(const QualityStudy& study, const std::string& out_dir) {
+  return std::to_string(study.rows.size()) + " of " + std::to_string(study.total) +
+         " object and mu pairs measured, written to " + (std::filesystem::path(out_dir) / "quality.md").string() +
+         " (marked partial), quality.json and wrong_pairs.csv";
+}
+
 QualityFiles RenderQualityStudy(const QualityStudy& study) {
   nlohmann::ordered_json json;
   json["command"] = "trigrasp quality";

@@ -289,6 +289,12 @@ std::vector<std::pair<std::string, std::string>> ScalingFiles::InFolder(const st
           {(out / "scaling.svg").string(), svg}};
 }
 
+std::string InterruptedScalingNote(const ScalingResult& result, const std::string& out_dir) {
+  return std::to_string(result.sizes_done) + " of " + std::to_string(result.sizes_total) +
+         " sizes measured, written to " + out_dir +
+         "/scaling.md (marked partial), scaling.csv, scaling.json and scaling.svg";
+}
+
 ScalingFiles RenderScalingStudy(const ScalingResult& result, const ScalingOptions& args, const std::string& out_dir) {
   const std::vector<ScalingTiming>& all = result.timings;
   const std::vector<std::string>& objects = ScalingObjects();

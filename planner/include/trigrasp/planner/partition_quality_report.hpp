@@ -61,6 +61,11 @@ std::string QualityRowLine(const QualityStudy& study, const QualityMeasurement& 
 /// ReadObjectCsv throws.
 std::vector<QualityInput> QualityObjectInputs(const std::string& dir);
 
+/// What an interrupted study leaves, the line `trigrasp quality` ends with:
+/// "R of T object and mu pairs measured, written to OUT/quality.md (marked
+/// partial), quality.json and wrong_pairs.csv".
+std::string InterruptedQualityNote(const QualityStudy& study, const std::string& out_dir);
+
 /// The three files of a study.
 struct QualityFiles {
   std::string md, json, csv;

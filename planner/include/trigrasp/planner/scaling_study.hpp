@@ -91,6 +91,11 @@ struct ScalingFiles {
 ScalingFiles RenderScalingStudy(const ScalingResult& result, const ScalingOptions& options,
                                 const std::string& out_dir);
 
+/// What an interrupted study leaves, the line `trigrasp scaling` ends with:
+/// "D of T sizes measured, written to OUT/scaling.md (marked partial),
+/// scaling.csv, scaling.json and scaling.svg".
+std::string InterruptedScalingNote(const ScalingResult& result, const std::string& out_dir);
+
 /// The CPU model and logical CPU count ("... (2 logical CPUs)").
 std::string CpuModel();
 
