@@ -26,6 +26,9 @@ void RegisterCrossEngine(CLI::App& app);
 void RegisterExperiment(CLI::App& app);
 void RegisterTable(CLI::App& app);
 void RegisterMerge(CLI::App& app);
+void RegisterGenerateObjects(CLI::App& app);
+void RegisterImportSilhouette(CLI::App& app);
+void RegisterQuality(CLI::App& app);
 
 /// Thrown by a command that ran but must exit with a non-zero status
 /// (e.g. 1 when a regression check fails); main returns code.
@@ -58,8 +61,5 @@ void RunFileReport(Run&& run, const std::string& partial_file) {
 /// throws ExitStatus{1} when there is one. Shared by experiment, merge and
 /// table, so a merged folder is checked exactly as an unsharded run.
 void CheckExperimentFolder(const std::string& dir, const std::string& baseline);
-void RegisterGenerateObjects(CLI::App& app);
-void RegisterImportSilhouette(CLI::App& app);
-void RegisterQuality(CLI::App& app);
 
 }  // namespace trigrasp::cli
