@@ -33,16 +33,11 @@ void RunScaling(const ScalingArgs& args) {
   const ScalingResult result = RunScalingStudy(study, BarStudyControl(bar, std::cerr));
   bar.Finish();
   const ScalingFiles files = RenderScalingStudy(result, study, args.out_dir);
-  WriteFilesAtomic({{(out / "scaling.csv").string(), files.csv},
-                    {(out / "scaling.json").string(), files.json},
-                    {(out / "scaling.md").string(), files.md},
-                    {(out / "scaling.svg").string(), files.svg}});
+  WriteFilesAtomic(files.InFolder(args.out_dir));
   std::cout << files.md;
   if (result.interrupted()) {
     std::cout.flush();
-    ExitInterrupted(std::to_string(result.sizes_done) + " of " + std::to_string(result.sizes_total) +
-                    " sizes measured, written to " + args.out_dir +
-                    "/scaling.md (marked partial), scaling.csv, scaling.json and scaling.svg");
+    ExitInterrupted(InterruptedScalingNote(result, args.out_dir));
   }
 }
 

@@ -11,12 +11,12 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <regex>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 namespace trigrasp::experiment {

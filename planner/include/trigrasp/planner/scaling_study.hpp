@@ -14,6 +14,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace trigrasp {
@@ -82,10 +83,18 @@ ScalingResult RunScalingStudy(const ScalingOptions& options, const StudyControl&
 /// The four files of a study, as written to the output folder.
 struct ScalingFiles {
   std::string md, csv, json, svg;
+  /// The four files in the folder @p dir, as WriteFilesAtomic takes them:
+  /// scaling.csv, scaling.json, scaling.md and scaling.svg.
+  std::vector<std::pair<std::string, std::string>> InFolder(const std::string& dir) const;
 };
 /// Renders @p result; @p out_dir is named in the regenerate line.
 ScalingFiles RenderScalingStudy(const ScalingResult& result, const ScalingOptions& options,
                                 const std::string& out_dir);
+
+/// What an interrupted study leaves, the line `trigrasp scaling` ends with:
+/// "D of T sizes measured, written to OUT/scaling.md (marked partial),
+/// scaling.csv, scaling.json and scaling.svg".
+std::string InterruptedScalingNote(const ScalingResult& result, const std::string& out_dir);
 
 /// The CPU model and logical CPU count ("... (2 logical CPUs)").
 std::string CpuModel();
