@@ -35,6 +35,7 @@ void RunJudge(const JudgeArgs& a) {
   const auto engine = sim::MakeEngine(list[0]);
   const std::vector<std::string> files = a.objects.empty() ? EntriesWithExtension(a.objects_dir, ".csv") : a.objects;
   std::vector<Object> objects;
+  objects.reserve(files.size());
   for (const auto& f : files) objects.push_back(ReadNamedObjectCsv(f));
 
   RunFileReport(

@@ -14,36 +14,40 @@ void trigrasp::cli::ExitInterrupted(const std::string& what) {
 }
 
 int main(int argc, char** argv) {
-  CLI::App app{"trigrasp: robust three-finger grasps of 2D objects, planned and proven in physics engines"};
-  app.require_subcommand(1);
-  app.set_version_flag("--version", "trigrasp 0.1.0");
-  trigrasp::cli::RegisterDemo(app);
-  trigrasp::cli::RegisterPlan(app);
-  trigrasp::cli::RegisterFcSpace(app);
-  trigrasp::cli::RegisterScaling(app);
-  trigrasp::cli::RegisterSimulate(app);
-  trigrasp::cli::RegisterValidate(app);
-  trigrasp::cli::RegisterJudge(app);
-  trigrasp::cli::RegisterCrossEngine(app);
-  trigrasp::cli::RegisterExperiment(app);
-  trigrasp::cli::RegisterTable(app);
-  trigrasp::cli::RegisterMerge(app);
-  trigrasp::cli::RegisterGenerateObjects(app);
-  trigrasp::cli::RegisterImportSilhouette(app);
-  trigrasp::cli::RegisterQuality(app);
+  // Everything inside the try, so that no exception ends the program without a message (the
+  // construction of the commands throws too, were an option spelt twice).
   try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    // InputError escapes its own message; CLI11's and others' quote the
-    // command line, which may hold any byte too.
-    std::cerr << "trigrasp: " << trigrasp::EscapeNonPrintable(e.what()) << "\n";
-    return 2;
+    CLI::App app{"trigrasp: robust three-finger grasps of 2D objects, planned and proven in physics engines"};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", "trigrasp 0.1.0");
+    trigrasp::cli::RegisterDemo(app);
+    trigrasp::cli::RegisterPlan(app);
+    trigrasp::cli::RegisterFcSpace(app);
+    trigrasp::cli::RegisterScaling(app);
+    trigrasp::cli::RegisterSimulate(app);
+    trigrasp::cli::RegisterValidate(app);
+    trigrasp::cli::RegisterJudge(app);
+    trigrasp::cli::RegisterCrossEngine(app);
+    trigrasp::cli::RegisterExperiment(app);
+    trigrasp::cli::RegisterTable(app);
+    trigrasp::cli::RegisterMerge(app);
+    trigrasp::cli::RegisterGenerateObjects(app);
+    trigrasp::cli::RegisterImportSilhouette(app);
+    trigrasp::cli::RegisterQuality(app);
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+      return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+      return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+      return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+      // InputError escapes its own message; CLI11's and others' quote the
+      // command line, which may hold any byte too.
+      std::cerr << "trigrasp: " << trigrasp::EscapeNonPrintable(e.what()) << "\n";
+      return 2;
+    }
   } catch (const trigrasp::cli::ExitStatus& e) {
     return e.code;
   } catch (const trigrasp::InputError& e) {
