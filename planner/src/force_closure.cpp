@@ -358,7 +358,6 @@ namespace {
 
 using Iv = RealInterval;
 using Iv3 = std::array<Iv, 3>;
-inline Iv Dot(const Iv3& a, const Iv3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 inline Iv3 Cross(const Iv3& a, const Iv3& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
@@ -457,7 +456,7 @@ inline void MulLanes(const IvLanes<N>& x, const IvLanes<N>& y, IvLanes<N>& out) 
 }
 
 // Dot products of three-term lanes: lane d of the result is (p[d] + p[D + d])
-// + p[2 D + d], the association of Dot above.
+// + p[2 D + d], each sum rounded outward like operator+.
 template <int D>
 inline void SumLanes(const IvLanes<3 * D>& p, IvLanes<D>& out) {
   for (int d = 0; d < D; ++d) {
