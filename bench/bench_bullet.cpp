@@ -38,8 +38,8 @@ void RunDisc(benchmark::State& state, const std::string& engine_name) {
   const SimObject disc = PrepareObject(MakeDisc(sides, 1.0));
   const ProtocolParams params = OneSecond();
   const double third = sides / 3.0;
-  const GraspSetup g = PrepareGrasp(disc, {1.5, 1.5 + third, 1.5 + 2 * third}, 0.5, params,
-                                    engine->Info().polygon_skin);
+  const GraspSetup g =
+      PrepareGrasp(disc, {1.5, 1.5 + third, 1.5 + 2 * third}, 0.5, params, engine->Info().polygon_skin);
   const Eigen::Vector3d direction(0.6, 0.0, 0.8);
   long long steps = 0;
   for (auto _ : state) {
@@ -48,8 +48,8 @@ void RunDisc(benchmark::State& state, const std::string& engine_name) {
     benchmark::DoNotOptimize(o.held);
   }
   state.SetItemsProcessed(state.iterations());  // items = one-second trials
-  state.counters["us_per_step"] = benchmark::Counter(static_cast<double>(steps),
-                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["us_per_step"] =
+      benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["pieces"] = static_cast<double>(disc.pieces.size());
   state.SetComplexityN(sides);
 }
@@ -94,6 +94,6 @@ void RegisterAll() {
 
 int main(int argc, char** argv) {
   trigrasp::sim::RegisterAll();
-  return trigrasp::bench::RunBenchmarks(argc, argv, "flags",
-                                        {{"engines", trigrasp::sim::EngineListText(trigrasp::sim::AvailableEngines())}});
+  return trigrasp::bench::RunBenchmarks(
+      argc, argv, "flags", {{"engines", trigrasp::sim::EngineListText(trigrasp::sim::AvailableEngines())}});
 }

@@ -46,7 +46,7 @@ std::vector<std::array<int, 3>> RandomTriples(int n, int count, std::uint64_t se
 
 // The committed 223-point irregular scenario object (scenarios/objects/).
 const Object* Scenario223() {
-  static const Object* object = [] () -> const Object* {
+  static const Object* object = []() -> const Object* {
     const std::string path = TRIGRASP_SOURCE_DIR "/scenarios/objects/blob223.csv";
     if (!std::filesystem::exists(path)) return nullptr;
     static const Object o = ReadObjectCsv(path);
@@ -104,7 +104,11 @@ void BM_FcSpace_Ellipse(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(n * (n - 1) * (n - 2) / 6));
   state.SetComplexityN(state.range(0));
 }
-BENCHMARK(BM_FcSpace_Ellipse)->RangeMultiplier(2)->Range(32, 256)->Unit(benchmark::kMillisecond)->Complexity(benchmark::oNCubed);
+BENCHMARK(BM_FcSpace_Ellipse)
+    ->RangeMultiplier(2)
+    ->Range(32, 256)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity(benchmark::oNCubed);
 
 // --- T_pn ------------------------------------------------------------------
 
@@ -119,14 +123,22 @@ void BM_Partition_Ellipse(benchmark::State& state) {
   state.counters["cells"] = static_cast<double>(cells);
   state.SetComplexityN(state.range(0));
 }
-BENCHMARK(BM_Partition_Ellipse)->RangeMultiplier(4)->Range(64, 1 << 18)->Unit(benchmark::kMillisecond)->Complexity(benchmark::oNLogN);
+BENCHMARK(BM_Partition_Ellipse)
+    ->RangeMultiplier(4)
+    ->Range(64, 1 << 18)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity(benchmark::oNLogN);
 
 void BM_PartitionReference_Ellipse(benchmark::State& state) {
   const Object o = Ellipse(static_cast<int>(state.range(0)));
   for (auto _ : state) benchmark::DoNotOptimize(ComputePartitionReference(o, kMu).cells.size());
   state.SetComplexityN(state.range(0));
 }
-BENCHMARK(BM_PartitionReference_Ellipse)->RangeMultiplier(4)->Range(64, 4096)->Unit(benchmark::kMillisecond)->Complexity(benchmark::oNSquared);
+BENCHMARK(BM_PartitionReference_Ellipse)
+    ->RangeMultiplier(4)
+    ->Range(64, 4096)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity(benchmark::oNSquared);
 
 // --- Algorithm 2 with certification ----------------------------------------
 
@@ -157,9 +169,7 @@ void BM_Certify_Ellipse(benchmark::State& state) {
   state.counters["exact_tests"] = static_cast<double>(exact);
   state.SetComplexityN(state.range(0));
 }
-BENCHMARK(BM_Certify_Ellipse)
-    ->ArgsProduct({benchmark::CreateRange(40, 640, 2), {0, 1}})
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Certify_Ellipse)->ArgsProduct({benchmark::CreateRange(40, 640, 2), {0, 1}})->Unit(benchmark::kMillisecond);
 
 // --- The whole plan (T_pn + Algorithm 2 + certification) beside brute force --
 
@@ -233,7 +243,10 @@ void BM_BruteForceOptimum_Ellipse(benchmark::State& state) {
   state.SetComplexityN(state.range(0));
 }
 BENCHMARK(BM_BruteForceOptimum_Ellipse)
-    ->Arg(40)->Arg(100)->Arg(223)->Arg(400)
+    ->Arg(40)
+    ->Arg(100)
+    ->Arg(223)
+    ->Arg(400)
     ->Unit(benchmark::kMillisecond)
     ->Complexity(benchmark::oNCubed);
 

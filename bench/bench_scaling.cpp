@@ -15,9 +15,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <string>
-#include <unistd.h>
 
 namespace trigrasp {
 namespace {
@@ -30,8 +30,7 @@ class ScalingFixture : public benchmark::Fixture {
  public:
   void SetUp(const benchmark::State& state) override {
     object_ = MakeScalingObject(name_, static_cast<int>(state.range(0)));
-    csv_ = (std::filesystem::temp_directory_path() /
-            ("trigrasp-bench-scaling-" + std::to_string(::getpid()) + ".csv"))
+    csv_ = (std::filesystem::temp_directory_path() / ("trigrasp-bench-scaling-" + std::to_string(::getpid()) + ".csv"))
                .string();
     WriteFileAtomic(csv_, FormatObjectCsv(object_));
   }
@@ -68,11 +67,19 @@ class Irregular : public ScalingFixture {
 };
 
 // A stage on both objects over [40, max_n], sizes multiplied by mult.
-#define TRIGRASP_SCALING_STAGE(Name, stage, mult, max_n)                                              \
-  BENCHMARK_DEFINE_F(Ellipse, Name)(benchmark::State & state) { Time(state, stage); }               \
-  BENCHMARK_DEFINE_F(Irregular, Name)(benchmark::State & state) { Time(state, stage); }             \
-  BENCHMARK_REGISTER_F(Ellipse, Name)->RangeMultiplier(mult)->Range(40, max_n)->Unit(benchmark::kMillisecond)->Complexity(); \
-  BENCHMARK_REGISTER_F(Irregular, Name)->RangeMultiplier(mult)->Range(40, max_n)->Unit(benchmark::kMillisecond)->Complexity()
+#define TRIGRASP_SCALING_STAGE(Name, stage, mult, max_n)                                \
+  BENCHMARK_DEFINE_F(Ellipse, Name)(benchmark::State & state) { Time(state, stage); }   \
+  BENCHMARK_DEFINE_F(Irregular, Name)(benchmark::State & state) { Time(state, stage); } \
+  BENCHMARK_REGISTER_F(Ellipse, Name)                                                   \
+      ->RangeMultiplier(mult)                                                           \
+      ->Range(40, max_n)                                                                \
+      ->Unit(benchmark::kMillisecond)                                                   \
+      ->Complexity();                                                                   \
+  BENCHMARK_REGISTER_F(Irregular, Name)                                                 \
+      ->RangeMultiplier(mult)                                                           \
+      ->Range(40, max_n)                                                                \
+      ->Unit(benchmark::kMillisecond)                                                   \
+      ->Complexity()
 
 TRIGRASP_SCALING_STAGE(Read, "read", 4, 1 << 18);
 TRIGRASP_SCALING_STAGE(Tpn, "tpn", 4, 1 << 18);

@@ -53,7 +53,8 @@ void OneSecondTrial(benchmark::State& state, const std::string& engine_name) {
   const Eigen::Vector3d d = Eigen::Vector3d(1.0, 1.0, 1.0).normalized();
   for (auto _ : state) benchmark::DoNotOptimize(RunDisturbance(*engine, o, g, d, p.magnitude, p).held);
   state.SetLabel(o.object.name + ", " + std::to_string(o.pieces.size()) + " pieces");
-  state.counters["trials_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["trials_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 void GraspTrial(benchmark::State& state, const std::string& engine_name) {
@@ -68,7 +69,8 @@ void GraspTrial(benchmark::State& state, const std::string& engine_name) {
     benchmark::DoNotOptimize(r.held);
   }
   state.SetLabel(o.object.name + ", 26 directions + undisturbed");
-  state.counters["grasps_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["grasps_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["trial_s_per_s"] =
       benchmark::Counter(static_cast<double>(runs) * (p.settle_time + p.hold_time), benchmark::Counter::kIsRate);
 }

@@ -70,9 +70,11 @@ void RunDemo(const DemoArgs& a) {
 void RegisterDemo(CLI::App& app) {
   auto args = std::make_shared<DemoArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "demo", "The main job: the paper's experiment (paper.toml, built in) on ellipse40 and blob223 in the engines; "
-              "prints Table I and Table II");
-  cmd->add_option("--trials", args->trials, "Trials per cell (object, arm, error, engine); 100 per arm and engine")->capture_default_str();
+      "demo",
+      "The main job: the paper's experiment (paper.toml, built in) on ellipse40 and blob223 in the engines; "
+      "prints Table I and Table II");
+  cmd->add_option("--trials", args->trials, "Trials per cell (object, arm, error, engine); 100 per arm and engine")
+      ->capture_default_str();
   cmd->add_option("--seed", args->seed, "Run seed")->capture_default_str();
   cmd->add_option("--threads", args->threads, "Threads (0: all cores)")->capture_default_str();
   cmd->add_option("--engine", args->engine, "Engines as a comma list (box2d,bullet); default: every compiled engine");

@@ -28,7 +28,8 @@ void RegisterMerge(CLI::App& app) {
   cmd->add_option("--out", args->out, "Merged output folder")->required();
   cmd->add_flag("--partial", args->partial,
                 "Merge even when shards or cells are missing or damaged; every table then says it is partial");
-  cmd->add_option("--check", args->check, "Then compare held rates with this baseline JSON; exit 1 on a significant drop");
+  cmd->add_option("--check", args->check,
+                  "Then compare held rates with this baseline JSON; exit 1 on a significant drop");
   cmd->callback([args]() {
     const experiment::MergeResult r = experiment::MergeExperiments(args->dirs, args->out, args->partial);
     for (const auto& w : r.warnings) std::fprintf(stderr, "trigrasp: warning: %s; left out\n", w.c_str());

@@ -42,10 +42,10 @@ void RunQuality(const QualityArgs& args) {
     SilhouetteOptions options;
     options.points = study.silhouette_points;
     for (const fs::path p : FilesWithExtension(study.silhouettes_dir, ".png")) {
-      study.inputs.push_back({p.stem().string(),
-                              "mpeg7/" + p.filename().string() + " (import-silhouette --points " +
-                                  std::to_string(options.points) + ")",
-                              ImportSilhouette(p.string(), options)});
+      study.inputs.push_back(
+          {p.stem().string(),
+           "mpeg7/" + p.filename().string() + " (import-silhouette --points " + std::to_string(options.points) + ")",
+           ImportSilhouette(p.string(), options)});
     }
   }
   InterruptGuard guard;

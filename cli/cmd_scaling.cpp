@@ -45,14 +45,16 @@ void RunScaling(const ScalingArgs& args) {
 
 void RegisterScaling(CLI::App& app) {
   auto args = std::make_shared<ScalingArgs>();
-  CLI::App* cmd = app.add_subcommand(
-      "scaling", "Time reading, T_pn, the paper's plan, the optimal plan and the brute-force optimum against N on an ellipse and an irregular object; fit "
-                 "exponents; write scaling.md/.csv/.json/.svg");
+  CLI::App* cmd = app.add_subcommand("scaling",
+                                     "Time reading, T_pn, the paper's plan, the optimal plan and the brute-force "
+                                     "optimum against N on an ellipse and an irregular object; fit "
+                                     "exponents; write scaling.md/.csv/.json/.svg");
   cmd->add_option("--out", args->out_dir, "Output folder")->capture_default_str();
   cmd->add_option("--mu", args->study.mu, "Friction coefficient")->capture_default_str();
   cmd->add_option("--max-n", args->study.max_n, "Largest N (sizes 40 ... 1e6)")->capture_default_str();
   cmd->add_option("--brute-max-n", args->study.brute_max_n, "Largest N for brute force")->capture_default_str();
-  cmd->add_option("--plan-budget", args->study.plan_budget_s, "Stop timing plan when one run is predicted beyond this (s)")
+  cmd->add_option("--plan-budget", args->study.plan_budget_s,
+                  "Stop timing plan when one run is predicted beyond this (s)")
       ->capture_default_str();
   cmd->add_option("--min-time", args->study.min_time_s, "Repeat each measurement until this much CPU time (s)")
       ->capture_default_str();

@@ -53,7 +53,8 @@ void RegisterSimulate(CLI::App& app) {
   AddObjectMuOptions(cmd, args->object_path, args->mu_text, kPhysicsObjectMu);
   cmd->add_option("--contacts", args->contacts_text, "Boundary positions s1,s2,s3 in [1, N+1), 1-based")->required();
   cmd->add_option("--json", args->json_path, "Write JSON to PATH (- for stdout)");
-  cmd->add_option("--magnitude", args->magnitude_text, "Disturbance magnitude relative to the grip force F (default 0.05)");
+  cmd->add_option("--magnitude", args->magnitude_text,
+                  "Disturbance magnitude relative to the grip force F (default 0.05)");
   cmd->add_option("--directions", args->params.directions, "Disturbance directions (>= 26)");
   cmd->add_option("--engine", args->engine, "Physics engine, or a comma list (box2d,bullet) to compare them");
   cmd->add_flag("--sweep", args->sweep, "Also find the breaking magnitude of every direction");

@@ -23,10 +23,14 @@ void RegisterTable(CLI::App& app) {
   auto args = std::make_shared<Args>();
   CLI::App* cmd = app.add_subcommand("table", "Re-render an experiment's tables and plots from its CSV");
   cmd->add_option("dir", args->dir, "Experiment output folder")->required();
-  cmd->add_option("--check", args->check, "Then compare held rates with this baseline JSON; exit 1 on a significant drop");
+  cmd->add_option("--check", args->check,
+                  "Then compare held rates with this baseline JSON; exit 1 on a significant drop");
   cmd->callback([args]() {
     const experiment::ReportInfo info = experiment::WriteReport(args->dir);
-    std::fprintf(stderr, "rendered %s: summary.csv, summary.json, table1/2 .md and .tex, thresholds.md, appendix.md, pairwise.md, analysis.json, plots/\n", args->dir.c_str());
+    std::fprintf(stderr,
+                 "rendered %s: summary.csv, summary.json, table1/2 .md and .tex, thresholds.md, appendix.md, "
+                 "pairwise.md, analysis.json, plots/\n",
+                 args->dir.c_str());
     const std::string partial = experiment::PartialFolderWarning(args->dir, info);
     if (!partial.empty()) std::fprintf(stderr, "trigrasp: warning: %s\n", partial.c_str());
     if (!args->check.empty()) CheckExperimentFolder(args->dir, args->check);

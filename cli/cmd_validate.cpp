@@ -78,10 +78,11 @@ void RegisterValidate(CLI::App& app) {
   cmd->add_option("--magnitude", args->magnitude_text, "Disturbance magnitude relative to F (default 0.05)");
   cmd->add_option("--engine", args->engine, "Physics engine, or two as a comma list (box2d,bullet), paired");
   AddMethodOption(cmd, args->options.method, "Planner: optimal (default) or paper");
-  CLI::Option* quality = cmd->add_option("--min-quality", args->min_quality,
-                                         "Plan with every triple of Ferrari-Canny quality >= Q (0: plain force closure; "
-                                         "default: the Q the magnitude calls for, docs/protocol.md)")
-                             ->check(NonNegativeReal());
+  CLI::Option* quality =
+      cmd->add_option("--min-quality", args->min_quality,
+                      "Plan with every triple of Ferrari-Canny quality >= Q (0: plain force closure; "
+                      "default: the Q the magnitude calls for, docs/protocol.md)")
+          ->check(NonNegativeReal());
   cmd->callback([args, quality]() {
     args->min_quality_given = quality->count() > 0;
     RunValidate(*args);

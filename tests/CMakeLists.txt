@@ -114,6 +114,10 @@ add_test(NAME readme_smoke
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/readme_smoke.sh $<TARGET_FILE:trigrasp> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/readme_smoke)
 set_tests_properties(readme_smoke PROPERTIES TIMEOUT 900 LABELS cli)
+# The whole tree against .clang-format, and no tracker numbers in it
+# (skipped when clang-format or the git checkout is missing).
+add_test(NAME clang_format COMMAND ${PROJECT_SOURCE_DIR}/.ci/format-check --tree)
+set_tests_properties(clang_format PROPERTIES SKIP_RETURN_CODE 77 LABELS unit)
 target_link_libraries(test_cross_engine PRIVATE trigrasp::sim_cross)
 # The physics commands' reports (sim/report).
 trigrasp_add_test(test_sim_report LABEL physics)

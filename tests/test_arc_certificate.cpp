@@ -74,7 +74,8 @@ TEST(PositionArc, WrapsAndContains) {
 
 TEST(ArcCertifier, EnclosuresContainTheWrenchesOfEveryContactOfTheArc) {
   std::mt19937_64 rng(7);
-  for (const Object& o : {Scenario("blob223.csv"), testing::MakeWobblyStar(120, 3), testing::Reversed(MakeEllipse(40, 1, 3))}) {
+  for (const Object& o :
+       {Scenario("blob223.csv"), testing::MakeWobblyStar(120, 3), testing::Reversed(MakeEllipse(40, 1, 3))}) {
     for (double mu : {0.2, 1.0}) {
       const GraspPredicate pred(o, mu);
       const ArcCertifier c(o, pred);
@@ -103,8 +104,10 @@ TEST(ArcCertifier, VertexConesSpanTheTwoEdgeNormals) {
     const RealInterval cone = c.VertexCone(v);
     EXPECT_GE(cone.hi - cone.lo, 0.0);
     EXPECT_LT(cone.hi - cone.lo, std::numbers::pi);
-    auto on = [&](double a) { return std::abs(std::remainder(a - cone.lo, 2 * std::numbers::pi)) < 1e-12 ||
-                                     std::abs(std::remainder(a - cone.hi, 2 * std::numbers::pi)) < 1e-12; };
+    auto on = [&](double a) {
+      return std::abs(std::remainder(a - cone.lo, 2 * std::numbers::pi)) < 1e-12 ||
+             std::abs(std::remainder(a - cone.hi, 2 * std::numbers::pi)) < 1e-12;
+    };
     EXPECT_TRUE(on(c.EdgeNormal(v)));
     EXPECT_TRUE(on(c.EdgeNormal((v + o.size() - 1) % o.size())));
   }

@@ -85,9 +85,7 @@ std::vector<Polygon> DiscPieces(int n, double r) {
   return pieces;
 }
 
-Polygon Box(double x0, double y0, double x1, double y1) {
-  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
-}
+Polygon Box(double x0, double y0, double x1, double y1) { return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}; }
 
 // Fingers at angles 90 + 120 k degrees, a gap off a circle of radius
 // reach, pointing at the origin.
@@ -100,8 +98,7 @@ void PlaceFingersAround(PlanarScene& s, double reach) {
   }
 }
 
-void Drive(World& w, double seconds, double grip, const Eigen::Vector2d& force, double torque,
-         double dt) {
+void Drive(World& w, double seconds, double grip, const Eigen::Vector2d& force, double torque, double dt) {
   const int steps = static_cast<int>(std::lround(seconds / dt));
   for (int i = 0; i < steps; ++i) {
     for (int f = 0; f < 3; ++f) w.SetFingerAxialForce(f, grip);

@@ -149,7 +149,8 @@ TEST_F(CliTest, PlanPrintsTheRegionsOfExample1) {
 }
 
 TEST_F(CliTest, PlanJsonHasThePaperIntervalsBestFirst) {
-  const RunResult r = Run({"plan", "--object", ellipse_, "--mu", "0.3", "--method", "paper", "--json", Path("out/plan.json")});
+  const RunResult r =
+      Run({"plan", "--object", ellipse_, "--mu", "0.3", "--method", "paper", "--json", Path("out/plan.json")});
   ASSERT_TRUE(r.exited);
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(Slurp(Path("out/plan.json")));
@@ -233,7 +234,7 @@ TEST_F(CliTest, DemoIsThePaperExperimentOnItsBuiltInObjects) {
             std::string::npos);
   EXPECT_NE(r.out.find("Note: blob223: the paper's Example 2 is not this object"), std::string::npos);
   EXPECT_NE(r.out.find("| optimal_centres | "), std::string::npos);
-  EXPECT_EQ(r.out.find("bullet"), std::string::npos);    // --engine box2d only
+  EXPECT_EQ(r.out.find("bullet"), std::string::npos);     // --engine box2d only
   EXPECT_EQ(r.out.find("horseshoe"), std::string::npos);  // no silhouette is built in
   const auto meta = nlohmann::json::parse(Slurp(dir_ / "demo" / "experiment.json"));
   EXPECT_EQ(meta["experiment"], "demo");
@@ -363,8 +364,8 @@ TEST_F(CliTest, UnknownFlagsAndBadCounts) {
 TEST_F(CliTest, UnwritableOutputLeavesNothingBehind) {
   // The parent of the JSON path is a file, so the JSON cannot be written
   // after the figures were: they must be removed again.
-  const RunResult r = Run({"plan", "--object", ellipse_, "--mu", "0.3", "--svg", Path("figs"), "--json",
-                           ellipse_ + "/out.json"});
+  const RunResult r =
+      Run({"plan", "--object", ellipse_, "--mu", "0.3", "--svg", Path("figs"), "--json", ellipse_ + "/out.json"});
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
   EXPECT_TRUE(std::regex_search(r.err, std::regex(R"(ellipse40\.csv/out\.json)"))) << r.err;

@@ -34,7 +34,8 @@ TEST_P(Conformance, InfoNamesTheEngine) {
 TEST_P(Conformance, BalancedSqueezeLeavesTheObjectInPlace) {
   const SimObject disc = PrepareObject(MakeDisc(64, 1.0));
   ProtocolParams params;
-  const GraspSetup g = PrepareGrasp(disc, {1.5, 1.5 + 64.0 / 3, 1.5 + 128.0 / 3}, 0.5, params, engine_->Info().polygon_skin);
+  const GraspSetup g =
+      PrepareGrasp(disc, {1.5, 1.5 + 64.0 / 3, 1.5 + 128.0 / 3}, 0.5, params, engine_->Info().polygon_skin);
   const RunOutcome o = RunDisturbance(*engine_, disc, g, Eigen::Vector3d::Zero(), 0.0, params);
   EXPECT_TRUE(o.held);
   EXPECT_TRUE(o.contact_kept);
@@ -45,7 +46,8 @@ TEST_P(Conformance, BalancedSqueezeLeavesTheObjectInPlace) {
 TEST_P(Conformance, FingersMoveOnlyAlongTheirAxes) {
   const SimObject disc = PrepareObject(MakeDisc(64, 1.0));
   ProtocolParams params;
-  const GraspSetup g = PrepareGrasp(disc, {1.5, 1.5 + 64.0 / 3, 1.5 + 128.0 / 3}, 0.5, params, engine_->Info().polygon_skin);
+  const GraspSetup g =
+      PrepareGrasp(disc, {1.5, 1.5 + 64.0 / 3, 1.5 + 128.0 / 3}, 0.5, params, engine_->Info().polygon_skin);
   auto world = engine_->CreateWorld(g.scene);
   for (int step = 0; step < 120; ++step) {
     for (int f = 0; f < 3; ++f) world->SetFingerAxialForce(f, g.preload.magnitude[static_cast<size_t>(f)]);
@@ -63,7 +65,8 @@ TEST_P(Conformance, FingersMoveOnlyAlongTheirAxes) {
 TEST_P(Conformance, ForceClosureDiscGraspHoldsEveryDirection) {
   const SimObject disc = PrepareObject(MakeDisc(64, 1.0));
   ProtocolParams params;
-  const GraspSetup g = PrepareGrasp(disc, {1.5, 1.5 + 64.0 / 3, 1.5 + 128.0 / 3}, 0.5, params, engine_->Info().polygon_skin);
+  const GraspSetup g =
+      PrepareGrasp(disc, {1.5, 1.5 + 64.0 / 3, 1.5 + 128.0 / 3}, 0.5, params, engine_->Info().polygon_skin);
   const TrialResult r = RunTrial(*engine_, disc, g, params);
   EXPECT_TRUE(r.held) << r.held_directions << "/" << r.directions;
 }
@@ -89,13 +92,13 @@ TEST_P(Conformance, PureTorqueBreaksNearTheCoulombLimit) {
   EXPECT_NEAR(m * g.grip_force * disc.radius_of_gyration / predicted, 1.0, 0.15);
 }
 
-
 // A world built from another's state starts where that world is, and
 // carries on as it does (its solver caches start empty, so not to the bit).
 TEST_P(Conformance, WorldFromAStateStartsThereAndCarriesOn) {
   const SimObject disc = PrepareObject(MakeDisc(64, 1.0));
   ProtocolParams params;
-  const GraspSetup g = PrepareGrasp(disc, {1.5, 1.5 + 64.0 / 3, 1.5 + 128.0 / 3}, 0.5, params, engine_->Info().polygon_skin);
+  const GraspSetup g =
+      PrepareGrasp(disc, {1.5, 1.5 + 64.0 / 3, 1.5 + 128.0 / 3}, 0.5, params, engine_->Info().polygon_skin);
   const auto push = [&](World& world) {
     for (int f = 0; f < 3; ++f) world.SetFingerAxialForce(f, g.preload.magnitude[static_cast<size_t>(f)]);
     world.SetObjectWrench(Eigen::Vector2d(0.3 * g.grip_force, 0.1 * g.grip_force), 0.05 * g.grip_force);
@@ -114,7 +117,8 @@ TEST_P(Conformance, WorldFromAStateStartsThereAndCarriesOn) {
     EXPECT_NEAR(a.angular_velocity, b.angular_velocity, tolerance) << body;
   };
   expect_same(start.object, state.object, 1e-9, "object");
-  for (int f = 0; f < 3; ++f) expect_same(start.fingers[static_cast<size_t>(f)], state.fingers[static_cast<size_t>(f)], 1e-9, "finger");
+  for (int f = 0; f < 3; ++f)
+    expect_same(start.fingers[static_cast<size_t>(f)], state.fingers[static_cast<size_t>(f)], 1e-9, "finger");
   for (int step = 0; step < 60; ++step) {
     push(*world);
     push(*branch);
@@ -136,7 +140,8 @@ TEST_P(Conformance, WorldFromAStateStartsThereAndCarriesOn) {
 TEST_P(Conformance, ConcurrentWorldsMatchSequentialRuns) {
   const SimObject disc = PrepareObject(MakeDisc(32, 1.0));
   ProtocolParams params;
-  const GraspSetup g = PrepareGrasp(disc, {1.5, 1.5 + 32.0 / 3, 1.5 + 64.0 / 3}, 0.5, params, engine_->Info().polygon_skin);
+  const GraspSetup g =
+      PrepareGrasp(disc, {1.5, 1.5 + 32.0 / 3, 1.5 + 64.0 / 3}, 0.5, params, engine_->Info().polygon_skin);
   // Sized for ThreadSanitizer: with the Bullet adapter that anchored its
   // sliders to Bullet's one process-wide fixed body, it reported races and a
   // heap-use-after-free in btRigidBody::addConstraintRef (then a crash) when
@@ -192,7 +197,8 @@ TEST_P(Conformance, ConcurrentWorldsMatchSequentialRuns) {
 TEST_P(Conformance, BadSceneIsASceneErrorNamingTheEngine) {
   const SimObject disc = PrepareObject(MakeDisc(64, 1.0));
   ProtocolParams params;
-  const GraspSetup g = PrepareGrasp(disc, {1.5, 1.5 + 64.0 / 3, 1.5 + 128.0 / 3}, 0.5, params, engine_->Info().polygon_skin);
+  const GraspSetup g =
+      PrepareGrasp(disc, {1.5, 1.5 + 64.0 / 3, 1.5 + 128.0 / 3}, 0.5, params, engine_->Info().polygon_skin);
   auto expect_scene_error = [&](const PlanarScene& bad, const char* what) {
     try {
       engine_->CreateWorld(bad);
@@ -220,7 +226,6 @@ TEST_P(Conformance, BadSceneIsASceneErrorNamingTheEngine) {
 
 INSTANTIATE_TEST_SUITE_P(Engines, Conformance, ::testing::ValuesIn(AvailableEngines()),
                          [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
-
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
@@ -258,9 +263,8 @@ TEST_P(ConformanceConcave, ClearForceClosureOnAConcaveObjectHolds) {
 }
 
 TEST_P(ConformanceConcave, FrictionThresholdPairOnAConcaveObject) {
-  const GraspSetup probe = FindGrasp(1.0, [](const GraspSetup& x) {
-    return x.critical_mu > 0.25 && x.critical_mu < 0.6;
-  });
+  const GraspSetup probe =
+      FindGrasp(1.0, [](const GraspSetup& x) { return x.critical_mu > 0.25 && x.critical_mu < 0.6; });
   const double mu_star = probe.critical_mu;
   ASSERT_GT(mu_star, 0.25);
   std::array<double, 3> s{};

@@ -48,9 +48,9 @@ TEST(CrossEngine, PairsByObjectAndContactsAndCountsTheRest) {
 
 TEST(CrossEngine, UndecidableTrialsAreLeftOutOfTheDecidableRate) {
   long long unpaired = 0;
-  const auto p = PairLabelled("random", {Trial("o", {1, 2, 3}, true, Label::kUndecidable), Trial("o", {2, 3, 4}, true)},
-                              {Trial("o", {1, 2, 3}, false, Label::kUndecidable), Trial("o", {2, 3, 4}, true)},
-                              unpaired);
+  const auto p =
+      PairLabelled("random", {Trial("o", {1, 2, 3}, true, Label::kUndecidable), Trial("o", {2, 3, 4}, true)},
+                   {Trial("o", {1, 2, 3}, false, Label::kUndecidable), Trial("o", {2, 3, 4}, true)}, unpaired);
   const Agreement g = ComputeAgreement(p);
   EXPECT_EQ(g.trials, 2);
   EXPECT_EQ(g.agree, 1);

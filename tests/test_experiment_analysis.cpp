@@ -63,8 +63,8 @@ TEST(ErrorThreshold, OpenEndsWhenTheGridDoesNotReach) {
   EXPECT_DOUBLE_EQ(already.high, 0.0);
   // Too few trials to be confident of anything: both ends open.
   const ErrorThreshold few = EstimateErrorThreshold(Levels({10, 10, 9}, 10));
-  EXPECT_EQ(few.low, -kInf);   // 10/10 has a Wilson lower bound of 0.72
-  EXPECT_EQ(few.high, kInf);   // 9/10 an upper bound of 0.98
+  EXPECT_EQ(few.low, -kInf);                            // 10/10 has a Wilson lower bound of 0.72
+  EXPECT_EQ(few.high, kInf);                            // 9/10 an upper bound of 0.98
   EXPECT_NEAR(few.estimate, 0.01 + 0.5 * 0.01, 1e-12);  // 1.0 -> 0.9 crosses 0.95 halfway
   // Nothing valid: NaN everywhere.
   const ErrorThreshold none = EstimateErrorThreshold({{0.0, 0, 0}});

@@ -102,13 +102,15 @@ TEST(Regression, BaselineCheckNamesRowAndRates) {
   const fs::path path = fs::temp_directory_path() / ("trigrasp_baseline_" + std::to_string(::getpid()) + ".json");
   WriteBaseline({Row("centres", 28, 30), Row("regions", 30, 30), Row("random_fc", 12, 30)}, path.string());
   // Same counts, small noise, a rise: pass.
-  EXPECT_TRUE(CheckBaseline({Row("centres", 28, 30), Row("regions", 29, 30), Row("random_fc", 20, 30)}, path.string())
-                  .empty());
+  EXPECT_TRUE(
+      CheckBaseline({Row("centres", 28, 30), Row("regions", 29, 30), Row("random_fc", 20, 30)}, path.string()).empty());
   // A significant drop and a missing row: two messages.
   const auto f = CheckBaseline({Row("centres", 15, 30), Row("regions", 30, 30)}, path.string());
   ASSERT_EQ(f.size(), 2u);
   EXPECT_TRUE(std::regex_search(
-      f[0], std::regex(R"(row 'ellipse40 mu=0\.5 centres error=0\.02 magnitude=0\.05 box2d': baseline 0\.933 \(28/30\), now 0\.500 \(15/30\))")))
+      f[0],
+      std::regex(
+          R"(row 'ellipse40 mu=0\.5 centres error=0\.02 magnitude=0\.05 box2d': baseline 0\.933 \(28/30\), now 0\.500 \(15/30\))")))
       << f[0];
   EXPECT_TRUE(std::regex_search(f[1], std::regex("random_fc.*not run"))) << f[1];
   fs::remove(path);

@@ -64,7 +64,9 @@ TrialBackend AnalyticStandInBackend(const ExperimentSpec& spec, std::atomic<long
 // half the edge out of b.
 double RegionPercentOfPerimeter(const Object& o, int a, int b) {
   const int n = o.size();
-  const auto edge = [&](int k) { return (o.points[static_cast<size_t>((k + 1) % n)] - o.points[static_cast<size_t>(k % n)]).norm(); };
+  const auto edge = [&](int k) {
+    return (o.points[static_cast<size_t>((k + 1) % n)] - o.points[static_cast<size_t>(k % n)]).norm();
+  };
   double perimeter = 0.0;
   for (int k = 0; k < n; ++k) perimeter += edge(k);
   double length = 0.0;  // from sample a to sample b
@@ -146,11 +148,11 @@ TEST_F(RunnerTest, SameBytesWhateverTheThreadCount) {
   // 4 methods x 2 errors (the regions too) x 2 magnitudes cells.
   EXPECT_EQ(a.count("cells/ellipse_mu0.3_regions_e0_m0.05_box2d.csv"), 1u);
   EXPECT_EQ(a.count("cells/ellipse_mu0.3_regions_e0.03_m0.05_box2d.csv"), 1u);
-  for (const char* f : {"trials.csv", "summary.csv", "summary.json", "table1.md", "table1.tex", "table2.md",
-                        "table2.tex", "experiment.json", "planning.json",
-                        "plots/rate_vs_error_ellipse_mu0.3_box2d.svg",
-                        "plots/rate_vs_magnitude_ellipse_mu0.3_box2d.svg", "figures/ellipse_mu0.3_regions.svg", "thresholds.md", "appendix.md",
-                        "pairwise.md", "analysis.json", "plots/pooled_rate_vs_error.svg"}) {
+  for (const char* f :
+       {"trials.csv", "summary.csv", "summary.json", "table1.md", "table1.tex", "table2.md", "table2.tex",
+        "experiment.json", "planning.json", "plots/rate_vs_error_ellipse_mu0.3_box2d.svg",
+        "plots/rate_vs_magnitude_ellipse_mu0.3_box2d.svg", "figures/ellipse_mu0.3_regions.svg", "thresholds.md",
+        "appendix.md", "pairwise.md", "analysis.json", "plots/pooled_rate_vs_error.svg"}) {
     EXPECT_EQ(a.count(f), 1u) << f;
   }
   const auto rows = SummarizeTrials(a.at("trials.csv"), "trials.csv");
@@ -228,8 +230,9 @@ TEST_F(RunnerTest, MergeRefusesAnIncompleteSetUnlessPartial) {
   EXPECT_FALSE(fs::exists(dir_ / "refused"));
   // A shard folder that lacks one of its cells (a task killed mid-way).
   fs::remove(dir_ / "shard2" / "cells" / "ellipse_mu0.3_regions_e0_m0.5_box2d.csv");  // cell index 1
-  const std::string lacks =
-      ThrownMessage([&] { MergeExperiments({Dir("shard1"), Dir("shard2"), Dir("shard3")}, Dir("refused")); });
+  const std::string lacks = ThrownMessage([&] {
+    MergeExperiments({Dir("shard1"), Dir("shard2"), Dir("shard3")}, Dir("refused"));
+  });
   EXPECT_NE(lacks.find("shard 2/3 (" + Dir("shard2") + ") lacks 1 cells: ellipse_mu0.3_regions_e0_m0.5_box2d"),
             std::string::npos)
       << lacks;
@@ -321,11 +324,13 @@ TEST_F(RunnerTest, TheCommandsRunIsRunExperimentOnTheProtocolAndItsLines) {
 TEST_F(RunnerTest, MergeRefusesAnInconsistentSet) {
   for (int k = 1; k <= 2; ++k) Run("shard" + std::to_string(k), 1, Shard{k, 2});
   Run("third", 1, Shard{1, 3});
-  EXPECT_NE(ThrownMessage([&] { MergeExperiments({Dir("shard1"), Dir("shard2"), Dir("third")}, Dir("m")); })
-                .find("different splits"),
+  EXPECT_NE(ThrownMessage([&] {
+              MergeExperiments({Dir("shard1"), Dir("shard2"), Dir("third")}, Dir("m"));
+            }).find("different splits"),
             std::string::npos);
-  EXPECT_NE(ThrownMessage([&] { MergeExperiments({Dir("shard1"), Dir("shard2"), Dir("shard1")}, Dir("m")); })
-                .find("shard 1/2 given twice"),
+  EXPECT_NE(ThrownMessage([&] {
+              MergeExperiments({Dir("shard1"), Dir("shard2"), Dir("shard1")}, Dir("m"));
+            }).find("shard 1/2 given twice"),
             std::string::npos);
   // A damaged cell file is refused, even though another copy could be missing.
   const fs::path cell = dir_ / "shard1" / "cells" / "ellipse_mu0.3_regions_e0_m0.05_box2d.csv";
@@ -344,7 +349,9 @@ TEST_F(RunnerTest, MergeRefusesAnInconsistentSet) {
 
 TEST_F(RunnerTest, MergeOfCorruptFilesNamesThemAndWritesNothing) {
   for (int k = 1; k <= 2; ++k) Run("shard" + std::to_string(k), 1, Shard{k, 2});
-  const auto merge_message = [&] { return ThrownMessage([&] { MergeExperiments({Dir("shard1"), Dir("shard2")}, Dir("m")); }); };
+  const auto merge_message = [&] {
+    return ThrownMessage([&] { MergeExperiments({Dir("shard1"), Dir("shard2")}, Dir("m")); });
+  };
   const auto both = [&](const std::string& file, const std::string& text) {
     for (const char* d : {"shard1", "shard2"}) WriteFileAtomic((dir_ / d / file).string(), text);
   };
@@ -373,7 +380,8 @@ TEST_F(RunnerTest, MergeOfCorruptFilesNamesThemAndWritesNothing) {
   const std::string fingerprint = text.substr(0, text.find('\n') + 1);
   const CellCheck good = CheckCellFile(cell.string(), fingerprint, 7);
   ASSERT_EQ(good.status, CellCheck::Status::kGood);
-  WriteFileAtomic(cell.string(), FormatCellFile(fingerprint, std::regex_replace(good.rows, std::regex(",ok,"), ",maybe,")));
+  WriteFileAtomic(cell.string(),
+                  FormatCellFile(fingerprint, std::regex_replace(good.rows, std::regex(",ok,"), ",maybe,")));
   m = merge_message();
   EXPECT_NE(m.find(cell.string() + " has a malformed row: " + cell.string() + ":3: unknown status 'maybe'"),
             std::string::npos)
@@ -408,8 +416,9 @@ TEST_F(RunnerTest, NonFiniteStateStopsTheRunNamingTheCellAndTrial) {
     m = e.what();
   }
   std::smatch cell;
-  ASSERT_TRUE(std::regex_search(m, cell, std::regex("^cell ([^ ]+_m0\\.5_box2d), trial 3 of 7: box2d: the object state "
-                                                    "is not finite")))
+  ASSERT_TRUE(std::regex_search(m, cell,
+                                std::regex("^cell ([^ ]+_m0\\.5_box2d), trial 3 of 7: box2d: the object state "
+                                           "is not finite")))
       << m;
   // No verdict of that cell anywhere: its file is not written, and trials.csv
   // and the partial report hold the cells finished before it, whole.
@@ -671,7 +680,8 @@ TEST_F(RunnerTest, TableRerendersFromTheCsvAlone) {
   // Region lengths in percent of the perimeter, against the polygon itself:
   // the paper's regions span their first to last sample, ours are the
   // certified arcs, which lie within that span.
-  const std::regex row(R"(\| (paper, Example 1, cell 1|ours, rank 1) \|[^|]*\|[^|]*\|[^|]*\| \[(\d+)(?:, (\d+))?\] \| \[(\d+)(?:, (\d+))?\] \| \[(\d+)(?:, (\d+))?\] \| \d+ \| ([0-9.]+) / ([0-9.]+) / ([0-9.]+) \|)");
+  const std::regex row(
+      R"(\| (paper, Example 1, cell 1|ours, rank 1) \|[^|]*\|[^|]*\|[^|]*\| \[(\d+)(?:, (\d+))?\] \| \[(\d+)(?:, (\d+))?\] \| \[(\d+)(?:, (\d+))?\] \| \d+ \| ([0-9.]+) / ([0-9.]+) / ([0-9.]+) \|)");
   int rows_checked = 0;
   for (auto it = std::sregex_iterator(t1.begin(), t1.end(), row); it != std::sregex_iterator(); ++it, ++rows_checked) {
     const std::smatch& m = *it;

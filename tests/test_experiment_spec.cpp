@@ -68,8 +68,10 @@ hold_time = 0.5
 std::string With(const std::string& from, const std::string& to) {
   std::string t = kGood;
   const size_t at = t.find(from);
-  if (at == std::string::npos) ADD_FAILURE() << "test bug: '" << from << "' not in the spec";
-  else t.replace(at, from.size(), to);
+  if (at == std::string::npos)
+    ADD_FAILURE() << "test bug: '" << from << "' not in the spec";
+  else
+    t.replace(at, from.size(), to);
   return t;
 }
 
@@ -97,9 +99,10 @@ TEST_F(SpecTest, ReadsAValidSpec) {
 // planner they use is planned ([planner] method first), and one arm twice is
 // refused, naming both entries.
 TEST_F(SpecTest, ArmsOfBothPlanners) {
-  const ExperimentSpec s = Parse(With("methods = [\"regions\", \"centres\", \"random_fc\"]",
-                                      "methods = [\"paper_regions\", \"optimal_centres\", \"centres\", \"best_quality\"]") +
-                                 "[planner]\nmethod = \"paper\"\n");
+  const ExperimentSpec s =
+      Parse(With("methods = [\"regions\", \"centres\", \"random_fc\"]",
+                 "methods = [\"paper_regions\", \"optimal_centres\", \"centres\", \"best_quality\"]") +
+            "[planner]\nmethod = \"paper\"\n");
   ASSERT_EQ(s.methods.size(), 4u);
   EXPECT_EQ(s.methods[0].method, Method::kRegions);
   EXPECT_EQ(s.methods[0].planner, "paper");
@@ -112,9 +115,9 @@ TEST_F(SpecTest, ArmsOfBothPlanners) {
   EXPECT_EQ(CellId(s, cells[0]), "ellipse_mu0.3_paper_regions_e0_m0.05_box2d");
   // Different arms, different contact streams: never the same trials.
   EXPECT_NE(ContactStream(LabelCell(s, cells[0])), ContactStream(LabelCell(s, cells[2 * 2])));
-  ExpectError(With("methods = [\"regions\", \"centres\", \"random_fc\"]",
-                   "methods = [\"regions\", \"optimal_regions\"]"),
-              R"(spec\.toml:7: key 'matrix\.methods\[1\]': 'optimal_regions' is the same arm as 'regions' \(entry 0\): both are the optimal planner's regions)");
+  ExpectError(
+      With("methods = [\"regions\", \"centres\", \"random_fc\"]", "methods = [\"regions\", \"optimal_regions\"]"),
+      R"(spec\.toml:7: key 'matrix\.methods\[1\]': 'optimal_regions' is the same arm as 'regions' \(entry 0\): both are the optimal planner's regions)");
   ExpectError(With("\"random_fc\"", "\"fast_regions\""),
               R"(spec\.toml:7: key 'matrix\.methods\[2\]': unknown method 'fast_regions' \(known: .*paper_regions)");
 }
@@ -123,8 +126,9 @@ TEST_F(SpecTest, ArmsOfBothPlanners) {
 // says otherwise; a missing dataset folder is named.
 TEST_F(SpecTest, SilhouetteObjects) {
   const std::string mpeg7 = std::string(TRIGRASP_SOURCE_DIR) + "/../shared/datasets/mpeg7";
-  ExpectError(With("file = \"ellipse.csv\"", "file = \"absent-dataset/apple-1.png\""),
-              R"(spec\.toml:4: key 'objects\[0\]\.file': silhouette '.*absent-dataset/apple-1\.png': its dataset folder '.*absent-dataset' is absent)");
+  ExpectError(
+      With("file = \"ellipse.csv\"", "file = \"absent-dataset/apple-1.png\""),
+      R"(spec\.toml:4: key 'objects\[0\]\.file': silhouette '.*absent-dataset/apple-1\.png': its dataset folder '.*absent-dataset' is absent)");
   ExpectError(With("file = \"ellipse.csv\"", "file = \"ellipse.csv\"\npoints = 50"),
               R"(key 'objects\[0\]\.points': applies to a silhouette PNG only)");
   if (!fs::is_directory(mpeg7)) GTEST_SKIP() << mpeg7 << " absent";
@@ -182,9 +186,9 @@ TEST_F(SpecTest, PaperObjectAndPlanningTimeKeys) {
   const ExperimentSpec plain = Parse(kGood);
   EXPECT_TRUE(plain.objects[0].paper_same_object);
   EXPECT_FALSE(plain.planning_time);
-  const ExperimentSpec set =
-      Parse(With("file = \"ellipse.csv\"\n", "file = \"ellipse.csv\"\npaper = \"Example 2\"\npaper_same_object = false\n") +
-            "[report]\nplanning_time = true\n");
+  const ExperimentSpec set = Parse(
+      With("file = \"ellipse.csv\"\n", "file = \"ellipse.csv\"\npaper = \"Example 2\"\npaper_same_object = false\n") +
+      "[report]\nplanning_time = true\n");
   EXPECT_FALSE(set.objects[0].paper_same_object);
   EXPECT_EQ(set.objects[0].paper_label, "Example 2");
   EXPECT_TRUE(set.planning_time);
@@ -235,7 +239,8 @@ TEST_F(SpecTest, BadValuesAreRejected) {
   ExpectError(t, R"(spec\.toml:6: key 'matrix\.mu': lists a value twice)");
   t = With("trials = 3", "trials = 0");
   ExpectError(t, R"(spec\.toml:2: key 'trials': must be in)");
-  ExpectError(std::string(kGood) + "directions = 3\n", R"(spec\.toml:\d+: key 'protocol': .*26 disturbance directions)");
+  ExpectError(std::string(kGood) + "directions = 3\n",
+              R"(spec\.toml:\d+: key 'protocol': .*26 disturbance directions)");
 }
 
 TEST_F(SpecTest, MissingKeysAndSyntaxErrors) {

@@ -27,7 +27,8 @@ TEST(FcSpace, CountsMatchADirectEnumerationOfOrderedTriples) {
   EXPECT_EQ(s.fc_triples * 6, ordered);
   EXPECT_EQ(s.triples, 48LL * 47 * 46 / 6);
   for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) EXPECT_EQ(s.pair_thirds[static_cast<size_t>(i) * n + j], thirds[static_cast<size_t>(i) * n + j]);
+    for (int j = 0; j < n; ++j)
+      EXPECT_EQ(s.pair_thirds[static_cast<size_t>(i) * n + j], thirds[static_cast<size_t>(i) * n + j]);
 }
 
 TEST(FcSpace, SameResultForAnyThreadCount) {

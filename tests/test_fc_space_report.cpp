@@ -17,12 +17,12 @@ TEST(FcSpaceReport, TableAndJsonCarryTheCounts) {
   const FcSpace space = ComputeFcSpace(MakeEllipse(40, 1, 3), 0.3, 2);
   const FcSpaceRequest request{"ellipse40", "objects/ellipse40.csv", 2};
   const std::string text = FormatFcSpaceReport(space, request);
-  EXPECT_EQ(text.rfind("trigrasp fcspace: ellipse40 (objects/ellipse40.csv), N = 40 points, mu = 0.3, threads = 2\n", 0), 0u)
+  EXPECT_EQ(
+      text.rfind("trigrasp fcspace: ellipse40 (objects/ellipse40.csv), N = 40 points, mu = 0.3, threads = 2\n", 0), 0u)
       << text;
   EXPECT_NE(text.find("  triples                      9880\n"), std::string::npos) << text;  // 40 choose 3
   EXPECT_NE(text.find("  pairs                        780\n"), std::string::npos);
-  EXPECT_NE(text.find("  force-closure triples        " + std::to_string(space.fc_triples) + " ("),
-            std::string::npos);
+  EXPECT_NE(text.find("  force-closure triples        " + std::to_string(space.fc_triples) + " ("), std::string::npos);
   EXPECT_NE(text.find(" ms\n"), std::string::npos);
 
   const auto j = nlohmann::json::parse(FormatFcSpaceJson(space, request));

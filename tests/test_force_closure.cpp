@@ -1,10 +1,10 @@
 #include "trigrasp/planner/force_closure.hpp"
 
-#include "trigrasp/planner/shapes.hpp"
 #include "support/test_objects.hpp"
+#include "trigrasp/planner/shapes.hpp"
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <array>
 #include <cmath>
@@ -133,8 +133,8 @@ TEST(ForceClosure, EvaluatorMatchesTheContactTest) {
 // repeated indices and near-frictionless contacts, and free contacts.
 TEST(ForceClosure, FastTestAgreesWithTheReferenceOnAMillionTriples) {
   std::mt19937_64 rng(20261214);
-  const std::vector<Object> objects{MakeEllipse(40, 1, 3),   MakeEllipse(223, 2, 1), MakeDisc(97, 1.0),
-                                    MakeWobblyStar(180, 3),  MakeWobblyStar(301, 4), MakeWobblyStar(500, 11)};
+  const std::vector<Object> objects{MakeEllipse(40, 1, 3),  MakeEllipse(223, 2, 1), MakeDisc(97, 1.0),
+                                    MakeWobblyStar(180, 3), MakeWobblyStar(301, 4), MakeWobblyStar(500, 11)};
   long long total = 0, agree = 0, fc = 0;
   for (double mu : {1e-9, 0.1, 0.3, 0.5, 1.0, 3.0}) {
     for (const auto& o : objects) {
@@ -202,8 +202,8 @@ TEST(ForceClosure, IntervalBoundIsSoundOnBoxesAndSureOnSingleSamples) {
             for (int c = 0; c < runs[2].count; ++c) {
               const int i = runs[0].at(a, n), j = runs[1].at(b, n), k = runs[2].at(c, n);
               if (i == j || j == k || i == k) continue;
-              ASSERT_EQ(eval(i, j, k), v == BoxVerdict::kAllPass) << "box at " << runs[0].first << " " << runs[1].first
-                                                                  << " " << runs[2].first << " mu " << mu;
+              ASSERT_EQ(eval(i, j, k), v == BoxVerdict::kAllPass)
+                  << "box at " << runs[0].first << " " << runs[1].first << " " << runs[2].first << " mu " << mu;
             }
           }
         }
@@ -225,7 +225,8 @@ TEST(ForceClosure, FastTestAgreesOnDegenerateGrasps) {
     const FcEvaluator eval(disc, mu);
     for (int i = 0; i < 120; i += 7) {
       for (int j = 0; j < 120; j += 5)
-        for (int k : {0, 30, 60, 90, i, j}) EXPECT_EQ(eval(i, j, k), eval.Reference(i, j, k)) << i << " " << j << " " << k;
+        for (int k : {0, 30, 60, 90, i, j})
+          EXPECT_EQ(eval(i, j, k), eval.Reference(i, j, k)) << i << " " << j << " " << k;
     }
   }
   const Contact c{{0, 0}, 0.0};

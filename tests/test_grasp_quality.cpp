@@ -9,8 +9,8 @@
 #include "trigrasp/planner/force_closure.hpp"
 #include "trigrasp/planner/shapes.hpp"
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>

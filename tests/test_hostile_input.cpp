@@ -72,10 +72,10 @@ std::string Spec(const std::string& body) {
 /// One hostile case: the files it needs, the arguments ("@" stands for the
 /// case's directory) and the pattern its one stderr line must match.
 struct Case {
-  std::string name;                                               ///< Test name.
-  std::function<void(const fs::path& dir)> files;                 ///< Writes the inputs.
-  std::vector<std::string> args;                                  ///< Arguments after the program.
-  std::string pattern;                                            ///< Regex on the stderr line.
+  std::string name;                                ///< Test name.
+  std::function<void(const fs::path& dir)> files;  ///< Writes the inputs.
+  std::vector<std::string> args;                   ///< Arguments after the program.
+  std::string pattern;                             ///< Regex on the stderr line.
 };
 
 // Names a case in test listings (not its bytes).
@@ -98,14 +98,14 @@ auto SpecFile(const std::string& body) {
 std::string SmallPng() { return testing::WriteGreyPng(4, 4, std::vector<std::uint8_t>(16, 255)); }
 
 std::vector<std::string> Simulate(std::vector<std::string> extra) {
-  std::vector<std::string> a = {"simulate", "--object", "@/ellipse.csv", "--mu", "0.5", "--contacts", "1.5,14,27",
-                                "--json", "@/out.json"};
+  std::vector<std::string> a = {"simulate",   "--object",  "@/ellipse.csv", "--mu",      "0.5",
+                                "--contacts", "1.5,14,27", "--json",        "@/out.json"};
   a.insert(a.end(), extra.begin(), extra.end());
   return a;
 }
 std::vector<std::string> Validate(std::vector<std::string> extra, const std::string& trials = "1") {
-  std::vector<std::string> a = {"validate", "--object", "@/ellipse.csv", "--mu", "0.5", "--trials", trials,
-                                "--json", "@/out.json", "--csv", "@/out.csv"};
+  std::vector<std::string> a = {"validate", "--object", "@/ellipse.csv", "--mu",  "0.5",      "--trials",
+                                trials,     "--json",   "@/out.json",    "--csv", "@/out.csv"};
   a.insert(a.end(), extra.begin(), extra.end());
   return a;
 }
@@ -135,10 +135,12 @@ std::vector<std::string> CrossEngine(std::vector<std::string> extra, const std::
 // by one fault: experiment.json, planning.json and the cell file c1.csv.
 const char* const kFingerprint = "0123456789abcdef";
 std::string MetaJson(const std::string& id = "c1", const std::string& object = "e") {
-  return R"({"format": "trigrasp-experiment-1", "seed": 1, "trials_per_cell": 2, "cells": [{"id": ")" + id + R"(", "object": ")" +
-         object +
+  return R"({"format": "trigrasp-experiment-1", "seed": 1, "trials_per_cell": 2, "cells": [{"id": ")" + id +
+         R"(", "object": ")" + object +
          R"(", "mu": "0.5", "method": "regions", "position_error": "region", "magnitude": "0.05", "engine": "box2d", )"
-         R"("fingerprint": ")" + kFingerprint + R"("}], "objects": [], "matrix": {"mu": [0.5], "methods": ["regions"], )"
+         R"("fingerprint": ")" +
+         kFingerprint +
+         R"("}], "objects": [], "matrix": {"mu": [0.5], "methods": ["regions"], )"
          R"("position_error": [0.0], "magnitude": [0.05], "engines": ["box2d"]}, "engines": [{"name": "box2d", "version": "2.4.1"}], )"
          R"("report": {"plot_magnitude": 0.05, "plot_error": 0.0}})";
 }
@@ -167,10 +169,12 @@ const std::vector<Case>& Cases() {
        R"(bin\.csv:1: expected a header .*'\\x01\\xfe\\x1b\[2Jx,y')"},
       {"PlanCarriageReturnsOnly", Text("cr.csv", "x,y\r0,0\r1,0\r"), Plan("cr.csv"),
        R"(cr\.csv:1: expected a header .*x,y\\x0d0,0)"},
-      {"PlanNulInValue", Text("nul.csv", std::string("x,y\n0,0\n1,\0" "0\n", 12)), Plan("nul.csv"),
-       R"(nul\.csv:3: cannot parse y value '\\x000')"},
-      {"PlanNewlineInFileName", NoFiles, Plan("no\nsuch\xff.csv"),
-       R"(no\\x0asuch\\xff\.csv: cannot open object file)"},
+      {"PlanNulInValue",
+       Text("nul.csv", std::string("x,y\n0,0\n1,\0"
+                                   "0\n",
+                                   12)),
+       Plan("nul.csv"), R"(nul\.csv:3: cannot parse y value '\\x000')"},
+      {"PlanNewlineInFileName", NoFiles, Plan("no\nsuch\xff.csv"), R"(no\\x0asuch\\xff\.csv: cannot open object file)"},
       {"PlanDirectory", [](const fs::path& d) { fs::create_directory(d / "dir.csv"); }, Plan("dir.csv"),
        R"(dir\.csv: is a directory)"},
       {"PlanFileOverTheSizeBound", [](const fs::path& d) { Sparse(d / "huge.csv", (256ULL << 20) + 1); },
@@ -185,8 +189,10 @@ const std::vector<Case>& Cases() {
        Plan("many.csv"), R"(many\.csv:1000002: more than 1000000 points \(the bound on object size\))"},
       {"PlanSawtoothThatCrossesItself", Text("saw.csv", SawtoothCsv(5000, true)), Plan("saw.csv"),
        R"(saw\.csv: the boundary crosses itself: edge [0-9]+-[0-9]+ meets edge [0-9]+-[0-9]+)"},
-      {"PlanMuOutOfRange", Ellipse,
-       {"plan", "--object", "@/ellipse.csv", "--mu", "1e400", "--json", "@/out.json"}, R"(--mu '1e400' is not)"},
+      {"PlanMuOutOfRange",
+       Ellipse,
+       {"plan", "--object", "@/ellipse.csv", "--mu", "1e400", "--json", "@/out.json"},
+       R"(--mu '1e400' is not)"},
       // simulate: magnitudes, directions and contacts.
       {"SimulateMagnitudeOverflowsFloat", Ellipse, Simulate({"--magnitude", "1e38"}),
        R"(disturbance magnitude must be in \[0, 1000\] .*got 1e\+38)"},
@@ -201,13 +207,16 @@ const std::vector<Case>& Cases() {
       {"SimulateTwoBillionDirections", Ellipse, Simulate({"--directions", "2000000000"}),
        R"(at most 1000 disturbance directions, got 2000000000)"},
       {"SimulateDirectionsOverInt", Ellipse, Simulate({"--directions", "99999999999"}), R"(--directions)"},
-      {"SimulateTrailingComma", Ellipse,
+      {"SimulateTrailingComma",
+       Ellipse,
        {"simulate", "--object", "@/ellipse.csv", "--mu", "0.5", "--contacts", "12.5,27,34,", "--json", "@/out.json"},
        R"(--contacts '12\.5,27,34,': need exactly three positions)"},
-      {"SimulateLeadingComma", Ellipse,
+      {"SimulateLeadingComma",
+       Ellipse,
        {"simulate", "--object", "@/ellipse.csv", "--mu", "0.5", "--contacts", ",12.5,27", "--json", "@/out.json"},
        R"(--contacts position 1 '' is not a number)"},
-      {"SimulateBinaryContact", Ellipse,
+      {"SimulateBinaryContact",
+       Ellipse,
        {"simulate", "--object", "@/ellipse.csv", "--mu", "0.5", "--contacts", "1\x7f,14,27", "--json", "@/out.json"},
        R"(--contacts position 1 '1\\x7f' is not a number)"},
       {"SimulateBinaryObjectHeader", Text("ellipse.csv", "\xef\xbb\xbfx,y\n0,0\n"), Simulate({}),
@@ -249,10 +258,14 @@ const std::vector<Case>& Cases() {
        },
        Experiment(), R"(\\x80\\x81,\\x82)"},
       // merge: folders that are not experiment outputs.
-      {"MergeMissingFolders", NoFiles, {"merge", "@/a", "@/b", "--out", "@/merged"},
+      {"MergeMissingFolders",
+       NoFiles,
+       {"merge", "@/a", "@/b", "--out", "@/merged"},
        R"(a: not an experiment output \(no experiment\.json\))"},
-      {"MergeControlCharactersInName", [](const fs::path& d) { fs::create_directory(d / "s\x1b[1m"); },
-       {"merge", "@/s\x1b[1m", "--out", "@/merged"}, R"(s\\x1b\[1m: not an experiment output)"},
+      {"MergeControlCharactersInName",
+       [](const fs::path& d) { fs::create_directory(d / "s\x1b[1m"); },
+       {"merge", "@/s\x1b[1m", "--out", "@/merged"},
+       R"(s\\x1b\[1m: not an experiment output)"},
       {"MergeDifferentShards",
        [](const fs::path& d) {
          for (const char* s : {"a", "b"}) {
@@ -261,7 +274,8 @@ const std::vector<Case>& Cases() {
            Spit(d / s / "planning.json", "{}");
          }
        },
-       {"merge", "@/a", "@/b", "--out", "@/merged"}, R"(b: experiment\.json or planning\.json differs from)"},
+       {"merge", "@/a", "@/b", "--out", "@/merged"},
+       R"(b: experiment\.json or planning\.json differs from)"},
       // merge: corrupt or truncated files of a folder, refused before any output.
       {"MergeTruncatedExperimentJson", MergeFolder(MetaJson().substr(0, 80)), Merge(),
        R"(a/experiment\.json: not valid JSON \(parse error at line 1, column 81: .*unexpected end of input)"},
@@ -293,8 +307,11 @@ const std::vector<Case>& Cases() {
        MergeFolder(MetaJson(), kPlanningJson, CellFile().substr(0, CellFile().find(TrialRow(2)))), Merge(),
        R"(cell file .*a/cells/c1\.csv truncated: 1 of 2 rows, no end line)"},
       {"MergeCellFileWithAGoodChecksumAndAMalformedRow",
-       MergeFolder(MetaJson(), kPlanningJson, CellFile("e,0.5,\x01" "bad\n" + TrialRow(2))), Merge(),
-       R"(cell file .*a/cells/c1\.csv has a malformed row: .*c1\.csv:3: expected 19 fields, got 3)"},
+       MergeFolder(MetaJson(), kPlanningJson,
+                   CellFile("e,0.5,\x01"
+                            "bad\n" +
+                            TrialRow(2))),
+       Merge(), R"(cell file .*a/cells/c1\.csv has a malformed row: .*c1\.csv:3: expected 19 fields, got 3)"},
       // judge and cross-engine: counts over their bounds, bad objects, before any work.
       {"JudgeTriplesOverTheBound", NoFiles, Judge({"--triples", "100001"}),
        R"(--triples 100001 must be at most 100000)"},
@@ -320,8 +337,8 @@ const std::vector<Case>& Cases() {
       {"ImportHeaderClaims8192Squared", Png("big.png", [] { return testing::WithClaimedSize(SmallPng(), 8192, 8192); }),
        Import("big.png"), R"(big\.png: image size 8192 x 8192 is over the bound of 16384 pixels a side and 16777216)"},
       {"ImportHeaderClaimsHugeSides",
-       Png("huge.png", [] { return testing::WithClaimedSize(SmallPng(), 0x7fffffff, 0x7fffffff); }),
-       Import("huge.png"), R"(huge\.png: (image size|not a readable PNG))"},
+       Png("huge.png", [] { return testing::WithClaimedSize(SmallPng(), 0x7fffffff, 0x7fffffff); }), Import("huge.png"),
+       R"(huge\.png: (image size|not a readable PNG))"},
       {"ImportOneRowTooWide", Png("wide.png", [] { return testing::WithClaimedSize(SmallPng(), 20000, 1); }),
        Import("wide.png"), R"(wide\.png: image size 20000 x 1 is over the bound)"},
       {"ImportNotAPng", Text("text.png", "x,y\n0,0\n"), Import("text.png"), R"(text\.png: not a readable PNG)"},
@@ -341,7 +358,12 @@ const std::vector<Case>& Cases() {
              return p;
            }),
        Import("crc.png"), R"(crc\.png: not a readable PNG \(libpng: .*CRC)"},
-      {"ImportTruncated", Png("cut.png", [] { const std::string p = SmallPng(); return p.substr(0, p.size() - 20); }),
+      {"ImportTruncated",
+       Png("cut.png",
+           [] {
+             const std::string p = SmallPng();
+             return p.substr(0, p.size() - 20);
+           }),
        Import("cut.png"), R"(cut\.png: (corrupt or truncated|not a readable) PNG)"},
       {"ImportFileOverTheSizeBound", [](const fs::path& d) { Sparse(d / "fat.png", (256ULL << 20) + 1); },
        Import("fat.png"), R"(fat\.png: file of 268435457 bytes is over the bound)"},
@@ -394,8 +416,8 @@ TEST_P(HostileInput, IsRefusedInOnePrintableLineWithExitTwoAndNoOutput) {
     const auto b = static_cast<unsigned char>(stderr_text[i]);
     ASSERT_TRUE(b >= 0x20 && b < 0x7f) << "unprintable byte " << int{b} << " at " << i << " in " << stderr_text;
   }
-  EXPECT_TRUE(std::regex_search(stderr_text, std::regex(c.pattern))) << "stderr: " << stderr_text
-                                                                      << "pattern: " << c.pattern;
+  EXPECT_TRUE(std::regex_search(stderr_text, std::regex(c.pattern)))
+      << "stderr: " << stderr_text << "pattern: " << c.pattern;
   // Nothing was written: the case's folder holds exactly its inputs.
   std::set<fs::path> after;
   for (const auto& e : fs::recursive_directory_iterator(dir)) after.insert(e.path());

@@ -120,8 +120,8 @@ TEST(IndependentRegions, BoxCertificationAgreesWithExhaustive) {
       for (IndependentRegions g : boxes) {
         IndependentRegions e = g;
         const bool fast = CertifyGraspByBoxes(o, mu, g);
-        ASSERT_EQ(fast, CertifyGrasp(o, mu, e)) << o.name << " mu " << mu << " I " << FormatInterval(g.I, n)
-                                                << " J " << FormatInterval(g.J, n) << " K " << FormatInterval(g.K, n);
+        ASSERT_EQ(fast, CertifyGrasp(o, mu, e)) << o.name << " mu " << mu << " I " << FormatInterval(g.I, n) << " J "
+                                                << FormatInterval(g.J, n) << " K " << FormatInterval(g.K, n);
         if (fast) {
           ++verified;
           EXPECT_EQ(g.checked_triples, static_cast<long long>(g.I.count) * g.J.count * g.K.count);

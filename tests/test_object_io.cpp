@@ -63,9 +63,11 @@ TEST(ObjectIo, BadInputNamesTheProblem) {
   EXPECT_TRUE(std::regex_search(ErrorOf("x,y\n0,0\n1,1\n2,2\n2,0\n1,-1\n0,2\n"), std::regex(R"(crosses itself)")));
   EXPECT_TRUE(std::regex_search(ErrorOf("x,y,theta\n0,0,0\n1,0,1\n2,0,inf\n"), std::regex(R"(theta value 'inf')")));
   EXPECT_TRUE(std::regex_search(ErrorOf("# only a comment\n"), std::regex(R"(no header)")));
-  EXPECT_TRUE(std::regex_search(ErrorOf("x,y\n1e999,0\n"), std::regex(R"(obj\.csv:2: x value '1e999' is out of range)")));
+  EXPECT_TRUE(
+      std::regex_search(ErrorOf("x,y\n1e999,0\n"), std::regex(R"(obj\.csv:2: x value '1e999' is out of range)")));
   EXPECT_TRUE(std::regex_search(ErrorOf("x, y\n0,0,\n"), std::regex(R"(obj\.csv:2: expected 2 fields, found 3)")));
-  EXPECT_TRUE(std::regex_search(ErrorOf("x,y\n0,0\n1,0\n2,0\n3,0\n4,0\n5,0\n"), std::regex(R"(crosses itself|no area)")));
+  EXPECT_TRUE(
+      std::regex_search(ErrorOf("x,y\n0,0\n1,0\n2,0\n3,0\n4,0\n5,0\n"), std::regex(R"(crosses itself|no area)")));
 }
 
 TEST(ObjectIo, DirectoryIsNamed) {

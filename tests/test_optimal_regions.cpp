@@ -85,8 +85,8 @@ std::string Describe(const IndependentRegions& g, int n) {
 std::string Describe(const RegionOptimum& opt, int n) {
   std::ostringstream s;
   s << "I=" << FormatInterval(opt.regions[0], n) << " J=" << FormatInterval(opt.regions[1], n)
-    << " K=" << FormatInterval(opt.regions[2], n) << " min=" << opt.min_region << " total=" << opt.total
-    << " (" << opt.boxes << " optimal boxes)";
+    << " K=" << FormatInterval(opt.regions[2], n) << " min=" << opt.min_region << " total=" << opt.total << " ("
+    << opt.boxes << " optimal boxes)";
   return s.str();
 }
 
@@ -110,12 +110,10 @@ Outcome ExpectPlanMatchesOracle(const Object& object, const GraspPredicate& pred
   const Plan plan = MakeRegionPlanner("optimal")->Run(object, pred.mu(), options);
   EXPECT_EQ(plan.method, "optimal");
   EXPECT_LE(static_cast<int>(plan.grasps.size()), max_grasps);
-  EXPECT_GE(plan.upper_bound, opt.min_region) << "the plan's upper bound is below the optimum "
-                                              << Describe(opt, n);
+  EXPECT_GE(plan.upper_bound, opt.min_region) << "the plan's upper bound is below the optimum " << Describe(opt, n);
   Outcome out;
   if (opt.min_region == 0) {
-    EXPECT_TRUE(plan.grasps.empty()) << "no triple passes, yet the planner returned "
-                                     << Describe(plan.grasps[0], n);
+    EXPECT_TRUE(plan.grasps.empty()) << "no triple passes, yet the planner returned " << Describe(plan.grasps[0], n);
     return out;
   }
   if (plan.grasps.empty()) {
@@ -137,8 +135,8 @@ Outcome ExpectPlanMatchesOracle(const Object& object, const GraspPredicate& pred
   if (out.proven) {
     EXPECT_EQ(best.min_region, opt.min_region)
         << "proven by the planner: " << Describe(best, n) << "; oracle: " << Describe(opt, n);
-    EXPECT_EQ(Total(best), opt.total)
-        << "proven by the planner: " << Describe(best, n) << "; oracle: " << Describe(opt, n);
+    EXPECT_EQ(Total(best), opt.total) << "proven by the planner: " << Describe(best, n)
+                                      << "; oracle: " << Describe(opt, n);
   }
   for (size_t a = 0; a < plan.grasps.size(); ++a) {
     const IndependentRegions& g = plan.grasps[a];
@@ -162,8 +160,8 @@ Outcome ExpectPlanMatchesOracle(const Object& object, const GraspPredicate& pred
           << "ranked after " << Describe(prev, n);
     }
     for (size_t b = 0; b < a; ++b) {
-      EXPECT_FALSE(GraspsOverlap(plan.grasps[b], g, n)) << "overlaps grasp " << b << ": "
-                                                        << Describe(plan.grasps[b], n);
+      EXPECT_FALSE(GraspsOverlap(plan.grasps[b], g, n))
+          << "overlaps grasp " << b << ": " << Describe(plan.grasps[b], n);
     }
   }
   return out;

@@ -165,7 +165,7 @@ void ExpectSamePartition(const Partition& a, const Partition& b, const std::stri
 // points, runs and cells, on convex and concave objects, either orientation,
 // shifted, and with a boundary that has straight (flat-normal) stretches.
 TEST(Partition, IndexedSearchMatchesTheFullScan) {
-  std::vector<Object> objects{MakeEllipse(40, 1, 3), MakeEllipse(401, 2, 1), MakeDisc(64, 1.0),
+  std::vector<Object> objects{MakeEllipse(40, 1, 3),  MakeEllipse(401, 2, 1), MakeDisc(64, 1.0),
                               MakeWobblyStar(211, 1), MakeWobblyStar(500, 6), MakeWobblyStar(97, 9)};
   objects.push_back(testing::Reversed(objects[3]));
   objects.push_back(testing::Shifted(objects[4], 123));

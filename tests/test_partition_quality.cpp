@@ -47,7 +47,8 @@ Oracle Count(const Object& o, double mu, const Partition& part) {
     for (int j = i + 1; j < n; ++j) {
       bool admits = false;
       for (int k = 0; k < n && !admits; ++k) {
-        if (k != i && k != j) admits = IsForceClosure(Triple{SampleContact(o, i), SampleContact(o, j), SampleContact(o, k)}, mu);
+        if (k != i && k != j)
+          admits = IsForceClosure(Triple{SampleContact(o, i), SampleContact(o, j), SampleContact(o, k)}, mu);
       }
       const int c = PairIndexC(o, part, i, j);
       int cell_c = -1, holders = 0;
@@ -139,7 +140,8 @@ TEST(PartitionQuality, ExpandCellCCoversEveryPairOnce) {
   ASSERT_EQ(cell_c.size(), 1600u);
   for (int i = 0; i < 40; ++i) {
     EXPECT_EQ(cell_c[static_cast<size_t>(i) * 41], 0);
-    for (int j = 0; j < 40; ++j) EXPECT_EQ(cell_c[static_cast<size_t>(i) * 40 + j], cell_c[static_cast<size_t>(j) * 40 + i]);
+    for (int j = 0; j < 40; ++j)
+      EXPECT_EQ(cell_c[static_cast<size_t>(i) * 40 + j], cell_c[static_cast<size_t>(j) * 40 + i]);
   }
   Partition broken = part;
   broken.cells.pop_back();

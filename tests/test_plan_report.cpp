@@ -12,9 +12,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
 #include <filesystem>
 #include <string>
-#include <unistd.h>
 
 namespace trigrasp {
 namespace {
@@ -69,7 +69,8 @@ TEST(PlanReport, JsonHoldsEveryCellAndTheGraspsOneBased) {
   const Plan plan = PaperPlan(o);
   const std::string text = FormatPlanJson(o, plan, {"ellipse40", "x/ellipse40.csv", 3, 8, 0});
   // One cell or grasp per line, everything else on its key's line.
-  EXPECT_EQ(text.rfind("{\n  \"object\": \"ellipse40\",\n  \"source\": \"x/ellipse40.csv\",\n  \"points\": 40,\n", 0), 0u)
+  EXPECT_EQ(text.rfind("{\n  \"object\": \"ellipse40\",\n  \"source\": \"x/ellipse40.csv\",\n  \"points\": 40,\n", 0),
+            0u)
       << text.substr(0, 200);
   EXPECT_NE(text.find("\n  \"cells\": [\n    {\"i\":"), std::string::npos);
   const auto j = nlohmann::json::parse(text);

@@ -37,7 +37,8 @@ TEST(RegionPlanner, UnknownMethodIsNamed) {
     MakeRegionPlanner("greedy");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_TRUE(std::regex_search(e.what(), std::regex("unknown planning method 'greedy' \\(known: optimal, paper\\)")));
+    EXPECT_TRUE(
+        std::regex_search(e.what(), std::regex("unknown planning method 'greedy' \\(known: optimal, paper\\)")));
   }
   EXPECT_EQ(RegionPlannerNames().front(), "optimal");
 }

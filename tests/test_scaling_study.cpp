@@ -11,11 +11,11 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
 #include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <string>
-#include <unistd.h>
 
 namespace trigrasp {
 namespace {
@@ -56,8 +56,8 @@ TEST(ScalingStudy, EveryStageRunsOnTheObjectAndItsFile) {
 TEST(ScalingStudy, FitRecoversAPowerLawAndIgnoresTinyTimes) {
   std::vector<ScalingTiming> all;
   for (int n : {100, 1000, 10000}) all.push_back({"ellipse", "tpn", n, 1e-8 * n * n, 0, 1, ""});
-  all.push_back({"ellipse", "tpn", 10, 1e-6, 0, 1, ""});        // below 50 us: left out
-  all.push_back({"irregular", "tpn", 100, 1.0, 0, 1, ""});      // another object
+  all.push_back({"ellipse", "tpn", 10, 1e-6, 0, 1, ""});    // below 50 us: left out
+  all.push_back({"irregular", "tpn", 100, 1.0, 0, 1, ""});  // another object
   const ScalingFit f = FitScalingExponent(all, "ellipse", "tpn");
   EXPECT_NEAR(f.exponent, 2.0, 1e-9);
   EXPECT_EQ(f.points, 3);

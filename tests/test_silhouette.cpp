@@ -66,9 +66,9 @@ TEST(Png, DecodesEveryColorTypeDepthAndInterlaceAlike) {
   }
   PngSpec interlaced = Spec(w, h, PNG_COLOR_TYPE_GRAY, g8);
   interlaced.interlaced = true;
-  for (const PngSpec& spec : {Spec(w, h, PNG_COLOR_TYPE_GRAY, g8), Spec(w, h, PNG_COLOR_TYPE_RGB, rgb),
-                              Spec(w, h, PNG_COLOR_TYPE_RGBA, rgba), palette, interlaced,
-                              Spec(w, h, PNG_COLOR_TYPE_GRAY, g16, 16)}) {
+  for (const PngSpec& spec :
+       {Spec(w, h, PNG_COLOR_TYPE_GRAY, g8), Spec(w, h, PNG_COLOR_TYPE_RGB, rgb), Spec(w, h, PNG_COLOR_TYPE_RGBA, rgba),
+        palette, interlaced, Spec(w, h, PNG_COLOR_TYPE_GRAY, g16, 16)}) {
     const GreyImage img = DecodePng(WritePng(spec), "test.png");
     ASSERT_EQ(img.width, w);
     ASSERT_EQ(img.height, h);

@@ -1,17 +1,17 @@
 // End to end: the physics commands through the trigrasp binary.
-#include "support/files.hpp"
 #include <gtest/gtest.h>
+#include "support/files.hpp"
 
-#include <cstdio>
-#include <algorithm>
-#include <cstdlib>
+#include <sys/wait.h>
 #include <unistd.h>
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 
 #include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/planner/shapes.hpp"
@@ -55,7 +55,8 @@ TEST_F(SimCli, EngineIsACommaListEverywhere) {
   for (const std::string retired : {"both", "all"}) {
     const CommandResult r = Trigrasp(sim + retired);
     EXPECT_EQ(r.status, 2) << retired;
-    EXPECT_TRUE(std::regex_search(r.err, std::regex("--engine " + retired + " is now spelled as a list: --engine box2d")))
+    EXPECT_TRUE(
+        std::regex_search(r.err, std::regex("--engine " + retired + " is now spelled as a list: --engine box2d")))
         << r.err;
   }
   const CommandResult twice = Trigrasp(sim + "box2d,box2d");
@@ -69,7 +70,8 @@ TEST_F(SimCli, EngineIsACommaListEverywhere) {
   EXPECT_TRUE(std::regex_search(empty.err, std::regex("empty engine name"))) << empty.err;
   const CommandResult old = Trigrasp("cross-engine --out " + (dir_ / "x").string() + " --engines box2d bullet");
   EXPECT_EQ(old.status, 2);
-  EXPECT_TRUE(std::regex_search(old.err, std::regex("now spelled --engine A,B \\(--engine box2d,bullet\\)"))) << old.err;
+  EXPECT_TRUE(std::regex_search(old.err, std::regex("now spelled --engine A,B \\(--engine box2d,bullet\\)")))
+      << old.err;
   EXPECT_FALSE(fs::exists(dir_ / "x"));
   const CommandResult judge = Trigrasp("judge --out " + (dir_ / "j").string() + " --engine box2d,bullet");
   EXPECT_EQ(judge.status, 2);
@@ -87,8 +89,9 @@ TEST_F(SimCli, ValidateBytesDoNotDependOnThreads) {
   const std::string obj = (dir_ / "ellipse40.csv").string();
   for (int threads : {1, 2}) {
     const std::string t = std::to_string(threads);
-    const CommandResult r = Trigrasp("validate --object " + obj + " --mu 0.5 --trials 3 --seed 7 --threads " + t + " --json " +
-                           (dir_ / ("v" + t + ".json")).string() + " --csv " + (dir_ / ("v" + t + ".csv")).string());
+    const CommandResult r =
+        Trigrasp("validate --object " + obj + " --mu 0.5 --trials 3 --seed 7 --threads " + t + " --json " +
+                 (dir_ / ("v" + t + ".json")).string() + " --csv " + (dir_ / ("v" + t + ".csv")).string());
     ASSERT_EQ(r.status, 0) << r.err;
   }
   const std::string j1 = Slurp(dir_ / "v1.json");
@@ -107,7 +110,8 @@ TEST_F(SimCli, ValidateMinQualityDefaultFollowsTheMagnitude) {
   const std::string obj = (dir_ / "ellipse40.csv").string();
   auto quality = [&](const std::string& extra) {
     const fs::path out = dir_ / "q.json";
-    const CommandResult r = Trigrasp("validate --object " + obj + " --mu 0.5 --trials 1 --seed 3 " + extra + " --json " + out.string());
+    const CommandResult r =
+        Trigrasp("validate --object " + obj + " --mu 0.5 --trials 1 --seed 3 " + extra + " --json " + out.string());
     EXPECT_EQ(r.status, 0) << extra << ": " << r.err;
     const std::string j = Slurp(out);
     const size_t at = j.find("\"min_quality\": ");
@@ -123,11 +127,12 @@ TEST_F(SimCli, ValidateMinQualityDefaultFollowsTheMagnitude) {
 
 TEST_F(SimCli, SimulateWritesTheIssueFields) {
   const CommandResult r = Trigrasp("simulate --object " + (dir_ / "ellipse40.csv").string() +
-                         " --mu 0.5 --contacts 1.5,14.2,27.8 --json " + (dir_ / "s.json").string());
+                                   " --mu 0.5 --contacts 1.5,14.2,27.8 --json " + (dir_ / "s.json").string());
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string j = Slurp(dir_ / "s.json");
-  for (const char* key : {"\"held\": true", "\"directions\": 26", "\"held_directions\": 26", "\"analytic_fc\": true",
-                          "\"max_displacement\"", "\"max_rotation_deg\"", "\"grip_per_mass\"", "\"stiffness_per_grip\""}) {
+  for (const char* key :
+       {"\"held\": true", "\"directions\": 26", "\"held_directions\": 26", "\"analytic_fc\": true",
+        "\"max_displacement\"", "\"max_rotation_deg\"", "\"grip_per_mass\"", "\"stiffness_per_grip\""}) {
     EXPECT_NE(j.find(key), std::string::npos) << key;
   }
 }
@@ -143,7 +148,8 @@ TEST_F(SimCli, BadInputExitsWithStatusTwoAndAMessage) {
       {"simulate --object " + obj + " --mu 0.5 --contacts 1.5,1.5,20", "two fingers at one place"},
       {"simulate --object " + obj + " --mu 0.5 --contacts 1.5,x,20", "--contacts position 2 'x' is not a number"},
       {"simulate --object " + obj + " --mu 0.5 --contacts 1.5,20", "exactly three positions"},
-      {"simulate --object " + obj + " --mu 0.5 --contacts 1.5,14,27 --magnitude -1", "--magnitude '-1' must be greater than 0"},
+      {"simulate --object " + obj + " --mu 0.5 --contacts 1.5,14,27 --magnitude -1",
+       "--magnitude '-1' must be greater than 0"},
       {"simulate --object " + obj + " --mu 0 --contacts 1.5,14,27", "--mu '0' must be greater than 0"},
       {"validate --object " + obj + " --mu 0.5 --trials 0", "--trials 0 must be at least 1"},
       {"validate --object " + obj + " --mu 0.5 --threads -1", "--threads -1 must be >= 0"},

@@ -14,7 +14,6 @@
 namespace trigrasp::sim {
 namespace {
 
-
 void ExpectValidPieces(const SimObject& o) {
   double area = 0.0;
   for (const auto& piece : o.pieces) {

@@ -1,8 +1,8 @@
 // Fast subsets of the judge checks; `trigrasp judge` runs the full ones.
 #include "trigrasp/sim/judge.hpp"
 
-#include "trigrasp/sim/engines.hpp"
 #include "support/engine_test.hpp"
+#include "trigrasp/sim/engines.hpp"
 
 #include <gtest/gtest.h>
 
@@ -32,8 +32,8 @@ TEST_P(JudgeInEveryEngine, RandomTriplesSubsetAgreesWithTheExactTest) {
   EXPECT_EQ(c.trials.size(), 48u);
   const auto& h = c.confusion.held;
   const auto& f = c.confusion.failed;
-  EXPECT_GT(h[0] + f[0], 5);   // Some clear force closure...
-  EXPECT_GT(h[2] + f[2], 5);   // ...and some not.
+  EXPECT_GT(h[0] + f[0], 5);  // Some clear force closure...
+  EXPECT_GT(h[2] + f[2], 5);  // ...and some not.
   EXPECT_TRUE(c.pass) << "clear FC held " << c.held_rate_clear_fc << ", non-FC failed " << c.failed_rate_not_fc;
 }
 

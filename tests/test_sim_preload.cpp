@@ -12,7 +12,6 @@
 namespace trigrasp::sim {
 namespace {
 
-
 Triple DiscTriple(double offset) {
   Triple t;
   for (int i = 0; i < 3; ++i) {

@@ -1,8 +1,8 @@
 #include "trigrasp/sim/protocol.hpp"
 
+#include "support/engine_test.hpp"
 #include "trigrasp/planner/shapes.hpp"
 #include "trigrasp/sim/engines.hpp"
-#include "support/engine_test.hpp"
 
 #include <gtest/gtest.h>
 
@@ -105,7 +105,8 @@ TEST_P(ProtocolInEveryEngine, DiscAt120DegreesHoldsAndIsForceClosure) {
       PrepareGrasp(disc, {1.5, 1.5 + 64.0 / 3, 1.5 + 128.0 / 3}, 0.5, params, engine_->Info().polygon_skin);
   EXPECT_TRUE(g.analytic_fc);
   EXPECT_TRUE(g.preload.equilibrium);
-  for (int i = 0; i < 3; ++i) EXPECT_EQ(g.scene.fingers[static_cast<size_t>(i)].axis_world, g.preload.direction[static_cast<size_t>(i)]);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_EQ(g.scene.fingers[static_cast<size_t>(i)].axis_world, g.preload.direction[static_cast<size_t>(i)]);
   const TrialResult r = RunTrial(*engine_, disc, g, params);
   EXPECT_TRUE(r.held) << r.held_directions << "/" << r.directions << " disp " << r.max_displacement;
   EXPECT_EQ(r.directions, 26);
@@ -176,11 +177,17 @@ TEST_P(EllipseGrasp, BreakingMagnitudeBracketsTheHeldVerdict) {
 TEST(Protocol, BadInputIsRejectedWithAMessage) {
   const SimObject e = PrepareObject(MakeEllipse(40, 1.0, 3.0));
   ProtocolParams params;
-  EXPECT_TRUE(std::regex_search(Message([&] { PrepareGrasp(e, {1.5, 1.5, 20.0}, 0.5, params, 0.01); }),
+  EXPECT_TRUE(std::regex_search(Message([&] {
+                                  PrepareGrasp(e, {1.5, 1.5, 20.0}, 0.5, params, 0.01);
+                                }),
                                 std::regex("contacts 1 .* and 2 .* closer than a finger diameter")));
-  EXPECT_TRUE(std::regex_search(Message([&] { PrepareGrasp(e, {1.5, 10.0, 41.0}, 0.5, params, 0.01); }),
+  EXPECT_TRUE(std::regex_search(Message([&] {
+                                  PrepareGrasp(e, {1.5, 10.0, 41.0}, 0.5, params, 0.01);
+                                }),
                                 std::regex("contact position 41 outside \\[1, 41\\)")));
-  EXPECT_TRUE(std::regex_search(Message([&] { PrepareGrasp(e, {1.5, 10.0, 20.0}, 0.0, params, 0.01); }),
+  EXPECT_TRUE(std::regex_search(Message([&] {
+                                  PrepareGrasp(e, {1.5, 10.0, 20.0}, 0.0, params, 0.01);
+                                }),
                                 std::regex("mu")));
   ProtocolParams bad = params;
   bad.magnitude = -1.0;

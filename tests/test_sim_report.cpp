@@ -131,7 +131,8 @@ TEST(JudgeReport, FilesMatchTheChecksAndDoNotDependOnThreads) {
 
   const JudgeReport two = RunJudgeReport(*engine, {taken}, TinyJudge(2), "out/judge");
   ASSERT_EQ(two.files.size(), one.files.size());
-  for (size_t k = 0; k < one.files.size(); ++k) EXPECT_EQ(two.files[k].second, one.files[k].second) << one.files[k].first;
+  for (size_t k = 0; k < one.files.size(); ++k)
+    EXPECT_EQ(two.files[k].second, one.files[k].second) << one.files[k].first;
   EXPECT_EQ(two.summary, one.summary);
 }
 
@@ -159,8 +160,7 @@ TEST(CrossEngineReport, TwoInstancesOfOneEngineAgreeOnEveryTrial) {
   options.validate_trials = 1;
   JudgeConfig config = TinyJudge(2);
   config.triples_per_object = 2;
-  const CrossEngineReport r =
-      RunCrossEngineReport({a.get(), b.get()}, {{scenario, "scenario.csv"}}, config, options);
+  const CrossEngineReport r = RunCrossEngineReport({a.get(), b.get()}, {{scenario, "scenario.csv"}}, config, options);
   ASSERT_EQ(r.objects.size(), BuiltinJudgeObjects().size() + 1);
   EXPECT_EQ(r.objects.back().object.name, "scenario_" + name);
   EXPECT_GT(r.labelled_agreement.trials, 0);
@@ -175,7 +175,8 @@ TEST(CrossEngineReport, TwoInstancesOfOneEngineAgreeOnEveryTrial) {
   ASSERT_EQ(r.files.size(), BuiltinJudgeObjects().size() + 3);
   EXPECT_EQ(r.files[0].first, "cross/objects/" + BuiltinJudgeObjects()[0].name + ".csv");
   const std::string& csv = FileNamed(r.files, "cross/trials.csv").second;
-  EXPECT_EQ(Lines(csv), 1 + static_cast<long long>(r.judge.labelled.size() + r.judge.vertex.size() + r.validate.size()));
+  EXPECT_EQ(Lines(csv),
+            1 + static_cast<long long>(r.judge.labelled.size() + r.judge.vertex.size() + r.validate.size()));
   const json j = json::parse(FileNamed(r.files, "cross/report.json").second);
   EXPECT_TRUE(j["disagreements"].empty());
   EXPECT_EQ(j["agreement"]["labelled"]["trials"], r.labelled_agreement.trials);

@@ -52,7 +52,8 @@ TEST(Directions, TwentySixUnitDirectionsWithTheAxesAndPureTorques) {
   EXPECT_EQ(axes, 6);
   EXPECT_TRUE(unique.count({0, 0, 1000000}) == 1 && unique.count({0, 0, -1000000}) == 1);
   // Antipodal: the set is symmetric.
-  for (const auto& v : d) EXPECT_EQ(unique.count({std::lround(-v.x() * 1e6), std::lround(-v.y() * 1e6), std::lround(-v.z() * 1e6)}), 1u);
+  for (const auto& v : d)
+    EXPECT_EQ(unique.count({std::lround(-v.x() * 1e6), std::lround(-v.y() * 1e6), std::lround(-v.z() * 1e6)}), 1u);
   EXPECT_EQ(DisturbanceDirections(40).size(), 40u);
   EXPECT_THROW(DisturbanceDirections(25), InputError);
 }

@@ -1,9 +1,9 @@
 #include "trigrasp/sim/validation.hpp"
 
+#include "support/engine_test.hpp"
 #include "trigrasp/planner/generators.hpp"
 #include "trigrasp/planner/shapes.hpp"
 #include "trigrasp/sim/engines.hpp"
-#include "support/engine_test.hpp"
 
 #include <gtest/gtest.h>
 

@@ -99,7 +99,8 @@ TEST_F(Example1Figures, TpnFillsEveryPairWithItsGreyAndOutlinesEachGraspCell) {
   std::map<std::string, int> pairs_of_grey;
   for (auto c : dense) ++pairs_of_grey[TpnGrey(c)];
   std::map<std::string, double> height_of_grey;
-  const std::regex rect(R"re(<rect x="[-0-9.]+" y="[-0-9.]+" width="([0-9.]+)" height="([0-9.]+)" fill="(#[0-9a-f]{6})"/>)re");
+  const std::regex rect(
+      R"re(<rect x="[-0-9.]+" y="[-0-9.]+" width="([0-9.]+)" height="([0-9.]+)" fill="(#[0-9a-f]{6})"/>)re");
   const size_t g0 = svg.find("<g shape-rendering=\"crispEdges\"");
   ASSERT_NE(g0, std::string::npos);
   const std::string matrix = svg.substr(g0, svg.find("</g>", g0) - g0);
@@ -143,8 +144,8 @@ TEST_F(Example1Figures, PpnHasFourPanelsInThreeShades) {
   for (size_t m = 0; m < 4; ++m) classes[m] = ComputeDenseClasses(object_, partition_, prims[m][0], prims[m][1]);
   const std::string svg = RenderPpnSvg(classes, prims, object_.size(), "P_pn");
   EXPECT_TRUE(TagsBalance(svg));
-  for (const char* panel : {"(a) P_pn1: f_i^r, f_j^r", "(b) P_pn2: f_i^r, f_j^l", "(c) P_pn3: f_i^l, f_j^r",
-                            "(d) P_pn4: f_i^l, f_j^l"}) {
+  for (const char* panel :
+       {"(a) P_pn1: f_i^r, f_j^r", "(b) P_pn2: f_i^r, f_j^l", "(c) P_pn3: f_i^l, f_j^r", "(d) P_pn4: f_i^l, f_j^l"}) {
     EXPECT_NE(svg.find(panel), std::string::npos) << panel;
   }
   EXPECT_GT(Count(svg, "fill=\"#ffffff\"/>"), 4);  // odd

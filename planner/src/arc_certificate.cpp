@@ -31,7 +31,7 @@ RealInterval SinusoidRange(double A, double B, double lo, double hi) {
   RealInterval out{std::min(v0, v1), std::max(v0, v1)};
   if (r == 0.0) return out;
   const double alpha = std::atan2(B, A);  // the maximum is at x = alpha (mod 2 pi)
-  auto hits = [&](double x) {  // whether x + 2 pi k lies in [lo, hi] for some k
+  auto hits = [&](double x) {             // whether x + 2 pi k lies in [lo, hi] for some k
     const double k = std::ceil((lo - x) / kTwoPi);
     return x + k * kTwoPi <= hi;
   };
@@ -48,8 +48,7 @@ void Join(WrenchEnclosure& into, const WrenchEnclosure& e, bool& empty) {
 }  // namespace
 
 ArcCertifier::ArcCertifier(const Object& object, const GraspPredicate& predicate)
-    : object_(&object), phi_(FrictionHalfAngle(predicate.mu())),
-      frame_(ObjectWrenchFrame(object)) {
+    : object_(&object), phi_(FrictionHalfAngle(predicate.mu())), frame_(ObjectWrenchFrame(object)) {
   if (predicate.size() != object.size()) {
     throw InputError("arc certificate: the predicate has " + std::to_string(predicate.size()) +
                      " samples, the object " + std::to_string(object.size()));
@@ -59,7 +58,8 @@ ArcCertifier::ArcCertifier(const Object& object, const GraspPredicate& predicate
   for (int u = 0; u < n; ++u) {
     const Eigen::Vector2d d = object.points[static_cast<size_t>((u + 1) % n)] - object.points[static_cast<size_t>(u)];
     // Inward: to the left of the direction of travel when counter-clockwise.
-    const Eigen::Vector2d in = object.counter_clockwise ? Eigen::Vector2d(-d.y(), d.x()) : Eigen::Vector2d(d.y(), -d.x());
+    const Eigen::Vector2d in =
+        object.counter_clockwise ? Eigen::Vector2d(-d.y(), d.x()) : Eigen::Vector2d(d.y(), -d.x());
     edge_theta_[static_cast<size_t>(u)] = std::atan2(in.y(), in.x());
   }
   cones_.resize(static_cast<size_t>(n));
@@ -195,7 +195,8 @@ WrenchEnclosure ArcCertifier::EncloseCached(const PositionArc& arc, const PieceC
     if (whole) {
       Join(e, *whole, empty);
     } else {
-      for (long long u = first_edge + 1; u < last_edge; ++u) Join(e, EncloseSegment(static_cast<int>(u % n), 0.0, 1.0), empty);
+      for (long long u = first_edge + 1; u < last_edge; ++u)
+        Join(e, EncloseSegment(static_cast<int>(u % n), 0.0, 1.0), empty);
     }
   }
   const long long v0 = static_cast<long long>(std::ceil(x0)), v1 = static_cast<long long>(std::floor(x1));
@@ -233,8 +234,8 @@ Contact ArcCertifier::ContactAt(double s) const {
 // vertices' cones), or one vertex with the normals of part of its cone.
 struct ArcCertifier::Piece {
   PositionArc arc;
-  bool cones = true;   // the arc's vertices with their cones (else edge normals only)
-  int vertex = -1;     // >= 0: only this vertex, normals in cone
+  bool cones = true;  // the arc's vertices with their cones (else edge normals only)
+  int vertex = -1;    // >= 0: only this vertex, normals in cone
   RealInterval cone;
   PositionArc extent(int) const { return vertex >= 0 ? PositionArc{vertex + 1.0, 0.0} : arc; }
 };
@@ -265,7 +266,9 @@ Contact ArcCertifier::Centre(const Piece& piece, double& radius) const {
   // round to about 1e-14, far below the 1e-9 that Decide keeps.
   auto path = [&](double a, double b) {
     const long long ua = static_cast<long long>(std::floor(a)), ub = static_cast<long long>(std::floor(b));
-    auto edge = [&](long long u) { return edge_path_[static_cast<size_t>(u) + 1] - edge_path_[static_cast<size_t>(u)]; };
+    auto edge = [&](long long u) {
+      return edge_path_[static_cast<size_t>(u) + 1] - edge_path_[static_cast<size_t>(u)];
+    };
     double len = ua == ub ? (b - a) * edge(ua)
                           : (static_cast<double>(ua + 1) - a) * edge(ua) +
                                 (edge_path_[static_cast<size_t>(ub)] - edge_path_[static_cast<size_t>(ua) + 1]) +
@@ -459,7 +462,8 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options)
   std::array<std::unordered_map<std::uint64_t, PieceBound>, 3> node_bounds;  // per finger, by node key
   auto key_of = [](const Nodes& nodes) {
     std::array<std::uint64_t, 3> key{};
-    for (size_t f = 0; f < 3; ++f) key[f] = static_cast<std::uint64_t>(nodes[f].level) << 56 | static_cast<std::uint64_t>(nodes[f].k);
+    for (size_t f = 0; f < 3; ++f)
+      key[f] = static_cast<std::uint64_t>(nodes[f].level) << 56 | static_cast<std::uint64_t>(nodes[f].k);
     return key;
   };
   auto span = [](size_t, const Node& node) { return std::array<double, 2>{node.lo, node.hi}; };

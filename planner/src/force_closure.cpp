@@ -19,8 +19,6 @@ constexpr double kPi = std::numbers::pi;
 // the boundary of the force-closure space are reported as not force closure.
 constexpr double kEps = 1e-12;
 
-
-
 }  // namespace
 
 // Interval arithmetic on RealInterval, at namespace scope so that the plane
@@ -31,11 +29,13 @@ inline RealInterval operator+(RealInterval a, RealInterval b) { return {RoundDow
 inline RealInterval operator-(RealInterval a, RealInterval b) { return {RoundDown(a.lo - b.hi), RoundUp(a.hi - b.lo)}; }
 inline RealInterval operator-(RealInterval a) { return {-a.hi, -a.lo}; }
 inline RealInterval operator*(double s, RealInterval a) {
-  return s >= 0 ? RealInterval{RoundDown(s * a.lo), RoundUp(s * a.hi)} : RealInterval{RoundDown(s * a.hi), RoundUp(s * a.lo)};
+  return s >= 0 ? RealInterval{RoundDown(s * a.lo), RoundUp(s * a.hi)}
+                : RealInterval{RoundDown(s * a.hi), RoundUp(s * a.lo)};
 }
 inline RealInterval operator*(RealInterval a, RealInterval b) {
   const double p0 = a.lo * b.lo, p1 = a.lo * b.hi, p2 = a.hi * b.lo, p3 = a.hi * b.hi;
-  return {RoundDown(std::min(std::min(p0, p1), std::min(p2, p3))), RoundUp(std::max(std::max(p0, p1), std::max(p2, p3)))};
+  return {RoundDown(std::min(std::min(p0, p1), std::min(p2, p3))),
+          RoundUp(std::max(std::max(p0, p1), std::max(p2, p3)))};
 }
 
 bool PositivelySpanR3(const std::array<Eigen::Vector3d, 6>& w) {
@@ -53,15 +53,16 @@ bool PositivelySpanR3(const std::array<Eigen::Vector3d, 6>& w) {
       bool pos = false, neg = false;
       for (int k = 0; k < 6; ++k) {
         const double d = v.dot(w[static_cast<size_t>(k)]) / vn;
-        if (d > kEps) pos = true;
-        else if (d < -kEps) neg = true;
+        if (d > kEps)
+          pos = true;
+        else if (d < -kEps)
+          neg = true;
       }
       if (!(pos && neg)) return false;
     }
   }
   return any_plane;
 }
-
 
 double FrictionHalfAngle(double mu) {
   if (!std::isfinite(mu) || !(mu > 0.0)) {
@@ -185,9 +186,8 @@ Fast FastForceClosure(const Sample& a, const Sample& b, const Sample& c, double 
       T[s][t][1] = Dot3(x, c.wl);
     }
   }
-  if (!VisitPairPlanes(A, B, C, T, [&](double d0, double d1, double d2, double d3) {
-        return v.Add(PlaneVerdict(d0, d1, d2, d3));
-      }))
+  if (!VisitPairPlanes(A, B, C, T,
+                       [&](double d0, double d1, double d2, double d3) { return v.Add(PlaneVerdict(d0, d1, d2, d3)); }))
     return Fast::kNo;
   return v.unsure ? Fast::kUnsure : Fast::kYes;
 }
@@ -253,7 +253,8 @@ bool IsForceClosureProp1(const Triple& contacts, double mu) {
   }
   std::sort(ang.begin(), ang.end());
   double max_gap = ang[0] + 2 * kPi - ang[5];
-  for (int k = 0; k + 1 < 6; ++k) max_gap = std::max(max_gap, ang[static_cast<size_t>(k + 1)] - ang[static_cast<size_t>(k)]);
+  for (int k = 0; k + 1 < 6; ++k)
+    max_gap = std::max(max_gap, ang[static_cast<size_t>(k + 1)] - ang[static_cast<size_t>(k)]);
   if (!(max_gap < kPi - kEps)) return false;
 
   // (b) Some intersection s of F_{i,c} and F_{j,c'} lies strictly inside the
@@ -295,8 +296,10 @@ double CriticalFriction(const Triple& contacts, double mu_max) {
   if (IsForceClosure(contacts, lo)) return lo;
   while (hi / lo > 1.0 + 1e-12) {
     const double mid = std::sqrt(lo * hi);
-    if (IsForceClosure(contacts, mid)) hi = mid;
-    else lo = mid;
+    if (IsForceClosure(contacts, mid))
+      hi = mid;
+    else
+      lo = mid;
   }
   return hi;
 }
@@ -607,12 +610,9 @@ bool CertifyBoxRec(const FcEvaluator& fc, const CyclicInterval& I, const CyclicI
 
 BoxVerdict BoundTriple(const WrenchEnclosure& a, const WrenchEnclosure& b, const WrenchEnclosure& c) {
   switch (BoundBox(a, b, c)) {
-    case Fast::kYes:
-      return BoxVerdict::kAllPass;
-    case Fast::kNo:
-      return BoxVerdict::kNonePass;
-    case Fast::kUnsure:
-      break;
+    case Fast::kYes: return BoxVerdict::kAllPass;
+    case Fast::kNo: return BoxVerdict::kNonePass;
+    case Fast::kUnsure: break;
   }
   return BoxVerdict::kUnsure;
 }

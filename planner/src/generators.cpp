@@ -50,7 +50,6 @@ std::vector<double> CumulativeLength(const FourierCurve& c) {
   return s;
 }
 
-
 std::string Describe(const FourierCurve& c) {
   std::ostringstream o;
   o << "r(t) = " << RoundTrip(c.radius) << " * (1";
@@ -65,7 +64,8 @@ void CheckFourierCurve(const FourierCurve& c) {
   auto positive = [](double v) { return std::isfinite(v) && v > 0; };
   if (!positive(c.radius)) throw InputError("Fourier curve: radius must be finite and > 0, got " + RoundTrip(c.radius));
   if (!positive(c.sx) || !positive(c.sy)) {
-    throw InputError("Fourier curve: scales must be finite and > 0, got sx=" + RoundTrip(c.sx) + " sy=" + RoundTrip(c.sy));
+    throw InputError("Fourier curve: scales must be finite and > 0, got sx=" + RoundTrip(c.sx) +
+                     " sy=" + RoundTrip(c.sy));
   }
   double sum = 0.0;
   for (const auto& h : c.harmonics) {
@@ -114,8 +114,8 @@ Object SampleFourierCurve(const FourierCurve& c, int n, std::string name) {
     const auto it = std::upper_bound(s.begin(), s.end(), target);
     const int m = std::clamp(static_cast<int>(it - s.begin()) - 1, 0, kLengthIntervals - 1);
     const double t0 = m * dt;
-    double t = t0 + dt * (target - s[static_cast<size_t>(m)]) /
-                        (s[static_cast<size_t>(m + 1)] - s[static_cast<size_t>(m)]);
+    double t =
+        t0 + dt * (target - s[static_cast<size_t>(m)]) / (s[static_cast<size_t>(m + 1)] - s[static_cast<size_t>(m)]);
     for (int iter = 0; iter < 8; ++iter) {
       const double step = (s[static_cast<size_t>(m)] + ArcLength(c, t0, t) - target) / Speed(c, t);
       t -= step;
@@ -131,7 +131,8 @@ Object SampleFourierCurve(const FourierCurve& c, int n, std::string name) {
 
 FourierCurve RandomFourierCurve(std::uint64_t seed, int max_k, double roughness, double max_aspect) {
   if (max_k < 2) throw InputError("random curve: max_k must be >= 2, got " + std::to_string(max_k));
-  if (!(roughness > 0 && roughness < 1)) throw InputError("random curve: roughness must be in (0, 1), got " + RoundTrip(roughness));
+  if (!(roughness > 0 && roughness < 1))
+    throw InputError("random curve: roughness must be in (0, 1), got " + RoundTrip(roughness));
   if (!(max_aspect >= 1) || !std::isfinite(max_aspect)) {
     throw InputError("random curve: max_aspect must be finite and >= 1, got " + RoundTrip(max_aspect));
   }
@@ -224,8 +225,8 @@ std::vector<ScenarioObject> MakeScenarioObjects() {
 
   add("ellipse40.csv",
       "The paper's Example 1: the ellipse x = cos t, y = 3 sin t at t = 2 pi k / 40, k = 0..39,\n"
-      "counter-clockwise, point 1 is (1, 0), exact inward normals: MakeEllipse(40, 1, 3).\n" + regen +
-          "Use mu = 0.3.",
+      "counter-clockwise, point 1 is (1, 0), exact inward normals: MakeEllipse(40, 1, 3).\n" +
+          regen + "Use mu = 0.3.",
       false, MakeEllipse(40, 1.0, 3.0));
 
   struct Generated {
@@ -241,7 +242,8 @@ std::vector<ScenarioObject> MakeScenarioObjects() {
   constexpr std::uint64_t kOval150Seed = 150;
   const std::vector<Generated> generated = {
       {"blob223.csv", "A smooth irregular concave object of 223 points, like the paper's Example 2.", true, 223,
-       RandomFourierCurve(kBlob223Seed, 6, 0.45, 1.6), "RandomFourierCurve(seed=223, max_k=6, roughness=0.45, max_aspect=1.6)"},
+       RandomFourierCurve(kBlob223Seed, 6, 0.45, 1.6),
+       "RandomFourierCurve(seed=223, max_k=6, roughness=0.45, max_aspect=1.6)"},
       {"star5_300.csv", "A five-armed star, concave between the arms.", true, 300, StarCurve(5, 0.15),
        "StarCurve(arms=5, depth=0.15)"},
       {"kidney180.csv", "A kidney (bean) with a dent in its top side.", true, 180, KidneyCurve(0.22),
@@ -249,7 +251,8 @@ std::vector<ScenarioObject> MakeScenarioObjects() {
       {"oval150.csv", "A convex irregular oval.", false, 150, RandomFourierCurve(kOval150Seed, 4, 0.04, 1.5),
        "RandomFourierCurve(seed=150, max_k=4, roughness=0.04, max_aspect=1.5)"},
       {"blob400.csv", "A larger irregular concave object of 400 points.", true, 400,
-       RandomFourierCurve(kBlob400Seed, 8, 0.5, 1.3), "RandomFourierCurve(seed=400, max_k=8, roughness=0.5, max_aspect=1.3)"},
+       RandomFourierCurve(kBlob400Seed, 8, 0.5, 1.3),
+       "RandomFourierCurve(seed=400, max_k=8, roughness=0.5, max_aspect=1.3)"},
   };
   for (const auto& g : generated) {
     std::string name(g.file);

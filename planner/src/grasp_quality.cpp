@@ -18,8 +18,6 @@ namespace {
 // unit force parts, so absolute and relative scales agree.
 constexpr double kEps = 1e-12;
 
-
-
 void CheckFrame(const WrenchFrame& frame) {
   if (!std::isfinite(frame.length) || !(frame.length > 0.0) || !frame.origin.allFinite()) {
     std::ostringstream m;
@@ -27,7 +25,6 @@ void CheckFrame(const WrenchFrame& frame) {
     throw InputError(m.str());
   }
 }
-
 
 }  // namespace
 
@@ -84,10 +81,12 @@ double LargestBallRadius(const std::array<Eigen::Vector3d, 6>& w) {
         for (int k = 0; k < 6; ++k) {
           if (k == a || k == b || k == c) continue;
           const double d = nrm.dot(w[static_cast<size_t>(k)] - w[static_cast<size_t>(a)]);
-          if (d > kEps) above = true;
-          else if (d < -kEps) below = true;
+          if (d > kEps)
+            above = true;
+          else if (d < -kEps)
+            below = true;
         }
-        if (above && below) continue;  // not a supporting plane
+        if (above && below) continue;      // not a supporting plane
         if (!above && !below) return 0.0;  // all six coplanar: a flat hull
         const Eigen::Vector3d outward = above ? Eigen::Vector3d(-nrm) : nrm;
         const double offset = outward.dot(w[static_cast<size_t>(a)]);

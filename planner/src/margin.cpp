@@ -40,7 +40,8 @@ GraspPredicate::GraspPredicate(const Object& object, double mu, double min_quali
   if (min_quality == 0.0) return;
   const WrenchFrame frame = ObjectWrenchFrame(object);
   std::vector<std::array<Eigen::Vector3d, 2>> wrenches(static_cast<size_t>(n_));
-  for (int i = 0; i < n_; ++i) wrenches[static_cast<size_t>(i)] = PrimitiveWrenches(SampleContact(object, i), phi, frame);
+  for (int i = 0; i < n_; ++i)
+    wrenches[static_cast<size_t>(i)] = PrimitiveWrenches(SampleContact(object, i), phi, frame);
   const double radius = min_quality / kIcosahedronInradius;
   // Shifted wrenches are not primitive: the angular pre-test does not apply
   // to them (the plain evaluator [0] keeps it).

@@ -2,15 +2,14 @@
 
 #include <algorithm>
 #include <array>
-#include <iterator>
-#include <set>
 #include <cmath>
+#include <iterator>
 #include <numbers>
+#include <set>
 #include <sstream>
 
 namespace trigrasp {
 namespace {
-
 
 // Orientation of (a, b, c): +1 left turn, -1 right turn, 0 collinear.
 int Orient(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
@@ -19,8 +18,8 @@ int Orient(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vect
 }
 
 bool OnSegment(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& p) {
-  return std::min(a.x(), b.x()) <= p.x() && p.x() <= std::max(a.x(), b.x()) &&
-         std::min(a.y(), b.y()) <= p.y() && p.y() <= std::max(a.y(), b.y());
+  return std::min(a.x(), b.x()) <= p.x() && p.x() <= std::max(a.x(), b.x()) && std::min(a.y(), b.y()) <= p.y() &&
+         p.y() <= std::max(a.y(), b.y());
 }
 
 bool SegmentsIntersect(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
@@ -144,7 +143,9 @@ class SelfIntersectionSweep {
   }
 
   // Edge e (in the status, so spanning the event point) passes through it.
-  bool Through(int e) const { return Orient(left_[static_cast<size_t>(e)], right_[static_cast<size_t>(e)], event_) == 0; }
+  bool Through(int e) const {
+    return Orient(left_[static_cast<size_t>(e)], right_[static_cast<size_t>(e)], event_) == 0;
+  }
 
   bool Adjacent(int a, int b) const {
     const int d = std::abs(a - b);
@@ -164,8 +165,8 @@ class SelfIntersectionSweep {
 
   const std::vector<Eigen::Vector2d>& p_;
   int n_ = 0;
-  std::vector<Eigen::Vector2d> left_;   // Lexicographically smaller end of each edge.
-  std::vector<Eigen::Vector2d> right_;  // And the larger.
+  std::vector<Eigen::Vector2d> left_;                // Lexicographically smaller end of each edge.
+  std::vector<Eigen::Vector2d> right_;               // And the larger.
   Eigen::Vector2d event_ = Eigen::Vector2d::Zero();  // The current event point.
 };
 
@@ -214,7 +215,6 @@ double Diameter(const std::vector<Eigen::Vector2d>& points) {
   return best;
 }
 
-
 std::string EscapeNonPrintable(std::string_view text) {
   static constexpr char kHex[] = "0123456789abcdef";
   std::string out;
@@ -234,9 +234,7 @@ std::string EscapeNonPrintable(std::string_view text) {
 
 InputError::InputError(const std::string& what) : std::runtime_error(EscapeNonPrintable(what)) {}
 
-Eigen::Vector2d Object::normal(int i) const {
-  return Direction(theta[static_cast<size_t>(i)]);
-}
+Eigen::Vector2d Object::normal(int i) const { return Direction(theta[static_cast<size_t>(i)]); }
 
 double WrapAngle(double a) {
   constexpr double kPi = std::numbers::pi;
@@ -260,8 +258,7 @@ double Perimeter(const std::vector<Eigen::Vector2d>& points) {
   return sum;
 }
 
-Object MakeObject(std::vector<Eigen::Vector2d> points, std::optional<std::vector<double>> theta,
-                  std::string name) {
+Object MakeObject(std::vector<Eigen::Vector2d> points, std::optional<std::vector<double>> theta, std::string name) {
   if (points.size() > static_cast<size_t>(kMaxObjectPoints)) {
     std::ostringstream m;
     m << name << ": " << points.size() << " points, at most " << kMaxObjectPoints << " are allowed";
@@ -286,16 +283,16 @@ Object MakeObject(std::vector<Eigen::Vector2d> points, std::optional<std::vector
     const auto& b = points[static_cast<size_t>((i + 1) % n)];
     if (a == b) {
       std::ostringstream m;
-      m << name << ": points " << i + 1 << " and " << (i + 1) % n + 1 << " are the same point ("
-        << a.x() << ", " << a.y() << ")";
+      m << name << ": points " << i + 1 << " and " << (i + 1) % n + 1 << " are the same point (" << a.x() << ", "
+        << a.y() << ")";
       throw InputError(m.str());
     }
   }
   int e1 = 0, e2 = 0;
   if (FindSelfIntersection(points, e1, e2)) {
     std::ostringstream m;
-    m << name << ": the boundary crosses itself: edge " << e1 + 1 << "-" << (e1 + 1) % n + 1
-      << " meets edge " << e2 + 1 << "-" << (e2 + 1) % n + 1;
+    m << name << ": the boundary crosses itself: edge " << e1 + 1 << "-" << (e1 + 1) % n + 1 << " meets edge " << e2 + 1
+      << "-" << (e2 + 1) % n + 1;
     throw InputError(m.str());
   }
   const double area = SignedArea(points);

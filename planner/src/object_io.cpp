@@ -1,9 +1,9 @@
 #include "trigrasp/planner/object_io.hpp"
 
 #include <cerrno>
-#include <cstring>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -109,8 +109,8 @@ Object ParseObjectCsv(const std::string& text, const std::string& source) {
     const int k = (i + 1) % n;
     if (points[static_cast<size_t>(i)] == points[static_cast<size_t>(k)]) {
       std::ostringstream m;
-      m << "point " << k + 1 << " repeats point " << i + 1 << " (" << points[static_cast<size_t>(k)].x()
-        << ", " << points[static_cast<size_t>(k)].y() << ")";
+      m << "point " << k + 1 << " repeats point " << i + 1 << " (" << points[static_cast<size_t>(k)].x() << ", "
+        << points[static_cast<size_t>(k)].y() << ")";
       Fail(source, point_lines[static_cast<size_t>(k)], m.str());
     }
   }
@@ -151,8 +151,8 @@ std::string FormatObjectCsv(const Object& object, const std::string& comment) {
   }
   out << "x,y,theta\n" << std::setprecision(17);
   for (int i = 0; i < object.size(); ++i) {
-    out << object.points[static_cast<size_t>(i)].x() << "," << object.points[static_cast<size_t>(i)].y()
-        << "," << object.theta[static_cast<size_t>(i)] << "\n";
+    out << object.points[static_cast<size_t>(i)].x() << "," << object.points[static_cast<size_t>(i)].y() << ","
+        << object.theta[static_cast<size_t>(i)] << "\n";
   }
   return out.str();
 }

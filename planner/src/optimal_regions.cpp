@@ -26,9 +26,7 @@ struct Range {
 
 using Runs = std::array<CyclicInterval, 3>;
 
-CyclicInterval RunOf(int begin, int end, int n) {
-  return CyclicInterval{((begin % n) + n) % n, end - begin + 1};
-}
+CyclicInterval RunOf(int begin, int end, int n) { return CyclicInterval{((begin % n) + n) % n, end - begin + 1}; }
 
 bool Intersects(const CyclicInterval& a, const CyclicInterval& b, int n) {
   if (a.count == 0 || b.count == 0) return false;
@@ -43,7 +41,8 @@ class EnclosureTree {
     while (size_ < n_) size_ *= 2;
     tree_.resize(2 * static_cast<size_t>(size_));
     for (int i = 0; i < size_; ++i) tree_[static_cast<size_t>(size_ + i)] = EncloseSample(fc, std::min(i, n_ - 1));
-    for (int v = size_ - 1; v >= 1; --v) tree_[static_cast<size_t>(v)] = Hull(tree_[2 * static_cast<size_t>(v)], tree_[2 * static_cast<size_t>(v) + 1]);
+    for (int v = size_ - 1; v >= 1; --v)
+      tree_[static_cast<size_t>(v)] = Hull(tree_[2 * static_cast<size_t>(v)], tree_[2 * static_cast<size_t>(v) + 1]);
   }
   // Samples first .. first + count - 1 (mod n), 1 <= count <= n.
   WrenchEnclosure Run(int first, int count) const {
@@ -192,12 +191,8 @@ class BlockCertifier {
     ++decisions_;
     bool result = false;
     switch (Bound(a, b, c)) {
-      case BoxVerdict::kAllPass:
-        result = true;
-        break;
-      case BoxVerdict::kNonePass:
-        result = false;
-        break;
+      case BoxVerdict::kAllPass: result = true; break;
+      case BoxVerdict::kNonePass: result = false; break;
       case BoxVerdict::kUnsure: {
         Block* longest = &a;
         if (b.log2 > longest->log2) longest = &b;
@@ -265,9 +260,7 @@ class AtomGrid {
   enum Class : std::uint8_t { kPass, kFail, kUnsure };
 
   AtomGrid(const GraspPredicate& pred, int max_atoms)
-      : n_(pred.size()),
-        b_((n_ + max_atoms - 1) / max_atoms),
-        m_((n_ + b_ - 1) / b_),
+      : n_(pred.size()), b_((n_ + max_atoms - 1) / max_atoms), m_((n_ + b_ - 1) / b_),
         class_(static_cast<size_t>(m_) * m_ * m_, kUnsure) {
     std::vector<WrenchEnclosure> plain(static_cast<size_t>(m_));
     std::vector<std::vector<WrenchEnclosure>> shifted(pred.shifts().size(), plain);
@@ -279,7 +272,8 @@ class AtomGrid {
       if (pred.shifts().empty()) continue;
       WrenchEnclosure f = EncloseSample(pred.framed(), lo);
       for (int i = lo + 1; i < hi; ++i) f = Hull(f, EncloseSample(pred.framed(), i));
-      for (size_t v = 0; v < pred.shifts().size(); ++v) shifted[v][static_cast<size_t>(a)] = ShiftEnclosure(f, pred.shifts()[v]);
+      for (size_t v = 0; v < pred.shifts().size(); ++v)
+        shifted[v][static_cast<size_t>(a)] = ShiftEnclosure(f, pred.shifts()[v]);
     }
     auto classify = [&](int a, int b, int c) {
       auto bound = [&](const std::vector<WrenchEnclosure>& e) {
@@ -306,7 +300,8 @@ class AtomGrid {
       }
     }
     fail_.emplace(m_, [&](int a, int b, int c) { return At(a, b, c) == kFail; });
-    not_pass_.emplace(m_, [&](int a, int b, int c) { return At(a, b, c) != kPass; }, true);
+    not_pass_.emplace(
+        m_, [&](int a, int b, int c) { return At(a, b, c) != kPass; }, true);
   }
 
   int atoms() const { return m_; }
@@ -564,8 +559,8 @@ Runs BestBox(Search& search, const std::vector<Starts>& seeds, int L, const Runs
     if (search.Excluded(core) || !search.AllPass(core)) continue;
     Runs whole;
     for (size_t r = 0; r < 3; ++r) whole[r] = RunOf(b.start[r].lo, b.end[r].hi, n);
-    const bool canonical = b.end[0].hi < b.start[1].lo && b.end[1].hi < b.start[2].lo &&
-                           b.end[2].hi < b.start[0].lo + n;
+    const bool canonical =
+        b.end[0].hi < b.start[1].lo && b.end[1].hi < b.start[2].lo && b.end[2].hi < b.start[0].lo + n;
     if (canonical && !search.Excluded(whole) && search.AllPass(whole)) {
       best = whole;
       best_total = b.bound;
@@ -588,7 +583,6 @@ Runs BestBox(Search& search, const std::vector<Starts>& seeds, int L, const Runs
   }
   return best;
 }
-
 
 int Shortest(const Runs& r) { return std::min({r[0].count, r[1].count, r[2].count}); }
 

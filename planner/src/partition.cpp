@@ -186,8 +186,10 @@ class NormalAngleIndex {
     while (lo < hi) {
       const int mid = lo + (hi - lo + 1) / 2;
       const double um = unwrapped_[static_cast<size_t>(mid)];
-      if (s.dir > 0 ? um <= a : um >= a) lo = mid;
-      else hi = mid - 1;
+      if (s.dir > 0 ? um <= a : um >= a)
+        lo = mid;
+      else
+        hi = mid - 1;
     }
     visit(Wrap(lo - 1, n_));
     visit(lo);
@@ -232,8 +234,7 @@ struct Event {
 
 }  // namespace
 
-PairClass ClassifyPair(const Object& object, const Partition& partition, int i, int j, Primitive ci,
-                       Primitive cj) {
+PairClass ClassifyPair(const Object& object, const Partition& partition, int i, int j, Primitive ci, Primitive cj) {
   if (i == j) return PairClass::kUncertain;
   const int n = object.size();
   const Eigen::Vector2d di = Direction(PrimitiveAngle(object, i, ci, partition.phi));
@@ -242,8 +243,10 @@ PairClass ClassifyPair(const Object& object, const Partition& partition, int i, 
   if (std::abs(den) <= kEps) return PairClass::kUncertain;  // F_i, F_j parallel: no s_ij
 
   std::vector<Event> events;
-  for (const auto& p : partition.pno[static_cast<size_t>(ci)][static_cast<size_t>(i)]) events.push_back({p.u + p.t, p.sign});
-  for (const auto& p : partition.pno[static_cast<size_t>(cj)][static_cast<size_t>(j)]) events.push_back({p.u + p.t, p.sign});
+  for (const auto& p : partition.pno[static_cast<size_t>(ci)][static_cast<size_t>(i)])
+    events.push_back({p.u + p.t, p.sign});
+  for (const auto& p : partition.pno[static_cast<size_t>(cj)][static_cast<size_t>(j)])
+    events.push_back({p.u + p.t, p.sign});
   if (events.empty()) return PairClass::kEven;
   std::sort(events.begin(), events.end(), [](const Event& a, const Event& b) { return a.s < b.s; });
 
@@ -418,7 +421,8 @@ std::vector<bool> Lemma1Region(const Object& object, double mu, int i, int j, Pr
     const Eigen::Vector2d dk = nk.dot(v) > 0 ? v : Eigen::Vector2d(-v);
     const double s1 = Cross(di, dj), s2 = Cross(dj, dk), s3 = Cross(dk, di);
     const double tol = kEps * dk.norm();
-    if ((s1 > kEps && s2 > tol && s3 > tol) || (s1 < -kEps && s2 < -tol && s3 < -tol)) region[static_cast<size_t>(k)] = true;
+    if ((s1 > kEps && s2 > tol && s3 > tol) || (s1 < -kEps && s2 < -tol && s3 < -tol))
+      region[static_cast<size_t>(k)] = true;
   }
   return region;
 }

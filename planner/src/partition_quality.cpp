@@ -38,8 +38,8 @@ std::vector<std::uint8_t> ExpandCellC(const Partition& partition) {
       if (i == j) continue;
       const int h = hits[static_cast<size_t>(i) * n + j];
       if (h != 1) {
-        throw InputError("partition cells cover pair (" + std::to_string(i + 1) + ", " + std::to_string(j + 1) +
-                         ") " + std::to_string(h) + " times, expected once");
+        throw InputError("partition cells cover pair (" + std::to_string(i + 1) + ", " + std::to_string(j + 1) + ") " +
+                         std::to_string(h) + " times, expected once");
       }
     }
   }
@@ -51,9 +51,8 @@ PartitionQuality ComparePartition(const Partition& partition, const std::vector<
   const int n = partition.n;
   const size_t nn = static_cast<size_t>(n) * static_cast<size_t>(n);
   if (space.n != n || dense_c.size() != nn || space.pair_thirds.size() != nn) {
-    throw InputError("partition quality: sizes disagree (partition n=" + std::to_string(n) +
-                     ", FC space n=" + std::to_string(space.n) + ", dense C " + std::to_string(dense_c.size()) +
-                     " entries)");
+    throw InputError("partition quality: sizes disagree (partition n=" + std::to_string(n) + ", FC space n=" +
+                     std::to_string(space.n) + ", dense C " + std::to_string(dense_c.size()) + " entries)");
   }
   const std::vector<std::uint8_t> cell_c = ExpandCellC(partition);
   PartitionQuality q;

@@ -38,7 +38,8 @@ void RunQualityStudy(QualityStudy& study, const StudyControl& control) {
     const int reflex = CountReflexVertices(object.points);
     for (double mu : study.mus) {
       if (stopped()) break;
-      if (control.progress) control.progress(static_cast<long long>(study.rows.size()), study.total, work_done, work_total);
+      if (control.progress)
+        control.progress(static_cast<long long>(study.rows.size()), study.total, work_done, work_total);
       QualityMeasurement row{x, mu, reflex, MeasurePartitionQuality(object, mu, study.threads), {}};
       work_done += std::pow(object.size(), 3.0);
       row.wrong = row.quality.wrong;

@@ -92,9 +92,8 @@ std::string FormatPlanReport(const Object& object, const Plan& plan, const PlanR
   const MaxCells max(partition);
 
   std::ostringstream table;
-  table << "trigrasp plan: " << request.label << " (" << request.source << "), N = " << n << " points, mu = "
-        << plan.mu << " (phi = " << Fixed(partition.phi * 180.0 / std::numbers::pi, 3) << " deg), method "
-        << plan.method;
+  table << "trigrasp plan: " << request.label << " (" << request.source << "), N = " << n << " points, mu = " << plan.mu
+        << " (phi = " << Fixed(partition.phi * 180.0 / std::numbers::pi, 3) << " deg), method " << plan.method;
   if (plan.min_quality > 0.0) table << ", minimum quality " << plan.min_quality;
   table << "\n";
   table << "T_pn: " << partition.runs.size() << " runs per axis, " << partition.cells.size()
@@ -126,8 +125,7 @@ std::string FormatPlanReport(const Object& object, const Plan& plan, const PlanR
                     : std::string("largest certified regions, no cell boundaries"))
           << ", best first)\n";
     table << "  " << Pad("grasp", 5, true) << "  " << Pad("cell", 4, true) << "  " << Pad("I", 11) << Pad("J", 11)
-          << Pad("K", 11) << Pad("shortest", 8, true) << "  " << Pad("verified", 9) << Pad("triples", 9, true)
-          << "\n";
+          << Pad("K", 11) << Pad("shortest", 8, true) << "  " << Pad("verified", 9) << Pad("triples", 9, true) << "\n";
     for (size_t r = 0; r < grasps.size(); ++r) {
       const IndependentRegions& g = grasps[r];
       const std::string cell = g.cell_index >= 0 ? std::to_string(max.Number(g.cell_index)) : "-";
@@ -231,8 +229,7 @@ std::string FormatPlanJson(const Object& object, const Plan& plan, const PlanReq
 }
 
 std::vector<std::pair<std::string, std::string>> RenderPlanFigures(const Object& object, const Plan& plan,
-                                                                   const PlanRequest& request,
-                                                                   const std::string& dir) {
+                                                                   const PlanRequest& request, const std::string& dir) {
   const Partition& partition = PartitionOf(plan);
   const int n = object.size();
   const MaxCells max(partition);

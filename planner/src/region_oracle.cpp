@@ -91,8 +91,7 @@ std::int64_t TripleCounts::Count(const CyclicInterval& a, const CyclicInterval& 
 }
 
 RegionOptimum BruteForceOptimalRegions(int n, const std::function<bool(int, int, int)>& pred) {
-  if (n < 3 || n > 400)
-    throw InputError("BruteForceOptimalRegions: n must be in [3, 400], got " + std::to_string(n));
+  if (n < 3 || n > 400) throw InputError("BruteForceOptimalRegions: n must be in [3, 400], got " + std::to_string(n));
   const TripleCounts fails(n, [&](int i, int j, int k) { return !pred(i, j, k); });
   // Every disjoint triple of runs is one box: runs ordered by their first
   // sample s0 < s1 < s2, ends e0 < s1, e1 < s2, e2 < s0 + n (only the third
@@ -130,8 +129,8 @@ RegionOptimum BruteForceOptimalRegions(int n, const std::function<bool(int, int,
         while (e1 + 1 < s2 && fails.NoneMarked(s0, c0, s1, e1 + 1, s2, c2)) ++e1;
         while (e2 + 1 < s0 + n && fails.NoneMarked(s0, c0, s1, c1, s2, e2 + 1)) ++e2;
         const int bound = (e0 - s0 + 1) + (e1 - s1 + 1) + (e2 - s2 + 1);
-        candidates.push_back({bound, static_cast<std::int16_t>(s0), static_cast<std::int16_t>(s1),
-                              static_cast<std::int16_t>(s2)});
+        candidates.push_back(
+            {bound, static_cast<std::int16_t>(s0), static_cast<std::int16_t>(s1), static_cast<std::int16_t>(s2)});
       }
     }
   }

@@ -75,7 +75,9 @@ std::string MakeSvg(const std::vector<ScalingTiming>& all, const Series& series,
   const double lx0 = std::floor(std::log10(nmin)), lx1 = std::ceil(std::log10(nmax));
   const double ly0 = std::floor(std::log10(tmin)), ly1 = std::ceil(std::log10(tmax));
   auto X = [&](double n) { return left + (std::log10(n) - lx0) / (lx1 - lx0) * (W - left - right); };
-  auto Y = [&](double s) { return H - bottom - (std::log10(std::max(s, 1e-7)) - ly0) / (ly1 - ly0) * (H - top - bottom); };
+  auto Y = [&](double s) {
+    return H - bottom - (std::log10(std::max(s, 1e-7)) - ly0) / (ly1 - ly0) * (H - top - bottom);
+  };
   // Numbers as an ostream writes them (six significant digits).
   SvgWriter o([](double v) { return Significant(v, 6); });
   o.Begin(W, H, false, "font-family=\"sans-serif\" font-size=\"12\"");
@@ -94,7 +96,7 @@ std::string MakeSvg(const std::vector<ScalingTiming>& all, const Series& series,
   o.Rect(left, top, W - left - right, H - top - bottom, "fill=\"none\" stroke=\"black\"");
   o.Text((left + W - right) / 2, H - 18, "N (samples)", "text-anchor=\"middle\"");
   const char* colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e",
-                           "#8c564b", "#e377c2", "#17becf", "#7f7f7f", "#bcbd22"};
+                          "#8c564b", "#e377c2", "#17becf", "#7f7f7f", "#bcbd22"};
   int idx = 0;
   for (const auto& [object, stage] : series) {
     const std::string col = colors[idx % 10];
@@ -160,8 +162,8 @@ std::string RunScalingStage(const std::string& stage, const Object& o, const std
     long long exact = 0, proven = 0;
     for (const auto& g : grasps) exact += g.exact_tests, proven += g.checked_triples;
     return std::to_string(grasps.size()) + " grasps, best min region " +
-           (grasps.empty() ? std::string("-") : std::to_string(grasps[0].min_region)) + ", " +
-           std::to_string(proven) + " triples certified with " + std::to_string(exact) + " exact tests";
+           (grasps.empty() ? std::string("-") : std::to_string(grasps[0].min_region)) + ", " + std::to_string(proven) +
+           " triples certified with " + std::to_string(exact) + " exact tests";
   }
   if (stage == "optimal") {
     // What `plan` does by default: read the file, plan 3 grasps, certify their arcs.
@@ -205,7 +207,8 @@ ScalingFit FitScalingExponent(const std::vector<ScalingTiming>& all, const std::
 }
 
 ScalingResult RunScalingStudy(const ScalingOptions& args, const StudyControl& control) {
-  if (!(args.mu > 0) || !std::isfinite(args.mu)) throw InputError("--mu must be finite and > 0, got " + std::to_string(args.mu));
+  if (!(args.mu > 0) || !std::isfinite(args.mu))
+    throw InputError("--mu must be finite and > 0, got " + std::to_string(args.mu));
   if (args.max_n < 40) throw InputError("--max-n must be >= 40, got " + std::to_string(args.max_n));
   const std::string tmp_csv = args.scratch_csv.empty() ? ".scaling-object.csv" : args.scratch_csv;
   auto log = [&](const std::string& line) {
@@ -245,8 +248,8 @@ ScalingResult RunScalingStudy(const ScalingOptions& args, const StudyControl& co
           if (predicted > args.plan_budget_s) {
             p.on = false;
             std::ostringstream line;
-            line << "scaling: " << p.stage << " on " << name << " stops before N = " << n << " (predicted "
-                 << predicted << " s)";
+            line << "scaling: " << p.stage << " on " << name << " stops before N = " << n << " (predicted " << predicted
+                 << " s)";
             log(line.str());
           }
         }

@@ -133,8 +133,7 @@ std::string GraspColor(int rank) {
 }
 
 std::string RenderPpnSvg(const std::array<std::vector<PairClass>, 4>& classes,
-                         const std::array<std::array<Primitive, 2>, 4>& primitives, int n,
-                         const std::string& title) {
+                         const std::array<std::array<Primitive, 2>, 4>& primitives, int n, const std::string& title) {
   const double panel = 260.0, left = 56.0, top = 56.0, gap_x = 80.0, gap_y = 84.0;
   const double width = left + 2 * panel + gap_x + 24.0;
   const double height = top + 2 * panel + gap_y + 70.0;
@@ -166,7 +165,8 @@ std::string RenderPpnSvg(const std::array<std::vector<PairClass>, 4>& classes,
     });
   }
   const double ly = height - 26;
-  const std::pair<const char*, const char*> legend[] = {{"#ffffff", "odd"}, {"#000000", "even"}, {"#8c8c8c", "uncertain"}};
+  const std::pair<const char*, const char*> legend[] = {
+      {"#ffffff", "odd"}, {"#000000", "even"}, {"#8c8c8c", "uncertain"}};
   double lx = left;
   for (const auto& [color, name] : legend) {
     out.Element("rect", {{"x", F(lx)}, {"y", F(ly - 10)}, {"width", "12"}, {"height", "12"}},
@@ -293,7 +293,8 @@ std::string RenderRegionsSvg(const Object& object, double mu, const IndependentR
   auto screen = [&](const Eigen::Vector2d& p) { return Eigen::Vector2d(sx(p), sy(p)); };
   std::vector<Eigen::Vector2d> outline;
   for (const auto& p : object.points) outline.push_back(screen(p));
-  out.Element("polygon", {}, "fill=\"#f4f4f4\" stroke=\"#000000\" stroke-width=\"1\" points=\"" + out.Points(outline) + "\"");
+  out.Element("polygon", {},
+              "fill=\"#f4f4f4\" stroke=\"#000000\" stroke-width=\"1\" points=\"" + out.Points(outline) + "\"");
 
   for (int r = 0; r < 3; ++r) {
     const CyclicInterval& run = *regions[static_cast<size_t>(r)];
@@ -316,12 +317,13 @@ std::string RenderRegionsSvg(const Object& object, double mu, const IndependentR
     if (grasp.arcs_certified) {
       const PositionArc& arc = grasp.arcs[static_cast<size_t>(r)];
       const double offset = 7.0 / scale;  // object units for 7 px
-      auto at = [&](double pos) {  // the point at pos, moved outward
+      auto at = [&](double pos) {         // the point at pos, moved outward
         pos = WrapPosition(pos, n);
         const int u = std::min(static_cast<int>(pos) - 1, n - 1);
         const double t = pos - (u + 1);
         const int w = (u + 1) % n;
-        const Eigen::Vector2d p = (1 - t) * object.points[static_cast<size_t>(u)] + t * object.points[static_cast<size_t>(w)];
+        const Eigen::Vector2d p =
+            (1 - t) * object.points[static_cast<size_t>(u)] + t * object.points[static_cast<size_t>(w)];
         const Eigen::Vector2d in = ((1 - t) * object.normal(u) + t * object.normal(w)).normalized();
         return Eigen::Vector2d(p - offset * in);
       };
@@ -355,19 +357,17 @@ std::string RenderRegionsSvg(const Object& object, double mu, const IndependentR
     const Eigen::Vector2d a = p + cone_length * Direction(th - phi), b = p + cone_length * Direction(th + phi);
     const Eigen::Vector2d m = p + cone_length * std::cos(phi) * Direction(th);
     const std::string color = RegionColor(r);
-    out.Element("polygon",
-                {{"id", std::string("cone-") + kNames[r]},
-                 {"fill", color},
-                 {"fill-opacity", "0.22"},
-                 {"stroke", color},
-                 {"stroke-width", "1.2"},
-                 {"points", out.Points({screen(p), screen(a), screen(b)})}});
+    out.Element("polygon", {{"id", std::string("cone-") + kNames[r]},
+                            {"fill", color},
+                            {"fill-opacity", "0.22"},
+                            {"stroke", color},
+                            {"stroke-width", "1.2"},
+                            {"points", out.Points({screen(p), screen(a), screen(b)})}});
     out.Line(sx(p), sy(p), sx(m), sy(m), "stroke=\"" + color + "\" stroke-dasharray=\"3 3\"");
     // The label sits outside the boundary, anchored on the side facing away from it.
     const Eigen::Vector2d nn = object.normal(k);
     const char* anchor = -nn.x() > 0.35 ? "start" : (-nn.x() < -0.35 ? "end" : "middle");
-    Text(out, sx(p) - 26 * nn.x(), sy(p) + 26 * nn.y() + 4,
-         std::string(kNames[r]) + " = " + FormatInterval(run, n),
+    Text(out, sx(p) - 26 * nn.x(), sy(p) + 26 * nn.y() + 4, std::string(kNames[r]) + " = " + FormatInterval(run, n),
          std::string("text-anchor=\"") + anchor + "\" font-weight=\"bold\" fill=\"" + color + "\"");
   }
   out.Close("svg");

@@ -18,9 +18,9 @@ struct Entry {
 // Box2D, the default engine, first and always; one #if block per optional adapter.
 const std::vector<Entry>& Registry() {
   static const std::vector<Entry> entries = {
-      {"box2d", []() -> std::unique_ptr<Engine> { return std::make_unique<Box2dEngine>(); }},
+    {"box2d", []() -> std::unique_ptr<Engine> { return std::make_unique<Box2dEngine>(); }},
 #if defined(TRIGRASP_WITH_BULLET)
-      {"bullet", []() -> std::unique_ptr<Engine> { return MakeBulletEngine(); }},
+    {"bullet", []() -> std::unique_ptr<Engine> { return MakeBulletEngine(); }},
 #endif
   };
   return entries;

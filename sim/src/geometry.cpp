@@ -12,7 +12,6 @@
 namespace trigrasp::sim {
 namespace {
 
-
 // Sine of the turn at b (positive for a left turn), 0 for a degenerate edge.
 double TurnSine(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
   const Eigen::Vector2d e1 = b - a;
@@ -73,8 +72,8 @@ double MinAngle(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen:
 
 struct Nearest {
   double distance = std::numeric_limits<double>::infinity();
-  int edge = 0;        // Edge from vertex edge to edge+1.
-  double t = 0.0;      // Parameter along it.
+  int edge = 0;    // Edge from vertex edge to edge+1.
+  double t = 0.0;  // Parameter along it.
   Eigen::Vector2d q = Eigen::Vector2d::Zero();
 };
 
@@ -99,8 +98,7 @@ bool InsidePolygon(const std::vector<Eigen::Vector2d>& poly, const Eigen::Vector
   for (size_t i = 0, j = n - 1; i < n; j = i++) {
     const Eigen::Vector2d& a = poly[i];
     const Eigen::Vector2d& b = poly[j];
-    if ((a.y() > p.y()) != (b.y() > p.y()) &&
-        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
+    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
       inside = !inside;
     }
   }
@@ -165,8 +163,7 @@ MassProperties ComputeMassProperties(const std::vector<Eigen::Vector2d>& polygon
   return m;
 }
 
-std::vector<std::vector<Eigen::Vector2d>> DecomposeConvex(const std::vector<Eigen::Vector2d>& ccw,
-                                                          int max_vertices) {
+std::vector<std::vector<Eigen::Vector2d>> DecomposeConvex(const std::vector<Eigen::Vector2d>& ccw, int max_vertices) {
   const int n = static_cast<int>(ccw.size());
   std::vector<std::array<int, 3>> triangles;
   std::vector<int> prev(static_cast<size_t>(n)), next(static_cast<size_t>(n));
@@ -410,8 +407,10 @@ ContactGeometry LocateContact(const SimObject& object, double s, double finger_r
   // A disc on a face touches a vertex only within the contact tolerance
   // (a quarter of its radius) or when it sits in a concave corner.
   if (best <= 0.25 * finger_radius || g.moved_out) {
-    const Eigen::Vector2d e1 = poly[static_cast<size_t>(nearest_vertex)] - poly[static_cast<size_t>((nearest_vertex + m - 1) % m)];
-    const Eigen::Vector2d e2 = poly[static_cast<size_t>((nearest_vertex + 1) % m)] - poly[static_cast<size_t>(nearest_vertex)];
+    const Eigen::Vector2d e1 =
+        poly[static_cast<size_t>(nearest_vertex)] - poly[static_cast<size_t>((nearest_vertex + m - 1) % m)];
+    const Eigen::Vector2d e2 =
+        poly[static_cast<size_t>((nearest_vertex + 1) % m)] - poly[static_cast<size_t>(nearest_vertex)];
     g.local_faceting = 0.5 * std::abs(std::atan2(Cross(e1, e2), e1.dot(e2)));
   }
   return g;

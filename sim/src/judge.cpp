@@ -17,11 +17,14 @@ double Rate(long long k, long long n) { return n > 0 ? static_cast<double>(k) / 
 
 bool FingersApart(const SimObject& object, const std::array<double, 3>& s, const ProtocolParams& params, double skin) {
   std::array<ContactGeometry, 3> g;
-  for (int i = 0; i < 3; ++i) g[static_cast<size_t>(i)] = LocateContact(object, s[static_cast<size_t>(i)], params.finger_radius, skin);
+  for (int i = 0; i < 3; ++i)
+    g[static_cast<size_t>(i)] = LocateContact(object, s[static_cast<size_t>(i)], params.finger_radius, skin);
   const double gap = 3.0 * 2.0 * (params.finger_radius + skin);
   for (int i = 0; i < 3; ++i) {
     for (int j = i + 1; j < 3; ++j) {
-      if ((g[static_cast<size_t>(i)].finger_centre_engine - g[static_cast<size_t>(j)].finger_centre_engine).norm() < gap) return false;
+      if ((g[static_cast<size_t>(i)].finger_centre_engine - g[static_cast<size_t>(j)].finger_centre_engine).norm() <
+          gap)
+        return false;
     }
   }
   return true;
@@ -30,9 +33,10 @@ bool FingersApart(const SimObject& object, const std::array<double, 3>& s, const
 }  // namespace
 
 std::vector<Object> BuiltinJudgeObjects() {
-  return {MakeEllipse(40, 1.0, 3.0),
-          MakePolar(120, "star5", [](double t) { return 1.0 + 0.25 * std::cos(5.0 * t) + 0.08 * std::cos(2.0 * t + 1.0); }),
-          MakePolar(96, "bean", [](double t) { return 1.0 + 0.18 * std::cos(2.0 * t) - 0.28 * std::pow(std::sin(t), 3); })};
+  return {
+      MakeEllipse(40, 1.0, 3.0),
+      MakePolar(120, "star5", [](double t) { return 1.0 + 0.25 * std::cos(5.0 * t) + 0.08 * std::cos(2.0 * t + 1.0); }),
+      MakePolar(96, "bean", [](double t) { return 1.0 + 0.18 * std::cos(2.0 * t) - 0.28 * std::pow(std::sin(t), 3); })};
 }
 
 const char* LabelName(Label label) {
@@ -73,8 +77,8 @@ DiscTorqueCheck CheckDiscTorque(const Engine& engine, int sides, double mu, cons
   return c;
 }
 
-LabelledTrial RunLabelledTrial(const Engine& engine, const SimObject& object, const std::array<double, 3>& s,
-                               double mu, const ProtocolParams& params, double clear_margin_deg) {
+LabelledTrial RunLabelledTrial(const Engine& engine, const SimObject& object, const std::array<double, 3>& s, double mu,
+                               const ProtocolParams& params, double clear_margin_deg) {
   LabelledTrial t;
   t.object = object.object.name;
   t.s = s;
@@ -115,9 +119,7 @@ std::vector<std::array<double, 3>> SampleTriples(const SimObject& object, int co
   return out;
 }
 
-void Confusion::Add(const LabelledTrial& t) {
-  (t.verdict.held ? held : failed)[static_cast<size_t>(t.label)] += 1;
-}
+void Confusion::Add(const LabelledTrial& t) { (t.verdict.held ? held : failed)[static_cast<size_t>(t.label)] += 1; }
 
 std::vector<LabelledWork> DrawRandomWork(const std::vector<SimObject>& objects, const JudgeConfig& config, double skin,
                                          bool at_samples) {

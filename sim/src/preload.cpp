@@ -11,7 +11,6 @@
 namespace trigrasp::sim {
 namespace {
 
-
 struct Candidate {
   double score = -1e300;  // Margin when feasible, a negative violation otherwise.
   bool feasible = false;
@@ -94,9 +93,8 @@ Preload ComputePreload(const Triple& contacts, double mu, double grip_force) {
   }
   // Pattern search in the compactified coordinates.
   double step = 0.5 / kRings;
-  const std::array<Eigen::Vector2d, 8> moves = {Eigen::Vector2d(1, 0),  Eigen::Vector2d(-1, 0),
-                                                Eigen::Vector2d(0, 1),  Eigen::Vector2d(0, -1),
-                                                Eigen::Vector2d(1, 1),  Eigen::Vector2d(1, -1),
+  const std::array<Eigen::Vector2d, 8> moves = {Eigen::Vector2d(1, 0),  Eigen::Vector2d(-1, 0), Eigen::Vector2d(0, 1),
+                                                Eigen::Vector2d(0, -1), Eigen::Vector2d(1, 1),  Eigen::Vector2d(1, -1),
                                                 Eigen::Vector2d(-1, 1), Eigen::Vector2d(-1, -1)};
   while (step > 1e-7) {
     bool improved = false;
@@ -117,7 +115,8 @@ Preload ComputePreload(const Triple& contacts, double mu, double grip_force) {
   if (best.feasible) {
     pre.equilibrium = true;
     pre.direction = best.direction;
-    for (int i = 0; i < 3; ++i) pre.magnitude[static_cast<size_t>(i)] = grip_force * best.magnitude[static_cast<size_t>(i)];
+    for (int i = 0; i < 3; ++i)
+      pre.magnitude[static_cast<size_t>(i)] = grip_force * best.magnitude[static_cast<size_t>(i)];
     pre.meeting_point = best.point;
     pre.min_margin = best.score;
   } else {

@@ -47,7 +47,8 @@ void CheckParams(const ProtocolParams& p) {
   positive("stiffness per grip", p.stiffness_per_grip, kMaxParameter, "in (0, 1e6]");
   positive("max displacement", p.max_displacement, kMaxParameter, "in (0, 1e6]");
   positive("max rotation", p.max_rotation_deg, 360.0, "in (0, 360] degrees");
-  if (!(p.damping_ratio >= 0 && p.damping_ratio <= kMaxParameter)) fail("damping ratio", "in [0, 1e6]", p.damping_ratio);
+  if (!(p.damping_ratio >= 0 && p.damping_ratio <= kMaxParameter))
+    fail("damping ratio", "in [0, 1e6]", p.damping_ratio);
   if (!(p.magnitude >= 0 && p.magnitude <= kMaxMagnitude)) {
     fail("disturbance magnitude", "in [0, 1000] (relative to the grip force F)", p.magnitude);
   }
@@ -87,18 +88,21 @@ GraspSetup PrepareGrasp(const SimObject& object, const std::array<double, 3>& s,
   GraspSetup g;
   g.mu = mu;
   for (int i = 0; i < 3; ++i) {
-    g.geometry[static_cast<size_t>(i)] = LocateContact(object, s[static_cast<size_t>(i)], params.finger_radius, polygon_skin);
+    g.geometry[static_cast<size_t>(i)] =
+        LocateContact(object, s[static_cast<size_t>(i)], params.finger_radius, polygon_skin);
     g.contacts[static_cast<size_t>(i)] = ToContact(g.geometry[static_cast<size_t>(i)]);
     g.local_faceting = std::max(g.local_faceting, g.geometry[static_cast<size_t>(i)].local_faceting);
   }
   const double min_gap = 2.0 * (params.finger_radius + polygon_skin);
   for (int i = 0; i < 3; ++i) {
     for (int j = i + 1; j < 3; ++j) {
-      const double d = (g.geometry[static_cast<size_t>(i)].finger_centre_engine - g.geometry[static_cast<size_t>(j)].finger_centre_engine).norm();
+      const double d = (g.geometry[static_cast<size_t>(i)].finger_centre_engine -
+                        g.geometry[static_cast<size_t>(j)].finger_centre_engine)
+                           .norm();
       if (d < min_gap) {
         std::ostringstream m;
-        m << "contacts " << i + 1 << " (s=" << s[static_cast<size_t>(i)] << ") and " << j + 1 << " (s="
-          << s[static_cast<size_t>(j)] << ") are closer than a finger diameter: two fingers at one place";
+        m << "contacts " << i + 1 << " (s=" << s[static_cast<size_t>(i)] << ") and " << j + 1
+          << " (s=" << s[static_cast<size_t>(j)] << ") are closer than a finger diameter: two fingers at one place";
         throw InputError(m.str());
       }
     }
@@ -133,14 +137,14 @@ namespace {
 // The settle (phase 3), simulated once per grasp: every run of the grasp
 // continues from its end state in a world of its own.
 struct Settled {
-  BodyState start;                   // The object at creation: thresholds are measured from it.
-  WorldState state;                  // Every body at the end of the settle.
-  std::array<double, 3> axial{};     // Each finger's position along its axis then (the springs' rest points).
-  double max_displacement = 0.0;     // Over the settle (engine units).
-  double max_rotation = 0.0;         // Over the settle (rad).
-  int steps = 0;                     // Steps of the settle.
-  bool within = true;                // Under both thresholds throughout.
-  bool contact_kept = false;         // Every finger touches the object at its end.
+  BodyState start;                // The object at creation: thresholds are measured from it.
+  WorldState state;               // Every body at the end of the settle.
+  std::array<double, 3> axial{};  // Each finger's position along its axis then (the springs' rest points).
+  double max_displacement = 0.0;  // Over the settle (engine units).
+  double max_rotation = 0.0;      // Over the settle (rad).
+  int steps = 0;                  // Steps of the settle.
+  bool within = true;             // Under both thresholds throughout.
+  bool contact_kept = false;      // Every finger touches the object at its end.
 };
 
 // Steps one world under the protocol: reads and checks the states, keeps
@@ -233,8 +237,8 @@ RunOutcome Hold(const Engine& engine, const SimObject& object, const GraspSetup&
   bool within = settled.within;
   const auto world = engine.CreateWorld(grasp.scene, settled.state);
   std::ostringstream phase;
-  phase << "the hold against a disturbance of " << magnitude << " F along (" << direction.x() << ", "
-        << direction.y() << ", " << direction.z() << ")";
+  phase << "the hold against a disturbance of " << magnitude << " F along (" << direction.x() << ", " << direction.y()
+        << ", " << direction.z() << ")";
   Driver driver(engine, *world, grasp, params, settled.start, phase.str());
   const int hold_steps = PhaseSteps(params.hold_time, params.time_step);
   const double k = params.stiffness_per_grip * grasp.grip_force;
@@ -245,8 +249,8 @@ RunOutcome Hold(const Engine& engine, const SimObject& object, const GraspSetup&
   for (int step = 0; step < hold_steps && (within || !params.stop_early); ++step) {
     for (int f = 0; f < 3; ++f) {
       const auto [x, v] = driver.Axial(f);
-      world->SetFingerAxialForce(f, grasp.preload.magnitude[static_cast<size_t>(f)] +
-                                        k * (settled.axial[static_cast<size_t>(f)] - x) - c * v);
+      world->SetFingerAxialForce(
+          f, grasp.preload.magnitude[static_cast<size_t>(f)] + k * (settled.axial[static_cast<size_t>(f)] - x) - c * v);
     }
     world->SetObjectWrench(force_world, torque);
     within = driver.Step(out.max_displacement, out.max_rotation) && within;

@@ -11,7 +11,8 @@ namespace {
 bool Apart(const SimObject& object, const std::array<double, 3>& s, const ProtocolParams& params, double skin) {
   std::array<Eigen::Vector2d, 3> c;
   for (int i = 0; i < 3; ++i) {
-    c[static_cast<size_t>(i)] = LocateContact(object, s[static_cast<size_t>(i)], params.finger_radius, skin).finger_centre_engine;
+    c[static_cast<size_t>(i)] =
+        LocateContact(object, s[static_cast<size_t>(i)], params.finger_radius, skin).finger_centre_engine;
   }
   const double gap = 2.0 * (params.finger_radius + skin);
   return (c[0] - c[1]).norm() >= gap && (c[1] - c[2]).norm() >= gap && (c[0] - c[2]).norm() >= gap;
@@ -70,7 +71,8 @@ ValidationResult RunValidation(const Engine& engine, const SimObject& object, co
   CheckParams(config.params);
   if (config.trials < 1) throw InputError("--trials must be >= 1, got " + std::to_string(config.trials));
   if (config.trials > kMaxTrials) {
-    throw InputError("--trials must be at most " + std::to_string(kMaxTrials) + ", got " + std::to_string(config.trials));
+    throw InputError("--trials must be at most " + std::to_string(kMaxTrials) + ", got " +
+                     std::to_string(config.trials));
   }
   if (plan.mu != config.mu) {
     throw InputError("validate: the plan was made at mu " + std::to_string(plan.mu) + ", the run is at mu " +

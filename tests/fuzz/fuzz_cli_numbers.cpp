@@ -20,16 +20,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (const double s : trigrasp::sim::ParseContacts(text)) {
       if (!std::isfinite(s)) std::abort();
     }
-  } catch (const trigrasp::InputError&) {
-  }
+  } catch (const trigrasp::InputError&) {}
   try {
     if (!std::isfinite(trigrasp::ParseNumber("--magnitude", text))) std::abort();
-  } catch (const trigrasp::InputError&) {
-  }
+  } catch (const trigrasp::InputError&) {}
   try {
     const double mu = trigrasp::ParsePositiveNumber("--mu", text);
     if (!std::isfinite(mu) || !(mu > 0.0)) std::abort();
-  } catch (const trigrasp::InputError&) {
-  }
+  } catch (const trigrasp::InputError&) {}
   return 0;
 }

@@ -15,8 +15,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    const auto spec =
-        trigrasp::experiment::ParseSpec(text, "fuzz.toml", TRIGRASP_SOURCE_DIR "/scenarios/experiments");
+    const auto spec = trigrasp::experiment::ParseSpec(text, "fuzz.toml", TRIGRASP_SOURCE_DIR "/scenarios/experiments");
     // ParseSpec's documented invariants.
     if (spec.objects.empty() || spec.mu.empty() || spec.methods.empty() || spec.position_error.empty() ||
         spec.magnitude.empty() || spec.engines.empty() || spec.trials < 1) {

@@ -9,10 +9,10 @@
 /// PNG first; random file bytes rarely survive libpng's CRC and zlib
 /// checks, so without this mode tracing would only ever see the seeds.
 
+#include "support/png_writer.hpp"
 #include "trigrasp/planner/object.hpp"
 #include "trigrasp/silhouette/png.hpp"
 #include "trigrasp/silhouette/silhouette.hpp"
-#include "support/png_writer.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -30,7 +30,7 @@ std::string DescribedPng(const std::uint8_t* data, std::size_t size) {
   spec.width = 1 + byte(1) % 64;
   spec.height = 1 + byte(2) % 64;
   static constexpr int kColors[] = {PNG_COLOR_TYPE_GRAY, PNG_COLOR_TYPE_GRAY_ALPHA, PNG_COLOR_TYPE_RGB,
-                                     PNG_COLOR_TYPE_RGBA, PNG_COLOR_TYPE_PALETTE};
+                                    PNG_COLOR_TYPE_RGBA, PNG_COLOR_TYPE_PALETTE};
   spec.color = kColors[byte(3) % 5];
   const bool grey = spec.color == PNG_COLOR_TYPE_GRAY, palette = spec.color == PNG_COLOR_TYPE_PALETTE;
   static constexpr int kDepths[] = {1, 2, 4, 8, 16};
@@ -39,7 +39,7 @@ std::string DescribedPng(const std::uint8_t* data, std::size_t size) {
   const int channels = spec.color == PNG_COLOR_TYPE_GRAY_ALPHA ? 2
                        : spec.color == PNG_COLOR_TYPE_RGB      ? 3
                        : spec.color == PNG_COLOR_TYPE_RGBA     ? 4
-                                                                : 1;
+                                                               : 1;
   const int max = (1 << spec.depth) - 1;
   const std::size_t count = static_cast<std::size_t>(spec.width) * spec.height * channels;
   spec.samples.resize(count);

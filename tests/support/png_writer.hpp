@@ -17,14 +17,14 @@ namespace trigrasp::testing {
 /// (channels from the color type), each 0..2^depth - 1 (16-bit samples
 /// as one value per sample, written big-endian by libpng).
 struct PngSpec {
-  int width = 1;                      ///< Pixels per row.
-  int height = 1;                     ///< Rows.
-  int color = PNG_COLOR_TYPE_GRAY;   ///< PNG_COLOR_TYPE_*.
-  int depth = 8;                      ///< Bits per sample.
-  bool interlaced = false;            ///< Adam7.
-  std::vector<std::uint16_t> samples; ///< Row-major samples.
-  std::vector<png_color> palette;     ///< PLTE entries (palette images).
-  std::vector<png_byte> alpha;        ///< tRNS alpha per palette entry.
+  int width = 1;                       ///< Pixels per row.
+  int height = 1;                      ///< Rows.
+  int color = PNG_COLOR_TYPE_GRAY;     ///< PNG_COLOR_TYPE_*.
+  int depth = 8;                       ///< Bits per sample.
+  bool interlaced = false;             ///< Adam7.
+  std::vector<std::uint16_t> samples;  ///< Row-major samples.
+  std::vector<png_color> palette;      ///< PLTE entries (palette images).
+  std::vector<png_byte> alpha;         ///< tRNS alpha per palette entry.
 };
 
 namespace detail {
@@ -41,11 +41,10 @@ inline std::string WritePng(const PngSpec& spec) {
                        : spec.color == PNG_COLOR_TYPE_GRAY_ALPHA ? 2
                        : spec.color == PNG_COLOR_TYPE_RGB        ? 3
                        : spec.color == PNG_COLOR_TYPE_RGBA       ? 4
-                                                                  : 1;
+                                                                 : 1;
   // Pack the rows before libpng's setjmp: nothing below it owns memory.
-  const size_t row_bytes =
-      spec.depth >= 8 ? static_cast<size_t>(spec.width) * channels * (spec.depth / 8)
-                      : (static_cast<size_t>(spec.width) * spec.depth + 7) / 8;
+  const size_t row_bytes = spec.depth >= 8 ? static_cast<size_t>(spec.width) * channels * (spec.depth / 8)
+                                           : (static_cast<size_t>(spec.width) * spec.depth + 7) / 8;
   std::vector<png_byte> packed(row_bytes * spec.height, 0);
   for (int y = 0; y < spec.height; ++y) {
     png_byte* row = packed.data() + row_bytes * y;

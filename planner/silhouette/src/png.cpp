@@ -17,9 +17,7 @@ namespace {
 
 [[noreturn]] void Fail(const std::string& source, const std::string& what) { throw InputError(source + ": " + what); }
 
-std::uint8_t Luma(int r, int g, int b) {
-  return static_cast<std::uint8_t>((299 * r + 587 * g + 114 * b + 500) / 1000);
-}
+std::uint8_t Luma(int r, int g, int b) { return static_cast<std::uint8_t>((299 * r + 587 * g + 114 * b + 500) / 1000); }
 
 std::uint8_t OverBlack(int grey, int alpha) { return static_cast<std::uint8_t>((grey * alpha + 127) / 255); }
 
@@ -44,8 +42,8 @@ GreyImage DecodePng(const std::string& bytes, const std::string& source) {
   }
   // Width and height are 31-bit in PNG; their product is taken in 64 bits.
   const std::uint64_t w = image.width, h = image.height;
-  if (w == 0 || h == 0 || w > static_cast<std::uint64_t>(kMaxPngSide) ||
-      h > static_cast<std::uint64_t>(kMaxPngSide) || w * h > static_cast<std::uint64_t>(kMaxPngPixels)) {
+  if (w == 0 || h == 0 || w > static_cast<std::uint64_t>(kMaxPngSide) || h > static_cast<std::uint64_t>(kMaxPngSide) ||
+      w * h > static_cast<std::uint64_t>(kMaxPngPixels)) {
     Fail(source, "image size " + std::to_string(w) + " x " + std::to_string(h) + " is over the bound of " +
                      std::to_string(kMaxPngSide) + " pixels a side and " + std::to_string(kMaxPngPixels) +
                      " pixels in all");

@@ -88,8 +88,8 @@ class Contourer {
       // Orient so the inside lies to the right (in image coordinates, y
       // down): after flipping y the contour runs counter-clockwise.
       const Eigen::Vector2d a = Crossing(s.from), b = Crossing(s.to);
-      const Eigen::Vector2d p_in = in[static_cast<size_t>(ea)] ? corner[static_cast<size_t>(ea)]
-                                                               : corner[static_cast<size_t>((ea + 1) % 4)];
+      const Eigen::Vector2d p_in =
+          in[static_cast<size_t>(ea)] ? corner[static_cast<size_t>(ea)] : corner[static_cast<size_t>((ea + 1) % 4)];
       const Eigen::Vector2d d = b - a, r = p_in - a;
       if (Cross(d, r) > 0) std::swap(s.from, s.to);
       out.push_back(s);
@@ -220,7 +220,8 @@ Silhouette TraceSilhouette(const GreyImage& image, const SilhouetteOptions& opti
   const int pw = w + 2, ph = h + 2;
   std::vector<std::uint8_t> solid(static_cast<size_t>(pw) * ph, 0), outside(solid.size(), 0);
   for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) solid[static_cast<size_t>(y + 1) * pw + x + 1] = label[static_cast<size_t>(y) * w + x] == best;
+    for (int x = 0; x < w; ++x)
+      solid[static_cast<size_t>(y + 1) * pw + x + 1] = label[static_cast<size_t>(y) * w + x] == best;
   }
   stack.assign(1, 0);
   outside[0] = 1;
@@ -281,7 +282,8 @@ Silhouette TraceSilhouette(const GreyImage& image, const SilhouetteOptions& opti
       contour = std::move(pts);
     }
   }
-  if (contour.empty()) throw InputError(source + ": the object is too thin to trace at blur sigma " + std::to_string(options.sigma));
+  if (contour.empty())
+    throw InputError(source + ": the object is too thin to trace at blur sigma " + std::to_string(options.sigma));
   if (SignedArea(contour) < 0) std::reverse(contour.begin(), contour.end());
   // Start at the rightmost point (the lowest of equals), as the ellipse of
   // Example 1 starts at (a, 0).

@@ -23,7 +23,6 @@ float b2Timer::GetMilliseconds() const { return 0.0f; }
 namespace trigrasp::sim {
 namespace {
 
-
 // The checks b2PolygonShape::Set asserts on, done in double before it sees
 // the points: vertex count, welded points, a hull of at least 3 vertices.
 void CheckPiece(const std::vector<Eigen::Vector2d>& piece, size_t index) {
@@ -63,10 +62,8 @@ void CheckPiece(const std::vector<Eigen::Vector2d>& piece, size_t index) {
 class Box2dWorld final : public World {
  public:
   explicit Box2dWorld(const PlanarScene& scene)
-      : world_(b2Vec2(0.0f, 0.0f)),
-        time_step_(static_cast<float>(scene.time_step)),
-        velocity_iterations_(scene.velocity_iterations),
-        position_iterations_(scene.position_iterations) {
+      : world_(b2Vec2(0.0f, 0.0f)), time_step_(static_cast<float>(scene.time_step)),
+        velocity_iterations_(scene.velocity_iterations), position_iterations_(scene.position_iterations) {
     b2BodyDef ground_def;
     ground_ = world_.CreateBody(&ground_def);
 
@@ -80,12 +77,13 @@ class Box2dWorld final : public World {
     object_ = world_.CreateBody(&object_def);
     for (const auto& piece : scene.pieces_body) {
       b2Vec2 v[b2_maxPolygonVertices];
-      for (size_t i = 0; i < piece.size(); ++i) v[i].Set(static_cast<float>(piece[i].x()), static_cast<float>(piece[i].y()));
+      for (size_t i = 0; i < piece.size(); ++i)
+        v[i].Set(static_cast<float>(piece[i].x()), static_cast<float>(piece[i].y()));
       b2PolygonShape shape;
       shape.Set(v, static_cast<int32>(piece.size()));
       b2FixtureDef fd;
       fd.shape = &shape;
-      fd.density = 0.0f;  // Mass data is set exactly below.
+      fd.density = 0.0f;                           // Mass data is set exactly below.
       fd.friction = static_cast<float>(scene.mu);  // Mixing is sqrt(mu * mu) = mu.
       fd.restitution = 0.0f;
       object_->CreateFixture(&fd);
@@ -97,7 +95,8 @@ class Box2dWorld final : public World {
     object_->SetMassData(&md);
 
     const float r = static_cast<float>(scene.finger_radius);
-    const float density = static_cast<float>(scene.finger_mass / (std::numbers::pi * scene.finger_radius * scene.finger_radius));
+    const float density =
+        static_cast<float>(scene.finger_mass / (std::numbers::pi * scene.finger_radius * scene.finger_radius));
     for (int f = 0; f < 3; ++f) {
       const FingerSpec& spec = scene.fingers[static_cast<size_t>(f)];
       b2BodyDef bd;
@@ -115,7 +114,8 @@ class Box2dWorld final : public World {
       fd.restitution = 0.0f;
       fd.filter.groupIndex = -1;  // Fingers never collide with each other.
       fingers_[static_cast<size_t>(f)]->CreateFixture(&fd);
-      axes_[static_cast<size_t>(f)] = b2Vec2(static_cast<float>(spec.axis_world.x()), static_cast<float>(spec.axis_world.y()));
+      axes_[static_cast<size_t>(f)] =
+          b2Vec2(static_cast<float>(spec.axis_world.x()), static_cast<float>(spec.axis_world.y()));
       b2PrismaticJointDef jd;
       jd.Initialize(ground_, fingers_[static_cast<size_t>(f)], fingers_[static_cast<size_t>(f)]->GetPosition(),
                     axes_[static_cast<size_t>(f)]);

@@ -89,7 +89,8 @@ btShapePairCallback g_previous_child_callback = nullptr;
 bool KeepCompoundChild(const btCollisionShape* other, const btCollisionShape* child) {
   const auto* culling = static_cast<const ChildCulling*>(child->getUserPointer());
   if (culling != nullptr && other->getUserPointer() == culling &&
-      !culling->keep[static_cast<std::size_t>(other->getUserIndex())][static_cast<std::size_t>(child->getUserIndex())]) {
+      !culling
+           ->keep[static_cast<std::size_t>(other->getUserIndex())][static_cast<std::size_t>(child->getUserIndex())]) {
     return false;
   }
   return g_previous_child_callback == nullptr || g_previous_child_callback(other, child);
@@ -177,18 +178,14 @@ btDefaultCollisionConstructionInfo BulletWorld::SmallPools() {
 }
 
 BulletWorld::BulletWorld(const PlanarScene& scene, const BulletSettings& settings)
-    : time_step_(scene.time_step),
-      config_(SmallPools()),
-      dispatcher_(&config_),
+    : time_step_(scene.time_step), config_(SmallPools()), dispatcher_(&config_),
       world_(&dispatcher_, &broadphase_, &solver_, &config_) {
-  if (!(settings.margin > 0.0) || !(scene.time_step > 0.0) || !(scene.object_mass > 0.0) || !(scene.object_inertia > 0.0) ||
-      !(scene.finger_radius > 0.0) || !(scene.finger_mass > 0.0) || !(scene.mu > 0.0) ||
-      scene.pieces_body.empty()) {
-    throw SceneError("bullet: scene violates the PlanarScene invariants (time_step " +
-                                std::to_string(scene.time_step) + ", mass " +
-                                std::to_string(scene.object_mass) + ", inertia " +
-                                std::to_string(scene.object_inertia) + ", mu " +
-                                std::to_string(scene.mu) + ")");
+  if (!(settings.margin > 0.0) || !(scene.time_step > 0.0) || !(scene.object_mass > 0.0) ||
+      !(scene.object_inertia > 0.0) || !(scene.finger_radius > 0.0) || !(scene.finger_mass > 0.0) ||
+      !(scene.mu > 0.0) || scene.pieces_body.empty()) {
+    throw SceneError("bullet: scene violates the PlanarScene invariants (time_step " + std::to_string(scene.time_step) +
+                     ", mass " + std::to_string(scene.object_mass) + ", inertia " +
+                     std::to_string(scene.object_inertia) + ", mu " + std::to_string(scene.mu) + ")");
   }
   world_.setGravity(btVector3(0, 0, 0));
   btContactSolverInfo& info = world_.getSolverInfo();
@@ -212,8 +209,7 @@ BulletWorld::BulletWorld(const PlanarScene& scene, const BulletSettings& setting
   // Merging the pieces into larger hulls (Bullet has no vertex cap) was
   // measured: no faster, since support-point cost grows as pairs drop.
   const auto& pieces = scene.pieces_body;
-  object_shape_ = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false,
-                                                    static_cast<int>(pieces.size()));
+  object_shape_ = std::make_unique<btCompoundShape>(/*enableDynamicAabbTree=*/false, static_cast<int>(pieces.size()));
   InstallChildCulling();
   for (int i = 0; i < 3; ++i) {
     auto& shape = finger_shapes_[static_cast<std::size_t>(i)];
@@ -258,8 +254,7 @@ BulletWorld::BulletWorld(const PlanarScene& scene, const BulletSettings& setting
   object_pose.setIdentity();
   object_pose.setOrigin(ToBt(scene.object_position_world));
   object_pose.setRotation(btQuaternion(btVector3(0, 0, 1), scene.object_angle));
-  btRigidBody::btRigidBodyConstructionInfo object_info(scene.object_mass, nullptr,
-                                                       object_shape_.get(), inertia);
+  btRigidBody::btRigidBodyConstructionInfo object_info(scene.object_mass, nullptr, object_shape_.get(), inertia);
   object_info.m_startWorldTransform = object_pose;
   object_info.m_friction = 1.0;  // Bullet multiplies the two coefficients.
   object_info.m_restitution = 0.0;
@@ -277,9 +272,8 @@ BulletWorld::BulletWorld(const PlanarScene& scene, const BulletSettings& setting
     btTransform pose;
     pose.setIdentity();
     pose.setOrigin(ToBt(spec.start_world));
-    btRigidBody::btRigidBodyConstructionInfo finger_info(scene.finger_mass, nullptr,
-                                                         finger_shapes_[static_cast<std::size_t>(i)].get(),
-                                                         btVector3(1, 1, 1));
+    btRigidBody::btRigidBodyConstructionInfo finger_info(
+        scene.finger_mass, nullptr, finger_shapes_[static_cast<std::size_t>(i)].get(), btVector3(1, 1, 1));
     finger_info.m_startWorldTransform = pose;
     finger_info.m_friction = scene.mu;
     finger_info.m_restitution = 0.0;
@@ -403,8 +397,7 @@ bool BulletWorld::FingerTouches(int finger) const {
   const int n = dispatcher_.getNumManifolds();
   for (int m = 0; m < n; ++m) {
     const btPersistentManifold* man = dispatcher_.getManifoldByIndexInternal(m);
-    const bool pair = (man->getBody0() == f && man->getBody1() == o) ||
-                      (man->getBody0() == o && man->getBody1() == f);
+    const bool pair = (man->getBody0() == f && man->getBody1() == o) || (man->getBody0() == o && man->getBody1() == f);
     if (!pair) continue;
     for (int k = 0; k < man->getNumContacts(); ++k) {
       const btManifoldPoint& p = man->getContactPoint(k);

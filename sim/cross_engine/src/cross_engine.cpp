@@ -1,7 +1,7 @@
 #include "trigrasp/sim/cross_engine.hpp"
 
-#include "trigrasp/sim/statistics.hpp"
 #include "trigrasp/planner/text.hpp"
+#include "trigrasp/sim/statistics.hpp"
 
 #include <cmath>
 #include <map>
@@ -66,8 +66,7 @@ std::vector<PairedTrial> PairLabelled(const std::string& set, const std::vector<
 std::vector<PairedTrial> PairValidation(const std::string& object, double mu, const ValidationResult& first,
                                         const ValidationResult& second, long long& unpaired) {
   std::vector<PairedTrial> out;
-  auto pair_arm = [&](const std::vector<ValidationTrial>& a, const std::vector<ValidationTrial>& b,
-                      const char* set) {
+  auto pair_arm = [&](const std::vector<ValidationTrial>& a, const std::vector<ValidationTrial>& b, const char* set) {
     std::map<long long, const ValidationTrial*> by_index;
     for (const auto& t : b) by_index.emplace(t.index, &t);
     long long matched = 0;
@@ -105,7 +104,8 @@ std::string ExplainDisagreement(const PairedTrial& t, const std::array<std::stri
   const TrialVerdict& h = t.verdict[static_cast<size_t>(held)];
   std::vector<std::string> why;
   if (t.mu[0] != t.mu[1]) {
-    why.push_back("the engines simulated different mu (" + Fixed(t.mu[0], 4) + " vs " + Fixed(t.mu[1], 4) + ": mu* was computed with each engine's skin)");
+    why.push_back("the engines simulated different mu (" + Fixed(t.mu[0], 4) + " vs " + Fixed(t.mu[1], 4) +
+                  ": mu* was computed with each engine's skin)");
   }
   if (t.label == LabelName(Label::kUndecidable)) {
     why.push_back("friction margin " + Fixed(t.margin_deg, 2) + " deg is below the local faceting " +
@@ -166,8 +166,7 @@ std::vector<LabelledWork> DrawLabelledWork(const std::vector<SimObject>& objects
 }
 
 CrossJudge RunCrossJudge(const std::array<const Engine*, 2>& engines, const std::vector<SimObject>& objects,
-                         const JudgeConfig& config, const std::vector<LabelledWork>& work,
-                         const RunControl& control) {
+                         const JudgeConfig& config, const std::vector<LabelledWork>& work, const RunControl& control) {
   CrossJudge c;
   for (int e = 0; e < 2; ++e) {
     EngineJudge& j = c.judge[static_cast<std::size_t>(e)];

@@ -11,7 +11,8 @@
 namespace trigrasp::experiment {
 
 ErrorThreshold EstimateErrorThreshold(std::vector<ErrorLevel> levels, double target) {
-  if (!(target > 0.0 && target < 1.0)) throw InputError("threshold target must be in (0, 1), got " + std::to_string(target));
+  if (!(target > 0.0 && target < 1.0))
+    throw InputError("threshold target must be in (0, 1), got " + std::to_string(target));
   for (const ErrorLevel& l : levels) {
     if (l.held < 0 || l.valid < 0 || l.held > l.valid) {
       throw InputError("error level " + std::to_string(l.error) + ": held " + std::to_string(l.held) + " of " +
@@ -20,7 +21,8 @@ ErrorThreshold EstimateErrorThreshold(std::vector<ErrorLevel> levels, double tar
   }
   levels.erase(std::remove_if(levels.begin(), levels.end(), [](const ErrorLevel& l) { return l.valid == 0; }),
                levels.end());
-  std::stable_sort(levels.begin(), levels.end(), [](const ErrorLevel& a, const ErrorLevel& b) { return a.error < b.error; });
+  std::stable_sort(levels.begin(), levels.end(),
+                   [](const ErrorLevel& a, const ErrorLevel& b) { return a.error < b.error; });
   ErrorThreshold t;
   t.levels = static_cast<int>(levels.size());
   if (levels.empty()) {
@@ -65,15 +67,16 @@ double SignTestPValue(long long wins_a, long long wins_b) {
   const double log_n1 = std::lgamma(static_cast<double>(n) + 1.0);
   double tail = 0.0;
   for (long long x = 0; x <= k; ++x) {
-    tail += std::exp(log_n1 - std::lgamma(static_cast<double>(x) + 1.0) - std::lgamma(static_cast<double>(n - x) + 1.0) +
-                     log_half_n);
+    tail += std::exp(log_n1 - std::lgamma(static_cast<double>(x) + 1.0) -
+                     std::lgamma(static_cast<double>(n - x) + 1.0) + log_half_n);
   }
   return std::min(1.0, 2.0 * tail);
 }
 
 std::vector<double> HolmAdjust(const std::vector<double>& p) {
   for (double v : p) {
-    if (!(v >= 0.0 && v <= 1.0)) throw InputError("Holm adjustment: p-value " + std::to_string(v) + " is not in [0, 1]");
+    if (!(v >= 0.0 && v <= 1.0))
+      throw InputError("Holm adjustment: p-value " + std::to_string(v) + " is not in [0, 1]");
   }
   const size_t m = p.size();
   std::vector<size_t> order(m);

@@ -55,7 +55,8 @@ inline int JsonInt(const nlohmann::ordered_json& value, const std::string& what)
 /// A value that becomes (part of) a file name in an output folder: not
 /// empty, ".", "..", and free of '/' and control bytes.
 inline std::string FileNamePart(const std::string& value, const std::string& what) {
-  const bool control = std::any_of(value.begin(), value.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; });
+  const bool control =
+      std::any_of(value.begin(), value.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; });
   if (value.empty() || value == "." || value == ".." || value.find('/') != std::string::npos || control) {
     throw JsonFieldError(what + " '" + value + "' cannot be a file name");
   }

@@ -3,11 +3,11 @@
 #include "trigrasp/experiment/fault.hpp"
 #include "trigrasp/planner/planar.hpp"
 
-#include "trigrasp/planner/region_planner.hpp"
 #include "trigrasp/planner/partition.hpp"
+#include "trigrasp/planner/region_planner.hpp"
+#include "trigrasp/planner/text.hpp"
 #include "trigrasp/sim/statistics.hpp"
 #include "trigrasp/sim/validation.hpp"
-#include "trigrasp/planner/text.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -16,10 +16,7 @@
 #include <random>
 
 namespace trigrasp::experiment {
-namespace {
-
-}  // namespace
-
+namespace {}  // namespace
 
 std::vector<MatrixCell> EnumerateCells(const ExperimentSpec& spec) {
   std::vector<MatrixCell> cells;
@@ -28,7 +25,8 @@ std::vector<MatrixCell> EnumerateCells(const ExperimentSpec& spec) {
       for (int a = 0; a < static_cast<int>(spec.methods.size()); ++a) {
         for (int e = 0; e < static_cast<int>(spec.position_error.size()); ++e) {
           for (int g = 0; g < static_cast<int>(spec.magnitude.size()); ++g)
-            for (int x = 0; x < static_cast<int>(spec.engines.size()); ++x) cells.push_back(MatrixCell{o, m, a, e, g, x});
+            for (int x = 0; x < static_cast<int>(spec.engines.size()); ++x)
+              cells.push_back(MatrixCell{o, m, a, e, g, x});
         }
       }
     }
@@ -53,8 +51,8 @@ std::string CellId(const ExperimentSpec& spec, const MatrixCell& cell) {
 }
 
 std::string RowName(const CellLabels& l) {
-  return l.object + " mu=" + l.mu + " " + l.method + " error=" + l.position_error + " magnitude=" + l.magnitude +
-         " " + l.engine;
+  return l.object + " mu=" + l.mu + " " + l.method + " error=" + l.position_error + " magnitude=" + l.magnitude + " " +
+         l.engine;
 }
 
 Shard ParseShard(const std::string& text) {
@@ -142,8 +140,8 @@ std::optional<std::array<double, 3>> PlaceContacts(const ExperimentSpec& spec, c
       }
       const std::array<sim::RegionArc, 3> regions = sim::GraspArcs(object, g);
       for (size_t f = 0; f < 3; ++f) {
-        arc[f] = regions[f].arc_begin +
-                 (arm.method == Method::kRegions ? UnitDraw(rng()) : 0.5) * regions[f].arc_length;
+        arc[f] =
+            regions[f].arc_begin + (arm.method == Method::kRegions ? UnitDraw(rng()) : 0.5) * regions[f].arc_length;
       }
       break;
     }

@@ -4,8 +4,8 @@
 
 #include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/object.hpp"
-#include "trigrasp/sim/validation.hpp"
 #include "trigrasp/planner/text.hpp"
+#include "trigrasp/sim/validation.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -114,11 +114,11 @@ std::vector<std::string> CheckBaseline(const std::vector<SummaryRow>& rows, cons
     const SummaryRow& r = *it->second;
     const double p = FisherDropPValue(ho, no, r.held, r.valid);
     if (p < alpha) {
-      failures.push_back(Printf(
-                    "held rate dropped in row '%s': baseline %.3f (%lld/%lld), now %.3f (%lld/%lld), one-sided p = %.2g < "
-                    "alpha %.2g (one-sided Fisher exact test)",
-                    name.c_str(), no ? static_cast<double>(ho) / static_cast<double>(no) : 0.0, ho, no, r.rate, r.held,
-                    r.valid, p, alpha));
+      failures.push_back(
+          Printf("held rate dropped in row '%s': baseline %.3f (%lld/%lld), now %.3f (%lld/%lld), one-sided p = %.2g < "
+                 "alpha %.2g (one-sided Fisher exact test)",
+                 name.c_str(), no ? static_cast<double>(ho) / static_cast<double>(no) : 0.0, ho, no, r.rate, r.held,
+                 r.valid, p, alpha));
     }
   }
   return failures;

@@ -6,9 +6,9 @@
 #include "trigrasp/experiment/matrix.hpp"
 #include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/object.hpp"
-#include "trigrasp/sim/statistics.hpp"
 #include "trigrasp/planner/svg_writer.hpp"
 #include "trigrasp/planner/text.hpp"
+#include "trigrasp/sim/statistics.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -55,8 +55,8 @@ std::string CellKey(const SummaryRow& r) {
 std::string RateText(const SummaryRow& r, bool latex) {
   if (r.valid == 0) return r.no_grasp > 0 ? "n/a (no grasp)" : "n/a";
   if (latex) {
-    return "\\begin{tabular}[t]{@{}c@{}}$" + Printf("%.2f", r.rate) + "$\\\\[-2pt]{\\tiny[" + Printf("%.2f", r.ci_low) + ", " +
-           Printf("%.2f", r.ci_high) + "]}" +
+    return "\\begin{tabular}[t]{@{}c@{}}$" + Printf("%.2f", r.rate) + "$\\\\[-2pt]{\\tiny[" + Printf("%.2f", r.ci_low) +
+           ", " + Printf("%.2f", r.ci_high) + "]}" +
            (r.valid < r.trials ? "\\\\[-3pt]{\\tiny $n=" + std::to_string(r.valid) + "$}" : "") + "\\end{tabular}";
   }
   return Printf("%.2f", r.rate) + " [" + Printf("%.2f", r.ci_low) + ", " + Printf("%.2f", r.ci_high) + "] (" +
@@ -107,22 +107,23 @@ std::string Markdown(const TextTable& t) {
 // rows each under a spanning title row, optional notes under the tabular.
 // Cells are LaTeX already.
 struct LatexFloat {
-  std::string caption;                   ///< LaTeX.
-  std::string label;                     ///< \label key.
-  std::string columns;                   ///< tabular column spec.
-  std::vector<std::string> head;         ///< Header lines, each ending in "\\" (and rules).
+  std::string caption;            ///< LaTeX.
+  std::string label;              ///< \label key.
+  std::string columns;            ///< tabular column spec.
+  std::vector<std::string> head;  ///< Header lines, each ending in "\\" (and rules).
   struct Group {
-    std::string title;                   ///< Spanning title row (LaTeX).
+    std::string title;  ///< Spanning title row (LaTeX).
     std::vector<std::vector<std::string>> rows;
   };
   std::vector<Group> groups;
-  std::vector<std::string> notes;        ///< Paragraphs under the tabular (LaTeX).
+  std::vector<std::string> notes;  ///< Paragraphs under the tabular (LaTeX).
 };
 
 std::string Render(const LatexFloat& t, int ncols) {
   std::ostringstream o;
   o << "% Needs \\usepackage{booktabs}.\n\\begin{table*}[t]\n\\centering\n\\caption{" << t.caption << "}\n\\label{"
-    << t.label << "}\n\\scriptsize\n\\setlength{\\tabcolsep}{2.5pt}\n\\begin{tabular}{" << t.columns << "}\n\\toprule\n";
+    << t.label << "}\n\\scriptsize\n\\setlength{\\tabcolsep}{2.5pt}\n\\begin{tabular}{" << t.columns
+    << "}\n\\toprule\n";
   for (const auto& h : t.head) o << h << "\n";
   for (const auto& group : t.groups) {
     o << "\\midrule\n\\multicolumn{" << ncols << "}{@{}l}{" << group.title << "} \\\\\n";
@@ -290,13 +291,15 @@ std::vector<SummaryRow> SummarizeTrials(const std::string& text, const std::stri
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line[0] == '#') continue;
     if (header) {
-      if (line.rfind("object,mu,method,", 0) != 0) throw InputError(source + ":" + std::to_string(line_no) + ": not a trials header");
+      if (line.rfind("object,mu,method,", 0) != 0)
+        throw InputError(source + ":" + std::to_string(line_no) + ": not a trials header");
       header = false;
       continue;
     }
     const auto f = Split(line, ',');
     if (f.size() != 19) {
-      throw InputError(source + ":" + std::to_string(line_no) + ": expected 19 fields, got " + std::to_string(f.size()));
+      throw InputError(source + ":" + std::to_string(line_no) + ": expected 19 fields, got " +
+                       std::to_string(f.size()));
     }
     SummaryRow key;
     key.object = f[0];
@@ -354,16 +357,16 @@ struct MetaView {
   };
   struct PaperObject {
     std::string name, label;
-    bool same = true;  // the paper's object is ours
+    bool same = true;                                   // the paper's object is ours
     std::vector<std::array<std::string, 6>> published;  // cell i, cell j, I, J, K, shortest
   };
   std::vector<CellEntry> cells;
   json summary;  // the fields summary.json repeats
   std::vector<PaperObject> objects;
-  std::string planner;  // method, "" when not recorded
+  std::string planner;                // method, "" when not recorded
   std::vector<std::string> planners;  // every planner planned ([planner] planners), empty when not recorded
   std::map<std::string, std::string> arm_planner;  // method name -> its planner ("" for none)
-  std::string protocol_text;  // every protocol parameter, "key=value, ..."
+  std::string protocol_text;                       // every protocol parameter, "key=value, ..."
   std::uint64_t seed = 0;
   int trials_per_cell = 0;
   std::string versions;  // "box2d 2.4.1, bullet 3.24"
@@ -417,7 +420,8 @@ MetaView ReadMeta(const json& meta, const std::string& source) {
     // written before arms named planners: regions and centres use [planner] method.
     if (meta.at("matrix").contains("arms")) {
       for (const auto& a : meta.at("matrix").at("arms")) {
-        v.arm_planner[a.at("name").get<std::string>()] = a.contains("planner") ? a.at("planner").get<std::string>() : "";
+        v.arm_planner[a.at("name").get<std::string>()] =
+            a.contains("planner") ? a.at("planner").get<std::string>() : "";
       }
     } else {
       for (const auto& m : meta.at("matrix").at("methods")) {
@@ -431,8 +435,8 @@ MetaView ReadMeta(const json& meta, const std::string& source) {
     v.seed = seed.get<std::uint64_t>();
     v.trials_per_cell = JsonInt(meta.at("trials_per_cell"), "trials_per_cell");
     for (const auto& e : meta.at("engines")) {
-      v.versions += (v.versions.empty() ? "" : ", ") + e.at("name").get<std::string>() + " " +
-                    e.at("version").get<std::string>();
+      v.versions +=
+          (v.versions.empty() ? "" : ", ") + e.at("name").get<std::string>() + " " + e.at("version").get<std::string>();
     }
     v.plot_magnitude = meta.at("report").at("plot_magnitude").get<double>();
     v.plot_error = meta.at("report").at("plot_error").get<double>();
@@ -518,7 +522,8 @@ void RenderAnalysis(const MetaView& meta, const json& planning, const std::strin
   const double grid_min = levels.front().first, grid_max = levels.back().first;
   const std::string caption_prefix = partial.empty() ? "" : partial + ". ";
   const std::string protocol_line = "Seed " + std::to_string(meta.seed) + ", " + std::to_string(meta.trials_per_cell) +
-                                    " trials per cell; " + meta.versions + "; protocol: " + meta.protocol_text + ".\n\n";
+                                    " trials per cell; " + meta.versions + "; protocol: " + meta.protocol_text +
+                                    ".\n\n";
   const std::string partial_paragraph =
       partial.empty() ? "" : "**" + partial + "**: every number below is of the cells present only.\n\n";
 
@@ -585,7 +590,8 @@ void RenderAnalysis(const MetaView& meta, const json& planning, const std::strin
                    "seeing the data, so the bracket is not a simultaneous 95% statement over the grid, and it is "
                    "never narrower than the grid spacing. `> e`: no level of the grid qualifies (the rate "
                    "never falls below 0.95, or is never confidently below it); a low end of 0: no level is "
-                   "confidently at or above 0.95; `none`: below 0.95 already without error. In units of the region half-width: `appendix.md` (the half-width differs by "
+                   "confidently at or above 0.95; `none`: below 0.95 already without error. In units of the region "
+                   "half-width: `appendix.md` (the half-width differs by "
                    "object).\n\n" +
                    protocol_line;
   json jpooled = json::array();
@@ -593,8 +599,10 @@ void RenderAnalysis(const MetaView& meta, const json& planning, const std::strin
   for (const auto& g : meta.magnitudes) {
     for (const auto& x : meta.engine_names) {
       TextTable t;
-      t.caption = caption_prefix + "Error at which the held rate falls below 0.95 (fraction of P), pooled over the "
-                  "objects: magnitude " + g + ", " + x;
+      t.caption = caption_prefix +
+                  "Error at which the held rate falls below 0.95 (fraction of P), pooled over the "
+                  "objects: magnitude " +
+                  g + ", " + x;
       t.header = {"Method"};
       for (const auto& mu : meta.mus) t.header.push_back("mu = " + mu);
       for (const auto& m : meta.methods) {
@@ -618,7 +626,8 @@ void RenderAnalysis(const MetaView& meta, const json& planning, const std::strin
           j["magnitude"] = g;
           j["engine"] = x;
           json jl = json::array();
-          for (const auto& l : lv) jl.push_back({{"error", std::stod(Printf("%.6g", l.error))}, {"held", l.held}, {"valid", l.valid}});
+          for (const auto& l : lv)
+            jl.push_back({{"error", std::stod(Printf("%.6g", l.error))}, {"held", l.held}, {"valid", l.valid}});
           j["levels"] = jl;
           jpooled.push_back(j);
         }
@@ -657,8 +666,8 @@ void RenderAnalysis(const MetaView& meta, const json& planning, const std::strin
             }
             if (valid == 0) continue;
             const auto ci = sim::WilsonInterval(held, valid);
-            s.points.push_back({static_cast<double>(k), static_cast<double>(held) / static_cast<double>(valid), ci.first,
-                                ci.second});
+            s.points.push_back(
+                {static_cast<double>(k), static_cast<double>(held) / static_cast<double>(valid), ci.first, ci.second});
           }
           if (!s.points.empty()) panel.series.push_back(s);
         }
@@ -689,7 +698,8 @@ void RenderAnalysis(const MetaView& meta, const json& planning, const std::strin
   for (const auto& g : meta.magnitudes) {
     for (const auto& x : meta.engine_names) {
       TextTable t;
-      t.caption = caption_prefix + "Per object: error at which the held rate falls below 0.95, magnitude " + g + ", " + x;
+      t.caption =
+          caption_prefix + "Per object: error at which the held rate falls below 0.95, magnitude " + g + ", " + x;
       t.header = {"Object", "mu"};
       for (const auto& pl : planners) t.header.push_back("h/P " + pl);
       for (const auto& m : meta.methods) t.header.push_back(m);
@@ -766,9 +776,18 @@ void RenderAnalysis(const MetaView& meta, const json& planning, const std::strin
     t.rows.push_back({x.a, x.b, std::to_string(x.strata), std::to_string(x.wins_a), std::to_string(x.wins_b),
                       std::to_string(x.ties), rate(x.held_a, x.valid_a), rate(x.held_b, x.valid_b), Printf("%.3g", x.p),
                       Printf("%.3g", x.p_holm), verdict});
-    jp.push_back({{"a", x.a}, {"b", x.b}, {"strata", x.strata}, {"wins_a", x.wins_a}, {"wins_b", x.wins_b},
-                  {"ties", x.ties}, {"held_a", x.held_a}, {"valid_a", x.valid_a}, {"held_b", x.held_b},
-                  {"valid_b", x.valid_b}, {"p", std::stod(Printf("%.6g", x.p))}, {"p_holm", std::stod(Printf("%.6g", x.p_holm))},
+    jp.push_back({{"a", x.a},
+                  {"b", x.b},
+                  {"strata", x.strata},
+                  {"wins_a", x.wins_a},
+                  {"wins_b", x.wins_b},
+                  {"ties", x.ties},
+                  {"held_a", x.held_a},
+                  {"valid_a", x.valid_a},
+                  {"held_b", x.held_b},
+                  {"valid_b", x.valid_b},
+                  {"p", std::stod(Printf("%.6g", x.p))},
+                  {"p_holm", std::stod(Printf("%.6g", x.p_holm))},
                   {"significant_0.05", x.p_holm < 0.05}});
   }
   pw += Markdown(t);
@@ -803,10 +822,10 @@ Report RenderReport(const ReportSources& in) {
   for (const auto& c : meta.cells) {
     if (!by_key.count(CellKey(c.key))) info.missing.push_back(c.id);
   }
-  const std::string partial =
-      info.missing.empty() ? ""
-                           : "PARTIAL: " + std::to_string(info.missing.size()) + " of " +
-                                 std::to_string(info.cells_in_matrix) + " cells of the matrix missing";
+  const std::string partial = info.missing.empty()
+                                  ? ""
+                                  : "PARTIAL: " + std::to_string(info.missing.size()) + " of " +
+                                        std::to_string(info.cells_in_matrix) + " cells of the matrix missing";
   const std::string partial_paragraph =
       partial.empty() ? "" : "**" + partial + "** (a shard or a partial merge; missing cells show as `missing`).\n\n";
 
@@ -869,17 +888,18 @@ Report RenderReport(const ReportSources& in) {
       }
     }
     const std::string planner_noun = meta.planners.size() > 1 ? " planners" : " planner";
-    std::string md = "# Table I: independent regions\n\n"
-                     "Cells of T_pn and the independent regions I, J, K found by the " +
-                     (planner.empty() ? std::string("planner") : planner + planner_noun) +
-                     " (certified exhaustively), 1-based sample indices; the paper's published numbers "
-                     "(Section IV) beside ours where the paper's object is ours, in a note under the table where "
-                     "it is not. Shortest = samples in the shortest region. Length = for our grasps, the certified "
-                     "arc of each region (where its finger may land: a part of the arc from the region's first "
-                     "sample to its last), for the paper's published regions that whole sample arc, in percent "
-                     "of the perimeter P (`-`: no certified arc). Planning time: wall time of the planner "
-                     "alone, the fastest of 3 runs (`-` when the run did not time it: `[report] planning_time`).\n\n" +
-                     partial_paragraph;
+    std::string md =
+        "# Table I: independent regions\n\n"
+        "Cells of T_pn and the independent regions I, J, K found by the " +
+        (planner.empty() ? std::string("planner") : planner + planner_noun) +
+        " (certified exhaustively), 1-based sample indices; the paper's published numbers "
+        "(Section IV) beside ours where the paper's object is ours, in a note under the table where "
+        "it is not. Shortest = samples in the shortest region. Length = for our grasps, the certified "
+        "arc of each region (where its finger may land: a part of the arc from the region's first "
+        "sample to its last), for the paper's published regions that whole sample arc, in percent "
+        "of the perimeter P (`-`: no certified arc). Planning time: wall time of the planner "
+        "alone, the fastest of 3 runs (`-` when the run did not time it: `[report] planning_time`).\n\n" +
+        partial_paragraph;
     LatexFloat tex;
     tex.caption = Latex(partial.empty() ? "" : partial + ". ") + "Independent regions $I$, $J$, $K$ found by the " +
                   Latex(planner.empty() ? std::string("planner") : planner + planner_noun) +
@@ -887,10 +907,12 @@ Report RenderReport(const ReportSources& in) {
                   "same object. Shortest: samples in the shortest region; length: the certified arc of each of our "
                   "regions (for the published regions, the arc from first to last sample), in "
                   "percent of the perimeter $P$; planning time: wall time of the planner alone, fastest of 3 runs. "
-                  "Seed " + std::to_string(meta.seed) + ".";
+                  "Seed " +
+                  std::to_string(meta.seed) + ".";
     tex.label = "tab:regions";
     tex.columns = "@{}lllrlllrr@{}";
-    tex.head = {"Source & Cell $i$ & Cell $j$ & $\\mathcal{C}$ & $I$ & $J$ & $K$ & Shortest & Length (\\% of $P$) \\\\"};
+    tex.head = {
+        "Source & Cell $i$ & Cell $j$ & $\\mathcal{C}$ & $I$ & $J$ & $K$ & Shortest & Length (\\% of $P$) \\\\"};
     // "12.3 / 4.5 / 6.7" from an [I, J, K] array of percentages ("-": none).
     const auto lengths = [](const json& percent) -> std::string {
       if (!percent.is_array()) return "-";
@@ -902,9 +924,10 @@ Report RenderReport(const ReportSources& in) {
       for (const auto& p : planning) {
         const std::string object = p.at("object").get<std::string>();
         const std::string mu = p.at("mu").get<std::string>();
-        std::string title = object + " (" + std::to_string(JsonInt(p.at("samples"), "samples")) + " samples), mu = " + mu;
-        std::string title_tex = "\\textit{" + Latex(object) + "} (" + std::to_string(JsonInt(p.at("samples"), "samples")) +
-                                " samples), $\\mu = " + mu + "$";
+        std::string title =
+            object + " (" + std::to_string(JsonInt(p.at("samples"), "samples")) + " samples), mu = " + mu;
+        std::string title_tex = "\\textit{" + Latex(object) + "} (" +
+                                std::to_string(JsonInt(p.at("samples"), "samples")) + " samples), $\\mu = " + mu + "$";
         // The planners of this plan, in planning.json's order ([planner] method's first).
         std::vector<std::string> planners;
         for (const auto& g : p.at("grasps")) {
@@ -925,10 +948,12 @@ Report RenderReport(const ReportSources& in) {
         title_tex += "; planning time " + (time_text == "-" ? std::string("--") : Latex(time_text));
         if (p.contains("best_quality") && !p.at("best_quality").is_null()) {
           const auto& b = p.at("best_quality");
-          const std::string triple = "(" + std::to_string(JsonInt(b.at("samples").at(0), "best_quality samples")) + ", " +
-                                     std::to_string(JsonInt(b.at("samples").at(1), "best_quality samples")) + ", " +
-                                     std::to_string(JsonInt(b.at("samples").at(2), "best_quality samples")) + ")";
-          title += "; Ferrari-Canny best sample triple " + triple + ", quality " + Printf("%.4f", b.at("quality").get<double>());
+          const std::string triple = "(" + std::to_string(JsonInt(b.at("samples").at(0), "best_quality samples")) +
+                                     ", " + std::to_string(JsonInt(b.at("samples").at(1), "best_quality samples")) +
+                                     ", " + std::to_string(JsonInt(b.at("samples").at(2), "best_quality samples")) +
+                                     ")";
+          title += "; Ferrari-Canny best sample triple " + triple + ", quality " +
+                   Printf("%.4f", b.at("quality").get<double>());
           title_tex += "; Ferrari-Canny best sample triple " + triple + ", quality " +
                        Printf("%.4f", b.at("quality").get<double>());
         }
@@ -950,23 +975,34 @@ Report RenderReport(const ReportSources& in) {
           const bool same = o.same;
           int k = 1;
           for (const auto& g : o.published) {
-            const std::vector<std::string> row{"paper, " + label + ", cell " + std::to_string(k), g[0], g[1], "4", g[2],
-                                               g[3], g[4], g[5], lengths(published_length(k - 1))};
+            const std::vector<std::string> row{"paper, " + label + ", cell " + std::to_string(k),
+                                               g[0],
+                                               g[1],
+                                               "4",
+                                               g[2],
+                                               g[3],
+                                               g[4],
+                                               g[5],
+                                               lengths(published_length(k - 1))};
             if (same) {
               t.rows.push_back(row);
             } else {
               note += std::string(note.empty() ? "" : "; ") + "cell " + std::to_string(k) + ": cell i " + row[1] +
-                      ", cell j " + row[2] + ", I " + row[4] + ", J " + row[5] + ", K " + row[6] + ", shortest " + row[7];
+                      ", cell j " + row[2] + ", I " + row[4] + ", J " + row[5] + ", K " + row[6] + ", shortest " +
+                      row[7];
             }
             ++k;
           }
           if (!note.empty()) {
-            note = object + ": the paper's " + label + " is not this object, so its published numbers are shown for "
-                   "scale only, not beside ours: " + note + ".";
+            note = object + ": the paper's " + label +
+                   " is not this object, so its published numbers are shown for "
+                   "scale only, not beside ours: " +
+                   note + ".";
           }
         }
         if (!note.empty()) {
-          const std::string mark = "\\textsuperscript{" + std::string(1, static_cast<char>('a' + tex.notes.size())) + "}";
+          const std::string mark =
+              "\\textsuperscript{" + std::string(1, static_cast<char>('a' + tex.notes.size())) + "}";
           title_tex += mark;
           tex.notes.push_back(mark + Latex(note));
         }
@@ -976,9 +1012,10 @@ Report RenderReport(const ReportSources& in) {
           const std::string pl = g.contains("planner") ? g.at("planner").get<std::string>() : meta.planner;
           t.rows.push_back({(planners.size() > 1 ? "ours (" + pl + "), rank " : std::string("ours, rank ")) +
                                 std::to_string(JsonInt(g.at("rank"), "rank")),
-                            cell ? g.at("cell_i").get<std::string>() : "-", cell ? g.at("cell_j").get<std::string>() : "-",
-                            cell ? std::to_string(JsonInt(g.at("cell_c"), "cell_c")) : "-", g.at("I").get<std::string>(),
-                            g.at("J").get<std::string>(), g.at("K").get<std::string>(),
+                            cell ? g.at("cell_i").get<std::string>() : "-",
+                            cell ? g.at("cell_j").get<std::string>() : "-",
+                            cell ? std::to_string(JsonInt(g.at("cell_c"), "cell_c")) : "-",
+                            g.at("I").get<std::string>(), g.at("J").get<std::string>(), g.at("K").get<std::string>(),
                             std::to_string(JsonInt(g.at("shortest"), "shortest")),
                             lengths(g.contains("length_percent") ? g.at("length_percent") : json())});
         }
@@ -1019,15 +1056,17 @@ Report RenderReport(const ReportSources& in) {
     // the plot error) side by side.
     const std::string& versions = meta.versions;
     LatexFloat tex;
-    tex.caption = Latex(caption_prefix) +
-                  "Held rate of each grasp method (a grasp is held when it resists every disturbance direction), "
-                  "with its Wilson 95\\% interval below, against the positioning error $e$ (each contact "
-                  "moved by an arc length uniform in $[-eP, eP]$, $P$ the perimeter; disturbance " + pm +
-                  "~$F$) and against the disturbance magnitude (relative to the grip force $F$; $e = " + pe +
-                  "$); regions arms: contacts uniform on the certified arcs, then the error. --: not in the matrix; "
-                  "missing: no trials. " + std::to_string(meta.trials_per_cell) +
-                  " trials per cell ($n$: the valid ones where fewer, the others had no grasp or were rejected), seed " + std::to_string(meta.seed) + "; " +
-                  Latex(versions) + ".";
+    tex.caption =
+        Latex(caption_prefix) +
+        "Held rate of each grasp method (a grasp is held when it resists every disturbance direction), "
+        "with its Wilson 95\\% interval below, against the positioning error $e$ (each contact "
+        "moved by an arc length uniform in $[-eP, eP]$, $P$ the perimeter; disturbance " +
+        pm + "~$F$) and against the disturbance magnitude (relative to the grip force $F$; $e = " + pe +
+        "$); regions arms: contacts uniform on the certified arcs, then the error. --: not in the matrix; "
+        "missing: no trials. " +
+        std::to_string(meta.trials_per_cell) +
+        " trials per cell ($n$: the valid ones where fewer, the others had no grasp or were rejected), seed " +
+        std::to_string(meta.seed) + "; " + Latex(versions) + ".";
     tex.label = "tab:robustness";
     // Which method and error combinations the matrix has: "-" marks the
     // others. Folders written before every method had the error axis hold
@@ -1035,8 +1074,8 @@ Report RenderReport(const ReportSources& in) {
     std::set<std::string> in_matrix;
     for (const auto& c : meta.cells) in_matrix.insert(c.key.method + "|" + c.key.position_error);
     const auto has = [&](const std::string& m, const std::string& e) { return in_matrix.count(m + "|" + e) > 0; };
-    const bool region_column =
-        std::any_of(meta.cells.begin(), meta.cells.end(), [](const auto& c) { return c.key.position_error == "region"; });
+    const bool region_column = std::any_of(meta.cells.begin(), meta.cells.end(),
+                                           [](const auto& c) { return c.key.position_error == "region"; });
     // The error of a method's magnitude sweep: the plot error, or "region".
     const auto sweep_error = [&](const std::string& m) { return has(m, pe) ? pe : std::string("region"); };
     const int ncols = (region_column ? 2 : 1) + static_cast<int>(errors.size() + magnitudes.size());
@@ -1044,11 +1083,10 @@ Report RenderReport(const ReportSources& in) {
     {
       const int e_last = (region_column ? 2 : 1) + static_cast<int>(errors.size());
       std::string h1 = " & \\multicolumn{" + std::to_string(errors.size() + (region_column ? 1 : 0)) +
-                       "}{c}{Positioning error $e$ (magnitude " +
-                       pm + ")} & \\multicolumn{" + std::to_string(magnitudes.size()) +
-                       "}{c}{Disturbance magnitude ($e = " + pe + "$)} \\\\";
-      std::string rules = "\\cmidrule(lr){2-" + std::to_string(e_last) + "}\\cmidrule(l){" + std::to_string(e_last + 1) +
-                          "-" + std::to_string(ncols) + "}";
+                       "}{c}{Positioning error $e$ (magnitude " + pm + ")} & \\multicolumn{" +
+                       std::to_string(magnitudes.size()) + "}{c}{Disturbance magnitude ($e = " + pe + "$)} \\\\";
+      std::string rules = "\\cmidrule(lr){2-" + std::to_string(e_last) + "}\\cmidrule(l){" +
+                          std::to_string(e_last + 1) + "-" + std::to_string(ncols) + "}";
       std::string h2 = region_column ? "Method & in region" : "Method";
       for (const auto& e : errors) h2 += " & " + e;
       for (const auto& g : magnitudes) h2 += " & " + g;
@@ -1059,8 +1097,8 @@ Report RenderReport(const ReportSources& in) {
       if (!applicable) return "-";
       return r ? RateText(*r, latex) : "missing";
     };
-    const auto get = [&](const std::string& o, const std::string& mu, const std::string& method,
-                         const std::string& err, const std::string& mag, const std::string& eng) -> const SummaryRow* {
+    const auto get = [&](const std::string& o, const std::string& mu, const std::string& method, const std::string& err,
+                         const std::string& mag, const std::string& eng) -> const SummaryRow* {
       SummaryRow k;
       k.object = o;
       k.mu = mu;
@@ -1149,8 +1187,8 @@ Report RenderReport(const ReportSources& in) {
           if (!s.points.empty()) series.push_back(s);
         }
         emit("plots/rate_vs_error_" + file_tag + ".svg",
-                        LinePlotSvg(caption_prefix + "Held rate vs positioning error: " + tag + ", magnitude " + pm,
-                                    "positioning error e (fraction of the perimeter)", xt, series));
+             LinePlotSvg(caption_prefix + "Held rate vs positioning error: " + tag + ", magnitude " + pm,
+                         "positioning error e (fraction of the perimeter)", xt, series));
       }
       {
         std::vector<PlotSeries> series;
@@ -1168,9 +1206,8 @@ Report RenderReport(const ReportSources& in) {
           if (!s.points.empty()) series.push_back(s);
         }
         emit("plots/rate_vs_magnitude_" + file_tag + ".svg",
-                        LinePlotSvg(caption_prefix + "Held rate vs disturbance magnitude: " + tag,
-                                    "disturbance magnitude (relative to F)",
-                                    xt, series));
+             LinePlotSvg(caption_prefix + "Held rate vs disturbance magnitude: " + tag,
+                         "disturbance magnitude (relative to F)", xt, series));
       }
     }
     emit("table2.md", md);

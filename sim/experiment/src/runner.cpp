@@ -73,13 +73,13 @@ json CellPlan(const ExperimentSpec& spec, const Plans& plans, const MatrixCell& 
     case Method::kBestQuality:
       if (!plan.best) return "none";
       return {plan.best->samples[0], plan.best->samples[1], plan.best->samples[2]};
-    case Method::kRandomFc:
-      break;
+    case Method::kRandomFc: break;
   }
   return nullptr;
 }
 
-std::string Fingerprint(const ExperimentSpec& spec, const TrialBackend& backend, const Plans& plans, const MatrixCell& c) {
+std::string Fingerprint(const ExperimentSpec& spec, const TrialBackend& backend, const Plans& plans,
+                        const MatrixCell& c) {
   json f;
   f["format"] = kFormatVersion;
   f["backend"] = backend.name;
@@ -121,8 +121,8 @@ json ExperimentJson(const ExperimentSpec& spec, const TrialBackend& backend, con
     if (!o.paper_same_object) jo["paper_same_object"] = false;
     json pub = json::array();
     for (const auto& p : o.published) {
-      pub.push_back({{"cell_i", p.cell_i}, {"cell_j", p.cell_j}, {"I", p.I}, {"J", p.J}, {"K", p.K},
-                     {"shortest", p.shortest}});
+      pub.push_back(
+          {{"cell_i", p.cell_i}, {"cell_j", p.cell_j}, {"I", p.I}, {"J", p.J}, {"K", p.K}, {"shortest", p.shortest}});
     }
     jo["published"] = pub;
     objs.push_back(jo);
@@ -147,8 +147,11 @@ json ExperimentJson(const ExperimentSpec& spec, const TrialBackend& backend, con
   for (const auto& e : backend.engines) engines.push_back({{"name", e[0]}, {"version", e[1]}});
   j["engines"] = engines;
   j["protocol"] = ProtocolJson(spec.protocol);
-  j["planner"] = {{"method", spec.planner}, {"planners", SpecPlanners(spec)}, {"min_quality", spec.min_quality},
-                  {"max_grasps", spec.max_grasps}, {"max_cells", spec.max_cells},
+  j["planner"] = {{"method", spec.planner},
+                  {"planners", SpecPlanners(spec)},
+                  {"min_quality", spec.min_quality},
+                  {"max_grasps", spec.max_grasps},
+                  {"max_cells", spec.max_cells},
                   {"random_fc_draws", spec.random_fc_draws},
                   {"quality", "Ferrari-Canny largest ball, unit primitive forces, torque / radius of gyration"}};
   j["report"] = {{"plot_magnitude", spec.plot_magnitude}, {"plot_error", spec.plot_error}};
@@ -156,8 +159,13 @@ json ExperimentJson(const ExperimentSpec& spec, const TrialBackend& backend, con
   json jc = json::array();
   for (const MatrixCell& c : cells) {
     const CellLabels l = LabelCell(spec, c);
-    jc.push_back({{"id", CellId(spec, c)}, {"object", l.object}, {"mu", l.mu}, {"method", l.method},
-                  {"position_error", l.position_error}, {"magnitude", l.magnitude}, {"engine", l.engine},
+    jc.push_back({{"id", CellId(spec, c)},
+                  {"object", l.object},
+                  {"mu", l.mu},
+                  {"method", l.method},
+                  {"position_error", l.position_error},
+                  {"magnitude", l.magnitude},
+                  {"engine", l.engine},
                   {"fingerprint", Fingerprint(spec, backend, plans, c).substr(14, 16)}});
   }
   j["cells"] = jc;
@@ -169,7 +177,8 @@ json ExperimentJson(const ExperimentSpec& spec, const TrialBackend& backend, con
 json LengthPercent(const sim::SimObject& object, const std::array<PositionArc, 3>& arcs) {
   json out = json::array();
   for (const PositionArc& a : arcs) {
-    out.push_back(std::stod(Printf("%.4g", 100.0 * sim::MakeRegionArc(object, a).arc_length / object.arc_engine.back())));
+    out.push_back(
+        std::stod(Printf("%.4g", 100.0 * sim::MakeRegionArc(object, a).arc_length / object.arc_engine.back())));
   }
   return out;
 }
@@ -202,37 +211,37 @@ json PlanningJson(const ExperimentSpec& spec, const std::vector<sim::SimObject>&
       // Every planner's grasps, [planner] method's first.
       json gs = json::array();
       for (const PlannerGrasps& pg : p.planners) {
-      for (size_t r = 0; r < pg.grasps.size(); ++r) {
-        const IndependentRegions& g = pg.grasps[r];
-        json jg;
-        jg["planner"] = pg.planner;
-        jg["rank"] = r + 1;
-        if (g.cell_index >= 0) {  // the paper's planner grows grasps from T_pn cells
-          jg["cell_i"] = FormatCellRun(pg.grasp_cells[r].i, n);
-          jg["cell_j"] = FormatCellRun(pg.grasp_cells[r].j, n);
-          jg["cell_c"] = g.cell_c;
-        }
-        // The grasp the regions and centres arms of this planner draw from.
-        if (&g == BestPlaceableGrasp(pg.grasps)) jg["placed"] = true;
-        jg["I"] = FormatInterval(g.I, n);
-        jg["J"] = FormatInterval(g.J, n);
-        jg["K"] = FormatInterval(g.K, n);
-        jg["shortest"] = g.min_region;
-        // The certified arcs the fingers land on; null without them.
-        jg["length_percent"] = g.arcs_certified ? LengthPercent(sim_objects[o], g.arcs) : json(nullptr);
-        jg["verified"] = g.verified;
-        jg["checked_triples"] = g.checked_triples;
-        if (g.arcs_certified) {  // 1-based positions, as simulate --contacts reads them
-          json arcs = json::array();
-          for (const PositionArc& a : g.arcs) {
-            arcs.push_back({std::stod(Printf("%.9g", a.begin)), std::stod(Printf("%.9g", a.end(n)))});
+        for (size_t r = 0; r < pg.grasps.size(); ++r) {
+          const IndependentRegions& g = pg.grasps[r];
+          json jg;
+          jg["planner"] = pg.planner;
+          jg["rank"] = r + 1;
+          if (g.cell_index >= 0) {  // the paper's planner grows grasps from T_pn cells
+            jg["cell_i"] = FormatCellRun(pg.grasp_cells[r].i, n);
+            jg["cell_j"] = FormatCellRun(pg.grasp_cells[r].j, n);
+            jg["cell_c"] = g.cell_c;
           }
-          jg["arcs"] = arcs;
-        } else {
-          jg["arcs"] = nullptr;
+          // The grasp the regions and centres arms of this planner draw from.
+          if (&g == BestPlaceableGrasp(pg.grasps)) jg["placed"] = true;
+          jg["I"] = FormatInterval(g.I, n);
+          jg["J"] = FormatInterval(g.J, n);
+          jg["K"] = FormatInterval(g.K, n);
+          jg["shortest"] = g.min_region;
+          // The certified arcs the fingers land on; null without them.
+          jg["length_percent"] = g.arcs_certified ? LengthPercent(sim_objects[o], g.arcs) : json(nullptr);
+          jg["verified"] = g.verified;
+          jg["checked_triples"] = g.checked_triples;
+          if (g.arcs_certified) {  // 1-based positions, as simulate --contacts reads them
+            json arcs = json::array();
+            for (const PositionArc& a : g.arcs) {
+              arcs.push_back({std::stod(Printf("%.9g", a.begin)), std::stod(Printf("%.9g", a.end(n)))});
+            }
+            jg["arcs"] = arcs;
+          } else {
+            jg["arcs"] = nullptr;
+          }
+          gs.push_back(jg);
         }
-        gs.push_back(jg);
-      }
       }
       jp["grasps"] = gs;
       // The paper's regions measured on this object, in the order of the
@@ -243,8 +252,9 @@ json PlanningJson(const ExperimentSpec& spec, const std::vector<sim::SimObject>&
           const auto i = ParsePublishedRegion(pg.I, n), j = ParsePublishedRegion(pg.J, n),
                      k = ParsePublishedRegion(pg.K, n);
           // A published region of samples spans its first to its last sample.
-          pub.push_back(i && j && k ? LengthPercent(sim_objects[o], {SampleArc(*i, n), SampleArc(*j, n), SampleArc(*k, n)})
-                                    : json(nullptr));
+          pub.push_back(i && j && k
+                            ? LengthPercent(sim_objects[o], {SampleArc(*i, n), SampleArc(*j, n), SampleArc(*k, n)})
+                            : json(nullptr));
         }
         jp["published_length_percent"] = pub;
       }
@@ -318,8 +328,8 @@ std::string TrialRow(const CellLabels& l, int trial, std::uint64_t seed, const s
     r << "rejected,,,,,,," << NoCommas(t.problem);
   } else {
     const sim::TrialVerdict& v = t.verdict;
-    r << "ok," << (t.analytic_fc ? 1 : 0) << ',' << (v.held ? 1 : 0) << ',' << v.held_directions << ','
-      << v.directions << ',' << Printf("%.6g", v.max_displacement) << ',' << Printf("%.6g", v.max_rotation_deg) << ',';
+    r << "ok," << (t.analytic_fc ? 1 : 0) << ',' << (v.held ? 1 : 0) << ',' << v.held_directions << ',' << v.directions
+      << ',' << Printf("%.6g", v.max_displacement) << ',' << Printf("%.6g", v.max_rotation_deg) << ',';
   }
   r << '\n';
   return r.str();
@@ -373,7 +383,8 @@ CellCheck CheckCellFile(const std::string& path, const std::string& fingerprint_
   // The end line is the last line; without it the file was cut short.
   const size_t end_at = text.size() >= 2 ? text.rfind('\n', text.size() - 2) : std::string::npos;
   const size_t last = end_at == std::string::npos ? 0 : end_at + 1;
-  if (last < rows_at || text.back() != '\n' || text.compare(last, std::char_traits<char>::length(kEndPrefix), kEndPrefix) != 0) {
+  if (last < rows_at || text.back() != '\n' ||
+      text.compare(last, std::char_traits<char>::length(kEndPrefix), kEndPrefix) != 0) {
     const long long rows = CountLines(text.substr(std::min(rows_at, text.size())));
     c.problem = "truncated: " + std::to_string(rows) + " of " + std::to_string(trials) + " rows, no end line";
     return c;
@@ -515,8 +526,8 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
       for (const PlannerGrasps& pg : plans[o][m].planners) {
         if (pg.grasps.empty()) continue;
         const bool primary = pg.planner == spec.planner;
-        const std::string label = spec.objects[o].name + "_mu" + Printf("%.6g", spec.mu[m]) +
-                                  (primary ? "" : "_" + pg.planner);
+        const std::string label =
+            spec.objects[o].name + "_mu" + Printf("%.6g", spec.mu[m]) + (primary ? "" : "_" + pg.planner);
         WriteFileAtomic((dir / "figures" / (label + "_regions.svg")).string(),
                         RenderRegionsSvg(spec.objects[o].object, spec.mu[m], pg.grasps.front(),
                                          spec.objects[o].name + ", mu = " + Printf("%.6g", spec.mu[m]) + ": " +
@@ -593,7 +604,9 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
     cell_control.stop = options.control.stop;
     const long long trials_before = trials_done;
     if (options.control.progress) {
-      cell_control.progress = [&](long long d, long long) { options.control.progress(trials_before + d, total_trials); };
+      cell_control.progress = [&](long long d, long long) {
+        options.control.progress(trials_before + d, total_trials);
+      };
     }
     std::exception_ptr failure;
     std::vector<char> ran;
@@ -618,8 +631,8 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
               } catch (const sim::NonFiniteStateError& e) {
                 // A diverged simulation has no verdict: the run stops here,
                 // naming the trial, and the cell is not written.
-                throw sim::NonFiniteStateError("cell " + CellId(spec, c) + ", trial " + std::to_string(t + 1) +
-                                               " of " + std::to_string(spec.trials) + ": " + e.what());
+                throw sim::NonFiniteStateError("cell " + CellId(spec, c) + ", trial " + std::to_string(t + 1) + " of " +
+                                               std::to_string(spec.trials) + ": " + e.what());
               }
             }
             held[static_cast<size_t>(t)] = s && outcome.valid && outcome.verdict.held ? 1 : 0;
@@ -640,8 +653,7 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
       try {
         AssembleTrials(dir.string());
         WriteReport(dir.string());
-      } catch (const std::exception&) {
-      }
+      } catch (const std::exception&) {}
       std::rethrow_exception(failure);
     }
     if (finished < spec.trials) break;  // stopped: a cell is written whole or not at all
@@ -717,7 +729,8 @@ MergeResult MergeExperiments(const std::vector<std::string>& dirs, const std::st
       problems.push_back(dirs[i] + " is shard " + ShardText(shards[i]) + " but " + dirs.front() + " is shard " +
                          ShardText(shards.front()) + " (different splits)");
     } else if (split > 1 && !given.emplace(shards[i].k, dirs[i]).second) {
-      problems.push_back("shard " + ShardText(shards[i]) + " given twice (" + given[shards[i].k] + ", " + dirs[i] + ")");
+      problems.push_back("shard " + ShardText(shards[i]) + " given twice (" + given[shards[i].k] + ", " + dirs[i] +
+                         ")");
     }
   }
 
@@ -792,7 +805,8 @@ MergeResult MergeExperiments(const std::vector<std::string>& dirs, const std::st
   std::string trials_text = kTrialHeader;
   for (int ci = 0; ci < ncells; ++ci) {
     if (texts[static_cast<size_t>(ci)].empty()) continue;
-    files.emplace_back(out / "cells" / (meta_cells[static_cast<size_t>(ci)].id + ".csv"), texts[static_cast<size_t>(ci)]);
+    files.emplace_back(out / "cells" / (meta_cells[static_cast<size_t>(ci)].id + ".csv"),
+                       texts[static_cast<size_t>(ci)]);
     trials_text += rows[static_cast<size_t>(ci)];
   }
   // Figures come from planning, identical in every shard: copy the first's.

@@ -12,7 +12,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <type_traits>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -20,6 +19,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <type_traits>
 
 namespace trigrasp::experiment {
 namespace {
@@ -256,7 +256,8 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& source, con
       o.name = std::filesystem::path(o.file).stem().string();
       if (const toml::node* nm = t.get("name")) o.name = r.String(*nm, key + ".name");
       if (o.name.empty() || o.name.find_first_of(" ,/\\\"'") != std::string::npos)
-        r.Fail(t.source(), key + ".name", "'" + o.name + "' must be non-empty without spaces, commas, slashes or quotes");
+        r.Fail(t.source(), key + ".name",
+               "'" + o.name + "' must be non-empty without spaces, commas, slashes or quotes");
       if (!names.insert(o.name).second) r.Fail(t.source(), key + ".name", "duplicate object name '" + o.name + "'");
       std::filesystem::path p(o.file);
       if (p.is_relative()) p = std::filesystem::path(base_dir) / p;
@@ -268,7 +269,8 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& source, con
       if (const toml::node* pts = t.get("points")) {
         if (!png) r.Fail(pts->source(), key + ".points", "applies to a silhouette PNG only, not to '" + o.file + "'");
         const std::int64_t v = r.Integer(*pts, key + ".points");
-        if (v < 6 || v > 100000) r.Fail(pts->source(), key + ".points", "must be in [6, 10^5], got " + std::to_string(v));
+        if (v < 6 || v > 100000)
+          r.Fail(pts->source(), key + ".points", "must be in [6, 10^5], got " + std::to_string(v));
         o.silhouette_points = static_cast<int>(v);
       } else if (png) {
         o.silhouette_points = kSpecSilhouettePoints;
@@ -385,7 +387,8 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& source, con
     auto positive = [&](const char* key, int& out) {
       if (const toml::node* v = t.get(key)) {
         const std::int64_t x = r.Integer(*v, std::string("planner.") + key);
-        if (x < 1 || x > 100000000) r.Fail(v->source(), std::string("planner.") + key, "must be >= 1, got " + std::to_string(x));
+        if (x < 1 || x > 100000000)
+          r.Fail(v->source(), std::string("planner.") + key, "must be >= 1, got " + std::to_string(x));
         out = static_cast<int>(x);
       }
     };
@@ -437,7 +440,8 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& source, con
 
 ExperimentSpec ReadSpec(const std::string& path) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw InputError(path + ": spec file does not exist or is not a file");
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw InputError(path + ": spec file does not exist or is not a file");
   const std::string text = ReadFileText(path, "open spec file");
   const std::string base = std::filesystem::path(path).parent_path().string();
   return ParseSpec(text, path, base.empty() ? "." : base);

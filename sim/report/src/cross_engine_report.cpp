@@ -52,14 +52,11 @@ ReportJson JudgeJson(const EngineJudge& j) {
                            {"failed_rate_not_fc", j.random.failed_rate_not_fc},
                            {"undecidable", cb.Total(Label::kUndecidable)},
                            {"pass", j.random.pass}};
-  o["c_friction_threshold"] = {{"held_double", j.threshold.held_double},
-                               {"decided_double", j.threshold.decided_double},
-                               {"held_rate_double", j.threshold.held_rate_double},
-                               {"failed_half", j.threshold.failed_half},
-                               {"decided_half", j.threshold.decided_half},
-                               {"failed_rate_half", j.threshold.failed_rate_half},
-                               {"undecidable", j.threshold.undecidable},
-                               {"pass", j.threshold.pass}};
+  o["c_friction_threshold"] = {
+      {"held_double", j.threshold.held_double},           {"decided_double", j.threshold.decided_double},
+      {"held_rate_double", j.threshold.held_rate_double}, {"failed_half", j.threshold.failed_half},
+      {"decided_half", j.threshold.decided_half},         {"failed_rate_half", j.threshold.failed_rate_half},
+      {"undecidable", j.threshold.undecidable},           {"pass", j.threshold.pass}};
   o["d_vertex_triples"] = {{"labelled", j.vertex.trials.size()},
                            {"undecidable", j.vertex.confusion.Total(Label::kUndecidable)}};
   return o;
@@ -244,8 +241,8 @@ std::string SummaryOf(const CrossEngineReport& r, const std::string& report_path
                          l.agree, l.trials, l.rate, v.agree, v.trials, v.rate, w.agree, w.trials, w.rate);
   for (const auto& x : r.judge.judge) {
     s += Printf("%s: disc %.3f/%.3f, (b) %.3f/%.3f, (c) %.3f/%.3f\n", x.engine.c_str(), x.disc.ratio[0],
-                x.disc.ratio[1], x.random.held_rate_clear_fc, x.random.failed_rate_not_fc,
-                x.threshold.held_rate_double, x.threshold.failed_rate_half);
+                x.disc.ratio[1], x.random.held_rate_clear_fc, x.random.failed_rate_not_fc, x.threshold.held_rate_double,
+                x.threshold.failed_rate_half);
   }
   return s + "report: " + report_path + "\n";
 }
@@ -316,7 +313,8 @@ CrossEngineReport RunCrossEngineReport(const std::array<const Engine*, 2>& engin
   // `trigrasp judge` when it is the one with that skin.
   const double draw_skin = std::max(r.engines[0].polygon_skin, r.engines[1].polygon_skin);
   const std::vector<LabelledWork> work = DrawLabelledWork(r.objects, config, draw_skin);
-  r.judge = RunCrossJudge(engines, r.objects, config, work, control.Phase("cross-engine: judge trials in both engines"));
+  r.judge =
+      RunCrossJudge(engines, r.objects, config, work, control.Phase("cross-engine: judge trials in both engines"));
 
   // One plan per object, validated in both engines.
   std::vector<Plan> plans;
@@ -348,8 +346,8 @@ CrossEngineReport RunCrossEngineReport(const std::array<const Engine*, 2>& engin
       if (options.validate_trials > 0) r.no_grasp.push_back(r.objects[k].object.name);
       continue;
     }
-    const auto p = PairValidation(r.objects[k].object.name, options.validate_mu, validation[0][k], validation[1][k],
-                                  r.unpaired);
+    const auto p =
+        PairValidation(r.objects[k].object.name, options.validate_mu, validation[0][k], validation[1][k], r.unpaired);
     r.validate.insert(r.validate.end(), p.begin(), p.end());
   }
   std::map<std::string, double> threshold_of;

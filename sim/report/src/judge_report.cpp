@@ -44,8 +44,8 @@ std::string ConfusionTable(const Confusion& c) {
   for (int l = 0; l < 4; ++l) {
     const long long h = c.held[static_cast<size_t>(l)];
     const long long f = c.failed[static_cast<size_t>(l)];
-    md += std::string("| ") + LabelName(static_cast<Label>(l)) + " | " + std::to_string(h) + " | " +
-          std::to_string(f) + " | " + std::to_string(h + f) + " |\n";
+    md += std::string("| ") + LabelName(static_cast<Label>(l)) + " | " + std::to_string(h) + " | " + std::to_string(f) +
+          " | " + std::to_string(h + f) + " |\n";
   }
   return md;
 }
@@ -177,18 +177,19 @@ std::string MarkdownOf(const JudgeReport& r, const JudgeConfig& config, const En
   const RandomTriplesCheck& vertex = r.vertex;
   std::ostringstream md;
   md << "# Physics judge report\n\n";
-  md << "Made by `trigrasp judge --out " << out_dir << " --seed " << config.seed << "` with engine " << info.name
-     << " " << info.version << ". The output does not depend on the thread count."
+  md << "Made by `trigrasp judge --out " << out_dir << " --seed " << config.seed << "` with engine " << info.name << " "
+     << info.version << ". The output does not depend on the thread count."
      << (r.interrupted ? " **Interrupted: partial.**" : "") << "\n\n";
   md << "## Summary\n\n| check | result | pass |\n|---|---|---|\n";
-  md << "| (a) disc breaking torque / 3 mu F R | +tau " << Fixed(disc.ratio[0], 3) << ", -tau " << Fixed(disc.ratio[1], 3)
-     << " (within " << Fixed(100 * disc.tolerance, 0) << "%) | " << (disc.pass ? "yes" : "no") << " |\n";
+  md << "| (a) disc breaking torque / 3 mu F R | +tau " << Fixed(disc.ratio[0], 3) << ", -tau "
+     << Fixed(disc.ratio[1], 3) << " (within " << Fixed(100 * disc.tolerance, 0) << "%) | "
+     << (disc.pass ? "yes" : "no") << " |\n";
   md << "| (b) held among clear-margin FC | " << cb.Held(Label::kClearFc) << "/" << cb.Total(Label::kClearFc) << " = "
-     << Fixed(random.held_rate_clear_fc, 3) << " " << WilsonText(cb.Held(Label::kClearFc), cb.Total(Label::kClearFc)) << " | "
-     << (random.held_rate_clear_fc >= config.required_rate ? "yes" : "no") << " |\n";
+     << Fixed(random.held_rate_clear_fc, 3) << " " << WilsonText(cb.Held(Label::kClearFc), cb.Total(Label::kClearFc))
+     << " | " << (random.held_rate_clear_fc >= config.required_rate ? "yes" : "no") << " |\n";
   md << "| (b) not held among non-FC | " << cb.Failed(Label::kNotFc) << "/" << cb.Total(Label::kNotFc) << " = "
-     << Fixed(random.failed_rate_not_fc, 3) << " " << WilsonText(cb.Failed(Label::kNotFc), cb.Total(Label::kNotFc)) << " | "
-     << (random.failed_rate_not_fc >= config.required_rate ? "yes" : "no") << " |\n";
+     << Fixed(random.failed_rate_not_fc, 3) << " " << WilsonText(cb.Failed(Label::kNotFc), cb.Total(Label::kNotFc))
+     << " | " << (random.failed_rate_not_fc >= config.required_rate ? "yes" : "no") << " |\n";
   md << "| (c) held at 2 mu* | " << threshold.held_double << "/" << threshold.decided_double << " = "
      << Fixed(threshold.held_rate_double, 3) << " " << WilsonText(threshold.held_double, threshold.decided_double)
      << " | " << (threshold.held_rate_double >= config.required_rate ? "yes" : "no") << " |\n";
@@ -197,8 +198,7 @@ std::string MarkdownOf(const JudgeReport& r, const JudgeConfig& config, const En
      << " | " << (threshold.failed_rate_half >= config.required_rate ? "yes" : "no") << " |\n";
   md << "| (d) undecidable, left out | random " << cb.Total(Label::kUndecidable) << "/" << random.trials.size()
      << ", threshold " << threshold.undecidable << "/" << threshold.at_double.size() << ", vertex triples "
-     << vertex.confusion.Total(Label::kUndecidable) << "/" << vertex.trials.size()
-     << " | - |\n\n";
+     << vertex.confusion.Total(Label::kUndecidable) << "/" << vertex.trials.size() << " | - |\n\n";
   md << "Intervals are Wilson 95%. Labels: margin = atan(mu) - atan(mu*) at the simulated contacts; clear FC: margin "
         ">= "
      << Fixed(config.clear_margin_deg, 1)
@@ -213,9 +213,9 @@ std::string MarkdownOf(const JudgeReport& r, const JudgeConfig& config, const En
      << ConfigJson(config).dump(2) << "\n```\n\n";
   md << "## (a) Disc torque\n\n"
      << disc.sides << "-sided disc, mu " << disc.mu << ", fingers at 120 degrees; F = " << Fixed(disc.grip_force, 4)
-     << ", R = " << Fixed(disc.contact_radius, 4) << " (face + skin), predicted 3 mu F R = "
-     << Fixed(disc.predicted_torque, 4) << "; breaking torque +tau " << Fixed(disc.breaking_torque[0], 4)
-     << ", -tau " << Fixed(disc.breaking_torque[1], 4) << " (engine units).\n\n";
+     << ", R = " << Fixed(disc.contact_radius, 4)
+     << " (face + skin), predicted 3 mu F R = " << Fixed(disc.predicted_torque, 4) << "; breaking torque +tau "
+     << Fixed(disc.breaking_torque[0], 4) << ", -tau " << Fixed(disc.breaking_torque[1], 4) << " (engine units).\n\n";
   md << "## (b) Random triples at mu " << config.mu << " (" << random.trials.size() << " labelled)\n\n"
      << ConfusionTable(cb) << "\n";
   md << "Misjudged (clear FC not held, non-FC held) and every marginal FC:\n\n" << kTrialHeader;
@@ -226,8 +226,8 @@ std::string MarkdownOf(const JudgeReport& r, const JudgeConfig& config, const En
     }
   }
   md << MarginalSummary(random, config);
-  md << "\n## (c) Friction threshold (" << threshold.at_double.size() << " triples, mu* in ["
-     << config.threshold_mu_min << ", " << config.threshold_mu_max << "])\n\n";
+  md << "\n## (c) Friction threshold (" << threshold.at_double.size() << " triples, mu* in [" << config.threshold_mu_min
+     << ", " << config.threshold_mu_max << "])\n\n";
   md << "| friction | decided | held | not held |\n|---|---:|---:|---:|\n";
   md << "| 2 mu* | " << threshold.decided_double << " | " << threshold.held_double << " | "
      << threshold.decided_double - threshold.held_double << " |\n";
@@ -240,8 +240,7 @@ std::string MarkdownOf(const JudgeReport& r, const JudgeConfig& config, const En
     if (d.label != Label::kUndecidable && !d.verdict.held) md << TrialRow(d);
     if (h.label != Label::kUndecidable && h.verdict.held) md << TrialRow(h);
   }
-  md << "\n## (d) Contacts at polygon vertices (" << vertex.trials.size() << " triples at mu " << config.mu
-     << ")\n\n"
+  md << "\n## (d) Contacts at polygon vertices (" << vertex.trials.size() << " triples at mu " << config.mu << ")\n\n"
      << ConfusionTable(vertex.confusion) << "\nUndecidable trials:\n\n"
      << kTrialHeader;
   for (const auto& t : vertex.trials) {

@@ -124,7 +124,8 @@ SimulateReport RunSimulateReport(const std::vector<const Engine*>& engines, cons
     run.grasp = PrepareGrasp(report.object, s, mu, params, run.engine.polygon_skin);
     run.trial = RunTrial(*engine, report.object, run.grasp, params);
     if (sweep) {
-      for (const auto& d : dirs) run.breaking.push_back(FindBreakingMagnitude(*engine, report.object, run.grasp, d, params));
+      for (const auto& d : dirs)
+        run.breaking.push_back(FindBreakingMagnitude(*engine, report.object, run.grasp, d, params));
     }
     runs.push_back(RunJson(report.object, run, object_path, mu, params, dirs));
     report.summary += RunSummary(report.object, run, s, mu, params, dirs, sweep);

@@ -152,8 +152,8 @@ ValidateReport RunValidateReport(const std::vector<const Engine*>& engines, cons
 
   const std::array<std::string, 2> pair = {names[0], names[1]};
   if (report.results[0].found && report.results[1].found) {
-    report.paired = PairValidation(ObjectFileLabel(options.object_path), config.mu,
-                                   report.results[0], report.results[1], report.unpaired);
+    report.paired = PairValidation(ObjectFileLabel(options.object_path), config.mu, report.results[0],
+                                   report.results[1], report.unpaired);
   }
   report.agreement = ComputeAgreement(report.paired);
   ReportJson disagreements = ReportJson::array();

@@ -61,9 +61,9 @@ struct ArcOptions {
 /// What ArcCertifier::Trim found.
 struct ArcCertificate {
   std::array<PositionArc, 3> arcs{};  ///< Certified sub-arcs of the arcs given.
-  bool certified = false;  ///< Every triple of contacts on arcs passes (false: no arcs).
-  long long boxes = 0;     ///< Sub-boxes bounded.
-  int rounds = 0;          ///< Checks of candidate arcs (1: the arcs given passed).
+  bool certified = false;             ///< Every triple of contacts on arcs passes (false: no arcs).
+  long long boxes = 0;                ///< Sub-boxes bounded.
+  int rounds = 0;                     ///< Checks of candidate arcs (1: the arcs given passed).
 };
 
 /// A box of the contact space that the certificate could not prove: an arc

@@ -15,14 +15,14 @@ namespace trigrasp {
 /// symmetric, zero on the diagonal; pair_thirds[i*n+j] counts the samples k
 /// (distinct from i and j) with {i, j, k} force closure.
 struct FcSpace {
-  int n = 0;                             ///< Number of samples.
-  double mu = 0.0;                       ///< Friction coefficient.
-  std::int64_t triples = 0;              ///< Unordered triples of distinct samples.
-  std::int64_t fc_triples = 0;           ///< Of those, force closure.
-  std::int64_t pairs = 0;                ///< Unordered pairs of distinct samples.
-  std::int64_t pairs_admitting = 0;      ///< Pairs with some third contact giving FC.
-  std::vector<std::int32_t> pair_thirds; ///< n x n counts, row-major.
-  double seconds = 0.0;                  ///< Wall time of the enumeration.
+  int n = 0;                              ///< Number of samples.
+  double mu = 0.0;                        ///< Friction coefficient.
+  std::int64_t triples = 0;               ///< Unordered triples of distinct samples.
+  std::int64_t fc_triples = 0;            ///< Of those, force closure.
+  std::int64_t pairs = 0;                 ///< Unordered pairs of distinct samples.
+  std::int64_t pairs_admitting = 0;       ///< Pairs with some third contact giving FC.
+  std::vector<std::int32_t> pair_thirds;  ///< n x n counts, row-major.
+  double seconds = 0.0;                   ///< Wall time of the enumeration.
 
   bool admits(int i, int j) const { return pair_thirds[static_cast<size_t>(i) * n + j] > 0; }
 };

@@ -147,10 +147,10 @@ BoxVerdict BoundTriple(const WrenchEnclosure& a, const WrenchEnclosure& b, const
 
 /// What CertifyBox found.
 struct BoxCertificate {
-  bool all_force_closure = false;  ///< Every triple of I x J x K is force closure.
-  long long certified_triples = 0; ///< Triples proven (all of them when all_force_closure).
-  long long exact_tests = 0;       ///< Single triples given to the exact test.
-  long long boxes = 0;             ///< Sub-boxes bounded by interval arithmetic.
+  bool all_force_closure = false;   ///< Every triple of I x J x K is force closure.
+  long long certified_triples = 0;  ///< Triples proven (all of them when all_force_closure).
+  long long exact_tests = 0;        ///< Single triples given to the exact test.
+  long long boxes = 0;              ///< Sub-boxes bounded by interval arithmetic.
 };
 
 /// Whether fc(i, j, k) holds for every i in I, j in J, k in K (0-based runs

@@ -61,8 +61,7 @@ Object SampleFourierCurve(const FourierCurve& curve, int n, std::string name);
 /// scaled so that sum |a_k| = @p roughness, and an aspect ratio sy / sx drawn
 /// from [1, max_aspect]. Throws InputError unless max_k >= 2, roughness in
 /// (0, 1) and max_aspect >= 1.
-FourierCurve RandomFourierCurve(std::uint64_t seed, int max_k, double roughness,
-                                double max_aspect);
+FourierCurve RandomFourierCurve(std::uint64_t seed, int max_k, double roughness, double max_aspect);
 
 /// A star: r(t) = radius (1 + depth cos(arms t)). Concave when
 /// depth > 1 / (arms^2 - 1).
@@ -85,10 +84,10 @@ int CountReflexVertices(const std::vector<Eigen::Vector2d>& points, double tol =
 /// A committed scenario object: the object and the comment that says how it
 /// was made.
 struct ScenarioObject {
-  std::string file;     ///< File name under scenarios/objects/.
-  std::string comment;  ///< Comment lines for the CSV header.
-  bool concave = false; ///< Whether the object is concave (checked by tests).
-  Object object;        ///< The object.
+  std::string file;      ///< File name under scenarios/objects/.
+  std::string comment;   ///< Comment lines for the CSV header.
+  bool concave = false;  ///< Whether the object is concave (checked by tests).
+  Object object;         ///< The object.
 };
 
 /// Every committed scenario object, in a fixed order: ellipse40 (the

@@ -74,7 +74,7 @@ std::optional<SampleGrasp> FindBestQualityGrasp(const Object& object, double mu)
 /// with std::mt19937_64 seeded by @p seed until one is force closure
 /// (IsForceClosure on the samples), at most @p max_draws draws; nullopt if
 /// none was found. Throws InputError for bad mu or max_draws < 1.
-std::optional<SampleGrasp> DrawRandomForceClosureGrasp(const Object& object, double mu,
-                                                       std::uint64_t seed, int max_draws = 100000);
+std::optional<SampleGrasp> DrawRandomForceClosureGrasp(const Object& object, double mu, std::uint64_t seed,
+                                                       int max_draws = 100000);
 
 }  // namespace trigrasp

@@ -16,13 +16,13 @@ namespace trigrasp {
 /// force-closure grasp. Invariant: I, J, K pairwise disjoint; when verified
 /// is true every |I| x |J| x |K| triple passed IsForceClosure.
 struct IndependentRegions {
-  CyclicInterval I;        ///< Region of the first finger.
-  CyclicInterval J;        ///< Region of the second finger.
-  CyclicInterval K;        ///< Region of the third finger.
-  int min_region = 0;      ///< Samples in the shortest of I, J, K.
-  int cell_index = -1;     ///< Index into Partition::cells it grew from.
-  int cell_c = 0;          ///< C of that cell.
-  bool verified = false;   ///< Exhaustive certification passed.
+  CyclicInterval I;               ///< Region of the first finger.
+  CyclicInterval J;               ///< Region of the second finger.
+  CyclicInterval K;               ///< Region of the third finger.
+  int min_region = 0;             ///< Samples in the shortest of I, J, K.
+  int cell_index = -1;            ///< Index into Partition::cells it grew from.
+  int cell_c = 0;                 ///< C of that cell.
+  bool verified = false;          ///< Exhaustive certification passed.
   long long checked_triples = 0;  ///< Triples the certification tested.
   long long exact_tests = 0;      ///< Of those, given one by one to the exact test
                                   ///< (all of them for CertifyGrasp; CertifyGraspByBoxes
@@ -33,7 +33,7 @@ struct IndependentRegions {
   /// SampleArc(I), SampleArc(J), SampleArc(K) (arc_certificate.hpp). Set by
   /// the planners of region_planner.hpp; meaningful only when arcs_certified.
   std::array<PositionArc, 3> arcs{};
-  bool arcs_certified = false;    ///< The arc certificate holds (else no arc does).
+  bool arcs_certified = false;  ///< The arc certificate holds (else no arc does).
 };
 
 /// The struct's former name, kept for code written against it.
@@ -41,15 +41,14 @@ using Grasp [[deprecated("Grasp is now IndependentRegions")]] = IndependentRegio
 
 /// Options of FindIndependentRegions.
 struct RegionOptions {
-  int max_grasps = 3;      ///< Grasps to return, best first.
-  int max_cells = 8;       ///< Cells of maximum C that Algorithm 2 is applied to.
+  int max_grasps = 3;  ///< Grasps to return, best first.
+  int max_cells = 8;   ///< Cells of maximum C that Algorithm 2 is applied to.
 };
 
 /// The largest cyclic run of samples k, outside I and J, such that (i, j, k)
 /// is force closure for every i in I and j in J. The earliest such run wins
 /// ties. Count 0 when none.
-CyclicInterval FindThirdRegion(const Object& object, double mu, const CyclicInterval& I,
-                               const CyclicInterval& J);
+CyclicInterval FindThirdRegion(const Object& object, double mu, const CyclicInterval& I, const CyclicInterval& J);
 
 /// Algorithm 2 on one cell, greedy: I and J start at the cell's middle pair;
 /// each step takes the one-sample extension of I or J (inside the cell) that

@@ -62,8 +62,7 @@ struct Object {
 /// non-finite coordinate or angle, a repeated consecutive point (index given
 /// 1-based), a self-intersecting boundary (the two edges given), zero area,
 /// or a theta count that does not match the points.
-Object MakeObject(std::vector<Eigen::Vector2d> points,
-                  std::optional<std::vector<double>> theta = std::nullopt,
+Object MakeObject(std::vector<Eigen::Vector2d> points, std::optional<std::vector<double>> theta = std::nullopt,
                   std::string name = "object");
 
 /// Signed area of the closed polygon (positive when counter-clockwise).

@@ -30,7 +30,7 @@ namespace trigrasp {
 
 /// Options of FindOptimalRegions.
 struct OptimalRegionOptions {
-  int max_grasps = 3;              ///< Grasps to return, best first.
+  int max_grasps = 3;  ///< Grasps to return, best first.
   /// Block triples the search may decide (the unit of its work, about a
   /// microsecond each) before it returns what it has; <= 0: no limit.
   long long node_budget = 2'000'000;
@@ -60,9 +60,9 @@ struct OptimalRegions {
   /// No grasp has a shortest region longer than this (proven); the gap of
   /// grasps[0] is upper_bound - grasps[0].min_region.
   int upper_bound = 0;
-  bool budget_exhausted = false; ///< The search stopped at node_budget.
-  long long nodes = 0;           ///< Boxes the search asked about.
-  long long decisions = 0;       ///< Block triples decided (the budget's unit).
+  bool budget_exhausted = false;  ///< The search stopped at node_budget.
+  long long nodes = 0;            ///< Boxes the search asked about.
+  long long decisions = 0;        ///< Block triples decided (the budget's unit).
 };
 
 /// Runs the search. Throws InputError for max_grasps < 0.

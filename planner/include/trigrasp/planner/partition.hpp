@@ -26,9 +26,9 @@ enum class Primitive : int { kRight = 0, kLeft = 1 };
 /// evaluated at both ends of the edge and is 0 (uncertain: a PNA point is
 /// near, Algorithm 1) when they disagree.
 struct PnoPoint {
-  int u = 0;         ///< 0-based start sample of the bracketing edge.
-  double t = 0.0;    ///< Position along the edge, in [0, 1).
-  int sign = 0;      ///< +1, -1, or 0 for uncertain.
+  int u = 0;       ///< 0-based start sample of the bracketing edge.
+  double t = 0.0;  ///< Position along the edge, in [0, 1).
+  int sign = 0;    ///< +1, -1, or 0 for uncertain.
 };
 
 /// Classification of a pair (i, j) in one P_pn_m partition.
@@ -49,12 +49,12 @@ struct Cell {
 /// in order; cells hold the pairs of runs (a, b) with a >= b (the partition
 /// is symmetric about i = j, so one half is kept).
 struct Partition {
-  int n = 0;                                             ///< Samples.
-  double mu = 0.0;                                       ///< Friction.
-  double phi = 0.0;                                      ///< atan(mu).
-  std::array<std::vector<std::vector<PnoPoint>>, 2> pno; ///< [primitive][sample].
-  std::vector<CyclicInterval> runs;                      ///< Axis runs.
-  std::vector<Cell> cells;                               ///< Half of T_pn.
+  int n = 0;                                              ///< Samples.
+  double mu = 0.0;                                        ///< Friction.
+  double phi = 0.0;                                       ///< atan(mu).
+  std::array<std::vector<std::vector<PnoPoint>>, 2> pno;  ///< [primitive][sample].
+  std::vector<CyclicInterval> runs;                       ///< Axis runs.
+  std::vector<Cell> cells;                                ///< Half of T_pn.
 };
 
 /// Options of ComputePartition.
@@ -88,8 +88,7 @@ Partition ComputePartitionReference(const Object& object, double mu);
 /// s_ij changes sign between its ends (eq. 12, so Lemma 2 gives a third
 /// contact), uncertain when some arc end has an uncertain sign or the lines
 /// F_{i,ci}, F_{j,cj} are parallel, and even otherwise.
-PairClass ClassifyPair(const Object& object, const Partition& partition, int i, int j,
-                       Primitive ci, Primitive cj);
+PairClass ClassifyPair(const Object& object, const Partition& partition, int i, int j, Primitive ci, Primitive cj);
 
 /// The index C (0..4) of a pair: how many of the four P_pn_m classify it odd.
 int PairIndexC(const Object& object, const Partition& partition, int i, int j);
@@ -98,8 +97,8 @@ int PairIndexC(const Object& object, const Partition& partition, int i, int j);
 std::vector<std::uint8_t> ComputeDenseC(const Object& object, const Partition& partition);
 
 /// One P_pn_m partition as an n x n matrix of PairClass values (figures).
-std::vector<PairClass> ComputeDenseClasses(const Object& object, const Partition& partition,
-                                           Primitive ci, Primitive cj);
+std::vector<PairClass> ComputeDenseClasses(const Object& object, const Partition& partition, Primitive ci,
+                                           Primitive cj);
 
 /// Lemma 1 for one pair and one choice of primitives: the samples k whose
 /// double-sided friction cone contains s_ij (region (b)) and whose pushing
@@ -109,7 +108,6 @@ std::vector<PairClass> ComputeDenseClasses(const Object& object, const Partition
 /// is weaker, see docs/method.md). Every such k gives a force-closure triple
 /// with i and j. Returns an n-long mask; all false when the two lines are
 /// parallel or i = j.
-std::vector<bool> Lemma1Region(const Object& object, double mu, int i, int j, Primitive ci,
-                               Primitive cj);
+std::vector<bool> Lemma1Region(const Object& object, double mu, int i, int j, Primitive ci, Primitive cj);
 
 }  // namespace trigrasp

@@ -23,7 +23,7 @@ struct QualityInput {
 
 /// One object and mu measured.
 struct QualityMeasurement {
-  size_t input = 0;         ///< Index into QualityStudy::inputs.
+  size_t input = 0;  ///< Index into QualityStudy::inputs.
   double mu = 0.0;
   int reflex_vertices = 0;  ///< CountReflexVertices of the object.
   PartitionQuality quality;
@@ -38,17 +38,16 @@ struct QualityStudy {
   std::vector<double> mus;            ///< Friction coefficients, each > 0.
   std::vector<std::string> mu_texts;  ///< The same as given on the command line (named in the outputs).
   int threads = 1;
-  std::string silhouettes_dir;        ///< Empty: no silhouettes were imported.
+  std::string silhouettes_dir;  ///< Empty: no silhouettes were imported.
   int silhouette_points = 0;
   std::vector<QualityMeasurement> rows;
-  long long total = 0;                ///< Object and mu pairs asked for.
+  long long total = 0;  ///< Object and mu pairs asked for.
   bool interrupted() const { return static_cast<long long>(rows.size()) < total; }
 };
 
-/// Measures every input at every mu of study.mus into study.rows, in order; stops before the next pair once control.stop
-/// is set. control.log gets QualityRowLine per pair; progress is weighted by
-/// N^3 (brute force dominates). Throws InputError for threads < 1 (and what
-/// MeasurePartitionQuality throws).
+/// Measures every input at every mu of study.mus into study.rows, in order; stops before the next pair once
+/// control.stop is set. control.log gets QualityRowLine per pair; progress is weighted by N^3 (brute force dominates).
+/// Throws InputError for threads < 1 (and what MeasurePartitionQuality throws).
 void RunQualityStudy(QualityStudy& study, const StudyControl& control = {});
 
 /// "blob223 mu=0.3: soundness 100.00 %, completeness 98.12 %, 0 wrong pairs".

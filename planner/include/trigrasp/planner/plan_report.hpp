@@ -36,7 +36,6 @@ std::string FormatPlanJson(const Object& object, const Plan& plan, const PlanReq
 /// The figures as (path, SVG) in @p dir: ppn.svg, tpn.svg and regions-R.svg
 /// for each grasp R (1-based). Throws InputError when the plan has no partition.
 std::vector<std::pair<std::string, std::string>> RenderPlanFigures(const Object& object, const Plan& plan,
-                                                                   const PlanRequest& request,
-                                                                   const std::string& dir);
+                                                                   const PlanRequest& request, const std::string& dir);
 
 }  // namespace trigrasp

@@ -61,17 +61,17 @@ struct PlanTimings {
 /// GraspsOverlap), best first by min_region then total length, and every one
 /// has verified == true.
 struct Plan {
-  std::string method;                   ///< "paper" or "optimal".
-  double mu = 0.0;                      ///< Friction coefficient.
-  double min_quality = 0.0;             ///< Q the grasps satisfy.
-  std::optional<Partition> partition;   ///< T_pn, when computed.
+  std::string method;                      ///< "paper" or "optimal".
+  double mu = 0.0;                         ///< Friction coefficient.
+  double min_quality = 0.0;                ///< Q the grasps satisfy.
+  std::optional<Partition> partition;      ///< T_pn, when computed.
   std::vector<IndependentRegions> grasps;  ///< Certified grasps, best first.
   /// optimal: a proven upper bound on the shortest region of any grasp
   /// (samples); upper_bound - grasps[0].min_region is the optimality gap,
   /// 0 when the optimum is proven. paper: 0 (no bound is claimed).
   int upper_bound = 0;
-  long long nodes = 0;                  ///< optimal: boxes the search evaluated.
-  PlanTimings timings;                  ///< Stage times.
+  long long nodes = 0;  ///< optimal: boxes the search evaluated.
+  PlanTimings timings;  ///< Stage times.
 };
 
 /// A planner of independent regions.

@@ -44,7 +44,7 @@ struct ScalingTiming {
   double cpu_s = 0.0;   ///< Thread CPU time.
   double wall_s = 0.0;  ///< Wall time of the same run.
   int repeats = 0;
-  std::string note;     ///< RunScalingStage's note.
+  std::string note;  ///< RunScalingStage's note.
 };
 
 /// Least-squares slope of log t against log N over the points of one
@@ -77,7 +77,8 @@ struct ScalingResult {
 };
 
 /// Runs the study: control.log gets "scaling: ellipse N = 40" per size and
-/// a line when a planner stops; progress is by size, weighted by N. Throws InputError for mu not finite and > 0 or max_n < 40.
+/// a line when a planner stops; progress is by size, weighted by N. Throws InputError for mu not finite and > 0 or
+/// max_n < 40.
 ScalingResult RunScalingStudy(const ScalingOptions& options, const StudyControl& control = {});
 
 /// The four files of a study, as written to the output folder.
@@ -88,8 +89,7 @@ struct ScalingFiles {
   std::vector<std::pair<std::string, std::string>> InFolder(const std::string& dir) const;
 };
 /// Renders @p result; @p out_dir is named in the regenerate line.
-ScalingFiles RenderScalingStudy(const ScalingResult& result, const ScalingOptions& options,
-                                const std::string& out_dir);
+ScalingFiles RenderScalingStudy(const ScalingResult& result, const ScalingOptions& options, const std::string& out_dir);
 
 /// What an interrupted study leaves, the line `trigrasp scaling` ends with:
 /// "D of T sizes measured, written to OUT/scaling.md (marked partial),

@@ -42,8 +42,7 @@ std::string TpnGrey(int c);
 /// black, uncertain grey; i on the horizontal axis, j upwards, 1-based ticks.
 /// Throws InputError unless each matrix has n * n entries.
 std::string RenderPpnSvg(const std::array<std::vector<PairClass>, 4>& classes,
-                         const std::array<std::array<Primitive, 2>, 4>& primitives, int n,
-                         const std::string& title);
+                         const std::array<std::array<Primitive, 2>, 4>& primitives, int n, const std::string& title);
 
 /// Fig. 6 and 9: T_pn with C (n x n row-major, as ComputeDenseC) as grey
 /// levels, i on the horizontal axis and j upwards with 1-based ticks. The

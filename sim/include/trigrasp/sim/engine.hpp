@@ -52,8 +52,8 @@ class SceneError : public InputError {
 
 /// What an engine is and can do (in the spirit of OMPL's PlannerSpecs).
 struct EngineInfo {
-  std::string name;     ///< "box2d", "bullet", ...
-  std::string version;  ///< Library version, e.g. "2.4.1".
+  std::string name;           ///< "box2d", "bullet", ...
+  std::string version;        ///< Library version, e.g. "2.4.1".
   bool planar_native = true;  ///< false when the plane is a constraint of a 3D engine.
   /// Collision skin the engine keeps outside polygon faces (engine units):
   /// a finger rests this far off the true face (Box2D's b2_polygonRadius).
@@ -77,18 +77,18 @@ struct FingerSpec {
 /// the polygon about its centre of mass (at the body origin); fingers do not
 /// overlap the object.
 struct PlanarScene {
-  std::vector<std::vector<Eigen::Vector2d>> pieces_body;  ///< Convex pieces, body frame.
+  std::vector<std::vector<Eigen::Vector2d>> pieces_body;            ///< Convex pieces, body frame.
   Eigen::Vector2d object_position_world = Eigen::Vector2d::Zero();  ///< Initial centre of mass.
-  double object_angle = 0.0;        ///< Initial orientation (rad).
-  double object_mass = 1.0;         ///< Exact mass.
-  double object_inertia = 1.0;      ///< Exact inertia about the centre of mass.
-  double mu = 0.5;                  ///< Effective finger-object friction (the adapter handles mixing).
-  double finger_radius = 0.02;      ///< Disc (or sphere/cylinder) radius.
-  double finger_mass = 0.05;        ///< Mass of each finger.
+  double object_angle = 0.0;                                        ///< Initial orientation (rad).
+  double object_mass = 1.0;                                         ///< Exact mass.
+  double object_inertia = 1.0;                                      ///< Exact inertia about the centre of mass.
+  double mu = 0.5;                    ///< Effective finger-object friction (the adapter handles mixing).
+  double finger_radius = 0.02;        ///< Disc (or sphere/cylinder) radius.
+  double finger_mass = 0.05;          ///< Mass of each finger.
   std::array<FingerSpec, 3> fingers;  ///< The three fingers.
-  double time_step = 1.0 / 240.0;   ///< Fixed step (s).
-  int velocity_iterations = 8;      ///< Solver iterations (where the engine has them).
-  int position_iterations = 3;      ///< Position iterations (where the engine has them).
+  double time_step = 1.0 / 240.0;     ///< Fixed step (s).
+  int velocity_iterations = 8;        ///< Solver iterations (where the engine has them).
+  int position_iterations = 3;        ///< Position iterations (where the engine has them).
 };
 
 /// Pose and velocity of a body, world frame.
@@ -133,9 +133,7 @@ class World {
   /// threshold). Before the first Step() it may be false even at contact.
   virtual bool FingerTouches(int finger) const = 0;
   /// Every body's state now.
-  WorldState State() const {
-    return {Object(), {Finger(0), Finger(1), Finger(2)}};
-  }
+  WorldState State() const { return {Object(), {Finger(0), Finger(1), Finger(2)}}; }
 };
 
 /// An engine: a factory of worlds.

@@ -17,10 +17,10 @@ namespace trigrasp::sim {
 
 /// Options of PrepareObject.
 struct GeometryOptions {
-  double diameter = 2.0;          ///< Engine-unit diameter the object is scaled to.
+  double diameter = 2.0;             ///< Engine-unit diameter the object is scaled to.
   double min_vertex_spacing = 0.01;  ///< Engine units; closer samples are merged for collision.
-  int max_piece_vertices = 8;     ///< Box2D's b2_maxPolygonVertices.
-  double min_piece_area = 1e-6;   ///< Engine units^2; thinner slivers are dropped.
+  int max_piece_vertices = 8;        ///< Box2D's b2_maxPolygonVertices.
+  double min_piece_area = 1e-6;      ///< Engine units^2; thinner slivers are dropped.
   /// Most vertices the collision polygon may keep after merging: the convex
   /// decomposition is quadratic in them and every piece is a body fixture.
   int max_collision_vertices = 2000;
@@ -33,19 +33,19 @@ struct GeometryOptions {
 /// counter-clockwise with vertex spacing >= min_vertex_spacing and no
 /// collinear vertices; every piece satisfies the PlanarScene invariants.
 struct SimObject {
-  Object object;                              ///< The sampled object, object units.
-  double length_scale = 1.0;                  ///< Engine units per object unit.
+  Object object;                                            ///< The sampled object, object units.
+  double length_scale = 1.0;                                ///< Engine units per object unit.
   Eigen::Vector2d origin_object = Eigen::Vector2d::Zero();  ///< Centre of mass, object units.
-  std::vector<Eigen::Vector2d> points_engine; ///< Samples in engine units, caller's order.
-  std::vector<double> arc_engine;             ///< Arc length at each sample from sample 1 (N+1 entries, last = perimeter).
-  std::vector<Eigen::Vector2d> collision;     ///< Collision polygon, CCW, engine units.
+  std::vector<Eigen::Vector2d> points_engine;               ///< Samples in engine units, caller's order.
+  std::vector<double> arc_engine;          ///< Arc length at each sample from sample 1 (N+1 entries, last = perimeter).
+  std::vector<Eigen::Vector2d> collision;  ///< Collision polygon, CCW, engine units.
   std::vector<std::vector<Eigen::Vector2d>> pieces;  ///< Convex pieces of the collision polygon.
-  int dropped_pieces = 0;                     ///< Slivers left out of pieces.
-  int merged_vertices = 0;                    ///< Samples merged or removed for collision.
-  double area = 0.0;                          ///< Engine units^2 (= mass at density 1).
-  double inertia = 0.0;                       ///< About the centre of mass, density 1.
-  double radius_of_gyration = 0.0;            ///< rho = sqrt(inertia / area), engine units.
-  double diameter = 0.0;                      ///< Largest distance between samples, engine units.
+  int dropped_pieces = 0;                            ///< Slivers left out of pieces.
+  int merged_vertices = 0;                           ///< Samples merged or removed for collision.
+  double area = 0.0;                                 ///< Engine units^2 (= mass at density 1).
+  double inertia = 0.0;                              ///< About the centre of mass, density 1.
+  double radius_of_gyration = 0.0;                   ///< rho = sqrt(inertia / area), engine units.
+  double diameter = 0.0;                             ///< Largest distance between samples, engine units.
 };
 
 /// Scales, validates and decomposes an object in O(N log N) before the
@@ -64,11 +64,11 @@ SimObject PrepareObject(const Object& object, const GeometryOptions& options = {
 /// it is moved out along the normal until it only touches, and the contact
 /// is the nearest boundary point with the normal from it to the disc centre.
 struct ContactGeometry {
-  double s = 1.0;                                  ///< 1-based boundary position in [1, N+1).
-  Eigen::Vector2d p_engine = Eigen::Vector2d::Zero();  ///< Contact point on the collision polygon.
-  Eigen::Vector2d normal_engine = Eigen::Vector2d::UnitX();  ///< Unit inward normal.
+  double s = 1.0;                                                  ///< 1-based boundary position in [1, N+1).
+  Eigen::Vector2d p_engine = Eigen::Vector2d::Zero();              ///< Contact point on the collision polygon.
+  Eigen::Vector2d normal_engine = Eigen::Vector2d::UnitX();        ///< Unit inward normal.
   Eigen::Vector2d finger_centre_engine = Eigen::Vector2d::Zero();  ///< Disc centre touching there.
-  bool moved_out = false;           ///< The disc was moved out of a concave corner.
+  bool moved_out = false;                                          ///< The disc was moved out of a concave corner.
   /// Half the exterior angle at the nearest vertex (rad) when the contact is
   /// within a quarter finger radius of it or the disc was moved out, else 0.
   double local_faceting = 0.0;
@@ -76,8 +76,7 @@ struct ContactGeometry {
 
 /// Contact geometry at s for a disc of @p finger_radius resting @p skin off
 /// the faces (engine units). Throws InputError unless 1 <= s < N+1.
-ContactGeometry LocateContact(const SimObject& object, double s, double finger_radius,
-                              double skin);
+ContactGeometry LocateContact(const SimObject& object, double s, double finger_radius, double skin);
 
 /// The analytic contact (point and inward normal angle) in engine units.
 Contact ToContact(const ContactGeometry& g);
@@ -90,9 +89,9 @@ double PositionAtArc(const SimObject& object, double a);
 /// Exact area, centroid and polar second moment about the centroid of a
 /// simple polygon (either orientation; area returned positive).
 struct MassProperties {
-  double area = 0.0;                                ///< Positive area.
+  double area = 0.0;                                   ///< Positive area.
   Eigen::Vector2d centroid = Eigen::Vector2d::Zero();  ///< Centre of area.
-  double inertia = 0.0;                             ///< Polar moment about the centroid, density 1.
+  double inertia = 0.0;                                ///< Polar moment about the centroid, density 1.
 };
 MassProperties ComputeMassProperties(const std::vector<Eigen::Vector2d>& polygon);
 
@@ -100,7 +99,6 @@ MassProperties ComputeMassProperties(const std::vector<Eigen::Vector2d>& polygon
 /// (best-shaped ear first), then greedy merging across diagonals while the
 /// union stays convex with at most @p max_vertices vertices (Hertel-Mehlhorn).
 /// Throws InputError when no ear can be found (not a simple polygon).
-std::vector<std::vector<Eigen::Vector2d>> DecomposeConvex(const std::vector<Eigen::Vector2d>& ccw,
-                                                          int max_vertices);
+std::vector<std::vector<Eigen::Vector2d>> DecomposeConvex(const std::vector<Eigen::Vector2d>& ccw, int max_vertices);
 
 }  // namespace trigrasp::sim

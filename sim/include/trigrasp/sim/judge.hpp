@@ -8,9 +8,9 @@
 /// the full checks and writes the report.
 
 #include "trigrasp/planner/object.hpp"
+#include "trigrasp/planner/parallel.hpp"
 #include "trigrasp/sim/engine.hpp"
 #include "trigrasp/sim/geometry.hpp"
-#include "trigrasp/planner/parallel.hpp"
 #include "trigrasp/sim/protocol.hpp"
 
 #include <array>
@@ -25,15 +25,15 @@ namespace trigrasp::sim {
 /// magnitude. Predicted: 3 mu F R with R the distance from the centre to the
 /// contact point (the face plus the engine skin).
 struct DiscTorqueCheck {
-  int sides = 128;                  ///< Polygon sides.
-  double mu = 0.5;                  ///< Friction.
-  double grip_force = 0.0;          ///< F (engine units).
-  double contact_radius = 0.0;      ///< R (engine units).
-  double predicted_torque = 0.0;    ///< 3 mu F R.
+  int sides = 128;                          ///< Polygon sides.
+  double mu = 0.5;                          ///< Friction.
+  double grip_force = 0.0;                  ///< F (engine units).
+  double contact_radius = 0.0;              ///< R (engine units).
+  double predicted_torque = 0.0;            ///< 3 mu F R.
   std::array<double, 2> breaking_torque{};  ///< Measured for +tau and -tau.
-  std::array<double, 2> ratio{};    ///< breaking / predicted.
-  double tolerance = 0.10;          ///< Allowed |ratio - 1|.
-  bool pass = false;                ///< Both ratios within tolerance.
+  std::array<double, 2> ratio{};            ///< breaking / predicted.
+  double tolerance = 0.10;                  ///< Allowed |ratio - 1|.
+  bool pass = false;                        ///< Both ratios within tolerance.
 };
 
 DiscTorqueCheck CheckDiscTorque(const Engine& engine, int sides, double mu, const ProtocolParams& params,
@@ -43,10 +43,10 @@ DiscTorqueCheck CheckDiscTorque(const Engine& engine, int sides, double mu, cons
 /// simulated contacts: margin = atan(mu) - atan(mu*) (mu* the critical
 /// friction), faceting = the largest local faceting of the contacts.
 enum class Label : int {
-  kClearFc = 0,     ///< Force closure, margin >= clear margin.
-  kMarginalFc = 1,  ///< Force closure, faceting <= margin < clear margin.
-  kNotFc = 2,       ///< Not force closure, -margin >= faceting.
-  kUndecidable = 3, ///< |margin| < faceting: the vertex normal decides (check d).
+  kClearFc = 0,      ///< Force closure, margin >= clear margin.
+  kMarginalFc = 1,   ///< Force closure, faceting <= margin < clear margin.
+  kNotFc = 2,        ///< Not force closure, -margin >= faceting.
+  kUndecidable = 3,  ///< |margin| < faceting: the vertex normal decides (check d).
 };
 const char* LabelName(Label label);
 
@@ -67,16 +67,15 @@ struct LabelledTrial {
 };
 
 /// Labels and simulates one grasp.
-LabelledTrial RunLabelledTrial(const Engine& engine, const SimObject& object, const std::array<double, 3>& s,
-                               double mu, const ProtocolParams& params, double clear_margin_deg);
+LabelledTrial RunLabelledTrial(const Engine& engine, const SimObject& object, const std::array<double, 3>& s, double mu,
+                               const ProtocolParams& params, double clear_margin_deg);
 
 /// Contact triples drawn uniformly by arc length (each contact
 /// independently), rejecting triples whose fingers would be closer than
 /// three finger diameters. With @p at_samples each position is rounded down
 /// to its sample (a polygon vertex). Deterministic in @p seed.
 std::vector<std::array<double, 3>> SampleTriples(const SimObject& object, int count, std::uint64_t seed,
-                                                 const ProtocolParams& params, double skin,
-                                                 bool at_samples = false);
+                                                 const ProtocolParams& params, double skin, bool at_samples = false);
 
 /// The objects the judge uses when given none: the paper's ellipse
 /// MakeEllipse(40, 1, 3) and two concave outlines (a five-armed star of 120
@@ -105,19 +104,19 @@ inline constexpr int kMaxTriplesPerObject = 100000;
 
 /// Settings of the full judge run.
 struct JudgeConfig {
-  std::uint64_t seed = 1;              ///< Run seed; every sample derives from it.
-  int threads = 0;                     ///< 0: all cores.
-  ProtocolParams params;               ///< The protocol judged.
-  double mu = 0.5;                     ///< Friction of (b).
-  int triples_per_object = 150;        ///< (b) random triples per object, in [0, kMaxTriplesPerObject].
-  double clear_margin_deg = 5.0;       ///< (b) friction-angle margin called clear.
+  std::uint64_t seed = 1;                 ///< Run seed; every sample derives from it.
+  int threads = 0;                        ///< 0: all cores.
+  ProtocolParams params;                  ///< The protocol judged.
+  double mu = 0.5;                        ///< Friction of (b).
+  int triples_per_object = 150;           ///< (b) random triples per object, in [0, kMaxTriplesPerObject].
+  double clear_margin_deg = 5.0;          ///< (b) friction-angle margin called clear.
   int threshold_triples_per_object = 40;  ///< (c) triples per object.
-  double threshold_mu_min = 0.1;       ///< (c) range of mu* drawn.
-  double threshold_mu_max = 1.0;       ///< (c) range of mu* drawn.
-  int vertex_triples_per_object = 60;  ///< (d) random triples with every contact at a sample vertex.
-  int disc_sides = 128;                ///< (a) polygon sides.
-  double disc_mu = 0.5;                ///< (a) friction.
-  double required_rate = 0.95;         ///< (b), (c) pass threshold.
+  double threshold_mu_min = 0.1;          ///< (c) range of mu* drawn.
+  double threshold_mu_max = 1.0;          ///< (c) range of mu* drawn.
+  int vertex_triples_per_object = 60;     ///< (d) random triples with every contact at a sample vertex.
+  int disc_sides = 128;                   ///< (a) polygon sides.
+  double disc_mu = 0.5;                   ///< (a) friction.
+  double required_rate = 0.95;            ///< (b), (c) pass threshold.
 };
 
 /// (b) Random triples at config.mu over @p objects.
@@ -159,10 +158,10 @@ ThresholdCheck CheckFrictionThreshold(const Engine& engine, const std::vector<Si
 
 /// One labelled trial of the judge: its set, object, contacts and friction.
 struct LabelledWork {
-  std::string set;             ///< "random", "threshold_double", "threshold_half" or "vertex".
-  std::size_t object = 0;      ///< Index into the objects.
-  std::array<double, 3> s{};   ///< Contact positions (1-based).
-  double mu = 0.0;             ///< Friction.
+  std::string set;            ///< "random", "threshold_double", "threshold_half" or "vertex".
+  std::size_t object = 0;     ///< Index into the objects.
+  std::array<double, 3> s{};  ///< Contact positions (1-based).
+  double mu = 0.0;            ///< Friction.
 };
 
 /// (b) "random" (or, with @p at_samples, (d) "vertex") trials: per object

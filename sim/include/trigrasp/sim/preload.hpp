@@ -17,9 +17,9 @@ namespace trigrasp::sim {
 /// meeting_point and each lies strictly inside its friction cone; otherwise
 /// they are the inward normals, each of magnitude grip_force.
 struct Preload {
-  bool equilibrium = false;                      ///< An equilibrium inside the cones exists.
-  std::array<Eigen::Vector2d, 3> direction{};    ///< Unit force directions (on the object).
-  std::array<double, 3> magnitude{};             ///< Force magnitudes; the largest is grip_force.
+  bool equilibrium = false;                                 ///< An equilibrium inside the cones exists.
+  std::array<Eigen::Vector2d, 3> direction{};               ///< Unit force directions (on the object).
+  std::array<double, 3> magnitude{};                        ///< Force magnitudes; the largest is grip_force.
   Eigen::Vector2d meeting_point = Eigen::Vector2d::Zero();  ///< Where the force lines meet.
   double min_margin = 0.0;  ///< min_i magnitude_i sin(phi - angle to normal_i) / grip_force.
 };

@@ -80,13 +80,13 @@ void ForEachProtocolField(Params& p, Visit&& visit) {
 /// Upper bounds CheckParams enforces, so that no parameter can overflow the
 /// engines' float state, run a phase for more steps than an int counts, or
 /// allocate without bound (docs/protocol.md, "Bounds").
-inline constexpr double kMaxMagnitude = 1000.0;        ///< Disturbance magnitude, relative to F.
-inline constexpr double kMaxPhaseTime = 60.0;          ///< Settle or hold time (s).
-inline constexpr long long kMaxPhaseSteps = 100000;    ///< Steps of the settle or of the hold phase.
-inline constexpr int kMaxDirections = 1000;            ///< Disturbance directions.
-inline constexpr int kMaxSolverIterations = 1000;      ///< Velocity or position iterations.
-inline constexpr double kMaxFingerRadius = 0.5;        ///< Finger disc radius (engine units; the object is 2 across).
-inline constexpr double kMaxParameter = 1e6;           ///< Any other positive protocol parameter.
+inline constexpr double kMaxMagnitude = 1000.0;      ///< Disturbance magnitude, relative to F.
+inline constexpr double kMaxPhaseTime = 60.0;        ///< Settle or hold time (s).
+inline constexpr long long kMaxPhaseSteps = 100000;  ///< Steps of the settle or of the hold phase.
+inline constexpr int kMaxDirections = 1000;          ///< Disturbance directions.
+inline constexpr int kMaxSolverIterations = 1000;    ///< Velocity or position iterations.
+inline constexpr double kMaxFingerRadius = 0.5;      ///< Finger disc radius (engine units; the object is 2 across).
+inline constexpr double kMaxParameter = 1e6;         ///< Any other positive protocol parameter.
 
 /// The planner's minimum Ferrari-Canny quality Q (grasp_quality.hpp) that a
 /// disturbance of @p magnitude (relative to F) calls for:
@@ -133,12 +133,12 @@ GraspSetup PrepareGrasp(const SimObject& object, const std::array<double, 3>& s,
 /// Outcome of one run: the settle and the hold in one direction.
 struct RunOutcome {
   Eigen::Vector3d direction = Eigen::Vector3d::Zero();  ///< Normalised wrench direction (0 when undisturbed).
-  double magnitude = 0.0;          ///< Relative to F.
-  bool held = false;               ///< Under both thresholds, all fingers touching at the end.
-  bool contact_kept = false;       ///< Every finger touches the object at the end.
-  double max_displacement = 0.0;   ///< Largest displacement from the initial pose (engine units).
-  double max_rotation = 0.0;       ///< Largest |rotation| from the initial pose (rad).
-  int steps = 0;                   ///< Steps of the run, the settle's included.
+  double magnitude = 0.0;                               ///< Relative to F.
+  bool held = false;                                    ///< Under both thresholds, all fingers touching at the end.
+  bool contact_kept = false;                            ///< Every finger touches the object at the end.
+  double max_displacement = 0.0;                        ///< Largest displacement from the initial pose (engine units).
+  double max_rotation = 0.0;                            ///< Largest |rotation| from the initial pose (rad).
+  int steps = 0;                                        ///< Steps of the run, the settle's included.
 };
 
 /// Runs one run from a fresh world: settle, then hold against the wrench
@@ -155,12 +155,12 @@ RunOutcome RunDisturbance(const Engine& engine, const SimObject& object, const G
 /// it, filled once from RunTrial's TrialResult, whose base it is.
 /// Invariant: held_directions <= directions; held implies undisturbed_held.
 struct TrialVerdict {
-  bool held = false;             ///< Every run held.
-  int directions = 0;            ///< Disturbance directions run.
-  int held_directions = 0;       ///< Of those, held.
-  bool undisturbed_held = true;  ///< The undisturbed run held (true when not run).
-  double max_displacement = 0.0; ///< Over all runs, object units.
-  double max_rotation_deg = 0.0; ///< Over all runs, degrees.
+  bool held = false;              ///< Every run held.
+  int directions = 0;             ///< Disturbance directions run.
+  int held_directions = 0;        ///< Of those, held.
+  bool undisturbed_held = true;   ///< The undisturbed run held (true when not run).
+  double max_displacement = 0.0;  ///< Over all runs, object units.
+  double max_rotation_deg = 0.0;  ///< Over all runs, degrees.
 
   bool operator==(const TrialVerdict&) const = default;
 };

@@ -6,10 +6,10 @@
 
 #include "trigrasp/planner/independent_regions.hpp"
 #include "trigrasp/planner/object.hpp"
+#include "trigrasp/planner/parallel.hpp"
 #include "trigrasp/planner/region_planner.hpp"
 #include "trigrasp/sim/engine.hpp"
 #include "trigrasp/sim/geometry.hpp"
-#include "trigrasp/planner/parallel.hpp"
 #include "trigrasp/sim/protocol.hpp"
 
 #include <array>
@@ -48,33 +48,33 @@ inline constexpr long long kMaxTrials = 10000000;
 
 /// Settings of a validation run.
 struct ValidationConfig {
-  double mu = 0.5;               ///< Friction coefficient (the plan's).
-  long long trials = 200;        ///< Trials in each arm (regions, baseline), in [1, kMaxTrials].
-  std::uint64_t seed = 1;        ///< Run seed.
-  int threads = 0;               ///< 0: all cores.
-  ProtocolParams params;         ///< The protocol.
+  double mu = 0.5;         ///< Friction coefficient (the plan's).
+  long long trials = 200;  ///< Trials in each arm (regions, baseline), in [1, kMaxTrials].
+  std::uint64_t seed = 1;  ///< Run seed.
+  int threads = 0;         ///< 0: all cores.
+  ProtocolParams params;   ///< The protocol.
 };
 
 /// One simulated grasp of a validation run.
 struct ValidationTrial {
-  bool baseline = false;           ///< Baseline arm (else regions).
-  long long index = 0;             ///< Trial index within its arm.
-  std::uint64_t seed = 0;          ///< TrialSeed(run seed, arm, index).
-  std::array<double, 3> s{};       ///< Contact positions (1-based).
-  bool analytic_fc = false;        ///< Exact verdict at the simulated contacts.
-  TrialVerdict verdict;            ///< Simulation verdict (RunTrial's).
+  bool baseline = false;      ///< Baseline arm (else regions).
+  long long index = 0;        ///< Trial index within its arm.
+  std::uint64_t seed = 0;     ///< TrialSeed(run seed, arm, index).
+  std::array<double, 3> s{};  ///< Contact positions (1-based).
+  bool analytic_fc = false;   ///< Exact verdict at the simulated contacts.
+  TrialVerdict verdict;       ///< Simulation verdict (RunTrial's).
 };
 
 /// Counts of one arm. Invariant: held, analytic_fc, agree <= trials.
 struct ArmSummary {
-  long long trials = 0;                 ///< Finished trials.
-  long long held = 0;                   ///< Held in simulation.
-  long long analytic_fc = 0;            ///< Force closure by the exact test.
-  long long agree = 0;                  ///< held == analytic_fc.
-  double held_rate = 0.0;               ///< held / trials.
-  std::pair<double, double> ci95{0, 1}; ///< Wilson 95% interval of held_rate.
-  double analytic_rate = 0.0;           ///< analytic_fc / trials.
-  double agreement = 0.0;               ///< agree / trials.
+  long long trials = 0;                  ///< Finished trials.
+  long long held = 0;                    ///< Held in simulation.
+  long long analytic_fc = 0;             ///< Force closure by the exact test.
+  long long agree = 0;                   ///< held == analytic_fc.
+  double held_rate = 0.0;                ///< held / trials.
+  std::pair<double, double> ci95{0, 1};  ///< Wilson 95% interval of held_rate.
+  double analytic_rate = 0.0;            ///< analytic_fc / trials.
+  double agreement = 0.0;                ///< agree / trials.
 };
 
 ArmSummary Summarize(const std::vector<ValidationTrial>& trials);
@@ -82,15 +82,15 @@ ArmSummary Summarize(const std::vector<ValidationTrial>& trials);
 /// Result of a validation run. found is false when the plan has no
 /// verified grasp with certified arcs (then nothing was simulated).
 struct ValidationResult {
-  bool found = false;                   ///< A verified grasp exists.
-  IndependentRegions grasp;             ///< The plan's best grasp with certified arcs.
-  std::array<RegionArc, 3> arcs{};      ///< Arcs of I, J, K.
-  double baseline_spread = 0.0;         ///< Half-width h of the baseline perturbation (engine units).
-  std::vector<ValidationTrial> regions; ///< Finished region trials, by index.
-  std::vector<ValidationTrial> baseline;///< Finished baseline trials, by index.
-  ArmSummary regions_summary;           ///< Counts of the region arm.
-  ArmSummary baseline_summary;          ///< Counts of the baseline arm.
-  bool interrupted = false;             ///< Stopped before every trial ran.
+  bool found = false;                     ///< A verified grasp exists.
+  IndependentRegions grasp;               ///< The plan's best grasp with certified arcs.
+  std::array<RegionArc, 3> arcs{};        ///< Arcs of I, J, K.
+  double baseline_spread = 0.0;           ///< Half-width h of the baseline perturbation (engine units).
+  std::vector<ValidationTrial> regions;   ///< Finished region trials, by index.
+  std::vector<ValidationTrial> baseline;  ///< Finished baseline trials, by index.
+  ArmSummary regions_summary;             ///< Counts of the region arm.
+  ArmSummary baseline_summary;            ///< Counts of the baseline arm.
+  bool interrupted = false;               ///< Stopped before every trial ran.
 };
 
 /// Runs both arms on the plan's best grasp whose arcs are certified (plan

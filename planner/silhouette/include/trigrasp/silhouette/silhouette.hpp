@@ -17,9 +17,9 @@ namespace trigrasp {
 
 /// Options of TraceSilhouette and ImportSilhouette.
 struct SilhouetteOptions {
-  int points = 200;      ///< Samples of the imported object (>= 6).
-  int threshold = 128;   ///< A pixel is object when its grey level is >= this (1..255).
-  double sigma = 1.0;    ///< Gaussian blur (pixels) before contouring; 0 contours the raw mask.
+  int points = 200;     ///< Samples of the imported object (>= 6).
+  int threshold = 128;  ///< A pixel is object when its grey level is >= this (1..255).
+  double sigma = 1.0;   ///< Gaussian blur (pixels) before contouring; 0 contours the raw mask.
 };
 
 /// The traced outer boundary of a silhouette and pixel measures of the

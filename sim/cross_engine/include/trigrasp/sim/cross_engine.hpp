@@ -18,27 +18,28 @@ namespace trigrasp::sim {
 /// One trial in both engines. Pairing is by set, object and contact
 /// positions (bitwise), so both engines saw the same contacts.
 struct PairedTrial {
-  std::string set;                ///< "random", "threshold_double", "threshold_half", "vertex", "validate_regions", "validate_baseline".
-  std::string object;             ///< Object name.
-  std::string object_file;        ///< CSV to replay it from (set by the caller that wrote it).
-  std::array<double, 3> s{};      ///< Contact positions (1-based).
-  bool analytic_fc = false;       ///< Exact verdict at the contacts (first engine's geometry).
-  std::string label;              ///< Judge label (LabelName), "" for validate trials.
-  double margin_deg = 0.0;        ///< atan(mu) - atan(mu*), degrees (labelled sets).
-  double faceting_deg = 0.0;      ///< Local faceting, degrees (labelled sets).
-  bool moved_out = false;         ///< A finger was moved out of a concave corner (labelled sets).
-  std::array<TrialVerdict, 2> verdict{};   ///< Per engine, in the order given.
-  std::array<double, 2> mu{};              ///< Friction each engine simulated (the threshold set derives it per engine).
-  bool agree = false;             ///< verdict[0].held == verdict[1].held.
-  std::string explanation;        ///< Why they differ (empty when they agree).
+  std::string
+      set;  ///< "random", "threshold_double", "threshold_half", "vertex", "validate_regions", "validate_baseline".
+  std::string object;                     ///< Object name.
+  std::string object_file;                ///< CSV to replay it from (set by the caller that wrote it).
+  std::array<double, 3> s{};              ///< Contact positions (1-based).
+  bool analytic_fc = false;               ///< Exact verdict at the contacts (first engine's geometry).
+  std::string label;                      ///< Judge label (LabelName), "" for validate trials.
+  double margin_deg = 0.0;                ///< atan(mu) - atan(mu*), degrees (labelled sets).
+  double faceting_deg = 0.0;              ///< Local faceting, degrees (labelled sets).
+  bool moved_out = false;                 ///< A finger was moved out of a concave corner (labelled sets).
+  std::array<TrialVerdict, 2> verdict{};  ///< Per engine, in the order given.
+  std::array<double, 2> mu{};             ///< Friction each engine simulated (the threshold set derives it per engine).
+  bool agree = false;                     ///< verdict[0].held == verdict[1].held.
+  std::string explanation;                ///< Why they differ (empty when they agree).
 };
 
 /// Agreement over a set of paired trials.
 struct Agreement {
-  long long trials = 0;       ///< Paired trials.
-  long long agree = 0;        ///< Same verdict.
-  double rate = 0.0;          ///< agree / trials.
-  long long decidable = 0;    ///< Trials not labelled undecidable.
+  long long trials = 0;           ///< Paired trials.
+  long long agree = 0;            ///< Same verdict.
+  double rate = 0.0;              ///< agree / trials.
+  long long decidable = 0;        ///< Trials not labelled undecidable.
   long long decidable_agree = 0;  ///< Of those, same verdict.
   double decidable_rate = 0.0;    ///< decidable_agree / decidable.
 };
@@ -72,13 +73,13 @@ std::string DisagreementCause(const PairedTrial& trial);
 
 /// The judge's checks in one engine.
 struct EngineJudge {
-  std::string engine;             ///< Engine name.
-  std::string version;            ///< Engine version.
-  double polygon_skin = 0.0;      ///< Engine units.
-  DiscTorqueCheck disc;           ///< (a)
-  RandomTriplesCheck random;      ///< (b)
-  ThresholdCheck threshold;       ///< (c)
-  RandomTriplesCheck vertex;      ///< (d), every contact at a sample vertex.
+  std::string engine;         ///< Engine name.
+  std::string version;        ///< Engine version.
+  double polygon_skin = 0.0;  ///< Engine units.
+  DiscTorqueCheck disc;       ///< (a)
+  RandomTriplesCheck random;  ///< (b)
+  ThresholdCheck threshold;   ///< (c)
+  RandomTriplesCheck vertex;  ///< (d), every contact at a sample vertex.
 };
 
 /// The judge's trials of JudgeConfig, drawn by the judge's own draws

@@ -70,15 +70,15 @@ struct StratumCounts {
 /// One pairwise comparison of two methods over the strata both have trials
 /// in: a stratum is a win for a when a's held rate there is higher.
 struct PairwiseTest {
-  std::string a, b;          ///< The methods, in the order given.
-  long long strata = 0;      ///< Strata with valid trials of both.
-  long long wins_a = 0;      ///< Of those, a's held rate is higher.
-  long long wins_b = 0;      ///< b's is higher.
-  long long ties = 0;        ///< Equal rates.
+  std::string a, b;                   ///< The methods, in the order given.
+  long long strata = 0;               ///< Strata with valid trials of both.
+  long long wins_a = 0;               ///< Of those, a's held rate is higher.
+  long long wins_b = 0;               ///< b's is higher.
+  long long ties = 0;                 ///< Equal rates.
   long long held_a = 0, valid_a = 0;  ///< a's trials over those strata.
   long long held_b = 0, valid_b = 0;  ///< b's.
-  double p = 1.0;            ///< SignTestPValue(wins_a, wins_b).
-  double p_holm = 1.0;       ///< p after HolmAdjust over every pair.
+  double p = 1.0;                     ///< SignTestPValue(wins_a, wins_b).
+  double p_holm = 1.0;                ///< p after HolmAdjust over every pair.
 };
 
 /// Every pair of @p methods (in that order: a before b), each tested with

@@ -16,14 +16,14 @@ namespace trigrasp::experiment {
 /// The faults. Each is small: the kind of slip a refactor could make.
 enum class Fault : int {
   kNone = 0,
-  kFrictionLow,      ///< "friction_low": the engine's friction 10% below the planned mu.
-  kPreloadLow,       ///< "preload_low": every preload force 20% low (F, hence the disturbance, unchanged).
-  kDirectionDropped, ///< "direction_dropped": the last disturbance direction's run is ignored.
-  kRegionsWidened,   ///< "regions_widened": every region arc one sample longer at each end.
-  kFingerMassHalf,   ///< "finger_mass_half": finger mass halved.
-  kSettleHalf,       ///< "settle_half": settle time halved.
-  kMagnitudeHigh,    ///< "magnitude_high": disturbance 20% stronger than asked.
-  kStiffnessLow,     ///< "stiffness_low": hold spring stiffness halved.
+  kFrictionLow,       ///< "friction_low": the engine's friction 10% below the planned mu.
+  kPreloadLow,        ///< "preload_low": every preload force 20% low (F, hence the disturbance, unchanged).
+  kDirectionDropped,  ///< "direction_dropped": the last disturbance direction's run is ignored.
+  kRegionsWidened,    ///< "regions_widened": every region arc one sample longer at each end.
+  kFingerMassHalf,    ///< "finger_mass_half": finger mass halved.
+  kSettleHalf,        ///< "settle_half": settle time halved.
+  kMagnitudeHigh,     ///< "magnitude_high": disturbance 20% stronger than asked.
+  kStiffnessLow,      ///< "stiffness_low": hold spring stiffness halved.
 };
 
 /// The name used in TRIGRASP_FAULT ("" for kNone).

@@ -73,9 +73,10 @@ std::uint64_t CellTrialSeed(std::uint64_t run_seed, const CellLabels& labels, in
 
 /// What one planner gives for one object and friction coefficient.
 struct PlannerGrasps {
-  std::string planner;                      ///< "paper" or "optimal".
-  std::vector<IndependentRegions> grasps;   ///< Verified independent regions, best first.
-  std::vector<trigrasp::Cell> grasp_cells;  ///< The T_pn cell each grasp grew from (empty cells for the optimal planner).
+  std::string planner;                     ///< "paper" or "optimal".
+  std::vector<IndependentRegions> grasps;  ///< Verified independent regions, best first.
+  std::vector<trigrasp::Cell>
+      grasp_cells;  ///< The T_pn cell each grasp grew from (empty cells for the optimal planner).
 };
 
 /// What the planners give for one object and friction coefficient.
@@ -103,8 +104,7 @@ ObjectPlan PlanObject(const ExperimentSpec& spec, int object, double mu);
 /// the method has no grasp (no placeable grasp, no force-closure triple, no
 /// random one within spec.random_fc_draws).
 std::optional<std::array<double, 3>> PlaceContacts(const ExperimentSpec& spec, const sim::SimObject& object,
-                                                   const ObjectPlan& plan, const Arm& arm, double mu,
-                                                   double error, std::uint64_t seed);
-
+                                                   const ObjectPlan& plan, const Arm& arm, double mu, double error,
+                                                   std::uint64_t seed);
 
 }  // namespace trigrasp::experiment

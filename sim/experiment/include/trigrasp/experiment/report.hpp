@@ -15,16 +15,16 @@ namespace trigrasp::experiment {
 /// Wilson 95% interval are over the valid trials (0 and [0, 1] when none).
 struct SummaryRow {
   std::string object, mu, method, position_error, magnitude, engine;  ///< As printed in trials.csv.
-  long long trials = 0;      ///< Rows of the cell.
-  long long valid = 0;       ///< Trials that ran (status ok).
-  long long held = 0;        ///< Of those, held.
-  long long analytic_fc = 0; ///< Of those, force closure at the simulated contacts.
-  long long agree = 0;       ///< Of those, held == analytic_fc.
-  long long no_grasp = 0;    ///< The method had no grasp.
-  long long rejected = 0;    ///< The protocol rejected the contacts.
-  double rate = 0.0;         ///< held / valid.
-  double ci_low = 0.0;       ///< Wilson 95% lower bound.
-  double ci_high = 1.0;      ///< Wilson 95% upper bound.
+  long long trials = 0;                                               ///< Rows of the cell.
+  long long valid = 0;                                                ///< Trials that ran (status ok).
+  long long held = 0;                                                 ///< Of those, held.
+  long long analytic_fc = 0;  ///< Of those, force closure at the simulated contacts.
+  long long agree = 0;        ///< Of those, held == analytic_fc.
+  long long no_grasp = 0;     ///< The method had no grasp.
+  long long rejected = 0;     ///< The protocol rejected the contacts.
+  double rate = 0.0;          ///< held / valid.
+  double ci_low = 0.0;        ///< Wilson 95% lower bound.
+  double ci_high = 1.0;       ///< Wilson 95% upper bound.
 };
 
 /// The row name used in messages and baselines.
@@ -39,8 +39,8 @@ std::vector<SummaryRow> SummarizeFolder(const std::string& dir);
 
 /// What WriteReport rendered.
 struct ReportInfo {
-  int cells_in_matrix = 0;            ///< Cells listed in experiment.json.
-  std::vector<std::string> missing;   ///< Of those, the ids with no rows in trials.csv.
+  int cells_in_matrix = 0;           ///< Cells listed in experiment.json.
+  std::vector<std::string> missing;  ///< Of those, the ids with no rows in trials.csv.
 };
 
 /// The files a report is rendered from, as text, each with the name
@@ -54,8 +54,8 @@ struct ReportSources {
 
 /// A rendered report: what WriteReport writes, in memory.
 struct Report {
-  ReportInfo info;                                          ///< What it shows.
-  std::vector<std::pair<std::string, std::string>> files;   ///< Path relative to the folder, content.
+  ReportInfo info;                                         ///< What it shows.
+  std::vector<std::pair<std::string, std::string>> files;  ///< Path relative to the folder, content.
 };
 
 /// Renders the report of WriteReport without writing anything. Throws

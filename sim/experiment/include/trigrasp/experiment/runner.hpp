@@ -20,21 +20,21 @@ namespace trigrasp::experiment {
 
 /// One trial as the runner asks for it.
 struct TrialRequest {
-  int worker = 0;                         ///< Thread running it, 0..threads-1.
-  int engine = 0;                         ///< Into spec.engines.
-  const sim::SimObject* object = nullptr; ///< The prepared object.
-  double mu = 0.0;                        ///< Friction coefficient.
-  std::array<double, 3> s{};              ///< 1-based boundary positions.
-  double magnitude = 0.0;                 ///< Disturbance, relative to F.
+  int worker = 0;                          ///< Thread running it, 0..threads-1.
+  int engine = 0;                          ///< Into spec.engines.
+  const sim::SimObject* object = nullptr;  ///< The prepared object.
+  double mu = 0.0;                         ///< Friction coefficient.
+  std::array<double, 3> s{};               ///< 1-based boundary positions.
+  double magnitude = 0.0;                  ///< Disturbance, relative to F.
 };
 
 /// What a trial gave. valid is false when the grasp could not be set up
 /// (e.g. two fingers closer than a finger diameter); problem says why.
 struct TrialOutcome {
-  bool valid = true;              ///< The trial ran.
-  std::string problem;            ///< Why not, when !valid (no commas).
-  bool analytic_fc = false;       ///< Exact force closure at the simulated contacts.
-  sim::TrialVerdict verdict;      ///< Simulation verdict (RunTrial's, as a fault left it).
+  bool valid = true;          ///< The trial ran.
+  std::string problem;        ///< Why not, when !valid (no commas).
+  bool analytic_fc = false;   ///< Exact force closure at the simulated contacts.
+  sim::TrialVerdict verdict;  ///< Simulation verdict (RunTrial's, as a fault left it).
 };
 
 /// Runs trials. run must be safe to call concurrently for different
@@ -42,8 +42,8 @@ struct TrialOutcome {
 /// the summary; name is recorded so results of different back ends are never
 /// mixed on resume.
 struct TrialBackend {
-  std::string name;                                   ///< "protocol" or a test stand-in's name.
-  std::vector<std::array<std::string, 2>> engines;    ///< {name, version} per spec engine.
+  std::string name;                                      ///< "protocol" or a test stand-in's name.
+  std::vector<std::array<std::string, 2>> engines;       ///< {name, version} per spec engine.
   std::function<TrialOutcome(const TrialRequest&)> run;  ///< One trial.
 };
 
@@ -55,11 +55,11 @@ TrialBackend MakeProtocolBackend(const ExperimentSpec& spec, int threads);
 
 /// Options of RunExperiment.
 struct RunOptions {
-  std::string out_dir;    ///< Output folder.
-  Shard shard;            ///< The slice to run.
-  int threads = 1;        ///< Worker threads (results do not depend on it).
-  bool restart = false;   ///< Ignore finished cells in out_dir and run everything.
-  bool quiet = false;     ///< No per-cell lines (warnings are still logged).
+  std::string out_dir;   ///< Output folder.
+  Shard shard;           ///< The slice to run.
+  int threads = 1;       ///< Worker threads (results do not depend on it).
+  bool restart = false;  ///< Ignore finished cells in out_dir and run everything.
+  bool quiet = false;    ///< No per-cell lines (warnings are still logged).
   /// stop: when set, no new trial starts; the cell in flight is dropped, the
   /// finished ones are assembled and rendered. progress: trials done of the
   /// trials this run has to simulate (resumed cells excluded).
@@ -75,13 +75,13 @@ struct RunOptions {
 
 /// What a run did.
 struct RunStats {
-  int cells = 0;          ///< Cells of the shard.
-  int cells_resumed = 0;  ///< Of those, found finished and kept.
-  int cells_rerun = 0;    ///< Of the others, found damaged (truncated or altered) and run again.
+  int cells = 0;             ///< Cells of the shard.
+  int cells_resumed = 0;     ///< Of those, found finished and kept.
+  int cells_rerun = 0;       ///< Of the others, found damaged (truncated or altered) and run again.
   long long trials_run = 0;  ///< Trials simulated now, in cells that were written.
   bool interrupted = false;  ///< control.stop ended the run early.
-  int cells_missing = 0;  ///< Cells of the shard without a finished file at the end.
-  double seconds = 0.0;   ///< Wall time.
+  int cells_missing = 0;     ///< Cells of the shard without a finished file at the end.
+  double seconds = 0.0;      ///< Wall time.
 };
 
 /// What a cell file holds. A finished cell file is its fingerprint line, the
@@ -144,9 +144,9 @@ std::string InterruptedRunNote(const RunOptions& options, const RunStats& stats)
 
 /// What a merge found.
 struct MergeResult {
-  int cells = 0;                       ///< Cells of the matrix.
-  std::vector<std::string> missing;    ///< Ids of the cells no input holds (a --partial merge only).
-  std::vector<std::string> warnings;   ///< Damaged cell files skipped (a --partial merge only).
+  int cells = 0;                      ///< Cells of the matrix.
+  std::vector<std::string> missing;   ///< Ids of the cells no input holds (a --partial merge only).
+  std::vector<std::string> warnings;  ///< Damaged cell files skipped (a --partial merge only).
 };
 
 /// Joins shard folders into @p out_dir: checks their experiment.json and

@@ -39,24 +39,24 @@ struct Arm {
 /// One published result of the paper (Section IV), shown beside ours in
 /// Table I. Text fields are printed as given.
 struct PublishedGrasp {
-  std::string cell_i;   ///< e.g. "[12..18]".
-  std::string cell_j;   ///< e.g. "[4..10]".
-  std::string I;        ///< e.g. "[12, 18]".
-  std::string J;        ///< e.g. "[4, 10]".
-  std::string K;        ///< e.g. "[31]".
-  int shortest = 0;     ///< Samples in the shortest region.
+  std::string cell_i;  ///< e.g. "[12..18]".
+  std::string cell_j;  ///< e.g. "[4..10]".
+  std::string I;       ///< e.g. "[12, 18]".
+  std::string J;       ///< e.g. "[4, 10]".
+  std::string K;       ///< e.g. "[31]".
+  int shortest = 0;    ///< Samples in the shortest region.
 };
 
 /// One object of the matrix: a CSV file, or a silhouette PNG imported at
 /// silhouette_points samples (ImportSilhouette, as the tests import them).
 struct SpecObject {
-  std::string name;       ///< Label used in every output (unique in the spec).
-  std::string file;       ///< Path as written in the spec (the CSV or the PNG).
-  std::string path;       ///< Resolved path (relative to the spec file's folder).
-  int silhouette_points = 0;  ///< A PNG silhouette imported at this many samples; 0 for a CSV.
-  Object object;          ///< The object read from path.
-  std::string paper_label;                 ///< e.g. "Example 1" (empty: none).
-  std::vector<PublishedGrasp> published;   ///< The paper's numbers, if any.
+  std::string name;                       ///< Label used in every output (unique in the spec).
+  std::string file;                       ///< Path as written in the spec (the CSV or the PNG).
+  std::string path;                       ///< Resolved path (relative to the spec file's folder).
+  int silhouette_points = 0;              ///< A PNG silhouette imported at this many samples; 0 for a CSV.
+  Object object;                          ///< The object read from path.
+  std::string paper_label;                ///< e.g. "Example 1" (empty: none).
+  std::vector<PublishedGrasp> published;  ///< The paper's numbers, if any.
   /// Whether the paper's numbers are of this very object. Table I shows them
   /// beside our rows only then; otherwise in a note under the table.
   bool paper_same_object = true;
@@ -77,17 +77,17 @@ struct ExperimentSpec {
   /// says) is then moved by an arc length drawn uniformly from [-e P, e P],
   /// P the perimeter (so e is a fraction of it).
   std::vector<double> position_error;
-  std::vector<double> magnitude;    ///< Disturbance magnitudes, relative to the grip F.
-  std::vector<std::string> engines; ///< Engine names.
-  sim::ProtocolParams protocol;     ///< Every protocol parameter but magnitude.
-  std::string planner = "optimal";  ///< Planner of the "regions" and "centres" arms (RegionPlannerNames).
-  double min_quality = 0.0;         ///< Planner: minimum Ferrari-Canny quality of every triple (0: force closure);
-                                    ///< without the key, sim::QualityForMagnitude(the largest magnitude).
-  int max_grasps = 3;               ///< Planner: grasps listed in Table I.
-  int max_cells = 8;                ///< Planner: cells Algorithm 2 is applied to.
-  int random_fc_draws = 100000;     ///< Draws before random_fc gives up on a trial.
-  double plot_magnitude = 0.0;      ///< Magnitude of the held-vs-error plots (default: first).
-  double plot_error = 0.0;          ///< Error of the held-vs-magnitude plots (default: first).
+  std::vector<double> magnitude;     ///< Disturbance magnitudes, relative to the grip F.
+  std::vector<std::string> engines;  ///< Engine names.
+  sim::ProtocolParams protocol;      ///< Every protocol parameter but magnitude.
+  std::string planner = "optimal";   ///< Planner of the "regions" and "centres" arms (RegionPlannerNames).
+  double min_quality = 0.0;          ///< Planner: minimum Ferrari-Canny quality of every triple (0: force closure);
+                                     ///< without the key, sim::QualityForMagnitude(the largest magnitude).
+  int max_grasps = 3;                ///< Planner: grasps listed in Table I.
+  int max_cells = 8;                 ///< Planner: cells Algorithm 2 is applied to.
+  int random_fc_draws = 100000;      ///< Draws before random_fc gives up on a trial.
+  double plot_magnitude = 0.0;       ///< Magnitude of the held-vs-error plots (default: first).
+  double plot_error = 0.0;           ///< Error of the held-vs-magnitude plots (default: first).
   /// Time the planner of every object and mu for Table I (timing.json). Off
   /// by default: wall times differ from run to run, every other output does not.
   bool planning_time = false;

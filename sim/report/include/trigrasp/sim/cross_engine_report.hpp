@@ -23,9 +23,9 @@ inline constexpr const char* kDefaultCrossEngines = "box2d,bullet";
 
 /// Settings of a cross-engine report besides the judge's (JudgeConfig).
 struct CrossEngineOptions {
-  std::string out_dir;            ///< Folder the command was given (named in the report).
-  std::string write_dir;          ///< Folder this pair's files go to (out_dir, or out_dir/A_B for a longer list).
-  std::string engine_list;        ///< The --engine list, named in the report unless kDefaultCrossEngines.
+  std::string out_dir;              ///< Folder the command was given (named in the report).
+  std::string write_dir;            ///< Folder this pair's files go to (out_dir, or out_dir/A_B for a longer list).
+  std::string engine_list;          ///< The --engine list, named in the report unless kDefaultCrossEngines.
   long long validate_trials = 100;  ///< Validate trials per arm and object (0: no validate runs).
   double validate_mu = 0.5;         ///< Friction of the validate runs.
   std::string method = "optimal";   ///< Planner of the validate runs (MakeRegionPlanner).
@@ -56,19 +56,19 @@ struct ReportObject {
 
 /// A cross-engine run of one pair and its rendering.
 struct CrossEngineReport {
-  std::array<EngineInfo, 2> engines{};   ///< In the order given.
-  std::vector<SimObject> objects;        ///< The judge's objects, then the scenario objects.
-  CrossJudge judge;                      ///< Both engines' judge checks and the labelled pairs.
-  std::vector<PairedTrial> validate;     ///< Validate pairs of every object with a grasp in both engines.
-  std::vector<std::string> no_grasp;     ///< Objects without a verified grasp (validate runs asked for).
-  long long unpaired = 0;                ///< Validate trials one engine ran and the other did not (or drew differently).
-  Agreement labelled_agreement;          ///< Of judge.labelled.
-  Agreement vertex_agreement;            ///< Of judge.vertex.
-  Agreement validate_agreement;          ///< Of validate.
-  std::map<std::string, int> causes;     ///< Disagreements by DisagreementCause.
-  bool interrupted = false;              ///< A stop request cut the run short (the files say so).
-  std::vector<ReportFile> files;         ///< The judge's objects/NAME.csv, report.json, report.md, trials.csv.
-  std::string summary;                   ///< The agreement, each engine's checks, "report: DIR/report.md".
+  std::array<EngineInfo, 2> engines{};  ///< In the order given.
+  std::vector<SimObject> objects;       ///< The judge's objects, then the scenario objects.
+  CrossJudge judge;                     ///< Both engines' judge checks and the labelled pairs.
+  std::vector<PairedTrial> validate;    ///< Validate pairs of every object with a grasp in both engines.
+  std::vector<std::string> no_grasp;    ///< Objects without a verified grasp (validate runs asked for).
+  long long unpaired = 0;               ///< Validate trials one engine ran and the other did not (or drew differently).
+  Agreement labelled_agreement;         ///< Of judge.labelled.
+  Agreement vertex_agreement;           ///< Of judge.vertex.
+  Agreement validate_agreement;         ///< Of validate.
+  std::map<std::string, int> causes;    ///< Disagreements by DisagreementCause.
+  bool interrupted = false;             ///< A stop request cut the run short (the files say so).
+  std::vector<ReportFile> files;        ///< The judge's objects/NAME.csv, report.json, report.md, trials.csv.
+  std::string summary;                  ///< The agreement, each engine's checks, "report: DIR/report.md".
 };
 
 /// The `trigrasp simulate` command that replays @p trial in both engines,

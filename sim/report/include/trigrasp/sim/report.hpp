@@ -53,7 +53,7 @@ using ReportFile = std::pair<std::string, std::string>;
 /// checks, each engine's validate run, ...).
 struct ReportControl {
   const std::atomic<bool>* stop = nullptr;  ///< When set, no new trial starts; the report says it is partial.
-  std::function<void(const std::string& phase)> phase;      ///< A phase starts (the previous one has ended).
+  std::function<void(const std::string& phase)> phase;            ///< A phase starts (the previous one has ended).
   std::function<void(long long done, long long total)> progress;  ///< Trials of the current phase.
 
   /// Whether stop was requested.

@@ -25,17 +25,17 @@ struct ValidateOptions {
 
 /// A validate run in one or two engines and its rendering.
 struct ValidateReport {
-  std::vector<EngineInfo> engines;       ///< In the order given.
-  Plan plan;                             ///< The plan every engine validated.
-  std::vector<ValidationResult> results; ///< Per engine.
-  std::vector<PairedTrial> paired;       ///< Two engines: the trials paired by arm and index.
-  Agreement agreement;                   ///< Two engines: of paired.
-  long long unpaired = 0;                ///< Two engines: trials not paired.
-  bool interrupted = false;              ///< Some engine's run stopped before every trial ran.
-  long long finished_trials = 0;         ///< Trials per arm that finished in the run a stop cut short.
-  std::string json;                      ///< The JSON text (one engine: its run; two: the pairing and both runs).
-  std::string csv;                       ///< One row per trial (two engines: with an engine column).
-  std::string summary;                   ///< What the command prints: each run, then the pairing.
+  std::vector<EngineInfo> engines;        ///< In the order given.
+  Plan plan;                              ///< The plan every engine validated.
+  std::vector<ValidationResult> results;  ///< Per engine.
+  std::vector<PairedTrial> paired;        ///< Two engines: the trials paired by arm and index.
+  Agreement agreement;                    ///< Two engines: of paired.
+  long long unpaired = 0;                 ///< Two engines: trials not paired.
+  bool interrupted = false;               ///< Some engine's run stopped before every trial ran.
+  long long finished_trials = 0;          ///< Trials per arm that finished in the run a stop cut short.
+  std::string json;                       ///< The JSON text (one engine: its run; two: the pairing and both runs).
+  std::string csv;                        ///< One row per trial (two engines: with an engine column).
+  std::string summary;                    ///< What the command prints: each run, then the pairing.
 };
 
 /// Plans @p object with options.method at config.mu (three grasps, so that
