@@ -161,6 +161,37 @@ TEST(ArcCertifier, CertifiedArcsOfPlannedGraspsHoldOnRandomContacts) {
   }
 }
 
+TEST(ArcCertifier, AnchorsBesideMiddlesWhoseVertexConeFails) {
+  // A middle at a vertex carries the vertex's whole cone of normals, which
+  // can fail where the edges beside it pass (ellipse40 at mu 0.2 has such a
+  // grasp). Trim then closes on points within half an edge of the middles:
+  // every planned grasp whose three middle points fail still gets arcs, and
+  // they hold.
+  int anchored = 0;
+  for (const char* file : {"ellipse40.csv", "blob223.csv"}) {
+    const Object o = Scenario(file);
+    const int n = o.size();
+    for (double mu : {0.2, 0.3}) {
+      PlannerOptions opt;
+      opt.max_grasps = 3;
+      const Plan plan = MakeRegionPlanner("optimal")->Run(o, mu, opt);
+      const GraspPredicate pred(o, mu);
+      const ArcCertifier c(o, pred);
+      for (const IndependentRegions& g : plan.grasps) {
+        std::array<PositionArc, 3> middles{SampleArc(g.I, n), SampleArc(g.J, n), SampleArc(g.K, n)};
+        for (auto& a : middles) a = PositionArc{a.at(0.5, n), 0.0};
+        if (c.Trim(middles).certified) continue;
+        ++anchored;
+        EXPECT_TRUE(g.arcs_certified) << file << " mu " << mu;
+        const ArcCertificate cert = CertifyArcs(o, pred, g.I, g.J, g.K);
+        ASSERT_TRUE(cert.certified) << file << " mu " << mu;
+        ExpectArcsHold(o, mu, 0.0, cert, 3000);
+      }
+    }
+  }
+  EXPECT_GE(anchored, 1) << "no grasp with failing middles left to test the anchor on";
+}
+
 TEST(ArcCertifier, TrimsArcsThatReachPastTheForceClosureSpace) {
   // Widen a certified grasp's sample arcs by two samples at each end: the
   // widened arcs fail, and trimming gives certified arcs again.

@@ -574,22 +574,48 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options)
   };
   Offsets full;
   for (size_t f = 0; f < 3; ++f) full[f] = {0.0, arcs[f].length};
-  auto shrunk = [&](double lambda) {  // every arc shrunk about its middle to 1 - lambda of its length
+  // The point of each arc that the shrink closes on (offsets): its middle,
+  // or the first triple of points next to the middles that passes.
+  std::array<double, 3> anchor{};
+  for (size_t f = 0; f < 3; ++f) anchor[f] = 0.5 * arcs[f].length;
+  auto shrunk = [&](double lambda) {  // every arc shrunk about its anchor to 1 - lambda of its length
     Offsets o;
-    for (size_t f = 0; f < 3; ++f) {
-      const double cut = 0.5 * lambda * arcs[f].length;
-      o[f] = {cut, arcs[f].length - cut};
-    }
+    for (size_t f = 0; f < 3; ++f) o[f] = {lambda * anchor[f], arcs[f].length - lambda * (arcs[f].length - anchor[f])};
     return o;
   };
   Offsets best = full;
   if (!passes(full)) {
-    // 1. The smallest uniform shrink that passes (sub-boxes of a proven box
-    // are proven, so passing is monotone in lambda), by bisection.
+    // 0. The anchor. A middle at a vertex has the vertex's whole cone of
+    // normals, and on a faceted outline that cone can fail where the
+    // edges beside it pass: then the points half an edge either side of
+    // the middles (edge midpoints when the middle is a vertex), the triple
+    // nearest the middles first.
     if (!passes(shrunk(1.0))) {
-      out.arcs = box_of(shrunk(1.0));
-      return out;  // not even the three middle points
+      const std::array<double, 3> steps = {0.0, -0.5, 0.5};
+      std::vector<std::array<double, 3>> candidates;
+      for (double a : steps) {
+        for (double b : steps) {
+          for (double c : steps) candidates.push_back({a, b, c});
+        }
+      }
+      std::stable_sort(candidates.begin(), candidates.end(), [](const auto& x, const auto& y) {
+        return std::abs(x[0]) + std::abs(x[1]) + std::abs(x[2]) < std::abs(y[0]) + std::abs(y[1]) + std::abs(y[2]);
+      });
+      const std::array<double, 3> middle = anchor;
+      bool found = false;
+      for (size_t i = 1; i < candidates.size() && !found; ++i) {
+        for (size_t f = 0; f < 3; ++f) anchor[f] = std::clamp(middle[f] + candidates[i][f], 0.0, arcs[f].length);
+        found = passes(shrunk(1.0));
+      }
+      if (!found) {
+        anchor = middle;
+        out.arcs = box_of(shrunk(1.0));
+        return out;  // no triple of points at or beside the middles passes
+      }
     }
+    // 1. The smallest uniform shrink about the anchor that passes (sub-boxes
+    // of a proven box are proven, so passing is monotone in lambda), by
+    // bisection.
     double lo = 0.0, hi = 1.0;
     for (int it = 0; it < options.shrink_steps; ++it) {
       const double mid = 0.5 * (lo + hi);

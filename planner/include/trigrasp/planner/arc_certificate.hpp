@@ -101,11 +101,13 @@ class ArcCertifier {
                                    long long& boxes) const;
 
   /// Certified sub-arcs of @p arcs. Checking is monotone (every sub-box of
-  /// a proven box is proven), so: if the arcs fail, the smallest uniform
-  /// shrink of the three about their middles that passes (bisection), then
+  /// a proven box is proven), so: if the arcs fail, an anchor point on each
+  /// arc (the three middles, or else the first triple of points within half
+  /// an edge of them that passes, nearest first), the smallest uniform
+  /// shrink of the three about their anchors that passes (bisection), then
   /// each of the six ends extended back as far as it passes with the others
-  /// fixed (bisection, once round). Not certified when not even the three
-  /// middle points pass or options.max_boxes is reached.
+  /// fixed (bisection, once round). Not certified when no anchor triple
+  /// passes or options.max_boxes is reached.
   ArcCertificate Trim(const ArcBox& arcs, const ArcOptions& options = {}) const;
 
   /// The inward normal angle of edge u (from sample u to u + 1).
