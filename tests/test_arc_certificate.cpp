@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <string>
 
@@ -28,6 +29,17 @@ Object Scenario(const std::string& file) {
   }
   ADD_FAILURE() << "no scenario object " << file;
   return MakeEllipse(40, 1, 3);
+}
+
+// The optimal planner's first grasp of @p o at mu and margin q (none when
+// it finds no grasp).
+std::optional<IndependentRegions> FirstGrasp(const Object& o, double mu, double q = 0.0) {
+  PlannerOptions opt;
+  opt.max_grasps = 1;
+  opt.min_quality = q;
+  Plan plan = MakeRegionPlanner("optimal")->Run(o, mu, opt);
+  if (plan.grasps.empty()) return std::nullopt;
+  return plan.grasps.front();
 }
 
 // A random engine contact on an arc: a point inside an edge with the edge's
@@ -138,12 +150,9 @@ TEST(ArcCertifier, CertifiedArcsOfPlannedGraspsHoldOnRandomContacts) {
     for (double mu : {0.3, 0.5}) {
       for (double q : {0.0, 0.02}) {
         if (q > 0 && !margin) continue;  // the margin's planning is slow; one object shows it
-        PlannerOptions opt;
-        opt.max_grasps = 1;
-        opt.min_quality = q;
-        const Plan plan = MakeRegionPlanner("optimal")->Run(o, mu, opt);
-        ASSERT_FALSE(plan.grasps.empty()) << file;
-        const IndependentRegions& g = plan.grasps.front();
+        const std::optional<IndependentRegions> first = FirstGrasp(o, mu, q);
+        ASSERT_TRUE(first) << file;
+        const IndependentRegions& g = *first;
         const GraspPredicate pred(o, mu, q);
         const ArcCertificate cert = CertifyArcs(o, pred, g.I, g.J, g.K);
         ExpectArcsHold(o, mu, q, cert, 3000);
@@ -198,11 +207,9 @@ TEST(ArcCertifier, TrimsArcsThatReachPastTheForceClosureSpace) {
   const Object o = Scenario("blob223.csv");
   const int n = o.size();
   const double mu = 0.3;
-  PlannerOptions opt;
-  opt.max_grasps = 1;
-  const Plan plan = MakeRegionPlanner("optimal")->Run(o, mu, opt);
-  ASSERT_FALSE(plan.grasps.empty());
-  const IndependentRegions& g = plan.grasps.front();
+  const std::optional<IndependentRegions> first = FirstGrasp(o, mu);
+  ASSERT_TRUE(first);
+  const IndependentRegions& g = *first;
   const GraspPredicate pred(o, mu);
   const ArcCertifier c(o, pred);
   std::array<PositionArc, 3> wide{SampleArc(g.I, n), SampleArc(g.J, n), SampleArc(g.K, n)};
@@ -221,11 +228,9 @@ TEST(ArcCertifier, CertifiedLengthsAreInvariantUnderRotationScalingAndShift) {
   const Object o = Scenario("kidney180.csv");
   const int n = o.size();
   const double mu = 0.5;
-  PlannerOptions opt;
-  opt.max_grasps = 1;
-  const Plan plan = MakeRegionPlanner("optimal")->Run(o, mu, opt);
-  ASSERT_FALSE(plan.grasps.empty());
-  const IndependentRegions& g = plan.grasps.front();
+  const std::optional<IndependentRegions> first = FirstGrasp(o, mu);
+  ASSERT_TRUE(first);
+  const IndependentRegions& g = *first;
   const GraspPredicate pred(o, mu);
   const ArcCertificate base = CertifyArcs(o, pred, g.I, g.J, g.K);
   ASSERT_TRUE(base.certified);
