@@ -137,8 +137,12 @@ TEST(Hull, DiameterAndHullAgreeWithBruteForce) {
     std::vector<P> p;
     p.reserve(static_cast<size_t>(n));
     for (int i = 0; i < n; ++i) {
-      // Every third trial on a coarse grid, for duplicates and collinear points.
-      p.emplace_back(trial % 3 == 0 ? std::round(u(rng)) : u(rng), trial % 3 == 0 ? std::round(u(rng)) : u(rng));
+      // Every third trial on a coarse grid, for duplicates and collinear
+      // points. x before y: the draws are sequenced, so every compiler sees
+      // the same points.
+      const double x = u(rng);
+      const double y = u(rng);
+      p.emplace_back(trial % 3 == 0 ? std::round(x) : x, trial % 3 == 0 ? std::round(y) : y);
     }
     double brute = 0.0;
     for (const auto& a : p) {

@@ -1,6 +1,7 @@
 #include "trigrasp/sim/protocol.hpp"
 
 #include "support/engine_test.hpp"
+#include "support/messages.hpp"
 #include "trigrasp/planner/shapes.hpp"
 #include "trigrasp/sim/engines.hpp"
 
@@ -16,14 +17,7 @@ namespace {
 
 using ProtocolInEveryEngine = EngineTest;
 
-std::string Message(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using trigrasp::testing::ThrownMessage;
 
 // An engine whose object never moves and whose fingers always touch it, so
 // every run it gives holds; in the worlds of the hold (those made from a
@@ -94,8 +88,9 @@ TEST(Protocol, QualityForMagnitudeFollowsTheMagnitude) {
   EXPECT_GT(QualityForMagnitude(ProtocolParams{}.magnitude), 0.0);
   EXPECT_DOUBLE_EQ(QualityForMagnitude(0.1), 2.0 * QualityForMagnitude(0.05));
   EXPECT_DOUBLE_EQ(QualityForMagnitude(0.05), kQualityPerMagnitude * 0.05);
-  EXPECT_NE(Message([] { QualityForMagnitude(-0.1); }).find("magnitude must be finite and >= 0"), std::string::npos);
-  EXPECT_NE(Message([] { QualityForMagnitude(std::nan("")); }).find("magnitude"), std::string::npos);
+  EXPECT_NE(ThrownMessage([] { QualityForMagnitude(-0.1); }).find("magnitude must be finite and >= 0"),
+            std::string::npos);
+  EXPECT_NE(ThrownMessage([] { QualityForMagnitude(std::nan("")); }).find("magnitude"), std::string::npos);
 }
 
 TEST_P(ProtocolInEveryEngine, DiscAt120DegreesHoldsAndIsForceClosure) {
@@ -177,25 +172,25 @@ TEST_P(EllipseGrasp, BreakingMagnitudeBracketsTheHeldVerdict) {
 TEST(Protocol, BadInputIsRejectedWithAMessage) {
   const SimObject e = PrepareObject(MakeEllipse(40, 1.0, 3.0));
   ProtocolParams params;
-  EXPECT_TRUE(std::regex_search(Message([&] {
+  EXPECT_TRUE(std::regex_search(ThrownMessage([&] {
                                   PrepareGrasp(e, {1.5, 1.5, 20.0}, 0.5, params, 0.01);
                                 }),
                                 std::regex("contacts 1 .* and 2 .* closer than a finger diameter")));
-  EXPECT_TRUE(std::regex_search(Message([&] {
+  EXPECT_TRUE(std::regex_search(ThrownMessage([&] {
                                   PrepareGrasp(e, {1.5, 10.0, 41.0}, 0.5, params, 0.01);
                                 }),
                                 std::regex("contact position 41 outside \\[1, 41\\)")));
-  EXPECT_TRUE(std::regex_search(Message([&] {
+  EXPECT_TRUE(std::regex_search(ThrownMessage([&] {
                                   PrepareGrasp(e, {1.5, 10.0, 20.0}, 0.0, params, 0.01);
                                 }),
                                 std::regex("mu")));
   ProtocolParams bad = params;
   bad.magnitude = -1.0;
-  EXPECT_TRUE(std::regex_search(Message([&] { CheckParams(bad); }), std::regex("magnitude .* -1")));
+  EXPECT_TRUE(std::regex_search(ThrownMessage([&] { CheckParams(bad); }), std::regex("magnitude .* -1")));
   bad = params;
   bad.directions = 6;
-  EXPECT_TRUE(std::regex_search(Message([&] { CheckParams(bad); }), std::regex("at least 26 .* got 6")));
-  EXPECT_TRUE(std::regex_search(Message([&] { MakeEngine("ode"); }), std::regex("unknown engine 'ode'.*box2d")));
+  EXPECT_TRUE(std::regex_search(ThrownMessage([&] { CheckParams(bad); }), std::regex("at least 26 .* got 6")));
+  EXPECT_TRUE(std::regex_search(ThrownMessage([&] { MakeEngine("ode"); }), std::regex("unknown engine 'ode'.*box2d")));
 }
 
 TRIGRASP_INSTANTIATE_FOR_ENGINES(ProtocolInEveryEngine);
