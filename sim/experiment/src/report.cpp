@@ -72,7 +72,7 @@ std::string Latex(const std::string& s) {
   return o;
 }
 
-// A method's colour: its place in the matrix's list, in the Dark2 palette.
+// A method's color: its place in the matrix's list, in the Dark2 palette.
 std::string MethodColor(const std::vector<std::string>& methods, const std::string& m) {
   static const char* const kPalette[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a",
                                          "#66a61e", "#e6ab02", "#a6761d", "#666666"};

@@ -93,7 +93,7 @@ std::vector<LabelledWork> DrawLabelledWork(const std::vector<SimObject>& objects
 
 /// Both engines' judge checks on the same trials: (a) CheckDiscTorque in
 /// each, (b)-(d) the @p work run in each (RunLabelledTrial, each engine with
-/// its own skin), summarised with the judge's rules. Trials a stop request
+/// its own skin), summarized with the judge's rules. Trials a stop request
 /// left unfinished in either engine are dropped from both.
 struct CrossJudge {
   std::array<EngineJudge, 2> judge;   ///< Per engine.
