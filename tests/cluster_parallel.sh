@@ -18,9 +18,10 @@ recipe() {
     "$trigrasp" merge "$shards"/shard-* --out "$work/merged"
 }
 recipe || fail "the recipe failed"
-# A shard killed mid-way: one cell never written, one cut short.
+# A shard killed mid-way: one cell never written, one cut short, and no
+# trials.csv assembled yet (else the lost cell would be written back from it).
 cells=("$shards"/shard-2/cells/*.csv)
-rm "${cells[0]}"
+rm "${cells[0]}" "$shards/shard-2/trials.csv"
 head -c 300 "${cells[1]}" >"$work/cut" && mv "$work/cut" "${cells[1]}"
 recipe || fail "the rerun of the recipe failed"
 grep -q "warning: cell file .* truncated" "$work/shard-2.log" || fail "shard 2 did not warn about the cut cell"

@@ -448,8 +448,10 @@ TEST_F(RunnerTest, ResumesFromFinishedCells) {
   EXPECT_EQ(again.trials_run, 0);
   EXPECT_EQ(again.cells_resumed, again.cells);
   EXPECT_EQ(calls.load(), first);
-  // An interrupted run: one cell file never written.
+  // An interrupted run: one cell file never written (and trials.csv, which
+  // would otherwise give the cell back, not yet assembled).
   fs::remove(dir_ / "out" / "cells" / "ellipse_mu0.3_centres_e0.03_m0.5_box2d.csv");
+  fs::remove(dir_ / "out" / "trials.csv");
   const RunStats resumed = Run("out", 1, {}, false, &calls);
   EXPECT_EQ(resumed.trials_run, 7);
   EXPECT_EQ(Snapshot(dir_ / "out"), before);
@@ -458,6 +460,40 @@ TEST_F(RunnerTest, ResumesFromFinishedCells) {
   const RunStats reseeded = Run("out", 2);
   EXPECT_EQ(reseeded.cells_resumed, 0);
   EXPECT_NE(Snapshot(dir_ / "out").at("trials.csv"), before.at("trials.csv"));
+}
+
+// A folder kept without cells/ (as results/ commits them: trials.csv holds
+// every row) is resumed from its trials.csv, not run again: each cell file is
+// written back from the cell's rows when experiment.json gave the cell the
+// fingerprint it has now. A cell whose rows are not all there runs again.
+TEST_F(RunnerTest, ResumesFromTrialsCsvWithoutCellFiles) {
+  std::atomic<long long> calls{0};
+  const RunStats first = Run("out", 2, {}, false, &calls);
+  const long long simulated = calls.load();
+  const auto before = Snapshot(dir_ / "out");
+  fs::remove_all(dir_ / "out" / "cells");
+  const RunStats again = Run("out", 2, {}, false, &calls);
+  EXPECT_EQ(again.trials_run, 0);
+  EXPECT_EQ(again.cells_resumed, first.cells);
+  EXPECT_EQ(again.cells_from_trials, first.cells);
+  EXPECT_EQ(calls.load(), simulated);
+  EXPECT_EQ(Snapshot(dir_ / "out"), before);
+  // One row gone from trials.csv: that cell alone runs again.
+  fs::remove_all(dir_ / "out" / "cells");
+  std::string csv = ReadFileText((dir_ / "out" / "trials.csv").string());
+  const size_t second_row = csv.find('\n', csv.find('\n') + 1) + 1;
+  csv.erase(second_row, csv.find('\n', second_row) + 1 - second_row);
+  WriteFileAtomic((dir_ / "out" / "trials.csv").string(), csv);
+  const RunStats damaged = Run("out", 2, {}, false, &calls);
+  EXPECT_EQ(damaged.cells_from_trials, first.cells - 1);
+  EXPECT_EQ(damaged.trials_run, spec_.trials);
+  EXPECT_EQ(Snapshot(dir_ / "out"), before);
+  // Another seed: the recorded fingerprints no longer match, nothing is taken.
+  fs::remove_all(dir_ / "out" / "cells");
+  spec_.seed = 10;
+  const RunStats reseeded = Run("out", 2);
+  EXPECT_EQ(reseeded.cells_from_trials, 0);
+  EXPECT_EQ(reseeded.cells_resumed, 0);
 }
 
 // A planner change reruns exactly the cells whose contacts it changes: a

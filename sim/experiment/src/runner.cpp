@@ -489,6 +489,56 @@ std::vector<std::string> AssembleTrials(const std::string& dir) {
   return missing;
 }
 
+namespace {
+
+// A finished cell as an earlier run's trials.csv holds it: the fingerprint
+// line experiment.json gave the cell and its rows.
+struct RecordedCell {
+  std::string fingerprint_line;
+  std::string rows;
+};
+
+// The cells of the folder @p dir as its experiment.json and trials.csv
+// record them, by cell id; read before this run rewrites experiment.json, so
+// that a folder committed without cells/ (trials.csv holds every row) is
+// resumed, not run again. A cell's rows are those whose six label columns
+// are the cell's labels. Empty when either file is absent or unreadable.
+std::map<std::string, RecordedCell> ReadRecordedCells(const fs::path& dir) {
+  std::map<std::string, RecordedCell> out;
+  std::error_code ec;
+  if (!fs::is_regular_file(dir / "experiment.json", ec) || !fs::is_regular_file(dir / "trials.csv", ec)) return out;
+  try {
+    const json meta = json::parse(ReadFileText((dir / "experiment.json").string()));
+    const std::string csv = ReadFileText((dir / "trials.csv").string());
+    const size_t header = std::char_traits<char>::length(kTrialHeader);
+    if (csv.compare(0, header, kTrialHeader) != 0) return out;
+    std::map<std::string, std::string> by_labels;
+    for (size_t at = header; at < csv.size();) {
+      const size_t end = csv.find('\n', at);
+      if (end == std::string::npos) break;
+      size_t p = at;
+      for (int commas = 0; p < end && commas < 6; ++p) commas += csv[p] == ',';
+      by_labels[csv.substr(at, p - at)] += csv.substr(at, end + 1 - at);
+      at = end + 1;
+    }
+    for (const auto& c : meta.at("cells")) {
+      std::string labels;
+      for (const char* key : {"object", "mu", "method", "position_error", "magnitude", "engine"}) {
+        labels += c.at(key).get<std::string>() + ",";
+      }
+      const auto it = by_labels.find(labels);
+      if (it == by_labels.end()) continue;
+      out[c.at("id").get<std::string>()] = {"# fingerprint=" + c.at("fingerprint").get<std::string>() + "\n",
+                                            it->second};
+    }
+  } catch (const std::exception&) {
+    out.clear();  // not a folder a run recorded: its cells run
+  }
+  return out;
+}
+
+}  // namespace
+
 RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const fs::path dir(options.out_dir);
@@ -510,6 +560,10 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
     plans[o][m] = options.plan_object ? options.plan_object(spec, static_cast<int>(o), spec.mu[m])
                                       : PlanObject(spec, static_cast<int>(o), spec.mu[m]);
   });
+  // The finished cells an earlier run recorded in trials.csv, before
+  // experiment.json (their fingerprints) is rewritten.
+  const std::map<std::string, RecordedCell> recorded =
+      options.restart ? std::map<std::string, RecordedCell>{} : ReadRecordedCells(dir);
   WriteFileAtomic((dir / "experiment.json").string(), ExperimentJson(spec, backend, plans, cells).dump(2) + "\n");
   WriteFileAtomic((dir / "planning.json").string(), PlanningJson(spec, sim_objects, plans).dump(2) + "\n");
   // Wall times only when the spec asks ([report] planning_time): every
@@ -562,10 +616,24 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
     const MatrixCell& c = cells[static_cast<size_t>(ci)];
     const fs::path path = dir / "cells" / (CellId(spec, c) + ".csv");
     if (!options.restart) {
-      const CellCheck check = CheckCellFile(path.string(), Fingerprint(spec, backend, plans, c), spec.trials);
+      const std::string fingerprint = Fingerprint(spec, backend, plans, c);
+      const CellCheck check = CheckCellFile(path.string(), fingerprint, spec.trials);
       if (check.status == CellCheck::Status::kGood) {
         ++stats.cells_resumed;
         continue;
+      }
+      // No cell file, but trials.csv has the cell's rows under the same
+      // fingerprint: the cell file is written back from them.
+      if (check.status == CellCheck::Status::kAbsent) {
+        const auto it = recorded.find(CellId(spec, c));
+        if (it != recorded.end() && it->second.fingerprint_line == fingerprint &&
+            CountLines(it->second.rows) == spec.trials) {
+          fs::create_directories(path.parent_path());
+          WriteFileAtomic(path.string(), FormatCellFile(fingerprint, it->second.rows));
+          ++stats.cells_resumed;
+          ++stats.cells_from_trials;
+          continue;
+        }
       }
       if (check.status == CellCheck::Status::kDamaged) {
         ++stats.cells_rerun;
@@ -858,10 +926,11 @@ RunStats RunExperimentWithProgress(const ExperimentSpec& spec, RunOptions option
 
 std::string RunStatsLine(const ExperimentSpec& spec, const RunOptions& options, const RunStats& stats) {
   return Printf(
-      "experiment %s: shard %d/%d, %d cells (%d resumed, %d damaged and rerun), %lld trials run, %.1f s on "
+      "experiment %s: shard %d/%d, %d cells (%d resumed%s, %d damaged and rerun), %lld trials run, %.1f s on "
       "%d threads -> %s",
-      spec.name.c_str(), options.shard.k, options.shard.n, stats.cells, stats.cells_resumed, stats.cells_rerun,
-      stats.trials_run, stats.seconds, options.threads, options.out_dir.c_str());
+      spec.name.c_str(), options.shard.k, options.shard.n, stats.cells, stats.cells_resumed,
+      stats.cells_from_trials > 0 ? Printf(", %d of them from trials.csv", stats.cells_from_trials).c_str() : "",
+      stats.cells_rerun, stats.trials_run, stats.seconds, options.threads, options.out_dir.c_str());
 }
 
 std::string InterruptedRunNote(const RunOptions& options, const RunStats& stats) {

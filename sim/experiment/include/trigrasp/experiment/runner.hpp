@@ -75,13 +75,14 @@ struct RunOptions {
 
 /// What a run did.
 struct RunStats {
-  int cells = 0;             ///< Cells of the shard.
-  int cells_resumed = 0;     ///< Of those, found finished and kept.
-  int cells_rerun = 0;       ///< Of the others, found damaged (truncated or altered) and run again.
-  long long trials_run = 0;  ///< Trials simulated now, in cells that were written.
-  bool interrupted = false;  ///< control.stop ended the run early.
-  int cells_missing = 0;     ///< Cells of the shard without a finished file at the end.
-  double seconds = 0.0;      ///< Wall time.
+  int cells = 0;              ///< Cells of the shard.
+  int cells_resumed = 0;      ///< Of those, found finished and kept.
+  int cells_from_trials = 0;  ///< Of the resumed, written back from the folder's trials.csv (no cell file).
+  int cells_rerun = 0;        ///< Of the others, found damaged (truncated or altered) and run again.
+  long long trials_run = 0;   ///< Trials simulated now, in cells that were written.
+  bool interrupted = false;   ///< control.stop ended the run early.
+  int cells_missing = 0;      ///< Cells of the shard without a finished file at the end.
+  double seconds = 0.0;       ///< Wall time.
 };
 
 /// What a cell file holds. A finished cell file is its fingerprint line, the
