@@ -31,6 +31,7 @@
 #include <optional>
 #include <sstream>
 #include <thread>
+#include <utility>
 
 namespace trigrasp::experiment {
 namespace fs = std::filesystem;
@@ -528,8 +529,9 @@ std::map<std::string, RecordedCell> ReadRecordedCells(const fs::path& dir) {
       }
       const auto it = by_labels.find(labels);
       if (it == by_labels.end()) continue;
+      // The labels name one cell, so its rows move (trials.csv is held once).
       out[c.at("id").get<std::string>()] = {"# fingerprint=" + c.at("fingerprint").get<std::string>() + "\n",
-                                            it->second};
+                                            std::move(it->second)};
     }
   } catch (const std::exception&) {
     out.clear();  // not a folder a run recorded: its cells run
