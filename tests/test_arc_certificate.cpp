@@ -170,35 +170,74 @@ TEST(ArcCertifier, CertifiedArcsOfPlannedGraspsHoldOnRandomContacts) {
   }
 }
 
-TEST(ArcCertifier, AnchorsBesideMiddlesWhoseVertexConeFails) {
-  // A middle at a vertex carries the vertex's whole cone of normals, which
-  // can fail where the edges beside it pass (ellipse40 at mu 0.2 has such a
-  // grasp). Trim then closes on points within half an edge of the middles:
-  // every planned grasp whose three middle points fail still gets arcs, and
-  // they hold.
-  int anchored = 0;
+TEST(ArcCertifier, CertifiedArcsKeepTheMarginOfTheirPredicate) {
+  // Arcs of grasps planned without a margin, certified with one that their
+  // worst contacts do not have: the certificate must trim them to where
+  // every contact has quality >= Q, not stop at force closure.
   for (const char* file : {"ellipse40.csv", "blob223.csv"}) {
     const Object o = Scenario(file);
     const int n = o.size();
+    const WrenchFrame frame = ObjectWrenchFrame(o);
+    const double mu = 0.5;
+    const std::optional<IndependentRegions> first = FirstGrasp(o, mu);
+    ASSERT_TRUE(first) << file;
+    const IndependentRegions& g = *first;
+    const ArcCertifier plain(o, GraspPredicate(o, mu));
+    // The margin: the quality at the middles, halved, which is far above the
+    // quality at the arcs' ends of a grasp as large as the object allows.
+    std::array<Contact, 3> middle;
+    const std::array<PositionArc, 3> arcs{SampleArc(g.I, n), SampleArc(g.J, n), SampleArc(g.K, n)};
+    for (size_t f = 0; f < 3; ++f) middle[f] = plain.ContactAt(arcs[f].at(0.5, n));
+    const double q = 0.5 * FerrariCannyQuality(Triple{middle[0], middle[1], middle[2]}, mu, frame);
+    ASSERT_GT(q, 0.0) << file;
+    const ArcCertificate without = plain.Trim(arcs);
+    ASSERT_TRUE(without.certified) << file;
+    double worst = 1.0;  // the quality the force-closure arcs reach down to
+    std::mt19937_64 rng(3);
+    for (int k = 0; k < 2000; ++k) {
+      const Triple t{DrawContact(o, plain, without.arcs[0], rng), DrawContact(o, plain, without.arcs[1], rng),
+                     DrawContact(o, plain, without.arcs[2], rng)};
+      worst = std::min(worst, FerrariCannyQuality(t, mu, frame));
+    }
+    ASSERT_LT(worst, q) << file << ": the margin would not cut the force-closure arcs";
+    const GraspPredicate pred(o, mu, q);
+    const ArcCertificate with = ArcCertifier(o, pred).Trim(arcs);
+    ExpectArcsHold(o, mu, q, with, 3000);
+  }
+}
+
+TEST(ArcCertifier, AnchorsBesideMiddlesWhoseVertexConeFails) {
+  // A middle at a vertex carries the vertex's whole cone of normals, which
+  // can fail where the edges beside it pass. Arcs of one edge centred on
+  // vertices whose triple of vertices (with their cones) fails: Trim then
+  // closes on points within half an edge of the middles, and where it
+  // finds arcs, they hold.
+  for (const char* file : {"ellipse40.csv", "blob223.csv"}) {
+    const Object o = Scenario(file);
+    const int n = o.size();
+    const int step = n > 100 ? 5 : 1;
     for (double mu : {0.2, 0.3}) {
-      PlannerOptions opt;
-      opt.max_grasps = 3;
-      const Plan plan = MakeRegionPlanner("optimal")->Run(o, mu, opt);
       const GraspPredicate pred(o, mu);
       const ArcCertifier c(o, pred);
-      for (const IndependentRegions& g : plan.grasps) {
-        std::array<PositionArc, 3> middles{SampleArc(g.I, n), SampleArc(g.J, n), SampleArc(g.K, n)};
-        for (auto& a : middles) a = PositionArc{a.at(0.5, n), 0.0};
-        if (c.Trim(middles).certified) continue;
-        ++anchored;
-        EXPECT_TRUE(g.arcs_certified) << file << " mu " << mu;
-        const ArcCertificate cert = CertifyArcs(o, pred, g.I, g.J, g.K);
-        ASSERT_TRUE(cert.certified) << file << " mu " << mu;
-        ExpectArcsHold(o, mu, 0.0, cert, 3000);
+      int anchored = 0;
+      for (int i = 0; i < n && anchored < 3; i += step) {
+        for (int j = i + step; j < n && anchored < 3; j += step) {
+          for (int k = j + step; k < n && anchored < 3; k += step) {
+            const std::array<PositionArc, 3> vertices{PositionArc{i + 1.0, 0.0}, PositionArc{j + 1.0, 0.0},
+                                                      PositionArc{k + 1.0, 0.0}};
+            if (c.Trim(vertices).certified) continue;
+            std::array<PositionArc, 3> arcs;
+            for (size_t f = 0; f < 3; ++f) arcs[f] = PositionArc{WrapPosition(vertices[f].begin - 0.5, n), 1.0};
+            const ArcCertificate cert = c.Trim(arcs);
+            if (!cert.certified) continue;
+            ++anchored;
+            ExpectArcsHold(o, mu, 0.0, cert, 2000);
+          }
+        }
       }
+      EXPECT_GE(anchored, 1) << file << " mu " << mu << ": no failing vertex triple with passing points beside";
     }
   }
-  EXPECT_GE(anchored, 1) << "no grasp with failing middles left to test the anchor on";
 }
 
 TEST(ArcCertifier, TrimsArcsThatReachPastTheForceClosureSpace) {

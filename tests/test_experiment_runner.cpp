@@ -717,7 +717,7 @@ TEST_F(RunnerTest, TableRerendersFromTheCsvAlone) {
   // the paper's regions span their first to last sample, ours are the
   // certified arcs, which lie within that span.
   const std::regex row(
-      R"(\| (paper, Example 1, cell 1|ours, rank 1) \|[^|]*\|[^|]*\|[^|]*\| \[(\d+)(?:, (\d+))?\] \| \[(\d+)(?:, (\d+))?\] \| \[(\d+)(?:, (\d+))?\] \| \d+ \| ([0-9.]+) / ([0-9.]+) / ([0-9.]+) \|)");
+      R"(\| (paper, Example 1, cell 1|ours, rank \d) \|[^|]*\|[^|]*\|[^|]*\| \[(\d+)(?:, (\d+))?\] \| \[(\d+)(?:, (\d+))?\] \| \[(\d+)(?:, (\d+))?\] \| \d+ \| ([0-9.]+) / ([0-9.]+) / ([0-9.]+) \|)");
   int rows_checked = 0;
   for (auto it = std::sregex_iterator(t1.begin(), t1.end(), row); it != std::sregex_iterator(); ++it, ++rows_checked) {
     const std::smatch& m = *it;
@@ -725,16 +725,17 @@ TEST_F(RunnerTest, TableRerendersFromTheCsvAlone) {
       const int a = std::stoi(m[2 + 2 * r]);
       const int b = m[3 + 2 * r].matched ? std::stoi(m[3 + 2 * r]) : a;
       const double span = RegionPercentOfPerimeter(MakeEllipse(40, 1.0, 3.0), a, b);
-      if (m[1] == "ours, rank 1") {
-        // The certified arc the fingers land on: within the span of its samples.
-        EXPECT_GT(std::stod(m[8 + r]), 0.0) << m[1] << " region " << r;
+      if (m[1] != "paper, Example 1, cell 1") {
+        // The certified arc the fingers land on: within the span of its
+        // samples (a point for a region of one sample).
+        EXPECT_GE(std::stod(m[8 + r]), 0.0) << m[1] << " region " << r;
         EXPECT_LE(std::stod(m[8 + r]), span + 0.051) << m[1] << " region " << r;
       } else {
         EXPECT_NEAR(std::stod(m[8 + r]), span, 0.051) << m[1] << " region " << r;
       }
     }
   }
-  EXPECT_EQ(rows_checked, 2) << t1;
+  EXPECT_GE(rows_checked, 2) << t1;  // the paper's row and at least one of ours with certified arcs
   // Not timed unless the spec asks: no timing.json, "-" in Table I.
   EXPECT_EQ(before.count("timing.json"), 0u);
   EXPECT_NE(t1.find("mu = 0.3; planning time -;"), std::string::npos) << t1;

@@ -4,6 +4,8 @@
 // random force-closure grasp.
 
 #include "trigrasp/planner/grasp_quality.hpp"
+
+#include "support/test_objects.hpp"
 #include "trigrasp/planner/planar.hpp"
 
 #include "trigrasp/planner/force_closure.hpp"
@@ -175,6 +177,35 @@ TEST(GraspQuality, ObjectFrameIsInvariantUnderMotionAndScale) {
     const Triple tm{SampleContact(m, i), SampleContact(m, j), SampleContact(m, k)};
     EXPECT_NEAR(FerrariCannyQuality(te, 0.3, fe), FerrariCannyQuality(tm, 0.3, fm), 1e-9);
   }
+}
+
+TEST(GraspQuality, ObjectFrameTurnsWithTheObject) {
+  // The frame's axis is the major axis of inertia: the wrenches of a moved
+  // and scaled object are the same numbers (up to the sign of the axis, a
+  // half turn), whatever the turn, the start index or the direction.
+  const Object e = MakeEllipse(40, 1.0, 3.0);  // major axis along y
+  const WrenchFrame fe = ObjectWrenchFrame(e);
+  EXPECT_NEAR(std::abs(fe.axis.y()), 1.0, 1e-12);
+  const double phi = FrictionHalfAngle(0.4);
+  for (double a : {0.3, 1.1, 2.9, -2.0}) {
+    const Object m = testing::Transformed(e, a, 2.5, {4.0, -3.0});
+    const WrenchFrame fm = ObjectWrenchFrame(m);
+    EXPECT_NEAR(std::abs(fm.axis.dot(Eigen::Rotation2Dd(a) * fe.axis)), 1.0, 1e-12) << a;
+    const double sign = fm.axis.dot(Eigen::Rotation2Dd(a) * fe.axis) > 0 ? 1.0 : -1.0;
+    for (int i : {0, 7, 23}) {
+      const auto we = PrimitiveWrenches(SampleContact(e, i), phi, fe);
+      const auto wm = PrimitiveWrenches(SampleContact(m, i), phi, fm);
+      for (size_t s = 0; s < 2; ++s) {
+        EXPECT_NEAR(wm[s].x(), sign * we[s].x(), 1e-12) << a << " " << i;
+        EXPECT_NEAR(wm[s].y(), sign * we[s].y(), 1e-12) << a << " " << i;
+        EXPECT_NEAR(wm[s].z(), we[s].z(), 1e-12) << a << " " << i;
+      }
+    }
+  }
+  for (const Object& o : {testing::Shifted(e, 11), testing::Reversed(e)}) {
+    EXPECT_NEAR(std::abs(ObjectWrenchFrame(o).axis.dot(fe.axis)), 1.0, 1e-12);
+  }
+  EXPECT_THROW(FerrariCannyQuality(Triple{}, 0.5, WrenchFrame{Eigen::Vector2d::Zero(), 1.0, {1.0, 1.0}}), InputError);
 }
 
 TEST(GraspQuality, BestGraspIsTheMaximumOverAllTriples) {

@@ -136,6 +136,36 @@ TEST(Margin, CertifyAgreesWithEveryTriple) {
   EXPECT_GT(refuted, 50);
 }
 
+TEST(Margin, InvariantUnderRotationShiftAndReversal) {
+  // The margin's polytope P_Q turns with the object's frame, so a moved
+  // object passes the same triples (it was fixed in world axes before, and
+  // a turned object passed other triples near the boundary).
+  const Object o = testing::MakeWobblyStar(48, 9);
+  const int n = o.size();
+  const double mu = 0.5, q = 0.03;
+  const GraspPredicate base(o, mu, q);
+  const Object turned = testing::Transformed(o, 0.9, 1.7, {-2.0, 5.0});
+  const GraspPredicate pt(turned, mu, q);
+  const int shift = 13;
+  const GraspPredicate ps(testing::Shifted(o, shift), mu, q);
+  const GraspPredicate pr(testing::Reversed(o), mu, q);
+  int passing = 0, triples = 0;
+  for (int i = 0; i < n; i += 2) {
+    for (int j = i + 1; j < n; j += 2) {
+      for (int k = j + 1; k < n; k += 3) {
+        const bool b = base(i, j, k);
+        passing += b;
+        ++triples;
+        EXPECT_EQ(pt(i, j, k), b) << i << " " << j << " " << k;
+        EXPECT_EQ(ps(Wrap(i - shift, n), Wrap(j - shift, n), Wrap(k - shift, n)), b) << i << " " << j << " " << k;
+        EXPECT_EQ(pr(n - 1 - i, n - 1 - j, n - 1 - k), b) << i << " " << j << " " << k;
+      }
+    }
+  }
+  EXPECT_GT(passing, 0);
+  EXPECT_LT(passing, triples);
+}
+
 TEST(Margin, RejectsBadArguments) {
   const Object o = MakeEllipse(40, 1, 3);
   EXPECT_THROW(GraspPredicate(o, 0.0), InputError);

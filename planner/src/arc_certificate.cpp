@@ -48,7 +48,9 @@ void Join(WrenchEnclosure& into, const WrenchEnclosure& e, bool& empty) {
 }  // namespace
 
 ArcCertifier::ArcCertifier(const Object& object, const GraspPredicate& predicate)
-    : object_(&object), phi_(FrictionHalfAngle(predicate.mu())), frame_(ObjectWrenchFrame(object)) {
+    : object_(&object), phi_(FrictionHalfAngle(predicate.mu())), min_quality_(predicate.min_quality()),
+      shifts_(predicate.shifts()), frame_(ObjectWrenchFrame(object)),
+      axis_angle_(std::atan2(frame_.axis.y(), frame_.axis.x())) {
   if (predicate.size() != object.size()) {
     throw InputError("arc certificate: the predicate has " + std::to_string(predicate.size()) +
                      " samples, the object " + std::to_string(object.size()));
@@ -113,8 +115,13 @@ WrenchEnclosure ArcCertifier::EncloseSegment(int u, double t0, double t1) const 
   return e;
 }
 
-WrenchEnclosure ArcCertifier::EncloseCone(int v, const RealInterval& cone) const {
-  const Eigen::Vector2d q = (object_->points[static_cast<size_t>(v)] - frame_.origin) / frame_.length;
+WrenchEnclosure ArcCertifier::EncloseCone(int v, const RealInterval& cone_world) const {
+  // In the frame's coordinates (PrimitiveWrenches): positions and normals
+  // turned by -alpha, alpha the angle of its axis.
+  const Eigen::Vector2d d = object_->points[static_cast<size_t>(v)] - frame_.origin;
+  const Eigen::Vector2d& x = frame_.axis;
+  const Eigen::Vector2d q = Eigen::Vector2d(x.dot(d), x.x() * d.y() - x.y() * d.x()) / frame_.length;
+  const RealInterval cone{cone_world.lo - axis_angle_, cone_world.hi - axis_angle_};
   const double s = std::sin(phi_);
   WrenchEnclosure e;
   // w(psi) = (cos psi, sin psi, q_x sin psi - q_y cos psi), psi = theta -+ phi.
@@ -316,15 +323,34 @@ BoxVerdict ArcCertifier::Decide(const std::array<Piece, 3>& box, const std::arra
   constexpr double kRounding = 1e-9;
   const double g = SignedQuality(w);
   if (g - radius > min_quality_ + kRounding) return BoxVerdict::kAllPass;
-  if (g + radius < min_quality_ - kRounding) return BoxVerdict::kNonePass;
-  // The interval bounds can still refute a box in which no triple is force closure.
+  // The centre triple is a triple of the box (its contacts lie on the
+  // pieces, unless a piece leaves its vertices' cones out): when it fails,
+  // so does the box, found without splitting it down to where every triple
+  // fails.
+  const bool centre_inside =
+      std::all_of(box.begin(), box.end(), [](const Piece& p) { return p.cones || p.vertex >= 0; });
+  if (g + radius < min_quality_ - kRounding || (centre_inside && g < min_quality_ - kRounding)) {
+    return BoxVerdict::kNonePass;
+  }
+  // The interval bounds: they refute a box in which no triple is force
+  // closure, and prove one in which every triple is, with the margin's
+  // shifted wrenches too (every vertex v of P_Q strictly inside the hull:
+  // the hull contains P_Q, hence the ball of radius Q). A shifted bound
+  // that fails refutes nothing: the ball can fit where P_Q does not.
   for (size_t f = 0; f < 3; ++f) {
     if (!bounds[f]->enclosure) bounds[f]->enclosure = EnclosePiece(box[f], caches[f]);
   }
-  if (BoundTriple(*bounds[0]->enclosure, *bounds[1]->enclosure, *bounds[2]->enclosure) == BoxVerdict::kNonePass) {
-    return BoxVerdict::kNonePass;
+  const WrenchEnclosure& a = *bounds[0]->enclosure;
+  const WrenchEnclosure& b = *bounds[1]->enclosure;
+  const WrenchEnclosure& c = *bounds[2]->enclosure;
+  const BoxVerdict plain = BoundTriple(a, b, c);
+  if (plain != BoxVerdict::kAllPass) return plain;
+  for (const Eigen::Vector3d& v : shifts_) {
+    if (BoundTriple(ShiftEnclosure(a, v), ShiftEnclosure(b, v), ShiftEnclosure(c, v)) != BoxVerdict::kAllPass) {
+      return BoxVerdict::kUnsure;
+    }
   }
-  return BoxVerdict::kUnsure;
+  return BoxVerdict::kAllPass;
 }
 
 void ArcCertifier::Collect(const std::array<Piece, 3>& box, const std::array<const PieceCache*, 3>& caches,
@@ -433,6 +459,7 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options)
   }
   const std::array<const PieceCache*, 3> cache_ptrs{&caches[0], &caches[1], &caches[2]};
   ArcCertificate out;
+  ArcOptions bounded = options;  // max_boxes: where the current check stops
   // Sub-arcs by their offsets from the begin of the arcs given: [b, e].
   using Offsets = std::array<std::array<double, 2>, 3>;
   auto box_of = [&](const Offsets& o) {
@@ -458,7 +485,13 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options)
       return static_cast<size_t>(h ^ (h >> 29));
     }
   };
-  std::unordered_map<std::array<std::uint64_t, 3>, bool, NodesHash> proven;
+  // What is known of a node box: the verdict of its own bounds (Decide),
+  // and whether every triple of it passes (-1: not known yet).
+  struct Known {
+    BoxVerdict verdict = BoxVerdict::kUnsure;
+    std::int8_t proven = -1;
+  };
+  std::unordered_map<std::array<std::uint64_t, 3>, Known, NodesHash> memo;
   std::array<std::unordered_map<std::uint64_t, PieceBound>, 3> node_bounds;  // per finger, by node key
   auto key_of = [](const Nodes& nodes) {
     std::array<std::uint64_t, 3> key{};
@@ -486,78 +519,86 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options)
                                Node{node.level + 1, 2 * node.k + 1, node.lo + half, node.hi}};
   };
   constexpr int kMaxLevel = 48;
-  // Whether every triple of a node box passes (remembered).
-  std::function<bool(const Nodes&)> prove = [&](const Nodes& nodes) {
-    if (out.boxes >= options.max_boxes) return false;
+  // The node box's own verdict, bounded once.
+  auto known = [&](const Nodes& nodes) -> Known& {
     const auto key = key_of(nodes);
-    if (const auto it = proven.find(key); it != proven.end()) return it->second;
+    auto [it, fresh] = memo.try_emplace(key);
+    if (!fresh) return it->second;
     Offsets o;
     for (size_t f = 0; f < 3; ++f) o[f] = span(f, nodes[f]);
     const std::array<Piece, 3> box = pieces_of(o);
     ++out.boxes;
     std::array<PieceBound*, 3> bounds;
     for (size_t f = 0; f < 3; ++f) {
-      auto [it, fresh] = node_bounds[f].try_emplace(key[f]);
-      if (fresh) it->second = BoundPiece(box[f]);
-      bounds[f] = &it->second;
+      auto [b, new_bound] = node_bounds[f].try_emplace(key[f]);
+      if (new_bound) b->second = BoundPiece(box[f]);
+      bounds[f] = &b->second;
     }
-    bool result = false;
-    switch (Decide(box, cache_ptrs, bounds)) {
-      case BoxVerdict::kAllPass: result = true; break;
-      case BoxVerdict::kNonePass: result = false; break;
-      case BoxVerdict::kUnsure: {
-        size_t f = 3;
-        for (size_t g = 0; g < 3; ++g) {
-          if (box[g].arc.length > options.resolution && nodes[g].level < kMaxLevel &&
-              (f == 3 || box[g].arc.length > box[f].arc.length)) {
-            f = g;
-          }
-        }
-        if (f == 3) {  // short arcs: their vertices and cones, as FailingBoxes splits them
-          std::vector<ArcBox> failing;
-          Collect(box, cache_ptrs, options, 1, out.boxes, failing);
-          result = failing.empty();
-          break;
-        }
-        result = true;
-        for (const Node& c : children(f, nodes[f])) {
-          Nodes sub = nodes;
-          sub[f] = c;
-          if (!prove(sub)) {
-            result = false;
-            break;
-          }
-        }
-        break;
+    it->second.verdict = Decide(box, cache_ptrs, bounds);
+    if (it->second.verdict != BoxVerdict::kUnsure) it->second.proven = it->second.verdict == BoxVerdict::kAllPass;
+    return it->second;
+  };
+  // Whether every triple of a node box passes (remembered).
+  std::function<bool(const Nodes&)> prove = [&](const Nodes& nodes) {
+    if (out.boxes >= bounded.max_boxes) return false;
+    Known& k = known(nodes);
+    if (k.proven >= 0) return k.proven == 1;
+    Offsets o;
+    for (size_t f = 0; f < 3; ++f) o[f] = span(f, nodes[f]);
+    const std::array<Piece, 3> box = pieces_of(o);
+    bool result = true;
+    size_t f = 3;
+    for (size_t g = 0; g < 3; ++g) {
+      if (box[g].arc.length > options.resolution && nodes[g].level < kMaxLevel &&
+          (f == 3 || box[g].arc.length > box[f].arc.length)) {
+        f = g;
       }
     }
-    if (out.boxes >= options.max_boxes) return false;  // unknown, not remembered
-    proven.emplace(key, result);
+    if (f == 3) {  // short arcs: their vertices and cones, as FailingBoxes splits them
+      std::vector<ArcBox> failing;
+      Collect(box, cache_ptrs, bounded, 1, out.boxes, failing);
+      result = failing.empty();
+    } else {
+      for (const Node& c : children(f, nodes[f])) {
+        Nodes sub = nodes;
+        sub[f] = c;
+        if (!prove(sub)) {
+          result = false;
+          break;
+        }
+      }
+    }
+    if (out.boxes >= bounded.max_boxes) return false;  // unknown, not remembered
+    known(nodes).proven = result;                      // the reference k may have moved with the map's rehashing
     return result;
   };
   // Whether every triple of the query box q (offsets) inside a node box
-  // passes: the node box proven (a proof of a box reaching out of q is
-  // reused by every later check inside it), or split at its widest finger
-  // not inside q; at the finest level the part inside q directly.
+  // passes. A node box inside q is proven; one reaching out of q passes
+  // when its own bounds prove it (a proof of a box reaching out of q is
+  // reused by every later check inside it), and is otherwise split at its
+  // widest finger not inside q, without proving the part outside q (which
+  // can fail where q passes); at the finest level the part inside q is
+  // decided directly.
   std::function<bool(const Nodes&, const Offsets&)> query = [&](const Nodes& nodes, const Offsets& q) {
     std::array<std::array<double, 2>, 3> sp;
     for (size_t f = 0; f < 3; ++f) {
       sp[f] = span(f, nodes[f]);
       if (sp[f][1] < q[f][0] || sp[f][0] > q[f][1]) return true;  // no triple of q here
     }
-    if (prove(nodes)) return true;
     size_t f = 3;
     for (size_t g = 0; g < 3; ++g) {
       const bool inside = sp[g][0] >= q[g][0] && sp[g][1] <= q[g][1];
       if (!inside && (f == 3 || sp[g][1] - sp[g][0] > sp[f][1] - sp[f][0])) f = g;
     }
-    if (f == 3) return false;  // the node box lies in q and fails
+    if (f == 3) return prove(nodes);  // the node box lies in q
+    if (out.boxes >= bounded.max_boxes) return false;
+    if (known(nodes).proven == 1) return true;
     if (sp[f][1] - sp[f][0] <= options.resolution || nodes[f].level >= kMaxLevel) {
       Offsets clipped;
       for (size_t g = 0; g < 3; ++g) clipped[g] = {std::max(sp[g][0], q[g][0]), std::min(sp[g][1], q[g][1])};
       std::vector<ArcBox> failing;
-      Collect(pieces_of(clipped), cache_ptrs, options, 1, out.boxes, failing);
-      return failing.empty() && out.boxes < options.max_boxes;
+      Collect(pieces_of(clipped), cache_ptrs, bounded, 1, out.boxes, failing);
+      return failing.empty() && out.boxes < bounded.max_boxes;
     }
     for (const Node& c : children(f, nodes[f])) {
       Nodes sub = nodes;
@@ -566,11 +607,15 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options)
     }
     return true;
   };
+  // A check passes when the certificate proves it within its share of the
+  // boxes (round_boxes, and what is left of max_boxes); one that runs out
+  // counts as failing, so the arcs returned are always proven.
   auto passes = [&](const Offsets& o) {
     ++out.rounds;
+    bounded.max_boxes = std::min(options.max_boxes, out.boxes + options.round_boxes);
     Nodes root;
     for (size_t f = 0; f < 3; ++f) root[f] = Node{0, 0, 0.0, arcs[f].length};
-    return query(root, o) && out.boxes < options.max_boxes;
+    return query(root, o) && out.boxes < bounded.max_boxes;
   };
   Offsets full;
   for (size_t f = 0; f < 3; ++f) full[f] = {0.0, arcs[f].length};
@@ -650,7 +695,7 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options)
     }
   }
   out.arcs = box_of(best);
-  out.certified = out.boxes < options.max_boxes;
+  out.certified = true;  // every box that best took passed a check
   return out;
 }
 

@@ -24,16 +24,23 @@ void CheckFrame(const WrenchFrame& frame) {
     m << "wrench frame length must be finite and > 0 with a finite origin, got length " << frame.length;
     throw InputError(m.str());
   }
+  if (!frame.axis.allFinite() || !(std::abs(frame.axis.squaredNorm() - 1.0) < 1e-12)) {
+    std::ostringstream m;
+    m << "wrench frame axis must be a unit vector, got (" << frame.axis.x() << ", " << frame.axis.y() << ")";
+    throw InputError(m.str());
+  }
 }
 
 }  // namespace
 
 std::array<Eigen::Vector3d, 2> PrimitiveWrenches(const Contact& c, double phi, const WrenchFrame& frame) {
   std::array<Eigen::Vector3d, 2> w;
-  const Eigen::Vector2d r = (c.p - frame.origin) / frame.length;
+  const Eigen::Vector2d& x = frame.axis;
+  auto turn = [&](const Eigen::Vector2d& v) { return Eigen::Vector2d(x.dot(v), Cross(x, v)); };
+  const Eigen::Vector2d r = turn(c.p - frame.origin) / frame.length;
   for (int s = 0; s < 2; ++s) {
     const double a = c.theta + (s == 0 ? -phi : phi);
-    const Eigen::Vector2d f = Direction(a);
+    const Eigen::Vector2d f = turn(Direction(a));
     w[static_cast<size_t>(s)] = Eigen::Vector3d(f.x(), f.y(), Cross(r, f));
   }
   return w;
@@ -54,16 +61,25 @@ WrenchFrame ObjectWrenchFrame(const Object& object) {
   }
   if (!(std::abs(a2) > 0.0)) throw InputError(object.name + ": zero area, no wrench frame");
   c /= 3.0 * a2;
-  double j = 0.0;  // polar moment about c, times 12
+  // Second moments about c: the polar one times 12, and times 12 (xx, yy)
+  // and 24 (xy).
+  double j = 0.0, sxx = 0.0, syy = 0.0, sxy = 0.0;
   for (size_t i = 0; i < n; ++i) {
     const Eigen::Vector2d u = p[i] - c;
     const Eigen::Vector2d v = p[(i + 1) % n] - c;
     const double cr = Cross(u, v);
     j += cr * (u.squaredNorm() + u.dot(v) + v.squaredNorm());
+    sxx += cr * (u.x() * u.x() + u.x() * v.x() + v.x() * v.x());
+    syy += cr * (u.y() * u.y() + u.y() * v.y() + v.y() * v.y());
+    sxy += cr * (2.0 * u.x() * u.y() + u.x() * v.y() + v.x() * u.y() + 2.0 * v.x() * v.y());
   }
   const double area = 0.5 * a2;
   const double inertia = j / 12.0;
-  return WrenchFrame{c, std::sqrt(inertia / area)};
+  // The major axis: angle 0.5 atan2(2 Ixy, Ixx - Iyy) with the moments of a
+  // counter-clockwise polygon (a clockwise one negates them all).
+  const double sign = a2 > 0.0 ? 1.0 : -1.0;
+  const double angle = 0.5 * std::atan2(sign * sxy / 12.0, sign * (sxx - syy) / 12.0);
+  return WrenchFrame{c, std::sqrt(inertia / area), Direction(angle)};
 }
 
 double LargestBallRadius(const std::array<Eigen::Vector3d, 6>& w) {

@@ -26,11 +26,15 @@
 /// - Interval: outward-rounded coordinate enclosures of the wrenches (exact
 ///   for an edge, whose wrenches are affine in the position; by the extrema
 ///   of sinusoids for a vertex cone) and the 15-plane bounds of
-///   force_closure.hpp refute a box in which no triple is force closure.
-/// A box that neither proves nor refutes is split: its longest arc in half
-/// down to ArcOptions::resolution, then the vertices off a short arc, then
-/// the widest cone in half. Where a box fails, the arcs are trimmed from
-/// their ends until none does.
+///   force_closure.hpp prove a box in which every triple is force closure
+///   and, with a margin, in which every vertex of the margin's polytope P_Q
+///   (margin.hpp) is inside the hull, so that the hull holds the ball of
+///   radius Q; they refute a box in which no triple is force closure.
+/// A box whose centre triple fails holds a failing triple. A box that
+/// neither proves nor fails is split: its longest arc in half down to
+/// ArcOptions::resolution, then the vertices off a short arc, then the
+/// widest cone in half. Where a box fails, the arcs are trimmed from their
+/// ends until none does.
 
 #include "trigrasp/planner/force_closure.hpp"
 #include "trigrasp/planner/grasp_quality.hpp"
@@ -56,6 +60,10 @@ struct ArcOptions {
   int extend_steps = 6;
   /// Sub-boxes bounded over the whole trimming before it gives up.
   long long max_boxes = 4'000'000;
+  /// Sub-boxes one check of candidate arcs may bound; a check that needs
+  /// more counts as failing (near the boundary of the passing set proofs
+  /// need ever smaller boxes, and the trimming would spend its budget there).
+  long long round_boxes = 20'000;
 };
 
 /// What ArcCertifier::Trim found.
@@ -106,8 +114,9 @@ class ArcCertifier {
   /// an edge of them that passes, nearest first), the smallest uniform
   /// shrink of the three about their anchors that passes (bisection), then
   /// each of the six ends extended back as far as it passes with the others
-  /// fixed (bisection, once round). Not certified when no anchor triple
-  /// passes or options.max_boxes is reached.
+  /// fixed (bisection, once round). A check that needs more than
+  /// options.round_boxes boxes (or what is left of options.max_boxes)
+  /// counts as failing. Not certified when no anchor triple passes.
   ArcCertificate Trim(const ArcBox& arcs, const ArcOptions& options = {}) const;
 
   /// The inward normal angle of edge u (from sample u to u + 1).
@@ -125,6 +134,8 @@ class ArcCertifier {
   WrenchEnclosure EnclosePiece(const Piece& piece, const PieceCache* cache) const;
   struct PieceBound;
   PieceBound BoundPiece(const Piece& piece) const;
+  // kAllPass: every triple of the box passes; kNonePass: some triple of it
+  // fails (every one when the bounds refute it, or its centre triple).
   BoxVerdict Decide(const std::array<Piece, 3>& box, const std::array<const PieceCache*, 3>& caches) const;
   BoxVerdict Decide(const std::array<Piece, 3>& box, const std::array<const PieceCache*, 3>& caches,
                     const std::array<PieceBound*, 3>& bounds) const;
@@ -136,7 +147,9 @@ class ArcCertifier {
   const Object* object_ = nullptr;
   double phi_ = 0.0;
   double min_quality_ = 0.0;
+  std::vector<Eigen::Vector3d> shifts_;  // the vertices of P_Q (GraspPredicate::shifts)
   WrenchFrame frame_;
+  double axis_angle_ = 0.0;  // the angle of frame_.axis
   std::vector<double> edge_theta_;
   std::vector<RealInterval> cones_;  // VertexCone of each vertex
   std::vector<double> edge_path_;    // prefix sums of the wrench path (Centre)

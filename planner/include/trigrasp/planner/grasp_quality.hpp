@@ -18,18 +18,28 @@
 
 namespace trigrasp {
 
-/// How wrenches are made dimensionless: w = (f, (p - origin) x f / length)
-/// for a unit primitive force f at contact p. Invariant: length > 0.
+/// How wrenches are made dimensionless: w = (R f, (p - origin) x f / length)
+/// for a unit primitive force f at contact p, R the rotation that takes
+/// axis to (1, 0). Invariant: length > 0, axis a unit vector.
 struct WrenchFrame {
   Eigen::Vector2d origin = Eigen::Vector2d::Zero();  ///< Torque reference point.
   double length = 1.0;  ///< Divides torques (the radius of gyration, see ObjectWrenchFrame).
+  /// The direction of the first force coordinate. The quality and force
+  /// closure do not depend on it (R is an isometry of wrench space); the
+  /// axis-aligned bounds of the certificates and the vertices of the
+  /// margin's polytope do, so an object's frame turns with the object.
+  Eigen::Vector2d axis = Eigen::Vector2d::UnitX();
 };
 
 /// The frame used for an object's grasps: torques about the centroid of the
 /// sample polygon's area, divided by its radius of gyration
 /// rho = sqrt(J / A) (J the polar second moment of area about the centroid,
-/// A the area), the same rho as the disturbance directions of the sim.
-/// The quality is then invariant under rigid motion and uniform scaling.
+/// A the area), the same rho as the disturbance directions of the sim;
+/// forces along the polygon's principal axis of inertia (the major axis;
+/// (1, 0) when the second moments are isotropic, as for a disc).
+/// The quality is then invariant under rigid motion and uniform scaling,
+/// and the wrenches of a rotated object are the same up to rounding, except
+/// on nearly isotropic objects, whose axis is ill-conditioned.
 WrenchFrame ObjectWrenchFrame(const Object& object);
 
 /// The unit primitive wrenches {w_r, w_l} of a contact (eqs. 2-3: forces at
