@@ -16,6 +16,10 @@ namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
+// The signed quality of a triple is computed to well within this: five
+// orders above the rounding of its few dozen operations on O(1) values.
+constexpr double kQualityRounding = 1e-9;
+
 // Widens every interval of an enclosure by @p tol on both sides.
 void Widen(WrenchEnclosure& e, double tol) {
   for (auto* part : {&e.wr, &e.wl, &e.apex, &e.diff}) {
@@ -320,16 +324,15 @@ BoxVerdict ArcCertifier::Decide(const std::array<Piece, 3>& box, const std::arra
   }
   // The signed quality is 1-Lipschitz in the wrenches (grasp_quality.hpp):
   // every triple of the box is within radius of the centre's value.
-  constexpr double kRounding = 1e-9;
   const double g = SignedQuality(w);
-  if (g - radius > min_quality_ + kRounding) return BoxVerdict::kAllPass;
+  if (g - radius > min_quality_ + kQualityRounding) return BoxVerdict::kAllPass;
   // The centre triple is a triple of the box (its contacts lie on the
   // pieces, unless a piece leaves its vertices' cones out): when it fails,
   // so does the box, found without splitting it down to where every triple
   // fails.
   const bool centre_inside =
       std::all_of(box.begin(), box.end(), [](const Piece& p) { return p.cones || p.vertex >= 0; });
-  if (g + radius < min_quality_ - kRounding || (centre_inside && g < min_quality_ - kRounding)) {
+  if (g + radius < min_quality_ - kQualityRounding || (centre_inside && g < min_quality_ - kQualityRounding)) {
     return BoxVerdict::kNonePass;
   }
   // The interval bounds: they refute a box in which no triple is force
@@ -577,8 +580,7 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options)
   // when its own bounds prove it (a proof of a box reaching out of q is
   // reused by every later check inside it), and is otherwise split at its
   // widest finger not inside q, without proving the part outside q (which
-  // can fail where q passes); at the finest level the part inside q is
-  // decided directly.
+  // can fail where q passes); at the finest level it is proven whole.
   std::function<bool(const Nodes&, const Offsets&)> query = [&](const Nodes& nodes, const Offsets& q) {
     std::array<std::array<double, 2>, 3> sp;
     for (size_t f = 0; f < 3; ++f) {
@@ -593,13 +595,11 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options)
     if (f == 3) return prove(nodes);  // the node box lies in q
     if (out.boxes >= bounded.max_boxes) return false;
     if (known(nodes).proven == 1) return true;
-    if (sp[f][1] - sp[f][0] <= options.resolution || nodes[f].level >= kMaxLevel) {
-      Offsets clipped;
-      for (size_t g = 0; g < 3; ++g) clipped[g] = {std::max(sp[g][0], q[g][0]), std::min(sp[g][1], q[g][1])};
-      std::vector<ArcBox> failing;
-      Collect(pieces_of(clipped), cache_ptrs, bounded, 1, out.boxes, failing);
-      return failing.empty() && out.boxes < bounded.max_boxes;
-    }
+    // At the finest level the node itself: proving a little more than the
+    // part inside q costs at most a resolution step at the ends of q, and
+    // the proof is remembered for the next check, which moves an end a
+    // little (a part clipped to q would be decided again every time).
+    if (sp[f][1] - sp[f][0] <= options.resolution || nodes[f].level >= kMaxLevel) return prove(nodes);
     for (const Node& c : children(f, nodes[f])) {
       Nodes sub = nodes;
       sub[f] = c;
@@ -610,8 +610,49 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options)
   // A check passes when the certificate proves it within its share of the
   // boxes (round_boxes, and what is left of max_boxes); one that runs out
   // counts as failing, so the arcs returned are always proven.
+  // The contacts at an end of a checked arc: the edge point, or at a vertex
+  // the two ends of its cone (its edges' normals).
+  auto end_contacts = [&](size_t f, double offset) {
+    const double s = WrapPosition(arcs[f].begin + offset, n);
+    std::vector<Contact> at;
+    if (s == std::floor(s)) {
+      const int v = (static_cast<int>(s) - 1 + n) % n;
+      const RealInterval cone = VertexCone(v);
+      for (double theta : {cone.lo, cone.hi}) at.push_back(Contact{object_->points[static_cast<size_t>(v)], theta});
+    } else {
+      at.push_back(ContactAt(s));
+    }
+    return at;
+  };
+  // Whether a triple of contacts at the corners of a checked box fails
+  // (the passing set usually ends at a corner first): then the box fails,
+  // found by a few exact qualities instead of a search through its proofs.
+  auto corner_fails = [&](const Offsets& o) {
+    std::array<std::vector<Contact>, 3> ends;
+    for (size_t f = 0; f < 3; ++f) {
+      for (double offset : {o[f][0], o[f][1]}) {
+        for (const Contact& c : end_contacts(f, offset)) ends[f].push_back(c);
+      }
+    }
+    std::array<Eigen::Vector3d, 6> w;
+    for (const Contact& a : ends[0]) {
+      const auto wa = PrimitiveWrenches(a, phi_, frame_);
+      w[0] = wa[0], w[1] = wa[1];
+      for (const Contact& b : ends[1]) {
+        const auto wb = PrimitiveWrenches(b, phi_, frame_);
+        w[2] = wb[0], w[3] = wb[1];
+        for (const Contact& c : ends[2]) {
+          const auto wc = PrimitiveWrenches(c, phi_, frame_);
+          w[4] = wc[0], w[5] = wc[1];
+          if (SignedQuality(w) < min_quality_ - kQualityRounding) return true;
+        }
+      }
+    }
+    return false;
+  };
   auto passes = [&](const Offsets& o) {
     ++out.rounds;
+    if (corner_fails(o)) return false;
     bounded.max_boxes = std::min(options.max_boxes, out.boxes + options.round_boxes);
     Nodes root;
     for (size_t f = 0; f < 3; ++f) root[f] = Node{0, 0, 0.0, arcs[f].length};
@@ -671,8 +712,13 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options)
     // certificate allows (bisection, the other ends fixed), once round: a
     // second round could not get further, as every end it revisits failed
     // its bisection with the others no longer than they are now.
+    // The shortest arc first: it is the grasp's shortest region, and the
+    // checks after it are bounded by what the others leave room for.
+    std::array<size_t, 3> order{0, 1, 2};
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t x, size_t y) { return best[x][1] - best[x][0] < best[y][1] - best[y][0]; });
     for (int pass = 0; pass < 1; ++pass) {
-      for (size_t f = 0; f < 3; ++f) {
+      for (const size_t f : order) {
         for (int side = 0; side < 2; ++side) {
           const double limit = side == 0 ? 0.0 : arcs[f].length;
           double ok = best[f][static_cast<size_t>(side)];

@@ -63,7 +63,7 @@ struct ArcOptions {
   /// Sub-boxes one check of candidate arcs may bound; a check that needs
   /// more counts as failing (near the boundary of the passing set proofs
   /// need ever smaller boxes, and the trimming would spend its budget there).
-  long long round_boxes = 20'000;
+  long long round_boxes = 5'000;
 };
 
 /// What ArcCertifier::Trim found.
