@@ -52,8 +52,9 @@ void RunPlan(const PlanArgs& args) {
 
 void RegisterPlan(CLI::App& app) {
   auto args = std::make_shared<PlanArgs>();
-  CLI::App* cmd =
-      app.add_subcommand("plan", "T_pn partition and certified independent regions (paper, Algorithms 1 and 2)");
+  CLI::App* cmd = app.add_subcommand("plan",
+                                     "T_pn partition and certified independent regions: the optimal planner (default) "
+                                     "or the paper's Algorithm 2, with certified arcs");
   AddObjectMuOptions(cmd, args->object_path, args->mu_text, kPlannerObjectMu);
   AddMethodOption(cmd, args->method, "planner: optimal (default; largest certified regions) or paper (Algorithm 2)");
   cmd->add_option("--grasps", args->planner.max_grasps, "grasps to return, best first (default 3; 0: T_pn only)")
