@@ -607,9 +607,6 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options)
     }
     return true;
   };
-  // A check passes when the certificate proves it within its share of the
-  // boxes (round_boxes, and what is left of max_boxes); one that runs out
-  // counts as failing, so the arcs returned are always proven.
   // The contacts at an end of a checked arc: the edge point, or at a vertex
   // the two ends of its cone (its edges' normals).
   auto end_contacts = [&](size_t f, double offset) {
@@ -650,6 +647,9 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options)
     }
     return false;
   };
+  // A check passes when the certificate proves it within its share of the
+  // boxes (round_boxes, and what is left of max_boxes); one that runs out
+  // counts as failing, so the arcs returned are always proven.
   auto passes = [&](const Offsets& o) {
     ++out.rounds;
     if (corner_fails(o)) return false;
