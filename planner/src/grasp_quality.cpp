@@ -97,10 +97,11 @@ double LargestBallRadius(const std::array<Eigen::Vector3d, 6>& w) {
         for (int k = 0; k < 6; ++k) {
           if (k == a || k == b || k == c) continue;
           const double d = nrm.dot(w[static_cast<size_t>(k)] - w[static_cast<size_t>(a)]);
-          if (d > kEps)
+          if (d > kEps) {
             above = true;
-          else if (d < -kEps)
+          } else if (d < -kEps) {
             below = true;
+          }
         }
         if (above && below) continue;      // not a supporting plane
         if (!above && !below) return 0.0;  // all six coplanar: a flat hull
