@@ -122,9 +122,8 @@ WrenchEnclosure ArcCertifier::EncloseSegment(int u, double t0, double t1) const 
 WrenchEnclosure ArcCertifier::EncloseCone(int v, const RealInterval& cone_world) const {
   // In the frame's coordinates (PrimitiveWrenches): positions and normals
   // turned by -alpha, alpha the angle of its axis.
-  const Eigen::Vector2d d = object_->points[static_cast<size_t>(v)] - frame_.origin;
-  const Eigen::Vector2d& x = frame_.axis;
-  const Eigen::Vector2d q = Eigen::Vector2d(x.dot(d), x.x() * d.y() - x.y() * d.x()) / frame_.length;
+  const Eigen::Vector2d q =
+      InFrameAxes(frame_, object_->points[static_cast<size_t>(v)] - frame_.origin) / frame_.length;
   const RealInterval cone{cone_world.lo - axis_angle_, cone_world.hi - axis_angle_};
   const double s = std::sin(phi_);
   WrenchEnclosure e;
@@ -488,13 +487,10 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options)
       return static_cast<size_t>(h ^ (h >> 29));
     }
   };
-  // What is known of a node box: the verdict of its own bounds (Decide),
-  // and whether every triple of it passes (-1: not known yet).
-  struct Known {
-    BoxVerdict verdict = BoxVerdict::kUnsure;
-    std::int8_t proven = -1;
-  };
-  std::unordered_map<std::array<std::uint64_t, 3>, Known, NodesHash> memo;
+  // What is known of each node box whose own bounds were tried (Decide):
+  // whether every triple of it passes, -1 while that is not known (its
+  // bounds were unsure and it has not been split).
+  std::unordered_map<std::array<std::uint64_t, 3>, std::int8_t, NodesHash> memo;
   std::array<std::unordered_map<std::uint64_t, PieceBound>, 3> node_bounds;  // per finger, by node key
   auto key_of = [](const Nodes& nodes) {
     std::array<std::uint64_t, 3> key{};
@@ -522,10 +518,10 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options)
                                Node{node.level + 1, 2 * node.k + 1, node.lo + half, node.hi}};
   };
   constexpr int kMaxLevel = 48;
-  // The node box's own verdict, bounded once.
-  auto known = [&](const Nodes& nodes) -> Known& {
+  // What is known of a node box, its own bounds tried once.
+  auto known = [&](const Nodes& nodes) -> std::int8_t& {
     const auto key = key_of(nodes);
-    auto [it, fresh] = memo.try_emplace(key);
+    auto [it, fresh] = memo.try_emplace(key, std::int8_t{-1});
     if (!fresh) return it->second;
     Offsets o;
     for (size_t f = 0; f < 3; ++f) o[f] = span(f, nodes[f]);
@@ -537,29 +533,27 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options)
       if (new_bound) b->second = BoundPiece(box[f]);
       bounds[f] = &b->second;
     }
-    it->second.verdict = Decide(box, cache_ptrs, bounds);
-    if (it->second.verdict != BoxVerdict::kUnsure) it->second.proven = it->second.verdict == BoxVerdict::kAllPass;
+    const BoxVerdict verdict = Decide(box, cache_ptrs, bounds);
+    if (verdict != BoxVerdict::kUnsure) it->second = verdict == BoxVerdict::kAllPass;
     return it->second;
   };
   // Whether every triple of a node box passes (remembered).
   std::function<bool(const Nodes&)> prove = [&](const Nodes& nodes) {
     if (out.boxes >= bounded.max_boxes) return false;
-    Known& k = known(nodes);
-    if (k.proven >= 0) return k.proven == 1;
+    if (const std::int8_t k = known(nodes); k >= 0) return k == 1;
     Offsets o;
     for (size_t f = 0; f < 3; ++f) o[f] = span(f, nodes[f]);
-    const std::array<Piece, 3> box = pieces_of(o);
     bool result = true;
-    size_t f = 3;
+    size_t f = 3;  // the longest arc that can still be split
     for (size_t g = 0; g < 3; ++g) {
-      if (box[g].arc.length > options.resolution && nodes[g].level < kMaxLevel &&
-          (f == 3 || box[g].arc.length > box[f].arc.length)) {
+      const double length = o[g][1] - o[g][0];
+      if (length > options.resolution && nodes[g].level < kMaxLevel && (f == 3 || length > o[f][1] - o[f][0])) {
         f = g;
       }
     }
     if (f == 3) {  // short arcs: their vertices and cones, as FailingBoxes splits them
       std::vector<ArcBox> failing;
-      Collect(box, cache_ptrs, bounded, 1, out.boxes, failing);
+      Collect(pieces_of(o), cache_ptrs, bounded, 1, out.boxes, failing);
       result = failing.empty();
     } else {
       for (const Node& c : children(f, nodes[f])) {
@@ -572,7 +566,7 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options)
       }
     }
     if (out.boxes >= bounded.max_boxes) return false;  // unknown, not remembered
-    known(nodes).proven = result;                      // the reference k may have moved with the map's rehashing
+    known(nodes) = result;  // looked up again: the map may have rehashed while the halves were proven
     return result;
   };
   // Whether every triple of the query box q (offsets) inside a node box
@@ -594,7 +588,7 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options)
     }
     if (f == 3) return prove(nodes);  // the node box lies in q
     if (out.boxes >= bounded.max_boxes) return false;
-    if (known(nodes).proven == 1) return true;
+    if (known(nodes) == 1) return true;
     // At the finest level the node itself: proving a little more than the
     // part inside q costs at most a resolution step at the ends of q, and
     // the proof is remembered for the next check, which moves an end a

@@ -35,12 +35,10 @@ void CheckFrame(const WrenchFrame& frame) {
 
 std::array<Eigen::Vector3d, 2> PrimitiveWrenches(const Contact& c, double phi, const WrenchFrame& frame) {
   std::array<Eigen::Vector3d, 2> w;
-  const Eigen::Vector2d& x = frame.axis;
-  auto turn = [&](const Eigen::Vector2d& v) { return Eigen::Vector2d(x.dot(v), Cross(x, v)); };
-  const Eigen::Vector2d r = turn(c.p - frame.origin) / frame.length;
+  const Eigen::Vector2d r = InFrameAxes(frame, c.p - frame.origin) / frame.length;
   for (int s = 0; s < 2; ++s) {
     const double a = c.theta + (s == 0 ? -phi : phi);
-    const Eigen::Vector2d f = turn(Direction(a));
+    const Eigen::Vector2d f = InFrameAxes(frame, Direction(a));
     w[static_cast<size_t>(s)] = Eigen::Vector3d(f.x(), f.y(), Cross(r, f));
   }
   return w;
@@ -62,7 +60,8 @@ WrenchFrame ObjectWrenchFrame(const Object& object) {
   if (!(std::abs(a2) > 0.0)) throw InputError(object.name + ": zero area, no wrench frame");
   c /= 3.0 * a2;
   // Second moments about c: the polar one times 12, and times 12 (xx, yy)
-  // and 24 (xy).
+  // and 24 (xy). j equals sxx + syy; it is summed on its own so that the
+  // frame's length keeps the rounding it had before the axis was added.
   double j = 0.0, sxx = 0.0, syy = 0.0, sxy = 0.0;
   for (size_t i = 0; i < n; ++i) {
     const Eigen::Vector2d u = p[i] - c;

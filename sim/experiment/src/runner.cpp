@@ -313,11 +313,16 @@ std::string NoCommas(std::string s) {
   return s;
 }
 
+// The first six columns of a trial row, the cell's labels, with the comma
+// after them.
+std::string LabelColumns(const CellLabels& l) {
+  return l.object + ',' + l.mu + ',' + l.method + ',' + l.position_error + ',' + l.magnitude + ',' + l.engine + ',';
+}
+
 std::string TrialRow(const CellLabels& l, int trial, std::uint64_t seed, const std::optional<std::array<double, 3>>& s,
                      const TrialOutcome& t) {
   std::ostringstream r;
-  r << l.object << ',' << l.mu << ',' << l.method << ',' << l.position_error << ',' << l.magnitude << ',' << l.engine
-    << ',' << trial + 1 << ',' << seed << ',';
+  r << LabelColumns(l) << trial + 1 << ',' << seed << ',';
   if (s) {
     r << Printf("%.9f", (*s)[0]) << ',' << Printf("%.9f", (*s)[1]) << ',' << Printf("%.9f", (*s)[2]) << ',';
   } else {
@@ -492,20 +497,19 @@ std::vector<std::string> AssembleTrials(const std::string& dir) {
 
 namespace {
 
-// A finished cell as an earlier run's trials.csv holds it: the fingerprint
-// line experiment.json gave the cell and its rows.
-struct RecordedCell {
-  std::string fingerprint_line;
-  std::string rows;
+// What an earlier run recorded in the folder: each cell's fingerprint line
+// (experiment.json, by cell id) and the rows of trials.csv by their label
+// columns (LabelColumns).
+struct RecordedRun {
+  std::map<std::string, std::string> fingerprint_lines;
+  std::map<std::string, std::string> rows;
 };
 
-// The cells of the folder @p dir as its experiment.json and trials.csv
-// record them, by cell id; read before this run rewrites experiment.json, so
-// that a folder committed without cells/ (trials.csv holds every row) is
-// resumed, not run again. A cell's rows are those whose six label columns
-// are the cell's labels. Empty when either file is absent or unreadable.
-std::map<std::string, RecordedCell> ReadRecordedCells(const fs::path& dir) {
-  std::map<std::string, RecordedCell> out;
+// Read before this run rewrites experiment.json, so that a folder committed
+// without cells/ (trials.csv holds every row) is resumed, not run again.
+// Empty when either file is absent or unreadable.
+RecordedRun ReadRecordedRun(const fs::path& dir) {
+  RecordedRun out;
   std::error_code ec;
   if (!fs::is_regular_file(dir / "experiment.json", ec) || !fs::is_regular_file(dir / "trials.csv", ec)) return out;
   try {
@@ -513,28 +517,20 @@ std::map<std::string, RecordedCell> ReadRecordedCells(const fs::path& dir) {
     const std::string csv = ReadFileText((dir / "trials.csv").string());
     const size_t header = std::char_traits<char>::length(kTrialHeader);
     if (csv.compare(0, header, kTrialHeader) != 0) return out;
-    std::map<std::string, std::string> by_labels;
     for (size_t at = header; at < csv.size();) {
       const size_t end = csv.find('\n', at);
       if (end == std::string::npos) break;
       size_t p = at;
       for (int commas = 0; p < end && commas < 6; ++p) commas += csv[p] == ',';
-      by_labels[csv.substr(at, p - at)] += csv.substr(at, end + 1 - at);
+      out.rows[csv.substr(at, p - at)] += csv.substr(at, end + 1 - at);
       at = end + 1;
     }
     for (const auto& c : meta.at("cells")) {
-      std::string labels;
-      for (const char* key : {"object", "mu", "method", "position_error", "magnitude", "engine"}) {
-        labels += c.at(key).get<std::string>() + ",";
-      }
-      const auto it = by_labels.find(labels);
-      if (it == by_labels.end()) continue;
-      // The labels name one cell, so its rows move (trials.csv is held once).
-      out[c.at("id").get<std::string>()] = {"# fingerprint=" + c.at("fingerprint").get<std::string>() + "\n",
-                                            std::move(it->second)};
+      out.fingerprint_lines[c.at("id").get<std::string>()] =
+          "# fingerprint=" + c.at("fingerprint").get<std::string>() + "\n";
     }
   } catch (const std::exception&) {
-    out.clear();  // not a folder a run recorded: its cells run
+    return {};  // not a folder a run recorded: its cells run
   }
   return out;
 }
@@ -564,8 +560,7 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
   });
   // The finished cells an earlier run recorded in trials.csv, before
   // experiment.json (their fingerprints) is rewritten.
-  const std::map<std::string, RecordedCell> recorded =
-      options.restart ? std::map<std::string, RecordedCell>{} : ReadRecordedCells(dir);
+  RecordedRun recorded = options.restart ? RecordedRun{} : ReadRecordedRun(dir);
   WriteFileAtomic((dir / "experiment.json").string(), ExperimentJson(spec, backend, plans, cells).dump(2) + "\n");
   WriteFileAtomic((dir / "planning.json").string(), PlanningJson(spec, sim_objects, plans).dump(2) + "\n");
   // Wall times only when the spec asks ([report] planning_time): every
@@ -627,11 +622,13 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
       // No cell file, but trials.csv has the cell's rows under the same
       // fingerprint: the cell file is written back from them.
       if (check.status == CellCheck::Status::kAbsent) {
-        const auto it = recorded.find(CellId(spec, c));
-        if (it != recorded.end() && it->second.fingerprint_line == fingerprint &&
-            CountLines(it->second.rows) == spec.trials) {
+        const auto line = recorded.fingerprint_lines.find(CellId(spec, c));
+        const auto rows = recorded.rows.find(LabelColumns(LabelCell(spec, c)));
+        if (line != recorded.fingerprint_lines.end() && line->second == fingerprint && rows != recorded.rows.end() &&
+            CountLines(rows->second) == spec.trials) {
           fs::create_directories(path.parent_path());
-          WriteFileAtomic(path.string(), FormatCellFile(fingerprint, it->second.rows));
+          WriteFileAtomic(path.string(), FormatCellFile(fingerprint, rows->second));
+          recorded.rows.erase(rows);  // each label key names one cell: its rows are not needed again
           ++stats.cells_resumed;
           ++stats.cells_from_trials;
           continue;

@@ -31,6 +31,12 @@ struct WrenchFrame {
   Eigen::Vector2d axis = Eigen::Vector2d::UnitX();
 };
 
+/// A world vector in the frame's axes: turned so that axis becomes (1, 0).
+inline Eigen::Vector2d InFrameAxes(const WrenchFrame& frame, const Eigen::Vector2d& v) {
+  const Eigen::Vector2d& x = frame.axis;
+  return {x.dot(v), x.x() * v.y() - x.y() * v.x()};
+}
+
 /// The frame used for an object's grasps: torques about the centroid of the
 /// sample polygon's area, divided by its radius of gyration
 /// rho = sqrt(J / A) (J the polar second moment of area about the centroid,
