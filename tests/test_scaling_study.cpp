@@ -15,6 +15,7 @@
 #include <atomic>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <string>
 
 namespace trigrasp {
@@ -71,6 +72,9 @@ TEST(ScalingStudy, StudyTimesEveryStageUpToItsLimitsAndRenders) {
   options.max_n = 100;
   options.brute_max_n = 40;
   options.min_time_s = 0.0;
+  // No planner may stop on a predicted time: which stages run must not depend
+  // on the machine's speed (PlannerBudgetAndStop tests the budget).
+  options.plan_budget_s = std::numeric_limits<double>::infinity();
   options.scratch_csv = Scratch();
   std::vector<std::string> log;
   StudyControl control;
