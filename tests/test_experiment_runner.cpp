@@ -5,6 +5,7 @@
 // from a physics engine: these tests check the matrix, shard and merge
 // machinery only, and nothing they produce is a result.
 
+#include "trigrasp/experiment/matrix.hpp"
 #include "trigrasp/experiment/regression.hpp"
 #include "trigrasp/experiment/report.hpp"
 #include "trigrasp/experiment/runner.hpp"
@@ -15,6 +16,7 @@
 #include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/planner/progress.hpp"
 #include "trigrasp/planner/shapes.hpp"
+#include "trigrasp/sim/engines.hpp"
 #include "trigrasp/sim/geometry.hpp"
 #include "trigrasp/sim/protocol.hpp"
 
@@ -810,6 +812,41 @@ TEST_F(RunnerTest, PlanningTimeAndAnotherObjectsPaperNumbers) {
 
 // The committed results/paper folder (written before the region lengths and
 // paper_same_object) still renders: blob223's paper numbers in the note.
+// A regions arm's fingers rest where they are aimed in every engine's skin,
+// with and without a positioning error on top (experiment and validate
+// aim by one rule, sim::RegionArc::DrawAim); a centres arm keeps the centres.
+TEST(PlaceContacts, RegionsArmAimsRestInEveryEngine) {
+  const sim::SimObject o = sim::PrepareObject(MakeObject({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}));
+  IndependentRegions g;
+  g.verified = true;
+  g.arcs_certified = true;
+  g.arcs = {PositionArc{3.5, 1.0}, PositionArc{1.25, 0.5}, PositionArc{5.25, 0.5}};  // the first across the corner
+  ObjectPlan plan;
+  plan.planners.push_back(PlannerGrasps{"optimal", {g}, {}});
+  ExperimentSpec spec;
+  const sim::FingerRest rest = SpecFingerRest(spec);
+  EXPECT_EQ(rest.finger_radius, spec.protocol.finger_radius);
+  EXPECT_EQ(rest.skins, sim::EngineSkins());
+  const Arm regions{Method::kRegions, "optimal", "regions"};
+  int first_near_corner = 0;
+  for (std::uint64_t seed = 1; seed <= 500; ++seed) {
+    const auto s = PlaceContacts(spec, o, plan, regions, 0.5, 0.0, seed);
+    ASSERT_TRUE(s);
+    EXPECT_GE((*s)[0], 3.5);
+    EXPECT_LE((*s)[0], 4.5);
+    for (double pos : *s) EXPECT_TRUE(rest.At(o, pos)) << "seed " << seed << " s " << pos;
+    if (std::abs((*s)[0] - 4.0) < 0.2) ++first_near_corner;
+    // The error moves the resting aims: the same aims, then the offsets.
+    const auto moved = PlaceContacts(spec, o, plan, regions, 0.5, 0.001, seed);
+    ASSERT_TRUE(moved);
+    EXPECT_NEAR((*moved)[1], (*s)[1], 0.001 * o.arc_engine.back() / (o.arc_engine[1] - o.arc_engine[0]) + 1e-9);
+  }
+  EXPECT_GT(first_near_corner, 0);
+  const auto centres = PlaceContacts(spec, o, plan, Arm{Method::kCentres, "optimal", "centres"}, 0.5, 0.0, 1);
+  ASSERT_TRUE(centres);
+  EXPECT_NEAR((*centres)[0], 4.0, 1e-9);  // the centre, though no finger rests there
+}
+
 TEST(Report, CommittedPaperFolderRenders) {
   const fs::path from = fs::path(TRIGRASP_SOURCE_DIR) / "results" / "paper";
   const fs::path dir = fs::temp_directory_path() / ("trigrasp_paper_table_" + std::to_string(::getpid()));

@@ -2,6 +2,7 @@
 
 #include "support/engine_test.hpp"
 #include "trigrasp/planner/generators.hpp"
+#include "trigrasp/planner/planar.hpp"
 #include "trigrasp/planner/shapes.hpp"
 #include "trigrasp/sim/engines.hpp"
 
@@ -31,6 +32,40 @@ TEST(Validation, RegionArcsAreTheCertifiedPositionArcsInEngineArcLength) {
   EXPECT_NEAR(w.arc_length, e.arc_engine.back() - ArcAtPosition(e, 37.5) + ArcAtPosition(e, 5.5), 1e-12);
   // A single sample is a point.
   EXPECT_EQ(MakeRegionArc(e, PositionArc{7.0, 0.0}).arc_length, 0.0);
+}
+
+// A finger aimed inside a concave corner is moved out and touches elsewhere,
+// at a normal the certificate need not cover: DrawAim redraws it, so that
+// every aim rests where it was aimed in the skin of every engine, and the
+// aims it gives are the arc's uniform draws that rest, in order.
+TEST(Validation, RegionAimsRestWhereTheyAreAimedInEveryEngine) {
+  // An L-shaped hexagon with a reflex corner at sample 4.
+  const SimObject o = PrepareObject(MakeObject({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}));
+  const FingerRest rest{0.02, EngineSkins()};
+  ASSERT_FALSE(rest.skins.empty());
+  EXPECT_FALSE(rest.At(o, 3.99));                                    // next to the corner: moved out
+  EXPECT_TRUE(rest.At(o, 3.5));                                      // mid-edge
+  const RegionArc across = MakeRegionArc(o, PositionArc{3.5, 1.0});  // 3.5 .. 4.5, the corner inside
+  std::mt19937_64 rng(7);
+  std::mt19937_64 replay(7);
+  int near_corner = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const std::optional<double> aim = across.DrawAim(o, rng, rest);
+    ASSERT_TRUE(aim);
+    double expected = across.PositionAt(o, Uniform01(replay));
+    while (!rest.At(o, expected)) expected = across.PositionAt(o, Uniform01(replay));
+    EXPECT_EQ(*aim, expected);
+    EXPECT_GE(*aim, 3.5 - 1e-12);
+    EXPECT_LE(*aim, 4.5 + 1e-12);
+    for (double skin : rest.skins) {
+      EXPECT_FALSE(LocateContact(o, *aim, rest.finger_radius, skin).moved_out) << *aim << " skin " << skin;
+    }
+    if (std::abs(*aim - 4.0) < 0.2) ++near_corner;
+  }
+  EXPECT_GT(near_corner, 0);  // close to the corner on both sides, only not within its reach
+  // An arc within the corner's reach has no place where a finger rests.
+  std::mt19937_64 none(1);
+  EXPECT_FALSE(MakeRegionArc(o, PositionArc{3.995, 0.01}).DrawAim(o, none, rest));
 }
 
 // The analytic verdict of the engines' contacts (LocateContact, as trials

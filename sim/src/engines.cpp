@@ -34,6 +34,16 @@ std::vector<std::string> AvailableEngines() {
   return names;
 }
 
+std::vector<double> EngineSkins() {
+  // A build's engines and their skins never change: made once.
+  static const std::vector<double> skins = [] {
+    std::vector<double> all;
+    for (const auto& e : Registry()) all.push_back(e.make()->Info().polygon_skin);
+    return all;
+  }();
+  return skins;
+}
+
 std::unique_ptr<Engine> MakeEngine(const std::string& name) {
   for (const auto& e : Registry()) {
     if (name == e.name) return e.make();

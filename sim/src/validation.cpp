@@ -1,9 +1,12 @@
 #include "trigrasp/sim/validation.hpp"
 
+#include "trigrasp/planner/planar.hpp"
+#include "trigrasp/planner/text.hpp"
 #include "trigrasp/sim/statistics.hpp"
 
 #include <cmath>
 #include <random>
+#include <string>
 
 namespace trigrasp::sim {
 namespace {
@@ -22,6 +25,30 @@ bool Apart(const SimObject& object, const std::array<double, 3>& s, const Protoc
 
 double RegionArc::PositionAt(const SimObject& object, double f) const {
   return PositionAtArc(object, arc_begin + f * arc_length);
+}
+
+bool FingerRest::At(const SimObject& object, double s) const {
+  for (double skin : skins) {
+    if (LocateContact(object, s, finger_radius, skin).moved_out) return false;
+  }
+  return true;
+}
+
+std::string AimRuleText(const FingerRest& rest) {
+  std::string skins;
+  for (double skin : rest.skins) skins += (skins.empty() ? "" : ", ") + Shortest(skin);
+  return "uniform by arc length on its certified arc, redrawn (at most " + std::to_string(kMaxAimDraws) +
+         " draws) while a finger disc of radius " + Shortest(rest.finger_radius) +
+         " aimed there would be moved out of a concave corner with skin " + skins +
+         " (engine units), so that every engine sees the aimed contact";
+}
+
+std::optional<double> RegionArc::DrawAim(const SimObject& object, std::mt19937_64& rng, const FingerRest& rest) const {
+  for (int draw = 0; draw < kMaxAimDraws; ++draw) {
+    const double s = PositionAt(object, Uniform01(rng));
+    if (rest.At(object, s)) return s;
+  }
+  return std::nullopt;
 }
 
 RegionArc MakeRegionArc(const SimObject& object, const PositionArc& arc) {
@@ -95,6 +122,8 @@ ValidationResult RunValidation(const Engine& engine, const SimObject& object, co
   result.arcs = GraspArcs(object, *best);
   result.baseline_spread = (result.arcs[0].arc_length + result.arcs[1].arc_length + result.arcs[2].arc_length) / 6.0;
   const double skin = engine.Info().polygon_skin;
+  FingerRest rest{config.params.finger_radius, config.rest_skins};
+  rest.skins.push_back(skin);
 
   const long long total = 2 * config.trials;
   std::vector<ValidationTrial> all(static_cast<size_t>(total));
@@ -106,14 +135,20 @@ ValidationResult RunValidation(const Engine& engine, const SimObject& object, co
         t.index = i / 2;
         t.seed = TrialSeed(config.seed, t.baseline ? 2 : 1, static_cast<std::uint64_t>(t.index));
         std::mt19937_64 rng(t.seed);
-        std::uniform_real_distribution<double> unit(0.0, 1.0);
         for (int attempt = 0;; ++attempt) {
           for (int k = 0; k < 3; ++k) {
             const RegionArc& arc = result.arcs[static_cast<size_t>(k)];
-            t.s[static_cast<size_t>(k)] =
-                t.baseline ? PositionAtArc(object, arc.arc_begin + 0.5 * arc.arc_length +
-                                                       (2.0 * unit(rng) - 1.0) * result.baseline_spread)
-                           : arc.PositionAt(object, unit(rng));
+            if (t.baseline) {
+              t.s[static_cast<size_t>(k)] = PositionAtArc(
+                  object, arc.arc_begin + 0.5 * arc.arc_length + (2.0 * Uniform01(rng) - 1.0) * result.baseline_spread);
+              continue;
+            }
+            const std::optional<double> aim = arc.DrawAim(object, rng, rest);
+            if (!aim) {
+              throw InputError("validate: no finger rests on arc " + std::to_string(k + 1) + " of the grasp in " +
+                               std::to_string(kMaxAimDraws) + " draws (every draw inside a concave corner)");
+            }
+            t.s[static_cast<size_t>(k)] = *aim;
           }
           if (Apart(object, t.s, config.params, skin)) break;
           if (attempt == 1000) throw InputError("validate: fingers overlap in every draw (regions too close)");

@@ -6,6 +6,7 @@
 #include "trigrasp/planner/partition.hpp"
 #include "trigrasp/planner/region_planner.hpp"
 #include "trigrasp/planner/text.hpp"
+#include "trigrasp/sim/engines.hpp"
 #include "trigrasp/sim/statistics.hpp"
 #include "trigrasp/sim/validation.hpp"
 
@@ -119,12 +120,17 @@ ObjectPlan PlanObject(const ExperimentSpec& spec, int object, double mu) {
   return plan;
 }
 
+sim::FingerRest SpecFingerRest(const ExperimentSpec& spec) {
+  return sim::FingerRest{spec.protocol.finger_radius, sim::EngineSkins()};
+}
+
 std::optional<std::array<double, 3>> PlaceContacts(const ExperimentSpec& spec, const sim::SimObject& object,
                                                    const ObjectPlan& plan, const Arm& arm, double mu, double error,
                                                    std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   const double perimeter = object.arc_engine.back();
   std::array<double, 3> arc{};
+  std::array<double, 3> aims{};  // a regions arm's resting aims, as positions
   switch (arm.method) {
     case Method::kRegions:
     case Method::kCentres: {
@@ -139,9 +145,16 @@ std::optional<std::array<double, 3>> PlaceContacts(const ExperimentSpec& spec, c
         }
       }
       const std::array<sim::RegionArc, 3> regions = sim::GraspArcs(object, g);
+      if (arm.method == Method::kCentres) {
+        for (size_t f = 0; f < 3; ++f) arc[f] = regions[f].arc_begin + 0.5 * regions[f].arc_length;
+        break;
+      }
+      const sim::FingerRest rest = SpecFingerRest(spec);
       for (size_t f = 0; f < 3; ++f) {
-        arc[f] =
-            regions[f].arc_begin + (arm.method == Method::kRegions ? UnitDraw(rng()) : 0.5) * regions[f].arc_length;
+        const std::optional<double> aim = regions[f].DrawAim(object, rng, rest);
+        if (!aim) return std::nullopt;
+        aims[f] = *aim;
+        arc[f] = sim::ArcAtPosition(object, *aim);
       }
       break;
     }
@@ -160,6 +173,9 @@ std::optional<std::array<double, 3>> PlaceContacts(const ExperimentSpec& spec, c
   // The positioning error, for every method: drawn after the aim, so the
   // aims of trial t are the same at every error level.
   for (size_t f = 0; f < 3; ++f) arc[f] += (2.0 * UnitDraw(rng()) - 1.0) * error * perimeter;
+  // Without an error a regions arm's fingers go exactly where they rest, not
+  // through a round trip by arc length that may move them by a rounding.
+  if (arm.method == Method::kRegions && error == 0) return aims;
   std::array<double, 3> s{};
   for (size_t f = 0; f < 3; ++f) {
     double a = std::fmod(arc[f], perimeter);

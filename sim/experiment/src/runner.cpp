@@ -92,6 +92,10 @@ std::string Fingerprint(const ExperimentSpec& spec, const TrialBackend& backend,
   f["object"] = Hex64(Fnv1a64(FormatObjectCsv(spec.objects[static_cast<size_t>(c.object)].object)));
   f["cell"] = CellId(spec, c);
   if (json plan = CellPlan(spec, plans, c); !plan.is_null()) f["plan"] = plan;
+  // How a regions arm aims: cells aimed by another rule are run again.
+  if (spec.methods[static_cast<size_t>(c.method)].method == Method::kRegions) {
+    f["aim"] = sim::AimRuleText(SpecFingerRest(spec));
+  }
   return "# fingerprint=" + Hex64(Fnv1a64(f.dump())) + "\n";
 }
 
@@ -107,8 +111,8 @@ json ExperimentJson(const ExperimentSpec& spec, const TrialBackend& backend, con
       "trial seed = sim::TrialSeed(seed, FNV-1a-64(\"object|mu|method|position_error\"), trial - 1); the same "
       "contacts for every magnitude and engine";
   j["position_error"] =
-      "every method: each contact aimed as the method says (regions: uniform by arc length on the certified arcs), "
-      "then moved by an arc length uniform in [-e P, e P], P the perimeter";
+      "every method: each contact aimed as the method says (regions: " + sim::AimRuleText(SpecFingerRest(spec)) +
+      "), then moved by an arc length uniform in [-e P, e P], P the perimeter";
   j["backend"] = backend.name;
   json objs = json::array();
   for (const auto& o : spec.objects) {

@@ -335,6 +335,7 @@ CrossEngineReport RunCrossEngineReport(const std::array<const Engine*, 2>& engin
       vc.trials = options.validate_trials;
       vc.seed = config.seed;
       vc.threads = config.threads;
+      vc.rest_skins = EngineSkins();  // the same contacts in both engines
       validation[e].push_back(options.validate_trials > 0 ? RunValidation(*engines[e], o, plans[k], vc, run)
                                                           : ValidationResult{});
     }

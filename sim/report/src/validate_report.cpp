@@ -66,9 +66,8 @@ ReportJson RunJson(const SimObject& object, const ValidationResult& r, const Pla
   j["baseline"] = baseline;
   j["protocol"] = ProtocolJson(config.params, info);
   j["sampling"] =
-      "regions: each contact uniform by arc length on its certified arc (the polygon arc on which every contact is "
-      "certified); "
-      "baseline: each contact at its arc's centre moved along the boundary by U[-h, h], h = mean arc half-length; "
+      "regions: each contact " + AimRuleText(FingerRest{config.params.finger_radius, config.rest_skins}) +
+      "; baseline: each contact at its arc's centre moved along the boundary by U[-h, h], h = mean arc half-length; "
       "trial seed = TrialSeed(seed, arm 1 regions / 2 baseline, index) (splitmix64)";
   return j;
 }
@@ -122,6 +121,8 @@ ValidateReport RunValidateReport(const std::vector<const Engine*>& engines, cons
   }
   ValidateReport report;
   const SimObject prepared = PrepareObject(object);
+  ValidationConfig run_config = config;
+  run_config.rest_skins = EngineSkins();  // the same contacts in every engine
   PlannerOptions plan_options;
   // Three grasps, so that one with certified arcs remains when the best
   // sample grasp has none (RunValidation takes the first that has them).
@@ -135,9 +136,9 @@ ValidateReport RunValidateReport(const std::vector<const Engine*>& engines, cons
     const EngineInfo& info = report.engines.back();
     names.push_back(info.name);
     report.results.push_back(
-        RunValidation(*engine, prepared, report.plan, config, control.Phase("validate (" + info.name + ")")));
+        RunValidation(*engine, prepared, report.plan, run_config, control.Phase("validate (" + info.name + ")")));
     const ValidationResult& r = report.results.back();
-    runs.push_back(RunJson(prepared, r, report.plan, info, config, options.object_path));
+    runs.push_back(RunJson(prepared, r, report.plan, info, run_config, options.object_path));
     report.summary += RunSummary(prepared, r, report.plan, info, config);
     if (r.interrupted && !report.interrupted) {
       report.interrupted = true;

@@ -14,11 +14,40 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
+#include <random>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace trigrasp::sim {
+
+/// Where a finger must rest for the engines to see the contact it was aimed
+/// at: a disc of finger_radius placed finger_radius + skin off the faces, in
+/// each of the skins. validate, cross-engine and experiment take the skins of
+/// every compiled engine (EngineSkins), so that one seed draws the same
+/// contacts whichever engines run.
+struct FingerRest {
+  double finger_radius = 0.02;  ///< Disc radius (engine units), the protocol's.
+  std::vector<double> skins;    ///< Polygon skins (engine units), one per engine.
+
+  /// Whether a disc aimed at position @p s rests there in every skin:
+  /// LocateContact does not move it out of a concave corner, so the contact
+  /// each engine sees is the aimed point with its normal, which the arc
+  /// certificate covers when s is on a certified arc. A disc moved out
+  /// touches elsewhere, at a normal the certificate need not cover.
+  bool At(const SimObject& object, double s) const;
+};
+
+/// How region contacts are aimed, for result files: "uniform by arc length
+/// on its certified arc, redrawn (at most kMaxAimDraws draws) while a finger
+/// disc of radius R aimed there would be moved out of a concave corner with
+/// skin a, b (engine units), so that every engine sees the aimed contact".
+std::string AimRuleText(const FingerRest& rest);
+
+/// At most this many aims are drawn for one finger before its arc counts as
+/// having no place where a finger rests.
+inline constexpr int kMaxAimDraws = 1000;
 
 /// Where a finger of a grasp lands: the grasp's certified arc
 /// (IndependentRegions::arcs, arc_certificate.hpp) measured in engine arc length. The one
@@ -34,6 +63,12 @@ struct RegionArc {
 
   /// The position a fraction f in [0, 1] of the way along, by arc length.
   double PositionAt(const SimObject& object, double f) const;
+
+  /// A finger's aim on the arc: uniform by arc length over the positions
+  /// where @p rest holds, by rejection (PositionAt of UnitDraw(rng()), at
+  /// most kMaxAimDraws draws); nullopt when none of the draws rests. The one
+  /// draw of a region contact, for validate and experiment alike.
+  std::optional<double> DrawAim(const SimObject& object, std::mt19937_64& rng, const FingerRest& rest) const;
 };
 
 /// The engine arc of positions @p arc.
@@ -53,6 +88,10 @@ struct ValidationConfig {
   std::uint64_t seed = 1;  ///< Run seed.
   int threads = 0;         ///< 0: all cores.
   ProtocolParams params;   ///< The protocol.
+  /// Skins in which a region finger must rest on its aim (FingerRest), the
+  /// run's engine's added: validate and cross-engine pass EngineSkins(), so
+  /// that one seed draws the same contacts in every engine.
+  std::vector<double> rest_skins;
 };
 
 /// One simulated grasp of a validation run.
@@ -95,12 +134,11 @@ struct ValidationResult {
 
 /// Runs both arms on the plan's best grasp whose arcs are certified (plan
 /// it with MakeRegionPlanner(...)->Run on object.object and config.mu).
-/// Region trials draw each contact uniformly by arc length in its certified
-/// arc (RegionArc); baseline trials put each contact at its arc's centre moved along the
-/// boundary by a uniform offset in [-h, h], h the mean half-length of the
-/// three arcs. Draws whose fingers would overlap are redrawn from the same
-/// trial generator. Throws InputError for bad mu, a plan made at another mu
-/// or for another object size, trials < 1 or bad params.
+/// Region trials draw each contact with RegionArc::DrawAim on its certified
+/// arc, resting in the run's engine and in config.rest_skins; baseline trials put each contact at its arc's centre
+/// moved along the boundary by a uniform offset in [-h, h], h the mean half-length of the three arcs. Draws whose
+/// fingers would overlap are redrawn from the same trial generator. Throws InputError for bad mu, a plan made at
+/// another mu or for another object size, trials < 1 or bad params.
 ValidationResult RunValidation(const Engine& engine, const SimObject& object, const Plan& plan,
                                const ValidationConfig& config, const RunControl& control = {});
 

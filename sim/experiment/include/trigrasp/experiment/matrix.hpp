@@ -8,6 +8,7 @@
 #include "trigrasp/planner/independent_regions.hpp"
 #include "trigrasp/planner/partition.hpp"
 #include "trigrasp/sim/geometry.hpp"
+#include "trigrasp/sim/validation.hpp"
 
 #include <array>
 #include <cstdint>
@@ -94,15 +95,21 @@ struct ObjectPlan {
 /// best_quality method.
 ObjectPlan PlanObject(const ExperimentSpec& spec, int object, double mu);
 
+/// Where a regions arm's fingers must rest: the spec's finger radius in the
+/// skin of every compiled engine (sim::EngineSkins), whichever engines the
+/// spec runs, so that a cell's contacts do not depend on its engine.
+sim::FingerRest SpecFingerRest(const ExperimentSpec& spec);
+
 /// Where the fingers go in one trial (1-based boundary positions), drawn
-/// from std::mt19937_64 seeded by @p seed: kRegions uniform by arc length on
-/// each of the three certified arcs (sim::GraspArcs) of the arm's planner's
-/// first placeable grasp; kCentres the arc-length midpoints of those arcs;
+/// from std::mt19937_64 seeded by @p seed: kRegions by sim::RegionArc::DrawAim
+/// (SpecFingerRest) on each of the three certified arcs (sim::GraspArcs) of
+/// the arm's planner's first placeable grasp; kCentres the arc-length midpoints of those arcs;
 /// kBestQuality the plan's best triple; kRandomFc a random force-closure
 /// triple drawn for this trial. Every contact then moves by an arc length
 /// uniform in [-e P, e P] (P the perimeter), wrapping around. nullopt when
 /// the method has no grasp (no placeable grasp, no force-closure triple, no
-/// random one within spec.random_fc_draws).
+/// random one within spec.random_fc_draws, no resting aim on an arc within
+/// sim::kMaxAimDraws draws).
 std::optional<std::array<double, 3>> PlaceContacts(const ExperimentSpec& spec, const sim::SimObject& object,
                                                    const ObjectPlan& plan, const Arm& arm, double mu, double error,
                                                    std::uint64_t seed);
