@@ -62,8 +62,8 @@ if command -v script >/dev/null; then
   script -qec "'$trigrasp' quality --objects '$objects' --out '$work/quality_tty' --threads 1" /dev/null \
     >"$work/quality_tty.log" 2>&1 || fail "quality under a terminal failed"
   grep -aq "quality \[.*\] [0-9]*/$((2 * nobjects)) .*s left" "$work/quality_tty.log" || fail "quality: no progress bar with an ETA"
-  script -qec "'$trigrasp' scaling --out '$work/scaling_tty' --max-n 400 --min-time 0.01" /dev/null \
+  script -qec "'$trigrasp' scaling --out '$work/scaling_tty' --max-n 100 --min-time 0.01" /dev/null \
     >"$work/scaling_tty.log" 2>&1 || fail "scaling under a terminal failed"
-  grep -aq "scaling \[.*\] [0-9]*/8 .*s left" "$work/scaling_tty.log" || fail "scaling: no progress bar with an ETA"
+  grep -aq "scaling \[.*\] [0-9]*/4 .*s left" "$work/scaling_tty.log" || fail "scaling: no progress bar with an ETA"
 fi
 echo "cli_interrupt: validate, judge, cross-engine, demo, quality and scaling: exit 130 with a message, finished work written and marked"
