@@ -68,12 +68,15 @@ TEST(Validation, RegionAimsRestWhereTheyAreAimedInEveryEngine) {
   EXPECT_FALSE(MakeRegionArc(o, PositionArc{3.995, 0.01}).DrawAim(o, none, rest));
 }
 
-// The analytic verdict of the engines' contacts (LocateContact, as trials
-// make them) on random positions of the certified arcs: force closure every
-// time, because the certificate covers the polygon the engines simulate.
+// The analytic verdict of the engines' contacts (LocateContact, in the skin
+// of every engine, as trials make them) at region aims (DrawAim, as trials
+// draw them) on the certified arcs: force closure every time, because an
+// aim rests where it is aimed and the certificate covers the polygon the
+// engines simulate, with its normals.
 TEST(Validation, ContactsOnCertifiedArcsAreForceClosureByConstruction) {
   std::mt19937_64 rng(2026);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const ProtocolParams params;
+  const FingerRest rest{params.finger_radius, EngineSkins()};
   long long draws = 0;
   for (const auto& s : MakeScenarioObjects()) {
     const SimObject o = PrepareObject(s.object);
@@ -84,14 +87,18 @@ TEST(Validation, ContactsOnCertifiedArcsAreForceClosureByConstruction) {
       const IndependentRegions* g = BestPlaceableGrasp(plan.grasps);
       if (!g) continue;
       const auto arcs = GraspArcs(o, *g);
-      const ProtocolParams params;
       for (int k = 0; k < 9000; ++k, ++draws) {
-        Triple t;
+        std::array<double, 3> aim{};
         for (size_t f = 0; f < 3; ++f) {
-          const double pos = arcs[f].PositionAt(o, unit(rng));
-          t[f] = ToContact(LocateContact(o, pos, params.finger_radius, 0.0));
+          const std::optional<double> a = arcs[f].DrawAim(o, rng, rest);
+          ASSERT_TRUE(a) << s.file << " mu " << mu << " arc " << f + 1;
+          aim[f] = *a;
         }
-        ASSERT_TRUE(IsForceClosure(t, mu)) << s.file << " mu " << mu << " draw " << k;
+        for (double skin : rest.skins) {
+          Triple t;
+          for (size_t f = 0; f < 3; ++f) t[f] = ToContact(LocateContact(o, aim[f], params.finger_radius, skin));
+          ASSERT_TRUE(IsForceClosure(t, mu)) << s.file << " mu " << mu << " draw " << k << " skin " << skin;
+        }
       }
     }
   }
