@@ -81,6 +81,7 @@ ReportJson ReportJsonOf(const CrossEngineReport& r, const std::vector<std::strin
                  {"clear_margin_deg", config.clear_margin_deg},
                  {"validate_trials_per_arm", options.validate_trials},
                  {"validate_mu", options.validate_mu},
+                 {"validate_aim", AimRuleText(FingerRest{ValidationConfig{}.params.finger_radius, EngineSkins()})},
                  {"method", options.method}};
   ReportJson jo = ReportJson::array();
   for (size_t k = 0; k < r.objects.size(); ++k) jo.push_back(SimObjectJson(r.objects[k], files[k]));
