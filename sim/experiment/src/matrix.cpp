@@ -17,7 +17,6 @@
 #include <random>
 
 namespace trigrasp::experiment {
-namespace {}  // namespace
 
 std::vector<MatrixCell> EnumerateCells(const ExperimentSpec& spec) {
   std::vector<MatrixCell> cells;
@@ -25,9 +24,11 @@ std::vector<MatrixCell> EnumerateCells(const ExperimentSpec& spec) {
     for (int m = 0; m < static_cast<int>(spec.mu.size()); ++m) {
       for (int a = 0; a < static_cast<int>(spec.methods.size()); ++a) {
         for (int e = 0; e < static_cast<int>(spec.position_error.size()); ++e) {
-          for (int g = 0; g < static_cast<int>(spec.magnitude.size()); ++g)
-            for (int x = 0; x < static_cast<int>(spec.engines.size()); ++x)
+          for (int g = 0; g < static_cast<int>(spec.magnitude.size()); ++g) {
+            for (int x = 0; x < static_cast<int>(spec.engines.size()); ++x) {
               cells.push_back(MatrixCell{o, m, a, e, g, x});
+            }
+          }
         }
       }
     }
