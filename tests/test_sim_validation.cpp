@@ -193,6 +193,36 @@ TEST_P(ValidationInEveryEngine, APlanForAnotherFrictionIsRejected) {
   }
 }
 
+// A grasp whose first arc is the reflex corner of an L alone: no finger rests
+// there in any draw, and the run says so instead of simulating a contact the
+// certificate does not cover.
+TEST_P(ValidationInEveryEngine, AnArcWhereNoFingerRestsIsNamed) {
+  const SimObject l = PrepareObject(MakeObject({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}));
+  IndependentRegions g;
+  g.I = {3, 1};
+  g.J = {0, 1};
+  g.K = {4, 1};
+  g.verified = true;
+  g.arcs_certified = true;
+  g.arcs = {PositionArc{4.0, 0.0}, PositionArc{1.5, 0.5}, PositionArc{5.25, 0.5}};
+  Plan plan;
+  plan.method = "optimal";
+  plan.mu = 0.5;
+  plan.grasps = {g};
+  ValidationConfig c;
+  c.mu = 0.5;
+  c.trials = 2;
+  c.threads = 1;
+  c.rest_skins = EngineSkins();
+  try {
+    RunValidation(*engine_, l, plan, c);
+    FAIL();
+  } catch (const InputError& err) {
+    EXPECT_TRUE(std::regex_search(err.what(), std::regex("no finger rests on arc 1 of the grasp in 1000 draws")))
+        << err.what();
+  }
+}
+
 TRIGRASP_INSTANTIATE_FOR_ENGINES(ValidationInEveryEngine);
 
 }  // namespace
