@@ -810,8 +810,6 @@ TEST_F(RunnerTest, PlanningTimeAndAnotherObjectsPaperNumbers) {
   EXPECT_EQ(merged, unsharded);
 }
 
-// The committed results/paper folder (written before the region lengths and
-// paper_same_object) still renders: blob223's paper numbers in the note.
 // A regions arm's fingers rest where they are aimed in every engine's skin,
 // with and without a positioning error on top (experiment and validate
 // aim by one rule, sim::RegionArc::DrawAim); a centres arm keeps the centres.
@@ -847,6 +845,8 @@ TEST(PlaceContacts, RegionsArmAimsRestInEveryEngine) {
   EXPECT_NEAR((*centres)[0], 4.0, 1e-9);  // the centre, though no finger rests there
 }
 
+// The committed results/paper folder (written before the region lengths and
+// paper_same_object) still renders: blob223's paper numbers in the note.
 TEST(Report, CommittedPaperFolderRenders) {
   const fs::path from = fs::path(TRIGRASP_SOURCE_DIR) / "results" / "paper";
   const fs::path dir = fs::temp_directory_path() / ("trigrasp_paper_table_" + std::to_string(::getpid()));
