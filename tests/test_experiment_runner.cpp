@@ -21,6 +21,7 @@
 #include "trigrasp/sim/protocol.hpp"
 
 #include "support/messages.hpp"
+#include "support/test_objects.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -814,7 +815,7 @@ TEST_F(RunnerTest, PlanningTimeAndAnotherObjectsPaperNumbers) {
 // with and without a positioning error on top (experiment and validate
 // aim by one rule, sim::RegionArc::DrawAim); a centres arm keeps the centres.
 TEST(PlaceContacts, RegionsArmAimsRestInEveryEngine) {
-  const sim::SimObject o = sim::PrepareObject(MakeObject({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}));
+  const sim::SimObject o = sim::PrepareObject(testing::MakeLShape());
   IndependentRegions g;
   g.verified = true;
   g.arcs_certified = true;

@@ -4,6 +4,8 @@
 #include "trigrasp/planner/shapes.hpp"
 #include "trigrasp/sim/judge.hpp"
 
+#include "support/test_objects.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -94,7 +96,7 @@ TEST(Geometry, ContactAtAVertexHasTheBisectorAndItsFaceting) {
 
 TEST(Geometry, DiscInAConcaveCornerIsMovedOutUntilItOnlyTouches) {
   // An L-shaped hexagon with a reflex corner at (1, 1).
-  const Object l = MakeObject({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}});
+  const Object l = testing::MakeLShape();
   const SimObject o = PrepareObject(l);
   // s = 3.99: on edge 3 -> 4, very close to the reflex corner (sample 4).
   const ContactGeometry g = LocateContact(o, 3.99, 0.02, 0.01);

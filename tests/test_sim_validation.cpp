@@ -1,6 +1,7 @@
 #include "trigrasp/sim/validation.hpp"
 
 #include "support/engine_test.hpp"
+#include "support/test_objects.hpp"
 #include "trigrasp/planner/generators.hpp"
 #include "trigrasp/planner/planar.hpp"
 #include "trigrasp/planner/shapes.hpp"
@@ -40,7 +41,7 @@ TEST(Validation, RegionArcsAreTheCertifiedPositionArcsInEngineArcLength) {
 // aims it gives are the arc's uniform draws that rest, in order.
 TEST(Validation, RegionAimsRestWhereTheyAreAimedInEveryEngine) {
   // An L-shaped hexagon with a reflex corner at sample 4.
-  const SimObject o = PrepareObject(MakeObject({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}));
+  const SimObject o = PrepareObject(testing::MakeLShape());
   const FingerRest rest{0.02, EngineSkins()};
   ASSERT_FALSE(rest.skins.empty());
   EXPECT_FALSE(rest.At(o, 3.99));                                    // next to the corner: moved out
@@ -197,7 +198,7 @@ TEST_P(ValidationInEveryEngine, APlanForAnotherFrictionIsRejected) {
 // there in any draw, and the run says so instead of simulating a contact the
 // certificate does not cover.
 TEST_P(ValidationInEveryEngine, AnArcWhereNoFingerRestsIsNamed) {
-  const SimObject l = PrepareObject(MakeObject({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}));
+  const SimObject l = PrepareObject(testing::MakeLShape());
   IndependentRegions g;
   g.I = {3, 1};
   g.J = {0, 1};

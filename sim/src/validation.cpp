@@ -4,6 +4,7 @@
 #include "trigrasp/planner/text.hpp"
 #include "trigrasp/sim/statistics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -123,7 +124,7 @@ ValidationResult RunValidation(const Engine& engine, const SimObject& object, co
   result.baseline_spread = (result.arcs[0].arc_length + result.arcs[1].arc_length + result.arcs[2].arc_length) / 6.0;
   const double skin = engine.Info().polygon_skin;
   FingerRest rest{config.params.finger_radius, config.rest_skins};
-  rest.skins.push_back(skin);
+  if (std::find(rest.skins.begin(), rest.skins.end(), skin) == rest.skins.end()) rest.skins.push_back(skin);
 
   const long long total = 2 * config.trials;
   std::vector<ValidationTrial> all(static_cast<size_t>(total));

@@ -13,6 +13,10 @@
 
 namespace trigrasp::testing {
 
+/// An L-shaped hexagon, 2 x 2 with the 1 x 1 square at (1, 1) cut out: its
+/// reflex corner is sample 4 (1-based), (1, 1).
+inline Object MakeLShape() { return MakeObject({{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}); }
+
 /// A star-shaped, strongly concave polygon with normals estimated from the points.
 inline Object MakeWobblyStar(int n, std::uint64_t seed) {
   constexpr double kPi = std::numbers::pi;

@@ -89,8 +89,9 @@ struct ValidationConfig {
   int threads = 0;         ///< 0: all cores.
   ProtocolParams params;   ///< The protocol.
   /// Skins in which a region finger must rest on its aim (FingerRest), the
-  /// run's engine's added: validate and cross-engine pass EngineSkins(), so
-  /// that one seed draws the same contacts in every engine.
+  /// run's engine's added when it is not among them: validate and
+  /// cross-engine pass EngineSkins(), so that one seed draws the same
+  /// contacts in every engine.
   std::vector<double> rest_skins;
 };
 
