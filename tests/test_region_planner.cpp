@@ -79,29 +79,39 @@ TEST(RegionPlanner, OptimalGraspsAreCertifiedDifferentAndAtLeastThePapers) {
         EXPECT_TRUE(AllTriplesPass(pred, g));
         EXPECT_FALSE(g.I.contains(g.J.first, o.size()) || g.J.contains(g.I.first, o.size()));
         for (size_t b = 0; b < a; ++b) EXPECT_FALSE(GraspsOverlap(optimal.grasps[a], optimal.grasps[b], o.size()));
-        if (a > 0) EXPECT_LE(g.min_region, optimal.grasps[a - 1].min_region);
+        if (a > 0) {
+          EXPECT_LE(g.min_region, optimal.grasps[a - 1].min_region);
+        }
       }
       // The paper's grasps are candidates of the optimal search.
-      if (!paper.grasps.empty()) EXPECT_GE(optimal.grasps[0].min_region, paper.grasps[0].min_region);
+      if (!paper.grasps.empty()) {
+        EXPECT_GE(optimal.grasps[0].min_region, paper.grasps[0].min_region);
+      }
     }
   }
 }
 
 // The arc certificates run beside the search on other workers: the plan
 // (regions, arcs, bound) is the same for every thread count, in both
-// planners, and a thread count below 0 is refused.
+// planners and, for the optimal one, also above the exact search's size
+// (1200 points, where the start boxes grow on separate workers); a thread
+// count below 0 is refused.
 TEST(RegionPlanner, ThePlanDoesNotDependOnTheThreadCount) {
-  const Object o = MakeWobblyStar(150, 4);
-  for (const std::string& m : RegionPlannerNames()) {
+  const Object star = MakeWobblyStar(150, 4);
+  const Object large = MakeWobblyStar(1200, 4);
+  std::vector<std::pair<const Object*, std::string>> cases;
+  for (const std::string& m : RegionPlannerNames()) cases.emplace_back(&star, m);
+  cases.emplace_back(&large, "optimal");
+  for (const auto& [o, m] : cases) {
     PlannerOptions one;
     one.threads = 1;
-    const Plan base = MakeRegionPlanner(m)->Run(o, 0.4, one);
+    const Plan base = MakeRegionPlanner(m)->Run(*o, 0.4, one);
     ASSERT_FALSE(base.grasps.empty()) << m;
     for (int threads : {2, 3, 0}) {
       PlannerOptions many;
       many.threads = threads;
-      const Plan p = MakeRegionPlanner(m)->Run(o, 0.4, many);
-      SCOPED_TRACE(m + " threads " + std::to_string(threads));
+      const Plan p = MakeRegionPlanner(m)->Run(*o, 0.4, many);
+      SCOPED_TRACE(m + " N = " + std::to_string(o->size()) + " threads " + std::to_string(threads));
       ASSERT_EQ(p.grasps.size(), base.grasps.size());
       EXPECT_EQ(p.upper_bound, base.upper_bound);
       for (size_t g = 0; g < p.grasps.size(); ++g) {
@@ -118,7 +128,7 @@ TEST(RegionPlanner, ThePlanDoesNotDependOnTheThreadCount) {
   }
   PlannerOptions bad;
   bad.threads = -1;
-  EXPECT_THROW(MakeRegionPlanner("optimal")->Run(o, 0.4, bad), InputError);
+  EXPECT_THROW(MakeRegionPlanner("optimal")->Run(star, 0.4, bad), InputError);
 }
 
 // The predicate's own soundness is in test_margin.cpp; here the plan.

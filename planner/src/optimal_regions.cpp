@@ -1,10 +1,12 @@
 #include "trigrasp/planner/optimal_regions.hpp"
 
+#include "trigrasp/planner/parallel.hpp"
 #include "trigrasp/planner/region_oracle.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <queue>
 #include <string>
@@ -771,26 +773,45 @@ OptimalRegions FindOptimalRegions(const GraspPredicate& predicate, const Optimal
   if (options.grid_atoms < 3) {
     throw InputError("atoms of the planner's grid must be >= 3, got " + std::to_string(options.grid_atoms));
   }
+  ResolveThreads(options.threads);
   OptimalRegions out;
   const int n = predicate.size();
-  Search search(predicate, options.node_budget);
   const AtomGrid grid(predicate, std::min(options.grid_atoms, n));
-  search.UseGrid(&grid);
   // The exact search only where it is affordable; beyond, the grid's
   // incumbent grown at the sample level, with the grid's bound.
   const bool exact = n <= options.exact_max_points;
+  // One search for the exact method; beyond it one per start box (the
+  // grid's, then each seed), each with its own memory of decided block
+  // triples (kept from grasp to grasp) and its own budget, so that the
+  // start boxes grow on separate workers and the grasps do not depend on
+  // how many there are.
+  std::vector<std::unique_ptr<Search>> searches;
+  for (size_t k = 0; k < (exact ? 1 : 1 + options.seeds.size()); ++k) {
+    searches.push_back(std::make_unique<Search>(predicate, options.node_budget));
+    searches.back()->UseGrid(&grid);
+  }
+  Search& search = *searches[0];
+  auto exhausted = [&] {
+    return std::any_of(searches.begin(), searches.end(), [](const auto& s) { return s->exhausted(); });
+  };
   int hi = options.max_grasps > 0 ? GridUpperBound(grid, n) : 0;  // largest shortest region not yet refuted
   out.upper_bound = hi;
   std::vector<Runs> excluded;
   for (int g = 0; g < options.max_grasps && hi >= 1; ++g) {
-    std::optional<Runs> best = GridBox(grid, excluded, n);
-    if (best) best = GrowIncumbent(search, *best, true);
-    for (const Runs& seed : options.seeds) {
-      if (exact || search.exhausted()) break;
-      if (const auto start = ShrinkToPass(search, seed)) {
-        const Runs grown = GrowIncumbent(search, *start, false);
-        if (!best || Better(grown, *best)) best = grown;
+    // Each start box shrunk until it passes and grown at the sample level
+    // (the grid's cut to a cube first); the best of them, the first on ties.
+    std::vector<std::optional<Runs>> grown(searches.size());
+    ParallelFor(static_cast<long long>(searches.size()), options.threads, [&](long long k, int) {
+      Search& s = *searches[static_cast<size_t>(k)];
+      if (k == 0) {
+        if (const auto box = GridBox(grid, excluded, n)) grown[0] = GrowIncumbent(s, *box, true);
+      } else if (const auto start = ShrinkToPass(s, options.seeds[static_cast<size_t>(k) - 1])) {
+        grown[static_cast<size_t>(k)] = GrowIncumbent(s, *start, false);
       }
+    });
+    std::optional<Runs> best;
+    for (const std::optional<Runs>& r : grown) {
+      if (r && (!best || Better(*r, *best))) best = r;
     }
     int lo = best ? std::min(Shortest(*best), hi) : 0;
     if (exact && !search.exhausted()) {
@@ -825,20 +846,22 @@ OptimalRegions FindOptimalRegions(const GraspPredicate& predicate, const Optimal
       }
     }
     if (g == 0) out.upper_bound = hi;
-    if (search.exhausted()) out.budget_exhausted = true;
+    if (exhausted()) out.budget_exhausted = true;
     if (!best) break;
     // Beyond the exact search every box the grid and the slabs proved is
     // certified by construction; re-proving it whole would cost the
     // resolution the slabs already paid for.
     out.grasps.push_back(MakeGrasp(*best, exact ? search.Certify(*best) : true));
     if (options.on_grasp) options.on_grasp(out.grasps.back());
-    if (search.exhausted()) break;  // the budget is spent: no search for more grasps
-    search.Exclude(*best);
+    if (exhausted()) break;  // the budget is spent: no search for more grasps
+    for (const auto& s : searches) s->Exclude(*best);
     excluded.push_back(*best);
     hi = exact ? Shortest(*best) : hi;  // later grasps are no better
   }
-  out.nodes = search.nodes();
-  out.decisions = search.decisions();
+  for (const auto& s : searches) {
+    out.nodes += s->nodes();
+    out.decisions += s->decisions();
+  }
   return out;
 }
 

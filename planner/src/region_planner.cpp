@@ -214,6 +214,7 @@ class OptimalPlanner final : public RegionPlanner {
                         OptimalRegionOptions oo;
                         oo.max_grasps = options.max_grasps;
                         oo.node_budget = options.node_budget;
+                        oo.threads = options.threads;
                         if (object.size() > oo.exact_max_points) {
                           oo.seeds = CoarseSeeds(object, mu, options, oo.exact_max_points / 3);
                         }

@@ -33,6 +33,7 @@ struct OptimalRegionOptions {
   int max_grasps = 3;  ///< Grasps to return, best first.
   /// Block triples the search may decide (the unit of its work, about a
   /// microsecond each) before it returns what it has; <= 0: no limit.
+  /// Beyond exact_max_points each start box's search has this budget.
   long long node_budget = 2'000'000;
   /// Atoms of the coarse grid (runs of ceil(n / grid_atoms) samples) whose
   /// classified triples prune the search, seed it and bound it.
@@ -50,6 +51,10 @@ struct OptimalRegionOptions {
   /// search for the next one starts (so that its arc certificate can run
   /// beside that search). May be empty.
   std::function<void(const IndependentRegions&)> on_grasp;
+  /// Workers beyond exact_max_points: the start boxes (the grid's and each
+  /// seed) are shrunk and grown by searches of their own, one per box, so
+  /// the grasps are the same for every value (0: every core).
+  int threads = 1;
 };
 
 /// What FindOptimalRegions found. Invariant: grasps are verified, best first
@@ -65,7 +70,7 @@ struct OptimalRegions {
   long long decisions = 0;        ///< Block triples decided (the budget's unit).
 };
 
-/// Runs the search. Throws InputError for max_grasps < 0.
+/// Runs the search. Throws InputError for max_grasps < 0 or threads < 0.
 OptimalRegions FindOptimalRegions(const GraspPredicate& predicate, const OptimalRegionOptions& options = {});
 
 /// Whether two region triples share a triple of samples up to a
