@@ -30,7 +30,9 @@ void ExpectValidPieces(const SimObject& o) {
     }
     area += ComputeMassProperties(piece).area;
   }
-  if (o.dropped_pieces == 0 && o.merged_vertices == 0) EXPECT_NEAR(area, o.area, 1e-9 * o.area);
+  if (o.dropped_pieces == 0 && o.merged_vertices == 0) {
+    EXPECT_NEAR(area, o.area, 1e-9 * o.area);
+  }
 }
 
 TEST(Geometry, EllipseIsScaledToDiameterTwoAndCutIntoValidPieces) {

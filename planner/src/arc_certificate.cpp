@@ -1,5 +1,6 @@
 #include "trigrasp/planner/arc_certificate.hpp"
 
+#include "trigrasp/planner/flat_map.hpp"
 #include "trigrasp/planner/rounding.hpp"
 
 #include <algorithm>
@@ -9,7 +10,6 @@
 #include <limits>
 #include <numbers>
 #include <optional>
-#include <unordered_map>
 
 namespace trigrasp {
 namespace {
@@ -150,31 +150,20 @@ WrenchEnclosure ArcCertifier::EncloseCone(int v, const RealInterval& cone_world)
 
 // Enclosures of the whole pieces of one arc, computed once: the cone of
 // every vertex and the whole of every edge, by unwrapped index from first,
-// with sparse tables of their hulls over power-of-two ranges so that the
-// hull of any range of them costs two Hulls.
+// in segment trees, so that the hull of any range of them costs O(log n)
+// Hulls and 2 n enclosures of memory (a sparse table's two Hulls cost
+// n log n: gigabytes for an arc of 10^5 samples).
 struct ArcCertifier::PieceCache {
   long long first = 0;
-  std::vector<std::vector<WrenchEnclosure>> cones;  // [level][i]: pieces i .. i + 2^level - 1
-  std::vector<std::vector<WrenchEnclosure>> edges;
+  std::optional<EnclosureTree> cones;
+  std::optional<EnclosureTree> edges;
 
-  static void Build(std::vector<std::vector<WrenchEnclosure>>& t) {
-    for (size_t level = 1; (size_t{1} << level) <= t[0].size(); ++level) {
-      const std::vector<WrenchEnclosure>& prev = t[level - 1];
-      const size_t half = size_t{1} << (level - 1);
-      std::vector<WrenchEnclosure> next(t[0].size() - 2 * half + 1);
-      for (size_t i = 0; i < next.size(); ++i) next[i] = Hull(prev[i], prev[i + half]);
-      t.push_back(std::move(next));
-    }
-  }
   // The hull of pieces lo .. hi (unwrapped indices, lo <= hi), or nullopt
   // when the cache does not hold them all.
-  std::optional<WrenchEnclosure> Range(const std::vector<std::vector<WrenchEnclosure>>& t, long long lo,
-                                       long long hi) const {
+  std::optional<WrenchEnclosure> Range(const EnclosureTree& t, long long lo, long long hi) const {
     const long long i = lo - first, j = hi - first;
-    if (i < 0 || j >= static_cast<long long>(t[0].size())) return std::nullopt;
-    size_t level = 0;
-    while ((2LL << level) <= j - i + 1) ++level;
-    return Hull(t[level][static_cast<size_t>(i)], t[level][static_cast<size_t>(j + 1 - (1LL << level))]);
+    if (i < 0 || j >= t.size()) return std::nullopt;
+    return t.Range(static_cast<int>(i), static_cast<int>(j) + 1);
   }
 };
 
@@ -201,7 +190,7 @@ WrenchEnclosure ArcCertifier::EncloseCached(const PositionArc& arc, const PieceC
   segment(first_edge);
   if (last_edge > first_edge) segment(last_edge);
   if (last_edge > first_edge + 1) {
-    const auto whole = cache ? cache->Range(cache->edges, first_edge + 1, last_edge - 1) : std::nullopt;
+    const auto whole = cache ? cache->Range(*cache->edges, first_edge + 1, last_edge - 1) : std::nullopt;
     if (whole) {
       Join(e, *whole, empty);
     } else {
@@ -211,7 +200,7 @@ WrenchEnclosure ArcCertifier::EncloseCached(const PositionArc& arc, const PieceC
   }
   const long long v0 = static_cast<long long>(std::ceil(x0)), v1 = static_cast<long long>(std::floor(x1));
   if (cones && v1 >= v0) {
-    const auto all = cache ? cache->Range(cache->cones, v0, v1) : std::nullopt;
+    const auto all = cache ? cache->Range(*cache->cones, v0, v1) : std::nullopt;
     if (all) {
       Join(e, *all, empty);
     } else {
@@ -450,14 +439,13 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options)
     const double x0 = arcs[f].begin - 1.0;
     c.first = static_cast<long long>(std::floor(x0));
     const long long last = static_cast<long long>(std::floor(x0 + arcs[f].length)) + 1;
-    c.cones.resize(1);
-    c.edges.resize(1);
+    std::vector<WrenchEnclosure> cones, edges;
     for (long long k = c.first; k <= last; ++k) {
-      c.cones[0].push_back(EncloseCone(static_cast<int>(k % n), VertexCone(static_cast<int>(k % n))));
-      c.edges[0].push_back(EncloseSegment(static_cast<int>(k % n), 0.0, 1.0));
+      cones.push_back(EncloseCone(static_cast<int>(k % n), VertexCone(static_cast<int>(k % n))));
+      edges.push_back(EncloseSegment(static_cast<int>(k % n), 0.0, 1.0));
     }
-    PieceCache::Build(c.cones);
-    PieceCache::Build(c.edges);
+    c.cones.emplace(std::move(cones));
+    c.edges.emplace(std::move(edges));
   }
   const std::array<const PieceCache*, 3> cache_ptrs{&caches[0], &caches[1], &caches[2]};
   ArcCertificate out;
@@ -480,18 +468,11 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options)
     double lo = 0.0, hi = 0.0;  // offsets
   };
   using Nodes = std::array<Node, 3>;
-  struct NodesHash {
-    size_t operator()(const std::array<std::uint64_t, 3>& key) const {
-      std::uint64_t h = 0x9e3779b97f4a7c15ULL;
-      for (std::uint64_t x : key) h = (h ^ x) * 0xff51afd7ed558ccdULL;
-      return static_cast<size_t>(h ^ (h >> 29));
-    }
-  };
   // What is known of each node box whose own bounds were tried (Decide):
   // whether every triple of it passes, -1 while that is not known (its
   // bounds were unsure and it has not been split).
-  std::unordered_map<std::array<std::uint64_t, 3>, std::int8_t, NodesHash> memo;
-  std::array<std::unordered_map<std::uint64_t, PieceBound>, 3> node_bounds;  // per finger, by node key
+  FlatMap<std::array<std::uint64_t, 3>, std::int8_t> memo;
+  std::array<FlatMap<std::uint64_t, PieceBound>, 3> node_bounds;  // per finger, by node key
   auto key_of = [](const Nodes& nodes) {
     std::array<std::uint64_t, 3> key{};
     for (size_t f = 0; f < 3; ++f)
@@ -521,21 +502,22 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options)
   // What is known of a node box, its own bounds tried once.
   auto known = [&](const Nodes& nodes) -> std::int8_t& {
     const auto key = key_of(nodes);
-    auto [it, fresh] = memo.try_emplace(key, std::int8_t{-1});
-    if (!fresh) return it->second;
+    auto [known_value, fresh] = memo.TryEmplace(key);
+    if (!fresh) return *known_value;
+    *known_value = -1;
     Offsets o;
     for (size_t f = 0; f < 3; ++f) o[f] = span(f, nodes[f]);
     const std::array<Piece, 3> box = pieces_of(o);
     ++out.boxes;
     std::array<PieceBound*, 3> bounds;
-    for (size_t f = 0; f < 3; ++f) {
-      auto [b, new_bound] = node_bounds[f].try_emplace(key[f]);
-      if (new_bound) b->second = BoundPiece(box[f]);
-      bounds[f] = &b->second;
+    for (size_t f = 0; f < 3; ++f) {  // three maps: no insertion moves another's values
+      auto [b, new_bound] = node_bounds[f].TryEmplace(key[f]);
+      if (new_bound) *b = BoundPiece(box[f]);
+      bounds[f] = b;
     }
     const BoxVerdict verdict = Decide(box, cache_ptrs, bounds);
-    if (verdict != BoxVerdict::kUnsure) it->second = verdict == BoxVerdict::kAllPass;
-    return it->second;
+    if (verdict != BoxVerdict::kUnsure) *known_value = verdict == BoxVerdict::kAllPass;
+    return *known_value;  // valid until the next insertion into memo
   };
   // Whether every triple of a node box passes (remembered).
   std::function<bool(const Nodes&)> prove = [&](const Nodes& nodes) {

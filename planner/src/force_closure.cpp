@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 namespace trigrasp {
@@ -401,6 +402,41 @@ WrenchEnclosure Hull(const WrenchEnclosure& a, const WrenchEnclosure& b) {
     return z;
   };
   return {join(a.wr, b.wr), join(a.wl, b.wl), join(a.apex, b.apex), join(a.diff, b.diff)};
+}
+
+EnclosureTree::EnclosureTree(std::vector<WrenchEnclosure> pieces) : n_(static_cast<int>(pieces.size())) {
+  if (pieces.empty()) throw InputError("an enclosure tree needs at least one piece");
+  while (leaves_ < n_) leaves_ *= 2;
+  tree_.resize(2 * static_cast<size_t>(leaves_));
+  // Leaves past the last piece repeat it; no range reaches them.
+  for (int i = 0; i < leaves_; ++i) {
+    tree_[static_cast<size_t>(leaves_ + i)] = pieces[static_cast<size_t>(std::min(i, n_ - 1))];
+  }
+  for (int v = leaves_ - 1; v >= 1; --v) {
+    tree_[static_cast<size_t>(v)] = Hull(tree_[2 * static_cast<size_t>(v)], tree_[2 * static_cast<size_t>(v) + 1]);
+  }
+}
+
+EnclosureTree EnclosureTree::OfSamples(const FcEvaluator& fc) {
+  std::vector<WrenchEnclosure> pieces(static_cast<size_t>(fc.size()));
+  for (int i = 0; i < fc.size(); ++i) pieces[static_cast<size_t>(i)] = EncloseSample(fc, i);
+  return EnclosureTree(std::move(pieces));
+}
+
+WrenchEnclosure EnclosureTree::Range(int lo, int hi) const {
+  std::optional<WrenchEnclosure> acc;
+  auto add = [&](int v) { acc = acc ? Hull(*acc, tree_[static_cast<size_t>(v)]) : tree_[static_cast<size_t>(v)]; };
+  for (lo += leaves_, hi += leaves_; lo < hi; lo /= 2, hi /= 2) {
+    if (lo & 1) add(lo++);
+    if (hi & 1) add(--hi);
+  }
+  return *acc;
+}
+
+WrenchEnclosure EnclosureTree::Run(int first, int count) const {
+  const int end = first + count;
+  if (end <= n_) return Range(first, end);
+  return Hull(Range(first, n_), Range(0, end - n_));
 }
 
 WrenchEnclosure ShiftEnclosure(const WrenchEnclosure& e, const Eigen::Vector3d& v) {

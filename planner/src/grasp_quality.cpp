@@ -101,6 +101,7 @@ double LargestBallRadius(const std::array<Eigen::Vector3d, 6>& w) {
           } else if (d < -kEps) {
             below = true;
           }
+          if (above && below) break;
         }
         if (above && below) continue;      // not a supporting plane
         if (!above && !below) return 0.0;  // all six coplanar: a flat hull

@@ -1,5 +1,6 @@
 #include "trigrasp/planner/optimal_regions.hpp"
 
+#include "trigrasp/planner/flat_map.hpp"
 #include "trigrasp/planner/parallel.hpp"
 #include "trigrasp/planner/region_oracle.hpp"
 
@@ -35,37 +36,14 @@ bool Intersects(const CyclicInterval& a, const CyclicInterval& b, int n) {
   return a.contains(b.first, n) || b.contains(a.first, n);
 }
 
-// Enclosures of the wrenches of any cyclic run of samples, from a segment
-// tree over the samples (O(log n) hulls per run).
-class EnclosureTree {
- public:
-  explicit EnclosureTree(const FcEvaluator& fc) : n_(fc.size()) {
-    while (size_ < n_) size_ *= 2;
-    tree_.resize(2 * static_cast<size_t>(size_));
-    for (int i = 0; i < size_; ++i) tree_[static_cast<size_t>(size_ + i)] = EncloseSample(fc, std::min(i, n_ - 1));
-    for (int v = size_ - 1; v >= 1; --v)
-      tree_[static_cast<size_t>(v)] = Hull(tree_[2 * static_cast<size_t>(v)], tree_[2 * static_cast<size_t>(v) + 1]);
+// The enclosures of the predicate's samples, built once and shared by
+// every search: the plain evaluator's, and the framed one's for a margin.
+struct SampleTrees {
+  explicit SampleTrees(const GraspPredicate& pred) : plain(EnclosureTree::OfSamples(pred.plain())) {
+    if (!pred.shifts().empty()) framed.emplace(EnclosureTree::OfSamples(pred.framed()));
   }
-  // Samples first .. first + count - 1 (mod n), 1 <= count <= n.
-  WrenchEnclosure Run(int first, int count) const {
-    const int end = first + count;
-    if (end <= n_) return Query(first, end);
-    return Hull(Query(first, n_), Query(0, end - n_));
-  }
-
- private:
-  WrenchEnclosure Query(int l, int r) const {  // [l, r), l < r
-    std::optional<WrenchEnclosure> acc;
-    auto add = [&](int v) { acc = acc ? Hull(*acc, tree_[static_cast<size_t>(v)]) : tree_[static_cast<size_t>(v)]; };
-    for (l += size_, r += size_; l < r; l /= 2, r /= 2) {
-      if (l & 1) add(l++);
-      if (r & 1) add(--r);
-    }
-    return *acc;
-  }
-  int n_;
-  int size_ = 1;
-  std::vector<WrenchEnclosure> tree_;
+  EnclosureTree plain;
+  std::optional<EnclosureTree> framed;
 };
 
 // Exact "does every triple of the box pass?" with memory: a box is covered
@@ -77,10 +55,8 @@ class EnclosureTree {
 class BlockCertifier {
  public:
   // budget: block triples it may decide before it gives up (<= 0: no limit).
-  BlockCertifier(const GraspPredicate& pred, long long budget)
-      : pred_(pred), n_(pred.size()), budget_(budget), plain_(pred.plain()) {
-    if (!pred.shifts().empty()) framed_.emplace(pred.framed());
-  }
+  BlockCertifier(const GraspPredicate& pred, const SampleTrees& trees, long long budget)
+      : pred_(pred), n_(pred.size()), budget_(budget), trees_(trees) {}
 
   long long decisions() const { return decisions_; }
   bool exhausted() const { return exhausted_; }
@@ -123,51 +99,6 @@ class BlockCertifier {
     std::uint32_t Key() const { return static_cast<std::uint32_t>(first) << 5 | static_cast<std::uint32_t>(log2); }
   };
   using Key = std::array<std::uint32_t, 3>;
-  // Verdicts of decided block triples, in an open-addressing table (linear
-  // probing, at most half full): std::unordered_map spent a fifth of the
-  // search in its lookups.
-  class Memo {
-   public:
-    Memo() : slots_(1 << 16) {}
-    // The verdict of @p k, or nullptr when not decided.
-    const bool* Find(const Key& k) const {
-      for (size_t i = Home(k);; i = (i + 1) & (slots_.size() - 1)) {
-        const Slot& s = slots_[i];
-        if (!s.used) return nullptr;
-        if (s.key == k) return &s.pass;
-      }
-    }
-    void Insert(const Key& k, bool pass) {
-      if (2 * (used_ + 1) > slots_.size()) Grow();
-      Place(Slot{k, pass, true});
-      ++used_;
-    }
-
-   private:
-    struct Slot {
-      Key key{};
-      bool pass = false;
-      bool used = false;
-    };
-    size_t Home(const Key& k) const {
-      std::uint64_t h = 0x9e3779b97f4a7c15ULL;
-      for (std::uint32_t x : k) h = (h ^ x) * 0xff51afd7ed558ccdULL;
-      return static_cast<size_t>(h ^ (h >> 29)) & (slots_.size() - 1);
-    }
-    void Place(const Slot& slot) {
-      size_t i = Home(slot.key);
-      while (slots_[i].used) i = (i + 1) & (slots_.size() - 1);
-      slots_[i] = slot;
-    }
-    void Grow() {
-      std::vector<Slot> old(slots_.size() * 2);
-      old.swap(slots_);
-      for (const Slot& s : old)
-        if (s.used) Place(s);
-    }
-    std::vector<Slot> slots_;
-    size_t used_ = 0;
-  };
 
   bool Decide(Block a, Block b, Block c) {
     // The predicate is symmetric: one entry per unordered block triple.
@@ -212,7 +143,7 @@ class BlockCertifier {
       }
     }
     if (exhausted_) return false;  // a part is unknown
-    memo_.Insert(key, result);
+    *memo_.TryEmplace(key).first = result;
     return result;
   }
 
@@ -220,11 +151,13 @@ class BlockCertifier {
   BoxVerdict Bound(const Block& a, const Block& b, const Block& c) const {
     auto run = [&](const EnclosureTree& t, const Block& x) { return t.Run(x.first, 1 << x.log2); };
     bool unsure = false;
-    const BoxVerdict plain = BoundTriple(run(plain_, a), run(plain_, b), run(plain_, c));
+    const EnclosureTree& plain_tree = trees_.plain;
+    const BoxVerdict plain = BoundTriple(run(plain_tree, a), run(plain_tree, b), run(plain_tree, c));
     if (plain == BoxVerdict::kNonePass) return plain;
     unsure |= plain == BoxVerdict::kUnsure;
-    if (framed_) {
-      const WrenchEnclosure ea = run(*framed_, a), eb = run(*framed_, b), ec = run(*framed_, c);
+    if (trees_.framed) {
+      const EnclosureTree& t = *trees_.framed;
+      const WrenchEnclosure ea = run(t, a), eb = run(t, b), ec = run(t, c);
       for (const Eigen::Vector3d& v : pred_.shifts()) {
         const BoxVerdict f = BoundTriple(ShiftEnclosure(ea, v), ShiftEnclosure(eb, v), ShiftEnclosure(ec, v));
         if (f == BoxVerdict::kNonePass) return f;
@@ -239,9 +172,8 @@ class BlockCertifier {
   long long budget_;
   long long decisions_ = 0;
   bool exhausted_ = false;
-  EnclosureTree plain_;
-  std::optional<EnclosureTree> framed_;
-  Memo memo_;
+  const SampleTrees& trees_;
+  FlatMap<Key, bool> memo_{16};  // verdicts of decided block triples
 };
 
 // ---- The atom grid: a coarse map of the contact space. ----
@@ -355,7 +287,8 @@ class AtomGrid {
 // The searches share the predicate, the budget and the earlier grasps.
 class Search {
  public:
-  Search(const GraspPredicate& pred, long long budget) : pred_(pred), n_(pred.size()), certifier_(pred, budget) {}
+  Search(const GraspPredicate& pred, const SampleTrees& trees, long long budget)
+      : pred_(pred), n_(pred.size()), certifier_(pred, trees, budget) {}
 
   int n() const { return n_; }
   long long nodes() const { return nodes_; }
@@ -777,6 +710,7 @@ OptimalRegions FindOptimalRegions(const GraspPredicate& predicate, const Optimal
   OptimalRegions out;
   const int n = predicate.size();
   const AtomGrid grid(predicate, std::min(options.grid_atoms, n));
+  const SampleTrees trees(predicate);
   // The exact search only where it is affordable; beyond, the grid's
   // incumbent grown at the sample level, with the grid's bound.
   const bool exact = n <= options.exact_max_points;
@@ -787,7 +721,7 @@ OptimalRegions FindOptimalRegions(const GraspPredicate& predicate, const Optimal
   // how many there are.
   std::vector<std::unique_ptr<Search>> searches;
   for (size_t k = 0; k < (exact ? 1 : 1 + options.seeds.size()); ++k) {
-    searches.push_back(std::make_unique<Search>(predicate, options.node_budget));
+    searches.push_back(std::make_unique<Search>(predicate, trees, options.node_budget));
     searches.back()->UseGrid(&grid);
   }
   Search& search = *searches[0];

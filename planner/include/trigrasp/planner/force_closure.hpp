@@ -130,6 +130,29 @@ WrenchEnclosure EnclosePoint(const Eigen::Vector3d& wr, const Eigen::Vector3d& w
 WrenchEnclosure EncloseSample(const FcEvaluator& fc, int i);
 /// The smallest enclosure of the union of two.
 WrenchEnclosure Hull(const WrenchEnclosure& a, const WrenchEnclosure& b);
+
+/// The Hull of any range of a sequence of enclosures (the samples of an
+/// evaluator, the pieces of an arc) in O(log n) Hulls, from a segment tree
+/// of 2 n enclosures. Hull is exact (a minimum and a maximum per bound), so
+/// every way of grouping a range gives the same bits.
+class EnclosureTree {
+ public:
+  /// @throws InputError when @p pieces is empty.
+  explicit EnclosureTree(std::vector<WrenchEnclosure> pieces);
+  /// The pieces of @p fc's samples, in order.
+  static EnclosureTree OfSamples(const FcEvaluator& fc);
+  int size() const { return n_; }
+  /// The Hull of pieces lo .. hi - 1, 0 <= lo < hi <= size().
+  WrenchEnclosure Range(int lo, int hi) const;
+  /// The Hull of pieces first .. first + count - 1 taken cyclically (mod
+  /// size()), 0 <= first < size(), 1 <= count <= size().
+  WrenchEnclosure Run(int first, int count) const;
+
+ private:
+  int n_ = 0;
+  int leaves_ = 1;
+  std::vector<WrenchEnclosure> tree_;
+};
 /// An enclosure of the shifted wrenches w - v of the same samples: w_r and
 /// w_l move by -v exactly, and (w_r - v) x (w_l - v) = w_r x w_l + (w_l -
 /// w_r) x v is bounded from the apex and difference intervals.
