@@ -9,6 +9,7 @@
 #include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/planner/option_values.hpp"
 #include "trigrasp/planner/plan_report.hpp"
+#include "trigrasp/planner/optimal_regions.hpp"
 #include "trigrasp/planner/region_planner.hpp"
 
 #include <CLI/CLI.hpp>
@@ -66,12 +67,15 @@ void RegisterPlan(CLI::App& app) {
                   "every triple of a grasp has a Ferrari-Canny quality >= Q (default 0: plain force closure)")
       ->check(NonNegativeReal());
   cmd->add_option("--budget", args->planner.node_budget,
-                  "optimal: block triples the search may decide before it returns its best with a gap (default " +
+                  "optimal: block triples the search (above " + std::to_string(OptimalRegionOptions{}.exact_max_points) +
+                      " points: each start box's) may decide before it returns its best with a gap (default " +
                       std::to_string(PlannerOptions{}.node_budget) + "; 0: no limit)")
       ->check(NonNegativeInteger());
   cmd->add_option("--threads", args->planner.threads,
-                  "workers: each grasp's arc certificate runs beside the search for the next (default 0: every "
-                  "core; the plan is the same for every value)")
+                  "workers: each grasp's arc certificate runs beside the search for the next, and above " +
+                      std::to_string(OptimalRegionOptions{}.exact_max_points) +
+                      " points the start boxes grow side by side (default 0: every core; the plan is the same for "
+                      "every value)")
       ->check(NonNegativeInteger());
   cmd->add_option("--json", args->json_path, "write the result as JSON to PATH ('-' = stdout, table suppressed)");
   cmd->add_option("--svg", args->svg_dir, "write the figures ppn.svg, tpn.svg and regions-R.svg to DIR");

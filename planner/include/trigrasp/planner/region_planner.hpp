@@ -36,8 +36,9 @@ struct PlannerOptions {
   double min_quality = 0.0;
   /// paper: cells of maximum C that Algorithm 2 is applied to.
   int max_cells = 8;
-  /// optimal: box evaluations of the search before it returns the best
-  /// grasp found with its proven gap (anytime). <= 0: no limit.
+  /// optimal: block triples the search may decide before it returns the
+  /// best grasp found with its proven gap (anytime; beyond the exact
+  /// search's size, each start box's search). <= 0: no limit.
   long long node_budget = 2'000'000;
   /// Also compute T_pn when the planner does not need it (optimal), for
   /// tables and figures.
