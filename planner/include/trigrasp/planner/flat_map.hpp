@@ -37,7 +37,7 @@ class FlatMap {
     for (std::size_t i = Home(key);; i = (i + 1) & (slots_.size() - 1)) {
       const Slot& s = slots_[i];
       if (!s.used) return nullptr;
-      if (s.key == key) return &s.value;
+      if (Same(s.key, key)) return &s.value;
     }
   }
   Value* Find(const Key& key) { return const_cast<Value*>(std::as_const(*this).Find(key)); }
@@ -60,6 +60,18 @@ class FlatMap {
     bool used = false;
   };
   std::size_t Home(const Key& key) const { return Hash{}(key) & (slots_.size() - 1); }
+  // Word by word: std::array's == calls memcmp, a tenth of a lookup.
+  template <class K>
+  static bool Same(const K& a, const K& b) {
+    return a == b;
+  }
+  template <class Word, std::size_t N>
+  static bool Same(const std::array<Word, N>& a, const std::array<Word, N>& b) {
+    for (std::size_t i = 0; i < N; ++i) {
+      if (a[i] != b[i]) return false;
+    }
+    return true;
+  }
   Value& Place(Slot&& slot) {
     std::size_t i = Home(slot.key);
     while (slots_[i].used) i = (i + 1) & (slots_.size() - 1);
