@@ -28,7 +28,8 @@ std::string Scratch() {
 
 TEST(ScalingStudy, ObjectsSizesAndStages) {
   EXPECT_EQ(ScalingObjects(), (std::vector<std::string>{"ellipse", "irregular"}));
-  EXPECT_EQ(ScalingStages().size(), 6u);
+  EXPECT_EQ(ScalingStages(),
+            (std::vector<std::string>{"read", "tpn", "read+tpn", "paper", "optimal", "plan", "brute"}));
   EXPECT_EQ(ScalingSizes(400), (std::vector<int>{40, 100, 223, 400}));
   EXPECT_EQ(ScalingSizes(1'000'000).back(), 1'000'000);
   EXPECT_EQ(MakeScalingObject("ellipse", 40).size(), 40);
@@ -46,6 +47,8 @@ TEST(ScalingStudy, EveryStageRunsOnTheObjectAndItsFile) {
   EXPECT_NE(RunScalingStage("paper", o, csv, 0.3).find("3 grasps, best min region "), std::string::npos);
   const std::string optimal = RunScalingStage("optimal", o, csv, 0.3);
   EXPECT_NE(optimal.find("(gap 0)"), std::string::npos) << optimal;
+  // On every core the same grasps.
+  EXPECT_EQ(RunScalingStage("plan", o, csv, 0.3), optimal);
   // The optimal planner's best equals the brute-force optimum.
   const std::string brute = RunScalingStage("brute", o, csv, 0.3);
   const std::string best = optimal.substr(std::string("best min region ").size(), optimal.find(',') - 16);
@@ -86,11 +89,12 @@ TEST(ScalingStudy, StudyTimesEveryStageUpToItsLimitsAndRenders) {
   EXPECT_FALSE(std::filesystem::exists(options.scratch_csv));
   ASSERT_FALSE(log.empty());
   EXPECT_EQ(log[0], "scaling: ellipse N = 40");
-  // 5 stages at each of 4 sizes, brute force at N = 40 only.
-  EXPECT_EQ(r.timings.size(), 4u * 5u + 2u);
+  // 6 stages at each of 4 sizes, brute force at N = 40 only.
+  EXPECT_EQ(r.timings.size(), 4u * 6u + 2u);
   for (const auto& t : r.timings) {
     EXPECT_EQ(t.repeats, 1);
     EXPECT_GE(t.cpu_s, 0.0);
+    EXPECT_EQ(StageSeconds(t), t.stage == "plan" ? t.wall_s : t.cpu_s);
     if (t.stage == "brute") {
       EXPECT_EQ(t.n, 40);
     }
@@ -126,7 +130,7 @@ TEST(ScalingStudy, PlannerBudgetAndStop) {
   options.scratch_csv = Scratch();
   const ScalingResult r = RunScalingStudy(options);
   for (const auto& t : r.timings) {
-    if (t.stage == "paper" || t.stage == "optimal") {
+    if (t.stage == "paper" || t.stage == "optimal" || t.stage == "plan") {
       EXPECT_EQ(t.n, 40) << t.object << " " << t.stage;
     }
   }

@@ -37,23 +37,33 @@ double ThreadCpuSeconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
+double ProcessCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 double WallSeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-// Runs the stage until min_time of CPU is spent (at least once, at most 50
-// times) and keeps the fastest run.
+// Runs the stage until min_time of its reported time (StageSeconds) is
+// spent (at least once, at most 50 times) and keeps the fastest run.
 ScalingTiming Measure(const std::string& object_name, const std::string& stage, const Object& object,
                       const std::string& csv_path, double mu, double min_time) {
   ScalingTiming t{object_name, stage, object.size(), 1e300, 1e300, 0, ""};
+  const bool every_core = stage == "plan";
+  auto cpu = [&] { return every_core ? ProcessCpuSeconds() : ThreadCpuSeconds(); };
   double spent = 0.0;
   while (t.repeats == 0 || (spent < min_time && t.repeats < 50)) {
-    const double c0 = ThreadCpuSeconds(), w0 = WallSeconds();
+    const double c0 = cpu(), w0 = WallSeconds();
     t.note = RunScalingStage(stage, object, csv_path, mu);
-    const double c = ThreadCpuSeconds() - c0, w = WallSeconds() - w0;
-    t.cpu_s = std::min(t.cpu_s, c);
-    t.wall_s = std::min(t.wall_s, w);
-    spent += c;
+    ScalingTiming run = t;
+    run.cpu_s = cpu() - c0;
+    run.wall_s = WallSeconds() - w0;
+    t.cpu_s = std::min(t.cpu_s, run.cpu_s);
+    t.wall_s = std::min(t.wall_s, run.wall_s);
+    spent += StageSeconds(run);
     ++t.repeats;
   }
   return t;
@@ -69,8 +79,8 @@ std::string MakeSvg(const std::vector<ScalingTiming>& all, const Series& series,
   for (const auto& t : all) {
     nmin = std::min(nmin, static_cast<double>(t.n));
     nmax = std::max(nmax, static_cast<double>(t.n));
-    tmin = std::min(tmin, std::max(t.cpu_s, 1e-7));
-    tmax = std::max(tmax, t.cpu_s);
+    tmin = std::min(tmin, std::max(StageSeconds(t), 1e-7));
+    tmax = std::max(tmax, StageSeconds(t));
   }
   const double lx0 = std::floor(std::log10(nmin)), lx1 = std::ceil(std::log10(nmax));
   const double ly0 = std::floor(std::log10(tmin)), ly1 = std::ceil(std::log10(tmax));
@@ -82,7 +92,8 @@ std::string MakeSvg(const std::vector<ScalingTiming>& all, const Series& series,
   SvgWriter o([](double v) { return Significant(v, 6); });
   o.Begin(W, H, false, "font-family=\"sans-serif\" font-size=\"12\"");
   o.Element("rect", {{"width", "100%"}, {"height", "100%"}}, "fill=\"white\"");
-  o.Text(left, 24, "trigrasp scaling: CPU time against N (log-log)", "font-size=\"15\"");
+  o.Text(left, 24, "trigrasp scaling: time against N (log-log; CPU of one thread, plan: wall on every core)",
+         "font-size=\"15\"");
   for (double e = lx0; e <= lx1; e += 1) {
     const double x = X(std::pow(10, e));
     o.Line(x, top, x, H - bottom, "stroke=\"#ddd\"");
@@ -104,8 +115,8 @@ std::string MakeSvg(const std::vector<ScalingTiming>& all, const Series& series,
     std::string pts;
     for (const auto& t : all) {
       if (t.object != object || t.stage != stage) continue;
-      pts += o.Num(X(t.n)) + "," + o.Num(Y(t.cpu_s)) + " ";
-      o.Circle(X(t.n), Y(t.cpu_s), "r=\"3\" fill=\"" + col + "\"");
+      pts += o.Num(X(t.n)) + "," + o.Num(Y(StageSeconds(t))) + " ";
+      o.Circle(X(t.n), Y(StageSeconds(t)), "r=\"3\" fill=\"" + col + "\"");
     }
     o.Element("polyline", {{"points", pts}}, "fill=\"none\" stroke=\"" + col + "\" stroke-width=\"1.8\"" + dash);
     const double ly = top + 16 + 20 * idx;
@@ -128,9 +139,11 @@ const std::vector<std::string>& ScalingObjects() {
 }
 
 const std::vector<std::string>& ScalingStages() {
-  static const std::vector<std::string> stages{"read", "tpn", "read+tpn", "paper", "optimal", "brute"};
+  static const std::vector<std::string> stages{"read", "tpn", "read+tpn", "paper", "optimal", "plan", "brute"};
   return stages;
 }
+
+double StageSeconds(const ScalingTiming& t) { return t.stage == "plan" ? t.wall_s : t.cpu_s; }
 
 std::vector<int> ScalingSizes(int max_n) {
   std::vector<int> out;
@@ -165,10 +178,13 @@ std::string RunScalingStage(const std::string& stage, const Object& o, const std
            (grasps.empty() ? std::string("-") : std::to_string(grasps[0].min_region)) + ", " + std::to_string(proven) +
            " triples certified with " + std::to_string(exact) + " exact tests";
   }
-  if (stage == "optimal") {
-    // What `plan` does by default: read the file, plan 3 grasps, certify their arcs.
+  if (stage == "optimal" || stage == "plan") {
+    // What `plan` does: read the file, plan 3 grasps, certify their arcs; on
+    // one thread, or on every core as `plan` does by default.
     const Object r = ReadObjectCsv(csv_path);
-    const Plan plan = MakeRegionPlanner("optimal")->Run(r, mu, PlannerOptions{});
+    PlannerOptions options;
+    options.threads = stage == "plan" ? 0 : 1;
+    const Plan plan = MakeRegionPlanner("optimal")->Run(r, mu, options);
     if (plan.grasps.empty()) return "no grasp";
     const IndependentRegions& g = plan.grasps[0];
     const double arc = std::min({g.arcs[0].length, g.arcs[1].length, g.arcs[2].length});
@@ -189,8 +205,8 @@ ScalingFit FitScalingExponent(const std::vector<ScalingTiming>& all, const std::
   std::vector<std::pair<double, double>> xy;
   ScalingFit f;
   for (const auto& t : all) {
-    if (t.object != object || t.stage != stage || t.cpu_s < 5e-5) continue;
-    xy.emplace_back(std::log(static_cast<double>(t.n)), std::log(t.cpu_s));
+    if (t.object != object || t.stage != stage || StageSeconds(t) < 5e-5) continue;
+    xy.emplace_back(std::log(static_cast<double>(t.n)), std::log(StageSeconds(t)));
     f.n_min = f.points == 0 ? t.n : std::min(f.n_min, t.n);
     f.n_max = std::max(f.n_max, t.n);
     ++f.points;
@@ -232,7 +248,7 @@ ScalingResult RunScalingStudy(const ScalingOptions& args, const StudyControl& co
       int last_n = 0;
       bool on = true;
     };
-    std::array<Planner, 2> planners{Planner{"paper", 3.0}, Planner{"optimal", 2.0}};
+    std::array<Planner, 3> planners{Planner{"paper", 3.0}, Planner{"optimal", 2.0}, Planner{"plan", 2.0}};
     for (int n : sizes) {
       if (control.stop != nullptr && control.stop->load()) break;
       const Object o = MakeScalingObject(name, n);
@@ -255,7 +271,7 @@ ScalingResult RunScalingStudy(const ScalingOptions& args, const StudyControl& co
         }
         if (!p.on) continue;
         const ScalingTiming t = Measure(name, p.stage, o, tmp_csv, args.mu, args.min_time_s);
-        p.last = t.cpu_s;
+        p.last = StageSeconds(t);
         p.last_n = n;
         all.push_back(t);
       }
@@ -335,7 +351,9 @@ ScalingFiles RenderScalingStudy(const ScalingResult& result, const ScalingOption
                   {"flags", flags},
                   {"mu", args.mu},
                   {"hardware_threads", std::thread::hardware_concurrency()},
-                  {"timing", "fastest of repeats, thread CPU time (cpu_s) and wall time of the same run"}};
+                  {"timing",
+                   "fastest of repeats: CPU time of the calling thread (cpu_s; plan: of every thread) and wall time "
+                   "of the same run; the time reported is cpu_s, for plan wall_s"}};
   j["interrupted"] = interrupted;
   for (const auto& t : all) {
     j["timings"].push_back({{"object", t.object},
@@ -357,14 +375,16 @@ ScalingFiles RenderScalingStudy(const ScalingResult& result, const ScalingOption
   std::ostringstream md;
   md << "# Scaling study (`trigrasp scaling`)\n\n"
      << "CPU: " << cpu << "  \nCompiler: " << compiler << "  \nFlags: `" << flags << "`  \nmu = " << args.mu
-     << "; one thread; each entry the fastest of repeated runs (thread CPU time; wall time in scaling.csv).\n\n"
+     << "; each entry the fastest of repeated runs: CPU time of one thread, except `plan`, the wall time on every "
+        "core (both times of every run in scaling.csv).\n\n"
      << (interrupted ? "**" + partial + "**\n\n" : "")
      << "Objects: `ellipse` = MakeEllipse(N, 1, 2) with exact normals; `irregular` = the concave radial curve "
         "r(t) = 1 + 0.25 cos(3t + 0.4) + 0.08 cos(5t + 1.3), x = r cos t, y = 1.2 r sin t, normals estimated.\n"
      << "Stages: `read` = ReadObjectCsv of the object written as CSV (parsing and validation); `tpn` = "
         "ComputePartition; `read+tpn` = both, once; `paper` = ComputePartition + FindIndependentRegions "
-        "(Algorithm 2 on up to 8 cells, box certification); `optimal` = what `plan` does by default: ReadObjectCsv, "
-        "the optimal planner for 3 grasps and their certified arcs; `brute` = the brute-force optimum "
+        "(Algorithm 2 on up to 8 cells, box certification); `optimal` = what `plan` does, on one thread: ReadObjectCsv, "
+        "the optimal planner for 3 grasps and their certified arcs; `plan` = the same as `plan` runs it by default, "
+        "on every core (wall time; the same grasps); `brute` = the brute-force optimum "
         "(BruteForceOptimalRegions: every triple by the exact test, then every box by prefix sums; at most N = 400). "
         "`optimal / brute` beyond the measured brute force uses its fitted exponent (marked ~).\n\n";
   md << "## Fitted exponents (least squares of log t on log N, points above 50 us)\n\n"
@@ -376,7 +396,7 @@ ScalingFiles RenderScalingStudy(const ScalingResult& result, const ScalingOption
          << f.points << " | " << f.n_min << " - " << f.n_max << " |\n";
     }
   }
-  md << "\n## Times (ms, CPU)\n\n| object | N |";
+  md << "\n## Times (ms; CPU of one thread, `plan` wall on every core)\n\n| object | N |";
   for (const auto& s : stages) md << " " << s << " |";
   md << " optimal / brute |\n|---|---|";
   for (size_t k = 0; k <= stages.size(); ++k) md << "---|";
@@ -384,36 +404,36 @@ ScalingFiles RenderScalingStudy(const ScalingResult& result, const ScalingOption
   for (const auto& o : objects) {
     for (int n : ScalingSizes(args.max_n)) {
       md << "| " << o << " | " << n << " |";
-      double plan = 0, brute = 0;
+      double optimal = 0, brute = 0;
       for (const auto& s : stages) {
         std::string cell = "-";
         for (const auto& t : all) {
           if (t.object == o && t.stage == s && t.n == n) {
-            cell = Printf("%.4g", t.cpu_s * 1e3);
-            if (s == "optimal") plan = t.cpu_s;
+            cell = Printf("%.4g", StageSeconds(t) * 1e3);
+            if (s == "optimal") optimal = t.cpu_s;
             if (s == "brute") brute = t.cpu_s;
           }
         }
         md << " " << cell << " |";
       }
       std::string ratio = "-";
-      if (plan > 0 && brute > 0) {
-        ratio = Printf("%.1fx faster", brute / plan);
-      } else if (plan > 0) {
+      if (optimal > 0 && brute > 0) {
+        ratio = Printf("%.1fx faster", brute / optimal);
+      } else if (optimal > 0) {
         // Brute force beyond its largest measured size, by its fitted exponent.
         const ScalingFit& f = fits[o + "/brute"];
         double t_max = 0.0;
         for (const auto& t : all)
           if (t.object == o && t.stage == "brute" && t.n == f.n_max) t_max = t.cpu_s;
         if (std::isfinite(f.exponent) && t_max > 0)
-          ratio = Printf("~%.0fx faster", t_max * std::pow(static_cast<double>(n) / f.n_max, f.exponent) / plan);
+          ratio = Printf("~%.0fx faster", t_max * std::pow(static_cast<double>(n) / f.n_max, f.exponent) / optimal);
       }
       md << " " << ratio << " |\n";
     }
   }
   md << "\n## Notes\n\n";
   for (const auto& t : all) {
-    if (t.stage == "tpn" || t.stage == "paper" || t.stage == "optimal" || t.stage == "brute") {
+    if (t.stage == "tpn" || t.stage == "paper" || t.stage == "optimal" || t.stage == "plan" || t.stage == "brute") {
       md << "- " << t.object << " N = " << t.n << " " << t.stage << ": " << t.note << "\n";
     }
   }

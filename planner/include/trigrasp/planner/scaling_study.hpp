@@ -1,7 +1,8 @@
 #pragma once
 /// @file scaling_study.hpp
 /// The scaling study: reading an object file, T_pn, the paper's plan, the
-/// optimal plan as `plan` runs it by default and the brute-force optimum,
+/// optimal plan on one thread and as `plan` runs it by default (every
+/// core), and the brute-force optimum,
 /// timed against N on an ellipse and on an irregular concave object, with the
 /// exponent of each stage fitted on log-log and rendered as
 /// scaling.md/.csv/.json/.svg. `trigrasp scaling` runs RunScalingStudy;
@@ -21,7 +22,9 @@ namespace trigrasp {
 
 /// The objects of the study, in order: "ellipse", "irregular".
 const std::vector<std::string>& ScalingObjects();
-/// The stages, in order: "read", "tpn", "read+tpn", "paper", "optimal", "brute".
+/// The stages, in order: "read", "tpn", "read+tpn", "paper", "optimal",
+/// "plan", "brute". "plan" is "optimal" on every core (threads = 0), timed by
+/// the wall clock; the others run on the calling thread, timed by its CPU.
 const std::vector<std::string>& ScalingStages();
 /// The sizes 40, 100, 223, 400, 1000, ..., 10^6 up to @p max_n.
 std::vector<int> ScalingSizes(int max_n);
@@ -41,11 +44,15 @@ struct ScalingTiming {
   std::string object;
   std::string stage;
   int n = 0;
-  double cpu_s = 0.0;   ///< Thread CPU time.
+  double cpu_s = 0.0;   ///< CPU time of the calling thread ("plan": of every thread).
   double wall_s = 0.0;  ///< Wall time of the same run.
   int repeats = 0;
   std::string note;  ///< RunScalingStage's note.
 };
+
+/// The time the study reports, fits and plots for @p t: wall_s for "plan"
+/// (its work is spread over the cores), cpu_s for every other stage.
+double StageSeconds(const ScalingTiming& t);
 
 /// Least-squares slope of log t against log N over the points of one
 /// (object, stage) above 50 us (below that the timer and the cache
