@@ -239,8 +239,10 @@ ScalingResult RunScalingStudy(const ScalingOptions& args, const StudyControl& co
   double work_done = 0.0;
   for (const std::string& name : ScalingObjects()) {
     // The planners stop at the first size whose run is predicted beyond the
-    // budget (the paper's Algorithm 2 grows up to about N^3 in the region
-    // length, the optimal planner's certificates about N^2).
+    // budget: the last time scaled by the growth between the last two sizes
+    // (the local exponent, at least 1; before two sizes the paper's
+    // Algorithm 2 is taken to grow as N^3 in the region length, the optimal
+    // planner as N^2).
     struct Planner {
       std::string stage;
       double exponent;
@@ -271,6 +273,9 @@ ScalingResult RunScalingStudy(const ScalingOptions& args, const StudyControl& co
         }
         if (!p.on) continue;
         const ScalingTiming t = Measure(name, p.stage, o, tmp_csv, args.mu, args.min_time_s);
+        if (p.last_n > 0 && p.last > 0.0 && StageSeconds(t) > 0.0) {
+          p.exponent = std::max(1.0, std::log(StageSeconds(t) / p.last) / std::log(static_cast<double>(n) / p.last_n));
+        }
         p.last = StageSeconds(t);
         p.last_n = n;
         all.push_back(t);

@@ -1,5 +1,6 @@
 #include "trigrasp/sim/judge.hpp"
 
+#include "trigrasp/planner/planar.hpp"
 #include "trigrasp/planner/shapes.hpp"
 #include "trigrasp/sim/statistics.hpp"
 
@@ -106,12 +107,12 @@ LabelledTrial RunLabelledTrial(const Engine& engine, const SimObject& object, co
 std::vector<std::array<double, 3>> SampleTriples(const SimObject& object, int count, std::uint64_t seed,
                                                  const ProtocolParams& params, double skin, bool at_samples) {
   std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> arc(0.0, object.arc_engine.back());
   std::vector<std::array<double, 3>> out;
   for (long long attempt = 0; static_cast<int>(out.size()) < count && attempt < 1000LL * count + 1000; ++attempt) {
     std::array<double, 3> s{};
     for (double& x : s) {
-      x = PositionAtArc(object, arc(rng));
+      // UnitDraw (planar.hpp): the same triples on every standard library.
+      x = PositionAtArc(object, Uniform01(rng) * object.arc_engine.back());
       if (at_samples) x = std::floor(x);
     }
     if (FingersApart(object, s, params, skin)) out.push_back(s);

@@ -73,7 +73,8 @@ LabelledTrial RunLabelledTrial(const Engine& engine, const SimObject& object, co
 /// Contact triples drawn uniformly by arc length (each contact
 /// independently), rejecting triples whose fingers would be closer than
 /// three finger diameters. With @p at_samples each position is rounded down
-/// to its sample (a polygon vertex). Deterministic in @p seed.
+/// to its sample (a polygon vertex). Deterministic in @p seed, and the same
+/// on every standard library (UnitDraw).
 std::vector<std::array<double, 3>> SampleTriples(const SimObject& object, int count, std::uint64_t seed,
                                                  const ProtocolParams& params, double skin, bool at_samples = false);
 
