@@ -284,7 +284,8 @@ class AtomGrid {
   std::optional<TripleCounts> not_pass_;
 };
 
-// The searches share the predicate, the budget and the earlier grasps.
+// A search: the predicate, its own budget and memory of decided block
+// triples (its certifier), the grid, and the grasps found before.
 class Search {
  public:
   Search(const GraspPredicate& pred, const SampleTrees& trees, long long budget)
