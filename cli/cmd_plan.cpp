@@ -7,9 +7,9 @@
 
 #include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/object_io.hpp"
+#include "trigrasp/planner/optimal_regions.hpp"
 #include "trigrasp/planner/option_values.hpp"
 #include "trigrasp/planner/plan_report.hpp"
-#include "trigrasp/planner/optimal_regions.hpp"
 #include "trigrasp/planner/region_planner.hpp"
 
 #include <CLI/CLI.hpp>
@@ -67,7 +67,8 @@ void RegisterPlan(CLI::App& app) {
                   "every triple of a grasp has a Ferrari-Canny quality >= Q (default 0: plain force closure)")
       ->check(NonNegativeReal());
   cmd->add_option("--budget", args->planner.node_budget,
-                  "optimal: block triples the search (above " + std::to_string(OptimalRegionOptions{}.exact_max_points) +
+                  "optimal: block triples the search (above " +
+                      std::to_string(OptimalRegionOptions{}.exact_max_points) +
                       " points: each start box's) may decide before it returns its best with a gap (default " +
                       std::to_string(PlannerOptions{}.node_budget) + "; 0: no limit)")
       ->check(NonNegativeInteger());
