@@ -54,10 +54,11 @@ bool PositivelySpanR3(const std::array<Eigen::Vector3d, 6>& w) {
       bool pos = false, neg = false;
       for (int k = 0; k < 6; ++k) {
         const double d = v.dot(w[static_cast<size_t>(k)]) / vn;
-        if (d > kEps)
+        if (d > kEps) {
           pos = true;
-        else if (d < -kEps)
+        } else if (d < -kEps) {
           neg = true;
+        }
       }
       if (!(pos && neg)) return false;
     }
@@ -297,10 +298,11 @@ double CriticalFriction(const Triple& contacts, double mu_max) {
   if (IsForceClosure(contacts, lo)) return lo;
   while (hi / lo > 1.0 + 1e-12) {
     const double mid = std::sqrt(lo * hi);
-    if (IsForceClosure(contacts, mid))
+    if (IsForceClosure(contacts, mid)) {
       hi = mid;
-    else
+    } else {
       lo = mid;
+    }
   }
   return hi;
 }
