@@ -17,6 +17,7 @@ function(trigrasp_add_test name)
 endfunction()
 
 trigrasp_add_test(test_force_closure)
+trigrasp_add_test(test_flat_map)
 trigrasp_add_test(test_partition)
 trigrasp_add_test(test_generators)
 trigrasp_add_test(test_partition_quality)

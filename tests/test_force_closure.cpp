@@ -10,6 +10,8 @@
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <utility>
+#include <vector>
 
 namespace trigrasp {
 namespace {
@@ -219,6 +221,41 @@ TEST(ForceClosure, IntervalBoundIsSoundOnBoxesAndSureOnSingleSamples) {
 // Grasps exactly on the boundary of the force-closure space (two antipodal
 // frictionless-looking contacts on a disc, three contacts at one point) are
 // decided by the reference in the fast test's place.
+// Bit for bit: every bound of two enclosures is the same double.
+bool SameEnclosure(const WrenchEnclosure& a, const WrenchEnclosure& b) {
+  for (const auto& [x, y] :
+       {std::pair{&a.wr, &b.wr}, std::pair{&a.wl, &b.wl}, std::pair{&a.apex, &b.apex}, std::pair{&a.diff, &b.diff}}) {
+    for (size_t c = 0; c < 3; ++c) {
+      if ((*x)[c].lo != (*y)[c].lo || (*x)[c].hi != (*y)[c].hi) return false;
+    }
+  }
+  return true;
+}
+
+// The segment tree against the Hull of its pieces one by one: every range
+// of 37 samples (not a power of two) and every cyclic run, the same bits.
+TEST(EnclosureTree, RangesAndRunsAreTheHullOfTheirPieces) {
+  const FcEvaluator eval(MakeWobblyStar(37, 2), 0.4);
+  const int n = eval.size();
+  const EnclosureTree tree = EnclosureTree::OfSamples(eval);
+  ASSERT_EQ(tree.size(), n);
+  for (int lo = 0; lo < n; ++lo) {
+    WrenchEnclosure fold = EncloseSample(eval, lo);
+    for (int hi = lo + 1; hi <= n; ++hi) {
+      if (hi > lo + 1) fold = Hull(fold, EncloseSample(eval, hi - 1));
+      ASSERT_TRUE(SameEnclosure(tree.Range(lo, hi), fold)) << lo << " .. " << hi;
+    }
+  }
+  for (int first = 0; first < n; ++first) {
+    WrenchEnclosure fold = EncloseSample(eval, first);
+    for (int count = 1; count <= n; ++count) {
+      if (count > 1) fold = Hull(fold, EncloseSample(eval, (first + count - 1) % n));
+      ASSERT_TRUE(SameEnclosure(tree.Run(first, count), fold)) << first << " + " << count;
+    }
+  }
+  EXPECT_THROW(EnclosureTree(std::vector<WrenchEnclosure>{}), InputError);
+}
+
 TEST(ForceClosure, FastTestAgreesOnDegenerateGrasps) {
   const Object disc = MakeDisc(120, 1.0);
   for (double mu : {1e-14, 1e-6, 0.3}) {

@@ -151,8 +151,8 @@ WrenchEnclosure ArcCertifier::EncloseCone(int v, const RealInterval& cone_world)
 // Enclosures of the whole pieces of one arc, computed once: the cone of
 // every vertex and the whole of every edge, by unwrapped index from first,
 // in segment trees, so that the hull of any range of them costs O(log n)
-// Hulls and 2 n enclosures of memory (a sparse table's two Hulls cost
-// n log n: gigabytes for an arc of 10^5 samples).
+// Hulls and at most 4 n enclosures of memory (a sparse table's two Hulls
+// cost n log n: gigabytes for an arc of 10^5 samples).
 struct ArcCertifier::PieceCache {
   long long first = 0;
   std::optional<EnclosureTree> cones;

@@ -133,8 +133,8 @@ WrenchEnclosure Hull(const WrenchEnclosure& a, const WrenchEnclosure& b);
 
 /// The Hull of any range of a sequence of enclosures (the samples of an
 /// evaluator, the pieces of an arc) in O(log n) Hulls, from a segment tree
-/// of 2 n enclosures. Hull is exact (a minimum and a maximum per bound), so
-/// every way of grouping a range gives the same bits.
+/// of at most 4 n enclosures. Hull is exact (a minimum and a maximum per
+/// bound), so every way of grouping a range gives the same bits.
 class EnclosureTree {
  public:
   /// @throws InputError when @p pieces is empty.
@@ -153,6 +153,7 @@ class EnclosureTree {
   int leaves_ = 1;
   std::vector<WrenchEnclosure> tree_;
 };
+
 /// An enclosure of the shifted wrenches w - v of the same samples: w_r and
 /// w_l move by -v exactly, and (w_r - v) x (w_l - v) = w_r x w_l + (w_l -
 /// w_r) x v is bounded from the apex and difference intervals.
