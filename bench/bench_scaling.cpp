@@ -1,6 +1,6 @@
 // The scaling study (scaling_study.hpp) as a Google Benchmark fixture: each
-// stage of `trigrasp scaling` (read, tpn, read+tpn, paper, optimal, brute)
-// on the study's ellipse and irregular object against N, with the
+// stage of `trigrasp scaling` (read, tpn, read+tpn, paper, optimal, plan,
+// brute) on the study's ellipse and irregular object against N, with the
 // complexity fitted by ->Complexity(). The stages are the library's
 // RunScalingStage, the very functions `trigrasp scaling` times, so the two
 // measure the same work; `trigrasp scaling` adds its own log-log fit, the
@@ -66,27 +66,35 @@ class Irregular : public ScalingFixture {
   Irregular() : ScalingFixture("irregular") {}
 };
 
+// How a stage is timed, as the study does (StageSeconds): by the CPU of the
+// calling thread, or by the wall clock for `plan`, which uses every core.
+void CpuClock(benchmark::internal::Benchmark*) {}
+void WallClock(benchmark::internal::Benchmark* b) { b->UseRealTime(); }
+
 // A stage on both objects over [40, max_n], sizes multiplied by mult.
-#define TRIGRASP_SCALING_STAGE(Name, stage, mult, max_n)                                \
+#define TRIGRASP_SCALING_STAGE(Name, stage, mult, max_n, clock)                         \
   BENCHMARK_DEFINE_F(Ellipse, Name)(benchmark::State & state) { Time(state, stage); }   \
   BENCHMARK_DEFINE_F(Irregular, Name)(benchmark::State & state) { Time(state, stage); } \
   BENCHMARK_REGISTER_F(Ellipse, Name)                                                   \
       ->RangeMultiplier(mult)                                                           \
       ->Range(40, max_n)                                                                \
       ->Unit(benchmark::kMillisecond)                                                   \
+      ->Apply(clock)                                                                    \
       ->Complexity();                                                                   \
   BENCHMARK_REGISTER_F(Irregular, Name)                                                 \
       ->RangeMultiplier(mult)                                                           \
       ->Range(40, max_n)                                                                \
       ->Unit(benchmark::kMillisecond)                                                   \
+      ->Apply(clock)                                                                    \
       ->Complexity()
 
-TRIGRASP_SCALING_STAGE(Read, "read", 4, 1 << 18);
-TRIGRASP_SCALING_STAGE(Tpn, "tpn", 4, 1 << 18);
-TRIGRASP_SCALING_STAGE(ReadTpn, "read+tpn", 4, 1 << 18);
-TRIGRASP_SCALING_STAGE(Paper, "paper", 2, 640);
-TRIGRASP_SCALING_STAGE(Optimal, "optimal", 2, 1280);
-TRIGRASP_SCALING_STAGE(Brute, "brute", 2, 320);
+TRIGRASP_SCALING_STAGE(Read, "read", 4, 1 << 18, CpuClock);
+TRIGRASP_SCALING_STAGE(Tpn, "tpn", 4, 1 << 18, CpuClock);
+TRIGRASP_SCALING_STAGE(ReadTpn, "read+tpn", 4, 1 << 18, CpuClock);
+TRIGRASP_SCALING_STAGE(Paper, "paper", 2, 640, CpuClock);
+TRIGRASP_SCALING_STAGE(Optimal, "optimal", 2, 1280, CpuClock);
+TRIGRASP_SCALING_STAGE(Plan, "plan", 2, 1280, WallClock);
+TRIGRASP_SCALING_STAGE(Brute, "brute", 2, 320, CpuClock);
 
 }  // namespace
 }  // namespace trigrasp
