@@ -67,34 +67,35 @@ class Irregular : public ScalingFixture {
 };
 
 // How a stage is timed, as the study does (StageSeconds): by the CPU of the
-// calling thread, or by the wall clock for `plan`, which uses every core.
+// calling thread, or by the wall clock for a stage on every core.
 void CpuClock(benchmark::internal::Benchmark*) {}
 void WallClock(benchmark::internal::Benchmark* b) { b->UseRealTime(); }
+auto ClockOf(const std::string& stage) { return StageUsesEveryCore(stage) ? WallClock : CpuClock; }
 
 // A stage on both objects over [40, max_n], sizes multiplied by mult.
-#define TRIGRASP_SCALING_STAGE(Name, stage, mult, max_n, clock)                         \
+#define TRIGRASP_SCALING_STAGE(Name, stage, mult, max_n)                                \
   BENCHMARK_DEFINE_F(Ellipse, Name)(benchmark::State & state) { Time(state, stage); }   \
   BENCHMARK_DEFINE_F(Irregular, Name)(benchmark::State & state) { Time(state, stage); } \
   BENCHMARK_REGISTER_F(Ellipse, Name)                                                   \
       ->RangeMultiplier(mult)                                                           \
       ->Range(40, max_n)                                                                \
       ->Unit(benchmark::kMillisecond)                                                   \
-      ->Apply(clock)                                                                    \
+      ->Apply(ClockOf(stage))                                                           \
       ->Complexity();                                                                   \
   BENCHMARK_REGISTER_F(Irregular, Name)                                                 \
       ->RangeMultiplier(mult)                                                           \
       ->Range(40, max_n)                                                                \
       ->Unit(benchmark::kMillisecond)                                                   \
-      ->Apply(clock)                                                                    \
+      ->Apply(ClockOf(stage))                                                           \
       ->Complexity()
 
-TRIGRASP_SCALING_STAGE(Read, "read", 4, 1 << 18, CpuClock);
-TRIGRASP_SCALING_STAGE(Tpn, "tpn", 4, 1 << 18, CpuClock);
-TRIGRASP_SCALING_STAGE(ReadTpn, "read+tpn", 4, 1 << 18, CpuClock);
-TRIGRASP_SCALING_STAGE(Paper, "paper", 2, 640, CpuClock);
-TRIGRASP_SCALING_STAGE(Optimal, "optimal", 2, 1280, CpuClock);
-TRIGRASP_SCALING_STAGE(Plan, "plan", 2, 1280, WallClock);
-TRIGRASP_SCALING_STAGE(Brute, "brute", 2, 320, CpuClock);
+TRIGRASP_SCALING_STAGE(Read, "read", 4, 1 << 18);
+TRIGRASP_SCALING_STAGE(Tpn, "tpn", 4, 1 << 18);
+TRIGRASP_SCALING_STAGE(ReadTpn, "read+tpn", 4, 1 << 18);
+TRIGRASP_SCALING_STAGE(Paper, "paper", 2, 640);
+TRIGRASP_SCALING_STAGE(Optimal, "optimal", 2, 1280);
+TRIGRASP_SCALING_STAGE(Plan, "plan", 2, 1280);
+TRIGRASP_SCALING_STAGE(Brute, "brute", 2, 320);
 
 }  // namespace
 }  // namespace trigrasp

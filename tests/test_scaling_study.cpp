@@ -30,6 +30,8 @@ TEST(ScalingStudy, ObjectsSizesAndStages) {
   EXPECT_EQ(ScalingObjects(), (std::vector<std::string>{"ellipse", "irregular"}));
   EXPECT_EQ(ScalingStages(),
             (std::vector<std::string>{"read", "tpn", "read+tpn", "paper", "optimal", "plan", "brute"}));
+  EXPECT_TRUE(StageUsesEveryCore("plan"));
+  EXPECT_FALSE(StageUsesEveryCore("optimal"));
   EXPECT_EQ(ScalingSizes(400), (std::vector<int>{40, 100, 223, 400}));
   EXPECT_EQ(ScalingSizes(1'000'000).back(), 1'000'000);
   EXPECT_EQ(MakeScalingObject("ellipse", 40).size(), 40);

@@ -193,19 +193,16 @@ class AtomGrid {
  public:
   enum Class : std::uint8_t { kPass, kFail, kUnsure };
 
-  AtomGrid(const GraspPredicate& pred, int max_atoms)
+  AtomGrid(const GraspPredicate& pred, const SampleTrees& trees, int max_atoms)
       : n_(pred.size()), b_((n_ + max_atoms - 1) / max_atoms), m_((n_ + b_ - 1) / b_),
         class_(static_cast<size_t>(m_) * m_ * m_, kUnsure) {
     std::vector<WrenchEnclosure> plain(static_cast<size_t>(m_));
     std::vector<std::vector<WrenchEnclosure>> shifted(pred.shifts().size(), plain);
     for (int a = 0; a < m_; ++a) {
       const int lo = a * b_, hi = std::min(n_, lo + b_);
-      WrenchEnclosure e = EncloseSample(pred.plain(), lo);
-      for (int i = lo + 1; i < hi; ++i) e = Hull(e, EncloseSample(pred.plain(), i));
-      plain[static_cast<size_t>(a)] = e;
+      plain[static_cast<size_t>(a)] = trees.plain.Range(lo, hi);
       if (pred.shifts().empty()) continue;
-      WrenchEnclosure f = EncloseSample(pred.framed(), lo);
-      for (int i = lo + 1; i < hi; ++i) f = Hull(f, EncloseSample(pred.framed(), i));
+      const WrenchEnclosure f = trees.framed->Range(lo, hi);
       for (size_t v = 0; v < pred.shifts().size(); ++v)
         shifted[v][static_cast<size_t>(a)] = ShiftEnclosure(f, pred.shifts()[v]);
     }
@@ -710,8 +707,8 @@ OptimalRegions FindOptimalRegions(const GraspPredicate& predicate, const Optimal
   ResolveThreads(options.threads);
   OptimalRegions out;
   const int n = predicate.size();
-  const AtomGrid grid(predicate, std::min(options.grid_atoms, n));
   const SampleTrees trees(predicate);
+  const AtomGrid grid(predicate, trees, std::min(options.grid_atoms, n));
   // The exact search only where it is affordable; beyond, the grid's
   // incumbent grown at the sample level, with the grid's bound.
   const bool exact = n <= options.exact_max_points;

@@ -52,7 +52,7 @@ double WallSeconds() {
 ScalingTiming Measure(const std::string& object_name, const std::string& stage, const Object& object,
                       const std::string& csv_path, double mu, double min_time) {
   ScalingTiming t{object_name, stage, object.size(), 1e300, 1e300, 0, ""};
-  const bool every_core = stage == "plan";
+  const bool every_core = StageUsesEveryCore(stage);
   auto cpu = [&] { return every_core ? ProcessCpuSeconds() : ThreadCpuSeconds(); };
   double spent = 0.0;
   while (t.repeats == 0 || (spent < min_time && t.repeats < 50)) {
@@ -143,7 +143,9 @@ const std::vector<std::string>& ScalingStages() {
   return stages;
 }
 
-double StageSeconds(const ScalingTiming& t) { return t.stage == "plan" ? t.wall_s : t.cpu_s; }
+bool StageUsesEveryCore(const std::string& stage) { return stage == "plan"; }
+
+double StageSeconds(const ScalingTiming& t) { return StageUsesEveryCore(t.stage) ? t.wall_s : t.cpu_s; }
 
 std::vector<int> ScalingSizes(int max_n) {
   std::vector<int> out;
@@ -183,7 +185,7 @@ std::string RunScalingStage(const std::string& stage, const Object& o, const std
     // one thread, or on every core as `plan` does by default.
     const Object r = ReadObjectCsv(csv_path);
     PlannerOptions options;
-    options.threads = stage == "plan" ? 0 : 1;
+    options.threads = StageUsesEveryCore(stage) ? 0 : 1;
     const Plan plan = MakeRegionPlanner("optimal")->Run(r, mu, options);
     if (plan.grasps.empty()) return "no grasp";
     const IndependentRegions& g = plan.grasps[0];

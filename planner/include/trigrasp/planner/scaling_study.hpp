@@ -50,8 +50,12 @@ struct ScalingTiming {
   std::string note;  ///< RunScalingStage's note.
 };
 
-/// The time the study reports, fits and plots for @p t: wall_s for "plan"
-/// (its work is spread over the cores), cpu_s for every other stage.
+/// Whether @p stage runs on every core ("plan"), and so is timed by the
+/// wall clock; every other stage runs on the calling thread.
+bool StageUsesEveryCore(const std::string& stage);
+
+/// The time the study reports, fits and plots for @p t: wall_s for a stage
+/// on every core (StageUsesEveryCore), cpu_s for every other stage.
 double StageSeconds(const ScalingTiming& t);
 
 /// Least-squares slope of log t against log N over the points of one
