@@ -67,10 +67,11 @@ void RegisterPlan(CLI::App& app) {
                   "every triple of a grasp has a Ferrari-Canny quality >= Q (default 0: plain force closure)")
       ->check(NonNegativeReal());
   cmd->add_option("--budget", args->planner.node_budget,
-                  "optimal: block triples the search (above " +
-                      std::to_string(OptimalRegionOptions{}.exact_max_points) +
-                      " points: each start box's) may decide before it returns its best with a gap (default " +
-                      std::to_string(PlannerOptions{}.node_budget) + "; 0: no limit)")
+                  "optimal, above " + std::to_string(OptimalRegionOptions{}.exact_max_points) +
+                      " points: block triples each start box's search may decide before it returns its best with a "
+                      "gap (default " +
+                      std::to_string(PlannerOptions{}.node_budget) +
+                      "; 0: no limit; up to that size the search is exact and takes none)")
       ->check(NonNegativeInteger());
   cmd->add_option("--threads", args->planner.threads,
                   "workers: each grasp's arc certificate runs beside the search for the next, and above " +

@@ -148,7 +148,9 @@ TEST(RegionPlanner, AMarginPlanPassesTheMarginEverywhere) {
 }
 
 TEST(RegionPlanner, ABudgetGivesACertifiedGraspAndItsGap) {
-  const Object o = MakeWobblyStar(120, 3);
+  // Above the exact search's size each start box's search has the budget.
+  const Object o = MakeWobblyStar(OptimalRegionOptions{}.exact_max_points + 88, 3);
+  const GraspPredicate pred(o, 0.5);
   PlannerOptions tight;
   tight.max_grasps = 1;
   tight.node_budget = 300;
@@ -156,14 +158,35 @@ TEST(RegionPlanner, ABudgetGivesACertifiedGraspAndItsGap) {
   PlannerOptions free;
   free.max_grasps = 1;
   free.node_budget = 0;
-  const Plan exact = MakeRegionPlanner("optimal")->Run(o, 0.5, free);
-  ASSERT_FALSE(exact.grasps.empty());
-  EXPECT_EQ(exact.upper_bound, exact.grasps[0].min_region);
-  // The bound is proven, so it holds the optimum.
-  EXPECT_GE(limited.upper_bound, exact.grasps[0].min_region);
-  if (!limited.grasps.empty()) {
-    EXPECT_TRUE(limited.grasps[0].verified);
-    EXPECT_LE(limited.grasps[0].min_region, exact.grasps[0].min_region);
+  const Plan unlimited = MakeRegionPlanner("optimal")->Run(o, 0.5, free);
+  ASSERT_FALSE(unlimited.grasps.empty());
+  ASSERT_FALSE(limited.grasps.empty());
+  EXPECT_TRUE(AllTriplesPass(pred, limited.grasps[0]));
+  EXPECT_TRUE(AllTriplesPass(pred, unlimited.grasps[0]));
+  // The bound is proven, so it holds every certified grasp.
+  EXPECT_GE(limited.upper_bound, unlimited.grasps[0].min_region);
+  EXPECT_GE(unlimited.upper_bound, limited.grasps[0].min_region);
+  EXPECT_LT(limited.nodes, unlimited.nodes);
+}
+
+TEST(RegionPlanner, TheExactSearchTakesNoBudgetAndIsTheOptimum) {
+  // Up to the exact search's size the sample cube answers every box: a
+  // budget that would stop the block certifier early changes nothing.
+  const Object o = MakeWobblyStar(120, 3);
+  PlannerOptions tight;
+  tight.node_budget = 300;
+  const Plan limited = MakeRegionPlanner("optimal")->Run(o, 0.5, tight);
+  PlannerOptions free;
+  free.node_budget = 0;
+  const Plan unlimited = MakeRegionPlanner("optimal")->Run(o, 0.5, free);
+  ASSERT_FALSE(unlimited.grasps.empty());
+  EXPECT_EQ(unlimited.upper_bound, unlimited.grasps[0].min_region);
+  EXPECT_EQ(limited.upper_bound, unlimited.upper_bound);
+  ASSERT_EQ(limited.grasps.size(), unlimited.grasps.size());
+  for (size_t g = 0; g < limited.grasps.size(); ++g) {
+    EXPECT_EQ(limited.grasps[g].I, unlimited.grasps[g].I);
+    EXPECT_EQ(limited.grasps[g].J, unlimited.grasps[g].J);
+    EXPECT_EQ(limited.grasps[g].K, unlimited.grasps[g].K);
   }
 }
 

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -281,6 +282,129 @@ class AtomGrid {
   std::optional<TripleCounts> not_pass_;
 };
 
+// ---- The exact sample cube: the whole force-closure space, for the exact search. ----
+
+// Which triples of samples pass, as bitsets: row (i, j), i <= j, holds bit
+// k when (i, j, k) passes (the predicate is symmetric, so one row serves
+// both orders of a pair). Built from the atom grid: a passing atom triple
+// sets its samples' bits wholesale, a failing one leaves them clear, and
+// only the sample triples of unsure atom triples are decided one by one,
+// by the exact test. "Does every triple of the box pass?" is then |I| |J|
+// masked comparisons of K's words: the block certifier's answer without
+// its memory or budget. n^2 ceil(n / 64) words (2 MB at 256 samples, 16 MB
+// at 512), so only up to kCubeMaxPoints.
+constexpr int kCubeMaxPoints = 1024;
+
+class SampleCube {
+ public:
+  // threads: workers filling the cube (it is the same for every count).
+  SampleCube(const GraspPredicate& pred, const AtomGrid& grid, int threads)
+      : n_(pred.size()), words_((n_ + 63) / 64),
+        bits_(static_cast<size_t>(n_) * static_cast<size_t>(n_) * static_cast<size_t>(words_), 0) {
+    const int m = grid.atoms();
+    const int b = grid.atom_size();
+    auto span = [&](int a) { return std::array<int, 2>{a * b, std::min(n_, (a + 1) * b)}; };
+    // One item per first atom x, over the atom triples x <= y <= z; the
+    // workers set bits of shared rows, by atomic or (the result is the same
+    // in any order).
+    ParallelFor(m, threads, [&](long long x_item, int) {
+      const int x = static_cast<int>(x_item);
+      for (int y = x; y < m; ++y) {
+        for (int z = y; z < m; ++z) {
+          const AtomGrid::Class k = grid.At(x, y, z);
+          if (k == AtomGrid::kFail) continue;
+          const auto sx = span(x), sy = span(y), sz = span(z);
+          if (k == AtomGrid::kPass) {
+            SetBlocks(sx, sy, sz);
+            continue;
+          }
+          // Each unordered triple i <= j <= l once (atoms are runs in
+          // sample order), by the exact test. Triples with a repeated
+          // sample are held too: the search asks about boxes whose runs
+          // overlap (the union of a node's cubes), and the answer is the
+          // exact test's on every triple of them, as the block
+          // certifier's is.
+          for (int i = sx[0]; i < sx[1]; ++i) {
+            for (int j = std::max(sy[0], i); j < sy[1]; ++j) {
+              for (int l = std::max(sz[0], j); l < sz[1]; ++l) {
+                if (pred(i, j, l)) Set(i, j, l);
+              }
+            }
+          }
+        }
+      }
+    });
+  }
+
+  // Whether every triple of the box passes.
+  bool AllPass(const Runs& r) const {
+    // The longest run as the bits, the other two as the rows.
+    size_t k = 0;
+    for (size_t f = 1; f < 3; ++f) {
+      if (r[f].count > r[k].count) k = f;
+    }
+    const CyclicInterval& a = r[(k + 1) % 3];
+    const CyclicInterval& b = r[(k + 2) % 3];
+    const int first = r[k].first, end = r[k].first + r[k].count;
+    for (int x = 0; x < a.count; ++x) {
+      for (int y = 0; y < b.count; ++y) {
+        const std::uint64_t* row = Row(a.at(x, n_), b.at(y, n_));
+        if (!AllSet(row, first, std::min(end, n_)) || (end > n_ && !AllSet(row, 0, end - n_))) return false;
+      }
+    }
+    return true;
+  }
+
+ private:
+  // Row (i, j) and row (j, i) are one: the row of the pair in order.
+  size_t RowStart(int i, int j) const {
+    if (i > j) std::swap(i, j);
+    return (static_cast<size_t>(i) * static_cast<size_t>(n_) + static_cast<size_t>(j)) * static_cast<size_t>(words_);
+  }
+  std::uint64_t* Row(int i, int j) { return &bits_[RowStart(i, j)]; }
+  const std::uint64_t* Row(int i, int j) const { return &bits_[RowStart(i, j)]; }
+  // The words of bits lo .. hi - 1: f(word, mask of those bits in it), while f is true.
+  template <class F>
+  static bool ForEachWord(int lo, int hi, F&& f) {
+    for (int w = lo / 64; lo < hi; ++w) {
+      const int top = std::min(hi, (w + 1) * 64);
+      const int width = top - lo;
+      const std::uint64_t ones = width == 64 ? ~std::uint64_t{0} : ((std::uint64_t{1} << width) - 1);
+      if (!f(w, ones << (lo % 64))) return false;
+      lo = top;
+    }
+    return true;
+  }
+  static void Or(std::uint64_t& word, std::uint64_t mask) {
+    std::atomic_ref<std::uint64_t>(word).fetch_or(mask, std::memory_order_relaxed);
+  }
+  static bool AllSet(const std::uint64_t* row, int lo, int hi) {
+    return ForEachWord(lo, hi, [&](int w, std::uint64_t mask) { return (row[w] & mask) == mask; });
+  }
+  // Triple i <= j <= l passes.
+  void Set(int i, int j, int l) {
+    Or(Row(i, j)[l / 64], std::uint64_t{1} << (l % 64));
+    Or(Row(i, l)[j / 64], std::uint64_t{1} << (j % 64));
+    Or(Row(j, l)[i / 64], std::uint64_t{1} << (i % 64));
+  }
+  // Every triple of samples of [x0, x1) x [y0, y1) x [z0, z1) passes; the
+  // ranges are atoms in sample order (equal, or disjoint and ascending).
+  void SetBlocks(const std::array<int, 2>& x, const std::array<int, 2>& y, const std::array<int, 2>& z) {
+    auto fill = [&](const std::array<int, 2>& p, const std::array<int, 2>& q, const std::array<int, 2>& r) {
+      for (int i = p[0]; i < p[1]; ++i) {
+        for (int j = std::max(q[0], i); j < q[1]; ++j) {
+          std::uint64_t* row = Row(i, j);
+          ForEachWord(r[0], r[1], [&](int w, std::uint64_t mask) { return (Or(row[w], mask), true); });
+        }
+      }
+    };
+    fill(x, y, z), fill(x, z, y), fill(y, z, x);
+  }
+
+  int n_, words_;
+  std::vector<std::uint64_t> bits_;  // n * n rows of words_ words; row (i, j) used for i <= j
+};
+
 // A search: the predicate, its own budget and memory of decided block
 // triples (its certifier), the grid, and the grasps found before.
 class Search {
@@ -294,6 +418,9 @@ class Search {
   bool exhausted() const { return certifier_.exhausted(); }
   void Exclude(const Runs& r) { excluded_.push_back(r); }
   void UseGrid(const AtomGrid* grid) { grid_ = grid; }
+  // The whole cube, when computed: it answers every box exactly, and the
+  // block certifier (and so the budget) is not asked.
+  void UseCube(const SampleCube* cube) { cube_ = cube; }
 
   // Whether every member of a node would share a triple with an earlier
   // grasp (its core does), or whether one box does.
@@ -301,9 +428,10 @@ class Search {
     return std::any_of(excluded_.begin(), excluded_.end(), [&](const Runs& e) { return RegionsOverlap(r, e, n_); });
   }
 
-  // Whether every triple of the box passes: a few single triples first
-  // (most failing boxes fail at a corner or the centre), then the exact
-  // certificate. Counts one node per call; false once the budget is spent.
+  // Whether every triple of the box passes: the grid's classes first, then
+  // the cube when there is one; else a few single triples (most failing
+  // boxes fail at a corner or the centre), then the exact certificate.
+  // Counts one node per call; false once the budget is spent.
   bool AllPass(const Runs& r) {
     if (exhausted()) return false;
     ++nodes_;
@@ -311,6 +439,7 @@ class Search {
       if (grid_->Refutes(r)) return false;
       if (grid_->Proves(r)) return true;
     }
+    if (cube_) return cube_->AllPass(r);
     auto probe = [&](const CyclicInterval& c, int which) {
       return which == 0 ? c.first : which == 1 ? c.last(n_) : c.middle(n_);
     };
@@ -325,7 +454,7 @@ class Search {
   }
 
   // The exact certificate of a final grasp, whatever the budget.
-  bool Certify(const Runs& r) { return certifier_.AllPassUnlimited(r); }
+  bool Certify(const Runs& r) { return cube_ ? cube_->AllPass(r) : certifier_.AllPassUnlimited(r); }
 
  private:
   const GraspPredicate& pred_;
@@ -334,6 +463,7 @@ class Search {
   BlockCertifier certifier_;
   std::vector<Runs> excluded_;
   const AtomGrid* grid_ = nullptr;
+  const SampleCube* cube_ = nullptr;
 };
 
 // ---- Phase 1: cubes of side L over ranges of start samples. ----
@@ -718,9 +848,12 @@ OptimalRegions FindOptimalRegions(const GraspPredicate& predicate, const Optimal
   // start boxes grow on separate workers and the grasps do not depend on
   // how many there are.
   std::vector<std::unique_ptr<Search>> searches;
+  std::optional<SampleCube> cube;
+  if (exact && n <= kCubeMaxPoints && options.max_grasps > 0) cube.emplace(predicate, grid, options.threads);
   for (size_t k = 0; k < (exact ? 1 : 1 + options.seeds.size()); ++k) {
     searches.push_back(std::make_unique<Search>(predicate, trees, options.node_budget));
     searches.back()->UseGrid(&grid);
+    if (cube) searches.back()->UseCube(&*cube);
   }
   Search& search = *searches[0];
   auto exhausted = [&] {

@@ -19,9 +19,16 @@ namespace trigrasp {
 struct WordArrayHash {
   template <class Word, std::size_t N>
   std::size_t operator()(const std::array<Word, N>& key) const {
+    // Every bit of every word reaches the low bits that pick the slot: a
+    // multiply alone carries a bit only upwards, so keys differing in their
+    // high bits alone (a node's level) would share a home and chain.
     std::uint64_t h = 0x9e3779b97f4a7c15ULL;
-    for (Word x : key) h = (h ^ static_cast<std::uint64_t>(x)) * 0xff51afd7ed558ccdULL;
-    return static_cast<std::size_t>(h ^ (h >> 29));
+    for (Word x : key) {
+      h = (h ^ static_cast<std::uint64_t>(x)) * 0xff51afd7ed558ccdULL;
+      h ^= h >> 32;
+    }
+    h *= 0xc4ceb9fe1a85ec53ULL;
+    return static_cast<std::size_t>(h ^ (h >> 33));
   }
   std::size_t operator()(std::uint64_t key) const { return (*this)(std::array<std::uint64_t, 1>{key}); }
 };

@@ -33,7 +33,10 @@ struct OptimalRegionOptions {
   int max_grasps = 3;  ///< Grasps to return, best first.
   /// Block triples the search may decide (the unit of its work, about a
   /// microsecond each) before it returns what it has; <= 0: no limit.
-  /// Beyond exact_max_points each start box's search has this budget.
+  /// Beyond exact_max_points each start box's search has this budget. The
+  /// exact search (at most exact_max_points, and at most 1024 samples)
+  /// decides every sample triple up front (the sample cube) and takes no
+  /// budget: its answer is always the optimum.
   long long node_budget = 2'000'000;
   /// Atoms of the coarse grid (runs of ceil(n / grid_atoms) samples) whose
   /// classified triples prune the search, seed it and bound it.
@@ -67,7 +70,7 @@ struct OptimalRegions {
   int upper_bound = 0;
   bool budget_exhausted = false;  ///< The search stopped at node_budget.
   long long nodes = 0;            ///< Boxes the search asked about.
-  long long decisions = 0;        ///< Block triples decided (the budget's unit).
+  long long decisions = 0;        ///< Block triples decided (the budget's unit; 0 on the sample cube).
 };
 
 /// Runs the search. Throws InputError for max_grasps < 0 or threads < 0.
