@@ -302,8 +302,10 @@ class SampleCube {
       : n_(pred.size()), words_((n_ + 63) / 64),
         bits_(static_cast<size_t>(n_) * static_cast<size_t>(n_) * static_cast<size_t>(words_), 0) {
     const int m = grid.atoms();
-    const int b = grid.atom_size();
-    auto span = [&](int a) { return std::array<int, 2>{a * b, std::min(n_, (a + 1) * b)}; };
+    auto span = [&](int a) {  // the samples of atom a, [first, end)
+      const CyclicInterval s = grid.Samples(a, 1);
+      return std::array<int, 2>{s.first, s.first + s.count};
+    };
     // One item per first atom x, over the atom triples x <= y <= z; the
     // workers set bits of shared rows, by atomic or (the result is the same
     // in any order).
