@@ -263,6 +263,37 @@ TEST(ArcCertifier, TrimsArcsThatReachPastTheForceClosureSpace) {
   ExpectArcsHold(o, mu, 0.0, cert, 3000);
 }
 
+// A memory passed from Trim to Trim changes no certificate: the grasps of a
+// plan, certified twice round through one memory (so that each starts from
+// the tables of another grasp's arcs, whose node keys mean other boxes),
+// give the arcs, rounds and boxes of fresh certificates.
+TEST(ArcCertifier, ReusedMemoryGivesTheSameCertificates) {
+  const Object o = Scenario("blob223.csv");
+  const int n = o.size();
+  const double mu = 0.3;
+  PlannerOptions opt;
+  opt.max_grasps = 3;
+  const Plan plan = MakeRegionPlanner("optimal")->Run(o, mu, opt);
+  ASSERT_EQ(plan.grasps.size(), 3U);
+  const GraspPredicate pred(o, mu);
+  const ArcCertifier c(o, pred);
+  ArcCertifier::TrimMemory memory;
+  for (int round = 0; round < 2; ++round) {
+    for (const IndependentRegions& g : plan.grasps) {
+      const ArcBox arcs{SampleArc(g.I, n), SampleArc(g.J, n), SampleArc(g.K, n)};
+      const ArcCertificate fresh = c.Trim(arcs);
+      const ArcCertificate reused = c.Trim(arcs, {}, &memory);
+      EXPECT_EQ(reused.certified, fresh.certified);
+      EXPECT_EQ(reused.rounds, fresh.rounds);
+      EXPECT_EQ(reused.boxes, fresh.boxes);
+      for (size_t f = 0; f < 3; ++f) {
+        EXPECT_EQ(reused.arcs[f].begin, fresh.arcs[f].begin) << f;
+        EXPECT_EQ(reused.arcs[f].length, fresh.arcs[f].length) << f;
+      }
+    }
+  }
+}
+
 TEST(ArcCertifier, CertifiedLengthsAreInvariantUnderRotationScalingAndShift) {
   const Object o = Scenario("kidney180.csv");
   const int n = o.size();

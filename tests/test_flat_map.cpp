@@ -51,5 +51,28 @@ TEST(FlatMap, ScalarKeys) {
   EXPECT_EQ(map.Find(1), nullptr);
 }
 
+// Clear empties the map for a refill: no key of before is found, a key
+// inserted again is value-initialised, and the refilled map agrees with
+// the values written after.
+TEST(FlatMap, ClearEmptiesForARefill) {
+  FlatMap<std::uint64_t, int> map(2);
+  for (std::uint64_t k = 0; k < 3000; ++k) *map.TryEmplace(k).first = static_cast<int>(k) + 1;
+  map.Clear();
+  EXPECT_EQ(map.size(), 0U);
+  for (std::uint64_t k = 0; k < 3000; ++k) ASSERT_EQ(map.Find(k), nullptr) << k;
+  for (std::uint64_t k = 1000; k < 5000; ++k) {
+    const auto [value, fresh] = map.TryEmplace(k);
+    ASSERT_TRUE(fresh) << k;
+    ASSERT_EQ(*value, 0) << k;
+    *value = -static_cast<int>(k);
+  }
+  EXPECT_EQ(map.size(), 4000U);
+  EXPECT_EQ(map.Find(999), nullptr);
+  for (std::uint64_t k = 1000; k < 5000; ++k) {
+    ASSERT_NE(map.Find(k), nullptr);
+    EXPECT_EQ(*map.Find(k), -static_cast<int>(k));
+  }
+}
+
 }  // namespace
 }  // namespace trigrasp

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <numbers>
 #include <optional>
 
@@ -290,6 +291,18 @@ struct ArcCertifier::PieceBound {
   std::optional<WrenchEnclosure> enclosure;
 };
 
+// Trim's tables (their use is described there): what is known of each node
+// box whose own bounds were tried, and the bounds of each finger's nodes.
+struct ArcCertifier::TrimMemory::Tables {
+  FlatMap<std::array<std::uint64_t, 3>, std::int8_t> memo;
+  std::array<FlatMap<std::uint64_t, PieceBound>, 3> node_bounds;  // per finger, by node key
+};
+
+ArcCertifier::TrimMemory::TrimMemory() = default;
+ArcCertifier::TrimMemory::~TrimMemory() = default;
+ArcCertifier::TrimMemory::TrimMemory(TrimMemory&&) noexcept = default;
+ArcCertifier::TrimMemory& ArcCertifier::TrimMemory::operator=(TrimMemory&&) noexcept = default;
+
 ArcCertifier::PieceBound ArcCertifier::BoundPiece(const Piece& piece) const {
   PieceBound b;
   b.wrenches = PrimitiveWrenches(Centre(piece, b.radius), phi_, frame_);
@@ -430,7 +443,7 @@ std::vector<ArcBox> ArcCertifier::FailingBoxes(const ArcBox& arcs, const ArcOpti
   return out;
 }
 
-ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options) const {
+ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options, TrimMemory* memory) const {
   const int n = object_->size();
   // The pieces of the arcs given, enclosed once for every check.
   std::array<PieceCache, 3> caches;
@@ -470,9 +483,15 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options)
   using Nodes = std::array<Node, 3>;
   // What is known of each node box whose own bounds were tried (Decide):
   // whether every triple of it passes, -1 while that is not known (its
-  // bounds were unsure and it has not been split).
-  FlatMap<std::array<std::uint64_t, 3>, std::int8_t> memo;
-  std::array<FlatMap<std::uint64_t, PieceBound>, 3> node_bounds;  // per finger, by node key
+  // bounds were unsure and it has not been split); and the bounds of each
+  // finger's nodes. In the caller's memory when given, emptied first.
+  TrimMemory own;
+  TrimMemory& tables = memory ? *memory : own;
+  if (!tables.tables_) tables.tables_ = std::make_unique<TrimMemory::Tables>();
+  auto& memo = tables.tables_->memo;
+  auto& node_bounds = tables.tables_->node_bounds;
+  memo.Clear();
+  for (auto& bounds : node_bounds) bounds.Clear();
   auto key_of = [](const Nodes& nodes) {
     std::array<std::uint64_t, 3> key{};
     for (size_t f = 0; f < 3; ++f)

@@ -96,7 +96,9 @@ void SearchAndCertify(const Object& object, const GraspPredicate& predicate, con
   const size_t slots = static_cast<size_t>(options.max_grasps);
   std::vector<ArcCertificate> certificates(slots);
   std::vector<double> arc_seconds(slots, 0.0);
-  ParallelFor(static_cast<long long>(slots) + 1, options.threads, [&](long long item, int) {
+  // Each worker's certificates reuse one memory (a worker runs one item at a time).
+  std::vector<ArcCertifier::TrimMemory> memories(slots + 1);
+  ParallelFor(static_cast<long long>(slots) + 1, options.threads, [&](long long item, int worker) {
     if (item == 0) {
       const auto t0 = std::chrono::steady_clock::now();
       struct Finisher {
@@ -111,7 +113,8 @@ void SearchAndCertify(const Object& object, const GraspPredicate& predicate, con
     const std::optional<IndependentRegions> grasp = stream.Wait(g);
     if (!grasp) return;
     const auto t0 = std::chrono::steady_clock::now();
-    certificates[g] = certifier.Trim({SampleArc(grasp->I, n), SampleArc(grasp->J, n), SampleArc(grasp->K, n)});
+    certificates[g] = certifier.Trim({SampleArc(grasp->I, n), SampleArc(grasp->J, n), SampleArc(grasp->K, n)}, {},
+                                     &memories[static_cast<size_t>(worker)]);
     arc_seconds[g] = Seconds(t0);
   });
   plan.grasps = stream.Take();

@@ -43,6 +43,7 @@
 #include "trigrasp/planner/object.hpp"
 
 #include <array>
+#include <memory>
 #include <vector>
 
 namespace trigrasp {
@@ -117,7 +118,15 @@ class ArcCertifier {
   /// fixed (bisection, once round). A check that needs more than
   /// options.round_boxes boxes (or what is left of options.max_boxes)
   /// counts as failing. Not certified when no anchor triple passes.
-  ArcCertificate Trim(const ArcBox& arcs, const ArcOptions& options = {}) const;
+  ///
+  /// @p memory, when given, holds Trim's tables (what it knows of each node
+  /// box of its subdivision) and keeps their storage for the next Trim that
+  /// is given it: a caller that certifies grasp after grasp on one thread
+  /// then does not take (and fault in) new memory for each. Trim empties it
+  /// first, so the result is the same with or without it. One Trim at a
+  /// time per memory.
+  class TrimMemory;
+  ArcCertificate Trim(const ArcBox& arcs, const ArcOptions& options = {}, TrimMemory* memory = nullptr) const;
 
   /// The inward normal angle of edge u (from sample u to u + 1).
   double EdgeNormal(int u) const { return edge_theta_[static_cast<size_t>(u)]; }
@@ -154,6 +163,21 @@ class ArcCertifier {
   std::vector<RealInterval> cones_;  // VertexCone of each vertex
   std::vector<double> edge_path_;    // prefix sums of the wrench path (Centre)
   std::vector<double> cone_path_;
+};
+
+/// The storage of ArcCertifier::Trim's tables, to reuse from one Trim to
+/// the next (see Trim). Empty until a Trim fills it.
+class ArcCertifier::TrimMemory {
+ public:
+  TrimMemory();
+  ~TrimMemory();
+  TrimMemory(TrimMemory&&) noexcept;
+  TrimMemory& operator=(TrimMemory&&) noexcept;
+
+ private:
+  friend class ArcCertifier;
+  struct Tables;
+  std::unique_ptr<Tables> tables_;
 };
 
 /// The certified arcs of a grasp: its sample arcs (SampleArc of I, J, K),

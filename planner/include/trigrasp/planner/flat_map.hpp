@@ -5,8 +5,10 @@
 /// open addressing with linear probing, at most half full, no erase. It
 /// spends a fraction of std::unordered_map's time in lookups, which the
 /// searches make for every box they ask about. Values move when the table
-/// grows: a pointer from Find or TryEmplace lasts until the next insertion.
+/// grows: a pointer from Find or TryEmplace lasts until the next insertion
+/// (or Clear).
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -59,6 +61,13 @@ class FlatMap {
   }
 
   std::size_t size() const { return used_; }
+
+  /// Empties the map and keeps its slots, so that a map filled again to the
+  /// same size does not grow (nor take new memory) again.
+  void Clear() {
+    std::fill(slots_.begin(), slots_.end(), Slot{});
+    used_ = 0;
+  }
 
  private:
   struct Slot {
