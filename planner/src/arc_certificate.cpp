@@ -309,11 +309,6 @@ ArcCertifier::PieceBound ArcCertifier::BoundPiece(const Piece& piece) const {
   return b;
 }
 
-BoxVerdict ArcCertifier::Decide(const std::array<Piece, 3>& box, const std::array<const PieceCache*, 3>& caches) const {
-  std::array<PieceBound, 3> b = {BoundPiece(box[0]), BoundPiece(box[1]), BoundPiece(box[2])};
-  return Decide(box, caches, {&b[0], &b[1], &b[2]});
-}
-
 BoxVerdict ArcCertifier::Decide(const std::array<Piece, 3>& box, const std::array<const PieceCache*, 3>& caches,
                                 const std::array<PieceBound*, 3>& bounds) const {
   std::array<Eigen::Vector3d, 6> w;
@@ -358,19 +353,24 @@ BoxVerdict ArcCertifier::Decide(const std::array<Piece, 3>& box, const std::arra
 }
 
 void ArcCertifier::Collect(const std::array<Piece, 3>& box, const std::array<const PieceCache*, 3>& caches,
-                           const ArcOptions& options, int max_leaves, long long& boxes,
-                           std::vector<ArcBox>& out) const {
+                           const std::array<PieceBound*, 3>& bounds, const ArcOptions& options, int max_leaves,
+                           long long& boxes, std::vector<ArcBox>& out) const {
   if (static_cast<int>(out.size()) >= max_leaves || boxes >= options.max_boxes) return;
   const int n = object_->size();
   ++boxes;
-  const BoxVerdict v = Decide(box, caches);
+  const BoxVerdict v = Decide(box, caches, bounds);
   if (v == BoxVerdict::kAllPass) return;
   auto fail = [&] { out.push_back({box[0].extent(n), box[1].extent(n), box[2].extent(n)}); };
   if (v == BoxVerdict::kNonePass) return fail();
+  // A sub-box changes one piece: the other two keep their bounds (and the
+  // enclosures Decide filled in), so only the new piece is bounded.
   auto recurse = [&](size_t f, const Piece& p) {
     std::array<Piece, 3> b = box;
     b[f] = p;
-    Collect(b, caches, options, max_leaves, boxes, out);
+    PieceBound bound = BoundPiece(p);
+    std::array<PieceBound*, 3> sub = bounds;
+    sub[f] = &bound;
+    Collect(b, caches, sub, options, max_leaves, boxes, out);
   };
   // 1. The longest arc, halved (at the nearest sample inside when it spans
   // more than an edge, so that a vertex is not cut from its cone).
@@ -438,7 +438,8 @@ std::vector<ArcBox> ArcCertifier::FailingBoxes(const ArcBox& arcs, const ArcOpti
   std::vector<ArcBox> out;
   std::array<Piece, 3> box;
   for (size_t f = 0; f < 3; ++f) box[f].arc = arcs[f];
-  Collect(box, {nullptr, nullptr, nullptr}, options, max_leaves, boxes, out);
+  std::array<PieceBound, 3> bounds{BoundPiece(box[0]), BoundPiece(box[1]), BoundPiece(box[2])};
+  Collect(box, {nullptr, nullptr, nullptr}, {&bounds[0], &bounds[1], &bounds[2]}, options, max_leaves, boxes, out);
   if (boxes >= options.max_boxes) return {arcs};
   return out;
 }
@@ -554,7 +555,11 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options,
     }
     if (f == 3) {  // short arcs: their vertices and cones, as FailingBoxes splits them
       std::vector<ArcBox> failing;
-      Collect(pieces_of(o), cache_ptrs, bounded, 1, out.boxes, failing);
+      // The node's piece bounds, which known(nodes) above stored.
+      const auto key = key_of(nodes);
+      std::array<PieceBound*, 3> bounds;
+      for (size_t g = 0; g < 3; ++g) bounds[g] = node_bounds[g].Find(key[g]);
+      Collect(pieces_of(o), cache_ptrs, bounds, bounded, 1, out.boxes, failing);
       result = failing.empty();
     } else {
       for (const Node& c : children(f, nodes[f])) {

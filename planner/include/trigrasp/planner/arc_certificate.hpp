@@ -145,13 +145,14 @@ class ArcCertifier {
   PieceBound BoundPiece(const Piece& piece) const;
   // kAllPass: every triple of the box passes; kNonePass: some triple of it
   // fails (every one when the bounds refute it, or its centre triple).
-  BoxVerdict Decide(const std::array<Piece, 3>& box, const std::array<const PieceCache*, 3>& caches) const;
   BoxVerdict Decide(const std::array<Piece, 3>& box, const std::array<const PieceCache*, 3>& caches,
                     const std::array<PieceBound*, 3>& bounds) const;
   Contact Centre(const Piece& piece, double& radius) const;
   double ConeSpeed(int v) const;
+  // @p bounds: BoundPiece of each piece of @p box (Decide completes them).
   void Collect(const std::array<Piece, 3>& box, const std::array<const PieceCache*, 3>& caches,
-               const ArcOptions& options, int max_leaves, long long& boxes, std::vector<ArcBox>& out) const;
+               const std::array<PieceBound*, 3>& bounds, const ArcOptions& options, int max_leaves, long long& boxes,
+               std::vector<ArcBox>& out) const;
 
   const Object* object_ = nullptr;
   double phi_ = 0.0;
