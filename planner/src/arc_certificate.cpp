@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -310,7 +311,7 @@ ArcCertifier::PieceBound ArcCertifier::BoundPiece(const Piece& piece) const {
 }
 
 BoxVerdict ArcCertifier::Decide(const std::array<Piece, 3>& box, const std::array<const PieceCache*, 3>& caches,
-                                const std::array<PieceBound*, 3>& bounds) const {
+                                const std::array<PieceBound*, 3>& bounds, std::size_t& first_shift) const {
   std::array<Eigen::Vector3d, 6> w;
   double radius = 0.0;
   for (size_t f = 0; f < 3; ++f) {
@@ -335,7 +336,10 @@ BoxVerdict ArcCertifier::Decide(const std::array<Piece, 3>& box, const std::arra
   // closure, and prove one in which every triple is, with the margin's
   // shifted wrenches too (every vertex v of P_Q strictly inside the hull:
   // the hull contains P_Q, hence the ball of radius Q). A shifted bound
-  // that fails refutes nothing: the ball can fit where P_Q does not.
+  // that fails refutes nothing: the ball can fit where P_Q does not. The
+  // shifts are tried in cyclic order from the one that failed last, since
+  // neighbouring boxes tend to fail at the same vertex (the verdict does
+  // not depend on the order).
   for (size_t f = 0; f < 3; ++f) {
     if (!bounds[f]->enclosure) bounds[f]->enclosure = EnclosePiece(box[f], caches[f]);
   }
@@ -344,8 +348,12 @@ BoxVerdict ArcCertifier::Decide(const std::array<Piece, 3>& box, const std::arra
   const WrenchEnclosure& c = *bounds[2]->enclosure;
   const BoxVerdict plain = BoundTriple(a, b, c);
   if (plain != BoxVerdict::kAllPass) return plain;
-  for (const Eigen::Vector3d& v : shifts_) {
+  const std::size_t m = shifts_.size();
+  for (std::size_t i = 0; i < m; ++i) {
+    const std::size_t k = (first_shift + i) % m;
+    const Eigen::Vector3d& v = shifts_[k];
     if (BoundTriple(ShiftEnclosure(a, v), ShiftEnclosure(b, v), ShiftEnclosure(c, v)) != BoxVerdict::kAllPass) {
+      first_shift = k;
       return BoxVerdict::kUnsure;
     }
   }
@@ -354,11 +362,11 @@ BoxVerdict ArcCertifier::Decide(const std::array<Piece, 3>& box, const std::arra
 
 void ArcCertifier::Collect(const std::array<Piece, 3>& box, const std::array<const PieceCache*, 3>& caches,
                            const std::array<PieceBound*, 3>& bounds, const ArcOptions& options, int max_leaves,
-                           long long& boxes, std::vector<ArcBox>& out) const {
+                           long long& boxes, std::vector<ArcBox>& out, std::size_t& first_shift) const {
   if (static_cast<int>(out.size()) >= max_leaves || boxes >= options.max_boxes) return;
   const int n = object_->size();
   ++boxes;
-  const BoxVerdict v = Decide(box, caches, bounds);
+  const BoxVerdict v = Decide(box, caches, bounds, first_shift);
   if (v == BoxVerdict::kAllPass) return;
   auto fail = [&] { out.push_back({box[0].extent(n), box[1].extent(n), box[2].extent(n)}); };
   if (v == BoxVerdict::kNonePass) return fail();
@@ -370,7 +378,7 @@ void ArcCertifier::Collect(const std::array<Piece, 3>& box, const std::array<con
     PieceBound bound = BoundPiece(p);
     std::array<PieceBound*, 3> sub = bounds;
     sub[f] = &bound;
-    Collect(b, caches, sub, options, max_leaves, boxes, out);
+    Collect(b, caches, sub, options, max_leaves, boxes, out, first_shift);
   };
   // 1. The longest arc, halved (at the nearest sample inside when it spans
   // more than an edge, so that a vertex is not cut from its cone).
@@ -439,7 +447,9 @@ std::vector<ArcBox> ArcCertifier::FailingBoxes(const ArcBox& arcs, const ArcOpti
   std::array<Piece, 3> box;
   for (size_t f = 0; f < 3; ++f) box[f].arc = arcs[f];
   std::array<PieceBound, 3> bounds{BoundPiece(box[0]), BoundPiece(box[1]), BoundPiece(box[2])};
-  Collect(box, {nullptr, nullptr, nullptr}, {&bounds[0], &bounds[1], &bounds[2]}, options, max_leaves, boxes, out);
+  std::size_t first_shift = 0;
+  Collect(box, {nullptr, nullptr, nullptr}, {&bounds[0], &bounds[1], &bounds[2]}, options, max_leaves, boxes, out,
+          first_shift);
   if (boxes >= options.max_boxes) return {arcs};
   return out;
 }
@@ -493,6 +503,7 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options,
   auto& node_bounds = tables.tables_->node_bounds;
   memo.Clear();
   for (auto& bounds : node_bounds) bounds.Clear();
+  std::size_t first_shift = 0;  // Decide's first margin shift
   auto key_of = [](const Nodes& nodes) {
     std::array<std::uint64_t, 3> key{};
     for (size_t f = 0; f < 3; ++f)
@@ -535,7 +546,7 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options,
       if (new_bound) *b = BoundPiece(box[f]);
       bounds[f] = b;
     }
-    const BoxVerdict verdict = Decide(box, cache_ptrs, bounds);
+    const BoxVerdict verdict = Decide(box, cache_ptrs, bounds, first_shift);
     if (verdict != BoxVerdict::kUnsure) *known_value = verdict == BoxVerdict::kAllPass;
     return *known_value;  // valid until the next insertion into memo
   };
@@ -559,7 +570,7 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options,
       const auto key = key_of(nodes);
       std::array<PieceBound*, 3> bounds;
       for (size_t g = 0; g < 3; ++g) bounds[g] = node_bounds[g].Find(key[g]);
-      Collect(pieces_of(o), cache_ptrs, bounds, bounded, 1, out.boxes, failing);
+      Collect(pieces_of(o), cache_ptrs, bounds, bounded, 1, out.boxes, failing, first_shift);
       result = failing.empty();
     } else {
       for (const Node& c : children(f, nodes[f])) {

@@ -43,6 +43,7 @@
 #include "trigrasp/planner/object.hpp"
 
 #include <array>
+#include <cstddef>
 #include <memory>
 #include <vector>
 
@@ -145,14 +146,17 @@ class ArcCertifier {
   PieceBound BoundPiece(const Piece& piece) const;
   // kAllPass: every triple of the box passes; kNonePass: some triple of it
   // fails (every one when the bounds refute it, or its centre triple).
+  // @p first_shift: the margin shift to bound first, set to the one that
+  // failed (the verdict does not depend on it).
   BoxVerdict Decide(const std::array<Piece, 3>& box, const std::array<const PieceCache*, 3>& caches,
-                    const std::array<PieceBound*, 3>& bounds) const;
+                    const std::array<PieceBound*, 3>& bounds, std::size_t& first_shift) const;
   Contact Centre(const Piece& piece, double& radius) const;
   double ConeSpeed(int v) const;
-  // @p bounds: BoundPiece of each piece of @p box (Decide completes them).
+  // @p bounds: BoundPiece of each piece of @p box (Decide completes them);
+  // @p first_shift: Decide's.
   void Collect(const std::array<Piece, 3>& box, const std::array<const PieceCache*, 3>& caches,
                const std::array<PieceBound*, 3>& bounds, const ArcOptions& options, int max_leaves, long long& boxes,
-               std::vector<ArcBox>& out) const;
+               std::vector<ArcBox>& out, std::size_t& first_shift) const;
 
   const Object* object_ = nullptr;
   double phi_ = 0.0;
