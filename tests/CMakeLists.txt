@@ -23,6 +23,7 @@ trigrasp_add_test(test_generators)
 trigrasp_add_test(test_partition_quality)
 trigrasp_add_test(test_region_oracle)
 trigrasp_add_test(test_arc_certificate)
+target_link_libraries(test_arc_certificate PRIVATE trigrasp::planner_report)
 # Silhouette import: reads the MPEG-7 PNGs beside the checkout when present;
 # its fixtures are written by libpng (support/png_writer.hpp).
 find_package(PNG REQUIRED)

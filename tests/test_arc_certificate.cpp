@@ -10,6 +10,7 @@
 #include "support/test_objects.hpp"
 #include "trigrasp/planner/generators.hpp"
 #include "trigrasp/planner/region_planner.hpp"
+#include "trigrasp/planner/scaling_study.hpp"
 #include "trigrasp/planner/shapes.hpp"
 
 #include <gtest/gtest.h>
@@ -261,6 +262,45 @@ TEST(ArcCertifier, TrimsArcsThatReachPastTheForceClosureSpace) {
   const ArcCertificate cert = c.Trim(wide);
   EXPECT_GT(cert.rounds, 1);
   ExpectArcsHold(o, mu, 0.0, cert, 3000);
+}
+
+// A vertex's cone keeps the Lipschitz bound's radius of a piece that holds
+// the vertex at the cone's half width, however short the piece. Boxes with
+// one finger on a whole sample arc of a planned grasp and the other two on
+// the last 1/32 of an edge up to a vertex (with its cone), near the
+// boundary of the force-closure space: they are decided by splitting the
+// piece of the largest radius (the cones) first. Halving the longest piece
+// first, down to the resolution around the cones, took 330 000 boxes for
+// these, and up to 10 083 for one (41 500 and 1 577 now).
+TEST(ArcCertifier, SplitsThePieceOfTheLargestRadiusFirst) {
+  const Object o = MakeScalingObject("irregular", 223);
+  const int n = o.size();
+  const double mu = 0.3;
+  const std::optional<IndependentRegions> first = FirstGrasp(o, mu);
+  ASSERT_TRUE(first);
+  const IndependentRegions& g = *first;
+  const ArcCertifier c(o, GraspPredicate(o, mu));
+  const double step = ArcOptions{}.resolution;
+  ArcOptions options;
+  options.max_boxes = 20000;
+  const PositionArc whole = SampleArc(g.I, n);
+  long long total = 0, worst = 0;
+  int passing = 0;
+  for (int a = 0; a < g.J.count; a += 2) {
+    for (int b = 0; b < g.K.count; b += 2) {
+      const double v = g.J.at(a, n) + 1.0, w = g.K.at(b, n) + 1.0;
+      const ArcBox box{whole, PositionArc{WrapPosition(v - step, n), step},
+                       PositionArc{WrapPosition(w - step, n), step}};
+      long long boxes = 0;
+      passing += c.FailingBoxes(box, options, 1, boxes).empty();
+      ASSERT_LT(boxes, options.max_boxes) << a << " " << b;
+      total += boxes;
+      worst = std::max(worst, boxes);
+    }
+  }
+  EXPECT_GT(passing, 0);
+  EXPECT_LT(total, 100000);
+  EXPECT_LT(worst, 4000);
 }
 
 // A memory passed from Trim to Trim changes no certificate: the grasps of a

@@ -263,9 +263,12 @@ Contact ArcCertifier::Centre(const Piece& piece, double& radius) const {
   const double x1 = x0 + piece.arc.length;
   // Path length from a to b (unwrapped, 0 <= a <= b < 2 n): edge parts and
   // the cones passed (also for a piece without its vertices' cones: the
-  // normal still turns through them between its edges). The prefix sums
-  // round to about 1e-14, far below the 1e-9 that Decide keeps.
-  auto path = [&](double a, double b) {
+  // normal still turns through them between its edges), with the cone of a
+  // vertex at a or b only when vertex_a or vertex_b (a piece without its
+  // cones holds a vertex at one of its ends with its edge's normal alone).
+  // The prefix sums round to about 1e-14, far below the 1e-9 that Decide
+  // keeps.
+  auto path = [&](double a, double b, bool vertex_a, bool vertex_b) {
     const long long ua = static_cast<long long>(std::floor(a)), ub = static_cast<long long>(std::floor(b));
     auto edge = [&](long long u) {
       return edge_path_[static_cast<size_t>(u) + 1] - edge_path_[static_cast<size_t>(u)];
@@ -274,11 +277,13 @@ Contact ArcCertifier::Centre(const Piece& piece, double& radius) const {
                           : (static_cast<double>(ua + 1) - a) * edge(ua) +
                                 (edge_path_[static_cast<size_t>(ub)] - edge_path_[static_cast<size_t>(ua) + 1]) +
                                 (b - static_cast<double>(ub)) * (ub < 2 * n ? edge(ub) : 0.0);
-    const long long v0 = static_cast<long long>(std::ceil(a)), v1 = ub;  // vertices v0 .. v1
+    long long v0 = static_cast<long long>(std::ceil(a)), v1 = ub;  // vertices v0 .. v1
+    if (!vertex_a && static_cast<double>(v0) == a) ++v0;
+    if (!vertex_b && static_cast<double>(v1) == b) --v1;
     if (v1 >= v0) len += cone_path_[static_cast<size_t>(v1) + 1] - cone_path_[static_cast<size_t>(v0)];
     return len;
   };
-  radius = std::max(path(x0, xc), path(xc, x1));
+  radius = std::max(path(x0, xc, piece.cones, true), path(xc, x1, true, piece.cones));
   return ContactAt(xc + 1.0);
 }
 
@@ -380,36 +385,34 @@ void ArcCertifier::Collect(const std::array<Piece, 3>& box, const std::array<con
     sub[f] = &bound;
     Collect(b, caches, sub, options, max_leaves, boxes, out, first_shift);
   };
-  // 1. The longest arc, halved (at the nearest sample inside when it spans
-  // more than an edge, so that a vertex is not cut from its cone).
-  size_t f = 3;
-  for (size_t k = 0; k < 3; ++k) {
-    if (box[k].vertex < 0 && box[k].arc.length > options.resolution &&
-        (f == 3 || box[k].arc.length > box[f].arc.length)) {
-      f = k;
-    }
-  }
-  if (f < 3) {
-    const PositionArc& arc = box[f].arc;
+  // The three ways of splitting a piece, each false when it cannot:
+  // an arc halved (at the nearest sample inside when it spans more than an
+  // edge, so that a vertex is not cut from its cone) down to
+  // options.resolution; a short arc's vertices, each with its cone, split
+  // off the rest (edge normals only); a cone halved down to
+  // options.cone_resolution.
+  auto split_arc = [&](size_t k) {
+    if (box[k].vertex >= 0 || !(box[k].arc.length > options.resolution)) return false;
+    const PositionArc& arc = box[k].arc;
     double half = 0.5 * arc.length;
     if (arc.length > 1.0) {
       const double mid = std::round(arc.begin + half);
       half = std::clamp(mid - arc.begin, 0.5 * options.resolution, arc.length - 0.5 * options.resolution);
     }
-    Piece p = box[f];
+    Piece p = box[k];
     p.arc.length = half;
-    recurse(f, p);
+    recurse(k, p);
     p.arc.begin = WrapPosition(arc.begin + half, n);
     p.arc.length = arc.length - half;
-    return recurse(f, p);
-  }
-  // 2. A short arc with vertices: each vertex with its cone, and the rest.
-  for (size_t k = 0; k < 3; ++k) {
+    recurse(k, p);
+    return true;
+  };
+  auto split_vertices = [&](size_t k) {
     const Piece& p = box[k];
-    if (p.vertex >= 0 || !p.cones) continue;
+    if (p.vertex >= 0 || !p.cones) return false;
     const double x0 = p.arc.begin - 1.0;
     const long long v0 = static_cast<long long>(std::ceil(x0));
-    if (static_cast<double>(v0) > x0 + p.arc.length) continue;  // no vertex on it
+    if (static_cast<double>(v0) > x0 + p.arc.length) return false;  // no vertex on it
     Piece edges = p;
     edges.cones = false;
     recurse(k, edges);
@@ -419,9 +422,39 @@ void ArcCertifier::Collect(const std::array<Piece, 3>& box, const std::array<con
       c.cone = VertexCone(c.vertex);
       recurse(k, c);
     }
-    return;
+    return true;
+  };
+  auto split_cone = [&](size_t k) {
+    const Piece& p = box[k];
+    if (p.vertex < 0 || !(p.cone.hi - p.cone.lo > options.cone_resolution)) return false;
+    Piece c = p;
+    const double mid = 0.5 * (p.cone.lo + p.cone.hi);
+    c.cone.hi = mid;
+    recurse(k, c);
+    c.cone = {mid, p.cone.hi};
+    recurse(k, c);
+    return true;
+  };
+  // The piece farthest from its centre in wrench space first (its radius
+  // is the Lipschitz bound's), in whichever way it can be split.
+  size_t widest = 0;
+  for (size_t k = 1; k < 3; ++k) {
+    if (bounds[k]->radius > bounds[widest]->radius) widest = k;
   }
-  // 3. The widest cone, halved.
+  if (split_arc(widest) || split_vertices(widest) || split_cone(widest)) return;
+  // Otherwise, for the interval bounds: the longest arc, then a short arc's
+  // vertices, then the widest cone.
+  size_t f = 3;
+  for (size_t k = 0; k < 3; ++k) {
+    if (box[k].vertex < 0 && box[k].arc.length > options.resolution &&
+        (f == 3 || box[k].arc.length > box[f].arc.length)) {
+      f = k;
+    }
+  }
+  if (f < 3 && split_arc(f)) return;
+  for (size_t k = 0; k < 3; ++k) {
+    if (split_vertices(k)) return;
+  }
   f = 3;
   for (size_t k = 0; k < 3; ++k) {
     const Piece& p = box[k];
@@ -430,14 +463,7 @@ void ArcCertifier::Collect(const std::array<Piece, 3>& box, const std::array<con
       f = k;
     }
   }
-  if (f < 3) {
-    Piece p = box[f];
-    const double mid = 0.5 * (p.cone.lo + p.cone.hi);
-    p.cone.hi = mid;
-    recurse(f, p);
-    p.cone = {mid, box[f].cone.hi};
-    return recurse(f, p);
-  }
+  if (f < 3 && split_cone(f)) return;
   fail();
 }
 
@@ -557,19 +583,24 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options,
     Offsets o;
     for (size_t f = 0; f < 3; ++f) o[f] = span(f, nodes[f]);
     bool result = true;
-    size_t f = 3;  // the longest arc that can still be split
-    for (size_t g = 0; g < 3; ++g) {
-      const double length = o[g][1] - o[g][0];
-      if (length > options.resolution && nodes[g].level < kMaxLevel && (f == 3 || length > o[f][1] - o[f][0])) {
-        f = g;
-      }
+    // The node's piece bounds, which known(nodes) above stored.
+    const auto key = key_of(nodes);
+    std::array<PieceBound*, 3> bounds;
+    for (size_t g = 0; g < 3; ++g) bounds[g] = node_bounds[g].Find(key[g]);
+    // The finger to split: the one whose piece is farthest from its centre
+    // in wrench space (the Lipschitz bound's radius is the largest of the
+    // three), the longer on a tie. When that piece is at the finest level
+    // (its radius is then its vertices' cones), splitting the others cannot
+    // prove the box: Collect splits its cones off.
+    size_t f = 3;
+    size_t widest = 0;
+    for (size_t g = 1; g < 3; ++g) {
+      if (bounds[g]->radius > bounds[widest]->radius) widest = g;
     }
+    auto splittable = [&](size_t g) { return o[g][1] - o[g][0] > options.resolution && nodes[g].level < kMaxLevel; };
+    if (splittable(widest)) f = widest;
     if (f == 3) {  // short arcs: their vertices and cones, as FailingBoxes splits them
       std::vector<ArcBox> failing;
-      // The node's piece bounds, which known(nodes) above stored.
-      const auto key = key_of(nodes);
-      std::array<PieceBound*, 3> bounds;
-      for (size_t g = 0; g < 3; ++g) bounds[g] = node_bounds[g].Find(key[g]);
       Collect(pieces_of(o), cache_ptrs, bounds, bounded, 1, out.boxes, failing, first_shift);
       result = failing.empty();
     } else {

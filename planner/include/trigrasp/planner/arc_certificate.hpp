@@ -31,10 +31,12 @@
 ///   (margin.hpp) is inside the hull, so that the hull holds the ball of
 ///   radius Q; they refute a box in which no triple is force closure.
 /// A box whose centre triple fails holds a failing triple. A box that
-/// neither proves nor fails is split: its longest arc in half down to
-/// ArcOptions::resolution, then the vertices off a short arc, then the
-/// widest cone in half. Where a box fails, the arcs are trimmed from their
-/// ends until none does.
+/// neither proves nor fails is split at the piece of the largest radius e
+/// (the one that keeps the Lipschitz test from proving it): an arc in half
+/// down to ArcOptions::resolution, else the vertices off a short arc, else
+/// a cone in half; when that piece cannot be split, the longest arc, then
+/// the vertices off a short arc, then the widest cone. Where a box fails,
+/// the arcs are trimmed from their ends until none does.
 
 #include "trigrasp/planner/force_closure.hpp"
 #include "trigrasp/planner/grasp_quality.hpp"
@@ -98,12 +100,13 @@ class ArcCertifier {
   Contact ContactAt(double s) const;
 
   /// The boxes of arcs[0] x arcs[1] x arcs[2] that the certificate cannot
-  /// prove: splitting the longest arc in half (at a sample where it spans
-  /// more than an edge) down to options.resolution, then splitting the
-  /// vertices off a short arc (each vertex with its cone, and the rest with
-  /// edge normals only) and halving the widest cone down to
-  /// options.cone_resolution, until every box is proven or refuted or
-  /// cannot be split. Stops after @p max_leaves failing boxes or when
+  /// prove: splitting the piece of the largest Lipschitz radius (an arc in
+  /// half, at a sample where it spans more than an edge, down to
+  /// options.resolution; else the vertices off a short arc, each vertex
+  /// with its cone and the rest with edge normals only; else its cone in
+  /// half down to options.cone_resolution), or when it cannot be split the
+  /// longest arc, a short arc's vertices, the widest cone, until every box
+  /// is proven or refuted or cannot be split. Stops after @p max_leaves failing boxes or when
   /// @p boxes (boxes bounded, accumulated) reaches options.max_boxes (then
   /// the arcs given are returned as one failing box). Empty: every triple
   /// of contacts on the arcs passes.
