@@ -588,10 +588,10 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options,
     std::array<PieceBound*, 3> bounds;
     for (size_t g = 0; g < 3; ++g) bounds[g] = node_bounds[g].Find(key[g]);
     // The finger to split: the one whose piece is farthest from its centre
-    // in wrench space (the Lipschitz bound's radius is the largest of the
-    // three), the longer on a tie. When that piece is at the finest level
-    // (its radius is then its vertices' cones), splitting the others cannot
-    // prove the box: Collect splits its cones off.
+    // in wrench space (its radius is the Lipschitz bound's), the first on a
+    // tie. When that piece is at the finest level (its radius is then its
+    // vertices' cones), halving the others cannot prove the box by that
+    // bound: Collect splits its cones off first.
     size_t f = 3;
     size_t widest = 0;
     for (size_t g = 1; g < 3; ++g) {
@@ -599,7 +599,7 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options,
     }
     auto splittable = [&](size_t g) { return o[g][1] - o[g][0] > options.resolution && nodes[g].level < kMaxLevel; };
     if (splittable(widest)) f = widest;
-    if (f == 3) {  // short arcs: their vertices and cones, as FailingBoxes splits them
+    if (f == 3) {  // the finest level: vertices and cones, as FailingBoxes splits them
       std::vector<ArcBox> failing;
       Collect(pieces_of(o), cache_ptrs, bounds, bounded, 1, out.boxes, failing, first_shift);
       result = failing.empty();
