@@ -22,6 +22,19 @@ constexpr double kTwoPi = 2.0 * std::numbers::pi;
 // orders above the rounding of its few dozen operations on O(1) values.
 constexpr double kQualityRounding = 1e-9;
 
+// The piece whose Lipschitz radius is the largest of a box's three (the
+// first on a tie): the one that keeps the Lipschitz test from proving the
+// box, split first by Collect and by Trim's node tree. @p bounds: pointers
+// to their PieceBounds.
+template <class Bounds>
+std::size_t LargestRadius(const Bounds& bounds) {
+  std::size_t widest = 0;
+  for (std::size_t k = 1; k < 3; ++k) {
+    if (bounds[k]->radius > bounds[widest]->radius) widest = k;
+  }
+  return widest;
+}
+
 // Widens every interval of an enclosure by @p tol on both sides.
 void Widen(WrenchEnclosure& e, double tol) {
   for (auto* part : {&e.wr, &e.wl, &e.apex, &e.diff}) {
@@ -391,8 +404,11 @@ void ArcCertifier::Collect(const std::array<Piece, 3>& box, const std::array<con
   // options.resolution; a short arc's vertices, each with its cone, split
   // off the rest (edge normals only); a cone halved down to
   // options.cone_resolution.
+  auto arc_splits = [&](size_t k) { return box[k].vertex < 0 && box[k].arc.length > options.resolution; };
+  auto width = [&](size_t k) { return box[k].cone.hi - box[k].cone.lo; };
+  auto cone_splits = [&](size_t k) { return box[k].vertex >= 0 && width(k) > options.cone_resolution; };
   auto split_arc = [&](size_t k) {
-    if (box[k].vertex >= 0 || !(box[k].arc.length > options.resolution)) return false;
+    if (!arc_splits(k)) return false;
     const PositionArc& arc = box[k].arc;
     double half = 0.5 * arc.length;
     if (arc.length > 1.0) {
@@ -425,8 +441,8 @@ void ArcCertifier::Collect(const std::array<Piece, 3>& box, const std::array<con
     return true;
   };
   auto split_cone = [&](size_t k) {
+    if (!cone_splits(k)) return false;
     const Piece& p = box[k];
-    if (p.vertex < 0 || !(p.cone.hi - p.cone.lo > options.cone_resolution)) return false;
     Piece c = p;
     const double mid = 0.5 * (p.cone.lo + p.cone.hi);
     c.cone.hi = mid;
@@ -437,33 +453,28 @@ void ArcCertifier::Collect(const std::array<Piece, 3>& box, const std::array<con
   };
   // The piece farthest from its centre in wrench space first (its radius
   // is the Lipschitz bound's), in whichever way it can be split.
-  size_t widest = 0;
-  for (size_t k = 1; k < 3; ++k) {
-    if (bounds[k]->radius > bounds[widest]->radius) widest = k;
-  }
+  const size_t widest = LargestRadius(bounds);
   if (split_arc(widest) || split_vertices(widest) || split_cone(widest)) return;
   // Otherwise, for the interval bounds: the longest arc, then a short arc's
   // vertices, then the widest cone.
   size_t f = 3;
   for (size_t k = 0; k < 3; ++k) {
-    if (box[k].vertex < 0 && box[k].arc.length > options.resolution &&
-        (f == 3 || box[k].arc.length > box[f].arc.length)) {
-      f = k;
-    }
+    if (arc_splits(k) && (f == 3 || box[k].arc.length > box[f].arc.length)) f = k;
   }
-  if (f < 3 && split_arc(f)) return;
+  if (f < 3) {
+    split_arc(f);
+    return;
+  }
   for (size_t k = 0; k < 3; ++k) {
     if (split_vertices(k)) return;
   }
-  f = 3;
   for (size_t k = 0; k < 3; ++k) {
-    const Piece& p = box[k];
-    if (p.vertex >= 0 && p.cone.hi - p.cone.lo > options.cone_resolution &&
-        (f == 3 || p.cone.hi - p.cone.lo > box[f].cone.hi - box[f].cone.lo)) {
-      f = k;
-    }
+    if (cone_splits(k) && (f == 3 || width(k) > width(f))) f = k;
   }
-  if (f < 3 && split_cone(f)) return;
+  if (f < 3) {
+    split_cone(f);
+    return;
+  }
   fail();
 }
 
@@ -593,10 +604,7 @@ ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options,
     // vertices' cones), halving the others cannot prove the box by that
     // bound: Collect splits its cones off first.
     size_t f = 3;
-    size_t widest = 0;
-    for (size_t g = 1; g < 3; ++g) {
-      if (bounds[g]->radius > bounds[widest]->radius) widest = g;
-    }
+    const size_t widest = LargestRadius(bounds);
     auto splittable = [&](size_t g) { return o[g][1] - o[g][0] > options.resolution && nodes[g].level < kMaxLevel; };
     if (splittable(widest)) f = widest;
     if (f == 3) {  // the finest level: vertices and cones, as FailingBoxes splits them

@@ -106,10 +106,10 @@ class ArcCertifier {
   /// with its cone and the rest with edge normals only; else its cone in
   /// half down to options.cone_resolution), or when it cannot be split the
   /// longest arc, a short arc's vertices, the widest cone, until every box
-  /// is proven or refuted or cannot be split. Stops after @p max_leaves failing boxes or when
-  /// @p boxes (boxes bounded, accumulated) reaches options.max_boxes (then
-  /// the arcs given are returned as one failing box). Empty: every triple
-  /// of contacts on the arcs passes.
+  /// is proven or refuted or cannot be split. Stops after @p max_leaves
+  /// failing boxes or when @p boxes (boxes bounded, accumulated) reaches
+  /// options.max_boxes (then the arcs given are returned as one failing
+  /// box). Empty: every triple of contacts on the arcs passes.
   std::vector<ArcBox> FailingBoxes(const ArcBox& arcs, const ArcOptions& options, int max_leaves,
                                    long long& boxes) const;
 
