@@ -65,6 +65,15 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
+# The Python module (python/, docs/python.md): ON when an interpreter with its
+# headers and pybind11 are found. The libraries are then position independent
+# so the module can link them.
+include(python/FindTrigraspPython.cmake)
+option(TRIGRASP_PYTHON "Build the Python module trigrasp (pybind11)" ${TRIGRASP_PYTHON_FOUND})
+if(TRIGRASP_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 add_subdirectory(planner)
 add_subdirectory(sim)
 add_subdirectory(cli)
@@ -81,4 +90,7 @@ if(TRIGRASP_BUILD_FUZZ)
   add_subdirectory(tests/fuzz)
 elseif(TRIGRASP_BUILD_TESTS)
   add_subdirectory(tests/fuzz)  # the harnesses' compile commands only (tests/fuzz/CMakeLists.txt)
+endif()
+if(TRIGRASP_PYTHON)
+  add_subdirectory(python)  # after the tests: its pytest suite is a ctest test
 endif()

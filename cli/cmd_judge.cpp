@@ -27,12 +27,7 @@ struct JudgeArgs {
 
 void RunJudge(const JudgeArgs& a) {
   const sim::JudgeConfig config = a.judge.Config();
-  const std::vector<std::string> list = sim::ParseEngineList(a.engine);
-  if (list.size() != 1) {
-    throw InputError("--engine " + a.engine + ": judge checks one engine; cross-engine --engine " + a.engine +
-                     " compares them");
-  }
-  const auto engine = sim::MakeEngine(list[0]);
+  const auto engine = sim::MakeEngine(sim::ParseJudgeEngine(a.engine));
   const std::vector<std::string> files = a.objects.empty() ? EntriesWithExtension(a.objects_dir, ".csv") : a.objects;
   std::vector<Object> objects;
   objects.reserve(files.size());

@@ -38,13 +38,8 @@ struct ValidateArgs {
 // contacts) in each, paired, with the agreement and every disagreement
 // replayable.
 void RunValidate(const ValidateArgs& a) {
-  const std::vector<std::string> list = sim::ParseEngineList(a.engine);
-  if (list.size() > 2) throw InputError("--engine " + a.engine + ": validate pairs two engines; run it once per pair");
-  sim::ValidationConfig config = a.config;
-  config.mu = ParsePositiveNumber("--mu", a.mu_text);
-  CheckCount("--trials", config.trials, 1, sim::kMaxTrials);
-  CheckThreads(config.threads);
-  config.params = sim::WithMagnitudeOption(config.params, a.magnitude_text);
+  const std::vector<std::string> list = sim::ParseValidateEngines(a.engine);
+  const sim::ValidationConfig config = sim::ValidationConfigFromOptions(a.config, a.mu_text, a.magnitude_text);
   const sim::EngineSet engines(list);
   sim::ValidateOptions options = a.options;
   options.object_path = a.object_path;

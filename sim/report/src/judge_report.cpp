@@ -2,6 +2,7 @@
 
 #include "trigrasp/planner/option_values.hpp"
 #include "trigrasp/planner/text.hpp"
+#include "trigrasp/sim/engines.hpp"
 #include "trigrasp/sim/statistics.hpp"
 
 #include <algorithm>
@@ -269,6 +270,15 @@ std::string SummaryOf(const JudgeReport& r, const std::string& report_path) {
 }
 
 }  // namespace
+
+std::string ParseJudgeEngine(const std::string& text) {
+  const std::vector<std::string> list = ParseEngineList(text);
+  if (list.size() != 1) {
+    throw InputError("--engine " + text + ": judge checks one engine; cross-engine --engine " + text +
+                     " compares them");
+  }
+  return list[0];
+}
 
 JudgeConfig JudgeOptions::Config() const {
   CheckCount("--triples", triples, 0, kMaxTriplesPerObject);

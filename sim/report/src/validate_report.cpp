@@ -2,6 +2,7 @@
 
 #include "trigrasp/planner/interval.hpp"
 #include "trigrasp/planner/object_io.hpp"
+#include "trigrasp/planner/option_values.hpp"
 #include "trigrasp/planner/region_planner.hpp"
 #include "trigrasp/planner/text.hpp"
 #include "trigrasp/sim/engines.hpp"
@@ -187,6 +188,21 @@ ValidateReport RunValidateReport(const std::vector<const Engine*>& engines, cons
   report.csv = std::string("engine,") + kCsvHeader + CsvRows(report.results[0], names[0] + ",") +
                CsvRows(report.results[1], names[1] + ",");
   return report;
+}
+
+std::vector<std::string> ParseValidateEngines(const std::string& text) {
+  std::vector<std::string> list = ParseEngineList(text);
+  if (list.size() > 2) throw InputError("--engine " + text + ": validate pairs two engines; run it once per pair");
+  return list;
+}
+
+ValidationConfig ValidationConfigFromOptions(ValidationConfig config, const std::string& mu_text,
+                                             const std::string& magnitude_text) {
+  config.mu = ParsePositiveNumber("--mu", mu_text);
+  CheckCount("--trials", config.trials, 1, kMaxTrials);
+  CheckThreads(config.threads);
+  config.params = WithMagnitudeOption(config.params, magnitude_text);
+  return config;
 }
 
 std::string InterruptedValidateNote(const ValidateReport& report, long long trials,

@@ -29,6 +29,12 @@ struct JudgeOptions {
   JudgeConfig Config() const;
 };
 
+/// The engine of judge's --engine @p text (ParseEngineList): one name.
+/// Throws InputError for a list of more ("--engine A,B: judge checks one
+/// engine; cross-engine --engine A,B compares them") and what
+/// ParseEngineList throws.
+std::string ParseJudgeEngine(const std::string& text);
+
 /// A judge run and its rendering.
 struct JudgeReport {
   std::vector<SimObject> objects;  ///< The objects judged: BuiltinJudgeObjects(), then the extra ones.

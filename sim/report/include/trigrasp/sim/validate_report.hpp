@@ -38,6 +38,20 @@ struct ValidateReport {
   std::string summary;                    ///< What the command prints: each run, then the pairing.
 };
 
+/// The engines of validate's --engine list @p text (ParseEngineList): one,
+/// or two to pair. Throws InputError for more ("--engine A,B,C: validate
+/// pairs two engines; run it once per pair") and what ParseEngineList throws.
+std::vector<std::string> ParseValidateEngines(const std::string& text);
+
+/// The settings of a validate run from its options: @p config (trials, seed
+/// and threads as given) with mu read from @p mu_text ("--mu",
+/// ParsePositiveNumber) and the protocol's magnitude from @p magnitude_text
+/// (WithMagnitudeOption; empty: the default), checked in this order: --mu,
+/// --trials (1 to kMaxTrials), --threads, the protocol. Throws InputError
+/// naming the option and the value.
+ValidationConfig ValidationConfigFromOptions(ValidationConfig config, const std::string& mu_text,
+                                             const std::string& magnitude_text);
+
 /// Plans @p object with options.method at config.mu (three grasps, so that
 /// one with certified arcs remains), then runs RunValidation in each of
 /// @p engines (one phase each, "validate (NAME)"); with two, pairs them.
