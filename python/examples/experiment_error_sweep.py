@@ -46,6 +46,7 @@ def main():
     args = parser.parse_args()
 
     work = args.work or tempfile.mkdtemp(prefix="trigrasp-sweep-")
+    os.makedirs(work, exist_ok=True)
     spec = os.path.join(work, "sweep.toml")
     with open(spec, "w") as f:
         f.write(SPEC.format(trials=args.trials, object=os.path.abspath(args.object), mu=args.mu))

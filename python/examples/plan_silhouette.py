@@ -60,9 +60,11 @@ def main():
         idx = run_samples(*run, len(obj))
         ax.plot(pts[idx, 0], pts[idx, 1], "o", ms=3, color=colour, label=f"region {name} {run}")
     if grasp.arcs is not None:
+        # Drawn a little inside the outline (along the inward normals) so both show.
+        inset = 0.03 * np.ptp(pts, axis=0).max()
         for (begin, end), colour in zip(grasp.arcs, ("C0", "C1", "C2")):
-            a = arc_points(pts, begin, end)
-            ax.plot(a[:, 0], a[:, 1], color=colour, lw=4, alpha=0.6)
+            a = arc_points(pts, begin, end) + inset * arc_points(obj.normals, begin, end)
+            ax.plot(a[:, 0], a[:, 1], color=colour, lw=3, label=f"certified arc {begin:.2f} to {end:.2f}")
     gap = "" if plan.gap is None else f", gap {plan.gap}"
     ax.set_title(f"{obj.name}: shortest region {grasp.min_region} samples{gap}, mu = {args.mu}")
     ax.set_aspect("equal")

@@ -108,7 +108,10 @@ void BindPhysics(py::module_& m) {
         const std::vector<std::string> names = sim::ParseEngineList(EngineText(engine));
         const double checked_mu = ParsePositiveNumber("--mu", Shortest(mu));
         std::string contacts_text;
-        for (size_t i = 0; i < contacts.size(); ++i) contacts_text += (i ? "," : "") + Shortest(contacts[i]);
+        for (size_t i = 0; i < contacts.size(); ++i) {
+          if (i > 0) contacts_text += ',';
+          contacts_text += Shortest(contacts[i]);
+        }
         const auto s = sim::ParseContacts(contacts_text);
         sim::ProtocolParams params;
         params.directions = directions;

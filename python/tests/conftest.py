@@ -15,6 +15,9 @@ MPEG7 = SOURCE.parent / "shared" / "datasets" / "mpeg7"
 # Set by ctest (python/CMakeLists.txt); build/ of the checkout otherwise.
 CLI = Path(os.environ.get("TRIGRASP_CLI", SOURCE / "build" / "cli" / "trigrasp"))
 SANITIZED = os.environ.get("TRIGRASP_SANITIZED") == "1"
+# Child interpreters (examples, Ctrl-C tests) import the module this suite imported, from any folder.
+os.environ["PYTHONPATH"] = os.pathsep.join(
+    [str(Path(trigrasp.__file__).resolve().parent)] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p])
 
 
 def run_cli(*args, check=True, cwd=None):

@@ -15,7 +15,7 @@ ELLIPSE = str(OBJECTS / "ellipse40.csv")
 BAD_CSV = {
     "nan": "x,y\n0,0\n1,0\nnan,1\n1,2\n0,2\n-1,1\n",
     "too_few": "x,y\n0,0\n1,0\n1,1\n0,1\n",
-    "self_intersecting": "x,y\n0,0\n2,0\n0,1\n2,1\n1,2\n-1,2\n",
+    "self_intersecting": "x,y\n0,0\n1,0\n2,0\n1,1\n2,1\n0,1\n",
     "repeated": "x,y\n0,0\n1,0\n1,0\n1,1\n0,1\n-1,1\n",
     "garbage": "x,y\n0,0\n\x01\xff,2\n",
     "header": "a,b\n0,0\n",
@@ -101,7 +101,7 @@ def test_unknown_method_and_bad_planner_options(ellipse):
         trigrasp.plan(ellipse, 0.5, min_quality=math.nan)
 
 
-@pytest.mark.parametrize("shape", [(10,), (10, 4), (10, 1), (2, 5, 2), (0, 2)])
+@pytest.mark.parametrize("shape", [(10,), (10, 4), (10, 1), (2, 5, 2), (5, 0)])
 def test_a_bad_array_shape_is_named(shape):
     with pytest.raises(ValueError, match=r"points: expected an \(N, 2\) array .* got shape \("):
         trigrasp.Object(np.ones(shape))
@@ -113,9 +113,10 @@ def test_bad_arrays_give_the_library_message():
     bad[2, 1] = np.nan
     with pytest.raises(ValueError, match="finite"):
         trigrasp.Object(bad)
-    with pytest.raises(ValueError, match="6"):
-        trigrasp.Object(square[:5])
-    with pytest.raises(ValueError, match="intersect"):
+    for few in (square[:5], np.zeros((0, 2))):
+        with pytest.raises(ValueError, match="at least 6"):
+            trigrasp.Object(few)
+    with pytest.raises(ValueError, match="crosses itself"):
         trigrasp.Object(square[[0, 1, 2, 4, 3, 5]])
     with pytest.raises(ValueError, match="repeated|equal|same"):
         trigrasp.Object(square[[0, 1, 1, 2, 3, 4]])
