@@ -34,6 +34,21 @@ def test_a_bad_object_file_gives_the_cli_message(case, tmp_path):
     assert isinstance(info.value, ValueError)
 
 
+@pytest.mark.parametrize("content,points", [(b"\x89PNG\r\n\x1a\n garbage", 200), (b"not a png", 200), (None, 3),
+                                            (None, 2000000)])
+def test_a_bad_png_gives_the_cli_message(content, points, tmp_path):
+    png = tmp_path / "bad.png"
+    if content is None:
+        import matplotlib.pyplot as plt
+        plt.imsave(png, np.eye(20), cmap="gray")
+    else:
+        png.write_bytes(content)
+    expected = cli_message("import-silhouette", "--png", png, "--points", points, "--out", tmp_path / "o.csv")
+    with pytest.raises(trigrasp.InputError) as info:
+        trigrasp.Object.from_png(png, points=points)
+    assert str(info.value) == expected
+
+
 def test_a_missing_file_gives_the_cli_message(tmp_path):
     missing = tmp_path / "none.csv"
     with pytest.raises(ValueError) as info:
