@@ -13,6 +13,7 @@ set_target_properties(trigrasp_python PROPERTIES OUTPUT_NAME trigrasp LIBRARY_OU
 target_link_libraries(trigrasp_python PRIVATE trigrasp::planner trigrasp::planner_report trigrasp::silhouette
                                                trigrasp::sim_engines trigrasp::sim_report trigrasp::experiment
                                                trigrasp_options)
+target_compile_definitions(trigrasp_python PRIVATE TRIGRASP_VERSION="${PROJECT_VERSION}")
 # The libraries' symbols stay inside the module.
 target_link_options(trigrasp_python PRIVATE -Wl,--exclude-libs,ALL)
 configure_file(trigrasp.pyi ${CMAKE_CURRENT_BINARY_DIR}/trigrasp.pyi COPYONLY)

@@ -29,6 +29,8 @@ __all__ = [
     "validate",
 ]
 
+__version__: str
+
 Progress = Callable[[str, int, int], None]
 """progress(phase, done, total): called in the calling thread as the work advances."""
 EngineArg = Union[str, Sequence[str]]

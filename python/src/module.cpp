@@ -118,6 +118,7 @@ PYBIND11_MODULE(trigrasp, m) {
       "Errors: bad input raises InputError (a ValueError) with the CLI's message; a physics state that became NaN "
       "raises NonFiniteStateError; any other failure raises Error (a RuntimeError). Ctrl-C raises "
       "KeyboardInterrupt. Long calls release the GIL and take an optional progress(phase, done, total) callback.";
+  m.attr("__version__") = TRIGRASP_VERSION;
   // Never destroyed: a Python object must not be released after the interpreter has ended.
   static auto* const input_error = new py::exception<trigrasp::InputError>(m, "InputError", PyExc_ValueError);
   static auto* const error = new py::exception<std::exception>(m, "Error", PyExc_RuntimeError);

@@ -22,7 +22,9 @@ os.environ["PYTHONPATH"] = os.pathsep.join(
 
 def run_cli(*args, check=True, cwd=None):
     """Runs the trigrasp CLI; returns the CompletedProcess (stdout, stderr as bytes)."""
-    proc = subprocess.run([str(CLI), *map(str, args)], capture_output=True, cwd=cwd)
+    # A sanitized CLI has its runtime linked in; the preloaded one is the interpreter's.
+    env = {k: v for k, v in os.environ.items() if k != "LD_PRELOAD"}
+    proc = subprocess.run([str(CLI), *map(str, args)], capture_output=True, cwd=cwd, env=env)
     if check and proc.returncode != 0:
         raise AssertionError(f"trigrasp {' '.join(map(str, args))}: exit {proc.returncode}: {proc.stderr.decode()}")
     return proc

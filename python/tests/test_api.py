@@ -5,6 +5,7 @@ per-trial arrays), plus docstrings and silence."""
 import json
 import math
 import pydoc
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -162,6 +163,11 @@ def test_judge_returns_its_labelled_trials():
     assert random["s"].shape[1] == 3
     assert set(report.passed) == {"disc_torque", "random_triples", "friction_threshold"}
     assert "judge" in report.markdown.lower()
+
+
+def test_the_version_is_the_projects():
+    cmake = (Path(__file__).resolve().parents[2] / "CMakeLists.txt").read_text()
+    assert f"project(trigrasp VERSION {trigrasp.__version__} " in cmake
 
 
 def test_engines_lists_box2d_first():
