@@ -20,7 +20,7 @@ namespace trigrasp::cli {
 namespace {
 
 struct FcSpaceArgs {
-  std::string object_path;
+  ObjectOption object;  // --object and its silhouette options
   std::string mu_text;
   int threads = 1;
   std::string json_path;
@@ -28,9 +28,9 @@ struct FcSpaceArgs {
 
 void RunFcSpace(const FcSpaceArgs& args) {
   const double mu = ParsePositiveNumber("--mu", args.mu_text);
-  const Object object = ReadObjectCsv(args.object_path);
+  const Object object = ReadObjectOption(args.object);
   const FcSpace space = ComputeFcSpace(object, mu, args.threads);
-  const FcSpaceRequest request{ObjectFileLabel(args.object_path), args.object_path, args.threads};
+  const FcSpaceRequest request{ObjectFileLabel(args.object.path), args.object.path, args.threads};
   if (args.json_path != "-") std::cout << FormatFcSpaceReport(space, request) << std::flush;
   if (!args.json_path.empty()) WriteFileAtomic(args.json_path, FormatFcSpaceJson(space, request));
 }
@@ -40,7 +40,7 @@ void RunFcSpace(const FcSpaceArgs& args) {
 void RegisterFcSpace(CLI::App& app) {
   auto args = std::make_shared<FcSpaceArgs>();
   CLI::App* cmd = app.add_subcommand("fcspace", "brute-force discrete force-closure space (all sample triples)");
-  AddObjectMuOptions(cmd, args->object_path, args->mu_text, kPlannerObjectMu);
+  AddObjectMuOptions(cmd, args->object, args->mu_text, kPlannerObjectMu);
   cmd->add_option("--threads", args->threads, "worker threads (the counts do not depend on it)")
       ->check(PositiveInteger());
   cmd->add_option("--json", args->json_path, "write the counts as JSON to PATH ('-' = stdout, table suppressed)");

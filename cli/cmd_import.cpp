@@ -1,5 +1,6 @@
-/// `trigrasp import-silhouette`: an object CSV from a silhouette PNG (white
-/// object on black, such as the MPEG-7 CE-Shape-1 images).
+/// `trigrasp import-silhouette`: an object CSV from a silhouette PNG (a light
+/// object on a dark background, such as the MPEG-7 CE-Shape-1 images, or a
+/// dark one on a light background).
 
 #include "commands.hpp"
 
@@ -9,7 +10,6 @@
 
 #include <CLI/CLI.hpp>
 
-#include <cmath>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -28,8 +28,7 @@ void RunImport(const ImportArgs& args) {
   const Object& object = imported.object;
   WriteFileAtomic(args.out_path, FormatObjectCsv(object, SilhouetteCsvComment(imported, args.options, args.png_path)));
   if (args.out_path != "-") {
-    std::cout << args.out_path << ": " << object.size() << " points from " << imported.trace.pixels << " pixels, area "
-              << std::abs(SignedArea(object.points)) << " px^2, perimeter " << Perimeter(object.points) << " px\n";
+    std::cout << args.out_path << ": " << SilhouetteSummary(imported) << "\n";
   }
 }
 
@@ -37,12 +36,19 @@ void RunImport(const ImportArgs& args) {
 
 void RegisterImportSilhouette(CLI::App& app) {
   auto args = std::make_shared<ImportArgs>();
-  CLI::App* cmd = app.add_subcommand("import-silhouette", "object CSV from a silhouette PNG (light object on dark)");
+  CLI::App* cmd =
+      app.add_subcommand("import-silhouette",
+                         "object CSV from a silhouette PNG (the side that holds most of the border is the background)");
   cmd->add_option("--png", args->png_path, "silhouette image (PNG, at most 4096 x 4096 pixels)")->required();
-  cmd->add_option("--points", args->options.points, "samples of the object (6 to 10^6, default 200)");
+  cmd->add_option("--points", args->options.points, "samples of the object (6 to 10^6)")->capture_default_str();
   cmd->add_option("--out", args->out_path, "object CSV to write ('-' = stdout)")->required();
-  cmd->add_option("--threshold", args->options.threshold, "grey level 1..255 from which a pixel is object (128)");
-  cmd->add_option("--sigma", args->options.sigma, "Gaussian blur in pixels before tracing (1.0; 0 = none)");
+  cmd->add_option("--threshold", args->options.threshold, "grey level 1..255 from which a pixel is light")
+      ->capture_default_str();
+  cmd->add_option("--sigma", args->options.sigma, "Gaussian blur in pixels before tracing (0 = none)")
+      ->capture_default_str();
+  cmd->add_flag("--invert", args->options.invert, "the object is the side that holds most of the image border");
+  cmd->add_flag("--allow-border", args->options.allow_border,
+                "trace an object that touches the image border (its outline there is the image's edge)");
   cmd->callback([args] { RunImport(*args); });
 }
 

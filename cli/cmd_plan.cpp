@@ -24,7 +24,7 @@ namespace trigrasp::cli {
 namespace {
 
 struct PlanArgs {
-  std::string object_path;
+  ObjectOption object;  // --object and its silhouette options
   std::string mu_text;
   std::string method = "optimal";
   // --grasps, --cells, --min-quality, --budget, --threads; the T_pn table
@@ -36,11 +36,11 @@ struct PlanArgs {
 
 void RunPlan(const PlanArgs& args) {
   const double mu = ParsePositiveNumber("--mu", args.mu_text);
-  const Object object = ReadObjectCsv(args.object_path);
+  const Object object = ReadObjectOption(args.object);
   const PlannerOptions& options = args.planner;
   const Plan plan = MakeRegionPlanner(args.method)->Run(object, mu, options);
 
-  const PlanRequest request{ObjectFileLabel(args.object_path), args.object_path, options.max_grasps, options.max_cells,
+  const PlanRequest request{ObjectFileLabel(args.object.path), args.object.path, options.max_grasps, options.max_cells,
                             options.node_budget};
   std::vector<std::pair<std::string, std::string>> files;
   if (!args.svg_dir.empty()) files = RenderPlanFigures(object, plan, request, args.svg_dir);
@@ -56,7 +56,7 @@ void RegisterPlan(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("plan",
                                      "T_pn partition and certified independent regions: the optimal planner (default) "
                                      "or the paper's Algorithm 2, with certified arcs");
-  AddObjectMuOptions(cmd, args->object_path, args->mu_text, kPlannerObjectMu);
+  AddObjectMuOptions(cmd, args->object, args->mu_text, kPlannerObjectMu);
   AddMethodOption(cmd, args->method, "planner: optimal (default; largest certified regions) or paper (Algorithm 2)");
   cmd->add_option("--grasps", args->planner.max_grasps, "grasps to return, best first (default 3; 0: T_pn only)")
       ->check(NonNegativeInteger());

@@ -18,6 +18,7 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace trigrasp::cli {
@@ -41,11 +42,14 @@ void RunQuality(const QualityArgs& args) {
   if (!study.silhouettes_dir.empty()) {
     SilhouetteOptions options;
     options.points = study.silhouette_points;
+    options.allow_border = true;  // the MPEG-7 silhouettes are tight crops, some touching the border
     for (const fs::path p : FilesWithExtension(study.silhouettes_dir, ".png")) {
-      study.inputs.push_back(
-          {p.stem().string(),
-           "mpeg7/" + p.filename().string() + " (import-silhouette --points " + std::to_string(options.points) + ")",
-           ImportSilhouette(p.string(), options)});
+      ImportedSilhouette imported = ImportSilhouetteTrace(p.string(), options);
+      study.inputs.push_back({p.stem().string(),
+                              "mpeg7/" + p.filename().string() + " (import-silhouette --points " +
+                                  std::to_string(options.points) +
+                                  (imported.trace.border_contact > 0 ? " --allow-border" : "") + ")",
+                              std::move(imported.object)});
     }
   }
   InterruptGuard guard;

@@ -16,12 +16,14 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace trigrasp::cli {
 namespace {
 
 struct SimulateArgs {
-  std::string object_path;
+  ObjectOption object;  // --object and its silhouette options
   std::string mu_text;
   std::string contacts_text;
   std::string json_path;
@@ -29,6 +31,7 @@ struct SimulateArgs {
   std::string engine = "box2d";
   sim::ProtocolParams params;  // --directions; the rest the defaults
   bool sweep = false;
+  std::string trace_dir;
 };
 
 // --engine with two or more engines (box2d,bullet): the same grasp in each,
@@ -39,10 +42,22 @@ void RunSimulate(const SimulateArgs& a) {
   const auto s = sim::ParseContacts(a.contacts_text);
   const sim::ProtocolParams params = sim::WithMagnitudeOption(a.params, a.magnitude_text);
   const sim::EngineSet engines(names);
-  const sim::SimulateReport report =
-      sim::RunSimulateReport(engines.Pointers(), ReadObjectCsv(a.object_path), a.object_path, s, mu, params, a.sweep);
+  const sim::SimulateReport report = sim::RunSimulateReport(
+      engines.Pointers(), ReadObjectOption(a.object), a.object.path, s, mu, params, a.sweep, !a.trace_dir.empty());
   if (!a.json_path.empty()) WriteFileAtomic(a.json_path, report.json);
-  if (a.json_path != "-") std::fputs(report.summary.c_str(), stdout);
+  if (!a.trace_dir.empty()) {
+    std::vector<std::pair<std::string, std::string>> files;
+    for (const auto& [name, text] : report.trace_files) files.emplace_back(a.trace_dir + "/" + name, text);
+    WriteFilesAtomic(std::move(files));
+  }
+  if (a.json_path == "-") return;
+  std::fputs(report.summary.c_str(), stdout);
+  if (!a.trace_dir.empty()) {
+    std::printf(
+        "trace: %zu files in %s (per run NAME.csv, poses at every step, and NAME.svg, an animation a browser "
+        "plays)\n",
+        report.trace_files.size(), a.trace_dir.c_str());
+  }
 }
 
 }  // namespace
@@ -50,7 +65,7 @@ void RunSimulate(const SimulateArgs& a) {
 void RegisterSimulate(CLI::App& app) {
   auto args = std::make_shared<SimulateArgs>();
   CLI::App* cmd = app.add_subcommand("simulate", "Simulate one grasp against every disturbance direction");
-  AddObjectMuOptions(cmd, args->object_path, args->mu_text, kPhysicsObjectMu);
+  AddObjectMuOptions(cmd, args->object, args->mu_text, kPhysicsObjectMu);
   cmd->add_option("--contacts", args->contacts_text, "Boundary positions s1,s2,s3 in [1, N+1), 1-based")->required();
   cmd->add_option("--json", args->json_path, "Write JSON to PATH (- for stdout)");
   cmd->add_option("--magnitude", args->magnitude_text,
@@ -58,6 +73,9 @@ void RegisterSimulate(CLI::App& app) {
   cmd->add_option("--directions", args->params.directions, "Disturbance directions (>= 26)");
   cmd->add_option("--engine", args->engine, "Physics engine, or a comma list (box2d,bullet) to compare them");
   cmd->add_flag("--sweep", args->sweep, "Also find the breaking magnitude of every direction");
+  cmd->add_option("--trace", args->trace_dir,
+                  "Write to DIR, for the undisturbed run and each direction, the poses at every step "
+                  "(undisturbed.csv, direction-NN.csv) and an animation of the trial (the same names, .svg)");
   cmd->callback([args]() { RunSimulate(*args); });
 }
 

@@ -22,7 +22,7 @@ namespace trigrasp::cli {
 namespace {
 
 struct ValidateArgs {
-  std::string object_path;
+  ObjectOption object;  // --object and its silhouette options
   std::string mu_text;
   sim::ValidationConfig config;  // --trials, --seed, --threads; mu and the protocol are set from their text
   std::string json_path;
@@ -47,9 +47,9 @@ void RunValidate(const ValidateArgs& a) {
   config.params = sim::WithMagnitudeOption(config.params, a.magnitude_text);
   const sim::EngineSet engines(list);
   sim::ValidateOptions options = a.options;
-  options.object_path = a.object_path;
+  options.object_path = a.object.path;
   if (a.min_quality_given) options.min_quality = a.min_quality;
-  const Object object = ReadObjectCsv(a.object_path);
+  const Object object = ReadObjectOption(a.object);
 
   InterruptGuard guard;
   PhaseBars bars;
@@ -69,7 +69,7 @@ void RunValidate(const ValidateArgs& a) {
 void RegisterValidate(CLI::App& app) {
   auto args = std::make_shared<ValidateArgs>();
   CLI::App* cmd = app.add_subcommand("validate", "Plan independent regions and simulate grasps inside them");
-  AddObjectMuOptions(cmd, args->object_path, args->mu_text, kPhysicsObjectMu);
+  AddObjectMuOptions(cmd, args->object, args->mu_text, kPhysicsObjectMu);
   cmd->add_option("--trials", args->config.trials, "Trials per arm (regions and baseline)");
   cmd->add_option("--seed", args->config.seed, "Run seed");
   cmd->add_option("--threads", args->config.threads, "Threads (0: all cores)");

@@ -1,4 +1,5 @@
 #include "commands.hpp"
+#include "options.hpp"
 
 #include "trigrasp/planner/object.hpp"
 
@@ -7,6 +8,8 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <string>
+#include <vector>
 
 void trigrasp::cli::ExitInterrupted(const std::string& what) {
   std::fprintf(stderr, "trigrasp: interrupted: %s\n", what.c_str());
@@ -19,6 +22,8 @@ int main(int argc, char** argv) {
   try {
     CLI::App app{"trigrasp: robust three-finger grasps of 2D objects, planned and proven in physics engines"};
     app.require_subcommand(1);
+    // Every option's --help line shows its default (the value it holds before parsing).
+    app.option_defaults()->always_capture_default();
     app.set_version_flag("--version", "trigrasp 0.1.0");
     trigrasp::cli::RegisterDemo(app);
     trigrasp::cli::RegisterPlan(app);
@@ -35,6 +40,13 @@ int main(int argc, char** argv) {
     trigrasp::cli::RegisterImportSilhouette(app);
     trigrasp::cli::RegisterQuality(app);
     try {
+      // Misspelt options first, before CLI11 reports a required option as
+      // missing or an extra argument without naming the option.
+      for (const CLI::App* cmd : app.get_subcommands([](CLI::App*) { return true; })) {
+        if (argc >= 2 && cmd->get_name() == argv[1]) {
+          trigrasp::cli::CheckOptionNames(*cmd, std::vector<std::string>(argv + 2, argv + argc));
+        }
+      }
       app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
       return app.exit(e);

@@ -31,10 +31,13 @@ find_package(ZLIB REQUIRED)
 trigrasp_add_test(test_silhouette)
 target_link_libraries(test_silhouette PRIVATE trigrasp::silhouette PNG::PNG ZLIB::ZLIB)
 trigrasp_add_test(test_svg)
+# The plan figures' layout on the scenario objects and the MPEG-7 silhouettes.
+trigrasp_add_test(test_figure_layout)
+target_link_libraries(test_figure_layout PRIVATE trigrasp::planner_report trigrasp::silhouette)
 # Runs the built trigrasp program on temporary files.
 find_package(nlohmann_json 3 REQUIRED)
 trigrasp_add_test(test_cli LABEL cli)
-target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json PNG::PNG ZLIB::ZLIB)
 target_compile_definitions(test_cli PRIVATE TRIGRASP_CLI_PATH="$<TARGET_FILE:trigrasp>")
 add_dependencies(test_cli trigrasp)
 # Hostile input for every command: exit 2, one printable stderr line, no output.

@@ -4,6 +4,7 @@
 // status 2, no output file left behind, never a crash).
 
 #include "support/files.hpp"
+#include "support/png_writer.hpp"
 #include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/planner/shapes.hpp"
 
@@ -338,6 +339,67 @@ TEST_F(CliTest, BadFriction) {
   ExpectRejected({"--object", ellipse_, "--mu", "abc"}, R"(--mu 'abc' is not a number)");
   ExpectRejected({"--object", ellipse_, "--mu", "0.3x"}, R"(--mu '0\.3x' is not a number)");
   ExpectRejected({"--object", ellipse_}, R"(--mu is required)");
+}
+
+TEST_F(CliTest, AMisspeltFlagIsNamedWithTheCommandsNearestOptionAndHelpShowsEveryDefault) {
+  ExpectRejected({"--objects", ellipse_, "--mu", "0.3"},
+                 R"(^trigrasp: unknown option --objects for (plan|fcspace); did you mean --object\?\n$)");
+  ExpectRejected({"--object", ellipse_, "--mu", "0.3", "--frobnicate=3"},
+                 R"(unknown option --frobnicate for (plan|fcspace); see (plan|fcspace) --help)");
+  const RunResult trial = Run({"validate", "--object", ellipse_, "--mu", "0.3", "--trial", "50"});
+  EXPECT_EQ(trial.status, 2);
+  EXPECT_EQ(trial.err, "trigrasp: unknown option --trial for validate; did you mean --trials?\n");
+  const RunResult seeds = Run({"simulate", "--object", ellipse_, "--mu", "0.3", "--contact", "1,2,3"});
+  EXPECT_EQ(seeds.err, "trigrasp: unknown option --contact for simulate; did you mean --contacts?\n");
+  const RunResult help = Run({"validate", "--help"});
+  ASSERT_EQ(help.status, 0) << help.err;
+  for (const char* option : {"--trials", "--seed", "--threads", "--engine", "--points"}) {
+    const size_t at = help.out.find(std::string("  ") + option);
+    ASSERT_NE(at, std::string::npos) << option << " in " << help.out;
+    const std::string line = help.out.substr(at, help.out.find('\n', at) - at);
+    EXPECT_TRUE(std::regex_search(line, std::regex(R"([A-Z]=[^ ]+ )"))) << option << " shows no default: " << line;
+  }
+}
+
+TEST_F(CliTest, APngObjectIsImportedAndAPngReadAsCsvSaysHowToReadIt) {
+  // A dark disc on a light image: the object is the disc, not the frame.
+  const int w = 120;
+  std::vector<std::uint8_t> px(static_cast<size_t>(w) * w, 255);
+  for (int y = 0; y < w; ++y) {
+    for (int x = 0; x < w; ++x) {
+      if ((x + 0.5 - 60) * (x + 0.5 - 60) + (y + 0.5 - 60) * (y + 0.5 - 60) <= 40 * 40)
+        px[static_cast<size_t>(y) * w + x] = 0;
+    }
+  }
+  const std::string png = testing::WriteGreyPng(w, w, px);
+  Spit(dir_ / "disc.png", png);
+  const RunResult plan = Run({"plan", "--object", Path("disc.png"), "--mu", "0.5", "--points", "60", "--grasps", "1"});
+  ASSERT_EQ(plan.status, 0) << plan.err;
+  EXPECT_TRUE(std::regex_search(
+      plan.err,
+      std::regex(
+          R"(^trigrasp: .*disc\.png: 60 points from \d+ pixels of the dark object on a light background, area )")))
+      << plan.err;
+  EXPECT_NE(plan.out.find("trigrasp plan: disc ("), std::string::npos) << plan.out;
+  EXPECT_NE(plan.out.find("N = 60 points"), std::string::npos) << plan.out;
+  // The default is 200 points, as specs and import-silhouette take.
+  const RunResult fc = Run({"fcspace", "--object", Path("disc.png"), "--mu", "0.5"});
+  ASSERT_EQ(fc.status, 0) << fc.err;
+  EXPECT_NE(fc.err.find(": 200 points from"), std::string::npos) << fc.err;
+  // A PNG under a CSV's name says how to read it; --points with a CSV is refused.
+  Spit(dir_ / "disc.csv", png);
+  ExpectRejected(
+      {"--object", Path("disc.csv"), "--mu", "0.5"},
+      R"(disc\.csv: is a PNG image, not an object CSV; .*take a \.png --object directly.*import-silhouette --png .*disc\.csv --out OBJECT\.csv)");
+  ExpectRejected({"--object", ellipse_, "--mu", "0.5", "--points", "80"},
+                 R"(--points applies to a silhouette PNG only)");
+  // A shape cut by the border is refused, saying what was seen and what to pass.
+  for (int y = 0; y < w; ++y) px[static_cast<size_t>(y) * w] = 0;        // a dark column on the left edge
+  for (int x = 0; x < 30; ++x) px[static_cast<size_t>(60) * w + x] = 0;  // joined to the disc
+  Spit(dir_ / "cut.png", testing::WriteGreyPng(w, w, px));
+  ExpectRejected(
+      {"--object", Path("cut.png"), "--mu", "0.5"},
+      R"(cut\.png: the dark object on a light background \(\d+ pixels\) touches the image border on 120 pixels .*--allow-border)");
 }
 
 TEST_F(CliTest, UnknownFlagsAndBadCounts) {

@@ -739,9 +739,24 @@ TEST_F(RunnerTest, TableRerendersFromTheCsvAlone) {
     }
   }
   EXPECT_GE(rows_checked, 2) << t1;  // the paper's row and at least one of ours with certified arcs
-  // Not timed unless the spec asks: no timing.json, "-" in Table I.
+  // Not timed unless the spec asks: no timing.json, "-" in Table I, and
+  // neither caption claims a timing; both claim the published numbers
+  // beside ours (this spec has them, of this very object), from one text.
   EXPECT_EQ(before.count("timing.json"), 0u);
   EXPECT_NE(t1.find("mu = 0.3; planning time -;"), std::string::npos) << t1;
+  for (const char* f : {"table1.md", "table1.tex"}) {
+    const std::string& text = before.at(f);
+    EXPECT_EQ(text.find("fastest of 3"), std::string::npos) << f;
+    EXPECT_NE(text.find("Planning time: not measured in this run"), std::string::npos) << f;
+    EXPECT_NE(text.find("beside ours where the paper's object is ours"), std::string::npos) << f;
+    EXPECT_EQ(text.find("in a note under the table"), std::string::npos) << f;
+  }
+  // The folder explains itself: each file and the commands that remake it.
+  const std::string readme = before.at("README.md");
+  for (const char* f : {"`experiment.json`", "`trials.csv`", "`table1.md`", "`table2.tex`", "`plots/`",
+                        "`trigrasp table DIR`", "`trigrasp experiment unit.toml --out DIR`"}) {
+    EXPECT_NE(readme.find(f), std::string::npos) << f << " in\n" << readme;
+  }
   // The LaTeX is one booktabs float per table, with $\mu$, the seed and the engine versions.
   const auto count = [](const std::string& text, const std::string& what) {
     size_t n = 0;
@@ -779,6 +794,21 @@ TEST_F(RunnerTest, TableRerendersFromTheCsvAlone) {
   }
 }
 
+// One magnitude: no magnitude sweep in the tables, the plots or the README.
+TEST_F(RunnerTest, OneMagnitudeGetsNoMagnitudeSweep) {
+  spec_.magnitude = {0.05};
+  Run("one", 1);
+  const auto a = Snapshot(dir_ / "one");
+  EXPECT_EQ(a.count("plots/rate_vs_error_ellipse_mu0.3_box2d.svg"), 1u);
+  EXPECT_EQ(a.count("plots/rate_vs_magnitude_ellipse_mu0.3_box2d.svg"), 0u);
+  EXPECT_EQ(a.at("table2.md").find("vs disturbance magnitude"), std::string::npos) << a.at("table2.md");
+  EXPECT_NE(a.at("table2.md").find("vs positioning error"), std::string::npos);
+  EXPECT_EQ(a.at("table2.tex").find("Disturbance magnitude"), std::string::npos) << a.at("table2.tex");
+  EXPECT_NE(a.at("table2.tex").find("\\multicolumn{3}{@{}l}"), std::string::npos)
+      << a.at("table2.tex");  // method + 2 errors
+  EXPECT_EQ(a.at("README.md").find("disturbance magnitude"), std::string::npos) << a.at("README.md");
+}
+
 // [report] planning_time: the planner is timed into timing.json and Table
 // I; a merge keeps the first shard's times. The paper's numbers of another
 // object go to a note under Table I, not beside our rows.
@@ -799,6 +829,12 @@ TEST_F(RunnerTest, PlanningTimeAndAnotherObjectsPaperNumbers) {
   EXPECT_NE(t1.find("Note: ellipse: the paper's Example 2 is not this object"), std::string::npos) << t1;
   EXPECT_NE(t1.find("I [24, 29], J [13, 18], K [39, 3], shortest 5"), std::string::npos) << t1;
   const std::string tex = whole.at("table1.tex");
+  for (const std::string& text : {t1, tex}) {
+    EXPECT_NE(text.find("the fastest of 3 runs"), std::string::npos) << text;
+    EXPECT_NE(text.find("in a note under the table where it is not"), std::string::npos) << text;
+    EXPECT_EQ(text.find("beside ours where"), std::string::npos) << text;
+  }
+  EXPECT_NE(whole.at("README.md").find("`timing.json`"), std::string::npos);
   EXPECT_NE(tex.find("\\textsuperscript{a}} \\\\"), std::string::npos) << tex;
   EXPECT_NE(tex.find("\\textsuperscript{a}ellipse: the paper's Example 2"), std::string::npos) << tex;
   for (int k = 1; k <= 2; ++k) Run("shard" + std::to_string(k), 1, Shard{k, 2});

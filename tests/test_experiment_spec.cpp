@@ -140,6 +140,15 @@ TEST_F(SpecTest, SilhouetteObjects) {
   EXPECT_EQ(fewer.objects[0].object.size(), 80);
   ExpectError(With("file = \"ellipse.csv\"", "file = \"" + mpeg7 + "/key-1.png\"\npoints = 3"),
               R"(key 'objects\[0\]\.points': must be in \[6, 10\^5\], got 3)");
+  // A tight crop that touches the border is refused unless the spec allows it.
+  ExpectError(
+      With("file = \"ellipse.csv\"", "file = \"" + mpeg7 + "/glas-1.png\""),
+      R"(key 'objects\[0\]\.file': invalid object: .*glas-1\.png: the light object on a dark background \(\d+ pixels\) touches the image border on 367 pixels)");
+  const ExperimentSpec glass =
+      Parse(With("file = \"ellipse.csv\"", "file = \"" + mpeg7 + "/glas-1.png\"\nallow_border = true"));
+  EXPECT_EQ(glass.objects[0].object.size(), 200);
+  ExpectError(With("file = \"ellipse.csv\"", "file = \"ellipse.csv\"\nallow_border = true"),
+              R"(key 'objects\[0\]\.allow_border': applies to a silhouette PNG only)");
 }
 
 // Every spec committed under scenarios/experiments reads (those naming

@@ -8,11 +8,13 @@
 #include "trigrasp/planner/interval.hpp"
 #include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/planner/shapes.hpp"
+#include "trigrasp/planner/text.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <unistd.h>
+#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -37,14 +39,48 @@ TEST(PlanReport, PaperExampleOneShowsThePublishedCellsAndRegions) {
   // The paper's two cells (Section IV) are among the cells of maximum C.
   EXPECT_NE(text.find("[12..18]    [4..10]     4"), std::string::npos) << text;
   EXPECT_NE(text.find("[24..30]    [12..18]    4"), std::string::npos) << text;
-  EXPECT_NE(text.find("Best: I = [24, 29], J = [13, 18], K = [39, 3] (shortest region 5 samples, verified)"),
+  EXPECT_NE(text.find("Best: I = [24, 29], J = [13, 18], K = [39, 3] (shortest region 5 samples, verified; certified "
+                      "arcs "),
             std::string::npos)
       << text;
+  EXPECT_NE(text.find(", method paper, minimum quality Q = 0 (plain force closure)\n"), std::string::npos) << text;
   EXPECT_NE(text.find("Algorithm 2 on up to 8 of these cells"), std::string::npos);
   // paper claims no optimality; the timing table closes the report.
   EXPECT_EQ(text.find("Optimal:"), std::string::npos);
   EXPECT_NE(text.find("\nTiming (microseconds)\n  partition (Algorithm 1, T_pn)"), std::string::npos);
   EXPECT_NE(text.find("arc certificate"), std::string::npos);
+}
+
+// On a regular polygon every edge is P / N: an arc of L positions is 100 L / N
+// percent of P, which the report states beside each certified arc's length.
+TEST(PlanReport, EachCertifiedArcIsGivenInSamplesAndInPercentOfThePerimeter) {
+  const Object circle = MakeEllipse(40, 2, 2);
+  PlannerOptions options;
+  options.with_partition = true;
+  const Plan plan = MakeRegionPlanner("optimal")->Run(circle, 0.4, options);
+  ASSERT_FALSE(plan.grasps.empty());
+  const std::string text = FormatPlanReport(circle, plan, {"c", "c.csv", 3, 8, options.node_budget});
+  int rows = 0;
+  for (const IndependentRegions& g : plan.grasps) {
+    if (!g.arcs_certified) continue;
+    std::string samples, shares;
+    for (size_t k = 0; k < 3; ++k) {
+      if (k > 0) {
+        samples += ", ";
+        shares += ", ";
+      }
+      samples += Shortest(std::round(g.arcs[k].length * 100.0) / 100.0);
+      shares += Fixed(100.0 * g.arcs[k].length / 40, 1);
+      shares += '%';
+    }
+    EXPECT_NE(text.find(samples + " samples (" + shares + " of P)"), std::string::npos) << samples << "\n" << text;
+    ++rows;
+  }
+  EXPECT_GT(rows, 0);
+  EXPECT_NE(
+      text.find("shortest region " + std::to_string(plan.grasps[0].min_region) + " samples, verified; certified arcs "),
+      std::string::npos)
+      << text;
 }
 
 TEST(PlanReport, OptimalStatesItsProofAndTpnOnlyLeavesTheRegionsOut) {

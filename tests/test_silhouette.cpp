@@ -150,6 +150,116 @@ TEST(Silhouette, BadOptionsAndEmptyImagesThrow) {
   EXPECT_THROW(TraceSilhouette(GreyImage{10, 10, Disc(10, 3)}, bad, "x"), InputError);
 }
 
+// A disc of radius r centred at (cx, cy) drawn with grey level v into px (w wide).
+void DrawDisc(std::vector<std::uint8_t>& px, int w, double cx, double cy, double r, std::uint8_t v) {
+  const int h = static_cast<int>(px.size()) / w;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const double dx = x + 0.5 - cx, dy = y + 0.5 - cy;
+      if (dx * dx + dy * dy <= r * r) px[static_cast<size_t>(y) * w + x] = v;
+    }
+  }
+}
+
+// Throws InputError whose message matches the regex @p pattern.
+void ExpectRefused(const GreyImage& img, const SilhouetteOptions& options, const std::string& pattern) {
+  try {
+    TraceSilhouette(img, options, "img.png");
+    ADD_FAILURE() << "no error; expected " << pattern;
+  } catch (const InputError& e) {
+    EXPECT_TRUE(std::regex_search(e.what(), std::regex("^img\\.png: " + pattern))) << e.what();
+  }
+}
+
+TEST(Silhouette, TheObjectIsTheSideAwayFromTheBorderDarkOnLightOrLightOnDark) {
+  const int w = 120;
+  const std::vector<std::uint8_t> light_on_dark = Disc(w, 40);
+  std::vector<std::uint8_t> dark_on_light = light_on_dark;
+  for (auto& v : dark_on_light) v = static_cast<std::uint8_t>(255 - v);
+  const Silhouette a = TraceSilhouette(GreyImage{w, w, light_on_dark}, SilhouetteOptions{}, "a");
+  const Silhouette b = TraceSilhouette(GreyImage{w, w, dark_on_light}, SilhouetteOptions{}, "b");
+  EXPECT_FALSE(a.dark_object);
+  EXPECT_TRUE(b.dark_object);
+  // The same disc either way (the threshold splits 0 and 255 alike), never the frame.
+  EXPECT_EQ(a.pixels, b.pixels);
+  EXPECT_NEAR(std::abs(SignedArea(b.contour)), std::numbers::pi * 40 * 40, 0.01 * std::numbers::pi * 40 * 40);
+  ASSERT_EQ(a.contour.size(), b.contour.size());
+  for (size_t i = 0; i < a.contour.size(); ++i) EXPECT_LT((a.contour[i] - b.contour[i]).norm(), 1e-9);
+  // --invert takes the other side: here the background, which touches the border.
+  SilhouetteOptions invert;
+  invert.invert = true;
+  ExpectRefused(GreyImage{w, w, dark_on_light}, invert,
+                "the light object on a dark background \\(\\d+ pixels\\) touches the image border on 476 pixels "
+                "\\(top 120, bottom 120, left 120, right 120\\).*pass no --invert if the object is the dark side");
+}
+
+TEST(Silhouette, AShapeTouchingTheBorderIsRefusedUnlessAllowed) {
+  const int w = 100;
+  std::vector<std::uint8_t> px(static_cast<size_t>(w) * w, 0);
+  DrawDisc(px, w, 50, 90, 30, 255);  // runs off the bottom edge
+  ExpectRefused(GreyImage{w, w, px}, SilhouetteOptions{},
+                "the light object on a dark background \\(\\d+ pixels\\) touches the image border on \\d+ "
+                "pixels \\(top 0, bottom \\d+, left 0, right 0\\), so its outline there would be the image's edge; "
+                "pad the image with background, pass --invert if the object is the dark side, or --allow-border");
+  SilhouetteOptions allow;
+  allow.allow_border = true;
+  const Silhouette s = TraceSilhouette(GreyImage{w, w, px}, allow, "img.png");
+  EXPECT_GT(s.border_contact, 40);
+  EXPECT_FALSE(s.dark_object);
+}
+
+TEST(Silhouette, AFrameIsRefusedAsFillingTheImage) {
+  const int w = 100;
+  // A light object on dark inside a light frame along the border: the
+  // border is light, so the dark inside would be the object.
+  std::vector<std::uint8_t> framed = Disc(w, 30);
+  for (int i = 0; i < w; ++i) {
+    for (const size_t p : {static_cast<size_t>(i), static_cast<size_t>(w - 1) * w + i, static_cast<size_t>(i) * w,
+                           static_cast<size_t>(i) * w + w - 1}) {
+      framed[p] = 255;
+    }
+  }
+  ExpectRefused(GreyImage{w, w, framed}, SilhouetteOptions{},
+                "the dark object on a light background, its holes filled, covers 96% of the 100 x 100 image \\(more "
+                "than 75%\\): a frame or the background, not an object; crop the image.*or pass --invert");
+  // A frame drawn inside a dark margin, larger than the disc: the light
+  // ring, filled, is most of the image.
+  std::vector<std::uint8_t> ring = Disc(w, 30);
+  for (int y = 3; y < w - 3; ++y) {
+    for (int x = 3; x < w - 3; ++x) {
+      if (x < 13 || y < 13 || x >= w - 13 || y >= w - 13) ring[static_cast<size_t>(y) * w + x] = 255;
+    }
+  }
+  ExpectRefused(GreyImage{w, w, ring}, SilhouetteOptions{},
+                "the light object on a dark background, its holes filled, covers 88% of the 100 x 100 image");
+}
+
+TEST(Silhouette, OfTwoShapesTheLargestIsTakenAndTheSummarySaysSo) {
+  const int w = 160, h = 100;
+  std::vector<std::uint8_t> px(static_cast<size_t>(w) * h, 0);
+  DrawDisc(px, w, 50, 50, 30, 255);
+  DrawDisc(px, w, 125, 50, 20, 255);
+  const std::filesystem::path path = std::filesystem::temp_directory_path() / "trigrasp_two_shapes.png";
+  {
+    std::ofstream out(path, std::ios::binary);
+    out << testing::WriteGreyPng(w, h, px);
+  }
+  SilhouetteOptions options;
+  options.points = 60;
+  const ImportedSilhouette imported = ImportSilhouetteTrace(path.string(), options);
+  std::filesystem::remove(path);
+  EXPECT_EQ(imported.trace.components, 2);
+  for (const auto& p : imported.object.points) EXPECT_LT(p.x(), 85.0);  // the disc of radius 30
+  EXPECT_NEAR(std::abs(SignedArea(imported.trace.contour)), std::numbers::pi * 30 * 30, 0.01 * std::numbers::pi * 900);
+  const std::string summary = SilhouetteSummary(imported);
+  EXPECT_TRUE(std::regex_search(summary, std::regex("^60 points from \\d+ pixels of the light object on a dark "
+                                                    "background, the largest of 2 shapes \\(the other 1: \\d+ "
+                                                    "pixels in all\\), area ")))
+      << summary;
+  EXPECT_NEAR(static_cast<double>(imported.trace.other_pixels), std::numbers::pi * 20 * 20,
+              0.02 * std::numbers::pi * 400);
+}
+
 TEST(Silhouette, ImportKeepsTheTraceAndTheCommentRecordsIt) {
   const int w = 100;
   std::vector<std::uint8_t> px = Disc(w, 30);
@@ -192,10 +302,19 @@ TEST(Mpeg7, EverySilhouetteImportsIntoAValidObjectOfTheRightSize) {
     ++count;
     SilhouetteOptions options;
     options.points = 200;
-    const Object o = ImportSilhouette(e.path().string(), options);  // MakeObject validated it
+    // Four are tight crops that touch the border: refused unless allowed.
+    options.allow_border = true;
+    const ImportedSilhouette imported = ImportSilhouetteTrace(e.path().string(), options);
+    EXPECT_FALSE(imported.trace.dark_object);
+    if (imported.trace.border_contact > 0) {
+      SilhouetteOptions strict = options;
+      strict.allow_border = false;
+      EXPECT_THROW(ImportSilhouette(e.path().string(), strict), InputError);
+    }
+    const Object& o = imported.object;  // MakeObject validated it
     EXPECT_EQ(o.size(), 200);
     EXPECT_TRUE(o.counter_clockwise);
-    const Silhouette s = TraceSilhouette(ReadPng(e.path().string()), options, e.path().string());
+    const Silhouette& s = imported.trace;
     // Area: the contour encloses the object's pixels, within 1 %.
     EXPECT_NEAR(std::abs(SignedArea(s.contour)), static_cast<double>(s.pixels), 0.01 * s.pixels);
     EXPECT_NEAR(std::abs(SignedArea(o.points)), static_cast<double>(s.pixels), 0.01 * s.pixels);
@@ -215,6 +334,7 @@ TEST(Mpeg7, TheHorseshoeIsStronglyConcave) {
   if (!std::filesystem::exists(path)) GTEST_SKIP() << "no " << path;
   SilhouetteOptions options;
   options.points = 200;
+  options.allow_border = true;  // its ends touch the bottom edge
   const Object o = ImportSilhouette(path, options);
   EXPECT_GT(CountReflexVertices(o.points), 20);
   EXPECT_LT(std::abs(SignedArea(o.points)) / ConvexHullArea(o.points), 0.6);

@@ -262,6 +262,12 @@ TEST(ValidateReport, OneEngineRowsAreItsTrialsAndVerdictsAreRunTrials) {
   ASSERT_TRUE(r.results[0].found);
   EXPECT_EQ(Lines(r.csv), 1 + 2 * 3);
   EXPECT_EQ(r.csv.rfind("arm,trial,seed,", 0), 0u);
+  // Trials are 1-based, as in every other output.
+  EXPECT_NE(r.csv.find("\nregions,1,"), std::string::npos) << r.csv;
+  EXPECT_NE(r.csv.find("\nregions,3,"), std::string::npos) << r.csv;
+  EXPECT_EQ(r.csv.find("\nregions,0,"), std::string::npos) << r.csv;
+  EXPECT_NE(r.summary.find("planned with minimum quality Q = "), std::string::npos) << r.summary;
+  EXPECT_NE(r.summary.find("--min-quality"), std::string::npos) << r.summary;
   const json j = json::parse(r.json);
   EXPECT_EQ(j["trials"], 3);
   EXPECT_EQ(j["object"]["file"], "ellipse.csv");
@@ -332,7 +338,29 @@ TEST(SimulateReport, JsonIsTheTrialAndEnginesAreCompared) {
   EXPECT_EQ(j["held_directions"], one.runs[0].trial.held_directions);
   EXPECT_EQ(j["per_direction"].size(), 26u);
   EXPECT_EQ(j["analytic_fc"].get<bool>(), one.runs[0].grasp.analytic_fc);
-  EXPECT_EQ(Lines(one.summary), 3);
+  // The verdict lines, the hold criterion with its units, then each failed
+  // direction by number with its margins.
+  EXPECT_NE(one.summary.find("\nheld: displacement <= "), std::string::npos) << one.summary;
+  EXPECT_NE(one.summary.find(" object units (0.02 engine units; one engine unit is "), std::string::npos)
+      << one.summary;
+  int failed = 0;
+  for (size_t k = 1; k < one.runs[0].trial.runs.size(); ++k) {
+    if (one.runs[0].trial.runs[k].held) continue;
+    ++failed;
+    EXPECT_NE(one.summary.find("  failed direction " + std::to_string(k) + " ("), std::string::npos) << one.summary;
+  }
+  EXPECT_EQ(Lines(one.summary), 4 + failed);
+  // A grasp lost in the settle: one line for the undisturbed run, one for
+  // every direction that failed with it.
+  ProtocolParams strong;
+  strong.magnitude = 0.6;
+  const SimulateReport weak = RunSimulateReport({a.get()}, ellipse, "e.csv", {3.5, 4.5, 5.5}, 0.5, strong, false);
+  if (!weak.runs[0].trial.undisturbed_held) {
+    EXPECT_NE(weak.summary.find("  failed undisturbed: displacement "), std::string::npos) << weak.summary;
+    EXPECT_NE(weak.summary.find("exactly as the undisturbed run: the grasp was lost before the disturbance"),
+              std::string::npos)
+        << weak.summary;
+  }
   // The trial's verdict opens the JSON, keys and values as VerdictJson writes them.
   const ReportJson ordered = ReportJson::parse(one.json);
   const ReportJson verdict_keys = VerdictJson(one.runs[0].trial);

@@ -139,6 +139,12 @@ Object ReadObjectCsv(const std::string& path) {
     in.read(text.data(), size);
   }
   if (in.bad() || (size > 0 && in.gcount() != size)) throw InputError(path + ": read error");
+  if (text.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0) {
+    throw InputError(path +
+                     ": is a PNG image, not an object CSV; plan, validate, simulate and fcspace take a .png --object "
+                     "directly (--points N, default 200), and `trigrasp import-silhouette --png " +
+                     path + " --out OBJECT.csv` writes it as a CSV");
+  }
   return ParseObjectCsv(text, path);
 }
 

@@ -64,6 +64,39 @@ std::string ArcText(const PositionArc& arc, int n) {
   return "[" + Fixed(arc.begin, 3) + ", " + Fixed(arc.end(n), 3) + "]";
 }
 
+// The length along the polygon of an arc of positions (position s lies a
+// fraction s - u of the way along edge u, 1-based).
+double ArcBoundaryLength(const std::vector<Eigen::Vector2d>& points, const PositionArc& arc) {
+  const int n = static_cast<int>(points.size());
+  double length = 0.0;
+  for (double s = arc.begin, left = arc.length; left > 0.0;) {
+    const double edge_start = std::floor(s);
+    const double step = std::min(left, edge_start + 1.0 - s);
+    const int u = (static_cast<int>(edge_start) - 1) % n;
+    length += step * (points[static_cast<size_t>((u + 1) % n)] - points[static_cast<size_t>(u)]).norm();
+    left -= step;
+    s = WrapPosition(s + step, n);
+  }
+  return length;
+}
+
+// "8.5, 9, 7 samples (3.1%, 3.3%, 2.6% of P)": each certified arc's length
+// in positions and as a share of the perimeter.
+std::string ArcLengthsText(const Object& object, const std::array<PositionArc, 3>& arcs) {
+  const double perimeter = Perimeter(object.points);
+  std::string samples, shares;
+  for (size_t k = 0; k < 3; ++k) {
+    if (k > 0) {
+      samples += ", ";
+      shares += ", ";
+    }
+    samples += Shortest(std::round(arcs[k].length * 100.0) / 100.0);
+    shares += Fixed(100.0 * ArcBoundaryLength(object.points, arcs[k]) / perimeter, 1);
+    shares += '%';
+  }
+  return samples + " samples (" + shares + " of P)";
+}
+
 // The cells of maximum C (indices into partition.cells, in partition order)
 // and their 1-based numbers in the printed table.
 struct MaxCells {
@@ -94,8 +127,8 @@ std::string FormatPlanReport(const Object& object, const Plan& plan, const PlanR
   std::ostringstream table;
   table << "trigrasp plan: " << request.label << " (" << request.source << "), N = " << n << " points, mu = " << plan.mu
         << " (phi = " << Fixed(partition.phi * 180.0 / std::numbers::pi, 3) << " deg), method " << plan.method;
-  if (plan.min_quality > 0.0) table << ", minimum quality " << plan.min_quality;
-  table << "\n";
+  table << ", minimum quality Q = " << plan.min_quality
+        << (plan.min_quality > 0.0 ? " (Ferrari-Canny, every triple of a grasp)" : " (plain force closure)") << "\n";
   table << "T_pn: " << partition.runs.size() << " runs per axis, " << partition.cells.size()
         << " cells with i >= j, maximum C = " << max.max_c << " in " << max.cells.size() << " cells\n\n";
   table << "Cells of maximum C (1-based, inclusive)\n";
@@ -140,7 +173,8 @@ std::string FormatPlanReport(const Object& object, const Plan& plan, const PlanR
       const IndependentRegions& g = grasps.front();
       table << "Best: I = " << FormatInterval(g.I, n) << ", J = " << FormatInterval(g.J, n)
             << ", K = " << FormatInterval(g.K, n) << " (shortest region " << g.min_region << " samples, "
-            << (g.verified ? "verified" : "not verified") << ")\n";
+            << (g.verified ? "verified" : "not verified") << "; certified arcs "
+            << (g.arcs_certified ? ArcLengthsText(object, g.arcs) : std::string("none")) << ")\n";
       table << "\nCertified arcs (1-based boundary positions, as simulate --contacts reads them): every contact on\n"
                "the polygon arc, with the edge normal inside an edge and every normal of a vertex's cone, passes\n";
       for (size_t r = 0; r < grasps.size(); ++r) {
@@ -151,7 +185,7 @@ std::string FormatPlanReport(const Object& object, const Plan& plan, const PlanR
           continue;
         }
         for (const PositionArc& arc : a.arcs) table << Pad(ArcText(arc, n), 20);
-        table << "\n";
+        table << " " << ArcLengthsText(object, a.arcs) << "\n";
       }
       if (!paper) {
         const int gap = plan.upper_bound - g.min_region;

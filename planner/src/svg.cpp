@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 #include <utility>
 
@@ -18,10 +19,59 @@ namespace {
 // Numbers with two decimals, never "-0.00" (SvgWriter's default).
 std::string F(double v) { return SvgWriter::TwoDecimals(v); }
 
+// A white outline behind a label's glyphs, so it reads on any background.
+constexpr const char* kHalo = "stroke=\"#ffffff\" stroke-width=\"3\" stroke-opacity=\"0.85\" paint-order=\"stroke\"";
+
+constexpr const char* kFont = "font-family=\"DejaVu Sans, Arial, sans-serif\" font-size=\"12\"";
+
 void Open(SvgWriter& out, double width, double height) {
   out.Raw("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-  out.Begin(width, height, true, "font-family=\"DejaVu Sans, Arial, sans-serif\" font-size=\"12\"");
+  out.Begin(width, height, true, kFont);
   out.Element("rect", {{"x", "0"}, {"y", "0"}, {"width", F(width)}, {"height", F(height)}}, "fill=\"#ffffff\"");
+}
+
+// A drawing whose canvas is @p frame (a viewBox from its top-left corner).
+void Open(SvgWriter& out, const TextBox& frame) {
+  out.Raw("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+  out.Begin(frame.x0, frame.y0, frame.x1 - frame.x0, frame.y1 - frame.y0, kFont);
+  out.Rect(frame.x0, frame.y0, frame.x1 - frame.x0, frame.y1 - frame.y0, "fill=\"#ffffff\"");
+}
+
+// The labels laid out so far: a new one goes where it overlaps none.
+class LabelLayout {
+ public:
+  void Take(const TextBox& box) { taken_.push_back(box); }
+  bool Free(const TextBox& box) const {
+    return std::none_of(taken_.begin(), taken_.end(), [&](const TextBox& t) { return t.Overlaps(box); });
+  }
+  /// The first of @p candidates that is free (taken), else none.
+  template <class Candidate>
+  std::optional<Candidate> First(const std::vector<Candidate>& candidates) {
+    for (const Candidate& c : candidates) {
+      if (Free(c.box)) {
+        Take(c.box);
+        return c;
+      }
+    }
+    return std::nullopt;
+  }
+  const std::vector<TextBox>& taken() const { return taken_; }
+
+ private:
+  std::vector<TextBox> taken_;
+};
+
+// A label at a place: its text anchor point and the box it takes.
+struct LabelSpot {
+  double x = 0.0;
+  double y = 0.0;
+  const char* anchor = "start";
+  TextBox box;
+};
+
+// The smallest box holding @p a and @p b.
+TextBox Union(const TextBox& a, const TextBox& b) {
+  return {std::min(a.x0, b.x0), std::min(a.y0, b.y0), std::max(a.x1, b.x1), std::max(a.y1, b.y1)};
 }
 
 void Text(SvgWriter& out, double x, double y, const std::string& text, const std::string& extra = "") {
@@ -93,6 +143,29 @@ void OutlineRect(SvgWriter& out, const MatrixFrame& f, const CyclicInterval& i, 
   }
 }
 
+// How far a friction cone drawn from sample k (inward normal angle th,
+// half-angle phi) may reach inside the outline: 0.9 of the nearest boundary
+// crossing of nine rays across it (the edges at sample k left out), at most
+// @p cap.
+double ConeLengthInside(const Object& object, int k, double th, double phi, double cap) {
+  const int n = object.size();
+  const Eigen::Vector2d p = object.points[static_cast<size_t>(k)];
+  double nearest = cap / 0.9;
+  for (int ray = 0; ray <= 8; ++ray) {
+    const Eigen::Vector2d d = Direction(th - phi + 2 * phi * ray / 8.0);
+    for (int u = 0; u < n; ++u) {
+      const int w = (u + 1) % n;
+      if (u == k || w == k) continue;
+      const Eigen::Vector2d a = object.points[static_cast<size_t>(u)], e = object.points[static_cast<size_t>(w)] - a;
+      const double den = Cross(d, e);
+      if (std::abs(den) < 1e-300) continue;
+      const double t = Cross(a - p, e) / den, s = Cross(a - p, d) / den;  // p + t d = a + s e
+      if (t > 0 && s >= 0 && s <= 1) nearest = std::min(nearest, t);
+    }
+  }
+  return std::min(cap, 0.9 * nearest);
+}
+
 const char* PrimitiveName(Primitive c) { return c == Primitive::kRight ? "r" : "l"; }
 
 }  // namespace
@@ -136,7 +209,7 @@ std::string RenderPpnSvg(const std::array<std::vector<PairClass>, 4>& classes,
                          const std::array<std::array<Primitive, 2>, 4>& primitives, int n, const std::string& title) {
   const double panel = 260.0, left = 56.0, top = 56.0, gap_x = 80.0, gap_y = 84.0;
   const double width = left + 2 * panel + gap_x + 24.0;
-  const double height = top + 2 * panel + gap_y + 70.0;
+  const double height = top + 2 * panel + gap_y + 86.0;  // the legend below the lower panels' axis label
   SvgWriter out;
   Open(out, width, height);
   Text(out, width / 2, 22, title, "text-anchor=\"middle\" font-size=\"14\"");
@@ -200,6 +273,7 @@ std::string RenderTpnSvg(const std::vector<std::uint8_t>& dense_c, const Partiti
                 "fill=\"" + TpnGrey(c) + "\" stroke=\"#000000\"");
     Text(out, lx + 22, y + 11, "C = " + std::to_string(c));
   }
+  LabelLayout matrix_labels;
   for (size_t r = 0; r < grasps.size(); ++r) {
     const IndependentRegions& g = grasps[r];
     // cell_index -1: a grasp of a planner that uses no cells (optimal).
@@ -213,11 +287,28 @@ std::string RenderTpnSvg(const std::vector<std::uint8_t>& dense_c, const Partiti
     if (cell) OutlineRect(out, f, cell->i, cell->j, color, false);
     OutlineRect(out, f, g.I, g.J, color, true);
     const std::string label = "Grasp " + std::to_string(r + 1);
-    // Label inside the first piece of the cell (or of I x J), near its top-left corner.
+    // Inside the matrix, by the first piece of the cell (or of I x J): its
+    // top-left corner inside, then its other corners, above and below it,
+    // then further down the matrix; the first spot no other label takes.
     const auto ip = Pieces(cell ? cell->i : g.I, n).front();
     const auto jp = Pieces(cell ? cell->j : g.J, n).back();
-    Text(out, f.X(ip.first) + 3, f.Y(jp.second) + 12, label,
-         "fill=\"" + color + "\" font-size=\"11\" font-weight=\"bold\"");
+    const double left = f.X(ip.first), right = f.X(ip.second), top = f.Y(jp.second), bottom = f.Y(jp.first);
+    const double w = EstimateTextWidth(label, 11, true);
+    std::vector<LabelSpot> spots;
+    const auto spot = [&](double x, double y) {
+      x = std::clamp(x, f.x0 + 2, f.x0 + f.size - w - 2);
+      y = std::clamp(y, f.y0 + 11, f.y0 + f.size - 4);
+      spots.push_back({x, y, "start", EstimateTextBox(x, y, label, 11, "start", true)});
+    };
+    spot(left + 3, top + 12);
+    spot(right - w - 3, top + 12);
+    spot(left + 3, bottom - 4);
+    spot(right - w - 3, bottom - 4);
+    spot(left + 3, top - 4);
+    spot(left + 3, bottom + 12);
+    for (double y = f.y0 + 12; y < f.y0 + f.size; y += 14) spot(left + 3, y);
+    const LabelSpot at = matrix_labels.First(spots).value_or(spots.front());
+    Text(out, at.x, at.y, label, "fill=\"" + color + "\" font-size=\"11\" font-weight=\"bold\" " + kHalo);
     const double y = f.y0 + 150 + 52 * static_cast<double>(r);
     out.Line(lx, y - 4, lx + 20, y - 4, "stroke=\"" + color + "\" stroke-width=\"2.5\"");
     if (cell) {
@@ -251,66 +342,39 @@ std::string RenderRegionsSvg(const Object& object, double mu, const IndependentR
     hi = hi.cwiseMax(p);
   }
   const double extent = std::max(hi.x() - lo.x(), hi.y() - lo.y());
-  const double cone_length = 0.22 * extent;
-  for (int r = 0; r < 3; ++r) {
-    const int k = regions[static_cast<size_t>(r)]->middle(n);
-    const Eigen::Vector2d p = object.points[static_cast<size_t>(k)];
-    const double th = object.theta[static_cast<size_t>(k)];
-    for (double a : {th - phi, th + phi}) {
-      lo = lo.cwiseMin(p + cone_length * Direction(a));
-      hi = hi.cwiseMax(p + cone_length * Direction(a));
-    }
-  }
-  const double plot = 480.0, pad = 80.0, top = 78.0;
-  const double scale = plot / std::max({hi.x() - lo.x(), hi.y() - lo.y(), 1e-300});
-  const double width = plot + 2 * pad, height = top + plot + 2 * pad;
-  // Centre the drawing; y upwards as in the paper.
-  const double ox = pad + (plot - scale * (hi.x() - lo.x())) / 2;
-  const double oy = top + pad + (plot - scale * (hi.y() - lo.y())) / 2;
-  auto sx = [&](const Eigen::Vector2d& p) { return ox + scale * (p.x() - lo.x()); };
-  auto sy = [&](const Eigen::Vector2d& p) { return oy + scale * (hi.y() - p.y()); };
-
-  SvgWriter out;
-  Open(out, width, height);
-  Text(out, width / 2, 22, title, "text-anchor=\"middle\" font-size=\"14\"");
-  std::ostringstream legend;
-  legend << "I = " << FormatInterval(grasp.I, n) << "  J = " << FormatInterval(grasp.J, n)
-         << "  K = " << FormatInterval(grasp.K, n) << "  shortest " << grasp.min_region << "  "
-         << (grasp.verified ? "verified (" + std::to_string(grasp.checked_triples) + " triples)" : "not verified");
-  Text(out, width / 2, 42, legend.str(), "text-anchor=\"middle\"");
-  std::ostringstream arcs;
-  if (grasp.arcs_certified) {
-    arcs << "certified arcs (solid):";
-    for (int r = 0; r < 3; ++r) {
-      const PositionArc& a = grasp.arcs[static_cast<size_t>(r)];
-      arcs << "  " << kNames[r] << " = [" << F(a.begin) << ", " << F(a.end(n)) << "]";
-    }
-  } else {
-    arcs << "no certified arcs";
-  }
-  Text(out, width / 2, 58, arcs.str(), "text-anchor=\"middle\" font-size=\"11\"");
-
+  // The object's larger side spans 480 px; y upwards as in the paper. The
+  // canvas is fitted to what is drawn once it is laid out.
+  const double scale = 480.0 / std::max(extent, 1e-300);
+  auto sx = [&](const Eigen::Vector2d& p) { return scale * (p.x() - lo.x()); };
+  auto sy = [&](const Eigen::Vector2d& p) { return scale * (hi.y() - p.y()); };
   auto screen = [&](const Eigen::Vector2d& p) { return Eigen::Vector2d(sx(p), sy(p)); };
+  TextBox drawn{0.0, 0.0, scale * (hi.x() - lo.x()), scale * (hi.y() - lo.y())};
+  const auto grow = [&](const Eigen::Vector2d& q, double r) {
+    drawn = Union(drawn, TextBox{q.x() - r, q.y() - r, q.x() + r, q.y() + r});
+  };
+
+  SvgWriter body;
   std::vector<Eigen::Vector2d> outline;
   for (const auto& p : object.points) outline.push_back(screen(p));
-  out.Element("polygon", {},
-              "fill=\"#f4f4f4\" stroke=\"#000000\" stroke-width=\"1\" points=\"" + out.Points(outline) + "\"");
+  body.Element("polygon", {},
+               "fill=\"#f4f4f4\" stroke=\"#000000\" stroke-width=\"1\" points=\"" + body.Points(outline) + "\"");
 
   for (int r = 0; r < 3; ++r) {
     const CyclicInterval& run = *regions[static_cast<size_t>(r)];
     const std::string color = RegionColor(r);
-    out.Open("g", {{"id", std::string("region-") + kNames[r]}, {"fill", color}, {"stroke", color}});
+    body.Open("g", {{"id", std::string("region-") + kNames[r]}, {"fill", color}, {"stroke", color}});
     if (run.count > 1) {
       std::vector<Eigen::Vector2d> samples;
       samples.reserve(static_cast<size_t>(run.count));
       for (int o = 0; o < run.count; ++o) samples.push_back(screen(object.points[static_cast<size_t>(run.at(o, n))]));
-      out.Element("polyline", {},
-                  "fill=\"none\" stroke-width=\"5\" stroke-opacity=\"0.55\" stroke-linecap=\"round\" points=\"" +
-                      out.Points(samples) + "\"");
+      body.Element("polyline", {},
+                   "fill=\"none\" stroke-width=\"5\" stroke-opacity=\"0.55\" stroke-linecap=\"round\" points=\"" +
+                       body.Points(samples) + "\"");
     }
     for (int o = 0; o < run.count; ++o) {
       const auto& p = object.points[static_cast<size_t>(run.at(o, n))];
-      out.Circle(sx(p), sy(p), "r=\"3.5\" stroke=\"none\"");
+      body.Circle(sx(p), sy(p), "r=\"3.5\" stroke=\"none\"");
+      grow(screen(p), 3.5);
     }
     // The certified arc (IndependentRegions::arcs): where the finger may land, drawn as a
     // solid line just outside the boundary beside the sample run.
@@ -330,46 +394,101 @@ std::string RenderRegionsSvg(const Object& object, double mu, const IndependentR
       std::vector<Eigen::Vector2d> line{screen(at(arc.begin))};
       for (double v = std::floor(arc.begin) + 1; v < arc.begin + arc.length; v += 1.0) line.push_back(screen(at(v)));
       line.push_back(screen(at(arc.begin + arc.length)));
-      out.Element("polyline", {{"id", std::string("arc-") + kNames[r]}},
-                  "fill=\"none\" stroke-width=\"3\" stroke-linecap=\"butt\" points=\"" + out.Points(line) + "\"");
+      for (const auto& q : line) grow(q, 1.5);
+      body.Element("polyline", {{"id", std::string("arc-") + kNames[r]}},
+                   "fill=\"none\" stroke-width=\"3\" stroke-linecap=\"butt\" points=\"" + body.Points(line) + "\"");
     }
-    out.Close("g");
+    body.Close("g");
   }
 
-  // All samples, and every few a 1-based index just outside the boundary.
-  out.Open("g", {{"fill", "#000000"}});
-  for (const auto& p : object.points) out.Circle(sx(p), sy(p), "r=\"1.6\"");
-  out.Close("g");
-  out.Open("g", {{"font-size", "9"}, {"fill", "#555555"}, {"text-anchor", "middle"}});
+  // All samples, and every few a 1-based index just outside the boundary
+  // (one that would overlap an index already placed is left out).
+  body.Open("g", {{"fill", "#000000"}});
+  for (const auto& p : object.points) body.Circle(sx(p), sy(p), "r=\"1.6\"");
+  body.Close("g");
+  LabelLayout labels;
+  body.Open("g", {{"font-size", "9"}, {"fill", "#555555"}, {"text-anchor", "middle"}});
   for (int t : Ticks(n, 16)) {
     const auto& p = object.points[static_cast<size_t>(t - 1)];
     const Eigen::Vector2d nn = object.normal(t - 1);
     // Outward in screen space: -normal, with y flipped.
-    Text(out, sx(p) - 11 * nn.x(), sy(p) + 11 * nn.y() + 3, std::to_string(t));
+    std::vector<LabelSpot> spots;
+    for (double d : {11.0, 17.0}) {
+      const double x = sx(p) - d * nn.x(), y = sy(p) + d * nn.y() + 3;
+      spots.push_back({x, y, "middle", EstimateTextBox(x, y, std::to_string(t), 9, "middle")});
+    }
+    if (const auto at = labels.First(spots)) {
+      Text(body, at->x, at->y, std::to_string(t));
+      drawn = Union(drawn, at->box);
+    }
   }
-  out.Close("g");
+  body.Close("g");
 
   for (int r = 0; r < 3; ++r) {
     const CyclicInterval& run = *regions[static_cast<size_t>(r)];
     const int k = run.middle(n);
     const Eigen::Vector2d p = object.points[static_cast<size_t>(k)];
     const double th = object.theta[static_cast<size_t>(k)];
+    // The cone ends inside the outline: short of the first boundary point
+    // any of its rays meets.
+    const double cone_length = ConeLengthInside(object, k, th, phi, 0.22 * extent);
     const Eigen::Vector2d a = p + cone_length * Direction(th - phi), b = p + cone_length * Direction(th + phi);
     const Eigen::Vector2d m = p + cone_length * std::cos(phi) * Direction(th);
     const std::string color = RegionColor(r);
-    out.Element("polygon", {{"id", std::string("cone-") + kNames[r]},
-                            {"fill", color},
-                            {"fill-opacity", "0.22"},
-                            {"stroke", color},
-                            {"stroke-width", "1.2"},
-                            {"points", out.Points({screen(p), screen(a), screen(b)})}});
-    out.Line(sx(p), sy(p), sx(m), sy(m), "stroke=\"" + color + "\" stroke-dasharray=\"3 3\"");
-    // The label sits outside the boundary, anchored on the side facing away from it.
+    body.Element("polygon", {{"id", std::string("cone-") + kNames[r]},
+                             {"fill", color},
+                             {"fill-opacity", "0.22"},
+                             {"stroke", color},
+                             {"stroke-width", "1.2"},
+                             {"points", body.Points({screen(p), screen(a), screen(b)})}});
+    body.Line(sx(p), sy(p), sx(m), sy(m), "stroke=\"" + color + "\" stroke-dasharray=\"3 3\"");
+    // The label outside the boundary, anchored on the side facing away from
+    // it, as near as the labels and indices already placed allow.
     const Eigen::Vector2d nn = object.normal(k);
     const char* anchor = -nn.x() > 0.35 ? "start" : (-nn.x() < -0.35 ? "end" : "middle");
-    Text(out, sx(p) - 26 * nn.x(), sy(p) + 26 * nn.y() + 4, std::string(kNames[r]) + " = " + FormatInterval(run, n),
-         std::string("text-anchor=\"") + anchor + "\" font-weight=\"bold\" fill=\"" + color + "\"");
+    const std::string label = std::string(kNames[r]) + " = " + FormatInterval(run, n);
+    std::vector<LabelSpot> spots;
+    for (double d = 26.0; d <= 200.0; d += 12.0) {
+      const double x = sx(p) - d * nn.x(), y = sy(p) + d * nn.y() + 4;
+      spots.push_back({x, y, anchor, EstimateTextBox(x, y, label, 12, anchor, true)});
+    }
+    const LabelSpot at = labels.First(spots).value_or(spots.front());
+    Text(body, at.x, at.y, label,
+         std::string("text-anchor=\"") + at.anchor + "\" font-weight=\"bold\" fill=\"" + color + "\" " + kHalo);
+    drawn = Union(drawn, at.box);
   }
+
+  // The header: the title, the regions, the certified arcs.
+  std::ostringstream legend;
+  legend << "I = " << FormatInterval(grasp.I, n) << "  J = " << FormatInterval(grasp.J, n)
+         << "  K = " << FormatInterval(grasp.K, n) << "  shortest " << grasp.min_region << "  "
+         << (grasp.verified ? "verified (" + std::to_string(grasp.checked_triples) + " triples)" : "not verified");
+  std::ostringstream arcs;
+  if (grasp.arcs_certified) {
+    arcs << "certified arcs (solid):";
+    for (int r = 0; r < 3; ++r) {
+      const PositionArc& a = grasp.arcs[static_cast<size_t>(r)];
+      arcs << "  " << kNames[r] << " = [" << F(a.begin) << ", " << F(a.end(n)) << "]";
+    }
+  } else {
+    arcs << "no certified arcs";
+  }
+  const double margin = 16.0, header = 70.0;
+  const double header_width =
+      std::max({EstimateTextWidth(title, 14), EstimateTextWidth(legend.str(), 12), EstimateTextWidth(arcs.str(), 11)}) +
+      2 * margin;
+  TextBox frame{drawn.x0 - margin, drawn.y0 - margin - header, drawn.x1 + margin, drawn.y1 + margin};
+  if (const double extra = header_width - (frame.x1 - frame.x0); extra > 0) {
+    frame.x0 -= extra / 2;
+    frame.x1 += extra / 2;
+  }
+  const double cx = (frame.x0 + frame.x1) / 2;
+  SvgWriter out;
+  Open(out, frame);
+  Text(out, cx, frame.y0 + 24, title, "text-anchor=\"middle\" font-size=\"14\"");
+  Text(out, cx, frame.y0 + 44, legend.str(), "text-anchor=\"middle\"");
+  Text(out, cx, frame.y0 + 60, arcs.str(), "text-anchor=\"middle\" font-size=\"11\"");
+  out.Raw(body.str());
   out.Close("svg");
   return out.str();
 }

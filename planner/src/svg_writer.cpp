@@ -4,6 +4,36 @@
 
 namespace trigrasp {
 
+double EstimateTextWidth(std::string_view text, double font_size, bool bold) {
+  // DejaVu Sans advances (em), rounded up: narrow punctuation, digits,
+  // lower and upper case; anything else as the widest lower case.
+  double em = 0.0;
+  for (const char c : text) {
+    if (c == ' ' || c == '.' || c == ',' || c == ':' || c == ';' || c == '\'' || c == '|' || c == '!') {
+      em += 0.34;
+    } else if (c == '[' || c == ']' || c == '(' || c == ')' || c == 'i' || c == 'j' || c == 'l' || c == 'I' ||
+               c == 'f' || c == 't' || c == 'r' || c == '-' || c == '/') {
+      em += 0.42;
+    } else if ((c >= '0' && c <= '9') || c == '=' || c == '+' || c == '_' || c == '^' || c == '*') {
+      em += 0.84 * (c >= '0' && c <= '9' ? 0.76 : 1.0);
+    } else if (c >= 'A' && c <= 'Z') {
+      em += c == 'M' || c == 'W' ? 1.0 : 0.79;
+    } else if (c == 'm' || c == 'w') {
+      em += 0.98;
+    } else {
+      em += 0.64;
+    }
+  }
+  return em * font_size * (bold ? 1.1 : 1.0);
+}
+
+TextBox EstimateTextBox(double x, double y, std::string_view text, double font_size, std::string_view anchor,
+                        bool bold) {
+  const double w = EstimateTextWidth(text, font_size, bold);
+  const double left = anchor == "middle" ? x - w / 2 : anchor == "end" ? x - w : x;
+  return TextBox{left, y - 0.8 * font_size, left + w, y + 0.25 * font_size};
+}
+
 std::string SvgWriter::TwoDecimals(double v) { return FixedNonNegativeZero(v, 2); }
 
 std::string SvgWriter::Points(const std::vector<Eigen::Vector2d>& points) const {
@@ -40,6 +70,16 @@ void SvgWriter::Begin(double width, double height, bool view_box, std::string_vi
   } else {
     Open("svg", {{"xmlns", "http://www.w3.org/2000/svg"}, {"width", w}, {"height", h}}, extra);
   }
+}
+
+void SvgWriter::Begin(double x0, double y0, double width, double height, std::string_view extra) {
+  const std::string w = Num(width), h = Num(height);
+  Open("svg",
+       {{"xmlns", "http://www.w3.org/2000/svg"},
+        {"width", w},
+        {"height", h},
+        {"viewBox", Num(x0) + " " + Num(y0) + " " + w + " " + h}},
+       extra);
 }
 
 void SvgWriter::Element(std::string_view tag, SvgAttributes attributes, std::string_view extra) {

@@ -11,6 +11,7 @@ add_library(trigrasp_sim_report
   src/cross_engine_report.cpp
   src/validate_report.cpp
   src/simulate_report.cpp
+  src/trial_trace.cpp
 )
 add_library(trigrasp::sim_report ALIAS trigrasp_sim_report)
 target_include_directories(trigrasp_sim_report PUBLIC include)

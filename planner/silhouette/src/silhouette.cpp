@@ -116,6 +116,8 @@ class Contourer {
   int h_ = 0;
 };
 
+bool OnBorder(int x, int y, int w, int h) { return x == 0 || y == 0 || x == w - 1 || y == h - 1; }
+
 std::vector<double> GaussianKernel(double sigma) {
   const int radius = static_cast<int>(std::ceil(3.0 * sigma));
   std::vector<double> k(static_cast<size_t>(2 * radius + 1));
@@ -177,14 +179,28 @@ Silhouette TraceSilhouette(const GreyImage& image, const SilhouetteOptions& opti
   if (w <= 0 || h <= 0 || image.pixels.size() != static_cast<size_t>(w) * h) {
     throw InputError(source + ": empty or inconsistent image");
   }
-  // 8-connected components of the thresholded image; keep the largest.
+  // The background is the side that holds most of the border.
   const size_t npix = static_cast<size_t>(w) * h;
+  const auto light = [&](size_t p) { return image.pixels[p] >= options.threshold; };
+  long long border_total = 0, border_light = 0;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      if (!OnBorder(x, y, w, h)) continue;
+      ++border_total;
+      border_light += light(static_cast<size_t>(y) * w + x);
+    }
+  }
+  const bool dark_object = (2 * border_light > border_total) != options.invert;
+  const auto object_side = [&](size_t p) { return light(p) != dark_object; };
+  const std::string side = dark_object ? "dark" : "light";
+  const std::string seen = "the " + side + " object on a " + (dark_object ? "light" : "dark") + " background";
+  // 8-connected components of the object side; keep the largest.
   std::vector<int> label(npix, 0);
   std::vector<size_t> stack;
   int components = 0, best = 0;
-  long long best_size = 0;
+  long long best_size = 0, object_pixels = 0;
   for (size_t p0 = 0; p0 < npix; ++p0) {
-    if (label[p0] != 0 || image.pixels[p0] < options.threshold) continue;
+    if (label[p0] != 0 || !object_side(p0)) continue;
     ++components;
     long long size = 0;
     label[p0] = components;
@@ -199,21 +215,45 @@ Silhouette TraceSilhouette(const GreyImage& image, const SilhouetteOptions& opti
           const int xx = x + dx, yy = y + dy;
           if (xx < 0 || yy < 0 || xx >= w || yy >= h) continue;
           const size_t q = static_cast<size_t>(yy) * w + xx;
-          if (label[q] == 0 && image.pixels[q] >= options.threshold) {
+          if (label[q] == 0 && object_side(q)) {
             label[q] = components;
             stack.push_back(q);
           }
         }
       }
     }
+    object_pixels += size;
     if (size > best_size) {
       best_size = size;
       best = components;
     }
   }
   if (components == 0) {
-    throw InputError(source + ": no pixel reaches the threshold " + std::to_string(options.threshold) +
-                     " (expected a light object on a dark background)");
+    throw InputError(source + ": no " + side + " pixel (threshold " + std::to_string(options.threshold) +
+                     ") inside a " + (dark_object ? "light" : "dark") + " border: the image holds no object" +
+                     (options.invert ? "; drop --invert" : ""));
+  }
+  std::array<long long, 4> contact{};  // top, bottom, left, right
+  for (int x = 0; x < w; ++x) {
+    contact[0] += label[static_cast<size_t>(x)] == best;
+    contact[1] += label[static_cast<size_t>(h - 1) * w + x] == best;
+  }
+  for (int y = 0; y < h; ++y) {
+    contact[2] += label[static_cast<size_t>(y) * w] == best;
+    contact[3] += label[static_cast<size_t>(y) * w + w - 1] == best;
+  }
+  long long border_contact = 0;  // each pixel once, the corners too
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) border_contact += OnBorder(x, y, w, h) && label[static_cast<size_t>(y) * w + x] == best;
+  }
+  if (border_contact > 0 && !options.allow_border) {
+    std::ostringstream m;
+    m << source << ": " << seen << " (" << best_size << " pixels) touches the image border on " << border_contact
+      << " pixels (top " << contact[0] << ", bottom " << contact[1] << ", left " << contact[2] << ", right "
+      << contact[3] << "), so its outline there would be the image's edge; pad the image with background, pass "
+      << (options.invert ? "no --invert" : "--invert") << " if the object is the " << (dark_object ? "light" : "dark")
+      << " side, or --allow-border to trace it cut by the edge";
+    throw InputError(m.str());
   }
   // Fill holes: the outside is the background 4-connected to the border of
   // an image padded by one pixel.
@@ -253,6 +293,17 @@ Silhouette TraceSilhouette(const GreyImage& image, const SilhouetteOptions& opti
     }
   }
   result.holes_filled = result.pixels - best_size;
+  result.other_pixels = object_pixels - best_size;
+  result.dark_object = dark_object;
+  result.border_contact = border_contact;
+  if (static_cast<double>(result.pixels) > kMaxSilhouetteFill * static_cast<double>(npix)) {
+    std::ostringstream m;
+    m << source << ": " << seen << ", its holes filled, covers " << std::lround(100.0 * result.pixels / npix)
+      << "% of the " << w << " x " << h << " image (more than " << std::lround(100 * kMaxSilhouetteFill)
+      << "%): a frame or the background, not an object; crop the image to the object with a margin of background"
+      << (options.invert ? ", or drop --invert" : ", or pass --invert if the object is the other side");
+    throw InputError(m.str());
+  }
 
   // Contour the (blurred) filled mask at level 0.5 on a grid of pixel centres.
   const int pad = static_cast<int>(std::ceil(3.0 * options.sigma)) + 2;
@@ -326,14 +377,30 @@ std::string SilhouetteCsvComment(const ImportedSilhouette& imported, const Silho
   std::ostringstream comment;
   comment << "Imported from the silhouette " << std::filesystem::path(png_path).filename().string()
           << " by trigrasp import-silhouette --points " << options.points << " --threshold " << options.threshold
-          << " --sigma " << options.sigma << ".\n"
-          << "Largest 8-connected component (" << s.components << " found), holes filled (" << s.holes_filled
-          << " pixels), " << s.pixels << " pixels;\n"
+          << " --sigma " << options.sigma << (options.invert ? " --invert" : "")
+          << (options.allow_border ? " --allow-border" : "") << ".\n"
+          << (s.dark_object ? "Dark object on a light background; largest" : "Largest") << " 8-connected component ("
+          << s.components << " found), holes filled (" << s.holes_filled << " pixels), " << s.pixels << " pixels;\n"
           << "outer boundary by marching squares at level 0.5 after a Gaussian blur, resampled uniformly by arc "
              "length.\n"
           << "Units are pixels, y flipped to grow upward. Normals estimated from the samples (perpendicular to the "
              "central-difference chord).";
   return comment.str();
+}
+
+std::string SilhouetteSummary(const ImportedSilhouette& imported) {
+  const Silhouette& s = imported.trace;
+  std::ostringstream line;
+  line << imported.object.size() << " points from " << s.pixels << " pixels of the "
+       << (s.dark_object ? "dark object on a light" : "light object on a dark") << " background";
+  if (s.components > 1) {
+    line << ", the largest of " << s.components << " shapes (the other " << s.components - 1 << ": " << s.other_pixels
+         << " pixels in all)";
+  }
+  if (s.border_contact > 0) line << ", touching the border on " << s.border_contact << " pixels";
+  line << ", area " << std::abs(SignedArea(imported.object.points)) << " px^2, perimeter "
+       << Perimeter(imported.object.points) << " px";
+  return line.str();
 }
 
 }  // namespace trigrasp

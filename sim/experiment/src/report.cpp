@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -21,6 +22,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <utility>
 
 namespace trigrasp::experiment {
 namespace fs = std::filesystem;
@@ -801,6 +803,74 @@ void RenderAnalysis(const MetaView& meta, const json& planning, const std::strin
 
 }  // namespace
 
+// What a report file holds, by its name (a plot by its prefix).
+std::string ReportFileText(const std::string& file) {
+  static const std::array<std::pair<const char*, const char*>, 12> kFiles{{
+      {"table1.md", "Table I: the cells of T_pn and the independent regions each planner found, with their lengths"},
+      {"table1.tex", "Table I as a LaTeX float (booktabs), the same caption"},
+      {"table2.md", "Table II: held rate with its Wilson 95% interval per object, mu, engine and method"},
+      {"table2.tex", "Table II as a LaTeX float (booktabs)"},
+      {"summary.csv", "one row per cell of the matrix: trials, valid, held, held rate and its interval"},
+      {"summary.json", "the rows of summary.csv with the run's seed, matrix and protocol"},
+      {"pairwise.md", "pairwise sign tests between the methods, Holm-adjusted"},
+      {"analysis.json", "the numbers of pairwise.md, thresholds.md and appendix.md"},
+      {"thresholds.md",
+       "per method, pooled over the objects: the positioning error at which the held rate falls "
+       "below 0.95"},
+      {"appendix.md", "the thresholds of thresholds.md per object"},
+      {"plots/rate_vs_error_", "held rate against the positioning error, one plot per object, mu and engine"},
+      {"plots/rate_vs_magnitude_", "held rate against the disturbance magnitude, one plot per object, mu and engine"},
+  }};
+  for (const auto& [name, text] : kFiles) {
+    if (file.rfind(name, 0) == 0) return text;
+  }
+  if (file == "plots/pooled_rate_vs_error.svg") return "held rate against the positioning error, pooled over objects";
+  return "";
+}
+
+// The README.md of an experiment folder: what each file holds and the
+// commands that rerun and re-render it.
+std::string FolderReadme(const MetaView& meta, const std::vector<std::pair<std::string, std::string>>& files,
+                         bool timed) {
+  const std::string spec = meta.summary.contains("spec_file") ? meta.summary.at("spec_file").get<std::string>() : "";
+  const std::string name = meta.summary.contains("experiment") ? meta.summary.at("experiment").get<std::string>() : "";
+  std::string o = "# Experiment " + name + "\n\nWritten by `trigrasp experiment " +
+                  (spec.empty() ? std::string("SPEC.toml") : spec) + " --out DIR` (seed " + std::to_string(meta.seed) +
+                  ", " + std::to_string(meta.trials_per_cell) +
+                  " trials per cell), DIR this folder. Rerunning that command resumes the cells already run; "
+                  "`trigrasp table DIR` re-renders every file of the second list, this one included, from the "
+                  "first.\n\n## What the run wrote\n\n"
+                  "- `experiment.json`: the spec as run: objects (with a hash of each object's points), matrix, "
+                  "protocol, planner and every cell with its fingerprint\n"
+                  "- `planning.json`: each object's plan at each mu: grasps, certified arcs, lengths\n"
+                  "- `trials.csv`: one row per trial of every cell (1-based trials), the trial seed and its verdict\n"
+                  "- `cells/`: the same rows, one file per cell, from which a rerun resumes\n"
+                  "- `figures/`: each object's independent regions at each mu, per planner (SVG)\n";
+  if (timed) o += "- `timing.json`: the planners' wall times (`[report] planning_time`)\n";
+  o += "\n## What `trigrasp table DIR` renders\n\n";
+  bool plots = false;
+  for (const auto& [file, text] : files) {
+    if (file.rfind("plots/", 0) == 0) {
+      plots = true;
+      continue;
+    }
+    o += "- `" + file + "`: " + ReportFileText(file) + "\n";
+  }
+  if (plots) {
+    std::vector<std::string> kinds;
+    for (const auto& [file, text] : files) {
+      if (file.rfind("plots/", 0) != 0) continue;
+      const std::string what = ReportFileText(file);
+      if (std::find(kinds.begin(), kinds.end(), what) == kinds.end()) kinds.push_back(what);
+    }
+    o += "- `plots/`: SVG plots: ";
+    for (size_t k = 0; k < kinds.size(); ++k) o += (k ? "; " : "") + kinds[k];
+    o += "\n";
+  }
+  o += "- `README.md`: this file\n";
+  return o;
+}
+
 Report RenderReport(const ReportSources& in) {
   const MetaView meta = ReadMeta(ParseJsonText(in.meta_text, in.meta_source), in.meta_source);
   const json planning = ParseJsonText(in.planning_text, in.planning_source);
@@ -888,27 +958,34 @@ Report RenderReport(const ReportSources& in) {
       }
     }
     const std::string planner_noun = meta.planners.size() > 1 ? " planners" : " planner";
-    std::string md =
-        "# Table I: independent regions\n\n"
-        "Cells of T_pn and the independent regions I, J, K found by the " +
-        (planner.empty() ? std::string("planner") : planner + planner_noun) +
-        " (certified exhaustively), 1-based sample indices; the paper's published numbers "
-        "(Section IV) beside ours where the paper's object is ours, in a note under the table where "
-        "it is not. Shortest = samples in the shortest region. Length = for our grasps, the certified "
-        "arc of each region (where its finger may land: a part of the arc from the region's first "
-        "sample to its last), for the paper's published regions that whole sample arc, in percent "
-        "of the perimeter P (`-`: no certified arc). Planning time: wall time of the planner "
-        "alone, the fastest of 3 runs (`-` when the run did not time it: `[report] planning_time`).\n\n" +
-        partial_paragraph;
+    bool published_same = false, published_other = false;
+    for (const auto& o : meta.objects) {
+      if (o.published.empty()) continue;
+      (o.same ? published_same : published_other) = true;
+    }
+    // One caption, which the Markdown and the LaTeX both print: it claims
+    // published numbers and planning times only where the folder has them.
+    std::string caption = "Cells of T_pn and the independent regions I, J, K found by the " +
+                          (planner.empty() ? std::string("planner") : planner + planner_noun) +
+                          " (certified exhaustively), 1-based sample indices";
+    if (published_same || published_other) {
+      caption += std::string("; the paper's published numbers (Section IV) ") +
+                 (published_same ? "beside ours where the paper's object is ours" : "") +
+                 (published_same && published_other ? ", " : "") +
+                 (published_other ? "in a note under the table where it is not" : "");
+    }
+    caption +=
+        ". Shortest: samples in the shortest region. Length: for our grasps, the certified arc of each region (where "
+        "its finger may land: a part of the arc from the region's first sample to its last)";
+    if (published_same || published_other) caption += ", for the paper's published regions that whole sample arc";
+    caption += ", in percent of the perimeter P (-: no certified arc). ";
+    caption += planning_seconds.empty()
+                   ? "Planning time: not measured in this run (-; [report] planning_time = true measures it)."
+                   : "Planning time: wall time of the planner alone, the fastest of 3 runs.";
+    caption += " Seed " + std::to_string(meta.seed) + ".";
+    std::string md = "# Table I: independent regions\n\n" + caption + "\n\n" + partial_paragraph;
     LatexFloat tex;
-    tex.caption = Latex(partial.empty() ? "" : partial + ". ") + "Independent regions $I$, $J$, $K$ found by the " +
-                  Latex(planner.empty() ? std::string("planner") : planner + planner_noun) +
-                  " (certified exhaustively), 1-based sample indices, beside the paper's published numbers for the "
-                  "same object. Shortest: samples in the shortest region; length: the certified arc of each of our "
-                  "regions (for the published regions, the arc from first to last sample), in "
-                  "percent of the perimeter $P$; planning time: wall time of the planner alone, fastest of 3 runs. "
-                  "Seed " +
-                  std::to_string(meta.seed) + ".";
+    tex.caption = Latex((partial.empty() ? "" : partial + ". ") + caption);
     tex.label = "tab:regions";
     tex.columns = "@{}lllrlllrr@{}";
     tex.head = {
@@ -1042,6 +1119,10 @@ Report RenderReport(const ReportSources& in) {
     const std::vector<std::string>& errors = meta.errors;
     const std::vector<std::string>& magnitudes = meta.magnitudes;
     const std::vector<std::string>& methods = meta.methods;
+    // One magnitude: its column would repeat the error sweep's, so no
+    // magnitude sweep is drawn or tabled.
+    const bool magnitude_sweep = magnitudes.size() > 1;
+    const std::vector<std::string> swept_magnitudes = magnitude_sweep ? magnitudes : std::vector<std::string>{};
     std::string md =
         "# Table II: robustness of the grasp methods\n\n"
         "Held rate (a grasp is held when it resists every disturbance direction), Wilson 95% interval and "
@@ -1061,8 +1142,10 @@ Report RenderReport(const ReportSources& in) {
         "Held rate of each grasp method (a grasp is held when it resists every disturbance direction), "
         "with its Wilson 95\\% interval below, against the positioning error $e$ (each contact "
         "moved by an arc length uniform in $[-eP, eP]$, $P$ the perimeter; disturbance " +
-        pm + "~$F$) and against the disturbance magnitude (relative to the grip force $F$; $e = " + pe +
-        "$); regions arms: contacts uniform on the certified arcs, then the error. --: not in the matrix; "
+        pm + "~$F$)" +
+        (magnitude_sweep ? " and against the disturbance magnitude (relative to the grip force $F$; $e = " + pe + "$)"
+                         : std::string(", the disturbance relative to the grip force $F$")) +
+        "; regions arms: contacts uniform on the certified arcs, then the error. --: not in the matrix; "
         "missing: no trials. " +
         std::to_string(meta.trials_per_cell) +
         " trials per cell ($n$: the valid ones where fewer, the others had no grasp or were rejected), seed " +
@@ -1078,18 +1161,22 @@ Report RenderReport(const ReportSources& in) {
                                            [](const auto& c) { return c.key.position_error == "region"; });
     // The error of a method's magnitude sweep: the plot error, or "region".
     const auto sweep_error = [&](const std::string& m) { return has(m, pe) ? pe : std::string("region"); };
-    const int ncols = (region_column ? 2 : 1) + static_cast<int>(errors.size() + magnitudes.size());
+    const int ncols = (region_column ? 2 : 1) + static_cast<int>(errors.size() + swept_magnitudes.size());
     tex.columns = "@{}l" + std::string(static_cast<size_t>(ncols - 1), 'c') + "@{}";
     {
       const int e_last = (region_column ? 2 : 1) + static_cast<int>(errors.size());
       std::string h1 = " & \\multicolumn{" + std::to_string(errors.size() + (region_column ? 1 : 0)) +
-                       "}{c}{Positioning error $e$ (magnitude " + pm + ")} & \\multicolumn{" +
-                       std::to_string(magnitudes.size()) + "}{c}{Disturbance magnitude ($e = " + pe + "$)} \\\\";
-      std::string rules = "\\cmidrule(lr){2-" + std::to_string(e_last) + "}\\cmidrule(l){" +
-                          std::to_string(e_last + 1) + "-" + std::to_string(ncols) + "}";
+                       "}{c}{Positioning error $e$ (magnitude " + pm + ")}";
+      std::string rules = "\\cmidrule(lr){2-" + std::to_string(e_last) + "}";
+      if (magnitude_sweep) {
+        h1 +=
+            " & \\multicolumn{" + std::to_string(magnitudes.size()) + "}{c}{Disturbance magnitude ($e = " + pe + "$)}";
+        rules += "\\cmidrule(l){" + std::to_string(e_last + 1) + "-" + std::to_string(ncols) + "}";
+      }
+      h1 += " \\\\";
       std::string h2 = region_column ? "Method & in region" : "Method";
       for (const auto& e : errors) h2 += " & " + e;
-      for (const auto& g : magnitudes) h2 += " & " + g;
+      for (const auto& g : swept_magnitudes) h2 += " & " + g;
       tex.head = {h1, rules, h2 + " \\\\"};
     }
     // A cell that applies but has no rows is missing, not "-".
@@ -1131,7 +1218,7 @@ Report RenderReport(const ReportSources& in) {
         }
         md += Markdown(t);
       }
-      {
+      if (magnitude_sweep) {
         TextTable t;
         t.caption = caption_prefix + "Held rate vs disturbance magnitude: " + tag + ", positioning error " + pe;
         t.header = {"Method"};
@@ -1156,7 +1243,7 @@ Report RenderReport(const ReportSources& in) {
           std::vector<std::string> row{Latex(m)};
           if (region_column) row.push_back(cell(get(object, mu, m, "region", pm, engine), has(m, "region")));
           for (const auto& e : errors) row.push_back(cell(get(object, mu, m, e, pm, engine), has(m, e)));
-          for (const auto& g : magnitudes) {
+          for (const auto& g : swept_magnitudes) {
             row.push_back(cell(get(object, mu, m, sweep_error(m), g, engine), has(m, sweep_error(m))));
           }
           group.rows.push_back(row);
@@ -1190,7 +1277,7 @@ Report RenderReport(const ReportSources& in) {
              LinePlotSvg(caption_prefix + "Held rate vs positioning error: " + tag + ", magnitude " + pm,
                          "positioning error e (fraction of the perimeter)", xt, series));
       }
-      {
+      if (magnitude_sweep) {
         std::vector<PlotSeries> series;
         std::vector<double> xt;
         xt.reserve(magnitudes.size());
@@ -1214,6 +1301,7 @@ Report RenderReport(const ReportSources& in) {
     emit("table2.tex", Render(tex, ncols));
   }
   RenderAnalysis(meta, planning, in.planning_source, rows, partial, emit);
+  emit("README.md", FolderReadme(meta, report.files, !in.timing_text.empty()));
   return report;
 }
 

@@ -249,7 +249,7 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& source, con
     std::set<std::string> names;
     r.NonEmptyArray(*n, "objects", [&](const toml::node& e, const std::string& key) {
       const toml::table& t = r.Table(e, key);
-      r.OnlyKeys(t, key, {"name", "file", "points", "paper", "paper_same_object", "published"});
+      r.OnlyKeys(t, key, {"name", "file", "points", "allow_border", "paper", "paper_same_object", "published"});
       SpecObject o;
       const toml::node* file = r.Required(t, key, "file");
       o.file = r.String(*file, key + ".file");
@@ -275,6 +275,12 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& source, con
       } else if (png) {
         o.silhouette_points = kSpecSilhouettePoints;
       }
+      bool allow_border = false;
+      if (const toml::node* ab = t.get("allow_border")) {
+        if (!png)
+          r.Fail(ab->source(), key + ".allow_border", "applies to a silhouette PNG only, not to '" + o.file + "'");
+        allow_border = r.Boolean(*ab, key + ".allow_border");
+      }
       std::error_code ec;
       if (!std::filesystem::is_regular_file(o.path, ec)) {
         const std::filesystem::path folder = std::filesystem::path(o.path).parent_path();
@@ -289,6 +295,7 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& source, con
         if (png) {
           SilhouetteOptions options;
           options.points = o.silhouette_points;
+          options.allow_border = allow_border;
           o.object = ImportSilhouette(o.path, options);
         } else {
           o.object = ReadObjectCsv(o.path);

@@ -4,6 +4,7 @@
 #include "trigrasp/planner/text.hpp"
 #include "trigrasp/sim/directions.hpp"
 #include "trigrasp/sim/engines.hpp"
+#include "trigrasp/sim/trial_trace.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -77,11 +78,48 @@ std::string RunSummary(const SimObject& object, const SimulateRun& run, const st
                 grasp.analytic_fc ? "force closure" : "not force closure", grasp.critical_mu,
                 grasp.preload.equilibrium ? "in equilibrium" : "along the normals (no equilibrium)",
                 grasp.preload.min_margin);
-  out += Printf("simulation: %s, %d/%d directions held at %g F%s; max displacement %.4g, max rotation %.3g deg\n",
-                r.held ? "HELD" : "NOT HELD", r.held_directions, r.directions, params.magnitude,
-                r.undisturbed_held ? "" : " (fails undisturbed)", r.max_displacement, r.max_rotation_deg);
+  const double limit = params.max_displacement / object.length_scale;  // object units
+  out += Printf(
+      "simulation: %s, %d/%d directions held at %g F%s; max displacement %.4g object units, max rotation "
+      "%.3g deg\n",
+      r.held ? "HELD" : "NOT HELD", r.held_directions, r.directions, params.magnitude,
+      r.undisturbed_held ? "" : " (fails undisturbed)", r.max_displacement, r.max_rotation_deg);
+  out += Printf(
+      "held: displacement <= %.4g object units (%g engine units; one engine unit is %.4g object units), "
+      "rotation <= %g deg, every finger touching; object units are the object file's (pixels for a "
+      "silhouette)\n",
+      limit, params.max_displacement, 1.0 / object.length_scale, params.max_rotation_deg);
+  // Each failed run by name, with its margin to each threshold (limit - value:
+  // negative is past it). Runs that failed exactly as the undisturbed one
+  // (the grasp lost in the settle, before any disturbance) share its line.
+  const size_t first = params.undisturbed_run ? 1 : 0;
+  const auto margins = [&](const RunOutcome& o) {
+    const double d = o.max_displacement / object.length_scale, rot = o.max_rotation * 180.0 / std::numbers::pi;
+    return Printf("displacement %.4g object units (margin %+.4g), rotation %.3g deg (margin %+.3g)%s", d, limit - d,
+                  rot, params.max_rotation_deg - rot, o.contact_kept ? "" : ", a finger lost contact");
+  };
+  const bool settle_lost = first == 1 && !r.runs.empty() && !r.runs[0].held;
+  int as_undisturbed = 0;
+  for (size_t k = 0; k < r.runs.size(); ++k) {
+    const RunOutcome& o = r.runs[k];
+    if (o.held) continue;
+    if (k < first) {
+      out += "  failed undisturbed: " + margins(o) + "\n";
+      continue;
+    }
+    if (settle_lost && margins(o) == margins(r.runs[0])) {
+      ++as_undisturbed;
+      continue;
+    }
+    const Eigen::Vector3d& d = dirs[k - first];
+    out +=
+        Printf("  failed direction %zu (%.3f, %.3f, %.3f): ", k - first + 1, d.x(), d.y(), d.z()) + margins(o) + "\n";
+  }
+  if (as_undisturbed > 0) {
+    out += Printf("  failed %d direction%s exactly as the undisturbed run: the grasp was lost before the disturbance\n",
+                  as_undisturbed, as_undisturbed == 1 ? "" : "s");
+  }
   if (sweep) {
-    const size_t first = params.undisturbed_run ? 1 : 0;
     out += Printf("%-28s %-5s %s\n", "direction (fx, fy, tau/rho)", "held", "breaking magnitude / F");
     for (size_t k = 0; k < dirs.size(); ++k) {
       out += Printf("(%6.3f, %6.3f, %6.3f)        %-5s %.4g\n", dirs[k].x(), dirs[k].y(), dirs[k].z(),
@@ -112,7 +150,7 @@ std::array<double, 3> ParseContacts(const std::string& text) {
 
 SimulateReport RunSimulateReport(const std::vector<const Engine*>& engines, const Object& object,
                                  const std::string& object_path, const std::array<double, 3>& s, double mu,
-                                 const ProtocolParams& params, bool sweep) {
+                                 const ProtocolParams& params, bool sweep, bool trace) {
   if (engines.empty()) throw InputError("simulate: no engine");
   SimulateReport report;
   report.object = PrepareObject(object);
@@ -122,7 +160,16 @@ SimulateReport RunSimulateReport(const std::vector<const Engine*>& engines, cons
     SimulateRun run;
     run.engine = engine->Info();
     run.grasp = PrepareGrasp(report.object, s, mu, params, run.engine.polygon_skin);
-    run.trial = RunTrial(*engine, report.object, run.grasp, params);
+    if (trace) {
+      const TracingEngine traced(*engine);
+      run.trial = RunTrial(traced, report.object, run.grasp, params);
+      for (auto& file : RenderTrialTrace(report.object, run.grasp, params, run.trial, traced.worlds(), run.engine.name,
+                                         engines.size() > 1 ? run.engine.name + "/" : "")) {
+        report.trace_files.push_back(std::move(file));
+      }
+    } else {
+      run.trial = RunTrial(*engine, report.object, run.grasp, params);
+    }
     if (sweep) {
       for (const auto& d : dirs)
         run.breaking.push_back(FindBreakingMagnitude(*engine, report.object, run.grasp, d, params));

@@ -80,7 +80,7 @@ std::string CsvRows(const ValidationResult& r, const std::string& prefix) {
   std::string csv;
   for (const auto* arm : {&r.regions, &r.baseline}) {
     for (const auto& t : *arm) {
-      csv += prefix + (t.baseline ? "baseline" : "regions") + "," + std::to_string(t.index) + "," +
+      csv += prefix + (t.baseline ? "baseline" : "regions") + "," + std::to_string(t.index + 1) + "," +
              std::to_string(t.seed) + "," + Shortest(t.s[0]) + "," + Shortest(t.s[1]) + "," + Shortest(t.s[2]) + "," +
              (t.analytic_fc ? "1" : "0") + "," + (t.verdict.held ? "1" : "0") + "," +
              std::to_string(t.verdict.held_directions) + "," + std::to_string(t.verdict.directions) + "," +
@@ -91,11 +91,20 @@ std::string CsvRows(const ValidationResult& r, const std::string& prefix) {
 }
 
 std::string RunSummary(const SimObject& object, const ValidationResult& r, const Plan& plan, const EngineInfo& info,
-                       const ValidationConfig& config) {
+                       const ValidationConfig& config, const ValidateOptions& options) {
   const int n = object.object.size();
   std::string s = Printf("%s, mu %g, magnitude %g, minimum quality %g, seed %llu, engine %s %s\n",
                          object.object.name.c_str(), config.mu, config.params.magnitude, plan.min_quality,
                          static_cast<unsigned long long>(config.seed), info.name.c_str(), info.version.c_str());
+  // Which grasp: plan's default plans with Q = 0, so it may pick another.
+  s += Printf(
+      "planned with minimum quality Q = %g (%s); `trigrasp plan --object %s --mu %g --method %s "
+      "--min-quality %g` plans this grasp (plan's default, Q = 0, may pick another)\n",
+      plan.min_quality,
+      options.min_quality
+          ? "--min-quality"
+          : Printf("the margin magnitude %g calls for, docs/protocol.md", config.params.magnitude).c_str(),
+      options.object_path.c_str(), config.mu, options.method.c_str(), plan.min_quality);
   if (!r.found) return s + "no verified grasp with certified arcs: nothing to simulate\n";
   s += Printf("grasp I=%s J=%s K=%s (min region %d samples)\n", FormatInterval(r.grasp.I, n).c_str(),
               FormatInterval(r.grasp.J, n).c_str(), FormatInterval(r.grasp.K, n).c_str(), r.grasp.min_region);
@@ -139,7 +148,7 @@ ValidateReport RunValidateReport(const std::vector<const Engine*>& engines, cons
         RunValidation(*engine, prepared, report.plan, run_config, control.Phase("validate (" + info.name + ")")));
     const ValidationResult& r = report.results.back();
     runs.push_back(RunJson(prepared, r, report.plan, info, run_config, options.object_path));
-    report.summary += RunSummary(prepared, r, report.plan, info, config);
+    report.summary += RunSummary(prepared, r, report.plan, info, config, options);
     if (r.interrupted && !report.interrupted) {
       report.interrupted = true;
       report.finished_trials = r.regions_summary.trials;

@@ -18,7 +18,8 @@ inline constexpr long long kMaxObjectFileBytes = 256LL << 20;
 /// "FILE:LINE: problem" for an unreadable file, a file over
 /// kMaxObjectFileBytes, a bad header, an unparsable or non-finite value, a
 /// wrong field count, a point beyond kMaxObjectPoints (named at its line,
-/// before the rest is parsed), and everything MakeObject rejects.
+/// before the rest is parsed), a PNG image (saying how to read one), and
+/// everything MakeObject rejects.
 Object ReadObjectCsv(const std::string& path);
 
 /// Parses CSV text; @p source names it in messages.

@@ -16,6 +16,32 @@
 
 namespace trigrasp {
 
+/// The box a line of text takes on the page, in the units of the document.
+struct TextBox {
+  double x0 = 0.0;  ///< Left.
+  double y0 = 0.0;  ///< Top (y grows downward, as in SVG).
+  double x1 = 0.0;  ///< Right.
+  double y1 = 0.0;  ///< Bottom.
+
+  /// Whether the two boxes share more than a boundary.
+  bool Overlaps(const TextBox& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
+  /// Whether this box lies inside [x0, x1] x [y0, y1] of @p frame.
+  bool Inside(const TextBox& frame) const {
+    return x0 >= frame.x0 && y0 >= frame.y0 && x1 <= frame.x1 && y1 <= frame.y1;
+  }
+};
+
+/// How the figures' font (DejaVu Sans, the first of their font-family) lays
+/// out @p text at @p font_size: the advance of each character from the
+/// font's metrics, rounded up (bold a tenth wider), so that a box from it
+/// holds the text as a renderer draws it.
+double EstimateTextWidth(std::string_view text, double font_size, bool bold = false);
+
+/// The box of <text x y> with @p anchor "start", "middle" or "end": from
+/// the baseline, 0.8 of the font size above to 0.25 below.
+TextBox EstimateTextBox(double x, double y, std::string_view text, double font_size, std::string_view anchor,
+                        bool bold = false);
+
 /// Attributes of one element, in the order written: name and value text.
 using SvgAttributes = std::initializer_list<std::pair<std::string_view, std::string>>;
 
@@ -36,6 +62,9 @@ class SvgWriter {
   /// The root: <svg xmlns="http://www.w3.org/2000/svg" width height
   /// [viewBox="0 0 width height"] extra>, closed by Close("svg").
   void Begin(double width, double height, bool view_box, std::string_view extra);
+  /// The root of a drawing whose top-left corner is (@p x0, @p y0):
+  /// viewBox="x0 y0 width height", width and height the same.
+  void Begin(double x0, double y0, double width, double height, std::string_view extra);
   /// <tag a="v" ... extra/> (extra: more attributes as text, may be empty).
   void Element(std::string_view tag, SvgAttributes attributes, std::string_view extra = {});
   /// <tag a="v" ... extra>, to be closed by Close(tag).

@@ -11,6 +11,7 @@
 
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace trigrasp::sim {
@@ -31,6 +32,9 @@ struct SimulateReport {
   bool agree = true;              ///< Every engine gave the first one's verdict.
   std::string json;               ///< One engine: its run; more: the verdicts and every run.
   std::string summary;            ///< What the command prints: each run, then (more engines) whether they agree.
+  /// With a trace: each run's poses (CSV) and animation (SVG), RenderTrialTrace's
+  /// files, under "ENGINE/" when there are several engines.
+  std::vector<std::pair<std::string, std::string>> trace_files;
 };
 
 /// Parses --contacts "s1,s2,s3", three boundary positions (each as
@@ -40,11 +44,12 @@ std::array<double, 3> ParseContacts(const std::string& text);
 
 /// Simulates the grasp at positions @p s and friction @p mu in each of
 /// @p engines with @p params; with @p sweep also finds each direction's
-/// breaking magnitude. @p object_path is recorded in the JSON. Throws
-/// InputError for no engine, and whatever PrepareObject, PrepareGrasp and
-/// RunTrial throw.
+/// breaking magnitude; with @p trace also records every step of the trial
+/// (TracingEngine) and renders it into trace_files. @p object_path is
+/// recorded in the JSON. Throws InputError for no engine, and whatever
+/// PrepareObject, PrepareGrasp and RunTrial throw.
 SimulateReport RunSimulateReport(const std::vector<const Engine*>& engines, const Object& object,
                                  const std::string& object_path, const std::array<double, 3>& s, double mu,
-                                 const ProtocolParams& params, bool sweep);
+                                 const ProtocolParams& params, bool sweep, bool trace = false);
 
 }  // namespace trigrasp::sim

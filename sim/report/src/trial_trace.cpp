@@ -1,0 +1,308 @@
+#include "trigrasp/sim/trial_trace.hpp"
+
+#include "trigrasp/planner/svg_writer.hpp"
+#include "trigrasp/planner/text.hpp"
+#include "trigrasp/sim/directions.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace trigrasp::sim {
+namespace {
+
+// Forwards to the inner world and appends each step to its trace.
+class TracingWorld : public World {
+ public:
+  TracingWorld(std::unique_ptr<World> inner, std::shared_ptr<std::vector<WorldTrace>> worlds)
+      : inner_(std::move(inner)), worlds_(std::move(worlds)), index_(worlds_->size()) {
+    worlds_->push_back(WorldTrace{inner_->State(), {}});
+  }
+  void SetFingerAxialForce(int finger, double force) override { inner_->SetFingerAxialForce(finger, force); }
+  void SetObjectWrench(const Eigen::Vector2d& force_world, double torque) override {
+    force_ = force_world;
+    torque_ = torque;
+    inner_->SetObjectWrench(force_world, torque);
+  }
+  void Step() override {
+    inner_->Step();
+    TraceStep s{inner_->State(), force_, torque_, {}};
+    for (int f = 0; f < 3; ++f) s.touching[static_cast<size_t>(f)] = inner_->FingerTouches(f);
+    (*worlds_)[index_].steps.push_back(s);
+    force_ = Eigen::Vector2d::Zero();
+    torque_ = 0.0;
+  }
+  BodyState Object() const override { return inner_->Object(); }
+  BodyState Finger(int finger) const override { return inner_->Finger(finger); }
+  bool FingerTouches(int finger) const override { return inner_->FingerTouches(finger); }
+
+ private:
+  std::unique_ptr<World> inner_;
+  std::shared_ptr<std::vector<WorldTrace>> worlds_;
+  size_t index_;
+  Eigen::Vector2d force_ = Eigen::Vector2d::Zero();
+  double torque_ = 0.0;
+};
+
+// A run's steps: the settle's, then its hold's.
+struct RunSteps {
+  std::string name;   // "undisturbed", "direction-07"
+  std::string title;  // what the run is
+  const RunOutcome* outcome = nullptr;
+  std::vector<const TraceStep*> steps;
+  int settle_steps = 0;
+  WorldState start;  // every body before the settle
+};
+
+Eigen::Vector2d ObjectUnits(const SimObject& object, const Eigen::Vector2d& p_world) {
+  return p_world / object.length_scale + object.origin_object;
+}
+
+std::string TraceCsv(const SimObject& object, const GraspSetup& grasp, const ProtocolParams& params,
+                     const RunSteps& run, const std::string& engine) {
+  const double deg = 180.0 / std::numbers::pi;
+  const double rho = object.radius_of_gyration;
+  std::string csv = "# trigrasp simulate --trace: " + run.title + ", engine " + engine + "; " +
+                    (run.outcome->held ? "held" : "not held") + ".\n" +
+                    "# Positions in object units (the object file's): object_x, object_y its centre of mass, at " +
+                    Printf("(%.6g, %.6g)", object.origin_object.x(), object.origin_object.y()) +
+                    " at the start, finger centres likewise; angle in degrees; touching1..3 1 when the finger "
+                    "touches the object; force in F (the grip force), torque in F rho (rho the radius of gyration); " +
+                    Printf("time in s (one step %.6g s)", params.time_step) +
+                    "; the settle's steps, then the hold's, up to where the protocol ended the run.\n";
+  csv +=
+      "phase,step,time,object_x,object_y,object_angle_deg,finger1_x,finger1_y,finger2_x,finger2_y,finger3_x,"
+      "finger3_y,touching1,touching2,touching3,force_x,force_y,torque\n";
+  for (size_t k = 0; k < run.steps.size(); ++k) {
+    const TraceStep& s = *run.steps[k];
+    const bool settle = static_cast<int>(k) < run.settle_steps;
+    const Eigen::Vector2d o = ObjectUnits(object, s.state.object.position);
+    csv += Printf("%s,%zu,%.6g,%.9g,%.9g,%.6g", settle ? "settle" : "hold", k + 1, (k + 1) * params.time_step, o.x(),
+                  o.y(), s.state.object.angle * deg);
+    for (const BodyState& f : s.state.fingers) {
+      const Eigen::Vector2d p = ObjectUnits(object, f.position);
+      csv += Printf(",%.9g,%.9g", p.x(), p.y());
+    }
+    for (const bool t : s.touching) csv += t ? ",1" : ",0";
+    for (const double v : {s.force_world.x() / grasp.grip_force, s.force_world.y() / grasp.grip_force,
+                           s.torque / (grasp.grip_force * rho)}) {
+      csv += ',';
+      csv += Shortest(v);
+    }
+    csv += '\n';
+  }
+  return csv;
+}
+
+// Appends @p value to a ';'-separated SMIL list.
+void Append(std::string& list, const std::string& value) {
+  if (!list.empty()) list += ';';
+  list += value;
+}
+
+// Four significant digits: the animation's coordinates.
+std::string Short(double v) { return Printf("%.4g", v); }
+
+std::string TraceSvg(const SimObject& object, const GraspSetup& grasp, const ProtocolParams& params,
+                     const RunSteps& run, const std::string& engine) {
+  // Screen: engine units scaled so the object's diameter spans 320 px, y up.
+  const double diameter = std::max(object.diameter, 1e-9);
+  const double scale = 320.0 / diameter, finger_r = grasp.scene.finger_radius * scale;
+  const double half = 0.9 * diameter;  // engine units shown around the start position
+  const double size = 2 * half * scale, header = 56.0;
+  auto X = [&](double x) { return (x + half) * scale; };
+  auto Y = [&](double y) { return header + (half - y) * scale; };
+  const double duration = std::max(run.steps.size(), size_t{1}) * params.time_step;
+  const std::string dur = Short(duration) + "s";
+  // The frames: every step, at most 400 (evenly spaced).
+  const size_t count = run.steps.size();
+  const size_t stride = std::max<size_t>(1, (count + 399) / 400);
+  std::vector<size_t> frames;
+  for (size_t k = 0; k < count; k += stride) frames.push_back(k);
+  if (!frames.empty() && frames.back() != count - 1) frames.push_back(count - 1);
+  std::string key_times;
+  for (size_t i = 0; i < frames.size(); ++i) {
+    Append(key_times, Printf("%.5f", frames.size() > 1 ? static_cast<double>(frames[i]) / (count - 1) : 0.0));
+  }
+  // The protocol's thresholds are small (a held grasp moves a pixel or
+  // less): the motion about the start is magnified so that the largest
+  // excursion spans about 40 px, and the figure says by how much.
+  double largest = 0.0;
+  for (size_t k : frames) {
+    const TraceStep& s = *run.steps[k];
+    largest = std::max(largest, (s.state.object.position - run.start.object.position).norm() * scale);
+    for (size_t f = 0; f < 3; ++f) {
+      largest = std::max(largest, (s.state.fingers[f].position - run.start.fingers[f].position).norm() * scale);
+    }
+  }
+  const double magnify =
+      largest > 0 ? std::clamp(std::pow(10.0, std::floor(std::log10(40.0 / largest))), 1.0, 1e4) : 1.0;
+  const auto moved = [&](const Eigen::Vector2d& p, const Eigen::Vector2d& p0) -> Eigen::Vector2d {
+    return p0 + magnify * (p - p0);
+  };
+  const auto animate = [&](SvgWriter& out, const char* attribute, const std::string& values) {
+    out.Element("animate", {{"attributeName", attribute},
+                            {"values", values},
+                            {"keyTimes", key_times},
+                            {"dur", dur},
+                            {"fill", "freeze"},
+                            {"repeatCount", "indefinite"}});
+  };
+
+  SvgWriter out;
+  out.Raw("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
+  out.Begin(size, header + size + 24, true, "font-family=\"DejaVu Sans, Arial, sans-serif\" font-size=\"12\"");
+  out.Rect(0, 0, size, header + size + 24, "fill=\"#ffffff\"");
+  out.Text(size / 2, 20, run.title + " (" + engine + ")", "text-anchor=\"middle\" font-size=\"14\"");
+  out.Text(size / 2, 40,
+           std::string(run.outcome->held ? "held" : "NOT HELD") +
+               Printf(": settle %.3g s, then hold %.3g s; ", run.settle_steps * params.time_step,
+                      (count - run.settle_steps) * params.time_step) +
+               Printf("max displacement %.4g object units", run.outcome->max_displacement / object.length_scale),
+           "text-anchor=\"middle\"");
+  // The start outline, faint, then the moving object.
+  std::vector<Eigen::Vector2d> outline;
+  for (const auto& p : object.points_engine) outline.emplace_back(X(p.x()), Y(p.y()));
+  out.Element("polygon", {{"points", out.Points(outline)}},
+              "fill=\"none\" stroke=\"#bbbbbb\" stroke-dasharray=\"4 3\"");
+  // Moving: translate by the centre's motion and rotate about it (screen y is flipped).
+  std::string translate, rotate;
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const BodyState& o = run.steps[frames[i]]->state.object;
+    const Eigen::Vector2d p = moved(o.position, run.start.object.position);
+    Append(translate, Short(p.x() * scale) + " " + Short(-p.y() * scale));
+    Append(rotate, Short(-magnify * o.angle * 180.0 / std::numbers::pi) + " " + Short(X(0)) + " " + Short(Y(0)));
+  }
+  out.Open("g", {{"id", "object"}});
+  out.Element("animateTransform", {{"attributeName", "transform"},
+                                   {"type", "translate"},
+                                   {"values", translate},
+                                   {"keyTimes", key_times},
+                                   {"dur", dur},
+                                   {"fill", "freeze"},
+                                   {"repeatCount", "indefinite"}});
+  out.Open("g", {});
+  out.Element("animateTransform", {{"attributeName", "transform"},
+                                   {"type", "rotate"},
+                                   {"values", rotate},
+                                   {"keyTimes", key_times},
+                                   {"dur", dur},
+                                   {"fill", "freeze"},
+                                   {"repeatCount", "indefinite"}});
+  out.Element("polygon", {{"points", out.Points(outline)}},
+              "fill=\"#dfe8f5\" fill-opacity=\"0.85\" stroke=\"#1f4e8c\" stroke-width=\"1.5\"");
+  out.Circle(X(0), Y(0), "r=\"2.5\" fill=\"#1f4e8c\"");
+  out.Close("g");
+  // The disturbance: an arrow from the centre of mass along the force,
+  // shown during the hold.
+  const RunOutcome& outcome = *run.outcome;
+  if (outcome.magnitude > 0.0 && outcome.direction.head<2>().norm() > 0) {
+    const Eigen::Vector2d d = outcome.direction.head<2>().normalized();
+    const double len = 90.0;
+    const double x1 = X(0) + len * d.x(), y1 = Y(0) - len * d.y();
+    std::string shown;
+    for (size_t i = 0; i < frames.size(); ++i)
+      Append(shown, std::string(static_cast<int>(frames[i]) < run.settle_steps ? "0" : "1"));
+    out.Open("g", {{"id", "disturbance"}, {"opacity", "0"}});
+    out.Element("animate", {{"attributeName", "opacity"},
+                            {"values", shown},
+                            {"keyTimes", key_times},
+                            {"calcMode", "discrete"},
+                            {"dur", dur},
+                            {"fill", "freeze"},
+                            {"repeatCount", "indefinite"}});
+    out.Line(X(0), Y(0), x1, y1, "stroke=\"#d62728\" stroke-width=\"3\"");
+    const Eigen::Vector2d tip(x1, y1), back = Eigen::Vector2d(-d.x(), d.y()), side(d.y(), d.x());
+    out.Element("polygon", {{"points", out.Points({tip, tip + 12 * back + 6 * side, tip + 12 * back - 6 * side})}},
+                "fill=\"#d62728\"");
+    out.Text(x1 + 6, y1 - 6,
+             Printf("%g F along (%.2f, %.2f), torque %.2f F rho", outcome.magnitude, outcome.direction.x(),
+                    outcome.direction.y(), outcome.direction.z()),
+             "fill=\"#d62728\" font-size=\"11\"");
+    out.Close("g");
+  }
+  out.Close("g");
+  // The fingers.
+  for (int f = 0; f < 3; ++f) {
+    std::string cx, cy;
+    for (size_t i = 0; i < frames.size(); ++i) {
+      const Eigen::Vector2d p = moved(run.steps[frames[i]]->state.fingers[static_cast<size_t>(f)].position,
+                                      run.start.fingers[static_cast<size_t>(f)].position);
+      Append(cx, Short(X(p.x())));
+      Append(cy, Short(Y(p.y())));
+    }
+    const BodyState& s0 = run.start.fingers[static_cast<size_t>(f)];
+    out.Open("circle",
+             {{"id", "finger-" + std::to_string(f + 1)},
+              {"cx", Short(X(s0.position.x()))},
+              {"cy", Short(Y(s0.position.y()))},
+              {"r", Short(std::max(finger_r, 3.0))}},
+             "fill=\"#444444\"");
+    animate(out, "cx", cx);
+    animate(out, "cy", cy);
+    out.Close("circle");
+  }
+  out.Text(8, header + size + 16,
+           Printf("motion about the start magnified %gx; engine units, %.4g per object unit; real time (%.3g s), "
+                  "looping",
+                  magnify, object.length_scale, duration),
+           "font-size=\"10\" fill=\"#555555\"");
+  out.Close("svg");
+  return out.str();
+}
+
+}  // namespace
+
+std::unique_ptr<World> TracingEngine::Wrap(std::unique_ptr<World> world) const {
+  return std::make_unique<TracingWorld>(std::move(world), worlds_);
+}
+
+std::unique_ptr<World> TracingEngine::CreateWorld(const PlanarScene& scene) const {
+  return Wrap(inner_.CreateWorld(scene));
+}
+
+std::unique_ptr<World> TracingEngine::CreateWorld(const PlanarScene& scene, const WorldState& state) const {
+  return Wrap(inner_.CreateWorld(scene, state));
+}
+
+std::vector<std::pair<std::string, std::string>> RenderTrialTrace(
+    const SimObject& object, const GraspSetup& grasp, const ProtocolParams& params, const TrialResult& trial,
+    const std::vector<WorldTrace>& worlds, const std::string& engine, const std::string& prefix) {
+  // A settle lost early (params.stop_early) leaves no hold to run: each
+  // run is then the settle alone.
+  const bool holds = worlds.size() == trial.runs.size() + 1;
+  if (worlds.empty() || (!holds && worlds.size() != 1)) {
+    throw std::logic_error("RenderTrialTrace: " + std::to_string(worlds.size()) + " traced worlds for " +
+                           std::to_string(trial.runs.size()) + " runs and a settle");
+  }
+  const WorldTrace& settle = worlds.front();
+  const std::vector<Eigen::Vector3d> dirs = DisturbanceDirections(params.directions);
+  const size_t first = params.undisturbed_run ? 1 : 0;
+  std::vector<std::pair<std::string, std::string>> files;
+  for (size_t r = 0; r < trial.runs.size(); ++r) {
+    RunSteps run;
+    run.outcome = &trial.runs[r];
+    if (r < first) {
+      run.name = "undisturbed";
+      run.title = "Undisturbed run";
+    } else {
+      const Eigen::Vector3d& d = dirs[r - first];
+      run.name = Printf("direction-%02zu", r - first + 1);
+      run.title = Printf("Direction %zu of %zu, (%.3f, %.3f, %.3f), %g F", r - first + 1, dirs.size(), d.x(), d.y(),
+                         d.z(), params.magnitude);
+    }
+    run.start = settle.start;
+    for (const TraceStep& s : settle.steps) run.steps.push_back(&s);
+    run.settle_steps = static_cast<int>(settle.steps.size());
+    if (holds) {
+      for (const TraceStep& s : worlds[r + 1].steps) run.steps.push_back(&s);
+    }
+    if (run.steps.empty()) continue;
+    files.emplace_back(prefix + run.name + ".csv", TraceCsv(object, grasp, params, run, engine));
+    files.emplace_back(prefix + run.name + ".svg", TraceSvg(object, grasp, params, run, engine));
+  }
+  return files;
+}
+
+}  // namespace trigrasp::sim
