@@ -29,7 +29,7 @@ void RegisterTable(CLI::App& app) {
     const experiment::ReportInfo info = experiment::WriteReport(args->dir);
     std::fprintf(stderr,
                  "rendered %s: summary.csv, summary.json, table1/2 .md and .tex, thresholds.md, appendix.md, "
-                 "pairwise.md, analysis.json, plots/\n",
+                 "pairwise.md, analysis.json, plots/, README.md\n",
                  args->dir.c_str());
     const std::string partial = experiment::PartialFolderWarning(args->dir, info);
     if (!partial.empty()) std::fprintf(stderr, "trigrasp: warning: %s\n", partial.c_str());

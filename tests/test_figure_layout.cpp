@@ -141,24 +141,20 @@ std::string BoxText(const TextBox& b) {
   return o.str();
 }
 
-// Every check on one figure; returns how many failed.
-int CheckFigure(const std::string& name, const std::string& svg) {
-  SCOPED_TRACE(name);
+// Every check on one figure: what fails, one line each.
+std::vector<std::string> FigureProblems(const std::string& svg) {
   const Layout layout = ReadLayout(svg);
-  int failures = 0;
-  const auto fail = [&](const std::string& what) {
-    ADD_FAILURE() << name << ": " << what;
-    ++failures;
-  };
+  std::vector<std::string> problems;
   for (const auto& [text, box] : layout.texts) {
-    if (!box.Inside(layout.canvas))
-      fail("'" + text + "' " + BoxText(box) + " clipped by the canvas " + BoxText(layout.canvas));
+    if (!box.Inside(layout.canvas)) {
+      problems.push_back("'" + text + "' " + BoxText(box) + " clipped by the canvas " + BoxText(layout.canvas));
+    }
   }
   for (size_t a = 0; a < layout.texts.size(); ++a) {
     for (size_t b = a + 1; b < layout.texts.size(); ++b) {
       if (layout.texts[a].second.Overlaps(layout.texts[b].second)) {
-        fail("'" + layout.texts[a].first + "' " + BoxText(layout.texts[a].second) + " overlaps '" +
-             layout.texts[b].first + "' " + BoxText(layout.texts[b].second));
+        problems.push_back("'" + layout.texts[a].first + "' " + BoxText(layout.texts[a].second) + " overlaps '" +
+                           layout.texts[b].first + "' " + BoxText(layout.texts[b].second));
       }
     }
   }
@@ -166,12 +162,12 @@ int CheckFigure(const std::string& name, const std::string& svg) {
   const TextBox& c = layout.canvas;
   const TextBox& d = layout.drawn;
   if (d.x0 - c.x0 > 40 || c.x1 - d.x1 > 40 || d.y0 - c.y0 > 40 || c.y1 - d.y1 > 40) {
-    fail("empty band: drawn " + BoxText(d) + " in the canvas " + BoxText(c));
+    problems.push_back("empty band: drawn " + BoxText(d) + " in the canvas " + BoxText(c));
   }
   // Each cone ends inside the outline: its far edge, sampled.
   for (const auto& cone : layout.cones) {
     if (cone.size() != 3 || layout.outline.empty()) {
-      fail("cone or outline not found");
+      problems.push_back("cone or outline not found");
       continue;
     }
     for (int k = 0; k <= 10; ++k) {
@@ -179,12 +175,39 @@ int CheckFigure(const std::string& name, const std::string& svg) {
       if (!Inside(layout.outline, q)) {
         std::ostringstream o;
         o << "a cone from (" << cone[0].transpose() << ") ends outside the outline at (" << q.transpose() << ")";
-        fail(o.str());
+        problems.push_back(o.str());
         break;
       }
     }
   }
-  return failures;
+  return problems;
+}
+
+// The checks can fail: a figure with each fault is caught.
+TEST(FigureLayout, TheChecksCatchAClipAnOverlapAnEmptyBandAndAConeOutside) {
+  const std::string svg =
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"400\" height=\"300\" viewBox=\"0 0 400 300\" "
+      "font-size=\"12\">\n"
+      "<polygon fill=\"#f4f4f4\" points=\"10,10 100,10 100,100 10,100\"/>\n"
+      "<polygon id=\"cone-I\" points=\"10,50 60,40 160,60\"/>\n"
+      "<text x=\"395\" y=\"20\">K = [171, 12]</text>\n"
+      "<g font-size=\"9\" text-anchor=\"middle\">\n"
+      "<text x=\"50\" y=\"50\">Grasp 2</text>\n"
+      "<text x=\"60\" y=\"52\">Grasp 3</text>\n"
+      "</g>\n"
+      "</svg>\n";
+  const std::vector<std::string> problems = FigureProblems(svg);
+  const auto has = [&](const std::string& what) {
+    return std::any_of(problems.begin(), problems.end(),
+                       [&](const std::string& p) { return p.find(what) != std::string::npos; });
+  };
+  EXPECT_TRUE(has("'K = [171, 12]' ")) << "clip";
+  EXPECT_TRUE(has("clipped by the canvas"));
+  EXPECT_TRUE(has("'Grasp 2' [")) << "overlap";
+  EXPECT_TRUE(has(" overlaps 'Grasp 3'"));
+  EXPECT_TRUE(has("empty band"));  // nothing below y = 100 on a canvas 300 high
+  EXPECT_TRUE(has("ends outside the outline"));
+  EXPECT_EQ(problems.size(), 4u);
 }
 
 struct Named {
@@ -226,7 +249,10 @@ TEST(FigureLayout, EveryLabelFitsTheCanvasOverlapsNoneAndEveryConeEndsInside) {
           ++figures;
           std::ostringstream name;
           name << o.name << " mu " << mu << " " << method << " " << file;
-          failures += CheckFigure(name.str(), svg);
+          for (const std::string& problem : FigureProblems(svg)) {
+            ADD_FAILURE() << name.str() << ": " << problem;
+            ++failures;
+          }
         }
       }
     }
