@@ -127,6 +127,9 @@ target_link_libraries(test_cross_engine PRIVATE trigrasp::sim_cross)
 # The physics commands' reports (sim/report).
 trigrasp_add_test(test_sim_report LABEL physics)
 target_link_libraries(test_sim_report PRIVATE trigrasp::sim_report)
+# A trial watched step by step (simulate --trace).
+trigrasp_add_test(test_trial_trace LABEL physics)
+target_link_libraries(test_trial_trace PRIVATE trigrasp::sim_report)
 # The optimal planner against the brute-force oracle on scenario objects and
 # the MPEG-7 silhouettes (skipped when absent).
 trigrasp_add_test(test_optimal_regions)

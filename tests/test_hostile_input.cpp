@@ -368,7 +368,7 @@ const std::vector<Case>& Cases() {
       {"ImportFileOverTheSizeBound", [](const fs::path& d) { Sparse(d / "fat.png", (256ULL << 20) + 1); },
        Import("fat.png"), R"(fat\.png: file of 268435457 bytes is over the bound)"},
       {"ImportAllBlack", Png("black.png", [] { return testing::WriteGreyPng(8, 8, std::vector<std::uint8_t>(64, 0)); }),
-       Import("black.png"), R"(black\.png: no pixel reaches the threshold 128)"},
+       Import("black.png"), R"(black\.png: no light pixel \(threshold 128\) inside a dark border: the image holds no object)"},
       {"ImportTooFewPoints", Png("ok.png", SmallPng), Import("ok.png", {"--points", "5"}),
        R"(ok\.png: --points must be in \[6, 1000000\], got 5)"},
       {"ImportTooManyPoints", Png("ok.png", SmallPng), Import("ok.png", {"--points", "2000000"}),

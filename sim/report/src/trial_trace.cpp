@@ -197,13 +197,14 @@ std::string TraceSvg(const SimObject& object, const GraspSetup& grasp, const Pro
   // The disturbance: an arrow from the centre of mass along the force,
   // shown during the hold.
   const RunOutcome& outcome = *run.outcome;
-  if (outcome.magnitude > 0.0 && outcome.direction.head<2>().norm() > 0) {
-    const Eigen::Vector2d d = outcome.direction.head<2>().normalized();
-    const double len = 90.0;
-    const double x1 = X(0) + len * d.x(), y1 = Y(0) - len * d.y();
+  // The disturbance, shown during the hold: an arrow from the centre of
+  // mass along the force, and an arc around it for the torque
+  // (counter-clockwise when positive).
+  if (outcome.magnitude > 0.0 && outcome.direction.norm() > 0) {
     std::string shown;
-    for (size_t i = 0; i < frames.size(); ++i)
+    for (size_t i = 0; i < frames.size(); ++i) {
       Append(shown, std::string(static_cast<int>(frames[i]) < run.settle_steps ? "0" : "1"));
+    }
     out.Open("g", {{"id", "disturbance"}, {"opacity", "0"}});
     out.Element("animate", {{"attributeName", "opacity"},
                             {"values", shown},
@@ -212,12 +213,33 @@ std::string TraceSvg(const SimObject& object, const GraspSetup& grasp, const Pro
                             {"dur", dur},
                             {"fill", "freeze"},
                             {"repeatCount", "indefinite"}});
-    out.Line(X(0), Y(0), x1, y1, "stroke=\"#d62728\" stroke-width=\"3\"");
-    const Eigen::Vector2d tip(x1, y1), back = Eigen::Vector2d(-d.x(), d.y()), side(d.y(), d.x());
-    out.Element("polygon", {{"points", out.Points({tip, tip + 12 * back + 6 * side, tip + 12 * back - 6 * side})}},
-                "fill=\"#d62728\"");
-    out.Text(x1 + 6, y1 - 6,
-             Printf("%g F along (%.2f, %.2f), torque %.2f F rho", outcome.magnitude, outcome.direction.x(),
+    const Eigen::Vector2d centre(X(0), Y(0));
+    // A filled head at @p tip pointing along the screen direction @p d.
+    const auto head = [&](const Eigen::Vector2d& tip, const Eigen::Vector2d& d) {
+      const Eigen::Vector2d side(-d.y(), d.x());
+      out.Element("polygon", {{"points", out.Points({tip, tip - 12 * d + 6 * side, tip - 12 * d - 6 * side})}},
+                  "fill=\"#d62728\"");
+    };
+    Eigen::Vector2d label = centre + Eigen::Vector2d(50, -50);
+    if (outcome.direction.head<2>().norm() > 0) {
+      const Eigen::Vector2d d = Eigen::Vector2d(outcome.direction.x(), -outcome.direction.y()).normalized();
+      const Eigen::Vector2d tip = centre + 90.0 * d;
+      out.Line(centre.x(), centre.y(), tip.x(), tip.y(), "stroke=\"#d62728\" stroke-width=\"3\"");
+      head(tip, d);
+      label = tip + Eigen::Vector2d(6, -6);
+    }
+    if (outcome.direction.z() != 0.0) {
+      const double sign = outcome.direction.z() > 0 ? 1.0 : -1.0, r = 40.0;
+      std::vector<Eigen::Vector2d> arc;
+      for (int k = 0; k <= 24; ++k) {
+        const double a = sign * 1.5 * std::numbers::pi * k / 24;  // screen y is down: -sin is up
+        arc.emplace_back(centre.x() + r * std::cos(a), centre.y() - r * std::sin(a));
+      }
+      out.Element("polyline", {{"points", out.Points(arc)}}, "fill=\"none\" stroke=\"#d62728\" stroke-width=\"2.5\"");
+      head(arc.back(), (arc.back() - arc[arc.size() - 2]).normalized());
+    }
+    out.Text(label.x(), label.y(),
+             Printf("%g F x (%.2f, %.2f, %.2f rho): force, torque", outcome.magnitude, outcome.direction.x(),
                     outcome.direction.y(), outcome.direction.z()),
              "fill=\"#d62728\" font-size=\"11\"");
     out.Close("g");
