@@ -110,7 +110,7 @@ std::string TraceSvg(const SimObject& object, const GraspSetup& grasp, const Pro
   const double diameter = std::max(object.diameter, 1e-9);
   const double scale = 320.0 / diameter, finger_r = grasp.scene.finger_radius * scale;
   const double half = 0.9 * diameter;  // engine units shown around the start position
-  const double size = 2 * half * scale, header = 56.0;
+  const double size = 2 * half * scale, header = 72.0;
   auto X = [&](double x) { return (x + half) * scale; };
   auto Y = [&](double y) { return header + (half - y) * scale; };
   const double duration = std::max(run.steps.size(), size_t{1}) * params.time_step;
@@ -161,6 +161,13 @@ std::string TraceSvg(const SimObject& object, const GraspSetup& grasp, const Pro
                       (count - run.settle_steps) * params.time_step) +
                Printf("max displacement %.4g object units", run.outcome->max_displacement / object.length_scale),
            "text-anchor=\"middle\"");
+  if (run.outcome->magnitude > 0.0) {
+    out.Text(size / 2, 58,
+             Printf("red, from the end of the settle: the disturbance %g F x (%.2f, %.2f, %.2f rho), force and torque",
+                    run.outcome->magnitude, run.outcome->direction.x(), run.outcome->direction.y(),
+                    run.outcome->direction.z()),
+             "text-anchor=\"middle\" font-size=\"11\" fill=\"#d62728\"");
+  }
   // The start outline, faint, then the moving object.
   std::vector<Eigen::Vector2d> outline;
   for (const auto& p : object.points_engine) outline.emplace_back(X(p.x()), Y(p.y()));
@@ -220,13 +227,11 @@ std::string TraceSvg(const SimObject& object, const GraspSetup& grasp, const Pro
       out.Element("polygon", {{"points", out.Points({tip, tip - 12 * d + 6 * side, tip - 12 * d - 6 * side})}},
                   "fill=\"#d62728\"");
     };
-    Eigen::Vector2d label = centre + Eigen::Vector2d(50, -50);
     if (outcome.direction.head<2>().norm() > 0) {
       const Eigen::Vector2d d = Eigen::Vector2d(outcome.direction.x(), -outcome.direction.y()).normalized();
       const Eigen::Vector2d tip = centre + 90.0 * d;
       out.Line(centre.x(), centre.y(), tip.x(), tip.y(), "stroke=\"#d62728\" stroke-width=\"3\"");
       head(tip, d);
-      label = tip + Eigen::Vector2d(6, -6);
     }
     if (outcome.direction.z() != 0.0) {
       const double sign = outcome.direction.z() > 0 ? 1.0 : -1.0, r = 40.0;
@@ -238,10 +243,6 @@ std::string TraceSvg(const SimObject& object, const GraspSetup& grasp, const Pro
       out.Element("polyline", {{"points", out.Points(arc)}}, "fill=\"none\" stroke=\"#d62728\" stroke-width=\"2.5\"");
       head(arc.back(), (arc.back() - arc[arc.size() - 2]).normalized());
     }
-    out.Text(label.x(), label.y(),
-             Printf("%g F x (%.2f, %.2f, %.2f rho): force, torque", outcome.magnitude, outcome.direction.x(),
-                    outcome.direction.y(), outcome.direction.z()),
-             "fill=\"#d62728\" font-size=\"11\"");
     out.Close("g");
   }
   out.Close("g");
