@@ -751,6 +751,20 @@ TEST_F(RunnerTest, TableRerendersFromTheCsvAlone) {
     EXPECT_NE(text.find("beside ours where the paper's object is ours"), std::string::npos) << f;
     EXPECT_EQ(text.find("in a note under the table"), std::string::npos) << f;
   }
+  // Each table's Markdown and LaTeX captions are one text: the paragraph
+  // under the Markdown heading is, escaped for LaTeX, the float's caption.
+  for (const char* table : {"table1", "table2"}) {
+    const std::string& md = before.at(std::string(table) + ".md");
+    const size_t from = md.find("\n\n") + 2;
+    std::string caption;
+    for (const char c : md.substr(from, md.find('\n', from) - from)) {
+      if (c == '_' || c == '&' || c == '%' || c == '#') caption += '\\';
+      caption += c;
+    }
+    EXPECT_GT(caption.size(), 200u) << table;
+    EXPECT_NE(before.at(std::string(table) + ".tex").find("\\caption{" + caption + "}"), std::string::npos)
+        << table << ": " << caption;
+  }
   // The folder explains itself: each file and the commands that remake it.
   const std::string readme = before.at("README.md");
   for (const char* f : {"`experiment.json`", "`trials.csv`", "`table1.md`", "`table2.tex`", "`plots/`",

@@ -1123,33 +1123,26 @@ Report RenderReport(const ReportSources& in) {
     // magnitude sweep is drawn or tabled.
     const bool magnitude_sweep = magnitudes.size() > 1;
     const std::vector<std::string> swept_magnitudes = magnitude_sweep ? magnitudes : std::vector<std::string>{};
-    std::string md =
-        "# Table II: robustness of the grasp methods\n\n"
-        "Held rate (a grasp is held when it resists every disturbance direction), Wilson 95% interval and "
-        "held/valid trials. Positioning error e, for every method: each contact aimed as the method says "
-        "(regions arms: uniform by arc length on the certified arcs), then moved by an arc length uniform in "
-        "[-e P, e P], P the perimeter. Magnitude: disturbance relative to the grip force F. `-`: not in the "
-        "matrix; `missing`: a cell of the matrix with no trials here.\n\n" +
-        partial_paragraph;
+    // One caption, which the Markdown and the LaTeX both print.
+    const std::string caption =
+        "Held rate of each grasp method (a grasp is held when it resists every disturbance direction), its Wilson "
+        "95% interval and held/valid trials, against the positioning error e (for every method each contact aimed as "
+        "the method says - regions arms: uniform by arc length on the certified arcs - then moved by an arc length "
+        "uniform in [-e P, e P], P the perimeter; disturbance " +
+        pm + " F)" +
+        (magnitude_sweep ? " and against the disturbance magnitude (relative to the grip force F; e = " + pe + ")"
+                         : std::string(", the disturbance relative to the grip force F")) +
+        ". -: not in the matrix; missing: a cell of the matrix with no trials here. " +
+        std::to_string(meta.trials_per_cell) +
+        " trials per cell (n: the valid ones where fewer, the others had no grasp or were rejected), seed " +
+        std::to_string(meta.seed) + "; " + meta.versions + ".";
+    std::string md = "# Table II: robustness of the grasp methods\n\n" + caption + "\n\n" + partial_paragraph;
     const std::string caption_prefix = partial.empty() ? "" : partial + ". ";
     // LaTeX: one table, a group of method rows per object, mu and engine;
     // the error sweep (at the plot magnitude) then the magnitude sweep (at
     // the plot error) side by side.
-    const std::string& versions = meta.versions;
     LatexFloat tex;
-    tex.caption =
-        Latex(caption_prefix) +
-        "Held rate of each grasp method (a grasp is held when it resists every disturbance direction), "
-        "with its Wilson 95\\% interval below, against the positioning error $e$ (each contact "
-        "moved by an arc length uniform in $[-eP, eP]$, $P$ the perimeter; disturbance " +
-        pm + "~$F$)" +
-        (magnitude_sweep ? " and against the disturbance magnitude (relative to the grip force $F$; $e = " + pe + "$)"
-                         : std::string(", the disturbance relative to the grip force $F$")) +
-        "; regions arms: contacts uniform on the certified arcs, then the error. --: not in the matrix; "
-        "missing: no trials. " +
-        std::to_string(meta.trials_per_cell) +
-        " trials per cell ($n$: the valid ones where fewer, the others had no grasp or were rejected), seed " +
-        std::to_string(meta.seed) + "; " + Latex(versions) + ".";
+    tex.caption = Latex(caption_prefix + caption);
     tex.label = "tab:robustness";
     // Which method and error combinations the matrix has: "-" marks the
     // others. Folders written before every method had the error axis hold
