@@ -66,6 +66,7 @@ Object LoadScenario(const std::string& stem) {
 Object LoadSilhouette(const std::string& stem) {
   SilhouetteOptions options;
   options.points = kSilhouettePoints;
+  options.allow_border = true;  // four of the MPEG-7 crops touch the image border
   return ImportSilhouette(kMpeg7 + "/" + stem + ".png", options);
 }
 
