@@ -57,7 +57,12 @@ class Object:
         """The object of a CSV file (x,y or x,y,theta), read as the CLI reads --object."""
     @staticmethod
     def from_png(
-        path: Union[str, PathLike[str]], points: int = 200, threshold: int = 128, sigma: float = 1.0
+        path: Union[str, PathLike[str]],
+        points: int = 200,
+        threshold: int = 128,
+        sigma: float = 1.0,
+        invert: bool = False,
+        allow_border: bool = False,
     ) -> Object:
         """The object of a silhouette PNG, as `trigrasp import-silhouette` makes it."""
     @property

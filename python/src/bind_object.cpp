@@ -76,14 +76,21 @@ void BindObject(py::module_& m) {
           "its path, which the reports record. Raises InputError with the CLI's 'FILE:LINE: problem' message.")
       .def_static(
           "from_png",
-          [](const std::filesystem::path& path, int points, int threshold, double sigma) {
-            const SilhouetteOptions options{.points = points, .threshold = threshold, .sigma = sigma};
+          [](const std::filesystem::path& path, int points, int threshold, double sigma, bool invert,
+             bool allow_border) {
+            const SilhouetteOptions options{.points = points,
+                                            .threshold = threshold,
+                                            .sigma = sigma,
+                                            .invert = invert,
+                                            .allow_border = allow_border};
             return PyObjectData{ImportSilhouette(path.string(), options), path.string()};
           },
-          "path"_a, "points"_a = 200, "threshold"_a = 128, "sigma"_a = 1.0,
-          "The object of a silhouette PNG (light object on dark, such as the MPEG-7 images), as "
-          "`trigrasp import-silhouette` makes it: points samples equally spaced by arc length, named by the file's "
-          "stem. Raises InputError for a bad option or an unreadable image.")
+          "path"_a, "points"_a = SilhouetteOptions{}.points, "threshold"_a = SilhouetteOptions{}.threshold,
+          "sigma"_a = SilhouetteOptions{}.sigma, "invert"_a = false, "allow_border"_a = false,
+          "The object of a silhouette PNG (such as the MPEG-7 images), as `trigrasp import-silhouette` and "
+          "`--object FILE.png` make it: points samples equally spaced by arc length, named by the file's stem; the "
+          "object is the side away from the image border (invert: the side that holds most of it); allow_border "
+          "traces an object that touches the border. Raises InputError for a bad option or an unreadable image.")
       .def_property_readonly(
           "points", [](const PyObjectData& o) { return Matrix(o.object.points); }, "The (N, 2) array of x, y.")
       .def_property_readonly(

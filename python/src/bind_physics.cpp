@@ -238,6 +238,7 @@ void BindPhysics(py::module_& m) {
         const sim::JudgeConfig config = options.Config();
         const auto judge_engine = sim::MakeEngine(sim::ParseJudgeEngine(engine));
         std::vector<Object> extra;
+        extra.reserve(objects.size());
         for (const PyObjectData& o : objects) extra.push_back(o.object);
         PyJudge result{RunLongCall(progress, "judge", [&](const sim::ReportControl& control) {
           return sim::RunJudgeReport(*judge_engine, extra, config, out ? out->string() : std::string("results/judge"),

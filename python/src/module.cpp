@@ -127,7 +127,8 @@ PYBIND11_MODULE(trigrasp, m) {
   input_error->attr("__doc__") = "Bad input (a ValueError): the message is the trigrasp CLI's for the same input.";
   error->attr("__doc__") = "A failure of the library that is not bad input (a RuntimeError).";
   non_finite->attr("__doc__") = "A physics engine's state became NaN or infinite during a trial (an Error).";
-  py::register_exception_translator([](std::exception_ptr p) {
+  // pybind11's translator type takes the pointer by value.
+  py::register_exception_translator([](std::exception_ptr p) {  // NOLINT(performance-unnecessary-value-param)
     try {
       if (p) std::rethrow_exception(p);
     } catch (const py::error_already_set&) {

@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 import trigrasp
-from conftest import OBJECTS, run_cli, strip_timings
+from conftest import MPEG7, OBJECTS, run_cli, strip_timings
 
 TINY_SPEC = """name = "tiny"
 seed = 5
@@ -51,6 +51,14 @@ def test_plan_json_is_the_cli_bytes(name, mu, method, extra):
     plan = trigrasp.plan(trigrasp.Object.from_csv(path), mu, method=method, threads=1, **extra)
     assert '"timings_us"' in cli and '"timings_us"' in plan.to_json()
     assert strip_timings(plan.to_json()) == strip_timings(cli)
+
+
+@pytest.mark.skipif(not MPEG7.is_dir(), reason="no ../shared/datasets/mpeg7")
+def test_plan_of_a_silhouette_png_is_the_cli_bytes():
+    png = str(MPEG7 / "horseshoe-2.png")
+    cli = run_cli("plan", "--object", png, "--points", 120, "--allow-border", "--mu", 0.5, "--json", "-")
+    obj = trigrasp.Object.from_png(png, points=120, allow_border=True)
+    assert strip_timings(trigrasp.plan(obj, 0.5).to_json()) == strip_timings(cli.stdout.decode())
 
 
 @pytest.mark.parametrize("engine,sweep", [("box2d", False), ("box2d,bullet", False), ("box2d", True)])
