@@ -103,6 +103,7 @@ void BindObject(py::module_& m) {
           "normals",
           [](const PyObjectData& o) {
             std::vector<Eigen::Vector2d> normals;
+            normals.reserve(o.object.points.size());
             for (int i = 0; i < o.object.size(); ++i) normals.push_back(o.object.normal(i));
             return Matrix(normals);
           },

@@ -98,6 +98,7 @@ void BindPlan(py::module_& m) {
           [](const PyGrasp& g) -> py::object {
             if (!g.grasp.arcs_certified) return py::none();
             std::vector<double> lengths;
+            lengths.reserve(3);
             for (const PositionArc& arc : g.grasp.arcs) lengths.push_back(arc.length);
             return py::array_t<double>(3, lengths.data());
           },
@@ -153,6 +154,7 @@ void BindPlan(py::module_& m) {
           "grasps",
           [](const PyPlan& p) {
             std::vector<PyGrasp> out;
+            out.reserve(p.plan.grasps.size());
             for (const IndependentRegions& g : p.plan.grasps) out.push_back({g, p.object.object.size(), UpperBound(p)});
             return out;
           },
