@@ -15,6 +15,7 @@ if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
 endif()
 
 option(TRIGRASP_WITH_BULLET "Build the Bullet engine adapter" ON)
+option(TRIGRASP_WITH_MUJOCO "Build the MuJoCo engine adapter" ON)
 option(TRIGRASP_BUILD_TESTS "Build the tests" ${TRIGRASP_TOP_LEVEL})
 option(TRIGRASP_BUILD_BENCH "Build the benchmarks" ${TRIGRASP_TOP_LEVEL})
 option(TRIGRASP_WARNINGS_AS_ERRORS "Treat warnings as errors" OFF)

@@ -26,12 +26,16 @@ add_library(trigrasp_sim_engines src/engines.cpp)
 add_library(trigrasp::sim_engines ALIAS trigrasp_sim_engines)
 target_link_libraries(trigrasp_sim_engines PUBLIC trigrasp::sim PRIVATE trigrasp_options)
 
-# Box2D is the default engine and always built; Bullet is optional.
+# Box2D is the default engine and always built; Bullet and MuJoCo are optional.
 add_subdirectory(box2d)
 target_link_libraries(trigrasp_sim_engines PUBLIC trigrasp::sim_box2d)
 if(TRIGRASP_WITH_BULLET AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bullet/CMakeLists.txt)
   add_subdirectory(bullet)
   target_link_libraries(trigrasp_sim_engines PUBLIC trigrasp::sim_bullet)
+endif()
+if(TRIGRASP_WITH_MUJOCO AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/mujoco/CMakeLists.txt)
+  add_subdirectory(mujoco)
+  target_link_libraries(trigrasp_sim_engines PUBLIC trigrasp::sim_mujoco)
 endif()
 add_subdirectory(experiment)
 add_subdirectory(cross_engine)

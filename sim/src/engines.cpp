@@ -6,6 +6,9 @@
 #if defined(TRIGRASP_WITH_BULLET)
 #include "trigrasp/sim/bullet_engine.hpp"
 #endif
+#if defined(TRIGRASP_WITH_MUJOCO)
+#include "trigrasp/sim/mujoco_engine.hpp"
+#endif
 
 namespace trigrasp::sim {
 namespace {
@@ -21,6 +24,9 @@ const std::vector<Entry>& Registry() {
     {"box2d", []() -> std::unique_ptr<Engine> { return std::make_unique<Box2dEngine>(); }},
 #if defined(TRIGRASP_WITH_BULLET)
     {"bullet", []() -> std::unique_ptr<Engine> { return MakeBulletEngine(); }},
+#endif
+#if defined(TRIGRASP_WITH_MUJOCO)
+    {"mujoco", []() -> std::unique_ptr<Engine> { return MakeMujocoEngine(); }},
 #endif
   };
   return entries;
