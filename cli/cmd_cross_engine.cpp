@@ -12,6 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -44,15 +45,31 @@ void RunCrossEngine(const CrossArgs& a) {
   std::vector<sim::ReportObject> scenario;
   for (const auto& f : EntriesWithExtension(a.objects_dir, ".csv")) scenario.push_back({ReadNamedObjectCsv(f), f});
 
+  // A longer list: every pair draws the judge's trials with the largest
+  // skin of the list, so that all pairs run the same trials and the list's
+  // agreement joins them.
+  const std::vector<std::string> list = sim::ParseEngineList(options.engine_list);
+  if (pairs.size() > 1) {
+    for (const auto& name : list)
+      options.draw_skin = std::max(options.draw_skin, sim::MakeEngine(name)->Info().polygon_skin);
+  }
+  std::vector<sim::CrossEngineReport> reports;
   for (const sim::CrossEnginePair& pair : pairs) {
     const sim::EngineSet engines({pair.engines[0], pair.engines[1]});
     options.write_dir = pair.dir;
-    RunFileReport(
+    auto report = RunFileReport(
         [&](const sim::ReportControl& control) {
           return sim::RunCrossEngineReport({engines.Pointers()[0], engines.Pointers()[1]}, scenario, config, options,
                                            control);
         },
         (std::filesystem::path(pair.dir) / "report.md").string());
+    if (pairs.size() > 1) reports.push_back(std::move(report));
+  }
+  if (pairs.size() > 1) {
+    const sim::EngineListAgreement all =
+        sim::CompareEngineList(list, reports, options.out_dir, sim::CrossEngineCommand(config, options));
+    WriteFilesAtomic(all.files);
+    std::fputs(all.summary.c_str(), stdout);
   }
 }
 

@@ -34,12 +34,11 @@ struct ValidateArgs {
   bool min_quality_given = false;  ///< Else QualityForMagnitude(the magnitude).
 };
 
-// --engine with two engines (box2d,bullet): the same trials (same seeds, same
-// contacts) in each, paired, with the agreement and every disagreement
-// replayable.
+// --engine with a list (box2d,bullet,mujoco): the same trials (same seeds,
+// same contacts) in each, every two paired, with the agreement and every
+// disagreement replayable.
 void RunValidate(const ValidateArgs& a) {
   const std::vector<std::string> list = sim::ParseEngineList(a.engine);
-  if (list.size() > 2) throw InputError("--engine " + a.engine + ": validate pairs two engines; run it once per pair");
   sim::ValidationConfig config = a.config;
   config.mu = ParsePositiveNumber("--mu", a.mu_text);
   CheckCount("--trials", config.trials, 1, sim::kMaxTrials);
@@ -76,7 +75,7 @@ void RegisterValidate(CLI::App& app) {
   cmd->add_option("--json", args->json_path, "Write JSON to PATH (- for stdout)");
   cmd->add_option("--csv", args->csv_path, "Write one row per trial to PATH (- for stdout)");
   cmd->add_option("--magnitude", args->magnitude_text, "Disturbance magnitude relative to F (default 0.05)");
-  cmd->add_option("--engine", args->engine, "Physics engine, or two as a comma list (box2d,bullet), paired");
+  cmd->add_option("--engine", args->engine, "Physics engine, or a comma list (box2d,bullet,mujoco), every two paired");
   AddMethodOption(cmd, args->options.method, "Planner: optimal (default) or paper");
   CLI::Option* quality =
       cmd->add_option("--min-quality", args->min_quality,

@@ -44,8 +44,9 @@ struct ExitStatus {
 /// @p run with the ReportControl of Ctrl-C and a progress bar per phase,
 /// writes the report's files, prints its summary, and after Ctrl-C ends the
 /// command naming @p partial_file, the report that says it is partial.
+/// Returns the report.
 template <class Run>
-void RunFileReport(Run&& run, const std::string& partial_file) {
+auto RunFileReport(Run&& run, const std::string& partial_file) {
   InterruptGuard guard;
   PhaseBars bars;
   const auto report = run(sim::BarReportControl(bars));
@@ -55,6 +56,7 @@ void RunFileReport(Run&& run, const std::string& partial_file) {
   if (report.interrupted) {
     ExitInterrupted("the report holds the trials that finished and says it is partial: " + partial_file);
   }
+  return report;
 }
 /// Checks the held rates of the experiment folder @p dir (its trials.csv)
 /// against the baseline JSON @p baseline: prints each failure on stderr and

@@ -6,10 +6,12 @@
 // refused with their bound, before any work: never exit 3, a hang or a
 // huge allocation. Each case is well under a second.
 
+#include "support/engine_test.hpp"
 #include "support/files.hpp"
 #include "trigrasp/experiment/runner.hpp"
 #include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/planner/shapes.hpp"
+#include "trigrasp/sim/protocol.hpp"
 
 #include "support/png_writer.hpp"
 
@@ -18,10 +20,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <ostream>
 #include <regex>
 #include <set>
@@ -444,6 +448,75 @@ TEST(HostileInputControl, MergeOfTheHandWrittenFolderSucceeds) {
 
 INSTANTIATE_TEST_SUITE_P(EveryCommand, HostileInput, ::testing::ValuesIn(Cases()),
                          [](const ::testing::TestParamInfo<Case>& info) { return info.param.name; });
+
+// Hostile scenes reach an engine only through the engine API (the protocol
+// validates geometry first), so they are checked there, in every engine: a
+// SceneError is an InputError (exit 2 in every command) whose message starts
+// with the engine's name; never an abort, never another exception.
+using HostileScene = sim::EngineTest;
+
+sim::GraspSetup DiscGrasp(const sim::Engine& engine) {
+  const sim::SimObject disc = sim::PrepareObject(MakeDisc(32, 1.0));
+  return sim::PrepareGrasp(disc, {1.5, 1.5 + 32.0 / 3, 1.5 + 64.0 / 3}, 0.5, sim::ProtocolParams{},
+                           engine.Info().polygon_skin);
+}
+
+TEST_P(HostileScene, IsASceneErrorNamingTheEngine) {
+  const sim::PlanarScene good = DiscGrasp(*engine_).scene;
+  const auto expect = [&](const sim::PlanarScene& bad, const std::string& pattern) {
+    try {
+      engine_->CreateWorld(bad);
+      ADD_FAILURE() << pattern << ": built a world";
+    } catch (const sim::SceneError& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(what.rfind(GetParam() + ": ", 0), 0u) << what;
+      EXPECT_TRUE(std::regex_search(what, std::regex(pattern))) << what << " does not match " << pattern;
+    }
+  };
+  sim::PlanarScene s = good;
+  s.pieces_body[0][1] = s.pieces_body[0][0];  // a repeated vertex: a degenerate piece
+  expect(s, "piece 0 is degenerate");
+  s = good;
+  s.pieces_body[0] = {{0.0, 0.0}, {0.5, 0.0}, {1.0, 0.0}};  // collinear: no area
+  expect(s, "piece 0 is degenerate");
+  s = good;
+  s.fingers[1].start_world = s.object_position_world;  // the disc at the object's centre
+  expect(s, "finger 2 is inside the object");
+  s = good;
+  // A radius and a skin off the face, moved 1.5 radii towards the centre.
+  s.fingers[2].start_world -= 0.03 * s.fingers[2].start_world.normalized();
+  expect(s, "finger 3 is inside the object");
+  s = good;
+  s.pieces_body[0][0].x() = std::nan("");
+  expect(s, "piece 0 has a non-finite vertex");
+  s = good;
+  s.object_inertia = std::nan("");
+  expect(s, "positive finite mass");
+  s = good;
+  s.fingers[0].start_world.y() = std::numeric_limits<double>::infinity();
+  expect(s, "finger 1 needs a finite start");
+  ASSERT_NE(engine_->CreateWorld(good), nullptr);  // the control
+}
+
+// A diverging state is no verdict: a NaN force makes every engine's state
+// non-finite (MuJoCo resets its state and only counts a warning, which the
+// adapter turns into non-finite states), and the protocol stops the run with
+// a NonFiniteStateError (an InputError: exit 2) naming the engine.
+TEST_P(HostileScene, ADivergingStateIsANonFiniteStateErrorNamingTheEngine) {
+  const sim::SimObject disc = sim::PrepareObject(MakeDisc(32, 1.0));
+  sim::GraspSetup g = DiscGrasp(*engine_);
+  g.preload.magnitude[1] = std::nan("");
+  try {
+    sim::RunDisturbance(*engine_, disc, g, Eigen::Vector3d::UnitX(), 0.05, sim::ProtocolParams{});
+    ADD_FAILURE() << "a NaN finger force gave a verdict";
+  } catch (const sim::NonFiniteStateError& e) {
+    EXPECT_TRUE(
+        std::regex_search(e.what(), std::regex("^" + GetParam() + ": the (object|finger [123]) state is not finite")))
+        << e.what();
+  }
+}
+
+TRIGRASP_INSTANTIATE_FOR_ENGINES(HostileScene);
 
 }  // namespace
 }  // namespace trigrasp

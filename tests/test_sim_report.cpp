@@ -234,6 +234,51 @@ TEST(CrossEngineReport, EnginePairsAndOptionsAreChecked) {
   EXPECT_THROW(RunCrossEngineReport({a.get(), a.get()}, {}, TinyJudge(1), options), InputError);
 }
 
+// The list's agreement joins the pairs trial by trial: all three agree,
+// or exactly one engine is the odd one out (counted against it); a trial
+// one pair lacks is not complete.
+TEST(CrossEngineReport, EngineListAgreementNamesTheOddOneOut) {
+  const std::vector<std::string> list = {"a", "b", "c"};
+  // Verdicts per trial and engine: trial 0 all held, 1 only c held, 2 only a
+  // failed, 3 missing from the pairs with c.
+  const std::vector<std::array<bool, 3>> held = {
+      {true, true, true}, {false, false, true}, {false, true, true}, {true, true, true}};
+  std::vector<CrossEngineReport> pairs;
+  for (const auto& [i, k] : std::vector<std::pair<size_t, size_t>>{{0, 1}, {0, 2}, {1, 2}}) {
+    CrossEngineReport r;
+    r.engines[0].name = list[i];
+    r.engines[1].name = list[k];
+    for (size_t t = 0; t < held.size(); ++t) {
+      if (t == 3 && k == 2) continue;  // c never ran trial 3
+      PairedTrial p;
+      p.set = "random";
+      p.object = "o";
+      p.s = {1.0 + static_cast<double>(t), 5.0, 9.0};
+      p.verdict[0].held = held[t][i];
+      p.verdict[1].held = held[t][k];
+      p.agree = held[t][i] == held[t][k];
+      r.judge.labelled.push_back(p);
+    }
+    pairs.push_back(r);
+  }
+  const EngineListAgreement a = CompareEngineList(list, pairs, "out", "trigrasp cross-engine --engine a,b,c");
+  ASSERT_EQ(a.rows.size(), 3u);
+  const EngineListRow& row = a.rows[0];
+  EXPECT_EQ(row.trials, "labelled");
+  EXPECT_EQ(row.complete, 3);
+  EXPECT_EQ(row.all_agree, 1);
+  EXPECT_EQ(row.odd_one_out, (std::vector<long long>{1, 0, 1}));
+  EXPECT_EQ(row.split, 0);
+  EXPECT_EQ(a.rows[2].complete, 0);
+  ASSERT_EQ(a.files.size(), 2u);
+  EXPECT_EQ(a.files[0].first, "out/agreement.md");
+  EXPECT_NE(a.files[0].second.find("| labelled | 3 | 1 = 0.333"), std::string::npos) << a.files[0].second;
+  EXPECT_NE(a.summary.find("all of a,b,c agree: labelled 1/3"), std::string::npos) << a.summary;
+  CrossEngineReport stranger;
+  stranger.engines[0].name = "d";
+  EXPECT_THROW(CompareEngineList(list, {stranger}, "out", ""), std::invalid_argument);
+}
+
 TEST(CrossEngineReport, ReplayCommandNamesTheObjectFrictionContactsAndEngines) {
   PairedTrial t;
   t.object_file = "objects/star.csv";

@@ -1,5 +1,7 @@
 #include "trigrasp/sim/engines.hpp"
 
+#include <algorithm>
+
 #include "trigrasp/planner/object.hpp"
 
 #include "trigrasp/sim/box2d_engine.hpp"
@@ -43,8 +45,14 @@ std::vector<std::string> AvailableEngines() {
 std::vector<double> EngineSkins() {
   // A build's engines and their skins never change: made once.
   static const std::vector<double> skins = [] {
+    // Each skin once: engines that share a skin (Bullet's margin and
+    // MuJoCo's) put the same condition on a finger's rest, and the aim rule
+    // (AimRuleText, part of an experiment cell's fingerprint) names it once.
     std::vector<double> all;
-    for (const auto& e : Registry()) all.push_back(e.make()->Info().polygon_skin);
+    for (const auto& e : Registry()) {
+      const double skin = e.make()->Info().polygon_skin;
+      if (std::find(all.begin(), all.end(), skin) == all.end()) all.push_back(skin);
+    }
     return all;
   }();
   return skins;

@@ -1,6 +1,7 @@
 #include "trigrasp/sim/box2d_engine.hpp"
 
 #include "trigrasp/planner/object.hpp"
+#include "trigrasp/sim/scene_check.hpp"
 
 #include <box2d/box2d.h>
 
@@ -207,6 +208,7 @@ std::unique_ptr<World> Box2dEngine::CreateWorld(const PlanarScene& scene, const 
 }
 
 std::unique_ptr<World> Box2dEngine::CreateWorld(const PlanarScene& scene) const {
+  CheckPlanarScene(scene, "box2d");
   std::ostringstream m;
   if (scene.pieces_body.empty()) throw SceneError("box2d: scene has no object pieces");
   for (size_t i = 0; i < scene.pieces_body.size(); ++i) CheckPiece(scene.pieces_body[i], i);

@@ -1,5 +1,7 @@
 #include "trigrasp/sim/bullet_engine.hpp"
 
+#include "trigrasp/sim/scene_check.hpp"
+
 #include <BulletCollision/CollisionDispatch/btCompoundCollisionAlgorithm.h>
 #include <btBulletDynamicsCommon.h>
 
@@ -428,9 +430,11 @@ class BulletEngine final : public Engine {
     return info;
   }
   std::unique_ptr<World> CreateWorld(const PlanarScene& scene) const override {
+    CheckPlanarScene(scene, "bullet");
     return std::make_unique<BulletWorld>(scene, settings_);
   }
   std::unique_ptr<World> CreateWorld(const PlanarScene& scene, const WorldState& state) const override {
+    CheckPlanarScene(scene, "bullet");
     auto world = std::make_unique<BulletWorld>(scene, settings_);
     world->SetState(state);
     return world;

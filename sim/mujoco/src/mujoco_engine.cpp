@@ -1,11 +1,16 @@
 #include "trigrasp/sim/mujoco_engine.hpp"
 
 #include "mujoco_model.hpp"
+#include "trigrasp/sim/scene_check.hpp"
+
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <limits>
+#include <span>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace trigrasp::sim {
 namespace {
@@ -38,7 +43,12 @@ void StepOnce(void* context) {
 
 class MujocoWorld final : public World {
  public:
-  MujocoWorld(const PlanarScene& scene, const mjModel& compiled) {
+  MujocoWorld(const PlanarScene& scene, const mjModel& compiled, double margin)
+      : finger_radius_(scene.finger_radius), margin_(margin) {
+    for (const auto& piece : scene.pieces_body) {
+      piece_sizes_.push_back(piece.size());
+      piece_points_.insert(piece_points_.end(), piece.begin(), piece.end());
+    }
     CopyCall call{&compiled, nullptr, nullptr};
     std::string error;
     const bool ok = CallMujoco(&CopyAndMakeData, &call, error);
@@ -133,7 +143,21 @@ class MujocoWorld final : public World {
     return s;
   }
 
-  bool FingerTouches(int finger) const override { return Contacts(finger).count > 0; }
+  bool FingerTouches(int finger) const override {
+    if (Contacts(finger).count > 0) return true;
+    if (diverged_) return false;
+    const std::size_t f = Index(finger);
+    const Eigen::Vector2d centre = start_[f] + data_->qpos[kObjectDofs + f] * axis_[f];
+    const Eigen::Rotation2D<double> to_body(-data_->qpos[2]);
+    const Eigen::Vector2d c = to_body * (centre - Eigen::Vector2d(data_->qpos[0], data_->qpos[1]));
+    std::size_t begin = 0;
+    for (const std::size_t size : piece_sizes_) {
+      const std::span<const Eigen::Vector2d> piece(piece_points_.data() + begin, size);
+      if (DistanceToPiece(piece, c) <= finger_radius_ + kTouchMargins * margin_) return true;
+      begin += size;
+    }
+    return false;
+  }
 
   MujocoContacts Contacts(int finger) const {
     const int geom = FingerGeom(*model_, static_cast<int>(Index(finger)));
@@ -165,6 +189,11 @@ class MujocoWorld final : public World {
     return s;
   }
 
+  // The scene's pieces (body frame), one after another, and their sizes.
+  std::vector<Eigen::Vector2d> piece_points_;
+  std::vector<std::size_t> piece_sizes_;
+  double finger_radius_;
+  double margin_;
   ModelPtr model_;
   DataPtr data_;
   int pieces_ = 0;
@@ -199,8 +228,8 @@ class MujocoEngine final : public Engine {
 
  private:
   std::unique_ptr<MujocoWorld> Make(const PlanarScene& scene) const {
-    CheckScene(scene);
-    return std::make_unique<MujocoWorld>(scene, *cache_->Get(scene));
+    CheckPlanarScene(scene, "mujoco");
+    return std::make_unique<MujocoWorld>(scene, *cache_->Get(scene), settings_.margin);
   }
 
   MujocoSettings settings_;

@@ -1,13 +1,10 @@
 #include "mujoco_model.hpp"
 
-#include <Eigen/Geometry>
-
 #include <algorithm>
 #include <cmath>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
-#include <limits>
 #include <sstream>
 
 namespace trigrasp::sim::mujoco_detail {
@@ -32,8 +29,6 @@ void OnError(const char* message) {
 // Warnings that have an mjData are counted in mjData.warning, which the
 // worlds read after every step; the text would only be printed and logged.
 void OnWarning(const char*) {}
-
-double Cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 void AppendBytes(std::string& key, double v) {
   char bytes[sizeof v];
@@ -117,81 +112,6 @@ bool CallMujoco(void (*call)(void*), void* context, std::string& error) {
   return true;
 }
 
-void CheckScene(const PlanarScene& scene) {
-  std::ostringstream m;
-  m << "mujoco: ";
-  const auto fail = [&m]() { throw SceneError(m.str()); };
-  if (scene.pieces_body.empty()) {
-    m << "scene has no object pieces";
-    fail();
-  }
-  for (std::size_t i = 0; i < scene.pieces_body.size(); ++i) {
-    const auto& piece = scene.pieces_body[i];
-    if (piece.size() < 3) {
-      m << "piece " << i << " has " << piece.size() << " vertices (need at least 3)";
-      fail();
-    }
-    double area2 = 0.0;
-    for (std::size_t k = 0; k < piece.size(); ++k) {
-      const Eigen::Vector2d& a = piece[k];
-      const Eigen::Vector2d& b = piece[(k + 1) % piece.size()];
-      const Eigen::Vector2d& c = piece[(k + 2) % piece.size()];
-      if (!a.allFinite()) {
-        m << "piece " << i << " has a non-finite vertex " << k;
-        fail();
-      }
-      if (!(Cross2(b - a, c - b) > 0.0)) {
-        m << "piece " << i << " is degenerate or not strictly convex counter-clockwise at vertex "
-          << (k + 1) % piece.size();
-        fail();
-      }
-      area2 += Cross2(a, b);
-    }
-    if (!(area2 > 2e-6)) {
-      m << "piece " << i << " has area " << 0.5 * area2 << " (need > 1e-6)";
-      fail();
-    }
-  }
-  const auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
-  if (!positive(scene.object_mass) || !positive(scene.object_inertia) || !positive(scene.finger_mass) ||
-      !positive(scene.finger_radius) || !positive(scene.time_step) || !positive(scene.mu) ||
-      !scene.object_position_world.allFinite() || !std::isfinite(scene.object_angle)) {
-    m << "scene needs positive finite mass " << scene.object_mass << ", inertia " << scene.object_inertia
-      << ", finger mass " << scene.finger_mass << ", finger radius " << scene.finger_radius << ", time step "
-      << scene.time_step << " and mu " << scene.mu << ", and a finite object pose";
-    fail();
-  }
-  const Eigen::Rotation2D<double> to_body(-scene.object_angle);
-  for (std::size_t f = 0; f < 3; ++f) {
-    const FingerSpec& spec = scene.fingers[f];
-    if (!spec.start_world.allFinite() || !(std::abs(spec.axis_world.norm() - 1.0) < 1e-6)) {
-      m << "finger " << f + 1 << " needs a finite start and a unit axis";
-      fail();
-    }
-    // The disc must not overlap a piece: its centre outside every piece and
-    // at least a radius (less rounding) from each piece's edges.
-    const Eigen::Vector2d c = to_body * (spec.start_world - scene.object_position_world);
-    for (std::size_t i = 0; i < scene.pieces_body.size(); ++i) {
-      const auto& piece = scene.pieces_body[i];
-      bool inside = true;
-      double distance = std::numeric_limits<double>::infinity();
-      for (std::size_t k = 0; k < piece.size(); ++k) {
-        const Eigen::Vector2d& a = piece[k];
-        const Eigen::Vector2d& b = piece[(k + 1) % piece.size()];
-        const Eigen::Vector2d e = b - a;
-        inside = inside && Cross2(e, c - a) > 0.0;
-        const double t = std::clamp((c - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
-        distance = std::min(distance, (a + t * e - c).norm());
-      }
-      if (inside || distance < scene.finger_radius * (1.0 - 1e-9)) {
-        m << "finger " << f + 1 << " overlaps the object (piece " << i << "): its centre is "
-          << (inside ? "inside it" : std::to_string(distance) + " from it") << ", its radius " << scene.finger_radius;
-        fail();
-      }
-    }
-  }
-}
-
 std::string ModelText(const PlanarScene& scene, const MujocoSettings& s) {
   std::ostringstream x;
   x.precision(17);
@@ -208,9 +128,10 @@ std::string ModelText(const PlanarScene& scene, const MujocoSettings& s) {
     << (s.elliptic_cone ? "elliptic" : "pyramidal") << "\" solver=\"Newton\" iterations=\"" << s.solver_iterations
     << "\" tolerance=\"" << s.solver_tolerance << "\" noslip_iterations=\"" << s.noslip_iterations << "\"/>\n"
     << "<size nconmax=\"" << contacts << "\" njmax=\"" << rows << "\" nstack=\"" << 20000 + 40 * rows << "\"/>\n"
-    << "<default><geom condim=\"" << s.condim << "\" friction=\"" << scene.mu << " 0 0\" solref=\"" << s.time_constant
-    << " " << s.damping_ratio << "\" solimp=\"" << s.impedance_min << " " << s.impedance_max << " " << s.impedance_width
-    << "\" margin=\"" << s.margin << "\" gap=\"0\"/></default>\n<asset>\n";
+    << "<default><geom condim=\"" << s.condim << "\" friction=\"" << scene.mu << " 0 0\" solref=\""
+    << s.time_constant_steps * scene.time_step << " " << s.damping_ratio << "\" solimp=\"" << s.impedance_min << " "
+    << s.impedance_max << " " << s.impedance_width << "\" margin=\"" << s.margin
+    << "\" gap=\"0\"/></default>\n<asset>\n";
   for (std::size_t i = 0; i < scene.pieces_body.size(); ++i) {
     x << "<mesh name=\"p" << i << "\" vertex=\"";
     for (const auto& p : scene.pieces_body[i]) {

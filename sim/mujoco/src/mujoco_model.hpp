@@ -33,13 +33,12 @@ void InstallHandlers();
 /// short where it raised it; what it was building must be thrown away).
 bool CallMujoco(void (*call)(void*), void* context, std::string& error);
 
-/// Throws SceneError ("mujoco: ...") for a scene that breaks the
-/// PlanarScene invariants: no pieces, a piece that is not a strictly convex
-/// counter-clockwise polygon of at least 3 finite vertices with area
-/// > 1e-6, a mass, inertia, finger mass, finger radius, time step or mu that
-/// is not positive and finite, a finger whose start is not finite or whose
-/// axis is not a unit vector, or a finger disc that overlaps a piece.
-void CheckScene(const PlanarScene& scene);
+/// A finger touches (World::FingerTouches) while MuJoCo lists a contact
+/// with the object or its disc is within kTouchMargins margins of a piece:
+/// a finger resting on a face is held near one margin off by a stiff soft
+/// contact, and MuJoCo drops the contact the moment it leaves the margin.
+/// Four margins, like Bullet's contact threshold.
+inline constexpr double kTouchMargins = 4.0;
 
 /// Joint and geom layout of every model the adapter builds.
 inline constexpr int kObjectDofs = 3;                     // x slide, y slide, z hinge: qpos 0..2

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 namespace trigrasp::sim {
 namespace {
@@ -179,11 +180,7 @@ std::string MarkdownOf(const CrossEngineReport& r, const std::vector<std::string
   std::ostringstream md;
   md << "# Cross-engine report: " << names[0] << " " << r.engines[0].version << " vs " << names[1] << " "
      << r.engines[1].version << "\n\n";
-  md << "Made by `trigrasp cross-engine --out " << options.out_dir
-     << (options.engine_list == kDefaultCrossEngines ? "" : " --engine " + options.engine_list) << " --seed "
-     << config.seed << " --triples " << config.triples_per_object << " --threshold-triples "
-     << config.threshold_triples_per_object << " --vertex-triples " << config.vertex_triples_per_object
-     << " --validate-trials " << options.validate_trials
+  md << "Made by `" << CrossEngineCommand(config, options)
      << "`. Same protocol, same objects, same contacts in both engines; "
         "the output does not depend on the thread count."
      << (r.interrupted ? " **Interrupted: partial.**" : "") << "\n\n";
@@ -250,6 +247,16 @@ std::string SummaryOf(const CrossEngineReport& r, const std::string& report_path
 
 }  // namespace
 
+std::string CrossEngineCommand(const JudgeConfig& config, const CrossEngineOptions& options) {
+  std::ostringstream c;
+  c << "trigrasp cross-engine --out " << options.out_dir
+    << (options.engine_list == kDefaultCrossEngines ? "" : " --engine " + options.engine_list) << " --seed "
+    << config.seed << " --triples " << config.triples_per_object << " --threshold-triples "
+    << config.threshold_triples_per_object << " --vertex-triples " << config.vertex_triples_per_object
+    << " --validate-trials " << options.validate_trials;
+  return c.str();
+}
+
 std::string ReplayCommand(const PairedTrial& t, int engine, const std::array<std::string, 2>& names) {
   return "trigrasp simulate --object " + t.object_file + " --mu " + RoundTrip(t.mu[static_cast<size_t>(engine)]) +
          " --contacts " + RoundTrip(t.s[0]) + "," + RoundTrip(t.s[1]) + "," + RoundTrip(t.s[2]) + " --engine " +
@@ -312,7 +319,8 @@ CrossEngineReport RunCrossEngineReport(const std::array<const Engine*, 2>& engin
   // The judge's trials drawn once with the larger skin: both engines get
   // the same contacts and mu, and the first engine's lists are those of
   // `trigrasp judge` when it is the one with that skin.
-  const double draw_skin = std::max(r.engines[0].polygon_skin, r.engines[1].polygon_skin);
+  const double draw_skin =
+      options.draw_skin > 0.0 ? options.draw_skin : std::max(r.engines[0].polygon_skin, r.engines[1].polygon_skin);
   const std::vector<LabelledWork> work = DrawLabelledWork(r.objects, config, draw_skin);
   r.judge =
       RunCrossJudge(engines, r.objects, config, work, control.Phase("cross-engine: judge trials in both engines"));
@@ -375,6 +383,104 @@ CrossEngineReport RunCrossEngineReport(const std::array<const Engine*, 2>& engin
   r.files.emplace_back((out / "trials.csv").string(), TrialsCsv(r, names));
   r.summary = SummaryOf(r, md_path);
   return r;
+}
+
+namespace {
+
+// A trial's identity in every pair: its set, object and contacts, bitwise.
+std::string TrialKey(const PairedTrial& t) {
+  return t.set + "|" + t.object + "|" + RoundTrip(t.s[0]) + "," + RoundTrip(t.s[1]) + "," + RoundTrip(t.s[2]);
+}
+
+}  // namespace
+
+EngineListAgreement CompareEngineList(const std::vector<std::string>& engines,
+                                      const std::vector<CrossEngineReport>& pairs, const std::string& out_dir,
+                                      const std::string& command) {
+  EngineListAgreement a;
+  a.engines = engines;
+  const auto index = [&](const std::string& name) {
+    const auto it = std::find(engines.begin(), engines.end(), name);
+    if (it == engines.end()) throw std::invalid_argument("CompareEngineList: engine " + name + " not in the list");
+    return static_cast<size_t>(it - engines.begin());
+  };
+  const std::array<const char*, 3> names = {"labelled", "vertex", "validate"};
+  for (size_t list = 0; list < names.size(); ++list) {
+    // Per trial, in first-seen order: each engine's verdict (-1: not run).
+    std::vector<std::string> order;
+    std::map<std::string, std::vector<int>> held;
+    for (const auto& r : pairs) {
+      const std::array<size_t, 2> e = {index(r.engines[0].name), index(r.engines[1].name)};
+      for (const auto& t : *PairLists(r)[list]) {
+        const std::string key = TrialKey(t);
+        auto [it, inserted] = held.try_emplace(key, engines.size(), -1);
+        if (inserted) order.push_back(key);
+        for (size_t k = 0; k < 2; ++k) it->second[e[k]] = t.verdict[k].held ? 1 : 0;
+      }
+    }
+    EngineListRow row;
+    row.trials = names[list];
+    row.odd_one_out.assign(engines.size(), 0);
+    for (const auto& key : order) {
+      const std::vector<int>& v = held[key];
+      if (std::count(v.begin(), v.end(), -1) > 0) continue;
+      ++row.complete;
+      const long long ones = std::count(v.begin(), v.end(), 1);
+      const long long n = static_cast<long long>(v.size());
+      if (ones == 0 || ones == n) {
+        ++row.all_agree;
+      } else if (ones == 1 || ones == n - 1) {
+        const int odd = ones == 1 ? 1 : 0;
+        ++row.odd_one_out[static_cast<size_t>(std::find(v.begin(), v.end(), odd) - v.begin())];
+      } else {
+        ++row.split;
+      }
+    }
+    a.rows.push_back(row);
+  }
+
+  std::ostringstream md;
+  md << "# Cross-engine agreement of " << EngineListText(engines) << "\n\nMade by `" << command
+     << "`: the trials every pair ran (the judge's trials drawn once with the largest skin of the list, the "
+        "validate trials paired by contacts), joined by set, object and contacts. Each pair's report, with every "
+        "disagreement explained and its replay command, is in its folder (";
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    md << (k ? ", " : "") << "`" << pairs[k].engines[0].name << "_" << pairs[k].engines[1].name << "/report.md`";
+  }
+  md << ").\n\n| trials | every engine ran | all agree |";
+  for (const auto& e : engines) md << " " << e << " the odd one out |";
+  if (engines.size() > 3) md << " split |";
+  md << "\n|---|---:|---|";
+  for (size_t e = 0; e < engines.size(); ++e) md << "---:|";
+  if (engines.size() > 3) md << "---:|";
+  md << "\n";
+  ReportJson rows = ReportJson::array();
+  for (const auto& row : a.rows) {
+    const double rate = row.complete > 0 ? static_cast<double>(row.all_agree) / static_cast<double>(row.complete) : 0;
+    md << "| " << row.trials << " | " << row.complete << " | " << row.all_agree << " = " << Fixed(rate, 3) << " "
+       << WilsonText(row.all_agree, row.complete) << " |";
+    for (long long n : row.odd_one_out) md << " " << n << " |";
+    if (engines.size() > 3) md << " " << row.split << " |";
+    md << "\n";
+    ReportJson odd;
+    for (size_t e = 0; e < engines.size(); ++e) odd[engines[e]] = row.odd_one_out[e];
+    rows.push_back({{"trials", row.trials},
+                    {"complete", row.complete},
+                    {"all_agree", row.all_agree},
+                    {"rate", rate},
+                    {"odd_one_out", odd},
+                    {"split", row.split}});
+    a.summary += Printf("all of %s agree: %s %lld/%lld = %.3f\n", EngineListText(engines).c_str(), row.trials.c_str(),
+                        row.all_agree, row.complete, rate);
+  }
+  md << "\nWith two verdicts (held, not held) and three engines, every trial they do not all agree on has exactly "
+        "one engine the odd one out.\n";
+  const ReportJson json = {{"command", command}, {"engines", engines}, {"rows", rows}};
+  const std::filesystem::path out(out_dir);
+  a.files.emplace_back((out / "agreement.md").string(), md.str());
+  a.files.emplace_back((out / "agreement.json").string(), DumpReportJson(json));
+  a.summary += "agreement: " + (out / "agreement.md").string() + "\n";
+  return a;
 }
 
 }  // namespace trigrasp::sim

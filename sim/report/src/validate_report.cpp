@@ -116,9 +116,7 @@ std::string RunSummary(const SimObject& object, const ValidationResult& r, const
 ValidateReport RunValidateReport(const std::vector<const Engine*>& engines, const Object& object,
                                  const ValidationConfig& config, const ValidateOptions& options,
                                  const ReportControl& control) {
-  if (engines.empty() || engines.size() > 2) {
-    throw InputError("validate: " + std::to_string(engines.size()) + " engines; it runs one or pairs two");
-  }
+  if (engines.empty()) throw InputError("validate: no engine to run");
   ValidateReport report;
   const SimObject prepared = PrepareObject(object);
   ValidationConfig run_config = config;
@@ -151,41 +149,64 @@ ValidateReport RunValidateReport(const std::vector<const Engine*>& engines, cons
     return report;
   }
 
-  const std::array<std::string, 2> pair = {names[0], names[1]};
-  if (report.results[0].found && report.results[1].found) {
-    report.paired = PairValidation(ObjectFileLabel(options.object_path), config.mu, report.results[0],
-                                   report.results[1], report.unpaired);
-  }
-  report.agreement = ComputeAgreement(report.paired);
-  ReportJson disagreements = ReportJson::array();
-  report.summary += Printf("engines agree on %lld/%lld trials = %.3f (unpaired %lld)\n", report.agreement.agree,
-                           report.agreement.trials, report.agreement.rate, report.unpaired);
-  for (auto& t : report.paired) {
-    if (t.agree) continue;
-    t.object_file = options.object_path;
-    t.explanation = ExplainDisagreement(t, pair, config.params.max_displacement / prepared.length_scale);
-    const std::string replay = "trigrasp simulate --object " + options.object_path + " --mu " + Shortest(config.mu) +
-                               " --contacts " + Shortest(t.s[0]) + "," + Shortest(t.s[1]) + "," + Shortest(t.s[2]) +
-                               " --engine " + EngineListText(names);
-    disagreements.push_back({{"arm", t.set},
-                             {"s", {t.s[0], t.s[1], t.s[2]}},
-                             {"analytic_fc", t.analytic_fc},
-                             {"held_by_engine", {{pair[0], t.verdict[0].held}, {pair[1], t.verdict[1].held}}},
-                             {"explanation", t.explanation},
-                             {"replay", replay}});
-    report.summary += "  " + t.explanation + "\n    " + replay + "\n";
+  // Every pair of engines, in list order: the trials paired, the agreement
+  // and each disagreement with its replay command.
+  ReportJson pairs = ReportJson::array();
+  for (size_t a = 0; a < engines.size(); ++a) {
+    for (size_t b = a + 1; b < engines.size(); ++b) {
+      const std::array<std::string, 2> pair = {names[a], names[b]};
+      std::vector<PairedTrial> paired;
+      long long unpaired = 0;
+      if (report.results[a].found && report.results[b].found) {
+        paired = PairValidation(ObjectFileLabel(options.object_path), config.mu, report.results[a], report.results[b],
+                                unpaired);
+      }
+      const Agreement agreement = ComputeAgreement(paired);
+      ReportJson disagreements = ReportJson::array();
+      report.summary += Printf("%s agree on %lld/%lld trials = %.3f (unpaired %lld)\n",
+                               engines.size() == 2 ? "engines" : (pair[0] + " and " + pair[1]).c_str(), agreement.agree,
+                               agreement.trials, agreement.rate, unpaired);
+      for (auto& t : paired) {
+        if (t.agree) continue;
+        t.object_file = options.object_path;
+        t.explanation = ExplainDisagreement(t, pair, config.params.max_displacement / prepared.length_scale);
+        const std::string replay = "trigrasp simulate --object " + options.object_path + " --mu " +
+                                   Shortest(config.mu) + " --contacts " + Shortest(t.s[0]) + "," + Shortest(t.s[1]) +
+                                   "," + Shortest(t.s[2]) + " --engine " + pair[0] + "," + pair[1];
+        disagreements.push_back({{"arm", t.set},
+                                 {"s", {t.s[0], t.s[1], t.s[2]}},
+                                 {"analytic_fc", t.analytic_fc},
+                                 {"held_by_engine", {{pair[0], t.verdict[0].held}, {pair[1], t.verdict[1].held}}},
+                                 {"explanation", t.explanation},
+                                 {"replay", replay}});
+        report.summary += "  " + t.explanation + "\n    " + replay + "\n";
+      }
+      ReportJson pj;
+      pj["engine"] = pair[0] + "," + pair[1];
+      pj["trials"] = agreement.trials;
+      pj["cross_engine_agreement"] = agreement.rate;
+      pj["cross_engine_agree"] = agreement.agree;
+      pj["unpaired"] = unpaired;
+      pj["disagreements"] = disagreements;
+      pairs.push_back(pj);
+      if (a == 0 && b == 1) {  // the first pair: what ValidateReport keeps
+        report.paired = std::move(paired);
+        report.agreement = agreement;
+        report.unpaired = unpaired;
+      }
+    }
   }
   ReportJson j;
-  j["engine"] = EngineListText(names);
-  j["trials"] = report.agreement.trials;
-  j["cross_engine_agreement"] = report.agreement.rate;
-  j["cross_engine_agree"] = report.agreement.agree;
-  j["unpaired"] = report.unpaired;
-  j["disagreements"] = disagreements;
-  j["runs"] = {runs[0], runs[1]};
+  if (engines.size() == 2) {
+    j = pairs[0];
+  } else {
+    j["engine"] = EngineListText(names);
+    j["pairs"] = pairs;
+  }
+  j["runs"] = runs;
   report.json = DumpReportJson(j);
-  report.csv = std::string("engine,") + kCsvHeader + CsvRows(report.results[0], names[0] + ",") +
-               CsvRows(report.results[1], names[1] + ",");
+  report.csv = std::string("engine,") + kCsvHeader;
+  for (size_t e = 0; e < engines.size(); ++e) report.csv += CsvRows(report.results[e], names[e] + ",");
   return report;
 }
 

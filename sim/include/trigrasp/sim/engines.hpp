@@ -13,9 +13,10 @@ namespace trigrasp::sim {
 /// Names of the engines compiled in, the default ("box2d") first.
 std::vector<std::string> AvailableEngines();
 
-/// The polygon skin (EngineInfo::polygon_skin) of every engine compiled in,
-/// in AvailableEngines' order: where a region finger must rest on its aim
-/// (FingerRest), so that one seed draws the same contacts in every engine.
+/// The polygon skins (EngineInfo::polygon_skin) of the engines compiled in,
+/// each distinct skin once, in AvailableEngines' order of first appearance:
+/// where a region finger must rest on its aim (FingerRest), so that one
+/// seed draws the same contacts in every engine.
 std::vector<double> EngineSkins();
 
 /// A new engine by name. Throws InputError naming the unknown engine and

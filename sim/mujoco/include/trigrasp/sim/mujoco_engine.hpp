@@ -24,15 +24,20 @@ struct MujocoSettings {
   /// Contact dimensionality: 3 (normal and two tangential friction
   /// directions; the out-of-plane one meets no degree of freedom).
   int condim = 3;
-  /// solref: the contact's time constant (s) and damping ratio.
-  double time_constant = 0.02;
+  /// solref: the contact's time constant, in time steps (2, the smallest
+  /// MuJoCo keeps stable), and its damping ratio (critical).
+  double time_constant_steps = 2.0;
   double damping_ratio = 1.0;
-  /// solimp: impedance at zero and at `width` penetration, and the width.
-  double impedance_min = 0.9;
-  double impedance_max = 0.95;
+  /// solimp: impedance at zero and at `width` penetration past the margin,
+  /// and the width (engine units). Near 1: a near-rigid contact, whose
+  /// friction creeps by (1 - d) / d of its load (MuJoCo's default 0.9-0.95
+  /// let grasps with clear friction margins creep out while settling).
+  double impedance_min = 0.9999;
+  double impedance_max = 0.99999;
   double impedance_width = 0.001;
   /// Contact margin (engine units): contacts act from this distance, so a
-  /// finger rests about this far off the face (EngineInfo::polygon_skin).
+  /// finger rests about this far off the face (EngineInfo::polygon_skin);
+  /// a finger within four margins touches (World::FingerTouches).
   double margin = 1e-3;
   /// Iterations of MuJoCo's no-slip post-pass (0: none).
   int noslip_iterations = 0;

@@ -29,6 +29,10 @@ struct CrossEngineOptions {
   long long validate_trials = 100;  ///< Validate trials per arm and object (0: no validate runs).
   double validate_mu = 0.5;         ///< Friction of the validate runs.
   std::string method = "optimal";   ///< Planner of the validate runs (MakeRegionPlanner).
+  /// Skin of the judge trials' draw (finger spacing and mu*); 0: the larger
+  /// of the pair's. Every pair of a longer list draws with the largest skin
+  /// of the list, so all pairs run the same trials (CompareEngineList).
+  double draw_skin = 0.0;
 };
 
 /// Throws InputError for options.validate_trials outside [0, kMaxTrials]
@@ -70,6 +74,39 @@ struct CrossEngineReport {
   std::vector<ReportFile> files;        ///< The judge's objects/NAME.csv, report.json, report.md, trials.csv.
   std::string summary;                  ///< The agreement, each engine's checks, "report: DIR/report.md".
 };
+
+/// How the engines of a list of three or more agree on the trials their
+/// pairs share (every pair drawn with one skin: CrossEngineOptions::
+/// draw_skin), one row per set of trials.
+struct EngineListRow {
+  std::string trials;                  ///< "labelled", "vertex" or "validate".
+  long long complete = 0;              ///< Trials every engine of the list ran (found in its pairs).
+  long long all_agree = 0;             ///< Of those, the same verdict in every engine.
+  std::vector<long long> odd_one_out;  ///< Per engine (list order): trials where it alone differs.
+  long long split = 0;                 ///< Neither all agree nor one alone differs (four or more engines).
+};
+
+/// The comparison of a whole engine list and its files (agreement.md,
+/// agreement.json in the list's folder).
+struct EngineListAgreement {
+  std::vector<std::string> engines;  ///< In list order.
+  std::vector<EngineListRow> rows;   ///< labelled, vertex, validate.
+  std::vector<ReportFile> files;     ///< agreement.md, agreement.json.
+  std::string summary;               ///< One line per row.
+};
+
+/// Joins the @p pairs' reports of the list @p engines (CrossEnginePairs'
+/// order) trial by trial (set, object and contacts, bitwise): every trial
+/// all engines ran, whether they all agree and which engine is the odd one
+/// out. Throws std::invalid_argument when a pair names an engine not in
+/// the list.
+EngineListAgreement CompareEngineList(const std::vector<std::string>& engines,
+                                      const std::vector<CrossEngineReport>& pairs, const std::string& out_dir,
+                                      const std::string& command);
+
+/// The `trigrasp cross-engine` command of @p config and @p options, as the
+/// reports name it.
+std::string CrossEngineCommand(const JudgeConfig& config, const CrossEngineOptions& options);
 
 /// The `trigrasp simulate` command that replays @p trial in both engines,
 /// at the friction engine @p engine simulated.

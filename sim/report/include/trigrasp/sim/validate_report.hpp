@@ -1,8 +1,8 @@
 #pragma once
 /// @file validate_report.hpp
 /// `trigrasp validate`'s report: one plan, RunValidation in one engine, or
-/// in two with the trials paired (PairValidation) and every disagreement
-/// explained; rendered as JSON, one CSV row per trial and the lines the
+/// in several with the trials of every two paired (PairValidation) and every
+/// disagreement explained; rendered as JSON, one CSV row per trial and the lines the
 /// command prints.
 
 #include "trigrasp/planner/object.hpp"
@@ -40,8 +40,10 @@ struct ValidateReport {
 
 /// Plans @p object with options.method at config.mu (three grasps, so that
 /// one with certified arcs remains), then runs RunValidation in each of
-/// @p engines (one phase each, "validate (NAME)"); with two, pairs them.
-/// Throws InputError for no engine or more than two, and whatever
+/// @p engines (one phase each, "validate (NAME)"); with more, pairs every
+/// two (the first pair's trials and agreement are kept in paired,
+/// agreement and unpaired; the JSON of three or more has one entry per pair
+/// under "pairs"). Throws InputError for no engine, and whatever
 /// PrepareObject, the planner or RunValidation throw.
 ValidateReport RunValidateReport(const std::vector<const Engine*>& engines, const Object& object,
                                  const ValidationConfig& config, const ValidateOptions& options,
