@@ -217,6 +217,7 @@ class MujocoEngine final : public Engine {
     info.version = mj_versionString();
     info.planar_native = false;
     info.polygon_skin = settings_.margin;
+    info.contact_model = ContactModelText(settings_);
     return info;
   }
   std::unique_ptr<World> CreateWorld(const PlanarScene& scene) const override { return Make(scene); }

@@ -112,6 +112,18 @@ bool CallMujoco(void (*call)(void*), void* context, std::string& error) {
   return true;
 }
 
+std::string ContactModelText(const MujocoSettings& s) {
+  std::ostringstream x;
+  x.precision(17);
+  x << (s.elliptic_cone ? "elliptic" : "pyramidal") << " cone, condim " << s.condim << ", solref ("
+    << s.time_constant_steps << " time steps, damping ratio " << s.damping_ratio << "), solimp (" << s.impedance_min
+    << ", " << s.impedance_max << ", " << s.impedance_width << "), margin " << s.margin << ", touch within "
+    << kTouchMargins << " margins, noslip iterations " << s.noslip_iterations << ", Newton solver "
+    << s.solver_iterations << " iterations, tolerance " << s.solver_tolerance
+    << ", Euler integrator at the protocol's time step, friction mu on both geoms (MuJoCo takes the max)";
+  return x.str();
+}
+
 std::string ModelText(const PlanarScene& scene, const MujocoSettings& s) {
   std::ostringstream x;
   x.precision(17);

@@ -63,6 +63,9 @@ class ModelCache {
   std::deque<std::pair<std::string, std::shared_ptr<const mjModel>>> entries_;  // newest last
 };
 
+/// @p settings in words (EngineInfo::contact_model).
+std::string ContactModelText(const MujocoSettings& settings);
+
 /// The MJCF text of @p scene's object under @p settings (fingers at the
 /// origin on x slides).
 std::string ModelText(const PlanarScene& scene, const MujocoSettings& settings);

@@ -12,6 +12,7 @@ ReportJson EngineJson(const EngineInfo& e) {
   j["version"] = e.version;
   j["planar_native"] = e.planar_native;
   j["polygon_skin"] = e.polygon_skin;
+  if (!e.contact_model.empty()) j["contact_model"] = e.contact_model;
   return j;
 }
 

@@ -59,6 +59,10 @@ struct EngineInfo {
   /// a finger rests this far off the true face (Box2D's b2_polygonRadius).
   /// The protocol places fingers finger_radius + polygon_skin off the face.
   double polygon_skin = 0.0;
+  /// The adapter's contact and solver settings where they are its own
+  /// choice (MuJoCo's cone, condim, solref, solimp, ...), in words, for the
+  /// result files; empty when there are none to record.
+  std::string contact_model;
 };
 
 /// One disc finger. Invariant: axis is a unit vector; the finger moves
