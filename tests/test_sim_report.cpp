@@ -361,8 +361,16 @@ TEST(ValidateReport, TwoEnginesArePairedTrialByTrial) {
   EXPECT_EQ(j["cross_engine_agree"], 6);
   EXPECT_NE(r.summary.find("engines agree on 6/6 trials = 1.000 (unpaired 0)\n"), std::string::npos);
   EXPECT_THROW(RunValidateReport({}, BuiltinJudgeObjects()[0], TinyValidation(), options), InputError);
-  EXPECT_THROW(RunValidateReport({a.get(), b.get(), a.get()}, BuiltinJudgeObjects()[0], TinyValidation(), options),
-               InputError);
+  // A list of three: every two paired, one JSON entry per pair.
+  const ValidateReport three =
+      RunValidateReport({a.get(), b.get(), a.get()}, BuiltinJudgeObjects()[0], TinyValidation(), options);
+  EXPECT_EQ(three.paired.size(), 6u);  // the first pair's
+  EXPECT_EQ(Lines(three.csv), 1 + 3 * 6);
+  const json j3 = json::parse(three.json);
+  ASSERT_EQ(j3["pairs"].size(), 3u);
+  for (const auto& pair : j3["pairs"]) EXPECT_EQ(pair["cross_engine_agree"], 6);
+  EXPECT_EQ(j3["runs"].size(), 3u);
+  EXPECT_NE(three.summary.find("box2d and box2d agree on 6/6 trials"), std::string::npos) << three.summary;
 }
 
 TEST(SimulateReport, JsonIsTheTrialAndEnginesAreCompared) {
