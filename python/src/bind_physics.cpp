@@ -172,7 +172,7 @@ void BindPhysics(py::module_& m) {
       [](const PyObjectData& obj, double mu, const std::string& method, std::optional<double> min_quality,
          long long trials, unsigned long long seed, double magnitude, const py::object& engine, int threads,
          const py::object& progress) {
-        const std::vector<std::string> names = sim::ParseValidateEngines(EngineText(engine));
+        const std::vector<std::string> names = sim::ParseEngineList(EngineText(engine));
         sim::ValidationConfig given;
         given.trials = trials;
         given.seed = seed;
