@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cstdarg>
 #include <cstdio>
+#include <sstream>
 #include <vector>
 
 namespace trigrasp {
@@ -63,6 +64,23 @@ std::string EscapeXml(std::string_view text) {
     }
   }
   return out;
+}
+
+std::string MarkdownTable(const TextTable& t) {
+  std::ostringstream o;
+  if (!t.caption.empty()) o << "**" << t.caption << "**\n\n";
+  o << "|";
+  for (const auto& h : t.header) o << ' ' << h << " |";
+  o << "\n|";
+  for (size_t i = 0; i < t.header.size(); ++i) o << (i == 0 ? " :-- |" : " --: |");
+  o << "\n";
+  for (const auto& r : t.rows) {
+    o << "|";
+    for (const auto& c : r) o << ' ' << c << " |";
+    o << "\n";
+  }
+  o << "\n";
+  return o.str();
 }
 
 }  // namespace trigrasp

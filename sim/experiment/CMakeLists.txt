@@ -8,6 +8,10 @@ add_library(trigrasp_experiment
   src/matrix.cpp
   src/runner.cpp
   src/report.cpp
+  src/report_readers.cpp
+  src/report_analysis.cpp
+  src/report_tables.cpp
+  src/report_figures.cpp
   src/regression.cpp
   src/fault.cpp
   src/analysis.cpp

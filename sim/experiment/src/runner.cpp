@@ -1,6 +1,7 @@
 #include "trigrasp/experiment/runner.hpp"
 
 #include "json_text.hpp"
+#include "trials_csv.hpp"
 
 #include "trigrasp/experiment/fault.hpp"
 #include "trigrasp/experiment/report.hpp"
@@ -307,9 +308,7 @@ json PlanningTimeJson(const ExperimentSpec& spec) {
           {"planning", rows}};
 }
 
-const char* const kTrialHeader =
-    "object,mu,method,position_error,magnitude,engine,trial,seed,s1,s2,s3,status,analytic_fc,held,"
-    "held_directions,directions,max_displacement,max_rotation_deg,note\n";
+const std::string kTrialHeader = TrialCsvHeader();
 
 std::string NoCommas(std::string s) {
   for (char& c : s)
@@ -385,7 +384,7 @@ CellCheck CheckCellFile(const std::string& path, const std::string& fingerprint_
     return c;
   }
   c.status = CellCheck::Status::kDamaged;
-  const size_t rows_at = fingerprint_line.size() + std::char_traits<char>::length(kTrialHeader);
+  const size_t rows_at = fingerprint_line.size() + kTrialHeader.size();
   if (text.compare(fingerprint_line.size(), rows_at - fingerprint_line.size(), kTrialHeader) != 0) {
     c.problem = "altered: the trials header differs";
     return c;
@@ -519,7 +518,7 @@ RecordedRun ReadRecordedRun(const fs::path& dir) {
   try {
     const json meta = json::parse(ReadFileText((dir / "experiment.json").string()));
     const std::string csv = ReadFileText((dir / "trials.csv").string());
-    const size_t header = std::char_traits<char>::length(kTrialHeader);
+    const size_t header = kTrialHeader.size();
     if (csv.compare(0, header, kTrialHeader) != 0) return out;
     for (size_t at = header; at < csv.size();) {
       const size_t end = csv.find('\n', at);

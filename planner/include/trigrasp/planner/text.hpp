@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace trigrasp {
 
@@ -40,5 +41,18 @@ std::string Hex64(std::uint64_t v);
 /// @p text with &, <, > and " written as XML entities: safe in SVG text and
 /// in double-quoted attributes.
 std::string EscapeXml(std::string_view text);
+
+/// A table as rows of cells, the one table writer of reports: rendered to
+/// Markdown (MarkdownTable); LaTeX floats group such rows (the experiment
+/// report's LatexFloat).
+struct TextTable {
+  std::string caption;                         ///< Printed bold above the Markdown table; "" for none.
+  std::vector<std::string> header;             ///< Column titles.
+  std::vector<std::vector<std::string>> rows;  ///< Cells, as printed.
+};
+
+/// @p table in Markdown: the caption in bold, the first column left-aligned
+/// and the others right-aligned, then a blank line.
+std::string MarkdownTable(const TextTable& table);
 
 }  // namespace trigrasp

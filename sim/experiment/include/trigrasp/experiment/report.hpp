@@ -5,19 +5,21 @@
 /// the summary (CSV and JSON), Table I (planner results beside the paper's)
 /// and Table II (held rates) in Markdown and LaTeX, and SVG plots.
 
+#include "trigrasp/experiment/matrix.hpp"
+
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace trigrasp::experiment {
 
-/// Held rate of one cell. Invariant: held <= valid <= trials; rate and the
-/// Wilson 95% interval are over the valid trials (0 and [0, 1] when none).
-struct SummaryRow {
-  std::string object, mu, method, position_error, magnitude, engine;  ///< As printed in trials.csv.
-  long long trials = 0;                                               ///< Rows of the cell.
-  long long valid = 0;                                                ///< Trials that ran (status ok).
-  long long held = 0;                                                 ///< Of those, held.
+/// Held rate of one cell, under the cell's labels as printed in trials.csv.
+/// Invariant: held <= valid <= trials; rate and the Wilson 95% interval are
+/// over the valid trials (0 and [0, 1] when none).
+struct SummaryRow : CellLabels {
+  long long trials = 0;       ///< Rows of the cell.
+  long long valid = 0;        ///< Trials that ran (status ok).
+  long long held = 0;         ///< Of those, held.
   long long analytic_fc = 0;  ///< Of those, force closure at the simulated contacts.
   long long agree = 0;        ///< Of those, held == analytic_fc.
   long long no_grasp = 0;     ///< The method had no grasp.
@@ -26,9 +28,6 @@ struct SummaryRow {
   double ci_low = 0.0;        ///< Wilson 95% lower bound.
   double ci_high = 1.0;       ///< Wilson 95% upper bound.
 };
-
-/// The row name used in messages and baselines.
-std::string RowName(const SummaryRow& row);
 
 /// Summarizes trials.csv text, one row per cell in order of first
 /// appearance. Throws InputError "SOURCE:LINE: problem" for a malformed row.
