@@ -491,308 +491,378 @@ std::vector<ArcBox> ArcCertifier::FailingBoxes(const ArcBox& arcs, const ArcOpti
   return out;
 }
 
-ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options, TrimMemory* memory) const {
-  const int n = object_->size();
-  // The pieces of the arcs given, enclosed once for every check.
-  std::array<PieceCache, 3> caches;
-  for (size_t f = 0; f < 3; ++f) {
-    PieceCache& c = caches[f];
-    const double x0 = arcs[f].begin - 1.0;
-    c.first = static_cast<long long>(std::floor(x0));
-    const long long last = static_cast<long long>(std::floor(x0 + arcs[f].length)) + 1;
-    std::vector<WrenchEnclosure> cones, edges;
-    for (long long k = c.first; k <= last; ++k) {
-      cones.push_back(EncloseCone(static_cast<int>(k % n), VertexCone(static_cast<int>(k % n))));
-      edges.push_back(EncloseSegment(static_cast<int>(k % n), 0.0, 1.0));
-    }
-    c.cones.emplace(std::move(cones));
-    c.edges.emplace(std::move(edges));
-  }
-  const std::array<const PieceCache*, 3> cache_ptrs{&caches[0], &caches[1], &caches[2]};
-  ArcCertificate out;
-  ArcOptions bounded = options;  // max_boxes: where the current check stops
+// Trim's search. Every check is answered over one fixed dyadic subdivision
+// of the arcs given (node (level, k) of finger f: offsets [k w, (k + 1) w],
+// w = its length / 2^level), with the verdict of every node box remembered:
+// a proven box proves each of its sub-boxes, so a check after a small
+// change of the ends re-proves only the nodes near the ends that moved.
+class ArcCertifier::TrimSearch {
+ public:
+  TrimSearch(const ArcCertifier& certifier, const ArcBox& arcs, const ArcOptions& options, TrimMemory::Tables& tables);
+
+  // The steps of Trim: the arcs given when they pass; else the anchor (0),
+  // the uniform shrink about it (1) and each end extended back (2).
+  ArcCertificate Run();
+
+ private:
   // Sub-arcs by their offsets from the begin of the arcs given: [b, e].
   using Offsets = std::array<std::array<double, 2>, 3>;
-  auto box_of = [&](const Offsets& o) {
-    ArcBox box;
-    for (size_t f = 0; f < 3; ++f) box[f] = {WrapPosition(arcs[f].begin + o[f][0], n), o[f][1] - o[f][0]};
-    return box;
-  };
-  // Every check is answered over one fixed dyadic subdivision of the arcs
-  // given (node (level, k) of finger f: offsets [k w, (k + 1) w], w = its
-  // length / 2^level), with the verdict of every node box remembered: a
-  // proven box proves each of its sub-boxes, so a check after a small
-  // change of the ends re-proves only the nodes near the ends that moved.
   struct Node {
     int level = 0;
     long long k = 0;
     double lo = 0.0, hi = 0.0;  // offsets
   };
   using Nodes = std::array<Node, 3>;
-  // What is known of each node box whose own bounds were tried (Decide):
-  // whether every triple of it passes, -1 while that is not known (its
-  // bounds were unsure and it has not been split); and the bounds of each
-  // finger's nodes. In the caller's memory when given, emptied first.
-  TrimMemory own;
-  TrimMemory& tables = memory ? *memory : own;
-  if (!tables.tables_) tables.tables_ = std::make_unique<TrimMemory::Tables>();
-  auto& memo = tables.tables_->memo;
-  auto& node_bounds = tables.tables_->node_bounds;
-  memo.Clear();
-  for (auto& bounds : node_bounds) bounds.Clear();
-  std::size_t first_shift = 0;  // Decide's first margin shift
-  auto key_of = [](const Nodes& nodes) {
-    std::array<std::uint64_t, 3> key{};
-    for (size_t f = 0; f < 3; ++f)
-      key[f] = static_cast<std::uint64_t>(nodes[f].level) << 56 | static_cast<std::uint64_t>(nodes[f].k);
-    return key;
-  };
-  auto span = [](size_t, const Node& node) { return std::array<double, 2>{node.lo, node.hi}; };
-  auto pieces_of = [&](const Offsets& o) {
-    std::array<Piece, 3> box;
-    const ArcBox b = box_of(o);
-    for (size_t f = 0; f < 3; ++f) box[f].arc = b[f];
-    return box;
-  };
+  static constexpr int kMaxLevel = 48;
+
+  // The pieces of the arcs given, enclosed once for every check.
+  void CachePieces();
+  ArcBox BoxOf(const Offsets& o) const;
+  std::array<Piece, 3> PiecesOf(const Offsets& o) const;
+  static std::array<std::uint64_t, 3> KeyOf(const Nodes& nodes);
+  static Offsets SpanOf(const Nodes& nodes);
   // A node's halves, split as Collect splits an arc: at the nearest sample
   // when it spans more than an edge, so that a vertex stays at an end.
-  auto children = [&](size_t f, const Node& node) {
-    const double len = node.hi - node.lo;
-    double half = 0.5 * len;
-    if (len > 1.0) {
-      const double begin = arcs[f].begin + node.lo;
-      half = std::clamp(std::round(begin + half) - begin, 0.5 * options.resolution, len - 0.5 * options.resolution);
-    }
-    return std::array<Node, 2>{Node{node.level + 1, 2 * node.k, node.lo, node.lo + half},
-                               Node{node.level + 1, 2 * node.k + 1, node.lo + half, node.hi}};
-  };
-  constexpr int kMaxLevel = 48;
-  // What is known of a node box, its own bounds tried once.
-  auto known = [&](const Nodes& nodes) -> std::int8_t& {
-    const auto key = key_of(nodes);
-    auto [known_value, fresh] = memo.TryEmplace(key);
-    if (!fresh) return *known_value;
-    *known_value = -1;
-    Offsets o;
-    for (size_t f = 0; f < 3; ++f) o[f] = span(f, nodes[f]);
-    const std::array<Piece, 3> box = pieces_of(o);
-    ++out.boxes;
-    std::array<PieceBound*, 3> bounds;
-    for (size_t f = 0; f < 3; ++f) {  // three maps: no insertion moves another's values
-      auto [b, new_bound] = node_bounds[f].TryEmplace(key[f]);
-      if (new_bound) *b = BoundPiece(box[f]);
-      bounds[f] = b;
-    }
-    const BoxVerdict verdict = Decide(box, cache_ptrs, bounds, first_shift);
-    if (verdict != BoxVerdict::kUnsure) *known_value = verdict == BoxVerdict::kAllPass;
-    return *known_value;  // valid until the next insertion into memo
-  };
+  std::array<Node, 2> Children(std::size_t f, const Node& node) const;
+  // What is known of a node box, its own bounds tried once: 1 when every
+  // triple passes, 0 when one fails, -1 while unsure and not split. Valid
+  // until the next insertion into the memo.
+  std::int8_t& Known(const Nodes& nodes);
   // Whether every triple of a node box passes (remembered).
-  std::function<bool(const Nodes&)> prove = [&](const Nodes& nodes) {
-    if (out.boxes >= bounded.max_boxes) return false;
-    if (const std::int8_t k = known(nodes); k >= 0) return k == 1;
-    Offsets o;
-    for (size_t f = 0; f < 3; ++f) o[f] = span(f, nodes[f]);
-    bool result = true;
-    // The node's piece bounds, which known(nodes) above stored.
-    const auto key = key_of(nodes);
-    std::array<PieceBound*, 3> bounds;
-    for (size_t g = 0; g < 3; ++g) bounds[g] = node_bounds[g].Find(key[g]);
-    // The finger to split: the one whose piece is farthest from its centre
-    // in wrench space (its radius is the Lipschitz bound's), the first on a
-    // tie. When that piece is at the finest level (its radius is then its
-    // vertices' cones), halving the others cannot prove the box by that
-    // bound: Collect splits its cones off first.
-    size_t f = 3;
-    const size_t widest = LargestRadius(bounds);
-    auto splittable = [&](size_t g) { return o[g][1] - o[g][0] > options.resolution && nodes[g].level < kMaxLevel; };
-    if (splittable(widest)) f = widest;
-    if (f == 3) {  // the finest level: vertices and cones, as FailingBoxes splits them
-      std::vector<ArcBox> failing;
-      Collect(pieces_of(o), cache_ptrs, bounds, bounded, 1, out.boxes, failing, first_shift);
-      result = failing.empty();
-    } else {
-      for (const Node& c : children(f, nodes[f])) {
-        Nodes sub = nodes;
-        sub[f] = c;
-        if (!prove(sub)) {
-          result = false;
-          break;
-        }
-      }
-    }
-    if (out.boxes >= bounded.max_boxes) return false;  // unknown, not remembered
-    known(nodes) = result;  // looked up again: the map may have rehashed while the halves were proven
-    return result;
-  };
+  bool Prove(const Nodes& nodes);
   // Whether every triple of the query box q (offsets) inside a node box
   // passes. A node box inside q is proven; one reaching out of q passes
   // when its own bounds prove it (a proof of a box reaching out of q is
   // reused by every later check inside it), and is otherwise split at its
   // widest finger not inside q, without proving the part outside q (which
   // can fail where q passes); at the finest level it is proven whole.
-  std::function<bool(const Nodes&, const Offsets&)> query = [&](const Nodes& nodes, const Offsets& q) {
-    std::array<std::array<double, 2>, 3> sp;
-    for (size_t f = 0; f < 3; ++f) {
-      sp[f] = span(f, nodes[f]);
-      if (sp[f][1] < q[f][0] || sp[f][0] > q[f][1]) return true;  // no triple of q here
-    }
-    size_t f = 3;
-    for (size_t g = 0; g < 3; ++g) {
-      const bool inside = sp[g][0] >= q[g][0] && sp[g][1] <= q[g][1];
-      if (!inside && (f == 3 || sp[g][1] - sp[g][0] > sp[f][1] - sp[f][0])) f = g;
-    }
-    if (f == 3) return prove(nodes);  // the node box lies in q
-    if (out.boxes >= bounded.max_boxes) return false;
-    if (known(nodes) == 1) return true;
-    // At the finest level the node itself: proving a little more than the
-    // part inside q costs at most a resolution step at the ends of q, and
-    // the proof is remembered for the next check, which moves an end a
-    // little (a part clipped to q would be decided again every time).
-    if (sp[f][1] - sp[f][0] <= options.resolution || nodes[f].level >= kMaxLevel) return prove(nodes);
-    for (const Node& c : children(f, nodes[f])) {
-      Nodes sub = nodes;
-      sub[f] = c;
-      if (!query(sub, q)) return false;
-    }
-    return true;
-  };
+  bool Query(const Nodes& nodes, const Offsets& q);
   // The contacts at an end of a checked arc: the edge point, or at a vertex
   // the two ends of its cone (its edges' normals).
-  auto end_contacts = [&](size_t f, double offset) {
-    const double s = WrapPosition(arcs[f].begin + offset, n);
-    std::vector<Contact> at;
-    if (s == std::floor(s)) {
-      const int v = (static_cast<int>(s) - 1 + n) % n;
-      const RealInterval cone = VertexCone(v);
-      for (double theta : {cone.lo, cone.hi}) at.push_back(Contact{object_->points[static_cast<size_t>(v)], theta});
-    } else {
-      at.push_back(ContactAt(s));
-    }
-    return at;
-  };
+  std::vector<Contact> EndContacts(std::size_t f, double offset) const;
   // Whether a triple of contacts at the corners of a checked box fails
   // (the passing set usually ends at a corner first): then the box fails,
   // found by a few exact qualities instead of a search through its proofs.
-  auto corner_fails = [&](const Offsets& o) {
-    std::array<std::vector<Contact>, 3> ends;
-    for (size_t f = 0; f < 3; ++f) {
-      for (double offset : {o[f][0], o[f][1]}) {
-        for (const Contact& c : end_contacts(f, offset)) ends[f].push_back(c);
-      }
-    }
-    std::array<Eigen::Vector3d, 6> w;
-    for (const Contact& a : ends[0]) {
-      const auto wa = PrimitiveWrenches(a, phi_, frame_);
-      w[0] = wa[0], w[1] = wa[1];
-      for (const Contact& b : ends[1]) {
-        const auto wb = PrimitiveWrenches(b, phi_, frame_);
-        w[2] = wb[0], w[3] = wb[1];
-        for (const Contact& c : ends[2]) {
-          const auto wc = PrimitiveWrenches(c, phi_, frame_);
-          w[4] = wc[0], w[5] = wc[1];
-          if (SignedQuality(w) < min_quality_ - kQualityRounding) return true;
-        }
-      }
-    }
-    return false;
-  };
+  bool CornerFails(const Offsets& o) const;
   // A check passes when the certificate proves it within its share of the
   // boxes (round_boxes, and what is left of max_boxes); one that runs out
   // counts as failing, so the arcs returned are always proven.
-  auto passes = [&](const Offsets& o) {
-    ++out.rounds;
-    if (corner_fails(o)) return false;
-    bounded.max_boxes = std::min(options.max_boxes, out.boxes + options.round_boxes);
-    Nodes root;
-    for (size_t f = 0; f < 3; ++f) root[f] = Node{0, 0, 0.0, arcs[f].length};
-    return query(root, o) && out.boxes < bounded.max_boxes;
-  };
-  Offsets full;
-  for (size_t f = 0; f < 3; ++f) full[f] = {0.0, arcs[f].length};
+  bool Passes(const Offsets& o);
+  // Every arc shrunk about its anchor to 1 - lambda of its length.
+  Offsets Shrunk(double lambda) const;
+  // Step 0, when the middles fail: the points half an edge either side of
+  // the middles, the triple nearest them first; false (the anchor left at
+  // the middles) when none passes.
+  bool AnchorBesideMiddles();
+  // Step 1: the smallest uniform shrink about the anchor that passes.
+  Offsets ShrinkUniformly();
+  // Step 2: each end of @p best extended back towards the arc given.
+  Offsets ExtendEnds(Offsets best);
+
+  const ArcCertifier& c_;
+  const ArcBox& arcs_;
+  const ArcOptions& options_;
+  const int n_;
+  std::array<PieceCache, 3> caches_;
+  std::array<const PieceCache*, 3> cache_ptrs_{};
+  ArcCertificate out_;
+  ArcOptions bounded_;  // max_boxes: where the current check stops
+  // What is known of each node box whose own bounds were tried (Known),
+  // and the bounds of each finger's nodes.
+  FlatMap<std::array<std::uint64_t, 3>, std::int8_t>& memo_;
+  std::array<FlatMap<std::uint64_t, PieceBound>, 3>& node_bounds_;
+  std::size_t first_shift_ = 0;  // Decide's first margin shift
   // The point of each arc that the shrink closes on (offsets): its middle,
   // or the first triple of points next to the middles that passes.
-  std::array<double, 3> anchor{};
-  for (size_t f = 0; f < 3; ++f) anchor[f] = 0.5 * arcs[f].length;
-  auto shrunk = [&](double lambda) {  // every arc shrunk about its anchor to 1 - lambda of its length
-    Offsets o;
-    for (size_t f = 0; f < 3; ++f) o[f] = {lambda * anchor[f], arcs[f].length - lambda * (arcs[f].length - anchor[f])};
-    return o;
-  };
-  Offsets best = full;
-  if (!passes(full)) {
-    // 0. The anchor. A middle at a vertex has the vertex's whole cone of
-    // normals, and on a faceted outline that cone can fail where the
-    // edges beside it pass: then the points half an edge either side of
-    // the middles (edge midpoints when the middle is a vertex), the triple
-    // nearest the middles first.
-    if (!passes(shrunk(1.0))) {
-      const std::array<double, 3> steps = {0.0, -0.5, 0.5};
-      std::vector<std::array<double, 3>> candidates;
-      for (double a : steps) {
-        for (double b : steps) {
-          for (double c : steps) candidates.push_back({a, b, c});
-        }
-      }
-      std::stable_sort(candidates.begin(), candidates.end(), [](const auto& x, const auto& y) {
-        return std::abs(x[0]) + std::abs(x[1]) + std::abs(x[2]) < std::abs(y[0]) + std::abs(y[1]) + std::abs(y[2]);
-      });
-      const std::array<double, 3> middle = anchor;
-      bool found = false;
-      for (size_t i = 1; i < candidates.size() && !found; ++i) {
-        for (size_t f = 0; f < 3; ++f) anchor[f] = std::clamp(middle[f] + candidates[i][f], 0.0, arcs[f].length);
-        found = passes(shrunk(1.0));
-      }
-      if (!found) {
-        anchor = middle;
-        out.arcs = box_of(shrunk(1.0));
-        return out;  // no triple of points at or beside the middles passes
-      }
+  std::array<double, 3> anchor_{};
+};
+
+ArcCertifier::TrimSearch::TrimSearch(const ArcCertifier& certifier, const ArcBox& arcs, const ArcOptions& options,
+                                     TrimMemory::Tables& tables)
+    : c_(certifier), arcs_(arcs), options_(options), n_(certifier.object_->size()), bounded_(options),
+      memo_(tables.memo), node_bounds_(tables.node_bounds) {
+  CachePieces();
+  memo_.Clear();
+  for (auto& bounds : node_bounds_) bounds.Clear();
+  for (std::size_t f = 0; f < 3; ++f) anchor_[f] = 0.5 * arcs_[f].length;
+}
+
+void ArcCertifier::TrimSearch::CachePieces() {
+  for (size_t f = 0; f < 3; ++f) {
+    PieceCache& c = caches_[f];
+    const double x0 = arcs_[f].begin - 1.0;
+    c.first = static_cast<long long>(std::floor(x0));
+    const long long last = static_cast<long long>(std::floor(x0 + arcs_[f].length)) + 1;
+    std::vector<WrenchEnclosure> cones, edges;
+    for (long long k = c.first; k <= last; ++k) {
+      cones.push_back(c_.EncloseCone(static_cast<int>(k % n_), c_.VertexCone(static_cast<int>(k % n_))));
+      edges.push_back(c_.EncloseSegment(static_cast<int>(k % n_), 0.0, 1.0));
     }
-    // 1. The smallest uniform shrink about the anchor that passes (sub-boxes
-    // of a proven box are proven, so passing is monotone in lambda), by
-    // bisection.
-    double lo = 0.0, hi = 1.0;
-    for (int it = 0; it < options.shrink_steps; ++it) {
-      const double mid = 0.5 * (lo + hi);
-      (passes(shrunk(mid)) ? hi : lo) = mid;
-    }
-    best = shrunk(hi);
-    // 2. Each end in turn extended back towards the arc given as far as the
-    // certificate allows (bisection, the other ends fixed), once round: a
-    // second round could not get further, as every end it revisits failed
-    // its bisection with the others no longer than they are now.
-    // The shortest arc first: it is the grasp's shortest region, and the
-    // checks after it are bounded by what the others leave room for.
-    std::array<size_t, 3> order{0, 1, 2};
-    std::stable_sort(order.begin(), order.end(),
-                     [&](size_t x, size_t y) { return best[x][1] - best[x][0] < best[y][1] - best[y][0]; });
-    for (int pass = 0; pass < 1; ++pass) {
-      for (const size_t f : order) {
-        for (int side = 0; side < 2; ++side) {
-          const double limit = side == 0 ? 0.0 : arcs[f].length;
-          double ok = best[f][static_cast<size_t>(side)];
-          double bad = limit;
-          if (ok == limit) continue;
-          Offsets trial = best;
-          trial[f][static_cast<size_t>(side)] = limit;
-          if (passes(trial)) {
-            best = trial;
-            continue;
-          }
-          for (int it = 0; it < options.extend_steps; ++it) {
-            const double mid = 0.5 * (ok + bad);
-            trial[f][static_cast<size_t>(side)] = mid;
-            (passes(trial) ? ok : bad) = mid;
-          }
-          best[f][static_cast<size_t>(side)] = ok;
-        }
+    c.cones.emplace(std::move(cones));
+    c.edges.emplace(std::move(edges));
+    cache_ptrs_[f] = &caches_[f];
+  }
+}
+
+ArcBox ArcCertifier::TrimSearch::BoxOf(const Offsets& o) const {
+  ArcBox box;
+  for (size_t f = 0; f < 3; ++f) box[f] = {WrapPosition(arcs_[f].begin + o[f][0], n_), o[f][1] - o[f][0]};
+  return box;
+}
+
+std::array<ArcCertifier::Piece, 3> ArcCertifier::TrimSearch::PiecesOf(const Offsets& o) const {
+  std::array<Piece, 3> box;
+  const ArcBox b = BoxOf(o);
+  for (size_t f = 0; f < 3; ++f) box[f].arc = b[f];
+  return box;
+}
+
+std::array<std::uint64_t, 3> ArcCertifier::TrimSearch::KeyOf(const Nodes& nodes) {
+  std::array<std::uint64_t, 3> key{};
+  for (size_t f = 0; f < 3; ++f)
+    key[f] = static_cast<std::uint64_t>(nodes[f].level) << 56 | static_cast<std::uint64_t>(nodes[f].k);
+  return key;
+}
+
+ArcCertifier::TrimSearch::Offsets ArcCertifier::TrimSearch::SpanOf(const Nodes& nodes) {
+  Offsets o;
+  for (size_t f = 0; f < 3; ++f) o[f] = {nodes[f].lo, nodes[f].hi};
+  return o;
+}
+
+std::array<ArcCertifier::TrimSearch::Node, 2> ArcCertifier::TrimSearch::Children(size_t f, const Node& node) const {
+  const double len = node.hi - node.lo;
+  double half = 0.5 * len;
+  if (len > 1.0) {
+    const double begin = arcs_[f].begin + node.lo;
+    half = std::clamp(std::round(begin + half) - begin, 0.5 * options_.resolution, len - 0.5 * options_.resolution);
+  }
+  return std::array<Node, 2>{Node{node.level + 1, 2 * node.k, node.lo, node.lo + half},
+                             Node{node.level + 1, 2 * node.k + 1, node.lo + half, node.hi}};
+}
+
+std::int8_t& ArcCertifier::TrimSearch::Known(const Nodes& nodes) {
+  const auto key = KeyOf(nodes);
+  auto [known_value, fresh] = memo_.TryEmplace(key);
+  if (!fresh) return *known_value;
+  *known_value = -1;
+  const std::array<Piece, 3> box = PiecesOf(SpanOf(nodes));
+  ++out_.boxes;
+  std::array<PieceBound*, 3> bounds;
+  for (size_t f = 0; f < 3; ++f) {  // three maps: no insertion moves another's values
+    auto [b, new_bound] = node_bounds_[f].TryEmplace(key[f]);
+    if (new_bound) *b = c_.BoundPiece(box[f]);
+    bounds[f] = b;
+  }
+  const BoxVerdict verdict = c_.Decide(box, cache_ptrs_, bounds, first_shift_);
+  if (verdict != BoxVerdict::kUnsure) *known_value = verdict == BoxVerdict::kAllPass;
+  return *known_value;
+}
+
+bool ArcCertifier::TrimSearch::Prove(const Nodes& nodes) {
+  if (out_.boxes >= bounded_.max_boxes) return false;
+  if (const std::int8_t k = Known(nodes); k >= 0) return k == 1;
+  const Offsets o = SpanOf(nodes);
+  bool result = true;
+  // The node's piece bounds, which Known(nodes) above stored.
+  const auto key = KeyOf(nodes);
+  std::array<PieceBound*, 3> bounds;
+  for (size_t g = 0; g < 3; ++g) bounds[g] = node_bounds_[g].Find(key[g]);
+  // The finger to split: the one whose piece is farthest from its centre
+  // in wrench space (its radius is the Lipschitz bound's), the first on a
+  // tie. When that piece is at the finest level (its radius is then its
+  // vertices' cones), halving the others cannot prove the box by that
+  // bound: Collect splits its cones off first.
+  const size_t widest = LargestRadius(bounds);
+  const bool splittable = o[widest][1] - o[widest][0] > options_.resolution && nodes[widest].level < kMaxLevel;
+  if (!splittable) {  // the finest level: vertices and cones, as FailingBoxes splits them
+    std::vector<ArcBox> failing;
+    c_.Collect(PiecesOf(o), cache_ptrs_, bounds, bounded_, 1, out_.boxes, failing, first_shift_);
+    result = failing.empty();
+  } else {
+    for (const Node& c : Children(widest, nodes[widest])) {
+      Nodes sub = nodes;
+      sub[widest] = c;
+      if (!Prove(sub)) {
+        result = false;
+        break;
       }
     }
   }
-  out.arcs = box_of(best);
-  out.certified = true;  // every box that best took passed a check
-  return out;
+  if (out_.boxes >= bounded_.max_boxes) return false;  // unknown, not remembered
+  Known(nodes) = result;  // looked up again: the map may have rehashed while the halves were proven
+  return result;
+}
+
+bool ArcCertifier::TrimSearch::Query(const Nodes& nodes, const Offsets& q) {
+  const Offsets sp = SpanOf(nodes);
+  for (size_t f = 0; f < 3; ++f) {
+    if (sp[f][1] < q[f][0] || sp[f][0] > q[f][1]) return true;  // no triple of q here
+  }
+  size_t f = 3;
+  for (size_t g = 0; g < 3; ++g) {
+    const bool inside = sp[g][0] >= q[g][0] && sp[g][1] <= q[g][1];
+    if (!inside && (f == 3 || sp[g][1] - sp[g][0] > sp[f][1] - sp[f][0])) f = g;
+  }
+  if (f == 3) return Prove(nodes);  // the node box lies in q
+  if (out_.boxes >= bounded_.max_boxes) return false;
+  if (Known(nodes) == 1) return true;
+  // At the finest level the node itself: proving a little more than the
+  // part inside q costs at most a resolution step at the ends of q, and
+  // the proof is remembered for the next check, which moves an end a
+  // little (a part clipped to q would be decided again every time).
+  if (sp[f][1] - sp[f][0] <= options_.resolution || nodes[f].level >= kMaxLevel) return Prove(nodes);
+  for (const Node& c : Children(f, nodes[f])) {
+    Nodes sub = nodes;
+    sub[f] = c;
+    if (!Query(sub, q)) return false;
+  }
+  return true;
+}
+
+std::vector<Contact> ArcCertifier::TrimSearch::EndContacts(size_t f, double offset) const {
+  const double s = WrapPosition(arcs_[f].begin + offset, n_);
+  std::vector<Contact> at;
+  if (s == std::floor(s)) {
+    const int v = (static_cast<int>(s) - 1 + n_) % n_;
+    const RealInterval cone = c_.VertexCone(v);
+    for (double theta : {cone.lo, cone.hi}) at.push_back(Contact{c_.object_->points[static_cast<size_t>(v)], theta});
+  } else {
+    at.push_back(c_.ContactAt(s));
+  }
+  return at;
+}
+
+bool ArcCertifier::TrimSearch::CornerFails(const Offsets& o) const {
+  std::array<std::vector<Contact>, 3> ends;
+  for (size_t f = 0; f < 3; ++f) {
+    for (double offset : {o[f][0], o[f][1]}) {
+      for (const Contact& c : EndContacts(f, offset)) ends[f].push_back(c);
+    }
+  }
+  std::array<Eigen::Vector3d, 6> w;
+  for (const Contact& a : ends[0]) {
+    const auto wa = PrimitiveWrenches(a, c_.phi_, c_.frame_);
+    w[0] = wa[0], w[1] = wa[1];
+    for (const Contact& b : ends[1]) {
+      const auto wb = PrimitiveWrenches(b, c_.phi_, c_.frame_);
+      w[2] = wb[0], w[3] = wb[1];
+      for (const Contact& c : ends[2]) {
+        const auto wc = PrimitiveWrenches(c, c_.phi_, c_.frame_);
+        w[4] = wc[0], w[5] = wc[1];
+        if (SignedQuality(w) < c_.min_quality_ - kQualityRounding) return true;
+      }
+    }
+  }
+  return false;
+}
+
+bool ArcCertifier::TrimSearch::Passes(const Offsets& o) {
+  ++out_.rounds;
+  if (CornerFails(o)) return false;
+  bounded_.max_boxes = std::min(options_.max_boxes, out_.boxes + options_.round_boxes);
+  Nodes root;
+  for (size_t f = 0; f < 3; ++f) root[f] = Node{0, 0, 0.0, arcs_[f].length};
+  return Query(root, o) && out_.boxes < bounded_.max_boxes;
+}
+
+ArcCertifier::TrimSearch::Offsets ArcCertifier::TrimSearch::Shrunk(double lambda) const {
+  Offsets o;
+  for (size_t f = 0; f < 3; ++f)
+    o[f] = {lambda * anchor_[f], arcs_[f].length - lambda * (arcs_[f].length - anchor_[f])};
+  return o;
+}
+
+bool ArcCertifier::TrimSearch::AnchorBesideMiddles() {
+  // A middle at a vertex has the vertex's whole cone of normals, and on a
+  // faceted outline that cone can fail where the edges beside it pass:
+  // then the points half an edge either side of the middles (edge
+  // midpoints when the middle is a vertex).
+  const std::array<double, 3> steps = {0.0, -0.5, 0.5};
+  std::vector<std::array<double, 3>> candidates;
+  for (double a : steps) {
+    for (double b : steps) {
+      for (double c : steps) candidates.push_back({a, b, c});
+    }
+  }
+  std::stable_sort(candidates.begin(), candidates.end(), [](const auto& x, const auto& y) {
+    return std::abs(x[0]) + std::abs(x[1]) + std::abs(x[2]) < std::abs(y[0]) + std::abs(y[1]) + std::abs(y[2]);
+  });
+  const std::array<double, 3> middle = anchor_;
+  for (size_t i = 1; i < candidates.size(); ++i) {
+    for (size_t f = 0; f < 3; ++f) anchor_[f] = std::clamp(middle[f] + candidates[i][f], 0.0, arcs_[f].length);
+    if (Passes(Shrunk(1.0))) return true;
+  }
+  anchor_ = middle;
+  return false;
+}
+
+ArcCertifier::TrimSearch::Offsets ArcCertifier::TrimSearch::ShrinkUniformly() {
+  // Sub-boxes of a proven box are proven, so passing is monotone in
+  // lambda: bisection.
+  double lo = 0.0, hi = 1.0;
+  for (int it = 0; it < options_.shrink_steps; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (Passes(Shrunk(mid)) ? hi : lo) = mid;
+  }
+  return Shrunk(hi);
+}
+
+ArcCertifier::TrimSearch::Offsets ArcCertifier::TrimSearch::ExtendEnds(Offsets best) {
+  // As far as the certificate allows (bisection, the other ends fixed),
+  // once round: a second round could not get further, as every end it
+  // revisits failed its bisection with the others no longer than they are
+  // now. The shortest arc first: it is the grasp's shortest region, and the
+  // checks after it are bounded by what the others leave room for.
+  std::array<size_t, 3> order{0, 1, 2};
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t x, size_t y) { return best[x][1] - best[x][0] < best[y][1] - best[y][0]; });
+  for (const size_t f : order) {
+    for (size_t side = 0; side < 2; ++side) {
+      const double limit = side == 0 ? 0.0 : arcs_[f].length;
+      double ok = best[f][side];
+      double bad = limit;
+      if (ok == limit) continue;
+      Offsets trial = best;
+      trial[f][side] = limit;
+      if (Passes(trial)) {
+        best = trial;
+        continue;
+      }
+      for (int it = 0; it < options_.extend_steps; ++it) {
+        const double mid = 0.5 * (ok + bad);
+        trial[f][side] = mid;
+        (Passes(trial) ? ok : bad) = mid;
+      }
+      best[f][side] = ok;
+    }
+  }
+  return best;
+}
+
+ArcCertificate ArcCertifier::TrimSearch::Run() {
+  Offsets full;
+  for (size_t f = 0; f < 3; ++f) full[f] = {0.0, arcs_[f].length};
+  Offsets best = full;
+  if (!Passes(full)) {
+    // 0. The anchor: the middles, or a triple of points beside them.
+    if (!Passes(Shrunk(1.0)) && !AnchorBesideMiddles()) {
+      out_.arcs = BoxOf(Shrunk(1.0));
+      return out_;  // no triple of points at or beside the middles passes
+    }
+    best = ExtendEnds(ShrinkUniformly());  // 1. and 2.
+  }
+  out_.arcs = BoxOf(best);
+  out_.certified = true;  // every box that best took passed a check
+  return out_;
+}
+
+ArcCertificate ArcCertifier::Trim(const ArcBox& arcs, const ArcOptions& options, TrimMemory* memory) const {
+  // The tables in the caller's memory when given (TrimSearch empties them first).
+  TrimMemory own;
+  TrimMemory& tables = memory ? *memory : own;
+  if (!tables.tables_) tables.tables_ = std::make_unique<TrimMemory::Tables>();
+  return TrimSearch(*this, arcs, options, *tables.tables_).Run();
 }
 
 ArcCertificate CertifyArcs(const Object& object, const GraspPredicate& predicate, const CyclicInterval& I,

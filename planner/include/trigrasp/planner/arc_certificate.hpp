@@ -160,6 +160,8 @@ class ArcCertifier {
   void Collect(const std::array<Piece, 3>& box, const std::array<const PieceCache*, 3>& caches,
                const std::array<PieceBound*, 3>& bounds, const ArcOptions& options, int max_leaves, long long& boxes,
                std::vector<ArcBox>& out, std::size_t& first_shift) const;
+  // Trim's search over its node tree, in named steps (arc_certificate.cpp).
+  class TrimSearch;
 
   const Object* object_ = nullptr;
   double phi_ = 0.0;
