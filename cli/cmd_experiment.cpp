@@ -16,6 +16,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -32,6 +33,8 @@ struct ExperimentArgs {
   std::string write_baseline;
 };
 
+void WriteBaselineShowingMoves(const experiment::ExperimentSpec& spec, const std::string& out, const std::string& path);
+
 void RunExperimentCommand(const ExperimentArgs& a) {
   // Everything that can be wrong with the input is checked before a trial runs.
   const experiment::Shard shard = experiment::ParseShard(a.shard);
@@ -39,7 +42,13 @@ void RunExperimentCommand(const ExperimentArgs& a) {
   const experiment::ExperimentSpec spec = experiment::ReadSpec(a.spec);
   if ((!a.check.empty() || !a.write_baseline.empty()) && shard.n != 1)
     throw InputError("--check and --write-baseline need the whole matrix, not --shard " + a.shard);
-  if (!a.check.empty()) experiment::RequireBaselineFile(a.check);
+  for (const experiment::SpecObject& o : spec.skipped_objects) {
+    std::fprintf(stderr, "trigrasp: warning: object %s skipped: its dataset folder %s is absent (optional in %s)\n",
+                 o.name.c_str(), std::filesystem::path(o.path).parent_path().string().c_str(), spec.source.c_str());
+  }
+  // The baseline is read and matched to the spec before the first trial.
+  if (!a.check.empty()) experiment::RequireBaselineFits(experiment::ReadGateBaseline(a.check), spec);
+  if (!a.write_baseline.empty()) experiment::RequireBaselineWritable(spec);
   experiment::RunOptions options = a.run;
   options.out_dir = a.out.empty() ? "results/" + spec.name : a.out;
   options.shard = shard;
@@ -53,21 +62,45 @@ void RunExperimentCommand(const ExperimentArgs& a) {
   if (stats.interrupted) ExitInterrupted(experiment::InterruptedRunNote(options, stats));
   std::fprintf(stderr, "%s\n", experiment::RunStatsLine(spec, options, stats).c_str());
 
-  if (!a.write_baseline.empty()) {
-    const auto rows = experiment::SummarizeFolder(out);
-    experiment::WriteBaseline(rows, a.write_baseline);
-    std::fprintf(stderr, "baseline written: %s (%zu rows)\n", a.write_baseline.c_str(), rows.size());
+  if (!a.write_baseline.empty()) WriteBaselineShowingMoves(spec, out, a.write_baseline);
+  if (!a.check.empty()) CheckExperimentFolder(out, a.check, &spec);
+}
+
+// Writes the baseline, first printing what moved against the one it
+// replaces, so that the commit that rewrites it shows why.
+void WriteBaselineShowingMoves(const experiment::ExperimentSpec& spec, const std::string& out,
+                               const std::string& path) {
+  if (std::filesystem::is_regular_file(path)) {
+    try {
+      const experiment::GateBaseline previous = experiment::ReadGateBaseline(path);
+      experiment::RequireBaselineFits(previous, spec);
+      const experiment::GateResult moved = experiment::RunGate(previous, out, &spec);
+      std::fprintf(stderr, "against the previous baseline:\n%s", experiment::GateMarkdown(moved, path).c_str());
+    } catch (const InputError& e) {
+      std::fprintf(stderr, "against the previous baseline: not comparable: %s\n", e.what());
+    }
+  } else {
+    std::fprintf(stderr, "no previous baseline at %s\n", path.c_str());
   }
-  if (!a.check.empty()) CheckExperimentFolder(out, a.check);
+  experiment::WriteGateBaseline(spec, out, path);
+  std::fprintf(stderr, "baseline written: %s (%zu rows)\n", path.c_str(), experiment::EnumerateCells(spec).size());
 }
 
 }  // namespace
 
-void CheckExperimentFolder(const std::string& dir, const std::string& baseline) {
-  const experiment::FolderCheck check = experiment::CheckFolder(dir, baseline);
+void CheckExperimentFolder(const std::string& dir, const std::string& baseline,
+                           const experiment::ExperimentSpec* spec) {
+  const experiment::FolderCheck check = experiment::CheckFolder(dir, baseline, spec);
   for (const auto& f : check.failures) std::fprintf(stderr, "trigrasp: regression: %s\n", f.c_str());
-  if (!check.failures.empty()) throw ExitStatus{1};
-  std::fprintf(stderr, "regression check passed: %zu rows of %s against %s\n", check.rows, dir.c_str(),
+  if (!check.failures.empty()) {
+    std::fprintf(stderr, "%s(also in %s/gate.md)\n", check.summary.c_str(), dir.c_str());
+    throw ExitStatus{1};
+  }
+  for (const auto& n : check.result.notes) std::fprintf(stderr, "trigrasp: note: %s\n", n.c_str());
+  std::fprintf(stderr,
+               "regression check passed: %zu rows, %zu trials paired, %zu tests, %zu gated grasps re-checked, of %s "
+               "against %s\n",
+               check.rows, check.result.trials, check.result.tests, check.result.grasps_rechecked, dir.c_str(),
                baseline.c_str());
 }
 
@@ -80,8 +113,11 @@ void RegisterExperiment(CLI::App& app) {
   cmd->add_option("--threads", args->threads, "Worker threads (default: all cores; results do not depend on it)");
   cmd->add_flag("--restart", args->run.restart, "Discard finished cells in the output folder and run everything");
   cmd->add_flag("--quiet", args->run.quiet, "No per-cell progress lines");
-  cmd->add_option("--check", args->check, "Compare held rates with this baseline JSON; exit 1 on a significant drop");
-  cmd->add_option("--write-baseline", args->write_baseline, "Write the held counts of this run as the baseline JSON");
+  cmd->add_option(
+      "--check", args->check,
+      "Run the regression gate against this baseline JSON (checked first); exit 1 when a row or measure moves");
+  cmd->add_option("--write-baseline", args->write_baseline,
+                  "Write this run as the gate's baseline JSON, printing what moved against the one it replaces");
   cmd->callback([args]() { RunExperimentCommand(*args); });
 }
 

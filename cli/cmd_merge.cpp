@@ -29,7 +29,8 @@ void RegisterMerge(CLI::App& app) {
   cmd->add_flag("--partial", args->partial,
                 "Merge even when shards or cells are missing or damaged; every table then says it is partial");
   cmd->add_option("--check", args->check,
-                  "Then compare held rates with this baseline JSON; exit 1 on a significant drop");
+                  "Then run the regression gate against this baseline JSON (arcs not re-checked: no spec); exit 1 when "
+                  "a row or measure moves");
   cmd->callback([args]() {
     const experiment::MergeResult r = experiment::MergeExperiments(args->dirs, args->out, args->partial);
     for (const auto& w : r.warnings) std::fprintf(stderr, "trigrasp: warning: %s; left out\n", w.c_str());

@@ -24,7 +24,8 @@ void RegisterTable(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("table", "Re-render an experiment's tables and plots from its CSV");
   cmd->add_option("dir", args->dir, "Experiment output folder")->required();
   cmd->add_option("--check", args->check,
-                  "Then compare held rates with this baseline JSON; exit 1 on a significant drop");
+                  "Then run the regression gate against this baseline JSON (arcs not re-checked: no spec); exit 1 when "
+                  "a row or measure moves");
   cmd->callback([args]() {
     const experiment::ReportInfo info = experiment::WriteReport(args->dir);
     std::fprintf(stderr,

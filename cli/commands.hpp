@@ -4,6 +4,7 @@
 /// command reports bad input by throwing trigrasp::InputError; main turns it
 /// into one line on stderr and exit status 2.
 
+#include "trigrasp/experiment/spec.hpp"
 #include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/progress.hpp"
 #include "trigrasp/sim/report.hpp"
@@ -56,10 +57,13 @@ void RunFileReport(Run&& run, const std::string& partial_file) {
     ExitInterrupted("the report holds the trials that finished and says it is partial: " + partial_file);
   }
 }
-/// Checks the held rates of the experiment folder @p dir (its trials.csv)
-/// against the baseline JSON @p baseline: prints each failure on stderr and
-/// throws ExitStatus{1} when there is one. Shared by experiment, merge and
-/// table, so a merged folder is checked exactly as an unsharded run.
-void CheckExperimentFolder(const std::string& dir, const std::string& baseline);
+/// Runs the regression gate on the experiment folder @p dir against the
+/// baseline JSON @p baseline (experiment::CheckFolder; with @p spec, the
+/// spec of the run, the baseline must fit it and the certified arcs are
+/// re-checked): prints each move and the summary (also DIR/gate.md) on
+/// stderr and throws ExitStatus{1} when there is one. Shared by experiment,
+/// merge and table, so a merged folder is checked as an unsharded run.
+void CheckExperimentFolder(const std::string& dir, const std::string& baseline,
+                           const experiment::ExperimentSpec* spec = nullptr);
 
 }  // namespace trigrasp::cli

@@ -20,7 +20,7 @@ add_library(trigrasp_sim
 )
 add_library(trigrasp::sim ALIAS trigrasp_sim)
 target_link_libraries(trigrasp_sim PUBLIC trigrasp::engine_api trigrasp::planner Eigen3::Eigen Threads::Threads
-                                    PRIVATE trigrasp_options)
+                                    PRIVATE trigrasp_fault trigrasp_options)
 
 add_library(trigrasp_sim_engines src/engines.cpp)
 add_library(trigrasp::sim_engines ALIAS trigrasp_sim_engines)

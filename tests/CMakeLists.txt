@@ -81,14 +81,21 @@ foreach(t test_experiment_spec test_experiment_runner test_experiment_regression
 endforeach()
 target_link_libraries(test_experiment_regression PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(test_experiment_runner PRIVATE nlohmann_json::nlohmann_json)
-# CI regression on held rates: ci.toml against the committed baseline, then
+# The CI regression gate: ci.toml against the committed baseline, then
 # the same spec in two shards (one thread each) merged to the same bytes.
 set(TRIGRASP_CI_SPEC ${PROJECT_SOURCE_DIR}/scenarios/experiments/ci.toml)
 set(TRIGRASP_CI_OUT ${CMAKE_CURRENT_BINARY_DIR}/experiment_ci)
 add_test(NAME experiment_ci_regression
   COMMAND trigrasp experiment ${TRIGRASP_CI_SPEC} --out ${TRIGRASP_CI_OUT}/whole --restart --quiet --threads 2
           --check ${PROJECT_SOURCE_DIR}/results/baselines/ci.json)
-set_tests_properties(experiment_ci_regression PROPERTIES FIXTURES_SETUP experiment_ci TIMEOUT 3600 LABELS cli)
+set_tests_properties(experiment_ci_regression PROPERTIES FIXTURES_SETUP experiment_ci TIMEOUT 900 LABELS cli)
+# Bad baselines (truncated, alpha out of range, a fault's, another spec's or
+# protocol's, no rows, the old format, missing): exit 2 before any trial.
+add_test(NAME experiment_ci_bad_baseline
+  COMMAND ${CMAKE_COMMAND} -DTRIGRASP=$<TARGET_FILE:trigrasp> -DSPEC=${TRIGRASP_CI_SPEC}
+          -DBASELINE=${PROJECT_SOURCE_DIR}/results/baselines/ci.json -DOUT=${TRIGRASP_CI_OUT}/bad_baseline
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/experiment_ci_bad_baseline.cmake)
+set_tests_properties(experiment_ci_bad_baseline PROPERTIES LABELS cli)
 foreach(k 1 2)
   add_test(NAME experiment_ci_shard${k}
     COMMAND trigrasp experiment ${TRIGRASP_CI_SPEC} --out ${TRIGRASP_CI_OUT}/shard${k} --shard ${k}/2 --restart --quiet --threads 1)

@@ -273,17 +273,22 @@ TEST_F(RunnerTest, APartialFolderIsNamedAndAFolderIsCheckedAgainstABaseline) {
             Dir("whole") + " is partial: 2 of 16 cells of the matrix missing; the tables say so");
 
   const std::string baseline = Dir("baseline.json");
-  WriteBaseline(SummarizeFolder(Dir("whole")), baseline);
-  const FolderCheck pass = CheckFolder(Dir("whole"), baseline);
-  EXPECT_TRUE(pass.failures.empty());
+  WriteGateBaseline(spec_, Dir("whole"), baseline);
+  const FolderCheck pass = CheckFolder(Dir("whole"), baseline, &spec_);
+  EXPECT_TRUE(pass.failures.empty()) << pass.summary;
   EXPECT_EQ(pass.rows, SummarizeFolder(Dir("whole")).size());
   EXPECT_GT(pass.rows, 0u);
   EXPECT_FALSE(CheckFolder(Dir("shard1"), baseline).failures.empty());  // rows of the baseline missing
+  EXPECT_TRUE(fs::is_regular_file(dir_ / "shard1" / "gate.md"));        // the summary of a failed check
   EXPECT_EQ(ThrownMessage([&] { CheckFolder(Dir("whole"), Dir("none.json")); }),
             "--check " + Dir("none.json") + ": baseline file does not exist");
-  EXPECT_EQ(ThrownMessage([&] { RequireBaselineFile(Dir("whole")); }),
+  EXPECT_EQ(ThrownMessage([&] { ReadGateBaseline(Dir("whole")); }),
             "--check " + Dir("whole") + ": baseline file does not exist");
-  EXPECT_NO_THROW(RequireBaselineFile(baseline));
+  // No baseline from a partial folder.
+  EXPECT_NE(
+      ThrownMessage([&] { WriteGateBaseline(spec_, Dir("shard1"), Dir("partial.json")); }).find("no baseline written"),
+      std::string::npos);
+  EXPECT_FALSE(fs::exists(Dir("partial.json")));
 }
 
 // The commands' run: the protocol back end (a physics engine), the same

@@ -12,5 +12,5 @@ add_library(trigrasp::sim_bullet ALIAS trigrasp_sim_bullet)
 # Only the engine API is needed from sim/, so this target stays below the
 # registry that links it.
 target_include_directories(trigrasp_sim_bullet PUBLIC include)
-target_link_libraries(trigrasp_sim_bullet PUBLIC trigrasp::engine_api PRIVATE PkgConfig::BULLET trigrasp_options)
+target_link_libraries(trigrasp_sim_bullet PUBLIC trigrasp::engine_api PRIVATE PkgConfig::BULLET trigrasp_fault trigrasp_options)
 target_compile_definitions(trigrasp_sim_bullet PUBLIC TRIGRASP_WITH_BULLET=1)

@@ -1,4 +1,5 @@
 #include "trigrasp/sim/protocol.hpp"
+#include "trigrasp/experiment/fault.hpp"
 
 #include "trigrasp/sim/directions.hpp"
 
@@ -242,10 +243,12 @@ RunOutcome Hold(const Engine& engine, const SimObject& object, const GraspSetup&
   Driver driver(engine, *world, grasp, params, settled.start, phase.str());
   const int hold_steps = PhaseSteps(params.hold_time, params.time_step);
   const double k = params.stiffness_per_grip * grasp.grip_force;
-  const double c = 2.0 * params.damping_ratio * std::sqrt(k * grasp.scene.finger_mass);
+  const double c = 2.0 * params.damping_ratio * std::sqrt(k * grasp.scene.finger_mass) *
+                   experiment::FaultScale(experiment::Fault::kDampingLow, 0.5);  // (fault.hpp)
   const double wrench_scale = magnitude * grasp.grip_force;
   const Eigen::Vector2d force_world = wrench_scale * direction.head<2>();
-  const double torque = wrench_scale * direction.z() * object.radius_of_gyration;
+  const double torque = wrench_scale * direction.z() * object.radius_of_gyration *
+                        (experiment::FaultActive(experiment::Fault::kTorqueDropped) ? 0.0 : 1.0);  // (fault.hpp)
   for (int step = 0; step < hold_steps && (within || !params.stop_early); ++step) {
     for (int f = 0; f < 3; ++f) {
       const auto [x, v] = driver.Axial(f);

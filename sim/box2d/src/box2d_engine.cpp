@@ -1,5 +1,6 @@
 #include "trigrasp/sim/box2d_engine.hpp"
 
+#include "trigrasp/experiment/fault.hpp"
 #include "trigrasp/planner/object.hpp"
 
 #include <box2d/box2d.h>
@@ -62,7 +63,10 @@ void CheckPiece(const std::vector<Eigen::Vector2d>& piece, size_t index) {
 class Box2dWorld final : public World {
  public:
   explicit Box2dWorld(const PlanarScene& scene)
-      : world_(b2Vec2(0.0f, 0.0f)), time_step_(static_cast<float>(scene.time_step)),
+      : world_(b2Vec2(0.0f, 0.0f)),
+        time_step_(static_cast<float>(scene.time_step * (experiment::FaultActive(experiment::Fault::kBox2dTimeStep)
+                                                             ? 1.1
+                                                             : 1.0))),  // (fault.hpp)
         velocity_iterations_(scene.velocity_iterations), position_iterations_(scene.position_iterations) {
     b2BodyDef ground_def;
     ground_ = world_.CreateBody(&ground_def);
@@ -83,8 +87,10 @@ class Box2dWorld final : public World {
       shape.Set(v, static_cast<int32>(piece.size()));
       b2FixtureDef fd;
       fd.shape = &shape;
-      fd.density = 0.0f;                           // Mass data is set exactly below.
-      fd.friction = static_cast<float>(scene.mu);  // Mixing is sqrt(mu * mu) = mu.
+      fd.density = 0.0f;  // Mass data is set exactly below.
+      // Mixing is sqrt(mu * mu) = mu.
+      fd.friction = static_cast<float>(
+          scene.mu * experiment::FaultScale(experiment::Fault::kBox2dFrictionLow, 0.9));  // (fault.hpp)
       fd.restitution = 0.0f;
       object_->CreateFixture(&fd);
     }
@@ -110,7 +116,8 @@ class Box2dWorld final : public World {
       b2FixtureDef fd;
       fd.shape = &circle;
       fd.density = density;
-      fd.friction = static_cast<float>(scene.mu);
+      fd.friction = static_cast<float>(
+          scene.mu * experiment::FaultScale(experiment::Fault::kBox2dFrictionLow, 0.9));  // (fault.hpp)
       fd.restitution = 0.0f;
       fd.filter.groupIndex = -1;  // Fingers never collide with each other.
       fingers_[static_cast<size_t>(f)]->CreateFixture(&fd);

@@ -1,4 +1,5 @@
 #include "trigrasp/sim/bullet_engine.hpp"
+#include "trigrasp/experiment/fault.hpp"
 
 #include <BulletCollision/CollisionDispatch/btCompoundCollisionAlgorithm.h>
 #include <btBulletDynamicsCommon.h>
@@ -189,7 +190,8 @@ BulletWorld::BulletWorld(const PlanarScene& scene, const BulletSettings& setting
   }
   world_.setGravity(btVector3(0, 0, 0));
   btContactSolverInfo& info = world_.getSolverInfo();
-  info.m_numIterations = std::max(settings.min_solver_iterations, scene.velocity_iterations);
+  info.m_numIterations = std::max(settings.min_solver_iterations, scene.velocity_iterations) /
+                         (experiment::FaultActive(experiment::Fault::kBulletIterations) ? 2 : 1);  // (fault.hpp)
   // Full warm start: the fingers are light and held by a constraint that is not
   // warm started, so a damped contact warm start leaks grip every step.
   info.m_warmstartingFactor = 1.0;
@@ -213,7 +215,9 @@ BulletWorld::BulletWorld(const PlanarScene& scene, const BulletSettings& setting
   InstallChildCulling();
   for (int i = 0; i < 3; ++i) {
     auto& shape = finger_shapes_[static_cast<std::size_t>(i)];
-    shape = std::make_unique<btSphereShape>(scene.finger_radius);
+    shape = std::make_unique<btSphereShape>(
+        scene.finger_radius *
+        (experiment::FaultActive(experiment::Fault::kBulletFingerRadius) ? 1.1 : 1.0));  // (fault.hpp)
     shape->setUserPointer(&culling_);
     shape->setUserIndex(i);
     culling_.keep[static_cast<std::size_t>(i)].assign(pieces.size(), 1);

@@ -4,7 +4,7 @@
 /// planning.json, a baseline): a file that is not JSON, or lacks a field or
 /// holds one of the wrong type, is an InputError naming the file and the
 /// problem, never one of nlohmann's exceptions (which the CLI would report
-/// as an internal error).
+/// as an internal error). And the one splitter of their CSV lines.
 
 #include "trigrasp/planner/object.hpp"
 
@@ -14,8 +14,25 @@
 #include <climits>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace trigrasp::experiment {
+
+/// The fields of one CSV line (no quoting: the experiment's files never quote).
+inline std::vector<std::string> Split(const std::string& line, char sep) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : line) {
+    if (c == sep) {
+      out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
 
 /// A field that is present but unusable (ReadJsonFields names the file).
 class JsonFieldError : public std::runtime_error {

@@ -17,6 +17,16 @@
 #include <random>
 
 namespace trigrasp::experiment {
+namespace {
+
+// The object with every inward normal turned by @p angle (rad): the fault
+// normals_rotated (fault.hpp).
+Object RotatedNormals(Object o, double angle) {
+  for (double& t : o.theta) t += angle;
+  return o;
+}
+
+}  // namespace
 
 std::vector<MatrixCell> EnumerateCells(const ExperimentSpec& spec) {
   std::vector<MatrixCell> cells;
@@ -85,7 +95,8 @@ std::uint64_t ContactStream(const CellLabels& l) {
 }
 
 std::uint64_t CellTrialSeed(std::uint64_t run_seed, const CellLabels& labels, int trial) {
-  return sim::TrialSeed(run_seed, ContactStream(labels), static_cast<std::uint64_t>(trial));
+  const int shift = FaultActive(Fault::kSeedShift) ? 1 : 0;  // (fault.hpp)
+  return sim::TrialSeed(run_seed, ContactStream(labels), static_cast<std::uint64_t>(trial + shift));
 }
 
 const PlannerGrasps& ObjectPlan::For(const std::string& planner) const {
@@ -100,9 +111,11 @@ ObjectPlan PlanObject(const ExperimentSpec& spec, int object, double mu) {
   PlannerOptions options;
   options.max_grasps = spec.max_grasps;
   options.max_cells = spec.max_cells;
-  options.min_quality = spec.min_quality;
+  options.min_quality = FaultActive(Fault::kMarginIgnored) ? 0.0 : spec.min_quality;        // (fault.hpp)
+  const double planned_mu = mu * (FaultActive(Fault::kConeWide) ? 1.1 : 1.0);               // (fault.hpp)
+  const Object turned = FaultActive(Fault::kNormalsRotated) ? RotatedNormals(o, 0.02) : o;  // (fault.hpp)
   for (const std::string& name : SpecPlanners(spec)) {
-    Plan planned = MakeRegionPlanner(name)->Run(o, mu, options);
+    Plan planned = MakeRegionPlanner(name)->Run(turned, planned_mu, options);
     PlannerGrasps p;
     p.planner = name;
     p.grasps = std::move(planned.grasps);
@@ -115,7 +128,7 @@ ObjectPlan PlanObject(const ExperimentSpec& spec, int object, double mu) {
   const bool best = std::any_of(spec.methods.begin(), spec.methods.end(),
                                 [](const Arm& a) { return a.method == Method::kBestQuality; });
   if (best) {
-    plan.best = FindBestQualityGrasp(o, mu);
+    plan.best = FindBestQualityGrasp(turned, planned_mu);
     plan.best_computed = true;
   }
   return plan;
@@ -138,7 +151,7 @@ std::optional<std::array<double, 3>> PlaceContacts(const ExperimentSpec& spec, c
       const IndependentRegions* best = BestPlaceableGrasp(plan.For(arm.planner).grasps);
       if (!best) return std::nullopt;
       IndependentRegions g = *best;
-      if (ActiveFault() == Fault::kRegionsWidened) {  // one sample beyond each end (fault.hpp)
+      if (FaultActive(Fault::kRegionsWidened)) {  // one sample beyond each end (fault.hpp)
         const int n = object.object.size();
         for (PositionArc& positions : g.arcs) {
           positions.begin = WrapPosition(positions.begin - 1.0, n);
@@ -173,7 +186,8 @@ std::optional<std::array<double, 3>> PlaceContacts(const ExperimentSpec& spec, c
   }
   // The positioning error, for every method: drawn after the aim, so the
   // aims of trial t are the same at every error level.
-  for (size_t f = 0; f < 3; ++f) arc[f] += (2.0 * UnitDraw(rng()) - 1.0) * error * perimeter;
+  const double range = error * perimeter * (FaultActive(Fault::kErrorDrawHalf) ? 0.5 : 1.0);  // (fault.hpp)
+  for (size_t f = 0; f < 3; ++f) arc[f] += (2.0 * UnitDraw(rng()) - 1.0) * range;
   // Without an error a regions arm's fingers go exactly where they rest, not
   // through a round trip by arc length that may move them by a rounding.
   if (arm.method == Method::kRegions && error == 0) return aims;

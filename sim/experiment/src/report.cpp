@@ -31,21 +31,6 @@ namespace {
 // What a missing file of an output folder says.
 constexpr const char* kNotAnOutput = "read (not an experiment output folder?)";
 
-std::vector<std::string> Split(const std::string& line, char sep) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : line) {
-    if (c == sep) {
-      out.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  out.push_back(cur);
-  return out;
-}
-
 std::string CellKey(const SummaryRow& r) {
   return r.object + "|" + r.mu + "|" + r.method + "|" + r.position_error + "|" + r.magnitude + "|" + r.engine;
 }

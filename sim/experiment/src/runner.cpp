@@ -451,7 +451,7 @@ TrialBackend MakeProtocolBackend(const ExperimentSpec& spec, int threads) {
   b.run = [engines, base, fault](const TrialRequest& r) {
     const sim::Engine& engine = *(*engines)[static_cast<size_t>(r.worker)][static_cast<size_t>(r.engine)];
     sim::ProtocolParams params = base;
-    params.magnitude = r.magnitude * (fault == Fault::kMagnitudeHigh ? 1.2 : 1.0);
+    params.magnitude = r.magnitude * FaultScale(Fault::kMagnitudeHigh, 1.2);
     TrialOutcome out;
     sim::GraspSetup grasp;
     try {
@@ -461,10 +461,8 @@ TrialBackend MakeProtocolBackend(const ExperimentSpec& spec, int threads) {
       out.problem = e.what();
       return out;
     }
-    if (fault == Fault::kFrictionLow) grasp.scene.mu *= 0.9;
-    if (fault == Fault::kFingerMassHalf) grasp.scene.finger_mass *= 0.5;
     if (fault == Fault::kPreloadLow)
-      for (double& m : grasp.preload.magnitude) m *= 0.8;
+      for (double& m : grasp.preload.magnitude) m *= FaultScale(Fault::kPreloadLow, 0.8);
     const sim::TrialResult t = sim::RunTrial(engine, *r.object, grasp, params);
     out.analytic_fc = grasp.analytic_fc;
     out.verdict = t;

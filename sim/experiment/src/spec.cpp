@@ -249,7 +249,7 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& source, con
     std::set<std::string> names;
     r.NonEmptyArray(*n, "objects", [&](const toml::node& e, const std::string& key) {
       const toml::table& t = r.Table(e, key);
-      r.OnlyKeys(t, key, {"name", "file", "points", "paper", "paper_same_object", "published"});
+      r.OnlyKeys(t, key, {"name", "file", "points", "optional", "paper", "paper_same_object", "published"});
       SpecObject o;
       const toml::node* file = r.Required(t, key, "file");
       o.file = r.String(*file, key + ".file");
@@ -275,9 +275,18 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& source, con
       } else if (png) {
         o.silhouette_points = kSpecSilhouettePoints;
       }
+      bool optional = false;
+      if (const toml::node* op = t.get("optional")) {
+        optional = r.Boolean(*op, key + ".optional");
+        if (optional && !png) r.Fail(op->source(), key + ".optional", "applies to a silhouette PNG only");
+      }
       std::error_code ec;
       if (!std::filesystem::is_regular_file(o.path, ec)) {
         const std::filesystem::path folder = std::filesystem::path(o.path).parent_path();
+        if (png && optional && !std::filesystem::is_directory(folder, ec)) {
+          spec.skipped_objects.push_back(std::move(o));  // its dataset folder is absent: left out, said so
+          return;
+        }
         if (png && !std::filesystem::is_directory(folder, ec)) {
           r.Fail(file->source(), key + ".file",
                  "silhouette '" + o.path + "': its dataset folder '" + folder.string() +
@@ -318,6 +327,8 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& source, con
       }
       spec.objects.push_back(std::move(o));
     });
+    if (spec.objects.empty())
+      r.Fail(n->source(), "objects", "every object is optional and its dataset folder absent: nothing to run");
   }
 
   // [matrix]

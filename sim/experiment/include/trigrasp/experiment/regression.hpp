@@ -1,57 +1,141 @@
 #pragma once
 /// @file regression.hpp
-/// CI regression on held rates: a committed baseline of counts and a
-/// one-sided Fisher exact test per row (docs/experiments.md: its power).
+/// The CI regression gate (docs/experiments.md, "The CI regression gate").
+/// Every trial replays from its seed, so a run pairs with the baseline trial
+/// by trial: the gate requires the same seeds, contacts and statuses, then
+/// tests each row's paired outcomes in both directions (worse and lenient),
+/// two-sided exact sign tests (SignTestPValue of analysis.hpp; on held, the
+/// exact McNemar test): held, held directions, largest displacement and
+/// rotation, per row and pooled per engine and over every row, Bonferroni
+/// over all of them at the baseline's alpha (the pools - per engine, engine
+/// and magnitude, arm, object and mu, all rows - are where a change adds up:
+/// a row of 16 pairs alone cannot reach alpha / tests). The plans (regions,
+/// certified arcs, best triples) are part of the baseline and must not
+/// move, and every gated grasp's certified arcs are re-checked at random
+/// contacts with the reference force-closure test (the one the planner does
+/// not use).
 
-#include "trigrasp/experiment/report.hpp"
+#include "trigrasp/experiment/matrix.hpp"
+#include "trigrasp/experiment/spec.hpp"
 
+#include <array>
 #include <string>
 #include <vector>
 
 namespace trigrasp::experiment {
 
-/// One-sided p-value of Fisher's exact test for the hypothesis that the new
-/// rate is lower than the baseline's: conditional on the total held
-/// t = held_old + held_new, the new held count is hypergeometric (n_new
-/// draws from n_old + n_new with t held) under "no change", and the
-/// p-value is P(X <= held_new). Exact, valid for any counts (a baseline of
-/// 30/30 included); 1 when either n is zero. Throws InputError for counts
-/// outside 0 <= held <= n.
-double FisherDropPValue(long long held_old, long long n_old, long long held_new, long long n_new);
+/// One trial as the gate compares it: a row of trials.csv.
+struct GateTrial {
+  int trial = 0;                ///< 1-based trial number in its cell.
+  std::string seed;             ///< As printed.
+  std::string status;           ///< "ok", "rejected" or "no_grasp".
+  std::array<double, 3> s{};    ///< Contacts (status ok or rejected).
+  bool held = false;            ///< Status ok: held.
+  int held_directions = 0;      ///< Status ok: directions held.
+  int directions = 0;           ///< Status ok: directions run.
+  double max_displacement = 0;  ///< Status ok: largest displacement (object units).
+  double max_rotation_deg = 0;  ///< Status ok: largest rotation (degrees).
+};
 
-/// Exact power of the gate for one row: the probability that
-/// FisherDropPValue < @p alpha when the baseline's held count is
-/// Binomial(n_old, p_old) and the new one Binomial(n_new, p_new), summed
-/// over every pair of counts. With p_new == p_old it is the false-alarm
-/// rate of a row whose true rate did not change.
-double FisherDropPower(long long n_old, double p_old, long long n_new, double p_new, double alpha);
+/// The trials of one cell of the matrix, in trial order.
+struct GateRow {
+  CellLabels labels;              ///< The cell, as printed in trials.csv.
+  std::vector<GateTrial> trials;  ///< Its trials.
+};
 
-/// Writes the baseline JSON: every row's name, held and valid counts, and
-/// alpha (the significance level CheckBaseline uses).
-void WriteBaseline(const std::vector<SummaryRow>& rows, const std::string& path, double alpha = 0.01);
+/// The rows of DIR/trials.csv (columns found by their header names).
+/// Throws InputError "FILE:LINE: problem" for a malformed row.
+std::vector<GateRow> ReadGateRows(const std::string& dir);
 
-/// Compares @p rows with the baseline at @p path. Returns one message per
-/// failure: a row of the baseline missing from rows, or a drop with p-value
-/// below the baseline's alpha, naming the row and the old and new rates.
-/// Empty when everything passes. Throws InputError for an unreadable or
-/// malformed baseline.
-std::vector<std::string> CheckBaseline(const std::vector<SummaryRow>& rows, const std::string& path);
+/// A baseline, read and checked whole (ReadGateBaseline).
+struct GateBaseline {
+  std::string source;         ///< Its path, for messages.
+  double alpha = 0.01;        ///< Family-wise significance level, in (0, 0.5].
+  std::string identity_text;  ///< JSON: GateIdentity of the spec it was written from.
+  std::string plans_text;     ///< JSON: the planning.json of its run.
+  std::vector<GateRow> rows;  ///< Every cell of its run (not empty, none empty).
+};
 
-/// Throws InputError "--check PATH: baseline file does not exist" unless
-/// @p path is a regular file: checked before an experiment runs, and before
-/// a folder is compared (CheckFolder).
-void RequireBaselineFile(const std::string& path);
+/// Everything that decides a run's trials, as JSON text: the spec's name,
+/// seed, trials, objects (file, samples, FNV-1a of the points), matrix,
+/// engines and their versions, every protocol parameter and the planner
+/// options. Objects the spec skipped are left out.
+std::string GateIdentity(const ExperimentSpec& spec);
+
+/// Reads and checks the baseline at @p path: a regular file of valid JSON
+/// in the gate's format, alpha in (0, 0.5], rows not empty and each with
+/// trials, written with no fault active. Throws InputError naming the file
+/// and the problem.
+GateBaseline ReadGateBaseline(const std::string& path);
+
+/// Throws InputError unless @p baseline was written from @p spec: its
+/// identity must be the spec's (GateIdentity), but for the objects the spec
+/// skipped (their rows are then left out of the check). The message names
+/// the first field that differs, with both values. Checked before any trial
+/// runs.
+void RequireBaselineFits(const GateBaseline& baseline, const ExperimentSpec& spec);
+
+/// What a regression check must refuse before a baseline is written from
+/// @p spec: a fault active, or objects skipped (the baseline would be
+/// partial). Throws InputError saying which.
+void RequireBaselineWritable(const ExperimentSpec& spec);
+
+/// Writes the baseline of the finished run in @p dir (its trials.csv and
+/// planning.json) of @p spec to @p path, atomically. Throws InputError when
+/// RequireBaselineWritable does, or when a cell of the matrix has no rows.
+void WriteGateBaseline(const ExperimentSpec& spec, const std::string& dir, const std::string& path,
+                       double alpha = 0.01);
+
+/// One row or measure that moved.
+struct GateMove {
+  std::string row;        ///< A row name, "pooled ..." or "plan ...".
+  std::string measure;    ///< "held", "held_directions", "max_displacement", "pairing", "plan", "arcs", ...
+  std::string baseline;   ///< Its value in the baseline.
+  std::string now;        ///< Its value now.
+  std::string effect;     ///< How many pairs moved which way, or what changed.
+  double p = 0.0;         ///< Exact p-value (0 for a deterministic check).
+  std::string direction;  ///< "worse", "lenient" or "changed".
+};
+
+/// What the gate found.
+struct GateResult {
+  std::vector<GateMove> moves;  ///< Everything significant; empty when the gate passes.
+  /// When moves is not empty: the rows whose own test is below alpha (not
+  /// adjusted), which show where a pooled move comes from.
+  std::vector<GateMove> row_moves;
+  std::vector<std::string> notes;  ///< Rows skipped and why, checks not made.
+  std::string replay;              ///< `trigrasp simulate ...` of the most changed trial; empty when none.
+  size_t rows = 0;                 ///< Rows compared.
+  size_t trials = 0;               ///< Trials paired.
+  size_t tests = 0;                ///< Statistical tests made.
+  double alpha = 0.0;              ///< The baseline's alpha.
+  size_t grasps_rechecked = 0;     ///< Gated grasps whose arcs were re-checked.
+};
+
+/// Compares the run in @p dir with @p baseline. With @p spec (the spec the
+/// run came from) the certified arcs of every gated grasp are re-checked
+/// and the replay line names the object file; without it the arcs are not
+/// re-checked (a note says so). Rows of objects the spec skipped are left
+/// out with a note.
+GateResult RunGate(const GateBaseline& baseline, const std::string& dir, const ExperimentSpec* spec = nullptr);
+
+/// The summary gate.md and stderr show: the verdict, every move (row,
+/// measure, baseline, now, effect, p-value, direction), the notes and the
+/// replay line.
+std::string GateMarkdown(const GateResult& result, const std::string& baseline_source);
 
 /// The regression check of an experiment folder.
 struct FolderCheck {
-  size_t rows = 0;                    ///< Summary rows of the folder.
-  std::vector<std::string> failures;  ///< CheckBaseline's messages; empty when the check passes.
+  size_t rows = 0;                    ///< Rows compared.
+  std::vector<std::string> failures;  ///< One line per move; empty when the check passes.
+  GateResult result;                  ///< The whole result.
+  std::string summary;                ///< GateMarkdown of it.
 };
 
-/// Checks the held rates of the experiment folder @p dir (SummarizeFolder,
-/// from its trials.csv) against the baseline JSON @p baseline
-/// (RequireBaselineFile, then CheckBaseline), the same for an unsharded
-/// run and a merged folder.
-FolderCheck CheckFolder(const std::string& dir, const std::string& baseline);
+/// Reads the baseline (ReadGateBaseline; with @p spec also
+/// RequireBaselineFits), runs the gate on @p dir and, when it fails, writes
+/// the summary to DIR/gate.md (removed when it passes), the same for an
+/// unsharded run and a merged folder.
+FolderCheck CheckFolder(const std::string& dir, const std::string& baseline, const ExperimentSpec* spec = nullptr);
 
 }  // namespace trigrasp::experiment

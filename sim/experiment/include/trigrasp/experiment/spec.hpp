@@ -71,8 +71,12 @@ struct ExperimentSpec {
   std::uint64_t seed = 1;           ///< Run seed.
   int trials = 10;                  ///< Trials per cell.
   std::vector<SpecObject> objects;  ///< Objects, spec order.
-  std::vector<double> mu;           ///< Friction coefficients.
-  std::vector<Arm> methods;         ///< Arms, spec order; no two with the same method and planner.
+  /// Objects marked `optional` whose silhouette dataset folder is absent:
+  /// left out of the matrix (name, file and path set, no points); the
+  /// commands say so, and a regression check skips their baseline rows.
+  std::vector<SpecObject> skipped_objects;
+  std::vector<double> mu;    ///< Friction coefficients.
+  std::vector<Arm> methods;  ///< Arms, spec order; no two with the same method and planner.
   /// Positioning errors, for every method: each contact (aimed as the method
   /// says) is then moved by an arc length drawn uniformly from [-e P, e P],
   /// P the perimeter (so e is a fraction of it).
