@@ -154,7 +154,10 @@ TEST(CommittedSpecs, EveryCommittedSpecReads) {
     if (entry.path().extension() != ".toml") continue;
     std::ifstream in(entry.path());
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (!shared && text.find("shared/datasets") != std::string::npos) continue;
+    // Without the dataset, a spec whose silhouettes are optional still reads (ci.toml).
+    if (!shared && text.find("shared/datasets") != std::string::npos &&
+        text.find("optional = true") == std::string::npos)
+      continue;
     const ExperimentSpec s = ReadSpec(entry.path().string());
     EXPECT_FALSE(s.objects.empty()) << entry.path();
     ++read;
@@ -164,7 +167,7 @@ TEST(CommittedSpecs, EveryCommittedSpecReads) {
       EXPECT_EQ(s.objects.size(), 18u);
     }
   }
-  EXPECT_GE(read, shared ? 4 : 1);  // ci.toml needs no dataset
+  EXPECT_GE(read, shared ? 4 : 1);  // ci.toml needs no dataset (its silhouettes are optional)
 }
 
 // Without [planner] min_quality the planner's margin follows the largest
