@@ -7,7 +7,8 @@
 # Fails when more than one fault slips through (at least 15 of 16 must be
 # caught), or when a gate run fails for another reason than a regression.
 # Not in the default ctest run: configure with -DTRIGRASP_MUTATION_TESTS=ON
-# and run ctest -L mutation.
+# and run ctest -L mutation. MUTATION_REUSE=1 keeps the verdicts of faults
+# already run in WORK_DIR (WORK_DIR/FAULT.rc).
 #   mutation_gate.sh TRIGRASP SOURCE_DIR WORK_DIR [FAULT...]
 set -euo pipefail
 trigrasp=$1 src=$2 work=$3
@@ -31,8 +32,13 @@ for f in "${faults[@]}"; do
   log=$work/$f.log
   rc=0
   start=$SECONDS
-  TRIGRASP_FAULT=$f "$trigrasp" experiment "$src/scenarios/experiments/ci.toml" --out "$work/$f" --threads 2 --quiet \
-    --restart --check "$src/results/baselines/ci.json" 2>"$log" || rc=$?
+  if [[ ${MUTATION_REUSE:-} == 1 && -f $work/$f.rc ]]; then
+    rc=$(<"$work/$f.rc")  # a finished run of this fault (MUTATION_REUSE=1 resumes an interrupted test)
+  else
+    TRIGRASP_FAULT=$f "$trigrasp" experiment "$src/scenarios/experiments/ci.toml" --out "$work/$f" --threads 2 --quiet \
+      --restart --check "$src/results/baselines/ci.json" 2>"$log" || rc=$?
+    echo "$rc" >"$work/$f.rc"
+  fi
   case $rc in
     1) verdict=caught ;;
     0) verdict=missed ;;
@@ -48,8 +54,8 @@ for f in "${faults[@]}"; do
     rows=$(awk -F'\t' '$1 == 2' <<<"$tables" | grep -c . || true)
     measures=$(awk -F' [|] ' '{print $2 " " $7}' <<<"$table" | sed 's/ |$//' | sort | uniq -c |
       awk '{printf "%s%s %s (%d)", (NR>1?", ":""), $2, $3, $1}')
-    first=$(awk -F' [|] ' '{p=$6; if (p=="exact check") p=0; print p "\t" $0}' <<<"$table" | sort -g | head -1 |
-      cut -f2 | sed 's/^| //; s/ |$//; s/ | /: /; s/|/\//g' | cut -c1-160)
+    first=$(awk -F' [|] ' '{p=$6; if (p=="exact check") p=0; print p "\t" $0}' <<<"$table" | sort -g |
+      awk 'NR == 1' | cut -f2 | sed 's/^| //; s/ |$//; s/ | /: /; s/|/\//g' | cut -c1-160)
   fi
   echo "mutation_gate: $f: $verdict ($moves moves, $((SECONDS - start)) s)"
   echo "| $f | $verdict | $moves | $rows | ${measures:--} | ${first:--} |" >>"$report.tmp"
