@@ -20,10 +20,11 @@ string(REPLACE "\"seed\": 20261213" "\"seed\": 1" other_spec "${good}")
 file(WRITE ${OUT}/baselines/other_spec.json "${other_spec}")
 file(WRITE ${OUT}/baselines/no_rows.json "{\"format\": \"trigrasp regression gate 2\", \"alpha\": 0.01, \"fault\": \"\", \"identity\": {}, \"plans\": [], \"columns\": \"trial,seed,s1,s2,s3,status,held,held_directions,directions,max_displacement,max_rotation_deg\", \"rows\": []}")
 file(WRITE ${OUT}/baselines/old_format.json "{\"alpha\": 0.01, \"rows\": []}")
+# (No brackets in the patterns: they would change how CMake splits the list.)
 set(cases
   "truncated|not valid JSON"
-  "zero_alpha|alpha must be a number in \\(0, 0.5\\], got 0"
-  "big_alpha|alpha must be a number in \\(0, 0.5\\], got 0.7"
+  "zero_alpha|alpha must be a number in .0, 0.5., got 0"
+  "big_alpha|alpha must be a number in .0, 0.5., got 0.7"
   "faulty|written with the fault 'preload_low' active"
   "other_protocol|another spec or protocol.*identity.protocol.hold_time is 0.5 in the baseline, 1.0 in the spec"
   "other_spec|another spec or protocol.*identity.seed is 1 in the baseline, 20261213 in the spec"
