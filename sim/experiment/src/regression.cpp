@@ -340,19 +340,17 @@ void ComparePlans(const json& base, const json& now, const json& meta, const std
 
 // The replay line of one trial of @p row.
 std::string ReplayLine(const CellLabels& l, const GateTrial& t, const ExperimentSpec* spec) {
-  std::string object = l.object, prefix;
+  std::string object = l.object;
   if (spec) {
     for (const SpecObject& o : spec->objects) {
       if (o.name != l.object) continue;
       object = o.path;
-      if (o.silhouette_points > 0) {
-        object = l.object + ".csv";
-        prefix = "trigrasp import-silhouette --png " + o.path + " --points " + std::to_string(o.silhouette_points) +
-                 " --out " + object + " && ";
-      }
+      // simulate reads a silhouette as the spec does.
+      if (o.silhouette_points > 0)
+        object += " --points " + std::to_string(o.silhouette_points) + (o.allow_border ? " --allow-border" : "");
     }
   }
-  std::string line = prefix + "trigrasp simulate --object " + object + " --mu " + l.mu + " --contacts " +
+  std::string line = "trigrasp simulate --object " + object + " --mu " + l.mu + " --contacts " +
                      Printf("%.9f,%.9f,%.9f", t.s[0], t.s[1], t.s[2]) + " --magnitude " + l.magnitude + " --engine " +
                      l.engine;
   if (spec && spec->protocol.directions != sim::ProtocolParams{}.directions)

@@ -54,6 +54,7 @@ struct SpecObject {
   std::string file;                       ///< Path as written in the spec (the CSV or the PNG).
   std::string path;                       ///< Resolved path (relative to the spec file's folder).
   int silhouette_points = 0;              ///< A PNG silhouette imported at this many samples; 0 for a CSV.
+  bool allow_border = false;              ///< A PNG silhouette that may touch the image border.
   Object object;                          ///< The object read from path.
   std::string paper_label;                ///< e.g. "Example 1" (empty: none).
   std::vector<PublishedGrasp> published;  ///< The paper's numbers, if any.
