@@ -20,21 +20,6 @@ namespace trigrasp::experiment {
 
 namespace {
 
-std::vector<std::string> Split(const std::string& line, char sep) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (char c : line) {
-    if (c == sep) {
-      out.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  out.push_back(cur);
-  return out;
-}
-
 // Where each column of the trials.csv schema is in a file's header; throws
 // InputError "SOURCE:LINE: not a trials header" when one is missing.
 class TrialColumnIndex {

@@ -249,7 +249,8 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& source, con
     std::set<std::string> names;
     r.NonEmptyArray(*n, "objects", [&](const toml::node& e, const std::string& key) {
       const toml::table& t = r.Table(e, key);
-      r.OnlyKeys(t, key, {"name", "file", "points", "allow_border", "paper", "paper_same_object", "published"});
+      r.OnlyKeys(t, key,
+                 {"name", "file", "points", "allow_border", "optional", "paper", "paper_same_object", "published"});
       SpecObject o;
       const toml::node* file = r.Required(t, key, "file");
       o.file = r.String(*file, key + ".file");
@@ -281,9 +282,18 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& source, con
           r.Fail(ab->source(), key + ".allow_border", "applies to a silhouette PNG only, not to '" + o.file + "'");
         allow_border = r.Boolean(*ab, key + ".allow_border");
       }
+      bool optional = false;
+      if (const toml::node* op = t.get("optional")) {
+        optional = r.Boolean(*op, key + ".optional");
+        if (optional && !png) r.Fail(op->source(), key + ".optional", "applies to a silhouette PNG only");
+      }
       std::error_code ec;
       if (!std::filesystem::is_regular_file(o.path, ec)) {
         const std::filesystem::path folder = std::filesystem::path(o.path).parent_path();
+        if (png && optional && !std::filesystem::is_directory(folder, ec)) {
+          spec.skipped_objects.push_back(std::move(o));  // its dataset folder is absent: left out, said so
+          return;
+        }
         if (png && !std::filesystem::is_directory(folder, ec)) {
           r.Fail(file->source(), key + ".file",
                  "silhouette '" + o.path + "': its dataset folder '" + folder.string() +
@@ -295,7 +305,7 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& source, con
         if (png) {
           SilhouetteOptions options;
           options.points = o.silhouette_points;
-          options.allow_border = allow_border;
+          options.allow_border = o.allow_border = allow_border;
           o.object = ImportSilhouette(o.path, options);
         } else {
           o.object = ReadObjectCsv(o.path);
@@ -325,6 +335,8 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& source, con
       }
       spec.objects.push_back(std::move(o));
     });
+    if (spec.objects.empty())
+      r.Fail(n->source(), "objects", "every object is optional and its dataset folder absent: nothing to run");
   }
 
   // [matrix]

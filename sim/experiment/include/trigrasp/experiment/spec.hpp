@@ -54,6 +54,7 @@ struct SpecObject {
   std::string file;                       ///< Path as written in the spec (the CSV or the PNG).
   std::string path;                       ///< Resolved path (relative to the spec file's folder).
   int silhouette_points = 0;              ///< A PNG silhouette imported at this many samples; 0 for a CSV.
+  bool allow_border = false;              ///< A PNG silhouette that may touch the image border.
   Object object;                          ///< The object read from path.
   std::string paper_label;                ///< e.g. "Example 1" (empty: none).
   std::vector<PublishedGrasp> published;  ///< The paper's numbers, if any.
@@ -71,8 +72,12 @@ struct ExperimentSpec {
   std::uint64_t seed = 1;           ///< Run seed.
   int trials = 10;                  ///< Trials per cell.
   std::vector<SpecObject> objects;  ///< Objects, spec order.
-  std::vector<double> mu;           ///< Friction coefficients.
-  std::vector<Arm> methods;         ///< Arms, spec order; no two with the same method and planner.
+  /// Objects marked `optional` whose silhouette dataset folder is absent:
+  /// left out of the matrix (name, file and path set, no points); the
+  /// commands say so, and a regression check skips their baseline rows.
+  std::vector<SpecObject> skipped_objects;
+  std::vector<double> mu;    ///< Friction coefficients.
+  std::vector<Arm> methods;  ///< Arms, spec order; no two with the same method and planner.
   /// Positioning errors, for every method: each contact (aimed as the method
   /// says) is then moved by an arc length drawn uniformly from [-e P, e P],
   /// P the perimeter (so e is a fraction of it).
