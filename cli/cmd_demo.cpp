@@ -11,6 +11,7 @@
 #include "trigrasp/experiment/demo.hpp"
 #include "trigrasp/experiment/runner.hpp"
 #include "trigrasp/planner/atomic_file.hpp"
+#include "trigrasp/planner/folder_lock.hpp"
 #include "trigrasp/planner/option_values.hpp"
 #include "trigrasp/planner/parallel.hpp"
 #include "trigrasp/planner/progress.hpp"
@@ -51,6 +52,7 @@ void RunDemo(const DemoArgs& a) {
   const std::string out = a.out.empty() ? (scratch.path / "demo").string() : a.out;
 
   InterruptGuard guard;
+  const FolderLock lock(out);
   experiment::RunOptions options;
   options.out_dir = out;
   options.threads = ResolveThreads(a.threads);

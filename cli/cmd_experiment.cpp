@@ -9,6 +9,7 @@
 #include "trigrasp/experiment/report.hpp"
 #include "trigrasp/experiment/runner.hpp"
 #include "trigrasp/experiment/spec.hpp"
+#include "trigrasp/planner/folder_lock.hpp"
 #include "trigrasp/planner/object.hpp"
 #include "trigrasp/planner/parallel.hpp"
 #include "trigrasp/planner/progress.hpp"
@@ -46,9 +47,11 @@ void RunExperimentCommand(const ExperimentArgs& a) {
   options.threads = ResolveThreads(a.threads);
   const std::string& out = options.out_dir;
 
-  // Ctrl-C: no new trial starts, the finished cells are assembled and
-  // rendered, and the command says so and exits 130 (a rerun resumes).
+  // Ctrl-C, SIGTERM, SIGHUP: no new trial starts, the finished cells are
+  // assembled and rendered, and the command says so and exits 128 + the
+  // signal (a rerun resumes). One process at a time writes the folder.
   InterruptGuard guard;
+  const FolderLock lock(out);
   const experiment::RunStats stats = experiment::RunExperimentWithProgress(spec, options, "experiment " + spec.name);
   if (stats.interrupted) ExitInterrupted(experiment::InterruptedRunNote(options, stats));
   std::fprintf(stderr, "%s\n", experiment::RunStatsLine(spec, options, stats).c_str());
@@ -79,6 +82,9 @@ void RegisterExperiment(CLI::App& app) {
   cmd->add_option("--shard", args->shard, "Run the k-th of n deterministic slices of the matrix (k/n)");
   cmd->add_option("--threads", args->threads, "Worker threads (default: all cores; results do not depend on it)");
   cmd->add_flag("--restart", args->run.restart, "Discard finished cells in the output folder and run everything");
+  cmd->add_flag("--force", args->run.force,
+                "Replace the results of another spec in the output folder (removes every file this run does not "
+                "write); without it such a folder is refused");
   cmd->add_flag("--quiet", args->run.quiet, "No per-cell progress lines");
   cmd->add_option("--check", args->check, "Compare held rates with this baseline JSON; exit 1 on a significant drop");
   cmd->add_option("--write-baseline", args->write_baseline, "Write the held counts of this run as the baseline JSON");

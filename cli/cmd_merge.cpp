@@ -5,6 +5,7 @@
 #include "commands.hpp"
 
 #include "trigrasp/experiment/runner.hpp"
+#include "trigrasp/planner/folder_lock.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -31,6 +32,7 @@ void RegisterMerge(CLI::App& app) {
   cmd->add_option("--check", args->check,
                   "Then compare held rates with this baseline JSON; exit 1 on a significant drop");
   cmd->callback([args]() {
+    const FolderLock lock(args->out);
     const experiment::MergeResult r = experiment::MergeExperiments(args->dirs, args->out, args->partial);
     for (const auto& w : r.warnings) std::fprintf(stderr, "trigrasp: warning: %s; left out\n", w.c_str());
     std::fprintf(stderr, "merged %zu folders into %s", args->dirs.size(), args->out.c_str());

@@ -6,6 +6,7 @@
 
 #include "trigrasp/experiment/report.hpp"
 #include "trigrasp/experiment/runner.hpp"
+#include "trigrasp/planner/folder_lock.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -26,6 +27,8 @@ void RegisterTable(CLI::App& app) {
   cmd->add_option("--check", args->check,
                   "Then compare held rates with this baseline JSON; exit 1 on a significant drop");
   cmd->callback([args]() {
+    const FolderLock lock(args->dir);
+    experiment::CheckFolderAgreement(args->dir);
     const experiment::ReportInfo info = experiment::WriteReport(args->dir);
     std::fprintf(stderr,
                  "rendered %s: summary.csv, summary.json, table1/2 .md and .tex, thresholds.md, appendix.md, "

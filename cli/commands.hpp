@@ -2,7 +2,8 @@
 /// @file commands.hpp
 /// Each subcommand of `trigrasp` registers itself on the application. A
 /// command reports bad input by throwing trigrasp::InputError; main turns it
-/// into one line on stderr and exit status 2.
+/// into one line on stderr and exit status 2 (an IoError, a file that cannot
+/// be written: kIoErrorExitStatus, 4).
 
 #include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/progress.hpp"
@@ -35,10 +36,11 @@ void RegisterQuality(CLI::App& app);
 struct ExitStatus {
   int code = 1;
 };
-/// Ends a long command that Ctrl-C stopped once it has written what was
-/// finished: prints "trigrasp: interrupted: <what>" on stderr and exits with
-/// status 130 (128 + SIGINT, what a shell reports for a process that SIGINT
-/// ended). Every long command ends an interrupted run this way.
+/// Ends a long command that a signal of InterruptGuard (SIGINT, SIGTERM,
+/// SIGHUP) stopped once it has written what was finished: prints
+/// "trigrasp: interrupted: <what> (SIGTERM)" on stderr and exits with status
+/// 128 + the signal (130, 143, 129: what a shell reports for a process that
+/// signal ended). Every long command ends an interrupted run this way.
 [[noreturn]] void ExitInterrupted(const std::string& what);
 /// Runs a physics report that hands back files (judge, cross-engine): calls
 /// @p run with the ReportControl of Ctrl-C and a progress bar per phase,

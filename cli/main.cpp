@@ -4,13 +4,16 @@
 
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <iostream>
 
 void trigrasp::cli::ExitInterrupted(const std::string& what) {
-  std::fprintf(stderr, "trigrasp: interrupted: %s\n", what.c_str());
-  throw ExitStatus{130};
+  const int signal = trigrasp::InterruptGuard::signal() > 0 ? trigrasp::InterruptGuard::signal() : SIGINT;
+  std::fprintf(stderr, "trigrasp: interrupted: %s (%s)\n", what.c_str(),
+               trigrasp::InterruptGuard::SignalName(signal).c_str());
+  throw ExitStatus{128 + signal};
 }
 
 int main(int argc, char** argv) {
@@ -50,6 +53,9 @@ int main(int argc, char** argv) {
     }
   } catch (const trigrasp::cli::ExitStatus& e) {
     return e.code;
+  } catch (const trigrasp::IoError& e) {
+    std::cerr << "trigrasp: " << trigrasp::EscapeNonPrintable(e.what()) << "\n";
+    return trigrasp::kIoErrorExitStatus;
   } catch (const trigrasp::InputError& e) {
     std::cerr << "trigrasp: " << trigrasp::EscapeNonPrintable(e.what()) << "\n";
     return 2;

@@ -10,6 +10,7 @@ add_library(trigrasp_planner
   src/independent_regions.cpp
   src/shapes.cpp
   src/atomic_file.cpp
+  src/folder_lock.cpp
   src/interval.cpp
   src/svg.cpp
   src/svg_writer.cpp

@@ -4,7 +4,7 @@ include(GoogleTest)
 # One test file per header; each links the libraries it exercises. Every
 # test carries one label: unit (the libraries, no physics), physics (runs an
 # engine), cli (runs the trigrasp program); the cluster recipes add cluster,
-# the mutation test mutation. `ctest -L unit` runs one group.
+# the mutation test mutation, the crash-safety tests fault. `ctest -L unit` runs one group.
 function(trigrasp_add_test name)
   cmake_parse_arguments(T "" "LABEL" "" ${ARGN})
   if(NOT T_LABEL)
@@ -99,17 +99,28 @@ add_test(NAME experiment_ci_merge
           -DBASELINE=${PROJECT_SOURCE_DIR}/results/baselines/ci.json
           -P ${PROJECT_SOURCE_DIR}/.ci/experiment_merge_check.cmake)
 set_tests_properties(experiment_ci_merge PROPERTIES FIXTURES_REQUIRED experiment_ci LABELS cli)
-# Ctrl-C on a run: finished cells kept, exit 130, resumed to the same bytes.
+# SIGINT, SIGTERM, SIGHUP on a run: finished cells kept, exit 128 + the signal, resumed to
+# the same bytes; the folder lock; no silent overwrite of another spec's folder.
 add_test(NAME experiment_interrupt
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiment_interrupt.sh $<TARGET_FILE:trigrasp> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/experiment_interrupt)
 set_tests_properties(experiment_interrupt PROPERTIES TIMEOUT 900 LABELS cli)
-# Ctrl-C on validate, judge, cross-engine, demo, quality and scaling: finished work written and
-# marked, a message, exit 130; progress bars with an ETA on a terminal.
+# SIGINT, SIGTERM and SIGHUP on validate, judge, cross-engine, demo, quality and scaling:
+# finished work written and marked, a message, exit 128 + the signal; progress bars with an
+# ETA on a terminal.
 add_test(NAME cli_interrupt
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_interrupt.sh $<TARGET_FILE:trigrasp> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/cli_interrupt)
 set_tests_properties(cli_interrupt PROPERTIES TIMEOUT 600 LABELS cli)
+# Crash safety (label fault; exit 77 = skipped without strace's ptrace or mount): a kill
+# before every write and rename of experiment and merge, then a rerun to the clean bytes;
+# a full tmpfs and a read-only bind mount (exit 4 naming the OS's reason, old outputs kept).
+foreach(t kill_points io_errors)
+  add_test(NAME experiment_${t}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/experiment_${t}.sh $<TARGET_FILE:trigrasp> ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/experiment_${t})
+  set_tests_properties(experiment_${t} PROPERTIES LABELS "cli;fault" SKIP_RETURN_CODE 77 TIMEOUT 600)
+endforeach()
 trigrasp_add_test(test_cross_engine LABEL physics)
 # Every command of the README with tiny counts (docs/testing.md).
 add_test(NAME readme_smoke

@@ -4,8 +4,9 @@
 # sockets, ports and spool in WORK_DIR; munged, slurmctld and slurmd started
 # by hand, stopped by pid on every exit). It
 # runs a small experiment as an array job of 4 shards plus a merge job with
-# --dependency=afterok, cancels shard 2 mid-way and resubmits it alone, and
-# checks that it resumed without losing or repeating a trial and that the
+# --dependency=afterok, cancels shard 2 mid-way (scancel: SIGTERM; the task
+# writes its finished cells, marked partial, and says so), resubmits it
+# alone, and checks that it resumed without losing or repeating a trial and that the
 # merged folder has the bytes of the unsharded run
 # (.ci/experiment_merge_check.cmake); then that waiting for the merge of
 # tasks that fail (exit 3) fails at once with a message. Exit 77 (ctest SKIP_RETURN_CODE) when
@@ -44,8 +45,20 @@ for _ in $(seq 6000); do
 done
 scancel "${jid}_2"
 slurm_wait_job "${jid}_2" "CANCELLED" 60
+# scancel sends SIGTERM: the task writes its finished cells into trials.csv
+# and a report marked partial, says so, and exits 143 before Slurm's SIGKILL.
+log2=$work/logs/trigrasp-experiment-${jid}_2.log
+for _ in $(seq 600); do
+  grep -q "^trigrasp: interrupted: " "$log2" 2>/dev/null && break
+  sleep 0.05
+done
+grep -q "^trigrasp: interrupted: .* finished .* (SIGTERM)$" "$log2" ||
+  fail "the cancelled task did not say it was stopped by SIGTERM: $(tail -2 "$log2")"
 kept=$(ls "$shards/shard-2/cells" | wc -l)
 ((kept >= 1 && kept < cells_per_shard)) || fail "shard 2 had $kept of $cells_per_shard cells when cancelled: not mid-way"
+rows=$(($(wc -l <"$shards/shard-2/trials.csv") - 1))
+((rows == kept * trials)) || fail "the cancelled shard's trials.csv has $rows rows for $kept finished cells of $trials trials"
+grep -q "PARTIAL" "$shards/shard-2/table2.md" || fail "the cancelled shard's report does not say it is partial"
 slurm_wait_job "$jid" "COMPLETED|CANCELLED" 900
 # The first merge can never run now (its dependency failed): replace it.
 scancel "$merge"
@@ -58,7 +71,7 @@ slurm_wait_job "$merge" "COMPLETED" 600
 log=$work/logs/trigrasp-experiment-${jid2}_2.log
 grep -q "$cells_per_shard cells ($kept resumed, 0 damaged and rerun), $(((cells_per_shard - kept) * trials)) trials run" "$log" ||
   fail "the resubmitted shard did not resume from its $kept cells: $(tail -1 "$log")"
-echo "cluster_slurm: shard 2 cancelled after $kept of $cells_per_shard cells, resubmitted, resumed them"
+echo "cluster_slurm: shard 2 cancelled (SIGTERM) after $kept of $cells_per_shard cells, kept in a partial trials.csv ($rows rows), resubmitted, resumed them"
 
 cluster_compare "$work/merged"
 echo "cluster_slurm: array of 4 + dependent merge on a private cluster: merged bytes equal the unsharded run"

@@ -2,9 +2,12 @@
 
 #include "trigrasp/planner/object.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 #include <algorithm>
-#include <cstdio>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -14,57 +17,124 @@
 #include <vector>
 
 namespace trigrasp {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Creates the folder a file goes into.
+void CreateParent(const std::string& path) {
+  const fs::path target(path);
+  if (!target.has_parent_path()) return;
+  std::error_code ec;
+  fs::create_directories(target.parent_path(), ec);
+  if (ec) ThrowIoError(target.parent_path().string(), "cannot create the folder", ec.value());
+}
+
+// Writes @p content to the temporary of @p path; on failure removes it and
+// throws IoError naming @p path and the reason.
+void WriteTemp(const std::string& path, const std::string& content) {
+  CreateParent(path);
+  const std::string tmp = TempFilePath(path);
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) ThrowIoError(path, "cannot be written", errno);
+  const char* p = content.data();
+  size_t left = content.size();
+  int error = 0;
+  while (left > 0 && error == 0) {
+    const ssize_t n = ::write(fd, p, left);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      error = n < 0 ? errno : ENOSPC;
+    } else {
+      p += n;
+      left -= static_cast<size_t>(n);
+    }
+  }
+  if (::close(fd) != 0 && error == 0) error = errno;
+  if (error != 0) {
+    ::unlink(tmp.c_str());
+    ThrowIoError(path, "cannot be written", error);
+  }
+}
+
+// Renames the temporary of @p path over it.
+void CommitTemp(const std::string& path) {
+  const std::string tmp = TempFilePath(path);
+  if (::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int error = errno;
+    ::unlink(tmp.c_str());
+    ThrowIoError(path, "cannot be replaced", error);
+  }
+}
+
+}  // namespace
+
+void ThrowIoError(const std::string& path, const std::string& what, int error) {
+  throw IoError(path + ": " + what + ": " + std::strerror(error));
+}
+
+std::string TempFilePath(const std::string& path) { return path + ".tmp." + std::to_string(::getpid()); }
+
+bool IsTempFileName(const std::string& name) {
+  const size_t at = name.rfind(".tmp.");
+  if (at == std::string::npos || at == 0 || at + 5 == name.size()) return false;
+  return std::all_of(name.begin() + static_cast<std::ptrdiff_t>(at + 5), name.end(),
+                     [](char c) { return c >= '0' && c <= '9'; });
+}
+
+int RemoveOrphanTempFiles(const std::string& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return 0;
+  std::vector<fs::path> orphans;
+  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec)) {
+    if (!it->is_directory(ec) && IsTempFileName(it->path().filename().string())) orphans.push_back(it->path());
+  }
+  int removed = 0;
+  for (const auto& p : orphans) removed += fs::remove(p, ec) ? 1 : 0;
+  return removed;
+}
 
 void WriteFileAtomic(const std::string& path, const std::string& content) {
   if (path == "-") {
     std::cout << content << std::flush;
     return;
   }
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  std::error_code ec;
-  if (target.has_parent_path()) {
-    fs::create_directories(target.parent_path(), ec);
-    if (ec) throw InputError(path + ": cannot create its directory: " + ec.message());
-  }
-  const fs::path tmp = target.string() + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path + ": cannot be written");
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.flush();
-    if (!out) {
-      out.close();
-      fs::remove(tmp, ec);
-      throw InputError(path + ": write failed");
-    }
-  }
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    std::error_code ignored;
-    fs::remove(tmp, ignored);
-    throw InputError(path + ": cannot be replaced: " + ec.message());
-  }
+  WriteTemp(path, content);
+  CommitTemp(path);
 }
 
 void WriteFilesAtomic(std::vector<std::pair<std::string, std::string>> files) {
   std::stable_partition(files.begin(), files.end(), [](const auto& f) { return f.first != "-"; });
-  std::vector<std::string> written;
+  // Every temporary first: nothing is replaced until all were written.
+  std::vector<std::string> temps;
   try {
     for (const auto& [path, content] : files) {
-      WriteFileAtomic(path, content);
-      if (path != "-") written.push_back(path);
+      if (path == "-") continue;
+      WriteTemp(path, content);
+      temps.push_back(path);
     }
   } catch (...) {
-    std::error_code ec;
-    for (const auto& p : written) std::filesystem::remove(p, ec);
+    for (const auto& p : temps) ::unlink(TempFilePath(p).c_str());
     throw;
+  }
+  // Then the renames, within the folders just written to.
+  for (size_t i = 0; i < temps.size(); ++i) {
+    try {
+      CommitTemp(temps[i]);
+    } catch (...) {
+      for (size_t j = i + 1; j < temps.size(); ++j) ::unlink(TempFilePath(temps[j]).c_str());
+      throw;
+    }
+  }
+  for (const auto& [path, content] : files) {
+    if (path == "-") std::cout << content << std::flush;
   }
 }
 
 std::string ReadFileText(const std::string& path, const std::string& action) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot " + action);
+  if (!in) throw InputError(path + ": cannot " + action + ": " + std::strerror(errno));
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
@@ -76,8 +146,8 @@ namespace {
 std::vector<std::string> ListWithExtension(const std::string& dir, const std::string& ext, bool regular_only) {
   std::vector<std::string> out;
   std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec)) return out;
-  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+  if (!fs::is_directory(dir, ec)) return out;
+  for (const auto& e : fs::directory_iterator(dir)) {
     if ((!regular_only || e.is_regular_file()) && e.path().extension() == ext) out.push_back(e.path().string());
   }
   std::sort(out.begin(), out.end());
@@ -92,7 +162,7 @@ std::vector<std::string> EntriesWithExtension(const std::string& dir, const std:
 
 std::vector<std::string> FilesWithExtension(const std::string& dir, const std::string& ext) {
   std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec)) throw InputError(dir + ": not a directory");
+  if (!fs::is_directory(dir, ec)) throw InputError(dir + ": not a directory");
   std::vector<std::string> out = ListWithExtension(dir, ext, true);
   if (out.empty()) throw InputError(dir + ": no " + ext + " files");
   return out;

@@ -12,23 +12,41 @@ namespace trigrasp {
 namespace {
 
 std::atomic<bool> g_stop{false};
+std::atomic<int> g_signal{0};
 static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler needs a lock-free flag");
+static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs a lock-free signal number");
 
-extern "C" void OnInterrupt(int) {
+extern "C" void OnInterrupt(int signal) {
+  g_signal.store(signal);
   g_stop.store(true);
-  std::signal(SIGINT, SIG_DFL);  // A second Ctrl-C ends the process.
+  // A second signal of any of them ends the process.
+  for (int s : InterruptGuard::kSignals) std::signal(s, SIG_DFL);
 }
 
 }  // namespace
 
 InterruptGuard::InterruptGuard() {
   g_stop.store(false);
-  previous_ = std::signal(SIGINT, OnInterrupt);
+  g_signal.store(0);
+  for (size_t i = 0; i < kSignals.size(); ++i) previous_[i] = std::signal(kSignals[i], OnInterrupt);
 }
 
-InterruptGuard::~InterruptGuard() { std::signal(SIGINT, previous_ == SIG_ERR ? SIG_DFL : previous_); }
+InterruptGuard::~InterruptGuard() {
+  for (size_t i = 0; i < kSignals.size(); ++i) std::signal(kSignals[i], previous_[i] == SIG_ERR ? SIG_DFL : previous_[i]);
+}
 
 const std::atomic<bool>& InterruptGuard::stop() { return g_stop; }
+
+int InterruptGuard::signal() { return g_signal.load(); }
+
+std::string InterruptGuard::SignalName(int signal) {
+  switch (signal) {
+    case SIGINT: return "SIGINT";
+    case SIGTERM: return "SIGTERM";
+    case SIGHUP: return "SIGHUP";
+    default: return "signal " + std::to_string(signal);
+  }
+}
 
 ProgressBar::ProgressBar(std::string label)
     : label_(std::move(label)), enabled_(isatty(STDERR_FILENO) == 1), start_(std::chrono::steady_clock::now()) {}

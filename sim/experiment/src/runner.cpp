@@ -5,6 +5,7 @@
 #include "trigrasp/experiment/fault.hpp"
 #include "trigrasp/experiment/report.hpp"
 #include "trigrasp/planner/atomic_file.hpp"
+#include "trigrasp/planner/folder_lock.hpp"
 #include "trigrasp/planner/interval.hpp"
 #include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/planner/progress.hpp"
@@ -15,6 +16,9 @@
 #include "trigrasp/sim/validation.hpp"
 
 #include <nlohmann/json.hpp>
+
+#include <unistd.h>
+#include <cerrno>
 
 #include <algorithm>
 #include <array>
@@ -29,6 +33,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <thread>
 #include <utility>
@@ -501,42 +506,210 @@ std::vector<std::string> AssembleTrials(const std::string& dir) {
 
 namespace {
 
-// What an earlier run recorded in the folder: each cell's fingerprint line
-// (experiment.json, by cell id) and the rows of trials.csv by their label
-// columns (LabelColumns).
+// Columns of a trial row after its labels (kTrialHeader): the 1-based trial
+// and its seed.
+constexpr int kTrialColumn = 6, kSeedColumn = 7;
+
+// The fields of a trial row, split at commas (the note, last, has none).
+std::vector<std::string> RowFields(const std::string& row) {
+  std::vector<std::string> f;
+  size_t at = 0;
+  for (;;) {
+    const size_t comma = row.find(',', at);
+    f.push_back(row.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
+    if (comma == std::string::npos) break;
+    at = comma + 1;
+  }
+  if (!f.empty() && !f.back().empty() && f.back().back() == '\n') f.back().pop_back();
+  return f;
+}
+
+// Why the rows of one cell (labels @p l) are not the @p trials trials of a
+// run of seed @p seed: "" when trial t + 1 is row t and carries its seed
+// CellTrialSeed(seed, l, t); else e.g. "the seeds of another run".
+std::string RowsProblem(const std::string& rows, std::uint64_t seed, const CellLabels& l, int trials) {
+  if (CountLines(rows) != trials) {
+    return std::to_string(CountLines(rows)) + " rows, the cell has " + std::to_string(trials) + " trials";
+  }
+  std::istringstream in(rows);
+  std::string line;
+  for (int t = 0; std::getline(in, line); ++t) {
+    const auto f = RowFields(line);
+    if (f.size() <= static_cast<size_t>(kSeedColumn) || f[kTrialColumn] != std::to_string(t + 1)) {
+      return "row " + std::to_string(t + 1) + " is not trial " + std::to_string(t + 1);
+    }
+    if (f[kSeedColumn] != std::to_string(CellTrialSeed(seed, l, t))) {
+      return "trial " + std::to_string(t + 1) + " has the seed of another run (not of seed " + std::to_string(seed) +
+             ")";
+    }
+  }
+  return "";
+}
+
+// The labels of a cell as experiment.json lists them.
+CellLabels MetaCellLabels(const json& c) {
+  return {c.at("object").get<std::string>(),         c.at("mu").get<std::string>(),
+          c.at("method").get<std::string>(),         c.at("position_error").get<std::string>(),
+          c.at("magnitude").get<std::string>(),      c.at("engine").get<std::string>()};
+}
+
+// The rows of trials.csv text by their label columns (LabelColumns), in
+// order; empty when the text does not start with the trials header.
+std::map<std::string, std::string> RowsByCell(const std::string& csv) {
+  std::map<std::string, std::string> out;
+  const size_t header = std::char_traits<char>::length(kTrialHeader);
+  if (csv.compare(0, header, kTrialHeader) != 0) return out;
+  for (size_t at = header; at < csv.size();) {
+    const size_t end = csv.find('\n', at);
+    if (end == std::string::npos) break;
+    size_t p = at;
+    for (int commas = 0; p < end && commas < 6; ++p) commas += csv[p] == ',';
+    out[csv.substr(at, p - at)] += csv.substr(at, end + 1 - at);
+    at = end + 1;
+  }
+  return out;
+}
+
+// What an earlier run recorded in the folder: its experiment.json (text and
+// parsed), each cell's fingerprint line (by cell id) and the rows of
+// trials.csv by their label columns (LabelColumns). A run keeps the two
+// files in agreement at every moment (RunExperiment), so the rows are those
+// of the fingerprints beside them.
 struct RecordedRun {
+  std::string meta_text;  ///< experiment.json; empty when absent.
+  json meta;              ///< Parsed; null when absent or not valid JSON.
   std::map<std::string, std::string> fingerprint_lines;
   std::map<std::string, std::string> rows;
 };
 
 // Read before this run rewrites experiment.json, so that a folder committed
 // without cells/ (trials.csv holds every row) is resumed, not run again.
-// Empty when either file is absent or unreadable.
 RecordedRun ReadRecordedRun(const fs::path& dir) {
   RecordedRun out;
   std::error_code ec;
-  if (!fs::is_regular_file(dir / "experiment.json", ec) || !fs::is_regular_file(dir / "trials.csv", ec)) return out;
+  if (!fs::is_regular_file(dir / "experiment.json", ec)) return out;
+  out.meta_text = ReadFileText((dir / "experiment.json").string());
   try {
-    const json meta = json::parse(ReadFileText((dir / "experiment.json").string()));
-    const std::string csv = ReadFileText((dir / "trials.csv").string());
-    const size_t header = std::char_traits<char>::length(kTrialHeader);
-    if (csv.compare(0, header, kTrialHeader) != 0) return out;
-    for (size_t at = header; at < csv.size();) {
-      const size_t end = csv.find('\n', at);
-      if (end == std::string::npos) break;
-      size_t p = at;
-      for (int commas = 0; p < end && commas < 6; ++p) commas += csv[p] == ',';
-      out.rows[csv.substr(at, p - at)] += csv.substr(at, end + 1 - at);
-      at = end + 1;
-    }
-    for (const auto& c : meta.at("cells")) {
+    out.meta = json::parse(out.meta_text);
+    for (const auto& c : out.meta.at("cells")) {
       out.fingerprint_lines[c.at("id").get<std::string>()] =
           "# fingerprint=" + c.at("fingerprint").get<std::string>() + "\n";
     }
   } catch (const std::exception&) {
-    return {};  // not a folder a run recorded: its cells run
+    out.meta = nullptr;  // not a folder a run recorded: its cells run
+    out.fingerprint_lines.clear();
+    return out;
   }
+  if (fs::is_regular_file(dir / "trials.csv", ec)) out.rows = RowsByCell(ReadFileText((dir / "trials.csv").string()));
   return out;
+}
+
+// The fields of experiment.json the spec sets: a folder whose fields differ
+// holds another spec's results. Not the engine builds, the back end or the
+// cells' fingerprints, which a rebuilt engine or changed planner code change
+// for the same spec (its affected cells then run again).
+constexpr std::array<const char*, 8> kSpecFields{"experiment", "seed",     "trials_per_cell", "objects",
+                                                 "matrix",     "protocol",  "planner", "report"};
+
+// "experiment 'NAME' (FILE, seed S)" of an experiment.json.
+std::string SpecLabel(const json& meta) {
+  if (!meta.is_object()) return "an unreadable experiment.json";
+  const auto text = [&meta](const char* key) {
+    return meta.contains(key) ? (meta[key].is_string() ? meta[key].get<std::string>() : meta[key].dump()) : "?";
+  };
+  return "experiment '" + text("experiment") + "' (" + text("spec_file") + ", seed " + text("seed") + ")";
+}
+
+// Field @p f of experiment.json as the spec sets it: the objects without
+// the path they were read from (the same object read from another folder is
+// the same spec). Null when absent.
+json SpecField(const json& meta, const char* f) {
+  if (!meta.is_object() || !meta.contains(f)) return nullptr;
+  json v = meta[f];
+  if (std::string(f) == "objects" && v.is_array()) {
+    for (auto& o : v)
+      if (o.is_object()) o.erase("file");
+  }
+  return v;
+}
+
+// Throws InputError unless the folder holds no experiment or one of the same
+// spec as @p meta, or @p force. Names both specs and the fields that differ.
+void RequireSameSpec(const fs::path& dir, const RecordedRun& recorded, const json& meta, bool force) {
+  if (recorded.meta_text.empty() || force) return;
+  std::vector<std::string> differ;
+  for (const char* f : kSpecFields) {
+    if (!recorded.meta.is_object() || SpecField(recorded.meta, f) != SpecField(meta, f)) differ.push_back(f);
+  }
+  if (differ.empty()) return;
+  std::string fields;
+  for (size_t i = 0; i < differ.size(); ++i) fields += (i ? ", " : "") + differ[i];
+  throw InputError(dir.string() + " holds the results of " + SpecLabel(recorded.meta) + ", not of this run's " +
+                   SpecLabel(meta) + " (they differ in " + fields +
+                   "); pass --force to replace them, or choose another --out");
+}
+
+// --force on a folder of another spec: removes every file but the lock,
+// experiment.json, planning.json and trials.csv (rewritten next, each in
+// agreement with the other two at every moment) and the cell files in
+// @p keep (verified for the new run): what remains is what the new run writes.
+void PruneForReplacement(const fs::path& dir, const std::set<std::string>& keep) {
+  std::error_code ec;
+  std::vector<fs::path> files, folders;
+  for (auto it = fs::recursive_directory_iterator(dir, ec); !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec)) {
+    (it->is_directory(ec) && !it->is_symlink(ec) ? folders : files).push_back(it->path());
+  }
+  for (const auto& f : files) {
+    const std::string rel = f.lexically_relative(dir).generic_string();
+    if (rel == FolderLock::FileName() || rel == "experiment.json" || rel == "planning.json" ||
+        rel == "trials.csv" || keep.count(rel))
+      continue;
+    if (!fs::remove(f, ec) && ec) ThrowIoError(f.string(), "cannot be removed", ec.value());
+  }
+  std::sort(folders.rbegin(), folders.rend());  // the deepest first
+  for (const auto& d : folders) {
+    if (fs::is_empty(d, ec)) fs::remove(d, ec);
+  }
+}
+
+// Checks, before any work, that the folder can be written and that no file
+// the run writes has a name the folder's file system refuses (an object
+// name of 225 bytes passes the spec, not a 255-byte file name limit).
+void CheckOutputFolder(const ExperimentSpec& spec, const std::vector<MatrixCell>& cells, const fs::path& dir) {
+  for (const fs::path& d : {dir, dir / "cells"}) {
+    std::error_code ec;
+    fs::create_directories(d, ec);
+    if (ec) ThrowIoError(d.string(), "cannot create the folder", ec.value());
+    if (::access(d.c_str(), W_OK) != 0) ThrowIoError(d.string(), "cannot be written", errno);
+  }
+  const long name_max = ::pathconf(dir.c_str(), _PC_NAME_MAX) > 0 ? ::pathconf(dir.c_str(), _PC_NAME_MAX) : 255;
+  const long path_max = ::pathconf(dir.c_str(), _PC_PATH_MAX) > 0 ? ::pathconf(dir.c_str(), _PC_PATH_MAX) : 4096;
+  const std::string tmp_suffix = ".tmp.4294967295";  // the longest a pid makes
+  const auto check = [&](const std::string& folder, const std::string& name, const std::string& from) {
+    const std::string longest = name + tmp_suffix;
+    const std::string full = (fs::absolute(dir) / folder / longest).string();
+    if (static_cast<long>(longest.size()) > name_max || static_cast<long>(full.size()) >= path_max) {
+      throw InputError(Printf("%s: the file name %s/%s (%zu bytes with its temporary's suffix, path %zu) is over "
+                              "what the folder allows (%ld bytes a name, %ld a path); shorten %s",
+                              dir.c_str(), folder.c_str(), name.c_str(), longest.size(), full.size(), name_max,
+                              path_max, from.c_str()));
+    }
+  };
+  for (const MatrixCell& c : cells) {
+    const CellLabels l = LabelCell(spec, c);
+    check("cells", CellId(spec, c) + ".csv", "the object name '" + l.object + "' or the method's");
+    check("plots", "rate_vs_magnitude_" + l.object + "_mu" + l.mu + "_" + l.engine + ".svg",
+          "the object name '" + l.object + "'");
+  }
+  for (const auto& o : spec.objects) {
+    for (double mu : spec.mu) {
+      for (const std::string& planner : SpecPlanners(spec)) {
+        check("figures", o.name + "_mu" + Printf("%.6g", mu) + "_" + planner + "_regions.svg",
+              "the object name '" + o.name + "'");
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -546,6 +719,18 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
   const fs::path dir(options.out_dir);
   const std::vector<MatrixCell> cells = EnumerateCells(spec);
   const int threads = std::max(1, options.threads);
+  const auto log = [&options](const std::string& line) {
+    if (options.log) {
+      options.log(line);
+    } else {
+      std::fprintf(stderr, "%s\n", line.c_str());
+    }
+  };
+  // Everything about the folder that can fail is checked before planning.
+  CheckOutputFolder(spec, cells, dir);
+  if (const int orphans = RemoveOrphanTempFiles(dir.string()); orphans > 0 && !options.quiet) {
+    log("trigrasp: removed " + std::to_string(orphans) + " temporary files a killed run left in " + dir.string());
+  }
 
   // Objects in engine form, and the plans every method draws from.
   std::vector<sim::SimObject> sim_objects;
@@ -562,10 +747,80 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
     plans[o][m] = options.plan_object ? options.plan_object(spec, static_cast<int>(o), spec.mu[m])
                                       : PlanObject(spec, static_cast<int>(o), spec.mu[m]);
   });
+  const json meta = ExperimentJson(spec, backend, plans, cells);
+  const std::string meta_text = meta.dump(2) + "\n";
   // The finished cells an earlier run recorded in trials.csv, before
   // experiment.json (their fingerprints) is rewritten.
-  RecordedRun recorded = options.restart ? RecordedRun{} : ReadRecordedRun(dir);
-  WriteFileAtomic((dir / "experiment.json").string(), ExperimentJson(spec, backend, plans, cells).dump(2) + "\n");
+  RecordedRun recorded = ReadRecordedRun(dir);
+  RequireSameSpec(dir, recorded, meta, options.force);
+  if (options.restart) {
+    recorded.fingerprint_lines.clear();
+    recorded.rows.clear();
+  }
+  std::vector<std::string> fingerprints;
+  fingerprints.reserve(cells.size());
+  for (const MatrixCell& c : cells) fingerprints.push_back(Fingerprint(spec, backend, plans, c));
+
+  // Which cells of the shard are finished: verified, not merely present.
+  // A cell with no file whose rows trials.csv holds under the fingerprint it
+  // has now is written back from them first.
+  RunStats stats;
+  std::vector<int> todo;
+  std::set<std::string> kept;  // cells/ID.csv of the verified cells
+  for (int ci = 0; ci < static_cast<int>(cells.size()); ++ci) {
+    if (!InShard(ci, options.shard)) continue;
+    ++stats.cells;
+    const MatrixCell& c = cells[static_cast<size_t>(ci)];
+    const std::string id = CellId(spec, c);
+    const fs::path path = dir / "cells" / (id + ".csv");
+    if (!options.restart) {
+      const std::string& fingerprint = fingerprints[static_cast<size_t>(ci)];
+      const CellCheck check = CheckCellFile(path.string(), fingerprint, spec.trials);
+      if (check.status == CellCheck::Status::kGood) {
+        ++stats.cells_resumed;
+        kept.insert("cells/" + id + ".csv");
+        continue;
+      }
+      if (check.status != CellCheck::Status::kDamaged) {
+        const auto line = recorded.fingerprint_lines.find(id);
+        const auto rows = recorded.rows.find(LabelColumns(LabelCell(spec, c)));
+        if (line != recorded.fingerprint_lines.end() && line->second == fingerprint && rows != recorded.rows.end() &&
+            RowsProblem(rows->second, spec.seed, LabelCell(spec, c), spec.trials).empty()) {
+          WriteFileAtomic(path.string(), FormatCellFile(fingerprint, rows->second));
+          ++stats.cells_resumed;
+          ++stats.cells_from_trials;
+          kept.insert("cells/" + id + ".csv");
+          continue;
+        }
+      }
+      if (check.status == CellCheck::Status::kDamaged) {
+        ++stats.cells_rerun;
+        log("trigrasp: warning: cell file " + path.string() + " " + check.problem + "; running the cell again");
+      }
+    }
+    todo.push_back(ci);
+  }
+
+  // experiment.json changes (another spec, changed plans): trials.csv first
+  // keeps only the rows whose cells have the same fingerprint under both,
+  // so that at every moment the rows in trials.csv are those of the
+  // fingerprints experiment.json lists, and a run killed at any point never
+  // leaves old rows beside new fingerprints.
+  const bool meta_changed = recorded.meta_text != meta_text;
+  if (meta_changed && !recorded.meta_text.empty()) {
+    std::string agreeing = kTrialHeader;
+    for (size_t ci = 0; ci < cells.size(); ++ci) {
+      const std::string id = CellId(spec, cells[ci]);
+      const auto line = recorded.fingerprint_lines.find(id);
+      const auto rows = recorded.rows.find(LabelColumns(LabelCell(spec, cells[ci])));
+      if (line != recorded.fingerprint_lines.end() && line->second == fingerprints[ci] && rows != recorded.rows.end())
+        agreeing += rows->second;
+    }
+    std::error_code ec;
+    if (fs::is_regular_file(dir / "trials.csv", ec)) WriteFileAtomic((dir / "trials.csv").string(), agreeing);
+    if (options.force) PruneForReplacement(dir, kept);
+  }
+  if (meta_changed) WriteFileAtomic((dir / "experiment.json").string(), meta_text);
   WriteFileAtomic((dir / "planning.json").string(), PlanningJson(spec, sim_objects, plans).dump(2) + "\n");
   // Wall times only when the spec asks ([report] planning_time): every
   // other output is the same from run to run.
@@ -600,50 +855,11 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
     std::error_code ec;
     fs::remove(marker, ec);
   }
-  const auto log = [&options](const std::string& line) {
-    if (options.log) {
-      options.log(line);
-    } else {
-      std::fprintf(stderr, "%s\n", line.c_str());
-    }
-  };
-
-  // Which cells of the shard are finished: verified, not merely present.
-  RunStats stats;
-  std::vector<int> todo;
-  for (int ci = 0; ci < static_cast<int>(cells.size()); ++ci) {
-    if (!InShard(ci, options.shard)) continue;
-    ++stats.cells;
-    const MatrixCell& c = cells[static_cast<size_t>(ci)];
-    const fs::path path = dir / "cells" / (CellId(spec, c) + ".csv");
-    if (!options.restart) {
-      const std::string fingerprint = Fingerprint(spec, backend, plans, c);
-      const CellCheck check = CheckCellFile(path.string(), fingerprint, spec.trials);
-      if (check.status == CellCheck::Status::kGood) {
-        ++stats.cells_resumed;
-        continue;
-      }
-      // No cell file, but trials.csv has the cell's rows under the same
-      // fingerprint: the cell file is written back from them.
-      if (check.status == CellCheck::Status::kAbsent) {
-        const auto line = recorded.fingerprint_lines.find(CellId(spec, c));
-        const auto rows = recorded.rows.find(LabelColumns(LabelCell(spec, c)));
-        if (line != recorded.fingerprint_lines.end() && line->second == fingerprint && rows != recorded.rows.end() &&
-            CountLines(rows->second) == spec.trials) {
-          fs::create_directories(path.parent_path());
-          WriteFileAtomic(path.string(), FormatCellFile(fingerprint, rows->second));
-          recorded.rows.erase(rows);  // each label key names one cell: its rows are not needed again
-          ++stats.cells_resumed;
-          ++stats.cells_from_trials;
-          continue;
-        }
-      }
-      if (check.status == CellCheck::Status::kDamaged) {
-        ++stats.cells_rerun;
-        log("trigrasp: warning: cell file " + path.string() + " " + check.problem + "; running the cell again");
-      }
-    }
-    todo.push_back(ci);
+  // The report beside the new experiment.json says what trials.csv holds
+  // now (partial), not what the earlier run's did.
+  if (meta_changed) {
+    std::error_code ec;
+    if (fs::is_regular_file(dir / "trials.csv", ec)) WriteReport(dir.string());
   }
 
   // Magnitude by magnitude (spec order), each in the canonical order: a run
@@ -730,7 +946,7 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
     if (finished < spec.trials) break;  // stopped: a cell is written whole or not at all
     std::string text;
     for (const auto& r : rows) text += r;
-    WriteFileAtomic(path.string(), FormatCellFile(Fingerprint(spec, backend, plans, c), text));
+    WriteFileAtomic(path.string(), FormatCellFile(fingerprints[static_cast<size_t>(ci)], text));
     stats.trials_run += spec.trials;
     ++done;
     if (!options.quiet) {
@@ -810,6 +1026,7 @@ MergeResult MergeExperiments(const std::vector<std::string>& dirs, const std::st
   result.cells = ncells;
   std::vector<std::string> texts(static_cast<size_t>(ncells)), rows(static_cast<size_t>(ncells));
   std::map<int, std::vector<std::string>> missing_by_shard;  // only for shards that were given
+  std::map<std::string, std::vector<std::string>> stale;     // folder -> cells with another fingerprint
   for (int ci = 0; ci < ncells; ++ci) {
     const std::string& id = meta_cells[static_cast<size_t>(ci)].id;
     std::string found_in;
@@ -830,6 +1047,8 @@ MergeResult MergeExperiments(const std::vector<std::string>& dirs, const std::st
       if (check.status == CellCheck::Status::kDamaged) {
         const std::string w = "cell file " + p.string() + " " + check.problem;
         (partial ? result.warnings : problems).push_back(w);
+      } else if (check.status == CellCheck::Status::kOtherSpec) {
+        stale[d].push_back(id);
       } else if (check.status == CellCheck::Status::kGood) {
         if (found_in.empty()) {
           found_in = d;
@@ -855,6 +1074,14 @@ MergeResult MergeExperiments(const std::vector<std::string>& dirs, const std::st
     } else {
       gaps.push_back(shard + " not given (its " + cells_text + ")");
     }
+  }
+  // A cell file of another fingerprint disagrees with its folder's
+  // experiment.json (a run of another spec or planner, or killed before it
+  // ran that cell again): never merged, and named.
+  for (const auto& [d, ids] : stale) {
+    const std::string w = d + " holds cell files of another spec or planner than its experiment.json (" +
+                          std::to_string(ids.size()) + " cells: " + JoinIds(ids) + ")";
+    (partial ? result.warnings : gaps).push_back(w);
   }
   if (!problems.empty()) {
     std::string m = "merge: inconsistent shards: " + problems.front();
@@ -885,6 +1112,7 @@ MergeResult MergeExperiments(const std::vector<std::string>& dirs, const std::st
   const fs::path figures = fs::path(dirs.front()) / "figures";
   if (fs::is_directory(figures, ec)) {
     for (const auto& e : fs::directory_iterator(figures)) {
+      if (IsTempFileName(e.path().filename().string())) continue;  // a killed run's orphan
       const fs::path target = out / "figures" / e.path().filename();
       if (fs::weakly_canonical(e.path(), ec) != fs::weakly_canonical(target, ec))
         files.emplace_back(target, ReadFileText(e.path().string()));
@@ -899,12 +1127,59 @@ MergeResult MergeExperiments(const std::vector<std::string>& dirs, const std::st
   files.emplace_back(out / "trials.csv", trials_text);
   for (const auto& [file, text] : report.files) files.emplace_back(out / file, text);
 
-  for (const auto& [file, text] : files) WriteFileAtomic(file.string(), text);
+  // All or nothing: when one file cannot be written, the folder keeps what
+  // it held.
+  RemoveOrphanTempFiles(out_dir);
+  std::vector<std::pair<std::string, std::string>> writes;
+  writes.reserve(files.size());
+  for (auto& [file, text] : files) writes.emplace_back(file.string(), std::move(text));
+  WriteFilesAtomic(std::move(writes));
   // A merged folder is not a shard, whatever was there before, and has no
   // timing but the first folder's.
   fs::remove(out / "shard.json", ec);
   if (timing_text.empty()) fs::remove(out / kTimingFile, ec);
   return result;
+}
+
+void CheckFolderAgreement(const std::string& dir_text) {
+  const fs::path dir(dir_text);
+  const std::string meta_source = (dir / "experiment.json").string();
+  const json meta = ParseJsonText(ReadFileText(meta_source, "read (not an experiment output folder?)"), meta_source);
+  const std::string csv = ReadFileText((dir / "trials.csv").string(), "read (not an experiment output folder?)");
+  std::map<std::string, std::string> rows = RowsByCell(csv);
+  std::vector<std::string> problems;
+  ReadJsonFields(meta_source, [&] {
+    const std::uint64_t seed = meta.at("seed").get<std::uint64_t>();
+    const int trials = JsonInt(meta.at("trials_per_cell"), "trials_per_cell");
+    for (const auto& c : meta.at("cells")) {
+      const std::string id = c.at("id").get<std::string>();
+      const CellLabels l = MetaCellLabels(c);
+      const auto it = rows.find(LabelColumns(l));
+      if (it == rows.end()) continue;  // a cell without rows: the report says it is partial
+      std::string problem = RowsProblem(it->second, seed, l, trials);
+      const fs::path cell = dir / "cells" / (FileNamePart(id, "cell id") + ".csv");
+      if (problem.empty()) {
+        const CellCheck check =
+            CheckCellFile(cell.string(), "# fingerprint=" + c.at("fingerprint").get<std::string>() + "\n", trials);
+        if (check.status == CellCheck::Status::kOtherSpec) {
+          problem = "cells/" + id + ".csv has another fingerprint than experiment.json lists";
+        } else if (check.status == CellCheck::Status::kGood && check.rows != it->second) {
+          problem = "its rows differ from those of cells/" + id + ".csv";
+        }
+      }
+      if (!problem.empty()) problems.push_back(id + " (" + problem + ")");
+      rows.erase(it);
+    }
+  });
+  for (const auto& [key, text] : rows) {
+    problems.push_back("rows of " + key.substr(0, key.size() - 1) + ", a cell experiment.json does not list");
+  }
+  if (problems.empty()) return;
+  std::string m = dir_text + ": trials.csv disagrees with experiment.json in " + std::to_string(problems.size()) +
+                  " cells: ";
+  for (size_t i = 0; i < problems.size() && i < 8; ++i) m += (i ? "; " : "") + problems[i];
+  if (problems.size() > 8) m += "; and " + std::to_string(problems.size() - 8) + " more";
+  throw InputError(m + "; rerun the experiment into the folder (--restart runs every cell again)");
 }
 
 std::string PartialFolderWarning(const std::string& dir, const ReportInfo& info) {

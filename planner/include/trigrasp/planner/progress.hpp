@@ -8,7 +8,9 @@
 
 #include "trigrasp/planner/parallel.hpp"
 
+#include <array>
 #include <atomic>
+#include <csignal>
 #include <chrono>
 #include <functional>
 #include <iosfwd>
@@ -17,21 +19,29 @@
 
 namespace trigrasp {
 
-/// While alive, SIGINT sets stop() instead of killing the process; a second
-/// SIGINT kills it as usual. Restores the previous handler on destruction.
+/// While alive, SIGINT (Ctrl-C), SIGTERM (kill, timeout, a cancelled or
+/// timed-out Slurm job) and SIGHUP (the terminal closed) set stop() instead
+/// of killing the process, and signal() says which came; a second one of
+/// them kills it as usual. Restores the previous handlers on destruction.
 class InterruptGuard {
  public:
+  /// The signals that stop a long run cleanly.
+  static constexpr std::array<int, 3> kSignals{SIGINT, SIGTERM, SIGHUP};
   InterruptGuard();
   ~InterruptGuard();
   InterruptGuard(const InterruptGuard&) = delete;
   InterruptGuard& operator=(const InterruptGuard&) = delete;
   /// The flag the signal handler sets.
   static const std::atomic<bool>& stop();
-  /// Whether SIGINT arrived.
+  /// Whether one of kSignals arrived.
   static bool interrupted() { return stop().load(); }
+  /// The signal that arrived first (0: none), e.g. SIGTERM.
+  static int signal();
+  /// "SIGINT", "SIGTERM", "SIGHUP" ("signal N" for another).
+  static std::string SignalName(int signal);
 
  private:
-  void (*previous_)(int) = nullptr;
+  std::array<void (*)(int), kSignals.size()> previous_{};
 };
 
 /// A one-line progress bar with the time left, redrawn at most ten times a

@@ -59,6 +59,9 @@ struct RunOptions {
   Shard shard;           ///< The slice to run.
   int threads = 1;       ///< Worker threads (results do not depend on it).
   bool restart = false;  ///< Ignore finished cells in out_dir and run everything.
+  /// Replace the results of another spec in out_dir (otherwise refused):
+  /// every file of the folder the run does not write is removed.
+  bool force = false;
   bool quiet = false;    ///< No per-cell lines (warnings are still logged).
   /// stop: when set, no new trial starts; the cell in flight is dropped, the
   /// finished ones are assembled and rendered. progress: trials done of the
@@ -109,7 +112,15 @@ CellCheck CheckCellFile(const std::string& path, const std::string& fingerprint_
 /// line and rows.
 std::string FormatCellFile(const std::string& fingerprint_line, const std::string& rows);
 
-/// Writes DIR/experiment.json (every parameter and the engines) and
+/// Checks the folder first (before planning): that it and DIR/cells can be
+/// written (IoError with the OS's reason) and that no file the run writes
+/// has a name or path over the file system's limits (InputError naming the
+/// label to shorten); removes the temporaries a killed run left
+/// (RemoveOrphanTempFiles). Refuses (InputError naming both specs and the
+/// fields that differ) a folder whose experiment.json is of another spec
+/// (other experiment, spec file, seed, trials, objects, matrix, protocol,
+/// planner or report settings), unless options.force. Then writes
+/// DIR/experiment.json (every parameter and the engines) and
 /// DIR/planning.json, runs the shard's unfinished cells into
 /// DIR/cells/<CellId>.csv, then assembles DIR/trials.csv from the cells of
 /// the matrix that are present and renders the report (WriteReport). A cell
@@ -117,8 +128,14 @@ std::string FormatCellFile(const std::string& fingerprint_line, const std::strin
 /// planner options, engine version, object, back end, and what the cell's
 /// contacts take from the plans: the certified arcs of a regions or centres
 /// arm's grasp, the best triple of best_quality) matches, so a planner change
-/// reruns the cells it affects. Throws InputError when the
-/// output folder cannot be written. A trial whose engine state becomes NaN
+/// reruns the cells it affects. The folder's experiment.json and trials.csv
+/// agree at every moment, whenever the run is killed: before a changed
+/// experiment.json is written, trials.csv keeps only the rows of cells
+/// whose fingerprints are the same under both (and the report is rendered
+/// from them), so rows are never resumed or shown under a fingerprint they
+/// were not run with; rows resumed from trials.csv must also carry the
+/// seeds of the run. Throws IoError when the output folder cannot be
+/// written. A trial whose engine state becomes NaN
 /// or infinite (sim::NonFiniteStateError from the back end) has no verdict:
 /// the run stops with a NonFiniteStateError naming the cell and the trial,
 /// after writing trials.csv and the (partial) report of the cells finished
@@ -171,6 +188,16 @@ MergeResult MergeExperiments(const std::vector<std::string>& dirs, const std::st
 /// DIR/experiment.json) into DIR/trials.csv. Returns the ids of the cells
 /// missing (absent, of another spec, or damaged).
 std::vector<std::string> AssembleTrials(const std::string& dir);
+
+/// Throws InputError "DIR: trials.csv disagrees with experiment.json in N
+/// cells: ID (why); ..." when DIR/trials.csv holds rows experiment.json does
+/// not account for: rows of a cell it does not list, a cell whose rows are
+/// not its trials 1..T with the seeds of its seed (the rows of another
+/// run), or whose rows differ from its verified cell file or sit beside a
+/// cell file of another fingerprint. Cells without rows are not a
+/// disagreement (the report says it is partial). `trigrasp table` checks
+/// this before rendering.
+void CheckFolderAgreement(const std::string& dir);
 
 /// The shard a folder was written as ("shard.json", written by a run with
 /// --shard k/n, n > 1); {1, 1} when the folder holds no marker.
