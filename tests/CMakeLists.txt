@@ -52,7 +52,9 @@ trigrasp_add_test(test_region_planner)
 trigrasp_add_test(test_fc_space)
 trigrasp_add_test(test_object_io)
 trigrasp_add_test(test_object)
-# Progress bars and Ctrl-C handling of long runs (progress.hpp).
+# The lock on an output folder (folder_lock.hpp).
+trigrasp_add_test(test_folder_lock)
+# Progress bars and the SIGINT, SIGTERM and SIGHUP handling of long runs (progress.hpp).
 trigrasp_add_test(test_progress)
 trigrasp_add_test(test_option_values)
 # Inputs the fuzz harnesses (tests/fuzz/) found, replayed in every build.

@@ -19,6 +19,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
 #include <regex>
 #include <sstream>
@@ -366,13 +367,29 @@ TEST_F(CliTest, UnwritableOutputLeavesNothingBehind) {
   // after the figures were: they must be removed again.
   const RunResult r =
       Run({"plan", "--object", ellipse_, "--mu", "0.3", "--svg", Path("figs"), "--json", ellipse_ + "/out.json"});
-  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.status, 4);  // an I/O error, not bad input
   EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
-  EXPECT_TRUE(std::regex_search(r.err, std::regex(R"(ellipse40\.csv/out\.json)"))) << r.err;
+  EXPECT_TRUE(std::regex_search(r.err, std::regex(R"(ellipse40\.csv.*: Not a directory)"))) << r.err;
   EXPECT_EQ(r.out, "");
   if (fs::exists(Path("figs"))) {
     EXPECT_TRUE(fs::is_empty(Path("figs")));
   }
+}
+
+// All or nothing: when one file of a command cannot be written, the files
+// an earlier run wrote stay as they were (not removed, not replaced).
+TEST_F(CliTest, AFailedWriteKeepsTheEarlierOutputs) {
+  const RunResult first = Run({"plan", "--object", ellipse_, "--mu", "0.3", "--svg", Path("keep")});
+  ASSERT_EQ(first.status, 0) << first.err;
+  std::map<std::string, std::string> before;
+  for (const auto& e : fs::directory_iterator(Path("keep"))) before[e.path().string()] = Slurp(e.path().string());
+  ASSERT_GE(before.size(), 3U);
+  const RunResult r =
+      Run({"plan", "--object", ellipse_, "--mu", "0.5", "--svg", Path("keep"), "--json", ellipse_ + "/out.json"});
+  EXPECT_EQ(r.status, 4) << r.err;
+  std::map<std::string, std::string> after;
+  for (const auto& e : fs::directory_iterator(Path("keep"))) after[e.path().string()] = Slurp(e.path().string());
+  EXPECT_EQ(after, before);  // same files, same bytes, no temporary
 }
 
 // Seeded mutations of a valid file: whatever the bytes, the program either

@@ -130,6 +130,7 @@ engines = ["box2d"]
     o.threads = threads;
     o.shard = shard;
     o.restart = restart;
+    o.force = force_;
     o.quiet = true;
     o.control.stop = stop;
     o.log = [log](const std::string& line) {
@@ -138,6 +139,7 @@ engines = ["box2d"]
     return RunExperiment(spec_, AnalyticStandInBackend(spec_, calls), o);
   }
   std::string Dir(const std::string& name) const { return (dir_ / name).string(); }
+  bool force_ = false;  ///< RunOptions::force of Run.
 
   fs::path dir_;
   ExperimentSpec spec_;
@@ -458,8 +460,9 @@ TEST_F(RunnerTest, ResumesFromFinishedCells) {
   const RunStats resumed = Run("out", 1, {}, false, &calls);
   EXPECT_EQ(resumed.trials_run, 7);
   EXPECT_EQ(Snapshot(dir_ / "out"), before);
-  // A different seed invalidates every finished cell.
+  // A different seed invalidates every finished cell (another spec: --force).
   spec_.seed = 10;
+  force_ = true;
   const RunStats reseeded = Run("out", 2);
   EXPECT_EQ(reseeded.cells_resumed, 0);
   EXPECT_NE(Snapshot(dir_ / "out").at("trials.csv"), before.at("trials.csv"));
@@ -494,9 +497,173 @@ TEST_F(RunnerTest, ResumesFromTrialsCsvWithoutCellFiles) {
   // Another seed: the recorded fingerprints no longer match, nothing is taken.
   fs::remove_all(dir_ / "out" / "cells");
   spec_.seed = 10;
+  force_ = true;
   const RunStats reseeded = Run("out", 2);
   EXPECT_EQ(reseeded.cells_from_trials, 0);
   EXPECT_EQ(reseeded.cells_resumed, 0);
+}
+
+// Nothing stale passes for new. A run of a changed spec into a folder kept
+// without cells/ (as results/ commits them) is killed mid-run: at the moment
+// of its first trial, which is where a kill lands, experiment.json and
+// trials.csv already agree (trials.csv holds no row of the old seed), so the
+// rerun resumes nothing stale and ends with a fresh run's bytes. A folder
+// where they disagree (as an earlier version left it: the new experiment.json
+// beside the old rows) is refused by table, naming the cells, and its rows are
+// never resumed.
+TEST_F(RunnerTest, StaleTrialsNeverPassForNew) {
+  Run("out", 2);
+  fs::remove_all(dir_ / "out" / "cells");
+  const std::string old_csv = ReadText(dir_ / "out" / "trials.csv");
+  spec_.seed = 10;
+  force_ = true;
+  Run("fresh", 2);
+  RunOptions o;
+  o.out_dir = Dir("out");
+  o.threads = 1;
+  o.quiet = true;
+  o.force = true;
+  std::atomic<bool> stop{false};
+  o.control.stop = &stop;
+  TrialBackend backend = AnalyticStandInBackend(spec_, nullptr);
+  std::string at_first_trial;
+  const auto run = backend.run;
+  backend.run = [&](const TrialRequest& r) {
+    if (!stop.exchange(true)) {  // the first trial: what a kill here would leave
+      at_first_trial = ThrownMessage([&] { CheckFolderAgreement(Dir("out")); });
+      const std::string csv = ReadText(dir_ / "out" / "trials.csv");
+      EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1) << csv;  // the header: no row of seed 9 is left
+    }
+    return run(r);
+  };
+  const RunStats killed = RunExperiment(spec_, backend, o);
+  EXPECT_TRUE(killed.interrupted);
+  EXPECT_EQ(at_first_trial, "");  // no disagreement on disk at any point of the run
+  EXPECT_EQ(killed.cells_from_trials, 0);
+  const RunStats rerun = Run("out", 2);
+  EXPECT_EQ(rerun.cells_from_trials, 0);
+  EXPECT_EQ(Snapshot(dir_ / "out"), Snapshot(dir_ / "fresh"));
+
+  // The folder an earlier version left: seed 10's experiment.json beside
+  // seed 9's rows, no cells/.
+  fs::remove_all(dir_ / "out" / "cells");
+  WriteFileAtomic((dir_ / "out" / "trials.csv").string(), old_csv);
+  const std::string m = ThrownMessage([&] { CheckFolderAgreement(Dir("out")); });
+  EXPECT_TRUE(std::regex_search(m, std::regex("trials.csv disagrees with experiment.json in 16 cells: "
+                                              "ellipse_mu0.3_regions_e0_m0.05_box2d \\(trial 1 has the seed of "
+                                              "another run \\(not of seed 10\\)\\)")))
+      << m;
+  std::atomic<long long> calls{0};
+  const RunStats resumed = Run("out", 2, {}, false, &calls);
+  EXPECT_EQ(resumed.cells_from_trials, 0);  // the old rows are run again, not taken
+  EXPECT_EQ(calls.load(), 16LL * spec_.trials);
+  EXPECT_EQ(Snapshot(dir_ / "out"), Snapshot(dir_ / "fresh"));
+}
+
+// What else table refuses: rows that differ from their verified cell file,
+// and rows of a cell experiment.json does not list.
+TEST_F(RunnerTest, TableRefusesAFolderWhoseFilesDisagree) {
+  Run("out", 1);
+  EXPECT_EQ(ThrownMessage([&] { CheckFolderAgreement(Dir("out")); }), "");
+  const std::string csv = ReadText(dir_ / "out" / "trials.csv");
+  // One trial's held flag changed in trials.csv, not in its cell file.
+  std::string changed = csv;
+  const size_t row = changed.find("\nellipse,0.3,centres,0,0.05,box2d,1,") + 1;
+  const size_t status = changed.find(",ok,", row) + 4;
+  changed[status + 2] = changed[status + 2] == '1' ? '0' : '1';
+  WriteFileAtomic((dir_ / "out" / "trials.csv").string(), changed);
+  const std::string m = ThrownMessage([&] { CheckFolderAgreement(Dir("out")); });
+  EXPECT_NE(m.find("in 1 cells: ellipse_mu0.3_centres_e0_m0.05_box2d (its rows differ from those of "
+                   "cells/ellipse_mu0.3_centres_e0_m0.05_box2d.csv)"),
+            std::string::npos)
+      << m;
+  // Rows of a cell the matrix does not have.
+  std::string extra = csv;
+  extra += "blob,0.3,centres,0,0.05,box2d,1,1,1,2,3,no_grasp,,,,,,,\n";
+  WriteFileAtomic((dir_ / "out" / "trials.csv").string(), extra);
+  const std::string e = ThrownMessage([&] { CheckFolderAgreement(Dir("out")); });
+  EXPECT_NE(e.find("rows of blob,0.3,centres,0,0.05,box2d, a cell experiment.json does not list"), std::string::npos)
+      << e;
+}
+
+// No silent overwrite: a run of another spec into a folder is refused,
+// naming both specs and what differs, and changes nothing; with force it
+// replaces the folder, leaving exactly what a fresh run of the new spec
+// writes (here the plots of the magnitude it no longer has are gone).
+TEST_F(RunnerTest, AnotherSpecIsRefusedUnlessForced) {
+  Run("out", 2);
+  const auto before = Snapshot(dir_ / "out");
+  spec_.seed = 11;
+  spec_.magnitude = {0.05};
+  std::atomic<long long> calls{0};
+  const std::string m = ThrownMessage([&] { Run("out", 2, {}, false, &calls); });
+  EXPECT_EQ(m, Dir("out") +
+                   " holds the results of experiment 'unit' (unit.toml, seed 9), not of this run's experiment "
+                   "'unit' (unit.toml, seed 11) (they differ in seed, matrix); pass --force to replace them, or "
+                   "choose another --out");
+  EXPECT_EQ(calls.load(), 0);
+  EXPECT_EQ(Snapshot(dir_ / "out"), before);
+  force_ = true;
+  Run("out", 2);
+  force_ = false;
+  Run("fresh", 2);
+  EXPECT_EQ(Snapshot(dir_ / "out"), Snapshot(dir_ / "fresh"));
+  // The same spec read from another folder is the same spec: it resumes.
+  const RunStats again = Run("out", 1);
+  EXPECT_EQ(again.cells_resumed, again.cells);
+}
+
+// A cell file of another fingerprint than its folder's experiment.json is
+// never merged: refused naming the folder and the cell, left out (with a
+// warning) by --partial.
+TEST_F(RunnerTest, MergeRefusesCellsOfAnotherFingerprint) {
+  Run("shard1", 1, Shard{1, 2});
+  Run("shard2", 1, Shard{2, 2});
+  spec_.seed = 12;
+  Run("other", 1, Shard{2, 2});
+  const std::string id = "ellipse_mu0.3_regions_e0_m0.5_box2d";  // cell index 1: shard 2
+  fs::copy_file(dir_ / "other" / "cells" / (id + ".csv"), dir_ / "shard2" / "cells" / (id + ".csv"),
+                fs::copy_options::overwrite_existing);
+  const std::string m = ThrownMessage([&] { MergeExperiments({Dir("shard1"), Dir("shard2")}, Dir("merged")); });
+  EXPECT_NE(m.find(Dir("shard2") + " holds cell files of another spec or planner than its experiment.json (1 cells: " +
+                   id + ")"),
+            std::string::npos)
+      << m;
+  EXPECT_FALSE(fs::exists(dir_ / "merged"));
+  const MergeResult r = MergeExperiments({Dir("shard1"), Dir("shard2")}, Dir("merged"), true);
+  EXPECT_EQ(r.missing, std::vector<std::string>{id});
+  ASSERT_EQ(r.warnings.size(), 1u);
+}
+
+// The temporaries a killed run leaves (*.tmp.PID) are removed by the next
+// run into the folder and never copied by merge.
+TEST_F(RunnerTest, OrphanTemporariesAreRemovedAndNeverMerged) {
+  Run("shard1", 1, Shard{1, 2});
+  Run("shard2", 1, Shard{2, 2});
+  Run("whole", 1);
+  WriteFileAtomic((dir_ / "shard1" / "figures" / "ellipse_mu0.3_regions.svg.tmp.4242").string(), "<svg");
+  WriteFileAtomic((dir_ / "shard1" / "cells" / "x.csv.tmp.77").string(), "half");
+  MergeExperiments({Dir("shard1"), Dir("shard2")}, Dir("merged"));
+  EXPECT_EQ(Snapshot(dir_ / "merged"), Snapshot(dir_ / "whole"));
+  const RunStats again = Run("shard1", 1, Shard{1, 2});
+  EXPECT_EQ(again.trials_run, 0);
+  EXPECT_FALSE(fs::exists(dir_ / "shard1" / "figures" / "ellipse_mu0.3_regions.svg.tmp.4242"));
+  EXPECT_FALSE(fs::exists(dir_ / "shard1" / "cells" / "x.csv.tmp.77"));
+}
+
+// A name the file system cannot hold (a 225-byte object name makes cell
+// file names over 255 bytes) is refused before planning or any trial.
+TEST_F(RunnerTest, FileNamesOverTheFolderLimitAreRefusedBeforeWork) {
+  spec_.objects[0].name = std::string(225, 'o');
+  std::atomic<long long> calls{0};
+  const std::string m = ThrownMessage([&] { Run("out", 1, {}, false, &calls); });
+  EXPECT_TRUE(std::regex_search(m, std::regex("the file name cells/o{225}_mu0\\.3_regions_e0_m0\\.05_box2d\\.csv "
+                                              "\\(\\d+ bytes with its temporary's suffix, path \\d+\\) is over what "
+                                              "the folder allows \\(255 bytes a name, \\d+ a path\\); shorten the "
+                                              "object name 'o{225}'")))
+      << m;
+  EXPECT_EQ(calls.load(), 0);
+  EXPECT_FALSE(fs::exists(dir_ / "out" / "experiment.json"));
 }
 
 // A planner change reruns exactly the cells whose contacts it changes: a

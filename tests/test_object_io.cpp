@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -102,7 +104,45 @@ TEST(AtomicFile, WritesWholeFilesAndLeavesNoTemporaries) {
   int files = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir / "sub")) ++files;
   EXPECT_EQ(files, 1);
-  EXPECT_THROW(WriteFileAtomic("/proc/trigrasp/cannot", "x"), InputError);
+  EXPECT_THROW(WriteFileAtomic("/proc/trigrasp/cannot", "x"), IoError);
+  fs::remove_all(dir);
+}
+
+// All or nothing: when one file of a set cannot be written, none of the set
+// replaces what was there, no temporary is left, and the error is an
+// IoError naming the path and the OS's reason.
+TEST(AtomicFile, ASetIsWrittenWholeOrNotAtAll) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "trigrasp_atomic_set_test";
+  fs::remove_all(dir);
+  const std::string a = (dir / "a.txt").string(), b = (dir / "b.txt").string(), file = (dir / "file").string();
+  WriteFilesAtomic({{a, "old a"}, {b, "old b"}, {file, "x"}});
+  try {
+    WriteFilesAtomic({{a, "new a"}, {b, "new b"}, {file + "/c.txt", "c"}});
+    FAIL() << "no error";
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()), file + ": cannot create the folder: Not a directory");
+  }
+  EXPECT_EQ(ReadFileText(a), "old a");
+  EXPECT_EQ(ReadFileText(b), "old b");
+  int files = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++files;
+  EXPECT_EQ(files, 3);  // no temporary
+  WriteFilesAtomic({{a, "new a"}, {b, "new b"}});
+  EXPECT_EQ(ReadFileText(a), "new a");
+  EXPECT_EQ(ReadFileText(b), "new b");
+  // The temporaries' names, and the orphans a killed writer leaves.
+  EXPECT_EQ(TempFilePath(a), a + ".tmp." + std::to_string(::getpid()));
+  EXPECT_TRUE(IsTempFileName("cell.csv.tmp.123"));
+  EXPECT_FALSE(IsTempFileName("cell.csv.tmp."));
+  EXPECT_FALSE(IsTempFileName("cell.tmp.csv"));
+  EXPECT_FALSE(IsTempFileName(".tmp.12"));
+  WriteFileAtomic((dir / "sub" / "x.svg.tmp.99").string(), "half");
+  WriteFileAtomic((dir / "y.csv.tmp.1").string(), "half");
+  EXPECT_EQ(RemoveOrphanTempFiles(dir.string()), 2);
+  EXPECT_FALSE(fs::exists(dir / "sub" / "x.svg.tmp.99"));
+  EXPECT_TRUE(fs::exists(a));
+  EXPECT_EQ(RemoveOrphanTempFiles((dir / "none").string()), 0);
   fs::remove_all(dir);
 }
 

@@ -1,4 +1,4 @@
-// progress.hpp: Ctrl-C stops a run instead of killing it, and the bars a
+// progress.hpp: Ctrl-C, SIGTERM and SIGHUP stop a run instead of killing it, and the bars a
 // long run draws stay off a stderr that is not a terminal.
 #include "trigrasp/planner/progress.hpp"
 
@@ -31,6 +31,29 @@ TEST(InterruptGuard, SigintSetsStopAndTheHandlerIsRestored) {
   ASSERT_EQ(std::raise(SIGINT), 0);  // the guard put the previous handler back
   EXPECT_EQ(g_custom_calls.load(), 1);
   std::signal(SIGINT, before == SIG_ERR ? SIG_DFL : before);
+}
+
+// SIGTERM (kill, timeout, Slurm) and SIGHUP stop a run as SIGINT does, and
+// the guard says which signal came first (the exit status is 128 + it).
+TEST(InterruptGuard, SigtermAndSighupStopAsSigintDoes) {
+  for (const int sig : {SIGTERM, SIGHUP, SIGINT}) {
+    auto* const before = std::signal(sig, CustomHandler);
+    const int calls = g_custom_calls.load();
+    {
+      InterruptGuard guard;
+      EXPECT_EQ(InterruptGuard::signal(), 0);
+      ASSERT_EQ(std::raise(sig), 0);
+      EXPECT_TRUE(InterruptGuard::interrupted()) << InterruptGuard::SignalName(sig);
+      EXPECT_EQ(InterruptGuard::signal(), sig);
+      EXPECT_EQ(g_custom_calls.load(), calls);
+    }
+    ASSERT_EQ(std::raise(sig), 0);  // restored
+    EXPECT_EQ(g_custom_calls.load(), calls + 1);
+    std::signal(sig, before == SIG_ERR ? SIG_DFL : before);
+  }
+  EXPECT_EQ(InterruptGuard::SignalName(SIGTERM), "SIGTERM");
+  EXPECT_EQ(InterruptGuard::SignalName(SIGHUP), "SIGHUP");
+  EXPECT_EQ(InterruptGuard::SignalName(SIGINT), "SIGINT");
 }
 
 TEST(Controls, StopIsTheGuardsFlagAndLogLinesGoToTheStream) {

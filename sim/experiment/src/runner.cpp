@@ -104,8 +104,9 @@ std::string Fingerprint(const ExperimentSpec& spec, const TrialBackend& backend,
   return "# fingerprint=" + Hex64(Fnv1a64(f.dump())) + "\n";
 }
 
-json ExperimentJson(const ExperimentSpec& spec, const TrialBackend& backend, const Plans& plans,
-                    const std::vector<MatrixCell>& cells) {
+// experiment.json but the cells: what the spec and the back end set, known
+// before planning.
+json SpecJson(const ExperimentSpec& spec, const TrialBackend& backend) {
   json j;
   j["format"] = kFormatVersion;
   j["experiment"] = spec.name;
@@ -166,6 +167,13 @@ json ExperimentJson(const ExperimentSpec& spec, const TrialBackend& backend, con
                   {"quality", "Ferrari-Canny largest ball, unit primitive forces, torque / radius of gyration"}};
   j["report"] = {{"plot_magnitude", spec.plot_magnitude}, {"plot_error", spec.plot_error}};
   if (spec.planning_time) j["report"]["planning_time"] = true;
+  return j;
+}
+
+// experiment.json: SpecJson and every cell with its fingerprint.
+json ExperimentJson(const ExperimentSpec& spec, const TrialBackend& backend, const Plans& plans,
+                    const std::vector<MatrixCell>& cells) {
+  json j = SpecJson(spec, backend);
   json jc = json::array();
   for (const MatrixCell& c : cells) {
     const CellLabels l = LabelCell(spec, c);
@@ -633,15 +641,17 @@ json SpecField(const json& meta, const char* f) {
   return v;
 }
 
-// Throws InputError unless the folder holds no experiment or one of the same
-// spec as @p meta, or @p force. Names both specs and the fields that differ.
-void RequireSameSpec(const fs::path& dir, const RecordedRun& recorded, const json& meta, bool force) {
-  if (recorded.meta_text.empty() || force) return;
+// Whether the folder holds the results of another spec than @p meta's (its
+// experiment.json is of another spec, or unreadable); throws InputError
+// then unless @p force, naming both specs and the fields that differ.
+bool RequireSameSpec(const fs::path& dir, const RecordedRun& recorded, const json& meta, bool force) {
+  if (recorded.meta_text.empty()) return false;
   std::vector<std::string> differ;
   for (const char* f : kSpecFields) {
     if (!recorded.meta.is_object() || SpecField(recorded.meta, f) != SpecField(meta, f)) differ.push_back(f);
   }
-  if (differ.empty()) return;
+  if (differ.empty()) return false;
+  if (force) return true;
   std::string fields;
   for (size_t i = 0; i < differ.size(); ++i) fields += (i ? ", " : "") + differ[i];
   throw InputError(dir.string() + " holds the results of " + SpecLabel(recorded.meta) + ", not of this run's " +
@@ -677,11 +687,11 @@ void PruneForReplacement(const fs::path& dir, const std::set<std::string>& keep)
 // the run writes has a name the folder's file system refuses (an object
 // name of 225 bytes passes the spec, not a 255-byte file name limit).
 void CheckOutputFolder(const ExperimentSpec& spec, const std::vector<MatrixCell>& cells, const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) ThrowIoError(dir.string(), "cannot create the folder", ec.value());
   for (const fs::path& d : {dir, dir / "cells"}) {
-    std::error_code ec;
-    fs::create_directories(d, ec);
-    if (ec) ThrowIoError(d.string(), "cannot create the folder", ec.value());
-    if (::access(d.c_str(), W_OK) != 0) ThrowIoError(d.string(), "cannot be written", errno);
+    if (fs::exists(d, ec) && ::access(d.c_str(), W_OK) != 0) ThrowIoError(d.string(), "cannot be written", errno);
   }
   const long name_max = ::pathconf(dir.c_str(), _PC_NAME_MAX) > 0 ? ::pathconf(dir.c_str(), _PC_NAME_MAX) : 255;
   const long path_max = ::pathconf(dir.c_str(), _PC_PATH_MAX) > 0 ? ::pathconf(dir.c_str(), _PC_PATH_MAX) : 4096;
@@ -728,6 +738,10 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
   };
   // Everything about the folder that can fail is checked before planning.
   CheckOutputFolder(spec, cells, dir);
+  // The finished cells an earlier run recorded in trials.csv, before
+  // experiment.json (their fingerprints) is rewritten.
+  RecordedRun recorded = ReadRecordedRun(dir);
+  const bool replacing = RequireSameSpec(dir, recorded, SpecJson(spec, backend), options.force);
   if (const int orphans = RemoveOrphanTempFiles(dir.string()); orphans > 0 && !options.quiet) {
     log("trigrasp: removed " + std::to_string(orphans) + " temporary files a killed run left in " + dir.string());
   }
@@ -749,10 +763,6 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
   });
   const json meta = ExperimentJson(spec, backend, plans, cells);
   const std::string meta_text = meta.dump(2) + "\n";
-  // The finished cells an earlier run recorded in trials.csv, before
-  // experiment.json (their fingerprints) is rewritten.
-  RecordedRun recorded = ReadRecordedRun(dir);
-  RequireSameSpec(dir, recorded, meta, options.force);
   if (options.restart) {
     recorded.fingerprint_lines.clear();
     recorded.rows.clear();
@@ -807,7 +817,7 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
   // fingerprints experiment.json lists, and a run killed at any point never
   // leaves old rows beside new fingerprints.
   const bool meta_changed = recorded.meta_text != meta_text;
-  if (meta_changed && !recorded.meta_text.empty()) {
+  if (meta_changed) {
     std::string agreeing = kTrialHeader;
     for (size_t ci = 0; ci < cells.size(); ++ci) {
       const std::string id = CellId(spec, cells[ci]);
@@ -818,7 +828,7 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
     }
     std::error_code ec;
     if (fs::is_regular_file(dir / "trials.csv", ec)) WriteFileAtomic((dir / "trials.csv").string(), agreeing);
-    if (options.force) PruneForReplacement(dir, kept);
+    if (replacing) PruneForReplacement(dir, kept);
   }
   if (meta_changed) WriteFileAtomic((dir / "experiment.json").string(), meta_text);
   WriteFileAtomic((dir / "planning.json").string(), PlanningJson(spec, sim_objects, plans).dump(2) + "\n");
