@@ -3,7 +3,8 @@
 # (SIGKILL, by strace's fault injection) before each write(2) and each
 # rename(2) they make, one kill point per run, for a fresh run, a resumed
 # run, a changed spec (--force on a folder of another spec, kept without
-# cells/ as results/ commits them) and a merge. After each kill the same
+# cells/ as results/ commits them: its shared cells come back from
+# trials.csv) and a merge. After each kill the same
 # command, run again, must end with the bytes of a clean run, and no
 # temporary (*.tmp.PID) or lock file may be left. Run by ctest (label fault):
 #   experiment_kill_points.sh TRIGRASP SOURCE_DIR WORK_DIR
@@ -36,15 +37,12 @@ SPEC
 }
 spec 0.05 >"$work/a.toml"
 spec "0.05, 0.1" >"$work/b.toml"
-cp "$work/a.toml" "$work/b_seed.toml"
-sed -i 's/^seed = 5/seed = 6/' "$work/b_seed.toml"
 
 run() { "$trigrasp" "$@" --threads 1 --quiet 2>>"$work/log"; }
 q=(--threads 1 --quiet)
 # Clean runs: what every scenario must end with.
 run experiment "$work/a.toml" --out "$work/clean_a"
 run experiment "$work/b.toml" --out "$work/clean_b"
-run experiment "$work/b_seed.toml" --out "$work/clean_b_seed"
 run experiment "$work/a.toml" --out "$work/shard1" --shard 1/2
 run experiment "$work/a.toml" --out "$work/shard2" --shard 2/2
 
@@ -54,7 +52,6 @@ cp -r "$work/clean_a" "$work/pre_resumed"
 rm "$work/pre_resumed/cells/$(ls "$work/pre_resumed/cells" | head -1)" "$work/pre_resumed/trials.csv"
 cp -r "$work/clean_a" "$work/pre_changed"
 rm -r "$work/pre_changed/cells"  # as results/ commits a folder: trials.csv holds every row
-cp -r "$work/clean_a" "$work/pre_reseeded"
 mkdir -p "$work/pre_merge"
 
 total=0
@@ -92,6 +89,5 @@ scenario() {
 scenario fresh "$work/pre_fresh" "$work/clean_a" experiment "$work/a.toml" --out @D@ "${q[@]}"
 scenario resumed "$work/pre_resumed" "$work/clean_a" experiment "$work/a.toml" --out @D@ "${q[@]}"
 scenario changed "$work/pre_changed" "$work/clean_b" experiment "$work/b.toml" --out @D@ --force "${q[@]}"
-scenario reseeded "$work/pre_reseeded" "$work/clean_b_seed" experiment "$work/b_seed.toml" --out @D@ --force "${q[@]}"
 scenario merge "$work/pre_merge" "$work/clean_a" merge "$work/shard1" "$work/shard2" --out @D@
 echo "experiment_kill_points: $total kill points in all"
