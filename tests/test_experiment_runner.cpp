@@ -625,8 +625,8 @@ TEST_F(RunnerTest, MergeRefusesCellsOfAnotherFingerprint) {
   fs::copy_file(dir_ / "other" / "cells" / (id + ".csv"), dir_ / "shard2" / "cells" / (id + ".csv"),
                 fs::copy_options::overwrite_existing);
   const std::string m = ThrownMessage([&] { MergeExperiments({Dir("shard1"), Dir("shard2")}, Dir("merged")); });
-  EXPECT_NE(m.find(Dir("shard2") + " holds cell files of another spec or planner than its experiment.json (1 cells: " +
-                   id + ")"),
+  EXPECT_NE(m.find(Dir("shard2") +
+                   " holds cell files of another spec or planner than its experiment.json (1 cells: " + id + ")"),
             std::string::npos)
       << m;
   EXPECT_FALSE(fs::exists(dir_ / "merged"));

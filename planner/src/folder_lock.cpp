@@ -48,7 +48,8 @@ FolderLock::FolderLock(const std::string& dir, const std::function<void(const st
       throw InputError(dir + " is in use by process " + (pid.empty() ? "(pid not yet written)" : pid) + " (lock " +
                        path_ + "); wait for it to end or write elsewhere");
     }
-    struct stat held {}, named{};
+    struct stat held {
+    }, named{};
     if (::fstat(fd_, &held) == 0 && ::stat(path_.c_str(), &named) == 0 && held.st_ino == named.st_ino &&
         held.st_dev == named.st_dev)
       break;

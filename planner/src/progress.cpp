@@ -32,7 +32,8 @@ InterruptGuard::InterruptGuard() {
 }
 
 InterruptGuard::~InterruptGuard() {
-  for (size_t i = 0; i < kSignals.size(); ++i) std::signal(kSignals[i], previous_[i] == SIG_ERR ? SIG_DFL : previous_[i]);
+  for (size_t i = 0; i < kSignals.size(); ++i)
+    std::signal(kSignals[i], previous_[i] == SIG_ERR ? SIG_DFL : previous_[i]);
 }
 
 const std::atomic<bool>& InterruptGuard::stop() { return g_stop; }

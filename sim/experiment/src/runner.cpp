@@ -556,9 +556,9 @@ std::string RowsProblem(const std::string& rows, std::uint64_t seed, const CellL
 
 // The labels of a cell as experiment.json lists them.
 CellLabels MetaCellLabels(const json& c) {
-  return {c.at("object").get<std::string>(),         c.at("mu").get<std::string>(),
-          c.at("method").get<std::string>(),         c.at("position_error").get<std::string>(),
-          c.at("magnitude").get<std::string>(),      c.at("engine").get<std::string>()};
+  return {c.at("object").get<std::string>(),    c.at("mu").get<std::string>(),
+          c.at("method").get<std::string>(),    c.at("position_error").get<std::string>(),
+          c.at("magnitude").get<std::string>(), c.at("engine").get<std::string>()};
 }
 
 // The rows of trials.csv text by their label columns (LabelColumns), in
@@ -617,7 +617,7 @@ RecordedRun ReadRecordedRun(const fs::path& dir) {
 // cells' fingerprints, which a rebuilt engine or changed planner code change
 // for the same spec (its affected cells then run again).
 constexpr std::array<const char*, 8> kSpecFields{"experiment", "seed",     "trials_per_cell", "objects",
-                                                 "matrix",     "protocol",  "planner", "report"};
+                                                 "matrix",     "protocol", "planner",         "report"};
 
 // "experiment 'NAME' (FILE, seed S)" of an experiment.json.
 std::string SpecLabel(const json& meta) {
@@ -672,8 +672,8 @@ void PruneForReplacement(const fs::path& dir, const std::set<std::string>& keep)
   }
   for (const auto& f : files) {
     const std::string rel = f.lexically_relative(dir).generic_string();
-    if (rel == FolderLock::FileName() || rel == "experiment.json" || rel == "planning.json" ||
-        rel == "trials.csv" || keep.count(rel))
+    if (rel == FolderLock::FileName() || rel == "experiment.json" || rel == "planning.json" || rel == "trials.csv" ||
+        keep.count(rel))
       continue;
     if (!fs::remove(f, ec) && ec) ThrowIoError(f.string(), "cannot be removed", ec.value());
   }
@@ -700,10 +700,10 @@ void CheckOutputFolder(const ExperimentSpec& spec, const std::vector<MatrixCell>
     const std::string longest = name + tmp_suffix;
     const std::string full = (fs::absolute(dir) / folder / longest).string();
     if (static_cast<long>(longest.size()) > name_max || static_cast<long>(full.size()) >= path_max) {
-      throw InputError(Printf("%s: the file name %s/%s (%zu bytes with its temporary's suffix, path %zu) is over "
-                              "what the folder allows (%ld bytes a name, %ld a path); shorten %s",
-                              dir.c_str(), folder.c_str(), name.c_str(), longest.size(), full.size(), name_max,
-                              path_max, from.c_str()));
+      throw InputError(Printf(
+          "%s: the file name %s/%s (%zu bytes with its temporary's suffix, path %zu) is over "
+          "what the folder allows (%ld bytes a name, %ld a path); shorten %s",
+          dir.c_str(), folder.c_str(), name.c_str(), longest.size(), full.size(), name_max, path_max, from.c_str()));
     }
   };
   for (const MatrixCell& c : cells) {
@@ -1185,8 +1185,8 @@ void CheckFolderAgreement(const std::string& dir_text) {
     problems.push_back("rows of " + key.substr(0, key.size() - 1) + ", a cell experiment.json does not list");
   }
   if (problems.empty()) return;
-  std::string m = dir_text + ": trials.csv disagrees with experiment.json in " + std::to_string(problems.size()) +
-                  " cells: ";
+  std::string m =
+      dir_text + ": trials.csv disagrees with experiment.json in " + std::to_string(problems.size()) + " cells: ";
   for (size_t i = 0; i < problems.size() && i < 8; ++i) m += (i ? "; " : "") + problems[i];
   if (problems.size() > 8) m += "; and " + std::to_string(problems.size() - 8) + " more";
   throw InputError(m + "; rerun the experiment into the folder (--restart runs every cell again)");

@@ -10,8 +10,8 @@
 
 #include <array>
 #include <atomic>
-#include <csignal>
 #include <chrono>
+#include <csignal>
 #include <functional>
 #include <iosfwd>
 #include <memory>

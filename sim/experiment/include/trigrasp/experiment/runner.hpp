@@ -62,7 +62,7 @@ struct RunOptions {
   /// Replace the results of another spec in out_dir (otherwise refused):
   /// every file of the folder the run does not write is removed.
   bool force = false;
-  bool quiet = false;    ///< No per-cell lines (warnings are still logged).
+  bool quiet = false;  ///< No per-cell lines (warnings are still logged).
   /// stop: when set, no new trial starts; the cell in flight is dropped, the
   /// finished ones are assembled and rendered. progress: trials done of the
   /// trials this run has to simulate (resumed cells excluded).
