@@ -1230,7 +1230,11 @@ ReportInfo WriteReport(const std::string& dir_text) {
   std::error_code ec;
   if (fs::is_regular_file(in.timing_source, ec)) in.timing_text = ReadFileText(in.timing_source, kNotAnOutput);
   const Report report = RenderReport(in);
-  for (const auto& [file, text] : report.files) WriteFileAtomic((dir / file).string(), text);
+  // All or nothing: a report that cannot be written whole leaves the one before.
+  std::vector<std::pair<std::string, std::string>> files;
+  files.reserve(report.files.size());
+  for (const auto& [file, text] : report.files) files.emplace_back((dir / file).string(), text);
+  WriteFilesAtomic(std::move(files));
   return report.info;
 }
 
