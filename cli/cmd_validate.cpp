@@ -17,6 +17,8 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace trigrasp::cli {
 namespace {
@@ -56,8 +58,10 @@ void RunValidate(const ValidateArgs& a) {
   const sim::ValidateReport report =
       sim::RunValidateReport(engines.Pointers(), object, config, options, sim::BarReportControl(bars));
   bars.Finish();
-  if (!a.json_path.empty()) WriteFileAtomic(a.json_path, report.json);
-  if (!a.csv_path.empty()) WriteFileAtomic(a.csv_path, report.csv);
+  std::vector<std::pair<std::string, std::string>> files;  // both or neither
+  if (!a.json_path.empty()) files.emplace_back(a.json_path, report.json);
+  if (!a.csv_path.empty()) files.emplace_back(a.csv_path, report.csv);
+  WriteFilesAtomic(std::move(files));
   if (a.json_path != "-" && a.csv_path != "-") std::fputs(report.summary.c_str(), stdout);
   // After Ctrl-C, once the finished trials are written: where they are.
   if (report.interrupted)
