@@ -79,4 +79,4 @@ if command -v script >/dev/null; then
     >"$work/scaling_tty.log" 2>&1 || fail "scaling under a terminal failed"
   grep -aq "scaling \[.*\] [0-9]*/4 .*s left" "$work/scaling_tty.log" || fail "scaling: no progress bar with an ETA"
 fi
-echo "cli_interrupt: validate, judge, cross-engine, demo, quality and scaling, each stopped by SIG${signals[*]}: exit 128 + the signal with a message naming it, finished work written and marked"
+echo "cli_interrupt: validate, judge, cross-engine, demo, quality and scaling, each stopped by ${signals[*]/#/SIG}: exit 128 + the signal with a message naming it, finished work written and marked"
