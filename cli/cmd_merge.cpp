@@ -5,6 +5,7 @@
 #include "commands.hpp"
 
 #include "trigrasp/experiment/runner.hpp"
+#include "trigrasp/planner/folder_lock.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -32,6 +33,7 @@ void RegisterMerge(CLI::App& app) {
                   "Then run the regression gate against this baseline JSON (arcs not re-checked: no spec); exit 1 when "
                   "a row or measure moves");
   cmd->callback([args]() {
+    const FolderLock lock(args->out);
     const experiment::MergeResult r = experiment::MergeExperiments(args->dirs, args->out, args->partial);
     for (const auto& w : r.warnings) std::fprintf(stderr, "trigrasp: warning: %s; left out\n", w.c_str());
     std::fprintf(stderr, "merged %zu folders into %s", args->dirs.size(), args->out.c_str());

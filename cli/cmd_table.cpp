@@ -6,6 +6,7 @@
 
 #include "trigrasp/experiment/report.hpp"
 #include "trigrasp/experiment/runner.hpp"
+#include "trigrasp/planner/folder_lock.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -27,6 +28,8 @@ void RegisterTable(CLI::App& app) {
                   "Then run the regression gate against this baseline JSON (arcs not re-checked: no spec); exit 1 when "
                   "a row or measure moves");
   cmd->callback([args]() {
+    const FolderLock lock(args->dir);
+    experiment::CheckFolderAgreement(args->dir);
     const experiment::ReportInfo info = experiment::WriteReport(args->dir);
     std::fprintf(stderr,
                  "rendered %s: summary.csv, summary.json, table1/2 .md and .tex, thresholds.md, appendix.md, "

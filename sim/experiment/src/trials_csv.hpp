@@ -5,6 +5,7 @@
 /// table and the report reads each row by column name through it.
 
 #include <array>
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -33,6 +34,14 @@ inline constexpr std::array<std::string_view, 19> kTrialColumns{"object",
                                                                 "max_displacement",
                                                                 "max_rotation_deg",
                                                                 "note"};
+
+/// The place of the column @p name in a trial row (kTrialColumns.size()
+/// for a name that is not a column; a compile-time constant for a literal).
+constexpr size_t TrialColumn(std::string_view name) {
+  size_t i = 0;
+  while (i < kTrialColumns.size() && kTrialColumns[i] != name) ++i;
+  return i;
+}
 
 /// The header line of trials.csv, with its newline.
 inline std::string TrialCsvHeader() {
