@@ -118,14 +118,31 @@ void WriteFilesAtomic(std::vector<std::pair<std::string, std::string>> files) {
     for (const auto& p : temps) ::unlink(TempFilePath(p).c_str());
     throw;
   }
-  // Then the renames, within the folders just written to.
+  // Then the renames, within the folders just written to. Each file they
+  // replace is kept under a second name (a hard link, itself a temporary's
+  // name, so a killed run's is removed as an orphan) until every rename
+  // succeeded; when one fails, the files already renamed are put back.
+  std::vector<std::string> backups(temps.size());
+  for (size_t i = 0; i < temps.size(); ++i) {
+    const std::string backup = TempFilePath(temps[i] + ".old");
+    if (::link(temps[i].c_str(), backup.c_str()) == 0) backups[i] = backup;
+  }
   for (size_t i = 0; i < temps.size(); ++i) {
     try {
       CommitTemp(temps[i]);
     } catch (...) {
       for (size_t j = i + 1; j < temps.size(); ++j) ::unlink(TempFilePath(temps[j]).c_str());
+      for (size_t j = 0; j < i; ++j) {
+        if (backups[j].empty() || ::rename(backups[j].c_str(), temps[j].c_str()) != 0) ::unlink(temps[j].c_str());
+      }
+      for (size_t j = i; j < temps.size(); ++j) {
+        if (!backups[j].empty()) ::unlink(backups[j].c_str());
+      }
       throw;
     }
+  }
+  for (const std::string& b : backups) {
+    if (!b.empty()) ::unlink(b.c_str());
   }
   for (const auto& [path, content] : files) {
     if (path == "-") std::cout << content << std::flush;

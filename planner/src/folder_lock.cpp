@@ -32,6 +32,14 @@ const char* FolderLock::FileName() { return ".trigrasp.lock"; }
 FolderLock::FolderLock(const std::string& dir, const std::function<void(const std::string&)>& warn)
     : path_((std::filesystem::path(dir) / FileName()).string()) {
   std::error_code ec;
+  // The folders this lock creates, deepest first: removed again on release
+  // when nothing was written into them, so a command refused before its
+  // first output leaves no empty folder behind.
+  for (std::filesystem::path p = std::filesystem::absolute(dir, ec); !ec && !p.empty() && p != p.root_path();
+       p = p.parent_path()) {
+    if (std::filesystem::exists(p, ec)) break;
+    created_.push_back(p.string());
+  }
   std::filesystem::create_directories(dir, ec);
   if (ec) ThrowIoError(dir, "cannot create the folder", ec.value());
   // The file locked must be the one at the path: a holder that releases
@@ -79,6 +87,10 @@ FolderLock::~FolderLock() {
   if (fd_ < 0) return;
   ::unlink(path_.c_str());
   ::close(fd_);
+  std::error_code ec;
+  for (const std::string& d : created_) {
+    if (!std::filesystem::is_empty(d, ec) || ec || !std::filesystem::remove(d, ec)) break;
+  }
 }
 
 }  // namespace trigrasp

@@ -5,12 +5,14 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace trigrasp {
 
 /// While alive, holds the lock on the folder @p dir: the file
 /// DIR/.trigrasp.lock, locked with flock(2) and holding the holder's pid.
-/// The folder is created when missing. A lock file whose holder died (a
+/// The folder is created when missing (and removed again on release when
+/// nothing was written into it). A lock file whose holder died (a
 /// killed run leaves it) is taken over, and @p warn receives a line naming
 /// the dead holder's pid (empty @p warn: the line goes to stderr). Released (the file removed) on destruction.
 /// Throws InputError "DIR is in use by process PID (lock DIR/.trigrasp.lock)"
@@ -30,6 +32,7 @@ class FolderLock {
  private:
   std::string path_;
   int fd_ = -1;
+  std::vector<std::string> created_;  // folders the lock created, deepest first
 };
 
 }  // namespace trigrasp

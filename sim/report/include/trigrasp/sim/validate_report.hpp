@@ -38,7 +38,6 @@ struct ValidateReport {
   std::string summary;                    ///< What the command prints: each run, then the pairing.
 };
 
-
 /// The settings of a validate run from its options: @p config (trials, seed
 /// and threads as given) with mu read from @p mu_text ("--mu",
 /// ParsePositiveNumber) and the protocol's magnitude from @p magnitude_text
