@@ -66,6 +66,7 @@ void RegisterPlan(CLI::App& app) {
   cmd->add_option("--min-quality", args->planner.min_quality,
                   "every triple of a grasp has a Ferrari-Canny quality >= Q (default 0: plain force closure)")
       ->check(NonNegativeReal());
+  AddFrictionMarginOption(cmd, args->planner.friction_margin);
   cmd->add_option("--budget", args->planner.node_budget,
                   "optimal, above " + std::to_string(OptimalRegionOptions{}.exact_max_points) +
                       " points: block triples each start box's search may decide before it returns its best with a "

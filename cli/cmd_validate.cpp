@@ -82,6 +82,7 @@ void RegisterValidate(CLI::App& app) {
                       "Plan with every triple of Ferrari-Canny quality >= Q (0: plain force closure; "
                       "default: the Q the magnitude calls for, docs/protocol.md)")
           ->check(NonNegativeReal());
+  AddFrictionMarginOption(cmd, args->options.friction_margin);
   cmd->callback([args, quality]() {
     args->min_quality_given = quality->count() > 0;
     RunValidate(*args);

@@ -116,6 +116,14 @@ inline void AddMethodOption(CLI::App* cmd, std::string& method, const std::strin
 /// Registers the judge's --seed, --threads, --triples, --threshold-triples
 /// and --vertex-triples (judge, cross-engine), each count's help after
 /// @p prefix; their defaults are @p judge's.
+/// Registers --friction-margin D of the commands that plan (plan, validate);
+/// the planner checks D (PlannerOptions::friction_margin).
+inline void AddFrictionMarginOption(CLI::App* cmd, double& margin) {
+  cmd->add_option("--friction-margin", margin,
+                  "D in [0, 1): plan at mu (1 - D), so that the grasps stay force closure when the real friction is "
+                  "up to a fraction D lower than --mu (default 0)");
+}
+
 inline void AddJudgeOptions(CLI::App* cmd, sim::JudgeOptions& judge, const std::string& prefix) {
   cmd->add_option("--seed", judge.seed, "Run seed");
   cmd->add_option("--threads", judge.threads, "Threads (0: all cores)");

@@ -126,6 +126,9 @@ class Plan:
     @property
     def mu(self) -> float: ...
     @property
+    def friction_margin(self) -> float:
+        """D: the grasps were planned at mu (1 - D)."""
+    @property
     def min_quality(self) -> float: ...
     @property
     def cells(self) -> Dict[str, npt.NDArray[np.int32]]:
@@ -233,6 +236,7 @@ def plan(
     budget: int = 2000000,
     cells: int = 8,
     progress: Optional[Progress] = None,
+    friction_margin: float = 0.0,
 ) -> Plan:
     """Certified independent regions of obj at friction mu, as `trigrasp plan`."""
 
@@ -258,6 +262,7 @@ def validate(
     engine: EngineArg = "box2d",
     threads: int = 0,
     progress: Optional[Progress] = None,
+    friction_margin: float = 0.0,
 ) -> ValidateReport:
     """Plans obj and simulates trials on its certified arcs and the baseline, as `trigrasp validate`."""
 

@@ -86,6 +86,9 @@ foreach(t test_experiment_spec test_experiment_runner test_experiment_regression
 endforeach()
 target_link_libraries(test_experiment_regression PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(test_experiment_runner PRIVATE nlohmann_json::nlohmann_json)
+# Friction lower than planned: the friction_error axis, the planned friction margin.
+trigrasp_add_test(test_friction_error LABEL physics)
+target_link_libraries(test_friction_error PRIVATE trigrasp::experiment trigrasp::sim_engines nlohmann_json::nlohmann_json)
 # The CI regression gate: ci.toml against the committed baseline, then
 # the same spec in two shards (one thread each) merged to the same bytes.
 set(TRIGRASP_CI_SPEC ${PROJECT_SOURCE_DIR}/scenarios/experiments/ci.toml)

@@ -573,7 +573,7 @@ TEST_F(RunnerTest, TableRefusesAFolderWhoseFilesDisagree) {
   const std::string csv = ReadText(dir_ / "out" / "trials.csv");
   // One trial's held flag changed in trials.csv, not in its cell file.
   std::string changed = csv;
-  const size_t row = changed.find("\nellipse,0.3,centres,0,0.05,box2d,1,") + 1;
+  const size_t row = changed.find("\nellipse,0.3,centres,0,0,0.05,box2d,1,") + 1;
   const size_t status = changed.find(",ok,", row) + 4;
   changed[status + 2] = changed[status + 2] == '1' ? '0' : '1';
   WriteFileAtomic((dir_ / "out" / "trials.csv").string(), changed);
@@ -584,10 +584,10 @@ TEST_F(RunnerTest, TableRefusesAFolderWhoseFilesDisagree) {
       << m;
   // Rows of a cell the matrix does not have.
   std::string extra = csv;
-  extra += "blob,0.3,centres,0,0.05,box2d,1,1,1,2,3,no_grasp,,,,,,,\n";
+  extra += "blob,0.3,centres,0,0,0.05,box2d,1,1,1,2,3,no_grasp,,,,,,,\n";
   WriteFileAtomic((dir_ / "out" / "trials.csv").string(), extra);
   const std::string e = ThrownMessage([&] { CheckFolderAgreement(Dir("out")); });
-  EXPECT_NE(e.find("rows of blob,0.3,centres,0,0.05,box2d, a cell experiment.json does not list"), std::string::npos)
+  EXPECT_NE(e.find("rows of blob,0.3,centres,0,0,0.05,box2d, a cell experiment.json does not list"), std::string::npos)
       << e;
 }
 

@@ -75,6 +75,16 @@ double FrictionHalfAngle(double mu) {
   return std::atan(mu);
 }
 
+double LoweredFriction(double mu, double fraction, const std::string& what) {
+  FrictionHalfAngle(mu);
+  if (!(fraction >= 0.0) || !(fraction < 1.0)) {
+    std::ostringstream m;
+    m << what << " must be in [0, 1) (mu (1 - " << what << ") is the friction used), got " << fraction;
+    throw InputError(m.str());
+  }
+  return mu * (1.0 - fraction);
+}
+
 namespace {
 
 using Sample = FcEvaluator::Sample;

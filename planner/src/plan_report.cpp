@@ -1,5 +1,6 @@
 #include "trigrasp/planner/plan_report.hpp"
 
+#include "trigrasp/planner/force_closure.hpp"
 #include "trigrasp/planner/interval.hpp"
 #include "trigrasp/planner/partition.hpp"
 #include "trigrasp/planner/svg.hpp"
@@ -125,8 +126,13 @@ std::string FormatPlanReport(const Object& object, const Plan& plan, const PlanR
   const MaxCells max(partition);
 
   std::ostringstream table;
-  table << "trigrasp plan: " << request.label << " (" << request.source << "), N = " << n << " points, mu = " << plan.mu
-        << " (phi = " << Fixed(partition.phi * 180.0 / std::numbers::pi, 3) << " deg), method " << plan.method;
+  table << "trigrasp plan: " << request.label << " (" << request.source << "), N = " << n
+        << " points, mu = " << plan.mu;
+  if (plan.friction_margin > 0.0) {
+    table << ", friction margin " << plan.friction_margin
+          << ": planned at mu (1 - margin) = " << LoweredFriction(plan.mu, plan.friction_margin, "friction margin");
+  }
+  table << " (phi = " << Fixed(partition.phi * 180.0 / std::numbers::pi, 3) << " deg), method " << plan.method;
   table << ", minimum quality Q = " << plan.min_quality
         << (plan.min_quality > 0.0 ? " (Ferrari-Canny, every triple of a grasp)" : " (plain force closure)") << "\n";
   table << "T_pn: " << partition.runs.size() << " runs per axis, " << partition.cells.size()
@@ -217,6 +223,7 @@ std::string FormatPlanJson(const Object& object, const Plan& plan, const PlanReq
   j["source"] = request.source;
   j["points"] = n;
   j["mu"] = plan.mu;
+  if (plan.friction_margin > 0.0) j["friction_margin"] = plan.friction_margin;
   j["phi"] = partition.phi;
   j["runs"] = partition.runs.size();
   j["max_c"] = MaxCells(partition).max_c;
@@ -270,6 +277,7 @@ std::vector<std::pair<std::string, std::string>> RenderPlanFigures(const Object&
   const std::filesystem::path folder(dir);
   std::ostringstream head;
   head << request.label << ", N = " << n << ", mu = " << plan.mu;
+  if (plan.friction_margin > 0.0) head << ", friction margin " << plan.friction_margin;
   const std::array<std::array<Primitive, 2>, 4> prims{{{Primitive::kRight, Primitive::kRight},
                                                        {Primitive::kRight, Primitive::kLeft},
                                                        {Primitive::kLeft, Primitive::kRight},
@@ -286,7 +294,8 @@ std::vector<std::pair<std::string, std::string>> RenderPlanFigures(const Object&
                                  : " (" + plan.method + ")";
     const std::string title = "Independent regions, grasp " + std::to_string(r + 1) + from + ": " + head.str();
     files.emplace_back((folder / ("regions-" + std::to_string(r + 1) + ".svg")).string(),
-                       RenderRegionsSvg(object, plan.mu, plan.grasps[r], title));
+                       RenderRegionsSvg(object, LoweredFriction(plan.mu, plan.friction_margin, "friction margin"),
+                                        plan.grasps[r], title));
   }
   return files;
 }

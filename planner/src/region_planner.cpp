@@ -30,6 +30,7 @@ void CheckOptions(double mu, const PlannerOptions& o) {
     throw InputError(m.str());
   }
   if (o.max_cells < 1) throw InputError("cells to grow from must be >= 1, got " + std::to_string(o.max_cells));
+  LoweredFriction(mu, o.friction_margin, "friction margin");
   ResolveThreads(o.threads);
 }
 
@@ -39,6 +40,7 @@ Plan StartPlan(std::string_view method, double mu, const PlannerOptions& options
   Plan plan;
   plan.method = std::string(method);
   plan.mu = mu;
+  plan.friction_margin = options.friction_margin;
   plan.min_quality = options.min_quality;
   return plan;
 }
@@ -162,17 +164,19 @@ std::vector<std::array<CyclicInterval, 3>> CoarseSeeds(const Object& object, dou
 
 // The frame every planner runs in: the checked options, T_pn when
 // @p partition (timed), then @p search with the arc certificates beside it
-// (SearchAndCertify).
+// (SearchAndCertify), all at the planned friction mu (1 - friction_margin),
+// the predicate's mu.
 Plan RunPlanner(std::string_view method, const Object& object, double mu, const PlannerOptions& options, bool partition,
                 const std::function<void(Plan&, const GraspPredicate&, GraspStream&)>& search) {
   const auto t0 = std::chrono::steady_clock::now();
   Plan plan = StartPlan(method, mu, options);
+  const double planned_mu = LoweredFriction(mu, options.friction_margin, "friction margin");
   if (partition) {
-    plan.partition = ComputePartition(object, mu);
+    plan.partition = ComputePartition(object, planned_mu);
     plan.timings.partition = Seconds(t0);
   }
   if (options.max_grasps > 0) {
-    const GraspPredicate predicate(object, mu, options.min_quality);
+    const GraspPredicate predicate(object, planned_mu, options.min_quality);
     SearchAndCertify(
         object, predicate, options, [&](GraspStream& stream) { search(plan, predicate, stream); }, plan);
   }
@@ -192,7 +196,7 @@ class PaperPlanner final : public RegionPlanner {
           ro.max_cells = options.max_cells;
           // Every certified grasp, so that a margin can still leave max_grasps.
           ro.max_grasps = options.min_quality > 0.0 ? options.max_cells : options.max_grasps;
-          std::vector<IndependentRegions> grasps = FindIndependentRegions(object, mu, *plan.partition, ro);
+          std::vector<IndependentRegions> grasps = FindIndependentRegions(object, predicate.mu(), *plan.partition, ro);
           if (options.min_quality > 0.0) {
             std::erase_if(grasps, [&](const IndependentRegions& g) {
               return !predicate.Certify(g.I, g.J, g.K).all_force_closure;
@@ -219,7 +223,7 @@ class OptimalPlanner final : public RegionPlanner {
                         oo.node_budget = options.node_budget;
                         oo.threads = options.threads;
                         if (object.size() > oo.exact_max_points) {
-                          oo.seeds = CoarseSeeds(object, mu, options, oo.exact_max_points / 3);
+                          oo.seeds = CoarseSeeds(object, predicate.mu(), options, oo.exact_max_points / 3);
                         }
                         oo.on_grasp = [&](const IndependentRegions& g) { stream.Publish(g); };
                         const OptimalRegions found = FindOptimalRegions(predicate, oo);

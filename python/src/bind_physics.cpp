@@ -171,7 +171,7 @@ void BindPhysics(py::module_& m) {
       "validate",
       [](const PyObjectData& obj, double mu, const std::string& method, std::optional<double> min_quality,
          long long trials, unsigned long long seed, double magnitude, const py::object& engine, int threads,
-         const py::object& progress) {
+         const py::object& progress, double friction_margin) {
         const std::vector<std::string> names = sim::ParseEngineList(EngineText(engine));
         sim::ValidationConfig given;
         given.trials = trials;
@@ -183,16 +183,18 @@ void BindPhysics(py::module_& m) {
         options.object_path = obj.source;
         options.method = method;
         options.min_quality = min_quality;
+        options.friction_margin = friction_margin;
         return PyValidate{RunLongCall(progress, "validate", [&](const sim::ReportControl& control) {
           return sim::RunValidateReport(set.Pointers(), obj.object, config, options, control);
         })};
       },
       "obj"_a, "mu"_a, "method"_a = "optimal", "min_quality"_a = py::none(), "trials"_a = 200, "seed"_a = 1,
-      "magnitude"_a = 0.05, "engine"_a = "box2d", "threads"_a = 0, "progress"_a = py::none(),
+      "magnitude"_a = 0.05, "engine"_a = "box2d", "threads"_a = 0, "progress"_a = py::none(), "friction_margin"_a = 0.0,
       "Plans obj and simulates trials with every finger uniform on its certified arc, plus the perturbed-centre "
       "baseline, as `trigrasp validate` does: trials per arm, seed of the run (each trial's seed derives from it, so "
       "the numbers do not depend on threads), magnitude of the disturbance, engine one name or two to pair, "
-      "min_quality None for the Q the magnitude calls for. progress(phase, done, total) is called in the calling "
+      "min_quality None for the Q the magnitude calls for, friction_margin D: plan at mu (1 - D). progress(phase, "
+      "done, total) is called in the calling "
       "thread as trials finish. Releases the GIL; Ctrl-C stops it (no new trial starts) and raises "
       "KeyboardInterrupt. Returns a ValidateReport; raises InputError for bad input (the CLI's message).");
 

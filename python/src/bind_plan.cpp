@@ -127,6 +127,9 @@ void BindPlan(py::module_& m) {
       .def_property_readonly(
           "mu", [](const PyPlan& p) { return p.plan.mu; }, "Friction coefficient.")
       .def_property_readonly(
+          "friction_margin", [](const PyPlan& p) { return p.plan.friction_margin; },
+          "D: the grasps were planned at mu (1 - D).")
+      .def_property_readonly(
           "min_quality", [](const PyPlan& p) { return p.plan.min_quality; }, "Q every triple of a grasp satisfies.")
       .def_property_readonly(
           "cells",
@@ -202,7 +205,7 @@ void BindPlan(py::module_& m) {
   m.def(
       "plan",
       [](const PyObjectData& obj, double mu, const std::string& method, int grasps, std::optional<double> min_quality,
-         int threads, long long budget, int cells, const py::object& progress) {
+         int threads, long long budget, int cells, const py::object& progress, double friction_margin) {
         const double checked_mu = ParsePositiveNumber("--mu", Shortest(mu));
         PlannerOptions options{.with_partition = true, .threads = 0};
         options.max_grasps = grasps;
@@ -210,6 +213,7 @@ void BindPlan(py::module_& m) {
         options.threads = threads;
         options.node_budget = budget;
         options.max_cells = cells;
+        options.friction_margin = friction_margin;
         const auto planner = MakeRegionPlanner(method);
         const std::string label = obj.source.empty() ? obj.object.name : ObjectFileLabel(obj.source);
         const PlanRequest request{label, obj.source, grasps, cells, budget};
@@ -219,10 +223,12 @@ void BindPlan(py::module_& m) {
       },
       "obj"_a, "mu"_a, "method"_a = "optimal", "grasps"_a = 3, "min_quality"_a = py::none(), "threads"_a = 0,
       "budget"_a = PlannerOptions{}.node_budget, "cells"_a = PlannerOptions{}.max_cells, "progress"_a = py::none(),
+      "friction_margin"_a = 0.0,
       "Plans certified independent regions of obj at friction mu, as `trigrasp plan` does: method 'optimal' (the "
       "largest certified regions, with the proven gap when the search budget runs out) or 'paper' (T_pn + "
       "Algorithm 2, on its first `cells` cells of maximum C); grasps to return (0: T_pn only); min_quality Q: every "
-      "triple of a grasp has a Ferrari-Canny quality >= Q (None: 0, plain force closure); threads (0: every core; "
+      "triple of a grasp has a Ferrari-Canny quality >= Q (None: 0, plain force closure); friction_margin D in [0, 1): "
+      "plan at mu (1 - D), as `plan --friction-margin`; threads (0: every core; "
       "the plan is the same for every value). The GIL is released while it plans; a Ctrl-C is raised as "
       "KeyboardInterrupt when the plan returns (the planner has no stop). Raises InputError for mu <= 0 or not "
       "finite, an unknown method or a bad option.");

@@ -40,11 +40,14 @@ hold_time = 0.25
     ("blob223", 0.5, "optimal", {"min_quality": 0.01}),
     ("kidney180", 0.4, "paper", {"grasps": 2, "cells": 4}),
     ("blob223", 0.5, "optimal", {"grasps": 0}),
+    ("ellipse40", 0.5, "optimal", {"friction_margin": 0.2}),
+    ("ellipse40", 0.5, "paper", {"friction_margin": 0.2}),
 ])
 def test_plan_json_is_the_cli_bytes(name, mu, method, extra):
     path = str(OBJECTS / f"{name}.csv")
     args = ["plan", "--object", path, "--mu", mu, "--method", method, "--json", "-"]
-    names = {"min_quality": "--min-quality", "grasps": "--grasps", "cells": "--cells"}
+    names = {"min_quality": "--min-quality", "grasps": "--grasps", "cells": "--cells",
+             "friction_margin": "--friction-margin"}
     for k, v in extra.items():
         args += [names[k], v]
     cli = run_cli(*args).stdout.decode()

@@ -51,15 +51,16 @@ const char* LabelName(Label label) {
 }
 
 DiscTorqueCheck CheckDiscTorque(const Engine& engine, int sides, double mu, const ProtocolParams& params,
-                                int bisections) {
+                                int bisections, double friction_error) {
   DiscTorqueCheck c;
   c.sides = sides;
   c.mu = mu;
+  c.friction_error = friction_error;
   const SimObject disc = PrepareObject(MakeDisc(sides, 1.0));
   const double third = sides / 3.0;
   const std::array<double, 3> s = {1.5, 1.5 + third, 1.5 + 2.0 * third};
   const double skin = engine.Info().polygon_skin;
-  const GraspSetup g = PrepareGrasp(disc, s, mu, params, skin);
+  const GraspSetup g = PrepareGrasp(disc, s, mu, params, skin, friction_error);
   c.grip_force = g.grip_force;
   double radius = 0.0;
   for (const auto& k : g.geometry) radius += -k.p_engine.dot(k.normal_engine) + skin;
@@ -67,7 +68,7 @@ DiscTorqueCheck CheckDiscTorque(const Engine& engine, int sides, double mu, cons
   // The preload of a symmetric grasp is F along each normal.
   double force_sum = 0.0;
   for (double f : g.preload.magnitude) force_sum += f;
-  c.predicted_torque = mu * force_sum * c.contact_radius;
+  c.predicted_torque = g.scene.mu * force_sum * c.contact_radius;
   for (int k = 0; k < 2; ++k) {
     const Eigen::Vector3d d(0.0, 0.0, k == 0 ? 1.0 : -1.0);
     const double m = FindBreakingMagnitude(engine, disc, g, d, params, bisections);

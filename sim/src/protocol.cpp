@@ -83,11 +83,13 @@ void CheckParams(const ProtocolParams& p) {
 }
 
 GraspSetup PrepareGrasp(const SimObject& object, const std::array<double, 3>& s, double mu,
-                        const ProtocolParams& params, double polygon_skin) {
+                        const ProtocolParams& params, double polygon_skin, double friction_error) {
   CheckParams(params);
   FrictionHalfAngle(mu);  // Validates mu.
+  const double simulated_mu = LoweredFriction(mu, friction_error, "friction error");
   GraspSetup g;
   g.mu = mu;
+  g.friction_error = friction_error;
   for (int i = 0; i < 3; ++i) {
     g.geometry[static_cast<size_t>(i)] =
         LocateContact(object, s[static_cast<size_t>(i)], params.finger_radius, polygon_skin);
@@ -108,7 +110,7 @@ GraspSetup PrepareGrasp(const SimObject& object, const std::array<double, 3>& s,
       }
     }
   }
-  g.analytic_fc = IsForceClosure(g.contacts, mu);
+  g.analytic_fc = IsForceClosure(g.contacts, simulated_mu);
   g.critical_mu = CriticalFriction(g.contacts);
   const double mass = object.area;
   g.grip_force = params.grip_per_mass * mass;
@@ -120,7 +122,7 @@ GraspSetup PrepareGrasp(const SimObject& object, const std::array<double, 3>& s,
   sc.object_angle = 0.0;
   sc.object_mass = mass;
   sc.object_inertia = object.inertia;
-  sc.mu = mu;
+  sc.mu = simulated_mu;
   sc.finger_radius = params.finger_radius;
   sc.finger_mass = params.finger_mass_ratio * mass;
   for (int i = 0; i < 3; ++i) {

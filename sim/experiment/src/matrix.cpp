@@ -34,9 +34,11 @@ std::vector<MatrixCell> EnumerateCells(const ExperimentSpec& spec) {
     for (int m = 0; m < static_cast<int>(spec.mu.size()); ++m) {
       for (int a = 0; a < static_cast<int>(spec.methods.size()); ++a) {
         for (int e = 0; e < static_cast<int>(spec.position_error.size()); ++e) {
-          for (int g = 0; g < static_cast<int>(spec.magnitude.size()); ++g) {
-            for (int x = 0; x < static_cast<int>(spec.engines.size()); ++x) {
-              cells.push_back(MatrixCell{o, m, a, e, g, x});
+          for (int f = 0; f < static_cast<int>(spec.friction_error.size()); ++f) {
+            for (int g = 0; g < static_cast<int>(spec.magnitude.size()); ++g) {
+              for (int x = 0; x < static_cast<int>(spec.engines.size()); ++x) {
+                cells.push_back(MatrixCell{o, m, a, e, g, x, f});
+              }
             }
           }
         }
@@ -54,17 +56,25 @@ CellLabels LabelCell(const ExperimentSpec& spec, const MatrixCell& c) {
   l.position_error = Significant(spec.position_error[static_cast<size_t>(c.error)], 6);
   l.magnitude = Significant(spec.magnitude[static_cast<size_t>(c.magnitude)], 6);
   l.engine = spec.engines[static_cast<size_t>(c.engine)];
+  l.friction_error = Significant(spec.friction_error[static_cast<size_t>(c.friction)], 6);
   return l;
 }
 
 std::string CellId(const ExperimentSpec& spec, const MatrixCell& cell) {
   const CellLabels l = LabelCell(spec, cell);
-  return l.object + "_mu" + l.mu + "_" + l.method + "_e" + l.position_error + "_m" + l.magnitude + "_" + l.engine;
+  const std::string friction = l.friction_error == "0" ? "" : "_f" + l.friction_error;
+  return l.object + "_mu" + l.mu + "_" + l.method + "_e" + l.position_error + friction + "_m" + l.magnitude + "_" +
+         l.engine;
+}
+
+std::string PlotFileTag(const CellLabels& l) {
+  return l.object + "_mu" + l.mu + "_" + l.engine + (l.friction_error == "0" ? "" : "_f" + l.friction_error);
 }
 
 std::string RowName(const CellLabels& l) {
-  return l.object + " mu=" + l.mu + " " + l.method + " error=" + l.position_error + " magnitude=" + l.magnitude + " " +
-         l.engine;
+  const std::string friction = l.friction_error == "0" ? "" : " friction_error=" + l.friction_error;
+  return l.object + " mu=" + l.mu + " " + l.method + " error=" + l.position_error + friction +
+         " magnitude=" + l.magnitude + " " + l.engine;
 }
 
 Shard ParseShard(const std::string& text) {
@@ -114,10 +124,12 @@ ObjectPlan PlanObject(const ExperimentSpec& spec, int object, double mu) {
   options.min_quality = FaultActive(Fault::kMarginIgnored) ? 0.0 : spec.min_quality;        // (fault.hpp)
   const double planned_mu = mu * (FaultActive(Fault::kConeWide) ? 1.1 : 1.0);               // (fault.hpp)
   const Object turned = FaultActive(Fault::kNormalsRotated) ? RotatedNormals(o, 0.02) : o;  // (fault.hpp)
-  for (const std::string& name : SpecPlanners(spec)) {
-    Plan planned = MakeRegionPlanner(name)->Run(turned, planned_mu, options);
+  for (const std::string& label : SpecPlanners(spec)) {
+    const SpecPlanner planner = ParsePlannerLabel(label);
+    options.friction_margin = planner.friction_margin;
+    Plan planned = MakeRegionPlanner(planner.name)->Run(turned, planned_mu, options);
     PlannerGrasps p;
-    p.planner = name;
+    p.planner = label;
     p.grasps = std::move(planned.grasps);
     for (const IndependentRegions& g : p.grasps) {
       p.grasp_cells.push_back(g.cell_index >= 0 ? planned.partition->cells.at(static_cast<size_t>(g.cell_index))

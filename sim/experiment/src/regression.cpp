@@ -119,7 +119,14 @@ CellLabels LabelsOf(const json& j) {
   l.position_error = j.at("position_error").get<std::string>();
   l.magnitude = j.at("magnitude").get<std::string>();
   l.engine = j.at("engine").get<std::string>();
+  l.friction_error = j.value("friction_error", "0");
   return l;
+}
+
+// The friction error of a trials row; "0" in a file written before the axis.
+std::string FrictionOf(const std::vector<std::string>& f, const std::map<std::string, size_t>& at) {
+  const auto it = at.find("friction_error");
+  return it == at.end() || it->second >= f.size() ? "0" : f[it->second];
 }
 
 // The first place two JSON values differ: "path: A here, B there"; empty
@@ -390,8 +397,10 @@ std::vector<GateRow> ReadGateRows(const std::string& dir) {
     if (f.size() != c.at.size())
       throw InputError(where + ": expected " + std::to_string(c.at.size()) + " fields, got " +
                        std::to_string(f.size()));
-    CellLabels l{f[c.Of("object", where)],         f[c.Of("mu", where)],        f[c.Of("method", where)],
-                 f[c.Of("position_error", where)], f[c.Of("magnitude", where)], f[c.Of("engine", where)]};
+    CellLabels l{f[c.Of("object", where)],    f[c.Of("mu", where)],
+                 f[c.Of("method", where)],    f[c.Of("position_error", where)],
+                 f[c.Of("magnitude", where)], f[c.Of("engine", where)],
+                 FrictionOf(f, c.at)};
     auto it = index.find(RowKey(l));
     if (it == index.end()) {
       it = index.emplace(RowKey(l), rows.size()).first;
@@ -420,6 +429,8 @@ std::string GateIdentity(const ExperimentSpec& spec) {
        engines = json::array();
   for (double m : spec.mu) mu.push_back(Significant(m, 6));
   for (double e : spec.position_error) errors.push_back(Significant(e, 6));
+  json frictions = json::array();
+  for (double e : spec.friction_error) frictions.push_back(Significant(e, 6));
   for (double g : spec.magnitude) magnitudes.push_back(Significant(g, 6));
   for (const Arm& a : spec.methods)
     arms.push_back({{"name", a.name}, {"method", MethodName(a.method)}, {"planner", a.planner}});
@@ -429,6 +440,7 @@ std::string GateIdentity(const ExperimentSpec& spec) {
   }
   j["matrix"] = {
       {"mu", mu}, {"arms", arms}, {"position_error", errors}, {"magnitude", magnitudes}, {"engines", engines}};
+  if (spec.friction_error != std::vector<double>{0.0}) j["matrix"]["friction_error"] = frictions;
   json protocol;
   ForEachProtocolField(spec.protocol, [&](const char* name, const auto& v) { protocol[name] = v; });
   j["protocol"] = protocol;
@@ -531,9 +543,13 @@ void WriteGateBaseline(const ExperimentSpec& spec, const std::string& dir, const
       continue;
     }
     const auto f = Split(line, ',');
-    const CellLabels l{f[c.Of("object", trials_path)],    f[c.Of("mu", trials_path)],
-                       f[c.Of("method", trials_path)],    f[c.Of("position_error", trials_path)],
-                       f[c.Of("magnitude", trials_path)], f[c.Of("engine", trials_path)]};
+    const CellLabels l{f[c.Of("object", trials_path)],
+                       f[c.Of("mu", trials_path)],
+                       f[c.Of("method", trials_path)],
+                       f[c.Of("position_error", trials_path)],
+                       f[c.Of("magnitude", trials_path)],
+                       f[c.Of("engine", trials_path)],
+                       FrictionOf(f, c.at)};
     texts[RowKey(l)].push_back(TrialText(f, c, trials_path));
   }
   json j;
@@ -561,6 +577,7 @@ void WriteGateBaseline(const ExperimentSpec& spec, const std::string& dir, const
                   {"magnitude", l.magnitude},
                   {"engine", l.engine},
                   {"trials", texts[RowKey(l)]}});
+    if (l.friction_error != "0") jr.back()["friction_error"] = l.friction_error;
   }
   j["rows"] = jr;
   WriteFileAtomic(path, j.dump(1) + "\n");

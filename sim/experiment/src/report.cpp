@@ -45,8 +45,8 @@ struct ReportContext {
 
   // The row of one cell, nullptr when it has none.
   const SummaryRow* Find(const std::string& o, const std::string& mu, const std::string& method, const std::string& err,
-                         const std::string& mag, const std::string& eng) const {
-    const auto it = by_key.find(report_parts::CellKey(CellLabels{o, mu, method, err, mag, eng}));
+                         const std::string& mag, const std::string& eng, const std::string& friction) const {
+    const auto it = by_key.find(report_parts::CellKey(CellLabels{o, mu, method, err, mag, eng, friction}));
     return it == by_key.end() ? nullptr : it->second;
   }
 };
@@ -56,23 +56,28 @@ void RenderSummary(const ReportContext& cx, const std::vector<SummaryRow>& rows,
                    Report& report) {
   const MetaView& meta = cx.meta;
   std::ostringstream csv;
-  csv << "object,mu,method,position_error,magnitude,engine,trials,valid,held,held_rate,ci95_low,ci95_high,"
+  // The friction error column only with the axis: a folder without it renders as before.
+  const bool friction = meta.friction_axis;
+  csv << "object,mu,method,position_error," << (friction ? "friction_error," : "")
+      << "magnitude,engine,trials,valid,held,held_rate,ci95_low,ci95_high,"
          "analytic_fc,agreement,no_grasp,rejected,contact_stream\n";
   json jrows = json::array();
   for (const auto& r : rows) {
     CellLabels l{r.object, r.mu, r.method, r.position_error, r.magnitude, r.engine};
     const std::string stream = Hex64(ContactStream(l));
     const double agreement = r.valid ? static_cast<double>(r.agree) / static_cast<double>(r.valid) : 0.0;
-    csv << r.object << ',' << r.mu << ',' << r.method << ',' << r.position_error << ',' << r.magnitude << ','
-        << r.engine << ',' << r.trials << ',' << r.valid << ',' << r.held << ',' << Printf("%.6f", r.rate) << ','
-        << Printf("%.6f", r.ci_low) << ',' << Printf("%.6f", r.ci_high) << ',' << r.analytic_fc << ','
-        << Printf("%.6f", agreement) << ',' << r.no_grasp << ',' << r.rejected << ',' << stream << '\n';
+    csv << r.object << ',' << r.mu << ',' << r.method << ',' << r.position_error << ','
+        << (friction ? r.friction_error + "," : "") << r.magnitude << ',' << r.engine << ',' << r.trials << ','
+        << r.valid << ',' << r.held << ',' << Printf("%.6f", r.rate) << ',' << Printf("%.6f", r.ci_low) << ','
+        << Printf("%.6f", r.ci_high) << ',' << r.analytic_fc << ',' << Printf("%.6f", agreement) << ',' << r.no_grasp
+        << ',' << r.rejected << ',' << stream << '\n';
     json j;
     j["row"] = RowName(r);
     j["object"] = r.object;
     j["mu"] = r.mu;
     j["method"] = r.method;
     j["position_error"] = r.position_error;
+    if (friction) j["friction_error"] = r.friction_error;
     j["magnitude"] = r.magnitude;
     j["engine"] = r.engine;
     j["trials"] = r.trials;
@@ -362,10 +367,17 @@ std::string Table2Caption(const MetaView& meta, const Table2Axes& ax) {
          std::to_string(meta.seed) + "; " + meta.versions + ".";
 }
 
-// The Markdown tables of one object, mu and engine.
+// A table's or plot's title of one object, mu and engine (and friction
+// error, in a matrix with that axis).
+std::string GroupTag(const MetaView& meta, const std::string& object, const std::string& mu, const std::string& engine,
+                     const std::string& friction) {
+  return object + ", mu = " + mu + ", " + engine + (meta.friction_axis ? ", friction error " + friction : "");
+}
+
+// The Markdown tables of one object, mu, engine and friction error.
 std::string Table2Markdown(const ReportContext& cx, const Table2Axes& ax, const std::string& object,
-                           const std::string& mu, const std::string& engine) {
-  const std::string tag = object + ", mu = " + mu + ", " + engine;
+                           const std::string& mu, const std::string& engine, const std::string& friction) {
+  const std::string tag = GroupTag(cx.meta, object, mu, engine, friction);
   std::string md;
   {
     TextTable t;
@@ -376,9 +388,9 @@ std::string Table2Markdown(const ReportContext& cx, const Table2Axes& ax, const 
     for (const auto& m : ax.methods) {
       std::vector<std::string> row{m};
       if (ax.region_column)
-        row.push_back(CellText(cx.Find(object, mu, m, "region", ax.pm, engine), ax.Has(m, "region"), false));
+        row.push_back(CellText(cx.Find(object, mu, m, "region", ax.pm, engine, friction), ax.Has(m, "region"), false));
       for (const auto& e : ax.errors)
-        row.push_back(CellText(cx.Find(object, mu, m, e, ax.pm, engine), ax.Has(m, e), false));
+        row.push_back(CellText(cx.Find(object, mu, m, e, ax.pm, engine, friction), ax.Has(m, e), false));
       t.rows.push_back(row);
     }
     md += MarkdownTable(t);
@@ -391,8 +403,8 @@ std::string Table2Markdown(const ReportContext& cx, const Table2Axes& ax, const 
     for (const auto& m : ax.methods) {
       std::vector<std::string> row{m + (ax.SweepError(m) == "region" ? " (in region)" : "")};
       for (const auto& g : ax.magnitudes) {
-        row.push_back(
-            CellText(cx.Find(object, mu, m, ax.SweepError(m), g, engine), ax.Has(m, ax.SweepError(m)), false));
+        row.push_back(CellText(cx.Find(object, mu, m, ax.SweepError(m), g, engine, friction),
+                               ax.Has(m, ax.SweepError(m)), false));
       }
       t.rows.push_back(row);
     }
@@ -401,22 +413,25 @@ std::string Table2Markdown(const ReportContext& cx, const Table2Axes& ax, const 
   return md;
 }
 
-// The LaTeX group of one object, mu and engine: the error sweep then the
-// magnitude sweep side by side.
+// The LaTeX group of one object, mu, engine and friction error: the error
+// sweep then the magnitude sweep side by side.
 LatexFloat::Group Table2Group(const ReportContext& cx, const Table2Axes& ax, const std::string& object,
-                              const std::string& mu, const std::string& engine) {
+                              const std::string& mu, const std::string& engine, const std::string& friction) {
   LatexFloat::Group group;
-  group.title = "\\textit{" + Latex(object) + "}, $\\mu = " + mu + "$, " + Latex(engine);
+  group.title = "\\textit{" + Latex(object) + "}, $\\mu = " + mu + "$, " + Latex(engine) +
+                (cx.meta.friction_axis ? ", friction error " + friction : "");
   const auto cell = [](const SummaryRow* r, bool applicable) {
     const std::string c = CellText(r, applicable, true);
     return c == "-" ? std::string("--") : c;
   };
   for (const auto& m : ax.methods) {
     std::vector<std::string> row{Latex(m)};
-    if (ax.region_column) row.push_back(cell(cx.Find(object, mu, m, "region", ax.pm, engine), ax.Has(m, "region")));
-    for (const auto& e : ax.errors) row.push_back(cell(cx.Find(object, mu, m, e, ax.pm, engine), ax.Has(m, e)));
+    if (ax.region_column)
+      row.push_back(cell(cx.Find(object, mu, m, "region", ax.pm, engine, friction), ax.Has(m, "region")));
+    for (const auto& e : ax.errors)
+      row.push_back(cell(cx.Find(object, mu, m, e, ax.pm, engine, friction), ax.Has(m, e)));
     for (const auto& g : ax.swept_magnitudes) {
-      row.push_back(cell(cx.Find(object, mu, m, ax.SweepError(m), g, engine), ax.Has(m, ax.SweepError(m))));
+      row.push_back(cell(cx.Find(object, mu, m, ax.SweepError(m), g, engine, friction), ax.Has(m, ax.SweepError(m))));
     }
     group.rows.push_back(row);
   }
@@ -424,14 +439,14 @@ LatexFloat::Group Table2Group(const ReportContext& cx, const Table2Axes& ax, con
 }
 
 // plots/rate_vs_error_*.svg and, with a magnitude sweep,
-// plots/rate_vs_magnitude_*.svg of one object, mu and engine.
+// plots/rate_vs_magnitude_*.svg of one object, mu, engine and friction error.
 void Table2Plots(const ReportContext& cx, const Table2Axes& ax, const std::string& object, const std::string& mu,
-                 const std::string& engine, Report& report) {
+                 const std::string& engine, const std::string& friction, Report& report) {
   using report_parts::MethodColor;
   using report_parts::Num;
   using report_parts::PlotSeries;
-  const std::string tag = object + ", mu = " + mu + ", " + engine;
-  const std::string file_tag = object + "_mu" + mu + "_" + engine;
+  const std::string tag = GroupTag(cx.meta, object, mu, engine, friction);
+  const std::string file_tag = PlotFileTag(CellLabels{object, mu, "", "", "", engine, friction});
   {
     std::vector<PlotSeries> series;
     std::vector<double> xt;
@@ -443,11 +458,11 @@ void Table2Plots(const ReportContext& cx, const Table2Axes& ax, const std::strin
       s.name = s.band ? m + " (in region)" : m;
       s.color = MethodColor(ax.methods, m);
       if (s.band) {
-        const SummaryRow* r = cx.Find(object, mu, m, "region", ax.pm, engine);
+        const SummaryRow* r = cx.Find(object, mu, m, "region", ax.pm, engine, friction);
         if (r && r->valid) s.points.push_back({0.0, r->rate, r->ci_low, r->ci_high});
       } else {
         for (const auto& e : ax.errors) {
-          const SummaryRow* r = cx.Find(object, mu, m, e, ax.pm, engine);
+          const SummaryRow* r = cx.Find(object, mu, m, e, ax.pm, engine, friction);
           if (r && r->valid) s.points.push_back({Num(e), r->rate, r->ci_low, r->ci_high});
         }
       }
@@ -467,7 +482,7 @@ void Table2Plots(const ReportContext& cx, const Table2Axes& ax, const std::strin
       s.name = ax.SweepError(m) == "region" ? m + " (in region)" : m + " (e = " + ax.pe + ")";
       s.color = MethodColor(ax.methods, m);
       for (const auto& g : ax.magnitudes) {
-        const SummaryRow* r = cx.Find(object, mu, m, ax.SweepError(m), g, engine);
+        const SummaryRow* r = cx.Find(object, mu, m, ax.SweepError(m), g, engine, friction);
         if (r && r->valid) s.points.push_back({Num(g), r->rate, r->ci_low, r->ci_high});
       }
       if (!s.points.empty()) series.push_back(s);
@@ -502,16 +517,17 @@ void RenderTable2(const ReportContext& cx, Report& report) {
   for (const auto& e : ax.errors) h2 += " & " + e;
   for (const auto& g : ax.swept_magnitudes) h2 += " & " + g;
   tex.head = {h1, rules, h2 + " \\\\"};
-  std::vector<std::array<std::string, 3>> groups;  // object, mu, engine in order of first appearance
+  // Object, mu, engine, friction error in order of first appearance.
+  std::vector<std::array<std::string, 4>> groups;
   // From the matrix, not the rows, so a group with no trials at all still shows as missing.
   for (const auto& c : meta.cells) {
-    const std::array<std::string, 3> g{c.key.object, c.key.mu, c.key.engine};
+    const std::array<std::string, 4> g{c.key.object, c.key.mu, c.key.engine, c.key.friction_error};
     if (std::find(groups.begin(), groups.end(), g) == groups.end()) groups.push_back(g);
   }
-  for (const auto& [object, mu, engine] : groups) {
-    md += Table2Markdown(cx, ax, object, mu, engine);
-    tex.groups.push_back(Table2Group(cx, ax, object, mu, engine));
-    Table2Plots(cx, ax, object, mu, engine, report);
+  for (const auto& [object, mu, engine, friction] : groups) {
+    md += Table2Markdown(cx, ax, object, mu, engine, friction);
+    tex.groups.push_back(Table2Group(cx, ax, object, mu, engine, friction));
+    Table2Plots(cx, ax, object, mu, engine, friction, report);
   }
   Emit(report, "table2.md", md);
   Emit(report, "table2.tex", report_parts::Render(tex, ax.ncols));
@@ -521,7 +537,7 @@ void RenderTable2(const ReportContext& cx, Report& report) {
 
 // What a report file holds, by its name (a plot by its prefix).
 std::string ReportFileText(const std::string& file) {
-  static const std::array<std::pair<const char*, const char*>, 12> kFiles{{
+  static const std::array<std::pair<const char*, const char*>, 13> kFiles{{
       {"table1.md", "Table I: the cells of T_pn and the independent regions each planner found, with their lengths"},
       {"table1.tex", "Table I as a LaTeX float (booktabs), the same caption"},
       {"table2.md", "Table II: held rate with its Wilson 95% interval per object, mu, engine and method"},
@@ -534,6 +550,9 @@ std::string ReportFileText(const std::string& file) {
        "per method, pooled over the objects: the positioning error at which the held rate falls "
        "below 0.95"},
       {"appendix.md", "the thresholds of thresholds.md per object"},
+      {"friction.md",
+       "per method, pooled over the objects: the friction error at which the held rate falls below 0.95, and the "
+       "region size of each method's grasp"},
       {"plots/rate_vs_error_", "held rate against the positioning error, one plot per object, mu and engine"},
       {"plots/rate_vs_magnitude_", "held rate against the disturbance magnitude, one plot per object, mu and engine"},
   }};
@@ -541,6 +560,7 @@ std::string ReportFileText(const std::string& file) {
     if (file.rfind(name, 0) == 0) return text;
   }
   if (file == "plots/pooled_rate_vs_error.svg") return "held rate against the positioning error, pooled over objects";
+  if (file == "plots/pooled_rate_vs_friction.svg") return "held rate against the friction error, pooled over objects";
   return "";
 }
 

@@ -50,32 +50,57 @@ json ThresholdJson(const ErrorThreshold& t) {
   return {{"estimate", v(t.estimate)}, {"low", v(t.low)}, {"high", v(t.high)}, {"levels", t.levels}};
 }
 
-// What every part of the analysis reads: the rows by cell, the objects,
-// the numeric error grid, the region half-widths and the shared texts.
-struct AnalysisInput {
-  explicit AnalysisInput(const MetaView& m) : meta(m) {}
-  const MetaView& meta;
-  std::map<std::string, const SummaryRow*> by;         // counts by cell key
-  std::vector<std::string> objects;                    // in the matrix's order
-  std::vector<std::pair<double, std::string>> levels;  // the numeric error levels, ascending
+// An axis of the matrix a threshold is taken along: the positioning error
+// or the friction error, its numeric levels ascending (a legacy "region"
+// level is not one) and their range.
+struct ThresholdAxis {
+  bool friction = false;                               // the friction error, else the positioning error
+  std::vector<std::pair<double, std::string>> levels;  // (value, label), ascending
   double grid_min = 0.0, grid_max = 0.0;               // their range
-  std::map<std::string, double> half_width;            // "object|mu|planner" -> h (fraction of P)
+
+  ThresholdAxis(bool along_friction, const std::vector<std::string>& labels) : friction(along_friction) {
+    for (const auto& e : labels) levels.emplace_back(Num(e), e);
+    std::sort(levels.begin(), levels.end());
+    if (levels.empty()) return;
+    grid_min = levels.front().first;
+    grid_max = levels.back().first;
+  }
+  // @p cell with this axis at @p level.
+  CellLabels At(CellLabels cell, const std::string& level) const {
+    (friction ? cell.friction_error : cell.position_error) = level;
+    return cell;
+  }
+  // The level of @p cell on the other axis, fixed while this one varies.
+  const std::string& Fixed(const CellLabels& cell) const {
+    return friction ? cell.position_error : cell.friction_error;
+  }
+};
+
+// What every part of the analysis reads: the rows by cell, the objects,
+// the two axes, the region half-widths and the shared texts.
+struct AnalysisInput {
+  explicit AnalysisInput(const MetaView& m) : meta(m), position(false, m.errors), friction(true, m.frictions) {}
+  const MetaView& meta;
+  std::map<std::string, const SummaryRow*> by;  // counts by cell key
+  std::vector<std::string> objects;             // in the matrix's order
+  ThresholdAxis position, friction;             // the positioning and the friction error
+  std::map<std::string, double> half_width;     // "object|mu|planner" -> h (fraction of P)
   std::string caption_prefix, protocol_line, partial_paragraph;
 
   // Held and valid trials of one cell (0, 0 when it has no rows).
-  std::pair<long long, long long> Counts(const std::string& o, const std::string& mu, const std::string& m,
-                                         const std::string& e, const std::string& g, const std::string& x) const {
-    const auto it = by.find(CellKey(CellLabels{o, mu, m, e, g, x}));
+  std::pair<long long, long long> Counts(const CellLabels& cell) const {
+    const auto it = by.find(CellKey(cell));
     return it == by.end() ? std::pair<long long, long long>{0, 0} : std::pair{it->second->held, it->second->valid};
   }
-  // The held and valid trials at each error level, summed over the objects.
-  std::vector<ErrorLevel> PooledLevels(const std::string& mu, const std::string& m, const std::string& g,
-                                       const std::string& x) const {
+  // The held and valid trials of @p cell (its object ignored) at each level
+  // of @p axis, summed over the objects.
+  std::vector<ErrorLevel> PooledLevels(const ThresholdAxis& axis, CellLabels cell) const {
     std::vector<ErrorLevel> lv;
-    for (const auto& [e, label] : levels) {
+    for (const auto& [e, label] : axis.levels) {
       ErrorLevel l{e, 0, 0};
       for (const auto& o : objects) {
-        const auto [h, v] = Counts(o, mu, m, label, g, x);
+        cell.object = o;
+        const auto [h, v] = Counts(axis.At(cell, label));
         l.held += h;
         l.valid += v;
       }
@@ -117,12 +142,7 @@ std::map<std::string, double> ReadHalfWidths(const MetaView& meta, const json& p
 AnalysisInput MakeAnalysisInput(const MetaView& meta, const json& planning, const std::string& planning_source,
                                 const std::vector<SummaryRow>& rows, const std::string& partial) {
   AnalysisInput in(meta);
-  // The numeric error levels, ascending (a legacy "region" level is not one).
-  for (const auto& e : meta.errors) in.levels.emplace_back(Num(e), e);
-  std::sort(in.levels.begin(), in.levels.end());
-  if (in.levels.empty()) return in;
-  in.grid_min = in.levels.front().first;
-  in.grid_max = in.levels.back().first;
+  if (in.position.levels.empty()) return in;
   in.caption_prefix = partial.empty() ? "" : partial + ". ";
   in.protocol_line = "Seed " + std::to_string(meta.seed) + ", " + std::to_string(meta.trials_per_cell) +
                      " trials per cell; " + meta.versions + "; protocol: " + meta.protocol_text + ".\n\n";
@@ -136,71 +156,147 @@ AnalysisInput MakeAnalysisInput(const MetaView& meta, const json& planning, cons
   return in;
 }
 
-// thresholds.md: per magnitude and engine, a table of each method's
-// threshold at each mu, pooled over the objects; their numbers into @p jpooled.
-std::string ThresholdsMarkdown(const AnalysisInput& in, json& jpooled) {
+// thresholds.md's introduction: the positioning error's threshold.
+std::string PositionThresholdsIntro(const AnalysisInput& in) {
+  return "# The positioning error at which the held rate falls below 0.95\n\n" + in.partial_paragraph +
+         "Per method, the held rate pooled over the " + std::to_string(in.objects.size()) +
+         " objects (held / valid trials summed over the objects' cells) at each positioning error e "
+         "(a fraction of the perimeter P; every method, the regions arms too: fingers aimed as the method "
+         "says, then moved by an arc length uniform in [-e P, e P]). Each entry is `estimate [low, high]`: "
+         "the estimate is the first crossing of 0.95 by the observed rates, linearly interpolated between "
+         "the two levels around it; low is the largest level (below high) whose Wilson 95% lower bound "
+         "is at least 0.95 (confidently holding), high the smallest level whose Wilson 95% upper bound is "
+         "below 0.95 (confidently broken). Each end is one level's pointwise 95% bound chosen after "
+         "seeing the data, so the bracket is not a simultaneous 95% statement over the grid, and it is "
+         "never narrower than the grid spacing. `> e`: no level of the grid qualifies (the rate "
+         "never falls below 0.95, or is never confidently below it); a low end of 0: no level is "
+         "confidently at or above 0.95; `none`: below 0.95 already without error. In units of the region "
+         "half-width: `appendix.md` (the half-width differs by "
+         "object).\n\n" +
+         in.protocol_line;
+}
+
+// friction.md's introduction: the friction error's threshold, and what the
+// planned friction margins cost and buy.
+std::string FrictionThresholdsIntro(const AnalysisInput& in) {
+  return "# The friction error at which the held rate falls below 0.95\n\n" + in.partial_paragraph +
+         "Per method, the held rate pooled over the " + std::to_string(in.objects.size()) +
+         " objects (held / valid trials summed over the objects' cells) at each friction error delta: the engines "
+         "simulate mu (1 - delta) at every contact while the planner and the preload keep the planned mu (a "
+         "method planned with a friction margin D, `PLANNER_fmD_regions`, plans at mu (1 - D)). The contacts of "
+         "trial t are the same at every friction error (paired). Each entry is `estimate [low, high]` as in "
+         "`thresholds.md`, along the friction error: the first crossing of 0.95, interpolated; low the largest "
+         "level (below high) whose Wilson 95% lower bound is at least 0.95, high the smallest level whose Wilson "
+         "95% upper bound is below 0.95 (pointwise bounds, not simultaneous over the grid); `> d`: never "
+         "(confidently) below; `none`: below 0.95 already at the planned mu. Under each table, what the margin "
+         "costs: the shortest certified arc of the grasp each method's planner places fingers on, in percent of "
+         "the perimeter, averaged over the objects (the regions' size; '-' for methods without regions).\n\n" +
+         in.protocol_line;
+}
+
+// A table per magnitude, engine and level of the other axis of each
+// method's threshold along @p axis at each mu, pooled over the objects;
+// their numbers into @p jpooled. Without a friction axis, the positioning
+// error's tables are those of a matrix before it.
+std::string ThresholdTables(const AnalysisInput& in, const ThresholdAxis& axis, json& jpooled) {
   const MetaView& meta = in.meta;
-  std::string md = "# The positioning error at which the held rate falls below 0.95\n\n" + in.partial_paragraph +
-                   "Per method, the held rate pooled over the " + std::to_string(in.objects.size()) +
-                   " objects (held / valid trials summed over the objects' cells) at each positioning error e "
-                   "(a fraction of the perimeter P; every method, the regions arms too: fingers aimed as the method "
-                   "says, then moved by an arc length uniform in [-e P, e P]). Each entry is `estimate [low, high]`: "
-                   "the estimate is the first crossing of 0.95 by the observed rates, linearly interpolated between "
-                   "the two levels around it; low is the largest level (below high) whose Wilson 95% lower bound "
-                   "is at least 0.95 (confidently holding), high the smallest level whose Wilson 95% upper bound is "
-                   "below 0.95 (confidently broken). Each end is one level's pointwise 95% bound chosen after "
-                   "seeing the data, so the bracket is not a simultaneous 95% statement over the grid, and it is "
-                   "never narrower than the grid spacing. `> e`: no level of the grid qualifies (the rate "
-                   "never falls below 0.95, or is never confidently below it); a low end of 0: no level is "
-                   "confidently at or above 0.95; `none`: below 0.95 already without error. In units of the region "
-                   "half-width: `appendix.md` (the half-width differs by "
-                   "object).\n\n" +
-                   in.protocol_line;
+  const ThresholdAxis& other = axis.friction ? in.position : in.friction;
+  std::string md;
   for (const auto& g : meta.magnitudes) {
     for (const auto& x : meta.engine_names) {
-      TextTable t;
-      t.caption = in.caption_prefix +
-                  "Error at which the held rate falls below 0.95 (fraction of P), pooled over the "
-                  "objects: magnitude " +
-                  g + ", " + x;
-      t.header = {"Method"};
-      for (const auto& mu : meta.mus) t.header.push_back("mu = " + mu);
-      for (const auto& m : meta.methods) {
-        std::vector<std::string> row{m};
-        for (const auto& mu : meta.mus) {
-          const std::vector<ErrorLevel> lv = in.PooledLevels(mu, m, g, x);
-          const ErrorThreshold th = EstimateErrorThreshold(lv, kTarget);
-          row.push_back(ThresholdText(th, in.grid_min, in.grid_max));
-          json j = ThresholdJson(th);
-          j["method"] = m;
-          j["mu"] = mu;
-          j["magnitude"] = g;
-          j["engine"] = x;
-          json jl = json::array();
-          for (const auto& l : lv)
-            jl.push_back({{"error", std::stod(Printf("%.6g", l.error))}, {"held", l.held}, {"valid", l.valid}});
-          j["levels"] = jl;
-          jpooled.push_back(j);
+      for (const auto& [fixed_value, fixed] : other.levels) {
+        TextTable t;
+        if (axis.friction) {
+          t.caption = in.caption_prefix + "Friction error at which the held rate falls below 0.95, pooled over the " +
+                      "objects: magnitude " + g + ", " + x + ", positioning error " + fixed;
+        } else {
+          t.caption = in.caption_prefix +
+                      "Error at which the held rate falls below 0.95 (fraction of P), pooled over the "
+                      "objects: magnitude " +
+                      g + ", " + x + (meta.friction_axis ? ", friction error " + fixed : "");
         }
-        t.rows.push_back(row);
+        t.header = {"Method"};
+        for (const auto& mu : meta.mus) t.header.push_back("mu = " + mu);
+        for (const auto& m : meta.methods) {
+          std::vector<std::string> row{m};
+          for (const auto& mu : meta.mus) {
+            const CellLabels cell = other.At(CellLabels{"", mu, m, "", g, x}, fixed);
+            const std::vector<ErrorLevel> lv = in.PooledLevels(axis, cell);
+            const ErrorThreshold th = EstimateErrorThreshold(lv, kTarget);
+            row.push_back(ThresholdText(th, axis.grid_min, axis.grid_max));
+            json j = ThresholdJson(th);
+            j["method"] = m;
+            j["mu"] = mu;
+            j["magnitude"] = g;
+            j["engine"] = x;
+            if (axis.friction) {
+              j["position_error"] = fixed;
+            } else if (meta.friction_axis) {
+              j["friction_error"] = fixed;
+            }
+            json jl = json::array();
+            for (const auto& l : lv) {
+              jl.push_back({{axis.friction ? "friction_error" : "error", std::stod(Printf("%.6g", l.error))},
+                            {"held", l.held},
+                            {"valid", l.valid}});
+            }
+            j["levels"] = jl;
+            jpooled.push_back(j);
+          }
+          t.rows.push_back(row);
+        }
+        md += MarkdownTable(t);
       }
-      md += MarkdownTable(t);
     }
   }
   return md;
 }
 
-// The headline figure: pooled held rate against the error, a panel per mu
-// (columns) and engine (rows), at the plot magnitude.
-std::string PooledFigure(const AnalysisInput& in) {
+// The region size each method pays for: the mean over the objects of the
+// shortest certified arc of its planner's placed grasp (2 h, % of P), per mu.
+std::string RegionSizeTable(const AnalysisInput& in) {
+  const MetaView& meta = in.meta;
+  TextTable t;
+  t.caption = in.caption_prefix +
+              "Region size: shortest certified arc of the placed grasp (% of P), mean over the objects with one "
+              "(objects with a grasp / objects)";
+  t.header = {"Method"};
+  for (const auto& mu : meta.mus) t.header.push_back("mu = " + mu);
+  for (const auto& m : meta.methods) {
+    const auto arm = meta.arm_planner.find(m);
+    if (arm == meta.arm_planner.end() || arm->second.empty()) continue;
+    std::vector<std::string> row{m};
+    for (const auto& mu : meta.mus) {
+      double sum = 0.0;
+      int with = 0;
+      for (const auto& o : in.objects) {
+        const double h = in.HalfWidth(o, mu, m);
+        if (std::isnan(h)) continue;
+        sum += 200.0 * h;
+        ++with;
+      }
+      row.push_back((with ? Printf("%.3g", sum / with) : std::string("-")) + " (" + std::to_string(with) + "/" +
+                    std::to_string(in.objects.size()) + ")");
+    }
+    t.rows.push_back(row);
+  }
+  return MarkdownTable(t);
+}
+
+// A pooled figure: held rate against @p axis pooled over the objects, a
+// panel per mu (columns) and engine (rows), at the plot magnitude and the
+// other axis' first level (the plot error along the friction error). The
+// positioning error's is the headline figure.
+std::string PooledFigure(const AnalysisInput& in, const ThresholdAxis& axis) {
   const MetaView& meta = in.meta;
   const std::string pm = Printf("%.6g", meta.plot_magnitude);
+  const std::string fixed = axis.friction ? Printf("%.6g", meta.plot_error) : in.friction.levels.front().second;
   // The levels equally spaced (they are usually geometric), labelled with their values.
   std::vector<double> xt;
   std::vector<std::string> tick_labels;
-  for (size_t k = 0; k < in.levels.size(); ++k) {
+  for (size_t k = 0; k < axis.levels.size(); ++k) {
     xt.push_back(static_cast<double>(k));
-    tick_labels.push_back(in.levels[k].second);
+    tick_labels.push_back(axis.levels[k].second);
   }
   std::vector<Panel> panels;
   for (const auto& x : meta.engine_names) {
@@ -211,7 +307,8 @@ std::string PooledFigure(const AnalysisInput& in) {
         PlotSeries s;
         s.name = m;
         s.color = MethodColor(meta.methods, m);
-        const std::vector<ErrorLevel> lv = in.PooledLevels(mu, m, pm, x);
+        const ThresholdAxis& other = axis.friction ? in.position : in.friction;
+        const std::vector<ErrorLevel> lv = in.PooledLevels(axis, other.At(CellLabels{"", mu, m, "", pm, x}, fixed));
         for (size_t k = 0; k < lv.size(); ++k) {
           if (lv[k].valid == 0) continue;
           const auto ci = sim::WilsonInterval(lv[k].held, lv[k].valid);
@@ -223,25 +320,31 @@ std::string PooledFigure(const AnalysisInput& in) {
       panels.push_back(panel);
     }
   }
-  return PanelPlotSvg(in.caption_prefix + "Held rate vs positioning error, pooled over " +
-                          std::to_string(in.objects.size()) + " objects (magnitude " + pm + "; dotted: 0.95; seed " +
-                          std::to_string(meta.seed) + ")",
-                      "error e (fraction of P), levels equally spaced", xt, panels,
-                      static_cast<int>(std::max<size_t>(1, meta.mus.size())), kTarget, tick_labels);
+  const std::string title =
+      axis.friction
+          ? "Held rate vs friction error, pooled over " + std::to_string(in.objects.size()) + " objects (magnitude " +
+                pm + ", positioning error " + fixed + "; dotted: 0.95; seed " + std::to_string(meta.seed) + ")"
+          : "Held rate vs positioning error, pooled over " + std::to_string(in.objects.size()) +
+                " objects (magnitude " + pm + (meta.friction_axis ? ", friction error " + fixed : "") +
+                "; dotted: 0.95; seed " + std::to_string(meta.seed) + ")";
+  return PanelPlotSvg(in.caption_prefix + title,
+                      axis.friction ? "friction error delta (simulated mu (1 - delta)), levels equally spaced"
+                                    : "error e (fraction of P), levels equally spaced",
+                      xt, panels, static_cast<int>(std::max<size_t>(1, meta.mus.size())), kTarget, tick_labels);
 }
 
 // One method's cell of the appendix: the threshold in fractions of P and
 // in half-widths; its numbers into @p jobjects.
-std::string AppendixCell(const AnalysisInput& in, const std::string& o, const std::string& mu, const std::string& m,
-                         const std::string& g, const std::string& x, json& jobjects) {
+std::string AppendixCell(const AnalysisInput& in, const CellLabels& c, json& jobjects) {
+  const std::string &o = c.object, &mu = c.mu, &m = c.method;
   std::vector<ErrorLevel> lv;
-  for (const auto& [e, label] : in.levels) {
-    const auto [h, v] = in.Counts(o, mu, m, label, g, x);
+  for (const auto& [e, label] : in.position.levels) {
+    const auto [h, v] = in.Counts(in.position.At(c, label));
     lv.push_back({e, h, v});
   }
   const ErrorThreshold th = EstimateErrorThreshold(lv, kTarget);
   const double hw = in.HalfWidth(o, mu, m);
-  std::string cell = ThresholdText(th, in.grid_min, in.grid_max);
+  std::string cell = ThresholdText(th, in.position.grid_min, in.position.grid_max);
   if (th.levels > 0 && std::isfinite(th.estimate)) {
     cell += " / " + (std::isnan(hw) ? std::string("-") : Printf("%.3g", th.estimate / hw) + " h");
   }
@@ -249,8 +352,9 @@ std::string AppendixCell(const AnalysisInput& in, const std::string& o, const st
   j["object"] = o;
   j["mu"] = mu;
   j["method"] = m;
-  j["magnitude"] = g;
-  j["engine"] = x;
+  j["magnitude"] = c.magnitude;
+  j["engine"] = c.engine;
+  if (in.meta.friction_axis) j["friction_error"] = c.friction_error;
   j["half_width_of_P"] = std::isnan(hw) ? json(nullptr) : json(std::stod(Printf("%.6g", hw)));
   jobjects.push_back(j);
   return cell;
@@ -273,24 +377,28 @@ std::string AppendixMarkdown(const AnalysisInput& in, json& jobjects) {
   std::vector<std::string> planners = meta.planners.empty() ? std::vector<std::string>{meta.planner} : meta.planners;
   for (const auto& g : meta.magnitudes) {
     for (const auto& x : meta.engine_names) {
-      TextTable t;
-      t.caption =
-          in.caption_prefix + "Per object: error at which the held rate falls below 0.95, magnitude " + g + ", " + x;
-      t.header = {"Object", "mu"};
-      for (const auto& pl : planners) t.header.push_back("h/P " + pl);
-      for (const auto& m : meta.methods) t.header.push_back(m);
-      for (const auto& o : in.objects) {
-        for (const auto& mu : meta.mus) {
-          std::vector<std::string> row{o, mu};
-          for (const auto& pl : planners) {
-            const auto it = in.half_width.find(o + "|" + mu + "|" + pl);
-            row.push_back(it == in.half_width.end() ? "-" : Printf("%.3g", it->second));
+      for (const auto& f : meta.frictions) {
+        TextTable t;
+        t.caption = in.caption_prefix + "Per object: error at which the held rate falls below 0.95, magnitude " + g +
+                    ", " + x + (meta.friction_axis ? ", friction error " + f : "");
+        t.header = {"Object", "mu"};
+        for (const auto& pl : planners) t.header.push_back("h/P " + pl);
+        for (const auto& m : meta.methods) t.header.push_back(m);
+        for (const auto& o : in.objects) {
+          for (const auto& mu : meta.mus) {
+            std::vector<std::string> row{o, mu};
+            for (const auto& pl : planners) {
+              const auto it = in.half_width.find(o + "|" + mu + "|" + pl);
+              row.push_back(it == in.half_width.end() ? "-" : Printf("%.3g", it->second));
+            }
+            for (const auto& m : meta.methods) {
+              row.push_back(AppendixCell(in, CellLabels{o, mu, m, "", g, x, f}, jobjects));
+            }
+            t.rows.push_back(row);
           }
-          for (const auto& m : meta.methods) row.push_back(AppendixCell(in, o, mu, m, g, x, jobjects));
-          t.rows.push_back(row);
         }
+        app += MarkdownTable(t);
       }
-      app += MarkdownTable(t);
     }
   }
   return app;
@@ -310,7 +418,9 @@ std::string PairwiseMarkdown(const AnalysisInput& in, const std::vector<SummaryR
   std::string pw = "# Pairwise tests between methods\n\n" + in.partial_paragraph +
                    "For each pair of methods a and b: the strata are the (object, mu, positioning error) "
                    "combinations where both have valid trials; in each, the held counts are summed over the "
-                   "magnitudes and engines (those cells share the trials' contacts, so they are not independent; "
+                   "magnitudes" +
+                   std::string(in.meta.friction_axis ? ", friction errors" : "") +
+                   " and engines (those cells share the trials' contacts, so they are not independent; "
                    "different strata draw from different contact streams). A stratum is a win for a when a's held "
                    "rate is higher. Under \"no difference\" wins are a fair coin: the two-sided exact sign test "
                    "(McNemar's test on the paired strata) gives p. The p-values of all pairs are adjusted together "
@@ -357,11 +467,14 @@ std::string PairwiseMarkdown(const AnalysisInput& in, const std::vector<SummaryR
 // region half-widths), pairwise.md (sign tests between methods over
 // independent strata, Holm-adjusted), analysis.json (all of it), and the
 // headline figure plots/pooled_rate_vs_error.svg (a panel per mu and
-// engine). Rendered from the same files as every table.
+// engine); with a friction axis also friction.md (the friction error at
+// which the held rate falls below 0.95, and the region size each method
+// pays) and plots/pooled_rate_vs_friction.svg. Rendered from the same files
+// as every table.
 void RenderAnalysis(const MetaView& meta, const json& planning, const std::string& planning_source,
                     const std::vector<SummaryRow>& rows, const std::string& partial, Report& report) {
   const AnalysisInput in = MakeAnalysisInput(meta, planning, planning_source, rows, partial);
-  if (in.levels.empty()) return;
+  if (in.position.levels.empty()) return;
   json jout;
   jout["target"] = kTarget;
   jout["seed"] = in.meta.seed;
@@ -375,10 +488,18 @@ void RenderAnalysis(const MetaView& meta, const json& planning, const std::strin
       "bound is >= the target, high = the smallest level whose Wilson 95% upper bound is below it (pointwise, "
       "not simultaneous over the grid); 'below the grid' / 'above the grid': open ends";
   json jpooled = json::array();
-  const std::string thresholds = ThresholdsMarkdown(in, jpooled);
+  const std::string thresholds = PositionThresholdsIntro(in) + ThresholdTables(in, in.position, jpooled);
   jout["pooled"] = jpooled;
-  Emit(report, "plots/pooled_rate_vs_error.svg", PooledFigure(in));
+  Emit(report, "plots/pooled_rate_vs_error.svg", PooledFigure(in, in.position));
   Emit(report, "thresholds.md", thresholds);
+  if (meta.friction_axis) {
+    json jfriction = json::array();
+    const std::string friction = FrictionThresholdsIntro(in) + ThresholdTables(in, in.friction, jfriction) +
+                                 "## What the margin costs\n\n" + RegionSizeTable(in);
+    jout["pooled_friction"] = jfriction;
+    Emit(report, "plots/pooled_rate_vs_friction.svg", PooledFigure(in, in.friction));
+    Emit(report, "friction.md", friction);
+  }
   json jobjects = json::array();
   Emit(report, "appendix.md", AppendixMarkdown(in, jobjects));
   jout["per_object"] = jobjects;

@@ -26,7 +26,7 @@ inline void Emit(Report& report, std::string file, std::string text) {
   report.files.emplace_back(std::move(file), std::move(text));
 }
 
-/// "object|mu|method|error|magnitude|engine": a cell's key in maps by cell.
+/// "object|mu|method|error|friction|magnitude|engine": a cell's key in maps by cell.
 std::string CellKey(const CellLabels& labels);
 
 /// A number label of experiment.json ("0.01") as a double.
@@ -61,6 +61,8 @@ struct MetaView {
   std::string versions;  // "box2d 2.4.1, bullet 3.24"
   double plot_magnitude = 0.0, plot_error = 0.0;
   std::vector<std::string> errors, magnitudes, methods, mus, engine_names;
+  std::vector<std::string> frictions;  // the friction errors; {"0"} without the axis
+  bool friction_axis = false;          // the matrix has the friction_error axis (its tables show it)
 };
 
 /// The MetaView of experiment.json @p meta; throws InputError naming @p source.

@@ -21,13 +21,17 @@ namespace trigrasp::experiment {
 namespace {
 
 // Where each column of the trials.csv schema is in a file's header; throws
-// InputError "SOURCE:LINE: not a trials header" when one is missing.
+// InputError "SOURCE:LINE: not a trials header" when one is missing (a
+// column of kLaterTrialColumns may be: its rows read as that column's value).
 class TrialColumnIndex {
  public:
   TrialColumnIndex(const std::string& header, const std::string& where) {
     names_ = Split(header, ',');
     for (const std::string_view name : kTrialColumns) {
-      if (std::find(names_.begin(), names_.end(), name) == names_.end()) {
+      if (std::find(names_.begin(), names_.end(), name) != names_.end()) continue;
+      if (const std::optional<std::string_view> value = LaterTrialColumnValue(name)) {
+        absent_.emplace(name, *value);
+      } else {
         throw InputError(where + ": not a trials header (no column " + std::string(name) + ")");
       }
     }
@@ -35,11 +39,14 @@ class TrialColumnIndex {
   size_t size() const { return names_.size(); }
   // The field of @p row in the column @p name of the schema.
   const std::string& At(const std::vector<std::string>& row, std::string_view name) const {
-    return row[static_cast<size_t>(std::find(names_.begin(), names_.end(), name) - names_.begin())];
+    const auto column = std::find(names_.begin(), names_.end(), name);
+    if (column == names_.end()) return absent_.at(name);
+    return row[static_cast<size_t>(column - names_.begin())];
   }
 
  private:
   std::vector<std::string> names_;
+  std::map<std::string_view, std::string> absent_;  // later columns the file lacks -> their value
 };
 
 // Adds one ok / no_grasp / rejected trial to its cell's row.
@@ -96,6 +103,7 @@ std::vector<SummaryRow> SummarizeTrials(const std::string& text, const std::stri
     key.position_error = columns->At(f, "position_error");
     key.magnitude = columns->At(f, "magnitude");
     key.engine = columns->At(f, "engine");
+    key.friction_error = columns->At(f, "friction_error");
     auto it = index.find(report_parts::CellKey(key));
     if (it == index.end()) {
       it = index.emplace(report_parts::CellKey(key), rows.size()).first;
@@ -116,7 +124,8 @@ std::vector<SummaryRow> SummarizeTrials(const std::string& text, const std::stri
 namespace report_parts {
 
 std::string CellKey(const CellLabels& r) {
-  return r.object + "|" + r.mu + "|" + r.method + "|" + r.position_error + "|" + r.magnitude + "|" + r.engine;
+  return r.object + "|" + r.mu + "|" + r.method + "|" + r.position_error + "|" + r.friction_error + "|" + r.magnitude +
+         "|" + r.engine;
 }
 
 double Num(const std::string& s) { return std::strtod(s.c_str(), nullptr); }
@@ -142,6 +151,7 @@ MetaView ReadMeta(const json& meta, const std::string& source) {
       e.key.position_error = c.at("position_error").get<std::string>();
       e.key.magnitude = c.at("magnitude").get<std::string>();
       e.key.engine = FileLabel(c, "engine");
+      if (c.contains("friction_error")) e.key.friction_error = FileLabel(c, "friction_error");
       e.id = c.at("id").get<std::string>();
       v.cells.push_back(std::move(e));
     }
@@ -192,6 +202,14 @@ MetaView ReadMeta(const json& meta, const std::string& source) {
     v.plot_magnitude = meta.at("report").at("plot_magnitude").get<double>();
     v.plot_error = meta.at("report").at("plot_error").get<double>();
     for (const auto& e : meta.at("matrix").at("position_error")) v.errors.push_back(Printf("%.6g", e.get<double>()));
+    // Folders written before the friction axis, and specs without it, simulated the planned mu.
+    v.friction_axis = meta.at("matrix").contains("friction_error");
+    v.frictions = {"0"};
+    if (v.friction_axis) {
+      v.frictions.clear();
+      for (const auto& e : meta.at("matrix").at("friction_error"))
+        v.frictions.push_back(Printf("%.6g", e.get<double>()));
+    }
     for (const auto& m : meta.at("matrix").at("mu")) v.mus.push_back(Printf("%.6g", m.get<double>()));
     for (const auto& e : meta.at("matrix").at("engines")) v.engine_names.push_back(e.get<std::string>());
     const json protocol = meta.contains("protocol") ? meta.at("protocol") : json::object();

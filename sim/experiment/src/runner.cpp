@@ -152,6 +152,8 @@ json SpecJson(const ExperimentSpec& spec, const TrialBackend& backend) {
   m["methods"] = methods;
   m["arms"] = arms;
   m["position_error"] = spec.position_error;
+  // Without the axis (the planned mu simulated) the matrix reads as before it.
+  if (spec.friction_error != std::vector<double>{0.0}) m["friction_error"] = spec.friction_error;
   m["magnitude"] = spec.magnitude;
   m["engines"] = spec.engines;
   j["matrix"] = m;
@@ -186,6 +188,7 @@ json ExperimentJson(const ExperimentSpec& spec, const TrialBackend& backend, con
                   {"magnitude", l.magnitude},
                   {"engine", l.engine},
                   {"fingerprint", Fingerprint(spec, backend, plans, c).substr(14, 16)}});
+    if (l.friction_error != "0") jc.back()["friction_error"] = l.friction_error;
   }
   j["cells"] = jc;
   return j;
@@ -329,10 +332,11 @@ std::string NoCommas(std::string s) {
   return s;
 }
 
-// The first six columns of a trial row, the cell's labels, with the comma
-// after them.
+// The first columns of a trial row, the cell's labels (kTrialLabelColumns),
+// with the comma after them.
 std::string LabelColumns(const CellLabels& l) {
-  return l.object + ',' + l.mu + ',' + l.method + ',' + l.position_error + ',' + l.magnitude + ',' + l.engine + ',';
+  return l.object + ',' + l.mu + ',' + l.method + ',' + l.position_error + ',' + l.friction_error + ',' + l.magnitude +
+         ',' + l.engine + ',';
 }
 
 std::string TrialRow(const CellLabels& l, int trial, std::uint64_t seed, const std::optional<std::array<double, 3>>& s,
@@ -397,8 +401,10 @@ CellCheck CheckCellFile(const std::string& path, const std::string& fingerprint_
     return c;
   }
   c.status = CellCheck::Status::kDamaged;
-  const size_t rows_at = fingerprint_line.size() + kTrialHeader.size();
-  if (text.compare(fingerprint_line.size(), rows_at - fingerprint_line.size(), kTrialHeader) != 0) {
+  // The trials header: the current one, or one written before later columns (RowsInTrialColumns).
+  const std::string header = FirstLine(text.substr(fingerprint_line.size()));
+  const size_t rows_at = fingerprint_line.size() + header.size();
+  if (!RowsInTrialColumns(header, "")) {
     c.problem = "altered: the trials header differs";
     return c;
   }
@@ -424,7 +430,7 @@ CellCheck CheckCellFile(const std::string& path, const std::string& fingerprint_
     return c;
   }
   c.status = CellCheck::Status::kGood;
-  c.rows = rows;
+  c.rows = *RowsInTrialColumns(header, rows);
   return c;
 }
 
@@ -467,7 +473,7 @@ TrialBackend MakeProtocolBackend(const ExperimentSpec& spec, int threads) {
     TrialOutcome out;
     sim::GraspSetup grasp;
     try {
-      grasp = sim::PrepareGrasp(*r.object, r.s, r.mu, params, engine.Info().polygon_skin);
+      grasp = sim::PrepareGrasp(*r.object, r.s, r.mu, params, engine.Info().polygon_skin, r.friction_error);
     } catch (const InputError& e) {
       out.valid = false;
       out.problem = e.what();
@@ -541,20 +547,23 @@ std::string RowsProblem(const std::string& rows, std::uint64_t seed, const CellL
 CellLabels MetaCellLabels(const json& c) {
   return {c.at("object").get<std::string>(),    c.at("mu").get<std::string>(),
           c.at("method").get<std::string>(),    c.at("position_error").get<std::string>(),
-          c.at("magnitude").get<std::string>(), c.at("engine").get<std::string>()};
+          c.at("magnitude").get<std::string>(), c.at("engine").get<std::string>(),
+          c.value("friction_error", "0")};
 }
 
 // The rows of trials.csv text by their label columns (LabelColumns), in
 // order; empty when the text does not start with the trials header.
-std::map<std::string, std::string> RowsByCell(const std::string& csv) {
+std::map<std::string, std::string> RowsByCell(const std::string& csv_text) {
   std::map<std::string, std::string> out;
-  const size_t header = kTrialHeader.size();
-  if (csv.compare(0, header, kTrialHeader) != 0) return out;
-  for (size_t at = header; at < csv.size();) {
+  const std::string header = FirstLine(csv_text);
+  const std::optional<std::string> rows = RowsInTrialColumns(header, csv_text.substr(header.size()));
+  if (!rows) return out;
+  const std::string csv = kTrialHeader + *rows;
+  for (size_t at = kTrialHeader.size(); at < csv.size();) {
     const size_t end = csv.find('\n', at);
     if (end == std::string::npos) break;
     size_t p = at;
-    for (int commas = 0; p < end && commas < 6; ++p) commas += csv[p] == ',';
+    for (size_t commas = 0; p < end && commas < kTrialLabelColumns; ++p) commas += csv[p] == ',';
     out[csv.substr(at, p - at)] += csv.substr(at, end + 1 - at);
     at = end + 1;
   }
@@ -692,8 +701,7 @@ void CheckOutputFolder(const ExperimentSpec& spec, const std::vector<MatrixCell>
   for (const MatrixCell& c : cells) {
     const CellLabels l = LabelCell(spec, c);
     check("cells", CellId(spec, c) + ".csv", "the object name '" + l.object + "' or the method's");
-    check("plots", "rate_vs_magnitude_" + l.object + "_mu" + l.mu + "_" + l.engine + ".svg",
-          "the object name '" + l.object + "'");
+    check("plots", "rate_vs_magnitude_" + PlotFileTag(l) + ".svg", "the object name '" + l.object + "'");
   }
   for (const auto& o : spec.objects) {
     for (double mu : spec.mu) {
@@ -906,6 +914,7 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
               req.mu = mu;
               req.s = *s;
               req.magnitude = spec.magnitude[static_cast<size_t>(c.magnitude)];
+              req.friction_error = spec.friction_error[static_cast<size_t>(c.friction)];
               try {
                 outcome = backend.run(req);
               } catch (const sim::NonFiniteStateError& e) {

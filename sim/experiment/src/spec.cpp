@@ -1,7 +1,10 @@
 #include "trigrasp/experiment/spec.hpp"
 
 #include "trigrasp/planner/atomic_file.hpp"
+#include "trigrasp/planner/force_closure.hpp"
+#include "trigrasp/planner/option_values.hpp"
 #include "trigrasp/planner/region_planner.hpp"
+#include "trigrasp/planner/text.hpp"
 
 #include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/silhouette/silhouette.hpp"
@@ -17,6 +20,7 @@
 #include <fstream>
 #include <functional>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <type_traits>
@@ -128,10 +132,31 @@ class SpecReader {
   std::string source_;
 };
 
+// The planner of an arm name "<planner>_fm<D>_<method>" (a planned
+// friction margin D in [0, 1)); nullopt when @p s is not of that form.
+std::optional<SpecPlanner> MarginPlanner(const SpecReader& r, const toml::node& n, const std::string& key,
+                                         const std::string& s, const std::string& planner, Method m) {
+  const std::string head = planner + "_fm", tail = "_" + MethodName(m);
+  if (s.size() <= head.size() + tail.size() || s.compare(0, head.size(), head) != 0 ||
+      s.compare(s.size() - tail.size(), tail.size(), tail) != 0) {
+    return std::nullopt;
+  }
+  const std::string text = s.substr(head.size(), s.size() - head.size() - tail.size());
+  SpecPlanner p{planner, 0.0};
+  try {
+    p.friction_margin = ParseNumber("friction margin", text);
+    LoweredFriction(1.0, p.friction_margin, "friction margin");
+  } catch (const InputError& e) {
+    r.Fail(n.source(), key, "method '" + s + "': " + e.what());
+  }
+  return p;
+}
+
 // An arm by name: "regions", "centres", "best_quality", "random_fc", or
 // "<planner>_regions", "<planner>_centres" for a planner of
-// RegionPlannerNames. The planner of "regions" and "centres" is filled in
-// once [planner] is read.
+// RegionPlannerNames, "<planner>_fm<D>_regions" and "_centres" for that
+// planner with a friction margin D. The planner of "regions" and "centres"
+// is filled in once [planner] is read.
 Arm ParseArm(const SpecReader& r, const toml::node& n, const std::string& key) {
   Arm arm;
   arm.name = r.String(n, key);
@@ -158,8 +183,14 @@ Arm ParseArm(const SpecReader& r, const toml::node& n, const std::string& key) {
         arm.planner = p;
         return arm;
       }
+      if (const std::optional<SpecPlanner> planner = MarginPlanner(r, n, key, s, p, m)) {
+        arm.method = m;
+        arm.planner = PlannerLabel(*planner);
+        return arm;
+      }
     }
   }
+  known += " (with a friction margin D: PLANNER_fmD_regions, PLANNER_fmD_centres)";
   r.Fail(n.source(), key, "unknown method '" + s + "' (known: " + known + ")");
 }
 
@@ -202,6 +233,23 @@ std::vector<std::string> SpecPlanners(const ExperimentSpec& spec) {
     }
   }
   return planners;
+}
+
+std::string PlannerLabel(const SpecPlanner& planner) {
+  return planner.friction_margin > 0.0 ? planner.name + "_fm" + Significant(planner.friction_margin, 6) : planner.name;
+}
+
+SpecPlanner ParsePlannerLabel(const std::string& label) {
+  for (const std::string& p : RegionPlannerNames()) {
+    if (label == p) return {p, 0.0};
+    const std::string head = p + "_fm";
+    if (label.compare(0, head.size(), head) == 0) {
+      const SpecPlanner planner{p,
+                                ParseNumber("friction margin of planner '" + label + "'", label.substr(head.size()))};
+      if (PlannerLabel(planner) == label) return planner;
+    }
+  }
+  throw InputError("'" + label + "' is not a planner (known: optimal, paper, each with _fmD for a friction margin D)");
 }
 
 std::string MethodName(Method m) {
@@ -344,7 +392,7 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& source, con
   {
     const toml::node* n = r.Required(root, "", "matrix");
     const toml::table& m = r.Table(*n, "matrix");
-    r.OnlyKeys(m, "matrix", {"mu", "methods", "position_error", "magnitude", "engines"});
+    r.OnlyKeys(m, "matrix", {"mu", "methods", "position_error", "friction_error", "magnitude", "engines"});
     auto numbers = [&](const char* key, std::vector<double>& out, double lo, double hi, bool lo_open) {
       const std::string k = std::string("matrix.") + key;
       const toml::node* a = r.Required(m, "matrix", key);
@@ -361,6 +409,10 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& source, con
     };
     numbers("mu", spec.mu, 0.0, 100.0, true);
     numbers("position_error", spec.position_error, 0.0, 0.5, false);
+    if (m.get("friction_error")) {
+      spec.friction_error.clear();
+      numbers("friction_error", spec.friction_error, 0.0, 1.0, false);
+    }
     numbers("magnitude", spec.magnitude, 0.0, 1000.0, false);
     {
       methods_node = r.Required(m, "matrix", "methods");

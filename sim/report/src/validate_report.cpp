@@ -33,6 +33,7 @@ ReportJson RunJson(const SimObject& object, const ValidationResult& r, const Pla
   j["mu"] = config.mu;
   j["method"] = plan.method;
   j["min_quality"] = plan.min_quality;
+  if (plan.friction_margin > 0.0) j["friction_margin"] = plan.friction_margin;
   j["seed"] = config.seed;
   j["engine"] = EngineJson(info);
   j["found_grasp"] = r.found;
@@ -100,12 +101,13 @@ std::string RunSummary(const SimObject& object, const ValidationResult& r, const
   // Which grasp: plan's default plans with Q = 0, so it may pick another.
   s += Printf(
       "planned with minimum quality Q = %g (%s); `trigrasp plan --object %s --mu %g --method %s "
-      "--min-quality %g` plans this grasp (plan's default, Q = 0, may pick another)\n",
+      "--min-quality %g%s` plans this grasp (plan's default, Q = 0, may pick another)\n",
       plan.min_quality,
       options.min_quality
           ? "--min-quality"
           : Printf("the margin magnitude %g calls for, docs/protocol.md", config.params.magnitude).c_str(),
-      options.object_path.c_str(), config.mu, options.method.c_str(), plan.min_quality);
+      options.object_path.c_str(), config.mu, options.method.c_str(), plan.min_quality,
+      plan.friction_margin > 0.0 ? Printf(" --friction-margin %g", plan.friction_margin).c_str() : "");
   if (!r.found) return s + "no verified grasp with certified arcs: nothing to simulate\n";
   s += Printf("grasp I=%s J=%s K=%s (min region %d samples)\n", FormatInterval(r.grasp.I, n).c_str(),
               FormatInterval(r.grasp.J, n).c_str(), FormatInterval(r.grasp.K, n).c_str(), r.grasp.min_region);
@@ -136,6 +138,7 @@ ValidateReport RunValidateReport(const std::vector<const Engine*>& engines, cons
   // sample grasp has none (RunValidation takes the first that has them).
   plan_options.max_grasps = 3;
   plan_options.min_quality = options.min_quality ? *options.min_quality : QualityForMagnitude(config.params.magnitude);
+  plan_options.friction_margin = options.friction_margin;
   report.plan = MakeRegionPlanner(options.method)->Run(prepared.object, config.mu, plan_options);
   std::vector<ReportJson> runs;
   std::vector<std::string> names;

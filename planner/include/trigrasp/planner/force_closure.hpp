@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <string>
 #include <vector>
 
 namespace trigrasp {
@@ -24,6 +25,12 @@ using Triple = std::array<Contact, 3>;
 /// Friction half-angle phi = atan(mu). Throws InputError unless mu is finite
 /// and > 0.
 double FrictionHalfAngle(double mu);
+
+/// mu (1 - @p fraction): the friction of a contact @p fraction more slippery
+/// than mu, as the engines simulate a friction error and a planner plans
+/// with a friction margin. Throws InputError naming @p what and the value
+/// unless fraction is in [0, 1), and for bad mu.
+double LoweredFriction(double mu, double fraction, const std::string& what);
 
 /// Exact test: the six primitive wrenches (r_i, p_i x r_i), (l_i, p_i x l_i),
 /// with r = angle theta - phi and l = theta + phi (eqs. 2-3), positively span

@@ -25,7 +25,7 @@
 namespace trigrasp {
 
 /// Options shared by every planner. Invariant: max_grasps >= 0,
-/// min_quality >= 0 and finite.
+/// min_quality >= 0 and finite, friction_margin in [0, 1).
 struct PlannerOptions {
   /// Grasps to return, best first. 0: compute the partition T_pn only
   /// (every planner), no grasp.
@@ -34,6 +34,10 @@ struct PlannerOptions {
   /// least Q (ObjectWrenchFrame). 0 is plain force closure, the paper's
   /// definition.
   double min_quality = 0.0;
+  /// D: plan at mu (1 - D) (LoweredFriction), so that the grasps stay force
+  /// closure when the real friction is up to a fraction D lower than the
+  /// mu given. 0 plans at mu.
+  double friction_margin = 0.0;
   /// paper: cells of maximum C that Algorithm 2 is applied to.
   int max_cells = 8;
   /// optimal: block triples the search may decide before it returns the
@@ -63,7 +67,8 @@ struct PlanTimings {
 /// has verified == true.
 struct Plan {
   std::string method;                      ///< "paper" or "optimal".
-  double mu = 0.0;                         ///< Friction coefficient.
+  double mu = 0.0;                         ///< Friction coefficient given.
+  double friction_margin = 0.0;            ///< D: everything was planned at mu (1 - D).
   double min_quality = 0.0;                ///< Q the grasps satisfy.
   std::optional<Partition> partition;      ///< T_pn, when computed.
   std::vector<IndependentRegions> grasps;  ///< Certified grasps, best first.

@@ -23,10 +23,12 @@ namespace trigrasp::sim {
 /// (a) A disc of radius 1 (object units), fingers at 120 degrees in the
 /// middle of edges, pure torques +tau and -tau swept to their breaking
 /// magnitude. Predicted: 3 mu F R with R the distance from the centre to the
-/// contact point (the face plus the engine skin).
+/// contact point (the face plus the engine skin), mu the simulated friction
+/// mu (1 - friction_error) (PrepareGrasp).
 struct DiscTorqueCheck {
   int sides = 128;                          ///< Polygon sides.
   double mu = 0.5;                          ///< Friction.
+  double friction_error = 0.0;              ///< The engine simulates mu (1 - friction_error).
   double grip_force = 0.0;                  ///< F (engine units).
   double contact_radius = 0.0;              ///< R (engine units).
   double predicted_torque = 0.0;            ///< 3 mu F R.
@@ -37,7 +39,7 @@ struct DiscTorqueCheck {
 };
 
 DiscTorqueCheck CheckDiscTorque(const Engine& engine, int sides, double mu, const ProtocolParams& params,
-                                int bisections = 10);
+                                int bisections = 10, double friction_error = 0.0);
 
 /// How a trial is labelled by the exact test (Section II-C) at the
 /// simulated contacts: margin = atan(mu) - atan(mu*) (mu* the critical

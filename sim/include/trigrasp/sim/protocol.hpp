@@ -111,12 +111,14 @@ class NonFiniteStateError : public InputError {
 };
 
 /// A grasp ready to simulate. Invariant: scene.fingers[i].axis_world ==
-/// preload.direction[i]; contacts[i] is ToContact(geometry[i]).
+/// preload.direction[i]; contacts[i] is ToContact(geometry[i]);
+/// scene.mu == LoweredFriction(mu, friction_error) (force_closure.hpp).
 struct GraspSetup {
   std::array<ContactGeometry, 3> geometry{};  ///< Where the fingers touch.
   Triple contacts{};                          ///< The same, as analytic contacts (engine units).
-  double mu = 0.0;                            ///< Friction coefficient.
-  bool analytic_fc = false;                   ///< IsForceClosure(contacts, mu).
+  double mu = 0.0;                            ///< Planned friction coefficient (the preload's).
+  double friction_error = 0.0;                ///< The engines simulate mu (1 - friction_error) (scene.mu).
+  bool analytic_fc = false;                   ///< IsForceClosure(contacts, scene.mu): at the simulated friction.
   double critical_mu = 0.0;                   ///< CriticalFriction(contacts).
   double local_faceting = 0.0;                ///< Largest local faceting of the three contacts (rad).
   Preload preload;                            ///< Forces of the squeeze.
@@ -125,10 +127,14 @@ struct GraspSetup {
 };
 
 /// Locates the contacts, computes the analytic verdict and the preload, and
-/// builds the scene. Throws InputError for a position outside [1, N+1), two
-/// contacts closer than a finger diameter plus skin, or bad mu / params.
+/// builds the scene. With @p friction_error the contacts are more slippery
+/// than planned: the preload is still computed at the planned @p mu (the
+/// controller knows no better), while the engines simulate, and the analytic
+/// verdict judges, mu (1 - friction_error) (LoweredFriction). Throws InputError
+/// for a position outside [1, N+1), two contacts closer than a finger
+/// diameter plus skin, or bad mu / friction_error / params.
 GraspSetup PrepareGrasp(const SimObject& object, const std::array<double, 3>& s, double mu,
-                        const ProtocolParams& params, double polygon_skin);
+                        const ProtocolParams& params, double polygon_skin, double friction_error = 0.0);
 
 /// Outcome of one run: the settle and the hold in one direction.
 struct RunOutcome {

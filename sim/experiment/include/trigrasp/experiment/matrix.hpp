@@ -28,26 +28,38 @@ struct MatrixCell {
   int error = 0;      ///< Into spec.position_error.
   int magnitude = 0;  ///< Into spec.magnitude.
   int engine = 0;     ///< Into spec.engines.
+  int friction = 0;   ///< Into spec.friction_error.
 };
 
 /// Every cell, in the canonical order: objects, mu, methods, position
-/// errors, magnitudes, engines (the last varies fastest).
+/// errors, friction errors, magnitudes, engines (the last varies fastest).
 std::vector<MatrixCell> EnumerateCells(const ExperimentSpec& spec);
 
 /// The printed values of a cell, exactly as they appear in every CSV:
 /// numbers by "%.6g", the method the arm's name. (Folders written before the
-/// regions arms had the error axis label their error "region".)
+/// regions arms had the error axis label their error "region".) A friction
+/// error of "0" (the planned mu simulated; folders written before the
+/// friction axis have no other) leaves the cell's id and row name as they
+/// were without the axis.
 struct CellLabels {
   std::string object, mu, method, position_error, magnitude, engine;
+  std::string friction_error = "0";  ///< The engines simulate mu (1 - friction_error).
 };
 CellLabels LabelCell(const ExperimentSpec& spec, const MatrixCell& cell);
 
 /// A file-name-safe identifier, unique within the spec, e.g.
-/// "ellipse40_mu0.3_centres_e0.01_m0.05_box2d".
+/// "ellipse40_mu0.3_centres_e0.01_m0.05_box2d", with "_f0.2" after the
+/// positioning error at a friction error of 0.2.
 std::string CellId(const ExperimentSpec& spec, const MatrixCell& cell);
 
+/// The part of a per-cell plot's file name that names its object, mu and
+/// engine (and friction error when not 0), e.g. "ellipse40_mu0.3_box2d" or
+/// "ellipse40_mu0.3_box2d_f0.2" (plots/rate_vs_error_TAG.svg).
+std::string PlotFileTag(const CellLabels& labels);
+
 /// The row name used in messages, e.g.
-/// "ellipse40 mu=0.3 centres error=0.01 magnitude=0.05 box2d".
+/// "ellipse40 mu=0.3 centres error=0.01 magnitude=0.05 box2d", with
+/// " friction_error=0.2" after the error at a friction error of 0.2.
 std::string RowName(const CellLabels& labels);
 
 /// A deterministic slice of the matrix: cell c (0-based, canonical order)
@@ -64,8 +76,9 @@ inline bool InShard(int cell_index, const Shard& s) { return cell_index % s.n ==
 std::uint64_t Fnv1a64(const std::string& text);
 
 /// The stream of a cell's contacts: FNV-1a of "object|mu|method|error". The
-/// magnitude and the engine are left out on purpose, so trial t of every
-/// magnitude and engine uses the same contacts (paired comparisons).
+/// friction error, the magnitude and the engine are left out on purpose, so
+/// trial t of every friction error, magnitude and engine uses the same
+/// contacts (paired comparisons).
 std::uint64_t ContactStream(const CellLabels& labels);
 
 /// Seed of trial @p trial (0-based) of a cell: sim::TrialSeed(run seed,
@@ -74,7 +87,7 @@ std::uint64_t CellTrialSeed(std::uint64_t run_seed, const CellLabels& labels, in
 
 /// What one planner gives for one object and friction coefficient.
 struct PlannerGrasps {
-  std::string planner;                     ///< "paper" or "optimal".
+  std::string planner;                     ///< A PlannerLabel: "optimal", "paper", "optimal_fm0.1", ...
   std::vector<IndependentRegions> grasps;  ///< Verified independent regions, best first.
   std::vector<trigrasp::Cell>
       grasp_cells;  ///< The T_pn cell each grasp grew from (empty cells for the optimal planner).

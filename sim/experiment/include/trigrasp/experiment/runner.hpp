@@ -26,6 +26,7 @@ struct TrialRequest {
   double mu = 0.0;                         ///< Friction coefficient.
   std::array<double, 3> s{};               ///< 1-based boundary positions.
   double magnitude = 0.0;                  ///< Disturbance, relative to F.
+  double friction_error = 0.0;             ///< The engine simulates mu (1 - friction_error).
 };
 
 /// What a trial gave. valid is false when the grasp could not be set up

@@ -28,13 +28,29 @@ std::string MethodName(Method m);
 /// planner whose grasp it draws from. Its name is the method's label in every
 /// output: "regions" and "centres" use the spec's [planner] method (so specs
 /// with one planner keep their labels), "paper_regions", "optimal_centres",
-/// ... name their planner. Invariant: planner is empty exactly for
+/// ... name their planner, and "optimal_fm0.1_regions" a planner with a
+/// friction margin (PlannerLabel). Invariant: planner is empty exactly for
 /// kBestQuality and kRandomFc.
 struct Arm {
   Method method = Method::kRegions;  ///< Where the fingers go.
-  std::string planner;               ///< "paper" or "optimal" for regions and centres, else empty.
+  std::string planner;               ///< A PlannerLabel for regions and centres, else empty.
   std::string name;                  ///< As written in the spec's matrix.methods.
 };
+
+/// A planner the arms draw from: a RegionPlannerNames name and the friction
+/// margin D it plans with (PlannerOptions::friction_margin, mu (1 - D)).
+struct SpecPlanner {
+  std::string name = "optimal";  ///< "optimal" or "paper".
+  double friction_margin = 0.0;  ///< D in [0, 1).
+};
+
+/// The planner's label in every output: its name, with "_fm" and D
+/// ("%.6g") after it when D > 0: "optimal", "optimal_fm0.1".
+std::string PlannerLabel(const SpecPlanner& planner);
+
+/// The planner a PlannerLabel names. Throws InputError for a text that is
+/// not one.
+SpecPlanner ParsePlannerLabel(const std::string& label);
 
 /// One published result of the paper (Section IV), shown beside ours in
 /// Table I. Text fields are printed as given.
@@ -64,7 +80,8 @@ struct SpecObject {
 };
 
 /// A whole spec. Invariants (checked by ParseSpec): every list non-empty and
-/// free of duplicates, mu > 0, position errors in [0, 0.5), magnitudes >= 0,
+/// free of duplicates, mu > 0, position errors in [0, 0.5), friction errors
+/// in [0, 1), magnitudes >= 0,
 /// trials >= 1, engine names known to MakeEngine, protocol valid.
 struct ExperimentSpec {
   std::string source;               ///< Spec file path, for messages.
@@ -82,6 +99,10 @@ struct ExperimentSpec {
   /// says) is then moved by an arc length drawn uniformly from [-e P, e P],
   /// P the perimeter (so e is a fraction of it).
   std::vector<double> position_error;
+  /// Friction errors delta in [0, 1), for every method: the engines simulate
+  /// mu (1 - delta) while the planner (and the preload) keep the planned mu.
+  /// {0} without the key.
+  std::vector<double> friction_error{0.0};
   std::vector<double> magnitude;     ///< Disturbance magnitudes, relative to the grip F.
   std::vector<std::string> engines;  ///< Engine names.
   sim::ProtocolParams protocol;      ///< Every protocol parameter but magnitude.
@@ -98,8 +119,9 @@ struct ExperimentSpec {
   bool planning_time = false;
 };
 
-/// The planners the spec's arms draw from, [planner] method first (it is
-/// always planned: Table I shows it), then the others in arm order.
+/// The planners the spec's arms draw from (PlannerLabel), [planner] method
+/// first (it is always planned: Table I shows it), then the others in arm
+/// order.
 std::vector<std::string> SpecPlanners(const ExperimentSpec& spec);
 
 /// Reads and checks a spec. Throws InputError "FILE:LINE: problem" naming

@@ -21,6 +21,7 @@ struct ValidateOptions {
   std::string object_path;            ///< The object's file, recorded in the JSON and the replay lines.
   std::string method = "optimal";     ///< Planner (MakeRegionPlanner).
   std::optional<double> min_quality;  ///< Plan's minimum quality; none: QualityForMagnitude(params.magnitude).
+  double friction_margin = 0.0;       ///< Plan at mu (1 - friction_margin) (PlannerOptions).
 };
 
 /// A validate run in one or two engines and its rendering.
