@@ -58,7 +58,8 @@ void BindExperiment(py::module_& m) {
           "experiment.json as a dict: every parameter, the matrix and the engines.")
       .def_property_readonly(
           "trials", [](const PyExperiment& e) { return CsvColumns(FolderFile(e.dir, "trials.csv")); },
-          "trials.csv as a dict of numpy arrays, one per column (object, mu, method, position_error, magnitude, "
+          "trials.csv as a dict of numpy arrays, one per column (object, mu, method, position_error, friction_error, "
+          "magnitude, "
           "engine, trial, seed, s1, s2, s3, status, analytic_fc, held, ...).")
       .def_property_readonly(
           "cells", [](const PyExperiment& e) { return CsvColumns(FolderFile(e.dir, "summary.csv")); },
@@ -70,10 +71,14 @@ void BindExperiment(py::module_& m) {
           "thresholds",
           [](const PyExperiment& e) {
             py::object a = JsonLoads(FolderFile(e.dir, "analysis.json"));
-            return py::dict("target"_a = a["target"], "pooled"_a = a["pooled"], "per_object"_a = a["per_object"]);
+            py::object friction = py::list();
+            if (a.contains("pooled_friction")) friction = a["pooled_friction"];
+            return py::dict("target"_a = a["target"], "pooled"_a = a["pooled"], "per_object"_a = a["per_object"],
+                            "friction"_a = friction);
           },
           "The positioning error at which each method's held rate falls below the target (analysis.json): target, "
-          "pooled and per_object, lists of dicts with estimate, low, high and the cell they belong to.")
+          "pooled and per_object, lists of dicts with estimate, low, high and the cell they belong to; friction: the "
+          "friction error's (pooled_friction, empty without a friction axis).")
       .def_property_readonly(
           "pairwise",
           [](const PyExperiment& e) {

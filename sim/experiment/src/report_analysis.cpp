@@ -188,9 +188,10 @@ std::string FrictionThresholdsIntro(const AnalysisInput& in) {
          "`thresholds.md`, along the friction error: the first crossing of 0.95, interpolated; low the largest "
          "level (below high) whose Wilson 95% lower bound is at least 0.95, high the smallest level whose Wilson "
          "95% upper bound is below 0.95 (pointwise bounds, not simultaneous over the grid); `> d`: never "
-         "(confidently) below; `none`: below 0.95 already at the planned mu. Under each table, what the margin "
-         "costs: the shortest certified arc of the grasp each method's planner places fingers on, in percent of "
-         "the perimeter, averaged over the objects (the regions' size; '-' for methods without regions).\n\n" +
+         "(confidently) below; `none`: below 0.95 already at the planned mu. Then each object's held rates, and "
+         "what the margin costs: the shortest certified arc of the grasp each method's planner places fingers on, "
+         "in percent of the perimeter, averaged over the objects (the regions' size; '-' for methods without "
+         "regions).\n\n" +
          in.protocol_line;
 }
 
@@ -244,6 +245,38 @@ std::string ThresholdTables(const AnalysisInput& in, const ThresholdAxis& axis, 
             jpooled.push_back(j);
           }
           t.rows.push_back(row);
+        }
+        md += MarkdownTable(t);
+      }
+    }
+  }
+  return md;
+}
+
+// Each object's held rate (Wilson 95% interval, held/valid) of every method
+// at each friction error: a table per magnitude, engine and positioning error.
+std::string FrictionPerObjectTables(const AnalysisInput& in) {
+  const MetaView& meta = in.meta;
+  std::string md;
+  for (const auto& g : meta.magnitudes) {
+    for (const auto& x : meta.engine_names) {
+      for (const auto& [e_value, e] : in.position.levels) {
+        TextTable t;
+        t.caption = in.caption_prefix + "Per object: held rate against the friction error, magnitude " + g + ", " + x +
+                    ", positioning error " + e;
+        t.header = {"Object", "mu", "Method"};
+        for (const auto& [f_value, f] : in.friction.levels) t.header.push_back("delta = " + f);
+        for (const auto& o : in.objects) {
+          for (const auto& mu : meta.mus) {
+            for (const auto& m : meta.methods) {
+              std::vector<std::string> row{o, mu, m};
+              for (const auto& [f_value, f] : in.friction.levels) {
+                const auto it = in.by.find(CellKey(CellLabels{o, mu, m, e, g, x, f}));
+                row.push_back(it == in.by.end() ? std::string("missing") : RateText(*it->second, false));
+              }
+              t.rows.push_back(row);
+            }
+          }
         }
         md += MarkdownTable(t);
       }
@@ -495,7 +528,8 @@ void RenderAnalysis(const MetaView& meta, const json& planning, const std::strin
   if (meta.friction_axis) {
     json jfriction = json::array();
     const std::string friction = FrictionThresholdsIntro(in) + ThresholdTables(in, in.friction, jfriction) +
-                                 "## What the margin costs\n\n" + RegionSizeTable(in);
+                                 "## Per object\n\n" + FrictionPerObjectTables(in) + "## What the margin costs\n\n" +
+                                 RegionSizeTable(in);
     jout["pooled_friction"] = jfriction;
     Emit(report, "plots/pooled_rate_vs_friction.svg", PooledFigure(in, in.friction));
     Emit(report, "friction.md", friction);

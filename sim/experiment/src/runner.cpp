@@ -7,6 +7,7 @@
 #include "trigrasp/experiment/report.hpp"
 #include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/folder_lock.hpp"
+#include "trigrasp/planner/force_closure.hpp"
 #include "trigrasp/planner/interval.hpp"
 #include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/planner/progress.hpp"
@@ -839,8 +840,11 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
         const bool primary = pg.planner == spec.planner;
         const std::string label =
             spec.objects[o].name + "_mu" + Printf("%.6g", spec.mu[m]) + (primary ? "" : "_" + pg.planner);
+        // The cones at the friction the planner planned with (a friction margin's lowered mu).
+        const double planned_mu =
+            LoweredFriction(spec.mu[m], ParsePlannerLabel(pg.planner).friction_margin, "friction margin");
         WriteFileAtomic((dir / "figures" / (label + "_regions.svg")).string(),
-                        RenderRegionsSvg(spec.objects[o].object, spec.mu[m], pg.grasps.front(),
+                        RenderRegionsSvg(spec.objects[o].object, planned_mu, pg.grasps.front(),
                                          spec.objects[o].name + ", mu = " + Printf("%.6g", spec.mu[m]) + ": " +
                                              pg.planner + " planner's independent regions (rank 1)"));
       }
