@@ -385,6 +385,8 @@ TEST_P(FrictionErrorInEveryEngine, DiscBreaksAtTheSimulatedFriction) {
   EXPECT_TRUE(low.pass) << low.ratio[0] << " " << low.ratio[1];
   EXPECT_NEAR(low.predicted_torque, 0.6 * planned.predicted_torque, 1e-9 * planned.predicted_torque);
   for (size_t k = 0; k < 2; ++k) {
+    RecordProperty(k == 0 ? "breaking_ratio_plus" : "breaking_ratio_minus",
+                   Printf("%.4f", low.breaking_torque[k] / planned.breaking_torque[k]));
     EXPECT_NEAR(low.breaking_torque[k] / planned.breaking_torque[k], 0.6, 0.06)
         << low.breaking_torque[k] << " vs " << planned.breaking_torque[k];
   }
@@ -416,6 +418,8 @@ TEST_P(FrictionErrorInEveryEngine, ThresholdGraspsHoldAboveTheirCriticalFriction
     }
     ++pairs;
   }
+  RecordProperty("held_at_2_mu_star", std::to_string(held_above) + "/" + std::to_string(pairs));
+  RecordProperty("held_at_half_mu_star", std::to_string(held_below) + "/" + std::to_string(pairs));
   EXPECT_EQ(held_below, 0);
   EXPECT_GE(held_above, pairs - 1) << held_above << "/" << pairs;
 }
