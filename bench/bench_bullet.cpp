@@ -8,10 +8,10 @@
 // (compiler, flags and CPU go in its context).
 
 #include "trigrasp/planner/shapes.hpp"
-#include "trigrasp/sim/engines.hpp"
 #include "trigrasp/sim/geometry.hpp"
 #include "trigrasp/sim/judge.hpp"
 #include "trigrasp/sim/protocol.hpp"
+#include "trigrasp/sim_engines/engines.hpp"
 
 #include "bench_main.hpp"
 

@@ -7,9 +7,9 @@
 // planner budget and the scaling.md/.csv/.json/.svg rendering.
 // Run: BENCH=bench_scaling bench/run_bench.sh
 
-#include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/object_io.hpp"
-#include "trigrasp/planner/scaling_study.hpp"
+#include "trigrasp/planner_report/scaling_study.hpp"
+#include "trigrasp/support/atomic_file.hpp"
 
 #include "bench_main.hpp"
 

@@ -1,3 +1,8 @@
+# The experiment layer (experiment/): the application library above the
+# planner and the simulator, which the commands, the Python module and the
+# tests call.
+add_subdirectory(experiment)
+
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 

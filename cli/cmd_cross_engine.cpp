@@ -7,8 +7,8 @@
 #include "options.hpp"
 
 #include "trigrasp/planner/object_io.hpp"
-#include "trigrasp/sim/cross_engine_report.hpp"
-#include "trigrasp/sim/engines.hpp"
+#include "trigrasp/sim_engines/engines.hpp"
+#include "trigrasp/sim_report/cross_engine_report.hpp"
 
 #include <CLI/CLI.hpp>
 

@@ -10,12 +10,12 @@
 
 #include "trigrasp/experiment/demo.hpp"
 #include "trigrasp/experiment/runner.hpp"
-#include "trigrasp/planner/atomic_file.hpp"
-#include "trigrasp/planner/folder_lock.hpp"
-#include "trigrasp/planner/option_values.hpp"
-#include "trigrasp/planner/parallel.hpp"
-#include "trigrasp/planner/progress.hpp"
-#include "trigrasp/sim/engines.hpp"
+#include "trigrasp/sim_engines/engines.hpp"
+#include "trigrasp/support/atomic_file.hpp"
+#include "trigrasp/support/folder_lock.hpp"
+#include "trigrasp/support/option_values.hpp"
+#include "trigrasp/support/parallel.hpp"
+#include "trigrasp/support/progress.hpp"
 
 #include "demo_spec.hpp"  // kPaperSpecToml, generated from scenarios/experiments/paper.toml
 

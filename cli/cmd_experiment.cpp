@@ -9,10 +9,10 @@
 #include "trigrasp/experiment/report.hpp"
 #include "trigrasp/experiment/runner.hpp"
 #include "trigrasp/experiment/spec.hpp"
-#include "trigrasp/planner/folder_lock.hpp"
 #include "trigrasp/planner/object.hpp"
-#include "trigrasp/planner/parallel.hpp"
-#include "trigrasp/planner/progress.hpp"
+#include "trigrasp/support/folder_lock.hpp"
+#include "trigrasp/support/parallel.hpp"
+#include "trigrasp/support/progress.hpp"
 
 #include <CLI/CLI.hpp>
 

@@ -5,10 +5,10 @@
 #include "commands.hpp"
 #include "options.hpp"
 
-#include "trigrasp/planner/atomic_file.hpp"
-#include "trigrasp/planner/fc_space_report.hpp"
 #include "trigrasp/planner/object_io.hpp"
-#include "trigrasp/planner/option_values.hpp"
+#include "trigrasp/planner_report/fc_space_report.hpp"
+#include "trigrasp/support/atomic_file.hpp"
+#include "trigrasp/support/option_values.hpp"
 
 #include <CLI/CLI.hpp>
 

@@ -1,12 +1,12 @@
 /// `trigrasp generate-objects`: writes every committed scenario object from
-/// its generator (planner/src/generators.cpp), so anyone can regenerate
+/// its generator (planner/geometry/generators.cpp), so anyone can regenerate
 /// scenarios/objects/ and check it is unchanged.
 
 #include "commands.hpp"
 
-#include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/generators.hpp"
 #include "trigrasp/planner/object_io.hpp"
+#include "trigrasp/support/atomic_file.hpp"
 
 #include <CLI/CLI.hpp>
 

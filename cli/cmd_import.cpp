@@ -4,9 +4,9 @@
 
 #include "commands.hpp"
 
-#include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/silhouette/silhouette.hpp"
+#include "trigrasp/support/atomic_file.hpp"
 
 #include <CLI/CLI.hpp>
 

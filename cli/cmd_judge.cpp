@@ -5,8 +5,8 @@
 #include "options.hpp"
 
 #include "trigrasp/planner/object_io.hpp"
-#include "trigrasp/sim/engines.hpp"
-#include "trigrasp/sim/judge_report.hpp"
+#include "trigrasp/sim_engines/engines.hpp"
+#include "trigrasp/sim_report/judge_report.hpp"
 
 #include <CLI/CLI.hpp>
 

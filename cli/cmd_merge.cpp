@@ -5,7 +5,7 @@
 #include "commands.hpp"
 
 #include "trigrasp/experiment/runner.hpp"
-#include "trigrasp/planner/folder_lock.hpp"
+#include "trigrasp/support/folder_lock.hpp"
 
 #include <CLI/CLI.hpp>
 

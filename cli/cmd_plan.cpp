@@ -5,12 +5,12 @@
 #include "commands.hpp"
 #include "options.hpp"
 
-#include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/planner/optimal_regions.hpp"
-#include "trigrasp/planner/option_values.hpp"
-#include "trigrasp/planner/plan_report.hpp"
 #include "trigrasp/planner/region_planner.hpp"
+#include "trigrasp/planner_report/plan_report.hpp"
+#include "trigrasp/support/atomic_file.hpp"
+#include "trigrasp/support/option_values.hpp"
 
 #include <CLI/CLI.hpp>
 

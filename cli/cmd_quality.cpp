@@ -6,11 +6,11 @@
 
 #include "commands.hpp"
 
-#include "trigrasp/planner/atomic_file.hpp"
-#include "trigrasp/planner/option_values.hpp"
-#include "trigrasp/planner/partition_quality_report.hpp"
-#include "trigrasp/planner/progress.hpp"
+#include "trigrasp/planner_report/partition_quality_report.hpp"
 #include "trigrasp/silhouette/silhouette.hpp"
+#include "trigrasp/support/atomic_file.hpp"
+#include "trigrasp/support/option_values.hpp"
+#include "trigrasp/support/progress.hpp"
 
 #include <CLI/CLI.hpp>
 

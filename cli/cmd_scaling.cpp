@@ -5,9 +5,9 @@
 
 #include "commands.hpp"
 
-#include "trigrasp/planner/atomic_file.hpp"
-#include "trigrasp/planner/progress.hpp"
-#include "trigrasp/planner/scaling_study.hpp"
+#include "trigrasp/planner_report/scaling_study.hpp"
+#include "trigrasp/support/atomic_file.hpp"
+#include "trigrasp/support/progress.hpp"
 
 #include <CLI/CLI.hpp>
 

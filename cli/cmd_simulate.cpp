@@ -5,11 +5,11 @@
 #include "commands.hpp"
 #include "options.hpp"
 
-#include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/object_io.hpp"
-#include "trigrasp/planner/option_values.hpp"
-#include "trigrasp/sim/engines.hpp"
-#include "trigrasp/sim/simulate_report.hpp"
+#include "trigrasp/sim_engines/engines.hpp"
+#include "trigrasp/sim_report/simulate_report.hpp"
+#include "trigrasp/support/atomic_file.hpp"
+#include "trigrasp/support/option_values.hpp"
 
 #include <CLI/CLI.hpp>
 

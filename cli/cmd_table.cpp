@@ -6,7 +6,7 @@
 
 #include "trigrasp/experiment/report.hpp"
 #include "trigrasp/experiment/runner.hpp"
-#include "trigrasp/planner/folder_lock.hpp"
+#include "trigrasp/support/folder_lock.hpp"
 
 #include <CLI/CLI.hpp>
 

@@ -5,12 +5,12 @@
 #include "commands.hpp"
 #include "options.hpp"
 
-#include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/object_io.hpp"
-#include "trigrasp/planner/option_values.hpp"
-#include "trigrasp/planner/progress.hpp"
-#include "trigrasp/sim/engines.hpp"
-#include "trigrasp/sim/validate_report.hpp"
+#include "trigrasp/sim_engines/engines.hpp"
+#include "trigrasp/sim_report/validate_report.hpp"
+#include "trigrasp/support/atomic_file.hpp"
+#include "trigrasp/support/option_values.hpp"
+#include "trigrasp/support/progress.hpp"
 
 #include <CLI/CLI.hpp>
 

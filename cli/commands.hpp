@@ -6,9 +6,9 @@
 /// be written: kIoErrorExitStatus, 4).
 
 #include "trigrasp/experiment/spec.hpp"
-#include "trigrasp/planner/atomic_file.hpp"
-#include "trigrasp/planner/progress.hpp"
-#include "trigrasp/sim/report.hpp"
+#include "trigrasp/sim_report/physics_report.hpp"
+#include "trigrasp/support/atomic_file.hpp"
+#include "trigrasp/support/progress.hpp"
 
 #include <CLI/CLI.hpp>
 

@@ -8,7 +8,7 @@
 #include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/planner/region_planner.hpp"
 #include "trigrasp/silhouette/silhouette.hpp"
-#include "trigrasp/sim/judge_report.hpp"
+#include "trigrasp/sim_report/judge_report.hpp"
 
 #include <CLI/CLI.hpp>
 

@@ -31,6 +31,7 @@ find_package(ZLIB REQUIRED)
 trigrasp_add_test(test_silhouette)
 target_link_libraries(test_silhouette PRIVATE trigrasp::silhouette PNG::PNG ZLIB::ZLIB)
 trigrasp_add_test(test_svg)
+target_link_libraries(test_svg PRIVATE trigrasp::planner_report)
 # The plan figures' layout on the scenario objects and the MPEG-7 silhouettes.
 trigrasp_add_test(test_figure_layout)
 target_link_libraries(test_figure_layout PRIVATE trigrasp::planner_report trigrasp::silhouette)
@@ -78,7 +79,7 @@ target_link_libraries(test_sim_cli PRIVATE trigrasp::sim)  # QualityForMagnitude
 if(TRIGRASP_WITH_BULLET)
   target_compile_definitions(test_sim_cli PRIVATE TRIGRASP_WITH_BULLET=1)
 endif()
-# Experiments (sim/experiment/) and the Ferrari-Canny baseline grasp quality.
+# Experiments (cli/experiment/) and the Ferrari-Canny baseline grasp quality.
 trigrasp_add_test(test_grasp_quality)
 foreach(t test_experiment_spec test_experiment_runner test_experiment_regression test_experiment_analysis)
   trigrasp_add_test(${t} LABEL physics)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Mutation test of the CI regression gate: applies each fault of
-# sim/experiment/include/trigrasp/experiment/fault.hpp in turn (through
+# sim/fault/include/trigrasp/fault/fault.hpp in turn (through
 # TRIGRASP_FAULT, no source patched), runs the gate (ci.toml against
 # results/baselines/ci.json) and records whether it fails and by which rows
 # and measures (from the gate.md it leaves). Writes WORK_DIR/mutation.md.

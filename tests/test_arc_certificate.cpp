@@ -10,8 +10,8 @@
 #include "support/test_objects.hpp"
 #include "trigrasp/planner/generators.hpp"
 #include "trigrasp/planner/region_planner.hpp"
-#include "trigrasp/planner/scaling_study.hpp"
 #include "trigrasp/planner/shapes.hpp"
+#include "trigrasp/planner_report/scaling_study.hpp"
 
 #include <gtest/gtest.h>
 

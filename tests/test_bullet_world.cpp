@@ -3,7 +3,7 @@
 // the effective friction coefficient.
 
 #include "trigrasp/planner/planar.hpp"
-#include "trigrasp/sim/bullet_engine.hpp"
+#include "trigrasp/sim_bullet/bullet_engine.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // Every engine adapter passes the same tests through the protocol.
 #include "trigrasp/planner/planar.hpp"
-#include "trigrasp/sim/engines.hpp"
 #include "trigrasp/sim/judge.hpp"
 #include "trigrasp/sim/protocol.hpp"
+#include "trigrasp/sim_engines/engines.hpp"
 
 #include "trigrasp/planner/shapes.hpp"
 

@@ -1,10 +1,10 @@
 // Pairing, agreement and explanations of the cross-engine comparison, and a
 // tiny run of both engines on identical trials.
 
-#include "trigrasp/sim/cross_engine.hpp"
+#include "trigrasp/sim_cross/cross_engine.hpp"
 
-#include "trigrasp/sim/engines.hpp"
 #include "trigrasp/sim/statistics.hpp"
+#include "trigrasp/sim_engines/engines.hpp"
 
 #include <gtest/gtest.h>
 

@@ -5,13 +5,13 @@
 // passes, a change of seeds or of a plan is named.
 
 #include "trigrasp/experiment/analysis.hpp"
-#include "trigrasp/experiment/fault.hpp"
 #include "trigrasp/experiment/regression.hpp"
 #include "trigrasp/experiment/spec.hpp"
+#include "trigrasp/fault/fault.hpp"
 
-#include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/object.hpp"
-#include "trigrasp/planner/text.hpp"
+#include "trigrasp/support/atomic_file.hpp"
+#include "trigrasp/support/text.hpp"
 
 #include <gtest/gtest.h>
 

@@ -11,14 +11,14 @@
 #include "trigrasp/experiment/runner.hpp"
 #include "trigrasp/experiment/spec.hpp"
 
-#include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/force_closure.hpp"
 #include "trigrasp/planner/object_io.hpp"
-#include "trigrasp/planner/progress.hpp"
 #include "trigrasp/planner/shapes.hpp"
-#include "trigrasp/sim/engines.hpp"
 #include "trigrasp/sim/geometry.hpp"
 #include "trigrasp/sim/protocol.hpp"
+#include "trigrasp/sim_engines/engines.hpp"
+#include "trigrasp/support/atomic_file.hpp"
+#include "trigrasp/support/progress.hpp"
 
 #include "support/messages.hpp"
 #include "support/test_objects.hpp"

@@ -5,9 +5,9 @@
 #include "trigrasp/experiment/matrix.hpp"
 #include "trigrasp/experiment/spec.hpp"
 
-#include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/planner/shapes.hpp"
+#include "trigrasp/support/atomic_file.hpp"
 
 #include <gtest/gtest.h>
 

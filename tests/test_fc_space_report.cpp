@@ -1,7 +1,7 @@
 // Tests of fc_space_report.hpp: the table and JSON of `trigrasp fcspace`
 // carry ComputeFcSpace's counts and shares.
 
-#include "trigrasp/planner/fc_space_report.hpp"
+#include "trigrasp/planner_report/fc_space_report.hpp"
 
 #include "trigrasp/planner/shapes.hpp"
 

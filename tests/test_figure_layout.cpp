@@ -7,10 +7,10 @@
 // outline.
 
 #include "trigrasp/planner/generators.hpp"
-#include "trigrasp/planner/plan_report.hpp"
 #include "trigrasp/planner/region_planner.hpp"
-#include "trigrasp/planner/svg_writer.hpp"
+#include "trigrasp/planner_report/plan_report.hpp"
 #include "trigrasp/silhouette/silhouette.hpp"
+#include "trigrasp/support/svg_writer.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
 // folder_lock.hpp: one process per output folder. A second holder is
 // refused naming the first's pid, a dead holder's lock is taken over with a
 // warning naming it, and the lock file goes with its holder.
-#include "trigrasp/planner/folder_lock.hpp"
+#include "trigrasp/support/folder_lock.hpp"
 
-#include "trigrasp/planner/atomic_file.hpp"
+#include "trigrasp/support/atomic_file.hpp"
 
 #include "support/messages.hpp"
 

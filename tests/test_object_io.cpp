@@ -1,7 +1,7 @@
 #include "trigrasp/planner/object_io.hpp"
 
-#include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/shapes.hpp"
+#include "trigrasp/support/atomic_file.hpp"
 
 #include "support/messages.hpp"
 

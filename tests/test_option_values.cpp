@@ -1,6 +1,6 @@
 // option_values.hpp: the numbers, counts and thread counts every command
 // reads, each failure one message naming the option and the value.
-#include "trigrasp/planner/option_values.hpp"
+#include "trigrasp/support/option_values.hpp"
 
 #include "support/messages.hpp"
 

@@ -2,12 +2,12 @@
 // measures every object at every mu in order, stops cleanly, and renders
 // the numbers MeasurePartitionQuality gives into its three files.
 
-#include "trigrasp/planner/partition_quality_report.hpp"
+#include "trigrasp/planner_report/partition_quality_report.hpp"
 
-#include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/generators.hpp"
 #include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/planner/shapes.hpp"
+#include "trigrasp/support/atomic_file.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

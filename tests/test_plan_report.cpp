@@ -2,13 +2,13 @@
 // plan`) and of the helpers it brought beside their kin: FormatCellRun
 // (interval.hpp) and WriteFilesAtomic (atomic_file.hpp).
 
-#include "trigrasp/planner/plan_report.hpp"
+#include "trigrasp/planner_report/plan_report.hpp"
 
-#include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/interval.hpp"
 #include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/planner/shapes.hpp"
-#include "trigrasp/planner/text.hpp"
+#include "trigrasp/support/atomic_file.hpp"
+#include "trigrasp/support/text.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -1,6 +1,6 @@
 // progress.hpp: Ctrl-C, SIGTERM and SIGHUP stop a run instead of killing it, and the bars a
 // long run draws stay off a stderr that is not a terminal.
-#include "trigrasp/planner/progress.hpp"
+#include "trigrasp/support/progress.hpp"
 
 #include <gtest/gtest.h>
 

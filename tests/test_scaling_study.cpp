@@ -2,11 +2,11 @@
 // bench_scaling time, the exponent fit, the study loop with its planner
 // budget and Ctrl-C, and the rendering of its four files.
 
-#include "trigrasp/planner/scaling_study.hpp"
+#include "trigrasp/planner_report/scaling_study.hpp"
 
-#include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/planner/shapes.hpp"
+#include "trigrasp/support/atomic_file.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

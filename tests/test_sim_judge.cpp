@@ -2,7 +2,7 @@
 #include "trigrasp/sim/judge.hpp"
 
 #include "support/engine_test.hpp"
-#include "trigrasp/sim/engines.hpp"
+#include "trigrasp/sim_engines/engines.hpp"
 
 #include <gtest/gtest.h>
 

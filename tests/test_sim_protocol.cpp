@@ -3,7 +3,7 @@
 #include "support/engine_test.hpp"
 #include "support/messages.hpp"
 #include "trigrasp/planner/shapes.hpp"
-#include "trigrasp/sim/engines.hpp"
+#include "trigrasp/sim_engines/engines.hpp"
 
 #include <gtest/gtest.h>
 

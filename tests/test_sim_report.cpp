@@ -1,14 +1,14 @@
 // The physics commands' reports (sim/report): what each hands back to be
 // written agrees with the results it ran, names its files, follows the
 // thread-independence the reports promise and says when it is partial.
-#include "trigrasp/sim/cross_engine_report.hpp"
-#include "trigrasp/sim/judge_report.hpp"
-#include "trigrasp/sim/report.hpp"
-#include "trigrasp/sim/simulate_report.hpp"
-#include "trigrasp/sim/validate_report.hpp"
+#include "trigrasp/sim_report/cross_engine_report.hpp"
+#include "trigrasp/sim_report/judge_report.hpp"
+#include "trigrasp/sim_report/physics_report.hpp"
+#include "trigrasp/sim_report/simulate_report.hpp"
+#include "trigrasp/sim_report/validate_report.hpp"
 
-#include "trigrasp/sim/engines.hpp"
 #include "trigrasp/sim/statistics.hpp"
+#include "trigrasp/sim_engines/engines.hpp"
 
 #include "support/messages.hpp"
 

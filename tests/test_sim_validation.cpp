@@ -5,7 +5,7 @@
 #include "trigrasp/planner/generators.hpp"
 #include "trigrasp/planner/planar.hpp"
 #include "trigrasp/planner/shapes.hpp"
-#include "trigrasp/sim/engines.hpp"
+#include "trigrasp/sim_engines/engines.hpp"
 
 #include <gtest/gtest.h>
 

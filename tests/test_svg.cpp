@@ -1,4 +1,4 @@
-#include "trigrasp/planner/svg.hpp"
+#include "trigrasp/planner_report/plan_figures.hpp"
 
 #include "trigrasp/planner/force_closure.hpp"
 #include "trigrasp/planner/independent_regions.hpp"

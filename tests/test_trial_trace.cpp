@@ -3,12 +3,12 @@
 // the run's hold) with the poses the world reported, and its SVG animates
 // the object, the fingers and, for a disturbed run, the disturbance arrow.
 
-#include "trigrasp/sim/trial_trace.hpp"
+#include "trigrasp/sim_report/trial_trace.hpp"
 
 #include "trigrasp/sim/directions.hpp"
-#include "trigrasp/sim/engines.hpp"
 #include "trigrasp/sim/judge.hpp"
-#include "trigrasp/sim/simulate_report.hpp"
+#include "trigrasp/sim_engines/engines.hpp"
+#include "trigrasp/sim_report/simulate_report.hpp"
 
 #include <gtest/gtest.h>
 

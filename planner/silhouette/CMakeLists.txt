@@ -1,5 +1,5 @@
 # Objects from silhouette images: the PNG reader (libpng) and boundary
-# tracing. Kept apart from the planner, which depends on Eigen only.
+# tracing. Kept apart from the planner, which depends on Eigen and the support library only.
 find_package(PNG REQUIRED)
 add_library(trigrasp_silhouette
   src/png.cpp

@@ -6,9 +6,9 @@
 
 #include "trigrasp/experiment/runner.hpp"
 #include "trigrasp/experiment/spec.hpp"
-#include "trigrasp/planner/atomic_file.hpp"
-#include "trigrasp/planner/option_values.hpp"
-#include "trigrasp/planner/parallel.hpp"
+#include "trigrasp/support/atomic_file.hpp"
+#include "trigrasp/support/option_values.hpp"
+#include "trigrasp/support/parallel.hpp"
 
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>

@@ -5,13 +5,13 @@
 #include "bindings.hpp"
 #include "long_call.hpp"
 
-#include "trigrasp/planner/atomic_file.hpp"
-#include "trigrasp/planner/option_values.hpp"
-#include "trigrasp/planner/text.hpp"
-#include "trigrasp/sim/engines.hpp"
-#include "trigrasp/sim/judge_report.hpp"
-#include "trigrasp/sim/simulate_report.hpp"
-#include "trigrasp/sim/validate_report.hpp"
+#include "trigrasp/sim_engines/engines.hpp"
+#include "trigrasp/sim_report/judge_report.hpp"
+#include "trigrasp/sim_report/simulate_report.hpp"
+#include "trigrasp/sim_report/validate_report.hpp"
+#include "trigrasp/support/atomic_file.hpp"
+#include "trigrasp/support/option_values.hpp"
+#include "trigrasp/support/text.hpp"
 
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>

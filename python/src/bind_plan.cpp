@@ -5,12 +5,12 @@
 #include "bindings.hpp"
 #include "long_call.hpp"
 
-#include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/object_io.hpp"
-#include "trigrasp/planner/option_values.hpp"
-#include "trigrasp/planner/plan_report.hpp"
 #include "trigrasp/planner/region_planner.hpp"
-#include "trigrasp/planner/text.hpp"
+#include "trigrasp/planner_report/plan_report.hpp"
+#include "trigrasp/support/atomic_file.hpp"
+#include "trigrasp/support/option_values.hpp"
+#include "trigrasp/support/text.hpp"
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>

@@ -9,7 +9,7 @@
 /// trial starts; what finished is kept, as the CLI's Ctrl-C does), waits for
 /// the call to return and is raised.
 
-#include "trigrasp/sim/report.hpp"
+#include "trigrasp/sim_report/physics_report.hpp"
 
 #include <pybind11/pybind11.h>
 

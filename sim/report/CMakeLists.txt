@@ -6,7 +6,7 @@
 find_package(nlohmann_json 3 REQUIRED)
 
 add_library(trigrasp_sim_report
-  src/report.cpp
+  src/physics_report.cpp
   src/judge_report.cpp
   src/cross_engine_report.cpp
   src/validate_report.cpp

@@ -1,5 +1,5 @@
 #include "trigrasp/sim/protocol.hpp"
-#include "trigrasp/experiment/fault.hpp"
+#include "trigrasp/fault/fault.hpp"
 
 #include "trigrasp/sim/directions.hpp"
 

@@ -1,8 +1,8 @@
 #include "trigrasp/sim/validation.hpp"
 
 #include "trigrasp/planner/planar.hpp"
-#include "trigrasp/planner/text.hpp"
 #include "trigrasp/sim/statistics.hpp"
+#include "trigrasp/support/text.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -5,8 +5,8 @@
 /// Each either returns finite values or throws InputError.
 
 #include "trigrasp/planner/object.hpp"
-#include "trigrasp/planner/option_values.hpp"
-#include "trigrasp/sim/simulate_report.hpp"
+#include "trigrasp/sim_report/simulate_report.hpp"
+#include "trigrasp/support/option_values.hpp"
 
 #include <cmath>
 #include <cstddef>

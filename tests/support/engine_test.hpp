@@ -4,7 +4,7 @@
 // TRIGRASP_INSTANTIATE_FOR_ENGINES(Suite); the engine's name is the test's
 // parameter (Suite/Test.box2d, Suite/Test.bullet).
 
-#include "trigrasp/sim/engines.hpp"
+#include "trigrasp/sim_engines/engines.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
-#include "trigrasp/sim/box2d_engine.hpp"
+#include "trigrasp/sim_box2d/box2d_engine.hpp"
 
-#include "trigrasp/experiment/fault.hpp"
+#include "trigrasp/engine_api/scene_check.hpp"
+#include "trigrasp/fault/fault.hpp"
 #include "trigrasp/planner/object.hpp"
-#include "trigrasp/sim/scene_check.hpp"
 
 #include <box2d/box2d.h>
 

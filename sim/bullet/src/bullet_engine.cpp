@@ -1,7 +1,7 @@
-#include "trigrasp/sim/bullet_engine.hpp"
-#include "trigrasp/experiment/fault.hpp"
+#include "trigrasp/sim_bullet/bullet_engine.hpp"
+#include "trigrasp/fault/fault.hpp"
 
-#include "trigrasp/sim/scene_check.hpp"
+#include "trigrasp/engine_api/scene_check.hpp"
 
 #include <BulletCollision/CollisionDispatch/btCompoundCollisionAlgorithm.h>
 #include <btBulletDynamicsCommon.h>

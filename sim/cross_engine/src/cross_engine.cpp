@@ -1,7 +1,7 @@
-#include "trigrasp/sim/cross_engine.hpp"
+#include "trigrasp/sim_cross/cross_engine.hpp"
 
-#include "trigrasp/planner/text.hpp"
 #include "trigrasp/sim/statistics.hpp"
+#include "trigrasp/support/text.hpp"
 
 #include <cmath>
 #include <map>

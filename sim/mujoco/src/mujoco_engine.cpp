@@ -1,7 +1,7 @@
-#include "trigrasp/sim/mujoco_engine.hpp"
+#include "trigrasp/sim_mujoco/mujoco_engine.hpp"
 
 #include "mujoco_model.hpp"
-#include "trigrasp/sim/scene_check.hpp"
+#include "trigrasp/engine_api/scene_check.hpp"
 
 #include <Eigen/Geometry>
 

@@ -3,7 +3,7 @@
 // it (once per object, in a cache) and calling MuJoCo with its errors
 // caught. Private to the adapter.
 
-#include "trigrasp/sim/mujoco_engine.hpp"
+#include "trigrasp/sim_mujoco/mujoco_engine.hpp"
 
 #include <mujoco/mujoco.h>
 

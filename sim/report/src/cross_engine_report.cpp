@@ -1,11 +1,11 @@
-#include "trigrasp/sim/cross_engine_report.hpp"
+#include "trigrasp/sim_report/cross_engine_report.hpp"
 
 #include "trigrasp/planner/object_io.hpp"
-#include "trigrasp/planner/option_values.hpp"
 #include "trigrasp/planner/region_planner.hpp"
-#include "trigrasp/planner/text.hpp"
-#include "trigrasp/sim/engines.hpp"
 #include "trigrasp/sim/statistics.hpp"
+#include "trigrasp/sim_engines/engines.hpp"
+#include "trigrasp/support/option_values.hpp"
+#include "trigrasp/support/text.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,9 +1,9 @@
-#include "trigrasp/sim/judge_report.hpp"
+#include "trigrasp/sim_report/judge_report.hpp"
 
-#include "trigrasp/planner/option_values.hpp"
-#include "trigrasp/planner/text.hpp"
-#include "trigrasp/sim/engines.hpp"
 #include "trigrasp/sim/statistics.hpp"
+#include "trigrasp/sim_engines/engines.hpp"
+#include "trigrasp/support/option_values.hpp"
+#include "trigrasp/support/text.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,10 +1,10 @@
-#include "trigrasp/sim/simulate_report.hpp"
+#include "trigrasp/sim_report/simulate_report.hpp"
 
-#include "trigrasp/planner/option_values.hpp"
-#include "trigrasp/planner/text.hpp"
 #include "trigrasp/sim/directions.hpp"
-#include "trigrasp/sim/engines.hpp"
-#include "trigrasp/sim/trial_trace.hpp"
+#include "trigrasp/sim_engines/engines.hpp"
+#include "trigrasp/sim_report/trial_trace.hpp"
+#include "trigrasp/support/option_values.hpp"
+#include "trigrasp/support/text.hpp"
 
 #include <cmath>
 #include <numbers>

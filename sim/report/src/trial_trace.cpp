@@ -1,8 +1,8 @@
-#include "trigrasp/sim/trial_trace.hpp"
+#include "trigrasp/sim_report/trial_trace.hpp"
 
-#include "trigrasp/planner/svg_writer.hpp"
-#include "trigrasp/planner/text.hpp"
 #include "trigrasp/sim/directions.hpp"
+#include "trigrasp/support/svg_writer.hpp"
+#include "trigrasp/support/text.hpp"
 
 #include <algorithm>
 #include <cmath>

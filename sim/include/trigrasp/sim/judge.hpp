@@ -7,11 +7,11 @@
 /// decide, counted apart. Fast subsets run as tests; `trigrasp judge` runs
 /// the full checks and writes the report.
 
+#include "trigrasp/engine_api/engine.hpp"
 #include "trigrasp/planner/object.hpp"
-#include "trigrasp/planner/parallel.hpp"
-#include "trigrasp/sim/engine.hpp"
 #include "trigrasp/sim/geometry.hpp"
 #include "trigrasp/sim/protocol.hpp"
+#include "trigrasp/support/parallel.hpp"
 
 #include <array>
 #include <cstdint>

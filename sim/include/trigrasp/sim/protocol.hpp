@@ -18,9 +18,9 @@
 ///     and hold) and every finger touches the object at the end. One run per
 ///     direction, plus one undisturbed run; a grasp is held when all are held.
 
+#include "trigrasp/engine_api/engine.hpp"
 #include "trigrasp/planner/force_closure.hpp"
 #include "trigrasp/planner/object.hpp"
-#include "trigrasp/sim/engine.hpp"
 #include "trigrasp/sim/geometry.hpp"
 #include "trigrasp/sim/preload.hpp"
 

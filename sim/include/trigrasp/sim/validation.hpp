@@ -4,13 +4,13 @@
 /// each finger anywhere in its region, against a baseline of the region
 /// centres perturbed with the same spread.
 
+#include "trigrasp/engine_api/engine.hpp"
 #include "trigrasp/planner/independent_regions.hpp"
 #include "trigrasp/planner/object.hpp"
-#include "trigrasp/planner/parallel.hpp"
 #include "trigrasp/planner/region_planner.hpp"
-#include "trigrasp/sim/engine.hpp"
 #include "trigrasp/sim/geometry.hpp"
 #include "trigrasp/sim/protocol.hpp"
+#include "trigrasp/support/parallel.hpp"
 
 #include <array>
 #include <cstdint>

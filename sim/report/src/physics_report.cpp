@@ -1,0 +1,78 @@
+#include "trigrasp/sim_report/physics_report.hpp"
+
+#include "trigrasp/sim/statistics.hpp"
+#include "trigrasp/support/option_values.hpp"
+#include "trigrasp/support/text.hpp"
+
+namespace trigrasp::sim {
+
+ReportJson EngineJson(const EngineInfo& e) {
+  ReportJson j;
+  j["name"] = e.name;
+  j["version"] = e.version;
+  j["planar_native"] = e.planar_native;
+  j["polygon_skin"] = e.polygon_skin;
+  if (!e.contact_model.empty()) j["contact_model"] = e.contact_model;
+  return j;
+}
+
+ReportJson VerdictJson(const TrialVerdict& v) {
+  return {{"held", v.held},
+          {"undisturbed_held", v.undisturbed_held},
+          {"held_directions", v.held_directions},
+          {"directions", v.directions},
+          {"max_displacement", v.max_displacement}};
+}
+
+ReportJson ProtocolJson(const ProtocolParams& p, const EngineInfo& engine) {
+  ReportJson j;
+  j["units"] = "engine: object scaled to diameter 2, density 1 (mass = area), seconds";
+  ForEachProtocolField(p, [&](const char* name, const auto& value) { j[name] = value; });
+  j["finger_offset"] = p.finger_radius + engine.polygon_skin;
+  return j;
+}
+
+ReportJson SimObjectJson(const SimObject& o, const std::string& file) {
+  ReportJson j;
+  j["name"] = o.object.name;
+  if (!file.empty()) j["file"] = file;
+  j["samples"] = o.object.size();
+  j["length_scale"] = o.length_scale;
+  j["diameter"] = o.diameter / o.length_scale;
+  j["radius_of_gyration"] = o.radius_of_gyration / o.length_scale;
+  j["pieces"] = o.pieces.size();
+  j["dropped_pieces"] = o.dropped_pieces;
+  j["merged_vertices"] = o.merged_vertices;
+  return j;
+}
+
+ProtocolParams WithMagnitudeOption(ProtocolParams params, const std::string& magnitude_text) {
+  if (!magnitude_text.empty()) params.magnitude = ParsePositiveNumber("--magnitude", magnitude_text);
+  CheckParams(params);
+  return params;
+}
+
+std::string DumpReportJson(const ReportJson& j) { return j.dump(2) + "\n"; }
+
+std::string WilsonText(long long k, long long n) {
+  const auto [lo, hi] = WilsonInterval(k, n);
+  return Printf("[%.3f, %.3f]", lo, hi);
+}
+
+RunControl ReportControl::Phase(const std::string& name) const {
+  if (phase) phase(name);
+  RunControl c;
+  c.stop = stop;
+  c.progress = progress;
+  return c;
+}
+
+ReportControl BarReportControl(PhaseBars& bars) {
+  ReportControl c;
+  c.stop = &InterruptGuard::stop();
+  c.phase = [&bars](const std::string& label) { bars.Phase(label); };
+  c.progress = [&bars](long long done, long long total) { bars.Update(done, total); };
+  return c;
+}
+
+}  // namespace trigrasp::sim
