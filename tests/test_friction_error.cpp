@@ -12,15 +12,15 @@
 #include "trigrasp/experiment/runner.hpp"
 #include "trigrasp/experiment/spec.hpp"
 
-#include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/force_closure.hpp"
 #include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/planner/region_planner.hpp"
 #include "trigrasp/planner/shapes.hpp"
-#include "trigrasp/planner/text.hpp"
 #include "trigrasp/sim/judge.hpp"
 #include "trigrasp/sim/protocol.hpp"
 #include "trigrasp/sim/statistics.hpp"
+#include "trigrasp/support/atomic_file.hpp"
+#include "trigrasp/support/text.hpp"
 
 #include "support/engine_test.hpp"
 #include "support/messages.hpp"

@@ -125,6 +125,24 @@ TEST_F(SimCli, ValidateMinQualityDefaultFollowsTheMagnitude) {
   EXPECT_DOUBLE_EQ(quality("--min-quality 0.001"), 0.001);
 }
 
+// --friction-margin D plans at mu (1 - D): validate records it, and a D
+// outside [0, 1) is refused (exit 2) by plan and validate, naming it.
+TEST_F(SimCli, FrictionMarginIsRecordedAndChecked) {
+  const std::string obj = (dir_ / "ellipse40.csv").string();
+  const fs::path out = dir_ / "fm.json";
+  const CommandResult ok =
+      Trigrasp("validate --object " + obj + " --mu 0.5 --trials 1 --friction-margin 0.2 --json " + out.string());
+  EXPECT_EQ(ok.status, 0) << ok.err;
+  EXPECT_NE(Slurp(out).find("\"friction_margin\": 0.2"), std::string::npos) << Slurp(out);
+  for (const std::string command : {"plan", "validate --trials 1"}) {
+    for (const std::string margin : {"1", "-0.1"}) {
+      const CommandResult r = Trigrasp(command + " --object " + obj + " --mu 0.5 --friction-margin " + margin);
+      EXPECT_EQ(r.status, 2) << command << " " << margin;
+      EXPECT_NE(r.err.find("friction margin must be in [0, 1)"), std::string::npos) << r.err;
+    }
+  }
+}
+
 TEST_F(SimCli, SimulateWritesTheIssueFields) {
   const CommandResult r = Trigrasp("simulate --object " + (dir_ / "ellipse40.csv").string() +
                                    " --mu 0.5 --contacts 1.5,14.2,27.8 --json " + (dir_ / "s.json").string());
