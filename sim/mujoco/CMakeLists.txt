@@ -16,6 +16,7 @@ set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "$
 add_library(trigrasp_sim_mujoco
   src/mujoco_engine.cpp
   src/mujoco_model.cpp
+  src/disc_prism.cpp
 )
 add_library(trigrasp::sim_mujoco ALIAS trigrasp_sim_mujoco)
 # Only the engine API is needed from sim/, so this target stays below the

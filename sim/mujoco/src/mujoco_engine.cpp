@@ -1,5 +1,6 @@
 #include "trigrasp/sim/mujoco_engine.hpp"
 
+#include "disc_prism.hpp"
 #include "mujoco_model.hpp"
 #include "trigrasp/sim/scene_check.hpp"
 
@@ -7,7 +8,7 @@
 
 #include <cmath>
 #include <limits>
-#include <span>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -45,10 +46,6 @@ class MujocoWorld final : public World {
  public:
   MujocoWorld(const PlanarScene& scene, const mjModel& compiled, double margin)
       : finger_radius_(scene.finger_radius), margin_(margin) {
-    for (const auto& piece : scene.pieces_body) {
-      piece_sizes_.push_back(piece.size());
-      piece_points_.insert(piece_points_.end(), piece.begin(), piece.end());
-    }
     CopyCall call{&compiled, nullptr, nullptr};
     std::string error;
     const bool ok = CallMujoco(&CopyAndMakeData, &call, error);
@@ -150,11 +147,12 @@ class MujocoWorld final : public World {
     const Eigen::Vector2d centre = start_[f] + data_->qpos[kObjectDofs + f] * axis_[f];
     const Eigen::Rotation2D<double> to_body(-data_->qpos[2]);
     const Eigen::Vector2d c = to_body * (centre - Eigen::Vector2d(data_->qpos[0], data_->qpos[1]));
-    std::size_t begin = 0;
-    for (const std::size_t size : piece_sizes_) {
-      const std::span<const Eigen::Vector2d> piece(piece_points_.data() + begin, size);
-      if (DistanceToPiece(piece, c) <= finger_radius_ + kTouchMargins * margin_) return true;
-      begin += size;
+    const double reach = finger_radius_ + kTouchMargins * margin_;
+    for (int geom = 0; geom < pieces_; ++geom) {
+      const std::optional<PrismOutline> outline = FindPrismOutline(*model_, geom);
+      if (outline && MeasurePointToPolygon(outline->xy, outline->n, c.x(), c.y(), reach).distance <= reach) {
+        return true;
+      }
     }
     return false;
   }
@@ -189,9 +187,6 @@ class MujocoWorld final : public World {
     return s;
   }
 
-  // The scene's pieces (body frame), one after another, and their sizes.
-  std::vector<Eigen::Vector2d> piece_points_;
-  std::vector<std::size_t> piece_sizes_;
   double finger_radius_;
   double margin_;
   ModelPtr model_;

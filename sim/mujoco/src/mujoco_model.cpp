@@ -1,5 +1,7 @@
 #include "mujoco_model.hpp"
 
+#include "disc_prism.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <csetjmp>
@@ -93,6 +95,7 @@ void InstallHandlers() {
   static const bool installed = [] {
     mju_user_error = &OnError;
     mju_user_warning = &OnWarning;
+    RegisterDiscPrismCollision();
     return true;
   }();
   (void)installed;
@@ -134,12 +137,15 @@ std::string ModelText(const PlanarScene& scene, const MujocoSettings& s) {
   const double prism_half = 2.0 * finger_half_height;
   const int contacts = 3 * kContactsPerFinger;
   const int rows = contacts * 2 * (s.condim - 1);
+  std::size_t most_vertices = 0;
+  for (const auto& piece : scene.pieces_body) most_vertices = std::max(most_vertices, piece.size());
   x << "<mujoco model=\"trigrasp\">\n"
     << "<compiler inertiafromgeom=\"false\" angle=\"radian\"/>\n"
     << "<option timestep=\"" << scene.time_step << "\" gravity=\"0 0 0\" integrator=\"Euler\" cone=\""
     << (s.elliptic_cone ? "elliptic" : "pyramidal") << "\" solver=\"Newton\" iterations=\"" << s.solver_iterations
     << "\" tolerance=\"" << s.solver_tolerance << "\" noslip_iterations=\"" << s.noslip_iterations << "\"/>\n"
-    << "<size nconmax=\"" << contacts << "\" njmax=\"" << rows << "\" nstack=\"" << 20000 + 40 * rows << "\"/>\n"
+    << "<size nconmax=\"" << contacts << "\" njmax=\"" << rows << "\" nstack=\"" << 20000 + 40 * rows
+    << "\" nuser_geom=\"" << kPrismHeader + 2 * most_vertices << "\"/>\n"
     << "<default><geom condim=\"" << s.condim << "\" friction=\"" << scene.mu << " 0 0\" solref=\""
     << s.time_constant_steps * scene.time_step << " " << s.damping_ratio << "\" solimp=\"" << s.impedance_min << " "
     << s.impedance_max << " " << s.impedance_width << "\" margin=\"" << s.margin
@@ -157,9 +163,14 @@ std::string ModelText(const PlanarScene& scene, const MujocoSettings& s) {
     << "<joint type=\"hinge\" axis=\"0 0 1\"/>\n"
     << "<inertial pos=\"0 0 0\" mass=\"" << scene.object_mass << "\" diaginertia=\"" << I << " " << I << " " << I
     << "\"/>\n";
-  // Object geoms collide with fingers only: type 1 meets affinity 1.
+  // Object geoms collide with fingers only: type 1 meets affinity 1. Each
+  // carries its outline for the closed-form finger collision (disc_prism.hpp).
   for (std::size_t i = 0; i < scene.pieces_body.size(); ++i) {
-    x << "<geom type=\"mesh\" mesh=\"p" << i << "\" contype=\"1\" conaffinity=\"0\"/>\n";
+    const auto& piece = scene.pieces_body[i];
+    x << "<geom type=\"mesh\" mesh=\"p" << i << "\" contype=\"1\" conaffinity=\"0\" user=\"" << kPrismTag << " "
+      << piece.size() << " " << prism_half;
+    for (const auto& p : piece) x << " " << p.x() << " " << p.y();
+    x << "\"/>\n";
   }
   x << "</body>\n";
   const double finger_inertia = 0.5 * scene.finger_mass * scene.finger_radius * scene.finger_radius;

@@ -1,0 +1,112 @@
+#include "disc_prism.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+
+namespace trigrasp::sim::mujoco_detail {
+namespace {
+
+// MuJoCo's own cylinder-mesh function (libccd's search), for pairs that are
+// not a finger on a piece.
+mjfCollision g_general = nullptr;
+
+// Upright: the geom's z axis is the world's (a hinge about z keeps it so up
+// to rounding of the quaternion).
+bool Upright(const mjtNum* xmat) { return std::abs(xmat[8] - 1.0) < 1e-9; }
+
+// MuJoCo's convention (mjfCollision): geom1 is the lower type (the
+// cylinder), the normal points from geom1 to geom2, dist is the signed
+// distance of the surfaces (negative: penetration), pos lies midway between
+// them, and a pair further apart than the margin gives no contact.
+int CollideDiscPrism(const mjModel* m, const mjData* d, mjContact* con, int g1, int g2, mjtNum margin) {
+  const std::optional<PrismOutline> outline = FindPrismOutline(*m, g2);
+  const int body = m->geom_bodyid[g2];
+  const mjtNum* R = d->xmat + 9 * body;
+  const mjtNum* o = d->xpos + 3 * body;
+  const mjtNum* disc_mat = d->geom_xmat + 9 * g1;
+  const mjtNum* c = d->geom_xpos + 3 * g1;
+  const double radius = m->geom_size[3 * g1];
+  const double half_height = m->geom_size[3 * g1 + 1];
+  const double dx = c[0] - o[0];
+  const double dy = c[1] - o[1];
+  const double dz = c[2] - o[2];
+  if (!outline || !Upright(R) || !Upright(disc_mat) || std::abs(dz) + half_height > outline->half_height) {
+    return g_general(m, d, con, g1, g2, margin);
+  }
+  // The disc's centre in the body frame (R is row-major: body to world).
+  const double px = R[0] * dx + R[3] * dy + R[6] * dz;
+  const double py = R[1] * dx + R[4] * dy + R[7] * dz;
+  const PointToPolygon near = MeasurePointToPolygon(outline->xy, outline->n, px, py, radius + margin);
+  const double dist = near.distance - radius;
+  if (dist > margin) return 0;
+  // From the disc to the piece, in the world frame.
+  const double wx = -(R[0] * near.nx + R[1] * near.ny);
+  const double wy = -(R[3] * near.nx + R[4] * near.ny);
+  const double wz = -(R[6] * near.nx + R[7] * near.ny);
+  const double to_middle = radius + 0.5 * dist;
+  con->dist = dist;
+  con->pos[0] = c[0] + wx * to_middle;
+  con->pos[1] = c[1] + wy * to_middle;
+  con->pos[2] = c[2] + wz * to_middle;
+  con->frame[0] = wx;
+  con->frame[1] = wy;
+  con->frame[2] = wz;
+  con->frame[3] = con->frame[4] = con->frame[5] = 0.0;  // MuJoCo completes the frame
+  return 1;
+}
+
+}  // namespace
+
+PointToPolygon MeasurePointToPolygon(const mjtNum* xy, int n, double px, double py, double cutoff) {
+  // The edge the point is furthest outside of (inside: the nearest edge).
+  PointToPolygon out;
+  out.distance = -std::numeric_limits<double>::infinity();
+  for (int k = 0; k < n; ++k) {
+    const int next = k + 1 == n ? 0 : k + 1;
+    const double ex = xy[2 * next] - xy[2 * k];
+    const double ey = xy[2 * next + 1] - xy[2 * k + 1];
+    const double length = std::sqrt(ex * ex + ey * ey);
+    const double nx = ey / length;
+    const double ny = -ex / length;
+    const double s = (px - xy[2 * k]) * nx + (py - xy[2 * k + 1]) * ny;
+    if (s > out.distance) out = {s, nx, ny};
+  }
+  if (out.distance <= 0.0 || out.distance > cutoff) return out;
+  // Outside: the closest boundary point lies on an edge the point is
+  // outside of.
+  double best = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < n; ++k) {
+    const int next = k + 1 == n ? 0 : k + 1;
+    const double ax = xy[2 * k];
+    const double ay = xy[2 * k + 1];
+    const double ex = xy[2 * next] - ax;
+    const double ey = xy[2 * next + 1] - ay;
+    if ((px - ax) * ey - (py - ay) * ex <= 0.0) continue;  // not outside this edge
+    const double t = std::clamp(((px - ax) * ex + (py - ay) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+    const double rx = px - (ax + t * ex);
+    const double ry = py - (ay + t * ey);
+    const double squared = rx * rx + ry * ry;
+    if (squared < best && squared > 0.0) {  // 0 only by rounding: keep the edge's normal
+      best = squared;
+      const double length = std::sqrt(squared);
+      out = {length, rx / length, ry / length};
+    }
+  }
+  return out;
+}
+
+std::optional<PrismOutline> FindPrismOutline(const mjModel& m, int geom) {
+  if (m.nuser_geom < kPrismHeader) return std::nullopt;
+  const mjtNum* user = m.geom_user + static_cast<std::ptrdiff_t>(m.nuser_geom) * geom;
+  if (user[0] != kPrismTag || !(user[1] >= 3.0) || 2.0 * user[1] + kPrismHeader > m.nuser_geom) return std::nullopt;
+  return PrismOutline{user + kPrismHeader, static_cast<int>(user[1]), user[2]};
+}
+
+void RegisterDiscPrismCollision() {
+  g_general = mjCOLLISIONFUNC[mjGEOM_CYLINDER][mjGEOM_MESH];
+  mjCOLLISIONFUNC[mjGEOM_CYLINDER][mjGEOM_MESH] = &CollideDiscPrism;
+}
+
+}  // namespace trigrasp::sim::mujoco_detail
