@@ -38,7 +38,7 @@ int CollideDiscPrism(const mjModel* m, const mjData* d, mjContact* con, int g1, 
   // The disc's centre in the body frame (R is row-major: body to world).
   const double px = R[0] * dx + R[3] * dy + R[6] * dz;
   const double py = R[1] * dx + R[4] * dy + R[7] * dz;
-  const PointToPolygon near = MeasurePointToPolygon(outline->xy, outline->n, px, py, radius + margin);
+  const PointToPolygon near = MeasurePointToPolygon(*outline, px, py, radius + margin);
   const double dist = near.distance - radius;
   if (dist > margin) return 0;
   // From the disc to the piece, in the world frame.
@@ -59,21 +59,20 @@ int CollideDiscPrism(const mjModel* m, const mjData* d, mjContact* con, int g1, 
 
 }  // namespace
 
-PointToPolygon MeasurePointToPolygon(const mjtNum* xy, int n, double px, double py, double cutoff) {
+PointToPolygon MeasurePointToPolygon(const PrismOutline& piece, double px, double py, double cutoff) {
+  const mjtNum* xy = piece.xy;
+  const int n = piece.n;
   // The edge the point is furthest outside of (inside: the nearest edge).
   PointToPolygon out;
   out.distance = -std::numeric_limits<double>::infinity();
   for (int k = 0; k < n; ++k) {
-    const int next = k + 1 == n ? 0 : k + 1;
-    const double ex = xy[2 * next] - xy[2 * k];
-    const double ey = xy[2 * next + 1] - xy[2 * k + 1];
-    const double length = std::sqrt(ex * ex + ey * ey);
-    const double nx = ey / length;
-    const double ny = -ex / length;
+    const double nx = piece.normals[2 * k];
+    const double ny = piece.normals[2 * k + 1];
     const double s = (px - xy[2 * k]) * nx + (py - xy[2 * k + 1]) * ny;
+    if (s > cutoff) return {s, nx, ny};  // the distance is at least s
     if (s > out.distance) out = {s, nx, ny};
   }
-  if (out.distance <= 0.0 || out.distance > cutoff) return out;
+  if (out.distance <= 0.0) return out;
   // Outside: the closest boundary point lies on an edge the point is
   // outside of.
   double best = std::numeric_limits<double>::infinity();
@@ -81,9 +80,9 @@ PointToPolygon MeasurePointToPolygon(const mjtNum* xy, int n, double px, double 
     const int next = k + 1 == n ? 0 : k + 1;
     const double ax = xy[2 * k];
     const double ay = xy[2 * k + 1];
+    if ((px - ax) * piece.normals[2 * k] + (py - ay) * piece.normals[2 * k + 1] <= 0.0) continue;
     const double ex = xy[2 * next] - ax;
     const double ey = xy[2 * next + 1] - ay;
-    if ((px - ax) * ey - (py - ay) * ex <= 0.0) continue;  // not outside this edge
     const double t = std::clamp(((px - ax) * ex + (py - ay) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
     const double rx = px - (ax + t * ex);
     const double ry = py - (ay + t * ey);
@@ -100,8 +99,11 @@ PointToPolygon MeasurePointToPolygon(const mjtNum* xy, int n, double px, double 
 std::optional<PrismOutline> FindPrismOutline(const mjModel& m, int geom) {
   if (m.nuser_geom < kPrismHeader) return std::nullopt;
   const mjtNum* user = m.geom_user + static_cast<std::ptrdiff_t>(m.nuser_geom) * geom;
-  if (user[0] != kPrismTag || !(user[1] >= 3.0) || 2.0 * user[1] + kPrismHeader > m.nuser_geom) return std::nullopt;
-  return PrismOutline{user + kPrismHeader, static_cast<int>(user[1]), user[2]};
+  if (user[0] != kPrismTag || !(user[1] >= 3.0) || PrismUserSize(static_cast<int>(user[1])) > m.nuser_geom) {
+    return std::nullopt;
+  }
+  const int n = static_cast<int>(user[1]);
+  return PrismOutline{user + kPrismHeader, user + kPrismHeader + 2 * n, n, user[2]};
 }
 
 void RegisterDiscPrismCollision() {

@@ -150,7 +150,7 @@ class MujocoWorld final : public World {
     const double reach = finger_radius_ + kTouchMargins * margin_;
     for (int geom = 0; geom < pieces_; ++geom) {
       const std::optional<PrismOutline> outline = FindPrismOutline(*model_, geom);
-      if (outline && MeasurePointToPolygon(outline->xy, outline->n, c.x(), c.y(), reach).distance <= reach) {
+      if (outline && MeasurePointToPolygon(*outline, c.x(), c.y(), reach).distance <= reach) {
         return true;
       }
     }

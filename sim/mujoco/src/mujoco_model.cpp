@@ -145,7 +145,7 @@ std::string ModelText(const PlanarScene& scene, const MujocoSettings& s) {
     << (s.elliptic_cone ? "elliptic" : "pyramidal") << "\" solver=\"Newton\" iterations=\"" << s.solver_iterations
     << "\" tolerance=\"" << s.solver_tolerance << "\" noslip_iterations=\"" << s.noslip_iterations << "\"/>\n"
     << "<size nconmax=\"" << contacts << "\" njmax=\"" << rows << "\" nstack=\"" << 20000 + 40 * rows
-    << "\" nuser_geom=\"" << kPrismHeader + 2 * most_vertices << "\"/>\n"
+    << "\" nuser_geom=\"" << PrismUserSize(static_cast<int>(most_vertices)) << "\"/>\n"
     << "<default><geom condim=\"" << s.condim << "\" friction=\"" << scene.mu << " 0 0\" solref=\""
     << s.time_constant_steps * scene.time_step << " " << s.damping_ratio << "\" solimp=\"" << s.impedance_min << " "
     << s.impedance_max << " " << s.impedance_width << "\" margin=\"" << s.margin
@@ -170,6 +170,10 @@ std::string ModelText(const PlanarScene& scene, const MujocoSettings& s) {
     x << "<geom type=\"mesh\" mesh=\"p" << i << "\" contype=\"1\" conaffinity=\"0\" user=\"" << kPrismTag << " "
       << piece.size() << " " << prism_half;
     for (const auto& p : piece) x << " " << p.x() << " " << p.y();
+    for (std::size_t k = 0; k < piece.size(); ++k) {
+      const Eigen::Vector2d edge = piece[(k + 1) % piece.size()] - piece[k];
+      x << " " << edge.y() / edge.norm() << " " << -edge.x() / edge.norm();
+    }
     x << "\"/>\n";
   }
   x << "</body>\n";
