@@ -3,7 +3,8 @@
 // concave), with a grasp that holds so no run ends early:
 //  - BM_OneSecondTrial: one run from a fresh world, 0.5 s squeeze + 0.5 s
 //    hold against a disturbance at 240 Hz, world creation included, per
-//    second of one core (the target: >= 1000 Box2D, >= 300 Bullet);
+//    second of one core (the target: >= 1000 Box2D, >= 300 Bullet, >= 500
+//    MuJoCo and at least Bullet's);
 //  - BM_GraspTrial: a whole grasp trial as judge, validate and experiment run
 //    it (the squeeze once, then the undisturbed run and 26 directions, each a
 //    1 s hold from the squeezed state); trial_s_per_s counts each run as the
