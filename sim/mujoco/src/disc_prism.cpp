@@ -21,7 +21,7 @@ bool Upright(const mjtNum* xmat) { return std::abs(xmat[8] - 1.0) < 1e-9; }
 // distance of the surfaces (negative: penetration), pos lies midway between
 // them, and a pair further apart than the margin gives no contact.
 int CollideDiscPrism(const mjModel* m, const mjData* d, mjContact* con, int g1, int g2, mjtNum margin) {
-  const std::optional<PrismOutline> outline = FindPrismOutline(*m, g2);
+  const std::optional<ObjectOutline> object = FindObjectOutline(*m, g2);
   const int body = m->geom_bodyid[g2];
   const mjtNum* R = d->xmat + 9 * body;
   const mjtNum* o = d->xpos + 3 * body;
@@ -32,29 +32,33 @@ int CollideDiscPrism(const mjModel* m, const mjData* d, mjContact* con, int g1, 
   const double dx = c[0] - o[0];
   const double dy = c[1] - o[1];
   const double dz = c[2] - o[2];
-  if (!outline || !Upright(R) || !Upright(disc_mat) || std::abs(dz) + half_height > outline->half_height) {
+  if (!object || !Upright(R) || !Upright(disc_mat) || std::abs(dz) + half_height > object->half_height) {
     return g_general(m, d, con, g1, g2, margin);
   }
   // The disc's centre in the body frame (R is row-major: body to world).
   const double px = R[0] * dx + R[3] * dy + R[6] * dz;
   const double py = R[1] * dx + R[4] * dy + R[7] * dz;
-  const PointToPolygon near = MeasurePointToPolygon(*outline, px, py, radius + margin);
-  const double dist = near.distance - radius;
-  if (dist > margin) return 0;
-  // From the disc to the piece, in the world frame.
-  const double wx = -(R[0] * near.nx + R[1] * near.ny);
-  const double wy = -(R[3] * near.nx + R[4] * near.ny);
-  const double wz = -(R[6] * near.nx + R[7] * near.ny);
-  const double to_middle = radius + 0.5 * dist;
-  con->dist = dist;
-  con->pos[0] = c[0] + wx * to_middle;
-  con->pos[1] = c[1] + wy * to_middle;
-  con->pos[2] = c[2] + wz * to_middle;
-  con->frame[0] = wx;
-  con->frame[1] = wy;
-  con->frame[2] = wz;
-  con->frame[3] = con->frame[4] = con->frame[5] = 0.0;  // MuJoCo completes the frame
-  return 1;
+  int contacts = 0;
+  for (int i = 0; i < object->count && contacts < mjMAXCONPAIR; ++i) {
+    const PointToPolygon near = MeasurePointToPolygon(object->Piece(i), px, py, radius + margin);
+    const double dist = near.distance - radius;
+    if (dist > margin) continue;
+    // From the disc to the piece, in the world frame.
+    const double wx = -(R[0] * near.nx + R[1] * near.ny);
+    const double wy = -(R[3] * near.nx + R[4] * near.ny);
+    const double wz = -(R[6] * near.nx + R[7] * near.ny);
+    const double to_middle = radius + 0.5 * dist;
+    mjContact& k = con[contacts++];
+    k.dist = dist;
+    k.pos[0] = c[0] + wx * to_middle;
+    k.pos[1] = c[1] + wy * to_middle;
+    k.pos[2] = c[2] + wz * to_middle;
+    k.frame[0] = wx;
+    k.frame[1] = wy;
+    k.frame[2] = wz;
+    k.frame[3] = k.frame[4] = k.frame[5] = 0.0;  // MuJoCo completes the frame
+  }
+  return contacts;
 }
 
 }  // namespace
@@ -96,14 +100,50 @@ PointToPolygon MeasurePointToPolygon(const PrismOutline& piece, double px, doubl
   return out;
 }
 
-std::optional<PrismOutline> FindPrismOutline(const mjModel& m, int geom) {
+std::optional<ObjectOutline> FindObjectOutline(const mjModel& m, int geom) {
   if (m.nuser_geom < kPrismHeader) return std::nullopt;
   const mjtNum* user = m.geom_user + static_cast<std::ptrdiff_t>(m.nuser_geom) * geom;
-  if (user[0] != kPrismTag || !(user[1] >= 3.0) || PrismUserSize(static_cast<int>(user[1])) > m.nuser_geom) {
+  if (user[0] != kPrismTag || !(user[1] >= 1.0) || !(user[2] >= PieceRecordSize(3)) ||
+      kPrismHeader + user[1] * user[2] > m.nuser_geom) {
     return std::nullopt;
   }
-  const int n = static_cast<int>(user[1]);
-  return PrismOutline{user + kPrismHeader, user + kPrismHeader + 2 * n, n, user[2]};
+  return ObjectOutline{user + kPrismHeader, static_cast<int>(user[1]), static_cast<int>(user[2]), user[3]};
+}
+
+namespace {
+int RecordSize(const std::vector<std::vector<Eigen::Vector2d>>& pieces) {
+  std::size_t most = 0;
+  for (const auto& piece : pieces) most = std::max(most, piece.size());
+  return PieceRecordSize(static_cast<int>(most));
+}
+}  // namespace
+
+int ObjectOutlineSize(const std::vector<std::vector<Eigen::Vector2d>>& pieces) {
+  return kPrismHeader + static_cast<int>(pieces.size()) * RecordSize(pieces);
+}
+
+void StoreObjectOutline(const std::vector<std::vector<Eigen::Vector2d>>& pieces, double half_height, int geom,
+                        mjModel& m) {
+  const int stride = RecordSize(pieces);
+  mjtNum* user = m.geom_user + static_cast<std::ptrdiff_t>(m.nuser_geom) * geom;
+  std::fill(user, user + m.nuser_geom, 0.0);
+  user[0] = kPrismTag;
+  user[1] = static_cast<double>(pieces.size());
+  user[2] = stride;
+  user[3] = half_height;
+  mjtNum* record = user + kPrismHeader;
+  for (const auto& piece : pieces) {
+    const std::size_t n = piece.size();
+    record[0] = static_cast<double>(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const Eigen::Vector2d edge = piece[(k + 1) % n] - piece[k];
+      record[1 + 2 * k] = piece[k].x();
+      record[2 + 2 * k] = piece[k].y();
+      record[1 + 2 * n + 2 * k] = edge.y() / edge.norm();
+      record[2 + 2 * n + 2 * k] = -edge.x() / edge.norm();
+    }
+    record += stride;
+  }
 }
 
 void RegisterDiscPrismCollision() {

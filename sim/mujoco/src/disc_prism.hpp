@@ -4,25 +4,34 @@
 // collision table in place of libccd's general convex-convex search, which
 // took over half of a trial's time. Private to the adapter.
 //
-// A piece's geom carries its own outline in geom_user (so it travels with
-// mj_copyModel): kPrismTag, the vertex count n, the prism's half-height, the
-// n counter-clockwise body-frame vertices x0 y0 x1 y1 ..., then the outward
-// unit normal of each edge k (vertex k to k + 1), nx0 ny0 ... A cylinder-mesh
-// pair whose mesh has no such data, or whose geoms are not both upright and
-// overlapping in z, goes to MuJoCo's own function.
+// The object is one mesh geom (the hull of its pieces, which only MuJoCo's
+// broad phase sees) carrying its convex pieces in geom_user, written into the
+// compiled model (MJCF caps an attribute at 1000 numbers), so they travel
+// with mj_copyModel: kPrismTag, the piece count P, the record stride, the
+// prisms' half-height, then P records of `stride` entries: the vertex count
+// n, the n counter-clockwise body-frame vertices x0 y0 x1 y1 ..., the outward
+// unit normal of each edge k (vertex k to k + 1) nx0 ny0 ..., zero padding.
+// One geom for the whole object keeps MuJoCo's per-geom work (kinematics,
+// bounding spheres) to one geom a finger, whatever the piece count; the
+// contacts are those of one geom per piece, in piece order. A cylinder-mesh
+// pair whose mesh carries no pieces, or whose geoms are not both upright
+// and overlapping in z, goes to MuJoCo's own function.
 
 #include <mujoco/mujoco.h>
 
+#include <Eigen/Core>
+
 #include <optional>
+#include <vector>
 
 namespace trigrasp::sim::mujoco_detail {
 
-/// geom_user[0] of a piece's geom.
+/// geom_user[0] of the object's geom.
 inline constexpr double kPrismTag = 20240222.0;
-/// geom_user entries before the vertices: tag, count, half-height.
-inline constexpr int kPrismHeader = 3;
-/// geom_user entries of a piece of @p n vertices (vertices and normals).
-inline constexpr int PrismUserSize(int n) { return kPrismHeader + 4 * n; }
+/// geom_user entries before the pieces: tag, count, stride, half-height.
+inline constexpr int kPrismHeader = 4;
+/// geom_user entries of one piece record of up to @p n vertices.
+inline constexpr int PieceRecordSize(int n) { return 1 + 4 * n; }
 
 /// A point against a convex counter-clockwise polygon, in the polygon's frame.
 struct PointToPolygon {
@@ -34,12 +43,25 @@ struct PointToPolygon {
   double ny = 0.0;
 };
 
-/// A piece geom's outline, read from its geom_user.
+/// One convex piece of the object, read from its geom's geom_user.
 struct PrismOutline {
   const mjtNum* xy = nullptr;       ///< n body-frame vertices, x0 y0 x1 y1 ..., counter-clockwise, strictly convex
   const mjtNum* normals = nullptr;  ///< n outward unit edge normals (edge k: vertex k to k + 1)
   int n = 0;                        ///< Vertex count.
-  double half_height = 0.0;         ///< Half the prism's thickness (body z from -half to +half).
+};
+
+/// The pieces the object's geom carries.
+struct ObjectOutline {
+  const mjtNum* records = nullptr;  ///< `count` records of `stride` entries
+  int count = 0;                    ///< Pieces.
+  int stride = 0;                   ///< Entries a record.
+  double half_height = 0.0;         ///< Half the prisms' thickness (body z from -half to +half).
+  /// Piece @p i (0 <= i < count).
+  PrismOutline Piece(int i) const {
+    const mjtNum* record = records + static_cast<long>(stride) * i;
+    const int n = static_cast<int>(record[0]);
+    return {record + 1, record + 1 + 2 * n, n};
+  }
 };
 
 /// @p piece against the point (px, py), in the piece's frame. When the
@@ -47,8 +69,17 @@ struct PrismOutline {
 /// cutoff (the direction then is an edge normal, not the closest point's).
 PointToPolygon MeasurePointToPolygon(const PrismOutline& piece, double px, double py, double cutoff);
 
-/// The outline geom @p geom carries, or nullopt when it carries none.
-std::optional<PrismOutline> FindPrismOutline(const mjModel& m, int geom);
+/// The pieces geom @p geom carries, or nullopt when it carries none.
+std::optional<ObjectOutline> FindObjectOutline(const mjModel& m, int geom);
+
+/// geom_user entries (nuser_geom) the object's geom needs for @p pieces.
+int ObjectOutlineSize(const std::vector<std::vector<Eigen::Vector2d>>& pieces);
+
+/// Writes @p pieces (body frame, counter-clockwise, strictly convex) and the
+/// prisms' @p half_height into geom_user of geom @p geom of @p m, whose
+/// nuser_geom is at least ObjectOutlineSize(pieces).
+void StoreObjectOutline(const std::vector<std::vector<Eigen::Vector2d>>& pieces, double half_height, int geom,
+                        mjModel& m);
 
 /// Puts the closed-form disc-prism function in mjCOLLISIONFUNC (cylinder,
 /// mesh), keeping MuJoCo's as the fallback. Process-wide: call once, before

@@ -11,7 +11,6 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
-#include <vector>
 
 namespace trigrasp::sim {
 namespace {
@@ -52,7 +51,6 @@ class MujocoWorld final : public World {
     model_.reset(call.model);
     data_.reset(call.data);
     if (!ok || !model_ || !data_) throw SceneError("mujoco: could not make the world's model and data: " + error);
-    pieces_ = static_cast<int>(scene.pieces_body.size());
     // The fingers of the compiled model sit at the origin on x slides:
     // each is moved to its start, its slide turned to its axis.
     for (int f = 0; f < 3; ++f) {
@@ -148,21 +146,20 @@ class MujocoWorld final : public World {
     const Eigen::Rotation2D<double> to_body(-data_->qpos[2]);
     const Eigen::Vector2d c = to_body * (centre - Eigen::Vector2d(data_->qpos[0], data_->qpos[1]));
     const double reach = finger_radius_ + kTouchMargins * margin_;
-    for (int geom = 0; geom < pieces_; ++geom) {
-      const std::optional<PrismOutline> outline = FindPrismOutline(*model_, geom);
-      if (outline && MeasurePointToPolygon(*outline, c.x(), c.y(), reach).distance <= reach) {
-        return true;
-      }
+    const std::optional<ObjectOutline> object = FindObjectOutline(*model_, kObjectGeom);
+    if (!object) return false;
+    for (int i = 0; i < object->count; ++i) {
+      if (MeasurePointToPolygon(object->Piece(i), c.x(), c.y(), reach).distance <= reach) return true;
     }
     return false;
   }
 
   MujocoContacts Contacts(int finger) const {
-    const int geom = FingerGeom(*model_, static_cast<int>(Index(finger)));
+    const int geom = FingerGeom(static_cast<int>(Index(finger)));
     MujocoContacts out;
     for (int i = 0; i < data_->ncon; ++i) {
       const mjContact& c = data_->contact[i];
-      const bool pair = (c.geom1 == geom && c.geom2 < pieces_) || (c.geom2 == geom && c.geom1 < pieces_);
+      const bool pair = (c.geom1 == geom && c.geom2 == kObjectGeom) || (c.geom2 == geom && c.geom1 == kObjectGeom);
       if (!pair || c.exclude != 0) continue;
       ++out.count;
       out.max_tilt = std::max(out.max_tilt, std::asin(std::min(1.0, std::abs(c.frame[2]))));
@@ -191,7 +188,6 @@ class MujocoWorld final : public World {
   double margin_;
   ModelPtr model_;
   DataPtr data_;
-  int pieces_ = 0;
   std::array<Eigen::Vector2d, 3> start_{};
   std::array<Eigen::Vector2d, 3> axis_{};
   std::array<double, 3> finger_force_{};

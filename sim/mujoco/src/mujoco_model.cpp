@@ -127,55 +127,50 @@ std::string ContactModelText(const MujocoSettings& s) {
   return x.str();
 }
 
+// The prism is twice as thick as the finger cylinder, so a finger meets
+// only its side walls; both stay thin so their bounding spheres (which
+// MuJoCo tests before the narrow phase) stay close to the object.
+namespace {
+double FingerHalfHeight(const PlanarScene& scene) { return 2.0 * scene.finger_radius; }
+double PrismHalfHeight(const PlanarScene& scene) { return 2.0 * FingerHalfHeight(scene); }
+}  // namespace
+
 std::string ModelText(const PlanarScene& scene, const MujocoSettings& s) {
   std::ostringstream x;
   x.precision(17);
-  // The prism is twice as thick as the finger cylinder, so a finger meets
-  // only its side walls; both stay thin so their bounding spheres (which
-  // MuJoCo tests before the narrow phase) stay close to the pieces.
-  const double finger_half_height = 2.0 * scene.finger_radius;
-  const double prism_half = 2.0 * finger_half_height;
+  const double finger_half_height = FingerHalfHeight(scene);
+  const double prism_half = PrismHalfHeight(scene);
   const int contacts = 3 * kContactsPerFinger;
   const int rows = contacts * 2 * (s.condim - 1);
-  std::size_t most_vertices = 0;
-  for (const auto& piece : scene.pieces_body) most_vertices = std::max(most_vertices, piece.size());
   x << "<mujoco model=\"trigrasp\">\n"
     << "<compiler inertiafromgeom=\"false\" angle=\"radian\"/>\n"
     << "<option timestep=\"" << scene.time_step << "\" gravity=\"0 0 0\" integrator=\"Euler\" cone=\""
     << (s.elliptic_cone ? "elliptic" : "pyramidal") << "\" solver=\"Newton\" iterations=\"" << s.solver_iterations
     << "\" tolerance=\"" << s.solver_tolerance << "\" noslip_iterations=\"" << s.noslip_iterations << "\"/>\n"
     << "<size nconmax=\"" << contacts << "\" njmax=\"" << rows << "\" nstack=\"" << 20000 + 40 * rows
-    << "\" nuser_geom=\"" << PrismUserSize(static_cast<int>(most_vertices)) << "\"/>\n"
+    << "\" nuser_geom=\"" << ObjectOutlineSize(scene.pieces_body) << "\"/>\n"
     << "<default><geom condim=\"" << s.condim << "\" friction=\"" << scene.mu << " 0 0\" solref=\""
     << s.time_constant_steps * scene.time_step << " " << s.damping_ratio << "\" solimp=\"" << s.impedance_min << " "
     << s.impedance_max << " " << s.impedance_width << "\" margin=\"" << s.margin
     << "\" gap=\"0\"/></default>\n<asset>\n";
-  for (std::size_t i = 0; i < scene.pieces_body.size(); ++i) {
-    x << "<mesh name=\"p" << i << "\" vertex=\"";
-    for (const auto& p : scene.pieces_body[i]) {
+  // One mesh of every piece's prism: MuJoCo takes its hull, which only its
+  // broad phase uses (the pieces are in the geom's user data).
+  x << "<mesh name=\"object\" vertex=\"";
+  for (const auto& piece : scene.pieces_body) {
+    for (const auto& p : piece) {
       x << p.x() << " " << p.y() << " " << -prism_half << " " << p.x() << " " << p.y() << " " << prism_half << " ";
     }
-    x << "\"/>\n";
   }
+  x << "\"/>\n";
   const double I = scene.object_inertia;
   x << "</asset>\n<worldbody>\n<body name=\"object\">\n"
     << "<joint type=\"slide\" axis=\"1 0 0\"/><joint type=\"slide\" axis=\"0 1 0\"/>"
     << "<joint type=\"hinge\" axis=\"0 0 1\"/>\n"
     << "<inertial pos=\"0 0 0\" mass=\"" << scene.object_mass << "\" diaginertia=\"" << I << " " << I << " " << I
     << "\"/>\n";
-  // Object geoms collide with fingers only: type 1 meets affinity 1. Each
-  // carries its outline for the closed-form finger collision (disc_prism.hpp).
-  for (std::size_t i = 0; i < scene.pieces_body.size(); ++i) {
-    const auto& piece = scene.pieces_body[i];
-    x << "<geom type=\"mesh\" mesh=\"p" << i << "\" contype=\"1\" conaffinity=\"0\" user=\"" << kPrismTag << " "
-      << piece.size() << " " << prism_half;
-    for (const auto& p : piece) x << " " << p.x() << " " << p.y();
-    for (std::size_t k = 0; k < piece.size(); ++k) {
-      const Eigen::Vector2d edge = piece[(k + 1) % piece.size()] - piece[k];
-      x << " " << edge.y() / edge.norm() << " " << -edge.x() / edge.norm();
-    }
-    x << "\"/>\n";
-  }
+  // The object's geom collides with fingers only (type 1 meets affinity 1);
+  // its pieces go into its user data once compiled (ModelCache::Get).
+  x << "<geom type=\"mesh\" mesh=\"object\" contype=\"1\" conaffinity=\"0\"/>\n";
   x << "</body>\n";
   const double finger_inertia = 0.5 * scene.finger_mass * scene.finger_radius * scene.finger_radius;
   for (int f = 0; f < 3; ++f) {
@@ -198,7 +193,9 @@ std::shared_ptr<const mjModel> ModelCache::Get(const PlanarScene& scene) {
   }
   // Compiled under the lock: a second thread asking for the same object
   // waits for this model instead of compiling its own.
-  std::shared_ptr<const mjModel> model(Compile(ModelText(scene, settings_)).release(), ModelDeleter());
+  ModelPtr compiled = Compile(ModelText(scene, settings_));
+  StoreObjectOutline(scene.pieces_body, PrismHalfHeight(scene), kObjectGeom, *compiled);
+  std::shared_ptr<const mjModel> model(compiled.release(), ModelDeleter());
   if (entries_.size() == kKept) entries_.pop_front();
   entries_.emplace_back(std::move(key), model);
   return model;

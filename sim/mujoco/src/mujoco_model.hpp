@@ -44,8 +44,9 @@ inline constexpr double kTouchMargins = 4.0;
 inline constexpr int kObjectDofs = 3;                     // x slide, y slide, z hinge: qpos 0..2
 inline int FingerBody(int finger) { return 2 + finger; }  // world 0, object 1
 inline int FingerJoint(int finger) { return kObjectDofs + finger; }
-/// The object's geoms are 0..pieces-1, finger f's is pieces + f.
-inline int FingerGeom(const mjModel& m, int finger) { return m.ngeom - 3 + finger; }
+/// The object is geom 0 (all its pieces, disc_prism.hpp), finger f's geom 1 + f.
+inline constexpr int kObjectGeom = 0;
+inline int FingerGeom(int finger) { return 1 + finger; }
 
 /// The compiled models of the last few objects, shared by every world of
 /// an engine. Thread-safe.
