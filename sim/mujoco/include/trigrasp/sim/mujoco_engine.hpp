@@ -2,10 +2,12 @@
 /// @file mujoco_engine.hpp
 /// The MuJoCo 2.2.2 engine adapter. The plane is built from joints: the
 /// object is one body on an x slide, a y slide and a z hinge (in that order,
-/// so the slides stay along the world axes), its convex pieces mesh prisms
-/// extruded along z, its mass and planar inertia exactly the scene's; each
-/// finger is a cylinder (axis z) on one slide joint along its approach axis.
-/// Contacts are only finger-object (contype/conaffinity bits), zero gravity.
+/// so the slides stay along the world axes), its convex pieces prisms
+/// extruded along z, carried by one mesh geom, its mass and planar inertia
+/// exactly the scene's; each finger is a cylinder (axis z) on one slide joint
+/// along its approach axis. Contacts are only finger-object
+/// (contype/conaffinity bits), found in closed form (the disc against each
+/// piece), zero gravity.
 /// MuJoCo's contact is soft: docs/protocol.md section 8 gives the contact
 /// parameters below and the judge's figures that chose them.
 
@@ -47,7 +49,8 @@ struct MujocoSettings {
 };
 
 /// Builds the MuJoCo engine. The first call installs MuJoCo's process-wide
-/// error and warning handlers, once: nothing is printed or written to
+/// error and warning handlers and its (cylinder, mesh) collision function,
+/// once: nothing is printed or written to
 /// MUJOCO_LOG.TXT, an error inside MuJoCo returns to the adapter call that
 /// raised it (through a jump buffer of the calling thread, so threads never
 /// share one) and becomes a SceneError (building a world) or a diverged
