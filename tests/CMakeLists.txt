@@ -66,6 +66,12 @@ if(TRIGRASP_WITH_BULLET)
   trigrasp_add_test(test_bullet_world LABEL physics)
   target_link_libraries(test_bullet_world PRIVATE trigrasp::sim_bullet)
 endif()
+if(TRIGRASP_WITH_MUJOCO)
+  # The MuJoCo adapter's closed-form narrow phase (its private header).
+  trigrasp_add_test(test_mujoco_collision LABEL physics)
+  target_link_libraries(test_mujoco_collision PRIVATE trigrasp::sim_mujoco)  # and MuJoCo, through it
+  target_include_directories(test_mujoco_collision PRIVATE ${PROJECT_SOURCE_DIR}/sim/mujoco/src)
+endif()
 # Physics validation (sim/): the protocol, the Box2D adapter, the registry.
 foreach(t test_sim_geometry test_sim_preload test_sim_statistics test_sim_protocol test_sim_validation test_sim_judge test_conformance)
   trigrasp_add_test(${t} LABEL physics)
