@@ -64,6 +64,11 @@ int CollideDiscPrism(const mjModel* m, const mjData* d, mjContact* con, int g1, 
 }  // namespace
 
 PointToPolygon MeasurePointToPolygon(const PrismOutline& piece, double px, double py, double cutoff) {
+  // Further from the piece's circle than the cutoff: further from the piece.
+  const double ux = px - piece.cx;
+  const double uy = py - piece.cy;
+  const double reach = piece.radius + cutoff;
+  if (ux * ux + uy * uy > reach * reach) return {std::numeric_limits<double>::infinity(), 0.0, 0.0};
   const mjtNum* xy = piece.xy;
   const int n = piece.n;
   // The edge the point is furthest outside of (inside: the nearest edge).
@@ -134,13 +139,23 @@ void StoreObjectOutline(const std::vector<std::vector<Eigen::Vector2d>>& pieces,
   mjtNum* record = user + kPrismHeader;
   for (const auto& piece : pieces) {
     const std::size_t n = piece.size();
+    Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+    for (const auto& p : piece) centre += p;
+    centre /= static_cast<double>(n);
+    double radius = 0.0;
+    for (const auto& p : piece) radius = std::max(radius, (p - centre).norm());
     record[0] = static_cast<double>(n);
+    record[1] = centre.x();
+    record[2] = centre.y();
+    record[3] = radius * (1.0 + 1e-9);  // rounding of the test never cuts a piece
+    mjtNum* vertices = record + 4;
+    mjtNum* normals = vertices + 2 * n;
     for (std::size_t k = 0; k < n; ++k) {
       const Eigen::Vector2d edge = piece[(k + 1) % n] - piece[k];
-      record[1 + 2 * k] = piece[k].x();
-      record[2 + 2 * k] = piece[k].y();
-      record[1 + 2 * n + 2 * k] = edge.y() / edge.norm();
-      record[2 + 2 * n + 2 * k] = -edge.x() / edge.norm();
+      vertices[2 * k] = piece[k].x();
+      vertices[2 * k + 1] = piece[k].y();
+      normals[2 * k] = edge.y() / edge.norm();
+      normals[2 * k + 1] = -edge.x() / edge.norm();
     }
     record += stride;
   }

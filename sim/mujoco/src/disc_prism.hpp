@@ -9,8 +9,9 @@
 // compiled model (MJCF caps an attribute at 1000 numbers), so they travel
 // with mj_copyModel: kPrismTag, the piece count P, the record stride, the
 // prisms' half-height, then P records of `stride` entries: the vertex count
-// n, the n counter-clockwise body-frame vertices x0 y0 x1 y1 ..., the outward
-// unit normal of each edge k (vertex k to k + 1) nx0 ny0 ..., zero padding.
+// n, a circle around the piece (centre x, y, radius), the n counter-clockwise
+// body-frame vertices x0 y0 x1 y1 ..., the outward unit normal of each edge k
+// (vertex k to k + 1) nx0 ny0 ..., zero padding.
 // One geom for the whole object keeps MuJoCo's per-geom work (kinematics,
 // bounding spheres) to one geom a finger, whatever the piece count; the
 // contacts are those of one geom per piece, in piece order. A cylinder-mesh
@@ -31,7 +32,7 @@ inline constexpr double kPrismTag = 20240222.0;
 /// geom_user entries before the pieces: tag, count, stride, half-height.
 inline constexpr int kPrismHeader = 4;
 /// geom_user entries of one piece record of up to @p n vertices.
-inline constexpr int PieceRecordSize(int n) { return 1 + 4 * n; }
+inline constexpr int PieceRecordSize(int n) { return 4 + 4 * n; }
 
 /// A point against a convex counter-clockwise polygon, in the polygon's frame.
 struct PointToPolygon {
@@ -48,6 +49,9 @@ struct PrismOutline {
   const mjtNum* xy = nullptr;       ///< n body-frame vertices, x0 y0 x1 y1 ..., counter-clockwise, strictly convex
   const mjtNum* normals = nullptr;  ///< n outward unit edge normals (edge k: vertex k to k + 1)
   int n = 0;                        ///< Vertex count.
+  double cx = 0.0;                  ///< Centre of a circle holding the piece (body frame).
+  double cy = 0.0;
+  double radius = 0.0;  ///< Its radius: no vertex is further from the centre.
 };
 
 /// The pieces the object's geom carries.
@@ -60,13 +64,14 @@ struct ObjectOutline {
   PrismOutline Piece(int i) const {
     const mjtNum* record = records + static_cast<long>(stride) * i;
     const int n = static_cast<int>(record[0]);
-    return {record + 1, record + 1 + 2 * n, n};
+    return {record + 4, record + 4 + 2 * n, n, record[1], record[2], record[3]};
   }
 };
 
 /// @p piece against the point (px, py), in the piece's frame. When the
 /// point is further out than @p cutoff, returns early with a distance >
-/// cutoff (the direction then is an edge normal, not the closest point's).
+/// cutoff (infinity when outside the piece's circle by more than the cutoff;
+/// the direction then is an edge normal or zero, not the closest point's).
 PointToPolygon MeasurePointToPolygon(const PrismOutline& piece, double px, double py, double cutoff);
 
 /// The pieces geom @p geom carries, or nullopt when it carries none.
