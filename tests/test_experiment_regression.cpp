@@ -19,6 +19,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -86,23 +87,33 @@ class GateTest : public ::testing::Test {
     int held_directions = 26;
     double displacement = 0.0, rotation = 0.0;
     double s1 = 10.5;
+    std::string by_direction;  // held_by_direction; empty: the last 26 - held_directions not held
   };
 
   // Writes the folder NAME with the trials (two rows: box2d and bullet) and
-  // the plans.
-  std::string Folder(const std::string& name, const std::vector<Trial>& trials, const json& plans) const {
+  // the plans; with @p earlier, without the held_by_direction column (a
+  // folder written before it).
+  std::string Folder(const std::string& name, const std::vector<Trial>& trials, const json& plans,
+                     bool earlier = false) const {
     const fs::path d = dir_ / name;
     fs::create_directories(d);
-    std::string csv =
-        "object,mu,method,position_error,magnitude,engine,trial,seed,s1,s2,s3,status,analytic_fc,held,"
-        "held_directions,directions,max_displacement,max_rotation_deg,note\n";
+    std::string csv = std::string(
+                          "object,mu,method,position_error,magnitude,engine,trial,seed,s1,s2,s3,status,analytic_fc,"
+                          "held,held_directions,directions,max_displacement,max_rotation_deg,") +
+                      (earlier ? "" : "held_by_direction,") + "note\n";
     for (const char* engine : {"box2d", "bullet"}) {
       for (size_t t = 0; t < trials.size(); ++t) {
         const Trial& tr = trials[t];
         csv += std::string("ellipse40,0.3,regions,0.01,0.1,") + engine + "," + std::to_string(t + 1) + "," +
                std::to_string(tr.seed) + "," + Printf("%.9f", tr.s1) + ",20.250000000,30.000000000,ok,1," +
                (tr.held ? "1" : "0") + "," + std::to_string(tr.held_directions) + ",26," +
-               Printf("%.6g", tr.displacement) + "," + Printf("%.6g", tr.rotation) + ",\n";
+               Printf("%.6g", tr.displacement) + "," + Printf("%.6g", tr.rotation) + "," +
+               (earlier ? ""
+                        : (tr.by_direction.empty() ? std::string(static_cast<size_t>(tr.held_directions), 'H') +
+                                                         std::string(static_cast<size_t>(26 - tr.held_directions), 'x')
+                                                   : tr.by_direction) +
+                              ",") +
+               "\n";
       }
     }
     WriteFileAtomic((d / "trials.csv").string(), csv);
@@ -131,20 +142,22 @@ class GateTest : public ::testing::Test {
   // A baseline of the folder @p folder, written by hand in the gate's format.
   std::string Baseline(const std::string& folder, double alpha = 0.01, const std::string& fault = "") const {
     json j;
-    j["format"] = "trigrasp regression gate 2";
+    j["format"] = "trigrasp regression gate 3";
     j["alpha"] = alpha;
     j["fault"] = fault;
     j["identity"] = json::object();
     j["plans"] = json::parse(ReadFileText(folder + "/planning.json"));
-    j["columns"] = "trial,seed,s1,s2,s3,status,held,held_directions,directions,max_displacement,max_rotation_deg";
+    j["columns"] =
+        "trial,seed,s1,s2,s3,status,held,held_directions,directions,max_displacement,max_rotation_deg,"
+        "held_by_direction";
     json rows = json::array();
     for (const GateRow& r : ReadGateRows(folder)) {
       json trials = json::array();
       for (const GateTrial& t : r.trials) {
-        trials.push_back(std::to_string(t.trial) + "," + t.seed + "," +
-                         Printf("%.9f,%.9f,%.9f", t.s[0], t.s[1], t.s[2]) + ",ok," + (t.held ? "1" : "0") + "," +
-                         std::to_string(t.held_directions) + "," + std::to_string(t.directions) + "," +
-                         Printf("%.6g", t.max_displacement) + "," + Printf("%.6g", t.max_rotation_deg));
+        trials.push_back(
+            std::to_string(t.trial) + "," + t.seed + "," + Printf("%.9f,%.9f,%.9f", t.s[0], t.s[1], t.s[2]) + ",ok," +
+            (t.held ? "1" : "0") + "," + std::to_string(t.held_directions) + "," + std::to_string(t.directions) + "," +
+            Printf("%.6g", t.max_displacement) + "," + Printf("%.6g", t.max_rotation_deg) + "," + t.held_by_direction);
       }
       rows.push_back({{"object", r.labels.object},
                       {"mu", r.labels.mu},
@@ -179,8 +192,9 @@ TEST_F(GateTest, NothingMovedPasses) {
   EXPECT_TRUE(r.moves.empty()) << GateMarkdown(r, "b");
   EXPECT_EQ(r.rows, 2u);
   EXPECT_EQ(r.trials, 80u);
-  // 2 rows; pools: 2 engines, 2 engine-magnitudes, 1 arm, 1 object-mu, all; 4 measures
-  EXPECT_EQ(r.tests, (2u + 7u) * 4u);
+  // 2 rows; pools: 2 engines, 2 engine-magnitudes, 1 arm, 1 object-mu, all; 4 measures;
+  // and each of 26 directions in 3 pools (the engine-magnitudes and all)
+  EXPECT_EQ(r.tests, (2u + 7u) * 4u + 3u * 26u);
   EXPECT_TRUE(r.replay.empty());
   // Last-digit differences of displacement and rotation are ties.
   std::vector<Trial> noisy = trials_;
@@ -235,6 +249,52 @@ TEST_F(GateTest, ASystematicChangeFailsInItsDirection) {
       << md;
 }
 
+// Which directions hold moved, their number not: only the per-direction
+// tests see it, and name each direction and its side.
+TEST_F(GateTest, EachDirectionsOutcomeIsComparedPairByPair) {
+  for (Trial& t : trials_) {
+    t.held_directions = 25;
+    t.held = false;
+    t.by_direction = "x" + std::string(25, 'H');
+  }
+  const std::string base = Folder("base", trials_, Plans());
+  const GateBaseline b = ReadGateBaseline(Baseline(base));
+  EXPECT_TRUE(RunGate(b, base).moves.empty());
+  std::vector<Trial> moved = trials_;
+  for (Trial& t : moved) t.by_direction = "Hx" + std::string(24, 'H');
+  const GateResult r = RunGate(b, Folder("moved", moved, Plans()));
+  EXPECT_FALSE(Moved(r, "held_directions", "worse"));
+  EXPECT_FALSE(Moved(r, "held_directions", "lenient"));
+  ASSERT_TRUE(Moved(r, "held_by_direction", "worse", "pooled all rows, direction 2 (")) << GateMarkdown(r, "b");
+  ASSERT_TRUE(Moved(r, "held_by_direction", "lenient", "pooled all rows, direction 1 ("));
+  EXPECT_TRUE(Moved(r, "held_by_direction", "worse", "pooled box2d magnitude=0.1, direction 2"));
+  for (const GateMove& m : r.moves) {
+    if (m.measure == "held_by_direction" && m.row.rfind("pooled all rows, direction 2", 0) == 0) {
+      EXPECT_EQ(m.baseline, "80/80 held");
+      EXPECT_EQ(m.now, "0/80 held");
+      EXPECT_NEAR(m.p, 2 * std::pow(0.5, 80), 1e-30);
+    }
+  }
+  EXPECT_NE(r.replay.find("25/26 directions Hx"), std::string::npos) << r.replay;
+  // A folder written before the column is compared on the other measures,
+  // and a note says so.
+  const GateResult earlier = RunGate(b, Folder("earlier", moved, Plans(), true));
+  EXPECT_TRUE(earlier.moves.empty()) << GateMarkdown(earlier, "b");
+  EXPECT_EQ(std::count_if(earlier.notes.begin(), earlier.notes.end(),
+                          [](const std::string& n) {
+                            return n.find("80 pairs without each direction's outcome") != std::string::npos;
+                          }),
+            1)
+      << GateMarkdown(earlier, "b");
+  // A malformed field is named.
+  std::vector<Trial> bad = trials_;
+  bad[0].by_direction = "HHx";
+  EXPECT_NE(ThrownMessage([&] {
+              ReadGateRows(Folder("bad", bad, Plans()));
+            }).find("held_by_direction 'HHx' must be one H or x per direction (26)"),
+            std::string::npos);
+}
+
 TEST_F(GateTest, SeedsContactsAndPlansMustNotMove) {
   const std::string base = Folder("base", trials_, Plans());
   const GateBaseline b = ReadGateBaseline(Baseline(base));
@@ -244,7 +304,9 @@ TEST_F(GateTest, SeedsContactsAndPlansMustNotMove) {
   const GateResult r = RunGate(b, Folder("shifted", shifted, Plans()));
   ASSERT_TRUE(Moved(r, "pairing", "changed", "box2d")) << GateMarkdown(r, "b");
   for (const GateMove& m : r.moves) {
-    if (m.measure == "pairing") EXPECT_NE(m.effect.find("2 trials do not pair"), std::string::npos) << m.effect;
+    if (m.measure == "pairing") {
+      EXPECT_NE(m.effect.find("2 trials do not pair"), std::string::npos) << m.effect;
+    }
   }
   const GateResult p = RunGate(b, Folder("replanned", trials_, Plans(12.75)));
   ASSERT_TRUE(Moved(p, "arcs", "changed", "plan ellipse40 mu=0.3 optimal rank 1")) << GateMarkdown(p, "b");
@@ -292,7 +354,7 @@ TEST_F(GateTest, BadBaselinesAreRefusedWithTheirProblem) {
   empty_row["rows"][0]["trials"] = json::array();
   refused(empty_row.dump(), "row 'ellipse40 mu=0\\.3 regions error=0\\.01 magnitude=0\\.1 box2d' has no trials");
   json bad_trial = j;
-  bad_trial["rows"][0]["trials"][0] = "1,5,x,2,3,ok,1,26,26,0.1,0.1";
+  bad_trial["rows"][0]["trials"][0] = "1,5,x,2,3,ok,1,26,26,0.1,0.1," + std::string(26, 'H');
   refused(bad_trial.dump(), "s1 'x' is not a number");
 }
 

@@ -57,6 +57,7 @@ TrialBackend AnalyticStandInBackend(const ExperimentSpec& spec, std::atomic<long
     o.verdict.held = o.analytic_fc && r.magnitude < 0.2;
     o.verdict.directions = 26;
     o.verdict.held_directions = o.verdict.held ? 26 : 0;
+    o.held_by_direction.assign(26, o.verdict.held);
     return o;
   };
   return b;
@@ -565,6 +566,44 @@ TEST_F(RunnerTest, StaleTrialsNeverPassForNew) {
   EXPECT_EQ(Snapshot(dir_ / "out"), Snapshot(dir_ / "fresh"));
 }
 
+// A folder written before the later columns of trials.csv (as results/
+// commits them, without cells/) still reads: the same summary, no
+// disagreement, and the agreement check still reads its trials and seeds.
+TEST_F(RunnerTest, TableReadsAFolderWrittenBeforeTheLaterColumns) {
+  Run("out", 1);
+  const std::string csv = ReadText(dir_ / "out" / "trials.csv");
+  const std::string columns =
+      "object,mu,method,position_error,magnitude,engine,trial,seed,s1,s2,s3,status,analytic_fc,held,"
+      "held_directions,directions,max_displacement,max_rotation_deg,";
+  ASSERT_EQ(csv.rfind(columns + "held_by_direction,note\n", 0), 0u);
+  EXPECT_NE(csv.find(",ok,1,1,26,26,0,0," + std::string(26, 'H') + ",\n"), std::string::npos) << csv.substr(0, 600);
+  // Drop the held_by_direction field (the one before the note) of every line.
+  std::string earlier;
+  std::istringstream in(csv);
+  for (std::string line; std::getline(in, line);) {
+    const size_t note = line.rfind(','), field = line.rfind(',', note - 1);
+    earlier += line.substr(0, field) + line.substr(note) + "\n";
+  }
+  ASSERT_EQ(earlier.rfind(columns + "note\n", 0), 0u);
+  fs::remove_all(dir_ / "out" / "cells");
+  WriteFileAtomic((dir_ / "out" / "trials.csv").string(), earlier);
+  EXPECT_EQ(ThrownMessage([&] { CheckFolderAgreement(Dir("out")); }), "");
+  const auto a = SummarizeTrials(csv, "new.csv"), b = SummarizeTrials(earlier, "earlier.csv");
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].held, b[i].held);
+    EXPECT_EQ(a[i].trials, b[i].trials);
+  }
+  EXPECT_TRUE(WriteReport(Dir("out")).missing.empty());
+  // A seed changed in the earlier file is still found.
+  std::string wrong = earlier;
+  const size_t row = wrong.find("\nellipse,0.3,centres,0,0.05,box2d,1,") + 1;
+  wrong.insert(wrong.find(',', wrong.find(",box2d,1,", row) + 9), "7");
+  WriteFileAtomic((dir_ / "out" / "trials.csv").string(), wrong);
+  EXPECT_NE(ThrownMessage([&] { CheckFolderAgreement(Dir("out")); }).find("has the seed of another run"),
+            std::string::npos);
+}
+
 // What else table refuses: rows that differ from their verified cell file,
 // and rows of a cell experiment.json does not list.
 TEST_F(RunnerTest, TableRefusesAFolderWhoseFilesDisagree) {
@@ -584,7 +623,7 @@ TEST_F(RunnerTest, TableRefusesAFolderWhoseFilesDisagree) {
       << m;
   // Rows of a cell the matrix does not have.
   std::string extra = csv;
-  extra += "blob,0.3,centres,0,0.05,box2d,1,1,1,2,3,no_grasp,,,,,,,\n";
+  extra += "blob,0.3,centres,0,0.05,box2d,1,1,1,2,3,no_grasp,,,,,,,,\n";
   WriteFileAtomic((dir_ / "out" / "trials.csv").string(), extra);
   const std::string e = ThrownMessage([&] { CheckFolderAgreement(Dir("out")); });
   EXPECT_NE(e.find("rows of blob,0.3,centres,0,0.05,box2d, a cell experiment.json does not list"), std::string::npos)

@@ -1,6 +1,7 @@
 #include "trigrasp/experiment/regression.hpp"
 
 #include "json_text.hpp"
+#include "trials_csv.hpp"
 
 #include "trigrasp/experiment/analysis.hpp"
 #include "trigrasp/experiment/fault.hpp"
@@ -12,6 +13,7 @@
 #include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/planner/option_values.hpp"
 #include "trigrasp/planner/text.hpp"
+#include "trigrasp/sim/directions.hpp"
 #include "trigrasp/sim/engines.hpp"
 
 #include <nlohmann/json.hpp>
@@ -32,11 +34,11 @@ namespace {
 
 // The baseline's format: a baseline of the old held-count format, or of
 // any other, is refused with a message saying to rewrite it.
-constexpr const char* kGateFormat = "trigrasp regression gate 2";
+constexpr const char* kGateFormat = "trigrasp regression gate 3";
 
 // The trial columns a baseline keeps, after the cell's labels, in this order.
 constexpr const char* kBaselineTrialColumns =
-    "trial,seed,s1,s2,s3,status,held,held_directions,directions,max_displacement,max_rotation_deg";
+    "trial,seed,s1,s2,s3,status,held,held_directions,directions,max_displacement,max_rotation_deg,held_by_direction";
 
 // Contacts are printed with 9 decimals: two runs pair when they agree to
 // well within that.
@@ -58,6 +60,7 @@ struct Columns {
     if (it == at.end()) throw InputError(where + ": no column '" + name + "'");
     return it->second;
   }
+  bool Has(const std::string& name) const { return at.count(name) > 0; }
 };
 
 Columns ParseHeader(const std::string& line) {
@@ -94,6 +97,13 @@ GateTrial ParseTrial(const std::vector<std::string>& f, const Columns& c, const 
     t.directions = integer("directions");
     t.max_displacement = number("max_displacement");
     t.max_rotation_deg = number("max_rotation_deg");
+    // A later column (trials_csv.hpp): a folder written before it lacks it.
+    if (c.Has("held_by_direction")) t.held_by_direction = field("held_by_direction");
+    if (!t.held_by_direction.empty() &&
+        (static_cast<int>(t.held_by_direction.size()) != t.directions ||
+         t.held_by_direction.find_first_not_of(std::string{kDirectionHeld, kDirectionNotHeld}) != std::string::npos))
+      throw InputError(where + ": held_by_direction '" + t.held_by_direction + "' must be one " + kDirectionHeld +
+                       " or " + kDirectionNotHeld + " per direction (" + std::to_string(t.directions) + ")");
   }
   return t;
 }
@@ -174,6 +184,16 @@ struct Tally {
   long long pairs = 0;
   std::array<long long, kMeasures> worse{}, lenient{};
   std::array<double, kMeasures> base_sum{}, now_sum{};
+  // Direction by direction (held_by_direction), on the pairs that have it:
+  // how many pairs, and per direction the pairs lost (worse) and gained
+  // (lenient) and the held count of each side.
+  long long direction_pairs = 0;
+  std::vector<long long> direction_worse, direction_lenient, direction_base_held, direction_now_held;
+
+  void Resize(size_t directions) {
+    for (auto* v : {&direction_worse, &direction_lenient, &direction_base_held, &direction_now_held})
+      if (v->size() < directions) v->resize(directions, 0);
+  }
 
   void Add(const GateTrial& b, const GateTrial& n) {
     ++pairs;
@@ -190,6 +210,17 @@ struct Tally {
       if (gain < -tol) ++worse[m];
       if (gain > tol) ++lenient[m];
     }
+    const std::string &bd = b.held_by_direction, &nd = n.held_by_direction;
+    if (bd.empty() || bd.size() != nd.size()) return;  // not recorded on a side
+    ++direction_pairs;
+    Resize(bd.size());
+    for (size_t d = 0; d < bd.size(); ++d) {
+      const bool bh = bd[d] == kDirectionHeld, nh = nd[d] == kDirectionHeld;
+      direction_base_held[d] += bh;
+      direction_now_held[d] += nh;
+      direction_worse[d] += bh && !nh;
+      direction_lenient[d] += nh && !bh;
+    }
   }
   void Add(const Tally& o) {
     pairs += o.pairs;
@@ -199,6 +230,21 @@ struct Tally {
       base_sum[m] += o.base_sum[m];
       now_sum[m] += o.now_sum[m];
     }
+    direction_pairs += o.direction_pairs;
+    Resize(o.direction_worse.size());
+    for (size_t d = 0; d < o.direction_worse.size(); ++d) {
+      direction_worse[d] += o.direction_worse[d];
+      direction_lenient[d] += o.direction_lenient[d];
+      direction_base_held[d] += o.direction_base_held[d];
+      direction_now_held[d] += o.direction_now_held[d];
+    }
+  }
+  // Directions whose outcome flipped between the two sides of one pair.
+  static int DirectionsFlipped(const GateTrial& b, const GateTrial& n) {
+    if (b.held_by_direction.size() != n.held_by_direction.size()) return 0;
+    int flipped = 0;
+    for (size_t d = 0; d < b.held_by_direction.size(); ++d) flipped += b.held_by_direction[d] != n.held_by_direction[d];
+    return flipped;
   }
 };
 
@@ -360,8 +406,9 @@ std::string ReplayLine(const CellLabels& l, const GateTrial& t, const Experiment
 
 std::string TrialSummary(const GateTrial& t) {
   if (t.status != "ok") return t.status + " seed " + t.seed;
-  return Printf("held %d, %d/%d directions, displacement %s, rotation %s deg", t.held ? 1 : 0, t.held_directions,
-                t.directions, Significant(t.max_displacement, 6).c_str(), Significant(t.max_rotation_deg, 6).c_str());
+  return Printf("held %d, %d/%d directions%s, displacement %s, rotation %s deg", t.held ? 1 : 0, t.held_directions,
+                t.directions, t.held_by_direction.empty() ? "" : (" " + t.held_by_direction).c_str(),
+                Significant(t.max_displacement, 6).c_str(), Significant(t.max_rotation_deg, 6).c_str());
 }
 
 }  // namespace
@@ -541,6 +588,7 @@ void WriteGateBaseline(const ExperimentSpec& spec, const std::string& dir, const
   j["gate"] =
       "trials paired by seed with every run of the spec; per row and pooled per engine and over all rows, exact "
       "McNemar (held) and sign tests (held_directions, max_displacement, max_rotation_deg) in both directions, "
+      "and per direction (held_by_direction, exact McNemar, pooled per engine and magnitude and over all rows), "
       "Bonferroni at alpha; the plans must not move; every gated grasp's certified arcs re-checked "
       "(docs/experiments.md)";
   j["alpha"] = alpha;
@@ -603,6 +651,9 @@ GateResult RunGate(const GateBaseline& baseline, const std::string& dir, const E
   };
   std::vector<Scored> scored;
   std::map<std::string, Tally> pools;
+  // The pools whose trials are also compared direction by direction (each
+  // direction's held outcome, its own McNemar test), and their rows.
+  std::map<std::string, std::vector<size_t>> direction_pools;
   for (const GateRow& b : baseline.rows) {
     if (skipped.count(b.labels.object)) continue;
     const auto it = now_by.find(RowKey(b.labels));
@@ -645,13 +696,18 @@ GateResult RunGate(const GateBaseline& baseline, const std::string& dir, const E
          {"pooled " + l.engine, "pooled " + l.engine + " magnitude=" + l.magnitude, "pooled " + l.method,
           "pooled " + l.object + " mu=" + l.mu, std::string("pooled all rows")})
       pools[pool].Add(s.tally);
+    for (const std::string& pool : {"pooled " + l.engine + " magnitude=" + l.magnitude, std::string("pooled all rows")})
+      direction_pools[pool].push_back(scored.size());
     scored.push_back(s);
   }
   r.rows = scored.size();
 
   // Bonferroni over every test: each row and pool, each measure; each test
   // two-sided (a change either way fails, named by the side it went).
-  r.tests = (scored.size() + pools.size()) * kMeasures;
+  size_t directions = 0;
+  for (const auto& [name, members] : direction_pools)
+    directions = std::max(directions, pools[name].direction_worse.size());
+  r.tests = (scored.size() + pools.size()) * kMeasures + direction_pools.size() * directions;
   const double alpha_test = r.tests ? baseline.alpha / static_cast<double>(r.tests) : baseline.alpha;
   std::set<const GateRow*> moved_rows;
   // A row alone rarely reaches alpha_test; the rows that moved at alpha
@@ -692,6 +748,37 @@ GateResult RunGate(const GateBaseline& baseline, const std::string& dir, const E
     test(RowName(s.base->labels), s.tally, s.now);
   }
   for (const auto& [name, t] : pools) test(name, t, nullptr);
+  // Each direction's held outcome, pair by pair (exact McNemar, two-sided):
+  // a change that moves which directions hold, even one that keeps their
+  // number, names the direction.
+  const std::vector<Eigen::Vector3d> directions_run =
+      directions > 0 ? sim::DisturbanceDirections(static_cast<int>(directions)) : std::vector<Eigen::Vector3d>{};
+  for (const auto& [name, members] : direction_pools) {
+    const Tally& t = pools.at(name);
+    for (size_t d = 0; d < t.direction_worse.size(); ++d) {
+      const double p = SignTestPValue(t.direction_worse[d], t.direction_lenient[d]);
+      if (p >= alpha_test) continue;
+      const Eigen::Vector3d& v = directions_run[d];
+      r.moves.push_back(
+          {name + ", direction " + std::to_string(d + 1) + Printf(" (%.3g, %.3g, %.3g)", v.x(), v.y(), v.z()),
+           "held_by_direction", Printf("%lld/%lld held", t.direction_base_held[d], t.direction_pairs),
+           Printf("%lld/%lld held", t.direction_now_held[d], t.direction_pairs),
+           Printf("%lld of %lld pairs worse, %lld better (exact McNemar)", t.direction_worse[d], t.direction_pairs,
+                  t.direction_lenient[d]),
+           p, t.direction_worse[d] > t.direction_lenient[d] ? "worse" : "lenient"});
+      for (const size_t i : members) {
+        const Tally& row = scored[i].tally;
+        if (d < row.direction_worse.size() && row.direction_worse[d] + row.direction_lenient[d] > 0)
+          moved_rows.insert(scored[i].now);
+      }
+    }
+  }
+  long long without_directions = 0;
+  for (const Scored& s : scored) without_directions += s.tally.pairs - s.tally.direction_pairs;
+  if (without_directions > 0)
+    r.notes.push_back(std::to_string(without_directions) +
+                      " pairs without each direction's outcome on a side (held_by_direction, a folder or "
+                      "baseline written before it): compared on the other measures only");
 
   // The plans, and the soundness of every gated grasp's arcs.
   ReadJsonFields(plan_path.string(), [&] {
@@ -731,7 +818,8 @@ GateResult RunGate(const GateBaseline& baseline, const std::string& dir, const E
       double score = 0.0;
       if (b.status != n.status || b.seed != n.seed) score = 1e12;
       if (b.status == "ok" && n.status == "ok") {
-        score += (b.held != n.held ? 1e9 : 0.0) + std::abs(b.held_directions - n.held_directions) * 1e6 +
+        score += (b.held != n.held ? 1e9 : 0.0) +
+                 std::max(std::abs(b.held_directions - n.held_directions), Tally::DirectionsFlipped(b, n)) * 1e6 +
                  std::abs(n.max_displacement - b.max_displacement) / (std::abs(b.max_displacement) + 1e-9) +
                  std::abs(n.max_rotation_deg - b.max_rotation_deg) / (std::abs(b.max_rotation_deg) + 1e-9);
       }

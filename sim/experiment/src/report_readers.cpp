@@ -21,21 +21,25 @@ namespace trigrasp::experiment {
 namespace {
 
 // Where each column of the trials.csv schema is in a file's header; throws
-// InputError "SOURCE:LINE: not a trials header" when one is missing.
+// InputError "SOURCE:LINE: not a trials header" when one is missing (a
+// later column, kLaterTrialColumns, may be: a file written before it).
 class TrialColumnIndex {
  public:
   TrialColumnIndex(const std::string& header, const std::string& where) {
     names_ = Split(header, ',');
     for (const std::string_view name : kTrialColumns) {
-      if (std::find(names_.begin(), names_.end(), name) == names_.end()) {
+      if (!IsLaterTrialColumn(name) && std::find(names_.begin(), names_.end(), name) == names_.end()) {
         throw InputError(where + ": not a trials header (no column " + std::string(name) + ")");
       }
     }
   }
   size_t size() const { return names_.size(); }
-  // The field of @p row in the column @p name of the schema.
+  // The field of @p row in the column @p name of the schema (empty for a
+  // later column the file lacks).
   const std::string& At(const std::vector<std::string>& row, std::string_view name) const {
-    return row[static_cast<size_t>(std::find(names_.begin(), names_.end(), name) - names_.begin())];
+    static const std::string kAbsent;
+    const auto it = std::find(names_.begin(), names_.end(), name);
+    return it == names_.end() ? kAbsent : row[static_cast<size_t>(it - names_.begin())];
   }
 
  private:

@@ -345,13 +345,14 @@ std::string TrialRow(const CellLabels& l, int trial, std::uint64_t seed, const s
     r << ",,,";
   }
   if (!s) {
-    r << "no_grasp,,,,,,,";
+    r << "no_grasp,,,,,,,,";
   } else if (!t.valid) {
-    r << "rejected,,,,,,," << NoCommas(t.problem);
+    r << "rejected,,,,,,,," << NoCommas(t.problem);
   } else {
     const sim::TrialVerdict& v = t.verdict;
     r << "ok," << (t.analytic_fc ? 1 : 0) << ',' << (v.held ? 1 : 0) << ',' << v.held_directions << ',' << v.directions
-      << ',' << Printf("%.6g", v.max_displacement) << ',' << Printf("%.6g", v.max_rotation_deg) << ',';
+      << ',' << Printf("%.6g", v.max_displacement) << ',' << Printf("%.6g", v.max_rotation_deg) << ','
+      << FormatHeldByDirection(t.held_by_direction) << ',';
   }
   r << '\n';
   return r.str();
@@ -478,7 +479,11 @@ TrialBackend MakeProtocolBackend(const ExperimentSpec& spec, int threads) {
     const sim::TrialResult t = sim::RunTrial(engine, *r.object, grasp, params);
     out.analytic_fc = grasp.analytic_fc;
     out.verdict = t;
+    // The directions' runs are the last t.directions (the undisturbed run first).
+    for (size_t d = t.runs.size() - static_cast<size_t>(t.directions); d < t.runs.size(); ++d)
+      out.held_by_direction.push_back(t.runs[d].held);
     if (fault == Fault::kDirectionDropped && !t.runs.empty()) {
+      out.held_by_direction.pop_back();
       // The last direction's run no longer counts (runs: undisturbed first, then the directions).
       out.verdict.held = std::all_of(t.runs.begin(), t.runs.end() - 1, [](const sim::RunOutcome& o) { return o.held; });
       out.verdict.directions = t.directions - 1;
@@ -545,11 +550,16 @@ CellLabels MetaCellLabels(const json& c) {
 }
 
 // The rows of trials.csv text by their label columns (LabelColumns), in
-// order; empty when the text does not start with the trials header.
-std::map<std::string, std::string> RowsByCell(const std::string& csv) {
+// order; empty when the text does not start with the trials header (or,
+// with @p earlier_too, the header of a file written before the later
+// columns, whose rows are read for their labels, trial and seed only).
+std::map<std::string, std::string> RowsByCell(const std::string& csv, bool earlier_too = false) {
   std::map<std::string, std::string> out;
-  const size_t header = kTrialHeader.size();
-  if (csv.compare(0, header, kTrialHeader) != 0) return out;
+  const std::string earlier = TrialCsvHeader(true);
+  const size_t header = csv.compare(0, kTrialHeader.size(), kTrialHeader) == 0        ? kTrialHeader.size()
+                        : earlier_too && csv.compare(0, earlier.size(), earlier) == 0 ? earlier.size()
+                                                                                      : 0;
+  if (header == 0) return out;
   for (size_t at = header; at < csv.size();) {
     const size_t end = csv.find('\n', at);
     if (end == std::string::npos) break;
@@ -1139,7 +1149,7 @@ void CheckFolderAgreement(const std::string& dir_text) {
   const std::string meta_source = (dir / "experiment.json").string();
   const json meta = ParseJsonText(ReadFileText(meta_source, "read (not an experiment output folder?)"), meta_source);
   const std::string csv = ReadFileText((dir / "trials.csv").string(), "read (not an experiment output folder?)");
-  std::map<std::string, std::string> rows = RowsByCell(csv);
+  std::map<std::string, std::string> rows = RowsByCell(csv, true);
   std::vector<std::string> problems;
   ReadJsonFields(meta_source, [&] {
     const std::uint64_t seed = meta.at("seed").get<std::uint64_t>();

@@ -14,8 +14,9 @@ namespace trigrasp::experiment {
 /// The columns of a trial row: the cell's six labels, the 1-based trial,
 /// its seed, the three contact samples (empty without a grasp), the status
 /// (ok, no_grasp, rejected), the verdict (analytic_fc and held are 0 or 1
-/// when the status is ok) and a note.
-inline constexpr std::array<std::string_view, 19> kTrialColumns{"object",
+/// when the status is ok), each direction's outcome (held_by_direction,
+/// FormatHeldByDirection) and a note.
+inline constexpr std::array<std::string_view, 20> kTrialColumns{"object",
                                                                 "mu",
                                                                 "method",
                                                                 "position_error",
@@ -33,7 +34,33 @@ inline constexpr std::array<std::string_view, 19> kTrialColumns{"object",
                                                                 "directions",
                                                                 "max_displacement",
                                                                 "max_rotation_deg",
+                                                                "held_by_direction",
                                                                 "note"};
+
+/// The columns added to the schema after folders were committed (results/):
+/// a trials.csv written before lacks them, and its readers take it (such a
+/// field reads empty).
+inline constexpr std::array<std::string_view, 1> kLaterTrialColumns{"held_by_direction"};
+
+/// Whether a trials.csv may lack the column @p name (kLaterTrialColumns).
+constexpr bool IsLaterTrialColumn(std::string_view name) {
+  for (const std::string_view later : kLaterTrialColumns)
+    if (later == name) return true;
+  return false;
+}
+
+/// held_by_direction: one character per disturbance direction, in the
+/// protocol's order (DisturbanceDirections), 'H' where that direction's run
+/// held and 'x' where it did not (letters, so no reader takes the field for
+/// a number); empty unless the status is ok.
+inline constexpr char kDirectionHeld = 'H', kDirectionNotHeld = 'x';
+
+template <class Bools>
+std::string FormatHeldByDirection(const Bools& held) {
+  std::string out;
+  for (const bool h : held) out += h ? kDirectionHeld : kDirectionNotHeld;
+  return out;
+}
 
 /// The place of the column @p name in a trial row (kTrialColumns.size()
 /// for a name that is not a column; a compile-time constant for a literal).
@@ -43,10 +70,12 @@ constexpr size_t TrialColumn(std::string_view name) {
   return i;
 }
 
-/// The header line of trials.csv, with its newline.
-inline std::string TrialCsvHeader() {
+/// The header line of trials.csv, with its newline; with @p earlier, the
+/// header files had before the later columns (kLaterTrialColumns).
+inline std::string TrialCsvHeader(bool earlier = false) {
   std::string header;
   for (const std::string_view name : kTrialColumns) {
+    if (earlier && IsLaterTrialColumn(name)) continue;
     if (!header.empty()) header += ',';
     header += name;
   }

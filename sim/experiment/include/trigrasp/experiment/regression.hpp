@@ -6,7 +6,9 @@
 /// tests each row's paired outcomes in both directions (worse and lenient),
 /// two-sided exact sign tests (SignTestPValue of analysis.hpp; on held, the
 /// exact McNemar test): held, held directions, largest displacement and
-/// rotation, per row and pooled per engine and over every row, Bonferroni
+/// rotation, per row and pooled per engine and over every row, and each
+/// direction's held outcome (per direction, pooled per engine and magnitude
+/// and over every row), Bonferroni
 /// over all of them at the baseline's alpha (the pools - per engine, engine
 /// and magnitude, arm, object and mu, all rows - are where a change adds up:
 /// a row of 16 pairs alone cannot reach alpha / tests). The plans (regions,
@@ -35,6 +37,10 @@ struct GateTrial {
   int directions = 0;           ///< Status ok: directions run.
   double max_displacement = 0;  ///< Status ok: largest displacement (object units).
   double max_rotation_deg = 0;  ///< Status ok: largest rotation (degrees).
+  /// Status ok: each direction's outcome, 'H' held or 'x' not, in the
+  /// protocol's order (trials.csv's held_by_direction); empty in a folder
+  /// written before that column.
+  std::string held_by_direction;
 };
 
 /// The trials of one cell of the matrix, in trial order.

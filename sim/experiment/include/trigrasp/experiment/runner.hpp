@@ -31,10 +31,11 @@ struct TrialRequest {
 /// What a trial gave. valid is false when the grasp could not be set up
 /// (e.g. two fingers closer than a finger diameter); problem says why.
 struct TrialOutcome {
-  bool valid = true;          ///< The trial ran.
-  std::string problem;        ///< Why not, when !valid (no commas).
-  bool analytic_fc = false;   ///< Exact force closure at the simulated contacts.
-  sim::TrialVerdict verdict;  ///< Simulation verdict (RunTrial's, as a fault left it).
+  bool valid = true;                    ///< The trial ran.
+  std::string problem;                  ///< Why not, when !valid (no commas).
+  bool analytic_fc = false;             ///< Exact force closure at the simulated contacts.
+  sim::TrialVerdict verdict;            ///< Simulation verdict (RunTrial's, as a fault left it).
+  std::vector<bool> held_by_direction;  ///< Whether each direction's run held, in order (trials.csv).
 };
 
 /// Runs trials. run must be safe to call concurrently for different
