@@ -216,9 +216,10 @@ TEST_F(FrictionTest, SpecsWithoutTheAxisRunAsBeforeAndTheAxisIsFingerprinted) {
 }
 
 // A folder written before the friction axis: trials.csv and the cell files
-// without the friction_error column. It reads as friction error 0: a rerun
-// resumes every cell and writes the rows with the column; table renders it.
-TEST_F(FrictionTest, AFolderWithoutTheColumnResumesAndRenders) {
+// without the friction_error column. It reads as friction error 0 (the
+// summary, the agreement check); a rerun runs its cells again, as for any
+// column added later, and writes the same rows with the column.
+TEST_F(FrictionTest, AFolderWithoutTheColumnReadsAsZeroAndRerunsToTheSameRows) {
   const ExperimentSpec spec = Parse(SpecText(""));
   Run(spec, "out");
   const fs::path out = dir_ / "out";
@@ -249,17 +250,11 @@ TEST_F(FrictionTest, AFolderWithoutTheColumnResumesAndRenders) {
   }
   EXPECT_EQ(SummarizeFolder(out.string()).size(), 4u);
   EXPECT_EQ(ThrownMessage([&] { CheckFolderAgreement(out.string()); }), "");
+  const std::vector<SummaryRow> rows = SummarizeFolder(out.string());
+  for (const SummaryRow& r : rows) EXPECT_EQ(r.friction_error, "0");
   std::atomic<long long> calls{0};
   const RunStats again = Run(spec, "out", &calls);
-  EXPECT_EQ(calls.load(), 0);
-  EXPECT_EQ(again.cells_resumed, again.cells);
-  EXPECT_EQ(ReadText(out / "trials.csv"), trials);
-  // Without cell files, from trials.csv alone.
-  fs::remove_all(out / "cells");
-  WriteFileAtomic((out / "trials.csv").string(), legacy);
-  const RunStats from_csv = Run(spec, "out", &calls);
-  EXPECT_EQ(calls.load(), 0);
-  EXPECT_EQ(from_csv.cells_from_trials, from_csv.cells);
+  EXPECT_EQ(calls.load(), static_cast<long long>(again.cells) * spec.trials);
   EXPECT_EQ(ReadText(out / "trials.csv"), trials);
 }
 

@@ -61,13 +61,14 @@ std::string TrialRow(const CellLabels& l, int trial, std::uint64_t seed, const s
     r << ",,,";
   }
   if (!s) {
-    r << "no_grasp,,,,,,,";
+    r << "no_grasp,,,,,,,,";
   } else if (!t.valid) {
-    r << "rejected,,,,,,," << NoCommas(t.problem);
+    r << "rejected,,,,,,,," << NoCommas(t.problem);
   } else {
     const sim::TrialVerdict& v = t.verdict;
     r << "ok," << (t.analytic_fc ? 1 : 0) << ',' << (v.held ? 1 : 0) << ',' << v.held_directions << ',' << v.directions
-      << ',' << Printf("%.6g", v.max_displacement) << ',' << Printf("%.6g", v.max_rotation_deg) << ',';
+      << ',' << Printf("%.6g", v.max_displacement) << ',' << Printf("%.6g", v.max_rotation_deg) << ','
+      << FormatHeldByDirection(t.held_by_direction) << ',';
   }
   r << '\n';
   return r.str();
@@ -94,10 +95,8 @@ CellCheck CheckCellFile(const std::string& path, const std::string& fingerprint_
     return c;
   }
   c.status = CellCheck::Status::kDamaged;
-  // The trials header: the current one, or one written before later columns (RowsInTrialColumns).
-  const std::string header = FirstLine(text.substr(fingerprint_line.size()));
-  const size_t rows_at = fingerprint_line.size() + header.size();
-  if (!RowsInTrialColumns(header, "")) {
+  const size_t rows_at = fingerprint_line.size() + kTrialHeader.size();
+  if (text.compare(fingerprint_line.size(), rows_at - fingerprint_line.size(), kTrialHeader) != 0) {
     c.problem = "altered: the trials header differs";
     return c;
   }
@@ -123,7 +122,7 @@ CellCheck CheckCellFile(const std::string& path, const std::string& fingerprint_
     return c;
   }
   c.status = CellCheck::Status::kGood;
-  c.rows = *RowsInTrialColumns(header, rows);
+  c.rows = rows;
   return c;
 }
 
@@ -183,13 +182,13 @@ std::string RowsProblem(const std::string& rows, std::uint64_t seed, const CellL
   return "";
 }
 
-// The rows of trials.csv text by their label columns (LabelColumns), in
-// order, in the current columns (RowsInTrialColumns); empty when the text
-// does not start with a trials header.
-std::map<std::string, std::string> RowsByCell(const std::string& csv_text) {
+std::map<std::string, std::string> RowsByCell(const std::string& csv_text, bool earlier_too) {
   std::map<std::string, std::string> out;
+  // The rows in the current columns: a file written before later columns
+  // only with earlier_too (RowsInTrialColumns fills them in).
   const std::string header = FirstLine(csv_text);
-  const std::optional<std::string> rows = RowsInTrialColumns(header, csv_text.substr(header.size()));
+  const std::optional<std::string> rows =
+      header == kTrialHeader || earlier_too ? RowsInTrialColumns(header, csv_text.substr(header.size())) : std::nullopt;
   if (!rows) return out;
   const std::string csv = kTrialHeader + *rows;
   for (size_t at = kTrialHeader.size(); at < csv.size();) {
@@ -208,7 +207,7 @@ void CheckFolderAgreement(const std::string& dir_text) {
   const std::string meta_source = (dir / "experiment.json").string();
   const json meta = ParseJsonText(ReadFileText(meta_source, "read (not an experiment output folder?)"), meta_source);
   const std::string csv = ReadFileText((dir / "trials.csv").string(), "read (not an experiment output folder?)");
-  std::map<std::string, std::string> rows = RowsByCell(csv);
+  std::map<std::string, std::string> rows = RowsByCell(csv, true);
   std::vector<std::string> problems;
   ReadJsonFields(meta_source, [&] {
     const std::uint64_t seed = meta.at("seed").get<std::uint64_t>();

@@ -47,9 +47,10 @@ long long CountLines(const std::string& text);
 std::string RowsProblem(const std::string& rows, std::uint64_t seed, const CellLabels& l, int trials);
 
 /// The rows of trials.csv text by their label columns (LabelColumns), in
-/// order, rows of a file written before later columns in the current ones
-/// (RowsInTrialColumns); empty when the text does not start with a trials
-/// header.
-std::map<std::string, std::string> RowsByCell(const std::string& csv);
+/// order, in the current columns; empty when the text does not start with
+/// the trials header (or, with @p earlier_too, the header of a file written
+/// before some of the later columns, whose rows get those columns' values,
+/// RowsInTrialColumns, and are read for their labels, trial and seed only).
+std::map<std::string, std::string> RowsByCell(const std::string& csv, bool earlier_too = false);
 
 }  // namespace trigrasp::experiment

@@ -37,7 +37,8 @@ class TrialColumnIndex {
     }
   }
   size_t size() const { return names_.size(); }
-  // The field of @p row in the column @p name of the schema.
+  // The field of @p row in the column @p name of the schema (empty for a
+  // later column the file lacks).
   const std::string& At(const std::vector<std::string>& row, std::string_view name) const {
     const auto column = std::find(names_.begin(), names_.end(), name);
     if (column == names_.end()) return absent_.at(name);

@@ -360,7 +360,11 @@ TrialBackend MakeProtocolBackend(const ExperimentSpec& spec, int threads) {
     const sim::TrialResult t = sim::RunTrial(engine, *r.object, grasp, params);
     out.analytic_fc = grasp.analytic_fc;
     out.verdict = t;
+    // The directions' runs are the last t.directions (the undisturbed run first).
+    for (size_t d = t.runs.size() - static_cast<size_t>(t.directions); d < t.runs.size(); ++d)
+      out.held_by_direction.push_back(t.runs[d].held);
     if (fault == Fault::kDirectionDropped && !t.runs.empty()) {
+      out.held_by_direction.pop_back();
       // The last direction's run no longer counts (runs: undisturbed first, then the directions).
       out.verdict.held = std::all_of(t.runs.begin(), t.runs.end() - 1, [](const sim::RunOutcome& o) { return o.held; });
       out.verdict.directions = t.directions - 1;

@@ -17,8 +17,9 @@ namespace trigrasp::experiment {
 /// The columns of a trial row: the cell's seven labels, the 1-based trial,
 /// its seed, the three contact samples (empty without a grasp), the status
 /// (ok, no_grasp, rejected), the verdict (analytic_fc and held are 0 or 1
-/// when the status is ok) and a note.
-inline constexpr std::array<std::string_view, 20> kTrialColumns{"object",
+/// when the status is ok), each direction's outcome (held_by_direction,
+/// FormatHeldByDirection) and a note.
+inline constexpr std::array<std::string_view, 21> kTrialColumns{"object",
                                                                 "mu",
                                                                 "method",
                                                                 "position_error",
@@ -37,7 +38,39 @@ inline constexpr std::array<std::string_view, 20> kTrialColumns{"object",
                                                                 "directions",
                                                                 "max_displacement",
                                                                 "max_rotation_deg",
+                                                                "held_by_direction",
                                                                 "note"};
+
+/// The columns added to the schema after folders were committed (results/):
+/// a trials.csv written before lacks them, and its readers take it, each
+/// such field reading as the column's value here (friction_error: 0, the
+/// planned mu was simulated; held_by_direction: empty, unknown).
+inline constexpr std::array<std::array<std::string_view, 2>, 2> kLaterTrialColumns{
+    {{"held_by_direction", ""}, {"friction_error", "0"}}};
+
+/// What a file without the column @p name means, for a column of
+/// kLaterTrialColumns; nullopt for any other.
+constexpr std::optional<std::string_view> LaterTrialColumnValue(std::string_view name) {
+  for (const auto& later : kLaterTrialColumns)
+    if (later[0] == name) return later[1];
+  return std::nullopt;
+}
+
+/// Whether a trials.csv may lack the column @p name (kLaterTrialColumns).
+constexpr bool IsLaterTrialColumn(std::string_view name) { return LaterTrialColumnValue(name).has_value(); }
+
+/// held_by_direction: one character per disturbance direction, in the
+/// protocol's order (DisturbanceDirections), 'H' where that direction's run
+/// held and 'x' where it did not (letters, so no reader takes the field for
+/// a number); empty unless the status is ok.
+inline constexpr char kDirectionHeld = 'H', kDirectionNotHeld = 'x';
+
+template <class Bools>
+std::string FormatHeldByDirection(const Bools& held) {
+  std::string out;
+  for (const bool h : held) out += h ? kDirectionHeld : kDirectionNotHeld;
+  return out;
+}
 
 /// The place of the column @p name in a trial row (kTrialColumns.size()
 /// for a name that is not a column; a compile-time constant for a literal).
@@ -49,18 +82,6 @@ constexpr size_t TrialColumn(std::string_view name) {
 
 /// The cell's labels are the first columns of a row, up to the engine.
 inline constexpr size_t kTrialLabelColumns = TrialColumn("engine") + 1;
-
-/// Columns that files written before them lack, each with the value such a
-/// file means: a folder run before the friction axis simulated the planned mu.
-inline constexpr std::array<std::array<std::string_view, 2>, 1> kLaterTrialColumns{{{"friction_error", "0"}}};
-
-/// The value a file without the column @p name means, for a column of
-/// kLaterTrialColumns; nullopt for any other.
-constexpr std::optional<std::string_view> LaterTrialColumnValue(std::string_view name) {
-  for (const auto& c : kLaterTrialColumns)
-    if (c[0] == name) return c[1];
-  return std::nullopt;
-}
 
 /// The header line of trials.csv, with its newline.
 inline std::string TrialCsvHeader() {
@@ -74,21 +95,35 @@ inline std::string TrialCsvHeader() {
 
 /// The rows @p rows (whole lines) of a file whose header line is @p header
 /// (with its newline) in the columns of kTrialColumns: rows of the current
-/// header as they are; rows of a header that lacks only kLaterTrialColumns
-/// with those columns' values inserted. Empty when @p header is neither.
+/// header as they are; rows of a header that lacks some of the
+/// kLaterTrialColumns (and has the others in order) with each missing
+/// column's value inserted. nullopt when @p header is neither.
 inline std::optional<std::string> RowsInTrialColumns(const std::string& header, const std::string& rows) {
   if (header == TrialCsvHeader()) return rows;
-  // The header without the later columns.
-  std::string legacy;
-  for (const std::string_view name : kTrialColumns) {
-    if (!LaterTrialColumnValue(name)) legacy += (legacy.empty() ? "" : ",") + std::string(name);
+  // The file's columns, and which of the schema's it lacks.
+  std::vector<std::string_view> names;
+  for (size_t p = 0; p < header.size();) {
+    const size_t end = std::min(header.find_first_of(",\n", p), header.size());
+    names.emplace_back(header.data() + p, end - p);
+    p = end + 1;
   }
-  if (header != legacy + '\n') return std::nullopt;
+  std::vector<bool> absent(kTrialColumns.size(), false);
+  size_t next = 0;
+  for (size_t i = 0; i < kTrialColumns.size(); ++i) {
+    if (next < names.size() && names[next] == kTrialColumns[i]) {
+      ++next;
+    } else if (IsLaterTrialColumn(kTrialColumns[i])) {
+      absent[i] = true;
+    } else {
+      return std::nullopt;
+    }
+  }
+  if (next != names.size() || header.empty() || header.back() != '\n') return std::nullopt;
   std::string out;
   out.reserve(rows.size() + rows.size() / 8);
   for (size_t at = 0; at < rows.size();) {
     const size_t end = std::min(rows.find('\n', at), rows.size());
-    std::vector<std::string_view> fields;  // the line's, in the legacy order
+    std::vector<std::string_view> fields;  // the line's, in the file's order
     for (size_t p = at;;) {
       const size_t comma = std::min(rows.find(',', p), end);
       fields.emplace_back(rows.data() + p, comma - p);
@@ -97,12 +132,11 @@ inline std::optional<std::string> RowsInTrialColumns(const std::string& header, 
     }
     // Every column in the current order; a row short of fields stays short (readers refuse it).
     std::string line;
-    size_t next = 0;
-    for (size_t i = 0; i < kTrialColumns.size() && next < fields.size(); ++i) {
-      const std::optional<std::string_view> later = LaterTrialColumnValue(kTrialColumns[i]);
-      line += (i ? "," : "") + std::string(later ? *later : fields[next++]);
+    size_t field = 0;
+    for (size_t i = 0; i < kTrialColumns.size() && field < fields.size(); ++i) {
+      line += (i ? "," : "") + std::string(absent[i] ? *LaterTrialColumnValue(kTrialColumns[i]) : fields[field++]);
     }
-    for (; next < fields.size(); ++next) line += "," + std::string(fields[next]);
+    for (; field < fields.size(); ++field) line += "," + std::string(fields[field]);
     out += line + '\n';
     at = end + 1;
   }
