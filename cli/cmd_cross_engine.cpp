@@ -31,45 +31,25 @@ struct CrossArgs {
 };
 
 // --engine A,B compares A with B in --out; a list of more engines compares
-// every pair, each in its own folder --out/A_B (sim::CrossEnginePairs).
+// every pair, each in its own folder --out/A_B (sim::RunCrossEngineList).
 void RunCrossEngine(const CrossArgs& a) {
   if (!a.retired_engines.empty()) {
     throw InputError("cross-engine: --engines A B is now spelled --engine A,B (--engine " + a.retired_engines[0] + "," +
                      a.retired_engines.back() + ")");
   }
-  sim::CrossEngineOptions options = a.options;
-  const std::vector<sim::CrossEnginePair> pairs = sim::CrossEnginePairs(options.engine_list, options.out_dir);
+  sim::CrossEnginePairs(a.options.engine_list, a.options.out_dir);  // a bad list first, as before any work
   const sim::JudgeConfig config = a.judge.Config();
-  sim::CheckCrossEngineOptions(options);
+  sim::CheckCrossEngineOptions(a.options);
   // Read before any work, so a bad scenario object leaves no output.
   std::vector<sim::ReportObject> scenario;
   for (const auto& f : EntriesWithExtension(a.objects_dir, ".csv")) scenario.push_back({ReadNamedObjectCsv(f), f});
-
-  // A longer list: every pair draws the judge's trials with the largest
-  // skin of the list, so that all pairs run the same trials and the list's
-  // agreement joins them.
-  const std::vector<std::string> list = sim::ParseEngineList(options.engine_list);
-  if (pairs.size() > 1) {
-    for (const auto& name : list)
-      options.draw_skin = std::max(options.draw_skin, sim::MakeEngine(name)->Info().polygon_skin);
-  }
-  std::vector<sim::CrossEngineReport> reports;
-  for (const sim::CrossEnginePair& pair : pairs) {
-    const sim::EngineSet engines({pair.engines[0], pair.engines[1]});
-    options.write_dir = pair.dir;
-    auto report = RunFileReport(
-        [&](const sim::ReportControl& control) {
-          return sim::RunCrossEngineReport({engines.Pointers()[0], engines.Pointers()[1]}, scenario, config, options,
-                                           control);
-        },
-        (std::filesystem::path(pair.dir) / "report.md").string());
-    if (pairs.size() > 1) reports.push_back(std::move(report));
-  }
-  if (pairs.size() > 1) {
-    const sim::EngineListAgreement all =
-        sim::CompareEngineList(list, reports, options.out_dir, sim::CrossEngineCommand(config, options));
-    WriteFilesAtomic(all.files);
-    std::fputs(all.summary.c_str(), stdout);
+  const auto all =
+      sim::RunCrossEngineList(scenario, config, a.options, [](const sim::CrossEnginePair& pair, const auto& run) {
+        return RunFileReport(run, (std::filesystem::path(pair.dir) / "report.md").string());
+      });
+  if (all) {
+    WriteFilesAtomic(all->files);
+    std::fputs(all->summary.c_str(), stdout);
   }
 }
 

@@ -11,7 +11,6 @@
 #include "trigrasp/experiment/demo.hpp"
 #include "trigrasp/experiment/runner.hpp"
 #include "trigrasp/sim_engines/engines.hpp"
-#include "trigrasp/support/atomic_file.hpp"
 #include "trigrasp/support/folder_lock.hpp"
 #include "trigrasp/support/option_values.hpp"
 #include "trigrasp/support/parallel.hpp"
@@ -58,8 +57,7 @@ void RunDemo(const DemoArgs& a) {
   options.threads = ResolveThreads(a.threads);
   options.quiet = true;
   const experiment::RunStats stats = experiment::RunExperimentWithProgress(spec, options, "demo");
-  std::cout << ReadFileText((fs::path(out) / "table1.md").string()) << "\n"
-            << ReadFileText((fs::path(out) / "table2.md").string());
+  std::cout << experiment::DemoTables(stats.report);
   if (!a.out.empty()) std::cout << "\nThe whole report (plots, summary, LaTeX tables): " << out << "\n";
   std::cout << "\nMore: trigrasp plan --svg, trigrasp validate --csv, trigrasp experiment "
                "scenarios/experiments/paper.toml\n"

@@ -11,6 +11,7 @@
 #include "trigrasp/experiment/spec.hpp"
 #include "trigrasp/planner/object.hpp"
 #include "trigrasp/support/folder_lock.hpp"
+#include "trigrasp/support/option_values.hpp"
 #include "trigrasp/support/parallel.hpp"
 #include "trigrasp/support/progress.hpp"
 
@@ -39,7 +40,7 @@ void WriteBaselineShowingMoves(const experiment::ExperimentSpec& spec, const std
 void RunExperimentCommand(const ExperimentArgs& a) {
   // Everything that can be wrong with the input is checked before a trial runs.
   const experiment::Shard shard = experiment::ParseShard(a.shard);
-  if (a.threads < 0) throw InputError("--threads must be >= 0 (0: all cores), got " + std::to_string(a.threads));
+  CheckThreads(a.threads);
   const experiment::ExperimentSpec spec = experiment::ReadSpec(a.spec);
   if ((!a.check.empty() || !a.write_baseline.empty()) && shard.n != 1)
     throw InputError("--check and --write-baseline need the whole matrix, not --shard " + a.shard);
@@ -113,7 +114,7 @@ void RegisterExperiment(CLI::App& app) {
   cmd->add_option("spec", args->spec, "Experiment spec (TOML)")->required();
   cmd->add_option("--out", args->out, "Output folder (default results/<spec name>)");
   cmd->add_option("--shard", args->shard, "Run the k-th of n deterministic slices of the matrix (k/n)");
-  cmd->add_option("--threads", args->threads, "Worker threads (default: all cores; results do not depend on it)");
+  cmd->add_option("--threads", args->threads, "Worker threads (0: all cores; results do not depend on it)");
   cmd->add_flag("--restart", args->run.restart, "Discard finished cells in the output folder and run everything");
   cmd->add_flag("--force", args->run.force,
                 "Replace the results of another spec in the output folder (removes every file this run does not "

@@ -9,6 +9,7 @@
 #include "trigrasp/planner_report/fc_space_report.hpp"
 #include "trigrasp/support/atomic_file.hpp"
 #include "trigrasp/support/option_values.hpp"
+#include "trigrasp/support/parallel.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -28,9 +29,11 @@ struct FcSpaceArgs {
 
 void RunFcSpace(const FcSpaceArgs& args) {
   const double mu = ParsePositiveNumber("--mu", args.mu_text);
+  CheckThreads(args.threads);
+  const int threads = ResolveThreads(args.threads);
   const Object object = ReadObjectOption(args.object);
-  const FcSpace space = ComputeFcSpace(object, mu, args.threads);
-  const FcSpaceRequest request{ObjectFileLabel(args.object.path), args.object.path, args.threads};
+  const FcSpace space = ComputeFcSpace(object, mu, threads);
+  const FcSpaceRequest request{ObjectFileLabel(args.object.path), args.object.path, threads};
   if (args.json_path != "-") std::cout << FormatFcSpaceReport(space, request) << std::flush;
   if (!args.json_path.empty()) WriteFileAtomic(args.json_path, FormatFcSpaceJson(space, request));
 }
@@ -41,8 +44,7 @@ void RegisterFcSpace(CLI::App& app) {
   auto args = std::make_shared<FcSpaceArgs>();
   CLI::App* cmd = app.add_subcommand("fcspace", "brute-force discrete force-closure space (all sample triples)");
   AddObjectMuOptions(cmd, args->object, args->mu_text, kPlannerObjectMu);
-  cmd->add_option("--threads", args->threads, "worker threads (the counts do not depend on it)")
-      ->check(PositiveInteger());
+  cmd->add_option("--threads", args->threads, "worker threads (0: all cores; the counts do not depend on it)");
   cmd->add_option("--json", args->json_path, "write the counts as JSON to PATH ('-' = stdout, table suppressed)");
   cmd->callback([args] { RunFcSpace(*args); });
 }

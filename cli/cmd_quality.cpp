@@ -7,9 +7,7 @@
 #include "commands.hpp"
 
 #include "trigrasp/planner_report/partition_quality_report.hpp"
-#include "trigrasp/silhouette/silhouette.hpp"
 #include "trigrasp/support/atomic_file.hpp"
-#include "trigrasp/support/option_values.hpp"
 #include "trigrasp/support/progress.hpp"
 
 #include <CLI/CLI.hpp>
@@ -27,31 +25,17 @@ namespace {
 namespace fs = std::filesystem;
 
 struct QualityArgs {
-  std::string objects_dir = "scenarios/objects";
   std::string out_dir = "results/partition_quality";
-  // --silhouettes, --points, --mu (as text), --threads, defaults set in
-  // RegisterQuality; mus and inputs are read from them.
-  QualityStudy study;
+  QualityStudy study;           // every option of the study, defaults in QualityStudy
+  std::string retired_objects;  // the old --objects DIR
 };
 
 void RunQuality(const QualityArgs& args) {
-  QualityStudy study = args.study;
-  for (const auto& t : study.mu_texts) study.mus.push_back(ParsePositiveNumber("--mu", t));
-  if (study.threads < 1) throw InputError("--threads must be >= 1, got " + std::to_string(study.threads));
-  study.inputs = QualityObjectInputs(args.objects_dir);
-  if (!study.silhouettes_dir.empty()) {
-    SilhouetteOptions options;
-    options.points = study.silhouette_points;
-    options.allow_border = true;  // the MPEG-7 silhouettes are tight crops, some touching the border
-    for (const fs::path p : FilesWithExtension(study.silhouettes_dir, ".png")) {
-      ImportedSilhouette imported = ImportSilhouetteTrace(p.string(), options);
-      study.inputs.push_back({p.stem().string(),
-                              "mpeg7/" + p.filename().string() + " (import-silhouette --points " +
-                                  std::to_string(options.points) +
-                                  (imported.trace.border_contact > 0 ? " --allow-border" : "") + ")",
-                              std::move(imported.object)});
-    }
+  if (!args.retired_objects.empty()) {
+    throw InputError("quality: --objects DIR is now spelled --objects-dir DIR (--objects takes files in judge)");
   }
+  QualityStudy study = args.study;
+  ReadQualityInputs(study);
   InterruptGuard guard;
   ProgressBar bar("quality");
   RunQualityStudy(study, BarStudyControl(bar, std::cout));
@@ -69,16 +53,15 @@ void RunQuality(const QualityArgs& args) {
 
 void RegisterQuality(CLI::App& app) {
   auto args = std::make_shared<QualityArgs>();
-  args->study.mu_texts = {"0.3", "0.5"};
-  args->study.threads = 2;
-  args->study.silhouette_points = 200;
   CLI::App* cmd = app.add_subcommand("quality", "soundness and completeness of T_pn against brute force");
-  cmd->add_option("--objects", args->objects_dir, "directory of object CSVs (default scenarios/objects)");
+  cmd->add_option("--objects-dir", args->study.objects_dir, "directory of object CSVs")->capture_default_str();
+  cmd->add_option("--objects", args->retired_objects, "Retired: use --objects-dir DIR")->group("");
   cmd->add_option("--silhouettes", args->study.silhouettes_dir, "also import every PNG of this directory");
-  cmd->add_option("--points", args->study.silhouette_points, "samples per imported silhouette (default 200)");
-  cmd->add_option("--mu", args->study.mu_texts, "friction coefficients (default 0.3 0.5)");
-  cmd->add_option("--out", args->out_dir, "output directory (default results/partition_quality)");
-  cmd->add_option("--threads", args->study.threads, "brute-force threads (default 2; results do not depend on it)");
+  cmd->add_option("--points", args->study.silhouette_points, "samples per imported silhouette")->capture_default_str();
+  cmd->add_option("--mu", args->study.mu_texts, "friction coefficients")->capture_default_str();
+  cmd->add_option("--out", args->out_dir, "output directory")->capture_default_str();
+  cmd->add_option("--threads", args->study.threads, "brute-force threads (0: all cores; results do not depend on it)")
+      ->capture_default_str();
   cmd->callback([args] { RunQuality(*args); });
 }
 

@@ -30,5 +30,5 @@ add_library(trigrasp::planner ALIAS trigrasp_planner)
 target_include_directories(trigrasp_planner PUBLIC include)
 target_link_libraries(trigrasp_planner PUBLIC trigrasp::support Eigen3::Eigen Threads::Threads PRIVATE trigrasp_options)
 
-add_subdirectory(report)
 add_subdirectory(silhouette)
+add_subdirectory(report)  # the quality study imports silhouettes

@@ -416,9 +416,20 @@ TEST_F(CliTest, UnknownFlagsAndBadCounts) {
   const auto tj = nlohmann::json::parse(Slurp(Path("t.json")));
   EXPECT_TRUE(tj["grasps"].empty());
   EXPECT_FALSE(tj["cells"].empty());
-  const RunResult t = Run({"fcspace", "--object", ellipse_, "--mu", "0.3", "--threads", "0"});
+  // One --threads rule in every command: 0 is every core, a negative count is refused.
+  const RunResult t = Run({"fcspace", "--object", ellipse_, "--mu", "0.3", "--threads", "-1"});
   EXPECT_EQ(t.status, 2);
-  EXPECT_TRUE(std::regex_search(t.err, std::regex("--threads")));
+  EXPECT_NE(t.err.find("--threads -1 must be >= 0"), std::string::npos) << t.err;
+  const RunResult all = Run({"fcspace", "--object", ellipse_, "--mu", "0.3", "--threads", "0"});
+  EXPECT_EQ(all.status, 0) << all.err;
+  const RunResult qt = Run({"quality", "--threads", "-1", "--out", Path("q")});
+  EXPECT_EQ(qt.status, 2);
+  EXPECT_NE(qt.err.find("--threads -1 must be >= 0"), std::string::npos) << qt.err;
+  // quality's folder of objects is --objects-dir (judge's --objects takes files).
+  const RunResult qo = Run({"quality", "--objects", "scenarios/objects", "--out", Path("q")});
+  EXPECT_EQ(qo.status, 2);
+  EXPECT_NE(qo.err.find("--objects-dir"), std::string::npos) << qo.err;
+  EXPECT_FALSE(fs::exists(Path("q")));
   const RunResult none = Run({"frobnicate"});
   EXPECT_EQ(none.status, 2);
   EXPECT_EQ(none.err.find('\n'), none.err.size() - 1);

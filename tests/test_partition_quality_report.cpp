@@ -129,10 +129,19 @@ TEST(PartitionQualityReport, InputsFromAFolderAndTheFilesInAFolder) {
   EXPECT_EQ(in[2], (std::pair<std::string, std::string>{"out/wrong_pairs.csv", "csv"}));
 }
 
-TEST(PartitionQualityReport, RefusesNoThreads) {
+TEST(PartitionQualityReport, RefusesNegativeThreadsAndTakesZeroAsEveryCore) {
   QualityStudy study = SmallStudy();
-  study.threads = 0;
+  study.threads = -1;
   EXPECT_THROW(RunQualityStudy(study), InputError);
+  QualityStudy all = SmallStudy();
+  all.threads = 0;
+  RunQualityStudy(all);
+  EXPECT_EQ(all.threads, ResolveThreads(0));
+  QualityStudy one = SmallStudy();
+  one.threads = 1;
+  RunQualityStudy(one);
+  ASSERT_EQ(all.rows.size(), one.rows.size());
+  for (size_t i = 0; i < all.rows.size(); ++i) EXPECT_EQ(all.rows[i].wrong.size(), one.rows[i].wrong.size());
 }
 
 }  // namespace

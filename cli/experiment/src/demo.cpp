@@ -5,6 +5,7 @@
 #include "trigrasp/support/atomic_file.hpp"
 
 #include <sstream>
+#include <stdexcept>
 #include <system_error>
 
 namespace trigrasp::experiment {
@@ -48,6 +49,15 @@ ExperimentSpec MakeDemoSpec(const std::string& paper_toml, const std::filesystem
 TemporaryFolder::~TemporaryFolder() {
   std::error_code ec;
   std::filesystem::remove_all(path, ec);
+}
+
+std::string DemoTables(const Report& report) {
+  const auto file = [&report](const std::string& name) -> const std::string& {
+    for (const auto& [path, text] : report.files)
+      if (path == name) return text;
+    throw std::invalid_argument("DemoTables: the report has no " + name);
+  };
+  return file("table1.md") + "\n" + file("table2.md");
 }
 
 }  // namespace trigrasp::experiment

@@ -618,7 +618,9 @@ Report RenderReport(const ReportSources& in) {
   return report;
 }
 
-ReportInfo WriteReport(const std::string& dir_text) {
+ReportInfo WriteReport(const std::string& dir) { return WriteReportFiles(dir).info; }
+
+Report WriteReportFiles(const std::string& dir_text) {
   const fs::path dir(dir_text);
   ReportSources in;
   in.meta_source = (dir / "experiment.json").string();
@@ -636,7 +638,7 @@ ReportInfo WriteReport(const std::string& dir_text) {
   files.reserve(report.files.size());
   for (const auto& [file, text] : report.files) files.emplace_back((dir / file).string(), text);
   WriteFilesAtomic(std::move(files));
-  return report.info;
+  return report;
 }
 
 std::vector<SummaryRow> SummarizeFolder(const std::string& dir) {

@@ -817,7 +817,7 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
   stats.interrupted = stopped() && done < stats.cells;
   stats.cells_missing = stats.cells - done;
   AssembleTrials(dir.string());
-  WriteReport(dir.string());
+  stats.report = WriteReportFiles(dir.string());
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return stats;
 }

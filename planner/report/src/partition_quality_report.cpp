@@ -2,7 +2,10 @@
 
 #include "trigrasp/planner/generators.hpp"
 #include "trigrasp/planner/object_io.hpp"
+#include "trigrasp/silhouette/silhouette.hpp"
 #include "trigrasp/support/atomic_file.hpp"
+#include "trigrasp/support/option_values.hpp"
+#include "trigrasp/support/parallel.hpp"
 #include "trigrasp/support/text.hpp"
 
 #include <nlohmann/json.hpp>
@@ -24,7 +27,8 @@ double Rounded(double v, double scale) { return std::round(v * scale) / scale; }
 }  // namespace
 
 void RunQualityStudy(QualityStudy& study, const StudyControl& control) {
-  if (study.threads < 1) throw InputError("--threads must be >= 1, got " + std::to_string(study.threads));
+  CheckThreads(study.threads);
+  study.threads = ResolveThreads(study.threads);
   study.rows.clear();
   study.total = static_cast<long long>(study.inputs.size() * study.mus.size());
   double work_total = 0.0;
@@ -68,6 +72,25 @@ std::vector<QualityInput> QualityObjectInputs(const std::string& dir) {
     inputs.push_back({p.stem().string(), "scenarios/objects/" + p.filename().string(), ReadObjectCsv(p.string())});
   }
   return inputs;
+}
+
+void ReadQualityInputs(QualityStudy& study) {
+  CheckThreads(study.threads);  // before any file is read
+  study.mus.clear();
+  for (const auto& t : study.mu_texts) study.mus.push_back(ParsePositiveNumber("--mu", t));
+  study.inputs = QualityObjectInputs(study.objects_dir);
+  if (study.silhouettes_dir.empty()) return;
+  SilhouetteOptions options;
+  options.points = study.silhouette_points;
+  options.allow_border = true;  // the MPEG-7 silhouettes are tight crops, some touching the border
+  for (const std::filesystem::path p : FilesWithExtension(study.silhouettes_dir, ".png")) {
+    ImportedSilhouette imported = ImportSilhouetteTrace(p.string(), options);
+    study.inputs.push_back({p.stem().string(),
+                            "mpeg7/" + p.filename().string() + " (import-silhouette --points " +
+                                std::to_string(options.points) +
+                                (imported.trace.border_contact > 0 ? " --allow-border" : "") + ")",
+                            std::move(imported.object)});
+  }
 }
 
 std::vector<std::pair<std::string, std::string>> QualityFiles::InFolder(const std::string& dir) const {

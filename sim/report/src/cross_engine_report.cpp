@@ -483,4 +483,30 @@ EngineListAgreement CompareEngineList(const std::vector<std::string>& engines,
   return a;
 }
 
+std::optional<EngineListAgreement> RunCrossEngineList(const std::vector<ReportObject>& scenario,
+                                                      const JudgeConfig& config, CrossEngineOptions options,
+                                                      const CrossEnginePairRunner& run_pair) {
+  const std::vector<CrossEnginePair> pairs = CrossEnginePairs(options.engine_list, options.out_dir);
+  CheckCrossEngineOptions(options);
+  // A longer list: every pair draws the judge's trials with the largest
+  // skin of the list, so that all pairs run the same trials and the list's
+  // agreement joins them.
+  const std::vector<std::string> list = ParseEngineList(options.engine_list);
+  if (pairs.size() > 1) {
+    for (const auto& name : list)
+      options.draw_skin = std::max(options.draw_skin, MakeEngine(name)->Info().polygon_skin);
+  }
+  std::vector<CrossEngineReport> reports;
+  for (const CrossEnginePair& pair : pairs) {
+    const EngineSet engines({pair.engines[0], pair.engines[1]});
+    options.write_dir = pair.dir;
+    CrossEngineReport report = run_pair(pair, [&](const ReportControl& control) {
+      return RunCrossEngineReport({engines.Pointers()[0], engines.Pointers()[1]}, scenario, config, options, control);
+    });
+    if (pairs.size() > 1) reports.push_back(std::move(report));
+  }
+  if (pairs.size() < 2) return std::nullopt;
+  return CompareEngineList(list, reports, options.out_dir, CrossEngineCommand(config, options));
+}
+
 }  // namespace trigrasp::sim

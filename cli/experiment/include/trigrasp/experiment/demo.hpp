@@ -6,6 +6,7 @@
 /// object from the committed generator - with the planners' arms at no
 /// positioning error and at the plots' error, at the plots' magnitude.
 
+#include "trigrasp/experiment/report.hpp"
 #include "trigrasp/experiment/spec.hpp"
 
 #include <cstdint>
@@ -30,6 +31,11 @@ std::string WithoutSilhouetteObjects(const std::string& toml);
 /// ParseSpec throws.
 ExperimentSpec MakeDemoSpec(const std::string& paper_toml, const std::filesystem::path& scratch, int trials,
                             std::uint64_t seed, const std::vector<std::string>& engines);
+
+/// What demo prints of the report @p report a run wrote (RunStats::report):
+/// table1.md, a blank line, then table2.md, as written. Throws
+/// std::invalid_argument when the report lacks one of them.
+std::string DemoTables(const Report& report);
 
 /// A folder removed with all it holds when this goes out of scope (the
 /// demo's scratch folder).

@@ -75,4 +75,8 @@ Report RenderReport(const ReportSources& sources);
 /// (RenderReport).
 ReportInfo WriteReport(const std::string& dir);
 
+/// WriteReport, returning the whole report it wrote (each file's text), so
+/// that a caller shows a table without reading it back.
+Report WriteReportFiles(const std::string& dir);
+
 }  // namespace trigrasp::experiment

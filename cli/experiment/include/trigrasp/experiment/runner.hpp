@@ -86,6 +86,7 @@ struct RunStats {
   bool interrupted = false;   ///< control.stop ended the run early.
   int cells_missing = 0;      ///< Cells of the shard without a finished file at the end.
   double seconds = 0.0;       ///< Wall time.
+  Report report;              ///< The report written at the end (WriteReportFiles): the folder's tables as written.
 };
 
 /// What a cell file holds. A finished cell file is its fingerprint line, the

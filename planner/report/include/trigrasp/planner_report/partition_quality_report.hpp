@@ -35,11 +35,12 @@ struct QualityMeasurement {
 /// given order) and how many were asked for.
 struct QualityStudy {
   std::vector<QualityInput> inputs;
-  std::vector<double> mus;            ///< Friction coefficients, each > 0.
-  std::vector<std::string> mu_texts;  ///< The same as given on the command line (named in the outputs).
-  int threads = 1;
-  std::string silhouettes_dir;  ///< Empty: no silhouettes were imported.
-  int silhouette_points = 0;
+  std::vector<double> mus;                          ///< Friction coefficients, each > 0.
+  std::vector<std::string> mu_texts{"0.3", "0.5"};  ///< The same as given on the command line (named in the outputs).
+  int threads = 2;  ///< Brute-force workers, 0: every core (ResolveThreads); the results do not depend on it.
+  std::string objects_dir = "scenarios/objects";  ///< The object CSVs ReadQualityInputs reads.
+  std::string silhouettes_dir;                    ///< Empty: no silhouettes are imported.
+  int silhouette_points = 200;                    ///< Samples of each imported silhouette's outline.
   std::vector<QualityMeasurement> rows;
   long long total = 0;  ///< Object and mu pairs asked for.
   bool interrupted() const { return static_cast<long long>(rows.size()) < total; }
@@ -47,7 +48,8 @@ struct QualityStudy {
 
 /// Measures every input at every mu of study.mus into study.rows, in order; stops before the next pair once
 /// control.stop is set. control.log gets QualityRowLine per pair; progress is weighted by N^3 (brute force dominates).
-/// Throws InputError for threads < 1 (and what MeasurePartitionQuality throws).
+/// Throws InputError for threads < 0 (and what MeasurePartitionQuality throws);
+/// threads 0 is replaced by the number of cores.
 void RunQualityStudy(QualityStudy& study, const StudyControl& control = {});
 
 /// "blob223 mu=0.3: soundness 100.00 %, completeness 98.12 %, 0 wrong pairs".
@@ -59,6 +61,14 @@ std::string QualityRowLine(const QualityStudy& study, const QualityMeasurement& 
 /// for a folder that is missing or holds no .csv file, and what
 /// ReadObjectCsv throws.
 std::vector<QualityInput> QualityObjectInputs(const std::string& dir);
+
+/// Fills study.mus from study.mu_texts (each a number > 0) and study.inputs
+/// from study.objects_dir (QualityObjectInputs) and, when
+/// study.silhouettes_dir is set, from every PNG in it, imported at
+/// study.silhouette_points samples (border contact allowed: the MPEG-7
+/// silhouettes are tight crops). Throws InputError naming a bad value or file
+/// (study.threads < 0 first, before any file is read).
+void ReadQualityInputs(QualityStudy& study);
 
 /// What an interrupted study leaves, the line `trigrasp quality` ends with:
 /// "R of T object and mu pairs measured, written to OUT/quality.md (marked

@@ -12,7 +12,9 @@
 #include "trigrasp/sim_report/physics_report.hpp"
 
 #include <array>
+#include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -123,5 +125,22 @@ std::string ReplayCommand(const PairedTrial& trial, int engine, const std::array
 CrossEngineReport RunCrossEngineReport(const std::array<const Engine*, 2>& engines,
                                        const std::vector<ReportObject>& scenario, const JudgeConfig& config,
                                        const CrossEngineOptions& options, const ReportControl& control = {});
+
+/// Runs one pair's report: calls @p run with the control it shows progress
+/// through, writes the files of the report @p run returns and hands it back
+/// (the command's part: progress, writing, interruption).
+using CrossEnginePairRunner = std::function<CrossEngineReport(
+    const CrossEnginePair& pair, const std::function<CrossEngineReport(const ReportControl&)>& run)>;
+
+/// The whole comparison of options.engine_list (`trigrasp cross-engine`): the
+/// options checked (CrossEnginePairs, CheckCrossEngineOptions), then every
+/// pair's RunCrossEngineReport through @p run_pair, each into its
+/// CrossEnginePair::dir. A list of more than two engines draws every pair's
+/// judge trials with the largest skin of the list and returns the list's
+/// agreement (CompareEngineList), whose files and summary the caller writes;
+/// two engines return none.
+std::optional<EngineListAgreement> RunCrossEngineList(const std::vector<ReportObject>& scenario,
+                                                      const JudgeConfig& config, CrossEngineOptions options,
+                                                      const CrossEnginePairRunner& run_pair);
 
 }  // namespace trigrasp::sim
