@@ -29,7 +29,12 @@ option(TRIGRASP_BUILD_FUZZ "Build the libFuzzer harnesses in tests/fuzz (clang o
 
 # Shared compile settings for every trigrasp target.
 add_library(trigrasp_options INTERFACE)
-target_compile_options(trigrasp_options INTERFACE -Wall -Wextra -Wpedantic -ffp-contract=off)
+set(TRIGRASP_COMPILE_OPTIONS -Wall -Wextra -Wpedantic -ffp-contract=off)
+target_compile_options(trigrasp_options INTERFACE ${TRIGRASP_COMPILE_OPTIONS})
+# The flags a Release build compiles with, as the benchmarks' JSON and the
+# scaling study report them ("flags"): one text for all of them.
+list(JOIN TRIGRASP_COMPILE_OPTIONS " " trigrasp_compile_options_text)
+set(TRIGRASP_BUILD_FLAGS_TEXT "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE} ${trigrasp_compile_options_text}")
 if(TRIGRASP_WARNINGS_AS_ERRORS)
   target_compile_options(trigrasp_options INTERFACE -Werror)
 endif()

@@ -95,5 +95,5 @@ void RegisterAll() {
 int main(int argc, char** argv) {
   trigrasp::sim::RegisterAll();
   return trigrasp::bench::RunBenchmarks(
-      argc, argv, "flags", {{"engines", trigrasp::sim::EngineListText(trigrasp::sim::AvailableEngines())}});
+      argc, argv, {{"engines", trigrasp::sim::EngineListText(trigrasp::sim::AvailableEngines())}});
 }

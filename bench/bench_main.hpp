@@ -15,10 +15,9 @@
 
 namespace trigrasp::bench {
 
-inline int RunBenchmarks(int argc, char** argv, const std::string& flags_key,
-                         const std::vector<std::pair<std::string, std::string>>& context = {}) {
+inline int RunBenchmarks(int argc, char** argv, const std::vector<std::pair<std::string, std::string>>& context = {}) {
   benchmark::AddCustomContext("compiler", __VERSION__);
-  benchmark::AddCustomContext(flags_key, TRIGRASP_BENCH_FLAGS);
+  benchmark::AddCustomContext("flags", TRIGRASP_BENCH_FLAGS);
   for (const auto& [key, value] : context) benchmark::AddCustomContext(key, value);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;

@@ -253,4 +253,4 @@ BENCHMARK(BM_BruteForceOptimum_Ellipse)
 }  // namespace
 }  // namespace trigrasp
 
-int main(int argc, char** argv) { return trigrasp::bench::RunBenchmarks(argc, argv, "flags", {{"mu", "0.3"}}); }
+int main(int argc, char** argv) { return trigrasp::bench::RunBenchmarks(argc, argv, {{"mu", "0.3"}}); }

@@ -100,4 +100,4 @@ TRIGRASP_SCALING_STAGE(Brute, "brute", 2, 320);
 }  // namespace
 }  // namespace trigrasp
 
-int main(int argc, char** argv) { return trigrasp::bench::RunBenchmarks(argc, argv, "flags", {{"mu", "0.3"}}); }
+int main(int argc, char** argv) { return trigrasp::bench::RunBenchmarks(argc, argv, {{"mu", "0.3"}}); }

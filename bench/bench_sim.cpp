@@ -110,5 +110,5 @@ void RegisterAll() {
 
 int main(int argc, char** argv) {
   trigrasp::sim::RegisterAll();
-  return trigrasp::bench::RunBenchmarks(argc, argv, "trigrasp_flags");
+  return trigrasp::bench::RunBenchmarks(argc, argv);
 }

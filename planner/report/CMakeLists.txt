@@ -15,4 +15,4 @@ target_link_libraries(trigrasp_planner_report PUBLIC trigrasp_planner
                                                PRIVATE trigrasp::silhouette nlohmann_json::nlohmann_json trigrasp_options)
 # The scaling study reports the build flags it was compiled with.
 set_source_files_properties(src/scaling_study.cpp PROPERTIES COMPILE_DEFINITIONS
-  "TRIGRASP_BUILD_FLAGS=\"${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_RELEASE} -Wall -Wextra -Wpedantic -ffp-contract=off\"")
+  "TRIGRASP_BUILD_FLAGS=\"${TRIGRASP_BUILD_FLAGS_TEXT}\"")
