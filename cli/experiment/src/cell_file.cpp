@@ -46,6 +46,7 @@ CellLabels MetaCellLabels(const json& c) {
 // The first six columns of a trial row, the cell's labels, with the comma
 // after them.
 std::string LabelColumns(const CellLabels& l) {
+  static_assert(kLabelColumnCount == 6, "the label columns are CellLabels' six fields");
   return l.object + ',' + l.mu + ',' + l.method + ',' + l.position_error + ',' + l.magnitude + ',' + l.engine + ',';
 }
 
@@ -189,7 +190,7 @@ std::map<std::string, std::string> RowsByCell(const std::string& csv) {
     const size_t end = csv.find('\n', at);
     if (end == std::string::npos) break;
     size_t p = at;
-    for (int commas = 0; p < end && commas < 6; ++p) commas += csv[p] == ',';
+    for (size_t commas = 0; p < end && commas < kLabelColumnCount; ++p) commas += csv[p] == ',';
     out[csv.substr(at, p - at)] += csv.substr(at, end + 1 - at);
     at = end + 1;
   }

@@ -28,8 +28,8 @@ inline const std::string kTrialHeader = TrialCsvHeader();
 /// not part of the outputs that are the same from run to run.
 inline constexpr const char* kTimingFile = "timing.json";
 
-/// The first six columns of a trial row, the cell's labels, with the comma
-/// after them.
+/// The label columns of a trial row (kLabelColumnCount, the cell's labels),
+/// with the comma after them.
 std::string LabelColumns(const CellLabels& l);
 
 /// One trial row (with its newline) of the cell labelled @p l: trial
@@ -46,8 +46,9 @@ long long CountLines(const std::string& text);
 /// CellTrialSeed(seed, l, t); else e.g. "the seeds of another run".
 std::string RowsProblem(const std::string& rows, std::uint64_t seed, const CellLabels& l, int trials);
 
-/// The rows of trials.csv text by their label columns (LabelColumns), in
-/// order; empty when the text does not start with the trials header.
+/// The rows of trials.csv text by their label columns (LabelColumns: the
+/// first kLabelColumnCount fields of the schema), in order; empty when the
+/// text does not start with the trials header.
 std::map<std::string, std::string> RowsByCell(const std::string& csv);
 
 }  // namespace trigrasp::experiment

@@ -1,6 +1,7 @@
 #include "trigrasp/experiment/regression.hpp"
 
 #include "json_text.hpp"
+#include "trials_csv.hpp"
 
 #include "trigrasp/experiment/analysis.hpp"
 #include "trigrasp/fault/fault.hpp"
@@ -50,29 +51,15 @@ constexpr double kMeasureTolerance = 2e-5;
 constexpr int kArcChecks = 200;
 constexpr std::uint64_t kArcCheckSeed = 0x9a7e5eedULL;
 
-// Column indices of a CSV header, by name.
-struct Columns {
-  std::map<std::string, size_t> at;
-  size_t Of(const std::string& name, const std::string& where) const {
-    const auto it = at.find(name);
-    if (it == at.end()) throw InputError(where + ": no column '" + name + "'");
-    return it->second;
-  }
-};
-
-Columns ParseHeader(const std::string& line) {
-  Columns c;
-  const auto f = Split(line, ',');
-  for (size_t i = 0; i < f.size(); ++i) c.at[f[i]] = i;
-  return c;
-}
+// Column indices of a CSV header, by name (trials_csv.hpp).
+using Columns = CsvColumns;
 
 // The trial fields of one row (kBaselineTrialColumns, found by name); where names
 // the file and line.
 GateTrial ParseTrial(const std::vector<std::string>& f, const Columns& c, const std::string& where) {
   const auto field = [&](const char* name) -> const std::string& {
     const size_t i = c.Of(name, where);
-    if (i >= f.size()) throw InputError(where + ": expected " + std::to_string(c.at.size()) + " fields");
+    if (i >= f.size()) throw InputError(where + ": expected " + std::to_string(c.size()) + " fields");
     return f[i];
   };
   const auto number = [&](const char* name) { return ParseNumber(where + ": " + name, field(name)); };
@@ -381,15 +368,14 @@ std::vector<GateRow> ReadGateRows(const std::string& dir) {
     if (line.empty() || line[0] == '#') continue;
     const std::string where = path + ":" + std::to_string(line_no);
     if (header) {
-      c = ParseHeader(line);
+      c = Columns(line);
       for (const char* name : {"object", "mu", "method", "position_error", "magnitude", "engine"}) c.Of(name, where);
       header = false;
       continue;
     }
     const auto f = Split(line, ',');
-    if (f.size() != c.at.size())
-      throw InputError(where + ": expected " + std::to_string(c.at.size()) + " fields, got " +
-                       std::to_string(f.size()));
+    if (f.size() != c.size())
+      throw InputError(where + ": expected " + std::to_string(c.size()) + " fields, got " + std::to_string(f.size()));
     CellLabels l{f[c.Of("object", where)],         f[c.Of("mu", where)],        f[c.Of("method", where)],
                  f[c.Of("position_error", where)], f[c.Of("magnitude", where)], f[c.Of("engine", where)]};
     auto it = index.find(RowKey(l));
@@ -463,7 +449,7 @@ GateBaseline ReadGateBaseline(const std::string& path) {
     GatedGrasps(j.at("plans"));  // every gated grasp readable
     if (j.at("columns").get<std::string>() != kBaselineTrialColumns)
       throw JsonFieldError(std::string("columns must be \"") + kBaselineTrialColumns + "\"");
-    const Columns c = ParseHeader(kBaselineTrialColumns);
+    const Columns c(kBaselineTrialColumns);
     if (!j.at("rows").is_array() || j.at("rows").empty()) throw JsonFieldError("rows must be a non-empty array");
     for (const auto& jr : j.at("rows")) {
       GateRow row{LabelsOf(jr), {}};
@@ -526,7 +512,7 @@ void WriteGateBaseline(const ExperimentSpec& spec, const std::string& dir, const
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#') continue;
     if (header) {
-      c = ParseHeader(line);
+      c = Columns(line);
       header = false;
       continue;
     }

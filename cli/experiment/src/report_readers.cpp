@@ -20,36 +20,13 @@ namespace trigrasp::experiment {
 
 namespace {
 
-// Where each column of the trials.csv schema is in a file's header; throws
-// InputError "SOURCE:LINE: not a trials header" when one is missing.
-class TrialColumnIndex {
- public:
-  TrialColumnIndex(const std::string& header, const std::string& where) {
-    names_ = Split(header, ',');
-    for (const std::string_view name : kTrialColumns) {
-      if (std::find(names_.begin(), names_.end(), name) == names_.end()) {
-        throw InputError(where + ": not a trials header (no column " + std::string(name) + ")");
-      }
-    }
-  }
-  size_t size() const { return names_.size(); }
-  // The field of @p row in the column @p name of the schema.
-  const std::string& At(const std::vector<std::string>& row, std::string_view name) const {
-    return row[static_cast<size_t>(std::find(names_.begin(), names_.end(), name) - names_.begin())];
-  }
-
- private:
-  std::vector<std::string> names_;
-};
-
 // Adds one ok / no_grasp / rejected trial to its cell's row.
-void CountTrial(const TrialColumnIndex& columns, const std::vector<std::string>& f, SummaryRow& r,
-                const std::string& where) {
+void CountTrial(const CsvColumns& columns, const std::vector<std::string>& f, SummaryRow& r, const std::string& where) {
   ++r.trials;
-  const std::string& status = columns.At(f, "status");
+  const std::string& status = columns.At(f, "status", where);
   if (status == "ok") {
-    const std::string& fc_text = columns.At(f, "analytic_fc");
-    const std::string& held_text = columns.At(f, "held");
+    const std::string& fc_text = columns.At(f, "analytic_fc", where);
+    const std::string& held_text = columns.At(f, "held", where);
     if ((fc_text != "0" && fc_text != "1") || (held_text != "0" && held_text != "1"))
       throw InputError(where + ": analytic_fc and held must be 0 or 1");
     ++r.valid;
@@ -74,14 +51,15 @@ std::vector<SummaryRow> SummarizeTrials(const std::string& text, const std::stri
   std::istringstream in(text);
   std::string line;
   int line_no = 0;
-  std::optional<TrialColumnIndex> columns;
+  std::optional<CsvColumns> columns;
   while (std::getline(in, line)) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line[0] == '#') continue;
     const std::string where = source + ":" + std::to_string(line_no);
     if (!columns) {
-      columns.emplace(line, where);
+      columns.emplace(line);
+      columns->RequireTrialColumns(where);
       continue;
     }
     const auto f = Split(line, ',');
@@ -90,12 +68,12 @@ std::vector<SummaryRow> SummarizeTrials(const std::string& text, const std::stri
                        std::to_string(f.size()));
     }
     SummaryRow key;
-    key.object = columns->At(f, "object");
-    key.mu = columns->At(f, "mu");
-    key.method = columns->At(f, "method");
-    key.position_error = columns->At(f, "position_error");
-    key.magnitude = columns->At(f, "magnitude");
-    key.engine = columns->At(f, "engine");
+    key.object = columns->At(f, "object", where);
+    key.mu = columns->At(f, "mu", where);
+    key.method = columns->At(f, "method", where);
+    key.position_error = columns->At(f, "position_error", where);
+    key.magnitude = columns->At(f, "magnitude", where);
+    key.engine = columns->At(f, "engine", where);
     auto it = index.find(report_parts::CellKey(key));
     if (it == index.end()) {
       it = index.emplace(report_parts::CellKey(key), rows.size()).first;

@@ -4,10 +4,16 @@
 /// rows): its columns, in order. The runner writes the header from this
 /// table and the report reads each row by column name through it.
 
+#include "json_text.hpp"
+
+#include "trigrasp/support/input_error.hpp"
+
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace trigrasp::experiment {
 
@@ -42,6 +48,45 @@ constexpr size_t TrialColumn(std::string_view name) {
   while (i < kTrialColumns.size() && kTrialColumns[i] != name) ++i;
   return i;
 }
+
+/// The number of label columns that start a trial row (the cell's labels,
+/// CellLabels' fields in order): the columns before "trial".
+inline constexpr size_t kLabelColumnCount = TrialColumn("trial");
+static_assert(kLabelColumnCount == 6 && kTrialColumns[0] == "object" && kTrialColumns[5] == "engine");
+
+/// Where each column of a CSV header is, by name: the one reader of a
+/// trials.csv header (the report's and the gate's), and of a baseline's
+/// column list (a subset of kTrialColumns).
+class CsvColumns {
+ public:
+  CsvColumns() = default;
+  /// The columns of @p header, a line of names separated by commas.
+  explicit CsvColumns(const std::string& header) : names_(Split(header, ',')) {}
+  /// The number of columns.
+  size_t size() const { return names_.size(); }
+  /// The place of column @p name; throws InputError "WHERE: no column 'NAME'".
+  size_t Of(std::string_view name, const std::string& where) const {
+    const auto it = std::find(names_.begin(), names_.end(), name);
+    if (it == names_.end()) throw InputError(where + ": no column '" + std::string(name) + "'");
+    return static_cast<size_t>(it - names_.begin());
+  }
+  /// The field of @p row (of size() fields) in column @p name (Of).
+  const std::string& At(const std::vector<std::string>& row, std::string_view name, const std::string& where) const {
+    return row[Of(name, where)];
+  }
+  /// Throws InputError "WHERE: not a trials header (no column NAME)" unless
+  /// every column of kTrialColumns is there.
+  void RequireTrialColumns(const std::string& where) const {
+    for (const std::string_view name : kTrialColumns) {
+      if (std::find(names_.begin(), names_.end(), name) == names_.end()) {
+        throw InputError(where + ": not a trials header (no column " + std::string(name) + ")");
+      }
+    }
+  }
+
+ private:
+  std::vector<std::string> names_;
+};
 
 /// The header line of trials.csv, with its newline.
 inline std::string TrialCsvHeader() {
