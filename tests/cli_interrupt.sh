@@ -59,7 +59,7 @@ for round in "${!signals[@]}"; do
 
   mus=(0.15 0.2 0.25 0.3 0.35 0.4 0.45 0.5 0.6 0.7 0.8 0.9 1.0 1.2 1.5 2.0)
   nobjects=$(ls "$objects"/*.csv | wc -l)
-  interrupt quality quality --objects "$objects" --mu "${mus[@]}" --out "$work/quality" --threads 1
+  interrupt quality quality --objects-dir "$objects" --mu "${mus[@]}" --out "$work/quality" --threads 1
   grep -q '"interrupted": true' "$work/quality/quality.json" || fail "quality.json does not say it is interrupted"
   grep -q "Interrupted: partial.* of $((${#mus[@]} * nobjects)) object and mu pairs measured" \
     "$work/quality/quality.md" || fail "quality.md does not say it is partial"
@@ -72,7 +72,7 @@ done
 
 # A terminal on stderr gets a progress bar with the time left.
 if command -v script >/dev/null; then
-  script -qec "'$trigrasp' quality --objects '$objects' --out '$work/quality_tty' --threads 1" /dev/null \
+  script -qec "'$trigrasp' quality --objects-dir '$objects' --out '$work/quality_tty' --threads 1" /dev/null \
     >"$work/quality_tty.log" 2>&1 || fail "quality under a terminal failed"
   grep -aq "quality \[.*\] [0-9]*/$((2 * nobjects)) .*s left" "$work/quality_tty.log" || fail "quality: no progress bar with an ETA"
   script -qec "'$trigrasp' scaling --out '$work/scaling_tty' --max-n 100 --min-time 0.01" /dev/null \

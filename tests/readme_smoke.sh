@@ -49,7 +49,7 @@ fi
 
 mkdir -p "$work/quality_objects"
 cp "$obj" "$work/quality_objects/"
-run quality quality --objects "$work/quality_objects" --out "$work/quality" --threads 2
+run quality quality --objects-dir "$work/quality_objects" --out "$work/quality" --threads 2
 has "$work/quality/quality.md"
 run scaling scaling --out "$work/scaling" --max-n 80 --brute-max-n 40 --min-time 0.001 --plan-budget 1
 has "$work/scaling/scaling.md"

@@ -67,7 +67,7 @@ std::vector<std::string> EntriesWithExtension(const std::string& dir, const std:
 
 /// The regular files (or links to them) directly in the folder @p dir whose
 /// extension is @p ext, sorted by path. Throws InputError "DIR: not a
-/// directory" or "DIR: no EXT files" (quality's --objects and --silhouettes).
+/// directory" or "DIR: no EXT files" (quality's --objects-dir and --silhouettes).
 std::vector<std::string> FilesWithExtension(const std::string& dir, const std::string& ext);
 
 }  // namespace trigrasp
