@@ -63,9 +63,8 @@ struct PySimulate {
   sim::SimulateReport report;
 };
 
-}  // namespace
-
-void BindPhysics(py::module_& m) {
+// engines() and simulate() with its SimulateReport.
+void BindEnginesAndSimulate(py::module_& m) {
   m.def(
       "engines",
       [] {
@@ -127,7 +126,10 @@ void BindPhysics(py::module_& m) {
       "list of names (each simulated, compared); magnitude of the disturbance relative to the grip force; with "
       "sweep, also the breaking magnitude of every direction. Returns a SimulateReport. Raises InputError for "
       "bad input (the CLI's message) and Error for a failure of the engine.");
+}
 
+// validate() and its ValidateReport.
+void BindValidate(py::module_& m) {
   py::class_<PyValidate>(m, "ValidateReport", "What validate() returns.")
       .def_property_readonly(
           "json", [](const PyValidate& v) { return v.report.json; }, "The JSON text `trigrasp validate --json` writes.")
@@ -195,7 +197,10 @@ void BindPhysics(py::module_& m) {
       "min_quality None for the Q the magnitude calls for. progress(phase, done, total) is called in the calling "
       "thread as trials finish. Releases the GIL; Ctrl-C stops it (no new trial starts) and raises "
       "KeyboardInterrupt. Returns a ValidateReport; raises InputError for bad input (the CLI's message).");
+}
 
+// judge() and its JudgeReport.
+void BindJudge(py::module_& m) {
   py::class_<PyJudge>(m, "JudgeReport", "What judge() returns.")
       .def_property_readonly(
           "json", [](const PyJudge& j) { return FileText(j.report.files, "judge.json"); },
@@ -255,6 +260,14 @@ void BindPhysics(py::module_& m) {
       "objects (a list of Object, named uniquely): (a) disc torque, (b) labelled random triples, (c) the friction "
       "threshold, (d) undecidable grasps. With out, writes judge.json and judge.md there. Releases the GIL; Ctrl-C "
       "raises KeyboardInterrupt. Returns a JudgeReport.");
+}
+
+}  // namespace
+
+void BindPhysics(py::module_& m) {
+  BindEnginesAndSimulate(m);
+  BindValidate(m);
+  BindJudge(m);
 }
 
 }  // namespace trigrasp::python

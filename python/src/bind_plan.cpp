@@ -51,9 +51,8 @@ std::optional<int> UpperBound(const PyPlan& p) {
   return p.plan.upper_bound;
 }
 
-}  // namespace
-
-void BindPlan(py::module_& m) {
+// Grasp, the certified grasp of a Plan.
+void BindGrasp(py::module_& m) {
   py::class_<PyGrasp>(m, "Grasp",
                       "A certified grasp: three independent regions I, J, K (any sample of each gives a force-closure "
                       "grasp) and the certified arcs of the polygon the fingers may land on.")
@@ -120,7 +119,10 @@ void BindPlan(py::module_& m) {
         return "<trigrasp.Grasp I=" + text(g.grasp.I) + " J=" + text(g.grasp.J) + " K=" + text(g.grasp.K) +
                " min_region=" + std::to_string(g.grasp.min_region) + ">";
       });
+}
 
+// Plan and plan().
+void BindPlanAndPlan(py::module_& m) {
   py::class_<PyPlan>(m, "Plan", "What plan() returns: the T_pn cells, the certified grasps best first, the bound.")
       .def_property_readonly(
           "method", [](const PyPlan& p) { return p.plan.method; }, "'optimal' or 'paper'.")
@@ -226,6 +228,13 @@ void BindPlan(py::module_& m) {
       "the plan is the same for every value). The GIL is released while it plans; a Ctrl-C is raised as "
       "KeyboardInterrupt when the plan returns (the planner has no stop). Raises InputError for mu <= 0 or not "
       "finite, an unknown method or a bad option.");
+}
+
+}  // namespace
+
+void BindPlan(py::module_& m) {
+  BindGrasp(m);
+  BindPlanAndPlan(m);
 }
 
 }  // namespace trigrasp::python

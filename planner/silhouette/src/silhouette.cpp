@@ -173,32 +173,24 @@ void CheckSilhouetteOptions(const SilhouetteOptions& options, const std::string&
   }
 }
 
-Silhouette TraceSilhouette(const GreyImage& image, const SilhouetteOptions& options, const std::string& source) {
-  CheckSilhouetteOptions(options, source);
-  const int w = image.width, h = image.height;
-  if (w <= 0 || h <= 0 || image.pixels.size() != static_cast<size_t>(w) * h) {
-    throw InputError(source + ": empty or inconsistent image");
-  }
-  // The background is the side that holds most of the border.
-  const size_t npix = static_cast<size_t>(w) * h;
-  const auto light = [&](size_t p) { return image.pixels[p] >= options.threshold; };
-  long long border_total = 0, border_light = 0;
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      if (!OnBorder(x, y, w, h)) continue;
-      ++border_total;
-      border_light += light(static_cast<size_t>(y) * w + x);
-    }
-  }
-  const bool dark_object = (2 * border_light > border_total) != options.invert;
-  const auto object_side = [&](size_t p) { return light(p) != dark_object; };
-  const std::string side = dark_object ? "dark" : "light";
-  const std::string seen = "the " + side + " object on a " + (dark_object ? "light" : "dark") + " background";
-  // 8-connected components of the object side; keep the largest.
-  std::vector<int> label(npix, 0);
-  std::vector<size_t> stack;
-  int components = 0, best = 0;
+namespace {
+
+// The 8-connected components of the pixels where @p object_side holds, and
+// the largest of them.
+struct Components {
+  std::vector<int> label;  // per pixel: its component, from 1; 0 for the other side
+  int count = 0, best = 0;
   long long best_size = 0, object_pixels = 0;
+};
+
+template <class Side>
+Components LabelComponents(const Side& object_side, int w, int h) {
+  const size_t npix = static_cast<size_t>(w) * h;
+  Components c;
+  c.label.assign(npix, 0);
+  std::vector<int>& label = c.label;
+  std::vector<size_t> stack;
+  int& components = c.count;
   for (size_t p0 = 0; p0 < npix; ++p0) {
     if (label[p0] != 0 || !object_side(p0)) continue;
     ++components;
@@ -222,18 +214,25 @@ Silhouette TraceSilhouette(const GreyImage& image, const SilhouetteOptions& opti
         }
       }
     }
-    object_pixels += size;
-    if (size > best_size) {
-      best_size = size;
-      best = components;
+    c.object_pixels += size;
+    if (size > c.best_size) {
+      c.best_size = size;
+      c.best = components;
     }
   }
-  if (components == 0) {
-    throw InputError(source + ": no " + side + " pixel (threshold " + std::to_string(options.threshold) +
-                     ") inside a " + (dark_object ? "light" : "dark") + " border: the image holds no object" +
-                     (options.invert ? "; drop --invert" : ""));
-  }
-  std::array<long long, 4> contact{};  // top, bottom, left, right
+  return c;
+}
+
+// Where the largest component touches the image border: pixels on the top,
+// bottom, left and right edges, and in all (each pixel once, the corners too).
+struct BorderTouch {
+  std::array<long long, 4> side{};  // top, bottom, left, right
+  long long total = 0;
+};
+
+BorderTouch TouchOfBorder(const std::vector<int>& label, int best, int w, int h) {
+  BorderTouch t;
+  std::array<long long, 4>& contact = t.side;
   for (int x = 0; x < w; ++x) {
     contact[0] += label[static_cast<size_t>(x)] == best;
     contact[1] += label[static_cast<size_t>(h - 1) * w + x] == best;
@@ -242,28 +241,23 @@ Silhouette TraceSilhouette(const GreyImage& image, const SilhouetteOptions& opti
     contact[2] += label[static_cast<size_t>(y) * w] == best;
     contact[3] += label[static_cast<size_t>(y) * w + w - 1] == best;
   }
-  long long border_contact = 0;  // each pixel once, the corners too
   for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) border_contact += OnBorder(x, y, w, h) && label[static_cast<size_t>(y) * w + x] == best;
+    for (int x = 0; x < w; ++x) t.total += OnBorder(x, y, w, h) && label[static_cast<size_t>(y) * w + x] == best;
   }
-  if (border_contact > 0 && !options.allow_border) {
-    std::ostringstream m;
-    m << source << ": " << seen << " (" << best_size << " pixels) touches the image border on " << border_contact
-      << " pixels (top " << contact[0] << ", bottom " << contact[1] << ", left " << contact[2] << ", right "
-      << contact[3] << "), so its outline there would be the image's edge; pad the image with background, pass "
-      << (options.invert ? "no --invert" : "--invert") << " if the object is the " << (dark_object ? "light" : "dark")
-      << " side, or --allow-border to trace it cut by the edge";
-    throw InputError(m.str());
-  }
-  // Fill holes: the outside is the background 4-connected to the border of
-  // an image padded by one pixel.
+  return t;
+}
+
+// Fill holes: the outside is the background 4-connected to the border of
+// an image padded by one pixel. Returns the outside mask of the padded
+// image ((w + 2) x (h + 2)).
+std::vector<std::uint8_t> OutsideOf(const std::vector<int>& label, int best, int w, int h) {
   const int pw = w + 2, ph = h + 2;
   std::vector<std::uint8_t> solid(static_cast<size_t>(pw) * ph, 0), outside(solid.size(), 0);
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x)
       solid[static_cast<size_t>(y + 1) * pw + x + 1] = label[static_cast<size_t>(y) * w + x] == best;
   }
-  stack.assign(1, 0);
+  std::vector<size_t> stack(1, 0);
   outside[0] = 1;
   while (!stack.empty()) {
     const size_t p = stack.back();
@@ -279,6 +273,100 @@ Silhouette TraceSilhouette(const GreyImage& image, const SilhouetteOptions& opti
       }
     }
   }
+  return outside;
+}
+
+// Contour the (blurred) filled mask at level 0.5 on a grid of pixel centres:
+// the loop of the largest area, counter-clockwise, from its rightmost point.
+std::vector<Eigen::Vector2d> TraceContour(const std::vector<std::uint8_t>& outside, int w, int h, double sigma,
+                                          const std::string& source) {
+  const int pw = w + 2;
+  const int pad = static_cast<int>(std::ceil(3.0 * sigma)) + 2;
+  const int gw = w + 2 * pad, gh = h + 2 * pad;
+  std::vector<double> field(static_cast<size_t>(gw) * gh, 0.0);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      field[static_cast<size_t>(y + pad) * gw + x + pad] = outside[static_cast<size_t>(y + 1) * pw + x + 1] ? 0.0 : 1.0;
+    }
+  }
+  if (sigma > 0) Blur(field, gw, gh, sigma);
+  const auto loops = Contourer(std::move(field), gw, gh).Loops();
+  double best_area = 0.0;
+  std::vector<Eigen::Vector2d> contour;
+  for (const auto& loop : loops) {
+    std::vector<Eigen::Vector2d> pts;
+    pts.reserve(loop.size());
+    for (const auto& g : loop) {
+      const Eigen::Vector2d p(g.x() - pad + 0.5, h - (g.y() - pad + 0.5));
+      if (pts.empty() || (p - pts.back()).norm() > 1e-9) pts.push_back(p);
+    }
+    while (pts.size() > 1 && (pts.front() - pts.back()).norm() <= 1e-9) pts.pop_back();
+    if (pts.size() < 3) continue;
+    const double area = std::abs(SignedArea(pts));
+    if (area > best_area) {
+      best_area = area;
+      contour = std::move(pts);
+    }
+  }
+  if (contour.empty())
+    throw InputError(source + ": the object is too thin to trace at blur sigma " + std::to_string(sigma));
+  if (SignedArea(contour) < 0) std::reverse(contour.begin(), contour.end());
+  // Start at the rightmost point (the lowest of equals), as the ellipse of
+  // Example 1 starts at (a, 0).
+  const auto start = std::min_element(contour.begin(), contour.end(), [](const auto& a, const auto& b) {
+    return a.x() > b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  std::rotate(contour.begin(), start, contour.end());
+  return contour;
+}
+
+}  // namespace
+
+Silhouette TraceSilhouette(const GreyImage& image, const SilhouetteOptions& options, const std::string& source) {
+  CheckSilhouetteOptions(options, source);
+  const int w = image.width, h = image.height;
+  if (w <= 0 || h <= 0 || image.pixels.size() != static_cast<size_t>(w) * h) {
+    throw InputError(source + ": empty or inconsistent image");
+  }
+  // The background is the side that holds most of the border.
+  const size_t npix = static_cast<size_t>(w) * h;
+  const auto light = [&](size_t p) { return image.pixels[p] >= options.threshold; };
+  long long border_total = 0, border_light = 0;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      if (!OnBorder(x, y, w, h)) continue;
+      ++border_total;
+      border_light += light(static_cast<size_t>(y) * w + x);
+    }
+  }
+  const bool dark_object = (2 * border_light > border_total) != options.invert;
+  const auto object_side = [&](size_t p) { return light(p) != dark_object; };
+  const std::string side = dark_object ? "dark" : "light";
+  const std::string seen = "the " + side + " object on a " + (dark_object ? "light" : "dark") + " background";
+  // 8-connected components of the object side; keep the largest.
+  Components comps = LabelComponents(object_side, w, h);
+  const std::vector<int>& label = comps.label;
+  const int components = comps.count, best = comps.best;
+  const long long best_size = comps.best_size, object_pixels = comps.object_pixels;
+  if (components == 0) {
+    throw InputError(source + ": no " + side + " pixel (threshold " + std::to_string(options.threshold) +
+                     ") inside a " + (dark_object ? "light" : "dark") + " border: the image holds no object" +
+                     (options.invert ? "; drop --invert" : ""));
+  }
+  const BorderTouch touch = TouchOfBorder(label, best, w, h);
+  const std::array<long long, 4>& contact = touch.side;
+  const long long border_contact = touch.total;
+  if (border_contact > 0 && !options.allow_border) {
+    std::ostringstream m;
+    m << source << ": " << seen << " (" << best_size << " pixels) touches the image border on " << border_contact
+      << " pixels (top " << contact[0] << ", bottom " << contact[1] << ", left " << contact[2] << ", right "
+      << contact[3] << "), so its outline there would be the image's edge; pad the image with background, pass "
+      << (options.invert ? "no --invert" : "--invert") << " if the object is the " << (dark_object ? "light" : "dark")
+      << " side, or --allow-border to trace it cut by the edge";
+    throw InputError(m.str());
+  }
+  const std::vector<std::uint8_t> outside = OutsideOf(label, best, w, h);
+  const int pw = w + 2;
   Silhouette result;
   result.components = components;
   for (int y = 1; y <= h; ++y) {
@@ -305,44 +393,7 @@ Silhouette TraceSilhouette(const GreyImage& image, const SilhouetteOptions& opti
     throw InputError(m.str());
   }
 
-  // Contour the (blurred) filled mask at level 0.5 on a grid of pixel centres.
-  const int pad = static_cast<int>(std::ceil(3.0 * options.sigma)) + 2;
-  const int gw = w + 2 * pad, gh = h + 2 * pad;
-  std::vector<double> field(static_cast<size_t>(gw) * gh, 0.0);
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      field[static_cast<size_t>(y + pad) * gw + x + pad] = outside[static_cast<size_t>(y + 1) * pw + x + 1] ? 0.0 : 1.0;
-    }
-  }
-  if (options.sigma > 0) Blur(field, gw, gh, options.sigma);
-  const auto loops = Contourer(std::move(field), gw, gh).Loops();
-  double best_area = 0.0;
-  std::vector<Eigen::Vector2d> contour;
-  for (const auto& loop : loops) {
-    std::vector<Eigen::Vector2d> pts;
-    pts.reserve(loop.size());
-    for (const auto& g : loop) {
-      const Eigen::Vector2d p(g.x() - pad + 0.5, h - (g.y() - pad + 0.5));
-      if (pts.empty() || (p - pts.back()).norm() > 1e-9) pts.push_back(p);
-    }
-    while (pts.size() > 1 && (pts.front() - pts.back()).norm() <= 1e-9) pts.pop_back();
-    if (pts.size() < 3) continue;
-    const double area = std::abs(SignedArea(pts));
-    if (area > best_area) {
-      best_area = area;
-      contour = std::move(pts);
-    }
-  }
-  if (contour.empty())
-    throw InputError(source + ": the object is too thin to trace at blur sigma " + std::to_string(options.sigma));
-  if (SignedArea(contour) < 0) std::reverse(contour.begin(), contour.end());
-  // Start at the rightmost point (the lowest of equals), as the ellipse of
-  // Example 1 starts at (a, 0).
-  const auto start = std::min_element(contour.begin(), contour.end(), [](const auto& a, const auto& b) {
-    return a.x() > b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
-  std::rotate(contour.begin(), start, contour.end());
-  result.contour = std::move(contour);
+  result.contour = TraceContour(outside, w, h, options.sigma, source);
   return result;
 }
 
