@@ -80,12 +80,14 @@ if(TRIGRASP_WITH_BULLET)
 endif()
 # Experiments (sim/experiment/) and the Ferrari-Canny baseline grasp quality.
 trigrasp_add_test(test_grasp_quality)
-foreach(t test_experiment_spec test_experiment_runner test_experiment_regression test_experiment_analysis)
+foreach(t test_experiment_spec test_experiment_runner test_experiment_regression test_experiment_analysis
+          test_experiment_metrics)
   trigrasp_add_test(${t} LABEL physics)
   target_link_libraries(${t} PRIVATE trigrasp::experiment)
 endforeach()
 target_link_libraries(test_experiment_regression PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(test_experiment_runner PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(test_experiment_metrics PRIVATE nlohmann_json::nlohmann_json)
 # The CI regression gate: ci.toml against the committed baseline, then
 # the same spec in two shards (one thread each) merged to the same bytes.
 set(TRIGRASP_CI_SPEC ${PROJECT_SOURCE_DIR}/scenarios/experiments/ci.toml)

@@ -208,6 +208,85 @@ TEST(GraspQuality, ObjectFrameTurnsWithTheObject) {
   EXPECT_THROW(FerrariCannyQuality(Triple{}, 0.5, WrenchFrame{Eigen::Vector2d::Zero(), 1.0, {1.0, 1.0}}), InputError);
 }
 
+// Oracle of the L-infinity quality: min over unit u of its support
+// function, which for a Minkowski sum is the sum of the contacts' supports
+// h_i(u) = max(0, u . w_r, u . w_l); sampled on a Fibonacci sphere, then
+// refined by a local random search, so it can only overestimate.
+double SampledLinfRadius(const std::array<Eigen::Vector3d, 6>& w, std::mt19937_64& rng) {
+  const auto support = [&](const Eigen::Vector3d& u) {
+    double h = 0.0;
+    for (size_t k = 0; k < 3; ++k) h += std::max({0.0, u.dot(w[2 * k]), u.dot(w[2 * k + 1])});
+    return h;
+  };
+  const int m = 20000;
+  const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
+  std::vector<std::pair<double, Eigen::Vector3d>> samples;
+  for (int k = 0; k < m; ++k) {
+    const double z = 1.0 - 2.0 * (k + 0.5) / m;
+    const double r = std::sqrt(1.0 - z * z);
+    const Eigen::Vector3d u(r * std::cos(golden * k), r * std::sin(golden * k), z);
+    samples.emplace_back(support(u), u);
+  }
+  std::sort(samples.begin(), samples.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::normal_distribution<double> g(0.0, 1.0);
+  double overall = 1e300;
+  for (size_t s = 0; s < 20; ++s) {  // the 20 best samples as starts
+    double best = samples[s].first;
+    Eigen::Vector3d best_u = samples[s].second;
+    for (double step = 0.05; step > 1e-7; step *= 0.7) {
+      for (int t = 0; t < 100; ++t) {
+        Eigen::Vector3d u = best_u + step * Eigen::Vector3d(g(rng), g(rng), g(rng));
+        u.normalize();
+        const double h = support(u);
+        if (h < best) best = h, best_u = u;
+      }
+    }
+    overall = std::min(overall, best);
+  }
+  return overall;
+}
+
+TEST(GraspQuality, LinfMatchesItsSupportOracleAndBracketsL1) {
+  std::mt19937_64 rng(11);
+  const WrenchFrame frame{Eigen::Vector2d(-0.1, 0.3), 0.8};
+  int positive = 0, zero = 0;
+  for (int trial = 0; trial < 300 && positive < 25; ++trial) {
+    const Triple t = RandomTriple(rng);
+    const double mu = 0.3 + 0.5 * (trial % 3);
+    const double l1 = FerrariCannyQuality(t, mu, frame);
+    const double linf = FerrariCannyQualityLinf(t, mu, frame);
+    // Positive exactly with L1 (force closure), and L1 <= Linf <= 3 L1.
+    EXPECT_EQ(l1 > 0.0, linf > 0.0) << "trial " << trial;
+    if (l1 <= 0.0) {
+      ++zero;
+      continue;
+    }
+    ++positive;
+    EXPECT_GE(linf, l1 - 1e-12) << "trial " << trial;
+    EXPECT_LE(linf, 3.0 * l1 + 1e-12) << "trial " << trial;
+    const double oracle = SampledLinfRadius(Wrenches(t, mu, frame), rng);
+    EXPECT_GE(oracle, linf - 1e-9) << "trial " << trial;
+    EXPECT_NEAR(oracle, linf, 1e-5 + 1e-4 * linf) << "trial " << trial;
+  }
+  EXPECT_GE(positive, 25);
+  EXPECT_GT(zero, 0);
+}
+
+TEST(GraspQuality, LinfIsInvariantUnderMotionAndScaleOfTheObject) {
+  const Object e = MakeEllipse(40, 1.0, 3.0);
+  const Object m = testing::Transformed(e, 0.8, 1.7, Eigen::Vector2d(-2, 5));
+  const WrenchFrame fe = ObjectWrenchFrame(e), fm = ObjectWrenchFrame(m);
+  for (auto [i, j, k] : {std::array<int, 3>{3, 16, 27}, std::array<int, 3>{13, 25, 39}}) {
+    const Triple te{SampleContact(e, i), SampleContact(e, j), SampleContact(e, k)};
+    const Triple tm{SampleContact(m, i), SampleContact(m, j), SampleContact(m, k)};
+    const double q = FerrariCannyQualityLinf(te, 0.3, fe);
+    EXPECT_GT(q, 0.0);
+    EXPECT_NEAR(q, FerrariCannyQualityLinf(tm, 0.3, fm), 1e-9);
+    // The contacts in another order: the same sum.
+    EXPECT_NEAR(q, FerrariCannyQualityLinf(Triple{te[2], te[0], te[1]}, 0.3, fe), 1e-12);
+  }
+}
+
 TEST(GraspQuality, BestGraspIsTheMaximumOverAllTriples) {
   const Object e = MakeEllipse(24, 1.0, 2.0);
   const double mu = 0.3;

@@ -81,21 +81,20 @@ WrenchFrame ObjectWrenchFrame(const Object& object) {
   return WrenchFrame{c, std::sqrt(inertia / area), Direction(angle)};
 }
 
-double LargestBallRadius(const std::array<Eigen::Vector3d, 6>& w) {
+double LargestBallRadius(const Eigen::Vector3d* w, int n) {
   double best = std::numeric_limits<double>::infinity();
   bool any_facet = false;
-  for (int a = 0; a < 6; ++a) {
-    for (int b = a + 1; b < 6; ++b) {
-      for (int c = b + 1; c < 6; ++c) {
-        Eigen::Vector3d nrm = (w[static_cast<size_t>(b)] - w[static_cast<size_t>(a)])
-                                  .cross(w[static_cast<size_t>(c)] - w[static_cast<size_t>(a)]);
+  for (int a = 0; a < n; ++a) {
+    for (int b = a + 1; b < n; ++b) {
+      for (int c = b + 1; c < n; ++c) {
+        Eigen::Vector3d nrm = (w[b] - w[a]).cross(w[c] - w[a]);
         const double len = nrm.norm();
         if (len <= kEps) continue;  // collinear triple spans no plane
         nrm /= len;
         bool above = false, below = false;
-        for (int k = 0; k < 6; ++k) {
+        for (int k = 0; k < n; ++k) {
           if (k == a || k == b || k == c) continue;
-          const double d = nrm.dot(w[static_cast<size_t>(k)] - w[static_cast<size_t>(a)]);
+          const double d = nrm.dot(w[k] - w[a]);
           if (d > kEps) {
             above = true;
           } else if (d < -kEps) {
@@ -104,9 +103,9 @@ double LargestBallRadius(const std::array<Eigen::Vector3d, 6>& w) {
           if (above && below) break;
         }
         if (above && below) continue;      // not a supporting plane
-        if (!above && !below) return 0.0;  // all six coplanar: a flat hull
+        if (!above && !below) return 0.0;  // every point coplanar: a flat hull
         const Eigen::Vector3d outward = above ? Eigen::Vector3d(-nrm) : nrm;
-        const double offset = outward.dot(w[static_cast<size_t>(a)]);
+        const double offset = outward.dot(w[a]);
         if (offset <= kEps) return 0.0;  // origin on or beyond this facet
         any_facet = true;
         best = std::min(best, offset);
@@ -115,6 +114,8 @@ double LargestBallRadius(const std::array<Eigen::Vector3d, 6>& w) {
   }
   return any_facet ? best : 0.0;
 }
+
+double LargestBallRadius(const std::array<Eigen::Vector3d, 6>& w) { return LargestBallRadius(w.data(), 6); }
 
 namespace {
 
@@ -169,6 +170,23 @@ double FerrariCannyQuality(const Triple& contacts, double mu, const WrenchFrame&
     w[2 * k + 1] = pw[1];
   }
   return LargestBallRadius(w);
+}
+
+double FerrariCannyQualityLinf(const Triple& contacts, double mu, const WrenchFrame& frame) {
+  const double phi = FrictionHalfAngle(mu);
+  CheckFrame(frame);
+  // Each contact's wrench set conv{0, w_r, w_l}; their Minkowski sum is the
+  // hull of the 27 sums of one point of each.
+  std::array<std::array<Eigen::Vector3d, 3>, 3> own;
+  for (size_t k = 0; k < 3; ++k) {
+    const auto pw = PrimitiveWrenches(contacts[k], phi, frame);
+    own[k] = {Eigen::Vector3d::Zero(), pw[0], pw[1]};
+  }
+  std::array<Eigen::Vector3d, 27> sums;
+  for (size_t a = 0; a < 3; ++a)
+    for (size_t b = 0; b < 3; ++b)
+      for (size_t c = 0; c < 3; ++c) sums[9 * a + 3 * b + c] = own[0][a] + own[1][b] + own[2][c];
+  return LargestBallRadius(sums.data(), static_cast<int>(sums.size()));
 }
 
 std::optional<SampleGrasp> FindBestQualityGrasp(const Object& object, double mu) {

@@ -18,6 +18,9 @@ add_library(trigrasp_experiment
   src/report_analysis.cpp
   src/report_tables.cpp
   src/report_figures.cpp
+  src/report_metrics.cpp
+  src/roc.cpp
+  src/trial_metrics.cpp
   src/regression.cpp
   src/analysis.cpp
   src/demo.cpp

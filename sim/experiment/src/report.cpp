@@ -521,7 +521,7 @@ void RenderTable2(const ReportContext& cx, Report& report) {
 
 // What a report file holds, by its name (a plot by its prefix).
 std::string ReportFileText(const std::string& file) {
-  static const std::array<std::pair<const char*, const char*>, 12> kFiles{{
+  static const std::array<std::pair<const char*, const char*>, 15> kFiles{{
       {"table1.md", "Table I: the cells of T_pn and the independent regions each planner found, with their lengths"},
       {"table1.tex", "Table I as a LaTeX float (booktabs), the same caption"},
       {"table2.md", "Table II: held rate with its Wilson 95% interval per object, mu, engine and method"},
@@ -534,6 +534,9 @@ std::string ReportFileText(const std::string& file) {
        "per method, pooled over the objects: the positioning error at which the held rate falls "
        "below 0.95"},
       {"appendix.md", "the thresholds of thresholds.md per object"},
+      {"metrics.md", "each trial metric's AUC as a predictor of held, ranked, with bootstrap intervals over objects"},
+      {"plots/metrics_roc.svg", "ROC curves of the trial metrics, per engine and mu"},
+      {"plots/metrics_calibration.svg", "held rate per decile of each trial metric"},
       {"plots/rate_vs_error_", "held rate against the positioning error, one plot per object, mu and engine"},
       {"plots/rate_vs_magnitude_", "held rate against the disturbance magnitude, one plot per object, mu and engine"},
   }};
@@ -614,6 +617,7 @@ Report RenderReport(const ReportSources& in) {
   RenderTable1(cx, planning, in.planning_source, planning_seconds, report);
   RenderTable2(cx, report);
   report_parts::RenderAnalysis(meta, planning, in.planning_source, rows, cx.partial, report);
+  report_parts::RenderMetrics(meta, in.trials_text, in.trials_source, cx.partial, report);
   Emit(report, "README.md", FolderReadme(meta, report.files, !in.timing_text.empty()));
   return report;
 }

@@ -22,7 +22,8 @@ std::string F2(double v) { return SvgWriter::TwoDecimals(v); }
 // @p tick_labels, when given, label the x ticks.
 void DrawPanel(SvgWriter& o, double left, double top, double pw, double ph, const std::string& title,
                const std::string& xlabel, const std::vector<double>& xticks, const std::vector<PlotSeries>& series,
-               bool legend, double reference = -1.0, const std::vector<std::string>& tick_labels = {}) {
+               bool legend, double reference = -1.0, const std::vector<std::string>& tick_labels = {},
+               const std::string& ylabel = "held rate (Wilson 95% interval)", bool diagonal = false) {
   double xmin = xticks.empty() ? 0.0 : *std::min_element(xticks.begin(), xticks.end());
   double xmax = xticks.empty() ? 1.0 : *std::max_element(xticks.begin(), xticks.end());
   if (!(xmax > xmin)) {
@@ -51,7 +52,10 @@ void DrawPanel(SvgWriter& o, double left, double top, double pw, double ph, cons
   }
   o.Rect(left, top, pw, ph, "fill=\"none\" stroke=\"black\"");
   o.Text(left + pw / 2, top + ph + 45, xlabel, "text-anchor=\"middle\"");
-  o.Text(left - 52, top + ph / 2, "held rate (Wilson 95% interval)",
+  if (diagonal && xticks.size() > 1) {
+    o.Line(X(xticks.front()), Y(0.0), X(xticks.back()), Y(1.0), "stroke=\"#888888\" stroke-dasharray=\"2 3\"");
+  }
+  o.Text(left - 52, top + ph / 2, ylabel,
          "text-anchor=\"middle\" transform=\"rotate(-90 " + F2(left - 52) + " " + F2(top + ph / 2) + ")\"");
   const double dodge = 6.0;
   int drawn = 0;
@@ -63,7 +67,9 @@ void DrawPanel(SvgWriter& o, double left, double top, double pw, double ph, cons
       o.Rect(left, Y(p.hi), pw, Y(p.lo) - Y(p.hi), "fill-opacity=\"0.15\" stroke=\"none\"");
       o.Line(left, Y(p.rate), left + pw, Y(p.rate), "stroke-width=\"2\" stroke-dasharray=\"6 4\"");
     } else {
-      const double off = (static_cast<double>(drawn) - 0.5 * static_cast<double>(series.size() - 1)) * dodge;
+      // A curve without markers is drawn where it is, not dodged.
+      const double off =
+          s.markers ? (static_cast<double>(drawn) - 0.5 * static_cast<double>(series.size() - 1)) * dodge : 0.0;
       ++drawn;
       std::string path;
       for (size_t k = 0; k < s.points.size(); ++k) {
@@ -72,6 +78,7 @@ void DrawPanel(SvgWriter& o, double left, double top, double pw, double ph, cons
       }
       if (s.points.size() > 1) o.Element("path", {{"d", path}}, "fill=\"none\" stroke-width=\"2\"");
       for (const PlotPoint& p : s.points) {
+        if (!s.markers) break;
         const double x = X(p.x) + off;
         o.Line(x, Y(p.lo), x, Y(p.hi), "stroke-width=\"1.5\"");
         o.Line(x - 4, Y(p.lo), x + 4, Y(p.lo));
@@ -114,7 +121,7 @@ std::string LinePlotSvg(const std::string& title, const std::string& xlabel, con
 
 std::string PanelPlotSvg(const std::string& title, const std::string& xlabel, const std::vector<double>& xticks,
                          const std::vector<Panel>& panels, int columns, double reference,
-                         const std::vector<std::string>& tick_labels) {
+                         const std::vector<std::string>& tick_labels, const std::string& ylabel, bool diagonal) {
   const double pw = 300, ph = 240, left = 80, gap_x = 90, gap_y = 110, top = 90, legend = 200;
   const int rows = static_cast<int>((panels.size() + static_cast<size_t>(columns) - 1) / static_cast<size_t>(columns));
   const double W = left + columns * pw + (columns - 1) * gap_x + legend;
@@ -127,7 +134,7 @@ std::string PanelPlotSvg(const std::string& title, const std::string& xlabel, co
     const double x0 = left + c * (pw + gap_x), y0 = top + r * (ph + gap_y);
     DrawPanel(o, x0, y0, pw, ph, panels[k].title, xlabel, xticks, panels[k].series,
               k + 1 == static_cast<size_t>(std::min<int>(columns, static_cast<int>(panels.size()))), reference,
-              tick_labels);
+              tick_labels, ylabel, diagonal);
   }
   o.Close("svg");
   return o.str();

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -61,6 +62,23 @@ struct MetaView {
   std::string versions;  // "box2d 2.4.1, bullet 3.24"
   double plot_magnitude = 0.0, plot_error = 0.0;
   std::vector<std::string> errors, magnitudes, methods, mus, engine_names;
+};
+
+/// Where each column of the trials.csv schema (trials_csv.hpp) is in a
+/// file's header. Every column but the metric columns is required (throws
+/// InputError "WHERE: not a trials header (no column NAME)"); folders
+/// written before the metric columns lack those.
+class TrialColumnIndex {
+ public:
+  TrialColumnIndex(const std::string& header, const std::string& where);
+  size_t size() const { return names_.size(); }
+  /// Whether the header has the column @p name.
+  bool Has(std::string_view name) const;
+  /// The field of @p row in the column @p name (a column the header has).
+  const std::string& At(const std::vector<std::string>& row, std::string_view name) const;
+
+ private:
+  std::vector<std::string> names_;
 };
 
 /// The MetaView of experiment.json @p meta; throws InputError naming @p source.
@@ -114,7 +132,8 @@ struct PlotSeries {
   std::string name;
   std::string color;
   std::vector<PlotPoint> points;
-  bool band = false;  // one value drawn as a horizontal line with its interval as a band
+  bool band = false;    // one value drawn as a horizontal line with its interval as a band
+  bool markers = true;  // a dot and an interval bar at each point (false: the line only)
 };
 
 /// One plot panel of a figure of panels.
@@ -130,11 +149,25 @@ std::string LinePlotSvg(const std::string& title, const std::string& xlabel, con
 /// Panels in a grid of @p columns (row-major), one x axis and one legend
 /// (the first row's last panel's) for all, a dotted line at @p reference;
 /// @p tick_labels, when given, label the x ticks.
+/// @p ylabel titles the y axis (of [0, 1]); @p diagonal draws a dotted
+/// line from (x0, 0) to (x1, 1), x0 and x1 the first and last x tick (the
+/// chance line of a ROC plot).
 std::string PanelPlotSvg(const std::string& title, const std::string& xlabel, const std::vector<double>& xticks,
                          const std::vector<Panel>& panels, int columns, double reference,
-                         const std::vector<std::string>& tick_labels);
+                         const std::vector<std::string>& tick_labels,
+                         const std::string& ylabel = "held rate (Wilson 95% interval)", bool diagonal = false);
 
 // ---- analysis (report_analysis.cpp) ----
+
+// ---- metrics (report_metrics.cpp) ----
+
+/// metrics.md, plots/metrics_roc.svg and plots/metrics_calibration.svg:
+/// the AUC of each trial metric as a predictor of held, per engine and mu,
+/// from the trials.csv text @p trials_text (@p source for messages); nothing
+/// when it lacks the metric columns (a folder written before them).
+/// @p partial is "" or the partial-report note.
+void RenderMetrics(const MetaView& meta, const std::string& trials_text, const std::string& source,
+                   const std::string& partial, Report& report);
 
 /// The analysis across cells: thresholds.md, appendix.md, pairwise.md,
 /// analysis.json and plots/pooled_rate_vs_error.svg, added to @p report.

@@ -20,30 +20,8 @@ namespace trigrasp::experiment {
 
 namespace {
 
-// Where each column of the trials.csv schema is in a file's header; throws
-// InputError "SOURCE:LINE: not a trials header" when one is missing.
-class TrialColumnIndex {
- public:
-  TrialColumnIndex(const std::string& header, const std::string& where) {
-    names_ = Split(header, ',');
-    for (const std::string_view name : kTrialColumns) {
-      if (std::find(names_.begin(), names_.end(), name) == names_.end()) {
-        throw InputError(where + ": not a trials header (no column " + std::string(name) + ")");
-      }
-    }
-  }
-  size_t size() const { return names_.size(); }
-  // The field of @p row in the column @p name of the schema.
-  const std::string& At(const std::vector<std::string>& row, std::string_view name) const {
-    return row[static_cast<size_t>(std::find(names_.begin(), names_.end(), name) - names_.begin())];
-  }
-
- private:
-  std::vector<std::string> names_;
-};
-
 // Adds one ok / no_grasp / rejected trial to its cell's row.
-void CountTrial(const TrialColumnIndex& columns, const std::vector<std::string>& f, SummaryRow& r,
+void CountTrial(const report_parts::TrialColumnIndex& columns, const std::vector<std::string>& f, SummaryRow& r,
                 const std::string& where) {
   ++r.trials;
   const std::string& status = columns.At(f, "status");
@@ -74,7 +52,7 @@ std::vector<SummaryRow> SummarizeTrials(const std::string& text, const std::stri
   std::istringstream in(text);
   std::string line;
   int line_no = 0;
-  std::optional<TrialColumnIndex> columns;
+  std::optional<report_parts::TrialColumnIndex> columns;
   while (std::getline(in, line)) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -114,6 +92,23 @@ std::vector<SummaryRow> SummarizeTrials(const std::string& text, const std::stri
 }
 
 namespace report_parts {
+
+TrialColumnIndex::TrialColumnIndex(const std::string& header, const std::string& where) {
+  names_ = Split(header, ',');
+  for (const std::string_view name : kTrialColumns) {
+    if (!IsMetricColumn(name) && !Has(name)) {
+      throw InputError(where + ": not a trials header (no column " + std::string(name) + ")");
+    }
+  }
+}
+
+bool TrialColumnIndex::Has(std::string_view name) const {
+  return std::find(names_.begin(), names_.end(), name) != names_.end();
+}
+
+const std::string& TrialColumnIndex::At(const std::vector<std::string>& row, std::string_view name) const {
+  return row[static_cast<size_t>(std::find(names_.begin(), names_.end(), name) - names_.begin())];
+}
 
 std::string CellKey(const CellLabels& r) {
   return r.object + "|" + r.mu + "|" + r.method + "|" + r.position_error + "|" + r.magnitude + "|" + r.engine;

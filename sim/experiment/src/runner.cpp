@@ -5,6 +5,7 @@
 
 #include "trigrasp/experiment/fault.hpp"
 #include "trigrasp/experiment/report.hpp"
+#include "trigrasp/experiment/trial_metrics.hpp"
 #include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/folder_lock.hpp"
 #include "trigrasp/planner/interval.hpp"
@@ -45,7 +46,9 @@ using json = nlohmann::ordered_json;
 
 namespace {
 
-constexpr const char* kFormatVersion = "trigrasp-experiment-1";
+// 2: trial rows carry the metric columns (trials_csv.hpp), so rows of
+// format 1 are never resumed beside them.
+constexpr const char* kFormatVersion = "trigrasp-experiment-2";
 
 // The plans of every object (outer) and mu (inner).
 using Plans = std::vector<std::vector<ObjectPlan>>;
@@ -336,7 +339,7 @@ std::string LabelColumns(const CellLabels& l) {
 }
 
 std::string TrialRow(const CellLabels& l, int trial, std::uint64_t seed, const std::optional<std::array<double, 3>>& s,
-                     const TrialOutcome& t) {
+                     const TrialOutcome& t, const std::string& metric_fields) {
   std::ostringstream r;
   r << LabelColumns(l) << trial + 1 << ',' << seed << ',';
   if (s) {
@@ -353,7 +356,7 @@ std::string TrialRow(const CellLabels& l, int trial, std::uint64_t seed, const s
     r << "ok," << (t.analytic_fc ? 1 : 0) << ',' << (v.held ? 1 : 0) << ',' << v.held_directions << ',' << v.directions
       << ',' << Printf("%.6g", v.max_displacement) << ',' << Printf("%.6g", v.max_rotation_deg) << ',';
   }
-  r << '\n';
+  r << metric_fields << '\n';
   return r.str();
 }
 
@@ -477,6 +480,8 @@ TrialBackend MakeProtocolBackend(const ExperimentSpec& spec, int threads) {
       for (double& m : grasp.preload.magnitude) m *= FaultScale(Fault::kPreloadLow, 0.8);
     const sim::TrialResult t = sim::RunTrial(engine, *r.object, grasp, params);
     out.analytic_fc = grasp.analytic_fc;
+    out.contacts = grasp.contacts;
+    out.critical_mu = grasp.critical_mu;
     out.verdict = t;
     if (fault == Fault::kDirectionDropped && !t.runs.empty()) {
       // The last direction's run no longer counts (runs: undisturbed first, then the directions).
@@ -548,8 +553,9 @@ CellLabels MetaCellLabels(const json& c) {
 // order; empty when the text does not start with the trials header.
 std::map<std::string, std::string> RowsByCell(const std::string& csv) {
   std::map<std::string, std::string> out;
-  const size_t header = kTrialHeader.size();
-  if (csv.compare(0, header, kTrialHeader) != 0) return out;
+  // A folder written before the metric columns has their header without them.
+  const size_t header = csv.find('\n') + 1;
+  if (csv.substr(0, header) != kTrialHeader && csv.substr(0, header) != TrialCsvHeader(kFirstMetricColumn)) return out;
   for (size_t at = header; at < csv.size();) {
     const size_t end = csv.find('\n', at);
     if (end == std::string::npos) break;
@@ -866,6 +872,7 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
   long long trials_done = 0;
   const auto stopped = [&options]() { return options.control.stop && options.control.stop->load(); };
   int done = stats.cells_resumed;
+  std::map<std::array<int, 3>, ArmPlanMetrics> plan_metrics;  // by object, mu and method
   for (int ci : todo) {
     if (stopped()) break;
     const MatrixCell& c = cells[static_cast<size_t>(ci)];
@@ -877,6 +884,12 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
     const double mu = spec.mu[static_cast<size_t>(c.mu)];
     const Arm& arm = spec.methods[static_cast<size_t>(c.method)];
     const double error = spec.position_error[static_cast<size_t>(c.error)];
+    auto pm = plan_metrics.find({c.object, c.mu, c.method});
+    if (pm == plan_metrics.end())
+      pm = plan_metrics
+               .emplace(std::array<int, 3>{c.object, c.mu, c.method}, MakeArmPlanMetrics(spec, object, plan, arm, mu))
+               .first;
+    const ArmPlanMetrics& arm_metrics = pm->second;
     std::vector<std::string> rows(static_cast<size_t>(spec.trials));
     std::vector<int> held(static_cast<size_t>(spec.trials), 0);
     // No new trial once stopped; the trials in flight end normally.
@@ -916,7 +929,10 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
               }
             }
             held[static_cast<size_t>(t)] = s && outcome.valid && outcome.verdict.held ? 1 : 0;
-            rows[static_cast<size_t>(t)] = TrialRow(l, t, seed, s, outcome);
+            std::optional<TrialMetrics> metrics;
+            if (s && outcome.valid && outcome.contacts)
+              metrics = ComputeTrialMetrics(arm_metrics, object, *s, *outcome.contacts, outcome.critical_mu);
+            rows[static_cast<size_t>(t)] = TrialRow(l, t, seed, s, outcome, MetricFields(arm_metrics, metrics));
           },
           cell_control);
     } catch (...) {

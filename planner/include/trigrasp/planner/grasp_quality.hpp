@@ -63,9 +63,25 @@ std::array<Eigen::Vector3d, 2> PrimitiveWrenches(const Contact& contact, double 
 /// length that is not finite and > 0.
 double FerrariCannyQuality(const Triple& contacts, double mu, const WrenchFrame& frame);
 
+/// The Ferrari-Canny L-infinity quality: the same ball for the wrenches of
+/// contact forces each bounded on its own (every contact's primitive force
+/// coefficients sum to at most 1, where FerrariCannyQuality bounds their sum
+/// over all three contacts): the distance from the origin to the boundary of
+/// the Minkowski sum of the three contacts' hulls conv{0, w_r, w_l}, i.e. the
+/// hull of the 27 sums of one point of each; 0 when not force closure. It is
+/// at least FerrariCannyQuality (that hull holds the six wrenches) and at
+/// most three times it (the sum lies in three times that hull). Throws
+/// InputError for bad mu or frame.
+double FerrariCannyQualityLinf(const Triple& contacts, double mu, const WrenchFrame& frame);
+
 /// The same for the six wrenches given directly (the primitive wrenches of
 /// a grasp in some frame).
 double LargestBallRadius(const std::array<Eigen::Vector3d, 6>& wrenches);
+
+/// The same for the convex hull of @p n points @p w (exact, brute force over
+/// every triple of points: O(n^4)); 0 when the origin is not strictly inside
+/// or the hull is flat.
+double LargestBallRadius(const Eigen::Vector3d* w, int n);
 
 /// The signed quality: LargestBallRadius when the origin is strictly
 /// inside the hull of the wrenches, else minus the distance from the origin

@@ -13,6 +13,7 @@
 
 #include <array>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,11 @@ struct TrialOutcome {
   std::string problem;        ///< Why not, when !valid (no commas).
   bool analytic_fc = false;   ///< Exact force closure at the simulated contacts.
   sim::TrialVerdict verdict;  ///< Simulation verdict (RunTrial's, as a fault left it).
+  /// The simulated contacts (sim::GraspSetup::contacts, engine units) and
+  /// their mu*, for the trial's metric columns; a back end without them
+  /// leaves those columns empty.
+  std::optional<Triple> contacts;
+  double critical_mu = 0.0;
 };
 
 /// Runs trials. run must be safe to call concurrently for different
