@@ -190,6 +190,19 @@ TextTable LevelTable(const MetaView& meta, const Trials& t, const std::string& l
   table.caption = caption;
   table.header = {"Metric"};
   for (const auto& l : levels) table.header.push_back(label + " = " + l);
+  // What the AUCs discriminate: the held rate of the level's valid trials.
+  std::vector<std::string> rate{"(held rate)"};
+  for (const auto& l : levels) {
+    long long held = 0, valid = 0;
+    for (const Row& r : t.rows) {
+      if (r.*field != l) continue;
+      ++valid;
+      held += r.held;
+    }
+    rate.push_back(
+        Printf("%.3f (%lld/%lld)", valid ? static_cast<double>(held) / static_cast<double>(valid) : 0.0, held, valid));
+  }
+  table.rows.push_back(rate);
   for (size_t m = 0; m < kMetricCount; ++m) {
     std::vector<std::string> row{kMetrics[m].name};
     for (const auto& l : levels) {
@@ -253,24 +266,29 @@ void RenderMetrics(const MetaView& meta, const std::string& trials_text, const s
   Emit(report, "metrics.md", md);
 
   // The ROC curves: a panel per engine and mu, a curve per metric (a metric
-  // constant over the panel's trials has none: its AUC is 0.5).
+  // constant over the panel's trials has none: its AUC is 0.5). Within a
+  // panel (one mu) mu*'s curve is mu_ratio's: it is drawn once, as mu_ratio.
+  // Every panel lists every metric, so the legend (one panel's) names them all.
   std::vector<std::string> names;
-  for (const auto& d : kMetrics) names.emplace_back(d.name);
+  for (const auto& d : kMetrics)
+    if (std::string(d.name) != "critical_mu") names.emplace_back(d.name);
   std::vector<Panel> roc;
   for (size_t e = 0; e < t.engines.size(); ++e) {
     for (size_t m = 0; m < t.mus.size(); ++m) {
       Panel p;
       p.title = t.engines[e] + ", mu = " + t.mus[m];
       for (size_t k = 0; k < kMetricCount; ++k) {
+        if (std::find(names.begin(), names.end(), kMetrics[k].name) == names.end()) continue;
         const auto trials =
             Scored(t, k, [&](const Row& r) { return r.engine == static_cast<int>(e) && r.mu == static_cast<int>(m); });
         const auto curve = RocCurve(trials);
-        if (curve.size() <= 2) continue;  // no curve, or one threshold: constant
         PlotSeries s;
         s.name = kMetrics[k].name;
         s.color = MethodColor(names, s.name);
         s.markers = false;
-        for (const auto& [fpr, tpr] : curve) s.points.push_back({fpr, tpr, tpr, tpr});
+        // No curve without both outcomes, nor for one threshold (a constant).
+        if (curve.size() > 2)
+          for (const auto& [fpr, tpr] : curve) s.points.push_back({fpr, tpr, tpr, tpr});
         p.series.push_back(s);
       }
       roc.push_back(p);
