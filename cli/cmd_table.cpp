@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -31,10 +32,12 @@ void RegisterTable(CLI::App& app) {
     const FolderLock lock(args->dir);
     experiment::CheckFolderAgreement(args->dir);
     const experiment::ReportInfo info = experiment::WriteReport(args->dir);
+    std::error_code ec;
+    const bool metrics = std::filesystem::is_regular_file(std::filesystem::path(args->dir) / "metrics.md", ec);
     std::fprintf(stderr,
                  "rendered %s: summary.csv, summary.json, table1/2 .md and .tex, thresholds.md, appendix.md, "
-                 "pairwise.md, analysis.json, plots/, README.md\n",
-                 args->dir.c_str());
+                 "pairwise.md, analysis.json, %splots/, README.md\n",
+                 args->dir.c_str(), metrics ? "metrics.md, " : "");
     const std::string partial = experiment::PartialFolderWarning(args->dir, info);
     if (!partial.empty()) std::fprintf(stderr, "trigrasp: warning: %s\n", partial.c_str());
     if (!args->check.empty()) CheckExperimentFolder(args->dir, args->check);
