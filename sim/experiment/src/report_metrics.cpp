@@ -54,6 +54,7 @@ struct Row {
   int object = 0, engine = 0, mu = 0;
   std::string position_error, friction_error;
   bool held = false;
+  bool fc = false;  // analytic force closure at the simulated contacts
   std::array<double, kMetricCount> score{};
 };
 
@@ -115,6 +116,7 @@ std::optional<Trials> ReadTrials(const MetaView& meta, const std::string& text, 
     r.position_error = columns->At(f, "position_error");
     if (out.friction) r.friction_error = columns->At(f, "friction_error");
     r.held = columns->At(f, "held") == "1";
+    r.fc = columns->At(f, "analytic_fc") == "1";
     for (size_t m = 0; m < kMetricCount; ++m) {
       const std::string name = kMetrics[m].name;
       double v = 0.0;
@@ -214,11 +216,12 @@ TextTable LevelTable(const MetaView& meta, const Trials& t, const std::string& l
   return table;
 }
 
-// The distinct values of @p field in row order.
+// The distinct values of @p field, in increasing numeric order.
 std::vector<std::string> Levels(const Trials& t, std::string Row::*field) {
   std::vector<std::string> out;
   for (const Row& r : t.rows)
     if (std::find(out.begin(), out.end(), r.*field) == out.end()) out.push_back(r.*field);
+  std::stable_sort(out.begin(), out.end(), [](const std::string& a, const std::string& b) { return Num(a) < Num(b); });
   return out;
 }
 
@@ -245,6 +248,13 @@ void RenderMetrics(const MetaView& meta, const std::string& trials_text, const s
       "and centres arms only. Pooled over every object, method, positioning error and magnitude" +
       std::string(t.friction ? ", friction error" : "") + " of the group.\n\n";
   md += MarkdownTable(RankedTable(meta, t, "all", prefix + "Every engine and mu", [](const Row&) { return true; }));
+  // Beyond force closure: a trial that is not force closure at its
+  // contacts scores 0 in both qualities and is rarely held, which every
+  // quality ranks right; among the force-closure trials alone the AUC says
+  // whether a metric predicts more than force closure.
+  md += MarkdownTable(RankedTable(meta, t, "fc",
+                                  prefix + "Every engine and mu, force-closure trials only (analytic_fc = 1)",
+                                  [](const Row& r) { return r.fc; }));
   for (size_t e = 0; e < t.engines.size(); ++e) {
     for (size_t m = 0; m < t.mus.size(); ++m) {
       const std::string group = t.engines[e] + "|" + t.mus[m];
