@@ -5,18 +5,18 @@
 // report they give, and committed folders written before those columns
 // re-rendering to their bytes.
 
-#include "../sim/experiment/src/json_text.hpp"  // the one CSV splitter
+#include "../cli/experiment/src/json_text.hpp"  // the one CSV splitter
 #include "trigrasp/experiment/report.hpp"
 #include "trigrasp/experiment/roc.hpp"
 #include "trigrasp/experiment/runner.hpp"
 #include "trigrasp/experiment/spec.hpp"
 #include "trigrasp/experiment/trial_metrics.hpp"
 
-#include "trigrasp/planner/atomic_file.hpp"
 #include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/planner/shapes.hpp"
-#include "trigrasp/planner/text.hpp"
 #include "trigrasp/sim/geometry.hpp"
+#include "trigrasp/support/atomic_file.hpp"
+#include "trigrasp/support/text.hpp"
 
 #include <gtest/gtest.h>
 
