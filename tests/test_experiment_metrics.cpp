@@ -220,7 +220,7 @@ min_quality = 0.02
   std::string line;
   std::getline(in, line);
   const auto header = Split(line, ',');
-  ASSERT_EQ(header.size(), 30u);
+  ASSERT_EQ(header.size(), 31u);
   const auto col = [&](const char* name) {
     return static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin());
   };

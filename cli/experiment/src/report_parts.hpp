@@ -65,16 +65,18 @@ struct MetaView {
 };
 
 /// Where each column of the trials.csv schema (trials_csv.hpp) is in a
-/// file's header. Every column but the metric columns is required (throws
-/// InputError "WHERE: not a trials header (no column NAME)"); folders
-/// written before the metric columns lack those.
+/// file's header. Every column but the later ones (kLaterTrialColumns:
+/// held_by_direction and the metric columns, which folders written before
+/// them lack) is required (throws InputError "WHERE: not a trials header
+/// (no column NAME)").
 class TrialColumnIndex {
  public:
   TrialColumnIndex(const std::string& header, const std::string& where);
   size_t size() const { return names_.size(); }
   /// Whether the header has the column @p name.
   bool Has(std::string_view name) const;
-  /// The field of @p row in the column @p name (a column the header has).
+  /// The field of @p row in the column @p name (empty for a later column
+  /// the header lacks).
   const std::string& At(const std::vector<std::string>& row, std::string_view name) const;
 
  private:

@@ -96,7 +96,7 @@ namespace report_parts {
 TrialColumnIndex::TrialColumnIndex(const std::string& header, const std::string& where) {
   names_ = Split(header, ',');
   for (const std::string_view name : kTrialColumns) {
-    if (!IsMetricColumn(name) && !Has(name)) {
+    if (!IsLaterTrialColumn(name) && !Has(name)) {
       throw InputError(where + ": not a trials header (no column " + std::string(name) + ")");
     }
   }
@@ -107,7 +107,9 @@ bool TrialColumnIndex::Has(std::string_view name) const {
 }
 
 const std::string& TrialColumnIndex::At(const std::vector<std::string>& row, std::string_view name) const {
-  return row[static_cast<size_t>(std::find(names_.begin(), names_.end(), name) - names_.begin())];
+  static const std::string kAbsent;
+  const auto it = std::find(names_.begin(), names_.end(), name);
+  return it == names_.end() ? kAbsent : row[static_cast<size_t>(it - names_.begin())];
 }
 
 std::string CellKey(const CellLabels& r) {

@@ -47,9 +47,10 @@ using json = nlohmann::ordered_json;
 
 namespace {
 
-// 2: trial rows carry the metric columns (trials_csv.hpp), so rows of
-// format 1 are never resumed beside them.
-constexpr const char* kFormatVersion = "trigrasp-experiment-2";
+// 3: trial rows carry held_by_direction and the metric columns
+// (trials_csv.hpp), so rows of an earlier format (1; 2, the metric columns
+// without held_by_direction) are never resumed beside them.
+constexpr const char* kFormatVersion = "trigrasp-experiment-3";
 
 // The plans of every object (outer) and mu (inner).
 using Plans = std::vector<std::vector<ObjectPlan>>;
@@ -361,7 +362,11 @@ TrialBackend MakeProtocolBackend(const ExperimentSpec& spec, int threads) {
     out.contacts = grasp.contacts;
     out.critical_mu = grasp.critical_mu;
     out.verdict = t;
+    // The directions' runs are the last t.directions (the undisturbed run first).
+    for (size_t d = t.runs.size() - static_cast<size_t>(t.directions); d < t.runs.size(); ++d)
+      out.held_by_direction.push_back(t.runs[d].held);
     if (fault == Fault::kDirectionDropped && !t.runs.empty()) {
+      out.held_by_direction.pop_back();
       // The last direction's run no longer counts (runs: undisturbed first, then the directions).
       out.verdict.held = std::all_of(t.runs.begin(), t.runs.end() - 1, [](const sim::RunOutcome& o) { return o.held; });
       out.verdict.directions = t.directions - 1;
