@@ -575,14 +575,20 @@ TEST_F(RunnerTest, TableReadsAFolderWrittenBeforeTheLaterColumns) {
   const std::string columns =
       "object,mu,method,position_error,magnitude,engine,trial,seed,s1,s2,s3,status,analytic_fc,held,"
       "held_directions,directions,max_displacement,max_rotation_deg,";
-  ASSERT_EQ(csv.rfind(columns + "held_by_direction,note\n", 0), 0u);
-  EXPECT_NE(csv.find(",ok,1,1,26,26,0,0," + std::string(26, 'H') + ",\n"), std::string::npos) << csv.substr(0, 600);
-  // Drop the held_by_direction field (the one before the note) of every line.
+  ASSERT_EQ(csv.rfind(columns + "held_by_direction,note,quality_l1,", 0), 0u);
+  // The stand-in back end gives no contacts: the 11 metric fields are empty.
+  EXPECT_NE(csv.find(",ok,1,1,26,26,0,0," + std::string(26, 'H') + "," + std::string(11, ',') + "\n"),
+            std::string::npos)
+      << csv.substr(0, 600);
+  // Drop the later columns of every line: held_by_direction (after the 18th
+  // field) and the metric columns (after the note).
   std::string earlier;
   std::istringstream in(csv);
   for (std::string line; std::getline(in, line);) {
-    const size_t note = line.rfind(','), field = line.rfind(',', note - 1);
-    earlier += line.substr(0, field) + line.substr(note) + "\n";
+    size_t field = 0;
+    for (int k = 0; k < 18; ++k) field = line.find(',', field) + 1;
+    const size_t note = line.find(',', field), end = line.find(',', note + 1);
+    earlier += line.substr(0, field - 1) + line.substr(note, end - note) + "\n";
   }
   ASSERT_EQ(earlier.rfind(columns + "note\n", 0), 0u);
   fs::remove_all(dir_ / "out" / "cells");
