@@ -1,5 +1,6 @@
 #include "trigrasp/sim_mujoco/mujoco_engine.hpp"
 
+#include "disc_prism.hpp"
 #include "mujoco_model.hpp"
 #include "trigrasp/engine_api/scene_check.hpp"
 
@@ -7,10 +8,9 @@
 
 #include <cmath>
 #include <limits>
-#include <span>
+#include <optional>
 #include <stdexcept>
 #include <string>
-#include <vector>
 
 namespace trigrasp::sim {
 namespace {
@@ -45,17 +45,12 @@ class MujocoWorld final : public World {
  public:
   MujocoWorld(const PlanarScene& scene, const mjModel& compiled, double margin)
       : finger_radius_(scene.finger_radius), margin_(margin) {
-    for (const auto& piece : scene.pieces_body) {
-      piece_sizes_.push_back(piece.size());
-      piece_points_.insert(piece_points_.end(), piece.begin(), piece.end());
-    }
     CopyCall call{&compiled, nullptr, nullptr};
     std::string error;
     const bool ok = CallMujoco(&CopyAndMakeData, &call, error);
     model_.reset(call.model);
     data_.reset(call.data);
     if (!ok || !model_ || !data_) throw SceneError("mujoco: could not make the world's model and data: " + error);
-    pieces_ = static_cast<int>(scene.pieces_body.size());
     // The fingers of the compiled model sit at the origin on x slides:
     // each is moved to its start, its slide turned to its axis.
     for (int f = 0; f < 3; ++f) {
@@ -150,21 +145,21 @@ class MujocoWorld final : public World {
     const Eigen::Vector2d centre = start_[f] + data_->qpos[kObjectDofs + f] * axis_[f];
     const Eigen::Rotation2D<double> to_body(-data_->qpos[2]);
     const Eigen::Vector2d c = to_body * (centre - Eigen::Vector2d(data_->qpos[0], data_->qpos[1]));
-    std::size_t begin = 0;
-    for (const std::size_t size : piece_sizes_) {
-      const std::span<const Eigen::Vector2d> piece(piece_points_.data() + begin, size);
-      if (DistanceToPiece(piece, c) <= finger_radius_ + kTouchMargins * margin_) return true;
-      begin += size;
+    const double reach = finger_radius_ + kTouchMargins * margin_;
+    const std::optional<ObjectOutline> object = FindObjectOutline(*model_, kObjectGeom);
+    if (!object) return false;
+    for (int i = 0; i < object->count; ++i) {
+      if (MeasurePointToPolygon(object->Piece(i), c.x(), c.y(), reach).distance <= reach) return true;
     }
     return false;
   }
 
   MujocoContacts Contacts(int finger) const {
-    const int geom = FingerGeom(*model_, static_cast<int>(Index(finger)));
+    const int geom = FingerGeom(static_cast<int>(Index(finger)));
     MujocoContacts out;
     for (int i = 0; i < data_->ncon; ++i) {
       const mjContact& c = data_->contact[i];
-      const bool pair = (c.geom1 == geom && c.geom2 < pieces_) || (c.geom2 == geom && c.geom1 < pieces_);
+      const bool pair = (c.geom1 == geom && c.geom2 == kObjectGeom) || (c.geom2 == geom && c.geom1 == kObjectGeom);
       if (!pair || c.exclude != 0) continue;
       ++out.count;
       out.max_tilt = std::max(out.max_tilt, std::asin(std::min(1.0, std::abs(c.frame[2]))));
@@ -189,14 +184,10 @@ class MujocoWorld final : public World {
     return s;
   }
 
-  // The scene's pieces (body frame), one after another, and their sizes.
-  std::vector<Eigen::Vector2d> piece_points_;
-  std::vector<std::size_t> piece_sizes_;
   double finger_radius_;
   double margin_;
   ModelPtr model_;
   DataPtr data_;
-  int pieces_ = 0;
   std::array<Eigen::Vector2d, 3> start_{};
   std::array<Eigen::Vector2d, 3> axis_{};
   std::array<double, 3> finger_force_{};
