@@ -51,7 +51,7 @@ std::string LabelColumns(const CellLabels& l) {
 }
 
 std::string TrialRow(const CellLabels& l, int trial, std::uint64_t seed, const std::optional<std::array<double, 3>>& s,
-                     const TrialOutcome& t) {
+                     const TrialOutcome& t, const std::string& metric_fields) {
   std::ostringstream r;
   r << LabelColumns(l) << trial + 1 << ',' << seed << ',';
   if (s) {
@@ -69,7 +69,7 @@ std::string TrialRow(const CellLabels& l, int trial, std::uint64_t seed, const s
       << ',' << Printf("%.6g", v.max_displacement) << ',' << Printf("%.6g", v.max_rotation_deg) << ','
       << FormatHeldByDirection(t.held_by_direction) << ',';
   }
-  r << '\n';
+  r << metric_fields << '\n';
   return r.str();
 }
 

@@ -34,9 +34,10 @@ std::string LabelColumns(const CellLabels& l);
 
 /// One trial row (with its newline) of the cell labelled @p l: trial
 /// @p trial (0-based), its seed, the contact positions @p s (none: no
-/// grasp) and the outcome.
+/// grasp), the outcome and the metric fields @p metric_fields (MetricFields,
+/// trial_metrics.hpp: each preceded by its comma).
 std::string TrialRow(const CellLabels& l, int trial, std::uint64_t seed, const std::optional<std::array<double, 3>>& s,
-                     const TrialOutcome& t);
+                     const TrialOutcome& t, const std::string& metric_fields);
 
 /// The number of lines (newlines) of @p text.
 long long CountLines(const std::string& text);

@@ -21,8 +21,10 @@ namespace trigrasp::experiment {
 /// its seed, the three contact samples (empty without a grasp), the status
 /// (ok, no_grasp, rejected), the verdict (analytic_fc and held are 0 or 1
 /// when the status is ok), each direction's outcome (held_by_direction,
-/// FormatHeldByDirection) and a note.
-inline constexpr std::array<std::string_view, 20> kTrialColumns{"object",
+/// FormatHeldByDirection), a note, then the trial's metrics (from
+/// quality_l1 on: TrialMetrics and ArmPlanMetrics, trial_metrics.hpp;
+/// docs/experiments.md).
+inline constexpr std::array<std::string_view, 31> kTrialColumns{"object",
                                                                 "mu",
                                                                 "method",
                                                                 "position_error",
@@ -41,12 +43,29 @@ inline constexpr std::array<std::string_view, 20> kTrialColumns{"object",
                                                                 "max_displacement",
                                                                 "max_rotation_deg",
                                                                 "held_by_direction",
-                                                                "note"};
+                                                                "note",
+                                                                "quality_l1",
+                                                                "quality_linf",
+                                                                "critical_mu",
+                                                                "mu_ratio",
+                                                                "arc_distance_1",
+                                                                "arc_distance_2",
+                                                                "arc_distance_3",
+                                                                "margin_q",
+                                                                "plan_margin",
+                                                                "shortest_region",
+                                                                "shortest_arc"};
+
+/// The first metric column: the metric columns are kTrialColumns from it on.
+inline constexpr size_t kFirstMetricColumn = 20;
+static_assert(kTrialColumns[kFirstMetricColumn] == "quality_l1");
 
 /// The columns added to the schema after folders were committed (results/):
 /// a trials.csv written before lacks them, and its readers take it (such a
 /// field reads empty).
-inline constexpr std::array<std::string_view, 1> kLaterTrialColumns{"held_by_direction"};
+inline constexpr std::array<std::string_view, 12> kLaterTrialColumns{
+    "held_by_direction", "quality_l1",     "quality_linf", "critical_mu", "mu_ratio",        "arc_distance_1",
+    "arc_distance_2",    "arc_distance_3", "margin_q",     "plan_margin", "shortest_region", "shortest_arc"};
 
 /// Whether a trials.csv may lack the column @p name (kLaterTrialColumns).
 constexpr bool IsLaterTrialColumn(std::string_view name) {
