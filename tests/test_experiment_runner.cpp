@@ -577,12 +577,14 @@ TEST_F(RunnerTest, TableReadsAFolderWrittenBeforeTheLaterColumns) {
       "held_directions,directions,max_displacement,max_rotation_deg,";
   ASSERT_EQ(csv.rfind(columns + "held_by_direction,note\n", 0), 0u);
   EXPECT_NE(csv.find(",ok,1,1,26,26,0,0," + std::string(26, 'H') + ",\n"), std::string::npos) << csv.substr(0, 600);
-  // Drop the held_by_direction field (the one before the note) of every line.
-  std::string earlier;
+  // Drop the held_by_direction field (the one before the note) of every
+  // line; resumed, the rows come back with that field empty.
+  std::string earlier, resumed;
   std::istringstream in(csv);
   for (std::string line; std::getline(in, line);) {
     const size_t note = line.rfind(','), field = line.rfind(',', note - 1);
     earlier += line.substr(0, field) + line.substr(note) + "\n";
+    resumed += (resumed.empty() ? line : line.substr(0, field + 1) + line.substr(note)) + "\n";
   }
   ASSERT_EQ(earlier.rfind(columns + "note\n", 0), 0u);
   fs::remove_all(dir_ / "out" / "cells");
@@ -595,6 +597,13 @@ TEST_F(RunnerTest, TableReadsAFolderWrittenBeforeTheLaterColumns) {
     EXPECT_EQ(a[i].trials, b[i].trials);
   }
   EXPECT_TRUE(WriteReport(Dir("out")).missing.empty());
+  // A run into the folder resumes every cell from it (no trial runs again).
+  std::atomic<long long> calls{0};
+  Run("out", 1, {}, false, &calls);
+  EXPECT_EQ(calls.load(), 0);
+  EXPECT_EQ(ReadText(dir_ / "out" / "trials.csv"), resumed);
+  fs::remove_all(dir_ / "out" / "cells");
+  WriteFileAtomic((dir_ / "out" / "trials.csv").string(), earlier);
   // A seed changed in the earlier file is still found.
   std::string wrong = earlier;
   const size_t row = wrong.find("\nellipse,0.3,centres,0,0.05,box2d,1,") + 1;

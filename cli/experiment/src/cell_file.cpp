@@ -180,19 +180,32 @@ std::string RowsProblem(const std::string& rows, std::uint64_t seed, const CellL
   return "";
 }
 
-std::map<std::string, std::string> RowsByCell(const std::string& csv, bool earlier_too) {
+std::map<std::string, std::string> RowsByCell(const std::string& csv) {
   std::map<std::string, std::string> out;
   const std::string earlier = TrialCsvHeader(true);
-  const size_t header = csv.compare(0, kTrialHeader.size(), kTrialHeader) == 0        ? kTrialHeader.size()
-                        : earlier_too && csv.compare(0, earlier.size(), earlier) == 0 ? earlier.size()
-                                                                                      : 0;
-  if (header == 0) return out;
-  for (size_t at = header; at < csv.size();) {
+  const bool current = csv.compare(0, kTrialHeader.size(), kTrialHeader) == 0;
+  if (!current && csv.compare(0, earlier.size(), earlier) != 0) return out;
+  // A row of the earlier schema, in the current one: the later columns empty.
+  const std::vector<std::string> earlier_names = Split(earlier.substr(0, earlier.size() - 1), ',');
+  const auto in_schema = [&](const std::string& line) {
+    const std::vector<std::string> f = Split(line, ',');
+    std::string row;
+    size_t from = 0;
+    for (const std::string_view name : kTrialColumns) {
+      if (!row.empty()) row += ',';
+      const bool later = from >= earlier_names.size() || earlier_names[from] != name;
+      if (!later && from < f.size()) row += f[from];
+      from += later ? 0 : 1;
+    }
+    return row;
+  };
+  for (size_t at = current ? kTrialHeader.size() : earlier.size(); at < csv.size();) {
     const size_t end = csv.find('\n', at);
     if (end == std::string::npos) break;
-    size_t p = at;
-    for (int commas = 0; p < end && commas < 6; ++p) commas += csv[p] == ',';
-    out[csv.substr(at, p - at)] += csv.substr(at, end + 1 - at);
+    const std::string row = current ? csv.substr(at, end + 1 - at) : in_schema(csv.substr(at, end - at)) + '\n';
+    size_t p = 0;
+    for (int commas = 0; p < row.size() && commas < 6; ++p) commas += row[p] == ',';
+    out[row.substr(0, p)] += row;
     at = end + 1;
   }
   return out;
@@ -203,7 +216,7 @@ void CheckFolderAgreement(const std::string& dir_text) {
   const std::string meta_source = (dir / "experiment.json").string();
   const json meta = ParseJsonText(ReadFileText(meta_source, "read (not an experiment output folder?)"), meta_source);
   const std::string csv = ReadFileText((dir / "trials.csv").string(), "read (not an experiment output folder?)");
-  std::map<std::string, std::string> rows = RowsByCell(csv, true);
+  std::map<std::string, std::string> rows = RowsByCell(csv);
   std::vector<std::string> problems;
   ReadJsonFields(meta_source, [&] {
     const std::uint64_t seed = meta.at("seed").get<std::uint64_t>();

@@ -47,9 +47,10 @@ long long CountLines(const std::string& text);
 std::string RowsProblem(const std::string& rows, std::uint64_t seed, const CellLabels& l, int trials);
 
 /// The rows of trials.csv text by their label columns (LabelColumns), in
-/// order; empty when the text does not start with the trials header (or,
-/// with @p earlier_too, the header of a file written before the later
-/// columns, whose rows are read for their labels, trial and seed only).
-std::map<std::string, std::string> RowsByCell(const std::string& csv, bool earlier_too = false);
+/// order; empty when the text does not start with the trials header or the
+/// header of a file written before the later columns (kLaterTrialColumns),
+/// whose rows are given in the current schema, their later fields empty (so
+/// a run resumes such a folder's cells, and table checks them).
+std::map<std::string, std::string> RowsByCell(const std::string& csv);
 
 }  // namespace trigrasp::experiment
