@@ -46,6 +46,7 @@ CellLabels MetaCellLabels(const json& c) {
 // The first six columns of a trial row, the cell's labels, with the comma
 // after them.
 std::string LabelColumns(const CellLabels& l) {
+  static_assert(kLabelColumnCount == 6, "the label columns are CellLabels' six fields");
   return l.object + ',' + l.mu + ',' + l.method + ',' + l.position_error + ',' + l.magnitude + ',' + l.engine + ',';
 }
 
@@ -204,7 +205,7 @@ std::map<std::string, std::string> RowsByCell(const std::string& csv) {
     if (end == std::string::npos) break;
     const std::string row = current ? csv.substr(at, end + 1 - at) : in_schema(csv.substr(at, end - at)) + '\n';
     size_t p = 0;
-    for (int commas = 0; p < row.size() && commas < 6; ++p) commas += row[p] == ',';
+    for (size_t commas = 0; p < row.size() && commas < kLabelColumnCount; ++p) commas += row[p] == ',';
     out[row.substr(0, p)] += row;
     at = end + 1;
   }

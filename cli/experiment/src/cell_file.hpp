@@ -28,8 +28,8 @@ inline const std::string kTrialHeader = TrialCsvHeader();
 /// not part of the outputs that are the same from run to run.
 inline constexpr const char* kTimingFile = "timing.json";
 
-/// The first six columns of a trial row, the cell's labels, with the comma
-/// after them.
+/// The label columns of a trial row (kLabelColumnCount, the cell's labels),
+/// with the comma after them.
 std::string LabelColumns(const CellLabels& l);
 
 /// One trial row (with its newline) of the cell labelled @p l: trial
