@@ -601,6 +601,15 @@ TEST_F(RunnerTest, TableReadsAFolderWrittenBeforeTheLaterColumns) {
     EXPECT_EQ(a[i].trials, b[i].trials);
   }
   EXPECT_TRUE(WriteReport(Dir("out")).missing.empty());
+  // A run into the folder does not take its rows for rows of the current
+  // format (they lack the later columns): every cell runs again, and the
+  // folder is what the first run wrote.
+  std::atomic<long long> calls{0};
+  Run("out", 1, {}, false, &calls);
+  EXPECT_EQ(calls.load(), 16LL * spec_.trials);
+  EXPECT_EQ(ReadText(dir_ / "out" / "trials.csv"), csv);
+  fs::remove_all(dir_ / "out" / "cells");
+  WriteFileAtomic((dir_ / "out" / "trials.csv").string(), earlier);
   // A seed changed in the earlier file is still found.
   std::string wrong = earlier;
   const size_t row = wrong.find("\nellipse,0.3,centres,0,0.05,box2d,1,") + 1;
