@@ -60,13 +60,14 @@ std::string TrialRow(const CellLabels& l, int trial, std::uint64_t seed, const s
     r << ",,,";
   }
   if (!s) {
-    r << "no_grasp,,,,,,,";
+    r << "no_grasp,,,,,,,,";
   } else if (!t.valid) {
-    r << "rejected,,,,,,," << NoCommas(t.problem);
+    r << "rejected,,,,,,,," << NoCommas(t.problem);
   } else {
     const sim::TrialVerdict& v = t.verdict;
     r << "ok," << (t.analytic_fc ? 1 : 0) << ',' << (v.held ? 1 : 0) << ',' << v.held_directions << ',' << v.directions
-      << ',' << Printf("%.6g", v.max_displacement) << ',' << Printf("%.6g", v.max_rotation_deg) << ',';
+      << ',' << Printf("%.6g", v.max_displacement) << ',' << Printf("%.6g", v.max_rotation_deg) << ','
+      << FormatHeldByDirection(t.held_by_direction) << ',';
   }
   r << '\n';
   return r.str();
@@ -180,12 +181,13 @@ std::string RowsProblem(const std::string& rows, std::uint64_t seed, const CellL
   return "";
 }
 
-// The rows of trials.csv text by their label columns (LabelColumns), in
-// order; empty when the text does not start with the trials header.
-std::map<std::string, std::string> RowsByCell(const std::string& csv) {
+std::map<std::string, std::string> RowsByCell(const std::string& csv, bool earlier_too) {
   std::map<std::string, std::string> out;
-  const size_t header = kTrialHeader.size();
-  if (csv.compare(0, header, kTrialHeader) != 0) return out;
+  const std::string earlier = TrialCsvHeader(true);
+  const size_t header = csv.compare(0, kTrialHeader.size(), kTrialHeader) == 0        ? kTrialHeader.size()
+                        : earlier_too && csv.compare(0, earlier.size(), earlier) == 0 ? earlier.size()
+                                                                                      : 0;
+  if (header == 0) return out;
   for (size_t at = header; at < csv.size();) {
     const size_t end = csv.find('\n', at);
     if (end == std::string::npos) break;
@@ -202,7 +204,7 @@ void CheckFolderAgreement(const std::string& dir_text) {
   const std::string meta_source = (dir / "experiment.json").string();
   const json meta = ParseJsonText(ReadFileText(meta_source, "read (not an experiment output folder?)"), meta_source);
   const std::string csv = ReadFileText((dir / "trials.csv").string(), "read (not an experiment output folder?)");
-  std::map<std::string, std::string> rows = RowsByCell(csv);
+  std::map<std::string, std::string> rows = RowsByCell(csv, true);
   std::vector<std::string> problems;
   ReadJsonFields(meta_source, [&] {
     const std::uint64_t seed = meta.at("seed").get<std::uint64_t>();
