@@ -5,8 +5,8 @@
 // cylinder-mesh function still serving models without the adapter's data.
 
 #include "disc_prism.hpp"
-#include "trigrasp/sim/mujoco_engine.hpp"
-#include "trigrasp/sim/scene_check.hpp"
+#include "trigrasp/engine_api/scene_check.hpp"
+#include "trigrasp/sim_mujoco/mujoco_engine.hpp"
 
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
