@@ -1123,7 +1123,7 @@ TEST(Report, CommittedPaperFolderRenders) {
   EXPECT_EQ(t1.find("| paper, Example 2"), std::string::npos) << t1;
   EXPECT_NE(t1.find("Note: blob223: the paper's Example 2"), std::string::npos) << t1;
   const std::string t2 = ReadText(dir / "table2.tex");
-  EXPECT_NE(t2.find("seed 1998; box2d 2.4.1, bullet 3.24."), std::string::npos) << t2;
+  EXPECT_NE(t2.find("seed 1998; box2d 2.4.1, bullet 3.24, mujoco 2.2.2."), std::string::npos) << t2;
   fs::remove_all(dir);
 }
 
