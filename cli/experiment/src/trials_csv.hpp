@@ -91,27 +91,27 @@ class CsvColumns {
   explicit CsvColumns(const std::string& header) : names_(Split(header, ',')) {}
   /// The number of columns.
   size_t size() const { return names_.size(); }
-  /// Whether the header has the column @p name.
-  bool Has(std::string_view name) const { return std::find(names_.begin(), names_.end(), name) != names_.end(); }
   /// The place of column @p name; throws InputError "WHERE: no column 'NAME'".
   size_t Of(std::string_view name, const std::string& where) const {
     const auto it = std::find(names_.begin(), names_.end(), name);
     if (it == names_.end()) throw InputError(where + ": no column '" + std::string(name) + "'");
     return static_cast<size_t>(it - names_.begin());
   }
+  /// Whether column @p name is there.
+  bool Has(std::string_view name) const { return std::find(names_.begin(), names_.end(), name) != names_.end(); }
   /// The field of @p row (of size() fields) in column @p name (Of); empty
-  /// for a later column (kLaterTrialColumns) the header lacks: a file
-  /// written before it.
+  /// for a later column (kLaterTrialColumns) that the file lacks.
   const std::string& At(const std::vector<std::string>& row, std::string_view name, const std::string& where) const {
     static const std::string kAbsent;
-    if (IsLaterTrialColumn(name) && std::find(names_.begin(), names_.end(), name) == names_.end()) return kAbsent;
+    if (IsLaterTrialColumn(name) && !Has(name)) return kAbsent;
     return row[Of(name, where)];
   }
   /// Throws InputError "WHERE: not a trials header (no column NAME)" unless
-  /// every column of kTrialColumns is there (a later column may be absent).
+  /// every column of kTrialColumns is there (a later column,
+  /// kLaterTrialColumns, may be missing: a file written before it).
   void RequireTrialColumns(const std::string& where) const {
     for (const std::string_view name : kTrialColumns) {
-      if (!IsLaterTrialColumn(name) && std::find(names_.begin(), names_.end(), name) == names_.end()) {
+      if (!IsLaterTrialColumn(name) && !Has(name)) {
         throw InputError(where + ": not a trials header (no column " + std::string(name) + ")");
       }
     }
