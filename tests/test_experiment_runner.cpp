@@ -575,14 +575,20 @@ TEST_F(RunnerTest, TableReadsAFolderWrittenBeforeTheLaterColumns) {
   const std::string columns =
       "object,mu,method,position_error,friction_error,magnitude,engine,trial,seed,s1,s2,s3,status,analytic_fc,held,"
       "held_directions,directions,max_displacement,max_rotation_deg,";
-  ASSERT_EQ(csv.rfind(columns + "held_by_direction,note\n", 0), 0u);
-  EXPECT_NE(csv.find(",ok,1,1,26,26,0,0," + std::string(26, 'H') + ",\n"), std::string::npos) << csv.substr(0, 600);
-  // Drop the held_by_direction field (the one before the note) of every line.
+  ASSERT_EQ(csv.rfind(columns + "held_by_direction,note,quality_l1,", 0), 0u);
+  // The stand-in back end gives no contacts: the 11 metric fields are empty.
+  EXPECT_NE(csv.find(",ok,1,1,26,26,0,0," + std::string(26, 'H') + "," + std::string(11, ',') + "\n"),
+            std::string::npos)
+      << csv.substr(0, 600);
+  // Drop the later columns of every line: held_by_direction (after the 19th
+  // field) and the metric columns (after the note).
   std::string earlier;
   std::istringstream in(csv);
   for (std::string line; std::getline(in, line);) {
-    const size_t note = line.rfind(','), field = line.rfind(',', note - 1);
-    earlier += line.substr(0, field) + line.substr(note) + "\n";
+    size_t field = 0;
+    for (int k = 0; k < 19; ++k) field = line.find(',', field) + 1;
+    const size_t note = line.find(',', field), end = line.find(',', note + 1);
+    earlier += line.substr(0, field - 1) + line.substr(note, end - note) + "\n";
   }
   ASSERT_EQ(earlier.rfind(columns + "note\n", 0), 0u);
   fs::remove_all(dir_ / "out" / "cells");
@@ -595,13 +601,22 @@ TEST_F(RunnerTest, TableReadsAFolderWrittenBeforeTheLaterColumns) {
     EXPECT_EQ(a[i].trials, b[i].trials);
   }
   EXPECT_TRUE(WriteReport(Dir("out")).missing.empty());
+  // A run into the folder does not take its rows for rows of the current
+  // format (they lack the later columns): every cell runs again, and the
+  // folder is what the first run wrote.
+  std::atomic<long long> calls{0};
+  Run("out", 1, {}, false, &calls);
+  EXPECT_EQ(calls.load(), 16LL * spec_.trials);
+  EXPECT_EQ(ReadText(dir_ / "out" / "trials.csv"), csv);
+  fs::remove_all(dir_ / "out" / "cells");
+  WriteFileAtomic((dir_ / "out" / "trials.csv").string(), earlier);
   // A seed changed in the earlier file is still found.
   std::string wrong = earlier;
   const size_t row = wrong.find("\nellipse,0.3,centres,0,0,0.05,box2d,1,") + 1;
   wrong.insert(wrong.find(',', wrong.find(",box2d,1,", row) + 9), "7");
   WriteFileAtomic((dir_ / "out" / "trials.csv").string(), wrong);
-  EXPECT_NE(ThrownMessage([&] { CheckFolderAgreement(Dir("out")); }).find("has the seed of another run"),
-            std::string::npos);
+  const std::string message = ThrownMessage([&] { CheckFolderAgreement(Dir("out")); });
+  EXPECT_NE(message.find("has the seed of another run"), std::string::npos) << message;
 }
 
 // What else table refuses: rows that differ from their verified cell file,

@@ -44,7 +44,7 @@ CellLabels MetaCellLabels(const json& c) {
 
 }  // namespace
 
-// The first columns of a trial row, the cell's labels (kTrialLabelColumns),
+// The first columns of a trial row, the cell's labels (kLabelColumnCount),
 // with the comma after them.
 std::string LabelColumns(const CellLabels& l) {
   return l.object + ',' + l.mu + ',' + l.method + ',' + l.position_error + ',' + l.friction_error + ',' + l.magnitude +
@@ -52,7 +52,7 @@ std::string LabelColumns(const CellLabels& l) {
 }
 
 std::string TrialRow(const CellLabels& l, int trial, std::uint64_t seed, const std::optional<std::array<double, 3>>& s,
-                     const TrialOutcome& t) {
+                     const TrialOutcome& t, const std::string& metric_fields) {
   std::ostringstream r;
   r << LabelColumns(l) << trial + 1 << ',' << seed << ',';
   if (s) {
@@ -70,7 +70,7 @@ std::string TrialRow(const CellLabels& l, int trial, std::uint64_t seed, const s
       << ',' << Printf("%.6g", v.max_displacement) << ',' << Printf("%.6g", v.max_rotation_deg) << ','
       << FormatHeldByDirection(t.held_by_direction) << ',';
   }
-  r << '\n';
+  r << metric_fields << '\n';
   return r.str();
 }
 
@@ -195,7 +195,7 @@ std::map<std::string, std::string> RowsByCell(const std::string& csv_text, bool 
     const size_t end = csv.find('\n', at);
     if (end == std::string::npos) break;
     size_t p = at;
-    for (size_t commas = 0; p < end && commas < kTrialLabelColumns; ++p) commas += csv[p] == ',';
+    for (size_t commas = 0; p < end && commas < kLabelColumnCount; ++p) commas += csv[p] == ',';
     out[csv.substr(at, p - at)] += csv.substr(at, end + 1 - at);
     at = end + 1;
   }
@@ -207,7 +207,7 @@ void CheckFolderAgreement(const std::string& dir_text) {
   const std::string meta_source = (dir / "experiment.json").string();
   const json meta = ParseJsonText(ReadFileText(meta_source, "read (not an experiment output folder?)"), meta_source);
   const std::string csv = ReadFileText((dir / "trials.csv").string(), "read (not an experiment output folder?)");
-  std::map<std::string, std::string> rows = RowsByCell(csv, true);
+  std::map<std::string, std::string> rows = RowsByCell(csv, /*earlier_too=*/true);
   std::vector<std::string> problems;
   ReadJsonFields(meta_source, [&] {
     const std::uint64_t seed = meta.at("seed").get<std::uint64_t>();

@@ -537,7 +537,7 @@ void RenderTable2(const ReportContext& cx, Report& report) {
 
 // What a report file holds, by its name (a plot by its prefix).
 std::string ReportFileText(const std::string& file) {
-  static const std::array<std::pair<const char*, const char*>, 13> kFiles{{
+  static const std::array<std::pair<const char*, const char*>, 16> kFiles{{
       {"table1.md", "Table I: the cells of T_pn and the independent regions each planner found, with their lengths"},
       {"table1.tex", "Table I as a LaTeX float (booktabs), the same caption"},
       {"table2.md", "Table II: held rate with its Wilson 95% interval per object, mu, engine and method"},
@@ -553,6 +553,9 @@ std::string ReportFileText(const std::string& file) {
       {"friction.md",
        "per method, pooled over the objects: the friction error at which the held rate falls below 0.95, and the "
        "region size of each method's grasp"},
+      {"metrics.md", "each trial metric's AUC as a predictor of held, ranked, with bootstrap intervals over objects"},
+      {"plots/metrics_roc.svg", "ROC curves of the trial metrics, per engine and mu"},
+      {"plots/metrics_calibration.svg", "held rate per decile of each trial metric"},
       {"plots/rate_vs_error_", "held rate against the positioning error, one plot per object, mu and engine"},
       {"plots/rate_vs_magnitude_", "held rate against the disturbance magnitude, one plot per object, mu and engine"},
   }};
@@ -634,11 +637,14 @@ Report RenderReport(const ReportSources& in) {
   RenderTable1(cx, planning, in.planning_source, planning_seconds, report);
   RenderTable2(cx, report);
   report_parts::RenderAnalysis(meta, planning, in.planning_source, rows, cx.partial, report);
+  report_parts::RenderMetrics(meta, in.trials_text, in.trials_source, cx.partial, report);
   Emit(report, "README.md", FolderReadme(meta, report.files, !in.timing_text.empty()));
   return report;
 }
 
-ReportInfo WriteReport(const std::string& dir_text) {
+ReportInfo WriteReport(const std::string& dir) { return WriteReportFiles(dir).info; }
+
+Report WriteReportFiles(const std::string& dir_text) {
   const fs::path dir(dir_text);
   ReportSources in;
   in.meta_source = (dir / "experiment.json").string();
@@ -656,7 +662,7 @@ ReportInfo WriteReport(const std::string& dir_text) {
   files.reserve(report.files.size());
   for (const auto& [file, text] : report.files) files.emplace_back((dir / file).string(), text);
   WriteFilesAtomic(std::move(files));
-  return report.info;
+  return report;
 }
 
 std::vector<SummaryRow> SummarizeFolder(const std::string& dir) {

@@ -5,6 +5,7 @@
 #include "trials_csv.hpp"
 
 #include "trigrasp/experiment/report.hpp"
+#include "trigrasp/experiment/trial_metrics.hpp"
 #include "trigrasp/fault/fault.hpp"
 #include "trigrasp/planner/force_closure.hpp"
 #include "trigrasp/planner/interval.hpp"
@@ -47,7 +48,10 @@ using json = nlohmann::ordered_json;
 
 namespace {
 
-constexpr const char* kFormatVersion = "trigrasp-experiment-1";
+// 3: trial rows carry held_by_direction and the metric columns
+// (trials_csv.hpp), so rows of an earlier format (1; 2, the metric columns
+// without held_by_direction) are never resumed beside them.
+constexpr const char* kFormatVersion = "trigrasp-experiment-3";
 
 // The plans of every object (outer) and mu (inner).
 using Plans = std::vector<std::vector<ObjectPlan>>;
@@ -359,6 +363,8 @@ TrialBackend MakeProtocolBackend(const ExperimentSpec& spec, int threads) {
       for (double& m : grasp.preload.magnitude) m *= FaultScale(Fault::kPreloadLow, 0.8);
     const sim::TrialResult t = sim::RunTrial(engine, *r.object, grasp, params);
     out.analytic_fc = grasp.analytic_fc;
+    out.contacts = grasp.contacts;
+    out.critical_mu = grasp.critical_mu;
     out.verdict = t;
     // The directions' runs are the last t.directions (the undisturbed run first).
     for (size_t d = t.runs.size() - static_cast<size_t>(t.directions); d < t.runs.size(); ++d)
@@ -677,13 +683,14 @@ struct CellRun {
   int finished = 0;
 };
 
-// Runs the trials of cell @p c on the run's threads. Progress counts from
-// @p trials_before of @p total_trials. A trial without a verdict (or any
-// other failure) ends the run: the folder's finished cells are assembled
-// and rendered first.
+// Runs the trials of cell @p c on the run's threads, each row with its
+// metrics (@p arm_metrics: what they take from the cell's arm's plan).
+// Progress counts from @p trials_before of @p total_trials. A trial without
+// a verdict (or any other failure) ends the run: the folder's finished
+// cells are assembled and rendered first.
 CellRun RunCellTrials(const ExperimentSpec& spec, const TrialBackend& backend, const MatrixCell& c,
-                      const Planned& planned, int threads, const RunOptions& options, long long trials_before,
-                      long long total_trials, const fs::path& dir) {
+                      const Planned& planned, const ArmPlanMetrics& arm_metrics, int threads, const RunOptions& options,
+                      long long trials_before, long long total_trials, const fs::path& dir) {
   const CellLabels l = LabelCell(spec, c);
   const sim::SimObject& object = planned.sim_objects[static_cast<size_t>(c.object)];
   const ObjectPlan& plan = planned.plans[static_cast<size_t>(c.object)][static_cast<size_t>(c.mu)];
@@ -728,7 +735,10 @@ CellRun RunCellTrials(const ExperimentSpec& spec, const TrialBackend& backend, c
             }
           }
           run.held[static_cast<size_t>(t)] = s && outcome.valid && outcome.verdict.held ? 1 : 0;
-          run.rows[static_cast<size_t>(t)] = TrialRow(l, t, seed, s, outcome);
+          std::optional<TrialMetrics> metrics;
+          if (s && outcome.valid && outcome.contacts)
+            metrics = ComputeTrialMetrics(arm_metrics, object, *s, *outcome.contacts, outcome.critical_mu);
+          run.rows[static_cast<size_t>(t)] = TrialRow(l, t, seed, s, outcome, MetricFields(arm_metrics, metrics));
         },
         cell_control);
   } catch (...) {
@@ -804,11 +814,23 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
   long long trials_done = 0;
   const auto stopped = [&options]() { return options.control.stop && options.control.stop->load(); };
   int done = stats.cells_resumed;
+  std::map<std::array<int, 3>, ArmPlanMetrics> plan_metrics;  // by object, mu and method
   for (int ci : todo) {
     if (stopped()) break;
     const MatrixCell& c = cells[static_cast<size_t>(ci)];
     const auto cell_start = std::chrono::steady_clock::now();
-    const CellRun run = RunCellTrials(spec, backend, c, planned, threads, options, trials_done, total_trials, dir);
+    // The metrics' part of each arm's plan, computed once per object, mu and arm.
+    auto pm = plan_metrics.find({c.object, c.mu, c.method});
+    if (pm == plan_metrics.end()) {
+      const size_t o = static_cast<size_t>(c.object), m = static_cast<size_t>(c.mu);
+      pm = plan_metrics
+               .emplace(std::array<int, 3>{c.object, c.mu, c.method},
+                        MakeArmPlanMetrics(spec, planned.sim_objects[o], planned.plans[o][m],
+                                           spec.methods[static_cast<size_t>(c.method)], spec.mu[m]))
+               .first;
+    }
+    const CellRun run =
+        RunCellTrials(spec, backend, c, planned, pm->second, threads, options, trials_done, total_trials, dir);
     trials_done += run.finished;
     if (run.finished < spec.trials) break;  // stopped: a cell is written whole or not at all
     std::string text;
@@ -828,7 +850,7 @@ RunStats RunExperiment(const ExperimentSpec& spec, const TrialBackend& backend, 
   stats.interrupted = stopped() && done < stats.cells;
   stats.cells_missing = stats.cells - done;
   AssembleTrials(dir.string());
-  WriteReport(dir.string());
+  stats.report = WriteReportFiles(dir.string());
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return stats;
 }

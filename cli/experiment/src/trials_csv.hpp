@@ -4,6 +4,10 @@
 /// rows): its columns, in order. The runner writes the header from this
 /// table and the report reads each row by column name through it.
 
+#include "json_text.hpp"
+
+#include "trigrasp/support/input_error.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cstddef>
@@ -18,8 +22,10 @@ namespace trigrasp::experiment {
 /// its seed, the three contact samples (empty without a grasp), the status
 /// (ok, no_grasp, rejected), the verdict (analytic_fc and held are 0 or 1
 /// when the status is ok), each direction's outcome (held_by_direction,
-/// FormatHeldByDirection) and a note.
-inline constexpr std::array<std::string_view, 21> kTrialColumns{"object",
+/// FormatHeldByDirection), a note, then the trial's metrics (from
+/// quality_l1 on: TrialMetrics and ArmPlanMetrics, trial_metrics.hpp;
+/// docs/experiments.md).
+inline constexpr std::array<std::string_view, 32> kTrialColumns{"object",
                                                                 "mu",
                                                                 "method",
                                                                 "position_error",
@@ -39,14 +45,40 @@ inline constexpr std::array<std::string_view, 21> kTrialColumns{"object",
                                                                 "max_displacement",
                                                                 "max_rotation_deg",
                                                                 "held_by_direction",
-                                                                "note"};
+                                                                "note",
+                                                                "quality_l1",
+                                                                "quality_linf",
+                                                                "critical_mu",
+                                                                "mu_ratio",
+                                                                "arc_distance_1",
+                                                                "arc_distance_2",
+                                                                "arc_distance_3",
+                                                                "margin_q",
+                                                                "plan_margin",
+                                                                "shortest_region",
+                                                                "shortest_arc"};
+
+/// The first metric column: the metric columns are kTrialColumns from it on.
+inline constexpr size_t kFirstMetricColumn = 21;
+static_assert(kTrialColumns[kFirstMetricColumn] == "quality_l1");
 
 /// The columns added to the schema after folders were committed (results/):
 /// a trials.csv written before lacks them, and its readers take it, each
 /// such field reading as the column's value here (friction_error: 0, the
-/// planned mu was simulated; held_by_direction: empty, unknown).
-inline constexpr std::array<std::array<std::string_view, 2>, 2> kLaterTrialColumns{
-    {{"held_by_direction", ""}, {"friction_error", "0"}}};
+/// planned mu was simulated; held_by_direction and the metric columns: empty, unknown).
+inline constexpr std::array<std::array<std::string_view, 2>, 13> kLaterTrialColumns{{{"held_by_direction", ""},
+                                                                                     {"friction_error", "0"},
+                                                                                     {"quality_l1", ""},
+                                                                                     {"quality_linf", ""},
+                                                                                     {"critical_mu", ""},
+                                                                                     {"mu_ratio", ""},
+                                                                                     {"arc_distance_1", ""},
+                                                                                     {"arc_distance_2", ""},
+                                                                                     {"arc_distance_3", ""},
+                                                                                     {"margin_q", ""},
+                                                                                     {"plan_margin", ""},
+                                                                                     {"shortest_region", ""},
+                                                                                     {"shortest_arc", ""}}};
 
 /// What a file without the column @p name means, for a column of
 /// kLaterTrialColumns; nullopt for any other.
@@ -80,8 +112,51 @@ constexpr size_t TrialColumn(std::string_view name) {
   return i;
 }
 
-/// The cell's labels are the first columns of a row, up to the engine.
-inline constexpr size_t kTrialLabelColumns = TrialColumn("engine") + 1;
+/// The number of label columns that start a trial row (the cell's labels,
+/// CellLabels' fields in order): the columns before "trial".
+inline constexpr size_t kLabelColumnCount = TrialColumn("trial");
+static_assert(kLabelColumnCount == 7 && kTrialColumns[0] == "object" && kTrialColumns[6] == "engine");
+
+/// Where each column of a CSV header is, by name: the one reader of a
+/// trials.csv header (the report's and the gate's), and of a baseline's
+/// column list (a subset of kTrialColumns).
+class CsvColumns {
+ public:
+  CsvColumns() = default;
+  /// The columns of @p header, a line of names separated by commas.
+  explicit CsvColumns(const std::string& header) : names_(Split(header, ',')) {}
+  /// The number of columns.
+  size_t size() const { return names_.size(); }
+  /// The place of column @p name; throws InputError "WHERE: no column 'NAME'".
+  size_t Of(std::string_view name, const std::string& where) const {
+    const auto it = std::find(names_.begin(), names_.end(), name);
+    if (it == names_.end()) throw InputError(where + ": no column '" + std::string(name) + "'");
+    return static_cast<size_t>(it - names_.begin());
+  }
+  /// Whether column @p name is there.
+  bool Has(std::string_view name) const { return std::find(names_.begin(), names_.end(), name) != names_.end(); }
+  /// The field of @p row (of size() fields) in column @p name (Of); for a
+  /// later column (kLaterTrialColumns) that the file lacks, the value such
+  /// a file means (LaterTrialColumnValue).
+  std::string At(const std::vector<std::string>& row, std::string_view name, const std::string& where) const {
+    if (!Has(name))
+      if (const std::optional<std::string_view> value = LaterTrialColumnValue(name)) return std::string(*value);
+    return row[Of(name, where)];
+  }
+  /// Throws InputError "WHERE: not a trials header (no column NAME)" unless
+  /// every column of kTrialColumns is there (a later column,
+  /// kLaterTrialColumns, may be missing: a file written before it).
+  void RequireTrialColumns(const std::string& where) const {
+    for (const std::string_view name : kTrialColumns) {
+      if (!IsLaterTrialColumn(name) && !Has(name)) {
+        throw InputError(where + ": not a trials header (no column " + std::string(name) + ")");
+      }
+    }
+  }
+
+ private:
+  std::vector<std::string> names_;
+};
 
 /// The header line of trials.csv, with its newline.
 inline std::string TrialCsvHeader() {

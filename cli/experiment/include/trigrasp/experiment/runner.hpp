@@ -13,6 +13,7 @@
 
 #include <array>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,11 @@ struct TrialOutcome {
   bool analytic_fc = false;             ///< Exact force closure at the simulated contacts.
   sim::TrialVerdict verdict;            ///< Simulation verdict (RunTrial's, as a fault left it).
   std::vector<bool> held_by_direction;  ///< Whether each direction's run held, in order (trials.csv).
+  /// The simulated contacts (sim::GraspSetup::contacts, engine units) and
+  /// their mu*, for the trial's metric columns; a back end without them
+  /// leaves those columns empty.
+  std::optional<Triple> contacts;
+  double critical_mu = 0.0;
 };
 
 /// Runs trials. run must be safe to call concurrently for different
@@ -88,6 +94,7 @@ struct RunStats {
   bool interrupted = false;   ///< control.stop ended the run early.
   int cells_missing = 0;      ///< Cells of the shard without a finished file at the end.
   double seconds = 0.0;       ///< Wall time.
+  Report report;              ///< The report written at the end (WriteReportFiles): the folder's tables as written.
 };
 
 /// What a cell file holds. A finished cell file is its fingerprint line, the
