@@ -22,7 +22,9 @@ recipe || fail "the recipe failed"
 # trials.csv assembled yet (else the lost cell would be written back from it).
 cells=("$shards"/shard-2/cells/*.csv)
 rm "${cells[0]}" "$shards/shard-2/trials.csv"
-head -c 300 "${cells[1]}" >"$work/cut" && mv "$work/cut" "${cells[1]}"
+# Cut inside the second trial row: past the fingerprint, the header and one row.
+keep=$(($(head -n 3 "${cells[1]}" | wc -c) + 20))
+head -c "$keep" "${cells[1]}" >"$work/cut" && mv "$work/cut" "${cells[1]}"
 recipe || fail "the rerun of the recipe failed"
 grep -q "warning: cell file .* truncated" "$work/shard-2.log" || fail "shard 2 did not warn about the cut cell"
 grep -q "$cells_per_shard cells ($((cells_per_shard - 2)) resumed, 1 damaged and rerun), $((2 * trials)) trials run" "$work/shard-2.log" ||
