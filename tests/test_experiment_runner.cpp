@@ -601,23 +601,13 @@ TEST_F(RunnerTest, TableReadsAFolderWrittenBeforeTheLaterColumns) {
     EXPECT_EQ(a[i].trials, b[i].trials);
   }
   EXPECT_TRUE(WriteReport(Dir("out")).missing.empty());
-  // A run into the folder (its experiment.json of the current format)
-  // resumes every cell from it, no trial run again: the rows come back in
-  // the current schema with their later fields empty.
-  std::string resumed;
-  std::istringstream rows(csv);
-  for (std::string line; std::getline(rows, line);) {
-    if (!resumed.empty()) {
-      size_t field = 0;
-      for (int k = 0; k < 18; ++k) field = line.find(',', field) + 1;
-      line.erase(field, line.find(',', field) - field);
-    }
-    resumed += line + "\n";
-  }
+  // A run into the folder does not take its rows for rows of the current
+  // format (they lack the later columns): every cell runs again, and the
+  // folder is what the first run wrote.
   std::atomic<long long> calls{0};
   Run("out", 1, {}, false, &calls);
-  EXPECT_EQ(calls.load(), 0);
-  EXPECT_EQ(ReadText(dir_ / "out" / "trials.csv"), resumed);
+  EXPECT_EQ(calls.load(), 16LL * spec_.trials);
+  EXPECT_EQ(ReadText(dir_ / "out" / "trials.csv"), csv);
   fs::remove_all(dir_ / "out" / "cells");
   WriteFileAtomic((dir_ / "out" / "trials.csv").string(), earlier);
   // A seed changed in the earlier file is still found.

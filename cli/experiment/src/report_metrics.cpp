@@ -87,53 +87,40 @@ std::optional<Trials> ReadTrials(const MetaView& meta, const std::string& text, 
   Trials out;
   out.engines = meta.engine_names;
   out.mus = meta.mus;
-  std::istringstream in(text);
-  std::string line;
-  int line_no = 0;
-  std::optional<CsvColumns> columns;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty() || line[0] == '#') continue;
-    const std::string where = source + ":" + std::to_string(line_no);
-    if (!columns) {
-      columns.emplace(line);
-      columns->RequireTrialColumns(where);
-      for (size_t i = kFirstMetricColumn; i < kTrialColumns.size(); ++i)
-        if (!columns->Has(kTrialColumns[i])) return std::nullopt;
-      out.friction = columns->Has("friction_error");
-      continue;
-    }
-    const auto f = Split(line, ',');
-    if (f.size() != columns->size()) {
-      throw InputError(where + ": expected " + std::to_string(columns->size()) + " fields, got " +
-                       std::to_string(f.size()));
-    }
-    if (columns->At(f, "status", where) != "ok") continue;
-    Row r;
-    r.object = IndexOf(out.objects, columns->At(f, "object", where));
-    r.engine = IndexOf(out.engines, columns->At(f, "engine", where));
-    r.mu = IndexOf(out.mus, columns->At(f, "mu", where));
-    r.position_error = columns->At(f, "position_error", where);
-    if (out.friction) r.friction_error = columns->At(f, "friction_error", where);
-    r.held = columns->At(f, "held", where) == "1";
-    r.fc = columns->At(f, "analytic_fc", where) == "1";
-    for (size_t m = 0; m < kMetricCount; ++m) {
-      const std::string name = kMetrics[m].name;
-      double v = 0.0;
-      if (name == "arc_distance") {
-        v = std::min({Field(columns->At(f, "arc_distance_1", where), where, "arc_distance_1"),
-                      Field(columns->At(f, "arc_distance_2", where), where, "arc_distance_2"),
-                      Field(columns->At(f, "arc_distance_3", where), where, "arc_distance_3")});
-        if (columns->At(f, "arc_distance_1", where).empty()) v = std::nan("");
-      } else {
-        v = Field(columns->At(f, name, where), where, kMetrics[m].name);
-      }
-      r.score[m] = std::isnan(v) ? v : kMetrics[m].sign * v;
-    }
-    out.rows.push_back(std::move(r));
-  }
-  if (!columns) throw InputError(source + ": no trials header");
+  const bool complete = report_parts::ForEachTrialRow(
+      text, source,
+      [&](const CsvColumns& columns) {
+        for (size_t i = kFirstMetricColumn; i < kTrialColumns.size(); ++i)
+          if (!columns.Has(kTrialColumns[i])) return false;
+        out.friction = columns.Has("friction_error");
+        return true;
+      },
+      [&](const CsvColumns& columns, const std::vector<std::string>& f, const std::string& where) {
+        if (columns.At(f, "status", where) != "ok") return;
+        Row r;
+        r.object = IndexOf(out.objects, columns.At(f, "object", where));
+        r.engine = IndexOf(out.engines, columns.At(f, "engine", where));
+        r.mu = IndexOf(out.mus, columns.At(f, "mu", where));
+        r.position_error = columns.At(f, "position_error", where);
+        if (out.friction) r.friction_error = columns.At(f, "friction_error", where);
+        r.held = columns.At(f, "held", where) == "1";
+        r.fc = columns.At(f, "analytic_fc", where) == "1";
+        for (size_t m = 0; m < kMetricCount; ++m) {
+          const std::string name = kMetrics[m].name;
+          double v = 0.0;
+          if (name == "arc_distance") {
+            v = std::min({Field(columns.At(f, "arc_distance_1", where), where, "arc_distance_1"),
+                          Field(columns.At(f, "arc_distance_2", where), where, "arc_distance_2"),
+                          Field(columns.At(f, "arc_distance_3", where), where, "arc_distance_3")});
+            if (columns.At(f, "arc_distance_1", where).empty()) v = std::nan("");
+          } else {
+            v = Field(columns.At(f, name, where), where, kMetrics[m].name);
+          }
+          r.score[m] = std::isnan(v) ? v : kMetrics[m].sign * v;
+        }
+        out.rows.push_back(std::move(r));
+      });
+  if (!complete) return std::nullopt;
   return out;
 }
 

@@ -6,12 +6,14 @@
 /// (report_figures.cpp) and the analysis across cells (report_analysis.cpp).
 /// report.cpp puts them together.
 
+#include "trials_csv.hpp"
 #include "trigrasp/experiment/report.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 #include <string_view>
@@ -65,6 +67,17 @@ struct MetaView {
   std::vector<std::string> frictions;  // the friction errors; {"0"} without the axis
   bool friction_axis = false;          // the matrix has the friction_error axis (its tables show it)
 };
+
+/// Reads trials.csv @p text (named @p source in messages): @p header gets
+/// the header's columns (every column of the schema but a later one there,
+/// else InputError "SOURCE:LINE: not a trials header ...") and returns false
+/// to stop; @p row gets each row's fields, as many as the header's, and
+/// "SOURCE:LINE". Comment and empty lines are skipped; InputError for a
+/// row of another length or text without a header. False when @p header
+/// stopped the reading.
+bool ForEachTrialRow(
+    const std::string& text, const std::string& source, const std::function<bool(const CsvColumns&)>& header,
+    const std::function<void(const CsvColumns&, const std::vector<std::string>&, const std::string&)>& row);
 
 /// The MetaView of experiment.json @p meta; throws InputError naming @p source.
 MetaView ReadMeta(const json& meta, const std::string& source);

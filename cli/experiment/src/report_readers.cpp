@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <functional>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -48,6 +49,38 @@ void CountTrial(const CsvColumns& columns, const std::vector<std::string>& f, Su
 std::vector<SummaryRow> SummarizeTrials(const std::string& text, const std::string& source) {
   std::vector<SummaryRow> rows;
   std::map<std::string, size_t> index;
+  report_parts::ForEachTrialRow(
+      text, source, [](const CsvColumns&) { return true; },
+      [&](const CsvColumns& columns, const std::vector<std::string>& f, const std::string& where) {
+        SummaryRow key;
+        key.object = columns.At(f, "object", where);
+        key.mu = columns.At(f, "mu", where);
+        key.method = columns.At(f, "method", where);
+        key.position_error = columns.At(f, "position_error", where);
+        key.magnitude = columns.At(f, "magnitude", where);
+        key.engine = columns.At(f, "engine", where);
+        key.friction_error = columns.At(f, "friction_error", where);
+        auto it = index.find(report_parts::CellKey(key));
+        if (it == index.end()) {
+          it = index.emplace(report_parts::CellKey(key), rows.size()).first;
+          rows.push_back(key);
+        }
+        CountTrial(columns, f, rows[it->second], where);
+      });
+  for (SummaryRow& r : rows) {
+    r.rate = r.valid ? static_cast<double>(r.held) / static_cast<double>(r.valid) : 0.0;
+    const auto ci = sim::WilsonInterval(r.held, r.valid);
+    r.ci_low = ci.first;
+    r.ci_high = ci.second;
+  }
+  return rows;
+}
+
+namespace report_parts {
+
+bool ForEachTrialRow(
+    const std::string& text, const std::string& source, const std::function<bool(const CsvColumns&)>& header,
+    const std::function<void(const CsvColumns&, const std::vector<std::string>&, const std::string&)>& row) {
   std::istringstream in(text);
   std::string line;
   int line_no = 0;
@@ -60,6 +93,7 @@ std::vector<SummaryRow> SummarizeTrials(const std::string& text, const std::stri
     if (!columns) {
       columns.emplace(line);
       columns->RequireTrialColumns(where);
+      if (!header(*columns)) return false;
       continue;
     }
     const auto f = Split(line, ',');
@@ -67,32 +101,11 @@ std::vector<SummaryRow> SummarizeTrials(const std::string& text, const std::stri
       throw InputError(where + ": expected " + std::to_string(columns->size()) + " fields, got " +
                        std::to_string(f.size()));
     }
-    SummaryRow key;
-    key.object = columns->At(f, "object", where);
-    key.mu = columns->At(f, "mu", where);
-    key.method = columns->At(f, "method", where);
-    key.position_error = columns->At(f, "position_error", where);
-    key.magnitude = columns->At(f, "magnitude", where);
-    key.engine = columns->At(f, "engine", where);
-    key.friction_error = columns->At(f, "friction_error", where);
-    auto it = index.find(report_parts::CellKey(key));
-    if (it == index.end()) {
-      it = index.emplace(report_parts::CellKey(key), rows.size()).first;
-      rows.push_back(key);
-    }
-    CountTrial(*columns, f, rows[it->second], where);
+    row(*columns, f, where);
   }
   if (!columns) throw InputError(source + ": no trials header");
-  for (SummaryRow& r : rows) {
-    r.rate = r.valid ? static_cast<double>(r.held) / static_cast<double>(r.valid) : 0.0;
-    const auto ci = sim::WilsonInterval(r.held, r.valid);
-    r.ci_low = ci.first;
-    r.ci_high = ci.second;
-  }
-  return rows;
+  return true;
 }
-
-namespace report_parts {
 
 std::string CellKey(const CellLabels& r) {
   return r.object + "|" + r.mu + "|" + r.method + "|" + r.position_error + "|" + r.friction_error + "|" + r.magnitude +
