@@ -65,6 +65,22 @@ TEST(Report, ProtocolJsonRecordsEveryProtocolField) {
   EXPECT_DOUBLE_EQ(j["finger_offset"].get<double>(), p.finger_radius + 0.01);
 }
 
+// The experiment's protocol (experiment.json, the cells' fingerprints): the
+// same fields and units text as the physics reports', the magnitude left to
+// the matrix.
+TEST(Report, ProtocolFieldsJsonLeavesTheMagnitudeToTheMatrix) {
+  ProtocolParams p;
+  p.magnitude = 0.25;
+  EngineInfo info;
+  const ReportJson axis = ProtocolFieldsJson(p, false);
+  const ReportJson report = ProtocolJson(p, info);
+  EXPECT_FALSE(axis.contains("magnitude"));
+  EXPECT_EQ(axis.size() + 2, report.size());  // + magnitude, finger_offset
+  for (const auto& [key, value] : axis.items()) EXPECT_EQ(report.at(key), value) << key;
+  EXPECT_EQ(axis.back(), report["units"]);  // the units close the protocol fields
+  EXPECT_NE(axis["units"].get<std::string>().find("diameter 2"), std::string::npos);
+}
+
 TEST(Report, WilsonTextIsTheWilsonInterval) {
   const auto [lo, hi] = WilsonInterval(7, 10);
   const std::string text = WilsonText(7, 10);

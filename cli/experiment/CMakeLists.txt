@@ -25,5 +25,5 @@ add_library(trigrasp::experiment ALIAS trigrasp_experiment)
 target_include_directories(trigrasp_experiment PUBLIC include)
 target_link_libraries(trigrasp_experiment
   PUBLIC trigrasp::sim trigrasp::sim_engines trigrasp::planner trigrasp::planner_report trigrasp_fault
-  PRIVATE trigrasp::silhouette
+  PRIVATE trigrasp::silhouette trigrasp::sim_report
   PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json Threads::Threads trigrasp_options)

@@ -14,6 +14,7 @@
 #include "trigrasp/sim/protocol.hpp"
 #include "trigrasp/sim/validation.hpp"
 #include "trigrasp/sim_engines/engines.hpp"
+#include "trigrasp/sim_report/physics_report.hpp"
 #include "trigrasp/support/atomic_file.hpp"
 #include "trigrasp/support/folder_lock.hpp"
 #include "trigrasp/support/progress.hpp"
@@ -56,16 +57,6 @@ constexpr const char* kFormatVersion = "trigrasp-experiment-3";
 // The plans of every object (outer) and mu (inner).
 using Plans = std::vector<std::vector<ObjectPlan>>;
 
-json ProtocolJson(const sim::ProtocolParams& p) {
-  json j;
-  // The magnitude is an axis of the matrix, recorded there.
-  sim::ForEachProtocolField(p, [&](const std::string& name, const auto& value) {
-    if (name != "magnitude") j[name] = value;
-  });
-  j["units"] = "engine units: the object is scaled to diameter 2, density 1; displacement threshold in engine units";
-  return j;
-}
-
 // What a cell's contacts take from the plans: the certified arcs of the
 // grasp a regions or centres arm places fingers on, the best triple of
 // best_quality; nothing for random_fc (its triples come from the object and
@@ -99,7 +90,7 @@ std::string Fingerprint(const ExperimentSpec& spec, const TrialBackend& backend,
   f["engine"] = backend.engines[static_cast<size_t>(c.engine)];
   f["seed"] = spec.seed;
   f["trials"] = spec.trials;
-  f["protocol"] = ProtocolJson(spec.protocol);
+  f["protocol"] = sim::ProtocolFieldsJson(spec.protocol, false);  // the magnitude is an axis of the matrix
   f["planner"] = {spec.max_grasps, spec.max_cells, spec.random_fc_draws, spec.planner, spec.min_quality};
   f["object"] = Hex64(Fnv1a64(FormatObjectCsv(spec.objects[static_cast<size_t>(c.object)].object)));
   f["cell"] = CellId(spec, c);
@@ -166,7 +157,7 @@ json SpecJson(const ExperimentSpec& spec, const TrialBackend& backend) {
   json engines = json::array();
   for (const auto& e : backend.engines) engines.push_back({{"name", e[0]}, {"version", e[1]}});
   j["engines"] = engines;
-  j["protocol"] = ProtocolJson(spec.protocol);
+  j["protocol"] = sim::ProtocolFieldsJson(spec.protocol, false);
   j["planner"] = {{"method", spec.planner},
                   {"planners", SpecPlanners(spec)},
                   {"min_quality", spec.min_quality},

@@ -24,10 +24,17 @@ ReportJson VerdictJson(const TrialVerdict& v) {
           {"max_displacement", v.max_displacement}};
 }
 
-ReportJson ProtocolJson(const ProtocolParams& p, const EngineInfo& engine) {
+ReportJson ProtocolFieldsJson(const ProtocolParams& p, bool with_magnitude) {
   ReportJson j;
-  j["units"] = "engine: object scaled to diameter 2, density 1 (mass = area), seconds";
-  ForEachProtocolField(p, [&](const char* name, const auto& value) { j[name] = value; });
+  ForEachProtocolField(p, [&](const std::string& name, const auto& value) {
+    if (with_magnitude || name != "magnitude") j[name] = value;
+  });
+  j["units"] = "engine units: the object is scaled to diameter 2, density 1; displacement threshold in engine units";
+  return j;
+}
+
+ReportJson ProtocolJson(const ProtocolParams& p, const EngineInfo& engine) {
+  ReportJson j = ProtocolFieldsJson(p, true);
   j["finger_offset"] = p.finger_radius + engine.polygon_skin;
   return j;
 }

@@ -24,8 +24,13 @@ namespace trigrasp::sim {
 /// The JSON of the reports: keys in insertion order.
 using ReportJson = nlohmann::ordered_json;
 
-/// Every ProtocolParams field (ForEachProtocolField), with units, plus the
-/// finger offset the engine's skin gives.
+/// Every ProtocolParams field (ForEachProtocolField), in its order, then
+/// "units", the one text of their units. Without the magnitude when
+/// @p with_magnitude is false: an experiment records it as an axis of its
+/// matrix (experiment.json, and the cells' fingerprints, hash these bytes).
+ReportJson ProtocolFieldsJson(const ProtocolParams& params, bool with_magnitude);
+/// ProtocolFieldsJson with the magnitude, plus the finger offset the
+/// engine's skin gives: the protocol of the physics reports.
 ReportJson ProtocolJson(const ProtocolParams& params, const EngineInfo& engine);
 /// Engine name, version, planarity and skin.
 ReportJson EngineJson(const EngineInfo& engine);
