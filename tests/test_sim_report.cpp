@@ -197,6 +197,11 @@ TEST(CrossEngineReport, TwoInstancesOfOneEngineAgreeOnEveryTrial) {
   EXPECT_TRUE(j["disagreements"].empty());
   EXPECT_EQ(j["agreement"]["labelled"]["trials"], r.labelled_agreement.trials);
   EXPECT_EQ(j["objects"].back()["file"], "scenario.csv");
+  // The judge's settings as judge.json writes them, then the validate runs'.
+  const ReportJson judge_config = JudgeConfigJson(config);
+  for (const auto& [key, value] : judge_config.items()) EXPECT_EQ(j["config"][key], value) << key;
+  EXPECT_EQ(j["config"]["disc_sides"], 32);
+  EXPECT_EQ(j["config"]["validate_trials_per_arm"], 1);
   const std::string& md = FileNamed(r.files, "cross/report.md").second;
   EXPECT_NE(md.find("## Disagreements (0)"), std::string::npos);
   EXPECT_EQ(md.find("By first cause"), std::string::npos);

@@ -75,15 +75,11 @@ ReportJson ReportJsonOf(const CrossEngineReport& r, const std::vector<std::strin
   j["engines"] = {EngineJson(r.engines[0]), EngineJson(r.engines[1])};
   j["protocol"] = ProtocolJson(config.params, r.engines[0]);
   j["interrupted"] = r.interrupted;
-  j["config"] = {{"mu", config.mu},
-                 {"triples_per_object", config.triples_per_object},
-                 {"threshold_triples_per_object", config.threshold_triples_per_object},
-                 {"vertex_triples_per_object", config.vertex_triples_per_object},
-                 {"clear_margin_deg", config.clear_margin_deg},
-                 {"validate_trials_per_arm", options.validate_trials},
-                 {"validate_mu", options.validate_mu},
-                 {"validate_aim", AimRuleText(FingerRest{ValidationConfig{}.params.finger_radius, EngineSkins()})},
-                 {"method", options.method}};
+  j["config"] = JudgeConfigJson(config);
+  j["config"]["validate_trials_per_arm"] = options.validate_trials;
+  j["config"]["validate_mu"] = options.validate_mu;
+  j["config"]["validate_aim"] = AimRuleText(FingerRest{ValidationConfig{}.params.finger_radius, EngineSkins()});
+  j["config"]["method"] = options.method;
   ReportJson jo = ReportJson::array();
   for (size_t k = 0; k < r.objects.size(); ++k) jo.push_back(SimObjectJson(r.objects[k], files[k]));
   j["objects"] = jo;

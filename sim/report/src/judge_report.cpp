@@ -92,20 +92,6 @@ std::string MarginalSummary(const RandomTriplesCheck& random, const JudgeConfig&
   return md.str();
 }
 
-ReportJson ConfigJson(const JudgeConfig& config) {
-  ReportJson jc;
-  jc["mu"] = config.mu;
-  jc["triples_per_object"] = config.triples_per_object;
-  jc["clear_margin_deg"] = config.clear_margin_deg;
-  jc["threshold_triples_per_object"] = config.threshold_triples_per_object;
-  jc["threshold_mu_range"] = {config.threshold_mu_min, config.threshold_mu_max};
-  jc["vertex_triples_per_object"] = config.vertex_triples_per_object;
-  jc["disc_sides"] = config.disc_sides;
-  jc["disc_mu"] = config.disc_mu;
-  jc["required_rate"] = config.required_rate;
-  return jc;
-}
-
 ReportJson ReportJsonOf(const JudgeReport& r, const JudgeConfig& config, const EngineInfo& info) {
   const Confusion& cb = r.random.confusion;
   const DiscTorqueCheck& disc = r.disc;
@@ -114,7 +100,7 @@ ReportJson ReportJsonOf(const JudgeReport& r, const JudgeConfig& config, const E
   j["engine"] = EngineJson(info);
   j["protocol"] = ProtocolJson(config.params, info);
   j["interrupted"] = r.interrupted;
-  j["config"] = ConfigJson(config);
+  j["config"] = JudgeConfigJson(config);
   ReportJson jo = ReportJson::array();
   for (const auto& o : r.objects) jo.push_back(SimObjectJson(o, ""));
   j["objects"] = jo;
@@ -211,7 +197,7 @@ std::string MarkdownOf(const JudgeReport& r, const JudgeConfig& config, const En
   }
   md << ".\n\n```json\n"
      << ProtocolJson(config.params, info).dump(2) << "\n"
-     << ConfigJson(config).dump(2) << "\n```\n\n";
+     << JudgeConfigJson(config).dump(2) << "\n```\n\n";
   md << "## (a) Disc torque\n\n"
      << disc.sides << "-sided disc, mu " << disc.mu << ", fingers at 120 degrees; F = " << Fixed(disc.grip_force, 4)
      << ", R = " << Fixed(disc.contact_radius, 4)

@@ -39,6 +39,20 @@ ReportJson ProtocolJson(const ProtocolParams& p, const EngineInfo& engine) {
   return j;
 }
 
+ReportJson JudgeConfigJson(const JudgeConfig& config) {
+  ReportJson jc;
+  jc["mu"] = config.mu;
+  jc["triples_per_object"] = config.triples_per_object;
+  jc["clear_margin_deg"] = config.clear_margin_deg;
+  jc["threshold_triples_per_object"] = config.threshold_triples_per_object;
+  jc["threshold_mu_range"] = {config.threshold_mu_min, config.threshold_mu_max};
+  jc["vertex_triples_per_object"] = config.vertex_triples_per_object;
+  jc["disc_sides"] = config.disc_sides;
+  jc["disc_mu"] = config.disc_mu;
+  jc["required_rate"] = config.required_rate;
+  return jc;
+}
+
 ReportJson SimObjectJson(const SimObject& o, const std::string& file) {
   ReportJson j;
   j["name"] = o.object.name;

@@ -2,11 +2,13 @@
 /// @file physics_report.hpp
 /// What the physics reports (judge_report.hpp, cross_engine_report.hpp,
 /// validate_report.hpp, simulate_report.hpp) share: the JSON of every
-/// protocol parameter, of the engine and of a prepared object; the files a
-/// report hands back to be written; and the progress of a run in phases.
+/// protocol parameter, of the judge's settings, of the engine and of a
+/// prepared object; the files a report hands back to be written; and the
+/// progress of a run in phases.
 
 #include "trigrasp/engine_api/engine.hpp"
 #include "trigrasp/sim/geometry.hpp"
+#include "trigrasp/sim/judge.hpp"
 #include "trigrasp/sim/protocol.hpp"
 #include "trigrasp/support/parallel.hpp"
 #include "trigrasp/support/progress.hpp"
@@ -32,6 +34,10 @@ ReportJson ProtocolFieldsJson(const ProtocolParams& params, bool with_magnitude)
 /// ProtocolFieldsJson with the magnitude, plus the finger offset the
 /// engine's skin gives: the protocol of the physics reports.
 ReportJson ProtocolJson(const ProtocolParams& params, const EngineInfo& engine);
+/// Every JudgeConfig setting of the judge's checks (a) to (d) but the
+/// protocol (ProtocolJson), the seed and the thread count: the "config" of
+/// judge.json and of the cross-engine report, whose judge runs the same checks.
+ReportJson JudgeConfigJson(const JudgeConfig& config);
 /// Engine name, version, planarity and skin.
 ReportJson EngineJson(const EngineInfo& engine);
 /// Object name, @p file when not empty, samples, scale (object units) and decomposition.
