@@ -61,6 +61,7 @@ trigrasp_add_test(test_folder_lock)
 # Progress bars and the SIGINT, SIGTERM and SIGHUP handling of long runs (progress.hpp).
 trigrasp_add_test(test_progress)
 trigrasp_add_test(test_option_values)
+trigrasp_add_test(test_text)
 # Inputs the fuzz harnesses (tests/fuzz/) found, replayed in every build.
 trigrasp_add_test(test_fuzz_regressions)
 if(TRIGRASP_WITH_BULLET)

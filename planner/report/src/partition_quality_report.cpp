@@ -136,21 +136,27 @@ QualityFiles RenderQualityStudy(const QualityStudy& study) {
      << "- **cell sound.**: soundness when each pair takes its cell's C; **C != cell C**: pairs whose own C\n"
      << "  differs from their cell's.\n"
      << "- Every pair marked C >= 1 (own or cell) that admits no third contact is listed in `wrong_pairs.csv`\n"
-     << "  (1-based i < j) and below.\n\n"
-     << "| object | N | reflex vertices | mu | pairs | admitting | C >= 1 | soundness | completeness | cell C >= 1 "
-        "| cell sound. | cell compl. | C != cell C | cells | brute force ms | T_pn ms | dense C ms |\n"
-     << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+     << "  (1-based i < j) and below.\n\n";
+  TextTable table;
+  table.header = {"object",      "N",         "reflex vertices", "mu",          "pairs",       "admitting",
+                  "C >= 1",      "soundness", "completeness",    "cell C >= 1", "cell sound.", "cell compl.",
+                  "C != cell C", "cells",     "brute force ms",  "T_pn ms",     "dense C ms"};
+  table.align = "-rrrrrrrrrrrrrrrr";
+  table.rule = TextTable::Rule::kCompact;
   csv << "object,mu,i,j,c,cell_c\n";
   for (const QualityMeasurement& r : study.rows) {
     const QualityInput& in = study.inputs[r.input];
     const PartitionQuality& q = r.quality;
     const double mu = r.mu;
-    md << "| " << in.label << " | " << q.n << " | " << r.reflex_vertices << " | " << mu << " | " << q.pairs << " | "
-       << q.admitting << " | " << q.marked << " | " << Percent(q.marked_sound, q.marked) << " | "
-       << Percent(q.marked_sound, q.admitting) << " | " << q.cell_marked << " | "
-       << Percent(q.cell_marked_sound, q.cell_marked) << " | " << Percent(q.cell_marked_sound, q.admitting) << " | "
-       << q.cell_mismatch << " | " << q.cells << " | " << Fixed(q.brute_seconds * 1e3, 1) << " | "
-       << Fixed(q.partition_seconds * 1e3, 3) << " | " << Fixed(q.dense_seconds * 1e3, 1) << " |\n";
+    std::ostringstream mu_text;  // as an ostream writes a double, the quality files' spelling of mu
+    mu_text << mu;
+    table.rows.push_back({in.label, std::to_string(q.n), std::to_string(r.reflex_vertices), mu_text.str(),
+                          std::to_string(q.pairs), std::to_string(q.admitting), std::to_string(q.marked),
+                          Percent(q.marked_sound, q.marked), Percent(q.marked_sound, q.admitting),
+                          std::to_string(q.cell_marked), Percent(q.cell_marked_sound, q.cell_marked),
+                          Percent(q.cell_marked_sound, q.admitting), std::to_string(q.cell_mismatch),
+                          std::to_string(q.cells), Fixed(q.brute_seconds * 1e3, 1), Fixed(q.partition_seconds * 1e3, 3),
+                          Fixed(q.dense_seconds * 1e3, 1)});
 
     nlohmann::ordered_json wrong_json = nlohmann::ordered_json::array();
     for (const auto& v : r.wrong) {
@@ -193,11 +199,12 @@ QualityFiles RenderQualityStudy(const QualityStudy& study) {
     json["rows"].push_back(row);
   }
   json["interrupted"] = study.interrupted();
+  md << MarkdownTable(table);
   if (study.interrupted()) {
-    md << "\n**Interrupted: partial.** " << study.rows.size() << " of " << study.total
-       << " object and mu pairs measured.\n";
+    md << "**Interrupted: partial.** " << study.rows.size() << " of " << study.total
+       << " object and mu pairs measured.\n\n";
   }
-  md << "\n## Wrongly marked pairs\n\n" << (wrong_md.str().empty() ? "None.\n" : wrong_md.str());
+  md << "## Wrongly marked pairs\n\n" << (wrong_md.str().empty() ? "None.\n" : wrong_md.str());
   md << "\n## Objects\n\n";
   for (const QualityInput& in : study.inputs) md << "- " << in.label << ": " << in.source << "\n";
   return QualityFiles{md.str(), json.dump(2) + "\n", csv.str()};

@@ -395,23 +395,27 @@ ScalingFiles RenderScalingStudy(const ScalingResult& result, const ScalingOption
         "on every core (wall time; the same grasps); `brute` = the brute-force optimum "
         "(BruteForceOptimalRegions: every triple by the exact test, then every box by prefix sums; at most N = 400). "
         "`optimal / brute` beyond the measured brute force uses its fitted exponent (marked ~).\n\n";
-  md << "## Fitted exponents (least squares of log t on log N, points above 50 us)\n\n"
-     << "| object | stage | exponent | points | N range |\n|---|---|---|---|---|\n";
+  TextTable fit_table;
+  fit_table.header = {"object", "stage", "exponent", "points", "N range"};
+  fit_table.align = "-----";
+  fit_table.rule = TextTable::Rule::kCompact;
   for (const auto& o : objects) {
     for (const auto& s : stages) {
       const ScalingFit& f = fits[o + "/" + s];
-      md << "| " << o << " | " << s << " | " << (std::isfinite(f.exponent) ? Printf("%.2f", f.exponent) : "-") << " | "
-         << f.points << " | " << f.n_min << " - " << f.n_max << " |\n";
+      fit_table.rows.push_back({o, s, std::isfinite(f.exponent) ? Printf("%.2f", f.exponent) : "-",
+                                std::to_string(f.points), std::to_string(f.n_min) + " - " + std::to_string(f.n_max)});
     }
   }
-  md << "\n## Times (ms; CPU of one thread, `plan` wall on every core)\n\n| object | N |";
-  for (const auto& s : stages) md << " " << s << " |";
-  md << " optimal / brute |\n|---|---|";
-  for (size_t k = 0; k <= stages.size(); ++k) md << "---|";
-  md << "\n";
+  md << "## Fitted exponents (least squares of log t on log N, points above 50 us)\n\n" << MarkdownTable(fit_table);
+  TextTable times;
+  times.header = {"object", "N"};
+  times.header.insert(times.header.end(), stages.begin(), stages.end());
+  times.header.push_back("optimal / brute");
+  times.align.assign(times.header.size(), '-');
+  times.rule = TextTable::Rule::kCompact;
   for (const auto& o : objects) {
     for (int n : ScalingSizes(args.max_n)) {
-      md << "| " << o << " | " << n << " |";
+      std::vector<std::string> row = {o, std::to_string(n)};
       double optimal = 0, brute = 0;
       for (const auto& s : stages) {
         std::string cell = "-";
@@ -422,7 +426,7 @@ ScalingFiles RenderScalingStudy(const ScalingResult& result, const ScalingOption
             if (s == "brute") brute = t.cpu_s;
           }
         }
-        md << " " << cell << " |";
+        row.push_back(cell);
       }
       std::string ratio = "-";
       if (optimal > 0 && brute > 0) {
@@ -436,10 +440,12 @@ ScalingFiles RenderScalingStudy(const ScalingResult& result, const ScalingOption
         if (std::isfinite(f.exponent) && t_max > 0)
           ratio = Printf("~%.0fx faster", t_max * std::pow(static_cast<double>(n) / f.n_max, f.exponent) / optimal);
       }
-      md << " " << ratio << " |\n";
+      row.push_back(ratio);
+      times.rows.push_back(row);
     }
   }
-  md << "\n## Notes\n\n";
+  md << "## Times (ms; CPU of one thread, `plan` wall on every core)\n\n" << MarkdownTable(times);
+  md << "## Notes\n\n";
   for (const auto& t : all) {
     if (t.stage == "tpn" || t.stage == "paper" || t.stage == "optimal" || t.stage == "plan" || t.stage == "brute") {
       md << "- " << t.object << " N = " << t.n << " " << t.stage << ": " << t.note << "\n";

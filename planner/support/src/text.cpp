@@ -4,6 +4,7 @@
 #include <cstdarg>
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
 #include <vector>
 
 namespace trigrasp {
@@ -66,13 +67,33 @@ std::string EscapeXml(std::string_view text) {
   return out;
 }
 
+namespace {
+
+// The rule cell of a column aligned @p a ('l', 'r' or '-').
+const char* RuleCell(char a, TextTable::Rule rule) {
+  const bool spaced = rule == TextTable::Rule::kSpaced;
+  switch (a) {
+    case 'l': return spaced ? " :-- |" : ":---|";
+    case 'r': return spaced ? " --: |" : "---:|";
+    case '-': return spaced ? " --- |" : "---|";
+  }
+  throw std::invalid_argument(std::string("MarkdownTable: alignment '") + a + "' is not l, r or -");
+}
+
+}  // namespace
+
 std::string MarkdownTable(const TextTable& t) {
+  if (!t.align.empty() && t.align.size() != t.header.size()) {
+    throw std::invalid_argument("MarkdownTable: " + std::to_string(t.align.size()) + " alignments for " +
+                                std::to_string(t.header.size()) + " columns");
+  }
   std::ostringstream o;
   if (!t.caption.empty()) o << "**" << t.caption << "**\n\n";
   o << "|";
   for (const auto& h : t.header) o << ' ' << h << " |";
   o << "\n|";
-  for (size_t i = 0; i < t.header.size(); ++i) o << (i == 0 ? " :-- |" : " --: |");
+  for (size_t i = 0; i < t.header.size(); ++i)
+    o << RuleCell(t.align.empty() ? (i == 0 ? 'l' : 'r') : t.align[i], t.rule);
   o << "\n";
   for (const auto& r : t.rows) {
     o << "|";

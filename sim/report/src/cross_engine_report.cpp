@@ -127,48 +127,57 @@ std::string TrialsCsv(const CrossEngineReport& r, const std::array<std::string, 
   return csv;
 }
 
-void JudgeRows(std::ostringstream& md, const CrossEngineReport& r, const std::array<std::string, 2>& names) {
-  const auto& judge = r.judge.judge;
-  md << "| check | " << names[0] << " " << r.engines[0].version << " | " << names[1] << " " << r.engines[1].version
-     << " |\n|---|---|---|\n";
-  md << "| (a) disc breaking torque / 3 mu F R (+tau, -tau; within 10%) |";
-  for (const auto& x : judge) {
-    md << " " << Fixed(x.disc.ratio[0], 3) << ", " << Fixed(x.disc.ratio[1], 3) << (x.disc.pass ? " pass" : " FAIL")
-       << " |";
-  }
-  md << "\n| (b) held among clear-margin force closure (>= 95%) |";
-  // k of n = rate [Wilson interval], one cell per engine.
-  auto cells = [&](auto k, auto n, auto rate) {
-    for (const auto& x : judge) {
-      md << " " << k(x) << "/" << n(x) << " = " << Fixed(rate(x), 3) << " " << WilsonText(k(x), n(x)) << " |";
-    }
-  };
-  cells([](const EngineJudge& x) { return x.random.confusion.Held(Label::kClearFc); },
-        [](const EngineJudge& x) { return x.random.confusion.Total(Label::kClearFc); },
-        [](const EngineJudge& x) { return x.random.held_rate_clear_fc; });
-  md << "\n| (b) not held among not force closure (>= 95%) |";
-  cells([](const EngineJudge& x) { return x.random.confusion.Failed(Label::kNotFc); },
-        [](const EngineJudge& x) { return x.random.confusion.Total(Label::kNotFc); },
-        [](const EngineJudge& x) { return x.random.failed_rate_not_fc; });
-  md << "\n| (c) held at 2 mu* (>= 95%) |";
-  for (const auto& x : judge) {
-    md << " " << x.threshold.held_double << "/" << x.threshold.decided_double << " = "
-       << Fixed(x.threshold.held_rate_double, 3) << " |";
-  }
-  md << "\n| (c) not held at mu*/2 (>= 95%) |";
-  for (const auto& x : judge) {
-    md << " " << x.threshold.failed_half << "/" << x.threshold.decided_half << " = "
-       << Fixed(x.threshold.failed_rate_half, 3) << " |";
-  }
-  md << "\n| judge checks pass |";
-  for (const auto& x : judge) md << " " << (x.disc.pass && x.random.pass && x.threshold.pass ? "yes" : "no") << " |";
-  md << "\n\n";
+// The reports' tables: the rule as "|---|---:|".
+TextTable ReportTable(std::vector<std::string> header, std::string align) {
+  TextTable t;
+  t.header = std::move(header);
+  t.align = std::move(align);
+  t.rule = TextTable::Rule::kCompact;
+  return t;
 }
 
-void AgreementRow(std::ostringstream& md, const char* what, const Agreement& g) {
-  md << "| " << what << " | " << g.agree << "/" << g.trials << " = " << Fixed(g.rate, 3) << " "
-     << WilsonText(g.agree, g.trials) << " | " << g.decidable_agree << "/" << g.decidable << " = "
-     << Fixed(g.decidable_rate, 3) << " |\n";
+// The judge's checks, one column per engine.
+std::string JudgeTable(const CrossEngineReport& r, const std::array<std::string, 2>& names) {
+  const auto& judge = r.judge.judge;
+  TextTable t =
+      ReportTable({"check", names[0] + " " + r.engines[0].version, names[1] + " " + r.engines[1].version}, "---");
+  const auto row = [&](const std::string& check, const auto& cell) {
+    t.rows.push_back({check, cell(judge[0]), cell(judge[1])});
+  };
+  // k of n = rate [Wilson interval].
+  const auto rate = [](long long k, long long n, double share) {
+    return std::to_string(k) + "/" + std::to_string(n) + " = " + Fixed(share, 3) + " " + WilsonText(k, n);
+  };
+  row("(a) disc breaking torque / 3 mu F R (+tau, -tau; within 10%)", [](const EngineJudge& x) {
+    return Fixed(x.disc.ratio[0], 3) + ", " + Fixed(x.disc.ratio[1], 3) + (x.disc.pass ? " pass" : " FAIL");
+  });
+  row("(b) held among clear-margin force closure (>= 95%)", [&](const EngineJudge& x) {
+    const Confusion& c = x.random.confusion;
+    return rate(c.Held(Label::kClearFc), c.Total(Label::kClearFc), x.random.held_rate_clear_fc);
+  });
+  row("(b) not held among not force closure (>= 95%)", [&](const EngineJudge& x) {
+    const Confusion& c = x.random.confusion;
+    return rate(c.Failed(Label::kNotFc), c.Total(Label::kNotFc), x.random.failed_rate_not_fc);
+  });
+  row("(c) held at 2 mu* (>= 95%)", [](const EngineJudge& x) {
+    return std::to_string(x.threshold.held_double) + "/" + std::to_string(x.threshold.decided_double) + " = " +
+           Fixed(x.threshold.held_rate_double, 3);
+  });
+  row("(c) not held at mu*/2 (>= 95%)", [](const EngineJudge& x) {
+    return std::to_string(x.threshold.failed_half) + "/" + std::to_string(x.threshold.decided_half) + " = " +
+           Fixed(x.threshold.failed_rate_half, 3);
+  });
+  row("judge checks pass", [](const EngineJudge& x) {
+    return std::string(x.disc.pass && x.random.pass && x.threshold.pass ? "yes" : "no");
+  });
+  return MarkdownTable(t);
+}
+
+std::vector<std::string> AgreementCells(const char* what, const Agreement& g) {
+  return {what,
+          std::to_string(g.agree) + "/" + std::to_string(g.trials) + " = " + Fixed(g.rate, 3) + " " +
+              WilsonText(g.agree, g.trials),
+          std::to_string(g.decidable_agree) + "/" + std::to_string(g.decidable) + " = " + Fixed(g.decidable_rate, 3)};
 }
 
 std::string MarkdownOf(const CrossEngineReport& r, const std::vector<std::string>& files, const JudgeConfig& config,
@@ -180,11 +189,13 @@ std::string MarkdownOf(const CrossEngineReport& r, const std::vector<std::string
      << "`. Same protocol, same objects, same contacts in both engines; "
         "the output does not depend on the thread count."
      << (r.interrupted ? " **Interrupted: partial.**" : "") << "\n\n";
-  md << "## Agreement (held / not held, same verdict)\n\n| trials | all | decidable only |\n|---|---|---|\n";
-  AgreementRow(md, "judge's labelled set: random triples + friction threshold pairs", r.labelled_agreement);
-  AgreementRow(md, "triples with every contact at a polygon vertex", r.vertex_agreement);
-  AgreementRow(md, "validate runs (regions + baseline arms) of every object", r.validate_agreement);
-  md << "\nJudge trials are drawn once (skin " << draw_skin
+  TextTable agreement = ReportTable({"trials", "all", "decidable only"}, "---");
+  agreement.rows = {
+      AgreementCells("judge's labelled set: random triples + friction threshold pairs", r.labelled_agreement),
+      AgreementCells("triples with every contact at a polygon vertex", r.vertex_agreement),
+      AgreementCells("validate runs (regions + baseline arms) of every object", r.validate_agreement)};
+  md << "## Agreement (held / not held, same verdict)\n\n" << MarkdownTable(agreement);
+  md << "Judge trials are drawn once (skin " << draw_skin
      << " for the finger-spacing test and mu*) and run in both "
         "engines, each with its own skin; validate trials are paired by arm and index when both engines drew the "
         "same contacts (unpaired: "
@@ -197,7 +208,7 @@ std::string MarkdownOf(const CrossEngineReport& r, const std::vector<std::string
     md << ".";
   }
   md << "\n\n## The judge's checks in each engine\n\n";
-  JudgeRows(md, r, names);
+  md << JudgeTable(r, names);
   long long disagreements = 0;
   for (const auto* list : PairLists(r)) {
     for (const auto& t : *list) disagreements += t.agree ? 0 : 1;
@@ -215,10 +226,13 @@ std::string MarkdownOf(const CrossEngineReport& r, const std::vector<std::string
     }
   }
   if (!r.causes.empty()) {
-    md << "\n### By first cause\n\n| cause | trials |\n|---|---:|\n";
-    for (const auto& [c, n] : r.causes) md << "| " << c << " | " << n << " |\n";
+    TextTable causes = ReportTable({"cause", "trials"}, "-r");
+    for (const auto& [c, n] : r.causes) causes.rows.push_back({c, std::to_string(n)});
+    md << "\n### By first cause\n\n" << MarkdownTable(causes);
+  } else {
+    md << "\n";
   }
-  md << "\n## Parameters\n\nObjects:";
+  md << "## Parameters\n\nObjects:";
   for (size_t k = 0; k < r.objects.size(); ++k) {
     md << " " << r.objects[k].object.name << " (" << r.objects[k].object.size() << " samples, "
        << r.objects[k].pieces.size() << " pieces, `" << files[k] << "`)";
@@ -443,21 +457,20 @@ EngineListAgreement CompareEngineList(const std::vector<std::string>& engines,
   for (size_t k = 0; k < pairs.size(); ++k) {
     md << (k ? ", " : "") << "`" << pairs[k].engines[0].name << "_" << pairs[k].engines[1].name << "/report.md`";
   }
-  md << ").\n\n| trials | every engine ran | all agree |";
-  for (const auto& e : engines) md << " " << e << " the odd one out |";
-  if (engines.size() > 3) md << " split |";
-  md << "\n|---|---:|---|";
-  for (size_t e = 0; e < engines.size(); ++e) md << "---:|";
-  if (engines.size() > 3) md << "---:|";
-  md << "\n";
+  md << ").\n\n";
+  TextTable table = ReportTable({"trials", "every engine ran", "all agree"}, "-r-");
+  for (const auto& e : engines) table.header.push_back(e + " the odd one out");
+  if (engines.size() > 3) table.header.push_back("split");
+  table.align.append(table.header.size() - 3, 'r');
   ReportJson rows = ReportJson::array();
   for (const auto& row : a.rows) {
     const double rate = row.complete > 0 ? static_cast<double>(row.all_agree) / static_cast<double>(row.complete) : 0;
-    md << "| " << row.trials << " | " << row.complete << " | " << row.all_agree << " = " << Fixed(rate, 3) << " "
-       << WilsonText(row.all_agree, row.complete) << " |";
-    for (long long n : row.odd_one_out) md << " " << n << " |";
-    if (engines.size() > 3) md << " " << row.split << " |";
-    md << "\n";
+    std::vector<std::string> cells = {
+        row.trials, std::to_string(row.complete),
+        std::to_string(row.all_agree) + " = " + Fixed(rate, 3) + " " + WilsonText(row.all_agree, row.complete)};
+    for (long long n : row.odd_one_out) cells.push_back(std::to_string(n));
+    if (engines.size() > 3) cells.push_back(std::to_string(row.split));
+    table.rows.push_back(cells);
     ReportJson odd;
     for (size_t e = 0; e < engines.size(); ++e) odd[engines[e]] = row.odd_one_out[e];
     rows.push_back({{"trials", row.trials},
@@ -469,7 +482,8 @@ EngineListAgreement CompareEngineList(const std::vector<std::string>& engines,
     a.summary += Printf("all of %s agree: %s %lld/%lld = %.3f\n", EngineListText(engines).c_str(), row.trials.c_str(),
                         row.all_agree, row.complete, rate);
   }
-  md << "\nWith two verdicts (held, not held) and three engines, every trial they do not all agree on has exactly "
+  md << MarkdownTable(table)
+     << "With two verdicts (held, not held) and three engines, every trial they do not all agree on has exactly "
         "one engine the odd one out.\n";
   const ReportJson json = {{"command", command}, {"engines", engines}, {"rows", rows}};
   const std::filesystem::path out(out_dir);

@@ -40,28 +40,44 @@ ReportJson ConfusionJson(const Confusion& c) {
   return j;
 }
 
+// The reports' tables: the rule as "|---|---:|", unaligned first columns.
+TextTable ReportTable(std::vector<std::string> header, std::string align) {
+  TextTable t;
+  t.header = std::move(header);
+  t.align = std::move(align);
+  t.rule = TextTable::Rule::kCompact;
+  return t;
+}
+
 std::string ConfusionTable(const Confusion& c) {
-  std::string md = "| exact label | held | not held | total |\n|---|---:|---:|---:|\n";
+  TextTable t = ReportTable({"exact label", "held", "not held", "total"}, "-rrr");
   for (int l = 0; l < 4; ++l) {
     const long long h = c.held[static_cast<size_t>(l)];
     const long long f = c.failed[static_cast<size_t>(l)];
-    md += std::string("| ") + LabelName(static_cast<Label>(l)) + " | " + std::to_string(h) + " | " + std::to_string(f) +
-          " | " + std::to_string(h + f) + " |\n";
+    t.rows.push_back({LabelName(static_cast<Label>(l)), std::to_string(h), std::to_string(f), std::to_string(h + f)});
   }
-  return md;
+  return MarkdownTable(t);
 }
 
-std::string TrialRow(const LabelledTrial& t) {
-  return "| " + t.object + " | " + Fixed(t.s[0], 3) + ", " + Fixed(t.s[1], 3) + ", " + Fixed(t.s[2], 3) + " | " +
-         Fixed(t.mu, 3) + " | " + (std::isfinite(t.critical_mu) ? Fixed(t.critical_mu, 3) : std::string("inf")) +
-         " | " + Fixed(t.margin_deg, 2) + " | " + Fixed(t.faceting_deg, 2) + " | " + Fixed(t.preload_margin, 4) +
-         " | " + (t.verdict.undisturbed_held ? "yes" : "no") + " | " + std::to_string(t.verdict.held_directions) + "/" +
-         std::to_string(t.verdict.directions) + " | " + (t.verdict.held ? "held" : "not held") + " |\n";
+// The table of labelled trials, one row a trial.
+TextTable TrialTable() {
+  return ReportTable({"object", "s", "mu", "mu*", "margin (deg)", "faceting (deg)", "preload margin / F", "settles",
+                      "dirs held", "sim"},
+                     "--rrrrr-r-");
 }
 
-const char* const kTrialHeader =
-    "| object | s | mu | mu* | margin (deg) | faceting (deg) | preload margin / F | settles | dirs held | sim |\n"
-    "|---|---|---:|---:|---:|---:|---:|---|---:|---|\n";
+std::vector<std::string> TrialCells(const LabelledTrial& t) {
+  return {t.object,
+          Fixed(t.s[0], 3) + ", " + Fixed(t.s[1], 3) + ", " + Fixed(t.s[2], 3),
+          Fixed(t.mu, 3),
+          std::isfinite(t.critical_mu) ? Fixed(t.critical_mu, 3) : std::string("inf"),
+          Fixed(t.margin_deg, 2),
+          Fixed(t.faceting_deg, 2),
+          Fixed(t.preload_margin, 4),
+          t.verdict.undisturbed_held ? "yes" : "no",
+          std::to_string(t.verdict.held_directions) + "/" + std::to_string(t.verdict.directions),
+          t.verdict.held ? "held" : "not held"};
+}
 
 // What the misjudged and marginal trials have in common: their preload's force margin.
 std::string MarginalSummary(const RandomTriplesCheck& random, const JudgeConfig& config) {
@@ -80,7 +96,7 @@ std::string MarginalSummary(const RandomTriplesCheck& random, const JudgeConfig&
     }
   }
   std::ostringstream md;
-  md << "\nMarginal FC: " << helds << " held, " << fails << " not held (" << settle_fails
+  md << "Marginal FC: " << helds << " held, " << fails << " not held (" << settle_fails
      << " of them already while settling).";
   if (fails > 0) {
     md << " Every marginal FC not held has a friction margin of at most " << Fixed(fail_margin_max, 2)
@@ -167,25 +183,32 @@ std::string MarkdownOf(const JudgeReport& r, const JudgeConfig& config, const En
   md << "Made by `trigrasp judge --out " << out_dir << " --seed " << config.seed << "` with engine " << info.name << " "
      << info.version << ". The output does not depend on the thread count."
      << (r.interrupted ? " **Interrupted: partial.**" : "") << "\n\n";
-  md << "## Summary\n\n| check | result | pass |\n|---|---|---|\n";
-  md << "| (a) disc breaking torque / 3 mu F R | +tau " << Fixed(disc.ratio[0], 3) << ", -tau "
-     << Fixed(disc.ratio[1], 3) << " (within " << Fixed(100 * disc.tolerance, 0) << "%) | "
-     << (disc.pass ? "yes" : "no") << " |\n";
-  md << "| (b) held among clear-margin FC | " << cb.Held(Label::kClearFc) << "/" << cb.Total(Label::kClearFc) << " = "
-     << Fixed(random.held_rate_clear_fc, 3) << " " << WilsonText(cb.Held(Label::kClearFc), cb.Total(Label::kClearFc))
-     << " | " << (random.held_rate_clear_fc >= config.required_rate ? "yes" : "no") << " |\n";
-  md << "| (b) not held among non-FC | " << cb.Failed(Label::kNotFc) << "/" << cb.Total(Label::kNotFc) << " = "
-     << Fixed(random.failed_rate_not_fc, 3) << " " << WilsonText(cb.Failed(Label::kNotFc), cb.Total(Label::kNotFc))
-     << " | " << (random.failed_rate_not_fc >= config.required_rate ? "yes" : "no") << " |\n";
-  md << "| (c) held at 2 mu* | " << threshold.held_double << "/" << threshold.decided_double << " = "
-     << Fixed(threshold.held_rate_double, 3) << " " << WilsonText(threshold.held_double, threshold.decided_double)
-     << " | " << (threshold.held_rate_double >= config.required_rate ? "yes" : "no") << " |\n";
-  md << "| (c) not held at mu*/2 | " << threshold.failed_half << "/" << threshold.decided_half << " = "
-     << Fixed(threshold.failed_rate_half, 3) << " " << WilsonText(threshold.failed_half, threshold.decided_half)
-     << " | " << (threshold.failed_rate_half >= config.required_rate ? "yes" : "no") << " |\n";
-  md << "| (d) undecidable, left out | random " << cb.Total(Label::kUndecidable) << "/" << random.trials.size()
-     << ", threshold " << threshold.undecidable << "/" << threshold.at_double.size() << ", vertex triples "
-     << vertex.confusion.Total(Label::kUndecidable) << "/" << vertex.trials.size() << " | - |\n\n";
+  const auto pass = [&](double rate) { return std::string(rate >= config.required_rate ? "yes" : "no"); };
+  const auto rate = [](long long k, long long n, double share) {
+    return std::to_string(k) + "/" + std::to_string(n) + " = " + Fixed(share, 3) + " " + WilsonText(k, n);
+  };
+  TextTable summary = ReportTable({"check", "result", "pass"}, "---");
+  summary.rows = {
+      {"(a) disc breaking torque / 3 mu F R",
+       "+tau " + Fixed(disc.ratio[0], 3) + ", -tau " + Fixed(disc.ratio[1], 3) + " (within " +
+           Fixed(100 * disc.tolerance, 0) + "%)",
+       disc.pass ? "yes" : "no"},
+      {"(b) held among clear-margin FC",
+       rate(cb.Held(Label::kClearFc), cb.Total(Label::kClearFc), random.held_rate_clear_fc),
+       pass(random.held_rate_clear_fc)},
+      {"(b) not held among non-FC", rate(cb.Failed(Label::kNotFc), cb.Total(Label::kNotFc), random.failed_rate_not_fc),
+       pass(random.failed_rate_not_fc)},
+      {"(c) held at 2 mu*", rate(threshold.held_double, threshold.decided_double, threshold.held_rate_double),
+       pass(threshold.held_rate_double)},
+      {"(c) not held at mu*/2", rate(threshold.failed_half, threshold.decided_half, threshold.failed_rate_half),
+       pass(threshold.failed_rate_half)},
+      {"(d) undecidable, left out",
+       "random " + std::to_string(cb.Total(Label::kUndecidable)) + "/" + std::to_string(random.trials.size()) +
+           ", threshold " + std::to_string(threshold.undecidable) + "/" + std::to_string(threshold.at_double.size()) +
+           ", vertex triples " + std::to_string(vertex.confusion.Total(Label::kUndecidable)) + "/" +
+           std::to_string(vertex.trials.size()),
+       "-"}};
+  md << "## Summary\n\n" << MarkdownTable(summary);
   md << "Intervals are Wilson 95%. Labels: margin = atan(mu) - atan(mu*) at the simulated contacts; clear FC: margin "
         ">= "
      << Fixed(config.clear_margin_deg, 1)
@@ -204,39 +227,44 @@ std::string MarkdownOf(const JudgeReport& r, const JudgeConfig& config, const En
      << " (face + skin), predicted 3 mu F R = " << Fixed(disc.predicted_torque, 4) << "; breaking torque +tau "
      << Fixed(disc.breaking_torque[0], 4) << ", -tau " << Fixed(disc.breaking_torque[1], 4) << " (engine units).\n\n";
   md << "## (b) Random triples at mu " << config.mu << " (" << random.trials.size() << " labelled)\n\n"
-     << ConfusionTable(cb) << "\n";
-  md << "Misjudged (clear FC not held, non-FC held) and every marginal FC:\n\n" << kTrialHeader;
+     << ConfusionTable(cb);
+  TextTable misjudged = TrialTable();
   for (const auto& t : random.trials) {
     if ((t.label == Label::kClearFc && !t.verdict.held) || (t.label == Label::kNotFc && t.verdict.held) ||
         t.label == Label::kMarginalFc) {
-      md << TrialRow(t);
+      misjudged.rows.push_back(TrialCells(t));
     }
   }
+  md << "Misjudged (clear FC not held, non-FC held) and every marginal FC:\n\n" << MarkdownTable(misjudged);
   md << MarginalSummary(random, config);
   md << "\n## (c) Friction threshold (" << threshold.at_double.size() << " triples, mu* in [" << config.threshold_mu_min
      << ", " << config.threshold_mu_max << "])\n\n";
-  md << "| friction | decided | held | not held |\n|---|---:|---:|---:|\n";
-  md << "| 2 mu* | " << threshold.decided_double << " | " << threshold.held_double << " | "
-     << threshold.decided_double - threshold.held_double << " |\n";
-  md << "| mu*/2 | " << threshold.decided_half << " | " << threshold.decided_half - threshold.failed_half << " | "
-     << threshold.failed_half << " |\n\n";
-  md << "Misses:\n\n" << kTrialHeader;
+  TextTable friction = ReportTable({"friction", "decided", "held", "not held"}, "-rrr");
+  friction.rows = {
+      {"2 mu*", std::to_string(threshold.decided_double), std::to_string(threshold.held_double),
+       std::to_string(threshold.decided_double - threshold.held_double)},
+      {"mu*/2", std::to_string(threshold.decided_half), std::to_string(threshold.decided_half - threshold.failed_half),
+       std::to_string(threshold.failed_half)}};
+  TextTable misses = TrialTable();
   for (size_t k = 0; k < threshold.at_double.size(); ++k) {
     const auto& d = threshold.at_double[k];
     const auto& h = threshold.at_half[k];
-    if (d.label != Label::kUndecidable && !d.verdict.held) md << TrialRow(d);
-    if (h.label != Label::kUndecidable && h.verdict.held) md << TrialRow(h);
+    if (d.label != Label::kUndecidable && !d.verdict.held) misses.rows.push_back(TrialCells(d));
+    if (h.label != Label::kUndecidable && h.verdict.held) misses.rows.push_back(TrialCells(h));
   }
-  md << "\n## (d) Contacts at polygon vertices (" << vertex.trials.size() << " triples at mu " << config.mu << ")\n\n"
-     << ConfusionTable(vertex.confusion) << "\nUndecidable trials:\n\n"
-     << kTrialHeader;
-  for (const auto& t : vertex.trials) {
-    if (t.label == Label::kUndecidable) md << TrialRow(t);
+  md << MarkdownTable(friction) << "Misses:\n\n" << MarkdownTable(misses);
+  TextTable undecidable = TrialTable();
+  for (const auto* trials : {&vertex.trials, &random.trials}) {
+    for (const auto& t : *trials) {
+      if (t.label == Label::kUndecidable) undecidable.rows.push_back(TrialCells(t));
+    }
   }
-  for (const auto& t : random.trials) {
-    if (t.label == Label::kUndecidable) md << TrialRow(t);
-  }
-  return md.str();
+  md << "## (d) Contacts at polygon vertices (" << vertex.trials.size() << " triples at mu " << config.mu << ")\n\n"
+     << ConfusionTable(vertex.confusion) << "Undecidable trials:\n\n"
+     << MarkdownTable(undecidable);
+  std::string text = md.str();
+  text.pop_back();  // the last table's blank line: the file ends with its last row
+  return text;
 }
 
 std::string SummaryOf(const JudgeReport& r, const std::string& report_path) {

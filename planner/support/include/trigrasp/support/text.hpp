@@ -46,13 +46,24 @@ std::string EscapeXml(std::string_view text);
 /// Markdown (MarkdownTable); LaTeX floats group such rows (the experiment
 /// report's LatexFloat).
 struct TextTable {
+  /// How the rule under the header is spelled: "| :-- | --: |" (the
+  /// experiment's tables) or "|---|---:|" (the physics and planner reports).
+  /// Both read the same; each keeps the bytes of the files written so far.
+  enum class Rule { kSpaced, kCompact };
+
   std::string caption;                         ///< Printed bold above the Markdown table; "" for none.
   std::vector<std::string> header;             ///< Column titles.
   std::vector<std::vector<std::string>> rows;  ///< Cells, as printed.
+  /// One letter a column: 'l' left, 'r' right, '-' unaligned (the
+  /// renderer's default, left). Empty: the first column 'l', the others 'r'.
+  std::string align;
+  Rule rule = Rule::kSpaced;  ///< The rule's spelling.
 };
 
-/// @p table in Markdown: the caption in bold, the first column left-aligned
-/// and the others right-aligned, then a blank line.
+/// @p table in Markdown: the caption in bold, the header, the rule with each
+/// column's alignment, the rows, then a blank line. Throws
+/// std::invalid_argument when align is neither empty nor one of l, r, - per
+/// column of the header.
 std::string MarkdownTable(const TextTable& table);
 
 }  // namespace trigrasp
