@@ -62,6 +62,7 @@ trigrasp_add_test(test_folder_lock)
 trigrasp_add_test(test_progress)
 trigrasp_add_test(test_option_values)
 trigrasp_add_test(test_text)
+trigrasp_add_test(test_plot)
 # Inputs the fuzz harnesses (tests/fuzz/) found, replayed in every build.
 trigrasp_add_test(test_fuzz_regressions)
 if(TRIGRASP_WITH_BULLET)

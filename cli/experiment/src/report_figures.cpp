@@ -1,5 +1,6 @@
 #include "report_parts.hpp"
 
+#include "trigrasp/support/plot.hpp"
 #include "trigrasp/support/svg_writer.hpp"
 #include "trigrasp/support/text.hpp"
 
@@ -33,14 +34,14 @@ void DrawPanel(SvgWriter& o, double left, double top, double pw, double ph, cons
   const double pad = 0.06 * (xmax - xmin);
   xmin -= pad;
   xmax += pad;
-  auto X = [&](double x) { return left + (x - xmin) / (xmax - xmin) * pw; };
-  auto Y = [&](double y) { return top + (1.0 - y) * ph; };
+  const PlotArea area{.left = left, .top = top, .width = pw, .height = ph, .x_min = xmin, .x_max = xmax};
+  auto X = [&](double x) { return area.X(x); };
+  auto Y = [&](double y) { return area.Y(y); };
   o.Text(left + pw / 2, top - 26, title, "text-anchor=\"middle\" font-size=\"14\"");
   // Axes, grid and ticks.
   for (int k = 0; k <= 5; ++k) {
     const double y = k / 5.0;
-    o.Line(left, Y(y), left + pw, Y(y), "stroke=\"#dddddd\"");
-    o.Text(left - 8, Y(y) + 4, Fixed(y, 1), "text-anchor=\"end\"");
+    DrawHorizontalGrid(o, area, Y(y), Fixed(y, 1), "#dddddd");
   }
   if (reference >= 0.0 && reference <= 1.0) {
     o.Line(left, Y(reference), left + pw, Y(reference), "stroke=\"#888888\" stroke-dasharray=\"2 3\"");
@@ -50,7 +51,7 @@ void DrawPanel(SvgWriter& o, double left, double top, double pw, double ph, cons
     o.Line(X(x), top + ph, X(x), top + ph + 5, "stroke=\"black\"");
     o.Text(X(x), top + ph + 20, k < tick_labels.size() ? tick_labels[k] : Significant(x, 6), "text-anchor=\"middle\"");
   }
-  o.Rect(left, top, pw, ph, "fill=\"none\" stroke=\"black\"");
+  DrawPlotFrame(o, area);
   o.Text(left + pw / 2, top + ph + 45, xlabel, "text-anchor=\"middle\"");
   if (diagonal && xticks.size() > 1) {
     o.Line(X(xticks.front()), Y(0.0), X(xticks.back()), Y(1.0), "stroke=\"#888888\" stroke-dasharray=\"2 3\"");
@@ -89,31 +90,22 @@ void DrawPanel(SvgWriter& o, double left, double top, double pw, double ph, cons
     o.Close("g");
     if (!legend) continue;
     const double ly = top + 10 + 22.0 * static_cast<double>(si);
-    o.Line(left + pw + 15, ly, left + pw + 40, ly,
-           "stroke=\"" + s.color + "\" stroke-width=\"2\"" + (s.band ? " stroke-dasharray=\"6 4\"" : ""));
-    o.Text(left + pw + 46, ly + 4, s.name);
+    DrawLegendEntry(o, left + pw + 15, left + pw + 40, ly, s.color, s.band ? "6 4" : "", s.name);
   }
-}
-
-void BeginPlot(SvgWriter& o, double w, double h) {
-  o.Begin(w, h, true, "font-family=\"sans-serif\" font-size=\"12\"");
-  o.Element("rect", {{"width", F2(w)}, {"height", F2(h)}}, "fill=\"white\"");
 }
 
 }  // namespace
 
 std::string MethodColor(const std::vector<std::string>& methods, const std::string& m) {
-  static const char* const kPalette[] = {"#1b9e77", "#d95f02", "#7570b3", "#e7298a",
-                                         "#66a61e", "#e6ab02", "#a6761d", "#666666"};
   const size_t k = static_cast<size_t>(std::find(methods.begin(), methods.end(), m) - methods.begin());
-  return kPalette[k % (sizeof kPalette / sizeof kPalette[0])];
+  return PaletteColor(Palette::kMethods, k);
 }
 
 std::string LinePlotSvg(const std::string& title, const std::string& xlabel, const std::vector<double>& xticks,
                         const std::vector<PlotSeries>& series) {
   const double W = 720, H = 440, left = 70, right = 200, top = 50, bottom = 60;
   SvgWriter o;
-  BeginPlot(o, W, H);
+  BeginPlotPage(o, W, H, true);
   DrawPanel(o, left, top, W - left - right, H - top - bottom, title, xlabel, xticks, series, true);
   o.Close("svg");
   return o.str();
@@ -127,7 +119,7 @@ std::string PanelPlotSvg(const std::string& title, const std::string& xlabel, co
   const double W = left + columns * pw + (columns - 1) * gap_x + legend;
   const double H = top + rows * ph + (rows - 1) * gap_y + 70;
   SvgWriter o;
-  BeginPlot(o, W, H);
+  BeginPlotPage(o, W, H, true);
   o.Text(W / 2, 26, title, "text-anchor=\"middle\" font-size=\"15\"");
   for (size_t k = 0; k < panels.size(); ++k) {
     const int r = static_cast<int>(k) / columns, c = static_cast<int>(k) % columns;

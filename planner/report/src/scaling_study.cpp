@@ -8,6 +8,7 @@
 #include "trigrasp/planner/region_planner.hpp"
 #include "trigrasp/planner/shapes.hpp"
 #include "trigrasp/support/atomic_file.hpp"
+#include "trigrasp/support/plot.hpp"
 #include "trigrasp/support/svg_writer.hpp"
 #include "trigrasp/support/text.hpp"
 
@@ -84,14 +85,21 @@ std::string MakeSvg(const std::vector<ScalingTiming>& all, const Series& series,
   }
   const double lx0 = std::floor(std::log10(nmin)), lx1 = std::ceil(std::log10(nmax));
   const double ly0 = std::floor(std::log10(tmin)), ly1 = std::ceil(std::log10(tmax));
-  auto X = [&](double n) { return left + (std::log10(n) - lx0) / (lx1 - lx0) * (W - left - right); };
-  auto Y = [&](double s) {
-    return H - bottom - (std::log10(std::max(s, 1e-7)) - ly0) / (ly1 - ly0) * (H - top - bottom);
-  };
+  const PlotArea area{.left = left,
+                      .top = top,
+                      .width = W - left - right,
+                      .height = H - top - bottom,
+                      .x_min = lx0,
+                      .x_max = lx1,
+                      .y_min = ly0,
+                      .y_max = ly1,
+                      .x_log = true,
+                      .y_log = true};
+  auto X = [&](double n) { return area.X(n); };
+  auto Y = [&](double s) { return area.Y(std::max(s, 1e-7)); };
   // Numbers as an ostream writes them (six significant digits).
   SvgWriter o([](double v) { return Significant(v, 6); });
-  o.Begin(W, H, false, "font-family=\"sans-serif\" font-size=\"12\"");
-  o.Element("rect", {{"width", "100%"}, {"height", "100%"}}, "fill=\"white\"");
+  BeginPlotPage(o, W, H, false);
   o.Text(left, 24, "trigrasp scaling: time against N (log-log; CPU of one thread, plan: wall on every core)",
          "font-size=\"15\"");
   for (double e = lx0; e <= lx1; e += 1) {
@@ -101,17 +109,15 @@ std::string MakeSvg(const std::vector<ScalingTiming>& all, const Series& series,
   }
   for (double e = ly0; e <= ly1; e += 1) {
     const double y = Y(std::pow(10, e));
-    o.Line(left, y, W - right, y, "stroke=\"#ddd\"");
-    o.Text(left - 8, y + 4, "1e" + o.Num(e) + " s", "text-anchor=\"end\"");
+    DrawHorizontalGrid(o, area, y, "1e" + o.Num(e) + " s", "#ddd");
   }
-  o.Rect(left, top, W - left - right, H - top - bottom, "fill=\"none\" stroke=\"black\"");
+  DrawPlotFrame(o, area);
   o.Text((left + W - right) / 2, H - 18, "N (samples)", "text-anchor=\"middle\"");
-  const char* colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e",
-                          "#8c564b", "#e377c2", "#17becf", "#7f7f7f", "#bcbd22"};
   int idx = 0;
   for (const auto& [object, stage] : series) {
-    const std::string col = colors[idx % 10];
-    const std::string dash = object != "ellipse" ? " stroke-dasharray=\"6,3\"" : "";
+    const std::string& col = PaletteColor(Palette::kSeries, static_cast<size_t>(idx));
+    const std::string dash_array = object != "ellipse" ? "6,3" : "";
+    const std::string dash = dash_array.empty() ? "" : " stroke-dasharray=\"" + dash_array + "\"";
     std::string pts;
     for (const auto& t : all) {
       if (t.object != object || t.stage != stage) continue;
@@ -120,11 +126,10 @@ std::string MakeSvg(const std::vector<ScalingTiming>& all, const Series& series,
     }
     o.Element("polyline", {{"points", pts}}, "fill=\"none\" stroke=\"" + col + "\" stroke-width=\"1.8\"" + dash);
     const double ly = top + 16 + 20 * idx;
-    o.Line(W - right + 12, ly, W - right + 40, ly, "stroke=\"" + col + "\" stroke-width=\"2\"" + dash);
     const auto it = fits.find(object + "/" + stage);
     std::string label = object + " " + stage;
     if (it != fits.end() && std::isfinite(it->second.exponent)) label += " (N^" + Fixed(it->second.exponent, 2) + ")";
-    o.Text(W - right + 46, ly + 4, label);
+    DrawLegendEntry(o, W - right + 12, W - right + 40, ly, col, dash_array, label);
     ++idx;
   }
   o.Close("svg");
