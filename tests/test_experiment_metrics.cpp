@@ -193,6 +193,68 @@ class MetricsRun : public ::testing::Test {
   fs::path dir_;
 };
 
+// With [sweep], the first trials of each cell carry each direction's
+// breaking magnitude, consistent with the held outcome at the cell's
+// magnitude; the others carry none. The sweep is part of the fingerprint:
+// a folder run without it runs again with it.
+TEST_F(MetricsRun, SweptTrialsCarryTheirBreakingMagnitudes) {
+  const std::string text = R"(seed = 3
+trials = 3
+[[objects]]
+file = "ellipse.csv"
+[matrix]
+mu = [0.5]
+methods = ["regions", "random_fc"]
+position_error = [0.02]
+magnitude = [0.3]
+engines = ["box2d"]
+)";
+  RunOptions options;
+  options.out_dir = (dir_ / "out").string();
+  options.threads = 2;
+  options.quiet = true;
+  const ExperimentSpec plain = ParseSpec(text, "sweep.toml", dir_.string());
+  RunExperiment(plain, MakeProtocolBackend(plain, 2), options);
+  const ExperimentSpec swept = ParseSpec(text + "[sweep]\nbisections = 3\ntrials = 2\n", "sweep.toml", dir_.string());
+  options.force = true;
+  const RunStats stats = RunExperiment(swept, MakeProtocolBackend(swept, 2), options);
+  EXPECT_EQ(stats.cells_resumed, 0);
+  std::istringstream in(ReadText(dir_ / "out" / "trials.csv"));
+  std::string line;
+  std::getline(in, line);
+  const auto header = Split(line, ',');
+  const auto col = [&](const char* name) {
+    return static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  int swept_rows = 0, held = 0, broken = 0;
+  while (std::getline(in, line)) {
+    const auto f = Split(line, ',');
+    ASSERT_EQ(f.size(), header.size()) << line;
+    const int trial = std::stoi(f[col("trial")]);
+    if (f[col("status")] != "ok" || trial > 2) {
+      EXPECT_EQ(f[col("breaking_magnitude")], "") << line;
+      EXPECT_EQ(f[col("breaking_by_direction")], "") << line;
+      continue;
+    }
+    ++swept_rows;
+    const auto by = Split(f[col("breaking_by_direction")], ';');
+    const std::string& outcome = f[col("held_by_direction")];
+    ASSERT_EQ(by.size(), outcome.size()) << line;
+    double weakest = 1e300;
+    for (size_t d = 0; d < by.size(); ++d) {
+      const double b = std::stod(by[d]);
+      weakest = std::min(weakest, b);
+      // Held at 0.3 F exactly when it breaks at 0.3 F or above.
+      EXPECT_EQ(outcome[d] == 'H', b >= 0.3) << "direction " << d + 1 << ": " << line;
+      (b >= 0.3 ? held : broken) += 1;
+    }
+    EXPECT_EQ(std::stod(f[col("breaking_magnitude")]), weakest) << line;
+  }
+  EXPECT_GE(swept_rows, 3);
+  EXPECT_GT(held, 0);  // both sides of 0.3 F are seen
+  EXPECT_GT(broken, 0);
+}
+
 // Every trial row of a real Box2D run carries its metrics, consistent with
 // its analytic verdict and its plan.
 TEST_F(MetricsRun, TrialRowsCarryTheirMetricsAndTheReportRanksThem) {
@@ -220,7 +282,7 @@ min_quality = 0.02
   std::string line;
   std::getline(in, line);
   const auto header = Split(line, ',');
-  ASSERT_EQ(header.size(), 32u);
+  ASSERT_EQ(header.size(), 34u);
   const auto col = [&](const char* name) {
     return static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin());
   };

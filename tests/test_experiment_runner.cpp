@@ -575,22 +575,39 @@ TEST_F(RunnerTest, TableReadsAFolderWrittenBeforeTheLaterColumns) {
   const std::string columns =
       "object,mu,method,position_error,friction_error,magnitude,engine,trial,seed,s1,s2,s3,status,analytic_fc,held,"
       "held_directions,directions,max_displacement,max_rotation_deg,";
-  ASSERT_EQ(csv.rfind(columns + "held_by_direction,note,quality_l1,", 0), 0u);
-  // The stand-in back end gives no contacts: the 11 metric fields are empty.
-  EXPECT_NE(csv.find(",ok,1,1,26,26,0,0," + std::string(26, 'H') + "," + std::string(11, ',') + "\n"),
+  ASSERT_EQ(csv.rfind(columns + "held_by_direction,breaking_magnitude,breaking_by_direction,note,quality_l1,", 0), 0u);
+  // The stand-in back end gives no contacts and no sweep: the two breaking
+  // fields and the 11 metric fields are empty.
+  EXPECT_NE(csv.find(",ok,1,1,26,26,0,0," + std::string(26, 'H') + ",,," + std::string(11, ',') + "\n"),
             std::string::npos)
       << csv.substr(0, 600);
   // Drop the later columns of every line: held_by_direction (after the 19th
-  // field) and the metric columns (after the note).
-  std::string earlier;
+  // field), the two breaking columns after it, and the metric columns
+  // (after the note); or only the two breaking columns.
+  std::string earlier, without_sweep;
   std::istringstream in(csv);
   for (std::string line; std::getline(in, line);) {
     size_t field = 0;
     for (int k = 0; k < 19; ++k) field = line.find(',', field) + 1;
-    const size_t note = line.find(',', field), end = line.find(',', note + 1);
+    const size_t breaking = line.find(',', field);
+    const size_t note = line.find(',', line.find(',', breaking + 1) + 1), end = line.find(',', note + 1);
     earlier += line.substr(0, field - 1) + line.substr(note, end - note) + "\n";
+    without_sweep += line.substr(0, breaking) + line.substr(note) + "\n";
   }
   ASSERT_EQ(earlier.rfind(columns + "note\n", 0), 0u);
+  ASSERT_EQ(without_sweep.rfind(columns + "held_by_direction,note,quality_l1,", 0), 0u);
+  // A folder of the current format written before the sweep's columns (a
+  // row without them is a row without a sweep) is resumed as it is: no
+  // trial runs, and trials.csv gets the columns, empty.
+  fs::remove_all(dir_ / "out" / "cells");
+  WriteFileAtomic((dir_ / "out" / "trials.csv").string(), without_sweep);
+  {
+    std::atomic<long long> none{0};
+    const RunStats resumed = Run("out", 1, {}, false, &none);
+    EXPECT_EQ(none.load(), 0);
+    EXPECT_EQ(resumed.cells_from_trials, 16);
+    EXPECT_EQ(ReadText(dir_ / "out" / "trials.csv"), csv);
+  }
   fs::remove_all(dir_ / "out" / "cells");
   WriteFileAtomic((dir_ / "out" / "trials.csv").string(), earlier);
   EXPECT_EQ(ThrownMessage([&] { CheckFolderAgreement(Dir("out")); }), "");

@@ -255,6 +255,25 @@ TEST_F(SpecTest, BadValuesAreRejected) {
               R"(spec\.toml:\d+: key 'protocol': .*26 disturbance directions)");
 }
 
+// [sweep]: every trial at 10 bisections unless given; bounds named with
+// the line.
+TEST_F(SpecTest, SweepTable) {
+  EXPECT_FALSE(Parse(kGood).sweep.has_value());
+  const ExperimentSpec all = Parse(std::string(kGood) + "[sweep]\n");
+  ASSERT_TRUE(all.sweep.has_value());
+  EXPECT_EQ(all.sweep->bisections, 10);
+  EXPECT_EQ(all.sweep->trials, 3);
+  const ExperimentSpec some = Parse(std::string(kGood) + "[sweep]\nbisections = 4\ntrials = 2\n");
+  EXPECT_EQ(some.sweep->bisections, 4);
+  EXPECT_EQ(some.sweep->trials, 2);
+  ExpectError(std::string(kGood) + "[sweep]\ntrials = 4\n",
+              R"(spec\.toml:14: key 'sweep\.trials': must be in \[1, trials = 3\], got 4)");
+  ExpectError(std::string(kGood) + "[sweep]\nbisections = -1\n",
+              R"(spec\.toml:14: key 'sweep\.bisections': must be in \[0, 30\], got -1)");
+  ExpectError(std::string(kGood) + "[sweep]\nmagnitude = 1\n", R"(spec\.toml:\d+: .*'sweep\.magnitude')");
+  ExpectError("sweep = 3\n" + std::string(kGood), R"(spec\.toml:1: key 'sweep': .*table)");
+}
+
 TEST_F(SpecTest, MissingKeysAndSyntaxErrors) {
   std::string t;
   t = With("seed = 5\n", "");

@@ -1,3 +1,4 @@
+#include "trigrasp/sim/directions.hpp"
 #include "trigrasp/sim/protocol.hpp"
 
 #include "support/engine_test.hpp"
@@ -167,6 +168,28 @@ TEST_P(EllipseGrasp, BreakingMagnitudeBracketsTheHeldVerdict) {
   ASSERT_GT(m, params_.magnitude);
   EXPECT_TRUE(RunDisturbance(*engine_, e_, g_, d, m, params_).held);
   EXPECT_FALSE(RunDisturbance(*engine_, e_, g_, d, 2.0 * m, params_).held);
+}
+
+// The trial's sweep is FindBreakingMagnitude of every direction (to the bit),
+// from the trial's own settle, and leaves the verdict as it is.
+TEST_P(EllipseGrasp, ATrialsSweepIsTheBreakingMagnitudeOfEveryDirection) {
+  const TrialResult plain = RunTrial(*engine_, e_, g_, params_);
+  const TrialResult swept = RunTrial(*engine_, e_, g_, params_, 4);
+  EXPECT_TRUE(plain.breaking.empty());
+  EXPECT_EQ(static_cast<const TrialVerdict&>(plain), static_cast<const TrialVerdict&>(swept));
+  EXPECT_GT(swept.steps, plain.steps);
+  ASSERT_EQ(swept.breaking.size(), static_cast<size_t>(swept.directions));
+  const auto dirs = DisturbanceDirections(params_.directions);
+  for (size_t d = 0; d < dirs.size(); ++d) {
+    EXPECT_EQ(swept.breaking[d], FindBreakingMagnitude(*engine_, e_, g_, dirs[d], params_, 4)) << "direction " << d;
+    // Held at the trial's magnitude exactly when it breaks at or above it.
+    EXPECT_EQ(swept.runs[d + 1].held, swept.breaking[d] >= params_.magnitude) << "direction " << d;
+  }
+  // A grasp lost while settling breaks at 0 in every direction.
+  const GraspSetup one_side = PrepareGrasp(e_, {1.5, 3.5, 5.5}, 0.3, params_, engine_->Info().polygon_skin);
+  const TrialResult lost = RunTrial(*engine_, e_, one_side, params_, 4);
+  ASSERT_EQ(lost.breaking.size(), static_cast<size_t>(lost.directions));
+  for (const double b : lost.breaking) EXPECT_EQ(b, 0.0);
 }
 
 TEST(Protocol, BadInputIsRejectedWithAMessage) {

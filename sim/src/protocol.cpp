@@ -247,7 +247,8 @@ RunOutcome Hold(const Engine& engine, const SimObject& object, const GraspSetup&
   const double k = params.stiffness_per_grip * grasp.grip_force;
   const double c = 2.0 * params.damping_ratio * std::sqrt(k * grasp.scene.finger_mass) *
                    experiment::FaultScale(experiment::Fault::kDampingLow, 0.5);  // (fault.hpp)
-  const double wrench_scale = magnitude * grasp.grip_force;
+  const double wrench_scale =
+      magnitude * grasp.grip_force * experiment::FaultScale(experiment::Fault::kMagnitudeHigh, 1.2);  // (fault.hpp)
   const Eigen::Vector2d force_world = wrench_scale * direction.head<2>();
   const double torque = wrench_scale * direction.z() * object.radius_of_gyration *
                         (experiment::FaultActive(experiment::Fault::kTorqueDropped) ? 0.0 : 1.0);  // (fault.hpp)
@@ -269,6 +270,35 @@ RunOutcome Hold(const Engine& engine, const SimObject& object, const GraspSetup&
   return out;
 }
 
+// The largest magnitude held along @p direction from one settle (the
+// undisturbed run held): doubling from params.magnitude, then @p bisections
+// halvings of the bracket. @p held_at_start, when known, is the outcome of
+// the run at params.magnitude (it is not run again). @p steps counts the
+// steps of the runs made.
+double BreakingMagnitude(const Engine& engine, const SimObject& object, const GraspSetup& grasp, const Settled& settled,
+                         const Eigen::Vector3d& direction, const ProtocolParams& params, int bisections,
+                         std::optional<bool> held_at_start, long long& steps) {
+  auto held = [&](double magnitude) {
+    const RunOutcome o = Hold(engine, object, grasp, settled, direction, magnitude, params);
+    steps += o.steps - settled.steps;
+    return o.held;
+  };
+  double lo = 0.0;
+  double hi = std::max(params.magnitude, 1e-6);
+  if (hi != params.magnitude) held_at_start.reset();  // the first run is at another magnitude
+  for (int k = 0; k <= 10; ++k) {
+    if (!(k == 0 && held_at_start ? *held_at_start : held(hi))) break;
+    lo = hi;
+    if (k == 10) return hi;
+    hi *= 2.0;
+  }
+  for (int k = 0; k < bisections; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (held(mid) ? lo : hi) = mid;
+  }
+  return lo;
+}
+
 }  // namespace
 
 RunOutcome RunDisturbance(const Engine& engine, const SimObject& object, const GraspSetup& grasp,
@@ -277,7 +307,7 @@ RunOutcome RunDisturbance(const Engine& engine, const SimObject& object, const G
 }
 
 TrialResult RunTrial(const Engine& engine, const SimObject& object, const GraspSetup& grasp,
-                     const ProtocolParams& params) {
+                     const ProtocolParams& params, std::optional<int> sweep_bisections) {
   TrialResult r;
   const Settled settled = Settle(engine, grasp, params);
   r.steps = settled.steps;
@@ -299,29 +329,28 @@ TrialResult RunTrial(const Engine& engine, const SimObject& object, const GraspS
     add(o);
   }
   r.held = r.undisturbed_held && r.held_directions == r.directions;
+  if (sweep_bisections) {
+    // Nothing is held when the undisturbed grasp is not (FindBreakingMagnitude).
+    const bool undisturbed = params.undisturbed_run
+                                 ? r.undisturbed_held
+                                 : Hold(engine, object, grasp, settled, Eigen::Vector3d::Zero(), 0.0, params).held;
+    const size_t first = params.undisturbed_run ? 1 : 0;
+    for (int d = 0; d < r.directions; ++d) {
+      const RunOutcome& run = r.runs[first + static_cast<size_t>(d)];
+      r.breaking.push_back(undisturbed ? BreakingMagnitude(engine, object, grasp, settled, run.direction, params,
+                                                           *sweep_bisections, run.held, r.steps)
+                                       : 0.0);
+    }
+  }
   return r;
 }
 
 double FindBreakingMagnitude(const Engine& engine, const SimObject& object, const GraspSetup& grasp,
                              const Eigen::Vector3d& direction, const ProtocolParams& params, int bisections) {
   const Settled settled = Settle(engine, grasp, params);
-  auto held = [&](const Eigen::Vector3d& d, double magnitude) {
-    return Hold(engine, object, grasp, settled, d, magnitude, params).held;
-  };
-  if (!held(Eigen::Vector3d::Zero(), 0.0)) return 0.0;
-  double lo = 0.0;
-  double hi = std::max(params.magnitude, 1e-6);
-  for (int k = 0; k <= 10; ++k) {
-    if (!held(direction, hi)) break;
-    lo = hi;
-    if (k == 10) return hi;
-    hi *= 2.0;
-  }
-  for (int k = 0; k < bisections; ++k) {
-    const double mid = 0.5 * (lo + hi);
-    (held(direction, mid) ? lo : hi) = mid;
-  }
-  return lo;
+  if (!Hold(engine, object, grasp, settled, Eigen::Vector3d::Zero(), 0.0, params).held) return 0.0;
+  long long steps = 0;
+  return BreakingMagnitude(engine, object, grasp, settled, direction, params, bisections, std::nullopt, steps);
 }
 
 }  // namespace trigrasp::sim

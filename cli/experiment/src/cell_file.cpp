@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 
@@ -60,15 +61,21 @@ std::string TrialRow(const CellLabels& l, int trial, std::uint64_t seed, const s
   } else {
     r << ",,,";
   }
+  // From status to note: the verdict's fields are empty without one.
+  constexpr size_t kVerdictFields = TrialColumn("note") - TrialColumn("status") - 1;
   if (!s) {
-    r << "no_grasp,,,,,,,,";
+    r << "no_grasp" << std::string(kVerdictFields + 1, ',');
   } else if (!t.valid) {
-    r << "rejected,,,,,,,," << NoCommas(t.problem);
+    r << "rejected" << std::string(kVerdictFields + 1, ',') << NoCommas(t.problem);
   } else {
     const sim::TrialVerdict& v = t.verdict;
+    const std::string weakest =
+        t.breaking.empty() ? "" : Printf("%.6g", *std::min_element(t.breaking.begin(), t.breaking.end()));
     r << "ok," << (t.analytic_fc ? 1 : 0) << ',' << (v.held ? 1 : 0) << ',' << v.held_directions << ',' << v.directions
       << ',' << Printf("%.6g", v.max_displacement) << ',' << Printf("%.6g", v.max_rotation_deg) << ','
-      << FormatHeldByDirection(t.held_by_direction) << ',';
+      << FormatHeldByDirection(t.held_by_direction) << ',' << weakest << ',' << FormatBreakingByDirection(t.breaking)
+      << ',';
+    static_assert(TrialColumn("note") - TrialColumn("status") == 10, "the fields written above");
   }
   r << metric_fields << '\n';
   return r.str();
@@ -187,8 +194,9 @@ std::map<std::string, std::string> RowsByCell(const std::string& csv_text, bool 
   // The rows in the current columns: a file written before later columns
   // only with earlier_too (RowsInTrialColumns fills them in).
   const std::string header = FirstLine(csv_text);
-  const std::optional<std::string> rows =
-      header == kTrialHeader || earlier_too ? RowsInTrialColumns(header, csv_text.substr(header.size())) : std::nullopt;
+  const std::optional<std::string> rows = header == kTrialHeader || header == kTrialHeaderWithoutSweep || earlier_too
+                                              ? RowsInTrialColumns(header, csv_text.substr(header.size()))
+                                              : std::nullopt;
   if (!rows) return out;
   const std::string csv = kTrialHeader + *rows;
   for (size_t at = kTrialHeader.size(); at < csv.size();) {

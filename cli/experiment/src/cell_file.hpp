@@ -23,6 +23,9 @@ namespace trigrasp::experiment {
 
 /// The header line of trials.csv and of every cell file (the schema).
 inline const std::string kTrialHeader = TrialCsvHeader();
+/// The header of the current format before the sweep's columns
+/// (kSweepColumns): its rows are resumed (RowsByCell).
+inline const std::string kTrialHeaderWithoutSweep = TrialCsvHeader(kSweepColumns);
 
 /// The wall times of a run (Table I's planning time), beside trials.csv:
 /// not part of the outputs that are the same from run to run.

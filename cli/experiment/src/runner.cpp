@@ -50,7 +50,9 @@ namespace {
 
 // 3: trial rows carry held_by_direction and the metric columns
 // (trials_csv.hpp), so rows of an earlier format (1; 2, the metric columns
-// without held_by_direction) are never resumed beside them.
+// without held_by_direction) are never resumed beside them. The sweep's
+// columns came later within 3: a row without them is a row without a sweep
+// (kSweepColumns), resumed as it is.
 constexpr const char* kFormatVersion = "trigrasp-experiment-3";
 
 // The plans of every object (outer) and mu (inner).
@@ -101,6 +103,8 @@ std::string Fingerprint(const ExperimentSpec& spec, const TrialBackend& backend,
   f["trials"] = spec.trials;
   f["protocol"] = ProtocolJson(spec.protocol);
   f["planner"] = {spec.max_grasps, spec.max_cells, spec.random_fc_draws, spec.planner, spec.min_quality};
+  // Only with [sweep]: a spec without it keeps the fingerprints it had.
+  if (spec.sweep) f["sweep"] = {spec.sweep->bisections, spec.sweep->trials};
   f["object"] = Hex64(Fnv1a64(FormatObjectCsv(spec.objects[static_cast<size_t>(c.object)].object)));
   f["cell"] = CellId(spec, c);
   if (json plan = CellPlan(spec, plans, c); !plan.is_null()) f["plan"] = plan;
@@ -176,6 +180,7 @@ json SpecJson(const ExperimentSpec& spec, const TrialBackend& backend) {
                   {"quality", "Ferrari-Canny largest ball, unit primitive forces, torque / radius of gyration"}};
   j["report"] = {{"plot_magnitude", spec.plot_magnitude}, {"plot_error", spec.plot_error}};
   if (spec.planning_time) j["report"]["planning_time"] = true;
+  if (spec.sweep) j["sweep"] = {{"bisections", spec.sweep->bisections}, {"trials", spec.sweep->trials}};
   return j;
 }
 
@@ -349,7 +354,7 @@ TrialBackend MakeProtocolBackend(const ExperimentSpec& spec, int threads) {
   b.run = [engines, base, fault](const TrialRequest& r) {
     const sim::Engine& engine = *(*engines)[static_cast<size_t>(r.worker)][static_cast<size_t>(r.engine)];
     sim::ProtocolParams params = base;
-    params.magnitude = r.magnitude * FaultScale(Fault::kMagnitudeHigh, 1.2);
+    params.magnitude = r.magnitude;
     TrialOutcome out;
     sim::GraspSetup grasp;
     try {
@@ -361,7 +366,7 @@ TrialBackend MakeProtocolBackend(const ExperimentSpec& spec, int threads) {
     }
     if (fault == Fault::kPreloadLow)
       for (double& m : grasp.preload.magnitude) m *= FaultScale(Fault::kPreloadLow, 0.8);
-    const sim::TrialResult t = sim::RunTrial(engine, *r.object, grasp, params);
+    const sim::TrialResult t = sim::RunTrial(engine, *r.object, grasp, params, r.sweep_bisections);
     out.analytic_fc = grasp.analytic_fc;
     out.contacts = grasp.contacts;
     out.critical_mu = grasp.critical_mu;
@@ -369,8 +374,10 @@ TrialBackend MakeProtocolBackend(const ExperimentSpec& spec, int threads) {
     // The directions' runs are the last t.directions (the undisturbed run first).
     for (size_t d = t.runs.size() - static_cast<size_t>(t.directions); d < t.runs.size(); ++d)
       out.held_by_direction.push_back(t.runs[d].held);
+    out.breaking = t.breaking;
     if (fault == Fault::kDirectionDropped && !t.runs.empty()) {
       out.held_by_direction.pop_back();
+      if (!out.breaking.empty()) out.breaking.pop_back();
       // The last direction's run no longer counts (runs: undisturbed first, then the directions).
       out.verdict.held = std::all_of(t.runs.begin(), t.runs.end() - 1, [](const sim::RunOutcome& o) { return o.held; });
       out.verdict.directions = t.directions - 1;
@@ -421,8 +428,8 @@ RecordedRun ReadRecordedRun(const fs::path& dir) {
 // holds another spec's results. Not the engine builds, the back end or the
 // cells' fingerprints, which a rebuilt engine or changed planner code change
 // for the same spec (its affected cells then run again).
-constexpr std::array<const char*, 8> kSpecFields{"experiment", "seed",     "trials_per_cell", "objects",
-                                                 "matrix",     "protocol", "planner",         "report"};
+constexpr std::array<const char*, 9> kSpecFields{"experiment", "seed",    "trials_per_cell", "objects", "matrix",
+                                                 "protocol",   "planner", "report",          "sweep"};
 
 // "experiment 'NAME' (FILE, seed S)" of an experiment.json.
 std::string SpecLabel(const json& meta) {
@@ -725,6 +732,7 @@ CellRun RunCellTrials(const ExperimentSpec& spec, const TrialBackend& backend, c
             req.s = *s;
             req.magnitude = spec.magnitude[static_cast<size_t>(c.magnitude)];
             req.friction_error = spec.friction_error[static_cast<size_t>(c.friction)];
+            if (spec.sweep && t < spec.sweep->trials) req.sweep_bisections = spec.sweep->bisections;
             try {
               outcome = backend.run(req);
             } catch (const sim::NonFiniteStateError& e) {

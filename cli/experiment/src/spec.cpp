@@ -486,6 +486,30 @@ void ParseReport(const SpecReader& r, const toml::table& root, ExperimentSpec& s
   }
 }
 
+// [sweep]: the bisections and how many trials of each cell are swept
+// (every trial unless given).
+void ParseSweep(const SpecReader& r, const toml::table& root, ExperimentSpec& spec) {
+  const toml::node* n = root.get("sweep");
+  if (!n) return;
+  const toml::table& t = r.Table(*n, "sweep");
+  r.OnlyKeys(t, "sweep", {"bisections", "trials"});
+  SweepSpec sweep;
+  sweep.trials = spec.trials;
+  if (const toml::node* v = t.get("bisections")) {
+    const std::int64_t b = r.Integer(*v, "sweep.bisections");
+    if (b < 0 || b > 30) r.Fail(v->source(), "sweep.bisections", "must be in [0, 30], got " + std::to_string(b));
+    sweep.bisections = static_cast<int>(b);
+  }
+  if (const toml::node* v = t.get("trials")) {
+    const std::int64_t k = r.Integer(*v, "sweep.trials");
+    if (k < 1 || k > spec.trials)
+      r.Fail(v->source(), "sweep.trials",
+             "must be in [1, trials = " + std::to_string(spec.trials) + "], got " + std::to_string(k));
+    sweep.trials = static_cast<int>(k);
+  }
+  spec.sweep = sweep;
+}
+
 }  // namespace
 
 ExperimentSpec ParseSpec(const std::string& text, const std::string& source, const std::string& base_dir) {
@@ -501,7 +525,7 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& source, con
   ExperimentSpec spec;
   spec.source = source;
   spec.name = std::filesystem::path(source).stem().string();
-  r.OnlyKeys(root, "", {"name", "seed", "trials", "objects", "matrix", "protocol", "planner", "report"});
+  r.OnlyKeys(root, "", {"name", "seed", "trials", "objects", "matrix", "protocol", "planner", "report", "sweep"});
 
   if (const toml::node* n = root.get("name")) spec.name = r.String(*n, "name");
   {
@@ -534,6 +558,7 @@ ExperimentSpec ParseSpec(const std::string& text, const std::string& source, con
   }
 
   ParseReport(r, root, spec);
+  ParseSweep(r, root, spec);
   return spec;
 }
 

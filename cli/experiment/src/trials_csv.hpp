@@ -7,11 +7,13 @@
 #include "json_text.hpp"
 
 #include "trigrasp/support/input_error.hpp"
+#include "trigrasp/support/text.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cstddef>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -22,10 +24,12 @@ namespace trigrasp::experiment {
 /// its seed, the three contact samples (empty without a grasp), the status
 /// (ok, no_grasp, rejected), the verdict (analytic_fc and held are 0 or 1
 /// when the status is ok), each direction's outcome (held_by_direction,
-/// FormatHeldByDirection), a note, then the trial's metrics (from
+/// FormatHeldByDirection), with a sweep ([sweep]) the breaking magnitudes
+/// (the weakest direction's, and each direction's:
+/// FormatBreakingByDirection), a note, then the trial's metrics (from
 /// quality_l1 on: TrialMetrics and ArmPlanMetrics, trial_metrics.hpp;
 /// docs/experiments.md).
-inline constexpr std::array<std::string_view, 32> kTrialColumns{"object",
+inline constexpr std::array<std::string_view, 34> kTrialColumns{"object",
                                                                 "mu",
                                                                 "method",
                                                                 "position_error",
@@ -45,6 +49,8 @@ inline constexpr std::array<std::string_view, 32> kTrialColumns{"object",
                                                                 "max_displacement",
                                                                 "max_rotation_deg",
                                                                 "held_by_direction",
+                                                                "breaking_magnitude",
+                                                                "breaking_by_direction",
                                                                 "note",
                                                                 "quality_l1",
                                                                 "quality_linf",
@@ -59,14 +65,17 @@ inline constexpr std::array<std::string_view, 32> kTrialColumns{"object",
                                                                 "shortest_arc"};
 
 /// The first metric column: the metric columns are kTrialColumns from it on.
-inline constexpr size_t kFirstMetricColumn = 21;
+inline constexpr size_t kFirstMetricColumn = 23;
 static_assert(kTrialColumns[kFirstMetricColumn] == "quality_l1");
 
 /// The columns added to the schema after folders were committed (results/):
 /// a trials.csv written before lacks them, and its readers take it, each
 /// such field reading as the column's value here (friction_error: 0, the
-/// planned mu was simulated; held_by_direction and the metric columns: empty, unknown).
-inline constexpr std::array<std::array<std::string_view, 2>, 13> kLaterTrialColumns{{{"held_by_direction", ""},
+/// planned mu was simulated; held_by_direction, the breaking magnitudes
+/// and the metric columns: empty, unknown or not swept).
+inline constexpr std::array<std::array<std::string_view, 2>, 15> kLaterTrialColumns{{{"held_by_direction", ""},
+                                                                                     {"breaking_magnitude", ""},
+                                                                                     {"breaking_by_direction", ""},
                                                                                      {"friction_error", "0"},
                                                                                      {"quality_l1", ""},
                                                                                      {"quality_linf", ""},
@@ -101,6 +110,24 @@ template <class Bools>
 std::string FormatHeldByDirection(const Bools& held) {
   std::string out;
   for (const bool h : held) out += h ? kDirectionHeld : kDirectionNotHeld;
+  return out;
+}
+
+/// The later columns a file of the current format may lack: a row without
+/// them means no sweep, as a run of the same fingerprint would write it
+/// ([sweep] is part of the fingerprint), so such a folder is resumed, not
+/// run again (RowsByCell).
+inline constexpr std::array<std::string_view, 2> kSweepColumns{"breaking_magnitude", "breaking_by_direction"};
+
+/// breaking_by_direction: each direction's breaking magnitude (relative to
+/// F, 6 significant digits), in the protocol's order, separated by ';';
+/// breaking_magnitude is the smallest of them (the weakest direction).
+/// Both empty without a sweep.
+inline constexpr char kBreakingSeparator = ';';
+
+inline std::string FormatBreakingByDirection(const std::vector<double>& breaking) {
+  std::string out;
+  for (const double b : breaking) out += (out.empty() ? "" : std::string(1, kBreakingSeparator)) + Printf("%.6g", b);
   return out;
 }
 
@@ -158,10 +185,12 @@ class CsvColumns {
   std::vector<std::string> names_;
 };
 
-/// The header line of trials.csv, with its newline.
-inline std::string TrialCsvHeader() {
+/// The header line of trials.csv, with its newline; without the columns
+/// @p left_out (a header an earlier build wrote).
+inline std::string TrialCsvHeader(std::span<const std::string_view> left_out = {}) {
   std::string header;
   for (const std::string_view name : kTrialColumns) {
+    if (std::find(left_out.begin(), left_out.end(), name) != left_out.end()) continue;
     if (!header.empty()) header += ',';
     header += name;
   }

@@ -61,7 +61,7 @@ ReportJson RunJson(const SimObject& object, const SimulateRun& run, const std::s
     e["contact_kept"] = o.contact_kept;
     e["max_displacement"] = o.max_displacement / L;
     e["max_rotation_deg"] = o.max_rotation * deg;
-    if (!run.breaking.empty()) e["breaking_magnitude"] = run.breaking[k];
+    if (!run.trial.breaking.empty()) e["breaking_magnitude"] = run.trial.breaking[k];
     per.push_back(e);
   }
   j["per_direction"] = per;
@@ -123,7 +123,7 @@ std::string RunSummary(const SimObject& object, const SimulateRun& run, const st
     out += Printf("%-28s %-5s %s\n", "direction (fx, fy, tau/rho)", "held", "breaking magnitude / F");
     for (size_t k = 0; k < dirs.size(); ++k) {
       out += Printf("(%6.3f, %6.3f, %6.3f)        %-5s %.4g\n", dirs[k].x(), dirs[k].y(), dirs[k].z(),
-                    r.runs[first + k].held ? "yes" : "no", run.breaking[k]);
+                    r.runs[first + k].held ? "yes" : "no", r.breaking[k]);
     }
   }
   return out;
@@ -160,19 +160,17 @@ SimulateReport RunSimulateReport(const std::vector<const Engine*>& engines, cons
     SimulateRun run;
     run.engine = engine->Info();
     run.grasp = PrepareGrasp(report.object, s, mu, params, run.engine.polygon_skin);
+    // simulate --sweep: FindBreakingMagnitude's default bisections.
+    const std::optional<int> bisections = sweep ? std::optional<int>(10) : std::nullopt;
     if (trace) {
       const TracingEngine traced(*engine);
-      run.trial = RunTrial(traced, report.object, run.grasp, params);
+      run.trial = RunTrial(traced, report.object, run.grasp, params, bisections);
       for (auto& file : RenderTrialTrace(report.object, run.grasp, params, run.trial, traced.worlds(), run.engine.name,
                                          engines.size() > 1 ? run.engine.name + "/" : "")) {
         report.trace_files.push_back(std::move(file));
       }
     } else {
-      run.trial = RunTrial(*engine, report.object, run.grasp, params);
-    }
-    if (sweep) {
-      for (const auto& d : dirs)
-        run.breaking.push_back(FindBreakingMagnitude(*engine, report.object, run.grasp, d, params));
+      run.trial = RunTrial(*engine, report.object, run.grasp, params, bisections);
     }
     runs.push_back(RunJson(report.object, run, object_path, mu, params, dirs));
     report.summary += RunSummary(report.object, run, s, mu, params, dirs, sweep);

@@ -27,6 +27,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <optional>
 #include <vector>
 
 namespace trigrasp::sim {
@@ -174,14 +175,20 @@ struct TrialVerdict {
 /// Result of a trial (one grasp, every direction): its verdict (the base,
 /// what a record keeps: `record.verdict = result`) plus the cost and every run.
 struct TrialResult : TrialVerdict {
-  long long steps = 0;           ///< Steps simulated: the settle once, plus every run's hold.
+  long long steps = 0;           ///< Steps simulated: the settle once, plus every run's hold (and the sweep's).
   std::vector<RunOutcome> runs;  ///< Undisturbed first (when run), then the directions in order.
+  /// With a sweep: each direction's breaking magnitude (relative to F, in
+  /// the order of the runs; FindBreakingMagnitude's value); else empty.
+  std::vector<double> breaking;
 };
 
 /// Settles once, then runs every direction (and the undisturbed run) from
-/// the settled state.
+/// the settled state. With @p sweep_bisections, also finds each direction's
+/// breaking magnitude from that settle, as FindBreakingMagnitude does with
+/// that many bisections (to the bit), starting from the direction's run at
+/// params.magnitude (so it costs that run less).
 TrialResult RunTrial(const Engine& engine, const SimObject& object, const GraspSetup& grasp,
-                     const ProtocolParams& params);
+                     const ProtocolParams& params, std::optional<int> sweep_bisections = std::nullopt);
 
 /// The largest magnitude (relative to F) held in @p direction: doubling from
 /// params.magnitude, then @p bisections halvings of the bracket, every run

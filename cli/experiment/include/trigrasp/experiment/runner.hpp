@@ -28,6 +28,7 @@ struct TrialRequest {
   std::array<double, 3> s{};               ///< 1-based boundary positions.
   double magnitude = 0.0;                  ///< Disturbance, relative to F.
   double friction_error = 0.0;             ///< The engine simulates mu (1 - friction_error).
+  std::optional<int> sweep_bisections;     ///< Set: also each direction's breaking magnitude ([sweep]).
 };
 
 /// What a trial gave. valid is false when the grasp could not be set up
@@ -38,6 +39,7 @@ struct TrialOutcome {
   bool analytic_fc = false;             ///< Exact force closure at the simulated contacts.
   sim::TrialVerdict verdict;            ///< Simulation verdict (RunTrial's, as a fault left it).
   std::vector<bool> held_by_direction;  ///< Whether each direction's run held, in order (trials.csv).
+  std::vector<double> breaking;         ///< With a sweep: each direction's breaking magnitude, in order; else empty.
   /// The simulated contacts (sim::GraspSetup::contacts, engine units) and
   /// their mu*, for the trial's metric columns; a back end without them
   /// leaves those columns empty.

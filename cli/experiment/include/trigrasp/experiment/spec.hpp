@@ -8,6 +8,7 @@
 #include "trigrasp/sim/protocol.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -83,6 +84,14 @@ struct SpecObject {
 /// free of duplicates, mu > 0, position errors in [0, 0.5), friction errors
 /// in [0, 1), magnitudes >= 0,
 /// trials >= 1, engine names known to MakeEngine, protocol valid.
+/// [sweep]: each direction's breaking magnitude (`simulate --sweep`'s
+/// bisection, sim::RunTrial's sweep) of the first trials of every cell,
+/// written to trials.csv (breaking_magnitude, breaking_by_direction).
+struct SweepSpec {
+  int bisections = 10;  ///< Halvings of the bracket after the doubling from the cell's magnitude.
+  int trials = 0;       ///< The first this many trials of each cell (all of them: the spec's trials).
+};
+
 struct ExperimentSpec {
   std::string source;               ///< Spec file path, for messages.
   std::string name;                 ///< Experiment name (default: the file stem).
@@ -117,6 +126,9 @@ struct ExperimentSpec {
   /// Time the planner of every object and mu for Table I (timing.json). Off
   /// by default: wall times differ from run to run, every other output does not.
   bool planning_time = false;
+  /// Breaking magnitudes of the first sweep->trials trials of each cell;
+  /// none without [sweep].
+  std::optional<SweepSpec> sweep;
 };
 
 /// The planners the spec's arms draw from (PlannerLabel), [planner] method

@@ -18,10 +18,9 @@ namespace trigrasp::sim {
 
 /// One engine's trial of the grasp.
 struct SimulateRun {
-  EngineInfo engine;             ///< The engine.
-  GraspSetup grasp;              ///< PrepareGrasp with the engine's skin.
-  TrialResult trial;             ///< RunTrial.
-  std::vector<double> breaking;  ///< With sweep: FindBreakingMagnitude per direction (relative to F).
+  EngineInfo engine;  ///< The engine.
+  GraspSetup grasp;   ///< PrepareGrasp with the engine's skin.
+  TrialResult trial;  ///< RunTrial.
 };
 
 /// A simulate run in every engine and its rendering.
