@@ -49,7 +49,7 @@ void RegisterJudge(CLI::App& app) {
   cmd->add_option("--objects", args->objects, "Object CSV files (default: built-in objects + --objects-dir)");
   cmd->add_option("--objects-dir", args->objects_dir, "Directory of scenario object CSVs, used when present");
   AddJudgeOptions(cmd, args->judge, "");
-  cmd->add_option("--engine", args->engine, "Physics engine (one name: box2d or bullet)");
+  cmd->add_option("--engine", args->engine, "Physics engine: one of " + sim::EngineListText(sim::AvailableEngines()));
   cmd->callback([args]() { RunJudge(*args); });
 }
 

@@ -81,9 +81,9 @@ struct SpecObject {
 };
 
 /// A whole spec. Invariants (checked by ParseSpec): every list non-empty and
-/// free of duplicates, mu > 0, position errors in [0, 0.5), friction errors
-/// in [0, 1), magnitudes >= 0,
-/// trials >= 1, engine names known to MakeEngine, protocol valid.
+/// free of duplicates, mu in (0, 100), position errors in [0, 0.5), friction
+/// errors in [0, 1), magnitudes in [0, 1000), trials >= 1, engine names
+/// known to MakeEngine, protocol valid.
 /// [sweep]: each direction's breaking magnitude (`simulate --sweep`'s
 /// bisection, sim::RunTrial's sweep) of the first trials of every cell,
 /// written to trials.csv (breaking_magnitude, breaking_by_direction).
