@@ -127,15 +127,6 @@ std::string TrialsCsv(const CrossEngineReport& r, const std::array<std::string, 
   return csv;
 }
 
-// The reports' tables: the rule as "|---|---:|".
-TextTable ReportTable(std::vector<std::string> header, std::string align) {
-  TextTable t;
-  t.header = std::move(header);
-  t.align = std::move(align);
-  t.rule = TextTable::Rule::kCompact;
-  return t;
-}
-
 // The judge's checks, one column per engine.
 std::string JudgeTable(const CrossEngineReport& r, const std::array<std::string, 2>& names) {
   const auto& judge = r.judge.judge;
@@ -144,20 +135,16 @@ std::string JudgeTable(const CrossEngineReport& r, const std::array<std::string,
   const auto row = [&](const std::string& check, const auto& cell) {
     t.rows.push_back({check, cell(judge[0]), cell(judge[1])});
   };
-  // k of n = rate [Wilson interval].
-  const auto rate = [](long long k, long long n, double share) {
-    return std::to_string(k) + "/" + std::to_string(n) + " = " + Fixed(share, 3) + " " + WilsonText(k, n);
-  };
   row("(a) disc breaking torque / 3 mu F R (+tau, -tau; within 10%)", [](const EngineJudge& x) {
     return Fixed(x.disc.ratio[0], 3) + ", " + Fixed(x.disc.ratio[1], 3) + (x.disc.pass ? " pass" : " FAIL");
   });
-  row("(b) held among clear-margin force closure (>= 95%)", [&](const EngineJudge& x) {
+  row("(b) held among clear-margin force closure (>= 95%)", [](const EngineJudge& x) {
     const Confusion& c = x.random.confusion;
-    return rate(c.Held(Label::kClearFc), c.Total(Label::kClearFc), x.random.held_rate_clear_fc);
+    return CountRateText(c.Held(Label::kClearFc), c.Total(Label::kClearFc), x.random.held_rate_clear_fc);
   });
-  row("(b) not held among not force closure (>= 95%)", [&](const EngineJudge& x) {
+  row("(b) not held among not force closure (>= 95%)", [](const EngineJudge& x) {
     const Confusion& c = x.random.confusion;
-    return rate(c.Failed(Label::kNotFc), c.Total(Label::kNotFc), x.random.failed_rate_not_fc);
+    return CountRateText(c.Failed(Label::kNotFc), c.Total(Label::kNotFc), x.random.failed_rate_not_fc);
   });
   row("(c) held at 2 mu* (>= 95%)", [](const EngineJudge& x) {
     return std::to_string(x.threshold.held_double) + "/" + std::to_string(x.threshold.decided_double) + " = " +
@@ -174,9 +161,7 @@ std::string JudgeTable(const CrossEngineReport& r, const std::array<std::string,
 }
 
 std::vector<std::string> AgreementCells(const char* what, const Agreement& g) {
-  return {what,
-          std::to_string(g.agree) + "/" + std::to_string(g.trials) + " = " + Fixed(g.rate, 3) + " " +
-              WilsonText(g.agree, g.trials),
+  return {what, CountRateText(g.agree, g.trials, g.rate),
           std::to_string(g.decidable_agree) + "/" + std::to_string(g.decidable) + " = " + Fixed(g.decidable_rate, 3)};
 }
 

@@ -40,15 +40,6 @@ ReportJson ConfusionJson(const Confusion& c) {
   return j;
 }
 
-// The reports' tables: the rule as "|---|---:|", unaligned first columns.
-TextTable ReportTable(std::vector<std::string> header, std::string align) {
-  TextTable t;
-  t.header = std::move(header);
-  t.align = std::move(align);
-  t.rule = TextTable::Rule::kCompact;
-  return t;
-}
-
 std::string ConfusionTable(const Confusion& c) {
   TextTable t = ReportTable({"exact label", "held", "not held", "total"}, "-rrr");
   for (int l = 0; l < 4; ++l) {
@@ -184,9 +175,6 @@ std::string MarkdownOf(const JudgeReport& r, const JudgeConfig& config, const En
      << info.version << ". The output does not depend on the thread count."
      << (r.interrupted ? " **Interrupted: partial.**" : "") << "\n\n";
   const auto pass = [&](double rate) { return std::string(rate >= config.required_rate ? "yes" : "no"); };
-  const auto rate = [](long long k, long long n, double share) {
-    return std::to_string(k) + "/" + std::to_string(n) + " = " + Fixed(share, 3) + " " + WilsonText(k, n);
-  };
   TextTable summary = ReportTable({"check", "result", "pass"}, "---");
   summary.rows = {
       {"(a) disc breaking torque / 3 mu F R",
@@ -194,13 +182,15 @@ std::string MarkdownOf(const JudgeReport& r, const JudgeConfig& config, const En
            Fixed(100 * disc.tolerance, 0) + "%)",
        disc.pass ? "yes" : "no"},
       {"(b) held among clear-margin FC",
-       rate(cb.Held(Label::kClearFc), cb.Total(Label::kClearFc), random.held_rate_clear_fc),
+       CountRateText(cb.Held(Label::kClearFc), cb.Total(Label::kClearFc), random.held_rate_clear_fc),
        pass(random.held_rate_clear_fc)},
-      {"(b) not held among non-FC", rate(cb.Failed(Label::kNotFc), cb.Total(Label::kNotFc), random.failed_rate_not_fc),
+      {"(b) not held among non-FC",
+       CountRateText(cb.Failed(Label::kNotFc), cb.Total(Label::kNotFc), random.failed_rate_not_fc),
        pass(random.failed_rate_not_fc)},
-      {"(c) held at 2 mu*", rate(threshold.held_double, threshold.decided_double, threshold.held_rate_double),
+      {"(c) held at 2 mu*", CountRateText(threshold.held_double, threshold.decided_double, threshold.held_rate_double),
        pass(threshold.held_rate_double)},
-      {"(c) not held at mu*/2", rate(threshold.failed_half, threshold.decided_half, threshold.failed_rate_half),
+      {"(c) not held at mu*/2",
+       CountRateText(threshold.failed_half, threshold.decided_half, threshold.failed_rate_half),
        pass(threshold.failed_rate_half)},
       {"(d) undecidable, left out",
        "random " + std::to_string(cb.Total(Label::kUndecidable)) + "/" + std::to_string(random.trials.size()) +

@@ -4,6 +4,8 @@
 #include "trigrasp/support/option_values.hpp"
 #include "trigrasp/support/text.hpp"
 
+#include <utility>
+
 namespace trigrasp::sim {
 
 ReportJson EngineJson(const EngineInfo& e) {
@@ -78,6 +80,18 @@ std::string DumpReportJson(const ReportJson& j) { return j.dump(2) + "\n"; }
 std::string WilsonText(long long k, long long n) {
   const auto [lo, hi] = WilsonInterval(k, n);
   return Printf("[%.3f, %.3f]", lo, hi);
+}
+
+std::string CountRateText(long long k, long long n, double rate) {
+  return std::to_string(k) + "/" + std::to_string(n) + " = " + Fixed(rate, 3) + " " + WilsonText(k, n);
+}
+
+TextTable ReportTable(std::vector<std::string> header, std::string align) {
+  TextTable t;
+  t.header = std::move(header);
+  t.align = std::move(align);
+  t.rule = TextTable::Rule::kCompact;
+  return t;
 }
 
 RunControl ReportControl::Phase(const std::string& name) const {

@@ -12,6 +12,7 @@
 #include "trigrasp/sim/protocol.hpp"
 #include "trigrasp/support/parallel.hpp"
 #include "trigrasp/support/progress.hpp"
+#include "trigrasp/support/text.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -55,6 +56,14 @@ std::string DumpReportJson(const ReportJson& j);
 
 /// "[lo, hi]", the Wilson 95% interval of @p k of @p n with three decimals.
 std::string WilsonText(long long k, long long n);
+/// "k/n = rate [lo, hi]": @p k of @p n, @p rate with three decimals and
+/// the Wilson interval (WilsonText), as the reports' tables write a rate.
+std::string CountRateText(long long k, long long n, double rate);
+
+/// A table of the physics reports (MarkdownTable): @p header, one alignment
+/// letter a column (@p align, TextTable::align) and the rule spelled
+/// "|---|---:|", as their committed files have it.
+TextTable ReportTable(std::vector<std::string> header, std::string align);
 
 /// One file of a report: (path, contents), as WriteFilesAtomic
 /// (atomic_file.hpp) writes them.
