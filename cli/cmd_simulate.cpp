@@ -31,6 +31,7 @@ struct SimulateArgs {
   std::string engine = "box2d";
   sim::ProtocolParams params;  // --directions; the rest the defaults
   bool sweep = false;
+  int bisections = sim::kDefaultBisections;
   std::string trace_dir;
 };
 
@@ -42,8 +43,9 @@ void RunSimulate(const SimulateArgs& a) {
   const auto s = sim::ParseContacts(a.contacts_text);
   const sim::ProtocolParams params = sim::WithMagnitudeOption(a.params, a.magnitude_text);
   const sim::EngineSet engines(names);
-  const sim::SimulateReport report = sim::RunSimulateReport(
-      engines.Pointers(), ReadObjectOption(a.object), a.object.path, s, mu, params, a.sweep, !a.trace_dir.empty());
+  const sim::SimulateReport report =
+      sim::RunSimulateReport(engines.Pointers(), ReadObjectOption(a.object), a.object.path, s, mu, params,
+                             a.sweep ? std::optional<int>(a.bisections) : std::nullopt, !a.trace_dir.empty());
   if (!a.json_path.empty()) WriteFileAtomic(a.json_path, report.json);
   if (!a.trace_dir.empty()) {
     std::vector<std::pair<std::string, std::string>> files;
@@ -72,7 +74,12 @@ void RegisterSimulate(CLI::App& app) {
                   "Disturbance magnitude relative to the grip force F (default 0.05)");
   cmd->add_option("--directions", args->params.directions, "Disturbance directions (>= 26)");
   cmd->add_option("--engine", args->engine, "Physics engine, or a comma list (box2d,bullet) to compare them");
-  cmd->add_flag("--sweep", args->sweep, "Also find the breaking magnitude of every direction");
+  CLI::Option* sweep = cmd->add_flag("--sweep", args->sweep, "Also find the breaking magnitude of every direction");
+  cmd->add_option("--bisections", args->bisections,
+                  "With --sweep: halvings of the bracket after the doubling from the magnitude (default 10; an "
+                  "experiment's [sweep] bisections, to replay its trial)")
+      ->check(CLI::Range(0, 30))
+      ->needs(sweep);
   cmd->add_option("--trace", args->trace_dir,
                   "Write to DIR, for the undisturbed run and each direction, the poses at every step "
                   "(undisturbed.csv, direction-NN.csv) and an animation of the trial (the same names, .svg)");

@@ -18,10 +18,10 @@ string(REPLACE "\"hold_time\": 1.0" "\"hold_time\": 0.5" other_protocol "${good}
 file(WRITE ${OUT}/baselines/other_protocol.json "${other_protocol}")
 string(REPLACE "\"seed\": 20261213" "\"seed\": 1" other_spec "${good}")
 file(WRITE ${OUT}/baselines/other_spec.json "${other_spec}")
-file(WRITE ${OUT}/baselines/no_rows.json "{\"format\": \"trigrasp regression gate 3\", \"alpha\": 0.01, \"fault\": \"\", \"identity\": {}, \"plans\": [], \"columns\": \"trial,seed,s1,s2,s3,status,held,held_directions,directions,max_displacement,max_rotation_deg,held_by_direction\", \"rows\": []}")
+file(WRITE ${OUT}/baselines/no_rows.json "{\"format\": \"trigrasp regression gate 4\", \"alpha\": 0.01, \"fault\": \"\", \"identity\": {}, \"plans\": [], \"columns\": \"trial,seed,s1,s2,s3,status,held,held_directions,directions,max_displacement,max_rotation_deg,held_by_direction,breaking_magnitude,breaking_by_direction\", \"rows\": []}")
 file(WRITE ${OUT}/baselines/old_format.json "{\"alpha\": 0.01, \"rows\": []}")
-# The gate's previous format (no held_by_direction): rewritten, not read.
-string(REPLACE "trigrasp regression gate 3" "trigrasp regression gate 2" gate2 "${good}")
+# The gate's previous format (no breaking magnitudes): rewritten, not read.
+string(REPLACE "trigrasp regression gate 4" "trigrasp regression gate 3" gate2 "${good}")
 file(WRITE ${OUT}/baselines/gate2.json "${gate2}")
 # (No brackets in the patterns: they would change how CMake splits the list.)
 set(cases

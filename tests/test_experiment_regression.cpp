@@ -87,7 +87,8 @@ class GateTest : public ::testing::Test {
     int held_directions = 26;
     double displacement = 0.0, rotation = 0.0;
     double s1 = 10.5;
-    std::string by_direction;  // held_by_direction; empty: the last 26 - held_directions not held
+    std::string by_direction;      // held_by_direction; empty: the last 26 - held_directions not held
+    std::vector<double> breaking;  // breaking_by_direction (26 values); empty: not swept
   };
 
   // Writes the folder NAME with the trials (two rows: box2d and bullet) and
@@ -100,7 +101,7 @@ class GateTest : public ::testing::Test {
     std::string csv = std::string(
                           "object,mu,method,position_error,magnitude,engine,trial,seed,s1,s2,s3,status,analytic_fc,"
                           "held,held_directions,directions,max_displacement,max_rotation_deg,") +
-                      (earlier ? "" : "held_by_direction,") + "note\n";
+                      (earlier ? "" : "held_by_direction,breaking_magnitude,breaking_by_direction,") + "note\n";
     for (const char* engine : {"box2d", "bullet"}) {
       for (size_t t = 0; t < trials.size(); ++t) {
         const Trial& tr = trials[t];
@@ -112,7 +113,7 @@ class GateTest : public ::testing::Test {
                         : (tr.by_direction.empty() ? std::string(static_cast<size_t>(tr.held_directions), 'H') +
                                                          std::string(static_cast<size_t>(26 - tr.held_directions), 'x')
                                                    : tr.by_direction) +
-                              ",") +
+                              "," + Breaking(tr) + ",") +
                "\n";
       }
     }
@@ -123,6 +124,15 @@ class GateTest : public ::testing::Test {
         {"matrix", {{"arms", json::array({{{"name", "regions"}, {"method", "regions"}, {"planner", "optimal"}}})}}}};
     WriteFileAtomic((d / "experiment.json").string(), meta.dump());
     return d.string();
+  }
+
+  // The two breaking fields of a trial (weakest, each direction), as the
+  // runner prints them.
+  static std::string Breaking(const Trial& t) {
+    if (t.breaking.empty()) return ",";
+    std::string by;
+    for (const double b : t.breaking) by += (by.empty() ? "" : ";") + Printf("%.6g", b);
+    return Printf("%.6g", *std::min_element(t.breaking.begin(), t.breaking.end())) + "," + by;
   }
 
   static json Plans(double arc_end = 12.5) {
@@ -142,22 +152,23 @@ class GateTest : public ::testing::Test {
   // A baseline of the folder @p folder, written by hand in the gate's format.
   std::string Baseline(const std::string& folder, double alpha = 0.01, const std::string& fault = "") const {
     json j;
-    j["format"] = "trigrasp regression gate 3";
+    j["format"] = "trigrasp regression gate 4";
     j["alpha"] = alpha;
     j["fault"] = fault;
     j["identity"] = json::object();
     j["plans"] = json::parse(ReadFileText(folder + "/planning.json"));
     j["columns"] =
         "trial,seed,s1,s2,s3,status,held,held_directions,directions,max_displacement,max_rotation_deg,"
-        "held_by_direction";
+        "held_by_direction,breaking_magnitude,breaking_by_direction";
     json rows = json::array();
     for (const GateRow& r : ReadGateRows(folder)) {
       json trials = json::array();
       for (const GateTrial& t : r.trials) {
-        trials.push_back(
-            std::to_string(t.trial) + "," + t.seed + "," + Printf("%.9f,%.9f,%.9f", t.s[0], t.s[1], t.s[2]) + ",ok," +
-            (t.held ? "1" : "0") + "," + std::to_string(t.held_directions) + "," + std::to_string(t.directions) + "," +
-            Printf("%.6g", t.max_displacement) + "," + Printf("%.6g", t.max_rotation_deg) + "," + t.held_by_direction);
+        trials.push_back(std::to_string(t.trial) + "," + t.seed + "," +
+                         Printf("%.9f,%.9f,%.9f", t.s[0], t.s[1], t.s[2]) + ",ok," + (t.held ? "1" : "0") + "," +
+                         std::to_string(t.held_directions) + "," + std::to_string(t.directions) + "," +
+                         Printf("%.6g", t.max_displacement) + "," + Printf("%.6g", t.max_rotation_deg) + "," +
+                         t.held_by_direction + "," + Breaking(Trial{.breaking = t.breaking_by_direction}));
       }
       rows.push_back({{"object", r.labels.object},
                       {"mu", r.labels.mu},
@@ -292,6 +303,54 @@ TEST_F(GateTest, EachDirectionsOutcomeIsComparedPairByPair) {
   EXPECT_NE(ThrownMessage([&] {
               ReadGateRows(Folder("bad", bad, Plans()));
             }).find("held_by_direction 'HHx' must be one H or x per direction (26)"),
+            std::string::npos);
+}
+
+// Breaking magnitudes, where a sweep ran: a change that moves them (even
+// one no held outcome sees) fails in its direction, on the weakest
+// direction's and on each pair's directions by majority; a tie within the
+// printed digits does not.
+TEST_F(GateTest, BreakingMagnitudesAreComparedPairByPair) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.2, 3.0);
+  for (Trial& t : trials_) {
+    t.held = true;
+    t.held_directions = 26;
+    for (int d = 0; d < 26; ++d) t.breaking.push_back(u(rng));
+  }
+  const std::string base = Folder("base", trials_, Plans());
+  const GateBaseline b = ReadGateBaseline(Baseline(base));
+  const GateResult same = RunGate(b, base);
+  EXPECT_TRUE(same.moves.empty()) << GateMarkdown(same, "b");
+  // 2 rows and 7 pools, now with the two breaking measures.
+  EXPECT_EQ(same.tests, (2u + 7u) * 6u + 3u * 26u);
+  std::vector<Trial> tie = trials_, weaker = trials_, stronger = trials_;
+  for (Trial& t : tie) t.breaking[3] *= 1.000001;
+  EXPECT_TRUE(RunGate(b, Folder("tie", tie, Plans())).moves.empty());
+  // One direction (not the weakest) of every trial breaks 3% earlier.
+  for (Trial& t : weaker) {
+    const size_t strongest =
+        static_cast<size_t>(std::max_element(t.breaking.begin(), t.breaking.end()) - t.breaking.begin());
+    t.breaking[strongest] *= 0.97;
+  }
+  const GateResult w = RunGate(b, Folder("weaker", weaker, Plans()));
+  EXPECT_TRUE(Moved(w, "breaking_by_direction", "worse", "pooled all rows")) << GateMarkdown(w, "b");
+  EXPECT_FALSE(Moved(w, "breaking_magnitude", "worse"));
+  EXPECT_FALSE(Moved(w, "held", "worse"));
+  EXPECT_NE(w.replay.find("breaking "), std::string::npos) << w.replay;
+  // Every direction holds 3% more: lenient, on both measures, and said so.
+  for (Trial& t : stronger)
+    for (double& x : t.breaking) x *= 1.03;
+  const GateResult s = RunGate(b, Folder("stronger", stronger, Plans()));
+  EXPECT_TRUE(Moved(s, "breaking_magnitude", "lenient", "pooled all rows")) << GateMarkdown(s, "b");
+  EXPECT_TRUE(Moved(s, "breaking_by_direction", "lenient", "pooled all rows"));
+  EXPECT_NE(GateMarkdown(s, "b").find("Lenient: grasps hold more"), std::string::npos);
+  // A malformed field is named.
+  std::vector<Trial> bad = trials_;
+  bad[0].breaking.pop_back();
+  EXPECT_NE(ThrownMessage([&] {
+              ReadGateRows(Folder("bad", bad, Plans()));
+            }).find("breaking_by_direction has 25 values, one per direction (26) expected"),
             std::string::npos);
 }
 

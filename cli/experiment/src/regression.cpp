@@ -34,18 +34,21 @@ namespace {
 
 // The baseline's format: a baseline of the old held-count format, or of
 // any other, is refused with a message saying to rewrite it.
-constexpr const char* kGateFormat = "trigrasp regression gate 3";
+constexpr const char* kGateFormat = "trigrasp regression gate 4";
 
 // The trial columns a baseline keeps, after the cell's labels, in this order.
 constexpr const char* kBaselineTrialColumns =
-    "trial,seed,s1,s2,s3,status,held,held_directions,directions,max_displacement,max_rotation_deg,held_by_direction";
+    "trial,seed,s1,s2,s3,status,held,held_directions,directions,max_displacement,max_rotation_deg,held_by_direction,"
+    "breaking_magnitude,breaking_by_direction";
 
 // Contacts are printed with 9 decimals: two runs pair when they agree to
 // well within that.
 constexpr double kContactTolerance = 1e-6;
 // Displacements and rotations are printed with 6 significant digits: a pair
 // differing by less than a few units of the last digit is a tie (the
-// last-bit differences of another compiler or optimisation level).
+// last-bit differences of another compiler or optimisation level). So are
+// breaking magnitudes, and they are exact sums of halvings of the cell's
+// magnitude: two that differ moved by a bisection step at least.
 constexpr double kMeasureTolerance = 2e-5;
 
 // Random contacts per certified arc triple in the re-check, and their seed.
@@ -89,6 +92,18 @@ GateTrial ParseTrial(const std::vector<std::string>& f, const Columns& c, const 
          t.held_by_direction.find_first_not_of(std::string{kDirectionHeld, kDirectionNotHeld}) != std::string::npos))
       throw InputError(where + ": held_by_direction '" + t.held_by_direction + "' must be one " + kDirectionHeld +
                        " or " + kDirectionNotHeld + " per direction (" + std::to_string(t.directions) + ")");
+    // The sweep's columns, on the trials a sweep ran ([sweep]).
+    if (c.Has("breaking_by_direction") && !field("breaking_by_direction").empty()) {
+      for (const std::string& b : Split(field("breaking_by_direction"), kBreakingSeparator)) {
+        t.breaking_by_direction.push_back(ParseNumber(where + ": breaking_by_direction", b));
+        if (!(t.breaking_by_direction.back() >= 0.0))
+          throw InputError(where + ": breaking_by_direction '" + b + "' is negative");
+      }
+      if (static_cast<int>(t.breaking_by_direction.size()) != t.directions)
+        throw InputError(where + ": breaking_by_direction has " + std::to_string(t.breaking_by_direction.size()) +
+                         " values, one per direction (" + std::to_string(t.directions) + ") expected");
+      t.breaking = number("breaking_magnitude");
+    }
   }
   return t;
 }
@@ -161,14 +176,24 @@ std::string Join(const std::vector<std::string>& items, size_t limit) {
   return out;
 }
 
-// Paired counts of one row or pool: for each measure, pairs that moved
-// worse and lenient, and the sums of both sides.
-enum Measure { kHeld, kHeldDirections, kDisplacement, kRotation, kMeasures };
-constexpr const char* kMeasureNames[kMeasures] = {"held", "held_directions", "max_displacement", "max_rotation_deg"};
+// Paired counts of one row or pool: for each measure, the pairs that have
+// it on both sides, how many moved worse and lenient, and the sums of both
+// sides.
+enum Measure { kHeld, kHeldDirections, kDisplacement, kRotation, kBreaking, kBreakingByDirection, kMeasures };
+constexpr const char* kMeasureNames[kMeasures] = {
+    "held", "held_directions", "max_displacement", "max_rotation_deg", "breaking_magnitude", "breaking_by_direction"};
+
+// Whether a + b differ beyond the tie tolerance of printed measures.
+bool Differ(double a, double b) { return std::abs(a - b) > kMeasureTolerance * std::max(std::abs(a), std::abs(b)); }
+
+double Mean(const std::vector<double>& v) {
+  double sum = 0.0;
+  for (const double x : v) sum += x;
+  return v.empty() ? 0.0 : sum / static_cast<double>(v.size());
+}
 
 struct Tally {
-  long long pairs = 0;
-  std::array<long long, kMeasures> worse{}, lenient{};
+  std::array<long long, kMeasures> pairs{}, worse{}, lenient{};
   std::array<double, kMeasures> base_sum{}, now_sum{};
   // Direction by direction (held_by_direction), on the pairs that have it:
   // how many pairs, and per direction the pairs lost (worse) and gained
@@ -181,20 +206,35 @@ struct Tally {
       if (v->size() < directions) v->resize(directions, 0);
   }
 
+  // One pair of measure @p m: the two values and the gain (> 0: the now
+  // side holds more, lenient; < 0: worse; 0: a tie).
+  void Score(int m, double base, double now, double gain) {
+    ++pairs[m];
+    base_sum[m] += base;
+    now_sum[m] += now;
+    if (gain < 0) ++worse[m];
+    if (gain > 0) ++lenient[m];
+  }
+
   void Add(const GateTrial& b, const GateTrial& n) {
-    ++pairs;
-    const std::array<double, kMeasures> bv = {b.held ? 1.0 : 0.0, static_cast<double>(b.held_directions),
-                                              b.max_displacement, b.max_rotation_deg};
-    const std::array<double, kMeasures> nv = {n.held ? 1.0 : 0.0, static_cast<double>(n.held_directions),
-                                              n.max_displacement, n.max_rotation_deg};
-    for (int m = 0; m < kMeasures; ++m) {
-      base_sum[m] += bv[m];
-      now_sum[m] += nv[m];
-      const double tol = m >= kDisplacement ? kMeasureTolerance * std::max(std::abs(bv[m]), std::abs(nv[m])) : 0.0;
-      // Held and held directions are better when larger, displacement and rotation when smaller.
-      const double gain = m >= kDisplacement ? bv[m] - nv[m] : nv[m] - bv[m];
-      if (gain < -tol) ++worse[m];
-      if (gain > tol) ++lenient[m];
+    // Held, held directions and breaking magnitudes are better when larger,
+    // displacement and rotation when smaller.
+    Score(kHeld, b.held, n.held, static_cast<double>(n.held) - b.held);
+    Score(kHeldDirections, b.held_directions, n.held_directions, n.held_directions - b.held_directions);
+    Score(kDisplacement, b.max_displacement, n.max_displacement,
+          Differ(b.max_displacement, n.max_displacement) ? b.max_displacement - n.max_displacement : 0.0);
+    Score(kRotation, b.max_rotation_deg, n.max_rotation_deg,
+          Differ(b.max_rotation_deg, n.max_rotation_deg) ? b.max_rotation_deg - n.max_rotation_deg : 0.0);
+    const auto &bb = b.breaking_by_direction, &nb = n.breaking_by_direction;
+    if (!bb.empty() && bb.size() == nb.size()) {
+      Score(kBreaking, b.breaking, n.breaking, Differ(b.breaking, n.breaking) ? n.breaking - b.breaking : 0.0);
+      // A pair moves the way most of its directions' breaking magnitudes do.
+      long long up = 0, down = 0;
+      for (size_t d = 0; d < bb.size(); ++d) {
+        if (!Differ(bb[d], nb[d])) continue;
+        (nb[d] > bb[d] ? up : down) += 1;
+      }
+      Score(kBreakingByDirection, Mean(bb), Mean(nb), static_cast<double>(up - down));
     }
     const std::string &bd = b.held_by_direction, &nd = n.held_by_direction;
     if (bd.empty() || bd.size() != nd.size()) return;  // not recorded on a side
@@ -209,8 +249,8 @@ struct Tally {
     }
   }
   void Add(const Tally& o) {
-    pairs += o.pairs;
     for (int m = 0; m < kMeasures; ++m) {
+      pairs[m] += o.pairs[m];
       worse[m] += o.worse[m];
       lenient[m] += o.lenient[m];
       base_sum[m] += o.base_sum[m];
@@ -236,8 +276,8 @@ struct Tally {
 
 std::string MeasureValue(const Tally& t, int m, bool base) {
   const double sum = base ? t.base_sum[m] : t.now_sum[m];
-  if (m == kHeld) return Printf("%.0f/%lld held", sum, t.pairs);
-  const double mean = t.pairs ? sum / static_cast<double>(t.pairs) : 0.0;
+  if (m == kHeld) return Printf("%.0f/%lld held", sum, t.pairs[m]);
+  const double mean = t.pairs[m] ? sum / static_cast<double>(t.pairs[m]) : 0.0;
   return "mean " + Significant(mean, 4);
 }
 
@@ -387,6 +427,8 @@ std::string ReplayLine(const CellLabels& l, const GateTrial& t, const Experiment
                      l.engine;
   if (spec && spec->protocol.directions != sim::ProtocolParams{}.directions)
     line += " --directions " + std::to_string(spec->protocol.directions);
+  if (spec && spec->sweep && !t.breaking_by_direction.empty())
+    line += " --sweep --bisections " + std::to_string(spec->sweep->bisections);
   return line;
 }
 
@@ -394,7 +436,9 @@ std::string TrialSummary(const GateTrial& t) {
   if (t.status != "ok") return t.status + " seed " + t.seed;
   return Printf("held %d, %d/%d directions%s, displacement %s, rotation %s deg", t.held ? 1 : 0, t.held_directions,
                 t.directions, t.held_by_direction.empty() ? "" : (" " + t.held_by_direction).c_str(),
-                Significant(t.max_displacement, 6).c_str(), Significant(t.max_rotation_deg, 6).c_str());
+                Significant(t.max_displacement, 6).c_str(), Significant(t.max_rotation_deg, 6).c_str()) +
+         (t.breaking_by_direction.empty() ? std::string()
+                                          : ", breaking " + Significant(t.breaking, 6) + " F (weakest direction)");
 }
 
 }  // namespace
@@ -578,7 +622,9 @@ void WriteGateBaseline(const ExperimentSpec& spec, const std::string& dir, const
   j["gate"] =
       "trials paired by seed with every run of the spec; per row and pooled per engine and over all rows, exact "
       "McNemar (held) and sign tests (held_directions, max_displacement, max_rotation_deg) in both directions, "
-      "and per direction (held_by_direction, exact McNemar, pooled per engine and magnitude and over all rows), "
+      "breaking magnitudes where a sweep ran (the weakest direction's, and each pair's directions by majority; "
+      "exact sign tests), and per direction (held_by_direction, exact McNemar, pooled per engine and magnitude and "
+      "over all rows), "
       "Bonferroni at alpha; the plans must not move; every gated grasp's certified arcs re-checked "
       "(docs/experiments.md)";
   j["alpha"] = alpha;
@@ -605,17 +651,36 @@ void WriteGateBaseline(const ExperimentSpec& spec, const std::string& dir, const
   WriteFileAtomic(path, j.dump(1) + "\n");
 }
 
-GateResult RunGate(const GateBaseline& baseline, const std::string& dir, const ExperimentSpec* spec) {
-  GateResult r;
-  r.alpha = baseline.alpha;
-  const fs::path meta_path = fs::path(dir) / "experiment.json", plan_path = fs::path(dir) / "planning.json";
-  const json meta = ParseJsonText(ReadFileText(meta_path.string(), "read"), meta_path.string());
-  const json plans = ParseJsonText(ReadFileText(plan_path.string(), "read"), plan_path.string());
+namespace {
+
+// One baseline row, the run's row it pairs with, and their tally.
+struct Scored {
+  const GateRow* base = nullptr;
+  const GateRow* now = nullptr;
+  Tally tally;
+  size_t unpaired = 0;
+  std::string unpaired_example;
+};
+
+// Every row paired, and the pools where a change of the physics or the
+// planner adds up (each engine, engine and magnitude, arm, object and mu,
+// everything), with the pools also compared direction by direction (each
+// direction's held outcome) and their rows.
+struct Pairing {
+  std::vector<Scored> scored;
+  std::map<std::string, Tally> pools;
+  std::map<std::string, std::vector<size_t>> direction_pools;
+};
+
+// The baseline's objects the run left out: the spec's skipped objects, or
+// (a folder checked without its spec) the silhouettes the folder does not
+// list. Each gets a note.
+std::set<std::string> SkippedObjects(const GateBaseline& baseline, const json& meta, const std::string& meta_path,
+                                     const ExperimentSpec* spec, GateResult& r) {
   std::set<std::string> skipped = SkippedNames(spec);
   if (!spec) {
-    // A folder's run skipped the baseline's silhouettes it does not list.
     std::set<std::string> ran;
-    ReadJsonFields(meta_path.string(), [&] {
+    ReadJsonFields(meta_path, [&] {
       for (const auto& o : meta.at("objects")) ran.insert(o.at("name").get<std::string>());
     });
     for (const auto& o : json::parse(baseline.identity_text).value("objects", json::array())) {
@@ -628,23 +693,38 @@ GateResult RunGate(const GateBaseline& baseline, const std::string& dir, const E
     r.notes.push_back("object " + s +
                       " skipped: its dataset folder is absent (the spec marks it optional); its rows "
                       "and plans are not checked");
-  const std::vector<GateRow> now = ReadGateRows(dir);
+  return skipped;
+}
+
+std::string TrialKey(const GateTrial& t) {
+  return Printf("seed %s, contacts %.6f,%.6f,%.6f, %s", t.seed.c_str(), t.s[0], t.s[1], t.s[2], t.status.c_str());
+}
+
+// Pairs trial t of row @p b with the run's (same seed, contacts, status
+// and directions) and tallies it; an unpaired trial is counted, the first
+// one described.
+void PairTrial(const GateTrial* bt, const GateTrial* nt, size_t t, Scored& s, GateResult& r) {
+  const bool paired =
+      bt && nt && bt->seed == nt->seed && bt->status == nt->status &&
+      std::abs(bt->s[0] - nt->s[0]) <= kContactTolerance && std::abs(bt->s[1] - nt->s[1]) <= kContactTolerance &&
+      std::abs(bt->s[2] - nt->s[2]) <= kContactTolerance && (bt->status != "ok" || bt->directions == nt->directions);
+  if (paired) {
+    ++r.trials;
+    if (bt->status == "ok") s.tally.Add(*bt, *nt);
+    return;
+  }
+  if (s.unpaired++ > 0) return;
+  s.unpaired_example = "trial " + std::to_string(t + 1) + ": " + (bt ? TrialKey(*bt) : std::string("absent")) + " -> " +
+                       (nt ? TrialKey(*nt) : std::string("absent"));
+  if (bt && nt && bt->status == "ok" && nt->status == "ok" && bt->directions != nt->directions)
+    s.unpaired_example += Printf(" (%d -> %d directions)", bt->directions, nt->directions);
+}
+
+Pairing PairRows(const GateBaseline& baseline, const std::vector<GateRow>& now, const std::set<std::string>& skipped,
+                 GateResult& r) {
   std::map<std::string, const GateRow*> now_by;
   for (const GateRow& row : now) now_by[RowKey(row.labels)] = &row;
-
-  // Pair every trial; tally each row, each engine and everything.
-  struct Scored {
-    const GateRow* base = nullptr;
-    const GateRow* now = nullptr;
-    Tally tally;
-    size_t unpaired = 0;
-    std::string unpaired_example;
-  };
-  std::vector<Scored> scored;
-  std::map<std::string, Tally> pools;
-  // The pools whose trials are also compared direction by direction (each
-  // direction's held outcome, its own McNemar test), and their rows.
-  std::map<std::string, std::vector<size_t>> direction_pools;
+  Pairing out;
   for (const GateRow& b : baseline.rows) {
     if (skipped.count(b.labels.object)) continue;
     const auto it = now_by.find(RowKey(b.labels));
@@ -655,77 +735,58 @@ GateResult RunGate(const GateBaseline& baseline, const std::string& dir, const E
     Scored s{&b, it->second, {}, 0, ""};
     const size_t n = std::max(b.trials.size(), it->second->trials.size());
     for (size_t t = 0; t < n; ++t) {
-      const GateTrial* bt = t < b.trials.size() ? &b.trials[t] : nullptr;
-      const GateTrial* nt = t < it->second->trials.size() ? &it->second->trials[t] : nullptr;
-      const bool paired = bt && nt && bt->seed == nt->seed && bt->status == nt->status &&
-                          std::abs(bt->s[0] - nt->s[0]) <= kContactTolerance &&
-                          std::abs(bt->s[1] - nt->s[1]) <= kContactTolerance &&
-                          std::abs(bt->s[2] - nt->s[2]) <= kContactTolerance &&
-                          (bt->status != "ok" || bt->directions == nt->directions);
-      if (!paired) {
-        if (s.unpaired++ == 0) {
-          s.unpaired_example = "trial " + std::to_string(t + 1) + ": " +
-                               (bt ? Printf("seed %s, contacts %.6f,%.6f,%.6f, %s", bt->seed.c_str(), bt->s[0],
-                                            bt->s[1], bt->s[2], bt->status.c_str())
-                                   : std::string("absent")) +
-                               " -> " +
-                               (nt ? Printf("seed %s, contacts %.6f,%.6f,%.6f, %s", nt->seed.c_str(), nt->s[0],
-                                            nt->s[1], nt->s[2], nt->status.c_str())
-                                   : std::string("absent"));
-          if (bt && nt && bt->status == "ok" && nt->status == "ok" && bt->directions != nt->directions)
-            s.unpaired_example += Printf(" (%d -> %d directions)", bt->directions, nt->directions);
-        }
-        continue;
-      }
-      ++r.trials;
-      if (bt->status == "ok") s.tally.Add(*bt, *nt);
+      PairTrial(t < b.trials.size() ? &b.trials[t] : nullptr,
+                t < it->second->trials.size() ? &it->second->trials[t] : nullptr, t, s, r);
     }
-    // Pools where a change of the physics or the planner adds up: each
-    // engine (and magnitude), arm, object and mu, and everything.
     const CellLabels& l = b.labels;
     for (const std::string& pool :
          {"pooled " + l.engine, "pooled " + l.engine + " magnitude=" + l.magnitude, "pooled " + l.method,
           "pooled " + l.object + " mu=" + l.mu, std::string("pooled all rows")})
-      pools[pool].Add(s.tally);
+      out.pools[pool].Add(s.tally);
     for (const std::string& pool : {"pooled " + l.engine + " magnitude=" + l.magnitude, std::string("pooled all rows")})
-      direction_pools[pool].push_back(scored.size());
-    scored.push_back(s);
+      out.direction_pools[pool].push_back(out.scored.size());
+    out.scored.push_back(s);
   }
-  r.rows = scored.size();
+  r.rows = out.scored.size();
+  return out;
+}
 
-  // Bonferroni over every test: each row and pool, each measure; each test
-  // two-sided (a change either way fails, named by the side it went).
+// Every paired test, two-sided (a change either way fails, named by the
+// side it went), Bonferroni over all of them: each row and pool with each
+// measure it has pairs of, and each direction's held outcome in the
+// direction pools. Returns the rows that moved.
+std::set<const GateRow*> TestPairs(const Pairing& pairing, double alpha, GateResult& r) {
   size_t directions = 0;
-  for (const auto& [name, members] : direction_pools)
-    directions = std::max(directions, pools[name].direction_worse.size());
-  r.tests = (scored.size() + pools.size()) * kMeasures + direction_pools.size() * directions;
-  const double alpha_test = r.tests ? baseline.alpha / static_cast<double>(r.tests) : baseline.alpha;
+  for (const auto& [name, members] : pairing.direction_pools)
+    directions = std::max(directions, pairing.pools.at(name).direction_worse.size());
+  r.tests = pairing.direction_pools.size() * directions;
+  const auto count_tests = [&](const Tally& t) {
+    for (int m = 0; m < kMeasures; ++m) r.tests += t.pairs[m] > 0 ? 1 : 0;
+  };
+  for (const Scored& s : pairing.scored) count_tests(s.tally);
+  for (const auto& [name, t] : pairing.pools) count_tests(t);
+  const double alpha_test = r.tests ? alpha / static_cast<double>(r.tests) : alpha;
   std::set<const GateRow*> moved_rows;
   // A row alone rarely reaches alpha_test; the rows that moved at alpha
   // itself are listed as well, to show where a pooled move comes from.
-  std::vector<GateMove> row_moves;
   const auto test = [&](const std::string& name, const Tally& t, const GateRow* row) {
     for (int m = 0; m < kMeasures; ++m) {
+      if (t.pairs[m] == 0) continue;
       const double p = SignTestPValue(t.worse[m], t.lenient[m]);
-      if (p >= (row ? baseline.alpha : alpha_test)) continue;
-      const bool worse = t.worse[m] > t.lenient[m];
+      if (p >= (row ? alpha : alpha_test)) continue;
       GateMove move{name,
                     kMeasureNames[m],
                     MeasureValue(t, m, true),
                     MeasureValue(t, m, false),
-                    Printf("%lld of %lld pairs worse, %lld better (%s)", t.worse[m], t.pairs, t.lenient[m],
+                    Printf("%lld of %lld pairs worse, %lld better (%s)", t.worse[m], t.pairs[m], t.lenient[m],
                            m == kHeld ? "exact McNemar" : "exact sign test"),
                     p,
-                    worse ? "worse" : "lenient"};
-      if (p < alpha_test) {
-        r.moves.push_back(move);
-      } else {
-        row_moves.push_back(move);
-      }
+                    t.worse[m] > t.lenient[m] ? "worse" : "lenient"};
+      (p < alpha_test ? r.moves : r.row_moves).push_back(move);
       if (row) moved_rows.insert(row);
     }
   };
-  for (const Scored& s : scored) {
+  for (const Scored& s : pairing.scored) {
     if (s.unpaired > 0) {
       r.moves.push_back({RowName(s.base->labels), "pairing", std::to_string(s.base->trials.size()) + " trials",
                          std::to_string(s.now->trials.size()) + " trials",
@@ -738,14 +799,14 @@ GateResult RunGate(const GateBaseline& baseline, const std::string& dir, const E
     }
     test(RowName(s.base->labels), s.tally, s.now);
   }
-  for (const auto& [name, t] : pools) test(name, t, nullptr);
+  for (const auto& [name, t] : pairing.pools) test(name, t, nullptr);
   // Each direction's held outcome, pair by pair (exact McNemar, two-sided):
   // a change that moves which directions hold, even one that keeps their
   // number, names the direction.
   const std::vector<Eigen::Vector3d> directions_run =
       directions > 0 ? sim::DisturbanceDirections(static_cast<int>(directions)) : std::vector<Eigen::Vector3d>{};
-  for (const auto& [name, members] : direction_pools) {
-    const Tally& t = pools.at(name);
+  for (const auto& [name, members] : pairing.direction_pools) {
+    const Tally& t = pairing.pools.at(name);
     for (size_t d = 0; d < t.direction_worse.size(); ++d) {
       const double p = SignTestPValue(t.direction_worse[d], t.direction_lenient[d]);
       if (p >= alpha_test) continue;
@@ -758,21 +819,27 @@ GateResult RunGate(const GateBaseline& baseline, const std::string& dir, const E
                   t.direction_lenient[d]),
            p, t.direction_worse[d] > t.direction_lenient[d] ? "worse" : "lenient"});
       for (const size_t i : members) {
-        const Tally& row = scored[i].tally;
+        const Tally& row = pairing.scored[i].tally;
         if (d < row.direction_worse.size() && row.direction_worse[d] + row.direction_lenient[d] > 0)
-          moved_rows.insert(scored[i].now);
+          moved_rows.insert(pairing.scored[i].now);
       }
     }
   }
   long long without_directions = 0;
-  for (const Scored& s : scored) without_directions += s.tally.pairs - s.tally.direction_pairs;
+  for (const Scored& s : pairing.scored) without_directions += s.tally.pairs[kHeld] - s.tally.direction_pairs;
   if (without_directions > 0)
     r.notes.push_back(std::to_string(without_directions) +
                       " pairs without each direction's outcome on a side (held_by_direction, a folder or "
                       "baseline written before it): compared on the other measures only");
+  return moved_rows;
+}
 
-  // The plans, and the soundness of every gated grasp's arcs.
-  ReadJsonFields(plan_path.string(), [&] {
+// The plans against the baseline's, and (with the spec) the soundness of
+// every gated grasp's certified arcs by the reference force-closure test.
+void CheckPlans(const GateBaseline& baseline, const json& plans, const json& meta, const std::vector<GateRow>& now,
+                const std::set<std::string>& skipped, const ExperimentSpec* spec, const std::string& plan_path,
+                GateResult& r) {
+  ReadJsonFields(plan_path, [&] {
     ComparePlans(json::parse(baseline.plans_text), plans, meta, now, skipped, r);
     if (!spec) {
       r.notes.push_back("certified arcs not re-checked: the spec is needed (trigrasp experiment SPEC --check)");
@@ -792,48 +859,77 @@ GateResult RunGate(const GateBaseline& baseline, const std::string& dir, const E
       }
     }
   });
+}
 
-  if (r.moves.empty()) {
-    moved_rows.clear();  // a row's move at alpha alone is within the family's noise
-  } else {
-    r.row_moves = std::move(row_moves);
+// How much one trial changed: its pairing or status first, then a flipped
+// verdict, the directions that flipped or whose breaking magnitude moved,
+// then the relative change of displacement and rotation.
+double ChangeScore(const GateTrial& b, const GateTrial& n) {
+  double score = b.status != n.status || b.seed != n.seed ? 1e12 : 0.0;
+  if (b.status != "ok" || n.status != "ok") return score;
+  int breaking_moved = 0;
+  if (b.breaking_by_direction.size() == n.breaking_by_direction.size()) {
+    for (size_t d = 0; d < b.breaking_by_direction.size(); ++d)
+      breaking_moved += Differ(b.breaking_by_direction[d], n.breaking_by_direction[d]) ? 1 : 0;
   }
-  // The most changed trial of a row that moved: a flipped verdict first,
-  // then the largest relative change of displacement or rotation.
+  return score + (b.held != n.held ? 1e9 : 0.0) +
+         std::max(std::abs(b.held_directions - n.held_directions), Tally::DirectionsFlipped(b, n)) * 1e6 +
+         breaking_moved * 1e3 +
+         std::abs(n.max_displacement - b.max_displacement) / (std::abs(b.max_displacement) + 1e-9) +
+         std::abs(n.max_rotation_deg - b.max_rotation_deg) / (std::abs(b.max_rotation_deg) + 1e-9);
+}
+
+// The replay line of the most changed trial of a row that moved, with what
+// the spec sets that simulate does not.
+std::string MostChangedReplay(const Pairing& pairing, const std::set<const GateRow*>& moved_rows,
+                              const ExperimentSpec* spec) {
+  std::string replay;
   double best = -1.0;
-  for (const Scored& s : scored) {
+  for (const Scored& s : pairing.scored) {
     if (!moved_rows.count(s.now)) continue;
     for (size_t t = 0; t < std::min(s.base->trials.size(), s.now->trials.size()); ++t) {
       const GateTrial &b = s.base->trials[t], &n = s.now->trials[t];
       if (n.status != "ok" && n.status != "rejected") continue;
-      double score = 0.0;
-      if (b.status != n.status || b.seed != n.seed) score = 1e12;
-      if (b.status == "ok" && n.status == "ok") {
-        score += (b.held != n.held ? 1e9 : 0.0) +
-                 std::max(std::abs(b.held_directions - n.held_directions), Tally::DirectionsFlipped(b, n)) * 1e6 +
-                 std::abs(n.max_displacement - b.max_displacement) / (std::abs(b.max_displacement) + 1e-9) +
-                 std::abs(n.max_rotation_deg - b.max_rotation_deg) / (std::abs(b.max_rotation_deg) + 1e-9);
-      }
-      if (score > best) {
-        best = score;
-        r.replay = ReplayLine(s.now->labels, n, spec) + "\n  (" + RowName(s.now->labels) + ", trial " +
-                   std::to_string(t + 1) + ": baseline " + TrialSummary(b) + "; now " + TrialSummary(n) + ")";
-      }
+      const double score = ChangeScore(b, n);
+      if (score <= best) continue;
+      best = score;
+      replay = ReplayLine(s.now->labels, n, spec) + "\n  (" + RowName(s.now->labels) + ", trial " +
+               std::to_string(t + 1) + ": baseline " + TrialSummary(b) + "; now " + TrialSummary(n) + ")";
     }
   }
-  if (!r.replay.empty() && spec) {
-    std::vector<std::string> differ;
-    const sim::ProtocolParams defaults;
-    ForEachProtocolField(spec->protocol, [&](const char* name, const auto& v) {
-      ForEachProtocolField(defaults, [&](const char* dname, const auto& dv) {
-        if (std::string(name) == dname && std::string(name) != "magnitude" && std::string(name) != "directions" &&
-            static_cast<double>(v) != static_cast<double>(dv))
-          differ.push_back(name);
-      });
+  if (replay.empty() || !spec) return replay;
+  std::vector<std::string> differ;
+  const sim::ProtocolParams defaults;
+  ForEachProtocolField(spec->protocol, [&](const char* name, const auto& v) {
+    ForEachProtocolField(defaults, [&](const char* dname, const auto& dv) {
+      if (std::string(name) == dname && std::string(name) != "magnitude" && std::string(name) != "directions" &&
+          static_cast<double>(v) != static_cast<double>(dv))
+        differ.push_back(name);
     });
-    if (!differ.empty())
-      r.replay += "\n  (simulate runs the default protocol; the spec differs in " + Join(differ, 16) + ")";
+  });
+  if (!differ.empty())
+    replay += "\n  (simulate runs the default protocol; the spec differs in " + Join(differ, 16) + ")";
+  return replay;
+}
+
+}  // namespace
+
+GateResult RunGate(const GateBaseline& baseline, const std::string& dir, const ExperimentSpec* spec) {
+  GateResult r;
+  r.alpha = baseline.alpha;
+  const fs::path meta_path = fs::path(dir) / "experiment.json", plan_path = fs::path(dir) / "planning.json";
+  const json meta = ParseJsonText(ReadFileText(meta_path.string(), "read"), meta_path.string());
+  const json plans = ParseJsonText(ReadFileText(plan_path.string(), "read"), plan_path.string());
+  const std::set<std::string> skipped = SkippedObjects(baseline, meta, meta_path.string(), spec, r);
+  const std::vector<GateRow> now = ReadGateRows(dir);
+  const Pairing pairing = PairRows(baseline, now, skipped, r);
+  std::set<const GateRow*> moved_rows = TestPairs(pairing, baseline.alpha, r);
+  CheckPlans(baseline, plans, meta, now, skipped, spec, plan_path.string(), r);
+  if (r.moves.empty()) {
+    moved_rows.clear();  // a row's move at alpha alone is within the family's noise
+    r.row_moves.clear();
   }
+  r.replay = MostChangedReplay(pairing, moved_rows, spec);
   return r;
 }
 
@@ -860,6 +956,11 @@ std::string GateMarkdown(const GateResult& r, const std::string& baseline_source
       md << "| " << m.row << " | " << m.measure << " | " << m.baseline << " | " << m.now << " | " << m.effect << " | "
          << Printf("%.2g", m.p) << " | " << m.direction << " |\n";
     }
+  }
+  const auto lenient = [](const GateMove& m) { return m.direction == "lenient"; };
+  if (std::any_of(r.moves.begin(), r.moves.end(), lenient)) {
+    md << "\nLenient: grasps hold more, or move less, than in the baseline - what fewer or weaker disturbances, a "
+          "shorter hold or a softer held threshold would do. A gate fails on it as on a regression.\n";
   }
   for (const std::string& n : r.notes) md << "\nNote: " << n << "\n";
   if (!r.replay.empty()) md << "\nReplay of the most changed trial:\n\n    " << r.replay << "\n";

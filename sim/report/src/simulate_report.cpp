@@ -150,7 +150,7 @@ std::array<double, 3> ParseContacts(const std::string& text) {
 
 SimulateReport RunSimulateReport(const std::vector<const Engine*>& engines, const Object& object,
                                  const std::string& object_path, const std::array<double, 3>& s, double mu,
-                                 const ProtocolParams& params, bool sweep, bool trace) {
+                                 const ProtocolParams& params, std::optional<int> sweep, bool trace) {
   if (engines.empty()) throw InputError("simulate: no engine");
   SimulateReport report;
   report.object = PrepareObject(object);
@@ -160,20 +160,18 @@ SimulateReport RunSimulateReport(const std::vector<const Engine*>& engines, cons
     SimulateRun run;
     run.engine = engine->Info();
     run.grasp = PrepareGrasp(report.object, s, mu, params, run.engine.polygon_skin);
-    // simulate --sweep: FindBreakingMagnitude's default bisections.
-    const std::optional<int> bisections = sweep ? std::optional<int>(10) : std::nullopt;
     if (trace) {
       const TracingEngine traced(*engine);
-      run.trial = RunTrial(traced, report.object, run.grasp, params, bisections);
+      run.trial = RunTrial(traced, report.object, run.grasp, params, sweep);
       for (auto& file : RenderTrialTrace(report.object, run.grasp, params, run.trial, traced.worlds(), run.engine.name,
                                          engines.size() > 1 ? run.engine.name + "/" : "")) {
         report.trace_files.push_back(std::move(file));
       }
     } else {
-      run.trial = RunTrial(*engine, report.object, run.grasp, params, bisections);
+      run.trial = RunTrial(*engine, report.object, run.grasp, params, sweep);
     }
     runs.push_back(RunJson(report.object, run, object_path, mu, params, dirs));
-    report.summary += RunSummary(report.object, run, s, mu, params, dirs, sweep);
+    report.summary += RunSummary(report.object, run, s, mu, params, dirs, sweep.has_value());
     report.runs.push_back(std::move(run));
   }
   report.held = true;

@@ -190,11 +190,16 @@ struct TrialResult : TrialVerdict {
 TrialResult RunTrial(const Engine& engine, const SimObject& object, const GraspSetup& grasp,
                      const ProtocolParams& params, std::optional<int> sweep_bisections = std::nullopt);
 
+/// Bisections of a breaking-magnitude sweep unless asked otherwise
+/// (`simulate --sweep`, an experiment's [sweep]).
+inline constexpr int kDefaultBisections = 10;
+
 /// The largest magnitude (relative to F) held in @p direction: doubling from
 /// params.magnitude, then @p bisections halvings of the bracket, every run
 /// from one settle. 0 when even the undisturbed grasp is not held; capped at
 /// 2^10 * params.magnitude.
 double FindBreakingMagnitude(const Engine& engine, const SimObject& object, const GraspSetup& grasp,
-                             const Eigen::Vector3d& direction, const ProtocolParams& params, int bisections = 10);
+                             const Eigen::Vector3d& direction, const ProtocolParams& params,
+                             int bisections = kDefaultBisections);
 
 }  // namespace trigrasp::sim

@@ -41,6 +41,11 @@ struct GateTrial {
   /// protocol's order (trials.csv's held_by_direction); empty in a folder
   /// written before that column.
   std::string held_by_direction;
+  /// Status ok, on a trial a sweep ran ([sweep]): each direction's breaking
+  /// magnitude (relative to F, in the protocol's order) and the smallest;
+  /// else empty and 0.
+  std::vector<double> breaking_by_direction;
+  double breaking = 0.0;
 };
 
 /// The trials of one cell of the matrix, in trial order.

@@ -88,8 +88,8 @@ struct SpecObject {
 /// bisection, sim::RunTrial's sweep) of the first trials of every cell,
 /// written to trials.csv (breaking_magnitude, breaking_by_direction).
 struct SweepSpec {
-  int bisections = 10;  ///< Halvings of the bracket after the doubling from the cell's magnitude.
-  int trials = 0;       ///< The first this many trials of each cell (all of them: the spec's trials).
+  int bisections = sim::kDefaultBisections;  ///< Halvings of the bracket after the doubling from the cell's magnitude.
+  int trials = 0;  ///< The first this many trials of each cell (all of them: the spec's trials).
 };
 
 struct ExperimentSpec {

@@ -42,13 +42,13 @@ struct SimulateReport {
 std::array<double, 3> ParseContacts(const std::string& text);
 
 /// Simulates the grasp at positions @p s and friction @p mu in each of
-/// @p engines with @p params; with @p sweep also finds each direction's
-/// breaking magnitude; with @p trace also records every step of the trial
+/// @p engines with @p params; with @p sweep (its bisections) also finds
+/// each direction's breaking magnitude (RunTrial's sweep); with @p trace also records every step of the trial
 /// (TracingEngine) and renders it into trace_files. @p object_path is
 /// recorded in the JSON. Throws InputError for no engine, and whatever
 /// PrepareObject, PrepareGrasp and RunTrial throw.
 SimulateReport RunSimulateReport(const std::vector<const Engine*>& engines, const Object& object,
                                  const std::string& object_path, const std::array<double, 3>& s, double mu,
-                                 const ProtocolParams& params, bool sweep, bool trace = false);
+                                 const ProtocolParams& params, std::optional<int> sweep, bool trace = false);
 
 }  // namespace trigrasp::sim
