@@ -78,6 +78,57 @@ TEST(Roc, AucMatchesTheBruteForceOracleWithTies) {
   EXPECT_TRUE(std::isnan(RocAuc({}, {1.0})));
 }
 
+// Spearman's rho against the oracle: ranks by counting (each value's rank
+// is 1 + the values below it + half the other values equal to it), then
+// Pearson's formula; invariant under a monotone transform of either side,
+// negated by a reversal of one.
+TEST(Roc, SpearmanMatchesTheRankCountingOracleWithTies) {
+  const auto ranks = [](const std::vector<double>& v) {
+    std::vector<double> r;
+    for (const double a : v) {
+      double below = 0, equal = 0;
+      for (const double b : v) {
+        below += b < a;
+        equal += b == a;
+      }
+      r.push_back(1.0 + below + 0.5 * (equal - 1.0));
+    }
+    return r;
+  };
+  const auto pearson = [](const std::vector<double>& a, const std::vector<double>& b) {
+    double ma = 0, mb = 0;
+    for (size_t i = 0; i < a.size(); ++i) ma += a[i] / static_cast<double>(a.size());
+    for (size_t i = 0; i < b.size(); ++i) mb += b[i] / static_cast<double>(b.size());
+    double ab = 0, aa = 0, bb = 0;
+    for (size_t i = 0; i < a.size(); ++i) {
+      ab += (a[i] - ma) * (b[i] - mb);
+      aa += (a[i] - ma) * (a[i] - ma);
+      bb += (b[i] - mb) * (b[i] - mb);
+    }
+    return ab / std::sqrt(aa * bb);
+  };
+  std::mt19937_64 rng(13);
+  std::uniform_int_distribution<int> level(0, 6);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  for (int rep = 0; rep < 20; ++rep) {
+    std::vector<double> x, y;
+    for (int i = 0; i < 10 + 9 * rep; ++i) {
+      x.push_back(level(rng));  // few levels: many ties
+      y.push_back(x.back() + 2.0 * noise(rng));
+    }
+    const double rho = SpearmanRho(x, y);
+    EXPECT_NEAR(rho, pearson(ranks(x), ranks(y)), 1e-12) << rep;
+    std::vector<double> ex = x, neg = y;
+    for (double& v : ex) v = std::exp(v);
+    for (double& v : neg) v = -v;
+    EXPECT_NEAR(SpearmanRho(ex, y), rho, 1e-12);
+    EXPECT_NEAR(SpearmanRho(x, neg), -rho, 1e-12);
+  }
+  EXPECT_NEAR(SpearmanRho({1, 2, 3}, {10, 20, 30}), 1.0, 1e-15);
+  EXPECT_TRUE(std::isnan(SpearmanRho({1, 1, 1}, {1, 2, 3})));
+  EXPECT_TRUE(std::isnan(SpearmanRho({1}, {1})));
+}
+
 TEST(Roc, AucIsInvariantUnderAMonotoneTransformAndComplementedByNegation) {
   std::mt19937_64 rng(8);
   const auto t = RandomTrials(rng, 300, 6);
@@ -253,6 +304,10 @@ engines = ["box2d"]
   EXPECT_GE(swept_rows, 3);
   EXPECT_GT(held, 0);  // both sides of 0.3 F are seen
   EXPECT_GT(broken, 0);
+  // metrics.md ranks the metrics against the continuous outcome too.
+  const std::string md = ReadText(dir_ / "out" / "metrics.md");
+  EXPECT_NE(md.find("Rank correlation with the breaking magnitude"), std::string::npos) << md;
+  EXPECT_NE(md.find("over the " + std::to_string(swept_rows) + " swept trials"), std::string::npos) << md;
 }
 
 // Every trial row of a real Box2D run carries its metrics, consistent with

@@ -56,6 +56,7 @@ struct Row {
   bool held = false;
   bool fc = false;  // analytic force closure at the simulated contacts
   std::array<double, kMetricCount> score{};
+  double breaking = std::nan("");  // the weakest direction's breaking magnitude; NaN when not swept
 };
 
 double Field(const std::string& text, const std::string& where, const char* column) {
@@ -80,6 +81,7 @@ struct Trials {
   std::vector<Row> rows;
   std::vector<std::string> objects, engines, mus;
   bool friction = false;  // the friction_error column is there
+  long long swept = 0;    // rows with a breaking magnitude ([sweep])
 };
 
 // The ok trials of trials.csv text; nullopt when it lacks a metric column.
@@ -105,6 +107,8 @@ std::optional<Trials> ReadTrials(const MetaView& meta, const std::string& text, 
         if (out.friction) r.friction_error = columns.At(f, "friction_error", where);
         r.held = columns.At(f, "held", where) == "1";
         r.fc = columns.At(f, "analytic_fc", where) == "1";
+        r.breaking = Field(columns.At(f, "breaking_magnitude", where), where, "breaking_magnitude");
+        out.swept += std::isnan(r.breaking) ? 0 : 1;
         for (size_t m = 0; m < kMetricCount; ++m) {
           const std::string name = kMetrics[m].name;
           double v = 0.0;
@@ -204,6 +208,35 @@ TextTable LevelTable(const MetaView& meta, const Trials& t, const std::string& l
   return table;
 }
 
+// Each metric's Spearman correlation with the breaking magnitude of the
+// swept trials, for every engine and mu and over all of them.
+TextTable BreakingTable(const Trials& t, const std::string& caption) {
+  TextTable table;
+  table.caption = caption;
+  table.header = {"Metric", "all"};
+  std::vector<std::pair<int, int>> groups{{-1, -1}};
+  for (size_t e = 0; e < t.engines.size(); ++e)
+    for (size_t m = 0; m < t.mus.size(); ++m) {
+      groups.emplace_back(static_cast<int>(e), static_cast<int>(m));
+      table.header.push_back(t.engines[e] + ", mu = " + t.mus[m]);
+    }
+  for (size_t k = 0; k < kMetricCount; ++k) {
+    std::vector<std::string> row{kMetrics[k].name};
+    for (const auto& [e, m] : groups) {
+      std::vector<double> score, breaking;
+      for (const Row& r : t.rows) {
+        if (std::isnan(r.breaking) || std::isnan(r.score[k]) || (e >= 0 && (r.engine != e || r.mu != m))) continue;
+        score.push_back(r.score[k]);
+        breaking.push_back(r.breaking);
+      }
+      const double rho = SpearmanRho(score, breaking);
+      row.push_back(std::isnan(rho) ? "n/a" : Printf("%+.3f (%zu)", rho, score.size()));
+    }
+    table.rows.push_back(row);
+  }
+  return table;
+}
+
 // The distinct values of @p field, in increasing numeric order.
 std::vector<std::string> Levels(const Trials& t, std::string Row::*field) {
   std::vector<std::string> out;
@@ -260,6 +293,17 @@ void RenderMetrics(const MetaView& meta, const std::string& trials_text, const s
       md += MarkdownTable(LevelTable(meta, t, "friction_error", prefix + "AUC by friction error (every engine and mu)",
                                      levels, &Row::friction_error));
     }
+  }
+  // The continuous outcome where a sweep ran: how well each metric orders
+  // the grasps by how much disturbance they take.
+  if (t.swept > 0) {
+    md +=
+        "Where the spec sweeps ([sweep]): Spearman's rank correlation of each metric (scored as above) with the "
+        "trial's breaking magnitude (its weakest direction's, relative to F), over the " +
+        std::to_string(t.swept) +
+        " swept trials where the metric applies (their number in brackets); +1: the metric orders the grasps "
+        "as their breaking magnitudes do.\n\n";
+    md += MarkdownTable(BreakingTable(t, prefix + "Rank correlation with the breaking magnitude"));
   }
   Emit(report, "metrics.md", md);
 

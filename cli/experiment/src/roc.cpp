@@ -25,7 +25,38 @@ double TwiceWins(const std::vector<double>& positive, const std::vector<double>&
   return twice;
 }
 
+// The ranks of @p v (1-based), ties sharing their mean rank.
+std::vector<double> MeanRanks(const std::vector<double>& v) {
+  std::vector<size_t> order(v.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return v[a] < v[b]; });
+  std::vector<double> rank(v.size());
+  for (size_t i = 0; i < order.size();) {
+    size_t j = i;
+    while (j < order.size() && v[order[j]] == v[order[i]]) ++j;
+    const double mean = 0.5 * static_cast<double>(i + 1 + j);  // ranks i+1 .. j
+    for (size_t k = i; k < j; ++k) rank[order[k]] = mean;
+    i = j;
+  }
+  return rank;
+}
+
 }  // namespace
+
+double SpearmanRho(const std::vector<double>& x, const std::vector<double>& y) {
+  const size_t n = std::min(x.size(), y.size());
+  if (n < 2 || x.size() != y.size()) return std::numeric_limits<double>::quiet_NaN();
+  const std::vector<double> rx = MeanRanks(x), ry = MeanRanks(y);
+  const double mean = 0.5 * static_cast<double>(n + 1);
+  double sxy = 0.0, sxx = 0.0, syy = 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    sxy += (rx[i] - mean) * (ry[i] - mean);
+    sxx += (rx[i] - mean) * (rx[i] - mean);
+    syy += (ry[i] - mean) * (ry[i] - mean);
+  }
+  if (sxx == 0.0 || syy == 0.0) return std::numeric_limits<double>::quiet_NaN();
+  return sxy / std::sqrt(sxx * syy);
+}
 
 double RocAuc(const std::vector<double>& positive, const std::vector<double>& negative) {
   if (positive.empty() || negative.empty()) return std::numeric_limits<double>::quiet_NaN();

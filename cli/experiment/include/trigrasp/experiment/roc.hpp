@@ -52,6 +52,11 @@ AucInterval BootstrapAuc(const std::vector<ScoredTrial>& trials, int replicates,
 /// last kept one). Empty without both outcomes.
 std::vector<std::pair<double, double>> RocCurve(const std::vector<ScoredTrial>& trials, int max_points = 200);
 
+/// Spearman's rank correlation of @p x and @p y (the same length): the
+/// Pearson correlation of their ranks, tied values sharing their mean rank.
+/// NaN with fewer than 2 pairs or when either is constant.
+double SpearmanRho(const std::vector<double>& x, const std::vector<double>& y);
+
 /// Trials and positives per quantile bin of the score.
 struct ScoreBin {
   long long trials = 0, positives = 0;
