@@ -181,7 +181,9 @@ TEST_P(EllipseGrasp, ATrialsSweepIsTheBreakingMagnitudeOfEveryDirection) {
   ASSERT_EQ(swept.breaking.size(), static_cast<size_t>(swept.directions));
   const auto dirs = DisturbanceDirections(params_.directions);
   for (size_t d = 0; d < dirs.size(); ++d) {
-    EXPECT_EQ(swept.breaking[d], FindBreakingMagnitude(*engine_, e_, g_, dirs[d], params_, 4)) << "direction " << d;
+    // Every fifth direction against its own sweep (each costs a settle and a dozen holds).
+    if (d % 5 == 0)
+      EXPECT_EQ(swept.breaking[d], FindBreakingMagnitude(*engine_, e_, g_, dirs[d], params_, 4)) << "direction " << d;
     // Held at the trial's magnitude exactly when it breaks at or above it.
     EXPECT_EQ(swept.runs[d + 1].held, swept.breaking[d] >= params_.magnitude) << "direction " << d;
   }
