@@ -18,6 +18,8 @@
 #include "trigrasp/support/atomic_file.hpp"
 #include "trigrasp/support/text.hpp"
 
+#include "support/files.hpp"
+
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -32,6 +34,8 @@
 
 namespace trigrasp::experiment {
 namespace {
+
+using trigrasp::testing::Slurp;
 
 namespace fs = std::filesystem;
 
@@ -225,13 +229,6 @@ TEST(TrialMetrics, ArcEndDistanceIsSignedAndWraps) {
   EXPECT_NEAR(ArcEndDistance(o, w, 4.0), -1.0 * edge / p, 1e-12);
 }
 
-std::string ReadText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 class MetricsRun : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -270,7 +267,7 @@ engines = ["box2d"]
   options.force = true;
   const RunStats stats = RunExperiment(swept, MakeProtocolBackend(swept, 2), options);
   EXPECT_EQ(stats.cells_resumed, 0);
-  std::istringstream in(ReadText(dir_ / "out" / "trials.csv"));
+  std::istringstream in(Slurp(dir_ / "out" / "trials.csv"));
   std::string line;
   std::getline(in, line);
   const auto header = Split(line, ',');
@@ -305,7 +302,7 @@ engines = ["box2d"]
   EXPECT_GT(held, 0);  // both sides of 0.3 F are seen
   EXPECT_GT(broken, 0);
   // metrics.md ranks the metrics against the continuous outcome too.
-  const std::string md = ReadText(dir_ / "out" / "metrics.md");
+  const std::string md = Slurp(dir_ / "out" / "metrics.md");
   EXPECT_NE(md.find("Rank correlation with the breaking magnitude"), std::string::npos) << md;
   EXPECT_NE(md.find("over the " + std::to_string(swept_rows) + " swept trials"), std::string::npos) << md;
 }
@@ -332,7 +329,7 @@ min_quality = 0.02
   options.threads = 2;
   options.quiet = true;
   RunExperiment(spec, MakeProtocolBackend(spec, 2), options);
-  const std::string csv = ReadText(dir_ / "out" / "trials.csv");
+  const std::string csv = Slurp(dir_ / "out" / "trials.csv");
   std::istringstream in(csv);
   std::string line;
   std::getline(in, line);
@@ -380,20 +377,20 @@ min_quality = 0.02
   EXPECT_EQ(rows, 16);
   EXPECT_GT(fc, 0);
   EXPECT_GT(outside, 0);  // the positioning error moves contacts off their arcs
-  const std::string md = ReadText(dir_ / "out" / "metrics.md");
+  const std::string md = Slurp(dir_ / "out" / "metrics.md");
   EXPECT_NE(md.find("| 1 |"), std::string::npos) << md;
   EXPECT_NE(md.find("quality_linf"), std::string::npos) << md;
   EXPECT_NE(md.find("box2d, mu = 0.5"), std::string::npos) << md;
   EXPECT_NE(md.find("AUC by positioning error"), std::string::npos) << md;
-  EXPECT_NE(ReadText(dir_ / "out" / "plots" / "metrics_roc.svg").find("series-quality_l1"), std::string::npos);
-  EXPECT_NE(ReadText(dir_ / "out" / "plots" / "metrics_calibration.svg").find("<svg"), std::string::npos);
-  EXPECT_NE(ReadText(dir_ / "out" / "README.md").find("`metrics.md`"), std::string::npos);
+  EXPECT_NE(Slurp(dir_ / "out" / "plots" / "metrics_roc.svg").find("series-quality_l1"), std::string::npos);
+  EXPECT_NE(Slurp(dir_ / "out" / "plots" / "metrics_calibration.svg").find("<svg"), std::string::npos);
+  EXPECT_NE(Slurp(dir_ / "out" / "README.md").find("`metrics.md`"), std::string::npos);
   // trigrasp table's re-render from trials.csv gives the same bytes.
-  const std::string roc = ReadText(dir_ / "out" / "plots" / "metrics_roc.svg");
+  const std::string roc = Slurp(dir_ / "out" / "plots" / "metrics_roc.svg");
   fs::remove(dir_ / "out" / "metrics.md");
   WriteReport((dir_ / "out").string());
-  EXPECT_EQ(ReadText(dir_ / "out" / "metrics.md"), md);
-  EXPECT_EQ(ReadText(dir_ / "out" / "plots" / "metrics_roc.svg"), roc);
+  EXPECT_EQ(Slurp(dir_ / "out" / "metrics.md"), md);
+  EXPECT_EQ(Slurp(dir_ / "out" / "plots" / "metrics_roc.svg"), roc);
 }
 
 // A committed folder written before the metric columns re-renders to the
@@ -410,7 +407,7 @@ TEST_F(MetricsRun, AFolderWithoutMetricColumnsRerendersToItsBytes) {
     if (!e.is_regular_file()) continue;
     const fs::path rel = fs::relative(e.path(), dir);
     ASSERT_TRUE(fs::exists(from / rel)) << rel;
-    EXPECT_EQ(ReadText(e.path()), ReadText(from / rel)) << rel;
+    EXPECT_EQ(Slurp(e.path()), Slurp(from / rel)) << rel;
     ++compared;
   }
   EXPECT_GT(compared, 10);

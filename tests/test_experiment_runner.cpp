@@ -20,6 +20,7 @@
 #include "trigrasp/support/atomic_file.hpp"
 #include "trigrasp/support/progress.hpp"
 
+#include "support/files.hpp"
 #include "support/messages.hpp"
 #include "support/test_objects.hpp"
 
@@ -39,6 +40,9 @@
 
 namespace trigrasp::experiment {
 namespace {
+
+using trigrasp::testing::Slurp;
+using trigrasp::testing::Snapshot;
 
 namespace fs = std::filesystem;
 
@@ -76,21 +80,6 @@ double RegionPercentOfPerimeter(const Object& o, int a, int b) {
   double length = 0.0;  // from sample a to sample b
   for (int k = a - 1; k != b - 1; k = (k + 1) % n) length += edge(k);
   return 100.0 * length / perimeter;
-}
-
-std::string ReadText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// Every file under dir (relative path -> bytes).
-std::map<std::string, std::string> Snapshot(const fs::path& dir) {
-  std::map<std::string, std::string> files;
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = ReadText(e.path());
-  return files;
 }
 
 class RunnerTest : public ::testing::Test {
@@ -180,7 +169,7 @@ TEST_F(RunnerTest, ShardsMergeToTheUnshardedBytes) {
   EXPECT_EQ(Snapshot(dir_ / "merged"), Snapshot(dir_ / "whole"));
   // A complete report never says "missing" or "PARTIAL"; every method has
   // the error axis, so nothing is "-" (not in the matrix) either.
-  const std::string t2 = ReadText(dir_ / "whole" / "table2.md");
+  const std::string t2 = Slurp(dir_ / "whole" / "table2.md");
   EXPECT_EQ(t2.find("missing |"), std::string::npos);
   EXPECT_EQ(t2.find("PARTIAL"), std::string::npos);
   EXPECT_EQ(t2.find("| - |"), std::string::npos);
@@ -251,11 +240,11 @@ TEST_F(RunnerTest, MergeRefusesAnIncompleteSetUnlessPartial) {
   for (const char* f : {"table1.md", "table1.tex", "table2.md", "table2.tex", "summary.json",
                         "plots/rate_vs_error_ellipse_mu0.3_box2d.svg", "thresholds.md", "appendix.md", "pairwise.md",
                         "analysis.json", "plots/pooled_rate_vs_error.svg"}) {
-    EXPECT_NE(ReadText(dir_ / "partial" / f).find(note), std::string::npos) << f;
+    EXPECT_NE(Slurp(dir_ / "partial" / f).find(note), std::string::npos) << f;
   }
   // A missing cell says so; "-" (not in the matrix) is never used for it:
   // every method of this matrix has every error.
-  const std::string t2 = ReadText(dir_ / "partial" / "table2.md");
+  const std::string t2 = Slurp(dir_ / "partial" / "table2.md");
   EXPECT_NE(t2.find("| missing |"), std::string::npos) << t2;
   EXPECT_EQ(t2.find("| - |"), std::string::npos) << t2;
 }
@@ -345,7 +334,7 @@ TEST_F(RunnerTest, MergeRefusesAnInconsistentSet) {
             std::string::npos);
   // A damaged cell file is refused, even though another copy could be missing.
   const fs::path cell = dir_ / "shard1" / "cells" / "ellipse_mu0.3_regions_e0_m0.05_box2d.csv";
-  std::string text = ReadText(cell);
+  std::string text = Slurp(cell);
   text[text.size() / 2] = text[text.size() / 2] == '1' ? '2' : '1';
   WriteFileAtomic(cell.string(), text);
   const std::string m = ThrownMessage([&] { MergeExperiments({Dir("shard1"), Dir("shard2")}, Dir("m")); });
@@ -366,8 +355,8 @@ TEST_F(RunnerTest, MergeOfCorruptFilesNamesThemAndWritesNothing) {
   const auto both = [&](const std::string& file, const std::string& text) {
     for (const char* d : {"shard1", "shard2"}) WriteFileAtomic((dir_ / d / file).string(), text);
   };
-  const std::string meta = ReadText(dir_ / "shard1" / "experiment.json");
-  const std::string planning = ReadText(dir_ / "shard1" / "planning.json");
+  const std::string meta = Slurp(dir_ / "shard1" / "experiment.json");
+  const std::string planning = Slurp(dir_ / "shard1" / "planning.json");
   // experiment.json cut short, in both folders (they must be identical).
   both("experiment.json", meta.substr(0, meta.size() / 2));
   std::string m = merge_message();
@@ -387,7 +376,7 @@ TEST_F(RunnerTest, MergeOfCorruptFilesNamesThemAndWritesNothing) {
   both("planning.json", planning);
   // A cell file whose checksum holds but whose rows the report cannot read.
   const fs::path cell = dir_ / "shard1" / "cells" / "ellipse_mu0.3_regions_e0_m0.05_box2d.csv";
-  const std::string text = ReadText(cell);
+  const std::string text = Slurp(cell);
   const std::string fingerprint = text.substr(0, text.find('\n') + 1);
   const CellCheck good = CheckCellFile(cell.string(), fingerprint, 7);
   ASSERT_EQ(good.status, CellCheck::Status::kGood);
@@ -440,7 +429,7 @@ TEST_F(RunnerTest, NonFiniteStateStopsTheRunNamingTheCellAndTrial) {
     EXPECT_EQ(r.trials, 7) << RowName(r);
     EXPECT_NE(r.magnitude, "0.5") << RowName(r);
   }
-  EXPECT_NE(ReadText(dir_ / "out" / "table2.md").find("PARTIAL"), std::string::npos);
+  EXPECT_NE(Slurp(dir_ / "out" / "table2.md").find("PARTIAL"), std::string::npos);
   // They resume.
   std::atomic<long long> calls{0};
   const RunStats again = Run("out", 1, {}, false, &calls);
@@ -520,7 +509,7 @@ TEST_F(RunnerTest, ResumesFromTrialsCsvWithoutCellFiles) {
 TEST_F(RunnerTest, StaleTrialsNeverPassForNew) {
   Run("out", 2);
   fs::remove_all(dir_ / "out" / "cells");
-  const std::string old_csv = ReadText(dir_ / "out" / "trials.csv");
+  const std::string old_csv = Slurp(dir_ / "out" / "trials.csv");
   spec_.seed = 10;
   force_ = true;
   Run("fresh", 2);
@@ -537,7 +526,7 @@ TEST_F(RunnerTest, StaleTrialsNeverPassForNew) {
   backend.run = [&](const TrialRequest& r) {
     if (!stop.exchange(true)) {  // the first trial: what a kill here would leave
       at_first_trial = ThrownMessage([&] { CheckFolderAgreement(Dir("out")); });
-      const std::string csv = ReadText(dir_ / "out" / "trials.csv");
+      const std::string csv = Slurp(dir_ / "out" / "trials.csv");
       EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1) << csv;  // the header: no row of seed 9 is left
     }
     return run(r);
@@ -571,7 +560,7 @@ TEST_F(RunnerTest, StaleTrialsNeverPassForNew) {
 // disagreement, and the agreement check still reads its trials and seeds.
 TEST_F(RunnerTest, TableReadsAFolderWrittenBeforeTheLaterColumns) {
   Run("out", 1);
-  const std::string csv = ReadText(dir_ / "out" / "trials.csv");
+  const std::string csv = Slurp(dir_ / "out" / "trials.csv");
   const std::string columns =
       "object,mu,method,position_error,friction_error,magnitude,engine,trial,seed,s1,s2,s3,status,analytic_fc,held,"
       "held_directions,directions,max_displacement,max_rotation_deg,";
@@ -606,7 +595,7 @@ TEST_F(RunnerTest, TableReadsAFolderWrittenBeforeTheLaterColumns) {
     const RunStats resumed = Run("out", 1, {}, false, &none);
     EXPECT_EQ(none.load(), 0);
     EXPECT_EQ(resumed.cells_from_trials, 16);
-    EXPECT_EQ(ReadText(dir_ / "out" / "trials.csv"), csv);
+    EXPECT_EQ(Slurp(dir_ / "out" / "trials.csv"), csv);
   }
   fs::remove_all(dir_ / "out" / "cells");
   WriteFileAtomic((dir_ / "out" / "trials.csv").string(), earlier);
@@ -624,7 +613,7 @@ TEST_F(RunnerTest, TableReadsAFolderWrittenBeforeTheLaterColumns) {
   std::atomic<long long> calls{0};
   Run("out", 1, {}, false, &calls);
   EXPECT_EQ(calls.load(), 16LL * spec_.trials);
-  EXPECT_EQ(ReadText(dir_ / "out" / "trials.csv"), csv);
+  EXPECT_EQ(Slurp(dir_ / "out" / "trials.csv"), csv);
   fs::remove_all(dir_ / "out" / "cells");
   WriteFileAtomic((dir_ / "out" / "trials.csv").string(), earlier);
   // A seed changed in the earlier file is still found.
@@ -641,7 +630,7 @@ TEST_F(RunnerTest, TableReadsAFolderWrittenBeforeTheLaterColumns) {
 TEST_F(RunnerTest, TableRefusesAFolderWhoseFilesDisagree) {
   Run("out", 1);
   EXPECT_EQ(ThrownMessage([&] { CheckFolderAgreement(Dir("out")); }), "");
-  const std::string csv = ReadText(dir_ / "out" / "trials.csv");
+  const std::string csv = Slurp(dir_ / "out" / "trials.csv");
   // One trial's held flag changed in trials.csv, not in its cell file.
   std::string changed = csv;
   const size_t row = changed.find("\nellipse,0.3,centres,0,0,0.05,box2d,1,") + 1;
@@ -906,7 +895,7 @@ TEST_F(RunnerTest, StopWritesTheFinishedCellsAndResumes) {
   const auto rows = SummarizeFolder(Dir("out"));
   EXPECT_EQ(static_cast<int>(rows.size()), 16 - s.cells_missing);
   for (const auto& r : rows) EXPECT_EQ(r.trials, 7);
-  EXPECT_NE(ReadText(dir_ / "out" / "table2.md").find("PARTIAL"), std::string::npos);
+  EXPECT_NE(Slurp(dir_ / "out" / "table2.md").find("PARTIAL"), std::string::npos);
   // The rerun resumes and ends with the bytes of the uninterrupted run.
   std::atomic<long long> calls{0};
   const RunStats again = Run("out", 2, {}, false, &calls);
@@ -924,8 +913,8 @@ TEST_F(RunnerTest, TrialSeedsDependOnIdentityNotPosition) {
   const std::string cell = "cells/ellipse_mu0.3_random_fc_e0.03_m0.05_box2d.csv";
   EXPECT_EQ(Snapshot(dir_ / "a").at(cell), Snapshot(dir_ / "b").at(cell));
   // And trial t has the same contacts at every magnitude (paired design).
-  const auto rows_a = ReadText(dir_ / "a" / cell);
-  const auto rows_c = ReadText(dir_ / "b" / "cells/ellipse_mu0.3_random_fc_e0.03_m0.5_box2d.csv");
+  const auto rows_a = Slurp(dir_ / "a" / cell);
+  const auto rows_c = Slurp(dir_ / "b" / "cells/ellipse_mu0.3_random_fc_e0.03_m0.5_box2d.csv");
   auto contacts = [](const std::string& text) {
     std::vector<std::string> out;
     std::istringstream in(text);
@@ -1096,7 +1085,7 @@ TEST_F(RunnerTest, PlanningTimeAndAnotherObjectsPaperNumbers) {
   EXPECT_NE(tex.find("\\textsuperscript{a}ellipse: the paper's Example 2"), std::string::npos) << tex;
   for (int k = 1; k <= 2; ++k) Run("shard" + std::to_string(k), 1, Shard{k, 2});
   MergeExperiments({Dir("shard1"), Dir("shard2")}, Dir("merged"));
-  EXPECT_EQ(ReadText(dir_ / "merged" / "timing.json"), ReadText(dir_ / "shard1" / "timing.json"));
+  EXPECT_EQ(Slurp(dir_ / "merged" / "timing.json"), Slurp(dir_ / "shard1" / "timing.json"));
   // Every other file is the unsharded run's, the times in Table I aside.
   auto merged = Snapshot(dir_ / "merged"), unsharded = whole;
   for (auto* files : {&merged, &unsharded})
@@ -1150,11 +1139,11 @@ TEST(Report, CommittedPaperFolderRenders) {
     if (fs::exists(from / f)) fs::copy_file(from / f, dir / f);
   const ReportInfo info = WriteReport(dir.string());
   EXPECT_TRUE(info.missing.empty());
-  const std::string t1 = ReadText(dir / "table1.md");
+  const std::string t1 = Slurp(dir / "table1.md");
   EXPECT_NE(t1.find("| paper, Example 1, cell 1 |"), std::string::npos) << t1;
   EXPECT_EQ(t1.find("| paper, Example 2"), std::string::npos) << t1;
   EXPECT_NE(t1.find("Note: blob223: the paper's Example 2"), std::string::npos) << t1;
-  const std::string t2 = ReadText(dir / "table2.tex");
+  const std::string t2 = Slurp(dir / "table2.tex");
   EXPECT_NE(t2.find("seed 1998; box2d 2.4.1, bullet 3.24, mujoco 2.2.2."), std::string::npos) << t2;
   fs::remove_all(dir);
 }

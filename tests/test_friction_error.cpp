@@ -23,6 +23,7 @@
 #include "trigrasp/support/text.hpp"
 
 #include "support/engine_test.hpp"
+#include "support/files.hpp"
 #include "support/messages.hpp"
 
 #include <gtest/gtest.h>
@@ -44,24 +45,12 @@
 namespace trigrasp::experiment {
 namespace {
 
+using trigrasp::testing::Slurp;
+using trigrasp::testing::Snapshot;
+
 namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
 using trigrasp::testing::ThrownMessage;
-
-std::string ReadText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-// Every file under dir (relative path -> bytes).
-std::map<std::string, std::string> Snapshot(const fs::path& dir) {
-  std::map<std::string, std::string> files;
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file()) files[fs::relative(e.path(), dir).string()] = ReadText(e.path());
-  return files;
-}
 
 std::vector<std::string> SplitLine(const std::string& line) {
   std::vector<std::string> out;
@@ -189,12 +178,12 @@ TEST_F(FrictionTest, SpecsWithoutTheAxisRunAsBeforeAndTheAxisIsFingerprinted) {
   Run(Parse(SpecText("")), "none");
   Run(Parse(SpecText("friction_error = [0.0]")), "zero");
   EXPECT_EQ(Snapshot(dir_ / "none"), Snapshot(dir_ / "zero"));
-  const json none = json::parse(ReadText(dir_ / "none" / "experiment.json"));
+  const json none = json::parse(Slurp(dir_ / "none" / "experiment.json"));
   EXPECT_FALSE(none.at("matrix").contains("friction_error"));
-  EXPECT_EQ(ReadText(dir_ / "none" / "summary.csv").find("friction"), std::string::npos);
+  EXPECT_EQ(Slurp(dir_ / "none" / "summary.csv").find("friction"), std::string::npos);
 
   Run(Parse(SpecText("friction_error = [0.0, 0.3]")), "axis");
-  const json axis = json::parse(ReadText(dir_ / "axis" / "experiment.json"));
+  const json axis = json::parse(Slurp(dir_ / "axis" / "experiment.json"));
   std::map<std::string, std::string> before, after;
   for (const auto& c : none.at("cells")) before[c.at("id").get<std::string>()] = c.at("fingerprint");
   for (const auto& c : axis.at("cells")) after[c.at("id").get<std::string>()] = c.at("fingerprint");
@@ -204,11 +193,9 @@ TEST_F(FrictionTest, SpecsWithoutTheAxisRunAsBeforeAndTheAxisIsFingerprinted) {
   for (const auto& [id, fingerprint] : after) distinct.insert(fingerprint);
   EXPECT_EQ(distinct.size(), after.size());
   // The friction error's cells are labelled in trials.csv and every table.
-  EXPECT_NE(ReadText(dir_ / "axis" / "trials.csv").find("\nellipse,0.5,regions,0,0.3,0.05,box2d,1,"),
-            std::string::npos);
-  EXPECT_EQ(ReadText(dir_ / "axis" / "summary.csv").rfind("object,mu,method,position_error,friction_error,", 0), 0u);
-  EXPECT_NE(ReadText(dir_ / "axis" / "table2.md").find("ellipse, mu = 0.5, box2d, friction error 0.3"),
-            std::string::npos);
+  EXPECT_NE(Slurp(dir_ / "axis" / "trials.csv").find("\nellipse,0.5,regions,0,0.3,0.05,box2d,1,"), std::string::npos);
+  EXPECT_EQ(Slurp(dir_ / "axis" / "summary.csv").rfind("object,mu,method,position_error,friction_error,", 0), 0u);
+  EXPECT_NE(Slurp(dir_ / "axis" / "table2.md").find("ellipse, mu = 0.5, box2d, friction error 0.3"), std::string::npos);
   EXPECT_TRUE(fs::exists(dir_ / "axis" / "plots" / "rate_vs_error_ellipse_mu0.5_box2d_f0.3.svg"));
   EXPECT_TRUE(fs::exists(dir_ / "axis" / "friction.md"));
   EXPECT_TRUE(fs::exists(dir_ / "axis" / "plots" / "pooled_rate_vs_friction.svg"));
@@ -223,7 +210,7 @@ TEST_F(FrictionTest, AFolderWithoutTheColumnReadsAsZeroAndRerunsToTheSameRows) {
   const ExperimentSpec spec = Parse(SpecText(""));
   Run(spec, "out");
   const fs::path out = dir_ / "out";
-  const std::string trials = ReadText(out / "trials.csv");
+  const std::string trials = Slurp(out / "trials.csv");
   const auto drop_column = [](const std::string& text) {  // the fifth column of each line of @p text
     std::string result;
     std::istringstream in(text);
@@ -241,7 +228,7 @@ TEST_F(FrictionTest, AFolderWithoutTheColumnReadsAsZeroAndRerunsToTheSameRows) {
   WriteFileAtomic((out / "trials.csv").string(), legacy);
   for (const auto& e : fs::directory_iterator(out / "cells")) {
     // Fingerprint line and rows without the column, end line recomputed.
-    const std::string text = ReadText(e.path());
+    const std::string text = Slurp(e.path());
     const std::string body = drop_column(text.substr(0, text.rfind("# end rows=")));
     long long rows = 0;
     for (char ch : body) rows += ch == '\n';
@@ -255,7 +242,7 @@ TEST_F(FrictionTest, AFolderWithoutTheColumnReadsAsZeroAndRerunsToTheSameRows) {
   std::atomic<long long> calls{0};
   const RunStats again = Run(spec, "out", &calls);
   EXPECT_EQ(calls.load(), static_cast<long long>(again.cells) * spec.trials);
-  EXPECT_EQ(ReadText(out / "trials.csv"), trials);
+  EXPECT_EQ(Slurp(out / "trials.csv"), trials);
 }
 
 // The threshold along the friction error, against a brute-force scan of the
@@ -268,7 +255,7 @@ TEST_F(FrictionTest, FrictionThresholdAgainstABruteForceScan) {
   const fs::path out = dir_ / "out";
   // Held and valid per method, positioning error and friction error.
   std::map<std::string, std::map<double, std::pair<long long, long long>>> counts;
-  std::istringstream csv(ReadText(out / "trials.csv"));
+  std::istringstream csv(Slurp(out / "trials.csv"));
   std::string line;
   std::getline(csv, line);
   std::map<std::string, size_t> at;
@@ -281,7 +268,7 @@ TEST_F(FrictionTest, FrictionThresholdAgainstABruteForceScan) {
     c.first += f[at["held"]] == "1";
     ++c.second;
   }
-  const json analysis = json::parse(ReadText(out / "analysis.json"));
+  const json analysis = json::parse(Slurp(out / "analysis.json"));
   ASSERT_TRUE(analysis.contains("pooled_friction"));
   ASSERT_EQ(analysis.at("pooled_friction").size(), 3u * 2u);  // methods x positioning errors
   const auto v = [](double x) -> json {
@@ -316,7 +303,7 @@ TEST_F(FrictionTest, FrictionThresholdAgainstABruteForceScan) {
     EXPECT_EQ(j.at("levels").size(), e.size());
   }
   EXPECT_GT(crossings, 0);  // the scan has something to check
-  const std::string md = ReadText(out / "friction.md");
+  const std::string md = Slurp(out / "friction.md");
   for (const char* m : {"| regions |", "| optimal_fm0.3_regions |", "| random_fc |"})
     EXPECT_NE(md.find(m), std::string::npos) << m << "\n" << md;
 }

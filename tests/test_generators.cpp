@@ -6,6 +6,8 @@
 #include "trigrasp/planner/object_io.hpp"
 #include "trigrasp/planner/shapes.hpp"
 
+#include "support/files.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,12 +20,7 @@
 namespace trigrasp {
 namespace {
 
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream b;
-  b << in.rdbuf();
-  return b.str();
-}
+using trigrasp::testing::Slurp;
 
 const std::string kObjects = std::string(TRIGRASP_SOURCE_DIR) + "/scenarios/objects/";
 
@@ -34,7 +31,7 @@ TEST(ScenarioObjects, CommittedFilesAreByteIdenticalToTheGenerators) {
     SCOPED_TRACE(s.file);
     const std::string path = kObjects + s.file;
     ASSERT_TRUE(std::filesystem::exists(path)) << "run trigrasp generate-objects";
-    EXPECT_EQ(ReadText(path), FormatObjectCsv(s.object, s.comment)) << "regenerate with trigrasp generate-objects";
+    EXPECT_EQ(Slurp(path), FormatObjectCsv(s.object, s.comment)) << "regenerate with trigrasp generate-objects";
   }
 }
 
