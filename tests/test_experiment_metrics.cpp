@@ -229,6 +229,32 @@ TEST(TrialMetrics, ArcEndDistanceIsSignedAndWraps) {
   EXPECT_NEAR(ArcEndDistance(o, w, 4.0), -1.0 * edge / p, 1e-12);
 }
 
+// A trials.csv read whole: its header and its rows, fields by column name.
+struct TrialTable {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  size_t Col(const char* name) const {
+    return static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  }
+};
+
+// The fields of a row joined again, for messages.
+std::string RowText(const std::vector<std::string>& f) {
+  std::string out;
+  for (const auto& x : f) out += (out.empty() ? "" : ",") + x;
+  return out;
+}
+
+TrialTable ReadTrialTable(const fs::path& path) {
+  TrialTable t;
+  std::istringstream in(Slurp(path));
+  std::string line;
+  std::getline(in, line);
+  t.header = Split(line, ',');
+  while (std::getline(in, line)) t.rows.push_back(Split(line, ','));
+  return t;
+}
+
 class MetricsRun : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -267,17 +293,12 @@ engines = ["box2d"]
   options.force = true;
   const RunStats stats = RunExperiment(swept, MakeProtocolBackend(swept, 2), options);
   EXPECT_EQ(stats.cells_resumed, 0);
-  std::istringstream in(Slurp(dir_ / "out" / "trials.csv"));
-  std::string line;
-  std::getline(in, line);
-  const auto header = Split(line, ',');
-  const auto col = [&](const char* name) {
-    return static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin());
-  };
+  const TrialTable table = ReadTrialTable(dir_ / "out" / "trials.csv");
+  const auto col = [&](const char* name) { return table.Col(name); };
   int swept_rows = 0, held = 0, broken = 0;
-  while (std::getline(in, line)) {
-    const auto f = Split(line, ',');
-    ASSERT_EQ(f.size(), header.size()) << line;
+  for (const auto& f : table.rows) {
+    const std::string line = RowText(f);
+    ASSERT_EQ(f.size(), table.header.size()) << line;
     const int trial = std::stoi(f[col("trial")]);
     if (f[col("status")] != "ok" || trial > 2) {
       EXPECT_EQ(f[col("breaking_magnitude")], "") << line;
@@ -329,19 +350,13 @@ min_quality = 0.02
   options.threads = 2;
   options.quiet = true;
   RunExperiment(spec, MakeProtocolBackend(spec, 2), options);
-  const std::string csv = Slurp(dir_ / "out" / "trials.csv");
-  std::istringstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  const auto header = Split(line, ',');
-  ASSERT_EQ(header.size(), 34u);
-  const auto col = [&](const char* name) {
-    return static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin());
-  };
+  const TrialTable table = ReadTrialTable(dir_ / "out" / "trials.csv");
+  ASSERT_EQ(table.header.size(), 34u);
+  const auto col = [&](const char* name) { return table.Col(name); };
   int rows = 0, fc = 0, outside = 0;
-  while (std::getline(in, line)) {
-    const auto f = Split(line, ',');
-    ASSERT_EQ(f.size(), header.size()) << line;
+  for (const auto& f : table.rows) {
+    const std::string line = RowText(f);
+    ASSERT_EQ(f.size(), table.header.size()) << line;
     if (f[col("status")] != "ok") continue;
     ++rows;
     const bool analytic = f[col("analytic_fc")] == "1";
