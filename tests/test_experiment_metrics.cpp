@@ -18,6 +18,8 @@
 #include "trigrasp/support/atomic_file.hpp"
 #include "trigrasp/support/text.hpp"
 
+#include "support/files.hpp"
+
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -32,6 +34,8 @@
 
 namespace trigrasp::experiment {
 namespace {
+
+using trigrasp::testing::Slurp;
 
 namespace fs = std::filesystem;
 
@@ -76,6 +80,57 @@ TEST(Roc, AucMatchesTheBruteForceOracleWithTies) {
   EXPECT_EQ(RocAuc({1.0}, {1.0}), 0.5);
   EXPECT_EQ(RocAuc({-INFINITY}, {0.0, -INFINITY}), 0.25);
   EXPECT_TRUE(std::isnan(RocAuc({}, {1.0})));
+}
+
+// Spearman's rho against the oracle: ranks by counting (each value's rank
+// is 1 + the values below it + half the other values equal to it), then
+// Pearson's formula; invariant under a monotone transform of either side,
+// negated by a reversal of one.
+TEST(Roc, SpearmanMatchesTheRankCountingOracleWithTies) {
+  const auto ranks = [](const std::vector<double>& v) {
+    std::vector<double> r;
+    for (const double a : v) {
+      double below = 0, equal = 0;
+      for (const double b : v) {
+        below += b < a;
+        equal += b == a;
+      }
+      r.push_back(1.0 + below + 0.5 * (equal - 1.0));
+    }
+    return r;
+  };
+  const auto pearson = [](const std::vector<double>& a, const std::vector<double>& b) {
+    double ma = 0, mb = 0;
+    for (size_t i = 0; i < a.size(); ++i) ma += a[i] / static_cast<double>(a.size());
+    for (size_t i = 0; i < b.size(); ++i) mb += b[i] / static_cast<double>(b.size());
+    double ab = 0, aa = 0, bb = 0;
+    for (size_t i = 0; i < a.size(); ++i) {
+      ab += (a[i] - ma) * (b[i] - mb);
+      aa += (a[i] - ma) * (a[i] - ma);
+      bb += (b[i] - mb) * (b[i] - mb);
+    }
+    return ab / std::sqrt(aa * bb);
+  };
+  std::mt19937_64 rng(13);
+  std::uniform_int_distribution<int> level(0, 6);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  for (int rep = 0; rep < 20; ++rep) {
+    std::vector<double> x, y;
+    for (int i = 0; i < 10 + 9 * rep; ++i) {
+      x.push_back(level(rng));  // few levels: many ties
+      y.push_back(x.back() + 2.0 * noise(rng));
+    }
+    const double rho = SpearmanRho(x, y);
+    EXPECT_NEAR(rho, pearson(ranks(x), ranks(y)), 1e-12) << rep;
+    std::vector<double> ex = x, neg = y;
+    for (double& v : ex) v = std::exp(v);
+    for (double& v : neg) v = -v;
+    EXPECT_NEAR(SpearmanRho(ex, y), rho, 1e-12);
+    EXPECT_NEAR(SpearmanRho(x, neg), -rho, 1e-12);
+  }
+  EXPECT_NEAR(SpearmanRho({1, 2, 3}, {10, 20, 30}), 1.0, 1e-15);
+  EXPECT_TRUE(std::isnan(SpearmanRho({1, 1, 1}, {1, 2, 3})));
+  EXPECT_TRUE(std::isnan(SpearmanRho({1}, {1})));
 }
 
 TEST(Roc, AucIsInvariantUnderAMonotoneTransformAndComplementedByNegation) {
@@ -174,11 +229,30 @@ TEST(TrialMetrics, ArcEndDistanceIsSignedAndWraps) {
   EXPECT_NEAR(ArcEndDistance(o, w, 4.0), -1.0 * edge / p, 1e-12);
 }
 
-std::string ReadText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+// A trials.csv read whole: its header and its rows, fields by column name.
+struct TrialTable {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  size_t Col(const char* name) const {
+    return static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  }
+};
+
+// The fields of a row joined again, for messages.
+std::string RowText(const std::vector<std::string>& f) {
+  std::string out;
+  for (const auto& x : f) out += (out.empty() ? "" : ",") + x;
+  return out;
+}
+
+TrialTable ReadTrialTable(const fs::path& path) {
+  TrialTable t;
+  std::istringstream in(Slurp(path));
+  std::string line;
+  std::getline(in, line);
+  t.header = Split(line, ',');
+  while (std::getline(in, line)) t.rows.push_back(Split(line, ','));
+  return t;
 }
 
 class MetricsRun : public ::testing::Test {
@@ -219,17 +293,12 @@ engines = ["box2d"]
   options.force = true;
   const RunStats stats = RunExperiment(swept, MakeProtocolBackend(swept, 2), options);
   EXPECT_EQ(stats.cells_resumed, 0);
-  std::istringstream in(ReadText(dir_ / "out" / "trials.csv"));
-  std::string line;
-  std::getline(in, line);
-  const auto header = Split(line, ',');
-  const auto col = [&](const char* name) {
-    return static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin());
-  };
+  const TrialTable table = ReadTrialTable(dir_ / "out" / "trials.csv");
+  const auto col = [&](const char* name) { return table.Col(name); };
   int swept_rows = 0, held = 0, broken = 0;
-  while (std::getline(in, line)) {
-    const auto f = Split(line, ',');
-    ASSERT_EQ(f.size(), header.size()) << line;
+  for (const auto& f : table.rows) {
+    const std::string line = RowText(f);
+    ASSERT_EQ(f.size(), table.header.size()) << line;
     const int trial = std::stoi(f[col("trial")]);
     if (f[col("status")] != "ok" || trial > 2) {
       EXPECT_EQ(f[col("breaking_magnitude")], "") << line;
@@ -253,6 +322,10 @@ engines = ["box2d"]
   EXPECT_GE(swept_rows, 3);
   EXPECT_GT(held, 0);  // both sides of 0.3 F are seen
   EXPECT_GT(broken, 0);
+  // metrics.md ranks the metrics against the continuous outcome too.
+  const std::string md = Slurp(dir_ / "out" / "metrics.md");
+  EXPECT_NE(md.find("Rank correlation with the breaking magnitude"), std::string::npos) << md;
+  EXPECT_NE(md.find("over the " + std::to_string(swept_rows) + " swept trials"), std::string::npos) << md;
 }
 
 // Every trial row of a real Box2D run carries its metrics, consistent with
@@ -277,19 +350,13 @@ min_quality = 0.02
   options.threads = 2;
   options.quiet = true;
   RunExperiment(spec, MakeProtocolBackend(spec, 2), options);
-  const std::string csv = ReadText(dir_ / "out" / "trials.csv");
-  std::istringstream in(csv);
-  std::string line;
-  std::getline(in, line);
-  const auto header = Split(line, ',');
-  ASSERT_EQ(header.size(), 34u);
-  const auto col = [&](const char* name) {
-    return static_cast<size_t>(std::find(header.begin(), header.end(), name) - header.begin());
-  };
+  const TrialTable table = ReadTrialTable(dir_ / "out" / "trials.csv");
+  ASSERT_EQ(table.header.size(), 34u);
+  const auto col = [&](const char* name) { return table.Col(name); };
   int rows = 0, fc = 0, outside = 0;
-  while (std::getline(in, line)) {
-    const auto f = Split(line, ',');
-    ASSERT_EQ(f.size(), header.size()) << line;
+  for (const auto& f : table.rows) {
+    const std::string line = RowText(f);
+    ASSERT_EQ(f.size(), table.header.size()) << line;
     if (f[col("status")] != "ok") continue;
     ++rows;
     const bool analytic = f[col("analytic_fc")] == "1";
@@ -325,20 +392,20 @@ min_quality = 0.02
   EXPECT_EQ(rows, 16);
   EXPECT_GT(fc, 0);
   EXPECT_GT(outside, 0);  // the positioning error moves contacts off their arcs
-  const std::string md = ReadText(dir_ / "out" / "metrics.md");
+  const std::string md = Slurp(dir_ / "out" / "metrics.md");
   EXPECT_NE(md.find("| 1 |"), std::string::npos) << md;
   EXPECT_NE(md.find("quality_linf"), std::string::npos) << md;
   EXPECT_NE(md.find("box2d, mu = 0.5"), std::string::npos) << md;
   EXPECT_NE(md.find("AUC by positioning error"), std::string::npos) << md;
-  EXPECT_NE(ReadText(dir_ / "out" / "plots" / "metrics_roc.svg").find("series-quality_l1"), std::string::npos);
-  EXPECT_NE(ReadText(dir_ / "out" / "plots" / "metrics_calibration.svg").find("<svg"), std::string::npos);
-  EXPECT_NE(ReadText(dir_ / "out" / "README.md").find("`metrics.md`"), std::string::npos);
+  EXPECT_NE(Slurp(dir_ / "out" / "plots" / "metrics_roc.svg").find("series-quality_l1"), std::string::npos);
+  EXPECT_NE(Slurp(dir_ / "out" / "plots" / "metrics_calibration.svg").find("<svg"), std::string::npos);
+  EXPECT_NE(Slurp(dir_ / "out" / "README.md").find("`metrics.md`"), std::string::npos);
   // trigrasp table's re-render from trials.csv gives the same bytes.
-  const std::string roc = ReadText(dir_ / "out" / "plots" / "metrics_roc.svg");
+  const std::string roc = Slurp(dir_ / "out" / "plots" / "metrics_roc.svg");
   fs::remove(dir_ / "out" / "metrics.md");
   WriteReport((dir_ / "out").string());
-  EXPECT_EQ(ReadText(dir_ / "out" / "metrics.md"), md);
-  EXPECT_EQ(ReadText(dir_ / "out" / "plots" / "metrics_roc.svg"), roc);
+  EXPECT_EQ(Slurp(dir_ / "out" / "metrics.md"), md);
+  EXPECT_EQ(Slurp(dir_ / "out" / "plots" / "metrics_roc.svg"), roc);
 }
 
 // A committed folder written before the metric columns re-renders to the
@@ -355,7 +422,7 @@ TEST_F(MetricsRun, AFolderWithoutMetricColumnsRerendersToItsBytes) {
     if (!e.is_regular_file()) continue;
     const fs::path rel = fs::relative(e.path(), dir);
     ASSERT_TRUE(fs::exists(from / rel)) << rel;
-    EXPECT_EQ(ReadText(e.path()), ReadText(from / rel)) << rel;
+    EXPECT_EQ(Slurp(e.path()), Slurp(from / rel)) << rel;
     ++compared;
   }
   EXPECT_GT(compared, 10);
