@@ -405,7 +405,7 @@ TEST(SimulateReport, JsonIsTheTrialAndEnginesAreCompared) {
   const auto b = MakeEngine("box2d");
   const Object ellipse = BuiltinJudgeObjects()[0];
   const std::array<double, 3> s = {3.5, 17.2, 30.1};
-  const SimulateReport one = RunSimulateReport({a.get()}, ellipse, "e.csv", s, 0.5, ProtocolParams{}, false);
+  const SimulateReport one = RunSimulateReport({a.get()}, ellipse, "e.csv", s, 0.5, ProtocolParams{}, std::nullopt);
   ASSERT_EQ(one.runs.size(), 1u);
   const json j = json::parse(one.json);
   EXPECT_EQ(j["held"].get<bool>(), one.runs[0].trial.held);
@@ -428,7 +428,8 @@ TEST(SimulateReport, JsonIsTheTrialAndEnginesAreCompared) {
   // every direction that failed with it.
   ProtocolParams strong;
   strong.magnitude = 0.6;
-  const SimulateReport weak = RunSimulateReport({a.get()}, ellipse, "e.csv", {3.5, 4.5, 5.5}, 0.5, strong, false);
+  const SimulateReport weak =
+      RunSimulateReport({a.get()}, ellipse, "e.csv", {3.5, 4.5, 5.5}, 0.5, strong, std::nullopt);
   if (!weak.runs[0].trial.undisturbed_held) {
     EXPECT_NE(weak.summary.find("  failed undisturbed: displacement "), std::string::npos) << weak.summary;
     EXPECT_NE(weak.summary.find("exactly as the undisturbed run: the grasp was lost before the disturbance"),
@@ -446,7 +447,8 @@ TEST(SimulateReport, JsonIsTheTrialAndEnginesAreCompared) {
   }
   EXPECT_EQ(key.key(), "analytic_fc");
 
-  const SimulateReport two = RunSimulateReport({a.get(), b.get()}, ellipse, "e.csv", s, 0.5, ProtocolParams{}, false);
+  const SimulateReport two =
+      RunSimulateReport({a.get(), b.get()}, ellipse, "e.csv", s, 0.5, ProtocolParams{}, std::nullopt);
   EXPECT_TRUE(two.agree);
   EXPECT_EQ(two.held, one.runs[0].trial.held);
   const json both = json::parse(two.json);
@@ -454,7 +456,7 @@ TEST(SimulateReport, JsonIsTheTrialAndEnginesAreCompared) {
   EXPECT_EQ(both["runs"][0], j);
   const std::string verdict = one.runs[0].trial.held ? " held" : " not held";
   EXPECT_NE(two.summary.find("engines agree: box2d" + verdict + ", box2d" + verdict + "\n"), std::string::npos);
-  EXPECT_THROW(RunSimulateReport({}, ellipse, "e.csv", s, 0.5, ProtocolParams{}, false), InputError);
+  EXPECT_THROW(RunSimulateReport({}, ellipse, "e.csv", s, 0.5, ProtocolParams{}, std::nullopt), InputError);
 }
 
 TEST(SimulateReport, ContactsAreThreePositions) {

@@ -79,9 +79,10 @@ TEST(TrialTrace, ATracedTrialIsTheTrialAndEachRunHasEveryStep) {
 TEST(TrialTrace, SimulateWithATraceGivesTheSameReportAndTheFiles) {
   const auto engine = MakeEngine("box2d");
   const Object ellipse = BuiltinJudgeObjects()[0];
-  const SimulateReport plain = RunSimulateReport({engine.get()}, ellipse, "e.csv", {3.5, 17.2, 30.1}, 0.5, {}, false);
+  const SimulateReport plain =
+      RunSimulateReport({engine.get()}, ellipse, "e.csv", {3.5, 17.2, 30.1}, 0.5, {}, std::nullopt);
   const SimulateReport traced =
-      RunSimulateReport({engine.get()}, ellipse, "e.csv", {3.5, 17.2, 30.1}, 0.5, {}, false, true);
+      RunSimulateReport({engine.get()}, ellipse, "e.csv", {3.5, 17.2, 30.1}, 0.5, {}, std::nullopt, true);
   EXPECT_EQ(traced.json, plain.json);
   EXPECT_EQ(traced.summary, plain.summary);
   EXPECT_TRUE(plain.trace_files.empty());
