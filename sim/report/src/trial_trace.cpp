@@ -104,172 +104,196 @@ void Append(std::string& list, const std::string& value) {
 // Four significant digits: the animation's coordinates.
 std::string Short(double v) { return Printf("%.4g", v); }
 
-std::string TraceSvg(const SimObject& object, const GraspSetup& grasp, const ProtocolParams& params,
-                     const RunSteps& run, const std::string& engine) {
-  // Screen: engine units scaled so the object's diameter spans 320 px, y up.
-  const double diameter = std::max(object.diameter, 1e-9);
-  const double scale = 320.0 / diameter, finger_r = grasp.scene.finger_radius * scale;
-  const double half = 0.9 * diameter;  // engine units shown around the start position
-  const double size = 2 * half * scale, header = 72.0;
-  auto X = [&](double x) { return (x + half) * scale; };
-  auto Y = [&](double y) { return header + (half - y) * scale; };
-  const double duration = std::max(run.steps.size(), size_t{1}) * params.time_step;
-  const std::string dur = Short(duration) + "s";
-  // The frames: every step, at most 400 (evenly spaced).
-  const size_t count = run.steps.size();
-  const size_t stride = std::max<size_t>(1, (count + 399) / 400);
+// The animation's screen and timeline: engine units scaled so the object's
+// diameter spans 320 px, y up, around the start position; the frames (every
+// step, at most 400, evenly spaced), their key times, and the magnification
+// of the motion about the start.
+struct TraceView {
+  double scale = 1.0, half = 1.0, size = 1.0, header = 72.0, magnify = 1.0, duration = 0.0;
   std::vector<size_t> frames;
-  for (size_t k = 0; k < count; k += stride) frames.push_back(k);
-  if (!frames.empty() && frames.back() != count - 1) frames.push_back(count - 1);
-  std::string key_times;
-  for (size_t i = 0; i < frames.size(); ++i) {
-    Append(key_times, Printf("%.5f", frames.size() > 1 ? static_cast<double>(frames[i]) / (count - 1) : 0.0));
-  }
-  // The protocol's thresholds are small (a held grasp moves a pixel or
-  // less): the motion about the start is magnified so that the largest
-  // excursion spans about 40 px, and the figure says by how much.
-  double largest = 0.0;
-  for (size_t k : frames) {
-    const TraceStep& s = *run.steps[k];
-    largest = std::max(largest, (s.state.object.position - run.start.object.position).norm() * scale);
-    for (size_t f = 0; f < 3; ++f) {
-      largest = std::max(largest, (s.state.fingers[f].position - run.start.fingers[f].position).norm() * scale);
+  std::string key_times, dur;
+  double X(double x) const { return (x + half) * scale; }
+  double Y(double y) const { return header + (half - y) * scale; }
+  Eigen::Vector2d Moved(const Eigen::Vector2d& p, const Eigen::Vector2d& p0) const { return p0 + magnify * (p - p0); }
+  // An <animate> of @p attribute through @p values on the frames' timeline.
+  void Animate(SvgWriter& out, const char* attribute, const std::string& values,
+               const char* calc_mode = nullptr) const {
+    if (calc_mode) {
+      out.Element("animate", {{"attributeName", attribute},
+                              {"values", values},
+                              {"keyTimes", key_times},
+                              {"calcMode", calc_mode},
+                              {"dur", dur},
+                              {"fill", "freeze"},
+                              {"repeatCount", "indefinite"}});
+      return;
     }
-  }
-  const double magnify =
-      largest > 0 ? std::clamp(std::pow(10.0, std::floor(std::log10(40.0 / largest))), 1.0, 1e4) : 1.0;
-  const auto moved = [&](const Eigen::Vector2d& p, const Eigen::Vector2d& p0) -> Eigen::Vector2d {
-    return p0 + magnify * (p - p0);
-  };
-  const auto animate = [&](SvgWriter& out, const char* attribute, const std::string& values) {
     out.Element("animate", {{"attributeName", attribute},
                             {"values", values},
                             {"keyTimes", key_times},
                             {"dur", dur},
                             {"fill", "freeze"},
                             {"repeatCount", "indefinite"}});
-  };
+  }
+};
 
+TraceView MakeTraceView(const SimObject& object, const ProtocolParams& params, const RunSteps& run) {
+  TraceView v;
+  const double diameter = std::max(object.diameter, 1e-9);
+  v.scale = 320.0 / diameter;
+  v.half = 0.9 * diameter;
+  v.size = 2 * v.half * v.scale;
+  v.duration = std::max(run.steps.size(), size_t{1}) * params.time_step;
+  v.dur = Short(v.duration) + "s";
+  const size_t count = run.steps.size();
+  const size_t stride = std::max<size_t>(1, (count + 399) / 400);
+  for (size_t k = 0; k < count; k += stride) v.frames.push_back(k);
+  if (!v.frames.empty() && v.frames.back() != count - 1) v.frames.push_back(count - 1);
+  for (size_t i = 0; i < v.frames.size(); ++i) {
+    Append(v.key_times, Printf("%.5f", v.frames.size() > 1 ? static_cast<double>(v.frames[i]) / (count - 1) : 0.0));
+  }
+  // The protocol's thresholds are small (a held grasp moves a pixel or
+  // less): the motion about the start is magnified so that the largest
+  // excursion spans about 40 px, and the figure says by how much.
+  double largest = 0.0;
+  for (size_t k : v.frames) {
+    const TraceStep& s = *run.steps[k];
+    largest = std::max(largest, (s.state.object.position - run.start.object.position).norm() * v.scale);
+    for (size_t f = 0; f < 3; ++f) {
+      largest = std::max(largest, (s.state.fingers[f].position - run.start.fingers[f].position).norm() * v.scale);
+    }
+  }
+  v.magnify = largest > 0 ? std::clamp(std::pow(10.0, std::floor(std::log10(40.0 / largest))), 1.0, 1e4) : 1.0;
+  return v;
+}
+
+// An <animateTransform> of @p type through @p values on the frames' timeline.
+void AnimateTransform(SvgWriter& out, const TraceView& v, const char* type, const std::string& values) {
+  out.Element("animateTransform", {{"attributeName", "transform"},
+                                   {"type", type},
+                                   {"values", values},
+                                   {"keyTimes", v.key_times},
+                                   {"dur", v.dur},
+                                   {"fill", "freeze"},
+                                   {"repeatCount", "indefinite"}});
+}
+
+// The disturbance, shown during the hold: an arrow from the centre of mass
+// along the force, and an arc around it for the torque (counter-clockwise
+// when positive).
+void DrawDisturbance(SvgWriter& out, const TraceView& v, const RunSteps& run) {
+  const RunOutcome& outcome = *run.outcome;
+  if (!(outcome.magnitude > 0.0 && outcome.direction.norm() > 0)) return;
+  std::string shown;
+  for (size_t i = 0; i < v.frames.size(); ++i) {
+    Append(shown, std::string(static_cast<int>(v.frames[i]) < run.settle_steps ? "0" : "1"));
+  }
+  out.Open("g", {{"id", "disturbance"}, {"opacity", "0"}});
+  v.Animate(out, "opacity", shown, "discrete");
+  const Eigen::Vector2d centre(v.X(0), v.Y(0));
+  // A filled head at @p tip pointing along the screen direction @p d.
+  const auto head = [&](const Eigen::Vector2d& tip, const Eigen::Vector2d& d) {
+    const Eigen::Vector2d side(-d.y(), d.x());
+    out.Element("polygon", {{"points", out.Points({tip, tip - 12 * d + 6 * side, tip - 12 * d - 6 * side})}},
+                "fill=\"#d62728\"");
+  };
+  if (outcome.direction.head<2>().norm() > 0) {
+    const Eigen::Vector2d d = Eigen::Vector2d(outcome.direction.x(), -outcome.direction.y()).normalized();
+    const Eigen::Vector2d tip = centre + 90.0 * d;
+    out.Line(centre.x(), centre.y(), tip.x(), tip.y(), "stroke=\"#d62728\" stroke-width=\"3\"");
+    head(tip, d);
+  }
+  if (outcome.direction.z() != 0.0) {
+    const double sign = outcome.direction.z() > 0 ? 1.0 : -1.0, r = 40.0;
+    std::vector<Eigen::Vector2d> arc;
+    for (int k = 0; k <= 24; ++k) {
+      const double a = sign * 1.5 * std::numbers::pi * k / 24;  // screen y is down: -sin is up
+      arc.emplace_back(centre.x() + r * std::cos(a), centre.y() - r * std::sin(a));
+    }
+    out.Element("polyline", {{"points", out.Points(arc)}}, "fill=\"none\" stroke=\"#d62728\" stroke-width=\"2.5\"");
+    head(arc.back(), (arc.back() - arc[arc.size() - 2]).normalized());
+  }
+  out.Close("g");
+}
+
+// The start outline, faint, then the moving object (translated by its
+// centre's motion and rotated about it; screen y is flipped), carrying the
+// disturbance with it.
+void DrawObject(SvgWriter& out, const TraceView& v, const SimObject& object, const RunSteps& run) {
+  std::vector<Eigen::Vector2d> outline;
+  for (const auto& p : object.points_engine) outline.emplace_back(v.X(p.x()), v.Y(p.y()));
+  out.Element("polygon", {{"points", out.Points(outline)}},
+              "fill=\"none\" stroke=\"#bbbbbb\" stroke-dasharray=\"4 3\"");
+  std::string translate, rotate;
+  for (size_t i = 0; i < v.frames.size(); ++i) {
+    const BodyState& o = run.steps[v.frames[i]]->state.object;
+    const Eigen::Vector2d p = v.Moved(o.position, run.start.object.position);
+    Append(translate, Short(p.x() * v.scale) + " " + Short(-p.y() * v.scale));
+    Append(rotate, Short(-v.magnify * o.angle * 180.0 / std::numbers::pi) + " " + Short(v.X(0)) + " " + Short(v.Y(0)));
+  }
+  out.Open("g", {{"id", "object"}});
+  AnimateTransform(out, v, "translate", translate);
+  out.Open("g", {});
+  AnimateTransform(out, v, "rotate", rotate);
+  out.Element("polygon", {{"points", out.Points(outline)}},
+              "fill=\"#dfe8f5\" fill-opacity=\"0.85\" stroke=\"#1f4e8c\" stroke-width=\"1.5\"");
+  out.Circle(v.X(0), v.Y(0), "r=\"2.5\" fill=\"#1f4e8c\"");
+  out.Close("g");
+  DrawDisturbance(out, v, run);
+  out.Close("g");
+}
+
+// Each finger, a disc moving with its centre.
+void DrawFingers(SvgWriter& out, const TraceView& v, const GraspSetup& grasp, const RunSteps& run) {
+  const double finger_r = grasp.scene.finger_radius * v.scale;
+  for (int f = 0; f < 3; ++f) {
+    std::string cx, cy;
+    for (size_t i = 0; i < v.frames.size(); ++i) {
+      const Eigen::Vector2d p = v.Moved(run.steps[v.frames[i]]->state.fingers[static_cast<size_t>(f)].position,
+                                        run.start.fingers[static_cast<size_t>(f)].position);
+      Append(cx, Short(v.X(p.x())));
+      Append(cy, Short(v.Y(p.y())));
+    }
+    const BodyState& s0 = run.start.fingers[static_cast<size_t>(f)];
+    out.Open("circle",
+             {{"id", "finger-" + std::to_string(f + 1)},
+              {"cx", Short(v.X(s0.position.x()))},
+              {"cy", Short(v.Y(s0.position.y()))},
+              {"r", Short(std::max(finger_r, 3.0))}},
+             "fill=\"#444444\"");
+    v.Animate(out, "cx", cx);
+    v.Animate(out, "cy", cy);
+    out.Close("circle");
+  }
+}
+
+std::string TraceSvg(const SimObject& object, const GraspSetup& grasp, const ProtocolParams& params,
+                     const RunSteps& run, const std::string& engine) {
+  const TraceView v = MakeTraceView(object, params, run);
   SvgWriter out;
   out.Raw("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-  out.Begin(size, header + size + 24, true, "font-family=\"DejaVu Sans, Arial, sans-serif\" font-size=\"12\"");
-  out.Rect(0, 0, size, header + size + 24, "fill=\"#ffffff\"");
-  out.Text(size / 2, 20, run.title + " (" + engine + ")", "text-anchor=\"middle\" font-size=\"14\"");
-  out.Text(size / 2, 40,
+  out.Begin(v.size, v.header + v.size + 24, true, "font-family=\"DejaVu Sans, Arial, sans-serif\" font-size=\"12\"");
+  out.Rect(0, 0, v.size, v.header + v.size + 24, "fill=\"#ffffff\"");
+  out.Text(v.size / 2, 20, run.title + " (" + engine + ")", "text-anchor=\"middle\" font-size=\"14\"");
+  out.Text(v.size / 2, 40,
            std::string(run.outcome->held ? "held" : "NOT HELD") +
                Printf(": settle %.3g s, then hold %.3g s; ", run.settle_steps * params.time_step,
-                      (count - run.settle_steps) * params.time_step) +
+                      (run.steps.size() - run.settle_steps) * params.time_step) +
                Printf("max displacement %.4g object units", run.outcome->max_displacement / object.length_scale),
            "text-anchor=\"middle\"");
   if (run.outcome->magnitude > 0.0) {
-    out.Text(size / 2, 58,
+    out.Text(v.size / 2, 58,
              Printf("red, from the end of the settle: the disturbance %g F x (%.2f, %.2f, %.2f rho), force and torque",
                     run.outcome->magnitude, run.outcome->direction.x(), run.outcome->direction.y(),
                     run.outcome->direction.z()),
              "text-anchor=\"middle\" font-size=\"11\" fill=\"#d62728\"");
   }
-  // The start outline, faint, then the moving object.
-  std::vector<Eigen::Vector2d> outline;
-  for (const auto& p : object.points_engine) outline.emplace_back(X(p.x()), Y(p.y()));
-  out.Element("polygon", {{"points", out.Points(outline)}},
-              "fill=\"none\" stroke=\"#bbbbbb\" stroke-dasharray=\"4 3\"");
-  // Moving: translate by the centre's motion and rotate about it (screen y is flipped).
-  std::string translate, rotate;
-  for (size_t i = 0; i < frames.size(); ++i) {
-    const BodyState& o = run.steps[frames[i]]->state.object;
-    const Eigen::Vector2d p = moved(o.position, run.start.object.position);
-    Append(translate, Short(p.x() * scale) + " " + Short(-p.y() * scale));
-    Append(rotate, Short(-magnify * o.angle * 180.0 / std::numbers::pi) + " " + Short(X(0)) + " " + Short(Y(0)));
-  }
-  out.Open("g", {{"id", "object"}});
-  out.Element("animateTransform", {{"attributeName", "transform"},
-                                   {"type", "translate"},
-                                   {"values", translate},
-                                   {"keyTimes", key_times},
-                                   {"dur", dur},
-                                   {"fill", "freeze"},
-                                   {"repeatCount", "indefinite"}});
-  out.Open("g", {});
-  out.Element("animateTransform", {{"attributeName", "transform"},
-                                   {"type", "rotate"},
-                                   {"values", rotate},
-                                   {"keyTimes", key_times},
-                                   {"dur", dur},
-                                   {"fill", "freeze"},
-                                   {"repeatCount", "indefinite"}});
-  out.Element("polygon", {{"points", out.Points(outline)}},
-              "fill=\"#dfe8f5\" fill-opacity=\"0.85\" stroke=\"#1f4e8c\" stroke-width=\"1.5\"");
-  out.Circle(X(0), Y(0), "r=\"2.5\" fill=\"#1f4e8c\"");
-  out.Close("g");
-  // The disturbance: an arrow from the centre of mass along the force,
-  // shown during the hold.
-  const RunOutcome& outcome = *run.outcome;
-  // The disturbance, shown during the hold: an arrow from the centre of
-  // mass along the force, and an arc around it for the torque
-  // (counter-clockwise when positive).
-  if (outcome.magnitude > 0.0 && outcome.direction.norm() > 0) {
-    std::string shown;
-    for (size_t i = 0; i < frames.size(); ++i) {
-      Append(shown, std::string(static_cast<int>(frames[i]) < run.settle_steps ? "0" : "1"));
-    }
-    out.Open("g", {{"id", "disturbance"}, {"opacity", "0"}});
-    out.Element("animate", {{"attributeName", "opacity"},
-                            {"values", shown},
-                            {"keyTimes", key_times},
-                            {"calcMode", "discrete"},
-                            {"dur", dur},
-                            {"fill", "freeze"},
-                            {"repeatCount", "indefinite"}});
-    const Eigen::Vector2d centre(X(0), Y(0));
-    // A filled head at @p tip pointing along the screen direction @p d.
-    const auto head = [&](const Eigen::Vector2d& tip, const Eigen::Vector2d& d) {
-      const Eigen::Vector2d side(-d.y(), d.x());
-      out.Element("polygon", {{"points", out.Points({tip, tip - 12 * d + 6 * side, tip - 12 * d - 6 * side})}},
-                  "fill=\"#d62728\"");
-    };
-    if (outcome.direction.head<2>().norm() > 0) {
-      const Eigen::Vector2d d = Eigen::Vector2d(outcome.direction.x(), -outcome.direction.y()).normalized();
-      const Eigen::Vector2d tip = centre + 90.0 * d;
-      out.Line(centre.x(), centre.y(), tip.x(), tip.y(), "stroke=\"#d62728\" stroke-width=\"3\"");
-      head(tip, d);
-    }
-    if (outcome.direction.z() != 0.0) {
-      const double sign = outcome.direction.z() > 0 ? 1.0 : -1.0, r = 40.0;
-      std::vector<Eigen::Vector2d> arc;
-      for (int k = 0; k <= 24; ++k) {
-        const double a = sign * 1.5 * std::numbers::pi * k / 24;  // screen y is down: -sin is up
-        arc.emplace_back(centre.x() + r * std::cos(a), centre.y() - r * std::sin(a));
-      }
-      out.Element("polyline", {{"points", out.Points(arc)}}, "fill=\"none\" stroke=\"#d62728\" stroke-width=\"2.5\"");
-      head(arc.back(), (arc.back() - arc[arc.size() - 2]).normalized());
-    }
-    out.Close("g");
-  }
-  out.Close("g");
-  // The fingers.
-  for (int f = 0; f < 3; ++f) {
-    std::string cx, cy;
-    for (size_t i = 0; i < frames.size(); ++i) {
-      const Eigen::Vector2d p = moved(run.steps[frames[i]]->state.fingers[static_cast<size_t>(f)].position,
-                                      run.start.fingers[static_cast<size_t>(f)].position);
-      Append(cx, Short(X(p.x())));
-      Append(cy, Short(Y(p.y())));
-    }
-    const BodyState& s0 = run.start.fingers[static_cast<size_t>(f)];
-    out.Open("circle",
-             {{"id", "finger-" + std::to_string(f + 1)},
-              {"cx", Short(X(s0.position.x()))},
-              {"cy", Short(Y(s0.position.y()))},
-              {"r", Short(std::max(finger_r, 3.0))}},
-             "fill=\"#444444\"");
-    animate(out, "cx", cx);
-    animate(out, "cy", cy);
-    out.Close("circle");
-  }
-  out.Text(8, header + size + 16,
+  DrawObject(out, v, object, run);
+  DrawFingers(out, v, grasp, run);
+  out.Text(8, v.header + v.size + 16,
            Printf("motion about the start magnified %gx; engine units, %.4g per object unit; real time (%.3g s), "
                   "looping",
-                  magnify, object.length_scale, duration),
+                  v.magnify, object.length_scale, v.duration),
            "font-size=\"10\" fill=\"#555555\"");
   out.Close("svg");
   return out.str();
