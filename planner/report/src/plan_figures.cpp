@@ -325,140 +325,144 @@ std::string RenderTpnSvg(const std::vector<std::uint8_t>& dense_c, const Partiti
   return out.str();
 }
 
-std::string RenderRegionsSvg(const Object& object, double mu, const IndependentRegions& grasp,
-                             const std::string& title) {
-  const double phi = FrictionHalfAngle(mu);
-  const int n = object.size();
-  const std::array<const CyclicInterval*, 3> regions{&grasp.I, &grasp.J, &grasp.K};
-  static const char* const kNames[] = {"I", "J", "K"};
-  for (int r = 0; r < 3; ++r) {
-    if (regions[static_cast<size_t>(r)]->count <= 0) {
-      throw InputError(std::string("RenderRegionsSvg: region ") + kNames[r] + " has no samples");
+namespace {
+
+constexpr const char* kRegionNames[] = {"I", "J", "K"};
+
+// The regions figure's drawing surface: the object's larger side spans
+// 480 px, y upwards as in the paper, and the box of everything drawn so far
+// (the canvas is fitted to it once laid out).
+struct RegionsCanvas {
+  Eigen::Vector2d lo, hi;
+  double scale = 1.0, extent = 1.0;
+  TextBox drawn;
+  explicit RegionsCanvas(const Object& object) : lo(object.points[0]), hi(object.points[0]) {
+    for (const auto& p : object.points) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
     }
+    extent = std::max(hi.x() - lo.x(), hi.y() - lo.y());
+    scale = 480.0 / std::max(extent, 1e-300);
+    drawn = TextBox{0.0, 0.0, scale * (hi.x() - lo.x()), scale * (hi.y() - lo.y())};
   }
-  Eigen::Vector2d lo = object.points[0], hi = object.points[0];
-  for (const auto& p : object.points) {
-    lo = lo.cwiseMin(p);
-    hi = hi.cwiseMax(p);
-  }
-  const double extent = std::max(hi.x() - lo.x(), hi.y() - lo.y());
-  // The object's larger side spans 480 px; y upwards as in the paper. The
-  // canvas is fitted to what is drawn once it is laid out.
-  const double scale = 480.0 / std::max(extent, 1e-300);
-  auto sx = [&](const Eigen::Vector2d& p) { return scale * (p.x() - lo.x()); };
-  auto sy = [&](const Eigen::Vector2d& p) { return scale * (hi.y() - p.y()); };
-  auto screen = [&](const Eigen::Vector2d& p) { return Eigen::Vector2d(sx(p), sy(p)); };
-  TextBox drawn{0.0, 0.0, scale * (hi.x() - lo.x()), scale * (hi.y() - lo.y())};
-  const auto grow = [&](const Eigen::Vector2d& q, double r) {
+  double sx(const Eigen::Vector2d& p) const { return scale * (p.x() - lo.x()); }
+  double sy(const Eigen::Vector2d& p) const { return scale * (hi.y() - p.y()); }
+  Eigen::Vector2d screen(const Eigen::Vector2d& p) const { return Eigen::Vector2d(sx(p), sy(p)); }
+  void grow(const Eigen::Vector2d& q, double r) {
     drawn = Union(drawn, TextBox{q.x() - r, q.y() - r, q.x() + r, q.y() + r});
-  };
-
-  SvgWriter body;
-  std::vector<Eigen::Vector2d> outline;
-  for (const auto& p : object.points) outline.push_back(screen(p));
-  body.Element("polygon", {},
-               "fill=\"#f4f4f4\" stroke=\"#000000\" stroke-width=\"1\" points=\"" + body.Points(outline) + "\"");
-
-  for (int r = 0; r < 3; ++r) {
-    const CyclicInterval& run = *regions[static_cast<size_t>(r)];
-    const std::string color = RegionColor(r);
-    body.Open("g", {{"id", std::string("region-") + kNames[r]}, {"fill", color}, {"stroke", color}});
-    if (run.count > 1) {
-      std::vector<Eigen::Vector2d> samples;
-      samples.reserve(static_cast<size_t>(run.count));
-      for (int o = 0; o < run.count; ++o) samples.push_back(screen(object.points[static_cast<size_t>(run.at(o, n))]));
-      body.Element("polyline", {},
-                   "fill=\"none\" stroke-width=\"5\" stroke-opacity=\"0.55\" stroke-linecap=\"round\" points=\"" +
-                       body.Points(samples) + "\"");
-    }
-    for (int o = 0; o < run.count; ++o) {
-      const auto& p = object.points[static_cast<size_t>(run.at(o, n))];
-      body.Circle(sx(p), sy(p), "r=\"3.5\" stroke=\"none\"");
-      grow(screen(p), 3.5);
-    }
-    // The certified arc (IndependentRegions::arcs): where the finger may land, drawn as a
-    // solid line just outside the boundary beside the sample run.
-    if (grasp.arcs_certified) {
-      const PositionArc& arc = grasp.arcs[static_cast<size_t>(r)];
-      const double offset = 7.0 / scale;  // object units for 7 px
-      auto at = [&](double pos) {         // the point at pos, moved outward
-        pos = WrapPosition(pos, n);
-        const int u = std::min(static_cast<int>(pos) - 1, n - 1);
-        const double t = pos - (u + 1);
-        const int w = (u + 1) % n;
-        const Eigen::Vector2d p =
-            (1 - t) * object.points[static_cast<size_t>(u)] + t * object.points[static_cast<size_t>(w)];
-        const Eigen::Vector2d in = ((1 - t) * object.normal(u) + t * object.normal(w)).normalized();
-        return Eigen::Vector2d(p - offset * in);
-      };
-      std::vector<Eigen::Vector2d> line{screen(at(arc.begin))};
-      for (double v = std::floor(arc.begin) + 1; v < arc.begin + arc.length; v += 1.0) line.push_back(screen(at(v)));
-      line.push_back(screen(at(arc.begin + arc.length)));
-      for (const auto& q : line) grow(q, 1.5);
-      body.Element("polyline", {{"id", std::string("arc-") + kNames[r]}},
-                   "fill=\"none\" stroke-width=\"3\" stroke-linecap=\"butt\" points=\"" + body.Points(line) + "\"");
-    }
-    body.Close("g");
   }
+};
 
-  // All samples, and every few a 1-based index just outside the boundary
-  // (one that would overlap an index already placed is left out).
-  body.Open("g", {{"fill", "#000000"}});
-  for (const auto& p : object.points) body.Circle(sx(p), sy(p), "r=\"1.6\"");
+// The certified arc of region @p r: where the finger may land, a solid line
+// just outside the boundary beside the sample run.
+void DrawCertifiedArc(SvgWriter& body, RegionsCanvas& c, const Object& object, const PositionArc& arc, int r) {
+  const int n = object.size();
+  const double offset = 7.0 / c.scale;  // object units for 7 px
+  auto at = [&](double pos) {           // the point at pos, moved outward
+    pos = WrapPosition(pos, n);
+    const int u = std::min(static_cast<int>(pos) - 1, n - 1);
+    const double t = pos - (u + 1);
+    const int w = (u + 1) % n;
+    const Eigen::Vector2d p =
+        (1 - t) * object.points[static_cast<size_t>(u)] + t * object.points[static_cast<size_t>(w)];
+    const Eigen::Vector2d in = ((1 - t) * object.normal(u) + t * object.normal(w)).normalized();
+    return Eigen::Vector2d(p - offset * in);
+  };
+  std::vector<Eigen::Vector2d> line{c.screen(at(arc.begin))};
+  for (double v = std::floor(arc.begin) + 1; v < arc.begin + arc.length; v += 1.0) line.push_back(c.screen(at(v)));
+  line.push_back(c.screen(at(arc.begin + arc.length)));
+  for (const auto& q : line) c.grow(q, 1.5);
+  body.Element("polyline", {{"id", std::string("arc-") + kRegionNames[r]}},
+               "fill=\"none\" stroke-width=\"3\" stroke-linecap=\"butt\" points=\"" + body.Points(line) + "\"");
+}
+
+// Region @p r: its sample run, its samples and (when certified) its arc.
+void DrawRegion(SvgWriter& body, RegionsCanvas& c, const Object& object, const IndependentRegions& grasp,
+                const CyclicInterval& run, int r) {
+  const int n = object.size();
+  const std::string color = RegionColor(r);
+  body.Open("g", {{"id", std::string("region-") + kRegionNames[r]}, {"fill", color}, {"stroke", color}});
+  if (run.count > 1) {
+    std::vector<Eigen::Vector2d> samples;
+    samples.reserve(static_cast<size_t>(run.count));
+    for (int o = 0; o < run.count; ++o) samples.push_back(c.screen(object.points[static_cast<size_t>(run.at(o, n))]));
+    body.Element("polyline", {},
+                 "fill=\"none\" stroke-width=\"5\" stroke-opacity=\"0.55\" stroke-linecap=\"round\" points=\"" +
+                     body.Points(samples) + "\"");
+  }
+  for (int o = 0; o < run.count; ++o) {
+    const auto& p = object.points[static_cast<size_t>(run.at(o, n))];
+    body.Circle(c.sx(p), c.sy(p), "r=\"3.5\" stroke=\"none\"");
+    c.grow(c.screen(p), 3.5);
+  }
+  if (grasp.arcs_certified) DrawCertifiedArc(body, c, object, grasp.arcs[static_cast<size_t>(r)], r);
   body.Close("g");
-  LabelLayout labels;
+}
+
+// All samples, and every few a 1-based index just outside the boundary
+// (one that would overlap an index already placed is left out).
+void DrawSampleIndices(SvgWriter& body, RegionsCanvas& c, const Object& object, LabelLayout& labels) {
+  body.Open("g", {{"fill", "#000000"}});
+  for (const auto& p : object.points) body.Circle(c.sx(p), c.sy(p), "r=\"1.6\"");
+  body.Close("g");
   body.Open("g", {{"font-size", "9"}, {"fill", "#555555"}, {"text-anchor", "middle"}});
-  for (int t : Ticks(n, 16)) {
+  for (int t : Ticks(object.size(), 16)) {
     const auto& p = object.points[static_cast<size_t>(t - 1)];
     const Eigen::Vector2d nn = object.normal(t - 1);
     // Outward in screen space: -normal, with y flipped.
     std::vector<LabelSpot> spots;
     for (double d : {11.0, 17.0}) {
-      const double x = sx(p) - d * nn.x(), y = sy(p) + d * nn.y() + 3;
+      const double x = c.sx(p) - d * nn.x(), y = c.sy(p) + d * nn.y() + 3;
       spots.push_back({x, y, "middle", EstimateTextBox(x, y, std::to_string(t), 9, "middle")});
     }
     if (const auto at = labels.First(spots)) {
       Text(body, at->x, at->y, std::to_string(t));
-      drawn = Union(drawn, at->box);
+      c.drawn = Union(c.drawn, at->box);
     }
   }
   body.Close("g");
+}
 
-  for (int r = 0; r < 3; ++r) {
-    const CyclicInterval& run = *regions[static_cast<size_t>(r)];
-    const int k = run.middle(n);
-    const Eigen::Vector2d p = object.points[static_cast<size_t>(k)];
-    const double th = object.theta[static_cast<size_t>(k)];
-    // The cone ends inside the outline: short of the first boundary point
-    // any of its rays meets.
-    const double cone_length = ConeLengthInside(object, k, th, phi, 0.22 * extent);
-    const Eigen::Vector2d a = p + cone_length * Direction(th - phi), b = p + cone_length * Direction(th + phi);
-    const Eigen::Vector2d m = p + cone_length * std::cos(phi) * Direction(th);
-    const std::string color = RegionColor(r);
-    body.Element("polygon", {{"id", std::string("cone-") + kNames[r]},
-                             {"fill", color},
-                             {"fill-opacity", "0.22"},
-                             {"stroke", color},
-                             {"stroke-width", "1.2"},
-                             {"points", body.Points({screen(p), screen(a), screen(b)})}});
-    body.Line(sx(p), sy(p), sx(m), sy(m), "stroke=\"" + color + "\" stroke-dasharray=\"3 3\"");
-    // The label outside the boundary, anchored on the side facing away from
-    // it, as near as the labels and indices already placed allow.
-    const Eigen::Vector2d nn = object.normal(k);
-    const char* anchor = -nn.x() > 0.35 ? "start" : (-nn.x() < -0.35 ? "end" : "middle");
-    const std::string label = std::string(kNames[r]) + " = " + FormatInterval(run, n);
-    std::vector<LabelSpot> spots;
-    for (double d = 26.0; d <= 200.0; d += 12.0) {
-      const double x = sx(p) - d * nn.x(), y = sy(p) + d * nn.y() + 4;
-      spots.push_back({x, y, anchor, EstimateTextBox(x, y, label, 12, anchor, true)});
-    }
-    const LabelSpot at = labels.First(spots).value_or(spots.front());
-    Text(body, at.x, at.y, label,
-         std::string("text-anchor=\"") + at.anchor + "\" font-weight=\"bold\" fill=\"" + color + "\" " + kHalo);
-    drawn = Union(drawn, at.box);
+// The friction cone at the middle sample of region @p r, ending inside the
+// outline, and the region's label outside the boundary, anchored on the side
+// facing away from it, as near as the labels and indices already placed allow.
+void DrawConeAndLabel(SvgWriter& body, RegionsCanvas& c, const Object& object, double phi, const CyclicInterval& run,
+                      int r, LabelLayout& labels) {
+  const int n = object.size();
+  const int k = run.middle(n);
+  const Eigen::Vector2d p = object.points[static_cast<size_t>(k)];
+  const double th = object.theta[static_cast<size_t>(k)];
+  // Short of the first boundary point any of the cone's rays meets.
+  const double cone_length = ConeLengthInside(object, k, th, phi, 0.22 * c.extent);
+  const Eigen::Vector2d a = p + cone_length * Direction(th - phi), b = p + cone_length * Direction(th + phi);
+  const Eigen::Vector2d m = p + cone_length * std::cos(phi) * Direction(th);
+  const std::string color = RegionColor(r);
+  body.Element("polygon", {{"id", std::string("cone-") + kRegionNames[r]},
+                           {"fill", color},
+                           {"fill-opacity", "0.22"},
+                           {"stroke", color},
+                           {"stroke-width", "1.2"},
+                           {"points", body.Points({c.screen(p), c.screen(a), c.screen(b)})}});
+  body.Line(c.sx(p), c.sy(p), c.sx(m), c.sy(m), "stroke=\"" + color + "\" stroke-dasharray=\"3 3\"");
+  const Eigen::Vector2d nn = object.normal(k);
+  const char* anchor = -nn.x() > 0.35 ? "start" : (-nn.x() < -0.35 ? "end" : "middle");
+  const std::string label = std::string(kRegionNames[r]) + " = " + FormatInterval(run, n);
+  std::vector<LabelSpot> spots;
+  for (double d = 26.0; d <= 200.0; d += 12.0) {
+    const double x = c.sx(p) - d * nn.x(), y = c.sy(p) + d * nn.y() + 4;
+    spots.push_back({x, y, anchor, EstimateTextBox(x, y, label, 12, anchor, true)});
   }
+  const LabelSpot at = labels.First(spots).value_or(spots.front());
+  Text(body, at.x, at.y, label,
+       std::string("text-anchor=\"") + at.anchor + "\" font-weight=\"bold\" fill=\"" + color + "\" " + kHalo);
+  c.drawn = Union(c.drawn, at.box);
+}
 
-  // The header: the title, the regions, the certified arcs.
+// The figure: the header (the title, the regions, the certified arcs) above
+// @p body, the canvas fitted to what was drawn and to the header's width.
+std::string RegionsFigure(const Object& object, const IndependentRegions& grasp, const std::string& title,
+                          const TextBox& drawn, const SvgWriter& body) {
+  const int n = object.size();
   std::ostringstream legend;
   legend << "I = " << FormatInterval(grasp.I, n) << "  J = " << FormatInterval(grasp.J, n)
          << "  K = " << FormatInterval(grasp.K, n) << "  shortest " << grasp.min_region << "  "
@@ -468,7 +472,7 @@ std::string RenderRegionsSvg(const Object& object, double mu, const IndependentR
     arcs << "certified arcs (solid):";
     for (int r = 0; r < 3; ++r) {
       const PositionArc& a = grasp.arcs[static_cast<size_t>(r)];
-      arcs << "  " << kNames[r] << " = [" << F(a.begin) << ", " << F(a.end(n)) << "]";
+      arcs << "  " << kRegionNames[r] << " = [" << F(a.begin) << ", " << F(a.end(n)) << "]";
     }
   } else {
     arcs << "no certified arcs";
@@ -491,6 +495,30 @@ std::string RenderRegionsSvg(const Object& object, double mu, const IndependentR
   out.Raw(body.str());
   out.Close("svg");
   return out.str();
+}
+
+}  // namespace
+
+std::string RenderRegionsSvg(const Object& object, double mu, const IndependentRegions& grasp,
+                             const std::string& title) {
+  const std::array<const CyclicInterval*, 3> regions{&grasp.I, &grasp.J, &grasp.K};
+  for (int r = 0; r < 3; ++r) {
+    if (regions[static_cast<size_t>(r)]->count <= 0) {
+      throw InputError(std::string("RenderRegionsSvg: region ") + kRegionNames[r] + " has no samples");
+    }
+  }
+  RegionsCanvas c(object);
+  SvgWriter body;
+  std::vector<Eigen::Vector2d> outline;
+  for (const auto& p : object.points) outline.push_back(c.screen(p));
+  body.Element("polygon", {},
+               "fill=\"#f4f4f4\" stroke=\"#000000\" stroke-width=\"1\" points=\"" + body.Points(outline) + "\"");
+  for (int r = 0; r < 3; ++r) DrawRegion(body, c, object, grasp, *regions[static_cast<size_t>(r)], r);
+  LabelLayout labels;
+  DrawSampleIndices(body, c, object, labels);
+  const double phi = FrictionHalfAngle(mu);
+  for (int r = 0; r < 3; ++r) DrawConeAndLabel(body, c, object, phi, *regions[static_cast<size_t>(r)], r, labels);
+  return RegionsFigure(object, grasp, title, c.drawn, body);
 }
 
 }  // namespace trigrasp
