@@ -150,9 +150,11 @@ std::string MetaJson(const std::string& id = "c1", const std::string& object = "
 }
 const char* const kPlanningJson = R"([{"object": "e", "mu": "0.5", "samples": 40, "grasps": []}])";
 std::string TrialRow(int trial) {
-  // The trial's metric columns empty (a back end without contacts).
-  return "e,0.5,regions,region,0,0.05,box2d," + std::to_string(trial) +
-         ",7,1.0,14.0,27.0,ok,1,1,26,26,0.001,0.1,,,,,,,,,,,,,\n";
+  // After max_rotation_deg, 15 empty fields: held_by_direction, the two
+  // breaking columns (no sweep), the note and the 11 metric columns (a back
+  // end without contacts).
+  return "e,0.5,regions,region,0,0.05,box2d," + std::to_string(trial) + ",7,1.0,14.0,27.0,ok,1,1,26,26,0.001,0.1" +
+         std::string(15, ',') + "\n";
 }
 std::string CellFile(const std::string& rows = TrialRow(1) + TrialRow(2)) {
   return experiment::FormatCellFile(std::string("# fingerprint=") + kFingerprint + "\n", rows);
@@ -317,7 +319,7 @@ const std::vector<Case>& Cases() {
                    CellFile("e,0.5,\x01"
                             "bad\n" +
                             TrialRow(2))),
-       Merge(), R"(cell file .*a/cells/c1\.csv has a malformed row: .*c1\.csv:3: expected 32 fields, got 3)"},
+       Merge(), R"(cell file .*a/cells/c1\.csv has a malformed row: .*c1\.csv:3: expected 34 fields, got 3)"},
       // judge and cross-engine: counts over their bounds, bad objects, before any work.
       {"JudgeTriplesOverTheBound", NoFiles, Judge({"--triples", "100001"}),
        R"(--triples 100001 must be at most 100000)"},
