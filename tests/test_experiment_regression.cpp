@@ -113,7 +113,7 @@ class GateTest : public ::testing::Test {
                         : (tr.by_direction.empty() ? std::string(static_cast<size_t>(tr.held_directions), 'H') +
                                                          std::string(static_cast<size_t>(26 - tr.held_directions), 'x')
                                                    : tr.by_direction) +
-                              "," + Breaking(tr) + ",") +
+                              "," + Breaking(tr.breaking) + ",") +
                "\n";
       }
     }
@@ -128,11 +128,11 @@ class GateTest : public ::testing::Test {
 
   // The two breaking fields of a trial (weakest, each direction), as the
   // runner prints them.
-  static std::string Breaking(const Trial& t) {
-    if (t.breaking.empty()) return ",";
+  static std::string Breaking(const std::vector<double>& breaking) {
+    if (breaking.empty()) return ",";
     std::string by;
-    for (const double b : t.breaking) by += (by.empty() ? "" : ";") + Printf("%.6g", b);
-    return Printf("%.6g", *std::min_element(t.breaking.begin(), t.breaking.end())) + "," + by;
+    for (const double b : breaking) by += (by.empty() ? "" : ";") + Printf("%.6g", b);
+    return Printf("%.6g", *std::min_element(breaking.begin(), breaking.end())) + "," + by;
   }
 
   static json Plans(double arc_end = 12.5) {
@@ -168,7 +168,7 @@ class GateTest : public ::testing::Test {
                          Printf("%.9f,%.9f,%.9f", t.s[0], t.s[1], t.s[2]) + ",ok," + (t.held ? "1" : "0") + "," +
                          std::to_string(t.held_directions) + "," + std::to_string(t.directions) + "," +
                          Printf("%.6g", t.max_displacement) + "," + Printf("%.6g", t.max_rotation_deg) + "," +
-                         t.held_by_direction + "," + Breaking(Trial{.breaking = t.breaking_by_direction}));
+                         t.held_by_direction + "," + Breaking(t.breaking_by_direction));
       }
       rows.push_back({{"object", r.labels.object},
                       {"mu", r.labels.mu},

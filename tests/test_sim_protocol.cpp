@@ -26,7 +26,7 @@ using trigrasp::testing::ThrownMessage;
 class StillEngine final : public Engine {
  public:
   explicit StillEngine(long long nan_after) : nan_after_(nan_after) {}
-  EngineInfo Info() const override { return {"still", "test", true, 0.0}; }
+  EngineInfo Info() const override { return {"still", "test", true, 0.0, "none"}; }
   std::unique_ptr<World> CreateWorld(const PlanarScene& scene) const override {
     return std::make_unique<StillWorld>(scene, -1);
   }
@@ -182,8 +182,9 @@ TEST_P(EllipseGrasp, ATrialsSweepIsTheBreakingMagnitudeOfEveryDirection) {
   const auto dirs = DisturbanceDirections(params_.directions);
   for (size_t d = 0; d < dirs.size(); ++d) {
     // Every fifth direction against its own sweep (each costs a settle and a dozen holds).
-    if (d % 5 == 0)
+    if (d % 5 == 0) {
       EXPECT_EQ(swept.breaking[d], FindBreakingMagnitude(*engine_, e_, g_, dirs[d], params_, 4)) << "direction " << d;
+    }
     // Held at the trial's magnitude exactly when it breaks at or above it.
     EXPECT_EQ(swept.runs[d + 1].held, swept.breaking[d] >= params_.magnitude) << "direction " << d;
   }
