@@ -941,21 +941,20 @@ std::string GateMarkdown(const GateResult& r, const std::string& baseline_source
      << Significant(r.alpha, 3) << " / " << r.tests << " each (Bonferroni: family-wise alpha "
      << Significant(r.alpha, 3) << "), " << r.grasps_rechecked << " gated grasps' certified arcs re-checked; "
      << r.moves.size() << " rows or measures moved.\n";
-  if (!r.moves.empty()) {
-    md << "\n| row | measure | baseline | now | effect | p | direction |\n| :-- | :-- | :-- | :-- | :-- | --: | :-- "
-          "|\n";
-    for (const GateMove& m : r.moves) {
-      md << "| " << m.row << " | " << m.measure << " | " << m.baseline << " | " << m.now << " | " << m.effect << " | "
-         << (m.p > 0 ? Printf("%.2g", m.p) : std::string("exact check")) << " | " << m.direction << " |\n";
+  // The moves, then the rows behind them (p-values of exact checks: none).
+  const auto table = [&](const std::vector<GateMove>& moves) {
+    TextTable t;
+    t.header = {"row", "measure", "baseline", "now", "effect", "p", "direction"};
+    t.align = "lllllrl";
+    for (const GateMove& m : moves) {
+      t.rows.push_back({m.row, m.measure, m.baseline, m.now, m.effect,
+                        m.p > 0 ? Printf("%.2g", m.p) : std::string("exact check"), m.direction});
     }
-  }
+    return MarkdownTable(t);
+  };
+  if (!r.moves.empty()) md << "\n" << table(r.moves);
   if (!r.row_moves.empty()) {
-    md << "\nRows that moved at alpha itself (not adjusted; where the moves above come from):\n\n"
-       << "| row | measure | baseline | now | effect | p | direction |\n| :-- | :-- | :-- | :-- | :-- | --: | :-- |\n";
-    for (const GateMove& m : r.row_moves) {
-      md << "| " << m.row << " | " << m.measure << " | " << m.baseline << " | " << m.now << " | " << m.effect << " | "
-         << Printf("%.2g", m.p) << " | " << m.direction << " |\n";
-    }
+    md << "Rows that moved at alpha itself (not adjusted; where the moves above come from):\n\n" << table(r.row_moves);
   }
   const auto lenient = [](const GateMove& m) { return m.direction == "lenient"; };
   if (std::any_of(r.moves.begin(), r.moves.end(), lenient)) {
