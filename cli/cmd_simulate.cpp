@@ -43,9 +43,10 @@ void RunSimulate(const SimulateArgs& a) {
   const auto s = sim::ParseContacts(a.contacts_text);
   const sim::ProtocolParams params = sim::WithMagnitudeOption(a.params, a.magnitude_text);
   const sim::EngineSet engines(names);
-  const sim::SimulateReport report =
-      sim::RunSimulateReport(engines.Pointers(), ReadObjectOption(a.object), a.object.path, s, mu, params,
-                             a.sweep ? std::optional<int>(a.bisections) : std::nullopt, !a.trace_dir.empty());
+  const sim::SimulateReport report = sim::RunSimulateReport(
+      engines.Pointers(), ReadObjectOption(a.object), a.object.path, s, mu, params,
+      a.sweep ? std::optional<sim::BreakingSweep>(sim::BreakingSweep{a.bisections}) : std::nullopt,
+      !a.trace_dir.empty());
   if (!a.json_path.empty()) WriteFileAtomic(a.json_path, report.json);
   if (!a.trace_dir.empty()) {
     std::vector<std::pair<std::string, std::string>> files;

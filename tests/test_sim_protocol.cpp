@@ -174,7 +174,7 @@ TEST_P(EllipseGrasp, BreakingMagnitudeBracketsTheHeldVerdict) {
 // from the trial's own settle, and leaves the verdict as it is.
 TEST_P(EllipseGrasp, ATrialsSweepIsTheBreakingMagnitudeOfEveryDirection) {
   const TrialResult plain = RunTrial(*engine_, e_, g_, params_);
-  const TrialResult swept = RunTrial(*engine_, e_, g_, params_, 4);
+  const TrialResult swept = RunTrial(*engine_, e_, g_, params_, BreakingSweep{4});
   EXPECT_TRUE(plain.breaking.empty());
   EXPECT_EQ(static_cast<const TrialVerdict&>(plain), static_cast<const TrialVerdict&>(swept));
   EXPECT_GT(swept.steps, plain.steps);
@@ -190,7 +190,7 @@ TEST_P(EllipseGrasp, ATrialsSweepIsTheBreakingMagnitudeOfEveryDirection) {
   }
   // A grasp lost while settling breaks at 0 in every direction.
   const GraspSetup one_side = PrepareGrasp(e_, {1.5, 3.5, 5.5}, 0.3, params_, engine_->Info().polygon_skin);
-  const TrialResult lost = RunTrial(*engine_, e_, one_side, params_, 4);
+  const TrialResult lost = RunTrial(*engine_, e_, one_side, params_, BreakingSweep{4});
   ASSERT_EQ(lost.breaking.size(), static_cast<size_t>(lost.directions));
   for (const double b : lost.breaking) EXPECT_EQ(b, 0.0);
 }

@@ -118,7 +118,7 @@ void BindEnginesAndSimulate(py::module_& m) {
         const sim::EngineSet set(names);
         return PySimulate{RunLongCall(py::none(), "simulate", [&](const sim::ReportControl&) {
           return sim::RunSimulateReport(set.Pointers(), obj.object, obj.source, s, checked_mu, params,
-                                        sweep ? std::optional<int>(sim::kDefaultBisections) : std::nullopt);
+                                        sweep ? std::optional<sim::BreakingSweep>(sim::BreakingSweep{}) : std::nullopt);
         })};
       },
       "obj"_a, "mu"_a, "contacts"_a, "engine"_a = "box2d", "magnitude"_a = 0.05, "directions"_a = 26, "sweep"_a = false,

@@ -307,7 +307,7 @@ RunOutcome RunDisturbance(const Engine& engine, const SimObject& object, const G
 }
 
 TrialResult RunTrial(const Engine& engine, const SimObject& object, const GraspSetup& grasp,
-                     const ProtocolParams& params, std::optional<int> sweep_bisections) {
+                     const ProtocolParams& params, std::optional<BreakingSweep> sweep) {
   TrialResult r;
   const Settled settled = Settle(engine, grasp, params);
   r.steps = settled.steps;
@@ -329,7 +329,7 @@ TrialResult RunTrial(const Engine& engine, const SimObject& object, const GraspS
     add(o);
   }
   r.held = r.undisturbed_held && r.held_directions == r.directions;
-  if (sweep_bisections) {
+  if (sweep) {
     // Nothing is held when the undisturbed grasp is not (FindBreakingMagnitude).
     const bool undisturbed = params.undisturbed_run
                                  ? r.undisturbed_held
@@ -338,7 +338,7 @@ TrialResult RunTrial(const Engine& engine, const SimObject& object, const GraspS
     for (int d = 0; d < r.directions; ++d) {
       const RunOutcome& run = r.runs[first + static_cast<size_t>(d)];
       r.breaking.push_back(undisturbed ? BreakingMagnitude(engine, object, grasp, settled, run.direction, params,
-                                                           *sweep_bisections, run.held, r.steps)
+                                                           sweep->bisections, run.held, r.steps)
                                        : 0.0);
     }
   }

@@ -357,7 +357,7 @@ TrialBackend MakeProtocolBackend(const ExperimentSpec& spec, int threads) {
     }
     if (fault == Fault::kPreloadLow)
       for (double& m : grasp.preload.magnitude) m *= FaultScale(Fault::kPreloadLow, 0.8);
-    const sim::TrialResult t = sim::RunTrial(engine, *r.object, grasp, params, r.sweep_bisections);
+    const sim::TrialResult t = sim::RunTrial(engine, *r.object, grasp, params, r.sweep);
     out.analytic_fc = grasp.analytic_fc;
     out.contacts = grasp.contacts;
     out.critical_mu = grasp.critical_mu;
@@ -723,7 +723,7 @@ CellRun RunCellTrials(const ExperimentSpec& spec, const TrialBackend& backend, c
             req.s = *s;
             req.magnitude = spec.magnitude[static_cast<size_t>(c.magnitude)];
             req.friction_error = spec.friction_error[static_cast<size_t>(c.friction)];
-            if (spec.sweep && t < spec.sweep->trials) req.sweep_bisections = spec.sweep->bisections;
+            if (spec.sweep && t < spec.sweep->trials) req.sweep = sim::BreakingSweep{spec.sweep->bisections};
             try {
               outcome = backend.run(req);
             } catch (const sim::NonFiniteStateError& e) {

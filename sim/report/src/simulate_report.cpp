@@ -150,7 +150,7 @@ std::array<double, 3> ParseContacts(const std::string& text) {
 
 SimulateReport RunSimulateReport(const std::vector<const Engine*>& engines, const Object& object,
                                  const std::string& object_path, const std::array<double, 3>& s, double mu,
-                                 const ProtocolParams& params, std::optional<int> sweep, bool trace) {
+                                 const ProtocolParams& params, std::optional<BreakingSweep> sweep, bool trace) {
   if (engines.empty()) throw InputError("simulate: no engine");
   SimulateReport report;
   report.object = PrepareObject(object);

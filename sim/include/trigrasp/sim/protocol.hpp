@@ -182,17 +182,23 @@ struct TrialResult : TrialVerdict {
   std::vector<double> breaking;
 };
 
-/// Settles once, then runs every direction (and the undisturbed run) from
-/// the settled state. With @p sweep_bisections, also finds each direction's
-/// breaking magnitude from that settle, as FindBreakingMagnitude does with
-/// that many bisections (to the bit), starting from the direction's run at
-/// params.magnitude (so it costs that run less).
-TrialResult RunTrial(const Engine& engine, const SimObject& object, const GraspSetup& grasp,
-                     const ProtocolParams& params, std::optional<int> sweep_bisections = std::nullopt);
-
 /// Bisections of a breaking-magnitude sweep unless asked otherwise
 /// (`simulate --sweep`, an experiment's [sweep]).
 inline constexpr int kDefaultBisections = 10;
+
+/// A breaking-magnitude sweep: its bisections (a type of its own, so that
+/// no bool or count passes for a sweep).
+struct BreakingSweep {
+  int bisections = kDefaultBisections;  ///< Halvings of the bracket after the doubling.
+};
+
+/// Settles once, then runs every direction (and the undisturbed run) from
+/// the settled state. With @p sweep, also finds each direction's
+/// breaking magnitude from that settle, as FindBreakingMagnitude does with
+/// its bisections (to the bit), starting from the direction's run at
+/// params.magnitude (so it costs that run less).
+TrialResult RunTrial(const Engine& engine, const SimObject& object, const GraspSetup& grasp,
+                     const ProtocolParams& params, std::optional<BreakingSweep> sweep = std::nullopt);
 
 /// The largest magnitude (relative to F) held in @p direction: doubling from
 /// params.magnitude, then @p bisections halvings of the bracket, every run

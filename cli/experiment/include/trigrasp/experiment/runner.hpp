@@ -21,14 +21,14 @@ namespace trigrasp::experiment {
 
 /// One trial as the runner asks for it.
 struct TrialRequest {
-  int worker = 0;                          ///< Thread running it, 0..threads-1.
-  int engine = 0;                          ///< Into spec.engines.
-  const sim::SimObject* object = nullptr;  ///< The prepared object.
-  double mu = 0.0;                         ///< Friction coefficient.
-  std::array<double, 3> s{};               ///< 1-based boundary positions.
-  double magnitude = 0.0;                  ///< Disturbance, relative to F.
-  double friction_error = 0.0;             ///< The engine simulates mu (1 - friction_error).
-  std::optional<int> sweep_bisections;     ///< Set: also each direction's breaking magnitude ([sweep]).
+  int worker = 0;                           ///< Thread running it, 0..threads-1.
+  int engine = 0;                           ///< Into spec.engines.
+  const sim::SimObject* object = nullptr;   ///< The prepared object.
+  double mu = 0.0;                          ///< Friction coefficient.
+  std::array<double, 3> s{};                ///< 1-based boundary positions.
+  double magnitude = 0.0;                   ///< Disturbance, relative to F.
+  double friction_error = 0.0;              ///< The engine simulates mu (1 - friction_error).
+  std::optional<sim::BreakingSweep> sweep;  ///< Set: also each direction's breaking magnitude ([sweep]).
 };
 
 /// What a trial gave. valid is false when the grasp could not be set up

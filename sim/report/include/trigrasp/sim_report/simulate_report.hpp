@@ -49,6 +49,6 @@ std::array<double, 3> ParseContacts(const std::string& text);
 /// PrepareObject, PrepareGrasp and RunTrial throw.
 SimulateReport RunSimulateReport(const std::vector<const Engine*>& engines, const Object& object,
                                  const std::string& object_path, const std::array<double, 3>& s, double mu,
-                                 const ProtocolParams& params, std::optional<int> sweep, bool trace = false);
+                                 const ProtocolParams& params, std::optional<BreakingSweep> sweep, bool trace = false);
 
 }  // namespace trigrasp::sim
