@@ -199,7 +199,7 @@ TEST(CrossEngineReport, TwoInstancesOfOneEngineAgreeOnEveryTrial) {
   EXPECT_EQ(j["objects"].back()["file"], "scenario.csv");
   // The judge's settings as judge.json writes them, then the validate runs'.
   const ReportJson judge_config = JudgeConfigJson(config);
-  for (const auto& [key, value] : judge_config.items()) EXPECT_EQ(j["config"][key], value) << key;
+  for (const auto& [key, value] : judge_config.items()) EXPECT_EQ(j["config"][key].dump(), value.dump()) << key;
   EXPECT_EQ(j["config"]["disc_sides"], 32);
   EXPECT_EQ(j["config"]["validate_trials_per_arm"], 1);
   const std::string& md = FileNamed(r.files, "cross/report.md").second;
