@@ -69,12 +69,9 @@ std::string TrialRow(const CellLabels& l, int trial, std::uint64_t seed, const s
     r << "rejected" << std::string(kVerdictFields + 1, ',') << NoCommas(t.problem);
   } else {
     const sim::TrialVerdict& v = t.verdict;
-    const std::string weakest =
-        t.breaking.empty() ? "" : Printf("%.6g", *std::min_element(t.breaking.begin(), t.breaking.end()));
     r << "ok," << (t.analytic_fc ? 1 : 0) << ',' << (v.held ? 1 : 0) << ',' << v.held_directions << ',' << v.directions
       << ',' << Printf("%.6g", v.max_displacement) << ',' << Printf("%.6g", v.max_rotation_deg) << ','
-      << FormatHeldByDirection(t.held_by_direction) << ',' << weakest << ',' << FormatBreakingByDirection(t.breaking)
-      << ',';
+      << FormatHeldByDirection(t.held_by_direction) << ',' << FormatBreakingColumns(t.breaking) << ',';
     static_assert(TrialColumn("note") - TrialColumn("status") == 10, "the fields written above");
   }
   r << metric_fields << '\n';

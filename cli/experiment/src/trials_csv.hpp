@@ -26,7 +26,7 @@ namespace trigrasp::experiment {
 /// when the status is ok), each direction's outcome (held_by_direction,
 /// FormatHeldByDirection), with a sweep ([sweep]) the breaking magnitudes
 /// (the weakest direction's, and each direction's:
-/// FormatBreakingByDirection), a note, then the trial's metrics (from
+/// FormatBreakingColumns), a note, then the trial's metrics (from
 /// quality_l1 on: TrialMetrics and ArmPlanMetrics, trial_metrics.hpp;
 /// docs/experiments.md).
 inline constexpr std::array<std::string_view, 34> kTrialColumns{"object",
@@ -125,10 +125,13 @@ inline constexpr std::array<std::string_view, 2> kSweepColumns{"breaking_magnitu
 /// Both empty without a sweep.
 inline constexpr char kBreakingSeparator = ';';
 
-inline std::string FormatBreakingByDirection(const std::vector<double>& breaking) {
-  std::string out;
-  for (const double b : breaking) out += (out.empty() ? "" : std::string(1, kBreakingSeparator)) + Printf("%.6g", b);
-  return out;
+/// The two fields, breaking_magnitude then breaking_by_direction, with the
+/// comma between them.
+inline std::string FormatBreakingColumns(const std::vector<double>& breaking) {
+  if (breaking.empty()) return ",";
+  std::string by;
+  for (const double b : breaking) by += (by.empty() ? "" : std::string(1, kBreakingSeparator)) + Printf("%.6g", b);
+  return Printf("%.6g", *std::min_element(breaking.begin(), breaking.end())) + ',' + by;
 }
 
 /// The place of the column @p name in a trial row (kTrialColumns.size()
