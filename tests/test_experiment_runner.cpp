@@ -22,6 +22,7 @@
 
 #include "support/files.hpp"
 #include "support/messages.hpp"
+#include "support/stand_in_backend.hpp"
 #include "support/test_objects.hpp"
 
 #include <gtest/gtest.h>
@@ -41,31 +42,11 @@
 namespace trigrasp::experiment {
 namespace {
 
+using trigrasp::testing::AnalyticStandIn;
 using trigrasp::testing::Slurp;
 using trigrasp::testing::Snapshot;
 
 namespace fs = std::filesystem;
-
-// Analytic stand-in for unit tests only: held when the contacts the engine
-// would see are force closure. Counts its calls.
-TrialBackend AnalyticStandInBackend(const ExperimentSpec& spec, std::atomic<long long>* calls) {
-  TrialBackend b;
-  b.name = "analytic-stand-in-for-tests";
-  for (const auto& e : spec.engines) b.engines.push_back({e, "stand-in"});
-  b.run = [calls](const TrialRequest& r) {
-    if (calls) ++*calls;
-    Triple t;
-    for (size_t k = 0; k < 3; ++k) t[k] = sim::ToContact(sim::LocateContact(*r.object, r.s[k], 0.02, 0.01));
-    TrialOutcome o;
-    o.analytic_fc = IsForceClosure(t, r.mu);
-    o.verdict.held = o.analytic_fc && r.magnitude < 0.2;
-    o.verdict.directions = 26;
-    o.verdict.held_directions = o.verdict.held ? 26 : 0;
-    o.held_by_direction.assign(26, o.verdict.held);
-    return o;
-  };
-  return b;
-}
 
 // The arc a region [a, b] (1-based, inclusive, wrapping) stands for, in
 // percent of the perimeter: half the edge into a, the edges from a to b,
@@ -126,7 +107,7 @@ engines = ["box2d"]
     o.log = [log](const std::string& line) {
       if (log) log->push_back(line);
     };
-    return RunExperiment(spec_, AnalyticStandInBackend(spec_, calls), o);
+    return RunExperiment(spec_, AnalyticStandIn(spec_, calls), o);
   }
   std::string Dir(const std::string& name) const { return (dir_ / name).string(); }
   bool force_ = false;  ///< RunOptions::force of Run.
@@ -395,7 +376,7 @@ TEST_F(RunnerTest, MergeOfCorruptFilesNamesThemAndWritesNothing) {
 
 TEST_F(RunnerTest, NonFiniteStateStopsTheRunNamingTheCellAndTrial) {
   // The stand-in diverges on the third trial of the first cell at magnitude 0.5.
-  TrialBackend b = AnalyticStandInBackend(spec_, nullptr);
+  TrialBackend b = AnalyticStandIn(spec_, nullptr);
   auto inner = b.run;
   auto count = std::make_shared<std::atomic<int>>(0);
   b.run = [inner, count](const TrialRequest& r) {
@@ -520,7 +501,7 @@ TEST_F(RunnerTest, StaleTrialsNeverPassForNew) {
   o.force = true;
   std::atomic<bool> stop{false};
   o.control.stop = &stop;
-  TrialBackend backend = AnalyticStandInBackend(spec_, nullptr);
+  TrialBackend backend = AnalyticStandIn(spec_, nullptr);
   std::string at_first_trial;
   const auto run = backend.run;
   backend.run = [&](const TrialRequest& r) {
@@ -772,7 +753,7 @@ TEST_F(RunnerTest, APlanChangeRerunsExactlyTheCellsItAffects) {
       ran.insert(line.substr(from, line.find(": ", from) - from));
     };
     calls = 0;
-    const RunStats s = RunExperiment(spec_, AnalyticStandInBackend(spec_, &calls), o);
+    const RunStats s = RunExperiment(spec_, AnalyticStandIn(spec_, &calls), o);
     EXPECT_EQ(s.cells_rerun, 0);  // nothing damaged: a changed plan is another fingerprint
     EXPECT_EQ(s.trials_run, 7LL * static_cast<long long>(ran.size()));
     EXPECT_EQ(calls.load(), s.trials_run);
@@ -879,7 +860,7 @@ TEST_F(RunnerTest, StopWritesTheFinishedCellsAndResumes) {
     EXPECT_EQ(total, 16 * 7);
     last_done = done;
   };
-  TrialBackend b = AnalyticStandInBackend(spec_, nullptr);
+  TrialBackend b = AnalyticStandIn(spec_, nullptr);
   auto inner = b.run;
   auto count = std::make_shared<std::atomic<int>>(0);
   b.run = [inner, count, &stop](const TrialRequest& r) {

@@ -25,6 +25,7 @@
 #include "support/engine_test.hpp"
 #include "support/files.hpp"
 #include "support/messages.hpp"
+#include "support/stand_in_backend.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -45,6 +46,7 @@
 namespace trigrasp::experiment {
 namespace {
 
+using trigrasp::testing::AnalyticStandIn;
 using trigrasp::testing::Slurp;
 using trigrasp::testing::Snapshot;
 
@@ -59,26 +61,6 @@ std::vector<std::string> SplitLine(const std::string& line) {
   while (std::getline(in, field, ',')) out.push_back(field);
   if (!line.empty() && line.back() == ',') out.emplace_back();
   return out;
-}
-
-// The analytic stand-in: held when the contacts are force closure at the
-// friction the engine would simulate, mu (1 - friction_error).
-TrialBackend FrictionStandIn(const ExperimentSpec& spec, std::atomic<long long>* calls = nullptr) {
-  TrialBackend b;
-  b.name = "analytic-stand-in-for-tests";
-  for (const auto& e : spec.engines) b.engines.push_back({e, "stand-in"});
-  b.run = [calls](const TrialRequest& r) {
-    if (calls) ++*calls;
-    Triple t;
-    for (size_t k = 0; k < 3; ++k) t[k] = sim::ToContact(sim::LocateContact(*r.object, r.s[k], 0.02, 0.01));
-    TrialOutcome o;
-    o.analytic_fc = IsForceClosure(t, LoweredFriction(r.mu, r.friction_error, "friction error"));
-    o.verdict.held = o.analytic_fc;
-    o.verdict.directions = 26;
-    o.verdict.held_directions = o.verdict.held ? 26 : 0;
-    return o;
-  };
-  return b;
 }
 
 // A spec whose matrix line FRICTION (empty: none) is replaced.
@@ -107,7 +89,7 @@ class FrictionTest : public ::testing::Test {
     o.threads = 2;
     o.quiet = true;
     o.log = [](const std::string&) {};
-    return RunExperiment(spec, FrictionStandIn(spec, calls), o);
+    return RunExperiment(spec, AnalyticStandIn(spec, calls), o);
   }
 
   fs::path dir_;
